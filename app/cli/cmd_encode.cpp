@@ -1,0 +1,98 @@
+// `ronny encode`: JSON lines (as `ronny decode` prints them) back to bytes.
+// Error lines turn back into their byte, so `decode | encode` reproduces a
+// stream, except the data bytes of a truncated final frame.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "input.hpp"
+#include "ronny_message.hpp"
+#include "stream_args.hpp"
+
+namespace ronny::cli {
+namespace {
+
+bool readLine(std::FILE *file, std::string &line)
+{
+    line.clear();
+    int c;
+    while ((c = std::fgetc(file)) != EOF) {
+        if (c == '\n')
+            return true;
+        line += static_cast<char>(c);
+    }
+    return !line.empty();
+}
+
+bool isBlank(const std::string &line)
+{
+    return line.find_first_not_of(" \t\r") == std::string::npos;
+}
+
+// The bytes of one JSON line; throws std::invalid_argument saying why not.
+std::vector<uint8_t> encodeLine(const std::string &line, ronny_dialect dialect)
+{
+    nlohmann::json object;
+    try {
+        object = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::parse_error &e) {
+        throw std::invalid_argument(std::string("not valid JSON (") + e.what() + ")");
+    }
+    if (object.is_object() && object.value("type", "") == "error") {
+        auto byte = object.find("byte");
+        if (byte == object.end() || !byte->is_string())
+            throw std::invalid_argument("error line without \"byte\"");
+        std::size_t used = 0;
+        long value = -1;
+        try {
+            value = std::stol(byte->get<std::string>(), &used, 16);
+        } catch (const std::exception &) {
+        }
+        if (value < 0 || value > 255 || used != byte->get<std::string>().size())
+            throw std::invalid_argument("\"byte\" is not a byte like \"0x7f\"");
+        return {static_cast<uint8_t>(value)};
+    }
+    return encode(fromJson(object, dialect));
+}
+
+} // namespace
+
+int runEncode(const std::vector<std::string> &args)
+{
+    auto parsed = parseStreamArgs(args, "encode");
+    if (!parsed)
+        return 2;
+    Input input(parsed->file);
+    if (!input.ok()) {
+        std::fprintf(stderr, "ronny encode: cannot read %s\n", input.error().c_str());
+        return 1;
+    }
+    std::vector<uint8_t> out;
+    std::string line;
+    unsigned long lineNumber = 0;
+    unsigned long problems = 0;
+    while (readLine(input.file(), line)) {
+        ++lineNumber;
+        if (isBlank(line))
+            continue;
+        try {
+            const std::vector<uint8_t> bytes = encodeLine(line, parsed->dialect);
+            out.insert(out.end(), bytes.begin(), bytes.end());
+        } catch (const std::invalid_argument &e) {
+            std::fprintf(stderr, "ronny encode: %s:%lu: %s\n", input.name().c_str(), lineNumber,
+                         e.what());
+            ++problems;
+        }
+    }
+    if (problems > 0) {
+        std::fprintf(stderr, "ronny encode: %lu line(s) could not be encoded; nothing written\n",
+                     problems);
+        return 1;
+    }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : 1;
+}
+
+} // namespace ronny::cli

@@ -1,0 +1,32 @@
+// Opening a FILE argument of the `ronny` tool, where "-" means stdin.
+#ifndef RONNY_CLI_INPUT_HPP
+#define RONNY_CLI_INPUT_HPP
+
+#include <cstdio>
+#include <string>
+
+namespace ronny::cli {
+
+// A readable binary stream for a path or "-"; closes what it opened.
+class Input {
+public:
+    explicit Input(const std::string &path);
+    ~Input();
+    Input(const Input &) = delete;
+    Input &operator=(const Input &) = delete;
+
+    bool ok() const { return file_ != nullptr; }
+    std::FILE *file() const { return file_; }
+    const std::string &error() const { return error_; } // why it could not be opened
+    const std::string &name() const { return name_; }   // for messages: the path or "stdin"
+
+private:
+    std::FILE *file_ = nullptr;
+    bool owned_ = false;
+    std::string error_;
+    std::string name_;
+};
+
+} // namespace ronny::cli
+
+#endif

@@ -1,0 +1,48 @@
+// `ronny`: the project's command-line tool. Each subcommand lives in its own
+// file (see commands.cpp); this file only dispatches and prints the help.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "ronny_version.h"
+
+namespace {
+
+void printHelp(std::FILE *out)
+{
+    std::fprintf(out, "Usage: ronny COMMAND [OPTIONS]\n\n"
+                      "The Ronny rescue robot's tools: protocol, simulator and recordings.\n\n"
+                      "Commands:\n");
+    for (const auto &command : ronny::cli::commands())
+        std::fprintf(out, "  %-10s %s\n             usage: ronny %s\n", command.name,
+                     command.summary, command.usage);
+    std::fprintf(out, "\nOptions:\n  -h, --help     show this help\n"
+                      "  -v, --version  show the version\n");
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        printHelp(stderr);
+        return 2;
+    }
+    const std::string first = argv[1];
+    if (first == "-h" || first == "--help" || first == "help") {
+        printHelp(stdout);
+        return 0;
+    }
+    if (first == "-v" || first == "--version") {
+        std::printf("ronny %s\n", RONNY_VERSION);
+        return 0;
+    }
+    for (const auto &command : ronny::cli::commands()) {
+        if (first == command.name)
+            return command.run(std::vector<std::string>(argv + 2, argv + argc));
+    }
+    std::fprintf(stderr, "ronny: unknown command \"%s\" (see ronny --help)\n", first.c_str());
+    return 2;
+}

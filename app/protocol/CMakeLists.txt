@@ -1,0 +1,28 @@
+# The shared protocol library: plain C99 for the firmware and the app, plus a
+# thin C++ layer (typed messages, JSON) for the ground station and the tools.
+set(RONNY_PROTOCOL_C_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_header.c
+    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_table.c
+    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_names.c
+    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_codec.c
+    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_pack_functions.c
+    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_decoder.c
+    CACHE INTERNAL "C sources of the protocol library (also compiled for the AVR)")
+
+add_library(ronny_protocol STATIC ${RONNY_PROTOCOL_C_SOURCES})
+target_include_directories(ronny_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(ronny_protocol PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+                                                POSITION_INDEPENDENT_CODE ON)
+ronny_warnings(ronny_protocol)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+add_library(ronny_protocol_cpp STATIC ronny_message.cpp ronny_message_json.cpp)
+target_link_libraries(ronny_protocol_cpp PUBLIC ronny_protocol nlohmann_json::nlohmann_json)
+set_target_properties(ronny_protocol_cpp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+ronny_warnings(ronny_protocol_cpp)
+
+# The protocol library must stay portable C99: compile it as such with the
+# other host compiler as well (clang when building with gcc), and for the
+# ATmega1284P, whenever those compilers are present.
+include(${PROJECT_SOURCE_DIR}/cmake/RonnyPortabilityChecks.cmake)
+ronny_portability_checks("${RONNY_PROTOCOL_C_SOURCES}" ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,132 @@
+// The C++ face of the protocol library for the ground station and the tools:
+// typed messages (one type per table entry, generated from ronny_messages.h),
+// a decoder that returns events, and conversion to and from JSON objects.
+#ifndef RONNY_MESSAGE_HPP
+#define RONNY_MESSAGE_HPP
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ronny_protocol.h"
+
+namespace ronny {
+
+// Field sets, one per payload shape.
+struct NoFields {};
+struct Coordinates {
+    int x = 0;
+    int y = 0;
+};
+struct Distances {
+    std::array<uint16_t, RONNY_IR_COUNT> mm{};
+};
+struct Odometry {
+    int distance_mm = 0;
+    int rotation_deg = 0;
+};
+struct DistanceOnly {
+    int distance_mm = 0;
+};
+struct ByteValue {
+    int value = 0;
+};
+struct SignedByteValue {
+    int value = 0;
+};
+struct BusError {
+    int bus_header = 0;
+};
+
+namespace detail {
+template <ronny_payload P> struct FieldsOfPayload;
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_NONE> { using type = NoFields; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_COORDINATES> { using type = Coordinates; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_DISTANCES> { using type = Distances; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_ODOMETRY> { using type = Odometry; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_DISTANCE_ONLY> { using type = DistanceOnly; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_BYTE> { using type = ByteValue; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_SIGNED_BYTE> { using type = SignedByteValue; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_BUS_ERROR> { using type = BusError; };
+
+template <ronny_msg_id Id> struct PayloadOf;
+#define RONNY_X_PAYLOAD_OF(ident, fn, header, name, from, to, payload, cast) \
+    template <> struct PayloadOf<RONNY_MSG_##ident> {                       \
+        static constexpr ronny_payload value = RONNY_PAYLOAD_##payload;     \
+    };
+RONNY_MESSAGES_ALL(RONNY_X_PAYLOAD_OF)
+#undef RONNY_X_PAYLOAD_OF
+} // namespace detail
+
+// The message type of one table entry, e.g. Msg<RONNY_MSG_POSITION> has x, y.
+template <ronny_msg_id Id>
+struct Msg : detail::FieldsOfPayload<detail::PayloadOf<Id>::value>::type {
+    static constexpr ronny_msg_id id = Id;
+};
+
+// Any message of the table.
+#define RONNY_X_VARIANT_ALT(ident, fn, header, name, from, to, payload, cast) , Msg<RONNY_MSG_##ident>
+using Message = std::variant<std::monostate RONNY_MESSAGES_ALL(RONNY_X_VARIANT_ALT)>;
+#undef RONNY_X_VARIANT_ALT
+
+// Table facts of a message value.
+ronny_msg_id idOf(const Message &message);   // RONNY_MSG_COUNT for monostate
+std::string nameOf(const Message &message);  // "position"
+uint8_t headerOf(const Message &message);
+
+// Conversion to and from the C representation.
+Message fromC(const ronny_message &message);
+ronny_message toC(const Message &message);
+
+// The frame of a message; throws std::invalid_argument when it cannot be
+// encoded (a field out of range).
+std::vector<uint8_t> encode(const Message &message);
+
+// One decoded item of a stream: a message or an error, with its offset.
+struct Event {
+    bool isError = false;
+    ronny_error_kind error = RONNY_ERROR_UNKNOWN_HEADER;
+    uint32_t offset = 0;
+    uint8_t header = 0;
+    std::vector<uint8_t> frame; // raw bytes of the frame (or of the error)
+    Message message;
+};
+
+// The streaming decoder with a vector-returning face.
+class Decoder {
+public:
+    explicit Decoder(ronny_dialect dialect = RONNY_DIALECT_STANDARD);
+    void feed(const uint8_t *data, size_t length, std::vector<Event> &out);
+    std::vector<Event> feed(const std::vector<uint8_t> &bytes);
+    void finish(std::vector<Event> &out);
+    const ronny_decoder_counters &counters() const { return decoder_.counters; }
+    ronny_dialect dialect() const { return static_cast<ronny_dialect>(decoder_.dialect); }
+
+private:
+    ronny_decoder decoder_;
+};
+
+Event eventFromC(const ronny_event &event);
+
+// JSON lines of `ronny decode`: {"offset", "header", "type", "from", "to", fields...}
+// or {"type": "error", "kind", "offset", "byte"}.
+nlohmann::ordered_json toJson(const Event &event);
+// Only "type" and the fields (no offset/header/from/to).
+nlohmann::ordered_json fieldsToJson(const Message &message);
+
+// Inverse of toJson for messages: reads "type" and the fields; "offset",
+// "header", "from" and "to" are ignored. Throws std::invalid_argument with a
+// message naming the problem.
+Message fromJson(const nlohmann::json &object, ronny_dialect dialect = RONNY_DIALECT_STANDARD);
+
+// "0x4f"
+std::string hexByte(uint8_t byte);
+
+} // namespace ronny
+
+#endif // RONNY_MESSAGE_HPP

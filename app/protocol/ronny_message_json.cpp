@@ -1,0 +1,183 @@
+// Messages and events as JSON objects: the format of `ronny decode` and
+// `ronny encode` (docs/protocol.md).
+#include "ronny_message.hpp"
+
+#include <cstring>
+#include <type_traits>
+
+namespace ronny {
+namespace {
+
+using ordered = nlohmann::ordered_json;
+
+void putFields(ordered &, const NoFields &) {}
+void putFields(ordered &j, const Coordinates &f)
+{
+    j["x"] = f.x;
+    j["y"] = f.y;
+}
+void putFields(ordered &j, const Distances &f)
+{
+    for (unsigned i = 0; i < RONNY_IR_COUNT; ++i)
+        j[ronny_ir_sensor_name(i)] = f.mm[i];
+}
+void putFields(ordered &j, const Odometry &f)
+{
+    j["distance_mm"] = f.distance_mm;
+    j["rotation_deg"] = f.rotation_deg;
+}
+void putFields(ordered &j, const DistanceOnly &f) { j["distance_mm"] = f.distance_mm; }
+void putFields(ordered &j, const ByteValue &f) { j["value"] = f.value; }
+void putFields(ordered &j, const SignedByteValue &f) { j["value"] = f.value; }
+void putFields(ordered &j, const BusError &f)
+{
+    j["bus_header"] = hexByte(static_cast<uint8_t>(f.bus_header));
+}
+
+// An integer field within [low, high]; accepts "0x.." strings too, since
+// headers are written that way.
+int getInt(const nlohmann::json &j, const char *key, long low, long high)
+{
+    auto it = j.find(key);
+    if (it == j.end())
+        throw std::invalid_argument(std::string("missing field \"") + key + "\"");
+    long value = 0;
+    if (it->is_number_integer()) {
+        value = it->get<long>();
+    } else if (it->is_string()) {
+        const std::string text = it->get<std::string>();
+        std::size_t used = 0;
+        try {
+            value = std::stol(text, &used, 0);
+        } catch (const std::exception &) {
+            used = 0;
+        }
+        if (used == 0 || used != text.size())
+            throw std::invalid_argument(std::string("field \"") + key + "\" is not a number");
+    } else {
+        throw std::invalid_argument(std::string("field \"") + key + "\" is not an integer");
+    }
+    if (value < low || value > high)
+        throw std::invalid_argument(std::string("field \"") + key + "\" = " + std::to_string(value) +
+                                    " is outside " + std::to_string(low) + ".." +
+                                    std::to_string(high));
+    return static_cast<int>(value);
+}
+
+void getFields(const nlohmann::json &, NoFields &) {}
+void getFields(const nlohmann::json &j, Coordinates &f)
+{
+    f.x = getInt(j, "x", 0, RONNY_MAP_MAX_COORDINATE);
+    f.y = getInt(j, "y", 0, RONNY_MAP_MAX_COORDINATE);
+}
+void getFields(const nlohmann::json &j, Distances &f)
+{
+    for (unsigned i = 0; i < RONNY_IR_COUNT; ++i)
+        f.mm[i] = static_cast<uint16_t>(getInt(j, ronny_ir_sensor_name(i), 0, 65535));
+}
+void getFields(const nlohmann::json &j, Odometry &f)
+{
+    f.distance_mm = getInt(j, "distance_mm", -128, 127);
+    f.rotation_deg = getInt(j, "rotation_deg", -128, 127);
+}
+void getFields(const nlohmann::json &j, DistanceOnly &f)
+{
+    f.distance_mm = getInt(j, "distance_mm", -128, 127);
+}
+void getFields(const nlohmann::json &j, ByteValue &f) { f.value = getInt(j, "value", 0, 255); }
+void getFields(const nlohmann::json &j, SignedByteValue &f)
+{
+    f.value = getInt(j, "value", -128, 127);
+}
+void getFields(const nlohmann::json &j, BusError &f)
+{
+    f.bus_header = getInt(j, "bus_header", 0, 255);
+}
+
+// The table entry called `name` that the dialect decodes (the "odometry" of
+// the standard dialect and of the 2015 dialect are different entries).
+ronny_msg_id idForName(const std::string &name, ronny_dialect dialect)
+{
+    for (int id = 0; id < RONNY_MSG_COUNT; ++id) {
+        const auto msgId = static_cast<ronny_msg_id>(id);
+        if (name == ronny_message_name(msgId) && ronny_lookup(dialect, ronny_info(msgId)->header) == msgId)
+            return msgId;
+    }
+    return RONNY_MSG_COUNT;
+}
+
+Message messageWithId(ronny_msg_id id)
+{
+    ronny_message blank;
+    std::memset(&blank, 0, sizeof blank);
+    blank.id = static_cast<uint8_t>(id);
+    return fromC(blank);
+}
+
+} // namespace
+
+ordered fieldsToJson(const Message &message)
+{
+    ordered j;
+    j["type"] = nameOf(message);
+    std::visit(
+        [&j](const auto &m) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+                putFields(j, m);
+        },
+        message);
+    return j;
+}
+
+ordered toJson(const Event &event)
+{
+    ordered j;
+    if (event.isError) {
+        j["type"] = "error";
+        j["kind"] = ronny_error_name(event.error);
+        j["offset"] = event.offset;
+        j["byte"] = hexByte(event.header);
+        return j;
+    }
+    j["offset"] = event.offset;
+    j["header"] = hexByte(event.header);
+    j["type"] = nameOf(event.message);
+    j["from"] = ronny_module_name(RONNY_HEADER_SENDER(event.header));
+    j["to"] = ronny_module_name(RONNY_HEADER_RECEIVER(event.header));
+    ordered fields = fieldsToJson(event.message);
+    for (auto it = fields.begin(); it != fields.end(); ++it)
+        if (it.key() != "type")
+            j[it.key()] = it.value();
+    return j;
+}
+
+Message fromJson(const nlohmann::json &object, ronny_dialect dialect)
+{
+    if (!object.is_object())
+        throw std::invalid_argument("not a JSON object");
+    auto type = object.find("type");
+    if (type == object.end() || !type->is_string())
+        throw std::invalid_argument("missing \"type\"");
+    const std::string name = type->get<std::string>();
+    const ronny_msg_id id = idForName(name, dialect);
+    if (id == RONNY_MSG_COUNT)
+        throw std::invalid_argument("unknown message type \"" + name + "\"" +
+                                    (dialect == RONNY_DIALECT_2015 ? " in the 2015 dialect" : ""));
+    if (auto header = object.find("header"); header != object.end()) {
+        const int given = getInt(object, "header", 0, 255);
+        if (given != ronny_info(id)->header)
+            throw std::invalid_argument("\"header\" " + hexByte(static_cast<uint8_t>(given)) +
+                                        " does not match type \"" + name + "\" (" +
+                                        hexByte(ronny_info(id)->header) + ")");
+    }
+    Message message = messageWithId(id);
+    std::visit(
+        [&object](auto &m) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+                getFields(object, m);
+        },
+        message);
+    return message;
+}
+
+} // namespace ronny

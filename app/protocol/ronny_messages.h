@@ -1,0 +1,76 @@
+/*
+ * The Ronny message table: the one place where the wire protocol is defined.
+ *
+ * Every header constant, frame length, name, encoder, the decoder's lookup and
+ * the table-driven tests are generated from the lists below (X-macros), so a
+ * change here reaches the ground station and all three firmware units at once.
+ *
+ * Columns of each entry:
+ *   IDENT    C identifier of the enums: RONNY_MSG_<IDENT>, RONNY_HDR_<IDENT>, RONNY_LEN_<IDENT>
+ *   ident    the same in lower case, for functions: ronny_pack_<ident>
+ *   HEADER   the header byte, bits XXYYZZZZ: XX sender, YY receiver, ZZZZ type
+ *   NAME     the name used in JSON ("type") and in user interfaces
+ *   FROM, TO module codes (CONTROL, SENSOR, COMM, PC); checked against the
+ *            header bits at compile time
+ *   PAYLOAD  the payload shape (see RONNY_PAYLOADS), which fixes the length
+ *   CAST     DIRECT (to one unit) or BROADCAST (I2C general call to all units)
+ *
+ * Sources: the 2015 technical documentation's bus table (see docs/protocol.md).
+ */
+#ifndef RONNY_MESSAGES_H
+#define RONNY_MESSAGES_H
+
+/* Payload shapes: X(PAYLOAD, data bytes after the header). */
+#define RONNY_PAYLOADS(X)                                                      \
+    X(NONE, 0)          /* header only */                                      \
+    X(COORDINATES, 2)   /* x, y: map matrix indices 0..32 */                   \
+    X(DISTANCES, 10)    /* five uint16 mm, big-endian, see ronny_ir_sensor */  \
+    X(ODOMETRY, 2)      /* int8 distance mm, int8 rotation degrees */          \
+    X(DISTANCE_ONLY, 1) /* int8 distance mm (2015 dialect) */                  \
+    X(BYTE, 1)          /* one unsigned byte */                                \
+    X(SIGNED_BYTE, 1)   /* one signed byte */                                  \
+    X(BUS_ERROR, 3)     /* 'E', 'L', unknown bus header (2015 dialect) */
+
+/* Messages understood in every dialect. */
+#define RONNY_MESSAGES_COMMON(X)                                                                     \
+    X(POSITION, position, 0x30, "position", CONTROL, PC, COORDINATES, DIRECT)                                  \
+    X(AUTONOMOUS_MODE, autonomous_mode, 0x31, "autonomous_mode", CONTROL, PC, NONE, DIRECT)                           \
+    X(MANUAL_MODE, manual_mode, 0x32, "manual_mode", CONTROL, PC, NONE, DIRECT)                                   \
+    X(MAPPED_SQUARE, mapped_square, 0x33, "mapped_square", CONTROL, PC, COORDINATES, DIRECT)                        \
+    X(MAPPED_WALL, mapped_wall, 0x34, "mapped_wall", CONTROL, PC, COORDINATES, DIRECT)                            \
+    X(MAPPED_GOAL, mapped_goal, 0x35, "mapped_goal", CONTROL, PC, COORDINATES, DIRECT)                            \
+    X(SENSOR_READINGS, sensor_readings, 0x40, "sensor_readings", SENSOR, CONTROL, DISTANCES, BROADCAST)               \
+    X(TAPE_FOUND, tape_found, 0x42, "tape_found", SENSOR, CONTROL, NONE, BROADCAST)                              \
+    X(TAPE_REFERENCE, tape_reference, 0x70, "tape_reference", SENSOR, PC, BYTE, DIRECT)                              \
+    X(SENSOR_RELAY, sensor_relay, 0xB0, "sensor_relay", COMM, PC, DISTANCES, DIRECT)                               \
+    X(DRIVE_FORWARD, drive_forward, 0xC1, "drive_forward", PC, CONTROL, NONE, DIRECT)                               \
+    X(TURN_RIGHT, turn_right, 0xC2, "turn_right", PC, CONTROL, NONE, DIRECT)                                     \
+    X(TURN_LEFT, turn_left, 0xC3, "turn_left", PC, CONTROL, NONE, DIRECT)                                       \
+    X(DRIVE_BACKWARD, drive_backward, 0xC4, "drive_backward", PC, CONTROL, NONE, DIRECT)                             \
+    X(DRIVE_FORWARD_RIGHT, drive_forward_right, 0xC5, "drive_forward_right", PC, CONTROL, NONE, DIRECT)                   \
+    X(DRIVE_FORWARD_LEFT, drive_forward_left, 0xC6, "drive_forward_left", PC, CONTROL, NONE, DIRECT)                     \
+    X(SET_KP, set_kp, 0xC7, "set_kp", PC, CONTROL, BYTE, DIRECT)                                             \
+    X(SET_KD, set_kd, 0xC8, "set_kd", PC, CONTROL, BYTE, DIRECT)                                             \
+    X(SET_MOTOR_TRIM, set_motor_trim, 0xC9, "set_motor_trim", PC, CONTROL, SIGNED_BYTE, DIRECT)                      \
+    X(CALIBRATE_TAPE_SENSOR, calibrate_tape_sensor, 0xD0, "calibrate_tape_sensor", PC, SENSOR, NONE, DIRECT)
+
+/* Messages of the specification only (the default dialect). */
+#define RONNY_MESSAGES_STANDARD(X) \
+    X(ODOMETRY, odometry, 0x41, "odometry", SENSOR, CONTROL, ODOMETRY, BROADCAST)
+
+/*
+ * Messages as the original 2015 firmware really sent them to the PC.
+ * COMM_ERROR_REPORT is the ASCII 'F' 'E' 'L' <header> report; its FROM/TO
+ * columns say what the bits of 'F' (0x46) say, not who really sent it.
+ */
+#define RONNY_MESSAGES_2015(X)                                                     \
+    X(ODOMETRY_2015, odometry_2015, 0x41, "odometry", SENSOR, CONTROL, DISTANCE_ONLY, BROADCAST)  \
+    X(COMM_ERROR_REPORT, comm_error_report, 0x46, "comm_error_report", SENSOR, CONTROL, BUS_ERROR, DIRECT)
+
+/* Every entry, each once: for ids, names and pack functions. */
+#define RONNY_MESSAGES_ALL(X)  \
+    RONNY_MESSAGES_COMMON(X)   \
+    RONNY_MESSAGES_STANDARD(X) \
+    RONNY_MESSAGES_2015(X)
+
+#endif /* RONNY_MESSAGES_H */

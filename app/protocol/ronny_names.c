@@ -1,0 +1,35 @@
+/* Names of messages and errors, for JSON and user interfaces. A separate
+ * object file so that firmware, which never prints names, does not carry them. */
+#include "ronny_protocol.h"
+
+static const char *const message_names[RONNY_MSG_COUNT] = {
+#define RONNY_X_NAME(ident, fn, header, name, from, to, payload, cast) name,
+    RONNY_MESSAGES_ALL(RONNY_X_NAME)
+#undef RONNY_X_NAME
+};
+
+const char *ronny_message_name(ronny_msg_id id)
+{
+    return (unsigned)id < RONNY_MSG_COUNT ? message_names[id] : "?";
+}
+
+const char *ronny_error_name(ronny_error_kind kind)
+{
+    switch (kind) {
+    case RONNY_ERROR_UNKNOWN_HEADER:
+        return "unknown_header";
+    case RONNY_ERROR_INVALID_PAYLOAD:
+        return "invalid_payload";
+    case RONNY_ERROR_TRUNCATED:
+        return "truncated";
+    default:
+        return "?";
+    }
+}
+
+const char *ronny_ir_sensor_name(unsigned sensor)
+{
+    static const char *const names[RONNY_IR_COUNT] = {"left_rear", "left_front", "right_front",
+                                                      "right_rear", "front"};
+    return sensor < RONNY_IR_COUNT ? names[sensor] : "?";
+}

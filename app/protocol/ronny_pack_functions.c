@@ -1,0 +1,30 @@
+/* One pack function per message, generated from the table. Each fills a
+ * ronny_message from its parameters and hands it to ronny_pack. */
+#include <string.h>
+
+#include "ronny_protocol.h"
+
+#define RONNY_FILL_NONE
+#define RONNY_FILL_COORDINATES \
+    m.u.coordinates.x = x;     \
+    m.u.coordinates.y = y;
+#define RONNY_FILL_DISTANCES memcpy(m.u.distances_mm, distances_mm, sizeof m.u.distances_mm);
+#define RONNY_FILL_ODOMETRY               \
+    m.u.odometry.distance_mm = distance_mm; \
+    m.u.odometry.rotation_deg = rotation_deg;
+#define RONNY_FILL_DISTANCE_ONLY m.u.odometry.distance_mm = distance_mm;
+#define RONNY_FILL_BYTE m.u.value = value;
+#define RONNY_FILL_SIGNED_BYTE m.u.signed_value = value;
+#define RONNY_FILL_BUS_ERROR m.u.bus_header = bus_header;
+
+#define RONNY_X_PACK_DEF(ident, fn, header, name, from, to, payload, cast)          \
+    size_t ronny_pack_##fn(uint8_t *buf, size_t cap RONNY_PARAMS_##payload) \
+    {                                                                           \
+        ronny_message m;                                                        \
+        memset(&m, 0, sizeof m);                                                \
+        m.id = RONNY_MSG_##ident;                                               \
+        RONNY_FILL_##payload                                                    \
+        return ronny_pack(&m, buf, cap);                                        \
+    }
+RONNY_MESSAGES_ALL(RONNY_X_PACK_DEF)
+#undef RONNY_X_PACK_DEF

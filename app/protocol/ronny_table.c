@@ -1,0 +1,66 @@
+/* The message table as data, and header lookup per dialect. */
+#include "ronny_protocol.h"
+
+/* Compile-time checks of every row: the FROM/TO columns must say what the
+ * header bits say, and no frame may be longer than RONNY_MAX_FRAME. */
+#define RONNY_X_CHECK_ROW(ident, fn, header, name, from, to, payload, cast)                       \
+    typedef char ronny_check_sender_##ident[RONNY_HEADER_SENDER(header) == RONNY_MODULE_##from \
+                                                ? 1                                            \
+                                                : -1];                                         \
+    typedef char ronny_check_receiver_##ident[RONNY_HEADER_RECEIVER(header) == RONNY_MODULE_##to \
+                                                  ? 1                                          \
+                                                  : -1];                                       \
+    typedef char ronny_check_length_##ident[RONNY_LEN_##ident <= RONNY_MAX_FRAME ? 1 : -1];
+RONNY_MESSAGES_ALL(RONNY_X_CHECK_ROW)
+#undef RONNY_X_CHECK_ROW
+
+static const ronny_message_info table[RONNY_MSG_COUNT] = {
+#define RONNY_X_INFO_ROW(ident, fn, header, name, from, to, payload, cast)                  \
+    {header, RONNY_LEN_##ident, RONNY_MODULE_##from, RONNY_MODULE_##to, RONNY_PAYLOAD_##payload, \
+     RONNY_CAST_##cast},
+    RONNY_MESSAGES_ALL(RONNY_X_INFO_ROW)
+#undef RONNY_X_INFO_ROW
+};
+
+const ronny_message_info *ronny_info(ronny_msg_id id)
+{
+    return (unsigned)id < RONNY_MSG_COUNT ? &table[id] : 0;
+}
+
+/* A switch per dialect: in flash on the AVR, a jump table on the host.
+ * Duplicate headers within one dialect do not compile (duplicate case). */
+#define RONNY_X_LOOKUP_CASE(ident, fn, header, name, from, to, payload, cast) \
+    case header:                                                          \
+        return RONNY_MSG_##ident;
+
+static ronny_msg_id lookup_standard(uint8_t header)
+{
+    switch (header) {
+        RONNY_MESSAGES_COMMON(RONNY_X_LOOKUP_CASE)
+        RONNY_MESSAGES_STANDARD(RONNY_X_LOOKUP_CASE)
+    default:
+        return RONNY_MSG_COUNT;
+    }
+}
+
+static ronny_msg_id lookup_2015(uint8_t header)
+{
+    switch (header) {
+        RONNY_MESSAGES_COMMON(RONNY_X_LOOKUP_CASE)
+        RONNY_MESSAGES_2015(RONNY_X_LOOKUP_CASE)
+    default:
+        return RONNY_MSG_COUNT;
+    }
+}
+#undef RONNY_X_LOOKUP_CASE
+
+ronny_msg_id ronny_lookup(ronny_dialect dialect, uint8_t header)
+{
+    return dialect == RONNY_DIALECT_2015 ? lookup_2015(header) : lookup_standard(header);
+}
+
+uint8_t ronny_frame_length(ronny_dialect dialect, uint8_t header)
+{
+    ronny_msg_id id = ronny_lookup(dialect, header);
+    return id == RONNY_MSG_COUNT ? 0 : table[id].length;
+}

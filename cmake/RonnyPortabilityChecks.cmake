@@ -1,0 +1,49 @@
+# Compiles portable C sources with every C compiler the project promises:
+# clang (-std=c99 -pedantic, warnings as errors) and avr-gcc for the
+# ATmega1284P (-Os). Both run as part of the normal build; a ctest test prints
+# the AVR object sizes. Missing compilers are an error when the matching
+# option asks for them, because CI installs them.
+find_program(RONNY_CLANG NAMES clang clang-14)
+find_program(RONNY_AVR_GCC NAMES avr-gcc)
+find_program(RONNY_AVR_SIZE NAMES avr-size)
+
+function(ronny_portability_checks sources include_dir)
+  set(flags -std=c99 -Wall -Wextra -Werror -pedantic -I${include_dir})
+  set(clang_objects)
+  set(avr_objects)
+  foreach(src IN LISTS sources)
+    get_filename_component(stem ${src} NAME_WE)
+    if(RONNY_CLANG)
+      set(obj ${CMAKE_CURRENT_BINARY_DIR}/portability/clang/${stem}.o)
+      add_custom_command(OUTPUT ${obj}
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/portability/clang
+        COMMAND ${RONNY_CLANG} ${flags} -c ${src} -o ${obj}
+        DEPENDS ${src} IMPLICIT_DEPENDS C ${src}
+        COMMENT "clang -std=c99 -pedantic: ${stem}.c" VERBATIM)
+      list(APPEND clang_objects ${obj})
+    endif()
+    if(RONNY_AVR_GCC AND RONNY_BUILD_AVR)
+      set(obj ${CMAKE_CURRENT_BINARY_DIR}/portability/avr/${stem}.o)
+      add_custom_command(OUTPUT ${obj}
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/portability/avr
+        COMMAND ${RONNY_AVR_GCC} ${flags} -mmcu=atmega1284p -Os -c ${src} -o ${obj}
+        DEPENDS ${src} IMPLICIT_DEPENDS C ${src}
+        COMMENT "avr-gcc -mmcu=atmega1284p -Os: ${stem}.c" VERBATIM)
+      list(APPEND avr_objects ${obj})
+    endif()
+  endforeach()
+  if(NOT RONNY_CLANG)
+    message(WARNING "clang not found: the protocol library's clang check is skipped")
+  endif()
+  add_custom_target(protocol_portability ALL DEPENDS ${clang_objects} ${avr_objects})
+  if(RONNY_BUILD_AVR)
+    if(NOT RONNY_AVR_GCC OR NOT RONNY_AVR_SIZE)
+      message(FATAL_ERROR "avr-gcc/avr-size not found (Debian: gcc-avr binutils-avr avr-libc); "
+                          "configure with -DRONNY_BUILD_AVR=OFF to build without them")
+    endif()
+    if(RONNY_BUILD_TESTS)
+      add_test(NAME protocol_avr_object_size
+               COMMAND ${RONNY_AVR_SIZE} --totals ${avr_objects})
+    endif()
+  endif()
+endfunction()
