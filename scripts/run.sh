@@ -9,4 +9,4 @@ cmake --preset release -DRONNY_BUILD_TESTS=OFF -DRONNY_BUILD_AVR=OFF -DRONNY_BUI
 cmake --build --preset release --parallel "$(nproc)"
 # Until the ground station lands, the main job decodes the bundled sample
 # stream of a robot session (one JSON object per message and per error).
-exec build/release/app/cli/ronny decode resources/samples/robot-session.bin
+exec build/release/app/cli/ronny decode resources/samples/robot-to-pc.bin
