@@ -35,7 +35,7 @@ if(RONNY_BUILD_TESTS)
 endif()
 
 # Source folders; each one is a concept of the architecture (docs/architecture.md).
-foreach(dir app/protocol firmware app/cli app/station)
+foreach(dir app/protocol firmware app/recording app/cli app/station)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

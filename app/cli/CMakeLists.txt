@@ -8,9 +8,17 @@ add_executable(ronny
     input.cpp
     stream_args.cpp
     cmd_decode.cpp
-    cmd_encode.cpp)
+    cmd_encode.cpp
+    recording_input.cpp
+    pseudo_terminal.cpp
+    maze_argument.cpp
+    cmd_export.cpp
+    cmd_replay.cpp
+    cmd_maze.cpp
+    cmd_sim.cpp
+    cmd_mission.cpp)
 target_include_directories(ronny PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                          ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ronny PRIVATE ronny_protocol_cpp)
+target_link_libraries(ronny PRIVATE ronny_protocol_cpp ronny_recording ronny_sim)
 ronny_warnings(ronny)
 install(TARGETS ronny RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,136 @@
+// `ronny replay FILE --pty [--speed X]`: plays the robot's side of a
+// recording (its received records) into a new pseudo-terminal, paced by the
+// recorded times divided by the speed, so a ground station can be tested
+// against a real session. The terminal's path is the first line on stdout;
+// playing starts once a client has opened it and ends with the recording.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "command.hpp"
+#include "pseudo_terminal.hpp"
+#include "recording_input.hpp"
+
+namespace ronny::cli {
+namespace {
+
+constexpr double kMinSpeed = 0.01;
+constexpr double kMaxSpeed = 1e6;
+
+struct ReplayArgs {
+    std::string file;
+    double speed = 1.0;
+};
+
+std::optional<ReplayArgs> replayUsage(const std::string &why)
+{
+    std::fprintf(stderr, "ronny replay: %s\nusage: ronny replay FILE --pty [--speed X]\n",
+                 why.c_str());
+    return std::nullopt;
+}
+
+std::optional<double> parseSpeed(const std::string &text)
+{
+    char *end = nullptr;
+    const double speed = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(speed) || speed < kMinSpeed ||
+        speed > kMaxSpeed)
+        return std::nullopt;
+    return speed;
+}
+
+std::optional<ReplayArgs> parseReplayArgs(const std::vector<std::string> &args)
+{
+    ReplayArgs parsed;
+    bool pty = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string &arg = args[i];
+        if (arg == "--pty") {
+            pty = true;
+        } else if (arg == "--speed") {
+            if (i + 1 >= args.size())
+                return replayUsage("--speed needs a value");
+            auto speed = parseSpeed(args[++i]);
+            if (!speed)
+                return replayUsage("--speed must be a number from 0.01 to 1000000, not \"" +
+                                   args[i] + "\"");
+            parsed.speed = *speed;
+        } else if (arg.size() > 1 && arg[0] == '-') {
+            return replayUsage("unknown option " + arg);
+        } else if (!parsed.file.empty()) {
+            return replayUsage("only one FILE may be given");
+        } else {
+            parsed.file = arg;
+        }
+    }
+    if (parsed.file.empty())
+        return replayUsage("FILE is missing");
+    if (!pty)
+        return replayUsage("choose where to play (--pty)");
+    return parsed;
+}
+
+// When a record of the session is due, at `speed` times the recorded pace.
+std::chrono::steady_clock::time_point dueTime(std::chrono::steady_clock::time_point start,
+                                              uint64_t timeUs, double speed)
+{
+    const auto scaled = std::chrono::duration<double, std::micro>(static_cast<double>(timeUs) / speed);
+    return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(scaled);
+}
+
+// Plays the received records; false when the client left before the end.
+bool play(PseudoTerminal &terminal, const recording::Recording &recorded, double speed,
+          uint64_t &bytesPlayed)
+{
+    const auto start = std::chrono::steady_clock::now();
+    for (const recording::Record &record : recorded.records) {
+        if (record.direction != recording::Direction::Received)
+            continue;
+        if (!terminal.idleUntil(dueTime(start, record.timeUs, speed)) ||
+            !terminal.write(record.bytes.data(), record.bytes.size()))
+            return false;
+        bytesPlayed += record.bytes.size();
+    }
+    return true;
+}
+
+} // namespace
+
+int runReplay(const std::vector<std::string> &args)
+{
+    auto parsed = parseReplayArgs(args);
+    if (!parsed)
+        return 2;
+    auto recorded = loadRecording("replay", parsed->file);
+    if (!recorded)
+        return 1;
+    try {
+        PseudoTerminal terminal;
+        std::printf("%s\n", terminal.path().c_str());
+        std::fflush(stdout);
+        std::fprintf(stderr, "ronny replay: waiting for a client to open %s\n",
+                     terminal.path().c_str());
+        terminal.waitForClient();
+        std::fprintf(stderr, "ronny replay: playing %.3f s of session at %gx\n",
+                     static_cast<double>(recorded->durationUs()) / 1e6, parsed->speed);
+        uint64_t bytesPlayed = 0;
+        const bool complete = play(terminal, *recorded, parsed->speed, bytesPlayed);
+        if (complete)
+            terminal.drain(std::chrono::seconds(2));
+        std::fprintf(stderr, "ronny replay: %s: %llu bytes played, %llu client bytes ignored\n",
+                     complete ? "done" : "the client closed the port",
+                     static_cast<unsigned long long>(bytesPlayed),
+                     static_cast<unsigned long long>(terminal.bytesDiscarded()));
+    } catch (const std::system_error &error) {
+        std::fprintf(stderr, "ronny replay: pseudo-terminal: %s\n", error.what());
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace ronny::cli

@@ -1,0 +1,183 @@
+// `ronny sim --maze FILE [--seed N] [--mode autonomous|manual] --pty`: runs
+// the simulated robot in real time and serves the communication unit's side
+// of the Bluetooth serial link on a new pseudo-terminal, so any serial
+// program (the ground station, a terminal) can open it like the robot. The
+// terminal's path is the first line on stdout. In autonomous mode the start
+// button is pressed when a client first opens the port. Runs until
+// interrupted (SIGINT or SIGTERM).
+#include <charconv>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "command.hpp"
+#include "maze_argument.hpp"
+#include "pseudo_terminal.hpp"
+#include "simulation.hpp"
+
+#include "ronny_protocol.h"
+
+namespace ronny::cli {
+namespace {
+
+constexpr const char *kUsage =
+    "usage: ronny sim --maze FILE [--seed N] [--mode autonomous|manual] --pty\n";
+// Bytes kept for a client that reads slower than the robot writes; beyond
+// this the link drops bytes, as a Bluetooth module's buffer would.
+constexpr size_t kMaxPendingBytes = 64 * 1024;
+// The longest the loop sleeps: the clock advances at least this often.
+constexpr int kPollMs = 2;
+
+volatile std::sig_atomic_t stopRequested = 0;
+
+void requestStop(int) { stopRequested = 1; }
+
+struct SimArgs {
+    std::string maze;
+    uint64_t seed = 1;
+    sim::RobotMode mode = sim::RobotMode::Autonomous;
+};
+
+std::optional<SimArgs> fail(const std::string &why)
+{
+    std::fprintf(stderr, "ronny sim: %s\n%s", why.c_str(), kUsage);
+    return std::nullopt;
+}
+
+std::optional<SimArgs> parse(const std::vector<std::string> &args)
+{
+    SimArgs parsed;
+    bool pty = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &arg = args[i];
+        if (arg == "--pty") {
+            pty = true;
+            continue;
+        }
+        if (arg != "--maze" && arg != "--seed" && arg != "--mode")
+            return fail("unknown argument " + arg);
+        if (i + 1 >= args.size())
+            return fail(arg + " needs a value");
+        const std::string &value = args[++i];
+        if (arg == "--maze") {
+            parsed.maze = value;
+        } else if (arg == "--mode") {
+            if (value == "autonomous")
+                parsed.mode = sim::RobotMode::Autonomous;
+            else if (value == "manual")
+                parsed.mode = sim::RobotMode::Manual;
+            else
+                return fail("--mode is autonomous or manual, not \"" + value + "\"");
+        } else {
+            const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed.seed);
+            if (error != std::errc() || end != value.data() + value.size())
+                return fail("--seed must be a whole number, not \"" + value + "\"");
+        }
+    }
+    if (parsed.maze.empty())
+        return fail("--maze FILE is missing");
+    if (!pty)
+        return fail("choose where to serve the link (--pty)");
+    return parsed;
+}
+
+// Passes the robot's bytes to the client while one is connected, starting
+// at a frame boundary: a client that opens the port (or a link that dropped
+// bytes) never sees the tail of a frame it missed the start of.
+class FrameAlignedRelay {
+public:
+    FrameAlignedRelay() { ronny_decoder_init(&tracker_, RONNY_DIALECT_STANDARD); }
+
+    void pass(const std::vector<uint8_t> &bytes, bool connected, std::vector<uint8_t> &toClient)
+    {
+        for (uint8_t byte : bytes) {
+            const bool startsFrame = !ronny_decoder_in_frame(&tracker_);
+            ronny_decoder_feed_byte(&tracker_, byte, &FrameAlignedRelay::ignore, nullptr);
+            const bool room = toClient.size() < kMaxPendingBytes;
+            if (!connected || !room) {
+                ++dropped_; // nobody listening, or too slow: the radio drops it
+                aligned_ = false;
+                continue;
+            }
+            if (!aligned_ && !startsFrame) {
+                ++dropped_;
+                continue;
+            }
+            aligned_ = true;
+            toClient.push_back(byte);
+        }
+    }
+    uint64_t dropped() const { return dropped_; }
+
+private:
+    static void ignore(void *, const ronny_event *) {}
+
+    ronny_decoder tracker_;
+    bool aligned_ = false;
+    uint64_t dropped_ = 0;
+};
+
+int serve(const SimArgs &args, const sim::Maze &maze)
+{
+    sim::SimulationOptions options;
+    options.seed = args.seed;
+    options.mode = args.mode;
+    sim::Simulation simulation(maze, options);
+    PseudoTerminal terminal;
+    std::signal(SIGINT, requestStop);
+    std::signal(SIGTERM, requestStop);
+    std::printf("%s\n", terminal.path().c_str());
+    std::fflush(stdout);
+    const auto begin = std::chrono::steady_clock::now();
+    bool everConnected = false;
+    std::vector<uint8_t> fromClient, toClient;
+    FrameAlignedRelay relay;
+    while (!stopRequested) {
+        fromClient.clear();
+        const bool connected = terminal.exchange(kPollMs, fromClient);
+        if (connected && !everConnected) {
+            everConnected = true;
+            if (args.mode == sim::RobotMode::Autonomous)
+                simulation.pressStart();
+        }
+        simulation.pcWrite(fromClient);
+        const auto elapsed = std::chrono::steady_clock::now() - begin;
+        simulation.runUntil(std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count());
+        relay.pass(simulation.pcRead(), connected, toClient);
+        if (connected)
+            terminal.writeAvailable(toClient);
+        else
+            toClient.clear();
+    }
+    std::fprintf(stderr, "ronny sim: stopped after %.1f s (%s, %d collisions, %llu bytes not delivered)\n",
+                 sim::seconds(simulation.now()), simulation.missionStateName(), simulation.world().collisions(),
+                 static_cast<unsigned long long>(relay.dropped()));
+    return 0;
+}
+
+} // namespace
+
+int runSim(const std::vector<std::string> &args)
+{
+    if (printedHelp(args, kUsage))
+        return 0;
+    const auto parsed = parse(args);
+    if (!parsed)
+        return 2;
+    const auto maze = loadMazeArgument(parsed->maze);
+    if (!maze)
+        return 2;
+    try {
+        return serve(*parsed, *maze);
+    } catch (const std::system_error &error) {
+        std::fprintf(stderr, "ronny sim: %s\n", error.what());
+        return 1;
+    }
+}
+
+} // namespace ronny::cli

@@ -1,0 +1,30 @@
+#include "maze_argument.hpp"
+
+#include <cstdio>
+#include <vector>
+
+#include "maze_load.hpp"
+
+namespace ronny::cli {
+
+std::optional<sim::Maze> loadMazeArgument(const std::string &path)
+{
+    std::vector<std::string> problems;
+    auto maze = sim::loadValidMaze(path, problems);
+    if (!maze) {
+        for (const std::string &problem : problems)
+            std::fprintf(stderr, "%s\n", problem.c_str());
+    }
+    return maze;
+}
+
+bool printedHelp(const std::vector<std::string> &args, const char *usage)
+{
+    if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
+        std::fputs(usage, stdout);
+        return true;
+    }
+    return false;
+}
+
+} // namespace ronny::cli

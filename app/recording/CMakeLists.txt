@@ -1,0 +1,33 @@
+# Session recordings: the file format, its writer and reader (no Qt), and the
+# decoding of a recording's two byte streams with times.
+# See docs/recording-format.md.
+add_library(ronny_recording STATIC
+    crc32.cpp
+    record.cpp
+    wall_clock.cpp
+    session_header.cpp
+    record_encoding.cpp
+    parser.cpp
+    reader.cpp
+    writer.cpp
+    sniff.cpp
+    timed_decoder.cpp)
+target_include_directories(ronny_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(ronny_recording PRIVATE
+    RONNY_RECORDING_BUILD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(ronny_recording PUBLIC ronny_protocol_cpp)
+set_target_properties(ronny_recording PROPERTIES POSITION_INDEPENDENT_CODE ON)
+ronny_warnings(ronny_recording)
+
+# The sources that need nothing but the C++ standard library and POSIX: the
+# libFuzzer project (tests/fuzz-recording) compiles these with clang.
+set(RONNY_RECORDING_FORMAT_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/crc32.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/record.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/wall_clock.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/session_header.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/record_encoding.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/parser.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/reader.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sniff.cpp
+    CACHE INTERNAL "Recording format sources without dependencies")

@@ -1,0 +1,75 @@
+// Reads a recording from bytes as they come: feed it the file in pieces of
+// any size (a whole file, or what a growing file gained since last time) and
+// take the records out. A file cut short or damaged anywhere gives every
+// intact record, plus a Damage report with the offset of each bad stretch;
+// reading resumes at the next intact record after damage.
+#ifndef RONNY_RECORDING_PARSER_HPP
+#define RONNY_RECORDING_PARSER_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "record.hpp"
+#include "session_header.hpp"
+
+namespace ronny::recording {
+
+class RecordingParser {
+public:
+    // The next bytes of the file (following those fed before).
+    void feed(const uint8_t *data, std::size_t length);
+
+    // The end of the file: bytes that do not form a whole record yet are
+    // reported as damage. Until then they are only pending (the file may
+    // still be being written).
+    void finish();
+
+    // Records completed since the last call, in file order.
+    std::vector<Record> takeRecords();
+
+    // The header, once its bytes have all arrived intact.
+    const std::optional<SessionHeader> &header() const { return header_; }
+
+    // Every damaged stretch found so far, in file order.
+    const std::vector<Damage> &damage() const { return damage_; }
+
+    // True when the file cannot be read as a recording at all (not one, a
+    // newer format version, or a damaged header): no record will ever come,
+    // and damage() says why.
+    bool failed() const { return failed_; }
+
+    uint64_t bytesFed() const { return fed_; }
+    // Bytes fed that belong to no record and no damage report yet: the start
+    // of a record still being written, or of damage whose end is unknown.
+    uint64_t bytesPending() const;
+
+private:
+    void parse(bool atEnd);
+    void parseHeader(bool atEnd);
+    void parseRecords(bool atEnd);
+    // Offset in buffer_ of the next intact record after `from`: nothing when
+    // there is none, or (before the end) when it is too early to tell.
+    std::optional<std::size_t> findNextRecord(std::size_t from, bool atEnd, bool &undecided) const;
+    void fail(uint64_t offset, std::string reason);
+    void addDamage(std::size_t from, std::size_t to, std::string reason);
+    void discardParsedBytes();
+    uint64_t offsetOf(std::size_t index) const { return bufferOffset_ + index; }
+
+    std::vector<uint8_t> buffer_; // unparsed bytes of the file
+    uint64_t bufferOffset_ = 0;   // file offset of buffer_[0]
+    std::size_t pos_ = 0;         // next index of buffer_ to parse
+    uint64_t fed_ = 0;
+    std::optional<SessionHeader> header_;
+    std::vector<Record> records_;
+    std::vector<Damage> damage_;
+    bool failed_ = false;
+    bool finished_ = false;
+    bool afterDamage_ = false; // the next record follows a damaged stretch
+};
+
+} // namespace ronny::recording
+
+#endif

@@ -1,0 +1,64 @@
+// Decodes the messages of a recording with their session time and direction.
+// Received and sent bytes are two separate streams with a decoder each, so a
+// frame never mixes bytes of both directions. An event's time is that of the
+// record holding its header byte.
+#ifndef RONNY_RECORDING_TIMED_DECODER_HPP
+#define RONNY_RECORDING_TIMED_DECODER_HPP
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "record.hpp"
+#include "ronny_message.hpp"
+
+namespace ronny::recording {
+
+struct TimedEvent {
+    Direction direction = Direction::Received;
+    uint64_t timeUs = 0; // session time of the record holding the header byte
+    Event event;         // event.offset counts bytes of its direction's stream
+};
+
+class TimedDecoder {
+public:
+    explicit TimedDecoder(ronny_dialect dialect = RONNY_DIALECT_STANDARD);
+
+    // Decodes one record's bytes; appends the events they complete. A record
+    // that follows damage first ends the frames the damage cut (reported as
+    // truncated), so bytes on both sides of a gap never form one frame.
+    void feed(const Record &record, std::vector<TimedEvent> &out);
+
+    // The end of the recording: frames still incomplete are reported.
+    void finish(std::vector<TimedEvent> &out);
+
+    const ronny_decoder_counters &counters(Direction direction) const;
+
+private:
+    // One direction's byte stream.
+    struct Stream {
+        explicit Stream(ronny_dialect dialect) : decoder(dialect) {}
+        Decoder decoder;
+        uint64_t end = 0;                   // stream offset after the last byte fed
+        std::map<uint64_t, uint64_t> times; // stream offset where a record starts -> its time
+    };
+
+    Stream &streamOf(Direction direction);
+    void emit(Direction direction, std::vector<Event> &events, std::vector<TimedEvent> &out);
+    uint64_t timeAt(const Stream &stream, uint64_t offset) const;
+    static void forgetOldRecords(Stream &stream);
+
+    Stream received_;
+    Stream sent_;
+    std::vector<Event> scratch_;
+};
+
+// A `ronny decode` JSON line for a recording: "t" (seconds) and "dir" ("rx" or
+// "tx"), then the keys of ronny::toJson(event).
+nlohmann::ordered_json toJson(const TimedEvent &event);
+
+} // namespace ronny::recording
+
+#endif

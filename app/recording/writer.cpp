@@ -1,0 +1,118 @@
+#include "writer.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "format.hpp"
+#include "record_encoding.hpp"
+#include "wall_clock.hpp"
+
+namespace ronny::recording {
+
+const char *buildVersion() { return RONNY_RECORDING_BUILD_VERSION; }
+
+Writer::Writer(const std::string &path, SessionHeader header, Mode mode)
+    : path_(path), header_(std::move(header)), start_(std::chrono::steady_clock::now())
+{
+    if (header_.appVersion.empty())
+        header_.appVersion = buildVersion();
+    if (header_.startUnixUs == 0)
+        header_.startUnixUs = wallClockNowUs();
+    header_.formatVersion = format::kVersion;
+    const std::vector<uint8_t> headerBytes = encodeHeader(header_); // may throw invalid_argument
+
+    const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (mode == Mode::CreateNew ? O_EXCL : O_TRUNC);
+    fd_ = ::open(path.c_str(), flags, 0644);
+    if (fd_ < 0)
+        throw std::system_error(errno, std::generic_category(), "cannot create " + path);
+    if (!writeAll(headerBytes.data(), headerBytes.size())) {
+        const std::string why = error_;
+        close();
+        throw std::system_error(EIO, std::generic_category(), why);
+    }
+}
+
+Writer::~Writer() { close(); }
+
+bool Writer::append(Direction direction, const uint8_t *data, std::size_t length)
+{
+    return appendAt(direction, sessionTimeUs(std::chrono::steady_clock::now()), data, length);
+}
+
+bool Writer::append(Direction direction, const std::vector<uint8_t> &bytes)
+{
+    return append(direction, bytes.data(), bytes.size());
+}
+
+bool Writer::appendAt(Direction direction, uint64_t timeUs, const uint8_t *data,
+                      std::size_t length)
+{
+    if (fd_ < 0) {
+        if (error_.empty())
+            error_ = path_ + ": the recording is closed";
+        return false;
+    }
+    if (!error_.empty())
+        return false;
+    while (length > 0) {
+        const std::size_t piece = std::min(length, format::kMaxRecordData);
+        scratch_.clear();
+        encodeRecord(scratch_, direction, timeUs, data, piece);
+        // One write per record, so a record is never interleaved with another.
+        if (!writeAll(scratch_.data(), scratch_.size()))
+            return false;
+        data += piece;
+        length -= piece;
+    }
+    return true;
+}
+
+uint64_t Writer::sessionTimeUs(std::chrono::steady_clock::time_point when) const
+{
+    if (when <= start_)
+        return 0;
+    return static_cast<uint64_t>(
+        std::chrono::duration_cast<std::chrono::microseconds>(when - start_).count());
+}
+
+bool Writer::syncToDisk()
+{
+    if (fd_ < 0 || !error_.empty())
+        return false;
+    if (::fdatasync(fd_) != 0) {
+        error_ = path_ + ": " + std::strerror(errno);
+        return false;
+    }
+    return true;
+}
+
+void Writer::close()
+{
+    if (fd_ >= 0)
+        ::close(fd_);
+    fd_ = -1;
+}
+
+bool Writer::writeAll(const uint8_t *data, std::size_t length)
+{
+    while (length > 0) {
+        const ssize_t written = ::write(fd_, data, length);
+        if (written < 0 && errno == EINTR)
+            continue;
+        if (written <= 0) {
+            error_ = path_ + ": " + (written < 0 ? std::strerror(errno) : "nothing written");
+            return false;
+        }
+        data += written;
+        length -= static_cast<std::size_t>(written);
+        bytesWritten_ += static_cast<uint64_t>(written);
+    }
+    return true;
+}
+
+} // namespace ronny::recording

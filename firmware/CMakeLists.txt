@@ -1,0 +1,53 @@
+# Firmware of the three ATmega1284P units.
+#
+# Host side: the portable cores as static libraries (ronny_fw_bus,
+# ronny_fw_control, ronny_fw_sensor, ronny_fw_comm) for the tests and the
+# simulator. Chip side: firmware/avr, a CMake project of its own, built with
+# avr-gcc through cmake/avr-gcc.cmake as an ExternalProject; it compiles the
+# very same core files (each core folder's sources.cmake).
+foreach(dir core/bus core/control core/sensor core/comm sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+# ---- the AVR images ----------------------------------------------------------
+# Built by the normal build (target ronny_avr_images, part of ALL) and checked
+# by the ctest test firmware_avr_size. RONNY_BUILD_AVR=OFF leaves them out.
+if(RONNY_BUILD_AVR)
+  include(ExternalProject)
+  find_program(RONNY_AVR_SIZE NAMES avr-size)
+  find_program(RONNY_AVR_GCC NAMES avr-gcc)
+  if(NOT RONNY_AVR_GCC OR NOT RONNY_AVR_SIZE)
+    message(FATAL_ERROR "avr-gcc/avr-size not found (Debian: gcc-avr binutils-avr avr-libc); "
+                        "configure with -DRONNY_BUILD_AVR=OFF to build without them")
+  endif()
+  set(ronny_avr_binary_dir ${CMAKE_CURRENT_BINARY_DIR}/avr)
+  ExternalProject_Add(ronny_avr_images
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/avr
+    BINARY_DIR ${ronny_avr_binary_dir}
+    CMAKE_ARGS
+      -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-gcc.cmake
+      -DCMAKE_BUILD_TYPE=MinSizeRel
+    CMAKE_CACHE_ARGS
+      -DRONNY_PROTOCOL_C_SOURCES:STRING=${RONNY_PROTOCOL_C_SOURCES}
+      -DRONNY_IR_TABLES_C:FILEPATH=${RONNY_IR_TABLES_C}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON
+    DEPENDS ronny_ir_tables)
+
+  if(RONNY_BUILD_TESTS)
+    # All three images must exist and be within budget.
+    add_test(NAME firmware_avr_size
+      COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${RONNY_AVR_SIZE} -DIMAGE_DIR=${ronny_avr_binary_dir}
+              -DIMAGES=control,sensor,comm -DFLASH_LIMIT=32768 -DRAM_LIMIT=4096
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/avr/common/avr_size.cmake)
+    # The IR lookup tables (4 KiB) must be in flash, not copied to RAM.
+    find_program(RONNY_AVR_OBJDUMP NAMES avr-objdump REQUIRED)
+    add_test(NAME firmware_avr_ir_tables_in_flash
+      COMMAND ${CMAKE_COMMAND} -DAVR_OBJDUMP=${RONNY_AVR_OBJDUMP}
+              -DELF=${ronny_avr_binary_dir}/ronny_sensor.elf
+              -DSYMBOLS=ir_table_short,ir_table_long
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/avr/common/avr_in_flash.cmake)
+  endif()
+endif()

@@ -1,0 +1,6 @@
+# The communication unit's image: 18.432 MHz (115200 baud without error).
+include(${RONNY_FIRMWARE_DIR}/core/comm/sources.cmake)
+ronny_avr_image(comm 18432000
+  main.c
+  ${RONNY_FW_COMM_SOURCES})
+target_include_directories(ronny_comm PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR})

@@ -1,0 +1,14 @@
+/*
+ * Maps the core's flash-table hooks (firmware/core/sensor/flash_table.h) to
+ * avr-libc: tables go to program memory and are read with LPM. The AVR
+ * build passes RONNY_FLASH_HEADER="avr_flash.h" to every core file.
+ */
+#ifndef RONNY_AVR_FLASH_H
+#define RONNY_AVR_FLASH_H
+
+#include <avr/pgmspace.h>
+
+#define RONNY_FLASH_STORAGE PROGMEM
+#define ronny_flash_read_u16(address) pgm_read_word(address)
+
+#endif /* RONNY_AVR_FLASH_H */

@@ -1,0 +1,9 @@
+# The control unit's image: 20 MHz.
+include(${RONNY_FIRMWARE_DIR}/core/control/sources.cmake)
+ronny_avr_image(control 20000000
+  main.c
+  control_hardware.c
+  control_inputs.c
+  ${RONNY_FW_CONTROL_SOURCES})
+target_include_directories(ronny_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${RONNY_FW_CONTROL_INCLUDE_DIR})

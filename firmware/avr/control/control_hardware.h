@@ -1,0 +1,33 @@
+/*
+ * The control unit's peripherals on the ATmega1284P: motor PWM and
+ * direction pins (Timer0), the claw servo (Timer1), the LEDs, the start
+ * button and mode switch, and the 500 Hz control tick (Timer2).
+ *
+ * The tick interrupt only counts: the core (mission, flood fills, the
+ * regulator) runs in the main loop, one step per counted tick, so a flood
+ * fill never runs inside an interrupt and every core call comes from one
+ * context. The 2015 code ramped the motors inside the interrupt; here the
+ * same ramp runs in control_tick, 500 times a second.
+ */
+#ifndef RONNY_CONTROL_HARDWARE_H
+#define RONNY_CONTROL_HARDWARE_H
+
+#include <stdint.h>
+
+/* All pins and timers; the tick interrupt starts counting at sei(). */
+void control_hardware_init(void);
+
+/* Ticks counted since the last call (at most 255 are kept). */
+uint8_t control_hardware_take_ticks(void);
+
+/* The output interface of the core (control_io.h); context is unused. */
+void control_hardware_set_motors(void *context, uint8_t left_pwm, uint8_t left_direction,
+                                 uint8_t right_pwm, uint8_t right_direction);
+void control_hardware_set_claw(void *context, uint16_t pulse_us);
+void control_hardware_set_leds(void *context, uint8_t leds);
+
+/* Raw input levels (debounced by control_inputs.h). */
+uint8_t control_hardware_start_pressed(void);
+uint8_t control_hardware_switch_autonomous(void);
+
+#endif /* RONNY_CONTROL_HARDWARE_H */

@@ -1,0 +1,72 @@
+/*
+ * The control unit on the ATmega1284P (20 MHz): wires the portable core
+ * (firmware/core/control) to the chip. Interrupts receive bus frames (TWI)
+ * and count 500 Hz ticks; this loop hands both to the core with the time,
+ * and polls the start button and the mode switch at every tick.
+ */
+#include <avr/interrupt.h>
+
+#include "bus_address.h"
+#include "clock.h"
+#include "control_hardware.h"
+#include "control_inputs.h"
+#include "control_unit.h"
+#include "twi.h"
+
+static control_unit unit;
+static control_debounce start_button;
+static control_debounce mode_switch;
+
+static control_mode mode_of(uint8_t autonomous)
+{
+    return autonomous ? CONTROL_MODE_AUTONOMOUS : CONTROL_MODE_MANUAL;
+}
+
+static void hand_over_bus_frames(void)
+{
+    bus_frame frame;
+    while (twi_receive(&frame)) {
+        control_bus_frame(&unit, frame.data, frame.length, clock_now_ms());
+    }
+}
+
+static void poll_inputs(uint32_t now_ms)
+{
+    if (control_debounce_poll(&mode_switch, control_hardware_switch_autonomous())) {
+        control_mode_switch(&unit, mode_of(mode_switch.level), now_ms);
+    }
+    if (control_debounce_poll(&start_button, control_hardware_start_pressed()) &&
+        start_button.level) {
+        control_start_button(&unit, now_ms);
+    }
+}
+
+static void run_ticks(void)
+{
+    for (uint8_t ticks = control_hardware_take_ticks(); ticks > 0u; --ticks) {
+        uint32_t now_ms = clock_now_ms();
+        poll_inputs(now_ms);
+        control_tick(&unit, now_ms);
+        /* Frames that arrived meanwhile go first, so the core's view of
+         * the sensors is never a tick behind. */
+        hand_over_bus_frames();
+    }
+}
+
+int main(void)
+{
+    static const control_io io = {twi_send, control_hardware_set_motors,
+                                  control_hardware_set_claw, control_hardware_set_leds};
+    control_hardware_init();
+    clock_init(F_CPU);
+    twi_init(BUS_ADDRESS_CONTROL, F_CPU, TWI_SCL_HZ);
+    control_init(&unit, &io, 0);
+    control_debounce_init(&start_button, control_hardware_start_pressed());
+    control_debounce_init(&mode_switch, control_hardware_switch_autonomous());
+    sei();
+    control_mode_switch(&unit, mode_of(mode_switch.level), clock_now_ms());
+    for (;;) {
+        hand_over_bus_frames();
+        run_ticks();
+    }
+}

@@ -1,0 +1,80 @@
+/*
+ * The sensor unit on the ATmega1284P (20 MHz): wires the portable core
+ * (firmware/core/sensor) to the chip. Interrupts record inputs; this loop
+ * hands them to the core with the time.
+ */
+#include <avr/interrupt.h>
+
+#include "bus_address.h"
+#include "clock.h"
+#include "sensor_adc.h"
+#include "sensor_inputs.h"
+#include "sensor_unit.h"
+#include "twi.h"
+
+static sensor_unit unit;
+
+static void set_reference_pwm(void *context, uint8_t duty)
+{
+    (void)context;
+    sensor_inputs_set_reference(duty);
+}
+
+static void hand_over_encoder_edges(uint32_t now_ms)
+{
+    sensor_encoder_event event;
+    while (sensor_inputs_next_encoder_edge(&event)) {
+        sensor_unit_encoder_edge(&unit, event.wheel, event.a_level, event.b_level, now_ms);
+    }
+}
+
+static void hand_over_comparator(uint32_t now_ms)
+{
+    /* A rise the loop did not see as a level still counts as an edge. */
+    if (sensor_inputs_take_comparator_rise()) {
+        sensor_unit_comparator(&unit, 1, now_ms);
+    }
+    sensor_unit_comparator(&unit, sensor_inputs_comparator_level(), now_ms);
+}
+
+static void sample_when_due(uint32_t now_ms)
+{
+    sensor_samples samples;
+    if (sensor_unit_samples_due(&unit, now_ms)) {
+        sensor_adc_start_round(); /* no-op while a round runs */
+    }
+    if (sensor_adc_take_round(&samples)) {
+        sensor_unit_samples(&unit, &samples, now_ms);
+    }
+}
+
+static void hand_over_bus_frames(uint32_t now_ms)
+{
+    bus_frame frame;
+    while (twi_receive(&frame)) {
+        sensor_unit_bus_frame(&unit, frame.data, frame.length, now_ms);
+    }
+}
+
+int main(void)
+{
+    sensor_unit_outputs outputs;
+    outputs.context = 0;
+    outputs.bus_send = twi_send;
+    outputs.set_reference_pwm = set_reference_pwm;
+
+    clock_init(F_CPU);
+    twi_init(BUS_ADDRESS_SENSOR, F_CPU, TWI_SCL_HZ);
+    sensor_adc_init();
+    sensor_inputs_init();
+    sensor_unit_init(&unit, &outputs, clock_now_ms());
+    sei();
+
+    for (;;) {
+        uint32_t now_ms = clock_now_ms();
+        hand_over_encoder_edges(now_ms);
+        hand_over_comparator(now_ms);
+        sample_when_due(now_ms);
+        hand_over_bus_frames(now_ms);
+    }
+}

@@ -1,0 +1,100 @@
+#include "sensor_inputs.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+
+#include "byte_ring.h"
+#include "sensor_pins.h"
+
+/* Encoder edges packed in a byte: bit 0 wheel, bit 1 A, bit 2 B. Both
+ * interrupts produce (they never nest), the main loop consumes. 64 slots
+ * hold 20 ms of edges at top speed. */
+#define EVENT_RIGHT_WHEEL 0x01u
+#define EVENT_A_HIGH 0x02u
+#define EVENT_B_HIGH 0x04u
+#define ENCODER_RING_SIZE 64u
+
+static volatile uint8_t encoder_storage[ENCODER_RING_SIZE];
+static byte_ring encoder_ring;
+static volatile uint8_t comparator_rose;
+
+static void record_edge(uint8_t wheel_bit, uint8_t a_bit, uint8_t b_bit)
+{
+    uint8_t pins = SENSOR_ENCODER_B_PINS;
+    uint8_t event = wheel_bit;
+    if (pins & (1u << a_bit)) {
+        event |= EVENT_A_HIGH;
+    }
+    if (pins & (1u << b_bit)) {
+        event |= EVENT_B_HIGH;
+    }
+    byte_ring_put(&encoder_ring, event);
+}
+
+ISR(INT0_vect)
+{
+    record_edge(0, SENSOR_ENCODER_A_LEFT_BIT, SENSOR_ENCODER_B_LEFT_BIT);
+}
+
+ISR(INT1_vect)
+{
+    record_edge(EVENT_RIGHT_WHEEL, SENSOR_ENCODER_A_RIGHT_BIT, SENSOR_ENCODER_B_RIGHT_BIT);
+}
+
+ISR(ANALOG_COMP_vect)
+{
+    comparator_rose = 1;
+}
+
+void sensor_inputs_init(void)
+{
+    byte_ring_init(&encoder_ring, encoder_storage, ENCODER_RING_SIZE);
+    /* Encoders: inputs (the default), INT0/INT1 on rising edges. */
+    EICRA = (uint8_t)((1u << ISC01) | (1u << ISC00) | (1u << ISC11) | (1u << ISC10));
+    EIFR = (uint8_t)((1u << INTF0) | (1u << INTF1));
+    EIMSK = (uint8_t)((1u << INT0) | (1u << INT1));
+    /* Comparator: AIN0 (sensor) against AIN1 (reference), interrupt on the
+     * rising output edge; digital input buffers off on both pins. */
+    DIDR1 = (uint8_t)((1u << AIN0D) | (1u << AIN1D));
+    ACSR = (uint8_t)((1u << ACI) | (1u << ACIE) | (1u << ACIS1) | (1u << ACIS0));
+    /* Reference PWM: Timer2 fast PWM, non-inverting on OC2A, clk/1. */
+    SENSOR_REFERENCE_PWM_DDR |= (uint8_t)(1u << SENSOR_REFERENCE_PWM_BIT);
+    TCCR2A = (uint8_t)((1u << COM2A1) | (1u << WGM21) | (1u << WGM20));
+    TCCR2B = (uint8_t)(1u << CS20);
+}
+
+int sensor_inputs_next_encoder_edge(sensor_encoder_event *event)
+{
+    uint8_t packed;
+    if (!byte_ring_get(&encoder_ring, &packed)) {
+        return 0;
+    }
+    event->wheel = (packed & EVENT_RIGHT_WHEEL) ? SENSOR_WHEEL_RIGHT : SENSOR_WHEEL_LEFT;
+    event->a_level = (packed & EVENT_A_HIGH) ? 1u : 0u;
+    event->b_level = (packed & EVENT_B_HIGH) ? 1u : 0u;
+    return 1;
+}
+
+uint16_t sensor_inputs_encoder_overflows(void)
+{
+    return encoder_ring.overflows;
+}
+
+int sensor_inputs_take_comparator_rise(void)
+{
+    if (!comparator_rose) {
+        return 0;
+    }
+    comparator_rose = 0;
+    return 1;
+}
+
+uint8_t sensor_inputs_comparator_level(void)
+{
+    return (ACSR & (1u << ACO)) ? 1u : 0u;
+}
+
+void sensor_inputs_set_reference(uint8_t duty)
+{
+    OCR2A = duty;
+}

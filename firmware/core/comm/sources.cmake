@@ -1,0 +1,7 @@
+# The comm core's sources, shared by the host library (CMakeLists.txt here)
+# and the AVR image (firmware/avr/comm): the very same files on both.
+set(RONNY_FW_COMM_SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/comm_unit.c
+    ${CMAKE_CURRENT_LIST_DIR}/pc_frame_reader.c
+    ${CMAKE_CURRENT_LIST_DIR}/relay.c)
+set(RONNY_FW_COMM_INCLUDE_DIR ${CMAKE_CURRENT_LIST_DIR})

@@ -1,0 +1,52 @@
+/*
+ * End: the shortest known way to the start square, then south into the
+ * start area (fully across the start tape) and stop. Also where Search
+ * ends when nothing is left to explore without the goal being found.
+ */
+#include "control_mission_steps.h"
+
+enum { END_HOMEWARD = 0, END_TURN_OUT, END_DRIVE_OUT, END_STOPPED };
+
+static void end_step(control_unit *unit, uint32_t now_ms)
+{
+    control_mission *mission = &unit->mission;
+    switch (mission->phase) {
+    case END_HOMEWARD:
+        if (!control_same_coordinate(mission->position, control_map_start()) &&
+            control_flood_fill_to_destination(&unit->flood, &unit->map, mission->position,
+                                              control_map_start(), &mission->route)) {
+            control_steps_navigate(unit, CONTROL_MISSION_END, now_ms);
+            /* Navigate comes back to End; go on from the turn then. */
+            return;
+        }
+        mission->phase = END_TURN_OUT;
+        control_steps_face(unit, CONTROL_SOUTH);
+        break;
+    case END_TURN_OUT:
+        mission->phase = END_DRIVE_OUT;
+        control_motion_straight(&unit->motion, &unit->drive, CONTROL_SQUARE_MM);
+        break;
+    default:
+        mission->phase = END_STOPPED;
+        mission->position = control_map_start_area();
+        control_report_position(&unit->reporter, mission->position);
+        control_steps_claw(unit, CONTROL_CLAW_CLOSED_PULSE_US);
+        control_drive_halt(&unit->drive);
+        control_steps_enter(unit, CONTROL_MISSION_DONE, now_ms);
+        break;
+    }
+}
+
+void control_end_enter(control_unit *unit, uint32_t now_ms)
+{
+    end_step(unit, now_ms);
+}
+
+void control_end_tick(control_unit *unit, uint32_t now_ms)
+{
+    if (!unit->motion.done) {
+        return;
+    }
+    unit->motion.done = 0;
+    end_step(unit, now_ms);
+}

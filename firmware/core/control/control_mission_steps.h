@@ -1,0 +1,82 @@
+/*
+ * Building blocks shared by the mission states (internal to the control
+ * core; not part of its public interface): turning to a compass direction,
+ * driving one square, arriving at a square's centre and mapping it, and
+ * switching states.
+ */
+#ifndef CONTROL_MISSION_STEPS_H
+#define CONTROL_MISSION_STEPS_H
+
+#include <stdint.h>
+
+#include "control_unit.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Wall thresholds at a square's centre. A side sensor pair both at most
+ * CONTROL_SIDE_WALL_MM sees the neighbouring square as wall (an open side
+ * reads above the 304 mm range). The front sensor reads 230 mm for a wall
+ * at the edge of this square; anything farther reads at least 367 mm (the
+ * seed's polynomial for sensor 5 tops out there) or above range. */
+#define CONTROL_SIDE_WALL_MM 300u
+#define CONTROL_FRONT_WALL_MM 300u
+
+/* Sub-steps of Search, Navigate and Return (mission.phase); the
+ * building blocks below leave the phase to their caller. */
+enum {
+    CONTROL_PHASE_TURNING = 0,
+    CONTROL_PHASE_DRIVING = 1
+};
+
+/* Rotates to face `direction`: quarter turns from the heading the motion
+ * layer holds (control_motion.h), measured by odometry. */
+void control_steps_face(control_unit *unit, control_direction direction);
+
+/* Starts the square ahead in the current heading at a cruise PWM
+ * (CONTROL_SPEED_CRUISE exploring, CONTROL_SPEED_KNOWN on known squares). */
+void control_steps_drive_square(control_unit *unit, int stop_at_end, uint8_t cruise_pwm);
+
+/* The square just driven is reached: updates the position, sends 0x30. */
+void control_steps_advance(control_unit *unit);
+
+/* Maps the square the robot stands on: drivable, plus the walls its
+ * sensors see ahead, left and right (0x33 / 0x34 for what is news). */
+void control_steps_map_here(control_unit *unit);
+
+/* 1 when the square next to the robot in `direction` is not known as wall. */
+int control_steps_open(const control_unit *unit, control_direction direction);
+
+/* Switches state (phase 0) and runs the state's entry. */
+void control_steps_enter(control_unit *unit, control_mission_state state, uint32_t now_ms);
+
+/* Drives mission.route, then enters follow_up. */
+void control_steps_navigate(control_unit *unit, control_mission_state follow_up,
+                            uint32_t now_ms);
+
+/* Entries and ticks of the states, one file each. */
+void control_search_enter(control_unit *unit, uint32_t now_ms);
+void control_search_tick(control_unit *unit, uint32_t now_ms);
+void control_navigate_enter(control_unit *unit, uint32_t now_ms);
+void control_navigate_tick(control_unit *unit, uint32_t now_ms);
+void control_return_enter(control_unit *unit, uint32_t now_ms);
+void control_return_tick(control_unit *unit, uint32_t now_ms);
+void control_enter_maze_enter(control_unit *unit, uint32_t now_ms);
+void control_enter_maze_tick(control_unit *unit, uint32_t now_ms);
+void control_enter_maze_tape(control_unit *unit);
+void control_package_grab_enter(control_unit *unit, uint32_t now_ms);
+void control_package_grab_tick(control_unit *unit, uint32_t now_ms);
+void control_package_drop_enter(control_unit *unit, uint32_t now_ms);
+void control_package_drop_tick(control_unit *unit, uint32_t now_ms);
+void control_end_enter(control_unit *unit, uint32_t now_ms);
+void control_end_tick(control_unit *unit, uint32_t now_ms);
+
+/* Claw position (pulse width) through the io. */
+void control_steps_claw(control_unit *unit, uint16_t pulse_us);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CONTROL_MISSION_STEPS_H */

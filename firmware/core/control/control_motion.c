@@ -1,0 +1,299 @@
+/* Motion primitives finished by odometry and the front sensor; see control_motion.h. */
+#include "control_motion.h"
+
+#include "ronny_protocol.h"
+
+/* After a rotation the wheels coast a little; look again after this. */
+#define ROTATE_SETTLE_MS 60u
+
+/* The largest odometry step between two front readings taken as one. */
+#define FRONT_STEP_MAX_MM 60
+
+enum { ROTATE_HALTING = 0, ROTATE_TURNING = 1, ROTATE_SETTLING = 2 };
+
+void control_motion_init(control_motion *motion)
+{
+    motion->odometry_mm = 0;
+    motion->rotation_deg = 0;
+    motion->front_mm = RONNY_IR_ABOVE_RANGE;
+    motion->front_at_mm = 0;
+    motion->front_step_mm = 0;
+    motion->heading_deg = 0;
+    motion->heading_16 = 0;
+    motion->kind = CONTROL_MOTION_IDLE;
+    motion->done = 0;
+    motion->stop_at_end = 0;
+    motion->cruise = CONTROL_SPEED_CRUISE;
+    motion->phase = 0;
+    motion->start_mm = 0;
+    motion->target = 0;
+    motion->until_ms = 0;
+}
+
+void control_motion_odometry(control_motion *motion, int8_t distance_mm, int8_t rotation_deg)
+{
+    motion->odometry_mm += distance_mm;
+    motion->rotation_deg += rotation_deg;
+}
+
+void control_motion_front(control_motion *motion, uint16_t front_mm)
+{
+    motion->front_mm = front_mm;
+    /* One 40 ms step is at most ~45 mm at full speed; a longer gap (the
+     * first reading, a pause of the sensor unit) says nothing about it. */
+    int32_t step = motion->odometry_mm - motion->front_at_mm;
+    if (step > FRONT_STEP_MAX_MM || step < -FRONT_STEP_MAX_MM) {
+        step = 0;
+    }
+    motion->front_step_mm = step;
+    motion->front_at_mm = motion->odometry_mm;
+}
+
+uint16_t control_motion_front_now(const control_motion *motion)
+{
+    if (motion->front_mm >= CONTROL_FRONT_SEEN_MM) {
+        return motion->front_mm;
+    }
+    int32_t since = motion->odometry_mm - motion->front_at_mm;
+    int32_t now = (int32_t)motion->front_mm - since - motion->front_step_mm / 2;
+    if (motion->front_mm == RONNY_IR_BELOW_RANGE || now < 1) {
+        return RONNY_IR_BELOW_RANGE;
+    }
+    return now >= CONTROL_FRONT_SEEN_MM ? (uint16_t)(CONTROL_FRONT_SEEN_MM - 1) : (uint16_t)now;
+}
+
+#define LEARN_DIVISOR 8
+#define FINE_PER_DEG 16
+
+void control_motion_learn_heading(control_motion *motion, const control_regulator *regulator,
+                                  const control_drive *drive)
+{
+    int driving_forward = drive->pattern == CONTROL_PATTERN_FORWARD && drive->current_speed > 0u &&
+                          (motion->kind == CONTROL_MOTION_SQUARE ||
+                           motion->kind == CONTROL_MOTION_STRAIGHT);
+    if (!driving_forward ||
+        regulator->usable_sides != (CONTROL_SIDE_LEFT | CONTROL_SIDE_RIGHT)) {
+        return;
+    }
+    motion->heading_16 += (motion->rotation_deg * FINE_PER_DEG - motion->heading_16) / LEARN_DIVISOR;
+    int32_t rounding = motion->heading_16 >= 0 ? FINE_PER_DEG / 2 : -(FINE_PER_DEG / 2);
+    motion->heading_deg = (motion->heading_16 + rounding) / FINE_PER_DEG;
+}
+
+static int16_t limit(int32_t u, uint8_t speed)
+{
+    int32_t most = speed / 2;
+    if (u > most) {
+        return (int16_t)most;
+    }
+    return (int16_t)(u < -most ? -most : u);
+}
+
+int16_t control_motion_steering(const control_motion *motion, const control_regulator *regulator,
+                                const control_drive *drive)
+{
+    if (!drive->regulated) {
+        return 0;
+    }
+    int forward = drive->pattern == CONTROL_PATTERN_FORWARD;
+    if (forward && regulator->usable_sides != 0u) {
+        return control_regulator_output(regulator, drive->current_speed);
+    }
+    /* Turned too far clockwise: forward, slow the left motor (u > 0);
+     * reversing, the right one (u < 0). */
+    int32_t u = (motion->rotation_deg - motion->heading_deg) * CONTROL_HEADING_HOLD_PWM_PER_DEG;
+    return limit(forward ? u : -u, drive->current_speed);
+}
+
+static void begin(control_motion *motion, control_motion_kind kind)
+{
+    motion->kind = (uint8_t)kind;
+    motion->done = 0;
+    motion->phase = 0;
+    motion->start_mm = motion->odometry_mm;
+}
+
+static void finish(control_motion *motion)
+{
+    motion->kind = CONTROL_MOTION_IDLE;
+    motion->done = 1;
+}
+
+int32_t control_motion_travelled(const control_motion *motion)
+{
+    return motion->odometry_mm - motion->start_mm;
+}
+
+void control_motion_square(control_motion *motion, control_drive *drive, int stop_at_end,
+                          uint8_t cruise_pwm)
+{
+    begin(motion, CONTROL_MOTION_SQUARE);
+    motion->stop_at_end = stop_at_end ? 1u : 0u;
+    motion->cruise = cruise_pwm;
+    control_drive_request(drive, CONTROL_PATTERN_FORWARD, cruise_pwm, 1);
+}
+
+void control_motion_rotate_to(control_motion *motion, control_drive *drive,
+                              int32_t heading_deg)
+{
+    begin(motion, CONTROL_MOTION_ROTATE);
+    motion->target = heading_deg;
+    motion->heading_deg = heading_deg;
+    motion->heading_16 = heading_deg * 16;
+    control_drive_halt(drive);
+}
+
+void control_motion_straight(control_motion *motion, control_drive *drive, int32_t distance_mm)
+{
+    begin(motion, CONTROL_MOTION_STRAIGHT);
+    motion->target = distance_mm;
+    control_drive_request(drive,
+                          distance_mm >= 0 ? CONTROL_PATTERN_FORWARD : CONTROL_PATTERN_BACKWARD,
+                          CONTROL_SPEED_STRAIGHT, 1);
+}
+
+void control_motion_wait(control_motion *motion, control_drive *drive, uint32_t now_ms,
+                         uint32_t duration_ms)
+{
+    begin(motion, CONTROL_MOTION_WAIT);
+    motion->until_ms = now_ms + duration_ms;
+    control_drive_halt(drive);
+}
+
+void control_motion_request_stop(control_motion *motion)
+{
+    motion->stop_at_end = 1;
+}
+
+/* Speed that brings the robot to a halt `remaining` units from here. */
+static uint8_t taper(int32_t remaining, int32_t per_unit, uint8_t creep, uint8_t top)
+{
+    if (remaining <= 0) {
+        return creep;
+    }
+    int32_t speed = creep + remaining * per_unit;
+    return speed > top ? top : (uint8_t)speed;
+}
+
+/* Millimetres until the front wall puts the robot at a square's centre
+ * (0 once it is closer than that);
+ * -1 when the front sensor sees no wall near enough to brake for. */
+static int32_t front_remaining(const control_motion *motion)
+{
+    uint16_t front = control_motion_front_now(motion);
+    if (front >= CONTROL_FRONT_SEEN_MM) {
+        return -1;
+    }
+    int32_t remaining = (int32_t)front - CONTROL_SQUARE_FRONT_END_MM;
+    return remaining < 0 ? 0 : remaining;
+}
+
+/* A square ends at its centre: CONTROL_SQUARE_MM by odometry, or where the
+ * front wall says so. Once the front sensor sees the wall that closes this
+ * square, the wall decides: the square ends when the reading drops below
+ * 230 mm (early, as in the seed, or up to CONTROL_SQUARE_FRONT_GRACE_MM
+ * late), so the odometry's error since the last wall does not carry on. */
+static void square_tick(control_motion *motion, control_drive *drive)
+{
+    int32_t travelled = control_motion_travelled(motion);
+    int32_t to_wall = front_remaining(motion);
+    int wall_ahead = to_wall >= 0;
+    int front_close = wall_ahead && to_wall == 0;
+    int32_t length = CONTROL_SQUARE_MM + (wall_ahead ? CONTROL_SQUARE_FRONT_GRACE_MM : 0);
+    if (travelled >= length || (travelled > CONTROL_SQUARE_FRONT_MIN_TRAVEL_MM && front_close)) {
+        if (motion->stop_at_end || wall_ahead) {
+            control_drive_halt(drive);
+        }
+        finish(motion);
+        return;
+    }
+    uint8_t speed = motion->cruise;
+    if (wall_ahead) {
+        speed = taper(to_wall, CONTROL_TAPER_PWM_PER_MM, CONTROL_SPEED_CREEP, speed);
+    } else if (motion->stop_at_end) {
+        speed = taper(CONTROL_SQUARE_MM - travelled, CONTROL_TAPER_PWM_PER_MM,
+                      CONTROL_SPEED_CREEP, speed);
+    }
+    control_drive_request(drive, CONTROL_PATTERN_FORWARD, speed, 1);
+}
+
+static void rotate_tick(control_motion *motion, control_drive *drive, uint32_t now_ms)
+{
+    int32_t remaining = motion->target - motion->rotation_deg;
+    int32_t magnitude = remaining < 0 ? -remaining : remaining;
+    switch (motion->phase) {
+    case ROTATE_HALTING:
+        control_drive_halt(drive);
+        if (drive->current_speed == 0u) {
+            motion->phase = ROTATE_TURNING;
+        }
+        break;
+    case ROTATE_TURNING:
+        if (magnitude <= CONTROL_ROTATE_TOLERANCE_DEG) {
+            control_drive_halt(drive);
+            motion->phase = ROTATE_SETTLING;
+            motion->until_ms = now_ms + ROTATE_SETTLE_MS;
+            break;
+        }
+        control_drive_request(drive,
+                              remaining > 0 ? CONTROL_PATTERN_ROTATE_RIGHT
+                                            : CONTROL_PATTERN_ROTATE_LEFT,
+                              taper(magnitude, CONTROL_TAPER_PWM_PER_DEG,
+                                    CONTROL_SPEED_ROTATE_CREEP, CONTROL_SPEED_ROTATE),
+                              0);
+        break;
+    default: /* settling: correct an overshoot, else done */
+        if (!control_drive_stopped(drive) || (int32_t)(now_ms - motion->until_ms) < 0) {
+            break;
+        }
+        if (magnitude > CONTROL_ROTATE_TOLERANCE_DEG) {
+            motion->phase = ROTATE_TURNING;
+        } else {
+            finish(motion);
+        }
+        break;
+    }
+}
+
+static void straight_tick(control_motion *motion, control_drive *drive)
+{
+    int32_t travelled = control_motion_travelled(motion);
+    int32_t remaining = motion->target >= 0 ? motion->target - travelled
+                                            : travelled - motion->target;
+    if (remaining <= 0) {
+        control_drive_halt(drive);
+        if (drive->current_speed == 0u) {
+            finish(motion);
+        }
+        return;
+    }
+    control_drive_request(drive,
+                          motion->target >= 0 ? CONTROL_PATTERN_FORWARD
+                                              : CONTROL_PATTERN_BACKWARD,
+                          taper(remaining, CONTROL_TAPER_PWM_PER_MM, CONTROL_SPEED_CREEP,
+                                CONTROL_SPEED_STRAIGHT),
+                          1);
+}
+
+void control_motion_tick(control_motion *motion, control_drive *drive, uint32_t now_ms)
+{
+    switch (motion->kind) {
+    case CONTROL_MOTION_SQUARE:
+        square_tick(motion, drive);
+        break;
+    case CONTROL_MOTION_ROTATE:
+        rotate_tick(motion, drive, now_ms);
+        break;
+    case CONTROL_MOTION_STRAIGHT:
+        straight_tick(motion, drive);
+        break;
+    case CONTROL_MOTION_WAIT:
+        control_drive_halt(drive);
+        if ((int32_t)(now_ms - motion->until_ms) >= 0) {
+            finish(motion);
+        }
+        break;
+    default:
+        break;
+    }
+}

@@ -1,0 +1,61 @@
+/*
+ * Navigate (seed 5.1.3): follow mission.route, a list of compass
+ * directions. Turn to the next direction, drive until a turn is needed or
+ * the route ends (rolling through squares on straight stretches), then
+ * continue with the follow-up state set by whoever started it.
+ */
+#include "control_mission_steps.h"
+
+static void turn_to(control_unit *unit, control_direction direction)
+{
+    unit->mission.phase = CONTROL_PHASE_TURNING;
+    control_steps_face(unit, direction);
+}
+
+static void drive_square(control_unit *unit, int stop_at_end)
+{
+    unit->mission.phase = CONTROL_PHASE_DRIVING;
+    control_steps_drive_square(unit, stop_at_end, CONTROL_SPEED_KNOWN);
+}
+
+static void next_leg(control_unit *unit, uint32_t now_ms)
+{
+    control_mission *mission = &unit->mission;
+    if (mission->route_index >= mission->route.length) {
+        control_steps_enter(unit, (control_mission_state)mission->follow_up, now_ms);
+        return;
+    }
+    control_direction direction = control_route_step(&mission->route, mission->route_index);
+    if (direction != (control_direction)mission->heading) {
+        turn_to(unit, direction);
+        return;
+    }
+    uint8_t after = (uint8_t)(mission->route_index + 1u);
+    int last = after >= mission->route.length;
+    int turn_next = !last && control_route_step(&mission->route, after) != direction;
+    drive_square(unit, last || turn_next);
+}
+
+void control_navigate_tick(control_unit *unit, uint32_t now_ms)
+{
+    control_mission *mission = &unit->mission;
+    if (mission->phase == CONTROL_PHASE_DRIVING && mission->tape_seen &&
+        mission->follow_up == CONTROL_MISSION_SEARCH) {
+        control_motion_request_stop(&unit->motion);
+    }
+    if (!unit->motion.done) {
+        return;
+    }
+    unit->motion.done = 0;
+    if (mission->phase == CONTROL_PHASE_DRIVING) {
+        control_steps_advance(unit);
+        ++mission->route_index;
+    }
+    next_leg(unit, now_ms);
+}
+
+/* Entering NAVIGATE starts the first leg. */
+void control_navigate_enter(control_unit *unit, uint32_t now_ms)
+{
+    next_leg(unit, now_ms);
+}

@@ -1,0 +1,50 @@
+/* Map and mode messages to the PC; see control_reports.h. */
+#include "control_reports.h"
+
+#include "bus_address.h"
+#include "ronny_protocol.h"
+
+static void send(control_reporter *reporter, const uint8_t *frame, size_t length)
+{
+    if (length == 0u || !reporter->io || !reporter->io->bus_send ||
+        !reporter->io->bus_send(reporter->context, bus_address_for_header(frame[0]), frame,
+                                (uint8_t)length)) {
+        ++reporter->send_failures;
+    }
+}
+
+void control_report_position(control_reporter *reporter, control_coordinate at)
+{
+    uint8_t frame[RONNY_LEN_POSITION];
+    send(reporter, frame, ronny_pack_position(frame, sizeof frame, at.x, at.y));
+}
+
+void control_report_drivable(control_reporter *reporter, control_coordinate at)
+{
+    uint8_t frame[RONNY_LEN_MAPPED_SQUARE];
+    send(reporter, frame, ronny_pack_mapped_square(frame, sizeof frame, at.x, at.y));
+}
+
+void control_report_wall(control_reporter *reporter, control_coordinate at)
+{
+    uint8_t frame[RONNY_LEN_MAPPED_WALL];
+    send(reporter, frame, ronny_pack_mapped_wall(frame, sizeof frame, at.x, at.y));
+}
+
+void control_report_goal(control_reporter *reporter, control_coordinate at)
+{
+    uint8_t frame[RONNY_LEN_MAPPED_GOAL];
+    send(reporter, frame, ronny_pack_mapped_goal(frame, sizeof frame, at.x, at.y));
+}
+
+void control_report_autonomous(control_reporter *reporter)
+{
+    uint8_t frame[RONNY_LEN_AUTONOMOUS_MODE];
+    send(reporter, frame, ronny_pack_autonomous_mode(frame, sizeof frame));
+}
+
+void control_report_manual(control_reporter *reporter)
+{
+    uint8_t frame[RONNY_LEN_MANUAL_MODE];
+    send(reporter, frame, ronny_pack_manual_mode(frame, sizeof frame));
+}

@@ -1,0 +1,117 @@
+/*
+ * The control unit core: mission state machine, map, shortest paths, wall
+ * regulator, motors, claw and manual mode, with no hardware in it.
+ *
+ * Whoever runs it (the ATmega1284P main, the simulator, the tests) owns one
+ * control_unit, calls control_init with its outputs, and then feeds it:
+ *
+ *   control_bus_frame     a complete bus frame arrived (0x40 sensors,
+ *                         0x41 odometry, 0x42 tape, 0xC1..0xC9 from the PC)
+ *   control_tick          every 2 ms (500 Hz): ramp, regulator output,
+ *                         motion, mission and the manual dead-man
+ *   control_start_button  the start button was pressed
+ *   control_mode_switch   the auto/manual switch position (call once after
+ *                         init and on every change)
+ *
+ * All calls come from one context (the main loop on the chip); nothing in
+ * the core reads a clock, sleeps or allocates, so a run is deterministic
+ * given its inputs. Outputs go through control_io (control_io.h).
+ *
+ * Sensor geometry the core assumes (digest section 3, seed 5.1.4): side
+ * sensors read 140 mm each when the robot is centred in a 400 mm corridor;
+ * the front sensor sits 30 mm behind the axle, so it reads 230 mm at a
+ * square's centre with a wall ahead; the tape sensor is at the axle and the
+ * robot starts in the start area south of the start square (16,16), facing
+ * north, behind the start tape. Odometry (0x41) rotation is clockwise
+ * positive (the sensor unit sends left minus right wheel ticks).
+ *
+ * Modes: the robot idles until the start button; in autonomous mode the
+ * button starts the mission from the start square with a fresh map (0x31
+ * is sent). The switch may be moved at any time: to manual stops the
+ * motors, aborts a running mission and sends 0x32; PC drive commands are
+ * then obeyed with the 150 ms dead-man. Back to autonomous sends 0x31 and
+ * waits for the start button again.
+ */
+#ifndef CONTROL_UNIT_H
+#define CONTROL_UNIT_H
+
+#include <stdint.h>
+
+#include "control_claw.h"
+#include "control_compass.h"
+#include "control_drive.h"
+#include "control_flood_fill.h"
+#include "control_io.h"
+#include "control_manual.h"
+#include "control_map.h"
+#include "control_mission.h"
+#include "control_motion.h"
+#include "control_regulator.h"
+#include "control_reports.h"
+#include "control_route.h"
+#include "ronny_protocol.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum {
+    CONTROL_MODE_AUTONOMOUS = 0,
+    CONTROL_MODE_MANUAL = 1
+} control_mode;
+
+typedef struct control_unit {
+    control_io io;
+    void *context;
+    control_reporter reporter;
+    uint8_t mode;           /* control_mode, from the switch */
+    uint8_t mode_reported;  /* 0 until the first switch position was sent */
+    uint32_t now_ms;        /* time of the latest input */
+    uint16_t sensors_mm[RONNY_IR_COUNT]; /* latest 0x40 */
+    uint8_t has_sensors;
+    uint16_t ignored_frames; /* unknown, malformed or unexpected frames */
+    uint16_t claw_pulse_us;
+    uint8_t leds;
+    control_map map;
+    control_flood_fill flood;
+    control_regulator regulator;
+    control_drive drive;
+    control_motion motion;
+    control_manual manual;
+    control_mission mission;
+} control_unit;
+
+/* io is copied; a NULL io or NULL members mean "no such output". */
+void control_init(control_unit *unit, const control_io *io, void *context);
+
+/* A complete frame, frame[0] the header. Bad frames are counted, ignored. */
+void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
+                       uint32_t now_ms);
+
+void control_tick(control_unit *unit, uint32_t now_ms);
+void control_start_button(control_unit *unit, uint32_t now_ms);
+void control_mode_switch(control_unit *unit, control_mode mode, uint32_t now_ms);
+
+/* ---- Read-only views for the simulator, the tests and the LEDs ---------- */
+
+control_mission_state control_state(const control_unit *unit);
+control_mode control_current_mode(const control_unit *unit);
+control_coordinate control_position(const control_unit *unit);
+control_direction control_heading(const control_unit *unit);
+/* 1 and *goal when the goal was found. */
+int control_goal(const control_unit *unit, control_coordinate *goal);
+control_cell control_map_cell(const control_unit *unit, control_coordinate at);
+control_motor_output control_left_motor(const control_unit *unit);
+control_motor_output control_right_motor(const control_unit *unit);
+uint16_t control_claw_pulse(const control_unit *unit);
+uint16_t control_kp(const control_unit *unit);
+uint16_t control_kd(const control_unit *unit);
+int8_t control_motor_trim(const control_unit *unit);
+uint16_t control_ignored_frames(const control_unit *unit);
+uint16_t control_send_failures(const control_unit *unit);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CONTROL_UNIT_H */

@@ -1,0 +1,132 @@
+#include "sensor_unit.h"
+
+#include <string.h>
+
+#include "bus_address.h"
+
+/* Hands a packed frame to the bus driver (length 0: packing failed).
+ * Returns 1 when the driver took it; counts the outcome either way. */
+static int send_frame(sensor_unit *unit, const uint8_t *frame, size_t length,
+                      uint32_t *sent_counter)
+{
+    int taken = 0;
+    if (length > 0 && unit->out.bus_send != 0) {
+        taken = unit->out.bus_send(unit->out.context, bus_address_for_header(frame[0]), frame,
+                                   (uint8_t)length);
+    }
+    if (taken) {
+        (*sent_counter)++;
+    } else {
+        unit->counters.send_failures++;
+    }
+    return taken;
+}
+
+static void apply_reference(sensor_unit *unit)
+{
+    if (unit->out.set_reference_pwm != 0) {
+        unit->out.set_reference_pwm(unit->out.context, unit->refl.reference_duty);
+    }
+}
+
+void sensor_unit_init(sensor_unit *unit, const sensor_unit_outputs *outputs, uint32_t now_ms)
+{
+    memset(unit, 0, sizeof *unit);
+    unit->out = *outputs;
+    ir_filter_init(&unit->filter);
+    odometry_init(&unit->odo);
+    reflectance_init(&unit->refl);
+    unit->next_sample_ms = now_ms;
+    apply_reference(unit);
+}
+
+int sensor_unit_samples_due(const sensor_unit *unit, uint32_t now_ms)
+{
+    /* Signed difference: "now is at or after the due time", across wraps. */
+    return (int32_t)(now_ms - unit->next_sample_ms) >= 0;
+}
+
+/* Next point of the 40 ms grid after now_ms (skips rounds that were missed). */
+static void advance_sample_grid(sensor_unit *unit, uint32_t now_ms)
+{
+    do {
+        unit->next_sample_ms += SENSOR_SAMPLE_PERIOD_MS;
+    } while ((int32_t)(now_ms - unit->next_sample_ms) >= 0);
+}
+
+void sensor_unit_samples(sensor_unit *unit, const sensor_samples *samples, uint32_t now_ms)
+{
+    uint16_t mean_adc[RONNY_IR_COUNT];
+    uint8_t frame[RONNY_LEN_SENSOR_READINGS];
+    unsigned i;
+
+    ir_filter_add(&unit->filter, samples->ir_adc, mean_adc);
+    for (i = 0; i < RONNY_IR_COUNT; i++) {
+        unit->last_mm[i] = ir_distance_mm(ir_model_of_sensor((ronny_ir_sensor)i), mean_adc[i]);
+    }
+    reflectance_sample(&unit->refl, samples->reflectance_adc);
+    send_frame(unit, frame, ronny_pack_sensor_readings(frame, sizeof frame, unit->last_mm),
+               &unit->counters.sensor_messages);
+    advance_sample_grid(unit, now_ms);
+}
+
+void sensor_unit_encoder_edge(sensor_unit *unit, sensor_wheel wheel, uint8_t a_level,
+                              uint8_t b_level, uint32_t now_ms)
+{
+    uint8_t frame[RONNY_LEN_ODOMETRY];
+    int8_t distance_mm;
+    int8_t rotation_deg;
+    (void)now_ms; /* the message goes at once; time is part of the interface */
+
+    if ((unsigned)wheel >= SENSOR_WHEEL_COUNT ||
+        !odometry_tick(&unit->odo, wheel, quadrature_direction(wheel, a_level, b_level))) {
+        return;
+    }
+    odometry_take(&unit->odo, &distance_mm, &rotation_deg);
+    if (!send_frame(unit, frame, ronny_pack_odometry(frame, sizeof frame, distance_mm, rotation_deg),
+                    &unit->counters.odometry_messages)) {
+        /* Not lost: it goes out with the next message. */
+        odometry_give_back(&unit->odo, distance_mm, rotation_deg);
+    }
+}
+
+void sensor_unit_comparator(sensor_unit *unit, uint8_t above_reference, uint32_t now_ms)
+{
+    uint8_t frame[RONNY_LEN_TAPE_FOUND];
+    if (reflectance_comparator(&unit->refl, above_reference, now_ms)) {
+        send_frame(unit, frame, ronny_pack_tape_found(frame, sizeof frame),
+                   &unit->counters.tape_messages);
+    }
+}
+
+static void calibrate(sensor_unit *unit)
+{
+    uint8_t frame[RONNY_LEN_TAPE_REFERENCE];
+    uint8_t duty = reflectance_calibrate(&unit->refl);
+    apply_reference(unit);
+    send_frame(unit, frame, ronny_pack_tape_reference(frame, sizeof frame, duty),
+               &unit->counters.calibrations);
+}
+
+void sensor_unit_bus_frame(sensor_unit *unit, const uint8_t *frame, uint8_t length,
+                           uint32_t now_ms)
+{
+    ronny_message message;
+    (void)now_ms;
+    if (frame != 0 && ronny_unpack(RONNY_DIALECT_STANDARD, frame, length, &message) &&
+        message.id == RONNY_MSG_CALIBRATE_TAPE_SENSOR) {
+        calibrate(unit);
+        return;
+    }
+    unit->counters.frames_ignored++;
+}
+
+const uint16_t *sensor_unit_last_distances(const sensor_unit *unit)
+{
+    return unit->last_mm;
+}
+
+uint8_t sensor_unit_reference_duty(const sensor_unit *unit)
+{
+    return unit->refl.reference_duty;
+}

@@ -1,0 +1,39 @@
+# The simulator (docs/architecture.md): the maze, the simulated world and the
+# three units' real firmware cores on a simulated bus, advanced by one clock.
+#
+# ronny_sim_maze  maze model, files, checks, generation (no firmware needed;
+#                 `ronny maze` uses only this)
+# ronny_sim       the simulated robot: world, I2C bus, UART, Simulation
+add_library(ronny_sim_maze STATIC
+    maze.cpp
+    maze_file.cpp
+    maze_check.cpp
+    maze_generate.cpp
+    maze_paths.cpp
+    maze_load.cpp
+    random.cpp)
+target_include_directories(ronny_sim_maze PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+ronny_warnings(ronny_sim_maze)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+add_library(ronny_sim STATIC
+    plane.cpp
+    drive_train.cpp
+    ir_adc_model.cpp
+    tape_layout.cpp
+    package.cpp
+    world.cpp
+    i2c_bus.cpp
+    uart_link.cpp
+    robot_frame.cpp
+    pc_stream_monitor.cpp
+    mission_report.cpp
+    mission_observer.cpp
+    mission_run.cpp
+    simulation.cpp)
+target_link_libraries(ronny_sim
+    PUBLIC ronny_sim_maze ronny_fw_control ronny_fw_sensor ronny_fw_comm ronny_fw_bus ronny_protocol
+    PRIVATE nlohmann_json::nlohmann_json)
+ronny_warnings(ronny_sim)
+# The ground station links the simulator into a Qt program.
+set_target_properties(ronny_sim_maze ronny_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

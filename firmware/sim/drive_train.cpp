@@ -1,0 +1,60 @@
+#include "drive_train.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "robot_geometry.hpp"
+
+namespace ronny::sim {
+
+EncoderEdge risingEdge(Wheel wheel, bool forward)
+{
+    const bool mirrored = wheel == Wheel::Right;
+    return {wheel, forward, true, forward == mirrored};
+}
+
+DriveTrain::DriveTrain(double mismatch) : gain_{1.0 + mismatch / 2.0, 1.0 - mismatch / 2.0} {}
+
+void DriveTrain::setPwm(Wheel wheel, int pwm) { pwm_[index(wheel)] = std::clamp(pwm, -kPwmFull, kPwmFull); }
+
+void DriveTrain::accelerate(double dtS)
+{
+    // Exact step response of the lag over dt, so the result does not depend
+    // on the step size.
+    const double blend = 1.0 - std::exp(-dtS / kMotorTimeConstantS);
+    for (int i = 0; i < 2; ++i) {
+        const double target = kTopSpeedMmPerS * gain_[i] * pwm_[i] / kPwmFull;
+        speed_[i] += (target - speed_[i]) * blend;
+    }
+}
+
+void DriveTrain::stall()
+{
+    speed_[0] = 0.0;
+    speed_[1] = 0.0;
+}
+
+void DriveTrain::roll(double leftMm, double rightMm, std::vector<EncoderEdge> &edges)
+{
+    rollOne(Wheel::Left, leftMm, edges);
+    rollOne(Wheel::Right, rightMm, edges);
+}
+
+void DriveTrain::rollOne(Wheel wheel, double mm, std::vector<EncoderEdge> &edges)
+{
+    // Channel A is high during the first half of every tick period and B
+    // lags it by a quarter period. A rises at whole ticks going forward (B
+    // low then) and at half ticks going backward (B high then).
+    const double before = travelled_[index(wheel)] / kMmPerTick;
+    const double after = (travelled_[index(wheel)] + mm) / kMmPerTick;
+    travelled_[index(wheel)] += mm;
+    if (after > before) {
+        for (double edge = std::floor(before) + 1.0; edge <= after; edge += 1.0)
+            edges.push_back(risingEdge(wheel, true));
+    } else if (after < before) {
+        for (double edge = std::ceil(before - 0.5) - 0.5; edge >= after && edge < before; edge -= 1.0)
+            edges.push_back(risingEdge(wheel, false));
+    }
+}
+
+} // namespace ronny::sim

@@ -1,0 +1,59 @@
+// The two DC motors and wheels: PWM in, wheel speed out through a
+// first-order lag, and the optical encoders' quadrature signals.
+#ifndef RONNY_SIM_DRIVE_TRAIN_HPP
+#define RONNY_SIM_DRIVE_TRAIN_HPP
+
+#include <vector>
+
+namespace ronny::sim {
+
+enum class Wheel { Left = 0, Right = 1 };
+
+// One rising edge of an encoder's channel A (150 per wheel revolution), the
+// interrupt the sensor unit counts; channel B's level right after it tells
+// the direction. The encoders sit back to back, so the right one is the
+// mirror image of the left: driving forward, B is low at a rising edge of A
+// on the left wheel and high on the right wheel (firmware quadrature.h).
+struct EncoderEdge {
+    Wheel wheel;
+    bool forward;  // the truth, for tests
+    bool channelA; // always high: a rising edge
+    bool channelB;
+};
+
+EncoderEdge risingEdge(Wheel wheel, bool forward);
+
+class DriveTrain {
+public:
+    // mismatch: relative speed difference of the motors at the same PWM; the
+    // left motor runs mismatch/2 faster and the right one mismatch/2 slower.
+    explicit DriveTrain(double mismatch);
+
+    // pwm in -255..255 (sign = direction pin); values beyond are clamped.
+    void setPwm(Wheel wheel, int pwm);
+    int pwm(Wheel wheel) const { return pwm_[index(wheel)]; }
+
+    // Advances the motors' speeds by dt (the wheels turn in roll()).
+    void accelerate(double dtS);
+    double speedMmPerS(Wheel wheel) const { return speed_[index(wheel)]; }
+
+    // Turns the wheels by the distances they rolled, appending encoder edges.
+    void roll(double leftMm, double rightMm, std::vector<EncoderEdge> &edges);
+    // Stops both wheels at once (a collision).
+    void stall();
+
+    double travelledMm(Wheel wheel) const { return travelled_[index(wheel)]; }
+
+private:
+    static int index(Wheel wheel) { return static_cast<int>(wheel); }
+    void rollOne(Wheel wheel, double mm, std::vector<EncoderEdge> &edges);
+
+    double gain_[2];
+    int pwm_[2] = {0, 0};
+    double speed_[2] = {0.0, 0.0};
+    double travelled_[2] = {0.0, 0.0}; // signed, since the start
+};
+
+} // namespace ronny::sim
+
+#endif

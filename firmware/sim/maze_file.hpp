@@ -1,0 +1,34 @@
+// Maze files (docs/maze-format.md): plain text, one character per square,
+// '#' blocked, '.' drivable, 'G' goal, 'S' start area; lines starting with ';'
+// are comments; all maze lines have the same length.
+#ifndef RONNY_SIM_MAZE_FILE_HPP
+#define RONNY_SIM_MAZE_FILE_HPP
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "maze.hpp"
+#include "maze_problem.hpp"
+
+namespace ronny::sim {
+
+// The outcome of reading a maze: a maze when the text has the file's shape
+// (it may still break the track rules: see checkMaze), else the problems.
+struct MazeReadResult {
+    std::optional<Maze> maze;
+    std::vector<MazeProblem> problems;
+};
+
+MazeReadResult parseMaze(const std::string &text);
+MazeReadResult readMazeFile(const std::string &path);
+
+// The file text of a maze, with each comment line written as "; comment".
+std::string formatMaze(const Maze &maze, const std::vector<std::string> &comments = {});
+// Writes formatMaze's text; returns false and sets *error when it cannot.
+bool writeMazeFile(const std::string &path, const Maze &maze,
+                   const std::vector<std::string> &comments, std::string *error);
+
+} // namespace ronny::sim
+
+#endif

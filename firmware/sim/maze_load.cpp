@@ -1,0 +1,22 @@
+#include "maze_load.hpp"
+
+#include "maze_check.hpp"
+#include "maze_file.hpp"
+
+namespace ronny::sim {
+
+std::optional<Maze> loadValidMaze(const std::string &path, std::vector<std::string> &problems)
+{
+    MazeReadResult read = readMazeFile(path);
+    std::vector<MazeProblem> found = read.problems;
+    if (read.maze) {
+        found = checkMaze(*read.maze);
+    }
+    for (const MazeProblem &problem : found)
+        problems.push_back(describe(problem, path));
+    if (!found.empty())
+        return std::nullopt;
+    return read.maze;
+}
+
+} // namespace ronny::sim

@@ -1,0 +1,46 @@
+// The score of one autonomous mission, per the competition rules (digest
+// section 6), and its JSON form for `ronny mission --json`.
+#ifndef RONNY_SIM_MISSION_REPORT_HPP
+#define RONNY_SIM_MISSION_REPORT_HPP
+
+#include <string>
+
+namespace ronny::sim {
+
+// Mapping + rescue may take this long; otherwise the heat scores 15 minutes.
+constexpr double kMissionTimeLimitS = 300.0;
+constexpr double kOverTimeScoreS = 900.0;
+constexpr double kWrongPathPenaltyS = 300.0;
+constexpr double kPackagePenaltyPerCmS = 30.0;
+
+struct MissionReport {
+    bool completed = false;          // mapped, delivered and back across the start line in time
+    double mappingTimeS = 0.0;       // start button -> start line crossed after mapping
+    double rescueTimeS = 0.0;        // -> start line fully crossed after the delivery
+    double totalTimeS = 0.0;         // mapping + 3 x rescue + penalties
+    bool shortestPathCorrect = false;// the rescue drive took a shortest path
+    int rescuePathSquares = 0;       // squares driven from the entrance to the goal, both counted
+    int optimalPathSquares = 0;      // squares on a shortest path, both counted
+    int collisions = 0;
+    int squaresExplored = 0;         // maze squares the robot reported as drivable
+    int squaresDrivable = 0;         // drivable squares of the maze (start area not counted)
+    int squaresMisreported = 0;      // reported drivable but blocked in the maze (a lost position)
+    bool packageInGoal = false;
+    double packageOutsideGoalCm = 0.0;
+
+    // Exit status rule of `ronny mission`: success only when everything went right.
+    bool success() const
+    {
+        return completed && shortestPathCorrect && collisions == 0 && packageInGoal;
+    }
+};
+
+// One JSON object with exactly the keys the issue lists (and in its order);
+// squaresMisreported and packageOutsideGoalCm appear only in the text.
+std::string missionReportJson(const MissionReport &report);
+// A few human-readable lines.
+std::string missionReportText(const MissionReport &report);
+
+} // namespace ronny::sim
+
+#endif

@@ -1,0 +1,348 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "i2c_bus.hpp"
+#include "maze_check.hpp"
+#include "uart_link.hpp"
+
+extern "C" {
+#include "comm_unit.h"
+#include "control_unit.h"
+#include "sensor_unit.h"
+}
+
+namespace ronny::sim {
+
+namespace {
+
+constexpr SimTime kControlTickPeriod = 2 * kMillisecond; // 500 Hz
+// The sensor and comm units' main loops poll at least this often.
+constexpr SimTime kMainLoopPeriod = 1 * kMillisecond;
+
+control_mode firmwareMode(RobotMode mode)
+{
+    return mode == RobotMode::Manual ? CONTROL_MODE_MANUAL : CONTROL_MODE_AUTONOMOUS;
+}
+
+} // namespace
+
+// Everything that exists from power-on to reset. Heap-allocated once so the
+// context pointers the cores keep stay valid.
+struct Simulation::Machine {
+    // What a core's bus_send needs to find its own transmit queue.
+    struct BusPort {
+        Machine *machine;
+        Unit unit;
+    };
+
+    Machine(const Maze &maze, const SimulationOptions &options);
+    void runUntil(SimTime until);
+
+    void physicsStep();
+    void controlTick();
+    void mainLoopPass();
+    void busEvent();
+    void uartEvent();
+    void deliver(Unit unit, const bus_frame &frame);
+
+    static Machine &of(void *context) { return *static_cast<BusPort *>(context)->machine; }
+    static int busSend(void *context, uint8_t address, const uint8_t *frame, uint8_t length);
+    static void setMotors(void *context, uint8_t leftPwm, uint8_t leftDirection, uint8_t rightPwm,
+                          uint8_t rightDirection);
+    static void setClaw(void *context, uint16_t pulseUs);
+    static void setLeds(void *context, uint8_t leds);
+    static void setReferencePwm(void *context, uint8_t duty);
+    static int uartWrite(void *context, const uint8_t *bytes, uint8_t length);
+
+    World world;
+    I2cBus bus;
+    UartLink uart;
+    PcStreamMonitor stream;
+    MissionObserver observer;
+    BusPort ports[kUnitCount];
+    control_unit control{};
+    sensor_unit sensor{};
+    comm_unit comm{};
+    RobotMode mode;
+    SimTime now = 0;
+    SimTime nextPhysics = kPhysicsStep;
+    SimTime nextControl = kControlTickPeriod;
+    SimTime nextMainLoop = kMainLoopPeriod;
+    bool comparatorLevel = false;
+    uint8_t leds = 0;
+    std::vector<EncoderEdge> edges;
+    std::vector<uint8_t> fromPc;
+    std::vector<uint8_t> toPc;
+};
+
+Simulation::Machine::Machine(const Maze &maze, const SimulationOptions &options)
+    : world(maze, options.seed, options.world), observer(maze), mode(options.mode)
+{
+    for (Unit unit : kAllUnits)
+        ports[static_cast<int>(unit)] = {this, unit};
+
+    control_io io{};
+    io.bus_send = &Machine::busSend;
+    io.set_motors = &Machine::setMotors;
+    io.set_claw = &Machine::setClaw;
+    io.set_leds = &Machine::setLeds;
+    control_init(&control, &io, &ports[static_cast<int>(Unit::Control)]);
+    control_mode_switch(&control, firmwareMode(mode), 0);
+
+    sensor_unit_outputs sensorOut{};
+    sensorOut.context = &ports[static_cast<int>(Unit::Sensor)];
+    sensorOut.bus_send = &Machine::busSend;
+    sensorOut.set_reference_pwm = &Machine::setReferencePwm;
+    sensor_unit_init(&sensor, &sensorOut, 0);
+    comparatorLevel = world.comparatorAboveReference();
+    sensor_unit_comparator(&sensor, comparatorLevel ? 1 : 0, 0);
+
+    comm_unit_outputs commOut{};
+    commOut.context = &ports[static_cast<int>(Unit::Comm)];
+    commOut.bus_send = &Machine::busSend;
+    commOut.uart_write = &Machine::uartWrite;
+    comm_unit_init(&comm, &commOut, 0);
+    edges.reserve(8);
+}
+
+// ---- Outputs of the cores.
+
+int Simulation::Machine::busSend(void *context, uint8_t address, const uint8_t *frame, uint8_t length)
+{
+    auto *port = static_cast<BusPort *>(context);
+    return bus_transmit_enqueue(&port->machine->bus.transmitter(port->unit), address, frame, length);
+}
+
+void Simulation::Machine::setMotors(void *context, uint8_t leftPwm, uint8_t leftDirection,
+                                    uint8_t rightPwm, uint8_t rightDirection)
+{
+    World &world = of(context).world;
+    world.setMotorPwm(Wheel::Left, leftDirection == CONTROL_MOTOR_BACKWARD ? -leftPwm : leftPwm);
+    world.setMotorPwm(Wheel::Right, rightDirection == CONTROL_MOTOR_BACKWARD ? -rightPwm : rightPwm);
+}
+
+void Simulation::Machine::setClaw(void *context, uint16_t pulseUs)
+{
+    // The servo goes to whichever named position the pulse is nearer.
+    const unsigned middle = (CONTROL_CLAW_OPEN_PULSE_US + CONTROL_CLAW_CLOSED_PULSE_US) / 2;
+    const bool openIsWider = CONTROL_CLAW_OPEN_PULSE_US > CONTROL_CLAW_CLOSED_PULSE_US;
+    of(context).world.setClawOpen(openIsWider ? pulseUs > middle : pulseUs < middle);
+}
+
+void Simulation::Machine::setLeds(void *context, uint8_t leds) { of(context).leds = leds; }
+
+void Simulation::Machine::setReferencePwm(void *context, uint8_t duty) { of(context).world.setReferenceDuty(duty); }
+
+int Simulation::Machine::uartWrite(void *context, const uint8_t *bytes, uint8_t length)
+{
+    return of(context).uart.robotWrite(bytes, length) ? 1 : 0;
+}
+
+// ---- The clock.
+
+void Simulation::Machine::runUntil(SimTime until)
+{
+    while (true) {
+        const SimTime next = std::min({nextPhysics, nextControl, nextMainLoop, bus.nextEvent(now),
+                                       uart.nextEvent(now)});
+        if (next > until)
+            break;
+        now = next;
+        // Fixed order within one instant keeps runs reproducible.
+        if (now == nextPhysics) {
+            physicsStep();
+            nextPhysics += kPhysicsStep;
+        }
+        if (now == nextControl) {
+            controlTick();
+            nextControl += kControlTickPeriod;
+        }
+        if (now == nextMainLoop) {
+            mainLoopPass();
+            nextMainLoop += kMainLoopPeriod;
+        }
+        if (bus.nextEvent(now) <= now)
+            busEvent();
+        if (uart.nextEvent(now) <= now)
+            uartEvent();
+    }
+    now = std::max(now, until);
+}
+
+void Simulation::Machine::physicsStep()
+{
+    edges.clear();
+    world.step(seconds(kPhysicsStep), edges);
+    const uint32_t ms = firmwareMs(now);
+    for (const EncoderEdge &edge : edges)
+        sensor_unit_encoder_edge(&sensor, edge.wheel == Wheel::Left ? SENSOR_WHEEL_LEFT : SENSOR_WHEEL_RIGHT,
+                                 edge.channelA ? 1 : 0, edge.channelB ? 1 : 0, ms);
+    const bool level = world.comparatorAboveReference();
+    if (level != comparatorLevel) {
+        comparatorLevel = level;
+        sensor_unit_comparator(&sensor, level ? 1 : 0, ms);
+    }
+    observer.update(now, world);
+}
+
+void Simulation::Machine::controlTick() { control_tick(&control, firmwareMs(now)); }
+
+void Simulation::Machine::mainLoopPass()
+{
+    const uint32_t ms = firmwareMs(now);
+    if (sensor_unit_samples_due(&sensor, ms)) {
+        sensor_samples samples{};
+        const auto ir = world.irAdc();
+        std::copy(ir.begin(), ir.end(), samples.ir_adc);
+        samples.reflectance_adc = world.reflectanceAdc();
+        sensor_unit_samples(&sensor, &samples, ms);
+    }
+    comm_unit_tick(&comm, ms);
+}
+
+void Simulation::Machine::busEvent()
+{
+    if (!bus.advance(now))
+        return;
+    // Each unit's main loop takes what arrived (at once: the host is fast).
+    for (Unit unit : kAllUnits) {
+        bus_frame frame;
+        while (bus_queue_pop(&bus.receiver(unit), &frame))
+            deliver(unit, frame);
+    }
+}
+
+void Simulation::Machine::deliver(Unit unit, const bus_frame &frame)
+{
+    const uint32_t ms = firmwareMs(now);
+    switch (unit) {
+    case Unit::Control: control_bus_frame(&control, frame.data, frame.length, ms); break;
+    case Unit::Sensor: sensor_unit_bus_frame(&sensor, frame.data, frame.length, ms); break;
+    case Unit::Comm: comm_unit_bus_frame(&comm, frame.data, frame.length, ms); break;
+    }
+}
+
+void Simulation::Machine::uartEvent()
+{
+    fromPc.clear();
+    uart.advance(now, fromPc);
+    for (uint8_t byte : fromPc)
+        comm_unit_uart_byte(&comm, byte, firmwareMs(now));
+    std::vector<uint8_t> arrived = uart.pcRead();
+    if (!arrived.empty()) {
+        stream.feed(arrived.data(), arrived.size(), now);
+        toPc.insert(toPc.end(), arrived.begin(), arrived.end());
+    }
+}
+
+// ---- Simulation.
+
+namespace {
+const Maze &checked(const Maze &maze)
+{
+    const auto problems = checkMaze(maze);
+    if (!problems.empty())
+        throw std::invalid_argument("invalid maze: " + describe(problems.front(), "maze"));
+    return maze;
+}
+} // namespace
+
+Simulation::Simulation(const Maze &maze, const SimulationOptions &options)
+    : options_(options), maze_(checked(maze)), machine_(std::make_unique<Machine>(maze_, options_))
+{
+}
+
+Simulation::~Simulation() = default;
+
+SimTime Simulation::now() const { return machine_->now; }
+
+void Simulation::runUntil(SimTime until) { machine_->runUntil(until); }
+
+void Simulation::pcWrite(const uint8_t *bytes, size_t length) { machine_->uart.pcWrite(bytes, length); }
+
+std::vector<uint8_t> Simulation::pcRead()
+{
+    std::vector<uint8_t> bytes;
+    bytes.swap(machine_->toPc);
+    return bytes;
+}
+
+void Simulation::setMode(RobotMode mode)
+{
+    if (mode == machine_->mode)
+        return;
+    machine_->mode = mode;
+    control_mode_switch(&machine_->control, firmwareMode(mode), firmwareMs(machine_->now));
+}
+
+void Simulation::pressStart()
+{
+    Machine &m = *machine_;
+    const bool startsMission = m.mode == RobotMode::Autonomous && control_state(&m.control) == CONTROL_MISSION_IDLE;
+    control_start_button(&m.control, firmwareMs(m.now));
+    if (startsMission && control_state(&m.control) != CONTROL_MISSION_IDLE)
+        m.observer.startPressed(m.now);
+}
+
+void Simulation::reset() { machine_ = std::make_unique<Machine>(maze_, options_); }
+
+const World &Simulation::world() const { return machine_->world; }
+
+RobotMode Simulation::mode() const { return machine_->mode; }
+
+int Simulation::missionState() const { return control_state(&machine_->control); }
+
+const char *Simulation::missionStateName() const
+{
+    return control_mission_state_name(control_state(&machine_->control));
+}
+
+bool Simulation::missionStopped() const
+{
+    const control_mission_state state = control_state(&machine_->control);
+    return state == CONTROL_MISSION_DONE;
+}
+
+const MissionObserver &Simulation::mission() const { return machine_->observer; }
+
+MissionReport Simulation::missionReport() const { return machine_->observer.report(machine_->world, machine_->stream); }
+
+const PcStreamMonitor &Simulation::pcStream() const { return machine_->stream; }
+
+SimulationCounters Simulation::counters() const
+{
+    const Machine &m = *machine_;
+    SimulationCounters c;
+    const I2cCounters &bus = m.bus.counters();
+    c.busTransactions = bus.transactions;
+    c.busArbitrations = bus.arbitrations;
+    c.busNacks = bus.nacks;
+    for (Unit unit : kAllUnits) {
+        c.busDropped += m.bus.transmitter(unit).counters.dropped;
+        c.busRejected += bus_transmit_rejected(&m.bus.transmitter(unit));
+    }
+    c.busLoad = m.now > 0 ? static_cast<double>(bus.busyTime) / static_cast<double>(m.now) : 0.0;
+    c.uartOverflows = m.comm.counters.uart_overflows;
+    c.bytesToPc = m.uart.bytesToPc();
+    return c;
+}
+
+RobotSnapshot Simulation::snapshot() const
+{
+    const Machine &m = *machine_;
+    RobotSnapshot snap;
+    snap.at = m.now;
+    snap.state = missionStateName();
+    const control_coordinate position = control_position(&m.control);
+    snap.position = {position.x, position.y};
+    snap.heading = control_heading(&m.control);
+    const uint16_t *mm = sensor_unit_last_distances(&m.sensor);
+    std::copy(mm, mm + RONNY_IR_COUNT, snap.distancesMm);
+    snap.leftPwm = m.world.driveTrain().pwm(Wheel::Left);
+    snap.rightPwm = m.world.driveTrain().pwm(Wheel::Right);
+    return snap;
+}
+
+} // namespace ronny::sim

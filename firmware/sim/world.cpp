@@ -1,0 +1,139 @@
+#include "world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "robot_geometry.hpp"
+
+extern "C" {
+#include "odometry.h"
+}
+
+namespace ronny::sim {
+
+namespace {
+
+// The wheels' contact points are as far apart as the sensor unit's odometry
+// assumes, so its rotation figures are right for the simulated body.
+constexpr double kWheelTrackMm = ODOMETRY_WHEEL_TRACK_MM;
+// Contact ends only once the body is this far clear of the wall, so a robot
+// scraping along a wall is one collision, not one per time step.
+constexpr double kContactReleaseMm = 2.0;
+// Farther than any sensor can see.
+constexpr double kRayLimitMm = 8000.0;
+
+enum : uint64_t { kIrNoiseStream = 1, kReflectanceNoiseStream = 2 };
+
+Pose startPose(const Maze &maze)
+{
+    const auto start = maze.start();
+    const auto entrance = maze.entrance();
+    if (!start || !entrance)
+        throw std::invalid_argument("the maze needs one start area with one entrance");
+    Pose pose;
+    pose.position = squareCentre(*start);
+    pose.heading = std::atan2(entrance->row - start->row, entrance->col - start->col);
+    return pose;
+}
+
+} // namespace
+
+World::World(const Maze &maze, uint64_t seed, const WorldOptions &options)
+    : maze_(maze), options_(options), drive_(options.motorMismatch), tape_(maze),
+      irNoise_(Random::derived(seed, kIrNoiseStream)),
+      reflectanceNoise_(Random::derived(seed, kReflectanceNoiseStream)), pose_(startPose(maze)),
+      referenceVolts_(referenceDuty_ / 255.0)
+{
+}
+
+void World::setClawOpen(bool open)
+{
+    if (open == clawOpen_)
+        return;
+    clawOpen_ = open;
+    if (open) {
+        package_.clawOpened(clawPoint());
+    } else {
+        const auto start = maze_.start();
+        package_.clawClosed(clawPoint(), start && squareAt(clawPoint()) == *start);
+    }
+}
+
+Point World::clawPoint() const { return robotPoint(pose_, kClawForwardMm, 0.0); }
+
+bool World::overlapsWall(Point centre) const
+{
+    return distanceToWalls(maze_, centre, kBodyRadiusMm + kSquareMm) < kBodyRadiusMm;
+}
+
+void World::step(double dtS, std::vector<EncoderEdge> &edges)
+{
+    drive_.accelerate(dtS);
+    const double left = drive_.speedMmPerS(Wheel::Left) * dtS;
+    const double right = drive_.speedMmPerS(Wheel::Right) * dtS;
+    const double forward = (left + right) / 2.0;
+    const double turn = (left - right) / kWheelTrackMm; // > 0: clockwise as drawn
+    Pose next = pose_;
+    const double midHeading = pose_.heading + turn / 2.0;
+    next.position.x += forward * std::cos(midHeading);
+    next.position.y += forward * std::sin(midHeading);
+    next.heading = std::remainder(pose_.heading + turn, 2.0 * kPi);
+
+    if (overlapsWall(next.position)) {
+        if (!inContact_)
+            ++collisions_;
+        inContact_ = true;
+        drive_.stall();
+    } else {
+        pose_ = next;
+        drive_.roll(left, right, edges);
+        if (inContact_ &&
+            distanceToWalls(maze_, pose_.position, kBodyRadiusMm + kSquareMm) >
+                kBodyRadiusMm + kContactReleaseMm)
+            inContact_ = false;
+    }
+    const double blend = 1.0 - std::exp(-dtS / kReferenceTimeConstantS);
+    referenceVolts_ += (referenceDuty_ / 255.0 - referenceVolts_) * blend;
+}
+
+double World::trueDistanceMm(ronny_ir_sensor sensor) const
+{
+    const SensorMount &mount = kIrMounts[sensor];
+    const Point origin = robotPoint(pose_, mount.forwardMm, mount.leftMm);
+    // A mount angle to the left turns against the heading's (clockwise) sense.
+    return castRay(maze_, origin, pose_.heading - mount.angle, kRayLimitMm);
+}
+
+std::array<uint16_t, RONNY_IR_COUNT> World::irAdc()
+{
+    std::array<uint16_t, RONNY_IR_COUNT> adc{};
+    for (int i = 0; i < RONNY_IR_COUNT; ++i) {
+        const auto sensor = static_cast<ronny_ir_sensor>(i);
+        const ir_model model = ir_model_of_sensor(sensor);
+        const double noise = irNoise_.normal(irNoiseSigmaMm(model) * options_.irNoiseScale);
+        adc[static_cast<size_t>(i)] = irModel_.adcFor(model, trueDistanceMm(sensor) + noise);
+    }
+    return adc;
+}
+
+bool World::onTape() const { return tape_.onTape(robotPoint(pose_, kReflectanceForwardMm, 0.0)); }
+
+uint16_t World::reflectanceAdc()
+{
+    const double volts = (onTape() ? kTapeReflectanceVolts : kFloorReflectanceVolts) +
+                         reflectanceNoise_.normal(0.005);
+    return static_cast<uint16_t>(std::lround(std::clamp(volts, 0.0, 1.0) * 1023.0));
+}
+
+bool World::comparatorAboveReference() const
+{
+    return (onTape() ? kTapeReflectanceVolts : kFloorReflectanceVolts) > referenceVolts_;
+}
+
+double World::speedMmPerS() const
+{
+    return (drive_.speedMmPerS(Wheel::Left) + drive_.speedMmPerS(Wheel::Right)) / 2.0;
+}
+
+} // namespace ronny::sim

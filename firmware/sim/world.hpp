@@ -1,0 +1,92 @@
+// The simulated physical world: the maze, the robot body with its drive
+// train, the sensors as the chips see them (ADC values, encoder edges, the
+// comparator level), the claw and the package. No firmware here: the
+// Simulation feeds this world's outputs to the firmware cores and the
+// cores' outputs back into it.
+#ifndef RONNY_SIM_WORLD_HPP
+#define RONNY_SIM_WORLD_HPP
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "drive_train.hpp"
+#include "ir_adc_model.hpp"
+#include "maze.hpp"
+#include "package.hpp"
+#include "plane.hpp"
+#include "random.hpp"
+#include "tape_layout.hpp"
+
+namespace ronny::sim {
+
+struct WorldOptions {
+    // Relative speed difference of the motors at equal PWM (left faster).
+    double motorMismatch = 0.03;
+    // Multiplies the IR noise (0 = exact readings, for tests).
+    double irNoiseScale = 1.0;
+};
+
+// Voltages of the reflectance sensor as fractions of 5 V.
+constexpr double kFloorReflectanceVolts = 0.10;
+constexpr double kTapeReflectanceVolts = 0.80;
+// The reference's RC low-pass (4.7 kOhm, 100 uF, seed 5.2.1).
+constexpr double kReferenceTimeConstantS = 0.47;
+
+class World {
+public:
+    // The maze must pass checkMaze. The robot starts at the centre of the
+    // start area facing the entrance, claw closed and empty.
+    World(const Maze &maze, uint64_t seed, const WorldOptions &options = {});
+
+    // ---- Inputs from the firmware.
+    void setMotorPwm(Wheel wheel, int signedPwm) { drive_.setPwm(wheel, signedPwm); }
+    void setClawOpen(bool open);
+    void setReferenceDuty(uint8_t duty) { referenceDuty_ = duty; }
+
+    // ---- Time: moves the robot by dt, appending the encoder edges it makes.
+    void step(double dtS, std::vector<EncoderEdge> &edges);
+
+    // ---- Sensors as the sensor unit reads them (each call draws new noise).
+    std::array<uint16_t, RONNY_IR_COUNT> irAdc();
+    uint16_t reflectanceAdc();
+    // The comparator: sensor voltage above the (filtered) reference.
+    bool comparatorAboveReference() const;
+
+    // ---- Observations.
+    const Maze &maze() const { return maze_; }
+    const Pose &pose() const { return pose_; }
+    Square square() const { return squareAt(pose_.position); }
+    double trueDistanceMm(ronny_ir_sensor sensor) const;
+    bool onTape() const;
+    int collisions() const { return collisions_; }
+    bool inContact() const { return inContact_; }
+    bool clawOpen() const { return clawOpen_; }
+    Point clawPoint() const;
+    const Package &package() const { return package_; }
+    const DriveTrain &driveTrain() const { return drive_; }
+    const TapeLayout &tape() const { return tape_; }
+    double speedMmPerS() const;
+
+private:
+    bool overlapsWall(Point centre) const;
+
+    Maze maze_;
+    WorldOptions options_;
+    DriveTrain drive_;
+    TapeLayout tape_;
+    IrAdcModel irModel_;
+    Random irNoise_;
+    Random reflectanceNoise_;
+    Pose pose_;
+    Package package_;
+    bool clawOpen_ = false;
+    uint8_t referenceDuty_ = 128;
+    double referenceVolts_; // filtered, fraction of 5 V
+    int collisions_ = 0;
+    bool inContact_ = false;
+};
+
+} // namespace ronny::sim
+
+#endif

@@ -1,0 +1,122 @@
+// Manual mode: PC drive commands and the 150 ms dead-man.
+#include <gtest/gtest.h>
+
+#include "control_test_io.hpp"
+
+using control_test::Fixture;
+
+namespace {
+
+class Manual : public ::testing::Test {
+protected:
+    void SetUp() override { control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now); }
+    bool driving() const
+    {
+        control_motor_output l = control_left_motor(&f.unit);
+        control_motor_output r = control_right_motor(&f.unit);
+        return l.pwm > 0 || r.pwm > 0;
+    }
+    Fixture f;
+};
+
+TEST_F(Manual, ForwardCommandDrivesBothMotorsForward)
+{
+    f.command(RONNY_HDR_DRIVE_FORWARD);
+    f.ticks(100);
+    EXPECT_EQ(control_left_motor(&f.unit).direction, CONTROL_MOTOR_FORWARD);
+    EXPECT_EQ(control_right_motor(&f.unit).direction, CONTROL_MOTOR_FORWARD);
+    // 100 ticks = 200 ms: the dead-man stopped it after 150 ms.
+    EXPECT_FALSE(driving());
+}
+
+TEST_F(Manual, StopsWithin150MsOfTheLastCommandNotBefore)
+{
+    f.command(RONNY_HDR_DRIVE_FORWARD); // at t = 0
+    const uint32_t sent = f.now;
+    while (f.now - sent < 148) {
+        f.ticks(1);
+        ASSERT_TRUE(driving()) << "stopped early at " << f.now - sent << " ms";
+    }
+    f.ticks(1); // t = 150
+    EXPECT_EQ(f.now - sent, 150u);
+    EXPECT_FALSE(driving());
+    EXPECT_EQ(control_left_motor(&f.unit).pwm, 0);
+    EXPECT_EQ(control_right_motor(&f.unit).pwm, 0);
+    // The stop is immediate, not a ramp: the last recorded output is zero.
+    ASSERT_FALSE(f.rec.motors.empty());
+    EXPECT_EQ(f.rec.motors.back().leftPwm, 0);
+}
+
+TEST_F(Manual, RepeatedCommandsKeepItDriving)
+{
+    for (int i = 0; i < 20; ++i) { // 20 Hz for one second
+        f.command(RONNY_HDR_DRIVE_FORWARD);
+        f.ticks(25);
+        ASSERT_TRUE(driving());
+    }
+    f.ticks(75);
+    EXPECT_FALSE(driving());
+}
+
+TEST_F(Manual, RotateRightRunsTheMotorsOpposite)
+{
+    f.command(RONNY_HDR_TURN_RIGHT);
+    f.ticks(20);
+    EXPECT_EQ(control_left_motor(&f.unit).direction, CONTROL_MOTOR_FORWARD);
+    EXPECT_EQ(control_right_motor(&f.unit).direction, CONTROL_MOTOR_BACKWARD);
+    EXPECT_GT(control_left_motor(&f.unit).pwm, 0);
+}
+
+TEST_F(Manual, RotateLeftAndBackward)
+{
+    f.command(RONNY_HDR_TURN_LEFT);
+    f.ticks(20);
+    EXPECT_EQ(control_left_motor(&f.unit).direction, CONTROL_MOTOR_BACKWARD);
+    EXPECT_EQ(control_right_motor(&f.unit).direction, CONTROL_MOTOR_FORWARD);
+    f.ticks(100);
+    f.command(RONNY_HDR_DRIVE_BACKWARD);
+    f.ticks(20);
+    EXPECT_EQ(control_left_motor(&f.unit).direction, CONTROL_MOTOR_BACKWARD);
+    EXPECT_EQ(control_right_motor(&f.unit).direction, CONTROL_MOTOR_BACKWARD);
+}
+
+TEST_F(Manual, ForwardLeftAndRightSlowTheInnerWheel)
+{
+    f.command(RONNY_HDR_DRIVE_FORWARD_LEFT);
+    f.ticks(70);
+    EXPECT_LT(control_left_motor(&f.unit).pwm, control_right_motor(&f.unit).pwm);
+    f.ticks(100);
+    f.command(RONNY_HDR_DRIVE_FORWARD_RIGHT);
+    f.ticks(70);
+    EXPECT_GT(control_left_motor(&f.unit).pwm, control_right_motor(&f.unit).pwm);
+}
+
+TEST_F(Manual, DriveCommandsAreIgnoredInAutonomousMode)
+{
+    control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
+    f.command(RONNY_HDR_DRIVE_FORWARD);
+    f.ticks(20);
+    EXPECT_FALSE(driving());
+}
+
+TEST_F(Manual, SwitchingToManualStopsARunningMission)
+{
+    control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
+    control_start_button(&f.unit, f.now);
+    f.ticks(100);
+    ASSERT_EQ(control_state(&f.unit), CONTROL_MISSION_ENTER_MAZE);
+    ASSERT_TRUE(driving());
+    control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now);
+    EXPECT_FALSE(driving());
+    EXPECT_EQ(control_state(&f.unit), CONTROL_MISSION_IDLE);
+    f.ticks(10);
+    EXPECT_FALSE(driving());
+}
+
+TEST_F(Manual, StartButtonDoesNothingInManualMode)
+{
+    control_start_button(&f.unit, f.now);
+    EXPECT_EQ(control_state(&f.unit), CONTROL_MISSION_IDLE);
+}
+
+} // namespace

@@ -1,0 +1,154 @@
+// What the control unit sends and accepts on the bus, as exact bytes.
+#include <gtest/gtest.h>
+
+#include "bus_address.h"
+#include "control_mission_steps.h"
+#include "control_test_io.hpp"
+
+using control_test::Fixture;
+using control_test::SentFrame;
+
+namespace {
+
+std::vector<uint8_t> bytes(std::initializer_list<uint8_t> list)
+{
+    return std::vector<uint8_t>(list);
+}
+
+TEST(ControlMessages, ModeChangesAreSentToThePcThroughTheCommUnit)
+{
+    Fixture f;
+    control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now);
+    control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now); // no change: nothing sent
+    control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
+    ASSERT_EQ(f.rec.frames.size(), 2u);
+    // The seed's table: 0x32 manual, 0x31 autonomous, one byte each.
+    EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x32}));
+    EXPECT_EQ(f.rec.frames[1].bytes, bytes({0x31}));
+    EXPECT_EQ(f.rec.frames[0].address, BUS_ADDRESS_COMM);
+    EXPECT_EQ(f.rec.frames[1].address, BUS_ADDRESS_COMM);
+}
+
+TEST(ControlMessages, StartButtonAnnouncesAutonomousModeAndEntersTheMaze)
+{
+    Fixture f;
+    control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
+    f.rec.frames.clear();
+    control_start_button(&f.unit, f.now);
+    ASSERT_EQ(f.rec.frames.size(), 1u);
+    EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x31}));
+    EXPECT_EQ(control_state(&f.unit), CONTROL_MISSION_ENTER_MAZE);
+    // A second press during the mission changes nothing.
+    control_start_button(&f.unit, f.now);
+    EXPECT_EQ(f.rec.frames.size(), 1u);
+}
+
+TEST(ControlMessages, MappingASquareSendsSquareAndWallsOnce)
+{
+    Fixture f;
+    f.unit.mission.position = control_map_start();
+    f.unit.mission.heading = CONTROL_NORTH;
+    // Wall left and ahead, open right.
+    f.sensors(140, 140, control_test::kOpen, control_test::kOpen, 230);
+    control_steps_map_here(&f.unit);
+    ASSERT_EQ(f.rec.frames.size(), 3u);
+    // 0x33 drivable (16,16); 0x34 wall ahead (15,16); 0x34 wall left (16,15).
+    EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x33, 16, 16}));
+    EXPECT_EQ(f.rec.frames[1].bytes, bytes({0x34, 15, 16}));
+    EXPECT_EQ(f.rec.frames[2].bytes, bytes({0x34, 16, 15}));
+    for (const SentFrame &frame : f.rec.frames) {
+        EXPECT_EQ(frame.address, BUS_ADDRESS_COMM);
+    }
+    control_steps_map_here(&f.unit); // nothing new
+    EXPECT_EQ(f.rec.frames.size(), 3u);
+    EXPECT_EQ(control_map_cell(&f.unit, control_coordinate{15, 16}), CONTROL_CELL_WALL);
+    EXPECT_EQ(control_map_cell(&f.unit, control_coordinate{16, 17}), CONTROL_CELL_UNMAPPED);
+}
+
+TEST(ControlMessages, MappingFacingEastUsesTheRotatedNeighbours)
+{
+    Fixture f;
+    f.unit.mission.position = control_coordinate{10, 20};
+    f.unit.mission.heading = CONTROL_EAST;
+    // Wall on the right only (south when facing east).
+    f.sensors(control_test::kOpen, control_test::kOpen, 140, 140, control_test::kOpen);
+    control_steps_map_here(&f.unit);
+    ASSERT_EQ(f.rec.frames.size(), 2u);
+    EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x33, 10, 20}));
+    EXPECT_EQ(f.rec.frames[1].bytes, bytes({0x34, 11, 20}));
+}
+
+TEST(ControlMessages, PositionAndGoal)
+{
+    Fixture f;
+    f.unit.mission.position = control_coordinate{16, 16};
+    f.unit.mission.heading = CONTROL_WEST;
+    control_steps_advance(&f.unit);
+    ASSERT_EQ(f.rec.frames.size(), 1u);
+    EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x30, 16, 15}));
+    control_report_goal(&f.unit.reporter, control_coordinate{3, 4});
+    EXPECT_EQ(f.rec.frames.back().bytes, bytes({0x35, 3, 4}));
+}
+
+TEST(ControlMessages, RefusedFramesAreCounted)
+{
+    Fixture f;
+    f.rec.refuseFrames = true;
+    control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now);
+    EXPECT_EQ(control_send_failures(&f.unit), 1u);
+}
+
+TEST(ControlMessages, KpKdAndTrimFromThePc)
+{
+    Fixture f;
+    f.byteCommand(RONNY_HDR_SET_KP, 100);
+    f.byteCommand(RONNY_HDR_SET_KD, 145);
+    EXPECT_EQ(control_kp(&f.unit), 3200);
+    EXPECT_EQ(control_kd(&f.unit), 4640);
+    f.byteCommand(RONNY_HDR_SET_KP, 1);
+    f.byteCommand(RONNY_HDR_SET_KD, 255);
+    EXPECT_EQ(control_kp(&f.unit), 32);
+    EXPECT_EQ(control_kd(&f.unit), 8160);
+    f.byteCommand(RONNY_HDR_SET_MOTOR_TRIM, static_cast<uint8_t>(-5));
+    EXPECT_EQ(control_motor_trim(&f.unit), -5);
+    EXPECT_EQ(control_ignored_frames(&f.unit), 0u);
+}
+
+TEST(ControlMessages, BadFramesAreCountedAndIgnored)
+{
+    Fixture f;
+    const uint8_t unknown[] = {0x00};
+    f.frame(unknown, 1);
+    const uint8_t shortKp[] = {RONNY_HDR_SET_KP};
+    f.frame(shortKp, 1);
+    const uint8_t notForControl[] = {RONNY_HDR_CALIBRATE_TAPE_SENSOR};
+    f.frame(notForControl, 1);
+    f.frame(nullptr, 3);
+    EXPECT_EQ(control_ignored_frames(&f.unit), 4u);
+    EXPECT_EQ(control_kp(&f.unit), 3200);
+}
+
+TEST(ControlMessages, OdometryAndSensorsAreTaken)
+{
+    Fixture f;
+    f.odometry(5, -3);
+    f.odometry(-2, 10);
+    EXPECT_EQ(f.unit.motion.odometry_mm, 3);
+    EXPECT_EQ(f.unit.motion.rotation_deg, 7);
+    f.sensors(1, 2, 3, 4, 500);
+    EXPECT_EQ(f.unit.sensors_mm[RONNY_IR_RIGHT_REAR], 4);
+    EXPECT_EQ(f.unit.motion.front_mm, 500);
+}
+
+TEST(ControlMessages, InitClosesTheClawAndStopsTheMotors)
+{
+    Fixture f;
+    ASSERT_FALSE(f.rec.claw.empty());
+    EXPECT_EQ(f.rec.claw.back(), CONTROL_CLAW_CLOSED_PULSE_US);
+    ASSERT_FALSE(f.rec.motors.empty());
+    EXPECT_EQ(f.rec.motors.back().leftPwm, 0);
+    EXPECT_EQ(f.rec.motors.back().rightPwm, 0);
+    EXPECT_LT(CONTROL_CLAW_CLOSED_PULSE_US, CONTROL_CLAW_OPEN_PULSE_US);
+}
+
+} // namespace

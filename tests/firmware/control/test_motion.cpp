@@ -1,0 +1,243 @@
+// Motion primitives: squares ended by odometry or the front wall, rotations,
+// the front reading moved on by odometry, the heading hold and its learning.
+#include <gtest/gtest.h>
+
+#include "control_motion.h"
+
+namespace {
+
+class Motion : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        control_motion_init(&m);
+        control_drive_init(&d);
+        control_regulator_init(&r);
+    }
+    // Drives `mm` forward in 1 mm odometry steps, ticking in between;
+    // front > 0: the front sensor reports that after every step.
+    void roll(int mm, uint16_t front = 0)
+    {
+        for (int i = 0; i < mm && !m.done; ++i) {
+            control_motion_odometry(&m, 1, 0);
+            if (front) {
+                control_motion_front(&m, front);
+            }
+            tick();
+        }
+    }
+    void tick()
+    {
+        now += 2;
+        control_motion_tick(&m, &d, now);
+        control_drive_tick(&d, 0);
+    }
+    void sides(uint16_t left, uint16_t right)
+    {
+        const uint16_t mm[RONNY_IR_COUNT] = {left, left, right, right, RONNY_IR_ABOVE_RANGE};
+        control_regulator_sample(&r, mm);
+    }
+    control_motion m;
+    control_drive d;
+    control_regulator r;
+    uint32_t now = 0;
+};
+
+TEST_F(Motion, FrontReadingIsMovedOnByTheOdometrySinceIt)
+{
+    control_motion_odometry(&m, 10, 0);
+    control_motion_front(&m, 300); // 10 mm driven since the previous reading
+    control_motion_odometry(&m, 20, 0);
+    EXPECT_EQ(control_motion_front_now(&m), 300 - 20 - 10 / 2);
+}
+
+TEST_F(Motion, FarReadingsAreNotMovedOn)
+{
+    control_motion_front(&m, 367);
+    control_motion_odometry(&m, 50, 0);
+    EXPECT_EQ(control_motion_front_now(&m), 367);
+    control_motion_front(&m, RONNY_IR_ABOVE_RANGE);
+    EXPECT_EQ(control_motion_front_now(&m), RONNY_IR_ABOVE_RANGE);
+    control_motion_front(&m, RONNY_IR_BELOW_RANGE);
+    EXPECT_EQ(control_motion_front_now(&m), RONNY_IR_BELOW_RANGE);
+}
+
+TEST_F(Motion, SquareEndsAfter400MillimetresAndRollsOn)
+{
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
+    roll(399);
+    EXPECT_FALSE(m.done);
+    roll(1);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CRUISE);
+}
+
+TEST_F(Motion, SquareWithStopAtEndTapersAndHalts)
+{
+    control_motion_square(&m, &d, 1, CONTROL_SPEED_CRUISE);
+    roll(350);
+    EXPECT_LT(d.desired_speed, CONTROL_SPEED_CRUISE);
+    roll(50);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(d.desired_speed, 0);
+}
+
+TEST_F(Motion, FrontWallEndsTheSquareEarly)
+{
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
+    roll(100);
+    control_motion_front(&m, 229);
+    tick();
+    EXPECT_FALSE(m.done); // not before 100 mm of the square (seed)
+    roll(1);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(d.desired_speed, 0); // a wall ahead: stop
+}
+
+TEST_F(Motion, SeenFrontWallLetsTheSquareRunLong)
+{
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
+    roll(300);
+    roll(120, 330); // 420 mm: odometry alone would have ended it
+    EXPECT_FALSE(m.done);
+    control_motion_front(&m, 229);
+    tick();
+    EXPECT_TRUE(m.done);
+}
+
+TEST_F(Motion, SeenFrontWallEndsTheSquareAtTheLatest150MillimetresLate)
+{
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
+    roll(549, 350);
+    EXPECT_FALSE(m.done);
+    roll(1, 350);
+    EXPECT_TRUE(m.done);
+}
+
+TEST_F(Motion, RotationTurnsUntilTheHeadingAndSettles)
+{
+    control_motion_rotate_to(&m, &d, 90);
+    EXPECT_EQ(m.heading_deg, 90);
+    for (int i = 0; i < 10; ++i) {
+        tick();
+    }
+    EXPECT_EQ(d.pattern, CONTROL_PATTERN_ROTATE_RIGHT);
+    EXPECT_GT(d.current_speed, 0);
+    for (int deg = 0; deg < 87 && !m.done; deg += 3) {
+        control_motion_odometry(&m, 0, 3);
+        tick();
+    }
+    EXPECT_FALSE(m.done); // halting and settling first
+    for (int i = 0; i < 100 && !m.done; ++i) {
+        tick();
+    }
+    EXPECT_TRUE(m.done);
+    EXPECT_TRUE(control_drive_stopped(&d));
+}
+
+TEST_F(Motion, RotationCorrectsAnOvershoot)
+{
+    control_motion_rotate_to(&m, &d, -90);
+    tick();
+    control_motion_odometry(&m, 0, -100); // far past the target
+    for (int i = 0; i < 200; ++i) {
+        tick();
+    }
+    EXPECT_FALSE(m.done);
+    EXPECT_EQ(d.pattern, CONTROL_PATTERN_ROTATE_RIGHT);
+}
+
+TEST_F(Motion, SteeringUsesTheRegulatorBesideAWall)
+{
+    control_motion_square(&m, &d, 0, 100);
+    for (int i = 0; i < 60; ++i) {
+        tick();
+    }
+    sides(180, 140); // e = 40
+    control_motion_odometry(&m, 0, 20); // heading far off: ignored beside walls
+    EXPECT_EQ(control_motion_steering(&m, &r, &d), control_regulator_output(&r, 100));
+}
+
+TEST_F(Motion, HeadingHoldSteersWithoutWalls)
+{
+    control_motion_square(&m, &d, 0, 100);
+    for (int i = 0; i < 60; ++i) {
+        tick();
+    }
+    sides(RONNY_IR_ABOVE_RANGE, RONNY_IR_ABOVE_RANGE);
+    control_motion_odometry(&m, 0, 5); // 5 degrees too far clockwise
+    EXPECT_EQ(control_motion_steering(&m, &r, &d), 5 * CONTROL_HEADING_HOLD_PWM_PER_DEG);
+    control_motion_odometry(&m, 0, 60); // limited to v / 2
+    EXPECT_EQ(control_motion_steering(&m, &r, &d), 50);
+}
+
+TEST_F(Motion, HeadingHoldReversedSlowsTheOtherMotor)
+{
+    control_motion_straight(&m, &d, -300);
+    for (int i = 0; i < 60; ++i) {
+        tick();
+    }
+    control_motion_odometry(&m, 0, 5);
+    EXPECT_EQ(control_motion_steering(&m, &r, &d), -5 * CONTROL_HEADING_HOLD_PWM_PER_DEG);
+}
+
+TEST_F(Motion, HeldHeadingFollowsTheWallsSlowly)
+{
+    control_motion_square(&m, &d, 0, 100);
+    for (int i = 0; i < 60; ++i) {
+        tick();
+    }
+    control_motion_odometry(&m, 0, 8); // odometry says 8 degrees; the walls say straight
+    sides(140, 140);
+    control_motion_learn_heading(&m, &r, &d);
+    EXPECT_EQ(m.heading_deg, 1);
+    for (int i = 0; i < 60; ++i) {
+        sides(140, 140);
+        control_motion_learn_heading(&m, &r, &d);
+    }
+    EXPECT_EQ(m.heading_deg, 8);
+}
+
+TEST_F(Motion, HeadingIsNotLearnedWithOneWall)
+{
+    control_motion_square(&m, &d, 0, 100);
+    for (int i = 0; i < 60; ++i) {
+        tick();
+    }
+    control_motion_odometry(&m, 0, 8);
+    for (int i = 0; i < 60; ++i) {
+        sides(140, RONNY_IR_ABOVE_RANGE);
+        control_motion_learn_heading(&m, &r, &d);
+    }
+    EXPECT_EQ(m.heading_deg, 0);
+}
+
+TEST_F(Motion, StraightBackwardStopsAfterTheDistance)
+{
+    control_motion_straight(&m, &d, -100);
+    for (int i = 0; i < 99 && !m.done; ++i) {
+        control_motion_odometry(&m, -1, 0);
+        tick();
+    }
+    EXPECT_FALSE(m.done);
+    EXPECT_EQ(d.pattern, CONTROL_PATTERN_BACKWARD);
+    control_motion_odometry(&m, -1, 0);
+    for (int i = 0; i < 100 && !m.done; ++i) {
+        tick();
+    }
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(d.current_speed, 0);
+}
+
+TEST_F(Motion, WaitEndsAtItsTime)
+{
+    control_motion_wait(&m, &d, now, 100);
+    for (int i = 0; i < 49; ++i) {
+        tick();
+    }
+    EXPECT_FALSE(m.done);
+    tick();
+    EXPECT_TRUE(m.done);
+}
+
+} // namespace

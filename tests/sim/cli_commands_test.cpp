@@ -1,0 +1,123 @@
+// `ronny maze check|generate` and `ronny mission --json`, run as a user would.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "maze_check.hpp"
+#include "maze_file.hpp"
+
+namespace {
+
+struct Result {
+    int status = -1;
+    std::string out;
+};
+
+// Runs `ronny ARGS` through the shell, capturing stdout (stderr dropped).
+Result runRonny(const std::string &args)
+{
+    Result result;
+    const std::string command = std::string("'") + RONNY_CLI_PATH + "' " + args + " 2>/dev/null";
+    FILE *pipe = ::popen(command.c_str(), "r");
+    if (!pipe)
+        return result;
+    char buffer[4096];
+    size_t got;
+    while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
+        result.out.append(buffer, got);
+    const int status = ::pclose(pipe);
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+std::string tempFile(const std::string &name, const std::string &contents)
+{
+    const auto path = std::filesystem::temp_directory_path() / ("ronny-sim-test-" + name);
+    std::ofstream(path) << contents;
+    return path.string();
+}
+
+} // namespace
+
+TEST(CliMaze, CheckAcceptsABundledMaze)
+{
+    const Result result = runRonny(std::string("maze check '") + RONNY_MAZE_DIR + "/07-loop-replan.txt'");
+    EXPECT_EQ(result.status, 0);
+    EXPECT_NE(result.out.find("valid maze"), std::string::npos);
+}
+
+TEST(CliMaze, CheckListsEveryProblemWithLineAndColumn)
+{
+    const std::string path = tempFile("bad.txt", "; comment\n#G..#\n#..##\n#.#.#\n#S###\n");
+    const Result result = runRonny("maze check '" + path + "'");
+    EXPECT_EQ(result.status, 1);
+    EXPECT_NE(result.out.find(path + ":2:2: 2 x 2 block"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find(path + ":4:4: drivable square not reachable"), std::string::npos) << result.out;
+    std::filesystem::remove(path);
+}
+
+TEST(CliMaze, CheckReportsAMissingFile)
+{
+    EXPECT_EQ(runRonny("maze check /nonexistent/ronny/maze.txt").status, 1);
+}
+
+TEST(CliMaze, GenerateWritesAValidMazeAndRepeatsItsSeed)
+{
+    const Result first = runRonny("maze generate --seed 12 --size 11 --loops 2");
+    ASSERT_EQ(first.status, 0);
+    const auto parsed = ronny::sim::parseMaze(first.out);
+    ASSERT_TRUE(parsed.maze);
+    EXPECT_TRUE(ronny::sim::checkMaze(*parsed.maze).empty());
+    EXPECT_EQ(parsed.maze->cols(), 11);
+    EXPECT_EQ(runRonny("maze generate --seed 12 --size 11 --loops 2").out, first.out);
+}
+
+TEST(CliMaze, UsageErrorsExitWithTwo)
+{
+    EXPECT_EQ(runRonny("maze").status, 2);
+    EXPECT_EQ(runRonny("maze generate").status, 2);
+    EXPECT_EQ(runRonny("maze generate --seed x").status, 2);
+    EXPECT_EQ(runRonny("maze generate --seed 1 --size 16").status, 2);
+    EXPECT_EQ(runRonny("maze frobnicate").status, 2);
+}
+
+TEST(CliMission, JsonHasExactlyTheListedKeysAndTheExitStatusFollowsThem)
+{
+    const std::string record = (std::filesystem::temp_directory_path() / "ronny-sim-test-record.bin").string();
+    const Result result =
+        runRonny(std::string("mission --maze '") + RONNY_MAZE_DIR + "/01-straight.txt' --seed 3 --json --record '" + record + "'");
+    const auto json = nlohmann::json::parse(result.out); // exactly one object, nothing else
+    ASSERT_TRUE(json.is_object());
+    const std::vector<std::string> keys = {"completed",        "mapping_time_s",       "rescue_time_s",
+                                           "total_time_s",     "shortest_path_correct", "rescue_path_squares",
+                                           "optimal_path_squares", "collisions",        "squares_explored",
+                                           "squares_drivable", "package_in_goal"};
+    EXPECT_EQ(json.size(), keys.size());
+    for (const std::string &key : keys)
+        EXPECT_TRUE(json.contains(key)) << key;
+    EXPECT_EQ(json["optimal_path_squares"], 6);
+    EXPECT_EQ(json["squares_drivable"], 6);
+    const bool success = json["completed"].get<bool>() && json["shortest_path_correct"].get<bool>() &&
+                         json["collisions"].get<int>() == 0 && json["package_in_goal"].get<bool>();
+    EXPECT_EQ(result.status, success ? 0 : 1);
+    // The recording is a session file that `ronny decode` reads back without errors.
+    const Result decoded = runRonny("decode '" + record + "'");
+    EXPECT_EQ(decoded.status, 0);
+    EXPECT_NE(decoded.out.find("\"mapped_goal\""), std::string::npos);
+    EXPECT_EQ(decoded.out.find("\"error\""), std::string::npos);
+    std::filesystem::remove(record);
+}
+
+TEST(CliMission, RefusesAnInvalidMaze)
+{
+    const std::string path = tempFile("nogoal.txt", "#.#\n#S#\n");
+    EXPECT_EQ(runRonny("mission --maze '" + path + "'").status, 2);
+    std::filesystem::remove(path);
+    EXPECT_EQ(runRonny("mission").status, 2);
+}
