@@ -21,7 +21,7 @@ void TimedDecoder::feed(const Record &record, std::vector<TimedEvent> &out)
         for (Direction direction : {Direction::Received, Direction::Sent}) {
             scratch_.clear();
             streamOf(direction).decoder.finish(scratch_);
-            emit(direction, scratch_, out);
+            stampEvents(direction, scratch_, out);
         }
     }
     Stream &stream = streamOf(record.direction);
@@ -29,7 +29,7 @@ void TimedDecoder::feed(const Record &record, std::vector<TimedEvent> &out)
     stream.end += record.bytes.size();
     scratch_.clear();
     stream.decoder.feed(record.bytes.data(), record.bytes.size(), scratch_);
-    emit(record.direction, scratch_, out);
+    stampEvents(record.direction, scratch_, out);
     forgetOldRecords(stream);
 }
 
@@ -38,11 +38,11 @@ void TimedDecoder::finish(std::vector<TimedEvent> &out)
     for (Direction direction : {Direction::Received, Direction::Sent}) {
         scratch_.clear();
         streamOf(direction).decoder.finish(scratch_);
-        emit(direction, scratch_, out);
+        stampEvents(direction, scratch_, out);
     }
 }
 
-void TimedDecoder::emit(Direction direction, std::vector<Event> &events,
+void TimedDecoder::stampEvents(Direction direction, std::vector<Event> &events,
                         std::vector<TimedEvent> &out)
 {
     const Stream &stream = streamOf(direction);

@@ -46,7 +46,7 @@ private:
     };
 
     Stream &streamOf(Direction direction);
-    void emit(Direction direction, std::vector<Event> &events, std::vector<TimedEvent> &out);
+    void stampEvents(Direction direction, std::vector<Event> &events, std::vector<TimedEvent> &out);
     uint64_t timeAt(const Stream &stream, uint64_t offset) const;
     static void forgetOldRecords(Stream &stream);
 

@@ -14,6 +14,19 @@
  * Motor trim t (signed byte from 0xC9) is then added while v > 0: t > 0
  * adds t to the left motor, t < 0 adds |t| to the right motor (a negative
  * trim makes the right motor faster, user manual). Results clamp to 0..255.
+ *
+ * Active brake (the manual dead-man): cutting the PWM alone lets the robot
+ * coast for as long as the motors' lag takes to die out (a first-order lag
+ * of CONTROL_MOTOR_TIME_CONSTANT_MS: about 230 ms from full speed down to
+ * a standstill). Instead each motor gets a reverse pulse for exactly
+ * CONTROL_BRAKE_MS and then 0. A first-order motor at speed s driven with
+ * the reverse PWM p follows -p + (s + p) exp(-t / tau); it reaches 0 at
+ * t = CONTROL_BRAKE_MS when p = s / (exp(CONTROL_BRAKE_MS / tau) - 1), and
+ * then stays at rest with PWM 0. The speed s is not measured: the drive
+ * follows each motor's speed with the same lag model from the PWM it gave
+ * (in PWM units, so the motors' unknown gain cancels out). The pulse is
+ * sized for that speed, so it ends at standstill instead of driving the
+ * robot backwards, also when the dead-man fires while still accelerating.
  */
 #ifndef CONTROL_DRIVE_H
 #define CONTROL_DRIVE_H
@@ -25,6 +38,21 @@ extern "C" {
 #endif
 
 #define CONTROL_RAMP_STEP 2u /* PWM steps per 2 ms tick: 0 -> 255 in 255 ms */
+#define CONTROL_DRIVE_TICK_MS 2u
+
+/* Time constant of the first-order lag from PWM to wheel speed of the 50:1
+ * micro gear motors, and the part of a speed difference left after one
+ * tick: 65536 * exp(-CONTROL_DRIVE_TICK_MS / CONTROL_MOTOR_TIME_CONSTANT_MS). */
+#define CONTROL_MOTOR_TIME_CONSTANT_MS 40u
+#define CONTROL_MOTOR_LAG_KEEP_65536 62340
+
+/* Length of the active brake's reverse pulse: the shortest whole number of
+ * ticks above tau * ln 2 (27.7 ms), so the reverse PWM it needs is never
+ * more than the speed it stops and always fits in 0..255. The reverse PWM
+ * per unit of speed, 1024 / (exp(CONTROL_BRAKE_MS / tau) - 1). */
+#define CONTROL_BRAKE_MS 28u
+#define CONTROL_BRAKE_TICKS (CONTROL_BRAKE_MS / CONTROL_DRIVE_TICK_MS)
+#define CONTROL_BRAKE_PWM_PER_1024 1010
 
 typedef enum {
     CONTROL_MOTOR_FORWARD = 0,
@@ -54,6 +82,11 @@ typedef struct {
     int8_t trim;
     control_motor_output left;
     control_motor_output right;
+    /* Each motor's speed as the lag model follows it, in 1/256 PWM units,
+     * positive forward. */
+    int32_t left_speed_256;
+    int32_t right_speed_256;
+    uint8_t brake_ticks_left; /* reverse pulse still running (0: none) */
 } control_drive;
 
 void control_drive_init(control_drive *drive);
@@ -65,13 +98,18 @@ void control_drive_request(control_drive *drive, control_drive_pattern pattern, 
 /* Desired speed 0 (ramp down, keep the pattern). */
 void control_drive_halt(control_drive *drive);
 
-/* Immediate standstill without the ramp (the manual dead-man). */
+/* Immediate PWM 0 without the ramp (cancels a running brake). */
 void control_drive_stop_now(control_drive *drive);
+
+/* The manual dead-man: v to 0 at once and the active brake, a reverse
+ * pulse on each motor for CONTROL_BRAKE_MS sized from its followed speed,
+ * then PWM 0. A new request cancels the brake. */
+void control_drive_brake(control_drive *drive);
 
 /* One 500 Hz tick: ramp, then compute both motor outputs from u. */
 void control_drive_tick(control_drive *drive, int16_t u);
 
-/* 1 when v and the desired speed are both 0. */
+/* 1 when v and the desired speed are both 0 and no brake pulse runs. */
 int control_drive_stopped(const control_drive *drive);
 
 #ifdef __cplusplus

@@ -48,7 +48,9 @@ int control_manual_command(control_manual *manual, control_drive *drive, uint8_t
 void control_manual_tick(control_manual *manual, control_drive *drive, uint32_t now_ms)
 {
     if (manual->driving && now_ms - manual->last_command_ms >= CONTROL_MANUAL_DEADMAN_MS) {
-        control_drive_stop_now(drive);
+        /* Cutting the PWM alone would let the robot coast on the motors'
+         * lag for over 200 ms: brake actively. */
+        control_drive_brake(drive);
         manual->driving = 0;
     }
 }

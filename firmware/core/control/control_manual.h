@@ -2,8 +2,9 @@
  * Manual mode: the PC's drive commands (0xC1..0xC6) move the motors
  * directly. The PC repeats a command at 20 Hz while a key is held; when no
  * drive command has arrived for CONTROL_MANUAL_DEADMAN_MS the motors stop
- * at once (not through the ramp), so a lost link or a released key can
- * never leave the robot driving.
+ * at once (not through the ramp) with the drive's active brake (a reverse
+ * pulse of CONTROL_BRAKE_MS, then PWM 0; see control_drive.h), so a lost
+ * link or a released key can never leave the robot driving or coasting.
  */
 #ifndef CONTROL_MANUAL_H
 #define CONTROL_MANUAL_H
@@ -32,7 +33,7 @@ void control_manual_init(control_manual *manual);
 int control_manual_command(control_manual *manual, control_drive *drive, uint8_t header,
                            uint32_t now_ms);
 
-/* 500 Hz: the dead-man. Stops once now_ms - last_command_ms >= 150. */
+/* 500 Hz: the dead-man. Brakes once now_ms - last_command_ms >= 150. */
 void control_manual_tick(control_manual *manual, control_drive *drive, uint32_t now_ms);
 
 #ifdef __cplusplus

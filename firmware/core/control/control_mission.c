@@ -42,6 +42,8 @@ void control_mission_init(control_mission *mission)
     mission->tape_seen = 0;
     mission->backing_up = 0;
     mission->route_index = 0;
+    mission->blocked = 0;
+    mission->target = mission->position;
     control_route_clear(&mission->route);
     control_route_clear(&mission->plan);
     control_route_clear(&mission->trail);

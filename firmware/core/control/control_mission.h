@@ -73,6 +73,8 @@ typedef struct {
     uint8_t tape_seen;       /* goal/start tape crossed since the last centre */
     uint8_t backing_up;      /* return: the square being driven is a back-up step */
     uint8_t route_index;     /* navigate: steps already driven */
+    uint8_t blocked;         /* navigate: squares in a row found walled off */
+    control_coordinate target; /* navigate: where the route ends */
     control_route route;     /* navigate */
     control_route plan;      /* return: optimistic route from the goal home */
     control_route trail;     /* return: steps driven since leaving the goal */

@@ -76,5 +76,7 @@ void control_steps_navigate(control_unit *unit, control_mission_state follow_up,
 {
     unit->mission.follow_up = (uint8_t)follow_up;
     unit->mission.route_index = 0;
+    unit->mission.target = control_route_square(&unit->mission.route, unit->mission.position,
+                                                unit->mission.route.length);
     control_steps_enter(unit, CONTROL_MISSION_NAVIGATE, now_ms);
 }

@@ -22,6 +22,7 @@ void control_motion_init(control_motion *motion)
     motion->heading_16 = 0;
     motion->kind = CONTROL_MOTION_IDLE;
     motion->done = 0;
+    motion->advanced = 0;
     motion->stop_at_end = 0;
     motion->cruise = CONTROL_SPEED_CRUISE;
     motion->phase = 0;
@@ -115,6 +116,7 @@ static void begin(control_motion *motion, control_motion_kind kind)
 
 static void finish(control_motion *motion)
 {
+    motion->advanced = 1;
     motion->kind = CONTROL_MOTION_IDLE;
     motion->done = 1;
 }
@@ -200,7 +202,14 @@ static void square_tick(control_motion *motion, control_drive *drive)
     int wall_ahead = to_wall >= 0;
     int front_close = wall_ahead && to_wall == 0;
     int32_t length = CONTROL_SQUARE_MM + (wall_ahead ? CONTROL_SQUARE_FRONT_GRACE_MM : 0);
-    if (travelled >= length || (travelled > CONTROL_SQUARE_FRONT_MIN_TRAVEL_MM && front_close)) {
+    if (front_close && travelled < CONTROL_SQUARE_MM / 2) {
+        /* Never drive on into a wall: still the centre the square began at. */
+        control_drive_halt(drive);
+        finish(motion);
+        motion->advanced = 0;
+        return;
+    }
+    if (travelled >= length || front_close) {
         if (motion->stop_at_end || wall_ahead) {
             control_drive_halt(drive);
         }
@@ -229,7 +238,8 @@ static void rotate_tick(control_motion *motion, control_drive *drive, uint32_t n
         }
         break;
     case ROTATE_TURNING:
-        if (magnitude <= CONTROL_ROTATE_TOLERANCE_DEG) {
+        if (magnitude <= CONTROL_ROTATE_TOLERANCE_DEG +
+                             drive->current_speed * CONTROL_ROTATE_COAST_DEG_PER_100_PWM / 100) {
             control_drive_halt(drive);
             motion->phase = ROTATE_SETTLING;
             motion->until_ms = now_ms + ROTATE_SETTLE_MS;

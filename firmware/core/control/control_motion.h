@@ -5,9 +5,11 @@
  *   square    drive forward one 400 mm square with the wall regulator; the
  *             square ends at 400 mm, or early once the front wall is
  *             closer than 230 mm (seed: the robot is then at the centre,
- *             the front sensor sitting 30 mm behind the axle); a front wall
- *             in sight also lets it run up to 150 mm long, so the wall and
- *             not the odometry places the robot at the centre. With
+ *             the front sensor sitting 30 mm behind the axle; the seed
+ *             allows that after 100 mm, here after half the square, see
+ *             `advanced` below). A front wall in sight also lets it run up
+ *             to 150 mm long, so the wall and not the odometry places the
+ *             robot at the centre. With
  *             stop_at_end the speed tapers so the robot halts at the centre;
  *             without it the robot rolls on at cruise speed into the next
  *             square (the mission chains squares in the same tick).
@@ -26,12 +28,16 @@
  * wall the PD regulator's u steers, exactly as the seed says. Where the
  * regulator has no wall (its u is 0: junctions, open areas, reversing) the
  * robot would run open loop and the motors' mismatch would bend its path;
- * there an odometry heading hold steers instead, toward the heading of the
- * last rotation: u = CONTROL_HEADING_HOLD_PWM_PER_DEG x (rotation - target),
- * with the same v/2 limit. This hold is an addition to the seed.
+ * there an odometry heading hold steers instead, toward the held heading
+ * (heading_deg: the last rotation's target, then learned beside walls):
+ * u = CONTROL_HEADING_HOLD_PWM_PER_DEG x (rotation - heading_deg), with the
+ * same v/2 limit. This hold is an addition to the seed.
  *
  * `done` is set once when a primitive finishes; the mission clears it when
- * it starts the next one.
+ * it starts the next one. A square that meets a wall closer than 230 mm
+ * before it is half driven did not reach a new centre (`advanced` 0): the
+ * robot is still at the centre it started from (the odometry had ended the
+ * last square early), now with the wall right ahead; it stops there.
  */
 #ifndef CONTROL_MOTION_H
 #define CONTROL_MOTION_H
@@ -49,7 +55,6 @@ extern "C" {
 #define CONTROL_FRONT_SETBACK_MM 30       /* front sensor behind the axle */
 /* Front reading at a square's centre with a wall ahead: the seed's 230 mm. */
 #define CONTROL_SQUARE_FRONT_END_MM (CONTROL_SQUARE_MM / 2 + CONTROL_FRONT_SETBACK_MM)
-#define CONTROL_SQUARE_FRONT_MIN_TRAVEL_MM 100
 #define CONTROL_SQUARE_FRONT_GRACE_MM 150 /* a seen front wall may end it this late */
 /* Front readings below this are a wall to brake for; the long-range
  * sensor's table ends at 367 mm, so a reading there means "nothing near". */
@@ -58,12 +63,17 @@ extern "C" {
 #define CONTROL_SPEED_CRUISE 230u         /* PWM when exploring square by square */
 #define CONTROL_SPEED_KNOWN 255u          /* PWM on known squares (navigate) */
 #define CONTROL_SPEED_CREEP 40u           /* PWM when arriving */
-#define CONTROL_SPEED_ROTATE 50u
-#define CONTROL_SPEED_ROTATE_CREEP 14u
+#define CONTROL_SPEED_ROTATE 80u
+#define CONTROL_SPEED_ROTATE_CREEP 16u
 #define CONTROL_SPEED_STRAIGHT 110u
 #define CONTROL_TAPER_PWM_PER_MM 1        /* deceleration profile slope */
 #define CONTROL_TAPER_PWM_PER_DEG 1
 #define CONTROL_ROTATE_TOLERANCE_DEG 3
+/* Degrees the robot still turns after the PWM is cut, per 100 PWM of
+ * turning speed: about 1 m/s wheel speed at PWM 255 on a 70 mm track is
+ * 6.7 deg/s per PWM, over the motors' 40 ms lag. The turn is cut that
+ * much early. */
+#define CONTROL_ROTATE_COAST_DEG_PER_100_PWM 27
 #define CONTROL_HEADING_HOLD_PWM_PER_DEG 2
 
 typedef enum {
@@ -84,6 +94,7 @@ typedef struct {
     int32_t heading_16;      /* the same in 1/16 degree, for the slow learning */
     uint8_t kind;            /* control_motion_kind */
     uint8_t done;
+    uint8_t advanced;        /* square: 1 when it reached the next centre */
     uint8_t stop_at_end;     /* square: halt at the centre */
     uint8_t cruise;          /* square: PWM between the centres */
     uint8_t phase;           /* rotate: 0 = halting, 1 = turning, 2 = settling */

@@ -36,6 +36,35 @@ static void next_leg(control_unit *unit, uint32_t now_ms)
     drive_square(unit, last || turn_next);
 }
 
+/* Squares in a row found walled off before navigate gives up. */
+#define NAVIGATE_MAX_BLOCKED 3u
+
+/* The square ahead turned out walled off (the robot stands at its centre
+ * with a wall right ahead): map what is seen and find another way to the
+ * route's end. */
+static void blocked(control_unit *unit, uint32_t now_ms)
+{
+    control_mission *mission = &unit->mission;
+    control_steps_map_here(unit);
+    int found;
+    if (mission->follow_up == CONTROL_MISSION_SEARCH) {
+        found = control_flood_fill_to_unmapped(&unit->flood, &unit->map, mission->position, 0,
+                                               &mission->route);
+    } else {
+        found = control_flood_fill_to_destination(&unit->flood, &unit->map, mission->position,
+                                                  mission->target, &mission->route);
+    }
+    if (!found || ++mission->blocked > NAVIGATE_MAX_BLOCKED) {
+        /* No way on: End drives home if it can and stops (at the latest
+         * here, should End itself be walled in). */
+        control_mission_state next =
+            mission->follow_up == CONTROL_MISSION_END ? CONTROL_MISSION_DONE : CONTROL_MISSION_END;
+        control_steps_enter(unit, next, now_ms);
+        return;
+    }
+    control_steps_navigate(unit, (control_mission_state)mission->follow_up, now_ms);
+}
+
 void control_navigate_tick(control_unit *unit, uint32_t now_ms)
 {
     control_mission *mission = &unit->mission;
@@ -48,6 +77,11 @@ void control_navigate_tick(control_unit *unit, uint32_t now_ms)
     }
     unit->motion.done = 0;
     if (mission->phase == CONTROL_PHASE_DRIVING) {
+        if (!unit->motion.advanced) {
+            blocked(unit, now_ms);
+            return;
+        }
+        mission->blocked = 0;
         control_steps_advance(unit);
         ++mission->route_index;
     }

@@ -143,6 +143,18 @@ void control_return_tick(control_unit *unit, uint32_t now_ms)
         drive_square(unit, !straight_on);
         return;
     }
+    if (!unit->motion.advanced) {
+        /* A wall right ahead: still in this square; undo the step's trail
+         * entry and decide again with the wall mapped. */
+        if (mission->backing_up) {
+            control_route_append(&mission->trail, control_opposite((control_direction)mission->heading));
+        } else {
+            control_route_pop(&mission->trail);
+        }
+        control_steps_map_here(unit);
+        decide(unit, now_ms);
+        return;
+    }
     control_steps_advance(unit);
     control_steps_map_here(unit);
     decide(unit, now_ms);

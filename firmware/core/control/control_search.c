@@ -96,6 +96,11 @@ void control_search_tick(control_unit *unit, uint32_t now_ms)
         drive_on(unit);
         return;
     }
+    if (!unit->motion.advanced) {
+        /* A wall right ahead: still in this square, decide again. */
+        decide(unit, 0, now_ms);
+        return;
+    }
     control_steps_advance(unit);
     int explored_before =
         control_map_get(&unit->map, mission->position) == CONTROL_CELL_NOT_WALL;

@@ -5,6 +5,7 @@ add_executable(ronny_fw_control_tests
   test_manual.cpp
   test_messages.cpp
   test_motion.cpp
+  test_navigate.cpp
   test_regulator.cpp
   test_return.cpp
   test_search.cpp)

@@ -1,6 +1,8 @@
 // The 500 Hz speed ramp, which motor the regulator slows, motor trim.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "control_drive.h"
 
 namespace {
@@ -157,6 +159,148 @@ TEST_F(Drive, StopNowSkipsTheRamp)
     EXPECT_EQ(d.right.pwm, 0);
     ticks(1);
     EXPECT_EQ(d.current_speed, 0);
+}
+
+// The brake constants are the formulas of control_drive.h, evaluated.
+TEST(DriveBrakeConstants, FollowFromTheMotorTimeConstantAndTheBrakeTime)
+{
+    const double tau = CONTROL_MOTOR_TIME_CONSTANT_MS;
+    EXPECT_NEAR(CONTROL_MOTOR_LAG_KEEP_65536, 65536.0 * std::exp(-(CONTROL_DRIVE_TICK_MS / tau)), 0.5);
+    EXPECT_NEAR(CONTROL_BRAKE_PWM_PER_1024, 1024.0 / (std::exp(CONTROL_BRAKE_MS / tau) - 1.0), 0.5);
+    EXPECT_EQ(CONTROL_BRAKE_MS % CONTROL_DRIVE_TICK_MS, 0u);
+    // Long enough that the reverse PWM never exceeds the speed it stops.
+    EXPECT_LE(CONTROL_BRAKE_PWM_PER_1024, 1024);
+    EXPECT_GE(CONTROL_BRAKE_MS, tau * std::log(2.0));
+}
+
+// A first-order motor with the lag the drive assumes, but its own gain
+// (PWM 255 = 1000 mm/s times gain), advanced exactly over each 2 ms tick.
+class LaggingMotor {
+public:
+    explicit LaggingMotor(double gain) : gain_(gain) {}
+    void run(const control_motor_output &output)
+    {
+        const double pwm = output.direction == CONTROL_MOTOR_BACKWARD ? -output.pwm : output.pwm;
+        const double target = 1000.0 * gain_ * pwm / 255.0;
+        const double keep = std::exp(-(double)CONTROL_DRIVE_TICK_MS / CONTROL_MOTOR_TIME_CONSTANT_MS);
+        speed_ = target + (speed_ - target) * keep;
+    }
+    double speed() const { return speed_; }
+
+private:
+    double gain_;
+    double speed_ = 0.0;
+};
+
+class DriveBrake : public Drive {
+protected:
+    // A tick of the drive, then both motors run 2 ms on its output.
+    void tickMotors()
+    {
+        control_drive_tick(&d, 0);
+        left.run(d.left);
+        right.run(d.right);
+    }
+    LaggingMotor left{1.03};
+    LaggingMotor right{0.97};
+};
+
+TEST_F(DriveBrake, ReversePulseForTheBrakeTimeThenZero)
+{
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 140, 0);
+    for (int i = 0; i < 500; ++i) { // one second: the motors reach full speed
+        tickMotors();
+    }
+    ASSERT_EQ(d.left.pwm, 140);
+    ASSERT_NEAR(left.speed(), 1030.0 * 140 / 255, 0.5);
+
+    control_drive_brake(&d);
+    EXPECT_FALSE(control_drive_stopped(&d));
+    int reverseTicks = 0;
+    for (int i = 0; i < 100; ++i) {
+        control_drive_tick(&d, 0);
+        if (d.left.pwm > 0 || d.right.pwm > 0) {
+            // Every pulse tick reverses both motors, never harder than they ran.
+            ASSERT_EQ(i, reverseTicks) << "a second pulse after PWM 0";
+            EXPECT_EQ(d.left.direction, CONTROL_MOTOR_BACKWARD);
+            EXPECT_EQ(d.right.direction, CONTROL_MOTOR_BACKWARD);
+            EXPECT_LE(d.left.pwm, 140);
+            EXPECT_GE(d.left.pwm, 130);
+            ++reverseTicks;
+        }
+        left.run(d.left);
+        right.run(d.right);
+        if (i == static_cast<int>(CONTROL_BRAKE_TICKS) - 1) {
+            // The end of the pulse: at rest, not driving backwards.
+            EXPECT_NEAR(left.speed(), 0.0, 2.0);
+            EXPECT_NEAR(right.speed(), 0.0, 2.0);
+        }
+    }
+    EXPECT_EQ(reverseTicks * CONTROL_DRIVE_TICK_MS, CONTROL_BRAKE_MS);
+    EXPECT_EQ(d.left.pwm, 0);
+    EXPECT_EQ(d.right.pwm, 0);
+    EXPECT_TRUE(control_drive_stopped(&d));
+    EXPECT_NEAR(left.speed(), 0.0, 2.0);
+    EXPECT_NEAR(right.speed(), 0.0, 2.0);
+}
+
+TEST_F(DriveBrake, WhileStillAcceleratingThePulseIsSmallerAndNeverDrivesBackward)
+{
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 140, 0);
+    for (int i = 0; i < 75; ++i) { // 150 ms: the PWM is up, the motors lag
+        tickMotors();
+    }
+    ASSERT_EQ(d.left.pwm, 140);
+    ASSERT_LT(left.speed(), 0.85 * 1030.0 * 140 / 255);
+    control_drive_brake(&d);
+    EXPECT_LT(d.left.pwm, 125);
+    for (unsigned i = 0; i < CONTROL_BRAKE_TICKS + 50; ++i) {
+        tickMotors();
+        EXPECT_GT(left.speed(), -3.0) << "driving backwards " << i * 2 << " ms into the brake";
+        EXPECT_GT(right.speed(), -3.0);
+    }
+    EXPECT_NEAR(left.speed(), 0.0, 2.0);
+    EXPECT_EQ(d.left.pwm, 0);
+}
+
+TEST_F(DriveBrake, RotationBrakesEachMotorAgainstItsOwnDirection)
+{
+    control_drive_request(&d, CONTROL_PATTERN_ROTATE_RIGHT, 90, 0);
+    for (int i = 0; i < 300; ++i) {
+        tickMotors();
+    }
+    control_drive_brake(&d);
+    EXPECT_EQ(d.left.direction, CONTROL_MOTOR_BACKWARD);
+    EXPECT_EQ(d.right.direction, CONTROL_MOTOR_FORWARD);
+    EXPECT_GT(d.left.pwm, 80);
+    EXPECT_GT(d.right.pwm, 80);
+    for (unsigned i = 0; i < CONTROL_BRAKE_TICKS; ++i) {
+        tickMotors();
+    }
+    EXPECT_NEAR(left.speed(), 0.0, 2.0);
+    EXPECT_NEAR(right.speed(), 0.0, 2.0);
+    tickMotors();
+    EXPECT_EQ(d.left.pwm, 0);
+    EXPECT_EQ(d.right.pwm, 0);
+}
+
+TEST_F(DriveBrake, FromStandstillThereIsNoPulseAndANewRequestCancelsIt)
+{
+    control_drive_brake(&d);
+    EXPECT_EQ(d.left.pwm, 0);
+    EXPECT_EQ(d.right.pwm, 0);
+
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
+    for (int i = 0; i < 200; ++i) {
+        tickMotors();
+    }
+    control_drive_brake(&d);
+    tickMotors();
+    ASSERT_EQ(d.left.direction, CONTROL_MOTOR_BACKWARD);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
+    tickMotors();
+    EXPECT_EQ(d.left.direction, CONTROL_MOTOR_FORWARD);
+    EXPECT_EQ(d.left.pwm, CONTROL_RAMP_STEP); // ramping up again from v = 0
 }
 
 } // namespace

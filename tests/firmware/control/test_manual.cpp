@@ -16,6 +16,13 @@ protected:
         control_motor_output r = control_right_motor(&f.unit);
         return l.pwm > 0 || r.pwm > 0;
     }
+    bool drivingForward() const
+    {
+        control_motor_output l = control_left_motor(&f.unit);
+        control_motor_output r = control_right_motor(&f.unit);
+        return (l.pwm > 0 && l.direction == CONTROL_MOTOR_FORWARD) ||
+               (r.pwm > 0 && r.direction == CONTROL_MOTOR_FORWARD);
+    }
     Fixture f;
 };
 
@@ -29,22 +36,38 @@ TEST_F(Manual, ForwardCommandDrivesBothMotorsForward)
     EXPECT_FALSE(driving());
 }
 
-TEST_F(Manual, StopsWithin150MsOfTheLastCommandNotBefore)
+TEST_F(Manual, BrakesAt150MsOfTheLastCommandNotBeforeAndEndsAtZero)
 {
     f.command(RONNY_HDR_DRIVE_FORWARD); // at t = 0
     const uint32_t sent = f.now;
     while (f.now - sent < 148) {
         f.ticks(1);
-        ASSERT_TRUE(driving()) << "stopped early at " << f.now - sent << " ms";
+        ASSERT_TRUE(drivingForward()) << "stopped early at " << f.now - sent << " ms";
     }
-    f.ticks(1); // t = 150
+    const uint8_t forwardPwm = control_left_motor(&f.unit).pwm;
+    f.ticks(1); // t = 150: the dead-man, no ramp: the active brake at once
     EXPECT_EQ(f.now - sent, 150u);
-    EXPECT_FALSE(driving());
+    EXPECT_FALSE(drivingForward());
+    // A reverse pulse on both motors, never harder than they drove.
+    EXPECT_EQ(control_left_motor(&f.unit).direction, CONTROL_MOTOR_BACKWARD);
+    EXPECT_EQ(control_right_motor(&f.unit).direction, CONTROL_MOTOR_BACKWARD);
+    EXPECT_GT(control_left_motor(&f.unit).pwm, 0);
+    EXPECT_LT(control_left_motor(&f.unit).pwm, forwardPwm);
+    // It lasts CONTROL_BRAKE_MS, then both motors are at 0 for good.
+    while (f.now - sent < 150 + CONTROL_BRAKE_MS - 2) {
+        f.ticks(1);
+        ASSERT_TRUE(driving()) << "the brake ended early at " << f.now - sent << " ms";
+        ASSERT_FALSE(drivingForward());
+    }
+    f.ticks(1);
+    EXPECT_EQ(f.now - sent, 150 + CONTROL_BRAKE_MS);
     EXPECT_EQ(control_left_motor(&f.unit).pwm, 0);
     EXPECT_EQ(control_right_motor(&f.unit).pwm, 0);
-    // The stop is immediate, not a ramp: the last recorded output is zero.
     ASSERT_FALSE(f.rec.motors.empty());
     EXPECT_EQ(f.rec.motors.back().leftPwm, 0);
+    EXPECT_EQ(f.rec.motors.back().rightPwm, 0);
+    f.ticks(500);
+    EXPECT_FALSE(driving());
 }
 
 TEST_F(Manual, RepeatedCommandsKeepItDriving)
@@ -52,10 +75,22 @@ TEST_F(Manual, RepeatedCommandsKeepItDriving)
     for (int i = 0; i < 20; ++i) { // 20 Hz for one second
         f.command(RONNY_HDR_DRIVE_FORWARD);
         f.ticks(25);
-        ASSERT_TRUE(driving());
+        ASSERT_TRUE(drivingForward());
     }
-    f.ticks(75);
+    f.ticks(75); // 150 ms after the last command: braking
+    EXPECT_FALSE(drivingForward());
+    f.ticks(CONTROL_BRAKE_TICKS);
     EXPECT_FALSE(driving());
+}
+
+TEST_F(Manual, ACommandDuringTheBrakeDrivesAgain)
+{
+    f.command(RONNY_HDR_DRIVE_FORWARD);
+    f.ticks(80); // braking since t = 150
+    ASSERT_FALSE(drivingForward());
+    f.command(RONNY_HDR_DRIVE_FORWARD);
+    f.ticks(1);
+    EXPECT_TRUE(drivingForward());
 }
 
 TEST_F(Manual, RotateRightRunsTheMotorsOpposite)

@@ -85,13 +85,34 @@ TEST_F(Motion, SquareWithStopAtEndTapersAndHalts)
 TEST_F(Motion, FrontWallEndsTheSquareEarly)
 {
     control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
-    roll(100);
+    roll(250);
+    EXPECT_FALSE(m.done);
     control_motion_front(&m, 229);
     tick();
-    EXPECT_FALSE(m.done); // not before 100 mm of the square (seed)
-    roll(1);
     EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.advanced, 1);
     EXPECT_EQ(d.desired_speed, 0); // a wall ahead: stop
+}
+
+TEST_F(Motion, FrontWallInTheFirstHalfMeansTheSquareWasNeverLeft)
+{
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
+    roll(150);
+    control_motion_front(&m, 229);
+    tick();
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.advanced, 0);
+    EXPECT_EQ(d.desired_speed, 0);
+}
+
+TEST_F(Motion, SquareIsNotStartedIntoAWall)
+{
+    control_motion_front(&m, 180);
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
+    tick();
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.advanced, 0);
+    EXPECT_EQ(d.current_speed, 0);
 }
 
 TEST_F(Motion, SeenFrontWallLetsTheSquareRunLong)
@@ -133,6 +154,22 @@ TEST_F(Motion, RotationTurnsUntilTheHeadingAndSettles)
     }
     EXPECT_TRUE(m.done);
     EXPECT_TRUE(control_drive_stopped(&d));
+}
+
+TEST_F(Motion, RotationIsCutEarlyForTheCoast)
+{
+    control_motion_rotate_to(&m, &d, 90);
+    for (int i = 0; i < 60; ++i) {
+        tick();
+    }
+    ASSERT_EQ(d.current_speed, CONTROL_SPEED_ROTATE);
+    control_motion_odometry(&m, 0, 60); // 30 degrees to go: more than the coast
+    tick();
+    EXPECT_GT(d.desired_speed, 0);
+    control_motion_odometry(&m, 0, 10); // 20 to go: within 3 + 27 % of the speed
+    tick();
+    EXPECT_EQ(d.desired_speed, 0);
+    EXPECT_FALSE(m.done);
 }
 
 TEST_F(Motion, RotationCorrectsAnOvershoot)

@@ -40,6 +40,7 @@ protected:
                   right ? kWallMm : kOpen, front ? kFrontWallAtCentre : kOpen);
         f.unit.mission.phase = CONTROL_PHASE_DRIVING;
         f.unit.motion.done = 1;
+        f.unit.motion.advanced = 1;
         control_mission_tick(&f.unit, f.now);
     }
     void turned()

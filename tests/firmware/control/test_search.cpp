@@ -141,6 +141,7 @@ TEST_F(Search, ArrivingInAnExploredSquareLooksForUnexploredOnes)
     f.unit.map.cells[8][10] = CONTROL_CELL_WALL;
     f.unit.mission.phase = CONTROL_PHASE_DRIVING;
     f.unit.motion.done = 1;
+    f.unit.motion.advanced = 1;
     see(true, true, false);
     control_mission_tick(&f.unit, f.now);
     EXPECT_EQ(control_position(&f.unit).x, 9);
@@ -166,6 +167,7 @@ TEST_F(Search, TapeOnTheWayInIsTheGoal)
     control_mission_tick(&f.unit, f.now);
     EXPECT_EQ(f.unit.motion.stop_at_end, 1); // the goal's centre: stop there
     f.unit.motion.done = 1;
+    f.unit.motion.advanced = 1;
     see(true, false, true);
     f.rec.frames.clear();
     control_mission_tick(&f.unit, f.now);
@@ -177,6 +179,23 @@ TEST_F(Search, TapeOnTheWayInIsTheGoal)
     ASSERT_EQ(goals.size(), 1u);
     EXPECT_EQ(goals[0].bytes, (std::vector<uint8_t>{0x35, 9, 10}));
     EXPECT_NE(control_state(&f.unit), CONTROL_MISSION_SEARCH);
+}
+
+TEST_F(Search, AWallRightAheadMeansStillInThisSquare)
+{
+    // The square north was expected, but a wall came up in its first half:
+    // the robot never left (10,10); it decides there again, wall mapped.
+    f.unit.mission.phase = CONTROL_PHASE_DRIVING;
+    f.unit.motion.done = 1;
+    f.unit.motion.advanced = 0;
+    see(true, true, false);
+    f.rec.frames.clear();
+    control_mission_tick(&f.unit, f.now);
+    EXPECT_EQ(control_position(&f.unit).x, 10);
+    EXPECT_EQ(control_position(&f.unit).y, 10);
+    EXPECT_EQ(f.rec.framesWith(RONNY_HDR_POSITION).size(), 0u);
+    EXPECT_EQ(control_map_cell(&f.unit, control_coordinate{9, 10}), CONTROL_CELL_WALL);
+    EXPECT_EQ(heading(), CONTROL_EAST);
 }
 
 TEST_F(Search, TapeOutsideSearchIsNotAGoal)

@@ -105,6 +105,41 @@ TEST_F(OdometryTest, RotationInPlaceSumsExactly)
     EXPECT_NEAR(sent_distance + carried_distance(), 0.0, kOne256);
 }
 
+// N whole turns on the spot must read N * 360 degrees in the messages, not
+// N * 360 * 140 / 140.43 (what a per-tick step cut to whole 1/256 degree
+// would give: 0.3 % short, 46 degrees after 32 turns).
+TEST_F(OdometryTest, WholeRotationsInPlaceSumToWholeTurnsOverManyMessages)
+{
+    const int turns = 32;
+    // Per turn each wheel rolls the circle of the track: pi * track / (pi * D / 150) ticks.
+    const long ticks_per_wheel = static_cast<long>(turns) * ODOMETRY_TICKS_PER_REVOLUTION *
+                                 ODOMETRY_WHEEL_TRACK_MM / ODOMETRY_WHEEL_DIAMETER_MM;
+    ASSERT_EQ(ticks_per_wheel * ODOMETRY_WHEEL_DIAMETER_MM,
+              static_cast<long>(turns) * ODOMETRY_TICKS_PER_REVOLUTION * ODOMETRY_WHEEL_TRACK_MM)
+        << "choose a number of turns that is a whole number of ticks";
+    for (long i = 0; i < ticks_per_wheel; i++) {
+        tick(SENSOR_WHEEL_LEFT, 1);   // turning right (clockwise)
+        tick(SENSOR_WHEEL_RIGHT, -1);
+    }
+    // The ticks since the last message go out in one more.
+    int8_t distance = 0;
+    int8_t rotation = 0;
+    odometry_take(&odo, &distance, &rotation);
+    sent_rotation += rotation;
+    sent_distance += distance;
+    EXPECT_GT(messages, 1000);
+    EXPECT_NEAR(static_cast<double>(sent_rotation), turns * 360.0, 1.0);
+    EXPECT_NEAR(static_cast<double>(sent_distance), 0.0, 1.0);
+
+    // And back the other way: the sum returns to zero.
+    for (long i = 0; i < ticks_per_wheel; i++) {
+        tick(SENSOR_WHEEL_RIGHT, 1);
+        tick(SENSOR_WHEEL_LEFT, -1);
+    }
+    odometry_take(&odo, &distance, &rotation);
+    EXPECT_NEAR(static_cast<double>(sent_rotation + rotation), 0.0, 1.0);
+}
+
 TEST_F(OdometryTest, BackwardAndMixedMotionSumExactly)
 {
     // An uneven pattern: backward runs, turns, single-wheel moves.
