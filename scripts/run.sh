@@ -7,6 +7,7 @@ scripts/install-deps.sh run
 cmake --preset release -DRONNY_BUILD_TESTS=OFF -DRONNY_BUILD_AVR=OFF -DRONNY_BUILD_FUZZ=OFF \
       -DRONNY_BUILD_BENCHMARKS=OFF
 cmake --build --preset release --parallel "$(nproc)"
-# Until the ground station lands, the main job decodes the bundled sample
-# stream of a robot session (one JSON object per message and per error).
-exec build/release/app/cli/ronny decode resources/samples/robot-to-pc.bin
+# The ground station on the built-in simulated robot (a bundled maze) unless
+# arguments name a port (--port PATH). With no display it runs offscreen and
+# writes ronny-station-screenshot.png instead of opening a window.
+exec build/release/app/station/ronny-station "$@"

@@ -1,0 +1,42 @@
+// The frames the station sends to the robot, encoded with the protocol
+// library, and the scale of the regulator gains.
+//
+// Only one data byte carries KP or KD, so the byte is the gain in steps of
+// 32: byte 100 = gain 3200 and byte 145 = gain 4640, the 2015 firmware's
+// defaults (digest section 2).
+#ifndef RONNY_LINK_COMMANDS_HPP
+#define RONNY_LINK_COMMANDS_HPP
+
+#include <QByteArray>
+#include <QString>
+#include <cstdint>
+#include <optional>
+
+namespace ronny::station {
+
+enum class DriveCommand { Forward, Backward, RotateLeft, RotateRight, ForwardLeft, ForwardRight };
+
+// "forward", "backward", "rotate left", ...
+QString driveCommandName(DriveCommand command);
+
+QByteArray driveFrame(DriveCommand command);
+QByteArray setKpFrame(uint8_t gainByte);
+QByteArray setKdFrame(uint8_t gainByte);
+QByteArray setMotorTrimFrame(int8_t trim);
+QByteArray calibrateTapeSensorFrame();
+
+constexpr int kGainStep = 32;
+constexpr int kMaxGainByte = 255;
+constexpr int kMaxGain = kMaxGainByte * kGainStep; // 8160
+constexpr int kDefaultKp = 3200;
+constexpr int kDefaultKd = 4640;
+constexpr int kMinMotorTrim = -128;
+constexpr int kMaxMotorTrim = 127;
+
+// The byte that carries `gain`, or nothing when the gain cannot be sent
+// (negative, above 8160 or not a multiple of 32).
+std::optional<uint8_t> gainByte(int gain);
+
+} // namespace ronny::station
+
+#endif

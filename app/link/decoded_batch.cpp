@@ -1,0 +1,13 @@
+#include "link/decoded_batch.hpp"
+
+#include "link/link_state.hpp"
+
+namespace ronny::station {
+
+void registerLinkMetaTypes()
+{
+    qRegisterMetaType<DecodedBatch>();
+    qRegisterMetaType<LinkState>();
+}
+
+} // namespace ronny::station

@@ -1,0 +1,57 @@
+// The part of a link that runs on the link thread: it owns the byte source,
+// decodes what arrives with the shared protocol library and hands the decoded
+// events to the GUI thread in one batch per chunk read.
+//
+// Subclasses (SerialWorker, SimWorker, later ReplayWorker) implement start,
+// stop and write; they call deliver() with every chunk of received bytes.
+#ifndef RONNY_LINK_LINK_WORKER_HPP
+#define RONNY_LINK_LINK_WORKER_HPP
+
+#include <QByteArray>
+#include <QObject>
+#include <QString>
+
+#include "link/decoded_batch.hpp"
+#include "link/link_state.hpp"
+#include "ronny_message.hpp"
+
+namespace ronny::station {
+
+class LinkWorker : public QObject {
+    Q_OBJECT
+public:
+    explicit LinkWorker(ronny_dialect dialect, QObject *parent = nullptr);
+
+    // Called on the link thread (queued by ThreadedLink).
+    virtual void start() = 0;
+    virtual void stop() = 0;
+    virtual void write(const QByteArray &frame) = 0;
+    // Last call before the thread ends: release every resource.
+    virtual void shutdown() { stop(); }
+
+signals:
+    void batchReady(const ronny::station::DecodedBatch &batch);
+    void bytesWritten(qint64 bytes);
+    void stateChanged(ronny::station::LinkState state, const QString &text);
+    // Every chunk of bytes as it crosses the link, with its monotonic time in
+    // microseconds: for observers on the link thread (a session recorder)
+    // that connect with Qt::DirectConnection.
+    void rawReceived(const QByteArray &bytes, qint64 monotonicUs);
+    void rawSent(const QByteArray &bytes, qint64 monotonicUs);
+
+protected:
+    // Decodes a chunk of received bytes and emits one batch.
+    void deliver(const QByteArray &bytes);
+    // The byte stream ended (port lost or closed): a frame still incomplete
+    // is reported as truncated, and the decoder starts afresh.
+    void endOfStream();
+    // Subclasses call this after writing bytes to the robot.
+    void noteSent(const QByteArray &bytes);
+
+private:
+    ronny::Decoder decoder_;
+};
+
+} // namespace ronny::station
+
+#endif

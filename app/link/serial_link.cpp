@@ -1,0 +1,24 @@
+#include "link/serial_link.hpp"
+
+#include "link/serial_worker.hpp"
+
+namespace ronny::station {
+
+SerialLink::SerialLink(const QString &portPath, qint32 baud, ronny_dialect dialect, QObject *parent)
+    : ThreadedLink(new SerialWorker(portPath, baud, dialect), parent), portPath_(portPath),
+      baud_(baud), dialect_(dialect)
+{
+}
+
+QString SerialLink::name() const { return tr("%1 at %2 baud").arg(portPath_).arg(baud_); }
+
+LinkDescription SerialLink::description() const
+{
+    const QString dialect = dialect_ == RONNY_DIALECT_2015 ? QStringLiteral("2015") : QStringLiteral("standard");
+    return {QStringLiteral("serial"),
+            {{QStringLiteral("port"), portPath_},
+             {QStringLiteral("baud"), QString::number(baud_)},
+             {QStringLiteral("dialect"), dialect}}};
+}
+
+} // namespace ronny::station

@@ -1,0 +1,67 @@
+// The link-thread side of the in-process simulated robot: it owns a
+// Simulation (firmware/sim), advances it in step with the wall clock (or
+// faster, for tests) and hands what its Bluetooth link delivers to the
+// decoder, exactly as SerialWorker does with a real port.
+#ifndef RONNY_LINK_SIM_WORKER_HPP
+#define RONNY_LINK_SIM_WORKER_HPP
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <memory>
+
+#include "link/link_worker.hpp"
+#include "maze.hpp"
+
+namespace ronny::sim {
+class Simulation;
+}
+
+namespace ronny::station {
+
+class SimWorker : public LinkWorker {
+    Q_OBJECT
+public:
+    // How often simulated time catches up with the wall clock.
+    static constexpr int kTickMs = 10;
+
+    SimWorker(const ronny::sim::Maze &maze, QString mazeName);
+    ~SimWorker() override;
+
+    void start() override;
+    void stop() override;
+    void write(const QByteArray &frame) override;
+    void shutdown() override;
+
+    // The robot's own controls.
+    void setAutonomousSwitch(bool autonomous);
+    void pressStartButton();
+    void resetRobot();
+    // Simulated seconds per wall-clock second (1 = real time).
+    void setSpeed(double speed);
+
+signals:
+    // The control unit's mission state ("search", "return", ...) whenever it
+    // changes; `stopped` once the mission has ended.
+    void missionStateChanged(const QString &state, bool stopped);
+
+private:
+    void tick();
+    void restartPacing();
+    void reportMissionState();
+    void pressPendingStart();
+
+    ronny::sim::Maze maze_;
+    QString mazeName_;
+    std::unique_ptr<ronny::sim::Simulation> simulation_;
+    QTimer timer_;
+    QElapsedTimer wallClock_;
+    int64_t simulatedAtPacingStartNs_ = 0;
+    double speed_ = 1.0;
+    QString lastMissionState_;
+    bool lastStopped_ = false;
+    bool startPending_ = false;
+};
+
+} // namespace ronny::station
+
+#endif

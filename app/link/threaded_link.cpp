@@ -1,0 +1,56 @@
+#include "link/threaded_link.hpp"
+
+#include <QMetaObject>
+
+namespace ronny::station {
+
+ThreadedLink::ThreadedLink(LinkWorker *worker, QObject *parent) : Link(parent), worker_(worker)
+{
+    thread_.setObjectName(QStringLiteral("ronny-link"));
+    worker_->moveToThread(&thread_);
+    // Worker -> GUI: these connections are queued because the worker lives
+    // on another thread.
+    connect(worker_, &LinkWorker::batchReady, this, &Link::batchReceived);
+    connect(worker_, &LinkWorker::bytesWritten, this, &Link::bytesWritten);
+    connect(worker_, &LinkWorker::stateChanged, this, &ThreadedLink::setState);
+    thread_.start();
+}
+
+ThreadedLink::~ThreadedLink()
+{
+    // Release the port on its own thread, then end the thread; only then is
+    // it safe to delete the worker from here.
+    QMetaObject::invokeMethod(
+        worker_, [worker = worker_] { worker->shutdown(); }, Qt::BlockingQueuedConnection);
+    thread_.quit();
+    thread_.wait();
+    delete worker_;
+}
+
+void ThreadedLink::onLinkThread(std::function<void()> call)
+{
+    QMetaObject::invokeMethod(worker_, std::move(call), Qt::QueuedConnection);
+}
+
+void ThreadedLink::recordInto(std::unique_ptr<SessionRecorder> recorder)
+{
+    recorder_ = std::move(recorder);
+    recorder_->observe(worker_);
+}
+
+void ThreadedLink::open()
+{
+    onLinkThread([worker = worker_] { worker->start(); });
+}
+
+void ThreadedLink::close()
+{
+    onLinkThread([worker = worker_] { worker->stop(); });
+}
+
+void ThreadedLink::write(const QByteArray &frame)
+{
+    onLinkThread([worker = worker_, frame] { worker->write(frame); });
+}
+
+} // namespace ronny::station

@@ -1,0 +1,123 @@
+#include "model/protocol_log.hpp"
+
+#include <QBrush>
+#include <QColor>
+
+namespace ronny::station {
+
+ProtocolLog::ProtocolLog(QObject *parent) : QAbstractTableModel(parent) {}
+
+QString ProtocolLog::errorType() { return tr("error"); }
+
+QString ProtocolLog::typeOf(const ronny::Event &event)
+{
+    return event.isError ? errorType() : QString::fromStdString(ronny::nameOf(event.message));
+}
+
+void ProtocolLog::add(std::vector<Entry> entries)
+{
+    if (entries.empty()) {
+        return;
+    }
+    const auto excess = static_cast<long long>(entries_.size() + entries.size()) - kMaxRows;
+    if (excess > 0) {
+        // Drop a tenth more than needed, so trimming is rare.
+        const int drop = static_cast<int>(std::min<long long>(static_cast<long long>(entries_.size()), excess + kMaxRows / 10));
+        beginRemoveRows({}, 0, drop - 1);
+        entries_.erase(entries_.begin(), entries_.begin() + drop);
+        endRemoveRows();
+    }
+    const int first = static_cast<int>(entries_.size());
+    beginInsertRows({}, first, first + static_cast<int>(entries.size()) - 1);
+    for (Entry &entry : entries) {
+        entries_.push_back(std::move(entry));
+    }
+    endInsertRows();
+}
+
+void ProtocolLog::clear()
+{
+    beginResetModel();
+    entries_.clear();
+    endResetModel();
+}
+
+QString ProtocolLog::hexOf(int row) const
+{
+    const auto &frame = entry(row).event.frame;
+    return QByteArray(reinterpret_cast<const char *>(frame.data()), static_cast<qsizetype>(frame.size()))
+        .toHex(' ');
+}
+
+int ProtocolLog::rowCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : static_cast<int>(entries_.size());
+}
+
+int ProtocolLog::columnCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : ColumnCount; }
+
+QString ProtocolLog::text(const Entry &entry, int column) const
+{
+    const ronny::Event &event = entry.event;
+    switch (column) {
+    case TimeColumn:
+        return QString::number(entry.seconds, 'f', 3);
+    case DirectionColumn:
+        return entry.sent ? QStringLiteral("tx") : QStringLiteral("rx");
+    case HeaderColumn:
+        return QStringLiteral("0x%1").arg(event.header, 2, 16, QLatin1Char('0'));
+    case TypeColumn:
+        return typeOf(event);
+    case FieldsColumn: {
+        if (event.isError) {
+            return QString::fromLatin1(ronny_error_name(event.error));
+        }
+        auto fields = ronny::fieldsToJson(event.message);
+        fields.erase("type");
+        return fields.empty() ? QString() : QString::fromStdString(fields.dump());
+    }
+    default:
+        return {};
+    }
+}
+
+QVariant ProtocolLog::data(const QModelIndex &index, int role) const
+{
+    if (!index.isValid() || index.row() >= rowCount()) {
+        return {};
+    }
+    const Entry &entry = this->entry(index.row());
+    if (role == Qt::DisplayRole) {
+        return text(entry, index.column());
+    }
+    if (role == Qt::ForegroundRole && entry.event.isError) {
+        return QBrush(QColor(0xb0, 0x00, 0x00));
+    }
+    if (role == Qt::BackgroundRole && entry.event.isError) {
+        return QBrush(QColor(0xff, 0xe4, 0xe4));
+    }
+    return {};
+}
+
+QVariant ProtocolLog::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole) {
+        return {};
+    }
+    switch (section) {
+    case TimeColumn:
+        return tr("time (s)");
+    case DirectionColumn:
+        return tr("dir");
+    case HeaderColumn:
+        return tr("header");
+    case TypeColumn:
+        return tr("type");
+    case FieldsColumn:
+        return tr("fields");
+    default:
+        return {};
+    }
+}
+
+} // namespace ronny::station

@@ -1,0 +1,162 @@
+#include "model/sensor_history.hpp"
+
+#include <QTextStream>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "model/ir_sensors.hpp"
+
+namespace ronny::station {
+
+namespace {
+constexpr double kGap = std::numeric_limits<double>::quiet_NaN();
+
+template <ronny_msg_id Id> const ronny::Msg<Id> &as(const ronny::Message &message)
+{
+    return std::get<ronny::Msg<Id>>(message);
+}
+
+// The first point at or after `seconds`.
+std::vector<QPointF>::const_iterator firstAtOrAfter(const std::vector<QPointF> &points, double seconds)
+{
+    return std::lower_bound(points.begin(), points.end(), seconds,
+                            [](const QPointF &point, double t) { return point.x() < t; });
+}
+} // namespace
+
+SensorHistory::SensorHistory(QObject *parent) : QObject(parent) {}
+
+QString SensorHistory::seriesName(int series)
+{
+    if (series == kDrivenSeries) {
+        return tr("distance driven");
+    }
+    return QString::fromLatin1(irSensorInfo(series).name);
+}
+
+void SensorHistory::add(double seconds, const ronny::Event &event)
+{
+    if (event.isError) {
+        return;
+    }
+    switch (ronny::idOf(event.message)) {
+    case RONNY_MSG_SENSOR_RELAY:
+        addDistances(seconds, as<RONNY_MSG_SENSOR_RELAY>(event.message).mm);
+        break;
+    case RONNY_MSG_SENSOR_READINGS:
+        addDistances(seconds, as<RONNY_MSG_SENSOR_READINGS>(event.message).mm);
+        break;
+    case RONNY_MSG_ODOMETRY:
+        addDriven(seconds, as<RONNY_MSG_ODOMETRY>(event.message).distance_mm);
+        break;
+    case RONNY_MSG_ODOMETRY_2015:
+        addDriven(seconds, as<RONNY_MSG_ODOMETRY_2015>(event.message).distance_mm);
+        break;
+    default:
+        return;
+    }
+    dropOld();
+    emit changed();
+}
+
+void SensorHistory::addDistances(double seconds, const std::array<uint16_t, RONNY_IR_COUNT> &mm)
+{
+    for (int sensor = 0; sensor < kIrSeries; ++sensor) {
+        const uint16_t value = mm[static_cast<std::size_t>(sensor)];
+        const bool inRange = classifyIrReading(value) == IrReading::InRange;
+        series_[static_cast<std::size_t>(sensor)].emplace_back(seconds, inRange ? value : kGap);
+    }
+}
+
+void SensorHistory::addDriven(double seconds, int distanceMm)
+{
+    drivenMm_ += distanceMm;
+    series_[kDrivenSeries].emplace_back(seconds, drivenMm_);
+}
+
+void SensorHistory::clear()
+{
+    for (auto &points : series_) {
+        points.clear();
+    }
+    drivenMm_ = 0;
+    emit changed();
+}
+
+void SensorHistory::setBufferSeconds(double seconds)
+{
+    bufferSeconds_ = std::max(1.0, seconds);
+    dropOld();
+    emit changed();
+}
+
+void SensorHistory::dropOld()
+{
+    const double oldest = lastTime() - bufferSeconds_;
+    for (auto &points : series_) {
+        // Erasing in bulk (a tenth of the buffer at a time) keeps adding cheap.
+        if (!points.empty() && points.front().x() < oldest - bufferSeconds_ / 10) {
+            points.erase(points.begin(), firstAtOrAfter(points, oldest));
+        }
+    }
+}
+
+double SensorHistory::valueAt(int series, double seconds) const
+{
+    const auto &points = this->series(series);
+    auto after = std::upper_bound(points.begin(), points.end(), seconds,
+                                  [](double t, const QPointF &point) { return t < point.x(); });
+    return after == points.begin() ? kGap : std::prev(after)->y();
+}
+
+double SensorHistory::firstTime() const
+{
+    double first = std::numeric_limits<double>::infinity();
+    for (const auto &points : series_) {
+        if (!points.empty()) {
+            first = std::min(first, points.front().x());
+        }
+    }
+    return std::isinf(first) ? 0 : first;
+}
+
+double SensorHistory::lastTime() const
+{
+    double last = 0;
+    for (const auto &points : series_) {
+        if (!points.empty()) {
+            last = std::max(last, points.back().x());
+        }
+    }
+    return last;
+}
+
+bool SensorHistory::isEmpty() const
+{
+    return std::all_of(series_.begin(), series_.end(), [](const auto &points) { return points.empty(); });
+}
+
+QString SensorHistory::csv(double from, double to) const
+{
+    QString text;
+    QTextStream out(&text);
+    out << "t_s,left_rear_mm,left_front_mm,right_front_mm,right_rear_mm,front_mm,driven_mm\n";
+    const auto &first = series_[0];
+    for (auto it = firstAtOrAfter(first, from); it != first.end() && it->x() <= to; ++it) {
+        const std::size_t row = static_cast<std::size_t>(it - first.begin());
+        out << QString::number(it->x(), 'f', 6);
+        for (int sensor = 0; sensor < kIrSeries; ++sensor) {
+            const double mm = series_[static_cast<std::size_t>(sensor)][row].y();
+            out << ',';
+            if (!std::isnan(mm)) {
+                out << static_cast<int>(mm);
+            }
+        }
+        const double driven = valueAt(kDrivenSeries, it->x());
+        out << ',' << static_cast<qint64>(std::isnan(driven) ? 0 : driven) << '\n';
+    }
+    return text;
+}
+
+} // namespace ronny::station

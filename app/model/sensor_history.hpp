@@ -1,0 +1,69 @@
+// The sensors over time, for the history plot: the five IR distances of
+// every sensor message and the distance driven after every odometry message,
+// with their session times. Out-of-range readings (0 below, 65535 above the
+// sensor's range) are kept as gaps (NaN), never as values.
+//
+// It keeps at most `bufferSeconds` of the newest data (the user sets it:
+// seconds up to a whole session).
+#ifndef RONNY_MODEL_SENSOR_HISTORY_HPP
+#define RONNY_MODEL_SENSOR_HISTORY_HPP
+
+#include <QObject>
+#include <QPointF>
+#include <QString>
+#include <array>
+#include <vector>
+
+#include "ronny_message.hpp"
+
+namespace ronny::station {
+
+class SensorHistory : public QObject {
+    Q_OBJECT
+public:
+    // Series 0..4: the IR sensors in protocol order; 5: distance driven.
+    static constexpr int kIrSeries = RONNY_IR_COUNT;
+    static constexpr int kDrivenSeries = kIrSeries;
+    static constexpr int kSeriesCount = kIrSeries + 1;
+    static constexpr double kWholeSession = 1e12; // a buffer that never drops data
+
+    explicit SensorHistory(QObject *parent = nullptr);
+
+    static QString seriesName(int series);
+
+    // Adds what the event says at session time `seconds` (non-decreasing).
+    void add(double seconds, const ronny::Event &event);
+    void clear();
+
+    void setBufferSeconds(double seconds);
+    double bufferSeconds() const { return bufferSeconds_; }
+
+    // Points (x = seconds, y = millimetres or NaN for a gap), oldest first.
+    const std::vector<QPointF> &series(int series) const { return series_[static_cast<std::size_t>(series)]; }
+    // The value at `seconds`: the last point at or before it (NaN when none or a gap).
+    double valueAt(int series, double seconds) const;
+    double firstTime() const;
+    double lastTime() const;
+    bool isEmpty() const;
+
+    // The rows of `ronny export --csv` for the sensor messages between from
+    // and to (inclusive): time, the five distances (empty when out of
+    // range), the distance driven so far.
+    QString csv(double from, double to) const;
+
+signals:
+    void changed();
+
+private:
+    void addDistances(double seconds, const std::array<uint16_t, RONNY_IR_COUNT> &mm);
+    void addDriven(double seconds, int distanceMm);
+    void dropOld();
+
+    std::array<std::vector<QPointF>, kSeriesCount> series_;
+    double drivenMm_ = 0;
+    double bufferSeconds_ = 600;
+};
+
+} // namespace ronny::station
+
+#endif

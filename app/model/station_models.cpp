@@ -1,0 +1,97 @@
+#include "model/station_models.hpp"
+
+namespace ronny::station {
+
+namespace {
+template <ronny_msg_id Id> const ronny::Msg<Id> &as(const ronny::Message &message)
+{
+    return std::get<ronny::Msg<Id>>(message);
+}
+
+template <ronny_msg_id Id> QPoint cellOf(const ronny::Message &message)
+{
+    const auto &fields = as<Id>(message);
+    return QPoint(fields.x, fields.y);
+}
+} // namespace
+
+StationModels::StationModels(QObject *parent) : QObject(parent) {}
+
+void StationModels::apply(const std::vector<ronny::Event> &events)
+{
+    map_.beginBatch();
+    robot_.beginBatch();
+    for (const ronny::Event &event : events) {
+        apply(event);
+    }
+    robot_.endBatch();
+    map_.endBatch();
+}
+
+void StationModels::clear()
+{
+    map_.clear();
+    robot_.clear();
+}
+
+void StationModels::apply(const ronny::Event &event)
+{
+    if (event.isError) {
+        stats_.addError(event.error);
+        return;
+    }
+    stats_.addMessages(1);
+    applyMessage(event.message);
+}
+
+void StationModels::applyMessage(const ronny::Message &message)
+{
+    switch (ronny::idOf(message)) {
+    case RONNY_MSG_POSITION:
+        map_.moveRobot(cellOf<RONNY_MSG_POSITION>(message));
+        break;
+    case RONNY_MSG_MAPPED_SQUARE:
+        map_.markDrivable(cellOf<RONNY_MSG_MAPPED_SQUARE>(message));
+        break;
+    case RONNY_MSG_MAPPED_WALL:
+        map_.markWall(cellOf<RONNY_MSG_MAPPED_WALL>(message));
+        break;
+    case RONNY_MSG_MAPPED_GOAL:
+        map_.markGoal(cellOf<RONNY_MSG_MAPPED_GOAL>(message));
+        break;
+    case RONNY_MSG_AUTONOMOUS_MODE:
+        robot_.setMode(RobotMode::Autonomous);
+        break;
+    case RONNY_MSG_MANUAL_MODE:
+        robot_.setMode(RobotMode::Manual);
+        break;
+    case RONNY_MSG_SENSOR_RELAY:
+        robot_.setDistances(as<RONNY_MSG_SENSOR_RELAY>(message).mm);
+        break;
+    case RONNY_MSG_SENSOR_READINGS: // the 2015 communication unit relays 0x40
+        robot_.setDistances(as<RONNY_MSG_SENSOR_READINGS>(message).mm);
+        break;
+    case RONNY_MSG_ODOMETRY: {
+        const auto &odometry = as<RONNY_MSG_ODOMETRY>(message);
+        robot_.addOdometry(odometry.distance_mm, odometry.rotation_deg);
+        break;
+    }
+    case RONNY_MSG_ODOMETRY_2015:
+        robot_.addOdometry(as<RONNY_MSG_ODOMETRY_2015>(message).distance_mm, 0);
+        break;
+    case RONNY_MSG_TAPE_FOUND:
+        robot_.noteTapeFound();
+        break;
+    case RONNY_MSG_TAPE_REFERENCE:
+        robot_.setTapeReference(as<RONNY_MSG_TAPE_REFERENCE>(message).value);
+        break;
+    case RONNY_MSG_COMM_ERROR_REPORT:
+        robot_.noteBusErrorReport(as<RONNY_MSG_COMM_ERROR_REPORT>(message).bus_header);
+        break;
+    default:
+        // PC -> robot commands: nothing to show.
+        break;
+    }
+}
+
+} // namespace ronny::station

@@ -1,0 +1,114 @@
+#include "command_line.hpp"
+
+#include <QCommandLineParser>
+#include <QObject>
+
+#include "link/serial_link.hpp"
+#include "station_version.hpp"
+
+namespace ronny::station {
+
+namespace {
+CommandLineResult failure(const QString &message)
+{
+    CommandLineResult result;
+    result.run = false;
+    result.exitCode = 2;
+    result.error = QStringLiteral("ronny-station: %1\nTry 'ronny-station --help'.\n").arg(message);
+    return result;
+}
+} // namespace
+
+CommandLineResult parseCommandLine(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QObject::tr(
+        "Ground station of the Ronny rescue robot: live map, sensors, manual driving and "
+        "regulator tuning over the robot's serial (Bluetooth) link.\n"
+        "With no arguments it opens the simulated robot in a bundled maze."));
+    const QCommandLineOption port(QStringLiteral("port"), QObject::tr("Open the robot's serial port PATH."),
+                                  QStringLiteral("PATH"));
+    const QCommandLineOption baud(QStringLiteral("baud"), QObject::tr("Baud rate (default 115200)."),
+                                  QStringLiteral("N"), QString::number(SerialLink::kDefaultBaud));
+    const QCommandLineOption sim(QStringLiteral("sim"),
+                                 QObject::tr("Drive the in-process simulated robot in maze file MAZE."),
+                                 QStringLiteral("MAZE"));
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QObject::tr("Save the main window as a PNG FILE and exit."),
+                                        QStringLiteral("FILE"));
+    const QCommandLineOption after(QStringLiteral("after"),
+                                   QObject::tr("Seconds to run before --screenshot (default 3)."),
+                                   QStringLiteral("SECONDS"), QStringLiteral("3"));
+    const QCommandLineOption dialect(QStringLiteral("dialect"),
+                                     QObject::tr("Protocol dialect: standard (default) or 2015 "
+                                                 "(the original robot's firmware)."),
+                                     QStringLiteral("NAME"), QStringLiteral("standard"));
+    const QCommandLineOption noRecord(QStringLiteral("no-record"),
+                                      QObject::tr("Do not record the session (recording is on by default)."));
+    const QCommandLineOption sessionDir(QStringLiteral("session-dir"),
+                                        QObject::tr("Record sessions into DIR instead of the user's data folder."),
+                                        QStringLiteral("DIR"));
+    const QCommandLineOption replay(QStringLiteral("replay"),
+                                    QObject::tr("Replay the session recording FILE (nothing is sent)."),
+                                    QStringLiteral("FILE"));
+    const QCommandLineOption help = parser.addHelpOption();
+    const QCommandLineOption version = parser.addVersionOption();
+    parser.addOptions({port, baud, sim, screenshot, after, dialect, noRecord, sessionDir, replay});
+
+    if (!parser.parse(arguments)) {
+        return failure(parser.errorText());
+    }
+    CommandLineResult result;
+    if (parser.isSet(help)) {
+        result.run = false;
+        result.output = parser.helpText();
+        return result;
+    }
+    if (parser.isSet(version)) {
+        result.run = false;
+        result.output = QStringLiteral("ronny-station %1\n").arg(QStringLiteral(RONNY_STATION_VERSION));
+        return result;
+    }
+    if (!parser.positionalArguments().isEmpty()) {
+        return failure(QObject::tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
+    }
+    StationOptions &options = result.options;
+    options.port = parser.value(port);
+    options.simMaze = parser.value(sim);
+    if (!options.port.isEmpty() && !options.simMaze.isEmpty()) {
+        return failure(QObject::tr("--port and --sim exclude each other"));
+    }
+    bool ok = false;
+    options.baud = parser.value(baud).toInt(&ok);
+    if (!ok || options.baud <= 0) {
+        return failure(QObject::tr("--baud needs a positive whole number, not '%1'").arg(parser.value(baud)));
+    }
+    options.screenshot = parser.value(screenshot);
+    options.afterSeconds = parser.value(after).toDouble(&ok);
+    if (!ok || options.afterSeconds < 0 || options.afterSeconds > 24 * 3600) {
+        return failure(QObject::tr("--after needs a number of seconds, not '%1'").arg(parser.value(after)));
+    }
+    if (parser.isSet(after) && options.screenshot.isEmpty()) {
+        return failure(QObject::tr("--after only goes with --screenshot"));
+    }
+    options.replay = parser.value(replay);
+    if (!options.replay.isEmpty() && (!options.port.isEmpty() || !options.simMaze.isEmpty())) {
+        return failure(QObject::tr("--replay excludes --port and --sim"));
+    }
+    options.record = !parser.isSet(noRecord);
+    options.sessionDir = parser.value(sessionDir);
+    if (!options.record && !options.sessionDir.isEmpty()) {
+        return failure(QObject::tr("--no-record and --session-dir exclude each other"));
+    }
+    const QString dialectName = parser.value(dialect);
+    if (dialectName == QLatin1String("standard")) {
+        options.dialect = RONNY_DIALECT_STANDARD;
+    } else if (dialectName == QLatin1String("2015")) {
+        options.dialect = RONNY_DIALECT_2015;
+    } else {
+        return failure(QObject::tr("--dialect is 'standard' or '2015', not '%1'").arg(dialectName));
+    }
+    return result;
+}
+
+} // namespace ronny::station

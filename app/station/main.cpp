@@ -1,0 +1,139 @@
+// ronny-station: the ground station of the Ronny rescue robot.
+//
+// With no arguments it opens the simulated robot in the bundled maze and
+// starts an autonomous mission, so a new user sees everything work at once.
+// On a machine with no display it runs on Qt's offscreen platform and saves a
+// screenshot instead of showing a window.
+#include <QApplication>
+#include <QDir>
+#include <QStandardPaths>
+#include <QTimer>
+#include <cstdio>
+
+#include "bundled_maze.hpp"
+#include "command_line.hpp"
+#include "main_window.hpp"
+#include "station_settings.hpp"
+#include "station_version.hpp"
+
+namespace {
+
+using ronny::station::StationOptions;
+
+// No window can be seen: Qt was told to draw offscreen, or no platform was
+// chosen and there is no X11 or Wayland display.
+bool isHeadless()
+{
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    if (!platform.isEmpty()) {
+        return platform == "offscreen" || platform == "minimal";
+    }
+    return !qEnvironmentVariableIsSet("DISPLAY") && !qEnvironmentVariableIsSet("WAYLAND_DISPLAY");
+}
+
+void print(FILE *stream, const QString &text)
+{
+    std::fputs(text.toLocal8Bit().constData(), stream);
+    std::fflush(stream);
+}
+
+// Saves the window as a PNG after `seconds` and quits with the outcome.
+void scheduleScreenshot(ronny::station::MainWindow &window, const QString &file, double seconds)
+{
+    QTimer::singleShot(static_cast<int>(seconds * 1000), &window, [&window, file] {
+        const bool saved = window.grab().save(file, "PNG");
+        if (saved) {
+            print(stdout, QStringLiteral("Screenshot saved to %1\n").arg(QDir::toNativeSeparators(file)));
+        } else {
+            print(stderr, QStringLiteral("ronny-station: could not write the screenshot %1\n").arg(file));
+        }
+        QCoreApplication::exit(saved ? 0 : 1);
+    });
+}
+
+// Opens what the options ask for; false when an explicitly named maze cannot
+// be used (the reason is on the window's status line).
+// Sessions go to the user's data folder (…/ronny/ronny-station/sessions on
+// Linux) unless the options say otherwise.
+QString sessionDirectory(const StationOptions &options)
+{
+    if (!options.record) {
+        return {};
+    }
+    if (!options.sessionDir.isEmpty()) {
+        return options.sessionDir;
+    }
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+        .filePath(QStringLiteral("sessions"));
+}
+
+bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &options)
+{
+    window.setDialect(options.dialect);
+    window.setRecordingDirectory(sessionDirectory(options));
+    if (!options.replay.isEmpty()) {
+        if (!window.openReplay(options.replay)) {
+            return false;
+        }
+        window.replay()->play();
+        return true;
+    }
+    const QString bundled = ronny::station::bundledMazePath();
+    window.setSimulationMaze(options.simMaze.isEmpty() ? bundled : options.simMaze);
+    if (!options.port.isEmpty()) {
+        window.openSerial(options.port, options.baud);
+        return true;
+    }
+    const QString maze = options.simMaze.isEmpty() ? bundled : options.simMaze;
+    if (maze.isEmpty()) {
+        return true; // no bundled maze installed: start with nothing open
+    }
+    if (!window.openSimulation(maze)) {
+        return options.simMaze.isEmpty();
+    }
+    window.startSimulatedMission();
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    const bool headless = isHeadless();
+    if (headless && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("ronny"));
+    QApplication::setApplicationName(QStringLiteral("ronny-station"));
+    QApplication::setApplicationVersion(QStringLiteral(RONNY_STATION_VERSION));
+
+    const auto parsed = ronny::station::parseCommandLine(QApplication::arguments());
+    if (!parsed.run) {
+        print(stdout, parsed.output);
+        print(stderr, parsed.error);
+        return parsed.exitCode;
+    }
+    StationOptions options = parsed.options;
+    if (headless && options.screenshot.isEmpty()) {
+        options.screenshot = QStringLiteral("ronny-station-screenshot.png");
+        options.afterSeconds = 10;
+        print(stdout, QStringLiteral("No display: running offscreen; a screenshot will be saved as %1 "
+                                     "after %2 s.\n")
+                          .arg(options.screenshot)
+                          .arg(options.afterSeconds));
+    }
+
+    ronny::station::StationSettings settings;
+    ronny::station::MainWindow window(settings);
+    window.resize(1200, 820);
+    if (!openTheRobot(window, options)) {
+        print(stderr, QStringLiteral("ronny-station: %1\n").arg(window.connectionBar()->statusText()));
+        return 2;
+    }
+    if (!options.screenshot.isEmpty()) {
+        scheduleScreenshot(window, options.screenshot, options.afterSeconds);
+    }
+    window.show();
+    return app.exec();
+}

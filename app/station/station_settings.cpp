@@ -1,0 +1,62 @@
+#include "station_settings.hpp"
+
+#include "link/commands.hpp"
+#include "link/serial_link.hpp"
+
+namespace ronny::station {
+
+namespace {
+const QString kPort = QStringLiteral("link/port");
+const QString kBaud = QStringLiteral("link/baud");
+const QString kGeometry = QStringLiteral("window/geometry");
+const QString kState = QStringLiteral("window/state");
+const QString kKp = QStringLiteral("tuning/kp");
+const QString kKd = QStringLiteral("tuning/kd");
+const QString kTrim = QStringLiteral("tuning/trim");
+} // namespace
+
+StationSettings::StationSettings()
+    : settings_(std::make_unique<QSettings>(QStringLiteral("ronny"), QStringLiteral("ronny-station")))
+{
+}
+
+StationSettings::StationSettings(std::unique_ptr<QSettings> settings) : settings_(std::move(settings)) {}
+
+QString StationSettings::lastPort() const { return settings_->value(kPort).toString(); }
+
+void StationSettings::setLastPort(const QString &port) { settings_->setValue(kPort, port); }
+
+qint32 StationSettings::lastBaud() const
+{
+    bool ok = false;
+    const int baud = settings_->value(kBaud, SerialLink::kDefaultBaud).toInt(&ok);
+    return ok && baud > 0 ? baud : SerialLink::kDefaultBaud;
+}
+
+void StationSettings::setLastBaud(qint32 baud) { settings_->setValue(kBaud, baud); }
+
+QByteArray StationSettings::windowGeometry() const { return settings_->value(kGeometry).toByteArray(); }
+
+QByteArray StationSettings::windowState() const { return settings_->value(kState).toByteArray(); }
+
+void StationSettings::setWindowLayout(const QByteArray &geometry, const QByteArray &state)
+{
+    settings_->setValue(kGeometry, geometry);
+    settings_->setValue(kState, state);
+}
+
+TuningValues StationSettings::tuning() const
+{
+    return TuningValues{settings_->value(kKp, QString::number(kDefaultKp)).toString(),
+                        settings_->value(kKd, QString::number(kDefaultKd)).toString(),
+                        settings_->value(kTrim, QStringLiteral("0")).toString()};
+}
+
+void StationSettings::setTuning(const TuningValues &values)
+{
+    settings_->setValue(kKp, values.kp);
+    settings_->setValue(kKd, values.kd);
+    settings_->setValue(kTrim, values.trim);
+}
+
+} // namespace ronny::station

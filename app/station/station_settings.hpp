@@ -1,0 +1,44 @@
+// What the station remembers between runs (QSettings): the last port and
+// baud, the window layout and the last tuning values sent. Tests give it a
+// settings file of their own so they never touch the user's.
+#ifndef RONNY_STATION_STATION_SETTINGS_HPP
+#define RONNY_STATION_STATION_SETTINGS_HPP
+
+#include <QByteArray>
+#include <QSettings>
+#include <QString>
+#include <memory>
+
+#include "widgets/tuning_panel.hpp"
+
+namespace ronny::station {
+
+class StationSettings {
+public:
+    // The user's settings (organisation "ronny", application "ronny-station").
+    StationSettings();
+    // Settings kept in `settings` (e.g. an INI file in a temporary folder).
+    explicit StationSettings(std::unique_ptr<QSettings> settings);
+
+    QString lastPort() const;
+    void setLastPort(const QString &port);
+    qint32 lastBaud() const;
+    void setLastBaud(qint32 baud);
+
+    QByteArray windowGeometry() const;
+    QByteArray windowState() const;
+    void setWindowLayout(const QByteArray &geometry, const QByteArray &state);
+
+    // Defaults: KP 3200, KD 4640, trim 0.
+    TuningValues tuning() const;
+    void setTuning(const TuningValues &values);
+
+    void sync() { settings_->sync(); }
+
+private:
+    std::unique_ptr<QSettings> settings_;
+};
+
+} // namespace ronny::station
+
+#endif

@@ -1,0 +1,109 @@
+#include "widgets/connection_bar.hpp"
+
+#include <QHBoxLayout>
+#include <QIntValidator>
+#include <QLineEdit>
+#include <QVBoxLayout>
+
+namespace ronny::station {
+
+namespace {
+const QList<qint32> kCommonBauds = {9600, 19200, 38400, 57600, 115200, 230400};
+}
+
+ConnectionBar::ConnectionBar(QWidget *parent)
+    : QWidget(parent), port_(new QComboBox(this)), baud_(new QComboBox(this)),
+      open_(new QPushButton(tr("Open"), this)), close_(new QPushButton(tr("Close"), this)),
+      status_(new QLabel(tr("Not connected."), this))
+{
+    port_->setEditable(true);
+    port_->setInsertPolicy(QComboBox::NoInsert);
+    port_->setMinimumContentsLength(22);
+    port_->lineEdit()->setPlaceholderText(tr("port, e.g. /dev/rfcomm0 or /dev/pts/3"));
+    port_->setToolTip(tr("Choose a listed port or type any path (pseudo-terminals are not listed)."));
+    baud_->setEditable(true);
+    for (qint32 baud : kCommonBauds) {
+        baud_->addItem(QString::number(baud));
+    }
+    baud_->setValidator(new QIntValidator(1, 4000000, baud_));
+    status_->setWordWrap(true);
+
+    auto *row = new QHBoxLayout;
+    row->addWidget(new QLabel(tr("Robot:"), this));
+    row->addWidget(port_, 1);
+    row->addWidget(new QLabel(tr("Baud:"), this));
+    row->addWidget(baud_);
+    row->addWidget(open_);
+    row->addWidget(close_);
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addLayout(row);
+    layout->addWidget(status_);
+
+    connect(open_, &QPushButton::clicked, this, &ConnectionBar::requestOpen);
+    connect(port_->lineEdit(), &QLineEdit::returnPressed, this, &ConnectionBar::requestOpen);
+    connect(close_, &QPushButton::clicked, this, &ConnectionBar::closeRequested);
+    showState(LinkState::Closed, tr("Not connected."));
+}
+
+QString ConnectionBar::simulatorEntry() { return tr("Simulated robot"); }
+
+void ConnectionBar::setPorts(const QStringList &ports)
+{
+    // Keep what the user typed while the list under it changes.
+    const QString current = portText();
+    port_->clear();
+    if (simulatorAvailable_) {
+        port_->addItem(simulatorEntry());
+    }
+    port_->addItems(ports);
+    port_->setEditText(current);
+}
+
+void ConnectionBar::setSimulatorAvailable(bool available)
+{
+    simulatorAvailable_ = available;
+    QStringList ports;
+    for (int i = 0; i < port_->count(); ++i) {
+        if (port_->itemText(i) != simulatorEntry()) {
+            ports << port_->itemText(i);
+        }
+    }
+    setPorts(ports);
+}
+
+void ConnectionBar::setPortText(const QString &text) { port_->setEditText(text); }
+
+void ConnectionBar::setBaud(qint32 baud) { baud_->setEditText(QString::number(baud)); }
+
+QString ConnectionBar::portText() const { return port_->currentText().trimmed(); }
+
+qint32 ConnectionBar::baud() const
+{
+    bool ok = false;
+    const int value = baud_->currentText().trimmed().toInt(&ok);
+    return ok && value > 0 ? value : 0;
+}
+
+void ConnectionBar::requestOpen()
+{
+    if (portText().isEmpty()) {
+        status_->setText(tr("Choose a port or type its path first."));
+        return;
+    }
+    if (baud() == 0) {
+        status_->setText(tr("The baud rate must be a positive whole number (the robot uses 115200)."));
+        return;
+    }
+    emit openRequested(portText(), baud());
+}
+
+void ConnectionBar::showState(LinkState state, const QString &text)
+{
+    status_->setText(text);
+    const bool active = state == LinkState::Open || state == LinkState::Opening || state == LinkState::Lost;
+    open_->setEnabled(!active);
+    close_->setEnabled(active);
+}
+
+} // namespace ronny::station

@@ -1,0 +1,57 @@
+// Choosing the robot: a port from the system's list or any typed path
+// (pseudo-terminals and /dev/rfcommN are not in Qt's list), the baud rate,
+// the simulated robot when one is bundled, Open and Close, and a status line
+// in words.
+#ifndef RONNY_WIDGETS_CONNECTION_BAR_HPP
+#define RONNY_WIDGETS_CONNECTION_BAR_HPP
+
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QWidget>
+
+#include "link/link_state.hpp"
+
+namespace ronny::station {
+
+class ConnectionBar : public QWidget {
+    Q_OBJECT
+public:
+    explicit ConnectionBar(QWidget *parent = nullptr);
+
+    // The entry that stands for the in-process simulated robot.
+    static QString simulatorEntry();
+
+    void setPorts(const QStringList &ports);
+    void setSimulatorAvailable(bool available);
+    void setPortText(const QString &text);
+    void setBaud(qint32 baud);
+    QString portText() const;
+    // 0 when the baud field does not hold a positive whole number.
+    qint32 baud() const;
+
+    void showState(LinkState state, const QString &text);
+    QString statusText() const { return status_->text(); }
+
+    QComboBox *portBox() const { return port_; }
+    QPushButton *openButton() const { return open_; }
+    QPushButton *closeButton() const { return close_; }
+
+signals:
+    void openRequested(const QString &port, qint32 baud);
+    void closeRequested();
+
+private:
+    void requestOpen();
+
+    QComboBox *port_;
+    QComboBox *baud_;
+    QPushButton *open_;
+    QPushButton *close_;
+    QLabel *status_;
+    bool simulatorAvailable_ = false;
+};
+
+} // namespace ronny::station
+
+#endif

@@ -1,0 +1,52 @@
+#include "widgets/link_status_bar.hpp"
+
+#include <QHBoxLayout>
+
+namespace ronny::station {
+
+namespace {
+QString rate(double perSecond, const QString &unit)
+{
+    if (perSecond >= 10000) {
+        return QStringLiteral("%1 k%2/s").arg(perSecond / 1000, 0, 'f', 1).arg(unit);
+    }
+    return QStringLiteral("%1 %2/s").arg(perSecond, 0, 'f', 0).arg(unit);
+}
+} // namespace
+
+LinkStatusBar::LinkStatusBar(const LinkStats &stats, QWidget *parent)
+    : QWidget(parent), stats_(stats), state_(new QLabel(this)), traffic_(new QLabel(this)),
+      errors_(new QLabel(this))
+{
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(state_);
+    layout->addWidget(traffic_);
+    layout->addWidget(errors_);
+    connect(&stats_, &LinkStats::changed, this, &LinkStatusBar::refresh);
+    showState(LinkState::Closed);
+    refresh();
+}
+
+void LinkStatusBar::showState(LinkState state)
+{
+    state_->setText(tr("Link: %1").arg(QString::fromLatin1(linkStateName(state))));
+}
+
+void LinkStatusBar::refresh()
+{
+    traffic_->setText(tr("in %1 · out %2 · %3")
+                          .arg(rate(stats_.bytesInPerSecond(), QStringLiteral("B")),
+                               rate(stats_.bytesOutPerSecond(), QStringLiteral("B")),
+                               rate(stats_.messagesPerSecond(), tr("msg"))));
+    QStringList parts;
+    for (int kind = 0; kind < RONNY_ERROR_KIND_COUNT; ++kind) {
+        parts << QStringLiteral("%1 %2")
+                     .arg(QString::fromLatin1(ronny_error_name(static_cast<ronny_error_kind>(kind)))
+                              .replace(QLatin1Char('_'), QLatin1Char(' ')))
+                     .arg(stats_.totals().errors[static_cast<size_t>(kind)]);
+    }
+    errors_->setText(tr("errors: %1").arg(parts.join(QStringLiteral(", "))));
+}
+
+} // namespace ronny::station

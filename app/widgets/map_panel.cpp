@@ -1,0 +1,65 @@
+#include "widgets/map_panel.hpp"
+
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+namespace ronny::station {
+
+namespace {
+QString cellKind(const MapModel &model, QPoint cell)
+{
+    QStringList kinds;
+    if (model.robot() == cell) {
+        kinds << QObject::tr("robot");
+    }
+    if (model.goal() == cell) {
+        kinds << QObject::tr("goal");
+    }
+    switch (model.cell(cell)) {
+    case CellState::Unexplored: kinds << QObject::tr("unexplored"); break;
+    case CellState::Drivable: kinds << QObject::tr("drivable"); break;
+    case CellState::Wall: kinds << QObject::tr("wall"); break;
+    }
+    return kinds.join(QStringLiteral(", "));
+}
+} // namespace
+
+MapPanel::MapPanel(MapModel &model, QWidget *parent)
+    : QWidget(parent), model_(model), view_(new MapView(model, this)),
+      hoverLabel_(new QLabel(this)), summaryLabel_(new QLabel(this)),
+      resetButton_(new QPushButton(tr("Reset map"), this))
+{
+    resetButton_->setToolTip(tr("Forget every square received so far"));
+    resetButton_->setFocusPolicy(Qt::NoFocus);
+    connect(resetButton_, &QPushButton::clicked, &model_, &MapModel::reset);
+    connect(view_, &MapView::hoveredCellChanged, this, &MapPanel::showHovered);
+    connect(&model_, &MapModel::changed, this, [this] {
+        showHovered(hovered_); // the square under the mouse may have changed kind
+        summaryLabel_->setText(tr("%1 drivable, %2 walls%3")
+                                   .arg(model_.count(CellState::Drivable))
+                                   .arg(model_.count(CellState::Wall))
+                                   .arg(model_.goal() ? tr(", goal found") : QString()));
+    });
+    showHovered(std::nullopt);
+
+    auto *footer = new QHBoxLayout;
+    footer->addWidget(hoverLabel_, 1);
+    footer->addWidget(summaryLabel_);
+    footer->addWidget(resetButton_);
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(view_, 1);
+    layout->addLayout(footer);
+}
+
+void MapPanel::showHovered(std::optional<QPoint> cell)
+{
+    hovered_ = cell;
+    if (!cell) {
+        hoverLabel_->setText(tr("Point at a square to see its coordinates."));
+        return;
+    }
+    hoverLabel_->setText(tr("x %1, y %2: %3").arg(cell->x()).arg(cell->y()).arg(cellKind(model_, *cell)));
+}
+
+} // namespace ronny::station

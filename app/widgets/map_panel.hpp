@@ -1,0 +1,37 @@
+// The map with what belongs around it: the coordinates and kind of the
+// square under the mouse, and the Reset map button.
+#ifndef RONNY_WIDGETS_MAP_PANEL_HPP
+#define RONNY_WIDGETS_MAP_PANEL_HPP
+
+#include <QLabel>
+#include <QPushButton>
+#include <QWidget>
+
+#include "model/map_model.hpp"
+#include "widgets/map_view.hpp"
+
+namespace ronny::station {
+
+class MapPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit MapPanel(MapModel &model, QWidget *parent = nullptr);
+
+    MapView *view() const { return view_; }
+    QString hoverText() const { return hoverLabel_->text(); }
+    QPushButton *resetButton() const { return resetButton_; }
+
+private:
+    void showHovered(std::optional<QPoint> cell);
+
+    MapModel &model_;
+    std::optional<QPoint> hovered_;
+    MapView *view_;
+    QLabel *hoverLabel_;
+    QLabel *summaryLabel_;
+    QPushButton *resetButton_;
+};
+
+} // namespace ronny::station
+
+#endif

@@ -1,0 +1,205 @@
+#include "widgets/map_view.hpp"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QSet>
+#include <algorithm>
+
+namespace ronny::station {
+
+namespace {
+constexpr int kWindow = MapWindow::kWindowSize;
+
+// Rotation of the heading arrow, in degrees clockwise from "up" (north).
+double arrowAngle(Heading heading)
+{
+    switch (heading) {
+    case Heading::North: return 0;
+    case Heading::East: return 90;
+    case Heading::South: return 180;
+    case Heading::West: return 270;
+    }
+    return 0;
+}
+} // namespace
+
+MapView::MapView(const MapModel &model, QWidget *parent) : QWidget(parent), model_(model)
+{
+    setMouseTracking(true);
+    // The map takes the keyboard focus so the driving keys work at once
+    // (a focused text field would keep them as text).
+    setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    connect(&model_, &MapModel::changed, this, qOverload<>(&QWidget::update));
+}
+
+QSize MapView::sizeHint() const { return QSize(kWindow * 28, kWindow * 28); }
+QSize MapView::minimumSizeHint() const { return QSize(kWindow * 12, kWindow * 12); }
+
+double MapView::cellSize() const
+{
+    return std::floor(std::min(width(), height()) / static_cast<double>(kWindow));
+}
+
+QPointF MapView::gridTopLeft() const
+{
+    const double side = cellSize() * kWindow;
+    return QPointF(std::floor((width() - side) / 2), std::floor((height() - side) / 2));
+}
+
+QRectF MapView::cellRect(QPoint cell) const
+{
+    if (!model_.window().contains(cell)) {
+        return QRectF();
+    }
+    const QPoint origin = model_.window().origin();
+    const double size = cellSize();
+    // Rows (x) run down the screen, columns (y) to the right: north is up.
+    const QPointF topLeft = gridTopLeft() + QPointF((cell.y() - origin.y()) * size,
+                                                    (cell.x() - origin.x()) * size);
+    return QRectF(topLeft, QSizeF(size, size));
+}
+
+std::optional<QPoint> MapView::cellAt(QPointF position) const
+{
+    const double size = cellSize();
+    if (size <= 0) {
+        return std::nullopt;
+    }
+    const QPointF local = position - gridTopLeft();
+    const int column = static_cast<int>(std::floor(local.x() / size));
+    const int row = static_cast<int>(std::floor(local.y() / size));
+    if (row < 0 || row >= kWindow || column < 0 || column >= kWindow) {
+        return std::nullopt;
+    }
+    const QPoint origin = model_.window().origin();
+    return QPoint(origin.x() + row, origin.y() + column);
+}
+
+void MapView::paintEvent(QPaintEvent *)
+{
+    QPainter painter(this);
+    // Only the margins around the square grid need the window colour.
+    const QRectF grid(gridTopLeft(), QSizeF(cellSize() * kWindow, cellSize() * kWindow));
+    const QRegion margins = QRegion(rect()).subtracted(QRegion(grid.toAlignedRect()));
+    for (const QRect &margin : margins) {
+        painter.fillRect(margin, palette().window());
+    }
+    paintCells(painter);
+    paintPath(painter);
+    paintRobot(painter);
+}
+
+void MapView::paintCells(QPainter &painter) const
+{
+    // One call per colour and one for all grid lines: a few large calls are
+    // much cheaper than 289 small ones.
+    QVector<QRectF> unexplored, drivable, walls, goal;
+    const QPoint origin = model_.window().origin();
+    for (int row = 0; row < kWindow; ++row) {
+        for (int column = 0; column < kWindow; ++column) {
+            const QPoint cell(origin.x() + row, origin.y() + column);
+            const QRectF rect = cellRect(cell);
+            if (model_.goal() == cell) {
+                goal.append(rect);
+                continue;
+            }
+            switch (model_.cell(cell)) {
+            case CellState::Unexplored: unexplored.append(rect); break;
+            case CellState::Drivable: drivable.append(rect); break;
+            case CellState::Wall: walls.append(rect); break;
+            }
+        }
+    }
+    painter.setPen(Qt::NoPen);
+    const std::pair<const QVector<QRectF> *, QColor> layers[] = {
+        {&unexplored, MapColors::unexplored()}, {&drivable, MapColors::drivable()},
+        {&walls, MapColors::wall()}, {&goal, MapColors::goal()}};
+    for (const auto &[rects, colour] : layers) {
+        painter.setBrush(colour);
+        painter.drawRects(*rects);
+    }
+
+    // Thin grid lines so neighbouring squares of one kind stay countable.
+    const QPointF topLeft = gridTopLeft();
+    const double side = cellSize() * kWindow;
+    QVector<QLineF> grid;
+    for (int i = 0; i <= kWindow; ++i) {
+        const double offset = i * cellSize();
+        grid.append(QLineF(topLeft.x() + offset, topLeft.y(), topLeft.x() + offset, topLeft.y() + side));
+        grid.append(QLineF(topLeft.x(), topLeft.y() + offset, topLeft.x() + side, topLeft.y() + offset));
+    }
+    painter.setPen(QPen(MapColors::grid(), 0));
+    painter.drawLines(grid);
+}
+
+void MapView::paintPath(QPainter &painter) const
+{
+    const QVector<QPoint> &path = model_.path();
+    if (path.size() < 2) {
+        return;
+    }
+    // Each square-to-square step once, however often it was driven: a long
+    // mission stays as cheap to draw as a short one, and one opaque colour
+    // keeps overlaps from darkening.
+    QSet<QPair<QPoint, QPoint>> steps;
+    QVector<QLineF> lines;
+    const QPoint origin = model_.window().origin();
+    const double size = cellSize();
+    const auto centre = [&](QPoint cell) {
+        // Cells outside the window give off-grid centres so the line leaves
+        // the grid in the right direction; the clip keeps it inside.
+        return gridTopLeft() + QPointF((cell.y() - origin.y() + 0.5) * size, (cell.x() - origin.x() + 0.5) * size);
+    };
+    for (int i = 1; i < path.size(); ++i) {
+        const QPoint a = path[i - 1];
+        const QPoint b = path[i];
+        const auto key = (a.x() < b.x() || (a.x() == b.x() && a.y() < b.y())) ? qMakePair(a, b) : qMakePair(b, a);
+        if (!steps.contains(key)) {
+            steps.insert(key);
+            lines.append(QLineF(centre(a), centre(b)));
+        }
+    }
+    painter.save();
+    painter.setClipRect(QRectF(gridTopLeft(), QSizeF(size * kWindow, size * kWindow)));
+    painter.setPen(QPen(MapColors::path(), std::max(2.0, size / 6), Qt::SolidLine, Qt::RoundCap));
+    painter.drawLines(lines);
+    painter.restore();
+}
+
+void MapView::paintRobot(QPainter &painter) const
+{
+    const auto robot = model_.robot();
+    if (!robot || !model_.window().contains(*robot)) {
+        return;
+    }
+    const QRectF cell = cellRect(*robot);
+    painter.fillRect(cell, MapColors::robot());
+
+    // The heading arrow: a white triangle in the middle half of the square.
+    const double half = cell.width() / 4;
+    QPolygonF arrow;
+    arrow << QPointF(0, -half) << QPointF(half * 0.8, half * 0.7) << QPointF(-half * 0.8, half * 0.7);
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.translate(cell.center());
+    painter.rotate(arrowAngle(model_.heading()));
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(Qt::white);
+    painter.drawPolygon(arrow);
+    painter.restore();
+}
+
+void MapView::setHovered(std::optional<QPoint> cell)
+{
+    if (cell != hovered_) {
+        hovered_ = cell;
+        emit hoveredCellChanged(cell);
+    }
+}
+
+void MapView::mouseMoveEvent(QMouseEvent *event) { setHovered(cellAt(event->position())); }
+
+void MapView::leaveEvent(QEvent *) { setHovered(std::nullopt); }
+
+} // namespace ronny::station

@@ -1,0 +1,61 @@
+// The map as the user sees it: the 17x17 window of the 33x33 model. Gray is
+// unexplored, white drivable, black wall, red the goal, blue the robot with an
+// arrow for its heading; the path driven is drawn faintly on top.
+#ifndef RONNY_WIDGETS_MAP_VIEW_HPP
+#define RONNY_WIDGETS_MAP_VIEW_HPP
+
+#include <QColor>
+#include <QWidget>
+#include <optional>
+
+#include "model/map_model.hpp"
+
+namespace ronny::station {
+
+struct MapColors {
+    static QColor unexplored() { return QColor(160, 160, 160); }
+    static QColor drivable() { return QColor(255, 255, 255); }
+    static QColor wall() { return QColor(0, 0, 0); }
+    static QColor goal() { return QColor(220, 30, 30); }
+    static QColor robot() { return QColor(30, 80, 230); }
+    static QColor path() { return QColor(180, 198, 245); } // a faint robot blue
+    static QColor grid() { return QColor(120, 120, 120); }
+};
+
+class MapView : public QWidget {
+    Q_OBJECT
+public:
+    explicit MapView(const MapModel &model, QWidget *parent = nullptr);
+
+    // The widget rectangle of a map cell (empty when outside the window).
+    QRectF cellRect(QPoint cell) const;
+    // The map cell under a widget position, if any.
+    std::optional<QPoint> cellAt(QPointF position) const;
+
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
+
+signals:
+    // The map cell under the mouse, or nothing when the mouse left the map.
+    void hoveredCellChanged(std::optional<QPoint> cell);
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void leaveEvent(QEvent *event) override;
+
+private:
+    double cellSize() const;
+    QPointF gridTopLeft() const;
+    void paintCells(QPainter &painter) const;
+    void paintPath(QPainter &painter) const;
+    void paintRobot(QPainter &painter) const;
+    void setHovered(std::optional<QPoint> cell);
+
+    const MapModel &model_;
+    std::optional<QPoint> hovered_;
+};
+
+} // namespace ronny::station
+
+#endif

@@ -1,0 +1,42 @@
+// The protocol inspector panel (live and in replay): the decoded messages with
+// time, direction, header and fields, errors in red, a filter by type and the
+// raw bytes of the selected row in hex.
+#ifndef RONNY_WIDGETS_PROTOCOL_INSPECTOR_HPP
+#define RONNY_WIDGETS_PROTOCOL_INSPECTOR_HPP
+
+#include <QComboBox>
+#include <QLabel>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QWidget>
+
+#include "model/protocol_log.hpp"
+
+namespace ronny::station {
+
+class ProtocolInspector : public QWidget {
+    Q_OBJECT
+public:
+    explicit ProtocolInspector(ProtocolLog &log, QWidget *parent = nullptr);
+
+    // Shows only rows of this type (empty: every row).
+    void setTypeFilter(const QString &type);
+    QComboBox *typeBox() const { return types_; }
+    QTableView *table() const { return table_; }
+    QLabel *hexLabel() const { return hex_; }
+    int visibleRows() const { return filter_.rowCount(); }
+
+private:
+    void noteTypes(const QModelIndex &parent, int first, int last);
+    void showSelected();
+
+    ProtocolLog &log_;
+    QSortFilterProxyModel filter_;
+    QComboBox *types_;
+    QTableView *table_;
+    QLabel *hex_;
+};
+
+} // namespace ronny::station
+
+#endif

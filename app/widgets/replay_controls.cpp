@@ -1,0 +1,134 @@
+#include "widgets/replay_controls.hpp"
+
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+#include "record.hpp"
+
+namespace ronny::station {
+
+namespace {
+// The slider counts milliseconds: fine enough for a step of one message at
+// the relay rate, coarse enough for an int over any real session.
+constexpr uint64_t kUsPerSliderStep = 1000;
+const double kSpeeds[] = {0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
+constexpr int kDefaultSpeedIndex = 2;
+} // namespace
+
+ReplayControls::ReplayControls(QWidget *parent)
+    : QWidget(parent), play_(new QPushButton(tr("Play"), this)), step_(new QPushButton(tr("Step"), this)),
+      start_(new QPushButton(tr("|<"), this)), end_(new QPushButton(tr(">|"), this)),
+      speed_(new QComboBox(this)), slider_(new QSlider(Qt::Horizontal, this)), clock_(new QLabel(this)),
+      damage_(new QLabel(this))
+{
+    start_->setToolTip(tr("Jump to the start"));
+    end_->setToolTip(tr("Jump to the end"));
+    step_->setToolTip(tr("Replay the next received message"));
+    for (double speed : kSpeeds) {
+        speed_->addItem(QStringLiteral("%1x").arg(speed), speed);
+    }
+    speed_->setCurrentIndex(kDefaultSpeedIndex);
+    damage_->setWordWrap(true);
+    damage_->setStyleSheet(QStringLiteral("color: #a00000"));
+
+    auto *buttons = new QHBoxLayout;
+    for (QWidget *widget : {static_cast<QWidget *>(start_), static_cast<QWidget *>(play_),
+                            static_cast<QWidget *>(step_), static_cast<QWidget *>(end_),
+                            static_cast<QWidget *>(speed_), static_cast<QWidget *>(clock_)}) {
+        buttons->addWidget(widget);
+    }
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(buttons);
+    layout->addWidget(slider_);
+    layout->addWidget(damage_);
+
+    connect(play_, &QPushButton::clicked, this, [this] {
+        if (replay_) {
+            replay_->isPlaying() ? replay_->pause() : replay_->play();
+        }
+    });
+    connect(step_, &QPushButton::clicked, this, [this] {
+        if (replay_) {
+            replay_->stepToNextMessage();
+        }
+    });
+    connect(start_, &QPushButton::clicked, this, [this] {
+        if (replay_) {
+            replay_->jumpToStart();
+        }
+    });
+    connect(end_, &QPushButton::clicked, this, [this] {
+        if (replay_) {
+            replay_->jumpToEnd();
+        }
+    });
+    connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
+        if (replay_) {
+            replay_->setSpeed(speed_->currentData().toDouble());
+        }
+    });
+    connect(slider_, &QSlider::valueChanged, this, [this](int value) {
+        if (replay_) {
+            replay_->seek(static_cast<uint64_t>(value) * kUsPerSliderStep);
+        }
+    });
+    attach(nullptr);
+}
+
+QString ReplayControls::clockText(uint64_t timeUs)
+{
+    const uint64_t tenths = timeUs / 100000;
+    return QStringLiteral("%1:%2.%3")
+        .arg(tenths / 600)
+        .arg((tenths / 10) % 60, 2, 10, QLatin1Char('0'))
+        .arg(tenths % 10);
+}
+
+void ReplayControls::attach(ReplayLink *replay)
+{
+    if (replay_) {
+        replay_->disconnect(this);
+    }
+    replay_ = replay;
+    for (QWidget *widget : {static_cast<QWidget *>(play_), static_cast<QWidget *>(step_),
+                            static_cast<QWidget *>(start_), static_cast<QWidget *>(end_),
+                            static_cast<QWidget *>(speed_), static_cast<QWidget *>(slider_)}) {
+        widget->setEnabled(replay != nullptr);
+    }
+    if (!replay) {
+        clock_->setText(tr("No replay"));
+        damage_->clear();
+        return;
+    }
+    slider_->blockSignals(true);
+    slider_->setRange(0, static_cast<int>(replay->durationUs() / kUsPerSliderStep));
+    slider_->blockSignals(false);
+    replay->setSpeed(speed_->currentData().toDouble());
+    connect(replay, &ReplayLink::positionChanged, this, &ReplayControls::showPosition);
+    connect(replay, &ReplayLink::playingChanged, this, &ReplayControls::showPlaying);
+    showPosition(replay->positionUs());
+    showPlaying(replay->isPlaying());
+    showDamage();
+}
+
+void ReplayControls::showPosition(quint64 timeUs)
+{
+    slider_->blockSignals(true);
+    slider_->setValue(static_cast<int>(timeUs / kUsPerSliderStep));
+    slider_->blockSignals(false);
+    clock_->setText(QStringLiteral("%1 / %2").arg(clockText(timeUs), clockText(replay_ ? replay_->durationUs() : 0)));
+}
+
+void ReplayControls::showPlaying(bool playing) { play_->setText(playing ? tr("Pause") : tr("Play")); }
+
+void ReplayControls::showDamage()
+{
+    QStringList lines;
+    for (const auto &damage : replay_->timeline().damage()) {
+        lines << tr("The file is damaged: %1").arg(QString::fromStdString(recording::describe(damage)));
+    }
+    damage_->setText(lines.join(QLatin1Char('\n')));
+    damage_->setVisible(!lines.isEmpty());
+}
+
+} // namespace ronny::station

@@ -1,0 +1,56 @@
+// The controls of a replay: play/pause, speed (0.25x to 64x), a seek slider
+// with the session clock, step to the next message, jump to start and end,
+// and the damage the file had, if any.
+#ifndef RONNY_WIDGETS_REPLAY_CONTROLS_HPP
+#define RONNY_WIDGETS_REPLAY_CONTROLS_HPP
+
+#include <QComboBox>
+#include <QLabel>
+#include <QPointer>
+#include <QPushButton>
+#include <QSlider>
+#include <QWidget>
+
+#include "link/replay_link.hpp"
+
+namespace ronny::station {
+
+class ReplayControls : public QWidget {
+    Q_OBJECT
+public:
+    explicit ReplayControls(QWidget *parent = nullptr);
+
+    // Controls this replay (nothing: disabled).
+    void attach(ReplayLink *replay);
+
+    // "12:03.4": minutes, seconds and tenths of a session time.
+    static QString clockText(uint64_t timeUs);
+
+    QPushButton *playButton() const { return play_; }
+    QPushButton *stepButton() const { return step_; }
+    QPushButton *startButton() const { return start_; }
+    QPushButton *endButton() const { return end_; }
+    QComboBox *speedBox() const { return speed_; }
+    QSlider *slider() const { return slider_; }
+    QLabel *clockLabel() const { return clock_; }
+    QLabel *damageLabel() const { return damage_; }
+
+private:
+    void showPosition(quint64 timeUs);
+    void showPlaying(bool playing);
+    void showDamage();
+
+    QPointer<ReplayLink> replay_;
+    QPushButton *play_;
+    QPushButton *step_;
+    QPushButton *start_;
+    QPushButton *end_;
+    QComboBox *speed_;
+    QSlider *slider_;
+    QLabel *clock_;
+    QLabel *damage_;
+};
+
+} // namespace ronny::station
+
+#endif

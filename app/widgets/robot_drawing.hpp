@@ -1,0 +1,33 @@
+// A top view of the robot (north up, front up) with each IR sensor's distance
+// written beside it, as the 2015 program showed them.
+#ifndef RONNY_WIDGETS_ROBOT_DRAWING_HPP
+#define RONNY_WIDGETS_ROBOT_DRAWING_HPP
+
+#include <QWidget>
+
+#include "model/robot_state.hpp"
+
+namespace ronny::station {
+
+class RobotDrawing : public QWidget {
+    Q_OBJECT
+public:
+    explicit RobotDrawing(const RobotState &state, QWidget *parent = nullptr);
+
+    // The text shown beside a sensor: "123 mm", "below range (< 71 mm)", or
+    // "no reading yet".
+    QString distanceText(int sensor) const;
+
+    QSize sizeHint() const override { return QSize(360, 260); }
+    QSize minimumSizeHint() const override { return QSize(300, 200); }
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+
+private:
+    const RobotState &state_;
+};
+
+} // namespace ronny::station
+
+#endif

@@ -1,0 +1,370 @@
+#include "widgets/sensor_plot.hpp"
+
+#include <QFile>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+namespace ronny::station {
+
+namespace {
+constexpr double kMarginLeft = 48;
+constexpr double kMarginRight = 56;
+constexpr double kMarginTop = 22;
+constexpr double kMarginBottom = 20;
+constexpr double kWheelZoomPerNotch = 1.25;
+constexpr double kWheelNotch = 120; // angleDelta units of one notch
+constexpr double kMinSpanSeconds = 0.5;
+
+std::vector<QPointF>::const_iterator firstAtOrAfter(const std::vector<QPointF> &points, double seconds)
+{
+    return std::lower_bound(points.begin(), points.end(), seconds,
+                            [](const QPointF &point, double t) { return point.x() < t; });
+}
+
+// Closes the run being built and starts a new one.
+void breakLine(std::vector<QPolygonF> &lines)
+{
+    if (!lines.back().isEmpty()) {
+        lines.emplace_back();
+    }
+}
+} // namespace
+
+QColor seriesColor(int series)
+{
+    static const QColor colors[SensorHistory::kSeriesCount] = {
+        QColor(0x1f, 0x77, 0xb4), QColor(0x2c, 0xa0, 0x2c), QColor(0xd6, 0x27, 0x28),
+        QColor(0x94, 0x67, 0xbd), QColor(0xff, 0x7f, 0x0e), QColor(0x40, 0x40, 0x40)};
+    return colors[std::clamp(series, 0, SensorHistory::kSeriesCount - 1)];
+}
+
+SensorPlot::SensorPlot(const SensorHistory &history, QWidget *parent) : QWidget(parent), history_(history)
+{
+    visible_.fill(true);
+    setMouseTracking(true);
+    setMinimumSize(320, 160);
+    connect(&history_, &SensorHistory::changed, this, qOverload<>(&QWidget::update));
+}
+
+TimeRange SensorPlot::viewRange() const
+{
+    if (frozen_) {
+        return *frozen_;
+    }
+    const double end = std::max(history_.lastTime(), spanSeconds_);
+    return {end - spanSeconds_, end};
+}
+
+void SensorPlot::freeze()
+{
+    if (!frozen_) {
+        frozen_ = viewRange();
+        frozenDataEnd_ = history_.lastTime();
+        emit frozenChanged(true);
+    }
+}
+
+void SensorPlot::follow()
+{
+    if (frozen_) {
+        spanSeconds_ = frozen_->span();
+        frozen_.reset();
+        emit frozenChanged(false);
+        update();
+    }
+}
+
+void SensorPlot::setFrozenRange(TimeRange range)
+{
+    if (range.span() < kMinSpanSeconds) {
+        range.to = range.from + kMinSpanSeconds;
+    }
+    const bool wasFrozen = isFrozen();
+    frozen_ = range;
+    if (!wasFrozen) {
+        frozenDataEnd_ = history_.lastTime();
+        emit frozenChanged(true);
+    }
+    update();
+}
+
+void SensorPlot::zoom(double factor, double atSeconds)
+{
+    const TimeRange range = viewRange();
+    const double span = std::max(kMinSpanSeconds, range.span() / factor);
+    const double share = range.span() > 0 ? (atSeconds - range.from) / range.span() : 1;
+    setFrozenRange({atSeconds - share * span, atSeconds - share * span + span});
+}
+
+void SensorPlot::pan(double seconds)
+{
+    const TimeRange range = viewRange();
+    setFrozenRange({range.from + seconds, range.to + seconds});
+}
+
+void SensorPlot::setSeriesVisible(int series, bool visible)
+{
+    visible_[static_cast<std::size_t>(series)] = visible;
+    update();
+}
+
+void SensorPlot::setCursorTime(std::optional<double> seconds)
+{
+    cursorTime_ = seconds;
+    update();
+}
+
+QString SensorPlot::cursorText() const
+{
+    if (!cursorTime_) {
+        return {};
+    }
+    QStringList parts;
+    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+        if (!isSeriesVisible(series)) {
+            continue;
+        }
+        const double value = history_.valueAt(series, *cursorTime_);
+        const QString shown = std::isnan(value) ? tr("-") : tr("%1 mm").arg(static_cast<qint64>(value));
+        parts << QStringLiteral("%1 %2").arg(SensorHistory::seriesName(series), shown);
+    }
+    return tr("%1 s: %2").arg(*cursorTime_, 0, 'f', 3).arg(parts.join(QStringLiteral(", ")));
+}
+
+std::vector<QPolygonF> SensorPlot::lines(int series, TimeRange range, int widthPx) const
+{
+    const auto &points = history_.series(series);
+    std::vector<QPolygonF> lines(1);
+    // One point before and after the range, so lines reach the edges.
+    auto begin = firstAtOrAfter(points, range.from);
+    if (begin != points.begin()) {
+        --begin;
+    }
+    auto end = firstAtOrAfter(points, range.to);
+    if (end != points.end()) {
+        ++end;
+    }
+    if (frozen_) {
+        const auto newest = std::upper_bound(points.begin(), points.end(), frozenDataEnd_,
+                                             [](double t, const QPointF &point) { return t < point.x(); });
+        end = std::min(end, newest);
+        begin = std::min(begin, end);
+    }
+    const auto count = end - begin;
+    const int buckets = std::max(1, widthPx);
+    if (count <= 2 * buckets) {
+        for (auto it = begin; it != end; ++it) {
+            if (std::isnan(it->y())) {
+                breakLine(lines);
+            } else {
+                lines.back() << *it;
+            }
+        }
+    } else {
+        // Many points per pixel: the minimum and maximum of each pixel column
+        // draw the same picture as all of them.
+        const double secondsPerBucket = range.span() / buckets;
+        auto it = begin;
+        while (it != end) {
+            const double bucketEnd = range.from + (std::floor((it->x() - range.from) / secondsPerBucket) + 1) * secondsPerBucket;
+            std::optional<QPointF> low;
+            std::optional<QPointF> high;
+            bool gap = false;
+            for (; it != end && it->x() < bucketEnd; ++it) {
+                if (std::isnan(it->y())) {
+                    gap = true;
+                    continue;
+                }
+                if (!low || it->y() < low->y()) {
+                    low = *it;
+                }
+                if (!high || it->y() > high->y()) {
+                    high = *it;
+                }
+            }
+            if (low) {
+                const bool lowFirst = low->x() <= high->x();
+                lines.back() << (lowFirst ? *low : *high) << (lowFirst ? *high : *low);
+            }
+            if (gap) {
+                breakLine(lines);
+            }
+        }
+    }
+    if (lines.back().isEmpty()) {
+        lines.pop_back();
+    }
+    return lines;
+}
+
+bool SensorPlot::exportCsv(const QString &path, QString *error) const
+{
+    QFile file(path);
+    const TimeRange range = viewRange();
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text) ||
+        file.write(history_.csv(range.from, range.to).toUtf8()) < 0) {
+        if (error) {
+            *error = tr("cannot write %1: %2").arg(path, file.errorString());
+        }
+        return false;
+    }
+    return true;
+}
+
+bool SensorPlot::exportPng(const QString &path, QString *error)
+{
+    if (!grab().save(path, "PNG")) {
+        if (error) {
+            *error = tr("cannot write the image %1").arg(path);
+        }
+        return false;
+    }
+    return true;
+}
+
+QRectF SensorPlot::plotArea() const
+{
+    return QRectF(kMarginLeft, kMarginTop, std::max(1.0, width() - kMarginLeft - kMarginRight),
+                  std::max(1.0, height() - kMarginTop - kMarginBottom));
+}
+
+double SensorPlot::secondsAtX(double x) const
+{
+    const QRectF area = plotArea();
+    const TimeRange range = viewRange();
+    return range.from + (x - area.left()) / area.width() * range.span();
+}
+
+double SensorPlot::maximumIn(TimeRange range, bool driven) const
+{
+    double maximum = 0;
+    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+        if ((series == SensorHistory::kDrivenSeries) != driven || !isSeriesVisible(series)) {
+            continue;
+        }
+        const auto &points = history_.series(series);
+        const double to = frozen_ ? std::min(range.to, frozenDataEnd_) : range.to;
+        for (auto it = firstAtOrAfter(points, range.from); it != points.end() && it->x() <= to; ++it) {
+            if (!std::isnan(it->y())) {
+                maximum = std::max(maximum, std::abs(it->y()));
+            }
+        }
+    }
+    // A round top for the axis, never zero.
+    const double step = maximum > 1000 ? 1000 : 100;
+    return std::max(step, std::ceil(maximum / step) * step);
+}
+
+void SensorPlot::paintEvent(QPaintEvent *)
+{
+    QPainter painter(this);
+    painter.fillRect(rect(), palette().base());
+    const QRectF area = plotArea();
+    const TimeRange range = viewRange();
+    const double irMax = maximumIn(range, false);
+    const double drivenMax = maximumIn(range, true);
+    drawAxes(painter, area, range, irMax, drivenMax);
+    painter.setClipRect(area);
+    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+        if (isSeriesVisible(series)) {
+            drawSeries(painter, area, range, series, series == SensorHistory::kDrivenSeries ? drivenMax : irMax);
+        }
+    }
+    painter.setClipping(false);
+    drawCursor(painter, area, range);
+}
+
+void SensorPlot::drawSeries(QPainter &painter, const QRectF &area, TimeRange range, int series, double yMax) const
+{
+    const double xScale = area.width() / range.span();
+    const double yScale = area.height() / yMax;
+    painter.setPen(QPen(seriesColor(series), 1)); // 1 px: the fast path of the raster engine
+    for (const QPolygonF &line : lines(series, range, static_cast<int>(area.width()))) {
+        QPolygonF onScreen;
+        onScreen.reserve(line.size());
+        for (const QPointF &point : line) {
+            onScreen << QPointF(area.left() + (point.x() - range.from) * xScale, area.bottom() - point.y() * yScale);
+        }
+        if (onScreen.size() == 1) {
+            painter.drawPoint(onScreen.front());
+        } else {
+            painter.drawPolyline(onScreen);
+        }
+    }
+}
+
+void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range, double irMax, double drivenMax) const
+{
+    painter.setPen(palette().mid().color());
+    painter.drawRect(area);
+    painter.setPen(palette().text().color());
+    const QFontMetrics metrics(font());
+    painter.drawText(QRectF(0, area.top() - metrics.height(), kMarginLeft + 60, metrics.height()), Qt::AlignLeft,
+                     tr("IR mm"));
+    painter.drawText(QRectF(0, area.top(), kMarginLeft - 4, metrics.height()), Qt::AlignRight,
+                     QString::number(irMax, 'f', 0));
+    painter.drawText(QRectF(0, area.bottom() - metrics.height(), kMarginLeft - 4, metrics.height()), Qt::AlignRight,
+                     QStringLiteral("0"));
+    painter.drawText(QRectF(area.right() + 4, area.top(), kMarginRight - 4, metrics.height()), Qt::AlignLeft,
+                     QString::number(drivenMax, 'f', 0));
+    painter.drawText(QRectF(area.right() - 120, area.top() - metrics.height(), 120 + kMarginRight, metrics.height()),
+                     Qt::AlignRight, tr("driven mm"));
+    painter.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), metrics.height()), Qt::AlignLeft,
+                     tr("%1 s").arg(range.from, 0, 'f', 1));
+    painter.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), metrics.height()), Qt::AlignRight,
+                     tr("%1 s").arg(range.to, 0, 'f', 1));
+    if (isFrozen()) {
+        painter.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), metrics.height()), Qt::AlignHCenter,
+                         tr("paused"));
+    }
+}
+
+void SensorPlot::drawCursor(QPainter &painter, const QRectF &area, TimeRange range) const
+{
+    if (!cursorTime_ || *cursorTime_ < range.from || *cursorTime_ > range.to) {
+        return;
+    }
+    const double x = area.left() + (*cursorTime_ - range.from) / range.span() * area.width();
+    painter.setPen(QPen(palette().text().color(), 1, Qt::DashLine));
+    painter.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+    painter.setPen(palette().text().color());
+    painter.drawText(QRectF(area.left() + 4, area.top() + 2, area.width() - 8, area.height()),
+                     Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, cursorText());
+}
+
+void SensorPlot::wheelEvent(QWheelEvent *event)
+{
+    const double notches = event->angleDelta().y() / kWheelNotch;
+    if (notches != 0) {
+        zoom(std::pow(kWheelZoomPerNotch, notches), secondsAtX(event->position().x()));
+    }
+    event->accept();
+}
+
+void SensorPlot::mousePressEvent(QMouseEvent *event)
+{
+    if (event->button() == Qt::LeftButton) {
+        dragStartX_ = event->position().x();
+    }
+}
+
+void SensorPlot::mouseMoveEvent(QMouseEvent *event)
+{
+    const double x = event->position().x();
+    if (dragStartX_ && (event->buttons() & Qt::LeftButton)) {
+        const double seconds = (*dragStartX_ - x) / plotArea().width() * viewRange().span();
+        dragStartX_ = x;
+        pan(seconds);
+    }
+    setCursorTime(secondsAtX(x));
+}
+
+void SensorPlot::mouseReleaseEvent(QMouseEvent *) { dragStartX_.reset(); }
+
+void SensorPlot::leaveEvent(QEvent *) { setCursorTime(std::nullopt); }
+
+} // namespace ronny::station

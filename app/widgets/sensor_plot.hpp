@@ -1,0 +1,102 @@
+// The sensor history plot: the five IR distances (left axis) and the
+// distance driven (right axis) against session time, drawn with QPainter.
+//
+// The view follows the newest data over a span of seconds until it is
+// frozen: by pause, by zooming (mouse wheel) or by panning (drag). A frozen
+// view stays put while data keeps arriving; follow() resumes. A cursor under
+// the mouse shows every series' value at its time. Out-of-range readings are
+// gaps in the lines. Long views are drawn from per-pixel minima and maxima,
+// so a whole session draws as fast as a few seconds of it.
+#ifndef RONNY_WIDGETS_SENSOR_PLOT_HPP
+#define RONNY_WIDGETS_SENSOR_PLOT_HPP
+
+#include <QPolygonF>
+#include <QWidget>
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "model/sensor_history.hpp"
+
+namespace ronny::station {
+
+struct TimeRange {
+    double from = 0;
+    double to = 0;
+    double span() const { return to - from; }
+};
+
+class SensorPlot : public QWidget {
+    Q_OBJECT
+public:
+    static constexpr double kDefaultSpanSeconds = 30;
+
+    explicit SensorPlot(const SensorHistory &history, QWidget *parent = nullptr);
+
+    TimeRange viewRange() const;
+    bool isFrozen() const { return frozen_.has_value(); }
+    // Pause: the view keeps its range and shows only the data there was;
+    // zooming and panning a paused view stay paused.
+    void freeze();
+    void follow();  // the view follows the newest data again
+    void setFrozenRange(TimeRange range);
+    // Zooms by `factor` (> 1 zooms in) around `atSeconds`; freezes the view.
+    void zoom(double factor, double atSeconds);
+    // Moves the view by `seconds` (positive: later); freezes the view.
+    void pan(double seconds);
+
+    void setSeriesVisible(int series, bool visible);
+    bool isSeriesVisible(int series) const { return visible_[static_cast<std::size_t>(series)]; }
+
+    // The cursor at a session time (nothing: no cursor).
+    void setCursorTime(std::optional<double> seconds);
+    std::optional<double> cursorTime() const { return cursorTime_; }
+    // "12.300 s: left rear 140 mm, ..." for the cursor's time.
+    QString cursorText() const;
+
+    // The lines of a series in the view for a plot `widthPx` wide, in data
+    // coordinates (x seconds, y millimetres): one polygon per unbroken run,
+    // so out-of-range readings leave gaps.
+    std::vector<QPolygonF> lines(int series, TimeRange range, int widthPx) const;
+
+    // The shown range as CSV (see SensorHistory::csv) and as a PNG image.
+    bool exportCsv(const QString &path, QString *error) const;
+    bool exportPng(const QString &path, QString *error);
+
+    double secondsAtX(double x) const;
+
+signals:
+    void frozenChanged(bool frozen);
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void leaveEvent(QEvent *event) override;
+
+private:
+    QRectF plotArea() const;
+    double maximumIn(TimeRange range, bool driven) const;
+    void drawSeries(QPainter &painter, const QRectF &area, TimeRange range, int series, double yMax) const;
+    void drawCursor(QPainter &painter, const QRectF &area, TimeRange range) const;
+    void drawAxes(QPainter &painter, const QRectF &area, TimeRange range, double irMax, double drivenMax) const;
+
+    const SensorHistory &history_;
+    double spanSeconds_ = kDefaultSpanSeconds;
+    std::optional<TimeRange> frozen_;
+    // While frozen: the newest data time at the moment of freezing; later
+    // data is not drawn, so the paused picture stays exactly as it was.
+    double frozenDataEnd_ = 0;
+    std::array<bool, SensorHistory::kSeriesCount> visible_;
+    std::optional<double> cursorTime_;
+    std::optional<double> dragStartX_;
+};
+
+// The colour of a series, shared by the plot and its toggles.
+QColor seriesColor(int series);
+
+} // namespace ronny::station
+
+#endif

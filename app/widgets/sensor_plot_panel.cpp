@@ -1,0 +1,75 @@
+#include "widgets/sensor_plot_panel.hpp"
+
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+namespace ronny::station {
+
+SensorPlotPanel::SensorPlotPanel(SensorHistory &history, QWidget *parent)
+    : QWidget(parent), history_(history), plot_(new SensorPlot(history, this)),
+      pause_(new QPushButton(tr("Pause"), this)), buffer_(new QComboBox(this)), message_(new QLabel(this))
+{
+    const std::pair<QString, double> lengths[] = {
+        {tr("keep 1 min"), 60},      {tr("keep 10 min"), 600}, {tr("keep 30 min"), 1800},
+        {tr("keep 2 h"), 7200},      {tr("keep the whole session"), SensorHistory::kWholeSession}};
+    for (const auto &[text, seconds] : lengths) {
+        buffer_->addItem(text, seconds);
+        if (seconds == history_.bufferSeconds()) {
+            buffer_->setCurrentIndex(buffer_->count() - 1);
+        }
+    }
+    auto *csv = new QPushButton(tr("CSV..."), this);
+    auto *png = new QPushButton(tr("PNG..."), this);
+    csv->setToolTip(tr("Export the shown range as CSV"));
+    png->setToolTip(tr("Export the plot as a PNG image"));
+
+    auto *controls = new QHBoxLayout;
+    controls->addWidget(pause_);
+    controls->addWidget(buffer_);
+    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+        auto *toggle = new QCheckBox(SensorHistory::seriesName(series), this);
+        toggle->setChecked(true);
+        toggle->setStyleSheet(QStringLiteral("color: %1").arg(seriesColor(series).name()));
+        connect(toggle, &QCheckBox::toggled, plot_, [this, series](bool on) { plot_->setSeriesVisible(series, on); });
+        toggles_[static_cast<std::size_t>(series)] = toggle;
+        controls->addWidget(toggle);
+    }
+    controls->addStretch(1);
+    controls->addWidget(csv);
+    controls->addWidget(png);
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(controls);
+    layout->addWidget(plot_, 1);
+    layout->addWidget(message_);
+
+    connect(pause_, &QPushButton::clicked, this, [this] { plot_->isFrozen() ? plot_->follow() : plot_->freeze(); });
+    connect(plot_, &SensorPlot::frozenChanged, this,
+            [this](bool frozen) { pause_->setText(frozen ? tr("Follow") : tr("Pause")); });
+    connect(buffer_, &QComboBox::currentIndexChanged, this,
+            [this] { history_.setBufferSeconds(buffer_->currentData().toDouble()); });
+    connect(csv, &QPushButton::clicked, this, &SensorPlotPanel::chooseCsvFile);
+    connect(png, &QPushButton::clicked, this, &SensorPlotPanel::choosePngFile);
+}
+
+void SensorPlotPanel::chooseCsvFile()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the shown range"), QStringLiteral("sensors.csv"),
+                                                      tr("CSV files (*.csv)"));
+    QString error;
+    if (!path.isEmpty()) {
+        message_->setText(plot_->exportCsv(path, &error) ? tr("Saved %1").arg(path) : error);
+    }
+}
+
+void SensorPlotPanel::choosePngFile()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the plot"), QStringLiteral("sensors.png"),
+                                                      tr("PNG images (*.png)"));
+    QString error;
+    if (!path.isEmpty()) {
+        message_->setText(plot_->exportPng(path, &error) ? tr("Saved %1").arg(path) : error);
+    }
+}
+
+} // namespace ronny::station

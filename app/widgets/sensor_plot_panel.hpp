@@ -1,0 +1,42 @@
+// The sensor history plot with its controls: pause/follow, the buffer
+// length, a toggle per series and export of the shown range (CSV, PNG).
+#ifndef RONNY_WIDGETS_SENSOR_PLOT_PANEL_HPP
+#define RONNY_WIDGETS_SENSOR_PLOT_PANEL_HPP
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QWidget>
+#include <array>
+
+#include "model/sensor_history.hpp"
+#include "widgets/sensor_plot.hpp"
+
+namespace ronny::station {
+
+class SensorPlotPanel : public QWidget {
+    Q_OBJECT
+public:
+    SensorPlotPanel(SensorHistory &history, QWidget *parent = nullptr);
+
+    SensorPlot *plot() const { return plot_; }
+    QPushButton *pauseButton() const { return pause_; }
+    QComboBox *bufferBox() const { return buffer_; }
+    QCheckBox *seriesToggle(int series) const { return toggles_[static_cast<std::size_t>(series)]; }
+
+private:
+    void chooseCsvFile();
+    void choosePngFile();
+
+    SensorHistory &history_;
+    SensorPlot *plot_;
+    QPushButton *pause_;
+    QComboBox *buffer_;
+    std::array<QCheckBox *, SensorHistory::kSeriesCount> toggles_{};
+    QLabel *message_;
+};
+
+} // namespace ronny::station
+
+#endif

@@ -1,0 +1,60 @@
+// The recorded sessions in the session folder: date, duration and size,
+// newest first. A session can be replayed (double-click or Replay) or
+// deleted; the session being recorded now cannot be deleted.
+#ifndef RONNY_WIDGETS_SESSION_LIST_HPP
+#define RONNY_WIDGETS_SESSION_LIST_HPP
+
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QWidget>
+
+namespace ronny::station {
+
+struct SessionInfo {
+    QString path;
+    QString started; // local date and time of the header's start_time ("" when unreadable)
+    double durationSeconds = 0;
+    qint64 sizeBytes = 0;
+    QString problem; // why the file is not readable or what damage it has
+};
+
+// Reads the sessions of a folder, newest first.
+QList<SessionInfo> listSessions(const QString &directory);
+
+class SessionList : public QWidget {
+    Q_OBJECT
+public:
+    explicit SessionList(QWidget *parent = nullptr);
+
+    void setDirectory(const QString &directory);
+    // The file being written now: listed, not deletable.
+    void setCurrentRecording(const QString &path);
+    void refresh();
+    // Deletes a listed session; false (and the reason shown) when it is the
+    // current recording or cannot be removed.
+    bool deleteSession(const QString &path);
+
+    QTableWidget *table() const { return table_; }
+    QLabel *messageLabel() const { return message_; }
+    const QList<SessionInfo> &sessions() const { return sessions_; }
+
+signals:
+    void replayRequested(const QString &path);
+
+private:
+    QString selectedPath() const;
+
+    QString directory_;
+    QString current_;
+    QList<SessionInfo> sessions_;
+    QTableWidget *table_;
+    QPushButton *replay_;
+    QPushButton *delete_;
+    QPushButton *refresh_;
+    QLabel *message_;
+};
+
+} // namespace ronny::station
+
+#endif

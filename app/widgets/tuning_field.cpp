@@ -1,0 +1,41 @@
+#include "widgets/tuning_field.hpp"
+
+#include <QHBoxLayout>
+
+namespace ronny::station {
+
+TuningField::TuningField(Parser parser, const QString &initialText, QWidget *parent)
+    : QWidget(parent), parser_(std::move(parser)), edit_(new QLineEdit(initialText, this)),
+      message_(new QLabel(this)), send_(new QPushButton(tr("Send"), this))
+{
+    edit_->setMaximumWidth(90);
+    message_->setMinimumWidth(220);
+    message_->setWordWrap(true);
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(edit_);
+    layout->addWidget(message_, 1);
+    layout->addWidget(send_);
+    connect(edit_, &QLineEdit::textChanged, this, &TuningField::check);
+    connect(edit_, &QLineEdit::returnPressed, this, &TuningField::trySend);
+    connect(send_, &QPushButton::clicked, this, &TuningField::trySend);
+    check();
+}
+
+void TuningField::check()
+{
+    const TuningInput input = parser_(edit_->text());
+    message_->setText(input.message);
+    message_->setStyleSheet(input.accepted() ? QString() : QStringLiteral("color: #c00000;"));
+}
+
+void TuningField::trySend()
+{
+    const TuningInput input = parser_(edit_->text());
+    check();
+    if (input.accepted() && send_->isEnabled()) {
+        emit valueAccepted(*input.wireValue, edit_->text().trimmed());
+    }
+}
+
+} // namespace ronny::station

@@ -1,0 +1,60 @@
+#include "widgets/tuning_input.hpp"
+
+#include <QObject>
+
+#include "link/commands.hpp"
+
+namespace ronny::station {
+
+namespace {
+std::optional<long long> wholeNumber(const QString &text)
+{
+    bool ok = false;
+    const long long value = text.trimmed().toLongLong(&ok);
+    return ok ? std::optional<long long>(value) : std::nullopt;
+}
+} // namespace
+
+TuningInput parseGain(const QString &text)
+{
+    if (text.trimmed().isEmpty()) {
+        return {std::nullopt, QObject::tr("Enter a gain: a multiple of %1 from 0 to %2.")
+                                  .arg(kGainStep).arg(kMaxGain)};
+    }
+    const auto value = wholeNumber(text);
+    if (!value) {
+        return {std::nullopt, QObject::tr("\"%1\" is not a whole number.").arg(text.trimmed())};
+    }
+    if (*value < 0 || *value > kMaxGain) {
+        return {std::nullopt, QObject::tr("Out of range: the gain must be from 0 to %1.").arg(kMaxGain)};
+    }
+    const int gain = static_cast<int>(*value);
+    const auto byte = gainByte(gain);
+    if (!byte) {
+        const int below = gain / kGainStep * kGainStep;
+        return {std::nullopt, QObject::tr("Not a multiple of %1: try %2 or %3.")
+                                  .arg(kGainStep).arg(below).arg(std::min(below + kGainStep, kMaxGain))};
+    }
+    return {int(*byte), QObject::tr("sends byte %1").arg(*byte)};
+}
+
+TuningInput parseMotorTrim(const QString &text)
+{
+    if (text.trimmed().isEmpty()) {
+        return {std::nullopt, QObject::tr("Enter a trim from %1 to %2.").arg(kMinMotorTrim).arg(kMaxMotorTrim)};
+    }
+    const auto value = wholeNumber(text);
+    if (!value) {
+        return {std::nullopt, QObject::tr("\"%1\" is not a whole number.").arg(text.trimmed())};
+    }
+    if (*value < kMinMotorTrim || *value > kMaxMotorTrim) {
+        return {std::nullopt, QObject::tr("Out of range: the trim must be from %1 to %2.")
+                                  .arg(kMinMotorTrim).arg(kMaxMotorTrim)};
+    }
+    const int trim = static_cast<int>(*value);
+    const QString side = trim < 0 ? QObject::tr(", right motor faster")
+                         : trim > 0 ? QObject::tr(", left motor faster") : QString();
+    return {trim, QObject::tr("sends %1%2").arg(trim).arg(side)};
+}
+
+} // namespace ronny::station

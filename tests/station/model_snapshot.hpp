@@ -1,0 +1,22 @@
+// Everything the station's models show, as one text: two sessions showed the
+// same state exactly when their snapshots are equal (and a failing comparison
+// prints what differs).
+#ifndef RONNY_TESTS_STATION_MODEL_SNAPSHOT_HPP
+#define RONNY_TESTS_STATION_MODEL_SNAPSHOT_HPP
+
+#include <string>
+#include <vector>
+
+#include "model/station_models.hpp"
+#include "ronny_message.hpp"
+
+namespace ronny::station::test {
+
+std::string snapshotOf(const StationModels &models);
+
+// The JSON lines of decoded events (as `ronny decode` prints them).
+std::vector<std::string> jsonLinesOf(const std::vector<ronny::Event> &events);
+
+} // namespace ronny::station::test
+
+#endif

@@ -1,0 +1,47 @@
+// Helpers shared by the station tests: waiting on the Qt event loop, frames
+// packed by the protocol library, and a settings file of the test's own.
+#ifndef RONNY_TESTS_STATION_STATION_TEST_SUPPORT_HPP
+#define RONNY_TESTS_STATION_STATION_TEST_SUPPORT_HPP
+
+#include <QByteArray>
+#include <QTemporaryDir>
+#include <functional>
+#include <memory>
+
+#include "ronny_protocol.h"
+#include "station_settings.hpp"
+
+namespace ronny::station::test {
+
+// Processes events until `done` holds or `timeoutMs` passes; returns done().
+bool waitUntil(const std::function<bool()> &done, int timeoutMs = 3000);
+// Processes events for `ms`.
+void spin(int ms);
+
+// Robot -> PC frames.
+QByteArray positionFrame(int x, int y);
+QByteArray squareFrame(int x, int y);
+QByteArray wallFrame(int x, int y);
+QByteArray goalFrame(int x, int y);
+QByteArray autonomousFrame();
+QByteArray manualFrame();
+QByteArray relayFrame(const uint16_t (&mm)[RONNY_IR_COUNT]);
+QByteArray odometryFrame(int distanceMm, int rotationDeg);
+
+// Settings in an INI file inside a temporary folder that the object owns.
+class TemporarySettings {
+public:
+    TemporarySettings();
+    StationSettings &settings() { return *settings_; }
+    QString path() const;
+    // A second reader of the same file (what the next run would see).
+    std::unique_ptr<StationSettings> reopen() const;
+
+private:
+    QTemporaryDir dir_;
+    std::unique_ptr<StationSettings> settings_;
+};
+
+} // namespace ronny::station::test
+
+#endif
