@@ -8,6 +8,8 @@ TuningField::TuningField(Parser parser, const QString &initialText, QWidget *par
     : QWidget(parent), parser_(std::move(parser)), edit_(new QLineEdit(initialText, this)),
       message_(new QLabel(this)), send_(new QPushButton(tr("Send"), this))
 {
+    // Room for the longest valid entry ("-128", "8160") however narrow the dock gets.
+    edit_->setMinimumWidth(edit_->fontMetrics().horizontalAdvance(QStringLiteral("-88888")) + 16);
     edit_->setMaximumWidth(90);
     message_->setMinimumWidth(220);
     message_->setWordWrap(true);

@@ -6,11 +6,18 @@ rm -rf "$work"; mkdir -p "$work/root"
 
 fail() { echo "check_deb: $*" >&2; exit 1; }
 
-(cd "$build" && cpack -G DEB -B "$work" >"$work/cpack.log" 2>&1) ||
+(cd "$build" && cpack -G "DEB;TGZ" -B "$work" >"$work/cpack.log" 2>&1) ||
   { cat "$work/cpack.log"; fail "cpack failed"; }
 deb=$(ls "$work"/*.deb | head -n1)
 [ -f "$deb" ] || fail "no .deb produced"
 echo "package: $(basename "$deb")"
+tgz=$(ls "$work"/*.tar.gz | head -n1)
+[ -f "$tgz" ] || fail "no .tar.gz produced"
+tar -tzf "$tgz" >"$work/archive.txt"
+for name in bin/ronny bin/ronny-station share/applications/org.ronnyrobot.Station.desktop; do
+  grep -q "/$name\$" "$work/archive.txt" || fail "missing from the .tar.gz: $name"
+done
+echo "archive: $(basename "$tgz")"
 
 dpkg-deb -c "$deb" | awk '{print $6}' | sed 's#^\./#/#' >"$work/files.txt"
 expect=(
