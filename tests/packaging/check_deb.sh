@@ -2,7 +2,7 @@
 # Usage: check_deb.sh BUILD_DIR WORK_DIR VERSION
 set -euo pipefail
 build="$1"; work="$2"; version="$3"
-rm -rf "$work"; mkdir -p "$work/root"
+rm -rf "$work"; mkdir -p "$work/unpacked"
 
 fail() { echo "check_deb: $*" >&2; exit 1; }
 
@@ -43,12 +43,12 @@ echo "depends: $depends"
 echo "$depends" | grep -q 'libqt6widgets6' || fail "Depends lacks the Qt widgets library"
 echo "$depends" | grep -q 'libqt6serialport6' || fail "Depends lacks the Qt serial port library"
 
-dpkg-deb -x "$deb" "$work/root"
-out=$("$work/root/usr/bin/ronny" --version)
+dpkg-deb -x "$deb" "$work/unpacked"
+out=$("$work/unpacked/usr/bin/ronny" --version)
 [ "$out" = "ronny $version" ] || fail "ronny --version said: $out"
-out=$(QT_QPA_PLATFORM=offscreen "$work/root/usr/bin/ronny-station" --version)
+out=$(QT_QPA_PLATFORM=offscreen "$work/unpacked/usr/bin/ronny-station" --version)
 echo "$out" | grep -q "$version" || fail "ronny-station --version said: $out"
 
-desktop-file-validate "$work/root/usr/share/applications/org.ronnyrobot.Station.desktop"
-appstreamcli validate --no-net "$work/root/usr/share/metainfo/org.ronnyrobot.Station.metainfo.xml"
+desktop-file-validate "$work/unpacked/usr/share/applications/org.ronnyrobot.Station.desktop"
+appstreamcli validate --no-net "$work/unpacked/usr/share/metainfo/org.ronnyrobot.Station.metainfo.xml"
 echo "check_deb: $(wc -l <"$work/files.txt") entries, all checks passed"

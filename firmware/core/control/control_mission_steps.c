@@ -21,6 +21,18 @@ void control_steps_drive_square(control_unit *unit, int stop_at_end, uint8_t cru
     control_motion_square(&unit->motion, &unit->drive, stop_at_end, cruise_pwm);
 }
 
+void control_steps_turn_phase(control_unit *unit, control_direction direction)
+{
+    unit->mission.phase = CONTROL_PHASE_TURNING;
+    control_steps_face(unit, direction);
+}
+
+void control_steps_drive_phase(control_unit *unit, int stop_at_end, uint8_t cruise_pwm)
+{
+    unit->mission.phase = CONTROL_PHASE_DRIVING;
+    control_steps_drive_square(unit, stop_at_end, cruise_pwm);
+}
+
 void control_steps_advance(control_unit *unit)
 {
     control_mission *mission = &unit->mission;

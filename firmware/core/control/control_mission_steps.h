@@ -38,6 +38,10 @@ void control_steps_face(control_unit *unit, control_direction direction);
  * (CONTROL_SPEED_CRUISE exploring, CONTROL_SPEED_KNOWN on known squares). */
 void control_steps_drive_square(control_unit *unit, int stop_at_end, uint8_t cruise_pwm);
 
+/* The same, entering the caller's TURNING or DRIVING phase. */
+void control_steps_turn_phase(control_unit *unit, control_direction direction);
+void control_steps_drive_phase(control_unit *unit, int stop_at_end, uint8_t cruise_pwm);
+
 /* The square just driven is reached: updates the position, sends 0x30. */
 void control_steps_advance(control_unit *unit);
 

@@ -6,18 +6,6 @@
  */
 #include "control_mission_steps.h"
 
-static void turn_to(control_unit *unit, control_direction direction)
-{
-    unit->mission.phase = CONTROL_PHASE_TURNING;
-    control_steps_face(unit, direction);
-}
-
-static void drive_square(control_unit *unit, int stop_at_end)
-{
-    unit->mission.phase = CONTROL_PHASE_DRIVING;
-    control_steps_drive_square(unit, stop_at_end, CONTROL_SPEED_KNOWN);
-}
-
 static void next_leg(control_unit *unit, uint32_t now_ms)
 {
     control_mission *mission = &unit->mission;
@@ -27,13 +15,13 @@ static void next_leg(control_unit *unit, uint32_t now_ms)
     }
     control_direction direction = control_route_step(&mission->route, mission->route_index);
     if (direction != (control_direction)mission->heading) {
-        turn_to(unit, direction);
+        control_steps_turn_phase(unit, direction);
         return;
     }
     uint8_t after = (uint8_t)(mission->route_index + 1u);
     int last = after >= mission->route.length;
     int turn_next = !last && control_route_step(&mission->route, after) != direction;
-    drive_square(unit, last || turn_next);
+    control_steps_drive_phase(unit, last || turn_next, CONTROL_SPEED_KNOWN);
 }
 
 /* Squares in a row found walled off before navigate gives up. */

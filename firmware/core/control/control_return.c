@@ -15,18 +15,6 @@
  */
 #include "control_mission_steps.h"
 
-static void turn_to(control_unit *unit, control_direction direction)
-{
-    unit->mission.phase = CONTROL_PHASE_TURNING;
-    control_steps_face(unit, direction);
-}
-
-static void drive_square(control_unit *unit, int stop_at_end)
-{
-    unit->mission.phase = CONTROL_PHASE_DRIVING;
-    control_steps_drive_square(unit, stop_at_end, CONTROL_SPEED_CRUISE);
-}
-
 /* 1 while no square of the plan is known as wall. */
 static int plan_clear(const control_unit *unit)
 {
@@ -67,10 +55,10 @@ static int replan(control_unit *unit)
 static void move(control_unit *unit, control_direction direction, int stop_at_end)
 {
     if (direction != (control_direction)unit->mission.heading) {
-        turn_to(unit, direction);
+        control_steps_turn_phase(unit, direction);
         return;
     }
-    drive_square(unit, stop_at_end);
+    control_steps_drive_phase(unit, stop_at_end, CONTROL_SPEED_CRUISE);
 }
 
 /* At a square's centre, mapped: the next square of the way home. */
@@ -140,7 +128,7 @@ void control_return_tick(control_unit *unit, uint32_t now_ms)
         int straight_on = !mission->backing_up && index > 0 && index < mission->plan.length &&
                           control_route_step(&mission->plan, (uint8_t)index) ==
                               (control_direction)mission->heading;
-        drive_square(unit, !straight_on);
+        control_steps_drive_phase(unit, !straight_on, CONTROL_SPEED_CRUISE);
         return;
     }
     if (!unit->motion.advanced) {

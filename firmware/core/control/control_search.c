@@ -11,18 +11,6 @@
  */
 #include "control_mission_steps.h"
 
-static void turn_to(control_unit *unit, control_direction direction)
-{
-    unit->mission.phase = CONTROL_PHASE_TURNING;
-    control_steps_face(unit, direction);
-}
-
-static void drive_square(control_unit *unit, int stop_at_end)
-{
-    unit->mission.phase = CONTROL_PHASE_DRIVING;
-    control_steps_drive_square(unit, stop_at_end, CONTROL_SPEED_CRUISE);
-}
-
 static void explore_elsewhere(control_unit *unit, uint32_t now_ms)
 {
     control_mission *mission = &unit->mission;
@@ -51,8 +39,8 @@ static void drive_on(control_unit *unit)
 {
     control_coordinate next =
         control_step(unit->mission.position, (control_direction)unit->mission.heading);
-    drive_square(unit,
-                               control_map_get(&unit->map, next) == CONTROL_CELL_NOT_WALL);
+    control_steps_drive_phase(unit,
+                               control_map_get(&unit->map, next) == CONTROL_CELL_NOT_WALL, CONTROL_SPEED_CRUISE);
 }
 
 static void decide(control_unit *unit, int explored_before, uint32_t now_ms)
@@ -68,9 +56,9 @@ static void decide(control_unit *unit, int explored_before, uint32_t now_ms)
     } else if (control_steps_open(unit, heading)) {
         drive_on(unit);
     } else if (control_steps_open(unit, control_turn_left(heading))) {
-        turn_to(unit, control_turn_left(heading));
+        control_steps_turn_phase(unit, control_turn_left(heading));
     } else if (control_steps_open(unit, control_turn_right(heading))) {
-        turn_to(unit, control_turn_right(heading));
+        control_steps_turn_phase(unit, control_turn_right(heading));
     } else {
         explore_elsewhere(unit, now_ms);
     }
