@@ -22,6 +22,17 @@ int ronny_message_valid(const ronny_message *message)
     return 1;
 }
 
+static void put_u16(uint16_t value, uint8_t *out)
+{
+    out[0] = (uint8_t)(value >> 8);
+    out[1] = (uint8_t)(value & 0xFFu);
+}
+
+static uint16_t get_u16(const uint8_t *in)
+{
+    return (uint16_t)(((unsigned)in[0] << 8) | in[1]);
+}
+
 static void put_payload(const ronny_message *message, uint8_t payload, uint8_t *out)
 {
     unsigned i;
@@ -31,10 +42,8 @@ static void put_payload(const ronny_message *message, uint8_t payload, uint8_t *
         out[1] = message->u.coordinates.y;
         break;
     case RONNY_PAYLOAD_DISTANCES:
-        for (i = 0; i < RONNY_IR_COUNT; ++i) {
-            out[2 * i] = (uint8_t)(message->u.distances_mm[i] >> 8);
-            out[2 * i + 1] = (uint8_t)(message->u.distances_mm[i] & 0xFFu);
-        }
+        for (i = 0; i < RONNY_IR_COUNT; ++i)
+            put_u16(message->u.distances_mm[i], out + 2 * i);
         break;
     case RONNY_PAYLOAD_ODOMETRY:
         out[0] = (uint8_t)message->u.odometry.distance_mm;
@@ -53,6 +62,17 @@ static void put_payload(const ronny_message *message, uint8_t payload, uint8_t *
         out[0] = BUS_ERROR_MARK_1;
         out[1] = BUS_ERROR_MARK_2;
         out[2] = message->u.bus_header;
+        break;
+    case RONNY_PAYLOAD_REGULATOR:
+        out[0] = message->u.regulator.kp_byte;
+        out[1] = message->u.regulator.kd_byte;
+        out[2] = (uint8_t)message->u.regulator.trim;
+        break;
+    case RONNY_PAYLOAD_BUS_HEALTH:
+        put_u16(message->u.bus_health.arbitration_lost, out);
+        put_u16(message->u.bus_health.retries, out + 2);
+        put_u16(message->u.bus_health.dropped_frames, out + 4);
+        put_u16(message->u.bus_health.uart_overruns, out + 6);
         break;
     default: /* RONNY_PAYLOAD_NONE */
         break;
@@ -86,7 +106,7 @@ static int get_payload(uint8_t payload, const uint8_t *in, ronny_message *out)
         return 1;
     case RONNY_PAYLOAD_DISTANCES:
         for (i = 0; i < RONNY_IR_COUNT; ++i)
-            out->u.distances_mm[i] = (uint16_t)(((unsigned)in[2 * i] << 8) | in[2 * i + 1]);
+            out->u.distances_mm[i] = get_u16(in + 2 * i);
         return 1;
     case RONNY_PAYLOAD_ODOMETRY:
         out->u.odometry.distance_mm = to_signed(in[0]);
@@ -105,6 +125,17 @@ static int get_payload(uint8_t payload, const uint8_t *in, ronny_message *out)
     case RONNY_PAYLOAD_BUS_ERROR:
         out->u.bus_header = in[2];
         return in[0] == BUS_ERROR_MARK_1 && in[1] == BUS_ERROR_MARK_2;
+    case RONNY_PAYLOAD_REGULATOR:
+        out->u.regulator.kp_byte = in[0];
+        out->u.regulator.kd_byte = in[1];
+        out->u.regulator.trim = to_signed(in[2]);
+        return 1;
+    case RONNY_PAYLOAD_BUS_HEALTH:
+        out->u.bus_health.arbitration_lost = get_u16(in);
+        out->u.bus_health.retries = get_u16(in + 2);
+        out->u.bus_health.dropped_frames = get_u16(in + 4);
+        out->u.bus_health.uart_overruns = get_u16(in + 6);
+        return 1;
     default: /* RONNY_PAYLOAD_NONE */
         return 1;
     }

@@ -26,6 +26,19 @@ void readFields(DistanceOnly &f, const ronny_message &m) { f.distance_mm = m.u.o
 void readFields(ByteValue &f, const ronny_message &m) { f.value = m.u.value; }
 void readFields(SignedByteValue &f, const ronny_message &m) { f.value = m.u.signed_value; }
 void readFields(BusError &f, const ronny_message &m) { f.bus_header = m.u.bus_header; }
+void readFields(RegulatorValues &f, const ronny_message &m)
+{
+    f.kp = m.u.regulator.kp_byte;
+    f.kd = m.u.regulator.kd_byte;
+    f.trim = m.u.regulator.trim;
+}
+void readFields(BusHealth &f, const ronny_message &m)
+{
+    f.arbitration_lost = m.u.bus_health.arbitration_lost;
+    f.retries = m.u.bus_health.retries;
+    f.dropped_frames = m.u.bus_health.dropped_frames;
+    f.uart_overruns = m.u.bus_health.uart_overruns;
+}
 
 // Writing narrows ints to the wire's widths; encode() rejects values that do
 // not fit before they get here.
@@ -58,6 +71,20 @@ void writeFields(const BusError &f, ronny_message &m)
     m.u.bus_header = static_cast<uint8_t>(f.bus_header);
 }
 
+void writeFields(const RegulatorValues &f, ronny_message &m)
+{
+    m.u.regulator.kp_byte = static_cast<uint8_t>(f.kp);
+    m.u.regulator.kd_byte = static_cast<uint8_t>(f.kd);
+    m.u.regulator.trim = static_cast<int8_t>(f.trim);
+}
+void writeFields(const BusHealth &f, ronny_message &m)
+{
+    m.u.bus_health.arbitration_lost = static_cast<uint16_t>(f.arbitration_lost);
+    m.u.bus_health.retries = static_cast<uint16_t>(f.retries);
+    m.u.bus_health.dropped_frames = static_cast<uint16_t>(f.dropped_frames);
+    m.u.bus_health.uart_overruns = static_cast<uint16_t>(f.uart_overruns);
+}
+
 bool inRange(int value, int low, int high) { return value >= low && value <= high; }
 
 // Whether every field fits its wire width (coordinates are checked by the C
@@ -73,6 +100,15 @@ bool fitsWire(const DistanceOnly &f) { return inRange(f.distance_mm, -128, 127);
 bool fitsWire(const ByteValue &f) { return inRange(f.value, 0, 255); }
 bool fitsWire(const SignedByteValue &f) { return inRange(f.value, -128, 127); }
 bool fitsWire(const BusError &f) { return inRange(f.bus_header, 0, 255); }
+bool fitsWire(const RegulatorValues &f)
+{
+    return inRange(f.kp, 0, 255) && inRange(f.kd, 0, 255) && inRange(f.trim, -128, 127);
+}
+bool fitsWire(const BusHealth &f)
+{
+    return inRange(f.arbitration_lost, 0, 65535) && inRange(f.retries, 0, 65535) &&
+           inRange(f.dropped_frames, 0, 65535) && inRange(f.uart_overruns, 0, 65535);
+}
 
 void collectEvent(void *context, const ronny_event *event)
 {

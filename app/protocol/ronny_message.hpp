@@ -42,6 +42,17 @@ struct SignedByteValue {
 struct BusError {
     int bus_header = 0;
 };
+struct RegulatorValues {
+    int kp = 0; // the byte: KP in units of 32
+    int kd = 0; // the byte: KD in units of 32
+    int trim = 0;
+};
+struct BusHealth {
+    int arbitration_lost = 0;
+    int retries = 0;
+    int dropped_frames = 0;
+    int uart_overruns = 0;
+};
 
 namespace detail {
 template <ronny_payload P> struct FieldsOfPayload;
@@ -53,6 +64,8 @@ template <> struct FieldsOfPayload<RONNY_PAYLOAD_DISTANCE_ONLY> { using type = D
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_BYTE> { using type = ByteValue; };
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_SIGNED_BYTE> { using type = SignedByteValue; };
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_BUS_ERROR> { using type = BusError; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_REGULATOR> { using type = RegulatorValues; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_BUS_HEALTH> { using type = BusHealth; };
 
 template <ronny_msg_id Id> struct PayloadOf;
 #define RONNY_X_PAYLOAD_OF(ident, fn, header, name, from, to, payload, cast) \

@@ -34,6 +34,20 @@ void putFields(ordered &j, const BusError &f)
     j["bus_header"] = hexByte(static_cast<uint8_t>(f.bus_header));
 }
 
+void putFields(ordered &j, const RegulatorValues &f)
+{
+    j["kp"] = f.kp;
+    j["kd"] = f.kd;
+    j["trim"] = f.trim;
+}
+void putFields(ordered &j, const BusHealth &f)
+{
+    j["arbitration_lost"] = f.arbitration_lost;
+    j["retries"] = f.retries;
+    j["dropped_frames"] = f.dropped_frames;
+    j["uart_overruns"] = f.uart_overruns;
+}
+
 // An integer field within [low, high]; accepts "0x.." strings too, since
 // headers are written that way.
 int getInt(const nlohmann::json &j, const char *key, long low, long high)
@@ -92,6 +106,20 @@ void getFields(const nlohmann::json &j, SignedByteValue &f)
 void getFields(const nlohmann::json &j, BusError &f)
 {
     f.bus_header = getInt(j, "bus_header", 0, 255);
+}
+
+void getFields(const nlohmann::json &j, RegulatorValues &f)
+{
+    f.kp = getInt(j, "kp", 0, 255);
+    f.kd = getInt(j, "kd", 0, 255);
+    f.trim = getInt(j, "trim", -128, 127);
+}
+void getFields(const nlohmann::json &j, BusHealth &f)
+{
+    f.arbitration_lost = getInt(j, "arbitration_lost", 0, 65535);
+    f.retries = getInt(j, "retries", 0, 65535);
+    f.dropped_frames = getInt(j, "dropped_frames", 0, 65535);
+    f.uart_overruns = getInt(j, "uart_overruns", 0, 65535);
 }
 
 // The table entry called `name` that the dialect decodes (the "odometry" of

@@ -29,7 +29,9 @@
     X(DISTANCE_ONLY, 1) /* int8 distance mm (2015 dialect) */                  \
     X(BYTE, 1)          /* one unsigned byte */                                \
     X(SIGNED_BYTE, 1)   /* one signed byte */                                  \
-    X(BUS_ERROR, 3)     /* 'E', 'L', unknown bus header (2015 dialect) */
+    X(BUS_ERROR, 3)     /* 'E', 'L', unknown bus header (2015 dialect) */   \
+    X(REGULATOR, 3)     /* KP byte, KD byte (units of 32), signed trim */      \
+    X(BUS_HEALTH, 8)    /* four uint16 counters, big-endian */
 
 /* Messages understood in every dialect. */
 #define RONNY_MESSAGES_COMMON(X)                                                                     \
@@ -52,11 +54,19 @@
     X(SET_KP, set_kp, 0xC7, "set_kp", PC, CONTROL, BYTE, DIRECT)                                             \
     X(SET_KD, set_kd, 0xC8, "set_kd", PC, CONTROL, BYTE, DIRECT)                                             \
     X(SET_MOTOR_TRIM, set_motor_trim, 0xC9, "set_motor_trim", PC, CONTROL, SIGNED_BYTE, DIRECT)                      \
-    X(CALIBRATE_TAPE_SENSOR, calibrate_tape_sensor, 0xD0, "calibrate_tape_sensor", PC, SENSOR, NONE, DIRECT)
+    X(CALIBRATE_TAPE_SENSOR, calibrate_tape_sensor, 0xD0, "calibrate_tape_sensor", PC, SENSOR, NONE, DIRECT) \
+    X(PLAY_SOUND, play_sound, 0xD1, "play_sound", PC, SENSOR, BYTE, DIRECT)
 
-/* Messages of the specification only (the default dialect). */
-#define RONNY_MESSAGES_STANDARD(X) \
-    X(ODOMETRY, odometry, 0x41, "odometry", SENSOR, CONTROL, ODOMETRY, BROADCAST)
+/*
+ * Messages of the specification only (the default dialect), with the ones
+ * this system adds to the seed's table: the control unit's regulator
+ * settings and the PC's request for them, and the comm unit's bus health.
+ */
+#define RONNY_MESSAGES_STANDARD(X)                                                                   \
+    X(ODOMETRY, odometry, 0x41, "odometry", SENSOR, CONTROL, ODOMETRY, BROADCAST)                    \
+    X(REGULATOR_SETTINGS, regulator_settings, 0x36, "regulator_settings", CONTROL, PC, REGULATOR, DIRECT) \
+    X(BUS_HEALTH, bus_health, 0xB1, "bus_health", COMM, PC, BUS_HEALTH, DIRECT)                      \
+    X(REQUEST_REGULATOR_SETTINGS, request_regulator_settings, 0xCA, "request_regulator_settings", PC, CONTROL, NONE, DIRECT)
 
 /*
  * Messages as the original 2015 firmware really sent them to the PC.
@@ -66,6 +76,15 @@
 #define RONNY_MESSAGES_2015(X)                                                     \
     X(ODOMETRY_2015, odometry_2015, 0x41, "odometry", SENSOR, CONTROL, DISTANCE_ONLY, BROADCAST)  \
     X(COMM_ERROR_REPORT, comm_error_report, 0x46, "comm_error_report", SENSOR, CONTROL, BUS_ERROR, DIRECT)
+
+/*
+ * Headers the 2015 robot gave a path its bits do not say: X(IDENT, SENDER,
+ * RECEIVER). The FROM/TO columns above always say what the bits say (the
+ * compile-time check); a row listed here travels from SENDER to RECEIVER
+ * instead (ronny_route). 0xD1 reads "PC to sensor", but the control unit
+ * sends it to the comm unit's buzzer, and the PC may never send it.
+ */
+#define RONNY_ROUTE_EXCEPTIONS(X) X(PLAY_SOUND, CONTROL, COMM)
 
 /* Every entry, each once: for ids, names and pack functions. */
 #define RONNY_MESSAGES_ALL(X)  \

@@ -16,6 +16,15 @@
 #define RONNY_FILL_BYTE m.u.value = value;
 #define RONNY_FILL_SIGNED_BYTE m.u.signed_value = value;
 #define RONNY_FILL_BUS_ERROR m.u.bus_header = bus_header;
+#define RONNY_FILL_REGULATOR            \
+    m.u.regulator.kp_byte = kp_byte;    \
+    m.u.regulator.kd_byte = kd_byte;    \
+    m.u.regulator.trim = trim;
+#define RONNY_FILL_BUS_HEALTH                              \
+    m.u.bus_health.arbitration_lost = arbitration_lost;    \
+    m.u.bus_health.retries = retries;                      \
+    m.u.bus_health.dropped_frames = dropped_frames;        \
+    m.u.bus_health.uart_overruns = uart_overruns;
 
 #define RONNY_X_PACK_DEF(ident, fn, header, name, from, to, payload, cast)          \
     size_t ronny_pack_##fn(uint8_t *buf, size_t cap RONNY_PARAMS_##payload) \

@@ -107,6 +107,11 @@ const ronny_message_info *ronny_info(ronny_msg_id id);
  * link the strings. */
 const char *ronny_message_name(ronny_msg_id id);
 
+/* The path a message really travels: its sender and receiver, which are the
+ * FROM/TO columns except for the rows of RONNY_ROUTE_EXCEPTIONS. Returns 0
+ * (and leaves the outputs alone) for an id out of range. */
+int ronny_route(ronny_msg_id id, ronny_module *sender, ronny_module *receiver);
+
 /* Message id of a header in a dialect; RONNY_MSG_COUNT when not a known header. */
 ronny_msg_id ronny_lookup(ronny_dialect dialect, uint8_t header);
 
@@ -147,6 +152,17 @@ typedef struct {
         uint8_t value;        /* BYTE */
         int8_t signed_value;  /* SIGNED_BYTE */
         uint8_t bus_header;   /* BUS_ERROR */
+        struct {
+            uint8_t kp_byte; /* KP in units of 32 */
+            uint8_t kd_byte; /* KD in units of 32 */
+            int8_t trim;
+        } regulator; /* REGULATOR */
+        struct {
+            uint16_t arbitration_lost; /* bus tries lost to another master */
+            uint16_t retries;          /* bus tries repeated after a loss or NACK */
+            uint16_t dropped_frames;   /* frames lost on the way, any cause */
+            uint16_t uart_overruns;    /* bytes from the PC lost before use */
+        } bus_health; /* BUS_HEALTH */
     } u;
 } ronny_message;
 
@@ -176,6 +192,10 @@ int ronny_unpack(ronny_dialect dialect, const uint8_t *frame, size_t length, ron
 #define RONNY_PARAMS_BYTE , uint8_t value
 #define RONNY_PARAMS_SIGNED_BYTE , int8_t value
 #define RONNY_PARAMS_BUS_ERROR , uint8_t bus_header
+#define RONNY_PARAMS_REGULATOR , uint8_t kp_byte, uint8_t kd_byte, int8_t trim
+#define RONNY_PARAMS_BUS_HEALTH                                                           \
+    , uint16_t arbitration_lost, uint16_t retries, uint16_t dropped_frames, \
+        uint16_t uart_overruns
 
 #define RONNY_X_PACK_DECL(ident, fn, header, name, from, to, payload, cast) \
     size_t ronny_pack_##fn(uint8_t *buf, size_t cap RONNY_PARAMS_##payload);

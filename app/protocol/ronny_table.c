@@ -27,6 +27,26 @@ const ronny_message_info *ronny_info(ronny_msg_id id)
     return (unsigned)id < RONNY_MSG_COUNT ? &table[id] : 0;
 }
 
+int ronny_route(ronny_msg_id id, ronny_module *sender, ronny_module *receiver)
+{
+    const ronny_message_info *info = ronny_info(id);
+    if (!info)
+        return 0;
+    switch (id) {
+#define RONNY_X_ROUTE_CASE(ident, real_sender, real_receiver) \
+    case RONNY_MSG_##ident:                                   \
+        *sender = RONNY_MODULE_##real_sender;                 \
+        *receiver = RONNY_MODULE_##real_receiver;             \
+        return 1;
+        RONNY_ROUTE_EXCEPTIONS(RONNY_X_ROUTE_CASE)
+#undef RONNY_X_ROUTE_CASE
+    default:
+        *sender = (ronny_module)info->from;
+        *receiver = (ronny_module)info->to;
+        return 1;
+    }
+}
+
 /* A switch per dialect: in flash on the AVR, a jump table on the host.
  * Duplicate headers within one dialect do not compile (duplicate case). */
 #define RONNY_X_LOOKUP_CASE(ident, fn, header, name, from, to, payload, cast) \

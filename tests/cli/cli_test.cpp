@@ -151,7 +151,8 @@ TEST(CliDecode, Dialect2015)
     expectSummary(old.err, 17, 3, 0, 0, 0);
 
     // The standard dialect reads 0x41 with two data bytes (the 'F' becomes
-    // the rotation) and does not know 'E' (0x45) and 'L' (0x4c).
+    // the rotation), does not know 'E' (0x45) and 'L' (0x4c), and finds the
+    // sound command 0xd1 cut off by the end of the input.
     const ProcessResult standard = ronny({"decode", input});
     EXPECT_EQ(standard.exitStatus, 0);
     EXPECT_EQ(lines(standard.out),
@@ -160,7 +161,7 @@ TEST(CliDecode, Dialect2015)
                   R"({"offset":11,"header":"0x41","type":"odometry","from":"sensor","to":"control","distance_mm":100,"rotation_deg":70})",
                   R"({"type":"error","kind":"unknown_header","offset":14,"byte":"0x45"})",
                   R"({"type":"error","kind":"unknown_header","offset":15,"byte":"0x4c"})",
-                  R"({"type":"error","kind":"unknown_header","offset":16,"byte":"0xd1"})",
+                  R"({"type":"error","kind":"truncated","offset":16,"byte":"0xd1"})",
               }));
 }
 

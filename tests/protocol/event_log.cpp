@@ -28,6 +28,15 @@ bool messagesEqual(const ronny_message &a, const ronny_message &b)
         return a.u.signed_value == b.u.signed_value;
     case RONNY_PAYLOAD_BUS_ERROR:
         return a.u.bus_header == b.u.bus_header;
+    case RONNY_PAYLOAD_REGULATOR:
+        return a.u.regulator.kp_byte == b.u.regulator.kp_byte &&
+               a.u.regulator.kd_byte == b.u.regulator.kd_byte &&
+               a.u.regulator.trim == b.u.regulator.trim;
+    case RONNY_PAYLOAD_BUS_HEALTH:
+        return a.u.bus_health.arbitration_lost == b.u.bus_health.arbitration_lost &&
+               a.u.bus_health.retries == b.u.bus_health.retries &&
+               a.u.bus_health.dropped_frames == b.u.bus_health.dropped_frames &&
+               a.u.bus_health.uart_overruns == b.u.bus_health.uart_overruns;
     default:
         return true; // no fields
     }
@@ -59,6 +68,16 @@ std::string describeMessage(const ronny_message &message)
         break;
     case RONNY_PAYLOAD_BUS_ERROR:
         out << "bus_header=" << int(message.u.bus_header);
+        break;
+    case RONNY_PAYLOAD_REGULATOR:
+        out << "kp=" << int(message.u.regulator.kp_byte) << " kd=" << int(message.u.regulator.kd_byte)
+            << " trim=" << int(message.u.regulator.trim);
+        break;
+    case RONNY_PAYLOAD_BUS_HEALTH:
+        out << "arbitration_lost=" << message.u.bus_health.arbitration_lost
+            << " retries=" << message.u.bus_health.retries
+            << " dropped_frames=" << message.u.bus_health.dropped_frames
+            << " uart_overruns=" << message.u.bus_health.uart_overruns;
         break;
     default:
         break;

@@ -157,6 +157,10 @@ TEST_P(Golden, PackRefusesABufferTooSmall)
 #define ARGS_BYTE(m) , (m).u.value
 #define ARGS_SIGNED_BYTE(m) , (m).u.signed_value
 #define ARGS_BUS_ERROR(m) , (m).u.bus_header
+#define ARGS_REGULATOR(m) , (m).u.regulator.kp_byte, (m).u.regulator.kd_byte, (m).u.regulator.trim
+#define ARGS_BUS_HEALTH(m)                                                                   \
+    , (m).u.bus_health.arbitration_lost, (m).u.bus_health.retries,                           \
+        (m).u.bus_health.dropped_frames, (m).u.bus_health.uart_overruns
 
 size_t packWithItsOwnFunction(const ronny_message &m, uint8_t *buffer, size_t cap)
 {

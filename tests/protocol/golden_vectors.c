@@ -33,6 +33,15 @@ const golden_vector golden_vectors[] = {
     {RONNY_MSG_MAPPED_GOAL, GOLDEN_IN_BOTH, 3, {0x35, 0x11, 0x05}, COORD(MAPPED_GOAL, 17, 5),
      "{\"offset\":0,\"header\":\"0x35\",\"type\":\"mapped_goal\",\"from\":\"control\",\"to\":\"pc\","
      "\"x\":17,\"y\":5}"},
+    /* Added to the seed's table: KP byte 100 (3200), KD byte 145 (4640), trim -5. */
+    {RONNY_MSG_REGULATOR_SETTINGS, GOLDEN_IN_STANDARD, 4, {0x36, 0x64, 0x91, 0xFB},
+     {.id = RONNY_MSG_REGULATOR_SETTINGS, .u.regulator = {.kp_byte = 100, .kd_byte = 145, .trim = -5}},
+     "{\"offset\":0,\"header\":\"0x36\",\"type\":\"regulator_settings\",\"from\":\"control\",\"to\":\"pc\","
+     "\"kp\":100,\"kd\":145,\"trim\":-5}"},
+    {RONNY_MSG_REGULATOR_SETTINGS, GOLDEN_IN_STANDARD, 4, {0x36, 0xFF, 0x00, 0x7F},
+     {.id = RONNY_MSG_REGULATOR_SETTINGS, .u.regulator = {.kp_byte = 255, .kd_byte = 0, .trim = 127}},
+     "{\"offset\":0,\"header\":\"0x36\",\"type\":\"regulator_settings\",\"from\":\"control\",\"to\":\"pc\","
+     "\"kp\":255,\"kd\":0,\"trim\":127}"},
 
     /* ---- sensor -> others ---- */
     /* left rear 140, left front 291, right front above range, right rear
@@ -99,6 +108,24 @@ const golden_vector golden_vectors[] = {
     /* ---- PC -> sensor ---- */
     {RONNY_MSG_CALIBRATE_TAPE_SENSOR, GOLDEN_IN_BOTH, 1, {0xD0}, BARE(CALIBRATE_TAPE_SENSOR),
      "{\"offset\":0,\"header\":\"0xd0\",\"type\":\"calibrate_tape_sensor\",\"from\":\"pc\",\"to\":\"sensor\"}"},
+    {RONNY_MSG_REQUEST_REGULATOR_SETTINGS, GOLDEN_IN_STANDARD, 1, {0xCA}, BARE(REQUEST_REGULATOR_SETTINGS),
+     "{\"offset\":0,\"header\":\"0xca\",\"type\":\"request_regulator_settings\",\"from\":\"pc\",\"to\":\"control\"}"},
+
+    /* ---- control -> comm (the bits say PC -> sensor: a 2015 header) ---- */
+    /* Tune 1 (the siren) and 11 (stop). */
+    {RONNY_MSG_PLAY_SOUND, GOLDEN_IN_BOTH, 2, {0xD1, 0x01}, {.id = RONNY_MSG_PLAY_SOUND, .u.value = 1},
+     "{\"offset\":0,\"header\":\"0xd1\",\"type\":\"play_sound\",\"from\":\"pc\",\"to\":\"sensor\","
+     "\"value\":1}"},
+    {RONNY_MSG_PLAY_SOUND, GOLDEN_IN_BOTH, 2, {0xD1, 0x0B}, {.id = RONNY_MSG_PLAY_SOUND, .u.value = 11},
+     "{\"offset\":0,\"header\":\"0xd1\",\"type\":\"play_sound\",\"from\":\"pc\",\"to\":\"sensor\","
+     "\"value\":11}"},
+
+    /* ---- comm -> PC, added to the seed's table: bus counters, big-endian ---- */
+    {RONNY_MSG_BUS_HEALTH, GOLDEN_IN_STANDARD, 9, {0xB1, 0x00, 0x03, 0x01, 0x02, 0x00, 0x00, 0xFF, 0xFF},
+     {.id = RONNY_MSG_BUS_HEALTH,
+      .u.bus_health = {.arbitration_lost = 3, .retries = 258, .dropped_frames = 0, .uart_overruns = 65535}},
+     "{\"offset\":0,\"header\":\"0xb1\",\"type\":\"bus_health\",\"from\":\"comm\",\"to\":\"pc\","
+     "\"arbitration_lost\":3,\"retries\":258,\"dropped_frames\":0,\"uart_overruns\":65535}"},
 
     /* ---- what the 2015 communication unit really sent ---- */
     /* 0x41 with one data byte: the accumulated distance, no rotation. */

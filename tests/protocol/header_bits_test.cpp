@@ -91,6 +91,28 @@ TEST(HeaderBits, AgreeWithEveryTableEntry)
     }
 }
 
+// The path a message travels is what its bits say, except for the 2015
+// sound command: its bits read PC -> sensor, but it goes control -> comm.
+TEST(Route, FollowsTheBitsExceptForTheSoundCommand)
+{
+    for (const TableRow &row : kRows) {
+        SCOPED_TRACE(row.ident);
+        ronny_module sender = RONNY_MODULE_PC, receiver = RONNY_MODULE_PC;
+        ASSERT_EQ(ronny_route(row.id, &sender, &receiver), 1);
+        if (row.id == RONNY_MSG_PLAY_SOUND) {
+            EXPECT_EQ(sender, RONNY_MODULE_CONTROL);
+            EXPECT_EQ(receiver, RONNY_MODULE_COMM);
+        } else {
+            EXPECT_EQ(sender, row.from);
+            EXPECT_EQ(receiver, row.to);
+        }
+    }
+    ronny_module sender = RONNY_MODULE_SENSOR, receiver = RONNY_MODULE_SENSOR;
+    EXPECT_EQ(ronny_route(RONNY_MSG_COUNT, &sender, &receiver), 0);
+    EXPECT_EQ(sender, RONNY_MODULE_SENSOR);
+    EXPECT_EQ(receiver, RONNY_MODULE_SENSOR);
+}
+
 TEST(Table, InfoIsNullOutOfRange)
 {
     EXPECT_EQ(ronny_info(RONNY_MSG_COUNT), nullptr);

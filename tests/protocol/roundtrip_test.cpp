@@ -62,6 +62,17 @@ ronny_message randomMessage(ronny_msg_id id, std::mt19937 &random)
     case RONNY_PAYLOAD_BUS_ERROR:
         m.u.bus_header = uint8_t(byte(random));
         break;
+    case RONNY_PAYLOAD_REGULATOR:
+        m.u.regulator.kp_byte = uint8_t(byte(random));
+        m.u.regulator.kd_byte = uint8_t(byte(random));
+        m.u.regulator.trim = int8_t(signedByte(random));
+        break;
+    case RONNY_PAYLOAD_BUS_HEALTH:
+        m.u.bus_health.arbitration_lost = uint16_t(distance(random));
+        m.u.bus_health.retries = uint16_t(distance(random));
+        m.u.bus_health.dropped_frames = uint16_t(distance(random));
+        m.u.bus_health.uart_overruns = uint16_t(distance(random));
+        break;
     default:
         break;
     }

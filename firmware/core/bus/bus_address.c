@@ -20,13 +20,15 @@ uint8_t bus_address_for_header(uint8_t header)
 {
     ronny_msg_id id = ronny_lookup(RONNY_DIALECT_STANDARD, header);
     const ronny_message_info *info = ronny_info(id);
-    if (info == 0) {
+    ronny_module sender;
+    ronny_module receiver;
+    if (info == 0 || !ronny_route(id, &sender, &receiver)) {
         return BUS_ADDRESS_NONE;
     }
     if (info->cast == RONNY_CAST_BROADCAST) {
         return BUS_ADDRESS_GENERAL_CALL;
     }
-    return bus_address_of_module((ronny_module)info->to);
+    return bus_address_of_module(receiver);
 }
 
 int bus_module_of_address(uint8_t address, ronny_module *module)

@@ -31,8 +31,9 @@ uint8_t bus_address_of_module(ronny_module module);
 
 /*
  * Where a frame with this header is sent on the bus (standard dialect):
- * general call for a BROADCAST message, else the address of the receiving
- * module (bus_address_of_module). BUS_ADDRESS_NONE for an unknown header.
+ * general call for a BROADCAST message, else the address of the module that
+ * receives it (ronny_route, so 0xD1 goes to the comm unit although its bits
+ * name the sensor unit). BUS_ADDRESS_NONE for an unknown header.
  */
 uint8_t bus_address_for_header(uint8_t header);
 

@@ -7,11 +7,16 @@ void pc_frame_reader_init(pc_frame_reader *reader)
     memset(reader, 0, sizeof *reader);
 }
 
-/* Frame length when header is one of the PC's own messages, else 0. */
+/* Frame length when header is one of the PC's own messages, else 0. The
+ * route, not the bits, decides: 0xD1 has PC bits but only the control unit
+ * may send it. */
 static uint8_t pc_frame_length(uint8_t header)
 {
-    const ronny_message_info *info = ronny_info(ronny_lookup(RONNY_DIALECT_STANDARD, header));
-    if (info == 0 || info->from != RONNY_MODULE_PC) {
+    ronny_msg_id id = ronny_lookup(RONNY_DIALECT_STANDARD, header);
+    const ronny_message_info *info = ronny_info(id);
+    ronny_module sender;
+    ronny_module receiver;
+    if (info == 0 || !ronny_route(id, &sender, &receiver) || sender != RONNY_MODULE_PC) {
         return 0;
     }
     return info->length;

@@ -42,23 +42,31 @@ TEST(BusAddress, PcCommandsGoToTheirReceiver)
     EXPECT_EQ(bus_address_for_header(RONNY_HDR_SET_KP), BUS_ADDRESS_CONTROL);
     EXPECT_EQ(bus_address_for_header(RONNY_HDR_SET_MOTOR_TRIM), BUS_ADDRESS_CONTROL);
     EXPECT_EQ(bus_address_for_header(RONNY_HDR_CALIBRATE_TAPE_SENSOR), BUS_ADDRESS_SENSOR);
+    EXPECT_EQ(bus_address_for_header(RONNY_HDR_REQUEST_REGULATOR_SETTINGS), BUS_ADDRESS_CONTROL);
 }
 
-// Every header of the table: broadcast -> general call, else the receiver's
-// unit; every other byte value has no address.
+// 0xD1's bits name the sensor unit, but the sound is the comm unit's.
+TEST(BusAddress, TheSoundCommandGoesToTheCommUnit)
+{
+    EXPECT_EQ(bus_address_for_header(RONNY_HDR_PLAY_SOUND), BUS_ADDRESS_COMM);
+}
+
+// Every header of the table: broadcast -> general call, else the unit of
+// the receiver on its route; every other byte value has no address.
 TEST(BusAddress, EveryHeaderFollowsTheTable)
 {
     for (unsigned header = 0; header < 256; header++) {
-        const ronny_message_info *info =
-            ronny_info(ronny_lookup(RONNY_DIALECT_STANDARD, static_cast<uint8_t>(header)));
+        const ronny_msg_id id = ronny_lookup(RONNY_DIALECT_STANDARD, static_cast<uint8_t>(header));
+        const ronny_message_info *info = ronny_info(id);
         uint8_t address = bus_address_for_header(static_cast<uint8_t>(header));
+        ronny_module sender = RONNY_MODULE_PC, receiver = RONNY_MODULE_PC;
         if (info == nullptr) {
             EXPECT_EQ(address, BUS_ADDRESS_NONE) << header;
         } else if (info->cast == RONNY_CAST_BROADCAST) {
             EXPECT_EQ(address, BUS_ADDRESS_GENERAL_CALL) << header;
         } else {
-            EXPECT_EQ(address, bus_address_of_module(static_cast<ronny_module>(info->to)))
-                << header;
+            ASSERT_TRUE(ronny_route(id, &sender, &receiver));
+            EXPECT_EQ(address, bus_address_of_module(receiver)) << header;
         }
     }
 }
