@@ -133,6 +133,14 @@ typedef enum {
 /* "left_rear", "left_front", "right_front", "right_rear", "front" (JSON keys). */
 const char *ronny_ir_sensor_name(unsigned sensor);
 
+/* Values of play_sound (0xD1): a tune (the comm unit has RONNY_SOUND_TUNE_COUNT
+ * slots; the mission uses the siren and the fanfare), or stop. */
+#define RONNY_SOUND_TUNE_COUNT 10u
+#define RONNY_SOUND_TUNE_READY 0u
+#define RONNY_SOUND_TUNE_SIREN 1u
+#define RONNY_SOUND_TUNE_FANFARE 2u
+#define RONNY_SOUND_STOP 11u
+
 /* Distance values outside a sensor's range. */
 #define RONNY_IR_BELOW_RANGE 0u
 #define RONNY_IR_ABOVE_RANGE 65535u

@@ -13,11 +13,14 @@
 # - Link nothing by hand: ronny_avr_image() links `ronny_avr_common`, the
 #   library of everything the units share: the protocol library, the bus
 #   layer (firmware/core/bus: addresses, queues, retry rule, byte ring) and
-#   the drivers in firmware/avr/common (twi.h, uart.h, clock.h,
-#   avr_atomic.h, avr_flash.h). Its include directories come with it.
+#   the drivers in firmware/avr/common (twi.h, uart.h, avr_atomic.h,
+#   avr_flash.h). Its include directories come with it. The millisecond
+#   clock (clock.h) is the unit's own choice of timer: list
+#   ${RONNY_AVR_COMMON_DIR}/clock.c (Timer3) or clock_timer2.c (Timer2).
 # - Make the image with
 #     include(${RONNY_FIRMWARE_DIR}/core/<unit>/sources.cmake)
-#     ronny_avr_image(<unit> <F_CPU in Hz> main.c ... ${RONNY_FW_<UNIT>_SOURCES})
+#     ronny_avr_image(<unit> <F_CPU in Hz> main.c ${RONNY_AVR_COMMON_DIR}/clock.c ...
+#                     ${RONNY_FW_<UNIT>_SOURCES})
 #     target_include_directories(ronny_<unit> PRIVATE ${RONNY_FW_<UNIT>_INCLUDE_DIR})
 #   which builds ronny_<unit>.elf, ronny_<unit>.hex (Intel HEX, flash only)
 #   and ronny_<unit>.size.txt (avr-size output) in this build folder, with
@@ -63,7 +66,6 @@ include(${RONNY_FIRMWARE_DIR}/core/bus/sources.cmake)
 add_library(ronny_avr_common STATIC
   ${RONNY_PROTOCOL_C_SOURCES}
   ${RONNY_FW_BUS_SOURCES}
-  ${RONNY_AVR_COMMON_DIR}/clock.c
   ${RONNY_AVR_COMMON_DIR}/twi.c
   ${RONNY_AVR_COMMON_DIR}/uart.c)
 target_include_directories(ronny_avr_common PUBLIC

@@ -32,7 +32,8 @@ add_library(ronny_sim STATIC
     mission_run.cpp
     simulation.cpp)
 target_link_libraries(ronny_sim
-    PUBLIC ronny_sim_maze ronny_fw_control ronny_fw_sensor ronny_fw_comm ronny_fw_bus ronny_protocol
+    PUBLIC ronny_sim_maze ronny_fw_control ronny_fw_sensor ronny_ir_polynomial ronny_fw_comm ronny_fw_bus
+           ronny_protocol
     PRIVATE nlohmann_json::nlohmann_json)
 ronny_warnings(ronny_sim)
 # The ground station links the simulator into a Qt program.

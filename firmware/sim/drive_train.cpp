@@ -9,8 +9,10 @@ namespace ronny::sim {
 
 EncoderEdge risingEdge(Wheel wheel, bool forward)
 {
-    const bool mirrored = wheel == Wheel::Right;
-    return {wheel, forward, true, forward == mirrored};
+    const sensor_encoder connector =
+        sensor_wheel_encoder(wheel == Wheel::Left ? SENSOR_WHEEL_LEFT : SENSOR_WHEEL_RIGHT);
+    const bool mirrored = connector == SENSOR_ENCODER_R;
+    return {wheel, connector, forward, true, forward == mirrored};
 }
 
 DriveTrain::DriveTrain(double mismatch) : gain_{1.0 + mismatch / 2.0, 1.0 - mismatch / 2.0} {}

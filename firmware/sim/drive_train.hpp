@@ -5,19 +5,26 @@
 
 #include <vector>
 
+extern "C" {
+#include "encoder_wiring.h"
+}
+
 namespace ronny::sim {
 
 enum class Wheel { Left = 0, Right = 1 };
 
 // One rising edge of an encoder's channel A (150 per wheel revolution), the
-// interrupt the sensor unit counts; channel B's level right after it tells
-// the direction. The encoders sit back to back, so the right one is the
-// mirror image of the left: driving forward, B is low at a rising edge of A
-// on the left wheel and high on the right wheel (firmware quadrature.h).
+// interrupt the sensor unit counts, on the connector the robot's harness
+// plugs that wheel's encoder into (encoder_wiring.h: crossed on the 2015
+// robot, so the left wheel's encoder reaches WHEEL_ENC_R). Channel B's level
+// right after it tells the direction: the two encoders face each other, so
+// driving forward B is low at a rising edge of A on WHEEL_ENC_L and high on
+// WHEEL_ENC_R, as the 2015 code counts them (firmware quadrature.h).
 struct EncoderEdge {
-    Wheel wheel;
-    bool forward;  // the truth, for tests
-    bool channelA; // always high: a rising edge
+    Wheel wheel;              // the truth, for tests
+    sensor_encoder connector; // where the edge reaches the sensor unit
+    bool forward;             // the truth, for tests
+    bool channelA;            // always high: a rising edge
     bool channelB;
 };
 

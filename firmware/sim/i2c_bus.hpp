@@ -1,4 +1,4 @@
-// The simulated I2C bus between the three units: multi-master, 400 kbit/s,
+// The simulated I2C bus between the three units: multi-master, 357 kbit/s,
 // one transaction at a time. Each unit sends from its own transmit queue
 // (the firmware's bus_transmit, with its retry rule) and receives into its
 // own receive queue (bus_queue). A transaction takes its real time on the
@@ -25,8 +25,9 @@ enum class Unit { Control = 0, Sensor = 1, Comm = 2 };
 constexpr int kUnitCount = 3;
 constexpr Unit kAllUnits[kUnitCount] = {Unit::Control, Unit::Sensor, Unit::Comm};
 
-// One bit at 400 kbit/s.
-constexpr SimTime kI2cBitTime = 2500;
+// One bit at the 2015 bus clock, 357 kHz (TWBR 20 at 20 MHz; the comm
+// unit's 354 kHz differs by 1 %).
+constexpr SimTime kI2cBitTime = 2800;
 
 // Wire time of a transaction with `bytes` bytes after the address: START,
 // address + ACK, each byte + ACK, STOP, and the bus-free time before the next START.

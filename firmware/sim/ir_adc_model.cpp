@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+extern "C" {
+#include "ir_polynomial.h"
+}
+
 namespace ronny::sim {
 
 double irNoiseSigmaMm(ir_model model) { return model == IR_MODEL_LONG ? 7.5 : 2.5; }
@@ -10,53 +14,33 @@ double irNoiseSigmaMm(ir_model model) { return model == IR_MODEL_LONG ? 7.5 : 2.
 IrAdcModel::IrAdcModel()
 {
     for (int m = 0; m < IR_MODEL_COUNT; ++m) {
-        const auto model = static_cast<ir_model>(m);
-        Model &inverse = models_[m];
-        bool haveBelow = false, haveAbove = false;
-        for (uint16_t adc = 0; adc <= IR_ADC_MAX; ++adc) {
-            const uint16_t mm = ir_distance_mm(model, adc);
-            if (mm == RONNY_IR_BELOW_RANGE) {
-                // The closest "too close" value: the first one past the table.
-                if (!haveBelow)
-                    inverse.belowRangeAdc = adc;
-                haveBelow = true;
-            } else if (mm == RONNY_IR_ABOVE_RANGE) {
-                inverse.aboveRangeAdc = adc; // the last one before the table
-                haveAbove = true;
-            } else {
-                inverse.byDistance.push_back({mm, adc});
-            }
-        }
-        std::sort(inverse.byDistance.begin(), inverse.byDistance.end());
-        // Tables without an out-of-range end: use the nearest extreme instead.
-        if (!haveBelow && !inverse.byDistance.empty())
-            inverse.belowRangeAdc = inverse.byDistance.front().second;
-        if (!haveAbove && !inverse.byDistance.empty())
-            inverse.aboveRangeAdc = inverse.byDistance.back().second;
+        Model &curve = models_[m];
+        for (unsigned adc = 0; adc <= IR_ADC_MAX; ++adc)
+            curve.mm[adc] = 10.0 * ir_polynomial_cm(static_cast<ir_model>(m), adc);
+        // The sensor's curve falls from ADC 0; where the fit turns upward
+        // again it no longer describes the sensor.
+        unsigned adc = 0;
+        while (adc < IR_ADC_MAX && curve.mm[adc + 1] < curve.mm[adc])
+            ++adc;
+        curve.lastFalling = static_cast<uint16_t>(adc);
     }
 }
 
 uint16_t IrAdcModel::adcFor(ir_model model, double mm) const
 {
-    const Model &inverse = models_[model];
-    if (inverse.byDistance.empty())
+    const Model &curve = models_[model];
+    const auto begin = curve.mm.begin();
+    const auto end = begin + curve.lastFalling + 1;
+    if (mm >= curve.mm[0])
         return 0;
-    // Outside the range the table has no entry: give what reads as out of range.
-    if (mm < inverse.byDistance.front().first - 0.5)
-        return inverse.belowRangeAdc;
-    if (mm > inverse.byDistance.back().first + 0.5)
-        return inverse.aboveRangeAdc;
-    const auto rounded = static_cast<uint16_t>(std::lround(std::max(0.0, mm)));
-    auto it = std::lower_bound(inverse.byDistance.begin(), inverse.byDistance.end(),
-                               std::make_pair(rounded, uint16_t{0}));
-    if (it == inverse.byDistance.end())
-        return inverse.byDistance.back().second;
-    if (it != inverse.byDistance.begin()) {
-        const auto previous = std::prev(it);
-        if (rounded - previous->first < it->first - rounded)
-            return previous->second;
-    }
-    return it->second;
+    if (mm < curve.mm[curve.lastFalling])
+        return static_cast<uint16_t>(std::min<unsigned>(curve.lastFalling + 1u, IR_ADC_MAX));
+    // The first count at or below mm on the falling curve, or the one before.
+    const auto below = std::lower_bound(begin, end, mm, [](double a, double b) { return a > b; });
+    const auto index = static_cast<uint16_t>(below - begin);
+    if (index > 0 && curve.mm[index - 1u] - mm < mm - curve.mm[index])
+        return static_cast<uint16_t>(index - 1u);
+    return index;
 }
 
 } // namespace ronny::sim

@@ -1,14 +1,13 @@
 // What the IR sensors put on the ADC: the distance a sensor sees, with the
-// seed's stated accuracy as noise, turned into the 10-bit ADC value that the
-// sensor unit's lookup table (generated from the seed's polynomials) maps
-// back to that distance. Inverting the very table the firmware uses keeps
-// the simulated chip and the simulated sensor consistent by construction.
+// seed's stated accuracy as noise, turned into the 10-bit ADC value through
+// the very polynomials the sensor unit's tables are generated from
+// (ir_polynomial.c, one source for both). The sensor's output follows the
+// curve continuously; the ADC rounds it to a whole count.
 #ifndef RONNY_SIM_IR_ADC_MODEL_HPP
 #define RONNY_SIM_IR_ADC_MODEL_HPP
 
+#include <array>
 #include <cstdint>
-#include <utility>
-#include <vector>
 
 extern "C" {
 #include "ir_distance.h"
@@ -25,16 +24,17 @@ class IrAdcModel {
 public:
     IrAdcModel();
 
-    // The ADC value for a true distance: one that reads below range when
-    // closer than the model's range, above range when farther, else the
-    // value whose table distance is nearest.
+    // The ADC value for a true distance: the count whose point of the
+    // model's curve is nearest, on the falling branch the sensor has (from
+    // ADC 0 to the curve's minimum). Farther than the curve at ADC 0 reads
+    // 0; closer than its minimum reads the count past the minimum, which is
+    // beyond the table's span (below range).
     uint16_t adcFor(ir_model model, double mm) const;
 
 private:
     struct Model {
-        std::vector<std::pair<uint16_t, uint16_t>> byDistance; // (mm, adc), sorted by mm
-        uint16_t belowRangeAdc = 0;
-        uint16_t aboveRangeAdc = 0;
+        std::array<double, IR_ADC_MAX + 1> mm{}; // 10 P(x) for every count
+        uint16_t lastFalling = IR_ADC_MAX;     // the count of the curve's minimum
     };
     Model models_[IR_MODEL_COUNT];
 };

@@ -3,17 +3,27 @@
 #ifndef RONNY_SIM_ROBOT_GEOMETRY_HPP
 #define RONNY_SIM_ROBOT_GEOMETRY_HPP
 
+extern "C" {
+#include "odometry.h"
+}
+
 namespace ronny::sim {
 
 constexpr double kBodyDiameterMm = 127.0;
 constexpr double kBodyRadiusMm = kBodyDiameterMm / 2.0;
-constexpr double kWheelDiameterMm = 32.0;
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kWheelCircumferenceMm = kPi * kWheelDiameterMm;
-constexpr int kTicksPerWheelRevolution = 150; // 3 per motor revolution, 50:1 gears
-constexpr double kMmPerTick = kWheelCircumferenceMm / kTicksPerWheelRevolution;
+constexpr int kTicksPerWheelRevolution = ODOMETRY_TICKS_PER_REVOLUTION; // 3 per motor turn, 50:1
 
-// 625 rpm at 6 V on 32 mm wheels: about 1 m/s at full PWM.
+// The wheels are the ones the sensor unit's odometry scales describe (the
+// 2015 figures): a tick of one wheel moves the centre 90/256 mm, so the
+// wheel itself rolls 180/256 mm (an effective 33.6 mm wheel; nominal 32 mm),
+// and turns the robot 165/256 degree, which puts the wheels 62.5 mm apart.
+constexpr double kMmPerTick = 2.0 * ODOMETRY_DISTANCE_PER_TICK_256 / 256.0;
+constexpr double kWheelCircumferenceMm = kMmPerTick * kTicksPerWheelRevolution;
+constexpr double kWheelTrackMm =
+    kMmPerTick / (ODOMETRY_ROTATION_PER_TICK_256 / 256.0 * kPi / 180.0);
+
+// 625 rpm at 6 V: about 1.1 m/s at full PWM.
 constexpr double kTopSpeedMmPerS = 625.0 / 60.0 * kWheelCircumferenceMm;
 constexpr int kPwmFull = 255;
 // Time constant of the first-order lag from PWM to wheel speed.

@@ -8,6 +8,7 @@
 #include "uart_link.hpp"
 
 extern "C" {
+#include "adc_rounds.h"
 #include "comm_unit.h"
 #include "control_unit.h"
 #include "sensor_unit.h"
@@ -55,6 +56,10 @@ struct Simulation::Machine {
     static void setLeds(void *context, uint8_t leds);
     static void setReferencePwm(void *context, uint8_t duty);
     static int uartWrite(void *context, const uint8_t *bytes, uint8_t length);
+    static void setTone(void *context, uint16_t hz);
+    static void readLinkCounters(void *context, comm_link_counters *counters);
+    static void startAdcRound(void *context);
+    static int takeAdcRound(void *context, sensor_samples *samples);
 
     World world;
     I2cBus bus;
@@ -64,6 +69,11 @@ struct Simulation::Machine {
     BusPort ports[kUnitCount];
     control_unit control{};
     sensor_unit sensor{};
+    adc_rounds sensorRounds{};
+    // The sensor unit's ADC: a round converts at its start and is complete
+    // by the next main-loop pass (about 0.6 ms on the chip).
+    sensor_samples adcRound{};
+    bool adcRoundReady = false;
     comm_unit comm{};
     RobotMode mode;
     SimTime now = 0;
@@ -72,6 +82,7 @@ struct Simulation::Machine {
     SimTime nextMainLoop = kMainLoopPeriod;
     bool comparatorLevel = false;
     uint8_t leds = 0;
+    uint16_t buzzerHz = 0;
     std::vector<EncoderEdge> edges;
     std::vector<uint8_t> fromPc;
     std::vector<uint8_t> toPc;
@@ -96,6 +107,8 @@ Simulation::Machine::Machine(const Maze &maze, const SimulationOptions &options)
     sensorOut.bus_send = &Machine::busSend;
     sensorOut.set_reference_pwm = &Machine::setReferencePwm;
     sensor_unit_init(&sensor, &sensorOut, 0);
+    const adc_round_port adc{this, &Machine::startAdcRound, &Machine::takeAdcRound};
+    adc_rounds_init(&sensorRounds, &adc);
     comparatorLevel = world.comparatorAboveReference();
     sensor_unit_comparator(&sensor, comparatorLevel ? 1 : 0, 0);
 
@@ -103,6 +116,8 @@ Simulation::Machine::Machine(const Maze &maze, const SimulationOptions &options)
     commOut.context = &ports[static_cast<int>(Unit::Comm)];
     commOut.bus_send = &Machine::busSend;
     commOut.uart_write = &Machine::uartWrite;
+    commOut.set_tone = &Machine::setTone;
+    commOut.read_link_counters = &Machine::readLinkCounters;
     comm_unit_init(&comm, &commOut, 0);
     edges.reserve(8);
 }
@@ -123,8 +138,43 @@ void Simulation::Machine::setMotors(void *context, uint8_t leftPwm, uint8_t left
     world.setMotorPwm(Wheel::Right, rightDirection == CONTROL_MOTOR_BACKWARD ? -rightPwm : rightPwm);
 }
 
+void Simulation::Machine::setTone(void *context, uint16_t hz) { of(context).buzzerHz = hz; }
+
+void Simulation::Machine::readLinkCounters(void *context, comm_link_counters *counters)
+{
+    Machine &m = of(context);
+    const bus_transmit &tx = m.bus.transmitter(Unit::Comm);
+    counters->arbitration_lost = tx.counters.arbitration_lost;
+    counters->retries = tx.counters.retries;
+    counters->frames_lost = tx.counters.dropped + bus_transmit_rejected(&tx) +
+                            bus_queue_rejected(&m.bus.receiver(Unit::Comm));
+    counters->uart_bytes_lost = 0; // the simulated PC's bytes always arrive
+}
+
+void Simulation::Machine::startAdcRound(void *context)
+{
+    Machine &m = *static_cast<Machine *>(context);
+    const auto ir = m.world.irAdc();
+    std::copy(ir.begin(), ir.end(), m.adcRound.ir_adc);
+    m.adcRound.reflectance_adc = m.world.reflectanceAdc();
+    m.adcRoundReady = false; // complete at the next pass
+}
+
+int Simulation::Machine::takeAdcRound(void *context, sensor_samples *samples)
+{
+    Machine &m = *static_cast<Machine *>(context);
+    if (!m.adcRoundReady)
+        return 0;
+    *samples = m.adcRound;
+    m.adcRoundReady = false;
+    return 1;
+}
+
 void Simulation::Machine::setClaw(void *context, uint16_t pulseUs)
 {
+    // No pulse: the servo is not driven and stays where it is.
+    if (pulseUs == 0)
+        return;
     // The servo goes to whichever named position the pulse is nearer.
     const unsigned middle = (CONTROL_CLAW_OPEN_PULSE_US + CONTROL_CLAW_CLOSED_PULSE_US) / 2;
     const bool openIsWider = CONTROL_CLAW_OPEN_PULSE_US > CONTROL_CLAW_CLOSED_PULSE_US;
@@ -177,8 +227,7 @@ void Simulation::Machine::physicsStep()
     world.step(seconds(kPhysicsStep), edges);
     const uint32_t ms = firmwareMs(now);
     for (const EncoderEdge &edge : edges)
-        sensor_unit_encoder_edge(&sensor, edge.wheel == Wheel::Left ? SENSOR_WHEEL_LEFT : SENSOR_WHEEL_RIGHT,
-                                 edge.channelA ? 1 : 0, edge.channelB ? 1 : 0, ms);
+        sensor_unit_encoder_edge(&sensor, edge.connector, edge.channelA ? 1 : 0, edge.channelB ? 1 : 0, ms);
     const bool level = world.comparatorAboveReference();
     if (level != comparatorLevel) {
         comparatorLevel = level;
@@ -192,14 +241,11 @@ void Simulation::Machine::controlTick() { control_tick(&control, firmwareMs(now)
 void Simulation::Machine::mainLoopPass()
 {
     const uint32_t ms = firmwareMs(now);
-    if (sensor_unit_samples_due(&sensor, ms)) {
-        sensor_samples samples{};
-        const auto ir = world.irAdc();
-        std::copy(ir.begin(), ir.end(), samples.ir_adc);
-        samples.reflectance_adc = world.reflectanceAdc();
-        sensor_unit_samples(&sensor, &samples, ms);
-    }
+    adcRoundReady = sensorRounds.in_flight != 0; // the round started last pass is done
+    adc_rounds_pass(&sensorRounds, &sensor, ms);
     comm_unit_tick(&comm, ms);
+    // The note clock ticks at about 1 kHz, like the main loop here.
+    comm_unit_note_ticks(&comm, 1);
 }
 
 void Simulation::Machine::busEvent()
@@ -291,6 +337,8 @@ void Simulation::reset() { machine_ = std::make_unique<Machine>(maze_, options_)
 const World &Simulation::world() const { return machine_->world; }
 
 RobotMode Simulation::mode() const { return machine_->mode; }
+
+uint16_t Simulation::buzzerHz() const { return machine_->buzzerHz; }
 
 int Simulation::missionState() const { return control_state(&machine_->control); }
 

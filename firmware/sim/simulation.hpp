@@ -97,6 +97,8 @@ public:
     // ---- Observation.
     const World &world() const;
     RobotMode mode() const;
+    // The tone the comm unit's buzzer sounds now (0: silent).
+    uint16_t buzzerHz() const;
     // Firmware state names (control_mission_state_name), e.g. "search".
     const char *missionStateName() const;
     int missionState() const;     // control_mission_state

@@ -6,17 +6,10 @@
 
 #include "robot_geometry.hpp"
 
-extern "C" {
-#include "odometry.h"
-}
-
 namespace ronny::sim {
 
 namespace {
 
-// The wheels' contact points are as far apart as the sensor unit's odometry
-// assumes, so its rotation figures are right for the simulated body.
-constexpr double kWheelTrackMm = ODOMETRY_WHEEL_TRACK_MM;
 // Contact ends only once the body is this far clear of the wall, so a robot
 // scraping along a wall is one collision, not one per time step.
 constexpr double kContactReleaseMm = 2.0;
@@ -43,7 +36,7 @@ World::World(const Maze &maze, uint64_t seed, const WorldOptions &options)
     : maze_(maze), options_(options), drive_(options.motorMismatch), tape_(maze),
       irNoise_(Random::derived(seed, kIrNoiseStream)),
       reflectanceNoise_(Random::derived(seed, kReflectanceNoiseStream)), pose_(startPose(maze)),
-      referenceVolts_(referenceDuty_ / 255.0)
+      referenceVolts_(referenceFraction())
 {
 }
 
@@ -73,6 +66,7 @@ void World::step(double dtS, std::vector<EncoderEdge> &edges)
     const double left = drive_.speedMmPerS(Wheel::Left) * dtS;
     const double right = drive_.speedMmPerS(Wheel::Right) * dtS;
     const double forward = (left + right) / 2.0;
+    // The wheels' contact points are kWheelTrackMm apart (robot_geometry.hpp).
     const double turn = (left - right) / kWheelTrackMm; // > 0: clockwise as drawn
     Pose next = pose_;
     const double midHeading = pose_.heading + turn / 2.0;
@@ -94,7 +88,7 @@ void World::step(double dtS, std::vector<EncoderEdge> &edges)
             inContact_ = false;
     }
     const double blend = 1.0 - std::exp(-dtS / kReferenceTimeConstantS);
-    referenceVolts_ += (referenceDuty_ / 255.0 - referenceVolts_) * blend;
+    referenceVolts_ += (referenceFraction() - referenceVolts_) * blend;
 }
 
 double World::trueDistanceMm(ronny_ir_sensor sensor) const
@@ -116,6 +110,10 @@ std::array<uint16_t, RONNY_IR_COUNT> World::irAdc()
     }
     return adc;
 }
+
+// Fast PWM with the output set at BOTTOM and cleared after a match with
+// the duty byte: high for duty + 1 of 256 counts.
+double World::referenceFraction() const { return (referenceDuty_ + 1.0) / 256.0; }
 
 bool World::onTape() const { return tape_.onTape(robotPoint(pose_, kReflectanceForwardMm, 0.0)); }
 

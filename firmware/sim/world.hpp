@@ -21,8 +21,11 @@
 namespace ronny::sim {
 
 struct WorldOptions {
-    // Relative speed difference of the motors at equal PWM (left faster).
-    double motorMismatch = 0.03;
+    // Relative speed difference of the motors at equal PWM (positive: left
+    // faster). The default robot's right motor is 3 % stronger: the
+    // imbalance the firmware's default trim (+4: left +2 / right -2 at PWM
+    // 135, what the 2015 robot drove with) makes up for.
+    double motorMismatch = -0.03;
     // Multiplies the IR noise (0 = exact readings, for tests).
     double irNoiseScale = 1.0;
 };
@@ -70,6 +73,7 @@ public:
 
 private:
     bool overlapsWall(Point centre) const;
+    double referenceFraction() const; // the reference PWM's mean, fraction of 5 V
 
     Maze maze_;
     WorldOptions options_;

@@ -6,6 +6,7 @@
 #include "robot_geometry.hpp"
 
 extern "C" {
+#include "encoder_wiring.h"
 #include "quadrature.h"
 }
 
@@ -19,7 +20,7 @@ TEST(DriveTrain, FullPwmReachesAboutOneMetrePerSecondThroughALag)
     EXPECT_NEAR(drive.speedMmPerS(Wheel::Left), kTopSpeedMmPerS * (1 - std::exp(-1.0)), 1.0);
     for (int i = 0; i < 100; ++i)
         drive.accelerate(0.01);
-    EXPECT_NEAR(drive.speedMmPerS(Wheel::Left), 1047.0, 5.0);
+    EXPECT_NEAR(drive.speedMmPerS(Wheel::Left), 1099.0, 5.0); // 625 rpm, 105.5 mm a turn
     EXPECT_EQ(drive.speedMmPerS(Wheel::Right), 0.0);
 }
 
@@ -61,8 +62,7 @@ TEST(DriveTrain, OneWheelRevolutionGives150EdgesTheFirmwareReadsAsForward)
         drive.roll(kWheelCircumferenceMm / 1000.0, kWheelCircumferenceMm / 1000.0, edges);
     int left = 0, right = 0;
     for (const EncoderEdge &edge : edges) {
-        const sensor_wheel wheel = edge.wheel == Wheel::Left ? SENSOR_WHEEL_LEFT : SENSOR_WHEEL_RIGHT;
-        EXPECT_EQ(quadrature_direction(wheel, edge.channelA, edge.channelB), 1);
+        EXPECT_EQ(quadrature_direction(edge.connector, edge.channelA, edge.channelB), 1);
         (edge.wheel == Wheel::Left ? left : right)++;
     }
     // 150 per revolution; the last may fall on the floating-point edge.
@@ -80,8 +80,7 @@ TEST(DriveTrain, BackwardEdgesReadAsBackwardAndCountTheSame)
         drive.roll(-20 * kMmPerTick / 100.0, 20 * kMmPerTick / 100.0, edges);
     int backward = 0, forward = 0;
     for (const EncoderEdge &edge : edges) {
-        const sensor_wheel wheel = edge.wheel == Wheel::Left ? SENSOR_WHEEL_LEFT : SENSOR_WHEEL_RIGHT;
-        const int8_t direction = quadrature_direction(wheel, edge.channelA, edge.channelB);
+        const int8_t direction = quadrature_direction(edge.connector, edge.channelA, edge.channelB);
         if (edge.wheel == Wheel::Left) {
             EXPECT_EQ(direction, -1);
             ++backward;
@@ -92,6 +91,32 @@ TEST(DriveTrain, BackwardEdgesReadAsBackwardAndCountTheSame)
     }
     EXPECT_NEAR(backward, 20, 1);
     EXPECT_NEAR(forward, 20, 1);
+}
+
+// The harness of the 2015 robot: the left wheel's encoder is on WHEEL_ENC_R
+// and the right wheel's on WHEEL_ENC_L, each with its own sense of B.
+TEST(DriveTrain, EncodersAreWiredCrossedAsOnTheRobot)
+{
+    DriveTrain drive(0.0);
+    std::vector<EncoderEdge> edges;
+    drive.roll(3 * kMmPerTick + 0.01, 0.0, edges);
+    ASSERT_EQ(edges.size(), 3u);
+    EXPECT_EQ(edges[0].connector, SENSOR_ENCODER_R);
+    EXPECT_TRUE(edges[0].channelB); // forward on WHEEL_ENC_R: B high
+    edges.clear();
+    drive.roll(0.0, 3 * kMmPerTick + 0.01, edges);
+    ASSERT_EQ(edges.size(), 3u);
+    EXPECT_EQ(edges[0].connector, SENSOR_ENCODER_L);
+    EXPECT_FALSE(edges[0].channelB); // forward on WHEEL_ENC_L: B low
+}
+
+// The wheels are those the odometry scales describe: 180/256 mm of wheel
+// travel per tick and a 62.5 mm track.
+TEST(DriveTrain, GeometryFollowsTheOdometryScales)
+{
+    EXPECT_DOUBLE_EQ(kMmPerTick, 0.703125);
+    EXPECT_NEAR(kWheelCircumferenceMm / kPi, 33.57, 0.01);
+    EXPECT_NEAR(kWheelTrackMm, 62.50, 0.01);
 }
 
 namespace {

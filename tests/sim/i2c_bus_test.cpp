@@ -32,7 +32,8 @@ void enqueue(I2cBus &bus, Unit unit, const uint8_t *frame, uint8_t length)
 
 } // namespace
 
-TEST(I2cBus, ATransactionTakesItsWireTimeAt400kbps)
+// The 2015 bus clock: 357 kHz, 2.8 us a bit.
+TEST(I2cBus, ATransactionTakesItsWireTimeAt357kbps)
 {
     I2cBus bus;
     uint8_t frame[RONNY_MAX_FRAME];
@@ -41,10 +42,10 @@ TEST(I2cBus, ATransactionTakesItsWireTimeAt400kbps)
     EXPECT_EQ(bus.nextEvent(0), 0);
     bus.advance(0);
     EXPECT_TRUE(bus.busy());
-    // START + (address + 3 bytes) x 9 bits + STOP + bus free: 39 bits of 2.5 us.
-    EXPECT_EQ(bus.nextEvent(0), 39 * 2500);
-    EXPECT_EQ(i2cTransactionTime(RONNY_LEN_SENSOR_READINGS), (3 + 9 * 12) * 2500);
-    bus.advance(39 * 2500);
+    // START + (address + 3 bytes) x 9 bits + STOP + bus free: 39 bits of 2.8 us.
+    EXPECT_EQ(bus.nextEvent(0), 39 * 2800);
+    EXPECT_EQ(i2cTransactionTime(RONNY_LEN_SENSOR_READINGS), (3 + 9 * 12) * 2800);
+    bus.advance(39 * 2800);
     bus_frame received;
     ASSERT_EQ(bus_queue_pop(&bus.receiver(Unit::Comm), &received), 1);
     EXPECT_EQ(received.data[0], RONNY_HDR_POSITION);

@@ -2,5 +2,8 @@
 include(${RONNY_FIRMWARE_DIR}/core/comm/sources.cmake)
 ronny_avr_image(comm 18432000
   main.c
+  ${RONNY_AVR_COMMON_DIR}/clock_timer2.c
+  comm_buzzer.c
   ${RONNY_FW_COMM_SOURCES})
-target_include_directories(ronny_comm PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR})
+target_include_directories(ronny_comm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                              ${RONNY_FW_COMM_INCLUDE_DIR})

@@ -61,7 +61,7 @@ void twi_init(uint8_t own_address, uint32_t f_cpu, uint32_t scl_hz)
 
 /* Our last STOP may still be on the wire (the interrupt requested it just
  * before); rewriting TWCR then could cut it short. It takes one SCL period
- * (2.5 us at 400 kHz); the bound (about 50 us) only matters on a broken bus. */
+ * (2.8 us at 357 kHz); the bound (about 50 us) only matters on a broken bus. */
 static void wait_for_stop_to_finish(void)
 {
     uint8_t polls = 255;

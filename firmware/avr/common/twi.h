@@ -21,8 +21,11 @@
 #include "bus_frame.h"
 #include "bus_transmit.h"
 
-/* The seed's bus speed, about 400 kbit/s. */
-#define TWI_SCL_HZ 400000ul
+/* The bus speed of the 2015 board ("about 400 kbit/s" in the seed): asked
+ * for 360 kHz, twi_init's rounding gives the 2015 bit-rate registers exactly,
+ * TWBR 20 at 20 MHz (357 kHz) and 18 at 18.432 MHz (354 kHz), the speeds
+ * the board's 1 kOhm pull-ups were proven with. */
+#define TWI_SCL_HZ 360000ul
 
 typedef struct {
     bus_transmit_counters transmit; /* sent, arbitration lost, nacked, dropped */

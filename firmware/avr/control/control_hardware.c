@@ -5,25 +5,24 @@
 #include <avr/io.h>
 
 #include "avr_atomic.h"
-#include "control_claw.h"
 #include "control_drive.h"
 #include "control_io.h"
 #include "control_pins.h"
 
-/* Timer1 counts at F_CPU / 8 = 2.5 MHz: 5 counts per 2 microseconds. */
-#define SERVO_COUNTS_PER_2_US (F_CPU / 8ul / 500000ul)
-#define SERVO_TOP ((uint16_t)(CONTROL_CLAW_PERIOD_US / 2u * SERVO_COUNTS_PER_2_US - 1u))
-
-/* Timer2: F_CPU / 256 / (155 + 1) = 500.8 Hz at 20 MHz, the closest an
- * 8-bit timer gets to 500 Hz. The core takes its time from the 1 kHz clock
- * (clock.h), so only the step rate is 0.16 % fast. */
-#define TICK_PRESCALER 256ul
+/* Timer1 (CTC, clk/64) interrupts at exactly 500 Hz: F_CPU / 64 / 625.
+ * (2015 used OCR1A 625, one count long: 499.2 Hz.) */
+#define TICK_PRESCALER 64ul
 #define TICK_HZ 500ul
-#define TICK_TOP ((uint8_t)(F_CPU / TICK_PRESCALER / TICK_HZ - 1ul))
+#define TICK_TOP ((uint16_t)(F_CPU / TICK_PRESCALER / TICK_HZ - 1ul))
+
+/* Timer2 phase-correct PWM at clk/128 counts up and down: a pulse of
+ * 2 * 128 / F_CPU = 12.8 us per count of OCR2A (at 20 MHz). */
+#define SERVO_PRESCALER 128ul
+#define SERVO_NS_PER_COUNT (2ul * SERVO_PRESCALER * (1000000000ul / F_CPU))
 
 static volatile uint8_t pending_ticks;
 
-ISR(TIMER2_COMPA_vect)
+ISR(TIMER1_COMPA_vect)
 {
     if (pending_ticks != 0xFFu) {
         ++pending_ticks;
@@ -35,37 +34,37 @@ static void motors_init(void)
     CONTROL_MOTOR_DDR |= (uint8_t)((1u << CONTROL_LEFT_PWM_BIT) | (1u << CONTROL_RIGHT_PWM_BIT) |
                                    (1u << CONTROL_LEFT_DIRECTION_BIT) |
                                    (1u << CONTROL_RIGHT_DIRECTION_BIT));
-    CONTROL_MOTOR_PORT &= (uint8_t) ~((1u << CONTROL_LEFT_PWM_BIT) | (1u << CONTROL_RIGHT_PWM_BIT));
-    /* Fast PWM, TOP 0xFF, prescaler 8; the outputs connect when PWM > 0. */
-    TCCR0A = (uint8_t)((1u << WGM01) | (1u << WGM00));
-    TCCR0B = (uint8_t)(1u << CS01);
+    OCR0A = 0;
+    OCR0B = 0;
+    /* Phase-correct PWM, TOP 0xFF, non-inverting on OC0A and OC0B, clk/256:
+     * 153 Hz, the 2015 setting; at OCR 0 the output stays low. */
+    TCCR0A = (uint8_t)((1u << COM0A1) | (1u << COM0B1) | (1u << WGM00));
+    TCCR0B = (uint8_t)(1u << CS02);
 }
 
 static void servo_init(void)
 {
     CONTROL_SERVO_DDR |= (uint8_t)(1u << CONTROL_SERVO_BIT);
-    /* Fast PWM with TOP in ICR1 (mode 14), non-inverting OC1A, prescaler 8. */
-    ICR1 = SERVO_TOP;
-    OCR1A = 0;
-    TCCR1A = (uint8_t)((1u << COM1A1) | (1u << WGM11));
-    TCCR1B = (uint8_t)((1u << WGM13) | (1u << WGM12) | (1u << CS11));
+    OCR2A = 0; /* no pulse until the claw is commanded */
+    /* Phase-correct PWM, TOP 0xFF, non-inverting on OC2A, clk/128. */
+    TCCR2A = (uint8_t)((1u << COM2A1) | (1u << WGM20));
+    TCCR2B = (uint8_t)((1u << CS22) | (1u << CS20));
 }
 
 static void tick_init(void)
 {
-    TCCR2A = (uint8_t)(1u << WGM21); /* CTC */
-    OCR2A = TICK_TOP;
-    TIMSK2 = (uint8_t)(1u << OCIE2A);
-    TCCR2B = (uint8_t)((1u << CS22) | (1u << CS21)); /* prescaler 256 */
+    TCCR1A = 0;
+    OCR1A = TICK_TOP;
+    TIMSK1 = (uint8_t)(1u << OCIE1A);
+    TCCR1B = (uint8_t)((1u << WGM12) | (1u << CS11) | (1u << CS10)); /* CTC, clk/64 */
 }
 
 static void pins_init(void)
 {
     CONTROL_LED_DDR |= (uint8_t)((1u << CONTROL_LED_GREEN_BIT) | (1u << CONTROL_LED_RED_BIT));
     CONTROL_LED_PORT &= (uint8_t) ~((1u << CONTROL_LED_GREEN_BIT) | (1u << CONTROL_LED_RED_BIT));
-    /* Inputs with pull-ups. */
-    CONTROL_INPUT_PORT |= (uint8_t)((1u << CONTROL_START_BUTTON_BIT) |
-                                    (1u << CONTROL_MODE_SWITCH_BIT));
+    /* PD0 and PD3 are plain inputs: the button module and SW4 drive them
+     * both ways, so no pull-ups (the reset state). */
 }
 
 void control_hardware_init(void)
@@ -87,7 +86,8 @@ uint8_t control_hardware_take_ticks(void)
 
 static void set_direction(uint8_t bit, uint8_t direction)
 {
-    if (direction == CONTROL_MOTOR_BACKWARD) {
+    uint8_t high = (direction == CONTROL_MOTOR_FORWARD) == (CONTROL_DIRECTION_FORWARD_LEVEL != 0u);
+    if (high) {
         CONTROL_MOTOR_PORT |= (uint8_t)(1u << bit);
     } else {
         CONTROL_MOTOR_PORT &= (uint8_t) ~(1u << bit);
@@ -102,24 +102,13 @@ void control_hardware_set_motors(void *context, uint8_t left_pwm, uint8_t left_d
     set_direction(CONTROL_RIGHT_DIRECTION_BIT, right_direction);
     OCR0A = left_pwm;
     OCR0B = right_pwm;
-    /* Fast PWM at OCR 0 still gives a spike per period: disconnect instead. */
-    uint8_t outputs = TCCR0A & (uint8_t) ~((1u << COM0A1) | (1u << COM0B1));
-    if (left_pwm != 0u) {
-        outputs |= (uint8_t)(1u << COM0A1);
-    }
-    if (right_pwm != 0u) {
-        outputs |= (uint8_t)(1u << COM0B1);
-    }
-    TCCR0A = outputs;
 }
 
 void control_hardware_set_claw(void *context, uint16_t pulse_us)
 {
     (void)context;
-    uint16_t counts = (uint16_t)((uint32_t)pulse_us / 2u * SERVO_COUNTS_PER_2_US);
-    uint8_t state = avr_atomic_begin(); /* 16-bit register write */
-    OCR1A = counts;
-    avr_atomic_end(state);
+    uint32_t counts = ((uint32_t)pulse_us * 1000ul + SERVO_NS_PER_COUNT / 2u) / SERVO_NS_PER_COUNT;
+    OCR2A = (uint8_t)(counts > 255u ? 255u : counts);
 }
 
 void control_hardware_set_leds(void *context, uint8_t leds)
@@ -138,7 +127,8 @@ void control_hardware_set_leds(void *context, uint8_t leds)
 
 uint8_t control_hardware_start_pressed(void)
 {
-    return (CONTROL_INPUT_PINS & (1u << CONTROL_START_BUTTON_BIT)) == 0u;
+    uint8_t level = (CONTROL_INPUT_PINS & (1u << CONTROL_START_BUTTON_BIT)) ? 1u : 0u;
+    return level == CONTROL_START_PRESSED_LEVEL;
 }
 
 uint8_t control_hardware_switch_autonomous(void)

@@ -1,7 +1,8 @@
 /*
- * The control unit's peripherals on the ATmega1284P: motor PWM and
- * direction pins (Timer0), the claw servo (Timer1), the LEDs, the start
- * button and mode switch, and the 500 Hz control tick (Timer2).
+ * The control unit's peripherals on the ATmega1284P, as the 2015 board
+ * uses them: motor PWM and direction pins (Timer0), the 500 Hz control
+ * tick (Timer1), the claw servo (Timer2), the LEDs, the start button and
+ * the mode switch (control_pins.h). Timer3 is the millisecond clock.
  *
  * The tick interrupt only counts: the core (mission, flood fills, the
  * regulator) runs in the main loop, one step per counted tick, so a flood

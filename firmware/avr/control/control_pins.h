@@ -1,20 +1,21 @@
 /*
- * Where the control unit's signals leave and enter the ATmega1284P. The
- * seed's schematic (figure 4) is a drawing not reproduced in its text; the
- * start button on PD0 (low when pressed), the auto/manual switch on PD3
- * (high = autonomous) and the two LEDs on PD1/PD2 are those of the 2015
- * code (appendix B.1); the rest is the assignment this firmware uses
- * (docs/firmware-control.md lists it for wiring).
+ * The control unit's pin map: every signal of the 2015 board's control
+ * unit, with the schematic's net names (docs/firmware.md shows it as a
+ * table), and the levels the 2015 code drives and reads them with.
  *
- *   PB3  OC0A   left motor PWM  (Timer0, fast PWM, 9.8 kHz)
- *   PB4  OC0B   right motor PWM
- *   PB0         left motor direction  (high = backward)
- *   PB1         right motor direction (high = backward)
- *   PD5  OC1A   claw servo pulse (Timer1, 20 ms period)
- *   PD0         start button, pull-up, low when pressed
- *   PD3         auto/manual switch, pull-up, high = autonomous
- *   PD1, PD2    green and red debug LEDs (high = lit)
- *   PC0, PC1    SCL, SDA: I2C bus (firmware/avr/common/twi.c)
+ *   PB3 OC0A   MOTOR_L_PWM   left motor PWM  (Timer0 phase-correct, clk/256: 153 Hz)
+ *   PB4 OC0B   MOTOR_R_PWM   right motor PWM
+ *   PB0        MOTOR_L_DIR   left motor direction,  high = forward
+ *   PB1        MOTOR_R_DIR   right motor direction, high = forward
+ *   PD7 OC2A   SERVO_PWM     claw servo, connector P9 (Timer2 phase-correct,
+ *                            clk/128: a pulse of 12.8 us per count every 3.264 ms)
+ *   PD0        start button  bounce-free module, no pull-up; the 2015 code
+ *                            starts on low (see CONTROL_START_PRESSED_LEVEL)
+ *   PD3        SW4           auto/manual switch to +5 V or GND, high = autonomous
+ *   PD1        green LED     through 120 ohm, high = lit
+ *   PD2        red LED       high = lit
+ *   PC0, PC1   SCL, SDA      I2C bus (firmware/avr/common/twi.c)
+ *   AREF       +5 V          (the ADC is not used)
  */
 #ifndef RONNY_CONTROL_PINS_H
 #define RONNY_CONTROL_PINS_H
@@ -27,14 +28,23 @@
 #define CONTROL_RIGHT_PWM_BIT PB4
 #define CONTROL_LEFT_DIRECTION_BIT PB0
 #define CONTROL_RIGHT_DIRECTION_BIT PB1
+/* The direction pin's level for forward (2015: high). */
+#define CONTROL_DIRECTION_FORWARD_LEVEL 1u
 
 #define CONTROL_SERVO_DDR DDRD
-#define CONTROL_SERVO_BIT PD5
+#define CONTROL_SERVO_BIT PD7
 
 #define CONTROL_INPUT_PINS PIND
-#define CONTROL_INPUT_PORT PORTD
 #define CONTROL_START_BUTTON_BIT PD0
 #define CONTROL_MODE_SWITCH_BIT PD3
+/*
+ * The level of PD0 while the start button is pressed. The 2015 code waits
+ * while PD0 is high and starts on low; the schematic draws a pull-down and
+ * the module to +5 V, which would be the reverse. Only the robot can say:
+ * docs/bring-up.md. A wrong value is safe: the idle level then reads as
+ * "pressed" from power-on, there is no press edge, and nothing starts.
+ */
+#define CONTROL_START_PRESSED_LEVEL 0u
 
 #define CONTROL_LED_DDR DDRD
 #define CONTROL_LED_PORT PORTD

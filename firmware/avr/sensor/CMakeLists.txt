@@ -6,6 +6,7 @@ endif()
 include(${RONNY_FIRMWARE_DIR}/core/sensor/sources.cmake)
 ronny_avr_image(sensor 20000000
   main.c
+  ${RONNY_AVR_COMMON_DIR}/clock.c
   sensor_adc.c
   sensor_inputs.c
   ${RONNY_FW_SENSOR_SOURCES}

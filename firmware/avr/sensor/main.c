@@ -5,6 +5,7 @@
  */
 #include <avr/interrupt.h>
 
+#include "adc_rounds.h"
 #include "bus_address.h"
 #include "clock.h"
 #include "sensor_adc.h"
@@ -13,6 +14,7 @@
 #include "twi.h"
 
 static sensor_unit unit;
+static adc_rounds rounds;
 
 static void set_reference_pwm(void *context, uint8_t duty)
 {
@@ -24,7 +26,7 @@ static void hand_over_encoder_edges(uint32_t now_ms)
 {
     sensor_encoder_event event;
     while (sensor_inputs_next_encoder_edge(&event)) {
-        sensor_unit_encoder_edge(&unit, event.wheel, event.a_level, event.b_level, now_ms);
+        sensor_unit_encoder_edge(&unit, event.encoder, event.a_level, event.b_level, now_ms);
     }
 }
 
@@ -37,17 +39,6 @@ static void hand_over_comparator(uint32_t now_ms)
     sensor_unit_comparator(&unit, sensor_inputs_comparator_level(), now_ms);
 }
 
-static void sample_when_due(uint32_t now_ms)
-{
-    sensor_samples samples;
-    if (sensor_unit_samples_due(&unit, now_ms)) {
-        sensor_adc_start_round(); /* no-op while a round runs */
-    }
-    if (sensor_adc_take_round(&samples)) {
-        sensor_unit_samples(&unit, &samples, now_ms);
-    }
-}
-
 static void hand_over_bus_frames(uint32_t now_ms)
 {
     bus_frame frame;
@@ -58,6 +49,7 @@ static void hand_over_bus_frames(uint32_t now_ms)
 
 int main(void)
 {
+    static const adc_round_port adc = {0, sensor_adc_start_round, sensor_adc_take_round};
     sensor_unit_outputs outputs;
     outputs.context = 0;
     outputs.bus_send = twi_send;
@@ -68,13 +60,14 @@ int main(void)
     sensor_adc_init();
     sensor_inputs_init();
     sensor_unit_init(&unit, &outputs, clock_now_ms());
+    adc_rounds_init(&rounds, &adc);
     sei();
 
     for (;;) {
         uint32_t now_ms = clock_now_ms();
         hand_over_encoder_edges(now_ms);
         hand_over_comparator(now_ms);
-        sample_when_due(now_ms);
+        adc_rounds_pass(&rounds, &unit, now_ms);
         hand_over_bus_frames(now_ms);
     }
 }

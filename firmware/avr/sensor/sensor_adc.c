@@ -13,15 +13,17 @@ static volatile uint8_t next_channel; /* index in the round being converted */
 static volatile uint8_t running;
 static volatile uint8_t finished;
 
-static uint8_t adc_channel_of(uint8_t index)
-{
-    return index < RONNY_IR_COUNT ? (uint8_t)(SENSOR_ADC_IR_FIRST_CHANNEL + index)
-                                  : (uint8_t)SENSOR_ADC_REFLECTANCE_CHANNEL;
-}
+/* Channel of each index of a round: the IR sensors in 0x40 order, then the
+ * reflectance sensor. */
+static const uint8_t round_channels[ROUND_CHANNELS] = {
+    SENSOR_ADC_LEFT_REAR_CHANNEL,  SENSOR_ADC_LEFT_FRONT_CHANNEL, SENSOR_ADC_RIGHT_FRONT_CHANNEL,
+    SENSOR_ADC_RIGHT_REAR_CHANNEL, SENSOR_ADC_FRONT_CHANNEL,      SENSOR_ADC_REFLECTANCE_CHANNEL};
 
 static void start_conversion(uint8_t index)
 {
-    ADMUX = (uint8_t)((1u << REFS0) | adc_channel_of(index)); /* AVCC reference */
+    /* REFS = 00: the AREF pin, which the board ties to +5 V. Selecting AVCC
+     * or the internal reference would short them against that supply. */
+    ADMUX = round_channels[index];
     ADCSRA |= (uint8_t)(1u << ADSC);
 }
 
@@ -44,21 +46,22 @@ void sensor_adc_init(void)
                        (1u << ADPS0)); /* enabled, interrupt, clk/128 */
 }
 
-int sensor_adc_start_round(void)
+void sensor_adc_start_round(void *context)
 {
+    (void)context;
     if (running) {
-        return 0;
+        return;
     }
     running = 1;
     finished = 0;
     next_channel = 0;
     start_conversion(0);
-    return 1;
 }
 
-int sensor_adc_take_round(sensor_samples *samples)
+int sensor_adc_take_round(void *context, sensor_samples *samples)
 {
     uint8_t i;
+    (void)context;
     if (!finished) {
         return 0;
     }

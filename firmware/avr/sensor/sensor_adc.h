@@ -10,13 +10,15 @@
 
 #include "sensor_unit.h"
 
-/* AVCC reference, ADC clock F_CPU/128 (156 kHz at 20 MHz). */
+/* AREF reference (the board ties AREF to +5 V), ADC clock F_CPU/128
+ * (156 kHz at 20 MHz). */
 void sensor_adc_init(void);
 
-/* Starts a round. Returns 0 (and does nothing) while one is running. */
-int sensor_adc_start_round(void);
+/* Starts a round (does nothing while one is running). The two calls are
+ * the port of adc_rounds.h, which decides when (context unused). */
+void sensor_adc_start_round(void *context);
 
 /* 1 once, when a round has finished; fills *samples. */
-int sensor_adc_take_round(sensor_samples *samples);
+int sensor_adc_take_round(void *context, sensor_samples *samples);
 
 #endif /* RONNY_SENSOR_ADC_H */

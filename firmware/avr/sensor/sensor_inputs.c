@@ -6,10 +6,10 @@
 #include "byte_ring.h"
 #include "sensor_pins.h"
 
-/* Encoder edges packed in a byte: bit 0 wheel, bit 1 A, bit 2 B. Both
+/* Encoder edges packed in a byte: bit 0 connector, bit 1 A, bit 2 B. Both
  * interrupts produce (they never nest), the main loop consumes. 64 slots
  * hold 20 ms of edges at top speed. */
-#define EVENT_RIGHT_WHEEL 0x01u
+#define EVENT_CONNECTOR_R 0x01u
 #define EVENT_A_HIGH 0x02u
 #define EVENT_B_HIGH 0x04u
 #define ENCODER_RING_SIZE 64u
@@ -18,14 +18,13 @@ static volatile uint8_t encoder_storage[ENCODER_RING_SIZE];
 static byte_ring encoder_ring;
 static volatile uint8_t comparator_rose;
 
-static void record_edge(uint8_t wheel_bit, uint8_t a_bit, uint8_t b_bit)
+static void record_edge(uint8_t connector_bit, uint8_t a_bit, uint8_t b_bit)
 {
-    uint8_t pins = SENSOR_ENCODER_B_PINS;
-    uint8_t event = wheel_bit;
-    if (pins & (1u << a_bit)) {
+    uint8_t event = connector_bit;
+    if (SENSOR_ENCODER_A_PINS & (1u << a_bit)) {
         event |= EVENT_A_HIGH;
     }
-    if (pins & (1u << b_bit)) {
+    if (SENSOR_ENCODER_B_PINS & (1u << b_bit)) {
         event |= EVENT_B_HIGH;
     }
     byte_ring_put(&encoder_ring, event);
@@ -33,12 +32,12 @@ static void record_edge(uint8_t wheel_bit, uint8_t a_bit, uint8_t b_bit)
 
 ISR(INT0_vect)
 {
-    record_edge(0, SENSOR_ENCODER_A_LEFT_BIT, SENSOR_ENCODER_B_LEFT_BIT);
+    record_edge(0, SENSOR_ENCODER_A_L_BIT, SENSOR_ENCODER_B_L_BIT);
 }
 
 ISR(INT1_vect)
 {
-    record_edge(EVENT_RIGHT_WHEEL, SENSOR_ENCODER_A_RIGHT_BIT, SENSOR_ENCODER_B_RIGHT_BIT);
+    record_edge(EVENT_CONNECTOR_R, SENSOR_ENCODER_A_R_BIT, SENSOR_ENCODER_B_R_BIT);
 }
 
 ISR(ANALOG_COMP_vect)
@@ -57,10 +56,11 @@ void sensor_inputs_init(void)
      * rising output edge; digital input buffers off on both pins. */
     DIDR1 = (uint8_t)((1u << AIN0D) | (1u << AIN1D));
     ACSR = (uint8_t)((1u << ACI) | (1u << ACIE) | (1u << ACIS1) | (1u << ACIS0));
-    /* Reference PWM: Timer2 fast PWM, non-inverting on OC2A, clk/1. */
+    /* Reference PWM: Timer0 fast PWM, non-inverting on OC0B, clk/1 (78.1
+     * kHz; duty (OCR0B + 1) / 256). OC0A stays off: its pin is AIN1. */
     SENSOR_REFERENCE_PWM_DDR |= (uint8_t)(1u << SENSOR_REFERENCE_PWM_BIT);
-    TCCR2A = (uint8_t)((1u << COM2A1) | (1u << WGM21) | (1u << WGM20));
-    TCCR2B = (uint8_t)(1u << CS20);
+    TCCR0A = (uint8_t)((1u << COM0B1) | (1u << WGM01) | (1u << WGM00));
+    TCCR0B = (uint8_t)(1u << CS00);
 }
 
 int sensor_inputs_next_encoder_edge(sensor_encoder_event *event)
@@ -69,7 +69,7 @@ int sensor_inputs_next_encoder_edge(sensor_encoder_event *event)
     if (!byte_ring_get(&encoder_ring, &packed)) {
         return 0;
     }
-    event->wheel = (packed & EVENT_RIGHT_WHEEL) ? SENSOR_WHEEL_RIGHT : SENSOR_WHEEL_LEFT;
+    event->encoder = (packed & EVENT_CONNECTOR_R) ? SENSOR_ENCODER_R : SENSOR_ENCODER_L;
     event->a_level = (packed & EVENT_A_HIGH) ? 1u : 0u;
     event->b_level = (packed & EVENT_B_HIGH) ? 1u : 0u;
     return 1;
@@ -96,5 +96,5 @@ uint8_t sensor_inputs_comparator_level(void)
 
 void sensor_inputs_set_reference(uint8_t duty)
 {
-    OCR2A = duty;
+    OCR0B = duty;
 }

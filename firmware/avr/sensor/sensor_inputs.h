@@ -14,7 +14,7 @@
 
 /* One encoder edge as recorded by its interrupt. */
 typedef struct {
-    sensor_wheel wheel;
+    sensor_encoder encoder; /* the connector whose channel A rose */
     uint8_t a_level;
     uint8_t b_level;
 } sensor_encoder_event;
@@ -33,7 +33,7 @@ int sensor_inputs_take_comparator_rise(void);
 /* The comparator now: 1 = tape sensor above the reference. */
 uint8_t sensor_inputs_comparator_level(void);
 
-/* Sets the reference PWM duty (Timer2 fast PWM on OC2A, 78 kHz). */
+/* Sets the reference PWM duty (Timer0 fast PWM on OC0B, 78 kHz). */
 void sensor_inputs_set_reference(uint8_t duty);
 
 #endif /* RONNY_SENSOR_INPUTS_H */

@@ -1,37 +1,55 @@
 /*
- * Where the sensor unit's signals enter the ATmega1284P. The seed's
- * schematic (figure 8) is a drawing not reproduced in its text, so this is
- * the assignment the firmware uses; docs/firmware.md lists it for wiring.
+ * The sensor unit's pin map: every signal of the 2015 board's sensor unit,
+ * with the schematic's net names (docs/firmware.md shows it as a table).
  *
- *   PA0..PA4  ADC0..ADC4  IR sensors in 0x40 order: left rear, left front,
- *                         right front, right rear (sensors 1-4, GP2Y0A21)
- *                         and front (sensor 5, GP2Y0A02YK)
- *   PA5       ADC5        reflectance sensor voltage (read for calibration)
- *   PB2       AIN0        reflectance sensor voltage (comparator +)
- *   PB3       AIN1        filtered reference PWM (comparator -)
- *   PD7       OC2A        reference PWM out (4.7 kOhm / 100 uF low pass)
- *   PD2       INT0        left encoder channel A
- *   PD4                   left encoder channel B
- *   PD3       INT1        right encoder channel A
- *   PD5                   right encoder channel B
- *   PC0, PC1  SCL, SDA    I2C bus
+ *   PA0 ADC0   IR_SENSOR_1   left rear  (GP2Y0A21)
+ *   PA1 ADC1   IR_SENSOR_2   left front (GP2Y0A21)
+ *   PA2 ADC2   IR_SENSOR_3   right front (GP2Y0A21), see below
+ *   PA3 ADC3   IR_SENSOR_4   right rear (GP2Y0A21), see below
+ *   PA4 ADC4   IR_SENSOR_5   front (GP2Y0A02YK)
+ *   PA5 ADC5   REFL_SENS     reflectance sensor, read to calibrate
+ *   PB2 AIN0   REFL_SENS     reflectance sensor, comparator +
+ *   PB3 AIN1   (R2/C2 node)  filtered reference, comparator -
+ *   PB4 OC0B   (into R2)     reference PWM, Timer0 fast PWM clk/1, 78.1 kHz
+ *   PD2 INT0   WHEEL_ENC_L   encoder channel A (through a NAND inverter)
+ *   PB0        WHEEL_ENC_L   encoder channel B (inverted)
+ *   PD3 INT1   WHEEL_ENC_R   encoder channel A (inverted)
+ *   PB1        WHEEL_ENC_R   encoder channel B (inverted)
+ *   PC0, PC1   SCL, SDA      I2C bus
+ *   AREF       +5 V          the ADC reference (tied to VCC and AVCC)
+ *
+ * Right front and right rear: the seed's 0x40 order and the schematic
+ * (IR_SENSOR_n on ADC n-1) put right front on ADC2; the 2015 control and PC
+ * code named the third value "rear right". Nothing in 2015 settled it
+ * (its regulator uses only side means). docs/bring-up.md says how to check;
+ * if covering the right front sensor moves the fourth value, swap the two
+ * channel numbers below.
  */
 #ifndef RONNY_SENSOR_PINS_H
 #define RONNY_SENSOR_PINS_H
 
 #include <avr/io.h>
 
-#define SENSOR_ADC_IR_FIRST_CHANNEL 0u /* ADC0..ADC4 in ronny_ir_sensor order */
+/* ADC channel of each IR sensor, in 0x40 order (ronny_ir_sensor). */
+#define SENSOR_ADC_LEFT_REAR_CHANNEL 0u
+#define SENSOR_ADC_LEFT_FRONT_CHANNEL 1u
+#define SENSOR_ADC_RIGHT_FRONT_CHANNEL 2u
+#define SENSOR_ADC_RIGHT_REAR_CHANNEL 3u
+#define SENSOR_ADC_FRONT_CHANNEL 4u
 #define SENSOR_ADC_REFLECTANCE_CHANNEL 5u
 #define SENSOR_ADC_DIGITAL_INPUTS_OFF 0x3Fu /* DIDR0: ADC0..ADC5 analog only */
 
-#define SENSOR_ENCODER_B_PINS PIND
-#define SENSOR_ENCODER_A_LEFT_BIT PD2
-#define SENSOR_ENCODER_A_RIGHT_BIT PD3
-#define SENSOR_ENCODER_B_LEFT_BIT PD4
-#define SENSOR_ENCODER_B_RIGHT_BIT PD5
+/* Encoder channel A: the external interrupts' pins. */
+#define SENSOR_ENCODER_A_PINS PIND
+#define SENSOR_ENCODER_A_L_BIT PD2 /* INT0 */
+#define SENSOR_ENCODER_A_R_BIT PD3 /* INT1 */
+/* Encoder channel B. */
+#define SENSOR_ENCODER_B_PINS PINB
+#define SENSOR_ENCODER_B_L_BIT PB0
+#define SENSOR_ENCODER_B_R_BIT PB1
 
-#define SENSOR_REFERENCE_PWM_DDR DDRD
-#define SENSOR_REFERENCE_PWM_BIT PD7
+/* The tape reference PWM: OC0B. */
+#define SENSOR_REFERENCE_PWM_DDR DDRB
+#define SENSOR_REFERENCE_PWM_BIT PB4
 
 #endif /* RONNY_SENSOR_PINS_H */

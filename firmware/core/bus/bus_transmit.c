@@ -45,6 +45,7 @@ int bus_transmit_report(bus_transmit *tx, bus_outcome outcome)
         tx->counters.dropped++;
         return finish_front(tx);
     }
+    tx->counters.retries++;
     return 0;
 }
 

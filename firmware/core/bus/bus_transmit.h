@@ -35,6 +35,7 @@ typedef struct {
     uint32_t arbitration_lost; /* tries lost to another master */
     uint32_t nacked;           /* tries not acknowledged */
     uint32_t dropped;          /* frames given up after the last try */
+    uint32_t retries;          /* failed tries followed by another try */
 } bus_transmit_counters;
 
 typedef struct {

@@ -22,6 +22,27 @@ static uint8_t pc_frame_length(uint8_t header)
     return info->length;
 }
 
+/* The drive command a terminal key stands for (2015), else the byte. */
+static uint8_t header_of_key(uint8_t byte)
+{
+    switch (byte) {
+    case 'w':
+        return RONNY_HDR_DRIVE_FORWARD;
+    case 'd':
+        return RONNY_HDR_TURN_RIGHT;
+    case 'a':
+        return RONNY_HDR_TURN_LEFT;
+    case 's':
+        return RONNY_HDR_DRIVE_BACKWARD;
+    case 'e':
+        return RONNY_HDR_DRIVE_FORWARD_RIGHT;
+    case 'q':
+        return RONNY_HDR_DRIVE_FORWARD_LEFT;
+    default:
+        return byte;
+    }
+}
+
 static void drop_partial(pc_frame_reader *reader)
 {
     reader->counters.bytes_dropped += reader->length;
@@ -48,7 +69,9 @@ int pc_frame_reader_byte(pc_frame_reader *reader, uint8_t byte, uint32_t now_ms)
 {
     pc_frame_reader_expire(reader, now_ms);
     if (reader->expected == 0) {
-        uint8_t length = pc_frame_length(byte);
+        uint8_t length;
+        byte = header_of_key(byte);
+        length = pc_frame_length(byte);
         reader->length = 0;
         if (length == 0) {
             reader->counters.bytes_dropped++;

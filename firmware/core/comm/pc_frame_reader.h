@@ -5,6 +5,11 @@
  * is dropped and counted, and the next byte is tried as a header. A frame
  * whose data bytes stop coming is abandoned after PC_FRAME_TIMEOUT_MS, so a
  * lost byte cannot shift every later frame.
+ *
+ * As in 2015, the keys w d a s e q typed into a terminal are drive commands
+ * too (0xC1..0xC6): only where a header is expected, never inside a frame,
+ * so a KP/KD/trim byte of any value is data (2015 read 0xC1..0xC6 there as
+ * a new header and lost the frame).
  */
 #ifndef RONNY_PC_FRAME_READER_H
 #define RONNY_PC_FRAME_READER_H

@@ -3,5 +3,7 @@
 set(RONNY_FW_COMM_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/comm_unit.c
     ${CMAKE_CURRENT_LIST_DIR}/pc_frame_reader.c
-    ${CMAKE_CURRENT_LIST_DIR}/relay.c)
+    ${CMAKE_CURRENT_LIST_DIR}/relay.c
+    ${CMAKE_CURRENT_LIST_DIR}/sound_player.c
+    ${CMAKE_CURRENT_LIST_DIR}/sound_tunes.c)
 set(RONNY_FW_COMM_INCLUDE_DIR ${CMAKE_CURRENT_LIST_DIR})

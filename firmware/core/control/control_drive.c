@@ -8,7 +8,8 @@ void control_drive_init(control_drive *drive)
     drive->desired_speed = 0;
     drive->current_speed = 0;
     drive->regulated = 0;
-    drive->trim = 0;
+    drive->trim = CONTROL_TRIM_DEFAULT;
+    drive->learned_trim_256 = 0;
     drive->left.pwm = 0;
     drive->left.direction = CONTROL_MOTOR_FORWARD;
     drive->right.pwm = 0;
@@ -94,6 +95,14 @@ static void ramp(control_drive *drive)
     drive->current_speed = v;
 }
 
+int16_t control_drive_trim_pwm(int32_t trim_256, uint8_t speed)
+{
+    const int32_t divisor = (int32_t)256 * 256;
+    int32_t product = trim_256 * speed;
+    int32_t quotient = product / divisor;
+    return (int16_t)((product % divisor != 0 && product < 0) ? quotient - 1 : quotient);
+}
+
 static uint8_t clamp_pwm(int16_t value)
 {
     if (value < 0) {
@@ -106,11 +115,10 @@ static void set_outputs(control_drive *drive, int16_t left, uint8_t left_directi
                         int16_t right, uint8_t right_direction)
 {
     if (drive->current_speed > 0u) {
-        if (drive->trim > 0) {
-            left = (int16_t)(left + drive->trim);
-        } else {
-            right = (int16_t)(right - drive->trim);
-        }
+        int16_t trim_pwm = control_drive_trim_pwm(
+            (int32_t)drive->trim * 256 + drive->learned_trim_256, drive->current_speed);
+        left = (int16_t)(left + trim_pwm);
+        right = (int16_t)(right - trim_pwm);
     }
     drive->left.pwm = clamp_pwm(left);
     drive->left.direction = left_direction;

@@ -11,9 +11,12 @@
  *   forward / backward, unregulated left = right = v
  *   rotate right          left forward v, right backward v (and mirrored)
  *   forward right / left  the inner motor at v / 2
- * Motor trim t (signed byte from 0xC9) is then added while v > 0: t > 0
- * adds t to the left motor, t < 0 adds |t| to the right motor (a negative
- * trim makes the right motor faster, user manual). Results clamp to 0..255.
+ * Motor trim t (signed byte from 0xC9) is then applied while v > 0 as the
+ * 2015 code meant it: t_pwm = floor(t v / 256) is added to the left motor
+ * and taken off the right one (a negative trim makes the right motor
+ * faster, user manual). 2015 cast v to a signed byte first, which turned
+ * the trim round for v >= 128; here v stays unsigned. The learned trim of
+ * control_balance.h adds to t. Results clamp to 0..255.
  *
  * Active brake (the manual dead-man): cutting the PWM alone lets the robot
  * coast for as long as the motors' lag takes to die out (a first-order lag
@@ -38,6 +41,9 @@ extern "C" {
 #endif
 
 #define CONTROL_RAMP_STEP 2u /* PWM steps per 2 ms tick: 0 -> 255 in 255 ms */
+/* The trim at power-on: +4 gives left +2 / right -2 at PWM 135, the trim the
+ * 2015 robot really drove with (its -5 through the signed-byte defect). */
+#define CONTROL_TRIM_DEFAULT 4
 #define CONTROL_DRIVE_TICK_MS 2u
 
 /* Time constant of the first-order lag from PWM to wheel speed of the 50:1
@@ -80,6 +86,7 @@ typedef struct {
     uint8_t current_speed;     /* v: the PWM in use */
     uint8_t regulated;         /* subtract u (forward and backward only) */
     int8_t trim;
+    int16_t learned_trim_256; /* control_balance.h, in 1/256 trim units */
     control_motor_output left;
     control_motor_output right;
     /* Each motor's speed as the lag model follows it, in 1/256 PWM units,
@@ -108,6 +115,10 @@ void control_drive_brake(control_drive *drive);
 
 /* One 500 Hz tick: ramp, then compute both motor outputs from u. */
 void control_drive_tick(control_drive *drive, int16_t u);
+
+/* The trim's share of the PWM at speed v: floor(trim v / 256), with the
+ * trim in 1/256 units (trim 256 + learned). */
+int16_t control_drive_trim_pwm(int32_t trim_256, uint8_t speed);
 
 /* 1 when v and the desired speed are both 0 and no brake pulse runs. */
 int control_drive_stopped(const control_drive *drive);

@@ -1,7 +1,9 @@
 /*
  * End: the shortest known way to the start square, then south into the
- * start area (fully across the start tape) and stop. Also where Search
- * ends when nothing is left to explore without the goal being found.
+ * start area (fully across the start tape) and stop; the fanfare (tune 2)
+ * plays and the whole map goes to the PC once more (control_map_resend.h),
+ * as in 2015. Also where Search ends when nothing is left to explore
+ * without the goal being found.
  */
 #include "control_mission_steps.h"
 
@@ -30,8 +32,9 @@ static void end_step(control_unit *unit, uint32_t now_ms)
         mission->phase = END_STOPPED;
         mission->position = control_map_start_area();
         control_report_position(&unit->reporter, mission->position);
-        control_steps_claw(unit, CONTROL_CLAW_CLOSED_PULSE_US);
         control_drive_halt(&unit->drive);
+        control_report_sound(&unit->reporter, RONNY_SOUND_TUNE_FANFARE);
+        control_map_resend_start(&unit->resend, now_ms);
         control_steps_enter(unit, CONTROL_MISSION_DONE, now_ms);
         break;
     }

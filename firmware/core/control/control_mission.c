@@ -88,7 +88,6 @@ void control_mission_start(control_unit *unit, uint32_t now_ms)
     control_map_init(&unit->map);
     control_mission_init(&unit->mission);
     control_motion_init(&unit->motion);
-    control_steps_claw(unit, CONTROL_CLAW_CLOSED_PULSE_US);
     control_steps_enter(unit, CONTROL_MISSION_ENTER_MAZE, now_ms);
 }
 

@@ -55,8 +55,8 @@ typedef enum {
 #define CONTROL_ENTER_AFTER_TAPE_MM 200
 /* Enter maze ends here even if the tape was never seen. */
 #define CONTROL_ENTER_MAX_MM 600
-/* Grab package: how long the claw stays open for the package. */
-#define CONTROL_GRAB_LOAD_MS 1500u
+/* Grab package: the pause in the start area before the claw closes (2015). */
+#define CONTROL_GRAB_LOAD_MS 500u
 /* Drop package: reverse to put the claw at the goal's centre, then on to
  * the centre of the previous square. */
 #define CONTROL_DROP_FIRST_MM 100

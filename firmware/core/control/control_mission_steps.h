@@ -18,8 +18,8 @@ extern "C" {
 /* Wall thresholds at a square's centre. A side sensor pair both at most
  * CONTROL_SIDE_WALL_MM sees the neighbouring square as wall (an open side
  * reads above the 304 mm range). The front sensor reads 230 mm for a wall
- * at the edge of this square; anything farther reads at least 367 mm (the
- * seed's polynomial for sensor 5 tops out there) or above range. */
+ * at the edge of this square and 630 mm for one at the far edge of the next
+ * square; below 300 mm it is this square's. */
 #define CONTROL_SIDE_WALL_MM 300u
 #define CONTROL_FRONT_WALL_MM 300u
 

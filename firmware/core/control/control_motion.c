@@ -34,7 +34,9 @@ void control_motion_init(control_motion *motion)
 void control_motion_odometry(control_motion *motion, int8_t distance_mm, int8_t rotation_deg)
 {
     motion->odometry_mm += distance_mm;
-    motion->rotation_deg += rotation_deg;
+    /* 0x41 counts counter-clockwise (the 2015 sign); the heading here turns
+     * the way the compass does, clockwise. */
+    motion->rotation_deg -= rotation_deg;
 }
 
 void control_motion_front(control_motion *motion, uint16_t front_mm)
@@ -52,7 +54,7 @@ void control_motion_front(control_motion *motion, uint16_t front_mm)
 
 uint16_t control_motion_front_now(const control_motion *motion)
 {
-    if (motion->front_mm >= CONTROL_FRONT_SEEN_MM) {
+    if (motion->front_mm == RONNY_IR_ABOVE_RANGE) {
         return motion->front_mm;
     }
     int32_t since = motion->odometry_mm - motion->front_at_mm;
@@ -60,7 +62,9 @@ uint16_t control_motion_front_now(const control_motion *motion)
     if (motion->front_mm == RONNY_IR_BELOW_RANGE || now < 1) {
         return RONNY_IR_BELOW_RANGE;
     }
-    return now >= CONTROL_FRONT_SEEN_MM ? (uint16_t)(CONTROL_FRONT_SEEN_MM - 1) : (uint16_t)now;
+    /* Reversing away from a wall cannot make it read as out of range. */
+    return now >= (int32_t)RONNY_IR_ABOVE_RANGE ? (uint16_t)(RONNY_IR_ABOVE_RANGE - 1u)
+                                                : (uint16_t)now;
 }
 
 #define LEARN_DIVISOR 8
@@ -178,15 +182,19 @@ static uint8_t taper(int32_t remaining, int32_t per_unit, uint8_t creep, uint8_t
 }
 
 /* Millimetres until the front wall puts the robot at a square's centre
- * (0 once it is closer than that);
- * -1 when the front sensor sees no wall near enough to brake for. */
+ * (0 once it is closer than that); -1 when the front sensor sees no wall
+ * that closes this square (none, or one a square farther). */
 static int32_t front_remaining(const control_motion *motion)
 {
     uint16_t front = control_motion_front_now(motion);
-    if (front >= CONTROL_FRONT_SEEN_MM) {
+    if (front == RONNY_IR_ABOVE_RANGE) {
         return -1;
     }
     int32_t remaining = (int32_t)front - CONTROL_SQUARE_FRONT_END_MM;
+    int32_t expected = CONTROL_SQUARE_MM - control_motion_travelled(motion);
+    if (remaining >= expected + CONTROL_FRONT_SAME_SQUARE_MM) {
+        return -1;
+    }
     return remaining < 0 ? 0 : remaining;
 }
 

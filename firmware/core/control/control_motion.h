@@ -7,9 +7,11 @@
  *             closer than 230 mm (seed: the robot is then at the centre,
  *             the front sensor sitting 30 mm behind the axle; the seed
  *             allows that after 100 mm, here after half the square, see
- *             `advanced` below). A front wall in sight also lets it run up
- *             to 150 mm long, so the wall and not the odometry places the
- *             robot at the centre. With
+ *             `advanced` below). The wall that closes the square is in
+ *             the front sensor's view from the square's start (630 mm);
+ *             once seen it also lets the square run up to 150 mm long, so
+ *             the wall and not the odometry places the robot at the
+ *             centre, and the speed tapers toward it. With
  *             stop_at_end the speed tapers so the robot halts at the centre;
  *             without it the robot rolls on at cruise speed into the next
  *             square (the mission chains squares in the same tick).
@@ -56,9 +58,13 @@ extern "C" {
 /* Front reading at a square's centre with a wall ahead: the seed's 230 mm. */
 #define CONTROL_SQUARE_FRONT_END_MM (CONTROL_SQUARE_MM / 2 + CONTROL_FRONT_SETBACK_MM)
 #define CONTROL_SQUARE_FRONT_GRACE_MM 150 /* a seen front wall may end it this late */
-/* Front readings below this are a wall to brake for; the long-range
- * sensor's table ends at 367 mm, so a reading there means "nothing near". */
-#define CONTROL_FRONT_SEEN_MM 360
+/* The front sensor (GP2Y0A02YK) sees up to 891 mm: at a square's centre
+ * the wall that closes the next square (630 mm) is in view, and one square
+ * farther (1030 mm) is not. A wall ahead belongs to the square being driven
+ * when it reads less than half a square beyond where the odometry expects
+ * that square's centre; the wall one square farther is then always more
+ * than half a square beyond it. */
+#define CONTROL_FRONT_SAME_SQUARE_MM (CONTROL_SQUARE_MM / 2)
 
 #define CONTROL_SPEED_CRUISE 230u         /* PWM when exploring square by square */
 #define CONTROL_SPEED_KNOWN 255u          /* PWM on known squares (navigate) */
@@ -86,7 +92,7 @@ typedef enum {
 
 typedef struct {
     int32_t odometry_mm;     /* sum of all 0x41 distances */
-    int32_t rotation_deg;    /* sum of all 0x41 rotations, clockwise positive */
+    int32_t rotation_deg;    /* minus the sum of all 0x41 rotations: clockwise positive */
     uint16_t front_mm;       /* latest front reading (0x40 sensor 5) */
     int32_t front_at_mm;     /* odometry when it arrived */
     int32_t front_step_mm;   /* odometry between the last two readings */
@@ -105,13 +111,13 @@ typedef struct {
 
 void control_motion_init(control_motion *motion);
 
-/* Inputs. */
+/* Inputs. rotation_deg as 0x41 carries it: counter-clockwise positive. */
 void control_motion_odometry(control_motion *motion, int8_t distance_mm, int8_t rotation_deg);
 void control_motion_front(control_motion *motion, uint16_t front_mm);
 
 /* The front distance now: the latest reading moved on by the odometry
- * since; RONNY_IR_ABOVE_RANGE stays, and so does a reading at or beyond
- * CONTROL_FRONT_SEEN_MM (it only says "nothing near"). */
+ * since; RONNY_IR_ABOVE_RANGE stays, a distance that would go to 0 or
+ * below is RONNY_IR_BELOW_RANGE. */
 uint16_t control_motion_front_now(const control_motion *motion);
 
 /* One sensor message while driving: with both walls usable the regulator

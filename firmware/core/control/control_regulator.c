@@ -86,11 +86,20 @@ void control_regulator_sample(control_regulator *regulator,
     regulator->has_previous = 1;
 }
 
+/* value >> shift as an arithmetic shift: division rounding toward minus
+ * infinity (C leaves >> of a negative number to the compiler). */
+static int32_t floor_shift(int32_t value, uint8_t shift)
+{
+    int32_t divisor = (int32_t)1 << shift;
+    int32_t quotient = value / divisor;
+    return (value % divisor != 0 && value < 0) ? quotient - 1 : quotient;
+}
+
 int16_t control_regulator_output(const control_regulator *regulator, uint8_t speed)
 {
     int32_t raw = (int32_t)regulator->kp * regulator->error_mm +
                   (int32_t)regulator->kd * regulator->error_rate_mm_s;
-    int32_t u = raw / CONTROL_REGULATOR_DIVISOR;
+    int32_t u = floor_shift(raw, CONTROL_REGULATOR_SHIFT);
     int32_t limit = speed / 2;
     if (u > limit) {
         u = limit;

@@ -15,10 +15,12 @@
  * only the right wall.
  *
  * Evaluated at every 500 Hz tick with the current PWM speed v (6):
- *   u = (KP e + KD de) / CONTROL_REGULATOR_DIVISOR, limited to [-v/2, v/2]
- * e in mm, de in mm/s, u in PWM steps. Positive u is taken off the left
- * motor (the robot is right of the centre line and turns left), negative u
- * off the right motor.
+ *   u = floor((KP e + KD de) / 65536), limited to [-v/2, v/2]
+ * e in mm, de in mm/s, u in PWM steps: the 2015 fixed point, a right shift
+ * of 16, so KP 3200 and KD 4640 give exactly the 2015 loop gain (0.0488
+ * PWM per mm, 0.0708 PWM per mm/s). Positive u is taken off the left motor
+ * (the robot is right of the centre line and turns left), negative u off
+ * the right motor.
  */
 #ifndef CONTROL_REGULATOR_H
 #define CONTROL_REGULATOR_H
@@ -35,7 +37,7 @@ extern "C" {
 #define CONTROL_REGULATOR_MAX_SIDE_MM 300      /* above: the side is unusable */
 #define CONTROL_REGULATOR_MAX_RATE_MM_S 350    /* above: the side is unusable */
 #define CONTROL_REGULATOR_CENTRE_MM 140        /* edge to wall, centred in 400 mm */
-#define CONTROL_REGULATOR_DIVISOR 32768L       /* fixed point of KP, KD */
+#define CONTROL_REGULATOR_SHIFT 16             /* fixed point of KP, KD: >> 16 */
 
 /* The 2015 defaults; on the wire one byte in units of 32. */
 #define CONTROL_KP_DEFAULT 3200u

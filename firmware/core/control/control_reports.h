@@ -1,7 +1,8 @@
 /*
  * Messages from the control unit to the PC (digest section 2): position,
- * mode, explored square, wall, goal. Every frame is packed by the protocol
- * library and addressed with bus_address_for_header.
+ * mode, explored square, wall, goal, regulator settings; and the sound
+ * command to the comm unit. Every frame is packed by the protocol library
+ * and addressed with bus_address_for_header.
  */
 #ifndef CONTROL_REPORTS_H
 #define CONTROL_REPORTS_H
@@ -27,6 +28,14 @@ void control_report_wall(control_reporter *reporter, control_coordinate at);
 void control_report_goal(control_reporter *reporter, control_coordinate at);
 void control_report_autonomous(control_reporter *reporter);
 void control_report_manual(control_reporter *reporter);
+/* 0x36: the gains as their wire bytes (units of 32) and the trim. */
+void control_report_regulator(control_reporter *reporter, uint8_t kp_byte, uint8_t kd_byte,
+                              int8_t trim);
+/* 0xD1 to the comm unit's buzzer: a tune number or RONNY_SOUND_STOP. */
+void control_report_sound(control_reporter *reporter, uint8_t sound);
+/* One map square again for the End resend: 0x33 or 0x34 by its cell.
+ * Returns 1 when the bus took it. */
+int control_report_square(control_reporter *reporter, control_coordinate at, int wall);
 
 #ifdef __cplusplus
 }

@@ -58,7 +58,9 @@ void control_init(control_unit *unit, const control_io *io, void *context)
     control_motion_init(&unit->motion);
     control_manual_init(&unit->manual);
     control_mission_init(&unit->mission);
-    unit->claw_pulse_us = CONTROL_CLAW_CLOSED_PULSE_US;
+    control_map_resend_init(&unit->resend);
+    /* As in 2015 the servo gets no pulse until the claw is first opened. */
+    unit->claw_pulse_us = CONTROL_CLAW_NO_PULSE;
     if (unit->io.set_claw) {
         unit->io.set_claw(unit->context, unit->claw_pulse_us);
     }
@@ -75,6 +77,14 @@ static void sensor_readings(control_unit *unit, const ronny_message *message)
     control_regulator_sample(&unit->regulator, unit->sensors_mm);
     control_motion_front(&unit->motion, unit->sensors_mm[RONNY_IR_FRONT]);
     control_motion_learn_heading(&unit->motion, &unit->regulator, &unit->drive);
+    control_balance_learn(&unit->drive, &unit->regulator);
+}
+
+static void report_regulator(control_unit *unit)
+{
+    control_report_regulator(&unit->reporter, (uint8_t)(unit->regulator.kp / CONTROL_GAIN_BYTE_UNIT),
+                             (uint8_t)(unit->regulator.kd / CONTROL_GAIN_BYTE_UNIT),
+                             unit->drive.trim);
 }
 
 static void drive_command(control_unit *unit, uint8_t header, uint32_t now_ms)
@@ -117,12 +127,18 @@ void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
         break;
     case RONNY_MSG_SET_KP:
         control_regulator_set_kp_byte(&unit->regulator, message.u.value);
+        report_regulator(unit);
         break;
     case RONNY_MSG_SET_KD:
         control_regulator_set_kd_byte(&unit->regulator, message.u.value);
+        report_regulator(unit);
         break;
     case RONNY_MSG_SET_MOTOR_TRIM:
         unit->drive.trim = message.u.signed_value;
+        report_regulator(unit);
+        break;
+    case RONNY_MSG_REQUEST_REGULATOR_SETTINGS:
+        report_regulator(unit);
         break;
     default: /* a valid message, but not for the control unit */
         ++unit->ignored_frames;
@@ -140,6 +156,9 @@ void control_tick(control_unit *unit, uint32_t now_ms)
         control_motion_tick(&unit->motion, &unit->drive, now_ms);
         control_mission_tick(unit, now_ms);
         u = control_motion_steering(&unit->motion, &unit->regulator, &unit->drive);
+        control_map_resend_tick(&unit->resend, &unit->map,
+                                unit->mission.goal_found ? &unit->mission.goal : 0,
+                                &unit->reporter, now_ms);
     }
     control_drive_tick(&unit->drive, u);
     output_motors(unit);
@@ -155,6 +174,8 @@ void control_start_button(control_unit *unit, uint32_t now_ms)
     if (unit->mission.state == CONTROL_MISSION_IDLE ||
         unit->mission.state == CONTROL_MISSION_DONE) {
         control_report_autonomous(&unit->reporter);
+        report_regulator(unit);
+        control_map_resend_init(&unit->resend);
         control_mission_start(unit, now_ms);
         update_leds(unit);
     }
@@ -166,14 +187,19 @@ void control_mode_switch(control_unit *unit, control_mode mode, uint32_t now_ms)
     if (unit->mode_reported && unit->mode == (uint8_t)mode) {
         return;
     }
+    int first_report = !unit->mode_reported;
     unit->mode_reported = 1;
     unit->mode = (uint8_t)mode;
     control_mission_abort(unit);
+    control_map_resend_init(&unit->resend);
     control_manual_init(&unit->manual);
     if (mode == CONTROL_MODE_MANUAL) {
         control_report_manual(&unit->reporter);
     } else {
         control_report_autonomous(&unit->reporter);
+    }
+    if (first_report) {
+        report_regulator(unit);
     }
     output_motors(unit);
     update_leds(unit);

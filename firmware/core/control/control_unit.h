@@ -6,7 +6,7 @@
  * control_unit, calls control_init with its outputs, and then feeds it:
  *
  *   control_bus_frame     a complete bus frame arrived (0x40 sensors,
- *                         0x41 odometry, 0x42 tape, 0xC1..0xC9 from the PC)
+ *                         0x41 odometry, 0x42 tape, 0xC1..0xCA from the PC)
  *   control_tick          every 2 ms (500 Hz): ramp, regulator output,
  *                         motion, mission and the manual dead-man
  *   control_start_button  the start button was pressed
@@ -22,8 +22,13 @@
  * the front sensor sits 30 mm behind the axle, so it reads 230 mm at a
  * square's centre with a wall ahead; the tape sensor is at the axle and the
  * robot starts in the start area south of the start square (16,16), facing
- * north, behind the start tape. Odometry (0x41) rotation is clockwise
- * positive (the sensor unit sends left minus right wheel ticks).
+ * north, behind the start tape. Odometry (0x41) rotation is
+ * counter-clockwise positive, as in 2015 (the sensor unit sends right minus
+ * left wheel ticks); the motion layer keeps a clockwise heading.
+ *
+ * Regulator settings (0x36: KP, KD, trim) go to the PC after the first
+ * switch position, at every mission start, after every 0xC7/0xC8/0xC9 and
+ * in answer to 0xCA.
  *
  * Modes: the robot idles until the start button; in autonomous mode the
  * button starts the mission from the start square with a fresh map (0x31
@@ -37,6 +42,7 @@
 
 #include <stdint.h>
 
+#include "control_balance.h"
 #include "control_claw.h"
 #include "control_compass.h"
 #include "control_drive.h"
@@ -44,6 +50,7 @@
 #include "control_io.h"
 #include "control_manual.h"
 #include "control_map.h"
+#include "control_map_resend.h"
 #include "control_mission.h"
 #include "control_motion.h"
 #include "control_regulator.h"
@@ -79,6 +86,7 @@ typedef struct control_unit {
     control_motion motion;
     control_manual manual;
     control_mission mission;
+    control_map_resend resend;
 } control_unit;
 
 /* io is copied; a NULL io or NULL members mean "no such output". */

@@ -3,9 +3,11 @@
 set(RONNY_FW_CONTROL_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/control_compass.c
     ${CMAKE_CURRENT_LIST_DIR}/control_map.c
+    ${CMAKE_CURRENT_LIST_DIR}/control_map_resend.c
     ${CMAKE_CURRENT_LIST_DIR}/control_route.c
     ${CMAKE_CURRENT_LIST_DIR}/control_flood_fill.c
     ${CMAKE_CURRENT_LIST_DIR}/control_regulator.c
+    ${CMAKE_CURRENT_LIST_DIR}/control_balance.c
     ${CMAKE_CURRENT_LIST_DIR}/control_drive.c
     ${CMAKE_CURRENT_LIST_DIR}/control_motion.c
     ${CMAKE_CURRENT_LIST_DIR}/control_manual.c

@@ -2,11 +2,11 @@
 # generator of the IR lookup tables.
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 
-# The seed's polynomials, in double precision: used by the generator and by
-# the tests that check the tables (never by the chip).
+# The IR polynomials, in double precision: used by the generator, the tests
+# that check the tables and the simulator's IR model (never by the chip).
 add_library(ronny_ir_polynomial STATIC ${RONNY_FW_SENSOR_POLYNOMIAL_SOURCES})
 target_include_directories(ronny_ir_polynomial PUBLIC ${RONNY_FW_SENSOR_INCLUDE_DIR})
-target_link_libraries(ronny_ir_polynomial PUBLIC ronny_protocol)
+target_link_libraries(ronny_ir_polynomial PUBLIC ronny_protocol m)
 set_target_properties(ronny_ir_polynomial PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 ronny_warnings(ronny_ir_polynomial)
 

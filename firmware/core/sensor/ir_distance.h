@@ -1,10 +1,10 @@
 /*
  * IR sensor reading (10-bit ADC value) to distance in millimetres.
  *
- * The conversion is a table lookup. The tables are generated at build time
- * by ir_table_generator from the seed's two fitted polynomials
- * (ir_polynomial.c, the only place the coefficients are written) and live in
- * flash on the chip (see flash_table.h).
+ * The conversion is a table lookup over each model's valid span of ADC
+ * values. The tables are generated at build time by ir_table_generator from
+ * the two fitted polynomials (ir_polynomial.c, the only place the
+ * coefficients are written) and live in flash on the chip (flash_table.h).
  */
 #ifndef RONNY_IR_DISTANCE_H
 #define RONNY_IR_DISTANCE_H
@@ -29,31 +29,44 @@ typedef enum {
     IR_MODEL_COUNT = 2
 } ir_model;
 
-/* Measuring range of each model, in mm (the seed's section 5.2.2). */
-#define IR_SHORT_MIN_MM 71u
-#define IR_SHORT_MAX_MM 304u
-#define IR_LONG_MIN_MM 148u
-#define IR_LONG_MAX_MM 891u
-
 /*
- * One model's table: values[x] is the distance for ADC value x, 0..1023,
- * already classified: RONNY_IR_BELOW_RANGE where the polynomial gives less
- * than the model's minimum, RONNY_IR_ABOVE_RANGE where it gives more than
- * the maximum, else the polynomial rounded to whole mm. Every ADC value is
- * classified on its own because the seed's polynomials are not monotonic
- * over the whole ADC range (docs/firmware.md). Generated into ir_tables.c.
+ * The valid span of each model, cut by ADC value as the 2015 tables were:
+ * a smaller ADC value is a longer distance. Below the span the sensor sees
+ * nothing within its range (RONNY_IR_ABOVE_RANGE); above it the object is
+ * closer than the range (RONNY_IR_BELOW_RANGE). Equation (7) has its
+ * minimum at ADC 651 and rises again beyond, which is why the span is cut
+ * by ADC and not by comparing millimetres with 71..304.
  */
-#define IR_TABLE_LENGTH (IR_ADC_MAX + 1u)
+#define IR_SHORT_FIRST_ADC 190u /* 304 mm */
+#define IR_SHORT_LAST_ADC 650u  /* 71 mm */
+#define IR_LONG_FIRST_ADC 140u  /* 891 mm */
+#define IR_LONG_LAST_ADC 550u   /* 148 mm */
+#define IR_SHORT_TABLE_LENGTH (IR_SHORT_LAST_ADC - IR_SHORT_FIRST_ADC + 1u) /* 461 */
+#define IR_LONG_TABLE_LENGTH (IR_LONG_LAST_ADC - IR_LONG_FIRST_ADC + 1u)    /* 411 */
 
-extern const uint16_t ir_table_short[IR_TABLE_LENGTH] RONNY_FLASH_STORAGE;
-extern const uint16_t ir_table_long[IR_TABLE_LENGTH] RONNY_FLASH_STORAGE;
+/* ir_table_short[x - IR_SHORT_FIRST_ADC] is the distance for ADC value x of
+ * the span: round half up of 10 times the polynomial (centimetres). The
+ * tables are non-increasing. Generated into ir_tables.c. */
+extern const uint16_t ir_table_short[IR_SHORT_TABLE_LENGTH] RONNY_FLASH_STORAGE;
+extern const uint16_t ir_table_long[IR_LONG_TABLE_LENGTH] RONNY_FLASH_STORAGE;
 
 /* The model of a sensor position in 0x40 order (ronny_ir_sensor): the front
  * sensor is sensor 5, the four side sensors are sensors 1-4. */
 ir_model ir_model_of_sensor(ronny_ir_sensor sensor);
 
-/* Distance in mm for an ADC reading (the table entry). A value above
- * IR_ADC_MAX cannot come from a 10-bit ADC; it is read as IR_ADC_MAX. */
+/* First and last ADC value of a model's span. */
+static inline uint16_t ir_first_adc(ir_model model)
+{
+    return model == IR_MODEL_LONG ? IR_LONG_FIRST_ADC : IR_SHORT_FIRST_ADC;
+}
+
+static inline uint16_t ir_last_adc(ir_model model)
+{
+    return model == IR_MODEL_LONG ? IR_LONG_LAST_ADC : IR_SHORT_LAST_ADC;
+}
+
+/* Distance in mm for an ADC reading: the table entry inside the span,
+ * RONNY_IR_ABOVE_RANGE below it, RONNY_IR_BELOW_RANGE above it. */
 uint16_t ir_distance_mm(ir_model model, uint16_t adc);
 
 #ifdef __cplusplus

@@ -1,8 +1,12 @@
 /*
- * The seed's fitted polynomials from ADC value to millimetres (equations 7
- * and 8). Host only: the table generator evaluates them in double precision
- * to build the lookup tables, and the tests compare the tables against them.
- * The chip never evaluates a polynomial.
+ * The fitted polynomials from ADC value to distance of the two IR sensor
+ * models (the seed's equations 7 and 8, with their leading coefficients
+ * corrected: printed ten times too large, docs/firmware.md). x is the raw
+ * 10-bit ADC value, the result is in centimetres.
+ *
+ * Host only: the table generator evaluates them to build the lookup tables,
+ * the tests compare the tables against them, and the simulator's IR model
+ * inverts them to make ADC values. The chip never evaluates a polynomial.
  */
 #ifndef RONNY_IR_POLYNOMIAL_H
 #define RONNY_IR_POLYNOMIAL_H
@@ -13,12 +17,11 @@
 extern "C" {
 #endif
 
-/* y(x) of a model's polynomial, x the ADC value. */
-double ir_polynomial_mm(ir_model model, double adc);
+/* P(x) of a model's polynomial in centimetres, x the ADC value. */
+double ir_polynomial_cm(ir_model model, double adc);
 
-/* Measuring range of a model in mm: IR_*_MIN_MM / IR_*_MAX_MM. */
-unsigned ir_model_min_mm(ir_model model);
-unsigned ir_model_max_mm(ir_model model);
+/* The table's millimetres for an ADC value: round half up of 10 P(x). */
+unsigned ir_polynomial_table_mm(ir_model model, unsigned adc);
 
 #ifdef __cplusplus
 }

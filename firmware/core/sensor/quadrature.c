@@ -1,9 +1,9 @@
 #include "quadrature.h"
 
-int8_t quadrature_direction(sensor_wheel wheel, uint8_t a_level, uint8_t b_level)
+int8_t quadrature_direction(sensor_encoder encoder, uint8_t a_level, uint8_t b_level)
 {
-    /* Left wheel forward: A and B differ right after an edge of A. */
+    /* WHEEL_ENC_L forward: A and B differ right after an edge of A. */
     int differ = (a_level != 0) != (b_level != 0);
-    int forward = wheel == SENSOR_WHEEL_RIGHT ? !differ : differ;
+    int forward = encoder == SENSOR_ENCODER_R ? !differ : differ;
     return forward ? 1 : -1;
 }

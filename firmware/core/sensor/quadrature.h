@@ -2,12 +2,15 @@
  * Direction of one encoder tick.
  *
  * Each wheel encoder gives two signals 90 degrees apart, A and B. A is the
- * interrupt source; on its edge the other signal, B, tells the direction
- * (seed 5.2.3). Driving forward, A leads B on the left wheel: at a rising
- * edge of A, B is low; at a falling edge of A, B is high. The two encoders
- * face each other (they sit back to back between the motors), so the right
- * wheel sees the mirror image: driving forward, B is high at a rising edge
- * of A.
+ * interrupt source; at its rising edge the other signal, B, tells the
+ * direction (seed 5.2.3). The sensor unit has two encoder connectors, named
+ * after the schematic's nets: WHEEL_ENC_L (A on INT0, B on PB0) and
+ * WHEEL_ENC_R (A on INT1, B on PB1). Both reach the chip through inverting
+ * gates, and the two encoders face each other, so their senses are mirror
+ * images: driving forward, B is low at a rising edge of A on WHEEL_ENC_L
+ * and high on WHEEL_ENC_R (the 2015 code: L counts -1 when B is high, R
+ * counts +1). Which wheel each connector's encoder sits on is the
+ * harness's business (encoder_wiring.h).
  */
 #ifndef RONNY_QUADRATURE_H
 #define RONNY_QUADRATURE_H
@@ -20,9 +23,16 @@ extern "C" {
 
 typedef enum { SENSOR_WHEEL_LEFT = 0, SENSOR_WHEEL_RIGHT = 1, SENSOR_WHEEL_COUNT = 2 } sensor_wheel;
 
-/* +1 when the wheel turned forward, -1 when backward, for an edge of A
- * after which A reads a_level and B reads b_level (any non-zero is high). */
-int8_t quadrature_direction(sensor_wheel wheel, uint8_t a_level, uint8_t b_level);
+typedef enum {
+    SENSOR_ENCODER_L = 0, /* connector WHEEL_ENC_L: INT0, PB0 */
+    SENSOR_ENCODER_R = 1, /* connector WHEEL_ENC_R: INT1, PB1 */
+    SENSOR_ENCODER_COUNT = 2
+} sensor_encoder;
+
+/* +1 when the wheel turned forward, -1 when backward, for an edge of A on
+ * a connector after which A reads a_level and B reads b_level (any
+ * non-zero is high). */
+int8_t quadrature_direction(sensor_encoder encoder, uint8_t a_level, uint8_t b_level);
 
 #ifdef __cplusplus
 }

@@ -3,21 +3,21 @@
 void reflectance_init(reflectance *refl)
 {
     refl->reference_duty = REFLECTANCE_DEFAULT_DUTY;
+    refl->calibrated = 0;
     refl->last_adc = 0;
     refl->on_tape = 0;
     refl->reported = 0;
     refl->last_report_ms = 0;
 }
 
-uint8_t reflectance_reference_for(uint16_t adc)
+uint8_t reflectance_reading(uint16_t adc)
 {
-    uint32_t reading = adc > REFLECTANCE_ADC_FULL ? REFLECTANCE_ADC_FULL : adc;
-    /* (reading/1023*255 + 255) / 2 in duty steps, rounded half up, in
-     * integers: (reading*255 + 1023*255 + 1023) / (2*1023). */
-    uint32_t full = REFLECTANCE_ADC_FULL;
-    uint32_t duty = (reading * REFLECTANCE_DUTY_FULL + full * REFLECTANCE_DUTY_FULL + full) /
-                    (2u * full);
-    return (uint8_t)duty;
+    return (uint8_t)((adc > REFLECTANCE_ADC_FULL ? REFLECTANCE_ADC_FULL : adc) >> 2);
+}
+
+uint8_t reflectance_reference_for(uint8_t reading)
+{
+    return (uint8_t)(reading + (REFLECTANCE_DUTY_FULL - reading) / 2u);
 }
 
 void reflectance_sample(reflectance *refl, uint16_t adc)
@@ -27,8 +27,10 @@ void reflectance_sample(reflectance *refl, uint16_t adc)
 
 uint8_t reflectance_calibrate(reflectance *refl)
 {
-    refl->reference_duty = reflectance_reference_for(refl->last_adc);
-    return refl->reference_duty;
+    uint8_t reading = reflectance_reading(refl->last_adc);
+    refl->reference_duty = reflectance_reference_for(reading);
+    refl->calibrated = 1;
+    return reading;
 }
 
 int reflectance_comparator(reflectance *refl, uint8_t above_reference, uint32_t now_ms)

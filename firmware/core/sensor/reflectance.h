@@ -4,9 +4,12 @@
  * signal; the sensor's voltage rises over dark tape, so the comparator
  * reports "above reference" on tape (seed 5.2.4).
  *
- * Calibration (PC message 0xD0) sets the reference halfway between the
- * sensor's current voltage and full scale (5 V); the new duty byte is
- * reported to the PC as 0x70.
+ * Calibration, as the 2015 sensor unit did it: one 8-bit reading v of the
+ * floor (the top 8 bits of the 10-bit ADC value; 2015 read ADCH of a
+ * left-adjusted conversion) sets the reference PWM to v + floor((255 - v)/2),
+ * halfway between the floor and 5 V. It runs once at power-on (with the
+ * first ADC round) and on every 0xD0; only 0xD0 is answered, with 0x70
+ * carrying v.
  */
 #ifndef RONNY_REFLECTANCE_H
 #define RONNY_REFLECTANCE_H
@@ -17,12 +20,10 @@
 extern "C" {
 #endif
 
-/* Full scale of the PWM duty (8-bit timer: 255 = always high = 5 V). */
+/* Full scale of the PWM duty byte and of the 10-bit ADC. */
 #define REFLECTANCE_DUTY_FULL 255u
-/* Full scale of the 10-bit ADC that reads the sensor's voltage. */
 #define REFLECTANCE_ADC_FULL 1023u
-/* Reference before any calibration: what a calibration on a perfectly
- * white floor (0 V) would set, i.e. half scale. */
+/* Reference until the power-on calibration: half scale. */
 #define REFLECTANCE_DEFAULT_DUTY 128u
 /* A new tape edge is not reported within this time of the last one: the
  * comparator can chatter while the sensor crosses the edge of a strip.
@@ -31,6 +32,7 @@ extern "C" {
 
 typedef struct {
     uint8_t reference_duty; /* current PWM duty of the reference */
+    uint8_t calibrated;     /* 1 once a reading set the reference */
     uint16_t last_adc;      /* latest sensor reading (10-bit) */
     uint8_t on_tape;        /* last comparator level: 1 = above reference */
     uint8_t reported;       /* 1 once a tape edge was reported */
@@ -39,15 +41,19 @@ typedef struct {
 
 void reflectance_init(reflectance *refl);
 
-/* Duty that puts the reference halfway between an ADC reading and full
- * scale: round((adc * 255 / 1023 + 255) / 2). Readings above full scale are
- * taken as full scale. */
-uint8_t reflectance_reference_for(uint16_t adc);
+/* The 8-bit reading of a 10-bit ADC value (values above 10 bits count as
+ * full scale). */
+uint8_t reflectance_reading(uint16_t adc);
+
+/* Duty that puts the reference halfway between a reading and full scale:
+ * v + floor((255 - v) / 2). */
+uint8_t reflectance_reference_for(uint8_t reading);
 
 /* Records the sensor's latest ADC reading (used by the next calibration). */
 void reflectance_sample(reflectance *refl, uint16_t adc);
 
-/* Sets the reference from the latest reading and returns the new duty. */
+/* Sets the reference from the latest reading; returns that 8-bit reading
+ * (what 0x70 reports). */
 uint8_t reflectance_calibrate(reflectance *refl);
 
 /* The comparator's level changed or was read (1 = sensor above the

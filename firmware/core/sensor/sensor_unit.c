@@ -65,12 +65,17 @@ void sensor_unit_samples(sensor_unit *unit, const sensor_samples *samples, uint3
         unit->last_mm[i] = ir_distance_mm(ir_model_of_sensor((ronny_ir_sensor)i), mean_adc[i]);
     }
     reflectance_sample(&unit->refl, samples->reflectance_adc);
+    if (!unit->refl.calibrated) {
+        /* Power-on calibration: silent, as in 2015 (only 0xD0 is answered). */
+        reflectance_calibrate(&unit->refl);
+        apply_reference(unit);
+    }
     send_frame(unit, frame, ronny_pack_sensor_readings(frame, sizeof frame, unit->last_mm),
                &unit->counters.sensor_messages);
     advance_sample_grid(unit, now_ms);
 }
 
-void sensor_unit_encoder_edge(sensor_unit *unit, sensor_wheel wheel, uint8_t a_level,
+void sensor_unit_encoder_edge(sensor_unit *unit, sensor_encoder encoder, uint8_t a_level,
                               uint8_t b_level, uint32_t now_ms)
 {
     uint8_t frame[RONNY_LEN_ODOMETRY];
@@ -78,8 +83,9 @@ void sensor_unit_encoder_edge(sensor_unit *unit, sensor_wheel wheel, uint8_t a_l
     int8_t rotation_deg;
     (void)now_ms; /* the message goes at once; time is part of the interface */
 
-    if ((unsigned)wheel >= SENSOR_WHEEL_COUNT ||
-        !odometry_tick(&unit->odo, wheel, quadrature_direction(wheel, a_level, b_level))) {
+    if ((unsigned)encoder >= SENSOR_ENCODER_COUNT ||
+        !odometry_tick(&unit->odo, sensor_encoder_wheel(encoder),
+                       quadrature_direction(encoder, a_level, b_level))) {
         return;
     }
     odometry_take(&unit->odo, &distance_mm, &rotation_deg);
@@ -102,9 +108,9 @@ void sensor_unit_comparator(sensor_unit *unit, uint8_t above_reference, uint32_t
 static void calibrate(sensor_unit *unit)
 {
     uint8_t frame[RONNY_LEN_TAPE_REFERENCE];
-    uint8_t duty = reflectance_calibrate(&unit->refl);
+    uint8_t floor_reading = reflectance_calibrate(&unit->refl);
     apply_reference(unit);
-    send_frame(unit, frame, ronny_pack_tape_reference(frame, sizeof frame, duty),
+    send_frame(unit, frame, ronny_pack_tape_reference(frame, sizeof frame, floor_reading),
                &unit->counters.calibrations);
 }
 

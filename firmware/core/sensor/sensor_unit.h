@@ -8,9 +8,13 @@
  * time comes in as now_ms (milliseconds, free running, wrap-around safe).
  *
  *   sensor_unit_samples_due / sensor_unit_samples   25 Hz ADC set -> 0x40
+ *                                                   (scheduled by adc_rounds.h)
  *   sensor_unit_encoder_edge                        each tick -> 0x41 every 5
  *   sensor_unit_comparator                          tape edge -> 0x42
  *   sensor_unit_bus_frame                           0xD0 -> calibrate, 0x70
+ *
+ * The tape sensor is calibrated once at power-on, with the first ADC round,
+ * and again on every 0xD0 (reflectance.h).
  */
 #ifndef RONNY_SENSOR_UNIT_H
 #define RONNY_SENSOR_UNIT_H
@@ -18,6 +22,7 @@
 #include <stdint.h>
 
 #include "bus_frame.h"
+#include "encoder_wiring.h"
 #include "ir_distance.h"
 #include "ir_filter.h"
 #include "odometry.h"
@@ -51,7 +56,7 @@ typedef struct {
     uint32_t sensor_messages;   /* 0x40 handed to the bus */
     uint32_t odometry_messages; /* 0x41 handed to the bus */
     uint32_t tape_messages;     /* 0x42 handed to the bus */
-    uint32_t calibrations;      /* 0xD0 handled, 0x70 answered */
+    uint32_t calibrations;      /* 0xD0 handled, 0x70 answered (not the power-on one) */
     uint32_t send_failures;     /* frames the bus driver refused */
     uint32_t frames_ignored;    /* bus frames not meant for this unit or malformed */
 } sensor_unit_counters;
@@ -66,8 +71,9 @@ typedef struct {
     sensor_unit_counters counters;
 } sensor_unit;
 
-/* Starts the unit at time now_ms: sets the reference PWM to its default and
- * makes the first sampling round due at once. outputs is copied. */
+/* Starts the unit at time now_ms: sets the reference PWM to its default
+ * (until the first round calibrates it) and makes the first sampling round
+ * due at once. outputs is copied. */
 void sensor_unit_init(sensor_unit *unit, const sensor_unit_outputs *outputs, uint32_t now_ms);
 
 /* 1 when a sampling round is due at now_ms. Rounds are on a fixed 40 ms
@@ -79,10 +85,11 @@ int sensor_unit_samples_due(const sensor_unit *unit, uint32_t now_ms);
  * calibration. Moves the grid to the next round after now_ms. */
 void sensor_unit_samples(sensor_unit *unit, const sensor_samples *samples, uint32_t now_ms);
 
-/* An edge of a wheel encoder's channel A (one tick); a_level and b_level are
- * the two channels read right after the edge (quadrature.h). Sends 0x41
- * after ODOMETRY_TICKS_PER_MESSAGE ticks of either wheel. */
-void sensor_unit_encoder_edge(sensor_unit *unit, sensor_wheel wheel, uint8_t a_level,
+/* An edge of channel A on an encoder connector (one tick); a_level and
+ * b_level are the two channels read right after the edge (quadrature.h).
+ * The connector's wheel comes from encoder_wiring.h. Sends 0x41 after
+ * ODOMETRY_TICKS_PER_MESSAGE ticks of either wheel. */
+void sensor_unit_encoder_edge(sensor_unit *unit, sensor_encoder encoder, uint8_t a_level,
                               uint8_t b_level, uint32_t now_ms);
 
 /* The analog comparator's level: 1 when the tape sensor is above the

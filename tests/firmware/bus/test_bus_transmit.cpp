@@ -42,6 +42,7 @@ TEST_F(BusTransmitTest, LostArbitrationIsRetriedThenSucceeds)
     EXPECT_EQ(tx.counters.arbitration_lost, 1u);
     EXPECT_EQ(tx.counters.nacked, 1u);
     EXPECT_EQ(tx.counters.dropped, 0u);
+    EXPECT_EQ(tx.counters.retries, 2u);
     EXPECT_EQ(bus_transmit_pending(&tx), 0);
 }
 
@@ -56,6 +57,8 @@ TEST_F(BusTransmitTest, GivesUpAfterTheLastAttemptAndCountsADrop)
     EXPECT_TRUE(bus_transmit_report(&tx, BUS_OUTCOME_NACK));
     EXPECT_EQ(tx.counters.dropped, 1u);
     EXPECT_EQ(tx.counters.nacked, BUS_TRANSMIT_MAX_ATTEMPTS);
+    // Every failed try but the last was followed by another.
+    EXPECT_EQ(tx.counters.retries, BUS_TRANSMIT_MAX_ATTEMPTS - 1u);
     // The next frame starts with a full set of attempts.
     EXPECT_EQ(front_header(), 0xC2);
     for (unsigned attempt = 1; attempt < BUS_TRANSMIT_MAX_ATTEMPTS; attempt++) {

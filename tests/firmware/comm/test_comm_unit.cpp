@@ -17,7 +17,19 @@ struct BusFrame {
 struct FakeHardware {
     std::vector<BusFrame> bus;
     std::vector<Bytes> uart;
+    std::vector<uint16_t> tones;
+    comm_link_counters link{};
     bool uart_full = false;
+
+    static void set_tone(void *context, uint16_t hz)
+    {
+        static_cast<FakeHardware *>(context)->tones.push_back(hz);
+    }
+
+    static void read_link_counters(void *context, comm_link_counters *counters)
+    {
+        *counters = static_cast<FakeHardware *>(context)->link;
+    }
 
     static int bus_send(void *context, uint8_t address, const uint8_t *frame, uint8_t length)
     {
@@ -40,7 +52,8 @@ class CommUnitTest : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        comm_unit_outputs outputs{&hw, &FakeHardware::bus_send, &FakeHardware::uart_write};
+        comm_unit_outputs outputs{&hw, &FakeHardware::bus_send, &FakeHardware::uart_write,
+                                  &FakeHardware::set_tone, &FakeHardware::read_link_counters};
         comm_unit_init(&unit, &outputs, 0);
     }
 
@@ -73,6 +86,16 @@ protected:
         return frame;
     }
 
+    // What reached the PC with one header (the bus health report comes once
+    // a second besides).
+    size_t to_pc_with(uint8_t header) const
+    {
+        size_t count = 0;
+        for (const Bytes &frame : hw.uart)
+            count += frame[0] == header;
+        return count;
+    }
+
     FakeHardware hw;
     comm_unit unit{};
 };
@@ -100,10 +123,77 @@ TEST_F(CommUnitTest, CalibrationGoesToTheSensorUnit)
 
 TEST_F(CommUnitTest, UnknownPcBytesAreDroppedAndCounted)
 {
-    from_pc({'w', 'a', RONNY_HDR_SENSOR_RELAY, 0x00, RONNY_HDR_TURN_RIGHT, 0xFF});
+    from_pc({'x', 'y', RONNY_HDR_SENSOR_RELAY, 0x00, RONNY_HDR_TURN_RIGHT, 0xFF});
     ASSERT_EQ(hw.bus.size(), 1u);
     EXPECT_EQ(hw.bus[0].bytes, Bytes{RONNY_HDR_TURN_RIGHT});
     EXPECT_EQ(comm_unit_pc_bytes_dropped(&unit), 5u);
+}
+
+// w d a s e q from a terminal drive the robot, as in 2015.
+TEST_F(CommUnitTest, TerminalKeysGoToTheControlUnitAsDriveCommands)
+{
+    from_pc({'w', 'q'});
+    ASSERT_EQ(hw.bus.size(), 2u);
+    EXPECT_EQ(hw.bus[0].address, BUS_ADDRESS_CONTROL);
+    EXPECT_EQ(hw.bus[0].bytes, Bytes{RONNY_HDR_DRIVE_FORWARD});
+    EXPECT_EQ(hw.bus[1].bytes, Bytes{RONNY_HDR_DRIVE_FORWARD_LEFT});
+}
+
+TEST_F(CommUnitTest, TheRegulatorRequestGoesToTheControlUnitAndItsReportToThePc)
+{
+    from_pc({RONNY_HDR_REQUEST_REGULATOR_SETTINGS});
+    ASSERT_EQ(hw.bus.size(), 1u);
+    EXPECT_EQ(hw.bus[0].address, BUS_ADDRESS_CONTROL);
+    const Bytes report = {RONNY_HDR_REGULATOR_SETTINGS, 100, 145, 4};
+    from_bus(report);
+    ASSERT_EQ(hw.uart.size(), 1u);
+    EXPECT_EQ(hw.uart[0], report);
+}
+
+// play_sound from the control unit sounds the buzzer and goes nowhere else.
+TEST_F(CommUnitTest, TheSirenPlaysUntilStopped)
+{
+    from_bus({RONNY_HDR_PLAY_SOUND, RONNY_SOUND_TUNE_SIREN});
+    EXPECT_TRUE(hw.uart.empty());
+    ASSERT_EQ(hw.tones.size(), 1u);
+    EXPECT_EQ(hw.tones[0], 932); // Bb, a quarter note
+    comm_unit_note_ticks(&unit, SOUND_QUARTER_TICKS);
+    EXPECT_EQ(hw.tones.back(), 698); // F
+    comm_unit_note_ticks(&unit, SOUND_QUARTER_TICKS);
+    EXPECT_EQ(hw.tones.back(), 932); // and round again
+    from_bus({RONNY_HDR_PLAY_SOUND, RONNY_SOUND_STOP});
+    EXPECT_EQ(hw.tones.back(), 0);
+    EXPECT_EQ(unit.counters.sounds, 2u);
+}
+
+TEST_F(CommUnitTest, TheFanfarePlaysOnceAndAnEmptySlotIsIgnored)
+{
+    from_bus({RONNY_HDR_PLAY_SOUND, 7}); // no tune there
+    EXPECT_TRUE(hw.tones.empty());
+    EXPECT_EQ(unit.counters.bus_ignored, 1u);
+    from_bus({RONNY_HDR_PLAY_SOUND, RONNY_SOUND_TUNE_FANFARE});
+    EXPECT_EQ(hw.tones.back(), 392);
+    for (int i = 0; i < 10000; ++i)
+        comm_unit_note_ticks(&unit, 1);
+    EXPECT_EQ(hw.tones.back(), 0); // over, silent
+    EXPECT_GE(hw.tones.size(), 6u);
+}
+
+// Once a second: lost arbitration, retries, dropped frames (the bus's, the
+// UART's refusals and bus frames the unit did not know) and UART overruns.
+TEST_F(CommUnitTest, BusHealthGoesToThePcOnceASecond)
+{
+    hw.link = {3, 258, 2, 65537};
+    from_bus({0x00}); // not a message: ignored, counted as dropped
+    comm_unit_tick(&unit, 999);
+    EXPECT_TRUE(hw.uart.empty());
+    comm_unit_tick(&unit, 1000);
+    ASSERT_EQ(hw.uart.size(), 1u);
+    EXPECT_EQ(hw.uart[0], (Bytes{RONNY_HDR_BUS_HEALTH, 0, 3, 1, 2, 0, 3, 0, 1}));
+    comm_unit_tick(&unit, 1500);
+    EXPECT_EQ(hw.uart.size(), 1u);
+    comm_unit_tick(&unit, 2000);
+    EXPECT_EQ(hw.uart.size(), 2u);
 }
 
 TEST_F(CommUnitTest, StalledPcFrameIsAbandonedByTheTick)
@@ -161,10 +251,10 @@ TEST_F(CommUnitTest, OdometryIsSummedToAtMostFiveRelaysASecond)
     // 1 kHz of 0x41 for one second: 3 mm and 1 degree each.
     size_t relays_in_the_second = 0;
     for (uint32_t now = 0; now < 1000; now++) {
-        size_t before = hw.uart.size();
+        size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
         from_bus(odometry_frame(3, 1), now);
         comm_unit_tick(&unit, now);
-        relays_in_the_second += hw.uart.size() - before;
+        relays_in_the_second += to_pc_with(RONNY_HDR_ODOMETRY) - before;
     }
     EXPECT_EQ(relays_in_the_second, 5u); // at 0, 200, 400, 600 and 800 ms
     // Afterwards the carried rest drains, one saturated relay per period.
@@ -176,6 +266,8 @@ TEST_F(CommUnitTest, OdometryIsSummedToAtMostFiveRelaysASecond)
     for (const Bytes &frame : hw.uart) {
         ronny_message message{};
         ASSERT_TRUE(ronny_unpack(RONNY_DIALECT_STANDARD, frame.data(), frame.size(), &message));
+        if (message.id == RONNY_MSG_BUS_HEALTH)
+            continue;
         ASSERT_EQ(message.id, RONNY_MSG_ODOMETRY);
         sent_distance += message.u.odometry.distance_mm;
         sent_rotation += message.u.odometry.rotation_deg;
@@ -188,10 +280,10 @@ TEST_F(CommUnitTest, OdometryRelaysAreAtLeastAPeriodApart)
 {
     std::vector<uint32_t> relay_times;
     for (uint32_t now = 0; now < 2000; now += 7) {
-        size_t before = hw.uart.size();
+        size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
         from_bus(odometry_frame(1, -1), now);
         comm_unit_tick(&unit, now);
-        if (hw.uart.size() != before) {
+        if (to_pc_with(RONNY_HDR_ODOMETRY) != before) {
             relay_times.push_back(now);
         }
     }

@@ -47,14 +47,43 @@ TEST_F(PcFrameReaderTest, TwoByteFramesCarryAnyDataByte)
 
 TEST_F(PcFrameReaderTest, NonPcHeadersAreDroppedOneByOne)
 {
-    // 'w' from the 2015 dialect, a robot-side header, an unknown byte, then
-    // a real command: only the command survives.
-    auto frames = feed({'w', RONNY_HDR_SENSOR_READINGS, RONNY_HDR_POSITION, 0x00,
+    // A robot-side header, an unknown byte, 'x', then a real command: only
+    // the command survives.
+    auto frames = feed({RONNY_HDR_SENSOR_READINGS, RONNY_HDR_POSITION, 0x00, 'x',
                         RONNY_HDR_CALIBRATE_TAPE_SENSOR});
     ASSERT_EQ(frames.size(), 1u);
     EXPECT_EQ(frames[0], std::vector<uint8_t>{RONNY_HDR_CALIBRATE_TAPE_SENSOR});
     EXPECT_EQ(reader.counters.bytes_dropped, 4u);
     EXPECT_EQ(reader.counters.frames, 1u);
+}
+
+// The 2015 terminal keys are drive commands where a header is expected.
+TEST_F(PcFrameReaderTest, TerminalKeysAreDriveCommands)
+{
+    auto frames = feed({'w', 'd', 'a', 's', 'e', 'q'});
+    const std::vector<std::vector<uint8_t>> expected = {
+        {RONNY_HDR_DRIVE_FORWARD},       {RONNY_HDR_TURN_RIGHT},          {RONNY_HDR_TURN_LEFT},
+        {RONNY_HDR_DRIVE_BACKWARD},      {RONNY_HDR_DRIVE_FORWARD_RIGHT}, {RONNY_HDR_DRIVE_FORWARD_LEFT},
+    };
+    EXPECT_EQ(frames, expected);
+    EXPECT_EQ(reader.counters.bytes_dropped, 0u);
+}
+
+// Inside a frame a key's byte is data: KP byte 'w' (119) is KP 3808.
+TEST_F(PcFrameReaderTest, AKeyInsideAFrameIsData)
+{
+    auto frames = feed({RONNY_HDR_SET_KP, 'w', 'a'});
+    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_EQ(frames[0], (std::vector<uint8_t>{RONNY_HDR_SET_KP, 'w'}));
+    EXPECT_EQ(frames[1], std::vector<uint8_t>{RONNY_HDR_TURN_LEFT});
+}
+
+// The sound command has PC bits but is the control unit's: never from the PC.
+TEST_F(PcFrameReaderTest, TheSoundCommandIsNotTakenFromThePc)
+{
+    auto frames = feed({RONNY_HDR_PLAY_SOUND, RONNY_SOUND_TUNE_SIREN});
+    EXPECT_TRUE(frames.empty());
+    EXPECT_EQ(reader.counters.bytes_dropped, 2u); // 0xD1, then 0x01 (no header either)
 }
 
 TEST_F(PcFrameReaderTest, StalledFrameTimesOut)

@@ -36,7 +36,7 @@ protected:
         bus_queue_init(&link.bus);
         sensor_unit_outputs sensor_out{&link, &Link::bus_send, &Link::set_reference_pwm};
         sensor_unit_init(&sensor, &sensor_out, 0);
-        comm_unit_outputs comm_out{&link, &Link::bus_send, &Link::uart_write};
+        comm_unit_outputs comm_out{&link, &Link::bus_send, &Link::uart_write, nullptr, nullptr};
         comm_unit_init(&comm, &comm_out, 0);
     }
 
@@ -82,14 +82,16 @@ TEST_F(SensorToPcTest, OneSecondOfSamplingGivesFiveRelaysWithTheSensorsData)
 
 TEST_F(SensorToPcTest, DrivingOneMetreReachesThePcAsOneMetre)
 {
-    // 1000 mm / (pi * 32 / 150) mm per tick = 1492 ticks per wheel, at
-    // 1.5 ticks per ms per wheel (about 1 m/s).
+    // 1000 mm / (2 * 90 / 256) mm per tick = 1422 ticks per wheel, at 1.5
+    // ticks per ms per wheel (about 1 m/s). Forward on both connectors:
+    // B low on WHEEL_ENC_L, high on WHEEL_ENC_R.
     long pc_distance = 0;
     long pc_rotation = 0;
+    size_t odometry_relays = 0;
     uint32_t now = 0;
-    for (int tick = 0; tick < 1492; tick++) {
-        sensor_unit_encoder_edge(&sensor, SENSOR_WHEEL_LEFT, 1, 0, now);
-        sensor_unit_encoder_edge(&sensor, SENSOR_WHEEL_RIGHT, 1, 1, now);
+    for (int tick = 0; tick < 1422; tick++) {
+        sensor_unit_encoder_edge(&sensor, SENSOR_ENCODER_L, 1, 0, now);
+        sensor_unit_encoder_edge(&sensor, SENSOR_ENCODER_R, 1, 1, now);
         if (tick % 3 == 0) {
             now++;
         }
@@ -102,15 +104,19 @@ TEST_F(SensorToPcTest, DrivingOneMetreReachesThePcAsOneMetre)
     for (const Bytes &frame : link.pc) {
         ronny_message message{};
         ASSERT_TRUE(ronny_unpack(RONNY_DIALECT_STANDARD, frame.data(), frame.size(), &message));
+        if (message.id == RONNY_MSG_BUS_HEALTH) {
+            continue; // once a second, the comm unit's own report
+        }
         ASSERT_EQ(message.id, RONNY_MSG_ODOMETRY);
         pc_distance += message.u.odometry.distance_mm;
         pc_rotation += message.u.odometry.rotation_deg;
+        ++odometry_relays;
     }
-    // 999.95 mm driven. The sensor has sent 298 messages of 5 ticks per wheel
-    // (998.61 mm) and holds the last 2 ticks; whole mm reach the PC.
-    EXPECT_EQ(pc_distance, 998);
+    // 999.84 mm driven. The sensor has sent 316 messages (999 whole mm) and
+    // holds the rest of the last ticks; whole mm reach the PC.
+    EXPECT_EQ(pc_distance, 999);
     EXPECT_EQ(pc_rotation, 0);
-    EXPECT_LE(link.pc.size(), static_cast<size_t>(now / RELAY_ODOMETRY_PERIOD_MS + 1));
+    EXPECT_LE(odometry_relays, static_cast<size_t>(now / RELAY_ODOMETRY_PERIOD_MS + 1));
 }
 
 } // namespace

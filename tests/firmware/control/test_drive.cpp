@@ -9,7 +9,12 @@ namespace {
 
 class Drive : public ::testing::Test {
 protected:
-    void SetUp() override { control_drive_init(&d); }
+    // A neutral drive: no trim, so the PWM figures are the pattern's own.
+    void SetUp() override
+    {
+        control_drive_init(&d);
+        d.trim = 0;
+    }
     void ticks(int n, int16_t u = 0)
     {
         for (int i = 0; i < n; ++i) {
@@ -90,22 +95,53 @@ TEST_F(Drive, UnregulatedDrivingIgnoresTheOutput)
     EXPECT_EQ(d.right.pwm, 100);
 }
 
-TEST_F(Drive, PositiveTrimSpeedsUpTheLeftMotor)
+TEST(DriveTrim, DefaultIsWhatThe2015RobotDroveWith)
+{
+    control_drive d;
+    control_drive_init(&d);
+    EXPECT_EQ(d.trim, 4);
+    // +4 at PWM 135: left +2, right -2 (2015's -5 through its signed-byte defect).
+    EXPECT_EQ(control_drive_trim_pwm(d.trim * 256, 135), 2);
+}
+
+// floor(t v / 256): the formula the 2015 code meant, with v unsigned.
+TEST(DriveTrim, IsTrimTimesSpeedOver256RoundedDown)
+{
+    EXPECT_EQ(control_drive_trim_pwm(-5 * 256, 135), -3); // -2.64
+    EXPECT_EQ(control_drive_trim_pwm(5 * 256, 135), 2);   // 2.64
+    EXPECT_EQ(control_drive_trim_pwm(-5 * 256, 200), -4); // -3.91: no sign flip above 127
+    EXPECT_EQ(control_drive_trim_pwm(127 * 256, 255), 126);
+    EXPECT_EQ(control_drive_trim_pwm(-128 * 256, 255), -128);
+    EXPECT_EQ(control_drive_trim_pwm(0, 255), 0);
+    EXPECT_EQ(control_drive_trim_pwm(-1, 255), -1); // a learned 1/256: floor
+}
+
+TEST_F(Drive, PositiveTrimSpeedsUpTheLeftMotorAndSlowsTheRight)
 {
     d.trim = 5;
     control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
     ticks(50);
-    EXPECT_EQ(d.left.pwm, 105);
-    EXPECT_EQ(d.right.pwm, 100);
+    EXPECT_EQ(d.left.pwm, 101); // floor(500 / 256) = 1
+    EXPECT_EQ(d.right.pwm, 99);
 }
 
-TEST_F(Drive, NegativeTrimSpeedsUpTheRightMotor)
+TEST_F(Drive, NegativeTrimSpeedsUpTheRightMotorAndSlowsTheLeft)
 {
     d.trim = -5;
-    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
-    ticks(50);
-    EXPECT_EQ(d.left.pwm, 100);
-    EXPECT_EQ(d.right.pwm, 105);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 136, 0);
+    ticks(100);
+    EXPECT_EQ(d.left.pwm, 133); // floor(-680 / 256) = -3
+    EXPECT_EQ(d.right.pwm, 139);
+}
+
+TEST_F(Drive, LearnedTrimAddsToTheTrim)
+{
+    d.trim = -5;
+    d.learned_trim_256 = 2 * 256; // -3 in all
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 200, 0);
+    ticks(100);
+    EXPECT_EQ(d.left.pwm, 197); // floor(-600 / 256) = -3
+    EXPECT_EQ(d.right.pwm, 203);
 }
 
 TEST_F(Drive, TrimDoesNotMoveAStandingRobot)
@@ -118,7 +154,7 @@ TEST_F(Drive, TrimDoesNotMoveAStandingRobot)
 
 TEST_F(Drive, TrimSaturatesAtFullPwm)
 {
-    d.trim = 20;
+    d.trim = 60;
     control_drive_request(&d, CONTROL_PATTERN_FORWARD, 250, 0);
     ticks(200);
     EXPECT_EQ(d.left.pwm, 255);

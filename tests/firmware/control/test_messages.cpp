@@ -21,12 +21,16 @@ TEST(ControlMessages, ModeChangesAreSentToThePcThroughTheCommUnit)
     control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now);
     control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now); // no change: nothing sent
     control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
-    ASSERT_EQ(f.rec.frames.size(), 2u);
-    // The seed's table: 0x32 manual, 0x31 autonomous, one byte each.
+    ASSERT_EQ(f.rec.frames.size(), 3u);
+    // The seed's table: 0x32 manual, 0x31 autonomous, one byte each; after
+    // the first switch position the regulator settings (0x36: KP byte 100,
+    // KD byte 145, trim +4), once.
     EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x32}));
-    EXPECT_EQ(f.rec.frames[1].bytes, bytes({0x31}));
-    EXPECT_EQ(f.rec.frames[0].address, BUS_ADDRESS_COMM);
-    EXPECT_EQ(f.rec.frames[1].address, BUS_ADDRESS_COMM);
+    EXPECT_EQ(f.rec.frames[1].bytes, bytes({0x36, 100, 145, 4}));
+    EXPECT_EQ(f.rec.frames[2].bytes, bytes({0x31}));
+    for (const SentFrame &frame : f.rec.frames) {
+        EXPECT_EQ(frame.address, BUS_ADDRESS_COMM);
+    }
 }
 
 TEST(ControlMessages, StartButtonAnnouncesAutonomousModeAndEntersTheMaze)
@@ -35,12 +39,13 @@ TEST(ControlMessages, StartButtonAnnouncesAutonomousModeAndEntersTheMaze)
     control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
     f.rec.frames.clear();
     control_start_button(&f.unit, f.now);
-    ASSERT_EQ(f.rec.frames.size(), 1u);
+    ASSERT_EQ(f.rec.frames.size(), 2u);
     EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x31}));
+    EXPECT_EQ(f.rec.frames[1].bytes, bytes({0x36, 100, 145, 4})); // at every start
     EXPECT_EQ(control_state(&f.unit), CONTROL_MISSION_ENTER_MAZE);
     // A second press during the mission changes nothing.
     control_start_button(&f.unit, f.now);
-    EXPECT_EQ(f.rec.frames.size(), 1u);
+    EXPECT_EQ(f.rec.frames.size(), 2u);
 }
 
 TEST(ControlMessages, MappingASquareSendsSquareAndWallsOnce)
@@ -95,7 +100,7 @@ TEST(ControlMessages, RefusedFramesAreCounted)
     Fixture f;
     f.rec.refuseFrames = true;
     control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now);
-    EXPECT_EQ(control_send_failures(&f.unit), 1u);
+    EXPECT_EQ(control_send_failures(&f.unit), 2u); // 0x32 and 0x36
 }
 
 TEST(ControlMessages, KpKdAndTrimFromThePc)
@@ -112,6 +117,35 @@ TEST(ControlMessages, KpKdAndTrimFromThePc)
     f.byteCommand(RONNY_HDR_SET_MOTOR_TRIM, static_cast<uint8_t>(-5));
     EXPECT_EQ(control_motor_trim(&f.unit), -5);
     EXPECT_EQ(control_ignored_frames(&f.unit), 0u);
+    // Every change is reported with the values now in use.
+    const std::vector<SentFrame> reports = f.rec.framesWith(RONNY_HDR_REGULATOR_SETTINGS);
+    ASSERT_EQ(reports.size(), 5u);
+    EXPECT_EQ(reports[0].bytes, bytes({0x36, 100, 145, 4}));
+    EXPECT_EQ(reports[3].bytes, bytes({0x36, 1, 255, 4}));
+    EXPECT_EQ(reports[4].bytes, bytes({0x36, 1, 255, 0xFB}));
+    EXPECT_EQ(reports[4].address, BUS_ADDRESS_COMM);
+}
+
+TEST(ControlMessages, TheRegulatorSettingsAreSentOnRequest)
+{
+    Fixture f;
+    f.command(RONNY_HDR_REQUEST_REGULATOR_SETTINGS);
+    ASSERT_EQ(f.rec.frames.size(), 1u);
+    EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x36, 100, 145, 4}));
+    EXPECT_EQ(f.rec.frames[0].address, BUS_ADDRESS_COMM);
+    EXPECT_EQ(control_ignored_frames(&f.unit), 0u);
+}
+
+// 0xD1 goes to the comm unit's buzzer, although its bits name the sensor unit.
+TEST(ControlMessages, SoundGoesToTheCommUnit)
+{
+    Fixture f;
+    control_report_sound(&f.unit.reporter, RONNY_SOUND_TUNE_SIREN);
+    control_report_sound(&f.unit.reporter, RONNY_SOUND_STOP);
+    ASSERT_EQ(f.rec.frames.size(), 2u);
+    EXPECT_EQ(f.rec.frames[0].bytes, bytes({0xD1, 1}));
+    EXPECT_EQ(f.rec.frames[1].bytes, bytes({0xD1, 11}));
+    EXPECT_EQ(f.rec.frames[0].address, BUS_ADDRESS_COMM);
 }
 
 TEST(ControlMessages, BadFramesAreCountedAndIgnored)
@@ -134,21 +168,30 @@ TEST(ControlMessages, OdometryAndSensorsAreTaken)
     f.odometry(5, -3);
     f.odometry(-2, 10);
     EXPECT_EQ(f.unit.motion.odometry_mm, 3);
-    EXPECT_EQ(f.unit.motion.rotation_deg, 7);
+    EXPECT_EQ(f.unit.motion.rotation_deg, -7); // 7 degrees to the left
     f.sensors(1, 2, 3, 4, 500);
     EXPECT_EQ(f.unit.sensors_mm[RONNY_IR_RIGHT_REAR], 4);
     EXPECT_EQ(f.unit.motion.front_mm, 500);
 }
 
-TEST(ControlMessages, InitClosesTheClawAndStopsTheMotors)
+// As in 2015 the claw gets no pulse until it is first opened; the pulses
+// are 2015's OCR2A 75 and 130 at 12.8 us a count, open the shorter one.
+TEST(ControlMessages, InitGivesTheClawNoPulseAndStopsTheMotors)
 {
     Fixture f;
-    ASSERT_FALSE(f.rec.claw.empty());
-    EXPECT_EQ(f.rec.claw.back(), CONTROL_CLAW_CLOSED_PULSE_US);
+    ASSERT_EQ(f.rec.claw.size(), 1u);
+    EXPECT_EQ(f.rec.claw.back(), CONTROL_CLAW_NO_PULSE);
+    EXPECT_EQ(control_claw_pulse(&f.unit), 0u);
     ASSERT_FALSE(f.rec.motors.empty());
     EXPECT_EQ(f.rec.motors.back().leftPwm, 0);
     EXPECT_EQ(f.rec.motors.back().rightPwm, 0);
-    EXPECT_LT(CONTROL_CLAW_CLOSED_PULSE_US, CONTROL_CLAW_OPEN_PULSE_US);
+    EXPECT_EQ(CONTROL_CLAW_OPEN_PULSE_US, 75u * 128u / 10u);
+    EXPECT_EQ(CONTROL_CLAW_CLOSED_PULSE_US, 130u * 128u / 10u);
+    // Starting a mission does not command it either.
+    control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
+    control_start_button(&f.unit, f.now);
+    f.ticks(10);
+    EXPECT_EQ(f.rec.claw.size(), 1u);
 }
 
 } // namespace

@@ -26,6 +26,18 @@ protected:
             tick();
         }
     }
+    // Drives `mm` forward toward a wall that stood wallMm ahead of the
+    // front sensor at the start: the reading falls as the robot advances.
+    void rollTowards(int mm, int wallMm)
+    {
+        for (int i = 0; i < mm && !m.done; ++i) {
+            control_motion_odometry(&m, 1, 0);
+            control_motion_front(&m, static_cast<uint16_t>(wallMm - m.odometry_mm));
+            tick();
+        }
+    }
+    // 0x41 counts counter-clockwise: a clockwise turn is negative there.
+    void turnClockwise(int degrees) { control_motion_odometry(&m, 0, static_cast<int8_t>(-degrees)); }
     void tick()
     {
         now += 2;
@@ -51,11 +63,12 @@ TEST_F(Motion, FrontReadingIsMovedOnByTheOdometrySinceIt)
     EXPECT_EQ(control_motion_front_now(&m), 300 - 20 - 10 / 2);
 }
 
-TEST_F(Motion, FarReadingsAreNotMovedOn)
+// The long-range sensor's whole range is a distance (up to 891 mm).
+TEST_F(Motion, FarReadingsAreMovedOnTooButTheMarkersStay)
 {
-    control_motion_front(&m, 367);
+    control_motion_front(&m, 850);
     control_motion_odometry(&m, 50, 0);
-    EXPECT_EQ(control_motion_front_now(&m), 367);
+    EXPECT_EQ(control_motion_front_now(&m), 800);
     control_motion_front(&m, RONNY_IR_ABOVE_RANGE);
     EXPECT_EQ(control_motion_front_now(&m), RONNY_IR_ABOVE_RANGE);
     control_motion_front(&m, RONNY_IR_BELOW_RANGE);
@@ -129,10 +142,45 @@ TEST_F(Motion, SeenFrontWallLetsTheSquareRunLong)
 TEST_F(Motion, SeenFrontWallEndsTheSquareAtTheLatest150MillimetresLate)
 {
     control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
-    roll(549, 350);
+    roll(549, 260);
     EXPECT_FALSE(m.done);
-    roll(1, 350);
+    roll(1, 260);
     EXPECT_TRUE(m.done);
+}
+
+// The wall that closes the square reads 630 mm at its start: the square is
+// measured by it from there and the speed tapers toward it.
+TEST_F(Motion, TheWallOfThisSquareIsSeenFromItsStart)
+{
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
+    rollTowards(300, 630);
+    EXPECT_FALSE(m.done);
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CREEP + 100); // 100 mm to the centre
+    rollTowards(200, 630);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.advanced, 1);
+    EXPECT_EQ(m.odometry_mm, 400); // where the reading came down to 230 mm
+    EXPECT_EQ(d.desired_speed, 0);
+}
+
+// The wall one square farther comes into view (below 891 mm) while this
+// square is driven; it is not this square's: the robot rolls on at 400 mm.
+TEST_F(Motion, TheWallOfTheNextSquareDoesNotEndThisOne)
+{
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
+    rollTowards(399, 1030);
+    EXPECT_FALSE(m.done);
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CRUISE);
+    rollTowards(1, 1030);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.advanced, 1);
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CRUISE);
+}
+
+TEST_F(Motion, OdometryRotationIsCounterClockwiseTheHeadingClockwise)
+{
+    control_motion_odometry(&m, 0, 10); // 10 degrees to the left
+    EXPECT_EQ(m.rotation_deg, -10);
 }
 
 TEST_F(Motion, RotationTurnsUntilTheHeadingAndSettles)
@@ -145,7 +193,7 @@ TEST_F(Motion, RotationTurnsUntilTheHeadingAndSettles)
     EXPECT_EQ(d.pattern, CONTROL_PATTERN_ROTATE_RIGHT);
     EXPECT_GT(d.current_speed, 0);
     for (int deg = 0; deg < 87 && !m.done; deg += 3) {
-        control_motion_odometry(&m, 0, 3);
+        turnClockwise(3);
         tick();
     }
     EXPECT_FALSE(m.done); // halting and settling first
@@ -163,10 +211,10 @@ TEST_F(Motion, RotationIsCutEarlyForTheCoast)
         tick();
     }
     ASSERT_EQ(d.current_speed, CONTROL_SPEED_ROTATE);
-    control_motion_odometry(&m, 0, 60); // 30 degrees to go: more than the coast
+    turnClockwise(60); // 30 degrees to go: more than the coast
     tick();
     EXPECT_GT(d.desired_speed, 0);
-    control_motion_odometry(&m, 0, 10); // 20 to go: within 3 + 27 % of the speed
+    turnClockwise(10); // 20 to go: within 3 + 27 % of the speed
     tick();
     EXPECT_EQ(d.desired_speed, 0);
     EXPECT_FALSE(m.done);
@@ -176,7 +224,7 @@ TEST_F(Motion, RotationCorrectsAnOvershoot)
 {
     control_motion_rotate_to(&m, &d, -90);
     tick();
-    control_motion_odometry(&m, 0, -100); // far past the target
+    turnClockwise(-100); // far past the target
     for (int i = 0; i < 200; ++i) {
         tick();
     }
@@ -202,9 +250,9 @@ TEST_F(Motion, HeadingHoldSteersWithoutWalls)
         tick();
     }
     sides(RONNY_IR_ABOVE_RANGE, RONNY_IR_ABOVE_RANGE);
-    control_motion_odometry(&m, 0, 5); // 5 degrees too far clockwise
+    turnClockwise(5); // 5 degrees too far clockwise
     EXPECT_EQ(control_motion_steering(&m, &r, &d), 5 * CONTROL_HEADING_HOLD_PWM_PER_DEG);
-    control_motion_odometry(&m, 0, 60); // limited to v / 2
+    turnClockwise(60); // limited to v / 2
     EXPECT_EQ(control_motion_steering(&m, &r, &d), 50);
 }
 
@@ -214,7 +262,7 @@ TEST_F(Motion, HeadingHoldReversedSlowsTheOtherMotor)
     for (int i = 0; i < 60; ++i) {
         tick();
     }
-    control_motion_odometry(&m, 0, 5);
+    turnClockwise(5);
     EXPECT_EQ(control_motion_steering(&m, &r, &d), -5 * CONTROL_HEADING_HOLD_PWM_PER_DEG);
 }
 
@@ -224,7 +272,7 @@ TEST_F(Motion, HeldHeadingFollowsTheWallsSlowly)
     for (int i = 0; i < 60; ++i) {
         tick();
     }
-    control_motion_odometry(&m, 0, 8); // odometry says 8 degrees; the walls say straight
+    turnClockwise(8); // odometry says 8 degrees; the walls say straight
     sides(140, 140);
     control_motion_learn_heading(&m, &r, &d);
     EXPECT_EQ(m.heading_deg, 1);
@@ -241,7 +289,7 @@ TEST_F(Motion, HeadingIsNotLearnedWithOneWall)
     for (int i = 0; i < 60; ++i) {
         tick();
     }
-    control_motion_odometry(&m, 0, 8);
+    turnClockwise(8);
     for (int i = 0; i < 60; ++i) {
         sides(140, RONNY_IR_ABOVE_RANGE);
         control_motion_learn_heading(&m, &r, &d);

@@ -110,20 +110,43 @@ TEST_F(Regulator, RestartForgetsThePreviousSample)
     EXPECT_EQ(r.error_rate_mm_s, 0);
 }
 
-TEST_F(Regulator, OutputIsKpEPlusKdDeInFixedPoint)
+// The 2015 fixed point: (KP e + KD de) >> 16.
+TEST_F(Regulator, OutputIsKpEPlusKdDeShiftedBy16)
 {
     sample(150, 150, 130, 130);
     sample(154, 154, 126, 126); // e = 28, de = 200
-    // (3200 * 28 + 4640 * 200) / 32768 = 31.05
-    EXPECT_EQ(control_regulator_output(&r, 100), 31);
+    // (3200 * 28 + 4640 * 200) / 65536 = 15.53
+    EXPECT_EQ(control_regulator_output(&r, 100), 15);
+}
+
+// An arithmetic shift rounds toward minus infinity: -15.53 is -16, and the
+// smallest negative product is -1, not 0.
+TEST_F(Regulator, NegativeOutputRoundsDownLikeTheShift)
+{
+    sample(130, 130, 150, 150);
+    sample(126, 126, 154, 154); // e = -28, de = -200
+    EXPECT_EQ(control_regulator_output(&r, 100), -16);
+    control_regulator_restart(&r);
+    sample(139, 139, 140, 140); // e = -1, de = 0: -3200 / 65536
+    EXPECT_EQ(control_regulator_output(&r, 100), -1);
+}
+
+// KP 3200 is 0.0488 PWM per mm: 2 PWM for an offset of 41 mm, 1 for 40.
+TEST_F(Regulator, DefaultGainIsThe2015LoopGain)
+{
+    sample(161, 161, 120, 120); // e = 41, de = 0
+    EXPECT_EQ(control_regulator_output(&r, 200), 2); // 2.002
+    control_regulator_restart(&r);
+    sample(160, 160, 120, 120); // e = 40
+    EXPECT_EQ(control_regulator_output(&r, 200), 1); // 1.95
 }
 
 TEST_F(Regulator, OutputIsLimitedToHalfTheSpeed)
 {
     sample(150, 150, 130, 130);
     sample(154, 154, 126, 126);
-    EXPECT_EQ(control_regulator_output(&r, 62), 31); // limit 31: just fits
-    EXPECT_EQ(control_regulator_output(&r, 60), 30);
+    EXPECT_EQ(control_regulator_output(&r, 30), 15); // limit 15: just fits
+    EXPECT_EQ(control_regulator_output(&r, 28), 14);
     EXPECT_EQ(control_regulator_output(&r, 0), 0);
 }
 
@@ -131,8 +154,8 @@ TEST_F(Regulator, NegativeOutputIsLimitedToo)
 {
     sample(130, 130, 150, 150);
     sample(126, 126, 154, 154); // e = -28, de = -200
-    EXPECT_EQ(control_regulator_output(&r, 100), -31);
-    EXPECT_EQ(control_regulator_output(&r, 40), -20);
+    EXPECT_EQ(control_regulator_output(&r, 100), -16);
+    EXPECT_EQ(control_regulator_output(&r, 20), -10);
 }
 
 TEST_F(Regulator, GainBytesAreUnitsOf32)
@@ -146,7 +169,7 @@ TEST_F(Regulator, GainBytesAreUnitsOf32)
     EXPECT_EQ(r.kp, 8160);
     EXPECT_EQ(r.kd, 0);
     sample(150, 150, 130, 130); // e = 20
-    EXPECT_EQ(control_regulator_output(&r, 255), 8160 * 20 / 32768);
+    EXPECT_EQ(control_regulator_output(&r, 255), 2); // 8160 * 20 / 65536 = 2.49
 }
 
 } // namespace

@@ -1,4 +1,5 @@
-// The generated lookup tables against the seed's polynomials.
+// The generated lookup tables against the corrected polynomials and the
+// figures of the 2015 tables, to the millimetre.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,77 +11,81 @@ namespace {
 
 const ir_model kModels[] = {IR_MODEL_SHORT, IR_MODEL_LONG};
 
-TEST(IrTables, EveryEntryFollowsItsPolynomial)
+// Every entry of the span is round half up of 10 P(x), inside the model's
+// range, and the table never rises with the ADC value.
+TEST(IrTables, EveryEntryOfTheSpanIsTheRoundedPolynomial)
 {
     for (ir_model model : kModels) {
-        const double min_mm = ir_model_min_mm(model);
-        const double max_mm = ir_model_max_mm(model);
-        for (uint16_t adc = 0; adc <= IR_ADC_MAX; adc++) {
-            const double y = ir_polynomial_mm(model, adc);
-            const uint16_t mm = ir_distance_mm(model, adc);
-            if (y < min_mm) {
-                EXPECT_EQ(mm, RONNY_IR_BELOW_RANGE) << "model " << model << " adc " << adc;
-            } else if (y > max_mm) {
-                EXPECT_EQ(mm, RONNY_IR_ABOVE_RANGE) << "model " << model << " adc " << adc;
-            } else {
-                EXPECT_LE(std::fabs(mm - y), 0.5) << "model " << model << " adc " << adc;
-                EXPECT_GE(mm, min_mm);
-                EXPECT_LE(mm, max_mm);
-            }
+        uint16_t previous = RONNY_IR_ABOVE_RANGE;
+        for (uint16_t adc = ir_first_adc(model); adc <= ir_last_adc(model); adc++) {
+            SCOPED_TRACE("model " + std::to_string(model) + " adc " + std::to_string(adc));
+            const double mm = 10.0 * ir_polynomial_cm(model, adc);
+            const uint16_t entry = ir_distance_mm(model, adc);
+            EXPECT_EQ(entry, static_cast<uint16_t>(std::floor(mm + 0.5)));
+            EXPECT_LE(entry, previous);
+            previous = entry;
         }
     }
 }
 
-// Values worked out by hand from equation (7) for sensors 1-4.
-TEST(IrTables, ShortRangeKnownPoints)
+TEST(IrTables, SpansAreThoseOfThe2015Tables)
 {
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 0), 107);   // a0 = 107.09
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 30), 88);   // 87.86
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 300), 118); // 117.86
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 350), 201); // 200.85
+    EXPECT_EQ(IR_SHORT_TABLE_LENGTH, 461u);
+    EXPECT_EQ(IR_LONG_TABLE_LENGTH, 411u);
+    EXPECT_EQ(ir_first_adc(IR_MODEL_SHORT), 190u);
+    EXPECT_EQ(ir_last_adc(IR_MODEL_SHORT), 650u);
+    EXPECT_EQ(ir_first_adc(IR_MODEL_LONG), 140u);
+    EXPECT_EQ(ir_last_adc(IR_MODEL_LONG), 550u);
 }
 
-// The range ends of sensors 1-4 (71 and 304 mm) as the polynomial crosses them.
-TEST(IrTables, ShortRangeEnds)
+// Sensors 1-4 (GP2Y0A21): the span ends and points in between.
+TEST(IrTables, ShortRangeFigures)
 {
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 62), 71);  // 71.05: last inside
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 63), RONNY_IR_BELOW_RANGE); // 70.58
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 251), RONNY_IR_BELOW_RANGE); // 70.86
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 252), 72); // 71.55
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 391), 303); // 303.20: last inside
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 392), RONNY_IR_ABOVE_RANGE); // 306.14
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 190), 304); // 304.19
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 200), 286); // 286.29
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 250), 217); // 216.62
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 300), 172); // 172.23
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 350), 144); // 144.06
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 400), 125); // 125.16
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 500), 98);  // 97.61
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 600), 75);  // 75.24
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 650), 71);  // 70.59
 }
 
-TEST(IrTables, ShortRangeOutOfRange)
+// Sensor 5 (GP2Y0A02YK, front).
+TEST(IrTables, LongRangeFigures)
 {
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 100), RONNY_IR_BELOW_RANGE); // 56.0 mm
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 500), RONNY_IR_ABOVE_RANGE); // 786 mm
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, IR_ADC_MAX), RONNY_IR_ABOVE_RANGE);
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 140), 891); // 891.4998: the closest call
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 150), 823); // 823.37
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 200), 594); // 594.24
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 250), 475); // 474.98
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 300), 401); // 400.61
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 400), 293); // 293.13
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 500), 214); // 214.33
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 550), 148); // 148.02
 }
 
-// Equation (8) for sensor 5.
-TEST(IrTables, LongRangeKnownPointsAndEnd)
+// Below the span the sensor sees nothing in range (too far), above it the
+// object is too close; a value beyond 10 bits counts as too close.
+TEST(IrTables, OutsideTheSpanAreTheRangeMarkers)
 {
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 0), 367);  // b0 = 366.79
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 30), 265); // 265.30
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 84), 148); // 148.41: last inside
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 85), RONNY_IR_BELOW_RANGE); // 146.81
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 300), RONNY_IR_BELOW_RANGE); // negative
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 0), RONNY_IR_ABOVE_RANGE);
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 189), RONNY_IR_ABOVE_RANGE); // 306.07 mm
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 651), RONNY_IR_BELOW_RANGE); // past the minimum
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, IR_ADC_MAX), RONNY_IR_BELOW_RANGE);
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 0), RONNY_IR_ABOVE_RANGE);
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 139), RONNY_IR_ABOVE_RANGE); // 898.84 mm
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 551), RONNY_IR_BELOW_RANGE); // 146.03 mm
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, IR_ADC_MAX), RONNY_IR_BELOW_RANGE);
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 4000), RONNY_IR_BELOW_RANGE);
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 65535), RONNY_IR_BELOW_RANGE);
 }
 
-// Equation (8) never exceeds 891 mm on 0..1023 (its top is 366.8 mm at 0),
-// so sensor 5's table never says "above range".
-TEST(IrTables, LongRangePolynomialNeverLeavesTheTopOfTheRange)
+// Equation (7) turns upward past ADC 651: inside the span it only falls.
+TEST(IrTables, ShortRangePolynomialHasItsMinimumJustPastTheSpan)
 {
-    for (uint16_t adc = 0; adc <= IR_ADC_MAX; adc++) {
-        EXPECT_NE(ir_distance_mm(IR_MODEL_LONG, adc), RONNY_IR_ABOVE_RANGE) << adc;
-    }
-}
-
-TEST(IrTables, ReadingsAbove10BitsAreReadAsFullScale)
-{
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, 4000), ir_distance_mm(IR_MODEL_SHORT, IR_ADC_MAX));
-    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, 65535), ir_distance_mm(IR_MODEL_LONG, IR_ADC_MAX));
+    EXPECT_LT(ir_polynomial_cm(IR_MODEL_SHORT, 651), ir_polynomial_cm(IR_MODEL_SHORT, 650));
+    EXPECT_GT(ir_polynomial_cm(IR_MODEL_SHORT, 652), ir_polynomial_cm(IR_MODEL_SHORT, 651));
 }
 
 TEST(IrTables, FrontSensorIsTheLongRangeModel)

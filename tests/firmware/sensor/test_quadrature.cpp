@@ -1,54 +1,49 @@
 #include <gtest/gtest.h>
 
+#include "encoder_wiring.h"
 #include "quadrature.h"
 
 namespace {
 
-// Left wheel forward: A leads B. Rising A with B low, falling A with B high.
-TEST(Quadrature, LeftWheelForwardWhenALeadsB)
+// WHEEL_ENC_L (INT0, PB0), as the 2015 code counts it: a rising A with B
+// high is -1, with B low +1.
+TEST(Quadrature, LeftConnectorCountsBackwardWhenBIsHigh)
 {
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_LEFT, 1, 0), 1);
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_LEFT, 0, 1), 1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_L, 1, 0), 1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_L, 1, 1), -1);
 }
 
-TEST(Quadrature, LeftWheelBackwardWhenBLeadsA)
+// WHEEL_ENC_R (INT1, PB1) is the mirror image: B high is +1.
+TEST(Quadrature, RightConnectorIsMirrored)
 {
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_LEFT, 1, 1), -1);
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_LEFT, 0, 0), -1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_R, 1, 1), 1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_R, 1, 0), -1);
 }
 
-// The encoders face each other: the right wheel's signals are mirrored.
-TEST(Quadrature, RightWheelIsMirrored)
+// A falling edge of A reads the other way round.
+TEST(Quadrature, FallingEdgesReadTheOtherWay)
 {
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_RIGHT, 1, 1), 1);
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_RIGHT, 0, 0), 1);
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_RIGHT, 1, 0), -1);
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_RIGHT, 0, 1), -1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_L, 0, 1), 1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_L, 0, 0), -1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_R, 0, 0), 1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_R, 0, 1), -1);
 }
 
 TEST(Quadrature, AnyNonZeroLevelIsHigh)
 {
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_LEFT, 0x80, 0), 1);
-    EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_LEFT, 0x08, 0x20), -1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_L, 0x80, 0), 1);
+    EXPECT_EQ(quadrature_direction(SENSOR_ENCODER_L, 0x08, 0x20), -1);
 }
 
-// A whole forward revolution of the A/B pattern gives forward on every edge
-// of A, for both wheels with their own phase.
-TEST(Quadrature, FullCycleForward)
+// The harness of the 2015 robot: WHEEL_ENC_L's encoder turns with the right
+// wheel, WHEEL_ENC_R's with the left one, and the two maps are inverse.
+TEST(EncoderWiring, ThePairIsCrossedAsOnThe2015Robot)
 {
-    // Quadrature states (A, B) in forward order for the left wheel.
-    const uint8_t left[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    for (int step = 0; step < 4; step++) {
-        const uint8_t *before = left[step];
-        const uint8_t *after = left[(step + 1) % 4];
-        if (before[0] != after[0]) { // an edge of A
-            EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_LEFT, after[0], after[1]), 1);
-            // The mirror image for the right wheel: B inverted.
-            EXPECT_EQ(quadrature_direction(SENSOR_WHEEL_RIGHT, after[0],
-                                           static_cast<uint8_t>(!after[1])),
-                      1);
-        }
-    }
+    EXPECT_EQ(SENSOR_ENCODERS_CROSSED, 1);
+    EXPECT_EQ(sensor_encoder_wheel(SENSOR_ENCODER_L), SENSOR_WHEEL_RIGHT);
+    EXPECT_EQ(sensor_encoder_wheel(SENSOR_ENCODER_R), SENSOR_WHEEL_LEFT);
+    for (sensor_wheel wheel : {SENSOR_WHEEL_LEFT, SENSOR_WHEEL_RIGHT})
+        EXPECT_EQ(sensor_encoder_wheel(sensor_wheel_encoder(wheel)), wheel);
 }
 
 } // namespace

@@ -4,24 +4,39 @@
 
 namespace {
 
-TEST(Reflectance, ReferenceIsHalfwayToFullScale)
+// The 8-bit reading is the top 8 bits of the 10-bit value (ADCH of a
+// left-adjusted conversion, as 2015 read it).
+TEST(Reflectance, ReadingIsTheTopEightBits)
 {
-    EXPECT_EQ(reflectance_reference_for(0), 128);    // (0 + 255) / 2 = 127.5
-    EXPECT_EQ(reflectance_reference_for(1023), 255); // already at full scale
-    EXPECT_EQ(reflectance_reference_for(512), 191);  // (127.6 + 255) / 2 = 191.3
-    EXPECT_EQ(reflectance_reference_for(200), 152);  // (49.9 + 255) / 2 = 152.4
-    EXPECT_EQ(reflectance_reference_for(5000), 255); // beyond 10 bits: full scale
+    EXPECT_EQ(reflectance_reading(0), 0);
+    EXPECT_EQ(reflectance_reading(3), 0);
+    EXPECT_EQ(reflectance_reading(4), 1);
+    EXPECT_EQ(reflectance_reading(102), 25);
+    EXPECT_EQ(reflectance_reading(1023), 255);
+    EXPECT_EQ(reflectance_reading(5000), 255); // beyond 10 bits: full scale
 }
 
-TEST(Reflectance, CalibrationUsesTheLatestReading)
+// v + floor((255 - v) / 2): halfway between the floor and 5 V.
+TEST(Reflectance, ReferenceIsHalfwayToFullScale)
+{
+    EXPECT_EQ(reflectance_reference_for(0), 127);
+    EXPECT_EQ(reflectance_reference_for(25), 140);
+    EXPECT_EQ(reflectance_reference_for(100), 177);
+    EXPECT_EQ(reflectance_reference_for(254), 254);
+    EXPECT_EQ(reflectance_reference_for(255), 255);
+}
+
+TEST(Reflectance, CalibrationUsesTheLatestReadingAndReturnsIt)
 {
     reflectance refl;
     reflectance_init(&refl);
     EXPECT_EQ(refl.reference_duty, REFLECTANCE_DEFAULT_DUTY);
+    EXPECT_FALSE(refl.calibrated);
     reflectance_sample(&refl, 900);
-    reflectance_sample(&refl, 200);
-    EXPECT_EQ(reflectance_calibrate(&refl), 152);
-    EXPECT_EQ(refl.reference_duty, 152);
+    reflectance_sample(&refl, 400); // reading 100
+    EXPECT_EQ(reflectance_calibrate(&refl), 100);
+    EXPECT_EQ(refl.reference_duty, 177);
+    EXPECT_TRUE(refl.calibrated);
 }
 
 TEST(Reflectance, RisingEdgeIsATapeEdge)

@@ -124,39 +124,60 @@ TEST_F(SensorUnitTest, ReadingsAreTheMeanOfTheLastTwoSentByGeneralCall)
     EXPECT_EQ(sensor_unit_last_distances(&unit)[0], message.u.distances_mm[0]);
 }
 
+// The span ends and one value past each: too far is above range, too close
+// below range.
 TEST_F(SensorUnitTest, OutOfRangeMarkersReachTheBus)
 {
-    sensor_samples s{{100, 500, 62, 391, 85}, 0};
-    sensor_unit_samples(&unit, &s, 0);
+    sensor_samples first{{189, 651, 650, 190, 139}, 0};
+    sensor_unit_samples(&unit, &first, 0);
     ronny_message message = decode(hw.sent.at(0));
-    EXPECT_EQ(message.u.distances_mm[0], RONNY_IR_BELOW_RANGE);
-    EXPECT_EQ(message.u.distances_mm[1], RONNY_IR_ABOVE_RANGE);
+    EXPECT_EQ(message.u.distances_mm[0], RONNY_IR_ABOVE_RANGE);
+    EXPECT_EQ(message.u.distances_mm[1], RONNY_IR_BELOW_RANGE);
     EXPECT_EQ(message.u.distances_mm[2], 71);
-    EXPECT_EQ(message.u.distances_mm[3], 303);
-    EXPECT_EQ(message.u.distances_mm[4], RONNY_IR_BELOW_RANGE);
+    EXPECT_EQ(message.u.distances_mm[3], 304);
+    EXPECT_EQ(message.u.distances_mm[4], RONNY_IR_ABOVE_RANGE);
+    sensor_samples close{{189, 651, 650, 190, 551}, 0};
+    sensor_unit_samples(&unit, &close, 40);
+    sensor_unit_samples(&unit, &close, 80);
+    EXPECT_EQ(decode(hw.sent.at(2)).u.distances_mm[4], RONNY_IR_BELOW_RANGE);
 }
 
+// WHEEL_ENC_L forward (B low at the rising edge): on the 2015 harness that
+// is the right wheel, so the robot turns left: positive rotation.
 TEST_F(SensorUnitTest, OdometryAfterFiveTicks)
 {
     for (int i = 0; i < 4; i++) {
-        sensor_unit_encoder_edge(&unit, SENSOR_WHEEL_LEFT, 1, 0, 0);
+        sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_L, 1, 0, 0);
     }
     EXPECT_TRUE(hw.sent.empty());
-    sensor_unit_encoder_edge(&unit, SENSOR_WHEEL_LEFT, 1, 0, 0);
+    sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_L, 1, 0, 0);
     ASSERT_EQ(hw.sent.size(), 1u);
     EXPECT_EQ(hw.sent[0].address, BUS_ADDRESS_GENERAL_CALL);
     ronny_message message = decode(hw.sent[0]);
     ASSERT_EQ(message.id, RONNY_MSG_ODOMETRY);
-    // 5 left ticks: centre 1.68 mm, rotation 5 * 0.549 = 2.74 degrees right.
+    // 5 right-wheel ticks: centre 5 * 90 / 256 = 1.76 mm, rotation
+    // 5 * 165 / 256 = 3.22 degrees counter-clockwise.
     EXPECT_EQ(message.u.odometry.distance_mm, 1);
-    EXPECT_EQ(message.u.odometry.rotation_deg, 2);
+    EXPECT_EQ(message.u.odometry.rotation_deg, 3);
+}
+
+// WHEEL_ENC_R forward (B high): the left wheel, a right turn, negative.
+TEST_F(SensorUnitTest, TheRightConnectorIsTheLeftWheel)
+{
+    for (int i = 0; i < 5; i++) {
+        sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_R, 1, 1, 0);
+    }
+    ASSERT_EQ(hw.sent.size(), 1u);
+    ronny_message message = decode(hw.sent[0]);
+    EXPECT_EQ(message.u.odometry.distance_mm, 1);
+    EXPECT_EQ(message.u.odometry.rotation_deg, -4); // -3.22, rounded down
 }
 
 TEST_F(SensorUnitTest, BackwardTicksGiveNegativeDistance)
 {
     for (int i = 0; i < 5; i++) {
-        sensor_unit_encoder_edge(&unit, SENSOR_WHEEL_LEFT, 1, 1, 0);  // left backward
-        sensor_unit_encoder_edge(&unit, SENSOR_WHEEL_RIGHT, 1, 0, 0); // right backward
+        sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_L, 1, 1, 0); // backward
+        sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_R, 1, 0, 0); // backward
     }
     ASSERT_GE(hw.sent.size(), 1u);
     ronny_message message = decode(hw.sent[0]);
@@ -167,18 +188,20 @@ TEST_F(SensorUnitTest, RefusedOdometryIsCarriedIntoTheNextMessage)
 {
     hw.refuse = true;
     for (int i = 0; i < 5; i++) {
-        sensor_unit_encoder_edge(&unit, SENSOR_WHEEL_LEFT, 1, 0, 0);
-        sensor_unit_encoder_edge(&unit, SENSOR_WHEEL_RIGHT, 1, 1, 0);
+        sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_L, 1, 0, 0);
+        sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_R, 1, 1, 0);
     }
     EXPECT_EQ(unit.counters.send_failures, 1u);
     hw.refuse = false;
     for (int i = 0; i < 5; i++) {
-        sensor_unit_encoder_edge(&unit, SENSOR_WHEEL_LEFT, 1, 0, 0);
-        sensor_unit_encoder_edge(&unit, SENSOR_WHEEL_RIGHT, 1, 1, 0);
+        sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_L, 1, 0, 0);
+        sensor_unit_encoder_edge(&unit, SENSOR_ENCODER_R, 1, 1, 0);
     }
     ASSERT_EQ(hw.sent.size(), 1u);
-    // 20 ticks: 6.70 mm in all, none lost with the refused message.
+    // The message goes at the 18th tick: 18 * 90 / 256 = 6.33 mm, none lost
+    // with the refused message (that would leave 9 * 90 / 256 = 3.16).
     EXPECT_EQ(decode(hw.sent[0]).u.odometry.distance_mm, 6);
+    EXPECT_EQ(decode(hw.sent[0]).u.odometry.rotation_deg, 0);
 }
 
 TEST_F(SensorUnitTest, TapeEdgeSendsTapeFound)
@@ -192,20 +215,37 @@ TEST_F(SensorUnitTest, TapeEdgeSendsTapeFound)
     EXPECT_EQ(hw.sent[0].bytes.size(), static_cast<size_t>(RONNY_LEN_TAPE_FOUND));
 }
 
-TEST_F(SensorUnitTest, CalibrationSetsTheReferenceAndAnswers)
+// The first ADC round calibrates the tape sensor, silently (2015 answered
+// only 0xD0): reading 400 >> 2 = 100, reference 100 + 155 / 2 = 177.
+TEST_F(SensorUnitTest, TheFirstRoundCalibratesAtPowerOn)
 {
-    samples(300, 200, 0); // the tape sensor reads 200 of 1023
+    samples(300, 400, 0);
+    ASSERT_EQ(hw.duties.size(), 2u);
+    EXPECT_EQ(hw.duties[1], 177);
+    ASSERT_EQ(hw.sent.size(), 1u);
+    EXPECT_EQ(decode(hw.sent[0]).id, RONNY_MSG_SENSOR_READINGS);
+    EXPECT_EQ(unit.counters.calibrations, 0u);
+    samples(300, 800, 40); // later rounds leave the reference alone
+    EXPECT_EQ(hw.duties.size(), 2u);
+}
+
+// 0xD0: the latest reading (600 >> 2 = 150) sets the reference to
+// 150 + 105 / 2 = 202; 0x70 carries the raw floor reading, 150.
+TEST_F(SensorUnitTest, CalibrationSetsTheReferenceAndAnswersTheFloorReading)
+{
+    samples(300, 200, 0);
+    samples(300, 600, 40);
     uint8_t calibrate[RONNY_LEN_CALIBRATE_TAPE_SENSOR];
     ASSERT_EQ(ronny_pack_calibrate_tape_sensor(calibrate, sizeof calibrate), sizeof calibrate);
     hw.sent.clear();
     sensor_unit_bus_frame(&unit, calibrate, sizeof calibrate, 50);
 
-    ASSERT_EQ(hw.duties.size(), 2u);
-    EXPECT_EQ(hw.duties[1], 152); // (200/1023*255 + 255) / 2
-    EXPECT_EQ(sensor_unit_reference_duty(&unit), 152);
+    ASSERT_EQ(hw.duties.size(), 3u);
+    EXPECT_EQ(hw.duties[2], 202);
+    EXPECT_EQ(sensor_unit_reference_duty(&unit), 202);
     ASSERT_EQ(hw.sent.size(), 1u);
     EXPECT_EQ(hw.sent[0].address, BUS_ADDRESS_COMM); // to the PC, through comm
-    const std::vector<uint8_t> answer = {RONNY_HDR_TAPE_REFERENCE, 152};
+    const std::vector<uint8_t> answer = {RONNY_HDR_TAPE_REFERENCE, 150};
     EXPECT_EQ(hw.sent[0].bytes, answer);
     EXPECT_EQ(unit.counters.calibrations, 1u);
 }
