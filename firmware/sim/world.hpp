@@ -55,6 +55,10 @@ public:
     uint16_t reflectanceAdc();
     // The comparator: sensor voltage above the (filtered) reference.
     bool comparatorAboveReference() const;
+    // The two comparator inputs without noise, fractions of 5 V: the tape
+    // sensor's voltage and the RC-filtered reference.
+    double reflectanceVolts() const;
+    double referenceVolts() const { return referenceVolts_; }
 
     // ---- Observations.
     const Maze &maze() const { return maze_; }

@@ -22,7 +22,7 @@ target_link_libraries(ronny_sim_world_tests PRIVATE ronny_sim GTest::gtest_main)
 ronny_warnings(ronny_sim_world_tests)
 gtest_discover_tests(ronny_sim_world_tests TEST_PREFIX "sim.")
 
-add_executable(ronny_sim_simulation_tests simulation_test.cpp)
+add_executable(ronny_sim_simulation_tests simulation_test.cpp reports_test.cpp)
 target_link_libraries(ronny_sim_simulation_tests PRIVATE ronny_sim GTest::gtest_main)
 ronny_warnings(ronny_sim_simulation_tests)
 gtest_discover_tests(ronny_sim_simulation_tests TEST_PREFIX "sim.")

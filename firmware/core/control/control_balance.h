@@ -3,9 +3,10 @@
  * which the seed itself suggests for motors of unequal strength.
  *
  * With the 2015 loop gain (u = (KP e + KD de) >> 16) a motor mismatch m at
- * PWM v needs a steady u of about m v / 2, which the P part only gives at a
- * steady offset e = u 65536 / KP: 3 % at PWM 230 is 3.5 PWM, 70 mm off the
- * centre line. The trim (0xC9) removes such a mismatch; this learns the rest.
+ * PWM v needs a steady u of about m v, which the P part only gives at a
+ * steady offset e = u 65536 / KP: 3 % at PWM 230 is about 7 PWM, e = 141 mm,
+ * 70 mm off the centre line. The trim (0xC9) removes such a mismatch; this
+ * learns the rest.
  * While the robot drives forward with both walls usable, every 0x40 moves a
  * learned trim against the regulator's output (u > 0 slows the left motor,
  * so the left one is too fast: the learned trim goes negative). The drive
