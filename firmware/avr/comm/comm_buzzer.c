@@ -52,9 +52,5 @@ void comm_buzzer_set_tone(void *context, uint16_t hz)
 
 uint16_t comm_buzzer_take_note_ticks(void)
 {
-    uint8_t state = avr_atomic_begin();
-    uint16_t ticks = note_ticks;
-    note_ticks = 0;
-    avr_atomic_end(state);
-    return ticks;
+    return avr_atomic_take_count(&note_ticks);
 }

@@ -26,4 +26,23 @@ static inline void avr_atomic_end(uint8_t state)
     SREG = state; /* re-enables interrupts only if they were enabled */
 }
 
+/* Reads a counter an interrupt increments and sets it back to 0, as one step. */
+static inline uint16_t avr_atomic_take_count(volatile uint16_t *count)
+{
+    uint8_t state = avr_atomic_begin();
+    uint16_t value = *count;
+    *count = 0;
+    avr_atomic_end(state);
+    return value;
+}
+
+/* Reads a 32-bit value an interrupt writes. */
+static inline uint32_t avr_atomic_read_u32(const volatile uint32_t *value)
+{
+    uint8_t state = avr_atomic_begin();
+    uint32_t copy = *value;
+    avr_atomic_end(state);
+    return copy;
+}
+
 #endif /* RONNY_AVR_ATOMIC_H */

@@ -36,9 +36,5 @@ void clock_init(uint32_t f_cpu)
 
 uint32_t clock_now_ms(void)
 {
-    /* Four bytes: read them with the interrupt held off. */
-    uint8_t state = avr_atomic_begin();
-    uint32_t now = milliseconds;
-    avr_atomic_end(state);
-    return now;
+    return avr_atomic_read_u32(&milliseconds);
 }

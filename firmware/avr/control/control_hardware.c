@@ -20,13 +20,11 @@
 #define SERVO_PRESCALER 128ul
 #define SERVO_NS_PER_COUNT (2ul * SERVO_PRESCALER * (1000000000ul / F_CPU))
 
-static volatile uint8_t pending_ticks;
+static volatile uint16_t pending_ticks;
 
 ISR(TIMER1_COMPA_vect)
 {
-    if (pending_ticks != 0xFFu) {
-        ++pending_ticks;
-    }
+    ++pending_ticks;
 }
 
 static void motors_init(void)
@@ -75,13 +73,9 @@ void control_hardware_init(void)
     tick_init();
 }
 
-uint8_t control_hardware_take_ticks(void)
+uint16_t control_hardware_take_ticks(void)
 {
-    uint8_t state = avr_atomic_begin();
-    uint8_t ticks = pending_ticks;
-    pending_ticks = 0;
-    avr_atomic_end(state);
-    return ticks;
+    return avr_atomic_take_count(&pending_ticks);
 }
 
 static void set_direction(uint8_t bit, uint8_t direction)

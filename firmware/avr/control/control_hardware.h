@@ -18,8 +18,8 @@
 /* All pins and timers; the tick interrupt starts counting at sei(). */
 void control_hardware_init(void);
 
-/* Ticks counted since the last call (at most 255 are kept). */
-uint8_t control_hardware_take_ticks(void);
+/* Ticks counted since the last call. */
+uint16_t control_hardware_take_ticks(void);
 
 /* The output interface of the core (control_io.h); context is unused. */
 void control_hardware_set_motors(void *context, uint8_t left_pwm, uint8_t left_direction,

@@ -43,7 +43,7 @@ static void poll_inputs(uint32_t now_ms)
 
 static void run_ticks(void)
 {
-    for (uint8_t ticks = control_hardware_take_ticks(); ticks > 0u; --ticks) {
+    for (uint16_t ticks = control_hardware_take_ticks(); ticks > 0u; --ticks) {
         uint32_t now_ms = clock_now_ms();
         poll_inputs(now_ms);
         control_tick(&unit, now_ms);

@@ -76,10 +76,10 @@ extern "C" {
 #define CONTROL_TAPER_PWM_PER_DEG 1
 #define CONTROL_ROTATE_TOLERANCE_DEG 3
 /* Degrees the robot still turns after the PWM is cut, per 100 PWM of
- * turning speed: about 1 m/s wheel speed at PWM 255 on a 70 mm track is
- * 6.7 deg/s per PWM, over the motors' 40 ms lag. The turn is cut that
- * much early. */
-#define CONTROL_ROTATE_COAST_DEG_PER_100_PWM 27
+ * turning speed: 1.1 m/s wheel speed at PWM 255 (625 rpm on the 33.6 mm
+ * wheel of the odometry scales) on the 62.5 mm track is 7.9 deg/s per PWM,
+ * over the motors' 40 ms lag. The turn is cut that much early. */
+#define CONTROL_ROTATE_COAST_DEG_PER_100_PWM 32
 #define CONTROL_HEADING_HOLD_PWM_PER_DEG 2
 
 typedef enum {

@@ -214,7 +214,7 @@ TEST_F(Motion, RotationIsCutEarlyForTheCoast)
     turnClockwise(60); // 30 degrees to go: more than the coast
     tick();
     EXPECT_GT(d.desired_speed, 0);
-    turnClockwise(10); // 20 to go: within 3 + 27 % of the speed
+    turnClockwise(10); // 20 to go: within 3 + 32 % of the speed
     tick();
     EXPECT_EQ(d.desired_speed, 0);
     EXPECT_FALSE(m.done);
