@@ -40,7 +40,7 @@
 extern "C" {
 #endif
 
-#define CONTROL_RAMP_STEP 2u /* PWM steps per 2 ms tick: 0 -> 255 in 255 ms */
+#define CONTROL_RAMP_STEP 5u /* PWM steps per 2 ms tick, as 2015: 0 -> 135 in 54 ms */
 /* The trim at power-on: +4 gives left +2 / right -2 at PWM 135, the trim the
  * 2015 robot really drove with (its -5 through the signed-byte defect). */
 #define CONTROL_TRIM_DEFAULT 4

@@ -24,15 +24,22 @@ protected:
     control_drive d;
 };
 
+// 5 PWM per 2 ms tick, as in 2015: 0 -> 135 in 27 ticks (54 ms).
 TEST_F(Drive, RampsTowardTheDesiredSpeed)
 {
-    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
+    EXPECT_EQ(CONTROL_RAMP_STEP, 5u);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 135, 0);
     ticks(1);
-    EXPECT_EQ(d.current_speed, 2);
-    EXPECT_EQ(d.left.pwm, 2);
+    EXPECT_EQ(d.current_speed, 5);
+    EXPECT_EQ(d.left.pwm, 5);
     ticks(9);
-    EXPECT_EQ(d.current_speed, 20);
-    ticks(40);
+    EXPECT_EQ(d.current_speed, 50);
+    ticks(16);
+    EXPECT_EQ(d.current_speed, 130);
+    ticks(1);
+    EXPECT_EQ(d.current_speed, 135);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
+    ticks(7);
     EXPECT_EQ(d.current_speed, 100);
     ticks(10);
     EXPECT_EQ(d.current_speed, 100);
@@ -42,29 +49,29 @@ TEST_F(Drive, RampsTowardTheDesiredSpeed)
 
 TEST_F(Drive, RampsDownAndStopsExactly)
 {
-    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 5, 0);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 12, 0);
     ticks(3);
-    EXPECT_EQ(d.current_speed, 5);
+    EXPECT_EQ(d.current_speed, 12); // 5, 10, 12
     control_drive_halt(&d);
     ticks(1);
-    EXPECT_EQ(d.current_speed, 3);
+    EXPECT_EQ(d.current_speed, 7);
     ticks(2);
-    EXPECT_EQ(d.current_speed, 0);
+    EXPECT_EQ(d.current_speed, 0); // 2, then 0 exactly
     EXPECT_TRUE(control_drive_stopped(&d));
 }
 
 TEST_F(Drive, ChangingDirectionPassesThroughStandstill)
 {
-    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 10, 0);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 20, 0);
     ticks(5);
-    control_drive_request(&d, CONTROL_PATTERN_BACKWARD, 10, 0);
+    control_drive_request(&d, CONTROL_PATTERN_BACKWARD, 20, 0);
     ticks(1);
-    EXPECT_EQ(d.current_speed, 8);
+    EXPECT_EQ(d.current_speed, 15);
     EXPECT_EQ(d.left.direction, CONTROL_MOTOR_FORWARD);
-    ticks(4);
+    ticks(3);
     EXPECT_EQ(d.current_speed, 0);
     ticks(1);
-    EXPECT_EQ(d.current_speed, 2);
+    EXPECT_EQ(d.current_speed, 5);
     EXPECT_EQ(d.left.direction, CONTROL_MOTOR_BACKWARD);
     EXPECT_EQ(d.right.direction, CONTROL_MOTOR_BACKWARD);
 }
@@ -283,7 +290,7 @@ TEST_F(DriveBrake, ReversePulseForTheBrakeTimeThenZero)
 TEST_F(DriveBrake, WhileStillAcceleratingThePulseIsSmallerAndNeverDrivesBackward)
 {
     control_drive_request(&d, CONTROL_PATTERN_FORWARD, 140, 0);
-    for (int i = 0; i < 75; ++i) { // 150 ms: the PWM is up, the motors lag
+    for (int i = 0; i < 40; ++i) { // 80 ms: the PWM is up, the motors lag
         tickMotors();
     }
     ASSERT_EQ(d.left.pwm, 140);
