@@ -9,7 +9,12 @@ namespace {
 
 class Drive : public ::testing::Test {
 protected:
-    void SetUp() override { control_drive_init(&d); }
+    // A neutral drive: no trim, so the PWM figures are the pattern's own.
+    void SetUp() override
+    {
+        control_drive_init(&d);
+        d.trim = 0;
+    }
     void ticks(int n, int16_t u = 0)
     {
         for (int i = 0; i < n; ++i) {
@@ -19,15 +24,22 @@ protected:
     control_drive d;
 };
 
+// 5 PWM per 2 ms tick, as in 2015: 0 -> 135 in 27 ticks (54 ms).
 TEST_F(Drive, RampsTowardTheDesiredSpeed)
 {
-    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
+    EXPECT_EQ(CONTROL_RAMP_STEP, 5u);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 135, 0);
     ticks(1);
-    EXPECT_EQ(d.current_speed, 2);
-    EXPECT_EQ(d.left.pwm, 2);
+    EXPECT_EQ(d.current_speed, 5);
+    EXPECT_EQ(d.left.pwm, 5);
     ticks(9);
-    EXPECT_EQ(d.current_speed, 20);
-    ticks(40);
+    EXPECT_EQ(d.current_speed, 50);
+    ticks(16);
+    EXPECT_EQ(d.current_speed, 130);
+    ticks(1);
+    EXPECT_EQ(d.current_speed, 135);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
+    ticks(7);
     EXPECT_EQ(d.current_speed, 100);
     ticks(10);
     EXPECT_EQ(d.current_speed, 100);
@@ -37,29 +49,29 @@ TEST_F(Drive, RampsTowardTheDesiredSpeed)
 
 TEST_F(Drive, RampsDownAndStopsExactly)
 {
-    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 5, 0);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 12, 0);
     ticks(3);
-    EXPECT_EQ(d.current_speed, 5);
+    EXPECT_EQ(d.current_speed, 12); // 5, 10, 12
     control_drive_halt(&d);
     ticks(1);
-    EXPECT_EQ(d.current_speed, 3);
+    EXPECT_EQ(d.current_speed, 7);
     ticks(2);
-    EXPECT_EQ(d.current_speed, 0);
+    EXPECT_EQ(d.current_speed, 0); // 2, then 0 exactly
     EXPECT_TRUE(control_drive_stopped(&d));
 }
 
 TEST_F(Drive, ChangingDirectionPassesThroughStandstill)
 {
-    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 10, 0);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 20, 0);
     ticks(5);
-    control_drive_request(&d, CONTROL_PATTERN_BACKWARD, 10, 0);
+    control_drive_request(&d, CONTROL_PATTERN_BACKWARD, 20, 0);
     ticks(1);
-    EXPECT_EQ(d.current_speed, 8);
+    EXPECT_EQ(d.current_speed, 15);
     EXPECT_EQ(d.left.direction, CONTROL_MOTOR_FORWARD);
-    ticks(4);
+    ticks(3);
     EXPECT_EQ(d.current_speed, 0);
     ticks(1);
-    EXPECT_EQ(d.current_speed, 2);
+    EXPECT_EQ(d.current_speed, 5);
     EXPECT_EQ(d.left.direction, CONTROL_MOTOR_BACKWARD);
     EXPECT_EQ(d.right.direction, CONTROL_MOTOR_BACKWARD);
 }
@@ -90,22 +102,53 @@ TEST_F(Drive, UnregulatedDrivingIgnoresTheOutput)
     EXPECT_EQ(d.right.pwm, 100);
 }
 
-TEST_F(Drive, PositiveTrimSpeedsUpTheLeftMotor)
+TEST(DriveTrim, DefaultIsWhatThe2015RobotDroveWith)
+{
+    control_drive d;
+    control_drive_init(&d);
+    EXPECT_EQ(d.trim, 4);
+    // +4 at PWM 135: left +2, right -2 (2015's -5 through its signed-byte defect).
+    EXPECT_EQ(control_drive_trim_pwm(d.trim * 256, 135), 2);
+}
+
+// floor(t v / 256): the formula the 2015 code meant, with v unsigned.
+TEST(DriveTrim, IsTrimTimesSpeedOver256RoundedDown)
+{
+    EXPECT_EQ(control_drive_trim_pwm(-5 * 256, 135), -3); // -2.64
+    EXPECT_EQ(control_drive_trim_pwm(5 * 256, 135), 2);   // 2.64
+    EXPECT_EQ(control_drive_trim_pwm(-5 * 256, 200), -4); // -3.91: no sign flip above 127
+    EXPECT_EQ(control_drive_trim_pwm(127 * 256, 255), 126);
+    EXPECT_EQ(control_drive_trim_pwm(-128 * 256, 255), -128);
+    EXPECT_EQ(control_drive_trim_pwm(0, 255), 0);
+    EXPECT_EQ(control_drive_trim_pwm(-1, 255), -1); // a learned 1/256: floor
+}
+
+TEST_F(Drive, PositiveTrimSpeedsUpTheLeftMotorAndSlowsTheRight)
 {
     d.trim = 5;
     control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
     ticks(50);
-    EXPECT_EQ(d.left.pwm, 105);
-    EXPECT_EQ(d.right.pwm, 100);
+    EXPECT_EQ(d.left.pwm, 101); // floor(500 / 256) = 1
+    EXPECT_EQ(d.right.pwm, 99);
 }
 
-TEST_F(Drive, NegativeTrimSpeedsUpTheRightMotor)
+TEST_F(Drive, NegativeTrimSpeedsUpTheRightMotorAndSlowsTheLeft)
 {
     d.trim = -5;
-    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 100, 0);
-    ticks(50);
-    EXPECT_EQ(d.left.pwm, 100);
-    EXPECT_EQ(d.right.pwm, 105);
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 136, 0);
+    ticks(100);
+    EXPECT_EQ(d.left.pwm, 133); // floor(-680 / 256) = -3
+    EXPECT_EQ(d.right.pwm, 139);
+}
+
+TEST_F(Drive, LearnedTrimAddsToTheTrim)
+{
+    d.trim = -5;
+    d.learned_trim_256 = 2 * 256; // -3 in all
+    control_drive_request(&d, CONTROL_PATTERN_FORWARD, 200, 0);
+    ticks(100);
+    EXPECT_EQ(d.left.pwm, 197); // floor(-600 / 256) = -3
+    EXPECT_EQ(d.right.pwm, 203);
 }
 
 TEST_F(Drive, TrimDoesNotMoveAStandingRobot)
@@ -118,7 +161,7 @@ TEST_F(Drive, TrimDoesNotMoveAStandingRobot)
 
 TEST_F(Drive, TrimSaturatesAtFullPwm)
 {
-    d.trim = 20;
+    d.trim = 60;
     control_drive_request(&d, CONTROL_PATTERN_FORWARD, 250, 0);
     ticks(200);
     EXPECT_EQ(d.left.pwm, 255);
@@ -247,7 +290,7 @@ TEST_F(DriveBrake, ReversePulseForTheBrakeTimeThenZero)
 TEST_F(DriveBrake, WhileStillAcceleratingThePulseIsSmallerAndNeverDrivesBackward)
 {
     control_drive_request(&d, CONTROL_PATTERN_FORWARD, 140, 0);
-    for (int i = 0; i < 75; ++i) { // 150 ms: the PWM is up, the motors lag
+    for (int i = 0; i < 40; ++i) { // 80 ms: the PWM is up, the motors lag
         tickMotors();
     }
     ASSERT_EQ(d.left.pwm, 140);
