@@ -10,7 +10,7 @@
 #include "simulation.hpp"
 
 extern "C" {
-#include "control_mission.h"
+#include "mission/mission.h"
 #include "ronny_protocol.h"
 }
 

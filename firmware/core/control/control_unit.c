@@ -114,7 +114,7 @@ void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
         break;
     case RONNY_MSG_TAPE_FOUND:
         if (unit->mode == CONTROL_MODE_AUTONOMOUS) {
-            control_mission_tape(unit);
+            control_mission_tape(unit, now_ms);
         }
         break;
     case RONNY_MSG_DRIVE_FORWARD:

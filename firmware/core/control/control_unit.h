@@ -51,7 +51,7 @@
 #include "control_manual.h"
 #include "control_map.h"
 #include "control_map_resend.h"
-#include "control_mission.h"
+#include "mission/mission.h"
 #include "control_motion.h"
 #include "control_regulator.h"
 #include "control_reports.h"

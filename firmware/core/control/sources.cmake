@@ -1,5 +1,7 @@
 # The control core's sources, shared by the host library (CMakeLists.txt here)
 # and the AVR image (firmware/avr/control): the very same files on both.
+# The mission's files are in mission/ and include each other by folder
+# ("mission/mission.h") from the one include directory.
 set(RONNY_FW_CONTROL_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/control_compass.c
     ${CMAKE_CURRENT_LIST_DIR}/control_map.c
@@ -12,13 +14,15 @@ set(RONNY_FW_CONTROL_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/control_motion.c
     ${CMAKE_CURRENT_LIST_DIR}/control_manual.c
     ${CMAKE_CURRENT_LIST_DIR}/control_reports.c
-    ${CMAKE_CURRENT_LIST_DIR}/control_mission.c
-    ${CMAKE_CURRENT_LIST_DIR}/control_mission_steps.c
-    ${CMAKE_CURRENT_LIST_DIR}/control_enter_maze.c
-    ${CMAKE_CURRENT_LIST_DIR}/control_search.c
-    ${CMAKE_CURRENT_LIST_DIR}/control_navigate.c
-    ${CMAKE_CURRENT_LIST_DIR}/control_return.c
-    ${CMAKE_CURRENT_LIST_DIR}/control_package.c
-    ${CMAKE_CURRENT_LIST_DIR}/control_end.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/mission.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/mission_steps.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/stand_still_state.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/enter_maze_state.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/search_state.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/navigate_state.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/return_state.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/grab_package_state.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/drop_package_state.c
+    ${CMAKE_CURRENT_LIST_DIR}/mission/end_state.c
     ${CMAKE_CURRENT_LIST_DIR}/control_unit.c)
 set(RONNY_FW_CONTROL_INCLUDE_DIR ${CMAKE_CURRENT_LIST_DIR})

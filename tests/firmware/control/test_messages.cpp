@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "bus_address.h"
-#include "control_mission_steps.h"
+#include "mission/mission_steps.h"
 #include "control_test_io.hpp"
 
 using control_test::Fixture;

@@ -1,7 +1,7 @@
 // Navigate: following a route, and a route found walled off on the way.
 #include <gtest/gtest.h>
 
-#include "control_mission_steps.h"
+#include "mission/mission_steps.h"
 #include "control_test_io.hpp"
 
 using control_test::drawMap;
@@ -34,7 +34,8 @@ protected:
                                                     &f.unit.mission.route),
                   1);
         ASSERT_EQ(routeText(f.unit.mission.route), "NNN");
-        control_steps_navigate(&f.unit, CONTROL_MISSION_DROP_PACKAGE, f.now);
+        f.unit.mission.follow_up = CONTROL_MISSION_DROP_PACKAGE;
+        control_mission_enter(&f.unit, CONTROL_MISSION_NAVIGATE, f.now);
     }
     void squareEnds(bool advanced, bool left, bool front, bool right)
     {

@@ -1,7 +1,7 @@
 // Return: optimistic estimate versus the known way, re-planning, backing up.
 #include <gtest/gtest.h>
 
-#include "control_mission_steps.h"
+#include "mission/mission_steps.h"
 #include "control_test_io.hpp"
 
 using control_test::drawMap;
@@ -32,7 +32,7 @@ protected:
         f.unit.mission.position = f.unit.mission.goal;
         f.unit.mission.heading = CONTROL_SOUTH;
     }
-    void start() { control_steps_enter(&f.unit, CONTROL_MISSION_RETURN, f.now); }
+    void start() { control_mission_enter(&f.unit, CONTROL_MISSION_RETURN, f.now); }
     // The square being driven is reached, the sensors seeing these walls.
     void arrive(bool left, bool front, bool right)
     {

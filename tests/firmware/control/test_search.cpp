@@ -1,7 +1,7 @@
 // Search decisions at every kind of junction (seed 5.1.3, appendix B.1).
 #include <gtest/gtest.h>
 
-#include "control_mission_steps.h"
+#include "mission/mission_steps.h"
 #include "control_test_io.hpp"
 
 using control_test::drawMap;
@@ -29,7 +29,8 @@ protected:
         f.sensors(left ? kWallMm : kOpen, left ? kWallMm : kOpen, right ? kWallMm : kOpen,
                   right ? kWallMm : kOpen, front ? kFrontWallAtCentre : kOpen);
     }
-    void decideHere() { control_search_enter(&f.unit, f.now); }
+    // Arriving from Enter maze or Navigate: Search decides at once.
+    void decideHere() { control_mission_enter(&f.unit, CONTROL_MISSION_SEARCH, f.now); }
     control_direction heading() const { return control_heading(&f.unit); }
     Fixture f;
 };

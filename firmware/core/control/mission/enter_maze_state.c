@@ -4,7 +4,8 @@
  * robot stops CONTROL_ENTER_AFTER_TAPE_MM past it (the tape sensor sits at
  * the axle); should the tape be missed it stops after CONTROL_ENTER_MAX_MM.
  */
-#include "control_mission_steps.h"
+#include "mission/mission_handlers.h"
+#include "mission/mission_steps.h"
 
 void control_enter_maze_enter(control_unit *unit, uint32_t now_ms)
 {
@@ -27,6 +28,7 @@ void control_enter_maze_tape(control_unit *unit)
 
 void control_enter_maze_tick(control_unit *unit, uint32_t now_ms)
 {
+    (void)now_ms;
     if (!unit->motion.done) {
         return;
     }
@@ -34,5 +36,5 @@ void control_enter_maze_tick(control_unit *unit, uint32_t now_ms)
     control_mission *mission = &unit->mission;
     mission->position = control_map_start();
     control_report_position(&unit->reporter, mission->position);
-    control_steps_enter(unit, CONTROL_MISSION_SEARCH, now_ms);
+    control_mission_request(unit, CONTROL_MISSION_SEARCH);
 }

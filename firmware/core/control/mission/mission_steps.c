@@ -1,5 +1,5 @@
 /* Building blocks shared by the mission states; see control_mission_steps.h. */
-#include "control_mission_steps.h"
+#include "mission/mission_steps.h"
 
 #define DEGREES_PER_QUARTER_TURN 90
 
@@ -81,14 +81,4 @@ void control_steps_claw(control_unit *unit, uint16_t pulse_us)
     if (unit->io.set_claw) {
         unit->io.set_claw(unit->context, pulse_us);
     }
-}
-
-void control_steps_navigate(control_unit *unit, control_mission_state follow_up,
-                            uint32_t now_ms)
-{
-    unit->mission.follow_up = (uint8_t)follow_up;
-    unit->mission.route_index = 0;
-    unit->mission.target = control_route_square(&unit->mission.route, unit->mission.position,
-                                                unit->mission.route.length);
-    control_steps_enter(unit, CONTROL_MISSION_NAVIGATE, now_ms);
 }

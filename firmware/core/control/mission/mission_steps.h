@@ -1,8 +1,9 @@
 /*
  * Building blocks shared by the mission states (internal to the control
  * core; not part of its public interface): turning to a compass direction,
- * driving one square, arriving at a square's centre and mapping it, and
- * switching states.
+ * driving one square, arriving at a square's centre and mapping it, the
+ * claw. None of them changes state: that is the states' business
+ * (mission_handlers.h), so these files stay below the state table.
  */
 #ifndef CONTROL_MISSION_STEPS_H
 #define CONTROL_MISSION_STEPS_H
@@ -51,30 +52,6 @@ void control_steps_map_here(control_unit *unit);
 
 /* 1 when the square next to the robot in `direction` is not known as wall. */
 int control_steps_open(const control_unit *unit, control_direction direction);
-
-/* Switches state (phase 0) and runs the state's entry. */
-void control_steps_enter(control_unit *unit, control_mission_state state, uint32_t now_ms);
-
-/* Drives mission.route, then enters follow_up. */
-void control_steps_navigate(control_unit *unit, control_mission_state follow_up,
-                            uint32_t now_ms);
-
-/* Entries and ticks of the states, one file each. */
-void control_search_enter(control_unit *unit, uint32_t now_ms);
-void control_search_tick(control_unit *unit, uint32_t now_ms);
-void control_navigate_enter(control_unit *unit, uint32_t now_ms);
-void control_navigate_tick(control_unit *unit, uint32_t now_ms);
-void control_return_enter(control_unit *unit, uint32_t now_ms);
-void control_return_tick(control_unit *unit, uint32_t now_ms);
-void control_enter_maze_enter(control_unit *unit, uint32_t now_ms);
-void control_enter_maze_tick(control_unit *unit, uint32_t now_ms);
-void control_enter_maze_tape(control_unit *unit);
-void control_package_grab_enter(control_unit *unit, uint32_t now_ms);
-void control_package_grab_tick(control_unit *unit, uint32_t now_ms);
-void control_package_drop_enter(control_unit *unit, uint32_t now_ms);
-void control_package_drop_tick(control_unit *unit, uint32_t now_ms);
-void control_end_enter(control_unit *unit, uint32_t now_ms);
-void control_end_tick(control_unit *unit, uint32_t now_ms);
 
 /* Claw position (pulse width) through the io. */
 void control_steps_claw(control_unit *unit, uint16_t pulse_us);

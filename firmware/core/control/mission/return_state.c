@@ -1,6 +1,6 @@
 /*
- * Return (seed 5.1.3): from the goal back to the start so that the way
- * home is known to be the shortest.
+ * Return (2015 system section 4.1): from the goal back to the start so
+ * that the way home is known to be the shortest.
  *
  * At the goal: the optimistic estimate (home_optimistic: unexplored squares
  * counted drivable) is compared with the known way (to_destination through
@@ -13,7 +13,8 @@
  * Every square on the final plan has then been driven, so the known way
  * home equals the optimistic bound: it is the shortest.
  */
-#include "control_mission_steps.h"
+#include "mission/mission_handlers.h"
+#include "mission/mission_steps.h"
 
 /* 1 while no square of the plan is known as wall. */
 static int plan_clear(const control_unit *unit)
@@ -29,15 +30,15 @@ static int plan_clear(const control_unit *unit)
     return 1;
 }
 
-static void go_home_known_way(control_unit *unit, uint32_t now_ms)
+static void go_home_known_way(control_unit *unit)
 {
     control_mission *mission = &unit->mission;
     if (!control_flood_fill_to_destination(&unit->flood, &unit->map, mission->position,
                                            control_map_start(), &mission->route)) {
-        control_steps_enter(unit, CONTROL_MISSION_END, now_ms);
+        control_mission_request(unit, CONTROL_MISSION_END);
         return;
     }
-    control_steps_navigate(unit, CONTROL_MISSION_GRAB_PACKAGE, now_ms);
+    control_mission_navigate(unit, CONTROL_MISSION_GRAB_PACKAGE);
 }
 
 /* Re-estimates from the goal when the plan got blocked. Returns 0 when
@@ -62,15 +63,15 @@ static void move(control_unit *unit, control_direction direction, int stop_at_en
 }
 
 /* At a square's centre, mapped: the next square of the way home. */
-static void decide(control_unit *unit, uint32_t now_ms)
+static void decide(control_unit *unit)
 {
     control_mission *mission = &unit->mission;
     if (control_same_coordinate(mission->position, control_map_start())) {
-        control_steps_enter(unit, CONTROL_MISSION_GRAB_PACKAGE, now_ms);
+        control_mission_request(unit, CONTROL_MISSION_GRAB_PACKAGE);
         return;
     }
     if (!replan(unit)) {
-        go_home_known_way(unit, now_ms);
+        go_home_known_way(unit);
         return;
     }
     int16_t index = control_route_index_of(&mission->plan, mission->goal, mission->position);
@@ -81,14 +82,14 @@ static void decide(control_unit *unit, uint32_t now_ms)
                         control_route_step(&mission->plan, after) != direction;
         mission->backing_up = 0;
         if (!control_route_append(&mission->trail, direction)) {
-            go_home_known_way(unit, now_ms);
+            go_home_known_way(unit);
             return;
         }
         move(unit, direction, turn_next);
         return;
     }
     if (mission->trail.length == 0u) {
-        go_home_known_way(unit, now_ms);
+        go_home_known_way(unit);
         return;
     }
     mission->backing_up = 1;
@@ -97,25 +98,27 @@ static void decide(control_unit *unit, uint32_t now_ms)
 
 void control_return_enter(control_unit *unit, uint32_t now_ms)
 {
+    (void)now_ms;
     control_mission *mission = &unit->mission;
     control_route_clear(&mission->trail);
     mission->backing_up = 0;
     if (!control_flood_fill_home_optimistic(&unit->flood, &unit->map, mission->position,
                                             &mission->plan)) {
-        go_home_known_way(unit, now_ms);
+        go_home_known_way(unit);
         return;
     }
     if (control_flood_fill_to_destination(&unit->flood, &unit->map, mission->position,
                                           control_map_start(), &mission->route) &&
         mission->route.length == mission->plan.length) {
-        control_steps_navigate(unit, CONTROL_MISSION_GRAB_PACKAGE, now_ms);
+        control_mission_navigate(unit, CONTROL_MISSION_GRAB_PACKAGE);
         return;
     }
-    decide(unit, now_ms);
+    decide(unit);
 }
 
 void control_return_tick(control_unit *unit, uint32_t now_ms)
 {
+    (void)now_ms;
     control_mission *mission = &unit->mission;
     if (!unit->motion.done) {
         return;
@@ -140,10 +143,10 @@ void control_return_tick(control_unit *unit, uint32_t now_ms)
             control_route_pop(&mission->trail);
         }
         control_steps_map_here(unit);
-        decide(unit, now_ms);
+        decide(unit);
         return;
     }
     control_steps_advance(unit);
     control_steps_map_here(unit);
-    decide(unit, now_ms);
+    decide(unit);
 }

@@ -1,5 +1,5 @@
 /*
- * The autonomous mission (digest section 3, seed 5.1.3 and figure 5).
+ * The autonomous mission (2015 system section 4.1).
  *
  * Main states in order, never going back:
  *   ENTER_MAZE -> SEARCH -> RETURN -> GRAB_PACKAGE -> (NAVIGATE) ->
@@ -9,7 +9,11 @@
  *
  * The 2015 code ran each state as a blocking loop; here every state is a
  * small state of its own that is advanced by control_mission_tick (500 Hz)
- * and reacts when the running motion primitive reports `done`.
+ * and reacts when the running motion primitive reports `done`. As in 2015,
+ * a state leaves by naming the next state and returning: the dispatcher
+ * (mission.c) enters it, so no state's code calls another's. The states are
+ * listed once, in mission_states.h; each has its file (<state>_state.c),
+ * and what they share without changing state is in mission_steps.h.
  *
  * Search, at the centre of every square: map it (drivable, walls seen
  * front/left/right); the goal's tape seen on the way in ends the search;
@@ -26,30 +30,30 @@
  * is not on it, back up the way it came (toward the goal) until it stands
  * on a square of the new plan.
  */
-#ifndef CONTROL_MISSION_H
-#define CONTROL_MISSION_H
+#ifndef CONTROL_MISSION_MISSION_H
+#define CONTROL_MISSION_MISSION_H
 
 #include <stdint.h>
 
 #include "control_compass.h"
 #include "control_route.h"
+#include "mission/mission_states.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
+/* CONTROL_MISSION_IDLE, CONTROL_MISSION_ENTER_MAZE, ... in the order of
+ * mission_states.h. */
 typedef enum {
-    CONTROL_MISSION_IDLE = 0,        /* waiting for the start button */
-    CONTROL_MISSION_ENTER_MAZE = 1,
-    CONTROL_MISSION_SEARCH = 2,
-    CONTROL_MISSION_NAVIGATE = 3,
-    CONTROL_MISSION_RETURN = 4,
-    CONTROL_MISSION_GRAB_PACKAGE = 5,
-    CONTROL_MISSION_DROP_PACKAGE = 6,
-    CONTROL_MISSION_END = 7,
-    CONTROL_MISSION_DONE = 8,        /* stopped in the start area */
-    CONTROL_MISSION_STATE_COUNT = 9
+#define CONTROL_MISSION_ENUM_ENTRY(IDENT, name, enter, tick, tape) CONTROL_MISSION_##IDENT,
+    CONTROL_MISSION_STATES(CONTROL_MISSION_ENUM_ENTRY)
+#undef CONTROL_MISSION_ENUM_ENTRY
+    CONTROL_MISSION_STATE_COUNT
 } control_mission_state;
+
+/* mission.requested when no state change is pending. */
+#define CONTROL_MISSION_NO_REQUEST ((uint8_t)CONTROL_MISSION_STATE_COUNT)
 
 /* Distance from the start tape to the start square's centre. */
 #define CONTROL_ENTER_AFTER_TAPE_MM 200
@@ -64,6 +68,7 @@ typedef enum {
 
 typedef struct {
     uint8_t state;           /* control_mission_state */
+    uint8_t requested;       /* state to enter next, or CONTROL_MISSION_NO_REQUEST */
     uint8_t follow_up;       /* state after NAVIGATE */
     uint8_t phase;           /* step inside the state */
     uint8_t heading;         /* control_direction */
@@ -86,13 +91,22 @@ const char *control_mission_state_name(control_mission_state state);
 struct control_unit;
 
 void control_mission_init(control_mission *mission);
+/* A fresh map and mission, entering ENTER_MAZE. */
 void control_mission_start(struct control_unit *unit, uint32_t now_ms);
+/* Back to IDLE, motors stopped at once. */
 void control_mission_abort(struct control_unit *unit);
-void control_mission_tape(struct control_unit *unit);
+/* The current state's TAPE and TICK handlers, then the state changes they
+ * requested. */
+void control_mission_tape(struct control_unit *unit, uint32_t now_ms);
 void control_mission_tick(struct control_unit *unit, uint32_t now_ms);
+/* Enters `state` now (phase 0), then the state changes its entry requests.
+ * For whoever runs the mission (start, tests); a state's handler requests
+ * instead (mission_handlers.h), so that no handler calls another. */
+void control_mission_enter(struct control_unit *unit, control_mission_state state,
+                           uint32_t now_ms);
 
 #ifdef __cplusplus
 }
 #endif
 
-#endif /* CONTROL_MISSION_H */
+#endif /* CONTROL_MISSION_MISSION_H */

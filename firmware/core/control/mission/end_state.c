@@ -5,7 +5,8 @@
  * as in 2015. Also where Search ends when nothing is left to explore
  * without the goal being found.
  */
-#include "control_mission_steps.h"
+#include "mission/mission_handlers.h"
+#include "mission/mission_steps.h"
 
 enum { END_HOMEWARD = 0, END_TURN_OUT, END_DRIVE_OUT, END_STOPPED };
 
@@ -17,7 +18,7 @@ static void end_step(control_unit *unit, uint32_t now_ms)
         if (!control_same_coordinate(mission->position, control_map_start()) &&
             control_flood_fill_to_destination(&unit->flood, &unit->map, mission->position,
                                               control_map_start(), &mission->route)) {
-            control_steps_navigate(unit, CONTROL_MISSION_END, now_ms);
+            control_mission_navigate(unit, CONTROL_MISSION_END);
             /* Navigate comes back to End; go on from the turn then. */
             return;
         }
@@ -35,7 +36,7 @@ static void end_step(control_unit *unit, uint32_t now_ms)
         control_drive_halt(&unit->drive);
         control_report_sound(&unit->reporter, RONNY_SOUND_TUNE_FANFARE);
         control_map_resend_start(&unit->resend, now_ms);
-        control_steps_enter(unit, CONTROL_MISSION_DONE, now_ms);
+        control_mission_request(unit, CONTROL_MISSION_DONE);
         break;
     }
 }

@@ -1,5 +1,5 @@
 /*
- * Search (seed 5.1.3, appendix B.1): explore until the goal's tape.
+ * Search (2015 system section 4.1): explore until the goal's tape.
  *
  * At the centre of every square the robot maps it and decides:
  *   1. the tape was crossed on the way in: this is the goal -> Return;
@@ -9,28 +9,29 @@
  *   4. else the same flood fill. Nothing left to explore -> End.
  * "Possible" means the neighbouring square is not known as wall.
  */
-#include "control_mission_steps.h"
+#include "mission/mission_handlers.h"
+#include "mission/mission_steps.h"
 
-static void explore_elsewhere(control_unit *unit, uint32_t now_ms)
+static void explore_elsewhere(control_unit *unit)
 {
     control_mission *mission = &unit->mission;
     control_drive_halt(&unit->drive);
     if (!control_flood_fill_to_unmapped(&unit->flood, &unit->map, mission->position, 0,
                                         &mission->route)) {
-        control_steps_enter(unit, CONTROL_MISSION_END, now_ms);
+        control_mission_request(unit, CONTROL_MISSION_END);
         return;
     }
-    control_steps_navigate(unit, CONTROL_MISSION_SEARCH, now_ms);
+    control_mission_navigate(unit, CONTROL_MISSION_SEARCH);
 }
 
-static void goal_found(control_unit *unit, uint32_t now_ms)
+static void goal_found(control_unit *unit)
 {
     control_mission *mission = &unit->mission;
     control_drive_halt(&unit->drive);
     mission->goal = mission->position;
     mission->goal_found = 1;
     control_report_goal(&unit->reporter, mission->goal);
-    control_steps_enter(unit, CONTROL_MISSION_RETURN, now_ms);
+    control_mission_request(unit, CONTROL_MISSION_RETURN);
 }
 
 /* The square ahead in a direction, once driven into, needs a stop when it
@@ -43,16 +44,16 @@ static void drive_on(control_unit *unit)
                                control_map_get(&unit->map, next) == CONTROL_CELL_NOT_WALL, CONTROL_SPEED_CRUISE);
 }
 
-static void decide(control_unit *unit, int explored_before, uint32_t now_ms)
+static void decide(control_unit *unit, int explored_before)
 {
     control_mission *mission = &unit->mission;
     control_direction heading = (control_direction)mission->heading;
     control_steps_map_here(unit);
     if (mission->tape_seen) {
         mission->tape_seen = 0;
-        goal_found(unit, now_ms);
+        goal_found(unit);
     } else if (explored_before) {
-        explore_elsewhere(unit, now_ms);
+        explore_elsewhere(unit);
     } else if (control_steps_open(unit, heading)) {
         drive_on(unit);
     } else if (control_steps_open(unit, control_turn_left(heading))) {
@@ -60,18 +61,20 @@ static void decide(control_unit *unit, int explored_before, uint32_t now_ms)
     } else if (control_steps_open(unit, control_turn_right(heading))) {
         control_steps_turn_phase(unit, control_turn_right(heading));
     } else {
-        explore_elsewhere(unit, now_ms);
+        explore_elsewhere(unit);
     }
 }
 
 void control_search_enter(control_unit *unit, uint32_t now_ms)
 {
+    (void)now_ms;
     /* Arrived from Enter maze or Navigate: this square is new. */
-    decide(unit, 0, now_ms);
+    decide(unit, 0);
 }
 
 void control_search_tick(control_unit *unit, uint32_t now_ms)
 {
+    (void)now_ms;
     control_mission *mission = &unit->mission;
     if (mission->phase == CONTROL_PHASE_DRIVING && mission->tape_seen) {
         control_motion_request_stop(&unit->motion);
@@ -86,11 +89,17 @@ void control_search_tick(control_unit *unit, uint32_t now_ms)
     }
     if (!unit->motion.advanced) {
         /* A wall right ahead: still in this square, decide again. */
-        decide(unit, 0, now_ms);
+        decide(unit, 0);
         return;
     }
     control_steps_advance(unit);
     int explored_before =
         control_map_get(&unit->map, mission->position) == CONTROL_CELL_NOT_WALL;
-    decide(unit, explored_before, now_ms);
+    decide(unit, explored_before);
+}
+
+/* Only the goal's tape lies inside the maze. */
+void control_search_tape(control_unit *unit)
+{
+    unit->mission.tape_seen = 1;
 }

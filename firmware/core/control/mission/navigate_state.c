@@ -1,16 +1,18 @@
 /*
- * Navigate (seed 5.1.3): follow mission.route, a list of compass
- * directions. Turn to the next direction, drive until a turn is needed or
- * the route ends (rolling through squares on straight stretches), then
- * continue with the follow-up state set by whoever started it.
+ * Navigate (2015 system section 4.1): follow mission.route, a list of
+ * compass directions. Turn to the next direction, drive until a turn is
+ * needed or the route ends (rolling through squares on straight stretches),
+ * then continue with the follow-up state set by whoever started it
+ * (control_mission_navigate).
  */
-#include "control_mission_steps.h"
+#include "mission/mission_handlers.h"
+#include "mission/mission_steps.h"
 
-static void next_leg(control_unit *unit, uint32_t now_ms)
+static void next_leg(control_unit *unit)
 {
     control_mission *mission = &unit->mission;
     if (mission->route_index >= mission->route.length) {
-        control_steps_enter(unit, (control_mission_state)mission->follow_up, now_ms);
+        control_mission_request(unit, (control_mission_state)mission->follow_up);
         return;
     }
     control_direction direction = control_route_step(&mission->route, mission->route_index);
@@ -30,7 +32,7 @@ static void next_leg(control_unit *unit, uint32_t now_ms)
 /* The square ahead turned out walled off (the robot stands at its centre
  * with a wall right ahead): map what is seen and find another way to the
  * route's end. */
-static void blocked(control_unit *unit, uint32_t now_ms)
+static void blocked(control_unit *unit)
 {
     control_mission *mission = &unit->mission;
     control_steps_map_here(unit);
@@ -47,14 +49,15 @@ static void blocked(control_unit *unit, uint32_t now_ms)
          * here, should End itself be walled in). */
         control_mission_state next =
             mission->follow_up == CONTROL_MISSION_END ? CONTROL_MISSION_DONE : CONTROL_MISSION_END;
-        control_steps_enter(unit, next, now_ms);
+        control_mission_request(unit, next);
         return;
     }
-    control_steps_navigate(unit, (control_mission_state)mission->follow_up, now_ms);
+    control_mission_navigate(unit, (control_mission_state)mission->follow_up);
 }
 
 void control_navigate_tick(control_unit *unit, uint32_t now_ms)
 {
+    (void)now_ms;
     control_mission *mission = &unit->mission;
     if (mission->phase == CONTROL_PHASE_DRIVING && mission->tape_seen &&
         mission->follow_up == CONTROL_MISSION_SEARCH) {
@@ -66,18 +69,38 @@ void control_navigate_tick(control_unit *unit, uint32_t now_ms)
     unit->motion.done = 0;
     if (mission->phase == CONTROL_PHASE_DRIVING) {
         if (!unit->motion.advanced) {
-            blocked(unit, now_ms);
+            blocked(unit);
             return;
         }
         mission->blocked = 0;
         control_steps_advance(unit);
         ++mission->route_index;
     }
-    next_leg(unit, now_ms);
+    next_leg(unit);
 }
 
-/* Entering NAVIGATE starts the first leg. */
+void control_mission_navigate(control_unit *unit, control_mission_state follow_up)
+{
+    unit->mission.follow_up = (uint8_t)follow_up;
+    control_mission_request(unit, CONTROL_MISSION_NAVIGATE);
+}
+
+/* Entering NAVIGATE starts the first leg of mission.route. */
 void control_navigate_enter(control_unit *unit, uint32_t now_ms)
 {
-    next_leg(unit, now_ms);
+    (void)now_ms;
+    control_mission *mission = &unit->mission;
+    mission->route_index = 0;
+    mission->target = control_route_square(&mission->route, mission->position,
+                                           mission->route.length);
+    next_leg(unit);
+}
+
+/* Tape on the way to an unexplored square is the goal's: Search sees it
+ * when the route ends. */
+void control_navigate_tape(control_unit *unit)
+{
+    if (unit->mission.follow_up == CONTROL_MISSION_SEARCH) {
+        unit->mission.tape_seen = 1;
+    }
 }
