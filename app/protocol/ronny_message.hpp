@@ -1,5 +1,5 @@
 // The C++ face of the protocol library for the ground station and the tools:
-// typed messages (one type per table entry, generated from ronny_messages.h),
+// typed messages (one type per table entry, generated from ronny_message_table.h),
 // a decoder that returns events, and conversion to and from JSON objects.
 #ifndef RONNY_MESSAGE_HPP
 #define RONNY_MESSAGE_HPP

@@ -2,7 +2,7 @@
  * The Ronny wire protocol: one C99 library for the ground station, the tools
  * and the three ATmega1284P units. No heap, no stdio, no floating point.
  *
- * Everything here is generated from the message table in ronny_messages.h.
+ * Everything here is generated from the message table in ronny_message_table.h.
  */
 #ifndef RONNY_PROTOCOL_H
 #define RONNY_PROTOCOL_H
@@ -10,7 +10,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "ronny_messages.h"
+#include "ronny_message_table.h"
 
 #ifdef __cplusplus
 extern "C" {

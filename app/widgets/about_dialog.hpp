@@ -1,5 +1,5 @@
 // Help > About: the station's version, the Qt it runs on and was built with,
-// and the protocol table compiled into it (from app/protocol/ronny_messages.h).
+// and the protocol table compiled into it (from app/protocol/ronny_message_table.h).
 #ifndef RONNY_WIDGETS_ABOUT_DIALOG_HPP
 #define RONNY_WIDGETS_ABOUT_DIALOG_HPP
 

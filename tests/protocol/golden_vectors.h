@@ -1,6 +1,6 @@
 /*
  * Golden vectors: frames written by hand from the specification
- * (seed digest sections 2 and 7), NOT derived from ronny_messages.h.
+ * (seed digest sections 2 and 7), NOT derived from ronny_message_table.h.
  *
  * This is the one place in the tests that deliberately restates header bytes
  * and lengths literally: the tests compare them with the table (RONNY_HDR_*,

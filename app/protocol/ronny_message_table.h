@@ -17,8 +17,8 @@
  *
  * Sources: the 2015 technical documentation's bus table (see docs/protocol.md).
  */
-#ifndef RONNY_MESSAGES_H
-#define RONNY_MESSAGES_H
+#ifndef RONNY_MESSAGE_TABLE_H
+#define RONNY_MESSAGE_TABLE_H
 
 /* Payload shapes: X(PAYLOAD, data bytes after the header). */
 #define RONNY_PAYLOADS(X)                                                      \
@@ -92,4 +92,4 @@
     RONNY_MESSAGES_STANDARD(X) \
     RONNY_MESSAGES_2015(X)
 
-#endif /* RONNY_MESSAGES_H */
+#endif /* RONNY_MESSAGE_TABLE_H */
