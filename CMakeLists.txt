@@ -19,6 +19,8 @@ option(RONNY_BUILD_TESTS "Build the test suites" ON)
 option(RONNY_BUILD_AVR "Build the three ATmega1284P images with avr-gcc" ON)
 option(RONNY_BUILD_FUZZ "Build the libFuzzer targets with clang" ON)
 option(RONNY_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# GPL-3 (it links simavr): a separate program, never linked by the rest.
+option(RONNY_BUILD_EMU "Build ronny-emu, the AVR images on emulated chips (needs simavr)" OFF)
 option(RONNY_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 include(cmake/RonnyWarnings.cmake)

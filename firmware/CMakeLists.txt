@@ -51,3 +51,10 @@ if(RONNY_BUILD_AVR)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/avr/common/avr_in_flash.cmake)
   endif()
 endif()
+
+# ---- the emulator ---------------------------------------------------------------
+# ronny-emu runs the images above on emulated chips (firmware/emu); it links
+# simavr (GPL-3), so it is a program of its own that nothing else links.
+if(RONNY_BUILD_AVR AND RONNY_BUILD_EMU)
+  add_subdirectory(emu)
+endif()

@@ -3,7 +3,8 @@
 #
 # ronny_sim_maze  maze model, files, checks, generation (no firmware needed;
 #                 `ronny maze` uses only this)
-# ronny_sim       the simulated robot: world, I2C bus, UART, Simulation
+# ronny_sim_world the world and the mission judge (no firmware runs in it)
+# ronny_sim       the simulated robot: the cores on an I2C bus and UART, Simulation
 add_library(ronny_sim_maze STATIC
     maze.cpp
     maze_file.cpp
@@ -16,24 +17,35 @@ target_include_directories(ronny_sim_maze PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ronny_warnings(ronny_sim_maze)
 
 find_package(nlohmann_json 3.10 REQUIRED)
-add_library(ronny_sim STATIC
+# ronny_sim_world: the physical world (body, motors, sensors, tape, package)
+# and the judge that scores a mission; it runs no firmware, so both the
+# simulator below and the emulator (firmware/emu) step the very same world.
+# The IR model inverts the sensor core's lookup table, the only firmware
+# code it takes from ronny_fw_sensor.
+add_library(ronny_sim_world STATIC
     plane.cpp
     drive_train.cpp
     ir_adc_model.cpp
     tape_layout.cpp
     package.cpp
     world.cpp
-    i2c_bus.cpp
-    uart_link.cpp
     robot_frame.cpp
     pc_stream_monitor.cpp
     mission_report.cpp
-    mission_observer.cpp
+    mission_observer.cpp)
+target_link_libraries(ronny_sim_world
+    PUBLIC ronny_sim_maze ronny_fw_sensor ronny_protocol
+    PRIVATE nlohmann_json::nlohmann_json)
+ronny_warnings(ronny_sim_world)
+
+# ronny_sim: the three firmware cores on a simulated bus and UART in that world.
+add_library(ronny_sim STATIC
+    i2c_bus.cpp
+    uart_link.cpp
     mission_run.cpp
     simulation.cpp)
 target_link_libraries(ronny_sim
-    PUBLIC ronny_sim_maze ronny_fw_control ronny_fw_sensor ronny_fw_comm ronny_fw_bus ronny_protocol
-    PRIVATE nlohmann_json::nlohmann_json)
+    PUBLIC ronny_sim_world ronny_fw_control ronny_fw_sensor ronny_fw_comm ronny_fw_bus ronny_protocol)
 ronny_warnings(ronny_sim)
 # The ground station links the simulator into a Qt program.
-set_target_properties(ronny_sim_maze ronny_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(ronny_sim_maze ronny_sim_world ronny_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
