@@ -16,6 +16,7 @@ void I2cMonitor::clear()
     transfers_.clear();
     rises_.clear();
     busyTime_ = 0;
+    total_ = incomplete_ = 0;
 }
 
 void I2cMonitor::begin(SimTime now)
@@ -32,7 +33,11 @@ void I2cMonitor::finish(SimTime now, bool byStop)
     current_.end = now;
     current_.endedByStop = byStop;
     busyTime_ += now - current_.start;
+    ++total_;
+    incomplete_ += current_.complete() ? 0 : 1;
     transfers_.push_back(current_);
+    while (transfers_.size() > logLimit_)
+        transfers_.pop_front();
     inTransfer_ = false;
 }
 

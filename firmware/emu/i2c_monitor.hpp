@@ -6,6 +6,7 @@
 #define RONNY_EMU_I2C_MONITOR_HPP
 
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 #include "i2c_wire.hpp"
@@ -33,11 +34,18 @@ public:
 
     void linesChanged(SimTime now, bool sclBefore, bool sdaBefore) override;
 
-    const std::vector<I2cTransfer> &transfers() const { return transfers_; }
+    // The transfers seen, oldest first: all of them up to the log limit,
+    // then the most recent ones (a robot that runs for hours keeps a
+    // bounded log; the totals below count everything).
+    const std::deque<I2cTransfer> &transfers() const { return transfers_; }
+    void setLogLimit(size_t limit) { logLimit_ = limit; }
+    uint64_t transfersTotal() const { return total_; }
+    uint64_t incompleteTotal() const { return incomplete_; }
     // Times of SCL rising edges (kept only when asked, for timing tests).
     void recordClock(bool on) { recordClock_ = on; }
     const std::vector<SimTime> &clockRises() const { return rises_; }
     SimTime busyTime() const { return busyTime_; }
+    bool inTransfer() const { return inTransfer_; }
     void clear();
 
 private:
@@ -49,7 +57,9 @@ private:
     I2cTransfer current_;
     int bits_ = 0;
     uint8_t shift_ = 0;
-    std::vector<I2cTransfer> transfers_;
+    std::deque<I2cTransfer> transfers_;
+    size_t logLimit_ = 20000;
+    uint64_t total_ = 0, incomplete_ = 0;
     bool recordClock_ = false;
     std::vector<SimTime> rises_;
     SimTime busyTime_ = 0;

@@ -32,7 +32,8 @@ add_library(ronny_sim_world STATIC
     robot_frame.cpp
     pc_stream_monitor.cpp
     mission_report.cpp
-    mission_observer.cpp)
+    mission_observer.cpp
+    mission_timeline.cpp)
 target_link_libraries(ronny_sim_world
     PUBLIC ronny_sim_maze ronny_fw_sensor ronny_protocol
     PRIVATE nlohmann_json::nlohmann_json)

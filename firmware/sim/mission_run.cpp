@@ -2,13 +2,6 @@
 
 namespace ronny::sim {
 
-namespace {
-// Slices of simulated time between looks at the mission's progress.
-constexpr SimTime kSlice = 10 * kMillisecond;
-// After the control unit says it is finished, let the robot come to rest.
-constexpr SimTime kSettleTime = 2 * kSecond;
-} // namespace
-
 MissionRun runMission(const Maze &maze, const SimulationOptions &options,
                       const std::function<void(const Simulation &)> &watch)
 {
@@ -16,15 +9,11 @@ MissionRun runMission(const Maze &maze, const SimulationOptions &options,
     autonomous.mode = RobotMode::Autonomous;
     Simulation sim(maze, autonomous);
     MissionRun run;
-    const SimTime limit = kMissionStartDelay + static_cast<SimTime>(kMissionTimeLimitS) * kSecond;
-    SimTime stoppedAt = kNever;
-    bool started = false;
-    while (sim.now() < limit) {
-        sim.step(kSlice);
-        if (!started && sim.now() >= kMissionStartDelay) {
+    MissionTimeline timeline;
+    for (;;) {
+        sim.step(kMissionSlice);
+        if (timeline.pressStartNow(sim.now()))
             sim.pressStart();
-            started = true;
-        }
         if (watch)
             watch(sim);
         std::vector<uint8_t> bytes = sim.pcRead();
@@ -33,9 +22,7 @@ MissionRun runMission(const Maze &maze, const SimulationOptions &options,
             run.chunks.push_back({sim.now(), std::move(bytes)});
         }
         const bool finished = sim.mission().phase() == MissionPhase::Finished || sim.missionStopped();
-        if (finished && stoppedAt == kNever)
-            stoppedAt = sim.now();
-        if (stoppedAt != kNever && sim.now() >= stoppedAt + kSettleTime)
+        if (timeline.over(sim.now(), finished))
             break;
     }
     run.report = sim.missionReport();

@@ -12,12 +12,10 @@
 
 #include "maze.hpp"
 #include "mission_report.hpp"
+#include "mission_timeline.hpp"
 #include "simulation.hpp"
 
 namespace ronny::sim {
-
-// When the start button is pressed after power-on.
-constexpr SimTime kMissionStartDelay = 1 * kSecond;
 
 // Bytes that reached the PC together, and when (simulated time).
 struct TimedChunk {

@@ -121,15 +121,13 @@ bool World::onTape() const { return tape_.onTape(robotPoint(pose_, kReflectanceF
 
 uint16_t World::reflectanceAdc()
 {
-    const double volts = (onTape() ? kTapeReflectanceVolts : kFloorReflectanceVolts) +
-                         reflectanceNoise_.normal(0.005);
+    const double volts = reflectanceVolts() + reflectanceNoise_.normal(0.005);
     return static_cast<uint16_t>(std::lround(std::clamp(volts, 0.0, 1.0) * 1023.0));
 }
 
-bool World::comparatorAboveReference() const
-{
-    return (onTape() ? kTapeReflectanceVolts : kFloorReflectanceVolts) > referenceVolts_;
-}
+double World::reflectanceVolts() const { return onTape() ? kTapeReflectanceVolts : kFloorReflectanceVolts; }
+
+bool World::comparatorAboveReference() const { return reflectanceVolts() > referenceVolts_; }
 
 double World::speedMmPerS() const
 {

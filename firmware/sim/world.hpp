@@ -52,6 +52,10 @@ public:
     uint16_t reflectanceAdc();
     // The comparator: sensor voltage above the (filtered) reference.
     bool comparatorAboveReference() const;
+    // The comparator's two inputs as fractions of 5 V: the reflectance
+    // sensor without noise, and the RC-filtered reference.
+    double reflectanceVolts() const;
+    double referenceVolts() const { return referenceVolts_; }
 
     // ---- Observations.
     const Maze &maze() const { return maze_; }

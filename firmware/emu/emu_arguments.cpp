@@ -1,0 +1,108 @@
+#include "emu_arguments.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+
+namespace ronny::emu {
+
+const char *const kEmuUsage =
+    "usage: ronny-emu COMMAND [OPTIONS]\n"
+    "  serve   --maze FILE [--seed N] [--mode autonomous|manual] --pty [--report FILE]\n"
+    "          the robot on emulated chips behind a new pseudo-terminal (path on the first line);\n"
+    "          in autonomous mode the start button is pressed when a client opens it\n"
+    "  mission --maze FILE [--seed N] [--json]\n"
+    "          a whole autonomous mission, scored as `ronny mission` scores it\n"
+    "  run     --maze FILE [--seconds S] [--start-after S] [--mode autonomous|manual] [--trace]\n"
+    "          run for S emulated seconds and print what the chips did\n"
+    "  bench   [--maze FILE]...\n"
+    "          speed, stack use and mission results next to the simulator's\n"
+    "images (default: the build's firmware/avr, or $RONNY_IMAGES):\n"
+    "  --images DIR   ronny_control.elf, ronny_sensor.elf, ronny_comm.elf in DIR\n"
+    "  --control FILE, --sensor FILE, --comm FILE   one image each\n";
+
+namespace {
+
+std::optional<EmuArguments> fail(const std::string &why)
+{
+    std::fprintf(stderr, "ronny-emu: %s\n%s", why.c_str(), kEmuUsage);
+    return std::nullopt;
+}
+
+bool number(const std::string &text, double &out)
+{
+    char *end = nullptr;
+    out = std::strtod(text.c_str(), &end);
+    return !text.empty() && end == text.c_str() + text.size() && out >= 0.0;
+}
+
+std::string defaultImageDirectory()
+{
+    if (const char *fromEnvironment = std::getenv("RONNY_IMAGES"); fromEnvironment && *fromEnvironment)
+        return fromEnvironment;
+    return RONNY_EMU_DEFAULT_IMAGE_DIR;
+}
+
+} // namespace
+
+std::optional<EmuArguments> parseEmuArguments(const std::vector<std::string> &args)
+{
+    if (args.empty())
+        return fail("no command");
+    EmuArguments parsed;
+    parsed.command = args[0];
+    if (parsed.command != "serve" && parsed.command != "mission" && parsed.command != "run" &&
+        parsed.command != "bench")
+        return fail("unknown command \"" + parsed.command + "\"");
+    std::string directory = defaultImageDirectory();
+    std::string control, sensor, comm;
+    for (size_t i = 1; i < args.size(); ++i) {
+        const std::string &arg = args[i];
+        if (arg == "--pty" || arg == "--json" || arg == "--trace") {
+            (arg == "--pty" ? parsed.pty : arg == "--json" ? parsed.json : parsed.trace) = true;
+            continue;
+        }
+        static const char *const kValued[] = {"--maze",   "--seed",    "--mode",    "--seconds", "--start-after",
+                                              "--report", "--images",  "--control", "--sensor",  "--comm"};
+        bool known = false;
+        for (const char *name : kValued)
+            known = known || arg == name;
+        if (!known)
+            return fail("unknown argument " + arg);
+        if (i + 1 >= args.size())
+            return fail(arg + " needs a value");
+        const std::string &value = args[++i];
+        if (arg == "--maze") {
+            parsed.mazes.push_back(value);
+        } else if (arg == "--seed") {
+            const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed.seed);
+            if (error != std::errc() || end != value.data() + value.size())
+                return fail("--seed must be a whole number, not \"" + value + "\"");
+        } else if (arg == "--mode") {
+            if (value != "autonomous" && value != "manual")
+                return fail("--mode is autonomous or manual, not \"" + value + "\"");
+            parsed.mode = value == "manual" ? SwitchPosition::Manual : SwitchPosition::Autonomous;
+        } else if (arg == "--seconds" || arg == "--start-after") {
+            double seconds = 0.0;
+            if (!number(value, seconds))
+                return fail(arg + " must be a number of seconds, not \"" + value + "\"");
+            (arg == "--seconds" ? parsed.seconds : parsed.startAfter) = seconds;
+        } else if (arg == "--report") {
+            parsed.report = value;
+        } else if (arg == "--images") {
+            directory = value;
+        } else {
+            (arg == "--control" ? control : arg == "--sensor" ? sensor : comm) = value;
+        }
+    }
+    parsed.images.control = control.empty() ? directory + "/ronny_control.elf" : control;
+    parsed.images.sensor = sensor.empty() ? directory + "/ronny_sensor.elf" : sensor;
+    parsed.images.comm = comm.empty() ? directory + "/ronny_comm.elf" : comm;
+    if (parsed.command != "bench" && parsed.mazes.size() != 1)
+        return fail(parsed.mazes.empty() ? "--maze FILE is missing" : "one --maze, please");
+    if (parsed.command == "serve" && !parsed.pty)
+        return fail("choose where to serve the link (--pty)");
+    return parsed;
+}
+
+} // namespace ronny::emu

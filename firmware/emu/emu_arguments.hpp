@@ -1,0 +1,35 @@
+// The command line of ronny-emu: the command, the maze, the images and the
+// options the commands share. Bad input is reported here, with the usage.
+#ifndef RONNY_EMU_EMU_ARGUMENTS_HPP
+#define RONNY_EMU_EMU_ARGUMENTS_HPP
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "emulated_robot.hpp"
+
+namespace ronny::emu {
+
+struct EmuArguments {
+    std::string command;
+    std::vector<std::string> mazes; // --maze, once for most commands, any number for bench
+    uint64_t seed = 1;
+    SwitchPosition mode = SwitchPosition::Autonomous;
+    bool pty = false;
+    bool json = false;
+    bool trace = false;
+    double seconds = 10.0;     // run: how long
+    double startAfter = -1.0;  // run: press start after this many seconds (never when negative)
+    std::string report;        // serve: a JSON summary written here on exit
+    EmulatorImages images;
+};
+
+extern const char *const kEmuUsage;
+
+// Prints the problem and the usage to stderr and returns nullopt on bad input.
+std::optional<EmuArguments> parseEmuArguments(const std::vector<std::string> &args);
+
+} // namespace ronny::emu
+
+#endif

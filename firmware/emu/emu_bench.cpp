@@ -1,0 +1,111 @@
+// `ronny-emu bench [--maze FILE]...`: the emulator's figures. For each maze
+// (two small bundled ones by default) a whole mission on the emulated chips
+// and the same mission in the simulator (`ronny mission`), side by side,
+// then the speed (emulated seconds per wall second, all three chips and
+// each one) and each chip's stack high-water mark. It prints; it asserts
+// nothing.
+#include <cstdio>
+#include <string>
+
+#include "emu_commands.hpp"
+#include "emulated_mission.hpp"
+#include "mission_run.hpp"
+
+namespace ronny::emu {
+
+namespace {
+
+std::string yesNo(bool value) { return value ? "yes" : "no"; }
+
+void printRow(const char *what, const std::string &simulated, const std::string &emulated)
+{
+    std::printf("  %-22s %-22s %s\n", what, simulated.c_str(), emulated.c_str());
+}
+
+std::string seconds(double s)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f s", s);
+    return text;
+}
+
+std::string path(const sim::MissionReport &r)
+{
+    return yesNo(r.shortestPathCorrect) + " (" + std::to_string(r.rescuePathSquares) + " of " +
+           std::to_string(r.optimalPathSquares) + ")";
+}
+
+void compare(const std::string &name, const sim::MissionRun &simulated, const EmulatedMissionRun &emulated)
+{
+    const sim::MissionReport &s = simulated.report, &e = emulated.report;
+    std::printf("\n%s\n", name.c_str());
+    printRow("", "simulator", "emulated chips");
+    printRow("completed", yesNo(s.completed), yesNo(e.completed));
+    printRow("mapping time", seconds(s.mappingTimeS), seconds(e.mappingTimeS));
+    printRow("rescue time", seconds(s.rescueTimeS), seconds(e.rescueTimeS));
+    printRow("total (scored)", seconds(s.totalTimeS), seconds(e.totalTimeS));
+    printRow("shortest path", path(s), path(e));
+    printRow("collisions", std::to_string(s.collisions), std::to_string(e.collisions));
+    printRow("squares explored", std::to_string(s.squaresExplored) + " of " + std::to_string(s.squaresDrivable),
+             std::to_string(e.squaresExplored) + " of " + std::to_string(e.squaresDrivable));
+    printRow("package in goal", yesNo(s.packageInGoal), yesNo(e.packageInGoal));
+    printRow("run length", seconds(sim::seconds(simulated.simulated)), seconds(sim::seconds(emulated.emulated)));
+    if (emulated.crash)
+        std::printf("  crash: %s\n", emulated.crash->describe().c_str());
+    if (emulated.stoodStill)
+        std::printf("  the emulated robot stood still for %.0f s and was stopped\n", sim::seconds(kStandstillLimit));
+}
+
+} // namespace
+
+int runBench(const EmuArguments &args)
+{
+    std::vector<std::string> mazes = args.mazes;
+    if (mazes.empty())
+        mazes = {std::string(RONNY_EMU_MAZE_DIR) + "/01-straight.txt",
+                 std::string(RONNY_EMU_MAZE_DIR) + "/08-goal-next-to-start.txt"};
+    std::printf("ronny-emu bench: images %s, %s, %s\n", args.images.control.c_str(), args.images.sensor.c_str(),
+                args.images.comm.c_str());
+    double emulatedTotal = 0.0, wallTotal = 0.0;
+    std::array<double, kUnitCount> unitWall{};
+    std::array<StackUsage, kUnitCount> deepest{};
+    for (auto &usage : deepest)
+        usage.deepest = mega::kRamEnd + 1;
+    for (const std::string &file : mazes) {
+        const auto maze = loadMazeForEmulator(file);
+        if (!maze)
+            return 2;
+        sim::SimulationOptions simulation;
+        simulation.seed = args.seed;
+        const sim::MissionRun simulated = sim::runMission(*maze, simulation);
+        EmulatorOptions options;
+        options.seed = args.seed;
+        options.timeEachUnit = true;
+        const EmulatedMissionRun emulated = runEmulatedMission(*maze, args.images, options);
+        compare(file.substr(file.find_last_of('/') + 1), simulated, emulated);
+        emulatedTotal += sim::seconds(emulated.emulated);
+        wallTotal += emulated.wallSeconds;
+        for (size_t i = 0; i < kUnitCount; ++i) {
+            unitWall[i] += emulated.unitWallSeconds[i];
+            if (emulated.stack[i].deepest < deepest[i].deepest)
+                deepest[i] = emulated.stack[i];
+        }
+    }
+    std::printf("\nspeed (emulated seconds per wall second)\n");
+    std::printf("  all three chips together: %.2f (%.1f s emulated in %.1f s)\n", emulatedTotal / wallTotal,
+                emulatedTotal, wallTotal);
+    for (Unit unit : kUnits) {
+        const size_t i = static_cast<size_t>(unit);
+        std::printf("  %-8s alone:           %.2f (its share of the wall time: %.1f s)\n", unitName(unit),
+                    emulatedTotal / unitWall[i], unitWall[i]);
+    }
+    std::printf("\nstack high-water mark (deepest over the missions)\n");
+    for (Unit unit : kUnits) {
+        const StackUsage &usage = deepest[static_cast<size_t>(unit)];
+        std::printf("  %-8s %5d B of stack used, %5d B free between the stack and .data/.bss (ends 0x%04x)\n",
+                    unitName(unit), usage.usedBytes(), usage.freeBytes(), usage.dataEnd);
+    }
+    return 0;
+}
+
+} // namespace ronny::emu

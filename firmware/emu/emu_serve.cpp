@@ -1,0 +1,125 @@
+// `ronny-emu serve --maze FILE [--seed N] [--mode autonomous|manual] --pty`:
+// the emulated robot behind a new pseudo-terminal, like `ronny sim --pty`
+// (the terminal's path is the first line on stdout). Emulated time follows
+// the wall clock; where the host cannot keep up, it runs as fast as it can
+// and the robot's clock falls behind (the link's byte timing stays exact in
+// emulated time). In autonomous mode the start button is pressed when a
+// client first opens the port. Runs until SIGINT or SIGTERM, or a crash.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "emu_commands.hpp"
+#include "pseudo_terminal.hpp"
+
+namespace ronny::emu {
+
+namespace {
+
+// Bytes kept for a client that reads slower than the robot writes.
+constexpr size_t kMaxPendingBytes = 64 * 1024;
+constexpr int kPollMs = 2;
+constexpr SimTime kLongestStep = 20 * sim::kMillisecond;
+
+volatile std::sig_atomic_t stopRequested = 0;
+void requestStop(int) { stopRequested = 1; }
+
+double wheelTravelMm(const EmulatedRobot &robot)
+{
+    const sim::DriveTrain &drive = robot.world().driveTrain();
+    return (std::abs(drive.travelledMm(sim::Wheel::Left)) + std::abs(drive.travelledMm(sim::Wheel::Right))) / 2.0;
+}
+
+void writeReport(const std::string &path, const EmulatedRobot &robot, const sim::Pose &start, uint64_t dropped)
+{
+    nlohmann::ordered_json report;
+    const sim::Pose &pose = robot.world().pose();
+    report["emulated_s"] = sim::seconds(robot.now());
+    report["wall_s"] = robot.wallSecondsTotal();
+    report["moved_mm"] = std::hypot(pose.position.x - start.position.x, pose.position.y - start.position.y);
+    report["wheel_travel_mm"] = wheelTravelMm(robot);
+    report["heading_change_deg"] = std::remainder(pose.heading - start.heading, 2 * 3.14159265358979) * 180.0 / 3.14159265358979;
+    report["collisions"] = robot.world().collisions();
+    report["bytes_to_pc"] = robot.serialLine().bytesReceived();
+    report["bytes_not_delivered"] = dropped;
+    report["crash"] = robot.crash() ? nlohmann::json(robot.crash()->describe()) : nlohmann::json(nullptr);
+    for (Unit unit : kUnits)
+        report["stack_free_bytes"][unitName(unit)] = robot.chip(unit).stackUsage().freeBytes();
+    std::ofstream(path) << report.dump() << '\n';
+}
+
+} // namespace
+
+int runServe(const EmuArguments &args)
+{
+    const auto maze = loadMazeForEmulator(args.mazes.front());
+    if (!maze)
+        return 2;
+    EmulatorOptions options;
+    options.seed = args.seed;
+    options.mode = args.mode;
+    EmulatedRobot robot(*maze, args.images, options);
+    const sim::Pose start = robot.world().pose();
+    std::unique_ptr<cli::PseudoTerminal> terminal;
+    try {
+        terminal = std::make_unique<cli::PseudoTerminal>();
+    } catch (const std::system_error &error) {
+        std::fprintf(stderr, "ronny-emu: %s\n", error.what());
+        return 1;
+    }
+    std::signal(SIGINT, requestStop);
+    std::signal(SIGTERM, requestStop);
+    std::printf("%s\n", terminal->path().c_str());
+    std::fflush(stdout);
+
+    const auto begin = std::chrono::steady_clock::now();
+    const auto wallNow = [&] {
+        return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - begin).count();
+    };
+    bool everConnected = false;
+    uint64_t dropped = 0;
+    std::vector<uint8_t> fromClient, toClient;
+    while (!stopRequested && !robot.crash()) {
+        fromClient.clear();
+        const bool behind = robot.now() + kPollMs * sim::kMillisecond < wallNow();
+        const bool connected = terminal->exchange(behind ? 0 : kPollMs, fromClient);
+        if (connected && !everConnected) {
+            everConnected = true;
+            if (args.mode == SwitchPosition::Autonomous)
+                robot.pressStart();
+        }
+        robot.pcWrite(fromClient);
+        robot.runUntil(std::min<SimTime>(wallNow(), robot.now() + kLongestStep));
+        const std::vector<uint8_t> bytes = robot.pcRead();
+        if (!connected) {
+            dropped += bytes.size(); // nobody listening: the radio drops them
+            toClient.clear();
+            continue;
+        }
+        const size_t room = kMaxPendingBytes - std::min(kMaxPendingBytes, toClient.size());
+        toClient.insert(toClient.end(), bytes.begin(), bytes.begin() + static_cast<long>(std::min(room, bytes.size())));
+        dropped += bytes.size() - std::min(room, bytes.size());
+        terminal->writeAvailable(toClient);
+    }
+    if (!args.report.empty())
+        writeReport(args.report, robot, start, dropped);
+    const sim::Pose &pose = robot.world().pose();
+    std::fprintf(stderr, "ronny-emu: stopped after %.1f s emulated (%.1f s of wall time), robot moved %.0f mm, "
+                         "%d collisions, stack free: %s\n",
+                 sim::seconds(robot.now()), robot.wallSecondsTotal(),
+                 std::hypot(pose.position.x - start.position.x, pose.position.y - start.position.y),
+                 robot.world().collisions(), describeStackFree(robot).c_str());
+    if (const auto crash = robot.crash()) {
+        std::fprintf(stderr, "ronny-emu: %s\n", crash->describe().c_str());
+        return kExitCrash;
+    }
+    return 0;
+}
+
+} // namespace ronny::emu

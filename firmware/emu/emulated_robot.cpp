@@ -1,0 +1,211 @@
+#include "emulated_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "robot_geometry.hpp"
+
+namespace ronny::emu {
+
+const char *unitName(Unit unit)
+{
+    switch (unit) {
+    case Unit::Control: return "control";
+    case Unit::Sensor: return "sensor";
+    case Unit::Comm: return "comm";
+    }
+    return "?";
+}
+
+uint32_t board::clockOf(Unit unit)
+{
+    switch (unit) {
+    case Unit::Control: return kControlHz;
+    case Unit::Sensor: return kSensorHz;
+    case Unit::Comm: return kCommHz;
+    }
+    return kControlHz;
+}
+
+const std::string &EmulatorImages::of(Unit unit) const
+{
+    return unit == Unit::Control ? control : unit == Unit::Sensor ? sensor : comm;
+}
+
+namespace {
+constexpr double kSupplyMillivolts = 5000.0;
+// The middle of an ADC code's voltage span, so the chip reads that code back.
+double millivoltsForCode(uint16_t code) { return (code + 0.5) * kSupplyMillivolts / 1024.0; }
+} // namespace
+
+EmulatedRobot::EmulatedRobot(const sim::Maze &maze, const EmulatorImages &images, const EmulatorOptions &options)
+    : options_(options), world_(std::make_unique<sim::World>(maze, options.seed, options.world)),
+      observer_(std::make_unique<sim::MissionObserver>(maze)), monitor_(wire_), mode_(options.mode)
+{
+    std::array<ElfImage, kUnitCount> loaded;
+    for (Unit unit : kUnits) // every image is checked before anything runs
+        loaded[index(unit)] = loadElfImage(images.of(unit), mega::kDeviceName);
+    for (Unit unit : kUnits) {
+        chips_[index(unit)] = std::make_unique<Chip>(unitName(unit), loaded[index(unit)], board::clockOf(unit));
+        AnalogBoard analog;
+        analog.adcInput = [this, unit](int channel) { return analogInput(unit, channel); };
+        peripherals_[index(unit)] = std::make_unique<ChipPeripherals>(*chips_[index(unit)], wire_, *this, analog);
+    }
+    wire();
+    events_.schedule(kPhysicsStep, [this] { physicsStep(); });
+}
+
+EmulatedRobot::~EmulatedRobot() = default;
+
+void EmulatedRobot::wire()
+{
+    Chip &control = chip(Unit::Control), &sensor = chip(Unit::Sensor), &comm = chip(Unit::Comm);
+    Gpio &controlPins = peripherals(Unit::Control).gpio;
+    Gpio &sensorPins = peripherals(Unit::Sensor).gpio;
+    Gpio &commPins = peripherals(Unit::Comm).gpio;
+
+    controlPins.drive(board::kStartButton, Drive::High);
+    controlPins.drive(board::kModeSwitch, mode_ == SwitchPosition::Autonomous ? Drive::High : Drive::Low);
+    leftMotor_ = std::make_unique<DutyMeter>(control, controlPins, board::kLeftMotorPwm, board::kLeftMotorDirection, true);
+    rightMotor_ =
+        std::make_unique<DutyMeter>(control, controlPins, board::kRightMotorPwm, board::kRightMotorDirection, true);
+    claw_ = std::make_unique<PulseMeter>(control, controlPins, board::kClawServo, [this](SimTime width, SimTime) {
+        world_->setClawOpen(width < board::kClawThreshold);
+    });
+
+    reference_ = std::make_unique<DutyMeter>(sensor, sensorPins, board::kReferencePwm);
+    int0Encoder_ = std::make_unique<EncoderSignals>(sensor, sensorPins, board::kInt0EncoderA, board::kInt0EncoderB,
+                                                    true, sim::kMmPerTick);
+    int1Encoder_ = std::make_unique<EncoderSignals>(sensor, sensorPins, board::kInt1EncoderA, board::kInt1EncoderB,
+                                                    false, sim::kMmPerTick);
+    peripherals(Unit::Sensor)
+        .comparator.setInputs(world_->reflectanceVolts() * kSupplyMillivolts, world_->referenceVolts() * kSupplyMillivolts);
+
+    serial_ = std::make_unique<PcSerialLine>(comm, commPins, kRxd0, kTxd0, board::kPcBaud);
+}
+
+double EmulatedRobot::analogInput(Unit unit, int channel)
+{
+    if (unit != Unit::Sensor)
+        return 0.0;
+    if (channel >= board::kFirstIrChannel && channel < board::kFirstIrChannel + RONNY_IR_COUNT) {
+        if (!irFresh_) {
+            irAdc_ = world_->irAdc();
+            irFresh_ = true;
+        }
+        return millivoltsForCode(irAdc_[static_cast<size_t>(channel - board::kFirstIrChannel)]);
+    }
+    if (channel == board::kReflectanceChannel) {
+        if (!reflectanceFresh_) {
+            reflectanceAdc_ = world_->reflectanceAdc();
+            reflectanceFresh_ = true;
+        }
+        // The world gives the reflectance as a share of 5 V in 1023 steps.
+        return reflectanceAdc_ * kSupplyMillivolts / 1023.0;
+    }
+    return 0.0;
+}
+
+void EmulatedRobot::physicsStep()
+{
+    const SimTime t = now_;
+    const auto pwm = [](double duty) { return static_cast<int>(std::lround(duty * sim::kPwmFull)); };
+    world_->setMotorPwm(sim::Wheel::Left, pwm(leftMotor_->take(t)));
+    world_->setMotorPwm(sim::Wheel::Right, pwm(rightMotor_->take(t)));
+    world_->setReferenceDuty(static_cast<uint8_t>(std::clamp(pwm(reference_->take(t)), 0, 255)));
+
+    const sim::DriveTrain &drive = world_->driveTrain();
+    const double left0 = drive.travelledMm(sim::Wheel::Left), right0 = drive.travelledMm(sim::Wheel::Right);
+    edges_.clear();
+    world_->step(sim::seconds(kPhysicsStep), edges_);
+    int1Encoder_->move(left0, drive.travelledMm(sim::Wheel::Left), t, t + kPhysicsStep);
+    int0Encoder_->move(right0, drive.travelledMm(sim::Wheel::Right), t, t + kPhysicsStep);
+    peripherals(Unit::Sensor)
+        .comparator.setInputs(world_->reflectanceVolts() * kSupplyMillivolts, world_->referenceVolts() * kSupplyMillivolts);
+    observer_->update(t, *world_);
+    irFresh_ = reflectanceFresh_ = false;
+    events_.schedule(t + kPhysicsStep, [this] { physicsStep(); });
+}
+
+void EmulatedRobot::atBusTime(SimTime at, std::function<void()> action)
+{
+    events_.schedule(std::max(at, now_), std::move(action));
+}
+
+void EmulatedRobot::runChips(SimTime until)
+{
+    for (size_t i = 0; i < chips_.size(); ++i) {
+        if (options_.timeEachUnit) {
+            const auto begin = std::chrono::steady_clock::now();
+            chips_[i]->runUntil(until);
+            wall_[i] += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        } else {
+            chips_[i]->runUntil(until);
+        }
+        crashed_ = crashed_ || chips_[i]->crashed();
+    }
+}
+
+void EmulatedRobot::runUntil(SimTime until)
+{
+    const auto begin = std::chrono::steady_clock::now();
+    while (now_ < until && !crashed_) {
+        const bool busBusy = monitor_.inTransfer() || !wire_.scl() || !wire_.sda();
+        const SimTime slice = busBusy ? options_.quantum : options_.idleQuantum;
+        const SimTime next = std::min({until, events_.next(), now_ + slice});
+        runChips(next);
+        now_ = next;
+        events_.runDue(now_);
+    }
+    wallTotal_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+}
+
+double EmulatedRobot::wallSeconds(Unit unit) const { return wall_[index(unit)]; }
+
+std::optional<Crash> EmulatedRobot::crash() const
+{
+    std::optional<Crash> first;
+    for (const auto &chip : chips_) {
+        if (chip->crash() && (!first || chip->crash()->at < first->at))
+            first = chip->crash();
+    }
+    return first;
+}
+
+void EmulatedRobot::pcWrite(const uint8_t *bytes, size_t length) { serial_->write(bytes, length, now_); }
+
+std::vector<SerialByte> EmulatedRobot::pcReadTimed()
+{
+    std::vector<SerialByte> bytes = serial_->read();
+    for (const SerialByte &byte : bytes)
+        stream_.feed(&byte.value, 1, byte.at);
+    return bytes;
+}
+
+std::vector<uint8_t> EmulatedRobot::pcRead()
+{
+    std::vector<uint8_t> values;
+    for (const SerialByte &byte : pcReadTimed())
+        values.push_back(byte.value);
+    return values;
+}
+
+void EmulatedRobot::setMode(SwitchPosition mode)
+{
+    mode_ = mode;
+    peripherals(Unit::Control)
+        .gpio.drive(board::kModeSwitch, mode == SwitchPosition::Autonomous ? Drive::High : Drive::Low);
+}
+
+void EmulatedRobot::pressStart()
+{
+    peripherals(Unit::Control).gpio.drive(board::kStartButton, Drive::Low);
+    at(now_ + board::kButtonPress,
+       [this] { peripherals(Unit::Control).gpio.drive(board::kStartButton, Drive::High); });
+    if (mode_ == SwitchPosition::Autonomous)
+        observer_->startPressed(now_);
+}
+
+sim::MissionReport EmulatedRobot::missionReport() const { return observer_->report(*world_, stream_); }
+
+} // namespace ronny::emu

@@ -1,0 +1,147 @@
+// The whole robot on emulated chips: the three firmware images, each on
+// its own emulated ATmega1284P at its clock, their TWIs on one I2C bus, the
+// communication unit's UART to the PC, and the simulator's world (maze,
+// body, motors, sensors; firmware/sim's World, the same one `ronny sim`
+// steps) wired to the pins as board_2015.hpp says.
+//
+//   EmulatedRobot robot(maze, images, options);
+//   robot.pressStart();
+//   robot.runUntil(robot.now() + 100 * sim::kMillisecond);
+//   std::vector<uint8_t> toPc = robot.pcRead();
+//
+// Time: one shared clock in nanoseconds. The chips run in turn in slices
+// of `quantum` (1 us), each up to the same moment; the bus, the world and
+// the serial line act between the slices, so a chip sees another's doing
+// at most one slice late (the TWIs stretch the clock meanwhile, as real
+// ones do). The world is stepped every 250 us with the motor duty of the
+// step before, and the encoder edges of each step are put on the pins at
+// the moments they happen.
+#ifndef RONNY_EMU_EMULATED_ROBOT_HPP
+#define RONNY_EMU_EMULATED_ROBOT_HPP
+
+#include <array>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "board_2015.hpp"
+#include "chip.hpp"
+#include "chip_peripherals.hpp"
+#include "event_queue.hpp"
+#include "i2c_monitor.hpp"
+#include "i2c_wire.hpp"
+#include "maze.hpp"
+#include "mission_observer.hpp"
+#include "mission_report.hpp"
+#include "pc_serial_line.hpp"
+#include "pc_stream_monitor.hpp"
+#include "pin_signals.hpp"
+#include "world.hpp"
+
+namespace ronny::emu {
+
+struct EmulatorImages {
+    std::string control, sensor, comm; // .elf paths
+    const std::string &of(Unit unit) const;
+};
+
+enum class SwitchPosition { Autonomous, Manual };
+
+struct EmulatorOptions {
+    uint64_t seed = 1;
+    SwitchPosition mode = SwitchPosition::Autonomous; // the switch at power-on
+    sim::WorldOptions world;
+    // The chips' slices: short while the bus is busy, longer while it is idle.
+    SimTime quantum = 1 * sim::kMicrosecond;
+    SimTime idleQuantum = 4 * sim::kMicrosecond;
+    bool timeEachUnit = false; // wall time per chip, for the bench
+};
+
+constexpr SimTime kPhysicsStep = 250 * sim::kMicrosecond;
+
+class EmulatedRobot : public BusClock {
+public:
+    // Throws ImageError for a missing or wrong image, std::invalid_argument
+    // for a maze the world cannot hold.
+    EmulatedRobot(const sim::Maze &maze, const EmulatorImages &images, const EmulatorOptions &options = {});
+    ~EmulatedRobot() override;
+    EmulatedRobot(const EmulatedRobot &) = delete;
+    EmulatedRobot &operator=(const EmulatedRobot &) = delete;
+
+    // ---- Time. Stops early when a chip crashes.
+    SimTime now() const { return now_; }
+    void runUntil(SimTime until);
+
+    // ---- The PC's side of the serial link.
+    void pcWrite(const uint8_t *bytes, size_t length);
+    void pcWrite(const std::vector<uint8_t> &bytes) { pcWrite(bytes.data(), bytes.size()); }
+    std::vector<uint8_t> pcRead();
+    std::vector<SerialByte> pcReadTimed();
+
+    // ---- The robot's own controls.
+    void setMode(SwitchPosition mode);
+    void pressStart();
+
+    // ---- Observation.
+    const sim::World &world() const { return *world_; }
+    const sim::MissionObserver &mission() const { return *observer_; }
+    sim::MissionReport missionReport() const;
+    const sim::PcStreamMonitor &pcStream() const { return stream_; }
+    Chip &chip(Unit unit) { return *chips_[index(unit)]; }
+    const Chip &chip(Unit unit) const { return *chips_[index(unit)]; }
+    ChipPeripherals &peripherals(Unit unit) { return *peripherals_[index(unit)]; }
+    I2cMonitor &busMonitor() { return monitor_; }
+    const PcSerialLine &serialLine() const { return *serial_; }
+    // The first crash of any chip.
+    std::optional<Crash> crash() const;
+    // Wall time each chip used (when options.timeEachUnit), seconds.
+    double wallSeconds(Unit unit) const;
+    double wallSecondsTotal() const { return wallTotal_; }
+    SwitchPosition mode() const { return mode_; }
+
+    // BusClock.
+    SimTime busNow() const override { return now_; }
+    void atBusTime(SimTime at, std::function<void()> action) override;
+    // Any action on the robot's clock (tests, the bench).
+    void at(SimTime time, std::function<void()> action) { atBusTime(time, std::move(action)); }
+
+private:
+    static size_t index(Unit unit) { return static_cast<size_t>(unit); }
+    void wire();
+    void physicsStep();
+    double analogInput(Unit unit, int channel);
+    void runChips(SimTime until);
+
+    EmulatorOptions options_;
+    std::unique_ptr<sim::World> world_;
+    std::unique_ptr<sim::MissionObserver> observer_;
+    sim::PcStreamMonitor stream_;
+    I2cWire wire_;
+    I2cMonitor monitor_;
+    std::array<std::unique_ptr<Chip>, kUnitCount> chips_;
+    std::array<std::unique_ptr<ChipPeripherals>, kUnitCount> peripherals_;
+    EventQueue<SimTime> events_;
+    SimTime now_ = 0;
+    bool crashed_ = false;
+    SwitchPosition mode_;
+
+    // The world's side of the pins.
+    std::unique_ptr<DutyMeter> leftMotor_, rightMotor_, reference_;
+    std::unique_ptr<PulseMeter> claw_;
+    std::unique_ptr<EncoderSignals> int0Encoder_, int1Encoder_; // on the right and the left wheel
+    std::unique_ptr<PcSerialLine> serial_;
+    std::array<uint16_t, 5> irAdc_{};
+    bool irFresh_ = false;
+    uint16_t reflectanceAdc_ = 0;
+    bool reflectanceFresh_ = false;
+    std::vector<sim::EncoderEdge> edges_;
+
+    std::array<double, kUnitCount> wall_{};
+    double wallTotal_ = 0.0;
+};
+
+} // namespace ronny::emu
+
+#endif
