@@ -16,7 +16,9 @@ add_executable(ronny
     cmd_replay.cpp
     cmd_maze.cpp
     cmd_sim.cpp
-    cmd_mission.cpp)
+    cmd_mission.cpp
+    emulator_program.cpp
+    cmd_emu.cpp)
 target_include_directories(ronny PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                          ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ronny PRIVATE ronny_protocol_cpp ronny_recording ronny_sim)

@@ -2,6 +2,9 @@
 // whole autonomous mission in the simulator, headless, and scores it per
 // the competition rules. Exit status 0 only when the mission completed,
 // took the shortest path, had no collision and left the package in the goal.
+// With --emulated the mission runs on the real firmware images on emulated
+// chips instead (ronny-emu, docs/emulator.md), scored the same way.
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <exception>
@@ -10,6 +13,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "emulator_program.hpp"
 #include "maze_argument.hpp"
 #include "mission_run.hpp"
 #include "writer.hpp"
@@ -19,7 +23,9 @@ namespace {
 
 constexpr const char *kUsage =
     "usage: ronny mission --maze FILE [--seed N] [--json] [--record FILE] [--trace]\n"
-    "  --trace  print the robot's state every 10 ms of simulated time to stderr\n";
+    "       ronny mission --emulated --maze FILE [--seed N] [--json] [--images DIR]\n"
+    "  --trace     print the robot's state every 10 ms of simulated time to stderr\n"
+    "  --emulated  run the firmware images on emulated chips (ronny-emu) instead of the simulator\n";
 
 struct MissionArgs {
     std::string maze;
@@ -106,10 +112,28 @@ void traceLine(const sim::Simulation &simulation)
 
 } // namespace
 
+// The emulated mission: everything but --emulated goes to ronny-emu.
+int runEmulatedMission(const std::vector<std::string> &args)
+{
+    std::vector<std::string> forwarded{"mission"};
+    for (const std::string &arg : args) {
+        if (arg == "--record" || arg == "--trace") {
+            std::fprintf(stderr, "ronny mission: %s works with the simulator only, not with --emulated\n%s",
+                         arg.c_str(), kUsage);
+            return 2;
+        }
+        if (arg != "--emulated")
+            forwarded.push_back(arg);
+    }
+    return execEmulator(forwarded, "ronny mission");
+}
+
 int runMission(const std::vector<std::string> &args)
 {
     if (printedHelp(args, kUsage))
         return 0;
+    if (std::find(args.begin(), args.end(), "--emulated") != args.end())
+        return runEmulatedMission(args);
     const auto parsed = parse(args);
     if (!parsed)
         return 2;

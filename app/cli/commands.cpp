@@ -9,6 +9,7 @@ int runReplay(const std::vector<std::string> &args);
 int runMaze(const std::vector<std::string> &args);
 int runSim(const std::vector<std::string> &args);
 int runMission(const std::vector<std::string> &args);
+int runEmu(const std::vector<std::string> &args);
 
 const std::vector<Command> &commands()
 {
@@ -26,9 +27,11 @@ const std::vector<Command> &commands()
          "check a maze file against the track rules, or write a random valid maze", runMaze},
         {"sim", "sim --maze FILE [--seed N] [--mode autonomous|manual] --pty",
          "run the simulated robot in real time behind a new pseudo-terminal (path on stdout)", runSim},
-        {"mission", "mission --maze FILE [--seed N] [--json] [--record FILE]",
+        {"mission", "mission --maze FILE [--seed N] [--json] [--record FILE] [--emulated]",
          "run a whole autonomous mission headless and score it (exit 0 only on full success)",
          runMission},
+        {"emu", "emu --maze FILE [--seed N] [--mode autonomous|manual] --pty",
+         "the real firmware images on emulated chips behind a new pseudo-terminal (needs ronny-emu)", runEmu},
     };
     return list;
 }

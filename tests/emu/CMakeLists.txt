@@ -1,5 +1,7 @@
-# Tests of the emulator (label emu): the bus model against the datasheet's
-# status codes, and the real images measured on the emulated pins.
+# Tests of the emulator (ctest label emu): the bus model against the
+# datasheet's status codes, the image checks and crash reports, and the
+# project's real images measured on the emulated pins, in whole missions
+# and with the ground station on the emulated robot's pseudo-terminal.
 if(NOT TARGET ronny_emu_bus)
   return()
 endif()
@@ -10,3 +12,53 @@ add_executable(ronny_emu_bus_tests
 target_link_libraries(ronny_emu_bus_tests PRIVATE ronny_emu_bus GTest::gtest_main)
 ronny_warnings(ronny_emu_bus_tests)
 gtest_discover_tests(ronny_emu_bus_tests TEST_PREFIX "emu.bus." PROPERTIES LABELS emu)
+
+if(NOT TARGET ronny_emu)
+  return()
+endif()
+
+# ---- small images of the tests' own: crashes and a wrong device ----------------
+set(RONNY_EMU_TEST_IMAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/images)
+file(MAKE_DIRECTORY ${RONNY_EMU_TEST_IMAGE_DIR})
+set(ronny_emu_test_images)
+foreach(spec "crash_bad_jump:atmega1284p" "crash_sleep:atmega1284p" "idle:atmega328p")
+  string(REPLACE ":" ";" parts ${spec})
+  list(GET parts 0 name)
+  list(GET parts 1 mcu)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/images/${name}.c)
+  set(image ${RONNY_EMU_TEST_IMAGE_DIR}/${name}_${mcu}.elf)
+  add_custom_command(OUTPUT ${image}
+    COMMAND ${RONNY_AVR_GCC} -mmcu=${mcu} -DF_CPU=20000000UL -Os -Wall -Wextra -Werror -o ${image} ${source}
+    DEPENDS ${source}
+    COMMENT "Test image ${name} for the ${mcu}"
+    VERBATIM)
+  list(APPEND ronny_emu_test_images ${image})
+endforeach()
+add_custom_target(ronny_emu_test_images DEPENDS ${ronny_emu_test_images})
+
+find_file(RONNY_AVR_IO_HEADER avr/iom1284p.h PATHS /usr/lib/avr/include /usr/avr/include NO_DEFAULT_PATH)
+
+set(RONNY_EMU_TEST_DEFINITIONS
+    RONNY_EMU_PROGRAM="$<TARGET_FILE:ronny-emu>"
+    RONNY_CLI_PROGRAM="$<TARGET_FILE:ronny>"
+    RONNY_EMU_IMAGE_DIR="${PROJECT_BINARY_DIR}/firmware/avr"
+    RONNY_EMU_TEST_IMAGE_DIR="${RONNY_EMU_TEST_IMAGE_DIR}"
+    RONNY_EMU_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes"
+    RONNY_EMU_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+# Quick tests: the images, the crash reports, the register map.
+add_executable(ronny_emu_chip_tests
+    image_test.cpp
+    crash_test.cpp
+    register_map_test.cpp
+    emu_test_support.cpp
+    ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp
+    ${RONNY_EMU_LSAN_SOURCE})
+target_include_directories(ronny_emu_chip_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_link_libraries(ronny_emu_chip_tests PRIVATE ronny_emu GTest::gtest_main)
+target_compile_definitions(ronny_emu_chip_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS}
+    RONNY_AVR_IO_HEADER="${RONNY_AVR_IO_HEADER}")
+add_dependencies(ronny_emu_chip_tests ronny_emu_test_images ronny-emu ronny ronny_avr_images)
+ronny_warnings(ronny_emu_chip_tests)
+gtest_discover_tests(ronny_emu_chip_tests TEST_PREFIX "emu.chip." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS emu)

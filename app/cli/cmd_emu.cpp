@@ -1,0 +1,31 @@
+// `ronny emu --maze FILE [--seed N] [--mode autonomous|manual] --pty`: the
+// robot's real firmware images on emulated chips behind a new
+// pseudo-terminal, as `ronny sim --pty` serves the simulated robot (the
+// terminal's path is the first line on stdout). The work is done by
+// ronny-emu (docs/emulator.md); this command checks nothing itself and
+// passes every argument on.
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "emulator_program.hpp"
+#include "maze_argument.hpp"
+
+namespace ronny::cli {
+
+namespace {
+constexpr const char *kUsage =
+    "usage: ronny emu --maze FILE [--seed N] [--mode autonomous|manual] --pty\n"
+    "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE]\n";
+} // namespace
+
+int runEmu(const std::vector<std::string> &args)
+{
+    if (printedHelp(args, kUsage))
+        return 0;
+    std::vector<std::string> forwarded{"serve"};
+    forwarded.insert(forwarded.end(), args.begin(), args.end());
+    return execEmulator(forwarded, "ronny emu");
+}
+
+} // namespace ronny::cli

@@ -1,0 +1,54 @@
+// A chip that crashes stops the robot and is reported with its unit, its
+// program counter and the emulated time: a jump past the end of the
+// program, and SLEEP with interrupts disabled.
+#include <gtest/gtest.h>
+
+#include "emu_test_support.hpp"
+#include "process_runner.hpp"
+
+namespace ronny::emu::test {
+namespace {
+
+Crash crashOf(Unit unit, const std::string &image)
+{
+    EmulatorImages images = projectImages();
+    (unit == Unit::Control ? images.control : unit == Unit::Sensor ? images.sensor : images.comm) = testImage(image);
+    EmulatedRobot robot(loadTestMaze("01-straight.txt"), images);
+    robot.runUntil(500 * sim::kMillisecond);
+    EXPECT_TRUE(robot.crash().has_value());
+    EXPECT_LT(robot.now(), 500 * sim::kMillisecond) << "the robot stops at the crash";
+    return robot.crash().value_or(Crash{});
+}
+
+TEST(Crashes, AJumpPastTheProgramIsReportedWithUnitPcAndTime)
+{
+    const Crash crash = crashOf(Unit::Control, "crash_bad_jump_atmega1284p.elf");
+    EXPECT_EQ(crash.unit, "control");
+    EXPECT_EQ(crash.pc, 0x1E000u); // the pointer's word address 0xF000
+    EXPECT_GT(crash.at, 0);
+    EXPECT_NE(crash.reason.find("outside the program"), std::string::npos) << crash.reason;
+    const std::string text = crash.describe();
+    EXPECT_NE(text.find("control unit crashed after 0.00"), std::string::npos) << text;
+    EXPECT_NE(text.find("PC 0x1e000"), std::string::npos) << text;
+}
+
+TEST(Crashes, SleepWithInterruptsOffIsReported)
+{
+    const Crash crash = crashOf(Unit::Sensor, "crash_sleep_atmega1284p.elf");
+    EXPECT_EQ(crash.unit, "sensor");
+    EXPECT_NE(crash.reason.find("SLEEP with interrupts disabled"), std::string::npos) << crash.reason;
+    EXPECT_GT(crash.pc, 0u);
+}
+
+TEST(Crashes, TheProgramsExitWithThreeAndSayWhichChip)
+{
+    const auto run = ronny_test::runProcess({RONNY_EMU_PROGRAM, "run", "--maze", bundledMaze("01-straight.txt"),
+                                             "--seconds", "1", "--comm", testImage("crash_sleep_atmega1284p.elf")},
+                                            "/dev/null", RONNY_EMU_WORK_DIR);
+    EXPECT_EQ(run.exitStatus, 3);
+    EXPECT_NE(run.err.find("comm unit crashed after"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(", PC 0x"), std::string::npos) << run.err;
+}
+
+} // namespace
+} // namespace ronny::emu::test
