@@ -88,6 +88,8 @@ InterruptLine::~InterruptLine()
 void InterruptLine::raise()
 {
     request_ = true;
+    if (avr_regbit_get(chip_.avr(), vector_->enable))
+        ++requestsWhileEnabled_;
     avr_raise_interrupt(chip_.avr(), vector_.get());
 }
 

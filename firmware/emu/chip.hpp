@@ -76,12 +76,16 @@ public:
     // Re-arms the request after the handler returned without clearing it,
     // or the enable bit was set while the flag already was.
     void refresh();
+    // How often the source asked while its interrupt was enabled: for a
+    // timer, the rate at which its handler runs.
+    uint64_t requestsWhileEnabled() const { return requestsWhileEnabled_; }
 
 private:
     Chip &chip_;
     std::unique_ptr<avr_int_vector_t> vector_;
     bool external_;
     bool request_ = false;
+    uint64_t requestsWhileEnabled_ = 0;
 };
 
 class Chip {

@@ -10,7 +10,7 @@ const char *const kEmuUsage =
     "usage: ronny-emu COMMAND [OPTIONS]\n"
     "  serve   --maze FILE [--seed N] [--mode autonomous|manual] --pty [--report FILE]\n"
     "          the robot on emulated chips behind a new pseudo-terminal (path on the first line);\n"
-    "          in autonomous mode the start button is pressed when a client opens it\n"
+    "          the start button is pressed when a client first opens it\n"
     "  mission --maze FILE [--seed N] [--json]\n"
     "          a whole autonomous mission, scored as `ronny mission` scores it\n"
     "  run     --maze FILE [--seconds S] [--start-after S] [--mode autonomous|manual] [--trace]\n"

@@ -3,8 +3,9 @@
 // (the terminal's path is the first line on stdout). Emulated time follows
 // the wall clock; where the host cannot keep up, it runs as fast as it can
 // and the robot's clock falls behind (the link's byte timing stays exact in
-// emulated time). In autonomous mode the start button is pressed when a
-// client first opens the port. Runs until SIGINT or SIGTERM, or a crash.
+// emulated time). The start button is pressed when a client first opens
+// the port (the 2015 firmware reads the auto/manual switch only after the
+// button, in either position). Runs until SIGINT or SIGTERM, or a crash.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -43,6 +44,9 @@ void writeReport(const std::string &path, const EmulatedRobot &robot, const sim:
     report["emulated_s"] = sim::seconds(robot.now());
     report["wall_s"] = robot.wallSecondsTotal();
     report["moved_mm"] = std::hypot(pose.position.x - start.position.x, pose.position.y - start.position.y);
+    // Along the heading at power-on: positive is forward.
+    report["forward_mm"] = (pose.position.x - start.position.x) * std::cos(start.heading) +
+                           (pose.position.y - start.position.y) * std::sin(start.heading);
     report["wheel_travel_mm"] = wheelTravelMm(robot);
     report["heading_change_deg"] = std::remainder(pose.heading - start.heading, 2 * 3.14159265358979) * 180.0 / 3.14159265358979;
     report["collisions"] = robot.world().collisions();
@@ -91,8 +95,7 @@ int runServe(const EmuArguments &args)
         const bool connected = terminal->exchange(behind ? 0 : kPollMs, fromClient);
         if (connected && !everConnected) {
             everConnected = true;
-            if (args.mode == SwitchPosition::Autonomous)
-                robot.pressStart();
+            robot.pressStart();
         }
         robot.pcWrite(fromClient);
         robot.runUntil(std::min<SimTime>(wallNow(), robot.now() + kLongestStep));

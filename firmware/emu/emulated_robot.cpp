@@ -51,13 +51,13 @@ EmulatedRobot::EmulatedRobot(const sim::Maze &maze, const EmulatorImages &images
         analog.adcInput = [this, unit](int channel) { return analogInput(unit, channel); };
         peripherals_[index(unit)] = std::make_unique<ChipPeripherals>(*chips_[index(unit)], wire_, *this, analog);
     }
-    wire();
+    connectWorld();
     events_.schedule(kPhysicsStep, [this] { physicsStep(); });
 }
 
 EmulatedRobot::~EmulatedRobot() = default;
 
-void EmulatedRobot::wire()
+void EmulatedRobot::connectWorld()
 {
     Chip &control = chip(Unit::Control), &sensor = chip(Unit::Sensor), &comm = chip(Unit::Comm);
     Gpio &controlPins = peripherals(Unit::Control).gpio;

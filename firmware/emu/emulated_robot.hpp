@@ -93,6 +93,8 @@ public:
     const Chip &chip(Unit unit) const { return *chips_[index(unit)]; }
     ChipPeripherals &peripherals(Unit unit) { return *peripherals_[index(unit)]; }
     I2cMonitor &busMonitor() { return monitor_; }
+    // The bus wires, for a test's own devices on the bus.
+    I2cWire &wire() { return wire_; }
     const PcSerialLine &serialLine() const { return *serial_; }
     // The first crash of any chip.
     std::optional<Crash> crash() const;
@@ -109,7 +111,7 @@ public:
 
 private:
     static size_t index(Unit unit) { return static_cast<size_t>(unit); }
-    void wire();
+    void connectWorld();
     void physicsStep();
     double analogInput(Unit unit, int channel);
     void runChips(SimTime until);

@@ -4,6 +4,17 @@
 
 namespace ronny::emu {
 
+PinRecorder::PinRecorder(Chip &chip, Gpio &gpio, Pin pin, size_t limit) : limit_(limit), level_(gpio.level(pin))
+{
+    gpio.listen([this, &chip, pin](Pin changed, bool level, uint64_t cycle) {
+        if (!(changed == pin))
+            return;
+        level_ = level;
+        if (changes_.size() < limit_)
+            changes_.push_back({chip.timeOfCycle(cycle), level});
+    });
+}
+
 DutyMeter::DutyMeter(Chip &chip, Gpio &gpio, Pin pwm, std::optional<Pin> direction, bool forwardLevel)
     : chip_(chip), pwm_(pwm), direction_(direction), forwardLevel_(forwardLevel)
 {

@@ -9,11 +9,31 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "chip.hpp"
 #include "gpio.hpp"
 
 namespace ronny::emu {
+
+// Every change of a pin, with its time (at most `limit` kept), as a logic
+// analyser would record it: for the tests' measurements on the pins.
+class PinRecorder {
+public:
+    struct Change {
+        SimTime at;
+        bool level;
+    };
+    PinRecorder(Chip &chip, Gpio &gpio, Pin pin, size_t limit = 200000);
+    const std::vector<Change> &changes() const { return changes_; }
+    bool level() const { return level_; }
+    void clear() { changes_.clear(); }
+
+private:
+    std::vector<Change> changes_;
+    size_t limit_;
+    bool level_;
+};
 
 class DutyMeter {
 public:

@@ -43,6 +43,8 @@ public:
     Timer(Chip &chip, Gpio &gpio, const TimerSpec &spec);
 
     // For tests and diagnostics.
+    const InterruptLine &compareLine(int channel) const { return *compare_[channel]; }
+    const InterruptLine &overflowLine() const { return *overflow_; }
     uint16_t count() const;
     uint32_t prescaler() const;
     uint16_t top() const;

@@ -62,3 +62,45 @@ target_compile_definitions(ronny_emu_chip_tests PRIVATE ${RONNY_EMU_TEST_DEFINIT
 add_dependencies(ronny_emu_chip_tests ronny_emu_test_images ronny-emu ronny ronny_avr_images)
 ronny_warnings(ronny_emu_chip_tests)
 gtest_discover_tests(ronny_emu_chip_tests TEST_PREFIX "emu.chip." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS emu)
+
+# The project's images measured on the emulated pins (a few emulated
+# seconds each).
+add_executable(ronny_emu_board_tests
+    board_measure_test.cpp
+    emu_test_support.cpp
+    ${RONNY_EMU_LSAN_SOURCE})
+target_link_libraries(ronny_emu_board_tests PRIVATE ronny_emu GTest::gtest_main)
+target_compile_definitions(ronny_emu_board_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
+add_dependencies(ronny_emu_board_tests ronny_avr_images)
+ronny_warnings(ronny_emu_board_tests)
+gtest_discover_tests(ronny_emu_board_tests TEST_PREFIX "emu.board." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS emu TIMEOUT 300)
+
+# Whole missions (a minute of wall time each or more, so each in its own
+# process: ctest runs them side by side).
+find_package(nlohmann_json 3.10 REQUIRED)
+add_executable(ronny_emu_mission_tests
+    mission_test.cpp
+    emu_test_support.cpp
+    ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp
+    ${RONNY_EMU_LSAN_SOURCE})
+target_include_directories(ronny_emu_mission_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_link_libraries(ronny_emu_mission_tests PRIVATE ronny_emu nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(ronny_emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
+add_dependencies(ronny_emu_mission_tests ronny-emu ronny ronny_avr_images)
+ronny_warnings(ronny_emu_mission_tests)
+gtest_discover_tests(ronny_emu_mission_tests TEST_PREFIX "emu.mission." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS emu TIMEOUT 900)
+
+# The ground station on the emulated robot's pseudo-terminal (offscreen).
+if(TARGET ronny_station_ui)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  add_executable(ronny_emu_station_tests station_e2e_test.cpp)
+  target_link_libraries(ronny_emu_station_tests PRIVATE ronny_station_ui Qt6::Test nlohmann_json::nlohmann_json
+                                                        GTest::gtest)
+  target_compile_definitions(ronny_emu_station_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
+  add_dependencies(ronny_emu_station_tests ronny-emu ronny ronny_avr_images)
+  ronny_warnings(ronny_emu_station_tests)
+  gtest_discover_tests(ronny_emu_station_tests TEST_PREFIX "emu.station." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS emu TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()

@@ -1,5 +1,7 @@
 #include "emu_test_support.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -28,5 +30,49 @@ sim::Maze loadTestMaze(const std::string &name)
 }
 
 std::string workPath(const std::string &name) { return std::string(RONNY_EMU_WORK_DIR) + "/" + name; }
+
+Waveform measure(const PinRecorder &recorder, SimTime from, SimTime to)
+{
+    Waveform wave;
+    const auto &changes = recorder.changes();
+    // The level at `from`: the last change before it (or the opposite of the first after).
+    bool level = false;
+    size_t i = 0;
+    while (i < changes.size() && changes[i].at < from)
+        level = changes[i++].level;
+    if (i == 0 && !changes.empty())
+        level = !changes[0].level;
+    SimTime high = 0, last = from;
+    std::vector<SimTime> rises;
+    std::optional<SimTime> rose;
+    for (; i < changes.size() && changes[i].at < to; ++i) {
+        const auto &change = changes[i];
+        if (level)
+            high += change.at - last;
+        last = change.at;
+        if (change.level && !level) {
+            rises.push_back(change.at);
+            rose = change.at;
+        } else if (!change.level && level && rose) {
+            wave.highWidths.push_back(change.at - *rose);
+        }
+        level = change.level;
+    }
+    if (level)
+        high += to - last;
+    wave.duty = static_cast<double>(high) / static_cast<double>(to - from);
+    wave.risingEdges = static_cast<int>(rises.size());
+    if (rises.size() >= 2)
+        wave.frequencyHz = (rises.size() - 1) / sim::seconds(rises.back() - rises.front());
+    return wave;
+}
+
+double median(std::vector<double> values)
+{
+    if (values.empty())
+        return 0.0;
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+}
 
 } // namespace ronny::emu::test

@@ -1,0 +1,95 @@
+// Whole autonomous missions on the emulated chips, judged as `ronny
+// mission` judges them: the images map the maze, fetch the package and
+// deliver it by a shortest path. The same run is the long run of the bus
+// (every frame acknowledged), shows the claw's two pulse widths, and
+// measures each chip's stack against its painted RAM.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "emu_test_support.hpp"
+#include "emulated_mission.hpp"
+#include "process_runner.hpp"
+
+namespace ronny::emu::test {
+namespace {
+
+constexpr SimTime kUs = sim::kMicrosecond;
+
+TEST(Mission, StraightCorridorOnTheEmulatedChips)
+{
+    std::unique_ptr<PinRecorder> claw;
+    EmulatorOptions options;
+    const EmulatedMissionRun run =
+        runEmulatedMission(loadTestMaze("01-straight.txt"), projectImages(), options, [&](EmulatedRobot &robot) {
+            if (!claw)
+                claw = std::make_unique<PinRecorder>(robot.chip(Unit::Control), robot.peripherals(Unit::Control).gpio,
+                                                     board::kClawServo);
+        });
+    ASSERT_FALSE(run.crash) << run.crash->describe();
+    const sim::MissionReport &r = run.report;
+    EXPECT_TRUE(r.completed);
+    EXPECT_TRUE(r.shortestPathCorrect) << r.rescuePathSquares << " squares driven, " << r.optimalPathSquares << " optimal";
+    EXPECT_EQ(r.collisions, 0);
+    EXPECT_TRUE(r.packageInGoal);
+    EXPECT_EQ(r.squaresExplored, r.squaresDrivable);
+
+    // The bus over the whole mission: every byte of every frame acknowledged.
+    EXPECT_GT(run.busTransfers, 500u);
+    EXPECT_EQ(run.busIncomplete, 0u);
+    EXPECT_EQ(run.decoderErrors, 0u) << "the PC read every relayed frame whole";
+
+    // The stack: painted at reset, at least 1 KiB never reached.
+    for (Unit unit : kUnits) {
+        const StackUsage &stack = run.stack[static_cast<size_t>(unit)];
+        EXPECT_GE(stack.freeBytes(), 1024) << unitName(unit) << ": " << stack.usedBytes() << " B of stack used";
+        EXPECT_GT(stack.usedBytes(), 16) << unitName(unit) << ": the paint must show some use";
+    }
+
+    // The claw: OC2A phase-correct at /128, so pulses of 2 * OCR2A * 6.4 us:
+    // 960 us open (OCR2A 75) and 1664 us closed (130), 3.264 ms apart.
+    ASSERT_TRUE(claw);
+    const Waveform wave = measure(*claw, 0, run.emulated);
+    std::map<int, int> widths; // rounded to 8 us
+    for (SimTime width : wave.highWidths)
+        ++widths[static_cast<int>((width + 4 * kUs) / (8 * kUs)) * 8];
+    EXPECT_GT(widths[960], 100) << "open";
+    EXPECT_GT(widths[1664], 100) << "closed";
+    EXPECT_EQ(widths.size(), 2u) << "no other pulse width";
+    EXPECT_NEAR(wave.frequencyHz, 306.4, 0.5);
+}
+
+nlohmann::json lastJsonLine(const std::string &out)
+{
+    const size_t end = out.find_last_not_of('\n');
+    const size_t begin = out.find_last_of('\n', end);
+    return nlohmann::json::parse(out.substr(begin == std::string::npos ? 0 : begin + 1, end + 1));
+}
+
+TEST(Mission, RonnyMissionEmulatedScoresAsTheSimulatorDoes)
+{
+    const std::string maze = bundledMaze("08-goal-next-to-start.txt");
+    const auto emulated = ronny_test::runProcess({RONNY_CLI_PROGRAM, "mission", "--emulated", "--json", "--maze", maze},
+                                                 "/dev/null", RONNY_EMU_WORK_DIR);
+    const auto simulated =
+        ronny_test::runProcess({RONNY_CLI_PROGRAM, "mission", "--json", "--maze", maze}, "/dev/null", RONNY_EMU_WORK_DIR);
+    ASSERT_EQ(simulated.exitStatus, 0) << simulated.err;
+    EXPECT_EQ(emulated.exitStatus, 0) << emulated.out << emulated.err;
+    const nlohmann::json e = lastJsonLine(emulated.out), s = lastJsonLine(simulated.out);
+    std::vector<std::string> eKeys, sKeys;
+    for (const auto &[key, value] : e.items())
+        eKeys.push_back(key);
+    for (const auto &[key, value] : s.items())
+        sKeys.push_back(key);
+    EXPECT_EQ(eKeys, sKeys) << "the same JSON, key for key";
+    EXPECT_TRUE(e.at("completed").get<bool>());
+    EXPECT_TRUE(e.at("shortest_path_correct").get<bool>());
+    EXPECT_EQ(e.at("optimal_path_squares"), s.at("optimal_path_squares"));
+    EXPECT_EQ(e.at("collisions").get<int>(), 0);
+    EXPECT_TRUE(e.at("package_in_goal").get<bool>());
+}
+
+} // namespace
+} // namespace ronny::emu::test
