@@ -86,7 +86,10 @@ void Timer::installRegisters()
         chip_.onWrite(address, [this, address](uint8_t value) { writeControl(address, value); });
     }
     const mega::Address tifr = mega::tifrOf(spec_.index), timsk = mega::timskOf(spec_.index);
-    chip_.onRead(tifr, [this, tifr] { return chip_.reg(tifr); });
+    chip_.onRead(tifr, [this, tifr] {
+        sync(); // flags the counter passed without an event of their own
+        return chip_.reg(tifr);
+    });
     chip_.onWrite(tifr, [this](uint8_t value) {
         if (value & (1u << mega::kTov))
             overflow_->clear();
@@ -99,7 +102,9 @@ void Timer::installRegisters()
     });
     chip_.onRead(timsk, [this, timsk] { return chip_.reg(timsk); });
     chip_.onWrite(timsk, [this, timsk](uint8_t value) {
+        sync();
         chip_.reg(timsk) = value;
+        reschedule();
         overflow_->refresh();
         compare_[0]->refresh();
         compare_[1]->refresh();
@@ -302,7 +307,7 @@ void Timer::sync()
     if (eventPending_ && tick >= nextEventTick_)
         tick = nextEventTick_ - 1; // that clock is the event's to process
     if (tick > stateTick_) {
-        advance(tick - stateTick_);
+        advanceSettingFlags(tick - stateTick_, needs());
         stateTick_ = tick;
     }
 }
@@ -365,17 +370,74 @@ uint64_t Timer::ticksUntilEntering(uint16_t value) const
     return (t - count_ + 1) + value;
 }
 
+bool Timer::enabled(int bit) const { return (chip_.reg(mega::timskOf(spec_.index)) >> bit) & 1; }
+
+// The value whose arrival sets TOV in this mode (none: CTC below MAX).
+std::optional<uint16_t> Timer::overflowValue() const
+{
+    switch (mode_.kind) {
+    case Kind::Normal: return 0;
+    case Kind::Ctc: return top() == maximum() ? std::optional<uint16_t>(0) : std::nullopt;
+    case Kind::Fast: return top();
+    case Kind::PhaseCorrect:
+    case Kind::PhaseFrequencyCorrect: return 0;
+    case Kind::Reserved: break;
+    }
+    return std::nullopt;
+}
+
+Timer::Needs Timer::needs() const
+{
+    Needs n;
+    const bool buffered = pwm() && (ocr_[0] != ocrBuffer_[0] || ocr_[1] != ocrBuffer_[1]);
+    const bool overflow = enabled(mega::kTov);
+    const auto overflowAt = overflowValue();
+    const uint16_t t = top();
+    const bool captureAtTop = capture_ && mode_.topSource == TopSource::Icr && enabled(mega::kIcf);
+    n.top = buffered || (overflow && overflowAt == t) || captureAtTop;
+    n.bottom = buffered || (overflow && overflowAt == 0);
+    for (int channel = 0; channel < 2; ++channel) {
+        const bool out = connected(channel);
+        const bool level = pwm() && com(channel) >= 2;
+        n.compare[channel] = enabled(channel == 0 ? mega::kOcfA : mega::kOcfB) || (out && !(mode_.kind == Kind::Fast && level));
+        n.falling[channel] = out && level && mode_.kind == Kind::Fast && ocr_[channel] < t;
+        if (out && level && mode_.kind == Kind::Fast)
+            n.bottom = true; // the output rises at BOTTOM
+    }
+    return n;
+}
+
+void Timer::advanceSettingFlags(uint64_t ticks, const Needs &n)
+{
+    // Flags no event was scheduled for: set if the counter gets there now.
+    if (const auto at = overflowValue(); at && !(*at == 0 ? n.bottom : n.top) && ticksUntilEntering(*at) <= ticks)
+        overflow_->raise();
+    if (capture_ && mode_.topSource == TopSource::Icr && !n.top && ticksUntilEntering(top()) <= ticks)
+        capture_->raise();
+    for (int channel = 0; channel < 2; ++channel) {
+        if (!n.compare[channel] && ticksUntilEntering(ocr_[channel]) <= ticks)
+            compare_[channel]->raise();
+    }
+    advance(ticks);
+}
+
 void Timer::reschedule()
 {
     ++generation_;
     eventPending_ = false;
     if (prescaler_ == 0 || mode().kind == Kind::Reserved)
         return;
+    const Needs n = needs();
     const uint16_t t = top();
-    uint64_t ticks = std::min(ticksUntilEntering(t), ticksUntilEntering(0));
+    uint64_t ticks = kNever;
+    if (n.top)
+        ticks = std::min(ticks, ticksUntilEntering(t));
+    if (n.bottom)
+        ticks = std::min(ticks, ticksUntilEntering(0));
     for (int channel = 0; channel < 2; ++channel) {
-        ticks = std::min(ticks, ticksUntilEntering(ocr_[channel]));
-        if (mode().kind == Kind::Fast && ocr_[channel] < t) // the output's falling edge
+        if (n.compare[channel])
+            ticks = std::min(ticks, ticksUntilEntering(ocr_[channel]));
+        if (n.falling[channel])
             ticks = std::min(ticks, ticksUntilEntering(static_cast<uint16_t>(ocr_[channel] + 1)));
     }
     if (ticks == kNever)
@@ -390,8 +452,10 @@ void Timer::onEvent(uint64_t generation)
 {
     if (generation != generation_)
         return;
+    // Up to the clock before the event (lazy flags on the way), then the event's clock.
+    advanceSettingFlags(nextEventTick_ - stateTick_ - 1, needs());
     const uint16_t before = count_;
-    advance(nextEventTick_ - stateTick_);
+    advance(1);
     stateTick_ = nextEventTick_;
     eventPending_ = false;
     enterValue(before);

@@ -20,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "chip.hpp"
 #include "gpio.hpp"
@@ -80,9 +81,22 @@ private:
     void setOcrB(uint16_t value) { writeOcr(1, value); }
     void forceCompare(uint8_t strobes);
 
+    // Which clocks need an event of their own (an interrupt enabled, an
+    // output to move, a buffer to load). Flags of the others are set when
+    // the counter passes them anyway (lazily, before anyone can look).
+    struct Needs {
+        bool top = false, bottom = false;
+        bool compare[2] = {false, false};
+        bool falling[2] = {false, false}; // fast PWM: the output drops after OCR
+    };
+    Needs needs() const;
+    bool enabled(int bit) const;
+    std::optional<uint16_t> overflowValue() const;
+
     // The counter.
     void sync();
     void advance(uint64_t ticks);
+    void advanceSettingFlags(uint64_t ticks, const Needs &needs);
     uint64_t ticksUntilEntering(uint16_t value) const;
     void reschedule();
     void onEvent(uint64_t generation);
