@@ -20,8 +20,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # ronny_sim_world: the physical world (body, motors, sensors, tape, package)
 # and the judge that scores a mission; it runs no firmware, so both the
 # simulator below and the emulator (firmware/emu) step the very same world.
-# The IR model inverts the sensor core's lookup table, the only firmware
-# code it takes from ronny_fw_sensor.
+# The IR model is the corrected 2015 curve (ronny_ir_polynomial); the
+# sensor core gives it only its tables' ranges and the odometry scales.
 add_library(ronny_sim_world STATIC
     plane.cpp
     drive_train.cpp
@@ -35,7 +35,7 @@ add_library(ronny_sim_world STATIC
     mission_observer.cpp
     mission_timeline.cpp)
 target_link_libraries(ronny_sim_world
-    PUBLIC ronny_sim_maze ronny_fw_sensor ronny_protocol
+    PUBLIC ronny_sim_maze ronny_fw_sensor ronny_ir_polynomial ronny_protocol
     PRIVATE nlohmann_json::nlohmann_json)
 ronny_warnings(ronny_sim_world)
 

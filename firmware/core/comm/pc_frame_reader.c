@@ -7,14 +7,40 @@ void pc_frame_reader_init(pc_frame_reader *reader)
     memset(reader, 0, sizeof *reader);
 }
 
-/* Frame length when header is one of the PC's own messages, else 0. */
+/* Frame length when header is one of the PC's own messages, else 0. The
+ * route, not the bits, decides: 0xD1 has PC bits but only the control unit
+ * may send it. */
 static uint8_t pc_frame_length(uint8_t header)
 {
-    const ronny_message_info *info = ronny_info(ronny_lookup(RONNY_DIALECT_STANDARD, header));
-    if (info == 0 || info->from != RONNY_MODULE_PC) {
+    ronny_msg_id id = ronny_lookup(RONNY_DIALECT_STANDARD, header);
+    const ronny_message_info *info = ronny_info(id);
+    ronny_module sender;
+    ronny_module receiver;
+    if (info == 0 || !ronny_route(id, &sender, &receiver) || sender != RONNY_MODULE_PC) {
         return 0;
     }
     return info->length;
+}
+
+/* The drive command a terminal key stands for (2015), else the byte. */
+static uint8_t header_of_key(uint8_t byte)
+{
+    switch (byte) {
+    case 'w':
+        return RONNY_HDR_DRIVE_FORWARD;
+    case 'd':
+        return RONNY_HDR_TURN_RIGHT;
+    case 'a':
+        return RONNY_HDR_TURN_LEFT;
+    case 's':
+        return RONNY_HDR_DRIVE_BACKWARD;
+    case 'e':
+        return RONNY_HDR_DRIVE_FORWARD_RIGHT;
+    case 'q':
+        return RONNY_HDR_DRIVE_FORWARD_LEFT;
+    default:
+        return byte;
+    }
 }
 
 static void drop_partial(pc_frame_reader *reader)
@@ -43,7 +69,9 @@ int pc_frame_reader_byte(pc_frame_reader *reader, uint8_t byte, uint32_t now_ms)
 {
     pc_frame_reader_expire(reader, now_ms);
     if (reader->expected == 0) {
-        uint8_t length = pc_frame_length(byte);
+        uint8_t length;
+        byte = header_of_key(byte);
+        length = pc_frame_length(byte);
         reader->length = 0;
         if (length == 0) {
             reader->counters.bytes_dropped++;
