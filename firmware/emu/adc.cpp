@@ -20,7 +20,9 @@ Adc::Adc(Chip &chip, Source source, double arefMillivolts, bool arefDriven)
 
 void Adc::installRegisters()
 {
-    for (mega::Address address : {mega::kAdmux, mega::kAdcsrb, mega::kDidr0}) {
+    for (mega::Address address : {mega::kAdmux, mega::kAdcsra, mega::kAdcsrb, mega::kDidr0, mega::kDidr1})
+        chip_.reg(address) = 0; // reset values
+    for (mega::Address address : {mega::kAdmux, mega::kAdcsrb, mega::kDidr0, mega::kDidr1}) {
         chip_.onRead(address, [this, address] { return chip_.reg(address); });
         chip_.onWrite(address, [this, address](uint8_t value) {
             chip_.reg(address) = value;
@@ -82,7 +84,7 @@ void Adc::start()
     first_ = false;
     running_ = true;
     chip_.reg(mega::kAdcsra) |= bit(mega::kAdsc);
-    const uint64_t begin = chip_.cycle();
+    const uint64_t begin = chip_.exactCycle();
     const uint64_t generation = ++generation_;
     const uint8_t mux = chip_.reg(mega::kAdmux) & 0x1F;
     const uint8_t refs = static_cast<uint8_t>(chip_.reg(mega::kAdmux) >> mega::kRefs0);

@@ -12,6 +12,7 @@ AnalogComparator::AnalogComparator(Chip &chip, std::function<double(int)> adcInp
       line_(std::make_unique<InterruptLine>(chip, mega::vector::kAnalogComp, RegisterBit{mega::kAcsr, mega::kAcie},
                                             RegisterBit{mega::kAcsr, mega::kAci}))
 {
+    chip_.reg(mega::kAcsr) = 0; // reset value
     chip_.onRead(mega::kAcsr, [this] { return chip_.reg(mega::kAcsr); });
     chip_.onWrite(mega::kAcsr, [this](uint8_t value) {
         uint8_t &acsr = chip_.reg(mega::kAcsr);

@@ -205,7 +205,11 @@ void Chip::onWrite(mega::Address address, std::function<void(uint8_t)> write)
     io.w.param = this;
 }
 
-void Chip::at(uint64_t cycle, std::function<void()> action) { events_.schedule(cycle, std::move(action)); }
+void Chip::at(uint64_t cycle, std::function<void()> action)
+{
+    events_.schedule(cycle, std::move(action));
+    stopCycle_ = std::min(stopCycle_, cycle);
+}
 
 void Chip::unregisterLine(InterruptLine *line)
 {
@@ -264,14 +268,14 @@ bool Chip::checkAfterStep()
 // sanitizers' checks and touches nothing but the core's plain data: it
 // only moves simavr's (uninstrumented) core along, and instrumenting it
 // makes the sanitizer build about three times slower.
-__attribute__((no_sanitize("address", "undefined"))) void Chip::runInstructions(uint64_t stop)
+__attribute__((no_sanitize("address", "undefined"))) void Chip::runInstructions()
 {
     avr_t *const avr = avr_;
     const uint32_t codeEnd = image_.codeEnd;
     const uint16_t limit = stackLimit_;
     uint16_t lowest = lowestSp_;
     uint64_t count = 0;
-    while (avr->cycle < stop && avr->state == cpu_Running) {
+    while (avr->cycle < stopCycle_ && avr->state == cpu_Running) {
         const avr_flashaddr_t next = avr_run_one(avr);
         ++count;
         if (avr->cycle_timers.timer)
@@ -292,20 +296,22 @@ __attribute__((no_sanitize("address", "undefined"))) void Chip::runInstructions(
 void Chip::runUntilCycle(uint64_t target)
 {
     while (!crash_ && avr_->cycle < target) {
-        const uint64_t stop = std::min(target, events_.next());
-        while (avr_->cycle < stop) {
+        stopCycle_ = std::min(target, events_.next());
+        while (avr_->cycle < stopCycle_) {
             const bool asleep = avr_->state == cpu_Sleeping && avr_->sreg[S_I];
             if (asleep) {
-                avr_->cycle = stop; // nothing happens until the next event
+                avr_->cycle = stopCycle_; // nothing happens until the next event
                 break;
             }
-            runInstructions(stop);
+            runInstructions();
             const bool unusual =
                 avr_->state != cpu_Running || avr_->pc >= image_.codeEnd || avr_->pc == 0 || sp() < stackLimit_;
             if (unusual && !(avr_->state == cpu_Sleeping && avr_->sreg[S_I]) && !checkAfterStep())
                 return;
         }
+        inEvent_ = true;
         events_.runDue(avr_->cycle);
+        inEvent_ = false;
     }
     // A handler that returned without clearing a level-sensitive request
     // (or an enable bit set over a standing flag) asks again.

@@ -102,6 +102,10 @@ public:
 
     // ---- Time.
     uint64_t cycle() const;
+    // The cycle something happens at for the peripheral models: inside an
+    // event, the cycle it was due (events run at the first instruction
+    // boundary after it); otherwise the current cycle.
+    uint64_t exactCycle() const { return inEvent_ ? events_.current() : cycle(); }
     SimTime timeOfCycle(uint64_t cycle) const;
     uint64_t firstCycleAtOrAfter(SimTime time) const;
     SimTime now() const { return timeOfCycle(cycle()); }
@@ -139,7 +143,7 @@ private:
     friend class InterruptLine;
     static uint8_t readTrampoline(avr_t *avr, uint16_t address, void *param);
     static void writeTrampoline(avr_t *avr, uint16_t address, uint8_t value, void *param);
-    void runInstructions(uint64_t stop);
+    void runInstructions();
     bool checkAfterStep();
     void registerLine(InterruptLine *line) { lines_.push_back(line); }
     void unregisterLine(InterruptLine *line);
@@ -157,6 +161,10 @@ private:
     uint16_t stackLimit_ = 0;
     uint16_t lowestSp_ = mega::kRamEnd;
     uint64_t instructions_ = 0;
+    // Where the instruction loop stops: the next event, lowered when an
+    // instruction schedules an earlier one (a USART bit, a timer edge).
+    uint64_t stopCycle_ = 0;
+    bool inEvent_ = false;
 };
 
 } // namespace ronny::emu

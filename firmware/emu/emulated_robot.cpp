@@ -112,7 +112,9 @@ void EmulatedRobot::physicsStep()
     const auto pwm = [](double duty) { return static_cast<int>(std::lround(duty * sim::kPwmFull)); };
     world_->setMotorPwm(sim::Wheel::Left, pwm(leftMotor_->take(t)));
     world_->setMotorPwm(sim::Wheel::Right, pwm(rightMotor_->take(t)));
-    world_->setReferenceDuty(static_cast<uint8_t>(std::clamp(pwm(reference_->take(t)), 0, 255)));
+    // The world takes the reference as the timer's compare value: (OCR + 1) / 256 of 5 V.
+    const long compare = std::lround(reference_->take(t) * 256.0) - 1;
+    world_->setReferenceDuty(static_cast<uint8_t>(std::clamp(compare, 0L, 255L)));
 
     const sim::DriveTrain &drive = world_->driveTrain();
     const double left0 = drive.travelledMm(sim::Wheel::Left), right0 = drive.travelledMm(sim::Wheel::Right);

@@ -22,6 +22,9 @@ public:
     }
 
     Time next() const { return heap_.empty() ? kNever : heap_.top().at; }
+    // While an action runs: the time it was scheduled for (it may run a
+    // little later, at the next point its owner looks).
+    Time current() const { return current_; }
     bool empty() const { return heap_.empty(); }
 
     // Runs every action due at or before `upTo`, including ones scheduled
@@ -32,6 +35,7 @@ public:
         while (!heap_.empty() && heap_.top().at <= upTo) {
             // Moved out before the pop: the action may schedule others.
             std::function<void()> action = std::move(const_cast<Entry &>(heap_.top()).action);
+            current_ = heap_.top().at;
             heap_.pop();
             action();
             ++ran;
@@ -53,6 +57,7 @@ private:
     };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
     uint64_t sequence_ = 0;
+    Time current_ = 0;
 };
 
 } // namespace ronny::emu

@@ -9,6 +9,14 @@ constexpr uint8_t bitMask(int bit) { return static_cast<uint8_t>(1u << bit); }
 
 Gpio::Gpio(Chip &chip) : chip_(chip)
 {
+    // Reset values: every pin an input without pull-up, no interrupt.
+    for (int port = 0; port < mega::kPortCount; ++port) {
+        chip_.reg(mega::ddrOf(port)) = 0;
+        chip_.reg(mega::portOf(port)) = 0;
+        chip_.reg(mega::pcmskOf(port)) = 0;
+    }
+    for (mega::Address address : {mega::kMcucr, mega::kEicra, mega::kEimsk, mega::kEifr, mega::kPcicr, mega::kPcifr})
+        chip_.reg(address) = 0;
     for (int port = 0; port < mega::kPortCount; ++port) {
         chip_.onRead(mega::pinOf(port), [this, port] { return computeLevels(port); });
         chip_.onWrite(mega::pinOf(port), [this, port](uint8_t value) {
@@ -102,7 +110,7 @@ void Gpio::forceInput(Pin pin, bool on)
 
 void Gpio::pinChanged(Pin pin, bool level)
 {
-    const uint64_t cycle = chip_.cycle();
+    const uint64_t cycle = chip_.exactCycle();
     for (int index = 0; index < 3; ++index) {
         if (kExternalInterruptPins[index] == pin)
             externalEdge(index, level);

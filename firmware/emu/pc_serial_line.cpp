@@ -63,7 +63,7 @@ void PcSerialLine::sample(int index)
         receiving_ = false;
         if (!level)
             ++framingErrors_;
-        arrived_.push_back({chip_.now(), shift_});
+        arrived_.push_back({chip_.timeOfCycle(chip_.exactCycle()), shift_});
         ++bytesReceived_;
         return;
     }

@@ -79,6 +79,11 @@ Timer::Timer(Chip &chip, Gpio &gpio, const TimerSpec &spec) : chip_(chip), gpio_
 
 void Timer::installRegisters()
 {
+    // Every register this model owns starts at its reset value, zero.
+    for (mega::Address address : {spec_.tccrA, spec_.tccrB, spec_.tccrC, mega::tifrOf(spec_.index), mega::timskOf(spec_.index)}) {
+        if (address != 0)
+            chip_.reg(address) = 0;
+    }
     for (mega::Address address : {spec_.tccrA, spec_.tccrB, spec_.tccrC}) {
         if (address == 0)
             continue;

@@ -147,6 +147,8 @@ void TwiController::resume(SimTime now, bool interruptCleared)
     if (bit(mega::kTwsta)) {
         if (!startRequested_)
             requestStart(now);
+        else
+            tryStart(now); // it may have waited for TWINT
     } else if (startRequested_) {
         startRequested_ = false;
         ++startGeneration_;
@@ -213,7 +215,9 @@ void TwiController::requestStart(SimTime now)
 
 void TwiController::tryStart(SimTime now)
 {
-    if (!startRequested_ || !enabled() || role_ == Role::Master)
+    // While TWINT is set the TWI does nothing: the request waits for the
+    // software to clear it (resume() asks again then).
+    if (!startRequested_ || !enabled() || role_ == Role::Master || twint_)
         return;
     if (busBusy_ && now - busBusySince_ >= cycles(kSyncCycles))
         return; // onStop tries again

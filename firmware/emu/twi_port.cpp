@@ -10,6 +10,7 @@ TwiPort::TwiPort(Chip &chip, I2cWire &wire, BusClock &clock)
                                             RegisterBit{}))
 {
     TwiController &twi = *twi_;
+    chip_.reg(mega::kTwcr) = 0; // holds only the enable bit the core reads
     chip_.onRead(mega::kTwbr, [&twi] { return twi.twbr; });
     chip_.onWrite(mega::kTwbr, [&twi](uint8_t value) { twi.twbr = value; });
     chip_.onRead(mega::kTwar, [&twi] { return twi.twar; });

@@ -16,7 +16,11 @@ Usart::Usart(Chip &chip, Gpio &gpio)
       txComplete_(std::make_unique<InterruptLine>(chip, mega::vector::kUsart0Tx, RegisterBit{mega::kUcsr0b, mega::kTxcie},
                                                   RegisterBit{mega::kUcsr0a, mega::kTxc}))
 {
-    chip_.reg(mega::kUcsr0c) = 0x06; // reset value: 8 data bits
+    // The datasheet's reset values (simavr's own UART module, replaced
+    // here, leaves TXEN set after its reset).
+    for (mega::Address address : {mega::kUcsr0a, mega::kUcsr0b, mega::kUbrr0l, mega::kUbrr0h})
+        chip_.reg(address) = 0;
+    chip_.reg(mega::kUcsr0c) = 0x06; // 8 data bits
     installRegisters();
     gpio_.listen([this](Pin pin, bool level, uint64_t) {
         if (pin == kRxd0)
@@ -127,7 +131,7 @@ void Usart::startFrame()
     const uint16_t data = *txBuffer_;
     txBuffer_.reset();
     shifting_ = true;
-    const uint64_t bitTime = bitCycles(), begin = chip_.cycle();
+    const uint64_t bitTime = bitCycles(), begin = chip_.exactCycle();
     const int bits = dataBits(), parity = parityMode(), stops = stopBits();
     // The frame's levels, start bit first.
     std::vector<bool> levels{false};
@@ -174,7 +178,7 @@ void Usart::rxdChanged(bool level)
         return;
     // A falling edge on an idle line: a start bit, if it is still low at its middle.
     receiving_ = true;
-    rxStart_ = chip_.cycle();
+    rxStart_ = chip_.exactCycle();
     rxShift_ = 0;
     rxOnes_ = 0;
     rxParityBad_ = false;

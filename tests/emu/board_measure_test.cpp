@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "emu_test_support.hpp"
-#include "twi_controller.hpp"
 
 extern "C" {
 #include "ronny_protocol.h"
@@ -107,20 +106,28 @@ TEST(Board, CommunicationUnitTalksToThePcAt115200Baud)
     ASSERT_GE(received.size(), 11u) << "the unit relays the sensor readings to the PC";
     EXPECT_EQ(robot->serialLine().framingErrors(), 0u);
 
-    // On the pin every level lasts a whole number of bit times of 1/115200 s.
+    // On the pin: frames of ten bits (start, eight data, stop), every edge
+    // inside a frame a whole number of bit times of 1/115200 s after its
+    // start bit's falling edge.
     const double bitNs = 1e9 / 115200.0;
     const auto &changes = txd.changes();
     ASSERT_GE(changes.size(), 4u);
-    double shortest = 1e12;
-    for (size_t i = 1; i < changes.size(); ++i) {
-        const double span = static_cast<double>(changes[i].at - changes[i - 1].at);
-        shortest = std::min(shortest, span);
-        const double bits = span / bitNs;
-        if (bits < 12.0) { // within a frame or between back-to-back frames
-            EXPECT_NEAR(bits, std::round(bits), 0.02) << "edge " << i;
+    int frames = 0;
+    double worst = 0.0;
+    for (size_t i = 0; i < changes.size(); ++i) {
+        if (changes[i].level)
+            continue; // a frame starts with a falling edge
+        const SimTime start = changes[i].at;
+        ++frames;
+        size_t j = i + 1;
+        for (; j < changes.size() && changes[j].at < start + static_cast<SimTime>(9.5 * bitNs); ++j) {
+            const double bits = static_cast<double>(changes[j].at - start) / bitNs;
+            worst = std::max(worst, std::abs(bits - std::round(bits)));
         }
+        i = j - 1; // the stop bit holds the line high
     }
-    EXPECT_NEAR(shortest, bitNs, bitNs * 0.01) << "one bit: 8.68 us";
+    EXPECT_LT(worst, 0.01) << "edges off the 115200-baud grid by " << worst << " bit";
+    EXPECT_EQ(static_cast<uint32_t>(frames), robot->peripherals(Unit::Comm).usart.framesSent());
     // The PC's receiver decoded exactly what the unit's UART sent.
     EXPECT_EQ(robot->serialLine().bytesReceived(), robot->peripherals(Unit::Comm).usart.framesSent());
 }
@@ -177,51 +184,44 @@ TEST(Board, SensorUnitSetsTheTapeReferenceHalfwayFromTheFloorToFiveVolts)
     EXPECT_TRUE(matches) << "duty " << wave.duty << " for a floor reading near " << floor8;
 }
 
-// A fourth master of the test's own: it takes the bus (START, an address
-// nobody answers) and holds SCL low for a while before its STOP, so that
-// the units' frames wait and then all start at once.
-class BusHog : public TwiHost {
+// A device of the test's own on the bus: at a quiet moment it sends a
+// START and holds SCL low for a while, then a STOP, with no address between
+// (so it addresses no unit). Every unit that wants the bus meanwhile waits
+// for that STOP, and then they all start at the same moment.
+class BusGuard : public I2cWire::Device {
 public:
-    BusHog(EmulatedRobot &robot) : robot_(robot), twi_("hog", *this, robot.wire()) { twi_.twbr = 20; }
-    void holdFor(SimTime start, SimTime duration)
+    explicit BusGuard(EmulatedRobot &robot) : robot_(robot), handle_(robot.wire().attach(this)) {}
+    void linesChanged(SimTime, bool, bool) override {}
+    void hold(SimTime at, SimTime duration)
     {
-        release_ = start + duration;
-        robot_.at(start, [this, start] {
-            twi_.writeTwcr((1u << mega::kTwen) | (1u << mega::kTwsta) | (1u << mega::kTwie), start);
+        robot_.at(at, [this, at, duration] {
+            if (robot_.busMonitor().inTransfer()) { // not quiet: a little later
+                hold(at + 100 * kUs, duration);
+                return;
+            }
+            wire().pullSda(handle_, true, at);
+            wire().pullScl(handle_, true, at + 1400);
+            const SimTime release = at + duration;
+            robot_.at(release, [this, release] { wire().pullScl(handle_, false, release); });
+            robot_.at(release + 1400, [this, release] {
+                releasedAt_ = release + 1400;
+                wire().pullSda(handle_, false, releasedAt_); // STOP
+            });
         });
     }
     SimTime releasedAt() const { return releasedAt_; }
-    uint32_t cpuHz() const override { return 20000000; }
-    void scheduleOnBus(SimTime at, std::function<void()> action) override
-    {
-        robot_.at(std::max(at, robot_.now()), std::move(action));
-    }
-    void twiInterrupt(bool requested) override
-    {
-        if (!requested)
-            return;
-        const uint8_t go = (1u << mega::kTwint) | (1u << mega::kTwen) | (1u << mega::kTwie);
-        if (twi_.status() == twi_status::kStart) {
-            twi_.writeTwdr(0x7F << 1);
-            robot_.at(robot_.now() + kUs, [this, go] { twi_.writeTwcr(go, robot_.now()); });
-        } else if (twi_.status() == twi_status::kMtSlaNack) {
-            robot_.at(release_, [this, go] {
-                releasedAt_ = robot_.now();
-                twi_.writeTwcr(go | (1u << mega::kTwsto), robot_.now());
-            });
-        }
-    }
 
 private:
+    I2cWire &wire() { return robot_.wire(); }
     EmulatedRobot &robot_;
-    TwiController twi_;
-    SimTime release_ = 0, releasedAt_ = 0;
+    int handle_;
+    SimTime releasedAt_ = 0;
 };
 
 TEST(Board, TwoMastersStartingAtOnceLoseNothingAndTheLoserRetries)
 {
     auto robot = robotOn("01-straight.txt", SwitchPosition::Manual);
-    BusHog hog(*robot);
+    BusGuard guard(*robot);
     robot->runUntil(200 * kMs);
     robot->pressStart();
     robot->runUntil(600 * kMs);
@@ -229,18 +229,18 @@ TEST(Board, TwoMastersStartingAtOnceLoseNothingAndTheLoserRetries)
     const TwiCounters sensorBefore = robot->peripherals(Unit::Sensor).twi.controller().counters();
     // Hold the bus 60 ms: a reading (every 40 ms) and a command from the PC
     // (the communication unit forwards it to the control unit) both wait.
-    hog.holdFor(robot->now() + kMs, 60 * kMs);
+    guard.hold(robot->now() + kMs, 60 * kMs);
     robot->runUntil(robot->now() + 10 * kMs);
     const uint8_t forward = RONNY_HDR_DRIVE_FORWARD;
     robot->pcWrite(&forward, 1);
     robot->runUntil(robot->now() + 60 * kMs);
     ASSERT_FALSE(robot->crash()) << robot->crash()->describe();
 
-    const SimTime released = hog.releasedAt();
+    const SimTime released = guard.releasedAt();
     ASSERT_GT(released, 0);
-    std::vector<I2cTransfer> after;
+    std::vector<I2cTransfer> after; // the frames that waited
     for (const I2cTransfer &t : robot->busMonitor().transfers()) {
-        if (t.start >= released && t.start < released + 2 * kMs)
+        if (t.start > released && t.start < released + 2 * kMs)
             after.push_back(t);
     }
     ASSERT_GE(after.size(), 2u);

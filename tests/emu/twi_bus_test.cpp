@@ -177,8 +177,11 @@ TEST(TwiBus, TwoMastersAtOnceArbitrateOnTheAddressAndTheLoserRetries)
     BusUnit &sensor = bench.add("sensor", k20MHz, 20, kSensor);
     BusUnit &comm = bench.add("comm", k18MHz, 18, kComm);
     BusUnit &control = bench.add("control", k20MHz, 20, kControl);
-    // Both queue while a third holds the bus, so both start when it is free.
-    control.send({kComm, {0x99}});
+    BusUnit &sink = bench.add("sink", k20MHz, 20, 0x30, false);
+    // Both queue while a third holds the bus with a frame that addresses
+    // neither (an addressed unit would first answer its STOP status, 0xA0),
+    // so both start the moment it is free.
+    control.send({0x30, {0x99}});
     bench.runFor(3 * kUs);
     sensor.send({0x00, {0x40, 0x01}}); // general call: address 0 wins every bit
     comm.send({kControl, {0x31}});
@@ -190,8 +193,9 @@ TEST(TwiBus, TwoMastersAtOnceArbitrateOnTheAddressAndTheLoserRetries)
     // The loser was called by the winner (general call) while losing: 0x78.
     EXPECT_NE(std::find(comm.statuses().begin(), comm.statuses().end(), kSrArbLostGcallAck), comm.statuses().end());
     // Nothing lost: every frame reached its receivers.
-    ASSERT_EQ(comm.received().size(), 2u); // the control unit's frame and the general call
-    EXPECT_EQ(comm.received()[1], (Frame{0x00, {0x40, 0x01}}));
+    ASSERT_EQ(sink.received().size(), 1u);
+    ASSERT_EQ(comm.received().size(), 1u); // the general call, received while losing
+    EXPECT_EQ(comm.received()[0], (Frame{0x00, {0x40, 0x01}}));
     ASSERT_EQ(control.received().size(), 2u);
     EXPECT_EQ(control.received()[0], (Frame{0x00, {0x40, 0x01}}));
     EXPECT_EQ(control.received()[1], (Frame{kControl, {0x31}}));
