@@ -31,7 +31,7 @@ EmulatedMissionRun runEmulatedMission(const sim::Maze &maze, const EmulatorImage
         }
         if (watch)
             watch(robot);
-        run.bytesToPc += robot.pcRead().size();
+        robot.pcRead(); // what the watcher left: to the judge's stream only
         if (robot.crash())
             break;
         const double travel = travelled(robot);
@@ -53,6 +53,7 @@ EmulatedMissionRun runEmulatedMission(const sim::Maze &maze, const EmulatorImage
     run.wallSeconds = robot.wallSecondsTotal();
     run.crash = robot.crash();
     run.decoderErrors = robot.pcStream().errors();
+    run.bytesToPc = robot.serialLine().bytesReceived();
     for (Unit unit : kUnits) {
         const size_t i = static_cast<size_t>(unit);
         run.unitWallSeconds[i] = robot.wallSeconds(unit);

@@ -13,20 +13,39 @@
 #include "emulated_mission.hpp"
 #include "process_runner.hpp"
 
+extern "C" {
+#include "ronny_protocol.h"
+}
+
 namespace ronny::emu::test {
 namespace {
 
 constexpr SimTime kUs = sim::kMicrosecond;
 
+// The bus-health reports (0xB1) the communication unit sends the PC.
+struct HealthReports {
+    HealthReports() { ronny_decoder_init(&decoder, RONNY_DIALECT_STANDARD); }
+    void feed(const std::vector<uint8_t> &bytes) { ronny_decoder_feed(&decoder, bytes.data(), bytes.size(), &onEvent, this); }
+    static void onEvent(void *context, const ronny_event *event)
+    {
+        if (event->kind == RONNY_EVENT_MESSAGE && event->message.id == RONNY_MSG_BUS_HEALTH)
+            static_cast<HealthReports *>(context)->last.push_back(event->message.u.bus_health.dropped_frames);
+    }
+    ronny_decoder decoder;
+    std::vector<uint16_t> last; // dropped_frames of each report
+};
+
 TEST(Mission, StraightCorridorOnTheEmulatedChips)
 {
     std::unique_ptr<PinRecorder> claw;
+    HealthReports health;
     EmulatorOptions options;
     const EmulatedMissionRun run =
         runEmulatedMission(loadTestMaze("01-straight.txt"), projectImages(), options, [&](EmulatedRobot &robot) {
             if (!claw)
                 claw = std::make_unique<PinRecorder>(robot.chip(Unit::Control), robot.peripherals(Unit::Control).gpio,
                                                      board::kClawServo);
+            health.feed(robot.pcRead());
         });
     ASSERT_FALSE(run.crash) << run.crash->describe();
     const sim::MissionReport &r = run.report;
@@ -40,6 +59,9 @@ TEST(Mission, StraightCorridorOnTheEmulatedChips)
     EXPECT_GT(run.busTransfers, 500u);
     EXPECT_EQ(run.busIncomplete, 0u);
     EXPECT_EQ(run.decoderErrors, 0u) << "the PC read every relayed frame whole";
+    // The units' own count, reported by the communication unit once a second.
+    ASSERT_GE(health.last.size(), static_cast<size_t>(sim::seconds(run.emulated)) - 2) << "a report every second";
+    EXPECT_EQ(health.last.back(), 0u) << "frames the units lost (given up, refused, overflowed)";
 
     // The stack: painted at reset, at least 1 KiB never reached.
     for (Unit unit : kUnits) {
