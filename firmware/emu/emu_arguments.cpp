@@ -45,6 +45,14 @@ std::string defaultImageDirectory()
 
 } // namespace
 
+EmulatorOptions EmuArguments::emulatorOptions() const
+{
+    EmulatorOptions options;
+    options.seed = seed;
+    options.mode = mode;
+    return options;
+}
+
 std::optional<EmuArguments> parseEmuArguments(const std::vector<std::string> &args)
 {
     if (args.empty())

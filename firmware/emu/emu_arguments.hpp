@@ -23,6 +23,9 @@ struct EmuArguments {
     double startAfter = -1.0;  // run: press start after this many seconds (never when negative)
     std::string report;        // serve: a JSON summary written here on exit
     EmulatorImages images;
+
+    // The robot's options these arguments choose (seed, switch position).
+    EmulatorOptions emulatorOptions() const;
 };
 
 extern const char *const kEmuUsage;

@@ -78,8 +78,7 @@ int runBench(const EmuArguments &args)
         sim::SimulationOptions simulation;
         simulation.seed = args.seed;
         const sim::MissionRun simulated = sim::runMission(*maze, simulation);
-        EmulatorOptions options;
-        options.seed = args.seed;
+        EmulatorOptions options = args.emulatorOptions();
         options.timeEachUnit = true;
         const EmulatedMissionRun emulated = runEmulatedMission(*maze, args.images, options);
         compare(file.substr(file.find_last_of('/') + 1), simulated, emulated);

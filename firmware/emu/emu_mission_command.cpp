@@ -15,9 +15,7 @@ int runMissionCommand(const EmuArguments &args)
     const auto maze = loadMazeForEmulator(args.mazes.front());
     if (!maze)
         return 2;
-    EmulatorOptions options;
-    options.seed = args.seed;
-    const EmulatedMissionRun run = runEmulatedMission(*maze, args.images, options);
+    const EmulatedMissionRun run = runEmulatedMission(*maze, args.images, args.emulatorOptions());
     if (args.json) {
         std::printf("%s\n", sim::missionReportJson(run.report).c_str());
     } else {

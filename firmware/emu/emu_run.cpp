@@ -25,10 +25,7 @@ int runRunCommand(const EmuArguments &args)
     const auto maze = loadMazeForEmulator(args.mazes.front());
     if (!maze)
         return 2;
-    EmulatorOptions options;
-    options.seed = args.seed;
-    options.mode = args.mode;
-    EmulatedRobot robot(*maze, args.images, options);
+    EmulatedRobot robot(*maze, args.images, args.emulatorOptions());
     const auto end = static_cast<SimTime>(args.seconds * sim::kSecond);
     const auto startAt = static_cast<SimTime>(args.startAfter * sim::kSecond);
     bool pressed = args.startAfter < 0.0;

@@ -65,10 +65,7 @@ int runServe(const EmuArguments &args)
     const auto maze = loadMazeForEmulator(args.mazes.front());
     if (!maze)
         return 2;
-    EmulatorOptions options;
-    options.seed = args.seed;
-    options.mode = args.mode;
-    EmulatedRobot robot(*maze, args.images, options);
+    EmulatedRobot robot(*maze, args.images, args.emulatorOptions());
     const sim::Pose start = robot.world().pose();
     std::unique_ptr<cli::PseudoTerminal> terminal;
     try {

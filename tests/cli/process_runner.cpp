@@ -1,6 +1,8 @@
 #include "process_runner.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +14,63 @@
 extern char **environ;
 
 namespace ronny_test {
+
+BackgroundProcess::BackgroundProcess(const std::vector<std::string> &args)
+{
+    int out[2];
+    if (::pipe(out) != 0)
+        return;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, out[0]);
+    std::vector<char *> argv;
+    for (const std::string &arg : args)
+        argv.push_back(const_cast<char *>(arg.c_str()));
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0)
+        pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(out[1]);
+    stdout_ = out[0];
+}
+
+BackgroundProcess::~BackgroundProcess()
+{
+    stop();
+    if (stdout_ >= 0)
+        ::close(stdout_);
+}
+
+std::string BackgroundProcess::firstLine(std::chrono::milliseconds limit)
+{
+    std::string line;
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < deadline) {
+        pollfd entry{stdout_, POLLIN, 0};
+        if (::poll(&entry, 1, 50) <= 0)
+            continue;
+        char c;
+        if (::read(stdout_, &c, 1) != 1)
+            break;
+        if (c == '\n')
+            return line;
+        line += c;
+    }
+    return {};
+}
+
+int BackgroundProcess::stop()
+{
+    if (pid_ <= 0)
+        return status_;
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return status_;
+}
 
 std::string readFile(const std::string &path)
 {

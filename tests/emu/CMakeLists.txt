@@ -95,7 +95,8 @@ gtest_discover_tests(ronny_emu_mission_tests TEST_PREFIX "emu.mission." DISCOVER
 # The ground station on the emulated robot's pseudo-terminal (offscreen).
 if(TARGET ronny_station_ui)
   find_package(Qt6 REQUIRED COMPONENTS Test)
-  add_executable(ronny_emu_station_tests station_e2e_test.cpp)
+  add_executable(ronny_emu_station_tests station_e2e_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp)
+  target_include_directories(ronny_emu_station_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
   target_link_libraries(ronny_emu_station_tests PRIVATE ronny_station_ui Qt6::Test nlohmann_json::nlohmann_json
                                                         GTest::gtest)
   target_compile_definitions(ronny_emu_station_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})

@@ -161,9 +161,10 @@ TEST(Board, ControlUnitDrivesTheMotorsAt153HzWithDirectionHighForForward)
     EXPECT_FALSE(pins.level(board::kRightMotorDirection));
     EXPECT_LT(forwardMm(turned, robot->world().pose()), -30.0) << "the robot moved backward";
 
-    // The control loop: Timer1 in CTC mode, OCR1A = 625 at /64: 499.2 Hz.
+    // The control loop: Timer1 in CTC mode at /64, its compare interrupt
+    // (2015: OCR1A 625, 499.2 Hz; the images use 624, 500.0 Hz).
     const auto &tick = robot->peripherals(Unit::Control).timers[1]->compareLine(0);
-    EXPECT_NEAR(static_cast<double>(tick.requestsWhileEnabled()) / sim::seconds(robot->now()), 499.2, 2.0);
+    EXPECT_NEAR(static_cast<double>(tick.requestsWhileEnabled()) / sim::seconds(robot->now()), 500.0, 1.0);
 }
 
 TEST(Board, SensorUnitSetsTheTapeReferenceHalfwayFromTheFloorToFiveVolts)

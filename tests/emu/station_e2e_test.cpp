@@ -13,92 +13,18 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <csignal>
 #include <fstream>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include <nlohmann/json.hpp>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "main_window.hpp"
-
-extern char **environ;
+#include "process_runner.hpp"
 
 namespace {
 
 using namespace ronny::station;
-
-// `ronny emu ... --pty` in the background, its stdout on a pipe.
-class EmulatorProcess {
-public:
-    explicit EmulatorProcess(const std::vector<std::string> &args)
-    {
-        int out[2];
-        if (::pipe(out) != 0)
-            return;
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-        posix_spawn_file_actions_addclose(&actions, out[0]);
-        std::vector<char *> argv;
-        for (const std::string &arg : args)
-            argv.push_back(const_cast<char *>(arg.c_str()));
-        argv.push_back(nullptr);
-        if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0)
-            pid_ = -1;
-        posix_spawn_file_actions_destroy(&actions);
-        ::close(out[1]);
-        out_ = out[0];
-    }
-    ~EmulatorProcess()
-    {
-        stop();
-        if (out_ >= 0)
-            ::close(out_);
-    }
-
-    std::string firstLine(int timeoutMs)
-    {
-        std::string line;
-        QElapsedTimer clock;
-        clock.start();
-        while (clock.elapsed() < timeoutMs) {
-            pollfd entry{out_, POLLIN, 0};
-            if (::poll(&entry, 1, 50) <= 0)
-                continue;
-            char c;
-            if (::read(out_, &c, 1) != 1)
-                break;
-            if (c == '\n')
-                return line;
-            line += c;
-        }
-        return {};
-    }
-
-    // SIGTERM; the exit status (-1 when it did not exit normally).
-    int stop()
-    {
-        if (pid_ <= 0)
-            return status_;
-        ::kill(pid_, SIGTERM);
-        int status = 0;
-        ::waitpid(pid_, &status, 0);
-        pid_ = -1;
-        status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        return status_;
-    }
-
-private:
-    pid_t pid_ = -1;
-    int out_ = -1;
-    int status_ = -1;
-};
 
 void spin(int ms)
 {
@@ -121,9 +47,9 @@ TEST(StationOnEmulatedRobot, AHeldKeyDrivesTheRobot)
 {
     const std::string report = std::string(RONNY_EMU_WORK_DIR) + "/station_e2e_report.json";
     std::remove(report.c_str());
-    EmulatorProcess emulator({RONNY_CLI_PROGRAM, "emu", "--maze", std::string(RONNY_EMU_MAZE_DIR) + "/01-straight.txt",
+    ronny_test::BackgroundProcess emulator({RONNY_CLI_PROGRAM, "emu", "--maze", std::string(RONNY_EMU_MAZE_DIR) + "/01-straight.txt",
                               "--mode", "manual", "--pty", "--report", report});
-    const std::string pty = emulator.firstLine(20000);
+    const std::string pty = emulator.firstLine(std::chrono::seconds(20));
     ASSERT_FALSE(pty.empty()) << "ronny emu printed no pseudo-terminal";
 
     QTemporaryDir settingsDir;

@@ -38,7 +38,9 @@ gtest_discover_tests(ronny_sim_mission_tests TEST_PREFIX "sim." DISCOVERY_TIMEOU
 
 # The `ronny` tool's simulator commands, run as a user would.
 if(TARGET ronny)
-  add_executable(ronny_sim_cli_tests sim_pty_test.cpp cli_commands_test.cpp)
+  add_executable(ronny_sim_cli_tests sim_pty_test.cpp cli_commands_test.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp)
+  target_include_directories(ronny_sim_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
   target_link_libraries(ronny_sim_cli_tests PRIVATE ronny_protocol ronny_sim_maze nlohmann_json::nlohmann_json
                                                     GTest::gtest_main)
   target_compile_definitions(ronny_sim_cli_tests PRIVATE RONNY_CLI_PATH="$<TARGET_FILE:ronny>"

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <csignal>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -13,8 +12,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -22,77 +19,11 @@ extern "C" {
 #include "ronny_protocol.h"
 }
 
-extern char **environ;
+#include "process_runner.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// The tool running in the background, its stdout on a pipe.
-class SimProcess {
-public:
-    explicit SimProcess(const std::vector<std::string> &args)
-    {
-        int out[2];
-        if (::pipe(out) != 0)
-            return;
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-        posix_spawn_file_actions_addclose(&actions, out[0]);
-        std::vector<char *> argv;
-        for (const std::string &arg : args)
-            argv.push_back(const_cast<char *>(arg.c_str()));
-        argv.push_back(nullptr);
-        if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0)
-            pid_ = -1;
-        posix_spawn_file_actions_destroy(&actions);
-        ::close(out[1]);
-        stdout_ = out[0];
-    }
-    ~SimProcess()
-    {
-        stop();
-        if (stdout_ >= 0)
-            ::close(stdout_);
-    }
-    bool started() const { return pid_ > 0; }
-
-    // The first line on stdout, waiting at most `limit`.
-    std::string firstLine(std::chrono::milliseconds limit)
-    {
-        std::string line;
-        const auto deadline = Clock::now() + limit;
-        while (Clock::now() < deadline) {
-            pollfd entry{stdout_, POLLIN, 0};
-            if (::poll(&entry, 1, 50) <= 0)
-                continue;
-            char c;
-            if (::read(stdout_, &c, 1) != 1)
-                break;
-            if (c == '\n')
-                return line;
-            line += c;
-        }
-        return {};
-    }
-
-    // SIGTERM, then the exit status (-1 when it did not exit normally).
-    int stop()
-    {
-        if (pid_ <= 0)
-            return -1;
-        ::kill(pid_, SIGTERM);
-        int status = 0;
-        ::waitpid(pid_, &status, 0);
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    }
-
-private:
-    pid_t pid_ = -1;
-    int stdout_ = -1;
-};
 
 struct Arrival {
     double atS; // since the port was opened
@@ -167,7 +98,7 @@ private:
 
 TEST(SimPty, ManualDrivingMovesTheRobotAndItStopsWithin200ms)
 {
-    SimProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZE_DIR "/01-straight.txt", "--mode", "manual", "--pty"});
+    ronny_test::BackgroundProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZE_DIR "/01-straight.txt", "--mode", "manual", "--pty"});
     ASSERT_TRUE(sim.started());
     const std::string path = sim.firstLine(std::chrono::seconds(10));
     ASSERT_EQ(path.rfind("/dev/", 0), 0u) << "first line: " << path;
@@ -208,7 +139,7 @@ TEST(SimPty, ManualDrivingMovesTheRobotAndItStopsWithin200ms)
 
 TEST(SimPty, AutonomousModePressesStartWhenTheClientOpensThePort)
 {
-    SimProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZE_DIR "/01-straight.txt", "--pty"});
+    ronny_test::BackgroundProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZE_DIR "/01-straight.txt", "--pty"});
     ASSERT_TRUE(sim.started());
     const std::string path = sim.firstLine(std::chrono::seconds(10));
     ASSERT_EQ(path.rfind("/dev/", 0), 0u) << "first line: " << path;
