@@ -51,7 +51,8 @@ target_compile_options(ronny_emu PRIVATE -O2)
 set(RONNY_EMU_LSAN_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.cpp CACHE INTERNAL "")
 
 # The program. It sits beside `ronny`, which runs it for `ronny emu` and
-# `ronny mission --emulated`; the pseudo-terminal is the one `ronny sim` uses.
+# `ronny mission --emulated`; the pseudo-terminal and the maze argument are
+# those of `ronny sim`.
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(ronny-emu
     emu_main.cpp
@@ -61,6 +62,7 @@ add_executable(ronny-emu
     emu_run.cpp
     emu_bench.cpp
     ${PROJECT_SOURCE_DIR}/app/cli/pseudo_terminal.cpp
+    ${PROJECT_SOURCE_DIR}/app/cli/maze_argument.cpp
     ${RONNY_EMU_LSAN_SOURCE})
 target_include_directories(ronny-emu PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_BINARY_DIR}/app/cli/generated)
 target_link_libraries(ronny-emu PRIVATE ronny_emu ronny_sim nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 
 #include "emu_arguments.hpp"
 #include "maze.hpp"
+#include "maze_argument.hpp"
 
 namespace ronny::emu {
 
@@ -19,8 +20,8 @@ int runMissionCommand(const EmuArguments &args);
 int runRunCommand(const EmuArguments &args);
 int runBench(const EmuArguments &args);
 
-// The maze, or nullopt after telling why on stderr.
-std::optional<sim::Maze> loadMazeForEmulator(const std::string &path);
+// The maze, or nullopt after telling why on stderr (as `ronny` does).
+inline std::optional<sim::Maze> loadMazeForEmulator(const std::string &path) { return cli::loadMazeArgument(path); }
 // "control 12818 B, sensor 15700 B, comm 15510 B".
 std::string describeStackFree(const class EmulatedRobot &robot);
 

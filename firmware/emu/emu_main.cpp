@@ -7,21 +7,9 @@
 #include <vector>
 
 #include "emu_commands.hpp"
-#include "maze_load.hpp"
 #include "ronny_version.h"
 
 namespace ronny::emu {
-
-std::optional<sim::Maze> loadMazeForEmulator(const std::string &path)
-{
-    std::vector<std::string> problems;
-    auto maze = sim::loadValidMaze(path, problems);
-    if (!maze) {
-        for (const std::string &problem : problems)
-            std::fprintf(stderr, "ronny-emu: %s\n", problem.c_str());
-    }
-    return maze;
-}
 
 std::string describeStackFree(const EmulatedRobot &robot)
 {

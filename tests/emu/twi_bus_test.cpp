@@ -20,6 +20,15 @@ constexpr uint32_t k20MHz = 20000000;
 constexpr uint32_t k18MHz = 18432000;
 constexpr uint8_t kControl = 0x09, kSensor = 0x0A, kComm = 0x0B;
 
+// Starts a frame of a unit of its own to `to` (a unit that is not one of
+// the contenders), so that the frames sent in the next microseconds wait
+// for its STOP and then all start at the same moment.
+void occupyBus(TwiBench &bench, uint8_t to)
+{
+    bench.add("holder", k20MHz, 20, 0x23).send({to, {0x00}});
+    bench.runFor(3 * kUs);
+}
+
 TEST(TwiBus, MasterTransmitterAndSlaveReceiverGiveTheDatasheetStatuses)
 {
     TwiBench bench;
@@ -178,11 +187,9 @@ TEST(TwiBus, TwoMastersAtOnceArbitrateOnTheAddressAndTheLoserRetries)
     BusUnit &comm = bench.add("comm", k18MHz, 18, kComm);
     BusUnit &control = bench.add("control", k20MHz, 20, kControl);
     BusUnit &sink = bench.add("sink", k20MHz, 20, 0x30, false);
-    // Both queue while a third holds the bus with a frame that addresses
-    // neither (an addressed unit would first answer its STOP status, 0xA0),
-    // so both start the moment it is free.
-    control.send({0x30, {0x99}});
-    bench.runFor(3 * kUs);
+    // The frame that holds the bus addresses neither contender (an addressed
+    // unit would first answer its STOP status, 0xA0).
+    occupyBus(bench, 0x30);
     sensor.send({0x00, {0x40, 0x01}}); // general call: address 0 wins every bit
     comm.send({kControl, {0x31}});
     bench.runUntilQuiet();
@@ -211,9 +218,7 @@ TEST(TwiBus, ArbitrationOnADataByte)
     BusUnit &a = bench.add("a", k20MHz, 20, 0x21);
     BusUnit &b = bench.add("b", k20MHz, 20, 0x22);
     BusUnit &target = bench.add("target", k18MHz, 18, kComm);
-    BusUnit &holder = bench.add("holder", k20MHz, 20, 0x23);
-    holder.send({kComm, {0x00}});
-    bench.runFor(3 * kUs);
+    occupyBus(bench, kComm);
     a.send({kComm, {0x41, 0x10}}); // same address, first data byte differs in bit 1
     b.send({kComm, {0x43, 0x20}});
     bench.runUntilQuiet();
@@ -230,10 +235,8 @@ TEST(TwiBus, LoserAddressedByTheWinnerReceivesItsFrame)
     TwiBench bench;
     BusUnit &control = bench.add("control", k20MHz, 20, kControl);
     BusUnit &comm = bench.add("comm", k18MHz, 18, kComm);
-    BusUnit &holder = bench.add("sensor", k20MHz, 20, kSensor);
     bench.add("sink", k20MHz, 20, 0x30);
-    holder.send({0x30, {0x00}});
-    bench.runFor(3 * kUs);
+    occupyBus(bench, 0x30);
     // SLA+W 0x12 (to control) beats 0x16 (to comm): comm wins, and control,
     // losing, hears its own address: 0x68.
     control.send({kComm, {0x30, 0x05}});
@@ -255,9 +258,7 @@ TEST(TwiBus, ClockSynchronisationTakesTheLongestLowAndTheShortestHigh)
     BusUnit &fast = bench.add("fast", k20MHz, 20, 0x21);
     BusUnit &slow = bench.add("slow", k20MHz, 20, 0x22);
     BusUnit &target = bench.add("target", k20MHz, 20, kComm);
-    BusUnit &holder = bench.add("holder", k20MHz, 20, 0x23);
-    holder.send({kComm, {0x00}});
-    bench.runFor(3 * kUs);
+    occupyBus(bench, kComm);
     fast.send({kComm, {0x7F}});
     slow.send({kComm, {0x7F}}); // identical frames: neither loses, they clock together
     while (fast.statuses().empty() || slow.statuses().empty())
