@@ -5,6 +5,7 @@
 // measures each chip's stack against its painted RAM.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -37,14 +38,17 @@ struct HealthReports {
 
 TEST(Mission, StraightCorridorOnTheEmulatedChips)
 {
-    std::unique_ptr<PinRecorder> claw;
+    std::unique_ptr<PinRecorder> claw, buzzer;
     HealthReports health;
     EmulatorOptions options;
     const EmulatedMissionRun run =
         runEmulatedMission(loadTestMaze("01-straight.txt"), projectImages(), options, [&](EmulatedRobot &robot) {
-            if (!claw)
+            if (!claw) {
                 claw = std::make_unique<PinRecorder>(robot.chip(Unit::Control), robot.peripherals(Unit::Control).gpio,
                                                      board::kClawServo);
+                buzzer = std::make_unique<PinRecorder>(robot.chip(Unit::Comm), robot.peripherals(Unit::Comm).gpio,
+                                                       board::kBuzzer);
+            }
             health.feed(robot.pcRead());
         });
     ASSERT_FALSE(run.crash) << run.crash->describe();
@@ -81,6 +85,20 @@ TEST(Mission, StraightCorridorOnTheEmulatedChips)
     EXPECT_GT(widths[1664], 100) << "closed";
     EXPECT_EQ(widths.size(), 2u) << "no other pulse width";
     EXPECT_NEAR(wave.frequencyHz, 306.4, 0.5);
+
+    // The buzzer (siren from the grab to the drop, fanfare at the end):
+    // Timer1 phase- and frequency-correct at clk/8 with OCR1A = 100, so
+    // pulses of 2 * 100 * 8 / 18.432 MHz = 86.8 us whatever the tone.
+    ASSERT_TRUE(buzzer);
+    const Waveform tones = measure(*buzzer, 0, run.emulated);
+    ASSERT_GT(tones.highWidths.size(), 200u) << "the unit played its tunes";
+    // A tone that starts or changes in the middle of a pulse cuts it short.
+    size_t full = 0;
+    for (SimTime width : tones.highWidths) {
+        EXPECT_LT(width, 86806 + 300);
+        full += std::abs(static_cast<double>(width) - 86806.0) < 300.0 ? 1 : 0;
+    }
+    EXPECT_GE(full, tones.highWidths.size() * 99 / 100);
 }
 
 nlohmann::json lastJsonLine(const std::string &out)
