@@ -84,17 +84,21 @@ int runServe(const EmuArguments &args)
         return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - begin).count();
     };
     bool everConnected = false;
-    uint64_t dropped = 0;
+    uint64_t dropped = 0, droppedFromClient = 0;
     std::vector<uint8_t> fromClient, toClient;
     while (!stopRequested && !robot.crash()) {
-        fromClient.clear();
         const bool behind = robot.now() + kPollMs * sim::kMillisecond < wallNow();
+        const size_t before = fromClient.size();
         const bool connected = terminal->exchange(behind ? 0 : kPollMs, fromClient);
+        if (fromClient.size() > kMaxPendingBytes) { // a client that sends faster than 115200 baud
+            droppedFromClient += fromClient.size() - std::max(before, kMaxPendingBytes);
+            fromClient.resize(std::max(before, kMaxPendingBytes));
+        }
         if (connected && !everConnected) {
             everConnected = true;
             robot.pressStart();
         }
-        robot.pcWrite(fromClient);
+        fromClient.erase(fromClient.begin(), fromClient.begin() + static_cast<long>(robot.pcWrite(fromClient)));
         robot.runUntil(std::min<SimTime>(wallNow(), robot.now() + kLongestStep));
         const std::vector<uint8_t> bytes = robot.pcRead();
         if (!connected) {
@@ -109,6 +113,9 @@ int runServe(const EmuArguments &args)
     }
     if (!args.report.empty())
         writeReport(args.report, robot, start, dropped);
+    if (droppedFromClient > 0)
+        std::fprintf(stderr, "ronny-emu: %llu bytes from the client did not fit the link (more than 115200 baud)\n",
+                     static_cast<unsigned long long>(droppedFromClient));
     const sim::Pose &pose = robot.world().pose();
     std::fprintf(stderr, "ronny-emu: stopped after %.1f s emulated (%.1f s of wall time), robot moved %.0f mm, "
                          "%d collisions, stack free: %s\n",

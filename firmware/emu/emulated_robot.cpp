@@ -174,7 +174,7 @@ std::optional<Crash> EmulatedRobot::crash() const
     return first;
 }
 
-void EmulatedRobot::pcWrite(const uint8_t *bytes, size_t length) { serial_->write(bytes, length, now_); }
+size_t EmulatedRobot::pcWrite(const uint8_t *bytes, size_t length) { return serial_->write(bytes, length, now_); }
 
 std::vector<SerialByte> EmulatedRobot::pcReadTimed()
 {

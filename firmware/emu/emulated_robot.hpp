@@ -74,9 +74,11 @@ public:
     SimTime now() const { return now_; }
     void runUntil(SimTime until);
 
-    // ---- The PC's side of the serial link.
-    void pcWrite(const uint8_t *bytes, size_t length);
-    void pcWrite(const std::vector<uint8_t> &bytes) { pcWrite(bytes.data(), bytes.size()); }
+    // ---- The PC's side of the serial link. pcWrite takes what the PC's UART
+    // can hold (PcSerialLine::kMaxBacklog bytes not yet on the wire) and
+    // returns how many bytes it took; the caller keeps the rest.
+    size_t pcWrite(const uint8_t *bytes, size_t length);
+    size_t pcWrite(const std::vector<uint8_t> &bytes) { return pcWrite(bytes.data(), bytes.size()); }
     std::vector<uint8_t> pcRead();
     std::vector<SerialByte> pcReadTimed();
 

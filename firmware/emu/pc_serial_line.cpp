@@ -19,9 +19,17 @@ SimTime PcSerialLine::bitTime(int bits) const
     return static_cast<SimTime>((static_cast<int64_t>(bits) * sim::kSecond + baud_ / 2) / baud_);
 }
 
-void PcSerialLine::write(const uint8_t *bytes, size_t length, SimTime now)
+size_t PcSerialLine::backlog(SimTime now) const
 {
-    for (size_t i = 0; i < length; ++i) {
+    if (lineFreeAt_ <= now)
+        return 0;
+    return static_cast<size_t>((lineFreeAt_ - now + bitTime(10) - 1) / bitTime(10));
+}
+
+size_t PcSerialLine::write(const uint8_t *bytes, size_t length, SimTime now, size_t limit)
+{
+    size_t taken = 0;
+    for (size_t i = 0; i < length && backlog(now) < limit; ++i, ++taken) {
         const SimTime begin = std::max(now, lineFreeAt_);
         const uint8_t byte = bytes[i];
         for (int bit = 0; bit < 10; ++bit) {
@@ -31,6 +39,7 @@ void PcSerialLine::write(const uint8_t *bytes, size_t length, SimTime now)
         lineFreeAt_ = begin + bitTime(10);
         ++bytesSent_;
     }
+    return taken;
 }
 
 std::vector<SerialByte> PcSerialLine::read()

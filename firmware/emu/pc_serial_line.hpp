@@ -24,8 +24,13 @@ class PcSerialLine {
 public:
     PcSerialLine(Chip &chip, Gpio &gpio, Pin robotRxd, Pin robotTxd, uint32_t baud);
 
-    // Sends bytes from `now` on (after those still on the wire).
-    void write(const uint8_t *bytes, size_t length, SimTime now);
+    // Sends bytes from `now` on (after those still on the wire); takes no
+    // more than `limit` bytes waiting for the wire and returns how many it took.
+    size_t write(const uint8_t *bytes, size_t length, SimTime now, size_t limit = kMaxBacklog);
+    // Bytes written but not yet sent completely.
+    size_t backlog(SimTime now) const;
+    // The PC's own send buffer: a byte time is 86.8 us, so this is 5.6 ms.
+    static constexpr size_t kMaxBacklog = 64;
     // Takes what has arrived.
     std::vector<SerialByte> read();
 

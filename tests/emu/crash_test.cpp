@@ -52,3 +52,24 @@ TEST(Crashes, TheProgramsExitWithThreeAndSayWhichChip)
 
 } // namespace
 } // namespace ronny::emu::test
+
+namespace ronny::emu::test {
+namespace {
+
+// Not a crash, but bad input all the same: a PC that writes faster than
+// 115200 baud. The line takes what a UART's buffer holds, and every byte
+// it took reaches the communication unit's receiver intact.
+TEST(BadInput, APcFasterThanTheLinkIsHeldBackNotQueuedWithoutEnd)
+{
+    EmulatedRobot robot(loadTestMaze("01-straight.txt"), projectImages());
+    robot.runUntil(50 * sim::kMillisecond); // the unit's UART is on
+    const std::vector<uint8_t> flood(10000, 0x55);
+    const size_t taken = robot.pcWrite(flood);
+    EXPECT_EQ(taken, PcSerialLine::kMaxBacklog);
+    robot.runUntil(70 * sim::kMillisecond);
+    EXPECT_EQ(robot.peripherals(Unit::Comm).usart.framesReceived(), taken);
+    EXPECT_EQ(robot.peripherals(Unit::Comm).usart.receiveErrors(), 0u);
+}
+
+} // namespace
+} // namespace ronny::emu::test
