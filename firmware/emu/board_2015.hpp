@@ -1,6 +1,6 @@
-// How the 2015 robot's boards connect the three chips to the world, as the
-// project's record of the 2015 hardware gives it (docs/emulator.md lists
-// the same table): which pin carries which signal, at which level. This is
+// How the 2015 robot's boards connect the three chips to the world (2015
+// system section 11; docs/emulator.md has the same table): which pin
+// carries which signal, at which level. This is
 // the wiring the emulated robot uses, independent of what any image
 // assumes, so an image that drives the wrong pin or polarity shows it.
 #ifndef RONNY_EMU_BOARD_2015_HPP

@@ -247,7 +247,6 @@ void TwiController::tryStart(SimTime now)
 void TwiController::masterLowPhase(SimTime now)
 {
     lowSince_ = now;
-    lowElapsed_ = false;
     pullScl(true, now);
     const uint64_t generation = ++clockGeneration_;
     const SimTime at = now + halfPeriodNs();
@@ -258,7 +257,6 @@ void TwiController::masterLowElapsed(uint64_t generation, SimTime now)
 {
     if (generation != clockGeneration_ || role_ != Role::Master)
         return;
-    lowElapsed_ = true;
     if (pending_ == Pending::MasterNext || step_ == MasterStep::Start)
         return; // waiting for the software
     pullScl(false, now);

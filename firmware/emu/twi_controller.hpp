@@ -186,7 +186,6 @@ private:
     MasterStep step_ = MasterStep::None;
     uint64_t clockGeneration_ = 0;
     SimTime lowSince_ = 0;
-    bool lowElapsed_ = false;
     bool startConditionSent_ = false; // repeated START: SDA has fallen
     uint64_t dataGeneration_ = 0;      // SDA changes scheduled for the current byte
     bool sclReleased_ = true;
