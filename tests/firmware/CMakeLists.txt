@@ -1,8 +1,8 @@
-# Host tests of the firmware cores: one folder per core (bus, control,
-# sensor, comm, ...), each added once it has a CMakeLists.txt.
-file(GLOB ronny_firmware_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir IN LISTS ronny_firmware_test_dirs)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# Host tests of the firmware: tests/firmware/<folder> tests firmware/core/<folder>
+# (executable firmware_<folder>_tests, ctest names "fw_<folder>."), and
+# tests/firmware/avr checks the AVR images themselves.
+add_subdirectory(bus)
+add_subdirectory(control)
+add_subdirectory(sensor)
+add_subdirectory(comm)
+add_subdirectory(avr)

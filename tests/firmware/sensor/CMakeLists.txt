@@ -1,12 +1,13 @@
-add_executable(ronny_fw_sensor_tests
-  test_ir_tables.cpp
-  test_ir_filter.cpp
-  test_quadrature.cpp
-  test_odometry.cpp
-  test_reflectance.cpp
-  test_sensor_unit.cpp
-  test_adc_rounds.cpp)
-target_link_libraries(ronny_fw_sensor_tests PRIVATE ronny_fw_sensor ronny_ir_polynomial
+# Tests of firmware/core/sensor.
+add_executable(firmware_sensor_tests
+  ir_tables_test.cpp
+  ir_filter_test.cpp
+  quadrature_test.cpp
+  odometry_test.cpp
+  reflectance_test.cpp
+  sensor_unit_test.cpp
+  adc_rounds_test.cpp)
+target_link_libraries(firmware_sensor_tests PRIVATE ronny_fw_sensor ronny_ir_polynomial
                                                     GTest::gtest_main)
-ronny_warnings(ronny_fw_sensor_tests)
-gtest_discover_tests(ronny_fw_sensor_tests TEST_PREFIX "fw_sensor.")
+ronny_warnings(firmware_sensor_tests)
+gtest_discover_tests(firmware_sensor_tests TEST_PREFIX "fw_sensor.")
