@@ -15,7 +15,8 @@
  *   PAYLOAD  the payload shape (see RONNY_PAYLOADS), which fixes the length
  *   CAST     DIRECT (to one unit) or BROADCAST (I2C general call to all units)
  *
- * Sources: the 2015 technical documentation's bus table (see docs/protocol.md).
+ * Source: the 2015 message table, 2015 system sections 2.2 and 2.3 (and
+ * docs/protocol.md).
  */
 #ifndef RONNY_MESSAGE_TABLE_H
 #define RONNY_MESSAGE_TABLE_H
@@ -58,8 +59,8 @@
     X(PLAY_SOUND, play_sound, 0xD1, "play_sound", PC, SENSOR, BYTE, DIRECT)
 
 /*
- * Messages of the specification only (the default dialect), with the ones
- * this system adds to the seed's table: the control unit's regulator
+ * Messages of the 2015 documentation's table only (the default dialect),
+ * with the ones this system adds to that table: the control unit's regulator
  * settings and the PC's request for them, and the comm unit's bus health.
  */
 #define RONNY_MESSAGES_STANDARD(X)                                                                   \

@@ -84,8 +84,8 @@ enum {
 #define RONNY_MAP_MAX_COORDINATE 32u
 
 typedef enum {
-    RONNY_DIALECT_STANDARD = 0, /* the specification's table */
-    RONNY_DIALECT_2015 = 1      /* what the original 2015 robot sent */
+    RONNY_DIALECT_STANDARD = 0, /* the table of 2015 system section 2.2 */
+    RONNY_DIALECT_2015 = 1      /* what the 2015 robot really sent (section 2.3) */
 } ronny_dialect;
 
 typedef enum { RONNY_CAST_DIRECT = 0, RONNY_CAST_BROADCAST = 1 } ronny_cast;

@@ -78,7 +78,7 @@ target_compile_definitions(ronny_avr_common PUBLIC [[RONNY_FLASH_HEADER="avr_fla
 # ---- images --------------------------------------------------------------------
 find_program(AVR_OBJCOPY NAMES avr-objcopy REQUIRED)
 find_program(AVR_SIZE NAMES avr-size REQUIRED)
-# The budget of issue 3 (the chip has 128 KiB flash and 16 KiB RAM).
+# The project's budget per image (the chip has 128 KiB flash and 16 KiB RAM).
 set(RONNY_AVR_FLASH_LIMIT 32768 CACHE STRING "Flash budget per image, bytes")
 set(RONNY_AVR_RAM_LIMIT 4096 CACHE STRING "RAM budget (data + bss) per image, bytes")
 

@@ -1,5 +1,5 @@
 // What the IR sensors put on the ADC: the distance a sensor sees, with the
-// seed's stated accuracy as noise, turned into the 10-bit ADC value through
+// accuracy 2015 system section 7.1 states as noise, turned into the 10-bit ADC value through
 // the very polynomials the sensor unit's tables are generated from
 // (ir_polynomial.c, one source for both). The sensor's output follows the
 // curve continuously; the ADC rounds it to a whole count.
@@ -15,7 +15,7 @@ extern "C" {
 
 namespace ronny::sim {
 
-// Standard deviation of the simulated reading: half the seed's accuracy
+// Standard deviation of the simulated reading: half the stated accuracy
 // (5 mm for sensors 1-4, 15 mm for sensor 5), so about 95 % of readings are
 // within it.
 double irNoiseSigmaMm(ir_model model);

@@ -1,4 +1,5 @@
-// Checks a maze against the 2015 track specification (digest section 6) as
+// Checks a maze against the 2015 track specification (2015 system section
+// 10.1) as
 // docs/maze-format.md states it.
 #ifndef RONNY_SIM_MAZE_CHECK_HPP
 #define RONNY_SIM_MAZE_CHECK_HPP

@@ -1,5 +1,5 @@
 // Watches the simulated world during an autonomous mission and scores it as
-// a competition judge would (digest section 6): when the start line is
+// a competition judge would (2015 system section 10.2): when the start line is
 // crossed, which squares the rescue drive passes, where the package lies.
 #ifndef RONNY_SIM_MISSION_OBSERVER_HPP
 #define RONNY_SIM_MISSION_OBSERVER_HPP

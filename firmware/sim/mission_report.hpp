@@ -1,5 +1,5 @@
-// The score of one autonomous mission, per the competition rules (digest
-// section 6), and its JSON form for `ronny mission --json`.
+// The score of one autonomous mission, per the competition rules (2015
+// system section 10.2), and its JSON form for `ronny mission --json`.
 #ifndef RONNY_SIM_MISSION_REPORT_HPP
 #define RONNY_SIM_MISSION_REPORT_HPP
 
@@ -35,8 +35,8 @@ struct MissionReport {
     }
 };
 
-// One JSON object with exactly the keys the issue lists (and in its order);
-// squaresMisreported and packageOutsideGoalCm appear only in the text.
+// One JSON object with exactly the keys docs/maze-format.md lists (and in its
+// order); squaresMisreported and packageOutsideGoalCm appear only in the text.
 std::string missionReportJson(const MissionReport &report);
 // A few human-readable lines.
 std::string missionReportText(const MissionReport &report);

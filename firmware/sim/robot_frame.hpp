@@ -1,5 +1,5 @@
 // The robot's map coordinates for a maze file's squares. The control unit's
-// map (33 x 33, digest section 4) puts the entrance square at (16,16) with
+// map (33 x 33, 2015 system section 5) puts the entrance square at (16,16) with
 // the robot facing "north" into the maze; x is the row and north decreases
 // it, east (to the robot's right at the start) increases y. A maze file may
 // have its start area on any edge, so the file's grid is turned so that

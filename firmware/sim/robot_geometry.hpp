@@ -1,4 +1,5 @@
-// The simulated robot's body (digest section 1) and where its sensors sit.
+// The simulated robot's body (2015 system section 1) and where its sensors
+// sit.
 // Distances in millimetres in the robot's own frame: +forward, +left.
 #ifndef RONNY_SIM_ROBOT_GEOMETRY_HPP
 #define RONNY_SIM_ROBOT_GEOMETRY_HPP
@@ -39,7 +40,7 @@ struct SensorMount {
 
 // The side sensors' faces sit 60 mm from the centre line, so a robot centred
 // in a 400 mm corridor reads 140 mm on each side: the distance the regulator
-// of digest section 3 assumes. Front and rear pairs are 45 mm ahead of and
+// of 2015 system section 3 assumes. Front and rear pairs are 45 mm ahead of and
 // behind the axle. The front sensor sits high, 30 mm behind the axle, looking
 // forward over the package, so a wall ahead of a square's centre reads
 // 230 mm (inside its 148-891 mm range): the geometry control_unit.h assumes.

@@ -33,7 +33,7 @@ struct WorldOptions {
 // Voltages of the reflectance sensor as fractions of 5 V.
 constexpr double kFloorReflectanceVolts = 0.10;
 constexpr double kTapeReflectanceVolts = 0.80;
-// The reference's RC low-pass (4.7 kOhm, 100 uF, seed 5.2.1).
+// The reference's RC low-pass (4.7 kOhm, 100 uF, 2015 system section 7.3).
 constexpr double kReferenceTimeConstantS = 0.47;
 
 class World {

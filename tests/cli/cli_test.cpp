@@ -1,5 +1,5 @@
 // Runs the real `ronny` binary: decode of a file and of stdin with the exact
-// JSON lines of issue 2, the summary on stderr, exit statuses, the 2015
+// JSON lines docs/protocol.md describes, the summary on stderr, exit statuses, the 2015
 // dialect, encode back to identical bytes, and encode's errors naming the line.
 #include <gtest/gtest.h>
 

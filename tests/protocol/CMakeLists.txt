@@ -1,5 +1,5 @@
-# Independent tests of the protocol library, written from the specification
-# (seed digest sections 2 and 7, issue 2), not from the implementation.
+# Independent tests of the protocol library, written from the 2015 message
+# table (2015 system sections 2.2 and 2.3), not from the implementation.
 if(NOT TARGET ronny_protocol_cpp)
   message(WARNING "tests/protocol: ronny_protocol_cpp is not defined; protocol tests skipped")
   return()

@@ -1,5 +1,5 @@
 // The 2015 dialect: what the original communication unit really sent
-// (seed digest section 7) next to the specification's standard dialect.
+// (2015 system section 2.3) next to the standard dialect of its table.
 #include <gtest/gtest.h>
 
 #include "event_log.hpp"

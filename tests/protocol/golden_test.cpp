@@ -217,7 +217,8 @@ TEST(GoldenLimits, CoordinateAbove32IsNotEncoded)
     EXPECT_EQ(ronny_message_valid(&position), 1);
 }
 
-// Out-of-range IR readings: 0 below, 65535 above (the seed's 65536 does not fit).
+// Out-of-range IR readings: 0 below, 65535 above (the 2015 documentation's 65536
+// does not fit, 2015 system section 7.1).
 TEST(GoldenLimits, IrRangeMarkers)
 {
     EXPECT_EQ(RONNY_IR_BELOW_RANGE, 0u);

@@ -1,6 +1,6 @@
 /*
- * Golden vectors from the specification's table (seed digest section 2) and
- * the 2015 behaviour (section 7). Bytes are written out by hand on purpose;
+ * Golden vectors from the 2015 message table (2015 system section 2.2) and
+ * the 2015 behaviour (section 2.3). Bytes are written out by hand on purpose;
  * see golden_vectors.h.
  *
  * Conventions checked here: 16-bit distances high byte first; odometry and
@@ -33,7 +33,7 @@ const golden_vector golden_vectors[] = {
     {RONNY_MSG_MAPPED_GOAL, GOLDEN_IN_BOTH, 3, {0x35, 0x11, 0x05}, COORD(MAPPED_GOAL, 17, 5),
      "{\"offset\":0,\"header\":\"0x35\",\"type\":\"mapped_goal\",\"from\":\"control\",\"to\":\"pc\","
      "\"x\":17,\"y\":5}"},
-    /* Added to the seed's table: KP byte 100 (3200), KD byte 145 (4640), trim -5. */
+    /* Added to the 2015 table: KP byte 100 (3200), KD byte 145 (4640), trim -5. */
     {RONNY_MSG_REGULATOR_SETTINGS, GOLDEN_IN_STANDARD, 4, {0x36, 0x64, 0x91, 0xFB},
      {.id = RONNY_MSG_REGULATOR_SETTINGS, .u.regulator = {.kp_byte = 100, .kd_byte = 145, .trim = -5}},
      "{\"offset\":0,\"header\":\"0x36\",\"type\":\"regulator_settings\",\"from\":\"control\",\"to\":\"pc\","
@@ -120,7 +120,7 @@ const golden_vector golden_vectors[] = {
      "{\"offset\":0,\"header\":\"0xd1\",\"type\":\"play_sound\",\"from\":\"pc\",\"to\":\"sensor\","
      "\"value\":11}"},
 
-    /* ---- comm -> PC, added to the seed's table: bus counters, big-endian ---- */
+    /* ---- comm -> PC, added to the 2015 table: bus counters, big-endian ---- */
     {RONNY_MSG_BUS_HEALTH, GOLDEN_IN_STANDARD, 9, {0xB1, 0x00, 0x03, 0x01, 0x02, 0x00, 0x00, 0xFF, 0xFF},
      {.id = RONNY_MSG_BUS_HEALTH,
       .u.bus_health = {.arbitration_lost = 3, .retries = 258, .dropped_frames = 0, .uart_overruns = 65535}},

@@ -1,6 +1,6 @@
 /*
- * Golden vectors: frames written by hand from the specification
- * (seed digest sections 2 and 7), NOT derived from ronny_message_table.h.
+ * Golden vectors: frames written by hand from the 2015 message table
+ * (2015 system sections 2.2 and 2.3), NOT derived from ronny_message_table.h.
  *
  * This is the one place in the tests that deliberately restates header bytes
  * and lengths literally: the tests compare them with the table (RONNY_HDR_*,

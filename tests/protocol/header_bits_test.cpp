@@ -26,7 +26,8 @@ TEST(ModuleCodes, HaveTheJsonNames)
     EXPECT_EQ(std::string(ronny_module_name(4)), "?");
 }
 
-// The bit positions, with headers taken from the specification's table.
+// The bit positions, with headers taken from the 2015 table (2015 system
+// section 2.2).
 TEST(HeaderBits, SenderReceiverTypeArePlacedAsSpecified)
 {
     EXPECT_EQ(ronny_header_make(RONNY_MODULE_COMM, RONNY_MODULE_PC, 0), 0xB0);

@@ -37,7 +37,7 @@ TEST(ResyncUnknownHeader, EveryUnknownByteIsOneError)
     for (unsigned byte = 0; byte < 256; ++byte)
         if (ronny_frame_length(kStd, uint8_t(byte)) == 0)
             unknown.push_back(uint8_t(byte));
-    // The specification's table has 21 headers; this system adds the 2015
+    // The 2015 table has 21 headers; this system adds the 2015
     // sound command 0xD1 and 0x36, 0xB1, 0xCA.
     ASSERT_EQ(unknown.size(), 256u - 25u);
     const DecodeResult result = decodeWhole(kStd, unknown);

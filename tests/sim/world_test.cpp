@@ -101,7 +101,9 @@ TEST(World, NoiselessIrReadingsConvertBackToTheTrueDistance)
         EXPECT_NEAR(ir_distance_mm(IR_MODEL_SHORT, adc[static_cast<size_t>(i)]), 140, 1) << "sensor " << i;
 }
 
-TEST(World, IrNoiseHasAboutTheSeedsAccuracy)
+// Readings spread by about half the accuracy 2015 system section 7.1 states
+// (ir_adc_model.hpp).
+TEST(World, IrNoiseHasAboutTheStatedAccuracy)
 {
     World world(straightCorridor(), 7);
     double sum = 0, squares = 0;

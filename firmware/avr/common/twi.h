@@ -21,7 +21,8 @@
 #include "bus_frame.h"
 #include "bus_transmit.h"
 
-/* The bus speed of the 2015 board ("about 400 kbit/s" in the seed): asked
+/* The bus speed of the 2015 board ("about 400 kbit/s" in the 2015
+ * documentation, 2015 system section 2.4): asked
  * for 360 kHz, twi_init's rounding gives the 2015 bit-rate registers exactly,
  * TWBR 20 at 20 MHz (357 kHz) and 18 at 18.432 MHz (354 kHz), the speeds
  * the board's 1 kOhm pull-ups were proven with. */

@@ -18,7 +18,8 @@
  *   PC0, PC1   SCL, SDA      I2C bus
  *   AREF       +5 V          the ADC reference (tied to VCC and AVCC)
  *
- * Right front and right rear: the seed's 0x40 order and the schematic
+ * Right front and right rear: the 0x40 order of 2015 system section 2.2 and
+ * the schematic
  * (IR_SENSOR_n on ADC n-1) put right front on ADC2; the 2015 control and PC
  * code named the third value "rear right". Nothing in 2015 settled it
  * (its regulator uses only side means). docs/bring-up.md says how to check;
@@ -30,7 +31,8 @@
 
 #include <avr/io.h>
 
-/* 0: right front on ADC2, right rear on ADC3 (the seed); 1: the reverse. */
+/* 0: right front on ADC2, right rear on ADC3 (2015 system section 7.1);
+ * 1: the reverse. */
 #define SENSOR_RIGHT_FRONT_ON_ADC3 0
 
 /* ADC channel of each IR sensor, in 0x40 order (ronny_ir_sensor). */

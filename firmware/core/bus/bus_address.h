@@ -1,5 +1,5 @@
 /*
- * The I2C addresses of the three units (the seed's table 1) and which
+ * The I2C addresses of the three units (2015 system section 2.4) and which
  * address a protocol message goes to, derived from the message table.
  */
 #ifndef RONNY_BUS_ADDRESS_H

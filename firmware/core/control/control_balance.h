@@ -1,6 +1,7 @@
 /*
  * Motor balance learning: an integrating part added to the PD regulator,
- * which the seed itself suggests for motors of unequal strength.
+ * as the 2015 team proposed for motors of unequal strength (2015 system
+ * section 3).
  *
  * With the 2015 loop gain (u = (KP e + KD de) >> 16) a motor mismatch m at
  * PWM v needs a steady u of about m v, which the P part only gives at a

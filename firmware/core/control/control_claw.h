@@ -1,5 +1,5 @@
 /*
- * The claw servo (seed 5.1.6), as the 2015 board drives it: PD7 / OC2A,
+ * The claw servo (2015 system sections 6 and 11.1), as the 2015 board drives it: PD7 / OC2A,
  * Timer2 phase-correct PWM at clk/128, so one pulse every 3.264 ms whose
  * width is 12.8 us per count of OCR2A. 2015 used OCR2A 75 (960 us) for open
  * and 130 (1664 us) for closed: the open pulse is the shorter one. Until the

@@ -1,6 +1,6 @@
 /*
- * Compass directions and map coordinates of the control unit (digest
- * section 4): x is the row, y the column; north decreases x, east increases
+ * Compass directions and map coordinates of the control unit (2015 system
+ * section 5): x is the row, y the column; north decreases x, east increases
  * y. The robot starts at the start square facing north.
  */
 #ifndef CONTROL_COMPASS_H

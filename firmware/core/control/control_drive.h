@@ -1,5 +1,5 @@
 /*
- * The two DC motors (seed 5.1.5): 8-bit PWM plus a direction pin each.
+ * The two DC motors (2015 system sections 3 and 6): 8-bit PWM plus a direction pin each.
  *
  * Speeds are never set at once: at every 500 Hz tick the current PWM speed
  * v moves CONTROL_RAMP_STEP toward the desired speed. The motor pattern

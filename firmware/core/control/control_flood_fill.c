@@ -1,5 +1,5 @@
 /*
- * Breadth-first flood fills over the map (seed 3.2): the wavefront grows
+ * Breadth-first flood fills over the map (2015 system section 5): the wavefront grows
  * one square per distance step from the origin; each variant differs only
  * in which squares it may enter and where it stops. See control_flood_fill.h.
  */

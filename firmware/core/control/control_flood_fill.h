@@ -1,5 +1,5 @@
 /*
- * The three flood fills of seed 3.2 / 5.1.7: breadth-first wavefronts over
+ * The three flood fills of 2015 system section 5: breadth-first wavefronts over
  * the map that write each square's distance (in squares) from the origin
  * into a second 33 x 33 matrix, stop as soon as their target has a
  * distance, and then build the route backwards from the target
@@ -54,7 +54,7 @@ int control_flood_fill_home_optimistic(control_flood_fill *ff, const control_map
 
 /*
  * Builds the route from the fill's origin to `target` out of ff->distance
- * (seed calculate_route): walking back from the target, each step goes to
+ * (2015's calculate_route): walking back from the target, each step goes to
  * a neighbour one closer to the origin; where several tie, the one that
  * keeps the direction of the step already chosen after it wins (straight
  * ahead), else the first of north, east, south, west. Returns 0 when the

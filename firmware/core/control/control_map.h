@@ -1,5 +1,5 @@
 /*
- * The control unit's map (digest section 4, seed 5.1.7): a 33 x 33 matrix of
+ * The control unit's map (2015 system section 5): a 33 x 33 matrix of
  * squares, each UNMAPPED, NOT_WALL (drivable, visited) or WALL. The border
  * ring is WALL from the start so that no search or flood fill can leave the
  * matrix. The start square is (16,16); the start area just south of it lies

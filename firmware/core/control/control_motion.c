@@ -201,7 +201,7 @@ static int32_t front_remaining(const control_motion *motion)
 /* A square ends at its centre: CONTROL_SQUARE_MM by odometry, or where the
  * front wall says so. Once the front sensor sees the wall that closes this
  * square, the wall decides: the square ends when the reading drops below
- * 230 mm (early, as in the seed, or up to CONTROL_SQUARE_FRONT_GRACE_MM
+ * 230 mm (early, as in 2015, or up to CONTROL_SQUARE_FRONT_GRACE_MM
  * late), so the odometry's error since the last wall does not carry on. */
 static void square_tick(control_motion *motion, control_drive *drive)
 {

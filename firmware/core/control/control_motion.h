@@ -4,9 +4,10 @@
  *
  *   square    drive forward one 400 mm square with the wall regulator; the
  *             square ends at 400 mm, or early once the front wall is
- *             closer than 230 mm (seed: the robot is then at the centre,
- *             the front sensor sitting 30 mm behind the axle; the seed
- *             allows that after 100 mm, here after half the square, see
+ *             closer than 230 mm (2015 system section 4.2: the robot is
+ *             then at the centre, the front sensor sitting 30 mm behind
+ *             the axle; 2015 allowed that after 100 mm, here after half
+ *             the square, see
  *             `advanced` below). The wall that closes the square is in
  *             the front sensor's view from the square's start (630 mm);
  *             once seen it also lets the square run up to 150 mm long, so
@@ -27,13 +28,14 @@
  * distance driven between the last two messages.
  *
  * Steering (control_motion_steering): while driving forward with a usable
- * wall the PD regulator's u steers, exactly as the seed says. Where the
+ * wall the PD regulator's u steers, exactly as 2015 system section 3 says.
+ * Where the
  * regulator has no wall (its u is 0: junctions, open areas, reversing) the
  * robot would run open loop and the motors' mismatch would bend its path;
  * there an odometry heading hold steers instead, toward the held heading
  * (heading_deg: the last rotation's target, then learned beside walls):
  * u = CONTROL_HEADING_HOLD_PWM_PER_DEG x (rotation - heading_deg), with the
- * same v/2 limit. This hold is an addition to the seed.
+ * same v/2 limit. This hold is an addition to the 2015 design.
  *
  * `done` is set once when a primitive finishes; the mission clears it when
  * it starts the next one. A square that meets a wall closer than 230 mm
@@ -55,7 +57,7 @@ extern "C" {
 
 #define CONTROL_SQUARE_MM 400
 #define CONTROL_FRONT_SETBACK_MM 30       /* front sensor behind the axle */
-/* Front reading at a square's centre with a wall ahead: the seed's 230 mm. */
+/* Front reading at a square's centre with a wall ahead: 2015's 230 mm. */
 #define CONTROL_SQUARE_FRONT_END_MM (CONTROL_SQUARE_MM / 2 + CONTROL_FRONT_SETBACK_MM)
 #define CONTROL_SQUARE_FRONT_GRACE_MM 150 /* a seen front wall may end it this late */
 /* The front sensor (GP2Y0A02YK) sees up to 891 mm: at a square's centre

@@ -1,4 +1,4 @@
-/* The PD wall regulator, equations (2)-(6) of the seed; see control_regulator.h. */
+/* The PD wall regulator (2015 system section 3); see control_regulator.h. */
 #include "control_regulator.h"
 
 /* mm per sample -> mm/s: 1000 / Ts. */

@@ -1,5 +1,5 @@
 /*
- * The PD wall regulator of seed 5.1.4 / 5.1.5, equations (2)-(6).
+ * The PD wall regulator of 2015 system section 3, its equations (2)-(6).
  *
  * Sampled once per sensor message (0x40, Ts = 40 ms):
  *   xv = mean of the two left sensors, xh = mean of the two right sensors (3)

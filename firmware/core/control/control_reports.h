@@ -1,5 +1,5 @@
 /*
- * Messages from the control unit to the PC (digest section 2): position,
+ * Messages from the control unit to the PC (2015 system section 2.2): position,
  * mode, explored square, wall, goal, regulator settings; and the sound
  * command to the comm unit. Every frame is packed by the protocol library
  * and addressed with bus_address_for_header.

@@ -1,6 +1,7 @@
 /*
  * A route: the compass directions to drive, one per square, from where the
- * robot stands to a target (seed 5.1.7: "a list of compass directions").
+ * robot stands to a target (2015 system section 5: "a list of compass
+ * directions").
  * Four directions fit in a byte, so a route costs 64 bytes of RAM.
  */
 #ifndef CONTROL_ROUTE_H

@@ -17,7 +17,7 @@
  * the core reads a clock, sleeps or allocates, so a run is deterministic
  * given its inputs. Outputs go through control_io (control_io.h).
  *
- * Sensor geometry the core assumes (digest section 3, seed 5.1.4): side
+ * Sensor geometry the core assumes (2015 system sections 3 and 4.2): side
  * sensors read 140 mm each when the robot is centred in a 400 mm corridor;
  * the front sensor sits 30 mm behind the axle, so it reads 230 mm at a
  * square's centre with a wall ahead; the tape sensor is at the axle and the

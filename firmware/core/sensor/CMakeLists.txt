@@ -17,13 +17,13 @@ ronny_warnings(ronny_ir_table_generator)
 
 # The generated tables: one file for the host library and the AVR image.
 set(RONNY_IR_TABLES_C ${CMAKE_CURRENT_BINARY_DIR}/generated/ir_tables.c
-    CACHE INTERNAL "IR lookup tables generated from the seed's polynomials")
+    CACHE INTERNAL "IR lookup tables generated from the 2015 IR polynomials")
 add_custom_command(
   OUTPUT ${RONNY_IR_TABLES_C}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
   COMMAND ronny_ir_table_generator ${RONNY_IR_TABLES_C}
   DEPENDS ronny_ir_table_generator
-  COMMENT "Generating the IR lookup tables from the seed's polynomials"
+  COMMENT "Generating the IR lookup tables from the 2015 IR polynomials"
   VERBATIM)
 add_custom_target(ronny_ir_tables DEPENDS ${RONNY_IR_TABLES_C})
 

@@ -1,6 +1,6 @@
 /*
  * The reported IR value is the mean of the last two samples of a sensor
- * (seed 5.2.2). The mean is taken of the ADC values, rounded half up, and
+ * (2015 system section 7.1). The mean is taken of the ADC values, rounded half up, and
  * converted afterwards, so an out-of-range marker (0 / 65535) is never
  * averaged with a distance.
  */

@@ -3,9 +3,10 @@
 #include <math.h>
 
 /*
- * Equations (7) and (8) of the seed: the only place these coefficients are
- * written. Lowest power first, result in centimetres. The leading
- * coefficients a4 and b5 are printed ten times too large in the seed
+ * Equations (7) and (8) (2015 system section 7.1): the only place these
+ * coefficients are written. Lowest power first, result in centimetres. The
+ * leading coefficients a4 and b5 are printed ten times too large in the
+ * 2015 documentation
  * (1.3804522e-8, -3.87658e-10); with the corrected values below the
  * polynomials reproduce all 872 entries of the 2015 lookup tables.
  */

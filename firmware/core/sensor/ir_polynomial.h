@@ -1,7 +1,7 @@
 /*
  * The fitted polynomials from ADC value to distance of the two IR sensor
- * models (the seed's equations 7 and 8, with their leading coefficients
- * corrected: printed ten times too large, docs/firmware.md). x is the raw
+ * models (equations 7 and 8 of 2015 system section 7.1, with their leading
+ * coefficients corrected: printed ten times too large). x is the raw
  * 10-bit ADC value, the result is in centimetres.
  *
  * Host only: the table generator evaluates them to build the lookup tables,

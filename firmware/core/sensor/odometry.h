@@ -30,7 +30,8 @@ extern "C" {
 /* Rotation per tick of one wheel, in 1/256 degree. */
 #define ODOMETRY_ROTATION_PER_TICK_256 165
 
-/* A 0x41 message is due after this many ticks of either wheel (seed 4.3). */
+/* A 0x41 message is due after this many ticks of either wheel (2015
+ * system section 2.2). */
 #define ODOMETRY_TICKS_PER_MESSAGE 5u
 
 typedef struct {

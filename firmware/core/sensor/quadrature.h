@@ -3,7 +3,7 @@
  *
  * Each wheel encoder gives two signals 90 degrees apart, A and B. A is the
  * interrupt source; at its rising edge the other signal, B, tells the
- * direction (seed 5.2.3). The sensor unit has two encoder connectors, named
+ * direction (2015 system section 7.2). The sensor unit has two encoder connectors, named
  * after the schematic's nets: WHEEL_ENC_L (A on INT0, B on PB0) and
  * WHEEL_ENC_R (A on INT1, B on PB1). Both reach the chip through inverting
  * gates, and the two encoders face each other, so their senses are mirror

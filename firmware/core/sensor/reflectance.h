@@ -2,7 +2,7 @@
  * The floor reflectance (tape) sensor. The analog comparator compares the
  * sensor's voltage with a reference made by a heavily low-pass filtered PWM
  * signal; the sensor's voltage rises over dark tape, so the comparator
- * reports "above reference" on tape (seed 5.2.4).
+ * reports "above reference" on tape (2015 system section 7.3).
  *
  * Calibration, as the 2015 sensor unit did it: one 8-bit reading v of the
  * floor (the top 8 bits of the 10-bit ADC value; 2015 read ADCH of a

@@ -4,7 +4,8 @@
 
 namespace {
 
-TEST(BusAddress, UnitsHaveTheSeedsAddresses)
+// The addresses of 2015 system section 2.4.
+TEST(BusAddress, UnitsHaveThe2015Addresses)
 {
     EXPECT_EQ(bus_address_of_module(RONNY_MODULE_CONTROL), 0x09);
     EXPECT_EQ(bus_address_of_module(RONNY_MODULE_SENSOR), 0x0A);

@@ -1,4 +1,4 @@
-// The three flood fills and route building (seed 3.2, 5.1.7) on hand-made maps.
+// The three flood fills and route building (2015 system section 5) on hand-made maps.
 #include <gtest/gtest.h>
 
 #include "control_flood_fill.h"

@@ -22,7 +22,7 @@ TEST(ControlMessages, ModeChangesAreSentToThePcThroughTheCommUnit)
     control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now); // no change: nothing sent
     control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
     ASSERT_EQ(f.rec.frames.size(), 3u);
-    // The seed's table: 0x32 manual, 0x31 autonomous, one byte each; after
+    // The 2015 table (2015 system section 2.2): 0x32 manual, 0x31 autonomous, one byte each; after
     // the first switch position the regulator settings (0x36: KP byte 100,
     // KD byte 145, trim +4), once.
     EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x32}));

@@ -1,4 +1,4 @@
-// The PD regulator, equations (3)-(6) of the seed, every case.
+// The PD regulator, equations (3)-(6) of 2015 system section 3, every case.
 #include <gtest/gtest.h>
 
 #include "control_regulator.h"

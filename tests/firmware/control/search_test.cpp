@@ -1,4 +1,4 @@
-// Search decisions at every kind of junction (seed 5.1.3, appendix B.1).
+// Search decisions at every kind of junction (2015 system section 4.1).
 #include <gtest/gtest.h>
 
 #include "mission/mission_steps.h"

@@ -1,4 +1,4 @@
-/* Building blocks shared by the mission states; see control_mission_steps.h. */
+/* Building blocks shared by the mission states; see mission_steps.h. */
 #include "mission/mission_steps.h"
 
 #define DEGREES_PER_QUARTER_TURN 90
