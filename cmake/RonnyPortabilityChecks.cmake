@@ -1,14 +1,20 @@
 # Compiles portable C sources with every C compiler the project promises:
 # clang (-std=c99 -pedantic, warnings as errors) and avr-gcc for the
-# ATmega1284P (-Os). Both run as part of the normal build; a ctest test prints
-# the AVR object sizes. Missing compilers are an error when the matching
-# option asks for them, because CI installs them.
+# ATmega1284P (-Os, with the AVR build's flash tables and 16-bit stream
+# counts). Both run as part of the normal build; a ctest test prints the AVR
+# object sizes, another checks that the decoder's header table is in flash.
+# Missing compilers are an error when the matching option asks for them,
+# because CI installs them.
 find_program(RONNY_CLANG NAMES clang clang-14)
 find_program(RONNY_AVR_GCC NAMES avr-gcc)
 find_program(RONNY_AVR_SIZE NAMES avr-size)
+find_program(RONNY_AVR_OBJDUMP NAMES avr-objdump)
 
 function(ronny_portability_checks sources include_dir)
   set(flags -std=c99 -Wall -Wextra -Werror -pedantic -I${include_dir})
+  set(avr_common_dir ${PROJECT_SOURCE_DIR}/firmware/avr/common)
+  set(avr_flags -mmcu=atmega1284p -Os -I${avr_common_dir} [[-DRONNY_FLASH_HEADER="avr_flash.h"]]
+                -DRONNY_STREAM_COUNT_BITS=16)
   set(clang_objects)
   set(avr_objects)
   foreach(src IN LISTS sources)
@@ -26,7 +32,7 @@ function(ronny_portability_checks sources include_dir)
       set(obj ${CMAKE_CURRENT_BINARY_DIR}/portability/avr/${stem}.o)
       add_custom_command(OUTPUT ${obj}
         COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/portability/avr
-        COMMAND ${RONNY_AVR_GCC} ${flags} -mmcu=atmega1284p -Os -c ${src} -o ${obj}
+        COMMAND ${RONNY_AVR_GCC} ${flags} ${avr_flags} -c ${src} -o ${obj}
         DEPENDS ${src} IMPLICIT_DEPENDS C ${src}
         COMMENT "avr-gcc -mmcu=atmega1284p -Os: ${stem}.c" VERBATIM)
       list(APPEND avr_objects ${obj})
@@ -44,6 +50,12 @@ function(ronny_portability_checks sources include_dir)
     if(RONNY_BUILD_TESTS)
       add_test(NAME protocol_avr_object_size
                COMMAND ${RONNY_AVR_SIZE} --totals ${avr_objects})
+      # An image that links the decoder carries its 2 KiB header table in
+      # flash, not in RAM.
+      add_test(NAME protocol_avr_decoder_table_in_flash
+               COMMAND ${CMAKE_COMMAND} -DAVR_OBJDUMP=${RONNY_AVR_OBJDUMP}
+                       -DELF=${CMAKE_CURRENT_BINARY_DIR}/portability/avr/ronny_decoder.o
+                       -DSYMBOLS=header_rows -P ${avr_common_dir}/avr_in_flash.cmake)
     endif()
   endif()
 endfunction()

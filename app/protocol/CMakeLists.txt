@@ -6,6 +6,7 @@ set(RONNY_PROTOCOL_C_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/ronny_names.c
     ${CMAKE_CURRENT_SOURCE_DIR}/ronny_codec.c
     ${CMAKE_CURRENT_SOURCE_DIR}/ronny_pack_functions.c
+    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_decoder_plain.c
     ${CMAKE_CURRENT_SOURCE_DIR}/ronny_decoder.c
     CACHE INTERNAL "C sources of the protocol library (also compiled for the AVR)")
 
@@ -26,3 +27,7 @@ ronny_warnings(ronny_protocol_cpp)
 # ATmega1284P, whenever those compilers are present.
 include(${PROJECT_SOURCE_DIR}/cmake/RonnyPortabilityChecks.cmake)
 ronny_portability_checks("${RONNY_PROTOCOL_C_SOURCES}" ${CMAKE_CURRENT_SOURCE_DIR})
+# The decoder reads a frame's payload through a chain of tests in order of
+# frequency (ronny_payload_read.h); as one jump table it mispredicts on a
+# mixed stream and the decoder runs at less than half the speed.
+set_source_files_properties(ronny_decoder.c PROPERTIES COMPILE_OPTIONS -fno-jump-tables)

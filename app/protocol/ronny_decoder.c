@@ -1,33 +1,140 @@
 /*
- * The header/byte state machine.
+ * The streaming decoder's fast paths.
  *
- * There is no start marker or checksum on the wire, so the header byte alone
- * says how many bytes follow. The decoder is idle until a known header
- * arrives, then collects exactly that frame. The three resynchronisation rules
- * (docs/protocol.md):
- *   1. an unknown header byte is reported and skipped;
- *   2. a complete frame with an out-of-range payload is reported at its header
- *      offset and decoding resumes at the byte right after that header, so the
- *      payload bytes are scanned again as possible headers (they are kept in
- *      replay[] for that);
- *   3. a frame still incomplete at the end of input is reported as truncated.
- *
- * Bytes fed are processed strictly in stream order; a chunk boundary never
- * changes the outcome, because all state between bytes lives in the struct.
+ * The rules are those of the plain state machine (ronny_decoder_plain.c);
+ * these paths take the common cases a shorter way and must give the very
+ * same events, offsets and counters (the differential test and the decoder
+ * fuzzer check it):
+ *   - one table row per header byte and dialect (frame length, message id,
+ *     payload shape) instead of a lookup, a table row and a validity check
+ *     in three files;
+ *   - ronny_decoder_feed reads every frame that lies whole inside the
+ *     caller's buffer in place, without a copy; an invalid frame there
+ *     resumes right after its header in the same buffer (rule 2 needs no
+ *     rescan). A frame cut by the buffer's end is kept in frame[] and
+ *     finished from the next buffer with one copy;
+ *   - ronny_decoder_feed_byte keeps the state machine inline: a byte inside
+ *     a frame is one store; the frame is read when its last byte arrives.
+ * The plain path keeps only the rescan of an invalid frame held in frame[].
  */
 #include <string.h>
 
-#include "ronny_protocol.h"
+#include "ronny_decoder_plain.h"
+#include "ronny_flash.h"
+#include "ronny_payload_read.h"
+
+/* ---- The header rows, generated from the message table ----------------- */
 
 typedef struct {
-    ronny_event_fn emit;
-    void *context;
-} sink;
+    uint8_t length;  /* total frame length, header included; 0: not a header of the dialect */
+    uint8_t id;      /* ronny_msg_id */
+    uint8_t payload; /* ronny_payload */
+    uint8_t spare;   /* keeps a row at 4 bytes */
+} header_row;
 
-void ronny_decoder_init(ronny_decoder *decoder, ronny_dialect dialect)
+/* A header listed twice in one dialect does not compile in ronny_table.c
+ * (duplicate case), so each designated row below is written once. In flash
+ * on the AVR; file-local, so the host reads it without indirection. */
+#define RONNY_X_HEADER_ROW(ident, fn, header, name, from, to, payload, cast) \
+    [header] = {RONNY_LEN_##ident, RONNY_MSG_##ident, RONNY_PAYLOAD_##payload, 0},
+static const header_row header_rows[2][256] RONNY_FLASH_STORAGE = {
+    [RONNY_DIALECT_STANDARD] = {RONNY_MESSAGES_COMMON(RONNY_X_HEADER_ROW)
+                                    RONNY_MESSAGES_STANDARD(RONNY_X_HEADER_ROW)},
+    [RONNY_DIALECT_2015] = {RONNY_MESSAGES_COMMON(RONNY_X_HEADER_ROW)
+                                RONNY_MESSAGES_2015(RONNY_X_HEADER_ROW)},
+};
+#undef RONNY_X_HEADER_ROW
+
+/* The rows of a dialect, as ronny_lookup reads a dialect value. */
+static inline const header_row *rows_of(uint8_t dialect)
+{
+    return header_rows[dialect == RONNY_DIALECT_2015 ? 1 : 0];
+}
+
+static inline header_row row_of(const header_row *rows, uint8_t header)
+{
+    header_row row;
+    row.length = ronny_flash_read_u8(&rows[header].length);
+    row.id = ronny_flash_read_u8(&rows[header].id);
+    row.payload = ronny_flash_read_u8(&rows[header].payload);
+    row.spare = 0;
+    return row;
+}
+
+/* ---- Events ---------------------------------------------------------------- */
+
+/* For a decoder that is given no callback. */
+static void ignore_event(void *context, const ronny_event *event)
+{
+    (void)context;
+    (void)event;
+}
+
+static void init_message_event(ronny_event *event)
+{
+    event->kind = RONNY_EVENT_MESSAGE;
+    event->error = 0;
+}
+
+/* A whole frame whose header row is `row`, read into *event (a message
+ * event): reports it and returns 1, or returns 0 for an invalid payload,
+ * which the caller reports. */
+static inline int emit_frame(ronny_decoder *d, ronny_event *event, header_row row,
+                             const uint8_t *frame, ronny_stream_count offset, ronny_event_fn emit,
+                             void *context)
+{
+    if (!ronny_read_payload(row.payload, frame + 1, &event->message))
+        return 0;
+    event->message.id = row.id;
+    event->header = frame[0];
+    event->length = row.length;
+    event->offset = offset;
+    event->frame = frame;
+    d->counters.messages++;
+    emit(context, event);
+    return 1;
+}
+
+/* The frame in frame[] is complete: a message, or an invalid frame whose
+ * bytes after the header are scanned again. */
+static void complete_held_frame(ronny_decoder *d, const header_row *rows, ronny_event_fn emit,
+                                void *context)
+{
+    const header_row row = row_of(rows, d->frame[0]);
+    ronny_event event;
+    init_message_event(&event);
+    d->frame_expected = 0;
+    d->frame_length = 0;
+    if (emit_frame(d, &event, row, d->frame, d->frame_offset, emit, context))
+        return;
+    ronny_decoder_emit_error(d, RONNY_ERROR_INVALID_PAYLOAD, d->frame_offset, d->frame,
+                             row.length, emit, context);
+    ronny_decoder_plain_rescan(d, d->frame, row.length, d->frame_offset, emit, context);
+}
+
+/* Appends bytes of the current frame to frame[]: a few bytes, so a loop
+ * rather than a call of memcpy. */
+static void hold(ronny_decoder *d, const uint8_t *bytes, size_t count)
+{
+    size_t i;
+    for (i = 0; i < count; ++i)
+        d->frame[d->frame_length + i] = bytes[i];
+    d->frame_length = (uint8_t)(d->frame_length + count);
+}
+
+/* ---- The decoder ------------------------------------------------------------ */
+
+void ronny_decoder_init_at(ronny_decoder *decoder, ronny_dialect dialect,
+                           ronny_stream_count first_offset)
 {
     memset(decoder, 0, sizeof *decoder);
     decoder->dialect = (uint8_t)dialect;
+    decoder->first_offset = first_offset;
+}
+
+void ronny_decoder_init(ronny_decoder *decoder, ronny_dialect dialect)
+{
+    ronny_decoder_init_at(decoder, dialect, 0);
 }
 
 int ronny_decoder_in_frame(const ronny_decoder *decoder)
@@ -35,133 +142,113 @@ int ronny_decoder_in_frame(const ronny_decoder *decoder)
     return decoder->frame_expected != 0;
 }
 
-static void emit_error(ronny_decoder *d, const sink *out, ronny_error_kind kind, uint32_t offset,
-                       const uint8_t *bytes, uint8_t length)
-{
-    ronny_event event;
-    memset(&event, 0, sizeof event);
-    event.kind = RONNY_EVENT_ERROR;
-    event.error = (uint8_t)kind;
-    event.header = bytes[0];
-    event.length = length;
-    event.offset = offset;
-    event.frame = bytes;
-    d->counters.errors[kind]++;
-    if (out->emit)
-        out->emit(out->context, &event);
-}
-
-/* A complete frame: a message, or an invalid payload (returns 0). */
-static int complete_frame(ronny_decoder *d, const sink *out, const uint8_t *frame,
-                          uint8_t length, uint32_t offset)
-{
-    ronny_event event;
-    if (!ronny_unpack((ronny_dialect)d->dialect, frame, length, &event.message)) {
-        emit_error(d, out, RONNY_ERROR_INVALID_PAYLOAD, offset, frame, length);
-        return 0;
-    }
-    event.kind = RONNY_EVENT_MESSAGE;
-    event.error = 0;
-    event.header = frame[0];
-    event.length = length;
-    event.offset = offset;
-    event.frame = frame;
-    d->counters.messages++;
-    if (out->emit)
-        out->emit(out->context, &event);
-    return 1;
-}
-
-static void process_byte(ronny_decoder *d, const sink *out, uint8_t byte, uint32_t offset);
-
-/* Rule 2: scan the invalid frame's payload bytes again. They may hold the
- * start of a frame that continues in bytes not yet fed; process_byte keeps
- * such a frame in frame[] as usual. */
-static void replay_after_invalid(ronny_decoder *d, const sink *out, const uint8_t *frame,
-                                 uint8_t length, uint32_t offset)
-{
-    uint8_t copy[RONNY_MAX_FRAME];
-    uint8_t i;
-    memcpy(copy, frame, length);
-    for (i = 1; i < length; ++i)
-        process_byte(d, out, copy[i], offset + i);
-}
-
-static void process_byte(ronny_decoder *d, const sink *out, uint8_t byte, uint32_t offset)
-{
-    if (d->frame_expected == 0) {
-        uint8_t length = ronny_frame_length((ronny_dialect)d->dialect, byte);
-        if (length == 0) {
-            emit_error(d, out, RONNY_ERROR_UNKNOWN_HEADER, offset, &byte, 1);
-            return;
-        }
-        d->frame_offset = offset;
-        d->frame[0] = byte;
-        d->frame_length = 1;
-        d->frame_expected = length;
-    } else {
-        d->frame[d->frame_length++] = byte;
-    }
-    if (d->frame_length == d->frame_expected) {
-        uint8_t length = d->frame_length;
-        uint32_t frame_offset = d->frame_offset;
-        d->frame_expected = 0;
-        d->frame_length = 0;
-        if (!complete_frame(d, out, d->frame, length, frame_offset))
-            replay_after_invalid(d, out, d->frame, length, frame_offset);
-    }
-}
-
-/* The fast path: idle, and the whole frame is inside the caller's buffer.
- * Returns the bytes consumed, 0 when the slow path must take the byte. */
-static size_t try_whole_frame(ronny_decoder *d, const sink *out, const uint8_t *data,
-                              size_t available, uint32_t offset)
-{
-    uint8_t length = ronny_frame_length((ronny_dialect)d->dialect, data[0]);
-    if (length == 0 || length > available)
-        return 0;
-    if (!complete_frame(d, out, data, length, offset))
-        return 1; /* rule 2: resume right after the header */
-    return length;
-}
-
 void ronny_decoder_feed(ronny_decoder *decoder, const uint8_t *data, size_t length,
                         ronny_event_fn emit, void *context)
 {
-    sink out;
-    size_t i = 0;
-    out.emit = emit;
-    out.context = context;
-    decoder->counters.bytes += (uint32_t)length;
-    while (i < length) {
-        size_t used = 0;
-        if (decoder->frame_expected == 0)
-            used = try_whole_frame(decoder, &out, data + i, length - i, decoder->next_offset);
-        if (used == 0) {
-            process_byte(decoder, &out, data[i], decoder->next_offset);
-            used = 1;
+    const header_row *const rows = rows_of(decoder->dialect);
+    const uint8_t *at = data;
+    const uint8_t *const end = data + length;
+    /* The stream offset of `at` is this plus its address: one constant
+     * instead of a second counter to carry through every frame. */
+    const ronny_stream_count bias =
+        (ronny_stream_count)(decoder->first_offset + decoder->counters.bytes -
+                             (ronny_stream_count)(uintptr_t)data);
+    ronny_event event;
+#define OFFSET_OF(pointer) ((ronny_stream_count)(bias + (ronny_stream_count)(uintptr_t)(pointer)))
+    if (!emit)
+        emit = ignore_event;
+    init_message_event(&event);
+    decoder->counters.bytes += (ronny_stream_count)length;
+
+    /* A frame begun earlier: its missing bytes in one copy. A rescan may
+     * begin another one. */
+    while (at < end && decoder->frame_expected != 0) {
+        size_t take = (size_t)(decoder->frame_expected - decoder->frame_length);
+        if (take > (size_t)(end - at))
+            take = (size_t)(end - at);
+        hold(decoder, at, take);
+        at += take;
+        if (decoder->frame_length == decoder->frame_expected)
+            complete_held_frame(decoder, rows, emit, context);
+    }
+
+    while (at < end) {
+        const header_row row = row_of(rows, *at);
+        if (row.length == 0) {
+            ronny_decoder_emit_error(decoder, RONNY_ERROR_UNKNOWN_HEADER, OFFSET_OF(at), at, 1,
+                                     emit, context);
+            ++at;
+        } else if (row.length > (size_t)(end - at)) {
+            /* Cut by the end of the buffer: held until the next one. */
+            decoder->frame_offset = OFFSET_OF(at);
+            decoder->frame_expected = row.length;
+            hold(decoder, at, (size_t)(end - at));
+            at = end;
+        } else {
+            /* Computed before the callback, so the next frame's address does
+             * not wait for a register saved across the call. */
+            const uint8_t *const next = at + row.length;
+            if (emit_frame(decoder, &event, row, at, OFFSET_OF(at), emit, context)) {
+                at = next;
+            } else {
+                /* Rule 2: the bytes after the header are scanned again, and
+                 * they are right here. */
+                ronny_decoder_emit_error(decoder, RONNY_ERROR_INVALID_PAYLOAD, OFFSET_OF(at), at,
+                                         row.length, emit, context);
+                ++at;
+            }
         }
-        i += used;
-        decoder->next_offset += (uint32_t)used;
+    }
+#undef OFFSET_OF
+}
+
+/* An idle decoder's byte: an unknown header, a header-only message, or the
+ * first byte of a longer frame. */
+static void begin_frame(ronny_decoder *d, uint8_t byte, ronny_stream_count offset,
+                        ronny_event_fn emit, void *context)
+{
+    const header_row row = row_of(rows_of(d->dialect), byte);
+    d->frame[0] = byte;
+    if (row.length > 1) {
+        d->frame_offset = offset;
+        d->frame_length = 1;
+        d->frame_expected = row.length;
+        return;
+    }
+    if (!emit)
+        emit = ignore_event;
+    if (row.length == 0) {
+        ronny_decoder_emit_error(d, RONNY_ERROR_UNKNOWN_HEADER, offset, d->frame, 1, emit,
+                                 context);
+    } else {
+        ronny_event event;
+        init_message_event(&event);
+        emit_frame(d, &event, row, d->frame, offset, emit, context);
     }
 }
 
 void ronny_decoder_feed_byte(ronny_decoder *decoder, uint8_t byte, ronny_event_fn emit,
                              void *context)
 {
-    ronny_decoder_feed(decoder, &byte, 1, emit, context);
+    const ronny_stream_count offset =
+        (ronny_stream_count)(decoder->first_offset + decoder->counters.bytes++);
+    if (decoder->frame_expected == 0) {
+        begin_frame(decoder, byte, offset, emit, context);
+        return;
+    }
+    decoder->frame[decoder->frame_length++] = byte;
+    if (decoder->frame_length == decoder->frame_expected)
+        complete_held_frame(decoder, rows_of(decoder->dialect), emit ? emit : ignore_event,
+                            context);
 }
 
 void ronny_decoder_finish(ronny_decoder *decoder, ronny_event_fn emit, void *context)
 {
-    sink out;
-    out.emit = emit;
-    out.context = context;
     if (decoder->frame_expected != 0) {
         uint8_t length = decoder->frame_length;
         decoder->frame_expected = 0;
         decoder->frame_length = 0;
-        emit_error(decoder, &out, RONNY_ERROR_TRUNCATED, decoder->frame_offset, decoder->frame,
-                   length);
+        ronny_decoder_emit_error(decoder, RONNY_ERROR_TRUNCATED, decoder->frame_offset,
+                                 decoder->frame, length, emit, context);
     }
 }

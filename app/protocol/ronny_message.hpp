@@ -104,7 +104,7 @@ std::vector<uint8_t> encode(const Message &message);
 struct Event {
     bool isError = false;
     ronny_error_kind error = RONNY_ERROR_UNKNOWN_HEADER;
-    uint32_t offset = 0;
+    uint64_t offset = 0;
     uint8_t header = 0;
     std::vector<uint8_t> frame; // raw bytes of the frame (or of the error)
     Message message;

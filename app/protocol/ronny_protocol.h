@@ -212,6 +212,23 @@ RONNY_MESSAGES_ALL(RONNY_X_PACK_DECL)
 
 /* ---- Streaming decoder ----------------------------------------------------- */
 
+/* Stream offsets and counts of the decoder. 64 bits by default, so a
+ * recording or a link that runs for weeks never wraps. A build for a chip
+ * that never sees 4 GiB may choose 16 or 32 bits (the AVR build chooses 16);
+ * the counts then wrap modulo 2^bits. */
+#ifndef RONNY_STREAM_COUNT_BITS
+#define RONNY_STREAM_COUNT_BITS 64
+#endif
+#if RONNY_STREAM_COUNT_BITS == 64
+typedef uint64_t ronny_stream_count;
+#elif RONNY_STREAM_COUNT_BITS == 32
+typedef uint32_t ronny_stream_count;
+#elif RONNY_STREAM_COUNT_BITS == 16
+typedef uint16_t ronny_stream_count;
+#else
+#error "RONNY_STREAM_COUNT_BITS must be 16, 32 or 64"
+#endif
+
 typedef enum {
     RONNY_ERROR_UNKNOWN_HEADER = 0, /* byte skipped */
     RONNY_ERROR_INVALID_PAYLOAD = 1, /* complete frame out of range; resumes after its header */
@@ -230,7 +247,7 @@ typedef struct {
     uint8_t header; /* the header byte (also for errors) */
     uint8_t length; /* bytes in frame: the whole frame for a message or an
                        invalid payload, what arrived for truncated, 1 for unknown */
-    uint32_t offset;/* stream offset of the header byte */
+    ronny_stream_count offset; /* stream offset of the header byte */
     const uint8_t *frame; /* the raw bytes; valid only during the callback */
     ronny_message message; /* for RONNY_EVENT_MESSAGE */
 } ronny_event;
@@ -238,9 +255,9 @@ typedef struct {
 typedef void (*ronny_event_fn)(void *context, const ronny_event *event);
 
 typedef struct {
-    uint32_t messages;
-    uint32_t errors[RONNY_ERROR_KIND_COUNT];
-    uint32_t bytes; /* bytes fed */
+    ronny_stream_count messages;
+    ronny_stream_count errors[RONNY_ERROR_KIND_COUNT];
+    ronny_stream_count bytes; /* bytes fed */
 } ronny_decoder_counters;
 
 /* The header/byte state machine. Opaque in spirit: use the functions. */
@@ -248,13 +265,20 @@ typedef struct {
     uint8_t dialect;
     uint8_t frame_length;   /* bytes of the current frame held in frame[] */
     uint8_t frame_expected; /* total length of the current frame; 0 = idle */
-    uint32_t frame_offset;  /* stream offset of frame[0] */
-    uint32_t next_offset;   /* stream offset of the next byte fed */
     uint8_t frame[RONNY_MAX_FRAME];
+    ronny_stream_count frame_offset; /* stream offset of frame[0] */
+    ronny_stream_count first_offset; /* stream offset of the first byte fed; the
+                                        next byte's is first_offset + counters.bytes */
     ronny_decoder_counters counters;
 } ronny_decoder;
 
 void ronny_decoder_init(ronny_decoder *decoder, ronny_dialect dialect);
+
+/* The same for a stream picked up part-way: the first byte fed has stream
+ * offset first_offset (the events' offsets count from there; the counters
+ * still count only what this decoder is fed). */
+void ronny_decoder_init_at(ronny_decoder *decoder, ronny_dialect dialect,
+                           ronny_stream_count first_offset);
 
 /* Feeds bytes; calls emit for every message and error, in stream order.
  * Splitting a stream into any chunks gives the same events. */

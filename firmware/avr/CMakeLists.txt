@@ -72,8 +72,11 @@ target_include_directories(ronny_avr_common PUBLIC
   ${RONNY_SOURCE_ROOT}/app/protocol
   ${RONNY_FW_BUS_INCLUDE_DIR}
   ${RONNY_AVR_COMMON_DIR})
-# Core tables go to flash (firmware/core/sensor/flash_table.h).
+# Protocol and core tables go to flash (app/protocol/ronny_flash.h).
 target_compile_definitions(ronny_avr_common PUBLIC [[RONNY_FLASH_HEADER="avr_flash.h"]])
+# A unit never sees 4 GiB of one stream: 16-bit decoder offsets and counts
+# (ronny_protocol.h).
+target_compile_definitions(ronny_avr_common PUBLIC RONNY_STREAM_COUNT_BITS=16)
 
 # ---- images --------------------------------------------------------------------
 find_program(AVR_OBJCOPY NAMES avr-objcopy REQUIRED)

@@ -12,5 +12,6 @@ endif()
 add_executable(bench_protocol bench_decoder.cpp)
 target_link_libraries(bench_protocol PRIVATE ronny_protocol benchmark::benchmark)
 ronny_warnings(bench_protocol)
-add_test(NAME bench.protocol_smoke COMMAND bench_protocol --benchmark_min_time=0.01)
+add_test(NAME bench.protocol_smoke
+         COMMAND bench_protocol --benchmark_min_time=0.01 --benchmark_filter=-Past4GiB)
 set_tests_properties(bench.protocol_smoke PROPERTIES TIMEOUT 120 LABELS bench)

@@ -1,7 +1,9 @@
 // libFuzzer target for the streaming decoder. Besides crashes and sanitizer
 // findings it checks the decoder's promises on every input:
-//  - feeding the stream whole, byte by byte, or in input-chosen chunks gives
-//    identical events;
+//  - the fast paths give exactly the plain path's events and counters
+//    (ronny_decoder_feed_plain, the byte-at-a-time state machine), fed
+//    whole, byte by byte, or in input-chosen chunks that switch between
+//    ronny_decoder_feed and ronny_decoder_feed_byte;
 //  - the counters agree with the events and count every byte fed;
 //  - events come in stream order and account for every byte exactly once;
 //  - every decoded message re-encodes to its own frame bytes;
@@ -13,6 +15,7 @@
 #include <cstring>
 #include <vector>
 
+#include "ronny_decoder_plain.h"
 #include "ronny_protocol.h"
 
 namespace {
@@ -21,7 +24,7 @@ struct Event {
     int kind;
     int error;
     uint8_t header;
-    uint32_t offset;
+    uint64_t offset;
     std::vector<uint8_t> frame;
     int messageId;
     std::vector<uint8_t> repacked; // the message encoded again
@@ -30,7 +33,8 @@ struct Event {
 bool operator==(const Event &a, const Event &b)
 {
     return a.kind == b.kind && a.error == b.error && a.header == b.header &&
-           a.offset == b.offset && a.frame == b.frame && a.messageId == b.messageId;
+           a.offset == b.offset && a.frame == b.frame && a.messageId == b.messageId &&
+           a.repacked == b.repacked;
 }
 
 void require(bool holds, const char *what)
@@ -61,20 +65,32 @@ struct Run {
     ronny_decoder_counters counters;
 };
 
-// chunkSeed 0 = whole; otherwise chunks of 1 + (seed * i) % 7 bytes.
-Run decode(ronny_dialect dialect, const uint8_t *data, size_t size, unsigned chunkSeed)
+enum class Feed { Fast, Plain };
+
+// chunkSeed 0 = whole; otherwise chunks of 1 + (seed * i) % 7 bytes, every
+// third chunk (fast path only) fed byte by byte.
+Run decode(ronny_dialect dialect, const uint8_t *data, size_t size, unsigned chunkSeed, Feed feed)
 {
     Run run;
     ronny_decoder decoder;
     ronny_decoder_init(&decoder, dialect);
+    auto feedChunk = [&](const uint8_t *chunk, size_t length, bool byteByByte) {
+        if (feed == Feed::Plain)
+            ronny_decoder_feed_plain(&decoder, chunk, length, record, &run.events);
+        else if (byteByByte)
+            for (size_t i = 0; i < length; ++i)
+                ronny_decoder_feed_byte(&decoder, chunk[i], record, &run.events);
+        else
+            ronny_decoder_feed(&decoder, chunk, length, record, &run.events);
+    };
     if (chunkSeed == 0) {
-        ronny_decoder_feed(&decoder, data, size, record, &run.events);
+        feedChunk(data, size, false);
     } else {
         for (size_t at = 0, i = 0; at < size; ++i) {
             size_t chunk = 1 + (chunkSeed * i) % 7;
             if (chunk > size - at)
                 chunk = size - at;
-            ronny_decoder_feed(&decoder, data + at, chunk, record, &run.events);
+            feedChunk(data + at, chunk, i % 3 == 2);
             at += chunk;
         }
     }
@@ -95,10 +111,15 @@ Run decodeByteByByte(ronny_dialect dialect, const uint8_t *data, size_t size)
     return run;
 }
 
+bool sameCounters(const ronny_decoder_counters &a, const ronny_decoder_counters &b)
+{
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
 void checkCountersAndCoverage(const Run &run, size_t size)
 {
-    uint32_t messages = 0;
-    uint32_t errors[RONNY_ERROR_KIND_COUNT] = {};
+    uint64_t messages = 0;
+    uint64_t errors[RONNY_ERROR_KIND_COUNT] = {};
     size_t accounted = 0;
     for (size_t i = 0; i < run.events.size(); ++i) {
         const Event &event = run.events[i];
@@ -149,12 +170,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *input, size_t inputSize)
     const uint8_t *stream = input + 1;
     const size_t size = inputSize - 1;
 
-    const Run whole = decode(dialect, stream, size, 0);
-    checkCountersAndCoverage(whole, size);
-    require(decode(dialect, stream, size, chunkSeed).events == whole.events,
-            "chunked feeding gives the same events");
-    require(decodeByteByByte(dialect, stream, size).events == whole.events,
-            "byte-by-byte feeding gives the same events");
+    const Run plain = decode(dialect, stream, size, 0, Feed::Plain);
+    checkCountersAndCoverage(plain, size);
+    const Run whole = decode(dialect, stream, size, 0, Feed::Fast);
+    require(whole.events == plain.events && sameCounters(whole.counters, plain.counters),
+            "the fast path fed whole gives the plain path's events and counters");
+    const Run chunked = decode(dialect, stream, size, chunkSeed, Feed::Fast);
+    require(chunked.events == plain.events && sameCounters(chunked.counters, plain.counters),
+            "the fast paths fed in chunks give the plain path's events and counters");
+    const Run byteByByte = decodeByteByByte(dialect, stream, size);
+    require(byteByByte.events == plain.events && sameCounters(byteByByte.counters, plain.counters),
+            "feeding byte by byte gives the plain path's events and counters");
+    require(decode(dialect, stream, size, chunkSeed, Feed::Plain).events == plain.events,
+            "the plain path fed in chunks gives the same events");
     checkUnpack(dialect, stream, size);
     return 0;
 }

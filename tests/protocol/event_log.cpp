@@ -107,8 +107,6 @@ void PrintTo(const LoggedEvent &event, std::ostream *out)
     *out << " ]" << std::dec;
 }
 
-namespace {
-
 void logEvent(void *context, const ronny_event *event)
 {
     auto *events = static_cast<std::vector<LoggedEvent> *>(context);
@@ -123,8 +121,6 @@ void logEvent(void *context, const ronny_event *event)
         copy.message = event->message;
     events->push_back(copy);
 }
-
-} // namespace
 
 DecodeResult decodeInChunks(ronny_dialect dialect, const Bytes &stream,
                             const std::vector<size_t> &chunkSizes)
@@ -178,12 +174,12 @@ void PrintTo(const Seen &seen, std::ostream *out)
     *out << " @" << seen.offset << " header 0x" << std::hex << int(seen.header) << std::dec;
 }
 
-Seen message(ronny_msg_id id, uint32_t offset, uint8_t header)
+Seen message(ronny_msg_id id, uint64_t offset, uint8_t header)
 {
     return Seen{false, id, offset, header};
 }
 
-Seen error(ronny_error_kind kind, uint32_t offset, uint8_t header)
+Seen error(ronny_error_kind kind, uint64_t offset, uint8_t header)
 {
     return Seen{true, kind, offset, header};
 }

@@ -19,7 +19,7 @@ struct LoggedEvent {
     int kind = RONNY_EVENT_MESSAGE;
     int error = 0;
     uint8_t header = 0;
-    uint32_t offset = 0;
+    uint64_t offset = 0;
     Bytes frame;             // the event's raw bytes
     ronny_message message{}; // meaningful for messages only
 };
@@ -31,6 +31,10 @@ void PrintTo(const LoggedEvent &event, std::ostream *out);
 // Field-by-field equality of two decoded messages (by payload shape).
 bool messagesEqual(const ronny_message &a, const ronny_message &b);
 std::string describeMessage(const ronny_message &message);
+
+// A ronny_event_fn that appends a LoggedEvent to the std::vector<LoggedEvent>
+// its context points to.
+void logEvent(void *context, const ronny_event *event);
 
 struct DecodeResult {
     std::vector<LoggedEvent> events;
@@ -48,13 +52,13 @@ DecodeResult decodeByteByByte(ronny_dialect dialect, const Bytes &stream);
 struct Seen {
     bool isError;
     int what; // ronny_msg_id for a message, ronny_error_kind for an error
-    uint32_t offset;
+    uint64_t offset;
     uint8_t header;
 };
 bool operator==(const Seen &a, const Seen &b);
 void PrintTo(const Seen &seen, std::ostream *out);
-Seen message(ronny_msg_id id, uint32_t offset, uint8_t header);
-Seen error(ronny_error_kind kind, uint32_t offset, uint8_t header);
+Seen message(ronny_msg_id id, uint64_t offset, uint8_t header);
+Seen error(ronny_error_kind kind, uint64_t offset, uint8_t header);
 std::vector<Seen> summarize(const std::vector<LoggedEvent> &events);
 
 // Bytes an event accounts for: a message or a truncated frame its bytes, an

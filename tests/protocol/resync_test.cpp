@@ -43,7 +43,7 @@ TEST(ResyncUnknownHeader, EveryUnknownByteIsOneError)
     const DecodeResult result = decodeWhole(kStd, unknown);
     ASSERT_EQ(result.events.size(), unknown.size());
     for (size_t i = 0; i < unknown.size(); ++i)
-        EXPECT_EQ(summarize(result.events)[i], error(RONNY_ERROR_UNKNOWN_HEADER, uint32_t(i), unknown[i]));
+        EXPECT_EQ(summarize(result.events)[i], error(RONNY_ERROR_UNKNOWN_HEADER, uint64_t(i), unknown[i]));
 }
 
 TEST(ResyncInvalidPayload, PayloadBytesAreScannedAgainAsHeaders)
@@ -125,7 +125,7 @@ TEST(ResyncInvalidPayload, ReplayedBytesCanStartAFrameCompletedLater)
     ASSERT_EQ(summarize(result.events),
               std::vector<Seen>({error(RONNY_ERROR_INVALID_PAYLOAD, 0, RONNY_HDR_POSITION),
                                  message(RONNY_MSG_SENSOR_READINGS, 1, RONNY_HDR_SENSOR_READINGS),
-                                 message(RONNY_MSG_TAPE_FOUND, uint32_t(stream.size() - 1),
+                                 message(RONNY_MSG_TAPE_FOUND, uint64_t(stream.size() - 1),
                                          RONNY_HDR_TAPE_FOUND)}));
     // Distances big-endian: 00 00 | 01 02 | 03 04 | 05 06 | 07 08.
     EXPECT_EQ(result.events[1].message.u.distances_mm[0], 0x0000);
@@ -208,9 +208,9 @@ TEST(Counters, AgreeWithTheEventsOfAMixedStream)
     for (ronny_dialect dialect : {RONNY_DIALECT_STANDARD, RONNY_DIALECT_2015}) {
         const Bytes stream = mixedStream(dialect);
         const DecodeResult result = decodeWhole(dialect, stream);
-        uint32_t messages = 0, errors[RONNY_ERROR_KIND_COUNT] = {};
+        uint64_t messages = 0, errors[RONNY_ERROR_KIND_COUNT] = {};
         size_t accounted = 0;
-        uint32_t lastOffset = 0;
+        uint64_t lastOffset = 0;
         for (size_t i = 0; i < result.events.size(); ++i) {
             const LoggedEvent &event = result.events[i];
             if (event.kind == RONNY_EVENT_MESSAGE)

@@ -4,7 +4,8 @@
 #         -P avr_in_flash.cmake
 #
 # A symbol passes when the ELF defines it in .text (program memory, where
-# PROGMEM data ends up); in .data or .bss it would take RAM.
+# PROGMEM data ends up in a linked image) or, in an object file, in a
+# .progmem section; in .data, .rodata or .bss it would take RAM.
 foreach(required AVR_OBJDUMP ELF SYMBOLS)
   if(NOT DEFINED ${required})
     message(FATAL_ERROR "avr_in_flash.cmake: -D${required}=... is required")
@@ -20,11 +21,11 @@ if(NOT rc EQUAL 0)
 endif()
 set(failures "")
 foreach(symbol IN LISTS SYMBOLS)
-  if(table MATCHES "[ \t]([.][a-z]+)[ \t]+[0-9a-f]+[ \t]+${symbol}\n")
+  if(table MATCHES "[ \t]([.][a-z.]+)[ \t]+[0-9a-f]+[ \t]+${symbol}\n")
     set(section ${CMAKE_MATCH_1})
     message("${symbol}: ${section}")
-    if(NOT section STREQUAL ".text")
-      list(APPEND failures "${symbol} is in ${section}, not in flash (.text)")
+    if(NOT section STREQUAL ".text" AND NOT section MATCHES "^[.]progmem")
+      list(APPEND failures "${symbol} is in ${section}, not in flash (.text or .progmem)")
     endif()
   else()
     list(APPEND failures "${symbol} not found in ${ELF}")

@@ -4,14 +4,14 @@
  * The conversion is a table lookup over each model's valid span of ADC
  * values. The tables are generated at build time by ir_table_generator from
  * the two fitted polynomials (ir_polynomial.c, the only place the
- * coefficients are written) and live in flash on the chip (flash_table.h).
+ * coefficients are written) and live in flash on the chip (ronny_flash.h).
  */
 #ifndef RONNY_IR_DISTANCE_H
 #define RONNY_IR_DISTANCE_H
 
 #include <stdint.h>
 
-#include "flash_table.h"
+#include "ronny_flash.h"
 #include "ronny_protocol.h"
 
 #ifdef __cplusplus
