@@ -20,6 +20,7 @@ option(RONNY_BUILD_AVR "Build the three ATmega1284P images with avr-gcc" ON)
 option(RONNY_BUILD_FUZZ "Build the libFuzzer targets with clang" ON)
 option(RONNY_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(RONNY_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(RONNY_WERROR "Treat compiler warnings as errors (on in the debug/CI preset)" OFF)
 
 include(cmake/RonnyWarnings.cmake)
 if(RONNY_SANITIZE)

@@ -1,5 +1,5 @@
 # Compiles portable C sources with every C compiler the project promises:
-# clang (-std=c99 -pedantic, warnings as errors) and avr-gcc for the
+# clang (-std=c99 -pedantic; warnings are errors with RONNY_WERROR) and avr-gcc for the
 # ATmega1284P (-Os). Both run as part of the normal build; a ctest test prints
 # the AVR object sizes. Missing compilers are an error when the matching
 # option asks for them, because CI installs them.
@@ -8,7 +8,7 @@ find_program(RONNY_AVR_GCC NAMES avr-gcc)
 find_program(RONNY_AVR_SIZE NAMES avr-size)
 
 function(ronny_portability_checks sources include_dir)
-  set(flags -std=c99 -Wall -Wextra -Werror -pedantic -I${include_dir})
+  set(flags -std=c99 -Wall -Wextra ${RONNY_WERROR_FLAG} -pedantic -I${include_dir})
   set(clang_objects)
   set(avr_objects)
   foreach(src IN LISTS sources)

@@ -42,12 +42,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE MinSizeRel)
 endif()
 
-# The same warnings as the host build, errors included; every function and
-# object in its own section so the linker drops what no unit uses. No
-# switch-to-table conversion: on the AVR such tables (.rodata) would be
-# copied to RAM; compare chains and jump tables stay in flash.
-add_compile_options(-Os -Wall -Wextra -Werror -pedantic -ffunction-sections -fdata-sections
-                    -fno-tree-switch-conversion)
+# The same warnings as the host build (errors with RONNY_WERROR, as there);
+# every function and object in its own section so the linker drops what no
+# unit uses. No switch-to-table conversion: on the AVR such tables (.rodata)
+# would be copied to RAM; compare chains and jump tables stay in flash.
+option(RONNY_WERROR "Treat compiler warnings as errors" OFF)
+add_compile_options(-Os -Wall -Wextra -pedantic -ffunction-sections -fdata-sections
+                    -fno-tree-switch-conversion $<$<BOOL:${RONNY_WERROR}>:-Werror>)
 add_link_options(-Wl,--gc-sections)
 
 # ---- the protocol library ---------------------------------------------------

@@ -17,6 +17,7 @@ ExternalProject_Add(fuzz_recording_reader_build
   LIST_SEPARATOR |
   CMAKE_ARGS -DCMAKE_CXX_COMPILER=${RONNY_FUZZ_CLANGXX}
              -DCMAKE_BUILD_TYPE=RelWithDebInfo
+             -DRONNY_WERROR=${RONNY_WERROR}
              -DRONNY_RECORDING_DIR=${PROJECT_SOURCE_DIR}/app/recording
              -DRONNY_RECORDING_FORMAT_SOURCES=${fuzz_sources}
   BUILD_ALWAYS ON

@@ -27,6 +27,7 @@ ExternalProject_Add(ronny_fuzz_targets
   CMAKE_ARGS -DCMAKE_C_COMPILER=${RONNY_FUZZ_CLANG}
              -DCMAKE_CXX_COMPILER=${RONNY_FUZZ_CLANGXX}
              -DCMAKE_BUILD_TYPE=Debug
+             -DRONNY_WERROR=${RONNY_WERROR}
              -DRONNY_PROTOCOL_SOURCES=${protocol_sources}
              -DRONNY_PROTOCOL_INCLUDE=${PROJECT_SOURCE_DIR}/app/protocol
   BUILD_ALWAYS ON

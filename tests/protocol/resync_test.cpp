@@ -92,12 +92,14 @@ TEST(ResyncInvalidPayload, CoordinateBoundaryForEveryCoordinateMessage)
 TEST(ResyncInvalidPayload, ChainedInvalidFramesAndAFrameReachingBeyond)
 {
     const uint16_t mm[RONNY_IR_COUNT] = {0x3433, 0x3530, 1, 2, 3};
-    uint8_t relay[RONNY_MAX_FRAME];
-    ASSERT_EQ(ronny_pack_sensor_relay(relay, sizeof relay, mm), size_t{RONNY_LEN_SENSOR_RELAY});
-    // 30 33 34 35 | sensor relay with data 34 33 35 30 ...
-    Bytes stream = {RONNY_HDR_POSITION, RONNY_HDR_MAPPED_SQUARE, RONNY_HDR_MAPPED_WALL,
-                    RONNY_HDR_MAPPED_GOAL};
-    stream.insert(stream.end(), relay, relay + RONNY_LEN_SENSOR_RELAY);
+    // 30 33 34 35 | sensor relay with data 34 33 35 30 ..., packed in place
+    // behind the four headers: one buffer, as the decoder receives it.
+    constexpr size_t kHeaders = 4;
+    uint8_t bytes[kHeaders + RONNY_MAX_FRAME] = {RONNY_HDR_POSITION, RONNY_HDR_MAPPED_SQUARE,
+                                                 RONNY_HDR_MAPPED_WALL, RONNY_HDR_MAPPED_GOAL};
+    uint8_t *const relay = bytes + kHeaders;
+    ASSERT_EQ(ronny_pack_sensor_relay(relay, RONNY_MAX_FRAME, mm), size_t{RONNY_LEN_SENSOR_RELAY});
+    const Bytes stream(bytes, relay + RONNY_LEN_SENSOR_RELAY);
     const DecodeResult result = decodeWhole(kStd, stream);
     const std::vector<Seen> expected = {
         error(RONNY_ERROR_INVALID_PAYLOAD, 0, RONNY_HDR_POSITION),      // x=0x33

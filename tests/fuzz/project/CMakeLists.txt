@@ -10,6 +10,7 @@ if(NOT RONNY_PROTOCOL_SOURCES OR NOT RONNY_PROTOCOL_INCLUDE)
   message(FATAL_ERROR "RONNY_PROTOCOL_SOURCES and RONNY_PROTOCOL_INCLUDE must be given")
 endif()
 
+option(RONNY_WERROR "Treat compiler warnings as errors" OFF)
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                -fno-omit-frame-pointer -g -O1)
 
@@ -18,6 +19,7 @@ add_executable(fuzz_decoder ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_decoder.cpp
 target_include_directories(fuzz_decoder PRIVATE ${RONNY_PROTOCOL_INCLUDE})
 set_target_properties(fuzz_decoder PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
                                               CXX_STANDARD 17 CXX_EXTENSIONS OFF)
-target_compile_options(fuzz_decoder PRIVATE ${fuzz_flags} -Wall -Wextra -Werror
+target_compile_options(fuzz_decoder PRIVATE ${fuzz_flags} -Wall -Wextra
+                                            $<$<BOOL:${RONNY_WERROR}>:-Werror>
                                             $<$<COMPILE_LANGUAGE:C>:-pedantic>)
 target_link_options(fuzz_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
