@@ -35,17 +35,29 @@ if(RONNY_BUILD_TESTS)
   enable_testing()
 endif()
 
-# Source folders; each one is a concept of the architecture (docs/architecture.md).
-foreach(dir app/protocol firmware app/recording app/cli app/station)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# The one version number as a header (ronny_version.h: RONNY_VERSION) for
+# every program and library that shows or records it.
+configure_file(cmake/ronny_version.h.in ${PROJECT_BINARY_DIR}/generated/ronny_version.h @ONLY)
+add_library(ronny_version INTERFACE)
+add_library(ronny::version ALIAS ronny_version)
+target_include_directories(ronny_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
+# One folder, one library (or program); docs/architecture.md draws how they
+# depend on each other. Code includes headers by folder: "recording/writer.hpp".
+add_subdirectory(app/protocol)
+add_subdirectory(app/recording)
+add_subdirectory(firmware)
+add_subdirectory(app/cli)
+if(RONNY_BUILD_STATION)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets SerialPort)
+  add_subdirectory(app/model)
+  add_subdirectory(app/link)
+  add_subdirectory(app/widgets)
+  add_subdirectory(app/station)
+endif()
 
 if(RONNY_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/CMakeLists.txt)
-  add_subdirectory(packaging)
-endif()
+add_subdirectory(packaging)

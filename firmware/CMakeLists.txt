@@ -5,11 +5,11 @@
 # simulator. Chip side: firmware/avr, a CMake project of its own, built with
 # avr-gcc through cmake/avr-gcc.cmake as an ExternalProject; it compiles the
 # very same core files (each core folder's sources.cmake).
-foreach(dir core/bus core/control core/sensor core/comm sim)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(core/bus)
+add_subdirectory(core/control)
+add_subdirectory(core/sensor)
+add_subdirectory(core/comm)
+add_subdirectory(sim)
 
 # ---- the AVR images ----------------------------------------------------------
 # Built by the normal build (target ronny_avr_images, part of ALL) and checked

@@ -1,10 +1,8 @@
-# `ronny`: the command-line tool (protocol, simulator, recordings).
-configure_file(${PROJECT_SOURCE_DIR}/cmake/ronny_version.h.in
-               ${CMAKE_CURRENT_BINARY_DIR}/generated/ronny_version.h @ONLY)
-
+# `ronny`: the command-line tool (protocol, simulator, recordings). One file
+# per subcommand (cmd_*.cpp), listed in subcommand_list.cpp.
 add_executable(ronny
     main.cpp
-    commands.cpp
+    subcommand_list.cpp
     input.cpp
     stream_args.cpp
     cmd_decode.cpp
@@ -17,8 +15,7 @@ add_executable(ronny
     cmd_maze.cpp
     cmd_sim.cpp
     cmd_mission.cpp)
-target_include_directories(ronny PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ronny PRIVATE ronny_protocol_cpp ronny_recording ronny_sim)
+target_include_directories(ronny PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::sim ronny::version)
 ronny_warnings(ronny)
 install(TARGETS ronny RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

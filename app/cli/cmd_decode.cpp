@@ -5,13 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
-#include "input.hpp"
-#include "recording_input.hpp"
-#include "ronny_message.hpp"
-#include "sniff.hpp"
-#include "stream_args.hpp"
-#include "timed_decoder.hpp"
+#include "cli/input.hpp"
+#include "cli/recording_input.hpp"
+#include "cli/stream_args.hpp"
+#include "cli/subcommand.hpp"
+#include "protocol/ronny_message.hpp"
+#include "protocol/ronny_message_json.hpp"
+#include "recording/sniff.hpp"
+#include "recording/timed_decoder.hpp"
+#include "recording/timed_event_json.hpp"
 
 namespace ronny::cli {
 namespace {

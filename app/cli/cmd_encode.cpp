@@ -6,10 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
-#include "input.hpp"
-#include "ronny_message.hpp"
-#include "stream_args.hpp"
+#include "cli/input.hpp"
+#include "cli/stream_args.hpp"
+#include "cli/subcommand.hpp"
+#include "protocol/ronny_message.hpp"
+#include "protocol/ronny_message_json.hpp"
 
 namespace ronny::cli {
 namespace {

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
-#include "recording_input.hpp"
-#include "ronny_message.hpp"
-#include "stream_args.hpp"
-#include "timed_decoder.hpp"
+#include "cli/recording_input.hpp"
+#include "cli/stream_args.hpp"
+#include "cli/subcommand.hpp"
+#include "protocol/ronny_message.hpp"
+#include "recording/timed_decoder.hpp"
 
 namespace ronny::cli {
 namespace {

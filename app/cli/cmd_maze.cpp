@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
-#include "maze_check.hpp"
-#include "maze_file.hpp"
-#include "maze_generate.hpp"
+#include "cli/subcommand.hpp"
+#include "sim/maze_check.hpp"
+#include "sim/maze_file.hpp"
+#include "sim/maze_generate.hpp"
 
 namespace ronny::cli {
 namespace {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
-#include "maze_argument.hpp"
-#include "mission_run.hpp"
-#include "writer.hpp"
+#include "cli/maze_argument.hpp"
+#include "cli/subcommand.hpp"
+#include "recording/writer.hpp"
+#include "sim/mission_run.hpp"
 
 namespace ronny::cli {
 namespace {

@@ -12,9 +12,9 @@
 #include <system_error>
 #include <vector>
 
-#include "command.hpp"
-#include "pseudo_terminal.hpp"
-#include "recording_input.hpp"
+#include "cli/pseudo_terminal.hpp"
+#include "cli/recording_input.hpp"
+#include "cli/subcommand.hpp"
 
 namespace ronny::cli {
 namespace {

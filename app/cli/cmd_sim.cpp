@@ -15,12 +15,12 @@
 #include <system_error>
 #include <vector>
 
-#include "command.hpp"
-#include "maze_argument.hpp"
-#include "pseudo_terminal.hpp"
-#include "simulation.hpp"
+#include "cli/maze_argument.hpp"
+#include "cli/pseudo_terminal.hpp"
+#include "cli/subcommand.hpp"
+#include "sim/simulation.hpp"
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace ronny::cli {
 namespace {

@@ -1,11 +1,11 @@
 // `ronny`: the project's command-line tool. Each subcommand lives in its own
-// file (see commands.cpp); this file only dispatches and prints the help.
+// file (see subcommand_list.cpp); this file only dispatches and prints the help.
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
 
-#include "command.hpp"
+#include "cli/subcommand.hpp"
 #include "ronny_version.h"
 
 namespace {
@@ -15,7 +15,7 @@ void printHelp(std::FILE *out)
     std::fprintf(out, "Usage: ronny COMMAND [OPTIONS]\n\n"
                       "The Ronny rescue robot's tools: protocol, simulator and recordings.\n\n"
                       "Commands:\n");
-    for (const auto &command : ronny::cli::commands())
+    for (const auto &command : ronny::cli::subcommands())
         std::fprintf(out, "  %-10s %s\n             usage: ronny %s\n", command.name,
                      command.summary, command.usage);
     std::fprintf(out, "\nOptions:\n  -h, --help     show this help\n"
@@ -39,7 +39,7 @@ int main(int argc, char **argv)
         std::printf("ronny %s\n", RONNY_VERSION);
         return 0;
     }
-    for (const auto &command : ronny::cli::commands()) {
+    for (const auto &command : ronny::cli::subcommands()) {
         if (first == command.name)
             return command.run(std::vector<std::string>(argv + 2, argv + argc));
     }

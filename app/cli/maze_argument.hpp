@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 namespace ronny::cli {
 

@@ -1,4 +1,4 @@
-#include "pseudo_terminal.hpp"
+#include "cli/pseudo_terminal.hpp"
 
 #include <algorithm>
 #include <cerrno>

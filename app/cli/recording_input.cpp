@@ -1,8 +1,8 @@
-#include "recording_input.hpp"
+#include "cli/recording_input.hpp"
 
 #include <vector>
 
-#include "parser.hpp"
+#include "recording/parser.hpp"
 
 namespace ronny::cli {
 

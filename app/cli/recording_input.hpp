@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
-#include "input.hpp"
-#include "reader.hpp"
+#include "cli/input.hpp"
+#include "recording/reader.hpp"
 
 namespace ronny::cli {
 

@@ -1,4 +1,4 @@
-#include "stream_args.hpp"
+#include "cli/stream_args.hpp"
 
 #include <cstdio>
 

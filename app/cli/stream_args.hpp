@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace ronny::cli {
 

@@ -2,7 +2,7 @@
 
 #include "link/link_state.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 void registerLinkMetaTypes()
 {
@@ -10,4 +10,4 @@ void registerLinkMetaTypes()
     qRegisterMetaType<LinkState>();
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

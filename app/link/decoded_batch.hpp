@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 struct DecodedBatch {
     std::vector<ronny::Event> events;
@@ -21,8 +21,8 @@ struct DecodedBatch {
 // system; called once by every Link constructor (cheap after the first).
 void registerLinkMetaTypes();
 
-} // namespace ronny::station
+} // namespace ronny::link
 
-Q_DECLARE_METATYPE(ronny::station::DecodedBatch)
+Q_DECLARE_METATYPE(ronny::link::DecodedBatch)
 
 #endif

@@ -1,6 +1,6 @@
 #include "link/link.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 Link::Link(QObject *parent) : QObject(parent)
 {
@@ -15,4 +15,4 @@ void Link::setState(LinkState state, const QString &text)
     emit stateChanged(state, text);
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

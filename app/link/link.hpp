@@ -16,7 +16,7 @@
 #include "link/decoded_batch.hpp"
 #include "link/link_state.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 // How a session recording names a link: its kind ("serial", "simulator")
 // and its settings in order. An empty kind means the link is not recorded
@@ -47,10 +47,10 @@ public:
     QString statusText() const { return statusText_; }
 
 signals:
-    void batchReceived(const ronny::station::DecodedBatch &batch);
+    void batchReceived(const ronny::link::DecodedBatch &batch);
     void bytesWritten(qint64 bytes);
     // `text` says in words what is happening ("Connection lost: ...").
-    void stateChanged(ronny::station::LinkState state, const QString &text);
+    void stateChanged(ronny::link::LinkState state, const QString &text);
 
 protected:
     // Subclasses report every state change through here.
@@ -61,6 +61,6 @@ private:
     QString statusText_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

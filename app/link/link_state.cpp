@@ -1,6 +1,6 @@
 #include "link/link_state.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 const char *linkStateName(LinkState state)
 {
@@ -14,4 +14,4 @@ const char *linkStateName(LinkState state)
     return "?";
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

@@ -4,7 +4,7 @@
 
 #include <QMetaType>
 
-namespace ronny::station {
+namespace ronny::link {
 
 enum class LinkState {
     Closed,  // not open (never opened, or closed by the user)
@@ -17,8 +17,8 @@ enum class LinkState {
 // "closed", "opening", "open", "lost", "failed"
 const char *linkStateName(LinkState state);
 
-} // namespace ronny::station
+} // namespace ronny::link
 
-Q_DECLARE_METATYPE(ronny::station::LinkState)
+Q_DECLARE_METATYPE(ronny::link::LinkState)
 
 #endif

@@ -2,7 +2,7 @@
 
 #include "link/monotonic_clock.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 LinkWorker::LinkWorker(ronny_dialect dialect, QObject *parent)
     : QObject(parent), decoder_(dialect)
@@ -40,4 +40,4 @@ void LinkWorker::noteSent(const QByteArray &bytes)
     emit bytesWritten(bytes.size());
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

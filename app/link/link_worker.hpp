@@ -13,9 +13,9 @@
 
 #include "link/decoded_batch.hpp"
 #include "link/link_state.hpp"
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 class LinkWorker : public QObject {
     Q_OBJECT
@@ -30,9 +30,9 @@ public:
     virtual void shutdown() { stop(); }
 
 signals:
-    void batchReady(const ronny::station::DecodedBatch &batch);
+    void batchReady(const ronny::link::DecodedBatch &batch);
     void bytesWritten(qint64 bytes);
-    void stateChanged(ronny::station::LinkState state, const QString &text);
+    void stateChanged(ronny::link::LinkState state, const QString &text);
     // Every chunk of bytes as it crosses the link, with its monotonic time in
     // microseconds: for observers on the link thread (a session recorder)
     // that connect with Qt::DirectConnection.
@@ -52,6 +52,6 @@ private:
     ronny::Decoder decoder_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdint>
 
-namespace ronny::station {
+namespace ronny::link {
 
 inline int64_t monotonicNs()
 {
@@ -15,6 +15,6 @@ inline int64_t monotonicNs()
         .count();
 }
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

@@ -4,7 +4,7 @@
 #include <QFileInfo>
 #include <QSerialPortInfo>
 
-namespace ronny::station {
+namespace ronny::link {
 
 PortWatcher::PortWatcher(const QString &deviceFolder, QObject *parent)
     : QObject(parent), poller_(new QObject), settle_(new QTimer(this))
@@ -69,4 +69,4 @@ void PortWatcher::apply(const QStringList &found)
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

@@ -15,7 +15,7 @@
 #include <QThread>
 #include <QTimer>
 
-namespace ronny::station {
+namespace ronny::link {
 
 class PortWatcher : public QObject {
     Q_OBJECT
@@ -53,6 +53,6 @@ private:
     QStringList ports_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ronny::station {
+namespace ronny::link {
 
 int ReconnectBackoff::nextDelayMs()
 {
@@ -14,4 +14,4 @@ int ReconnectBackoff::nextDelayMs()
     return std::min(delay, kLongestDelayMs);
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

@@ -4,7 +4,7 @@
 #ifndef RONNY_LINK_RECONNECT_BACKOFF_HPP
 #define RONNY_LINK_RECONNECT_BACKOFF_HPP
 
-namespace ronny::station {
+namespace ronny::link {
 
 class ReconnectBackoff {
 public:
@@ -20,6 +20,6 @@ private:
     int attempts_ = 0;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

@@ -5,7 +5,7 @@
 
 #include "link/monotonic_clock.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 namespace {
 // Often enough that a 20 Hz stream looks as smooth as live.
@@ -127,4 +127,4 @@ void ReplayLink::setPosition(uint64_t timeUs)
     emit positionChanged(timeUs);
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

@@ -15,7 +15,7 @@
 #include "link/link.hpp"
 #include "link/replay_timeline.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 class ReplayLink : public Link {
     Q_OBJECT
@@ -77,6 +77,6 @@ private:
     double speed_ = 1.0;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

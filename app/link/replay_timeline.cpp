@@ -1,14 +1,12 @@
-// timed_decoder.hpp has a member function named `emit`, which Qt defines as
-// a macro: it must be read before any Qt header.
-#include "timed_decoder.hpp"
-
 #include "link/replay_timeline.hpp"
 
 #include <QObject>
 #include <algorithm>
 #include <system_error>
 
-namespace ronny::station {
+#include "recording/timed_decoder.hpp"
+
+namespace ronny::link {
 
 std::optional<ReplayTimeline> ReplayTimeline::load(const QString &path, QString *error)
 {
@@ -79,4 +77,4 @@ std::size_t ReplayTimeline::eventsUpTo(uint64_t timeUs) const
     return static_cast<std::size_t>(after - events_.begin());
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

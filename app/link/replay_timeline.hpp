@@ -11,10 +11,10 @@
 #include <optional>
 #include <vector>
 
-#include "reader.hpp"
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
+#include "recording/reader.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 // One decoded message or error of a recording, with its direction and the
 // session time of the record that held its header byte.
@@ -50,6 +50,6 @@ private:
     std::vector<int64_t> receivedBytes_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

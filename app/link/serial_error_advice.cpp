@@ -2,7 +2,7 @@
 
 #include <QCoreApplication>
 
-namespace ronny::station {
+namespace ronny::link {
 
 QString connectingSectionFor(QSerialPort::SerialPortError error)
 {
@@ -47,4 +47,4 @@ QString adviceFor(QSerialPort::SerialPortError error)
         .arg(fix, connectingSectionFor(error));
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

@@ -7,7 +7,7 @@
 #include <QSerialPort>
 #include <QString>
 
-namespace ronny::station {
+namespace ronny::link {
 
 // The docs/connecting.md section (anchor) about an error; empty when none applies.
 QString connectingSectionFor(QSerialPort::SerialPortError error);
@@ -17,6 +17,6 @@ QString connectingSectionFor(QSerialPort::SerialPortError error);
 // when there is no advice for the error.
 QString adviceFor(QSerialPort::SerialPortError error);
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

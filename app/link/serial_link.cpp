@@ -2,7 +2,7 @@
 
 #include "link/serial_worker.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 SerialLink::SerialLink(const QString &portPath, qint32 baud, ronny_dialect dialect, QObject *parent)
     : ThreadedLink(new SerialWorker(portPath, baud, dialect), parent), portPath_(portPath),
@@ -21,4 +21,4 @@ LinkDescription SerialLink::description() const
              {QStringLiteral("dialect"), dialect}}};
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

@@ -5,7 +5,7 @@
 
 #include "link/threaded_link.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 class SerialLink : public ThreadedLink {
     Q_OBJECT
@@ -26,6 +26,6 @@ private:
     ronny_dialect dialect_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

@@ -2,7 +2,7 @@
 
 #include "link/serial_error_advice.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 namespace {
 QString seconds(int ms) { return QString::number(ms / 1000.0, 'g', 2) + QStringLiteral(" s"); }
@@ -131,4 +131,4 @@ void SerialWorker::tryReconnect()
     emit stateChanged(LinkState::Open, tr("Reconnected to %1 at %2 baud.").arg(portPath_).arg(baud_));
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

@@ -11,7 +11,7 @@
 #include "link/link_worker.hpp"
 #include "link/reconnect_backoff.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 class SerialWorker : public LinkWorker {
     Q_OBJECT
@@ -38,6 +38,6 @@ private:
     QString lossReason_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

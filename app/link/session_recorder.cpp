@@ -6,7 +6,7 @@
 #include <chrono>
 #include <system_error>
 
-namespace ronny::station {
+namespace ronny::link {
 
 namespace {
 // Two sessions may start within one second (a quick reconnect): the second
@@ -96,4 +96,4 @@ void SessionRecorder::record(recording::Direction direction, const QByteArray &b
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

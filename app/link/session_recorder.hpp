@@ -16,9 +16,9 @@
 
 #include "link/link.hpp"
 #include "link/link_worker.hpp"
-#include "writer.hpp"
+#include "recording/writer.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 class SessionRecorder : public QObject {
     Q_OBJECT
@@ -52,6 +52,6 @@ private:
 // A new session file's name for the local time now: "2026-05-17_09-30-00".
 QString sessionBaseName();
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

@@ -2,9 +2,9 @@
 
 #include <QFileInfo>
 
-#include "maze_load.hpp"
+#include "sim/maze_load.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 std::unique_ptr<SimLink> SimLink::create(const QString &mazePath, QString *error)
 {
@@ -61,4 +61,4 @@ void SimLink::setSpeed(double speed)
     onLinkThread([worker = simWorker(), speed] { worker->setSpeed(speed); });
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

@@ -9,7 +9,7 @@
 #include "link/sim_worker.hpp"
 #include "link/threaded_link.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 class SimLink : public ThreadedLink {
     Q_OBJECT
@@ -42,6 +42,6 @@ private:
     bool missionStopped_ = false;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

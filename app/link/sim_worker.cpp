@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "mission_run.hpp"
-#include "simulation.hpp"
+#include "sim/mission_run.hpp"
+#include "sim/simulation.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 namespace {
 // A tick never simulates more than this much (times the speed) at once: if
@@ -151,4 +151,4 @@ void SimWorker::reportMissionState()
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

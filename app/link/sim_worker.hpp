@@ -10,13 +10,13 @@
 #include <memory>
 
 #include "link/link_worker.hpp"
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 namespace ronny::sim {
 class Simulation;
 }
 
-namespace ronny::station {
+namespace ronny::link {
 
 class SimWorker : public LinkWorker {
     Q_OBJECT
@@ -62,6 +62,6 @@ private:
     bool startPending_ = false;
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

@@ -2,7 +2,7 @@
 
 #include <QMetaObject>
 
-namespace ronny::station {
+namespace ronny::link {
 
 ThreadedLink::ThreadedLink(LinkWorker *worker, QObject *parent) : Link(parent), worker_(worker)
 {
@@ -53,4 +53,4 @@ void ThreadedLink::write(const QByteArray &frame)
     onLinkThread([worker = worker_, frame] { worker->write(frame); });
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

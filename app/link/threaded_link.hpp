@@ -12,7 +12,7 @@
 #include "link/link_worker.hpp"
 #include "link/session_recorder.hpp"
 
-namespace ronny::station {
+namespace ronny::link {
 
 class ThreadedLink : public Link {
     Q_OBJECT
@@ -44,6 +44,6 @@ private:
     std::unique_ptr<SessionRecorder> recorder_; // destroyed after the thread has ended
 };
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

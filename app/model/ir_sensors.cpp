@@ -2,7 +2,7 @@
 
 #include <array>
 
-namespace ronny::station {
+namespace ronny::model {
 
 namespace {
 // Sensors 1-4 are Sharp GP2Y0A21 (71-304 mm), sensor 5 a GP2Y0A02YK (148-891 mm).
@@ -49,4 +49,4 @@ QString formatIrReading(int sensor, uint16_t value)
     return QStringLiteral("%1 mm").arg(value);
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

@@ -8,9 +8,9 @@
 #include <QString>
 #include <cstdint>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
-namespace ronny::station {
+namespace ronny::model {
 
 struct IrSensorInfo {
     const char *name;  // "left rear"
@@ -28,6 +28,6 @@ IrReading classifyIrReading(uint16_t value);
 // "123 mm", "below range (< 71 mm)" or "above range (> 304 mm)".
 QString formatIrReading(int sensor, uint16_t value);
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

@@ -1,6 +1,6 @@
 #include "model/link_stats.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 LinkStats::LinkStats(QObject *parent) : QObject(parent) {}
 
@@ -33,4 +33,4 @@ void LinkStats::reset()
     emit changed();
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

@@ -7,9 +7,9 @@
 #include <QObject>
 #include <array>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
-namespace ronny::station {
+namespace ronny::model {
 
 struct TrafficCounters {
     qint64 bytesIn = 0;
@@ -51,6 +51,6 @@ private:
     double messagesPerSecond_ = 0;
 };
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-namespace ronny::station {
+namespace ronny::model {
 
 const char *headingName(Heading heading)
 {
@@ -138,4 +138,4 @@ void MapModel::reset()
     notifyChanged();
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

@@ -12,7 +12,7 @@
 
 #include "model/map_window.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 enum class CellState { Unexplored, Drivable, Wall };
 
@@ -82,6 +82,6 @@ private:
     bool changedInBatch_ = false;
 };
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

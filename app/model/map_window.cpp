@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ronny::station {
+namespace ronny::model {
 
 namespace {
 constexpr int kCentredOrigin = MapWindow::kStartCoordinate - MapWindow::kWindowSize / 2;
@@ -48,4 +48,4 @@ bool MapWindow::include(QPoint cell)
     return origin_ != before;
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

@@ -10,7 +10,7 @@
 #include <QPoint>
 #include <QRect>
 
-namespace ronny::station {
+namespace ronny::model {
 
 // Map coordinates: x is the row (north decreases x), y is the column (east
 // increases y), both 0..32. In QPoint/QRect we store x in x() and y in y().
@@ -48,6 +48,6 @@ private:
     QRect bounds_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

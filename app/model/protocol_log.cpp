@@ -1,9 +1,8 @@
 #include "model/protocol_log.hpp"
 
-#include <QBrush>
-#include <QColor>
+#include "protocol/ronny_message_json.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 ProtocolLog::ProtocolLog(QObject *parent) : QAbstractTableModel(parent) {}
 
@@ -90,11 +89,8 @@ QVariant ProtocolLog::data(const QModelIndex &index, int role) const
     if (role == Qt::DisplayRole) {
         return text(entry, index.column());
     }
-    if (role == Qt::ForegroundRole && entry.event.isError) {
-        return QBrush(QColor(0xb0, 0x00, 0x00));
-    }
-    if (role == Qt::BackgroundRole && entry.event.isError) {
-        return QBrush(QColor(0xff, 0xe4, 0xe4));
+    if (role == IsErrorRole) {
+        return entry.event.isError;
     }
     return {};
 }
@@ -120,4 +116,4 @@ QVariant ProtocolLog::headerData(int section, Qt::Orientation orientation, int r
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

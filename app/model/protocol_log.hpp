@@ -1,8 +1,8 @@
 // The protocol inspector's list: every decoded message and decoder error of
 // the session with its time and direction, newest last. One row per event;
-// columns time, direction, header, type, fields. Errors are drawn in red.
-// It keeps at most kMaxRows rows (the oldest go first, in bulk). Built into
-// ronny_station_ui: the error colours need QtGui.
+// columns time, direction, header, type, fields. IsErrorRole tells the
+// views which rows are decoder errors (they choose how to show them).
+// It keeps at most kMaxRows rows (the oldest go first, in bulk).
 #ifndef RONNY_MODEL_PROTOCOL_LOG_HPP
 #define RONNY_MODEL_PROTOCOL_LOG_HPP
 
@@ -10,14 +10,16 @@
 #include <QByteArray>
 #include <vector>
 
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 class ProtocolLog : public QAbstractTableModel {
     Q_OBJECT
 public:
     enum Column { TimeColumn, DirectionColumn, HeaderColumn, TypeColumn, FieldsColumn, ColumnCount };
+    // data() for this role: true on the rows of decoder errors.
+    enum Role { IsErrorRole = Qt::UserRole + 1 };
     // The type column's text of every decoder error, for filtering.
     static QString errorType();
     static constexpr int kMaxRows = 200000;
@@ -50,6 +52,6 @@ private:
     std::vector<Entry> entries_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

@@ -1,6 +1,6 @@
 #include "model/robot_state.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 const char *robotModeName(RobotMode mode)
 {
@@ -88,4 +88,4 @@ void RobotState::noteBusErrorReport(int busHeader)
     notifyChanged();
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

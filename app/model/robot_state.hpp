@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
-namespace ronny::station {
+namespace ronny::model {
 
 enum class RobotMode { Unknown, Autonomous, Manual };
 
@@ -54,7 +54,7 @@ public:
     void clear();
 
 signals:
-    void modeChanged(ronny::station::RobotMode mode);
+    void modeChanged(ronny::model::RobotMode mode);
     void changed();
 
 private:
@@ -72,6 +72,6 @@ private:
     std::optional<int> lastUnknownBusHeader_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

@@ -7,7 +7,7 @@
 
 #include "model/ir_sensors.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 namespace {
 constexpr double kGap = std::numeric_limits<double>::quiet_NaN();
@@ -159,4 +159,4 @@ QString SensorHistory::csv(double from, double to) const
     return text;
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

@@ -14,9 +14,9 @@
 #include <array>
 #include <vector>
 
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 class SensorHistory : public QObject {
     Q_OBJECT
@@ -64,6 +64,6 @@ private:
     double bufferSeconds_ = 600;
 };
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

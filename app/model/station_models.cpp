@@ -1,6 +1,6 @@
 #include "model/station_models.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 namespace {
 template <ronny_msg_id Id> const ronny::Msg<Id> &as(const ronny::Message &message)
@@ -94,4 +94,4 @@ void StationModels::applyMessage(const ronny::Message &message)
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

@@ -10,9 +10,9 @@
 #include "model/link_stats.hpp"
 #include "model/map_model.hpp"
 #include "model/robot_state.hpp"
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 class StationModels : public QObject {
     Q_OBJECT
@@ -44,6 +44,6 @@ private:
     LinkStats stats_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

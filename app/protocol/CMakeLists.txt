@@ -9,14 +9,18 @@ set(RONNY_PROTOCOL_C_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/ronny_decoder.c
     CACHE INTERNAL "C sources of the protocol library (also compiled for the AVR)")
 
+# The firmware includes "ronny_protocol.h"; the app says where it comes
+# from: "protocol/ronny_protocol.h".
 add_library(ronny_protocol STATIC ${RONNY_PROTOCOL_C_SOURCES})
-target_include_directories(ronny_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(ronny::protocol ALIAS ronny_protocol)
+target_include_directories(ronny_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app)
 set_target_properties(ronny_protocol PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
                                                 POSITION_INDEPENDENT_CODE ON)
 ronny_warnings(ronny_protocol)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 add_library(ronny_protocol_cpp STATIC ronny_message.cpp ronny_message_json.cpp)
+add_library(ronny::protocol_cpp ALIAS ronny_protocol_cpp)
 target_link_libraries(ronny_protocol_cpp PUBLIC ronny_protocol nlohmann_json::nlohmann_json)
 set_target_properties(ronny_protocol_cpp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ronny_warnings(ronny_protocol_cpp)

@@ -1,6 +1,8 @@
 // The C++ face of the protocol library for the ground station and the tools:
-// typed messages (one type per table entry, generated from ronny_messages.h),
-// a decoder that returns events, and conversion to and from JSON objects.
+// typed messages (one type per table entry, generated from ronny_messages.h)
+// and a decoder that returns events. Their JSON face is
+// ronny_message_json.hpp, so code that never prints JSON never reads
+// nlohmann/json.
 #ifndef RONNY_MESSAGE_HPP
 #define RONNY_MESSAGE_HPP
 
@@ -10,8 +12,6 @@
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ronny_protocol.h"
 
@@ -112,17 +112,6 @@ private:
 };
 
 Event eventFromC(const ronny_event &event);
-
-// JSON lines of `ronny decode`: {"offset", "header", "type", "from", "to", fields...}
-// or {"type": "error", "kind", "offset", "byte"}.
-nlohmann::ordered_json toJson(const Event &event);
-// Only "type" and the fields (no offset/header/from/to).
-nlohmann::ordered_json fieldsToJson(const Message &message);
-
-// Inverse of toJson for messages: reads "type" and the fields; "offset",
-// "header", "from" and "to" are ignored. Throws std::invalid_argument with a
-// message naming the problem.
-Message fromJson(const nlohmann::json &object, ronny_dialect dialect = RONNY_DIALECT_STANDARD);
 
 // "0x4f"
 std::string hexByte(uint8_t byte);

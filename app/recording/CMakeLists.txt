@@ -11,16 +11,16 @@ add_library(ronny_recording STATIC
     reader.cpp
     writer.cpp
     sniff.cpp
-    timed_decoder.cpp)
-target_include_directories(ronny_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(ronny_recording PRIVATE
-    RONNY_RECORDING_BUILD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(ronny_recording PUBLIC ronny_protocol_cpp)
+    timed_decoder.cpp
+    timed_event_json.cpp)
+add_library(ronny::recording ALIAS ronny_recording)
+target_include_directories(ronny_recording PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ronny_recording PUBLIC ronny::protocol_cpp PRIVATE ronny::version)
 set_target_properties(ronny_recording PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ronny_warnings(ronny_recording)
 
 # The sources that need nothing but the C++ standard library and POSIX: the
-# libFuzzer project (tests/fuzz-recording) compiles these with clang.
+# libFuzzer project (tests/fuzz) compiles these with clang.
 set(RONNY_RECORDING_FORMAT_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/crc32.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/record.cpp

@@ -1,4 +1,4 @@
-#include "crc32.hpp"
+#include "recording/crc32.hpp"
 
 #include <array>
 

@@ -1,12 +1,12 @@
-#include "parser.hpp"
+#include "recording/parser.hpp"
 
 #include <algorithm>
 #include <cstring>
 
-#include "byte_order.hpp"
-#include "crc32.hpp"
-#include "format.hpp"
-#include "record_encoding.hpp"
+#include "recording/byte_order.hpp"
+#include "recording/crc32.hpp"
+#include "recording/format.hpp"
+#include "recording/record_encoding.hpp"
 
 namespace ronny::recording {
 

@@ -1,4 +1,4 @@
-#include "reader.hpp"
+#include "recording/reader.hpp"
 
 #include <cerrno>
 #include <system_error>

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "parser.hpp"
-#include "record.hpp"
-#include "session_header.hpp"
+#include "recording/parser.hpp"
+#include "recording/record.hpp"
+#include "recording/session_header.hpp"
 
 namespace ronny::recording {
 

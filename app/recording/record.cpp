@@ -1,4 +1,4 @@
-#include "record.hpp"
+#include "recording/record.hpp"
 
 namespace ronny::recording {
 

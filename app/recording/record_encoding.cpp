@@ -1,10 +1,10 @@
-#include "record_encoding.hpp"
+#include "recording/record_encoding.hpp"
 
 #include <cstdio>
 
-#include "byte_order.hpp"
-#include "crc32.hpp"
-#include "format.hpp"
+#include "recording/byte_order.hpp"
+#include "recording/crc32.hpp"
+#include "recording/format.hpp"
 
 namespace ronny::recording {
 namespace {

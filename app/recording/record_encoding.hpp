@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "record.hpp"
+#include "recording/record.hpp"
 
 namespace ronny::recording {
 

@@ -1,10 +1,10 @@
-#include "session_header.hpp"
+#include "recording/session_header.hpp"
 
 #include <stdexcept>
 
-#include "byte_order.hpp"
-#include "crc32.hpp"
-#include "wall_clock.hpp"
+#include "recording/byte_order.hpp"
+#include "recording/crc32.hpp"
+#include "recording/wall_clock.hpp"
 
 namespace ronny::recording {
 namespace {

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "format.hpp"
+#include "recording/format.hpp"
 
 namespace ronny::recording {
 

@@ -1,10 +1,10 @@
-#include "sniff.hpp"
+#include "recording/sniff.hpp"
 
 #include <algorithm>
 #include <cstring>
 #include <fstream>
 
-#include "format.hpp"
+#include "recording/format.hpp"
 
 namespace ronny::recording {
 

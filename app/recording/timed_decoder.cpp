@@ -1,4 +1,4 @@
-#include "timed_decoder.hpp"
+#include "recording/timed_decoder.hpp"
 
 namespace ronny::recording {
 
@@ -68,17 +68,6 @@ void TimedDecoder::forgetOldRecords(Stream &stream)
     auto firstNeeded = stream.times.upper_bound(keepFrom);
     if (firstNeeded != stream.times.begin())
         stream.times.erase(stream.times.begin(), std::prev(firstNeeded));
-}
-
-nlohmann::ordered_json toJson(const TimedEvent &event)
-{
-    nlohmann::ordered_json line;
-    line["t"] = static_cast<double>(event.timeUs) / 1e6;
-    line["dir"] = directionName(event.direction);
-    const nlohmann::ordered_json fields = ronny::toJson(event.event);
-    for (auto &[key, value] : fields.items())
-        line[key] = value;
-    return line;
 }
 
 } // namespace ronny::recording

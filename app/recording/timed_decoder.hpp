@@ -9,18 +9,11 @@
 #include <map>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "record.hpp"
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
+#include "recording/record.hpp"
+#include "recording/timed_event.hpp"
 
 namespace ronny::recording {
-
-struct TimedEvent {
-    Direction direction = Direction::Received;
-    uint64_t timeUs = 0; // session time of the record holding the header byte
-    Event event;         // event.offset counts bytes of its direction's stream
-};
 
 class TimedDecoder {
 public:
@@ -54,10 +47,6 @@ private:
     Stream sent_;
     std::vector<Event> scratch_;
 };
-
-// A `ronny decode` JSON line for a recording: "t" (seconds) and "dir" ("rx" or
-// "tx"), then the keys of ronny::toJson(event).
-nlohmann::ordered_json toJson(const TimedEvent &event);
 
 } // namespace ronny::recording
 

@@ -1,4 +1,4 @@
-#include "wall_clock.hpp"
+#include "recording/wall_clock.hpp"
 
 #include <chrono>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "writer.hpp"
+#include "recording/writer.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -8,13 +8,14 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "format.hpp"
-#include "record_encoding.hpp"
-#include "wall_clock.hpp"
+#include "recording/format.hpp"
+#include "recording/record_encoding.hpp"
+#include "recording/wall_clock.hpp"
+#include "ronny_version.h"
 
 namespace ronny::recording {
 
-const char *buildVersion() { return RONNY_RECORDING_BUILD_VERSION; }
+const char *buildVersion() { return RONNY_VERSION; }
 
 Writer::Writer(const std::string &path, SessionHeader header, Mode mode)
     : path_(path), header_(std::move(header)), start_(std::chrono::steady_clock::now())

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "record.hpp"
-#include "session_header.hpp"
+#include "recording/record.hpp"
+#include "recording/session_header.hpp"
 
 namespace ronny::recording {
 

@@ -1,4 +1,4 @@
-#include "bundled_maze.hpp"
+#include "station/bundled_maze.hpp"
 
 #include <QCoreApplication>
 #include <QDir>

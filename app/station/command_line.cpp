@@ -1,10 +1,10 @@
-#include "command_line.hpp"
+#include "station/command_line.hpp"
 
 #include <QCommandLineParser>
 #include <QObject>
 
 #include "link/serial_link.hpp"
-#include "station_version.hpp"
+#include "ronny_version.h"
 
 namespace ronny::station {
 
@@ -29,7 +29,7 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     const QCommandLineOption port(QStringLiteral("port"), QObject::tr("Open the robot's serial port PATH."),
                                   QStringLiteral("PATH"));
     const QCommandLineOption baud(QStringLiteral("baud"), QObject::tr("Baud rate (default 115200)."),
-                                  QStringLiteral("N"), QString::number(SerialLink::kDefaultBaud));
+                                  QStringLiteral("N"), QString::number(link::SerialLink::kDefaultBaud));
     const QCommandLineOption sim(QStringLiteral("sim"),
                                  QObject::tr("Drive the in-process simulated robot in maze file MAZE."),
                                  QStringLiteral("MAZE"));
@@ -66,7 +66,7 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     }
     if (parser.isSet(version)) {
         result.run = false;
-        result.output = QStringLiteral("ronny-station %1\n").arg(QStringLiteral(RONNY_STATION_VERSION));
+        result.output = QStringLiteral("ronny-station %1\n").arg(QStringLiteral(RONNY_VERSION));
         return result;
     }
     if (!parser.positionalArguments().isEmpty()) {

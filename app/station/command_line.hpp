@@ -6,7 +6,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace ronny::station {
 

@@ -10,11 +10,11 @@
 #include <QTimer>
 #include <cstdio>
 
-#include "bundled_maze.hpp"
-#include "command_line.hpp"
-#include "main_window.hpp"
-#include "station_settings.hpp"
-#include "station_version.hpp"
+#include "ronny_version.h"
+#include "station/bundled_maze.hpp"
+#include "station/command_line.hpp"
+#include "station/main_window.hpp"
+#include "station/station_settings.hpp"
 
 namespace {
 
@@ -106,7 +106,7 @@ int main(int argc, char *argv[])
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("ronny"));
     QApplication::setApplicationName(QStringLiteral("ronny-station"));
-    QApplication::setApplicationVersion(QStringLiteral(RONNY_STATION_VERSION));
+    QApplication::setApplicationVersion(QStringLiteral(RONNY_VERSION));
 
     const auto parsed = ronny::station::parseCommandLine(QApplication::arguments());
     if (!parsed.run) {

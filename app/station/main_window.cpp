@@ -1,4 +1,4 @@
-#include "main_window.hpp"
+#include "station/main_window.hpp"
 
 #include <QCloseEvent>
 #include <QDateTime>
@@ -16,12 +16,10 @@
 
 #include "link/monotonic_clock.hpp"
 #include "link/serial_link.hpp"
-#include "link/threaded_link.hpp"
-#include "station_version.hpp"
-#include "widgets/about_dialog.hpp"
-#ifdef RONNY_STATION_HAS_SIM
 #include "link/sim_link.hpp"
-#endif
+#include "link/threaded_link.hpp"
+#include "ronny_version.h"
+#include "widgets/about_dialog.hpp"
 
 namespace ronny::station {
 
@@ -48,14 +46,14 @@ QDockWidget *dock(QMainWindow *window, const QString &title, const QString &name
 
 MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     : QMainWindow(parent), settings_(settings), statsTimer_(this),
-      teleop_(new TeleopController(this, this)), connection_(new ConnectionBar(this)),
-      statusBar_(new LinkStatusBar(models_.stats(), this)),
-      mapPanel_(new MapPanel(models_.map(), this)),
-      sensorPanel_(new SensorPanel(models_.robot(), this)),
-      teleopPad_(new TeleopPad(*teleop_, this)), tuning_(new TuningPanel(settings.tuning(), this)),
-      simControls_(new SimControls(this)), replayControls_(new ReplayControls(this)),
-      plotPanel_(new SensorPlotPanel(history_, this)), inspector_(new ProtocolInspector(protocolLog_, this)),
-      sessionList_(new SessionList(this))
+      teleop_(new widgets::TeleopController(this, this)), connection_(new widgets::ConnectionBar(this)),
+      statusBar_(new widgets::LinkStatusBar(models_.stats(), this)),
+      mapPanel_(new widgets::MapPanel(models_.map(), this)),
+      sensorPanel_(new widgets::SensorPanel(models_.robot(), this)),
+      teleopPad_(new widgets::TeleopPad(*teleop_, this)), tuning_(new widgets::TuningPanel(settings.tuning(), this)),
+      simControls_(new widgets::SimControls(this)), replayControls_(new widgets::ReplayControls(this)),
+      plotPanel_(new widgets::SensorPlotPanel(history_, this)), inspector_(new widgets::ProtocolInspector(protocolLog_, this)),
+      sessionList_(new widgets::SessionList(this))
 {
     setWindowTitle(tr("Ronny ground station"));
     auto *central = new QWidget(this);
@@ -68,21 +66,18 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     buildMenus();
     setAcceptDrops(true);
 
-#ifdef RONNY_STATION_HAS_SIM
-    connection_->setSimulatorAvailable(true);
-#endif
     connection_->setPorts(portWatcher_.ports());
     connection_->setPortText(settings_.lastPort());
     connection_->setBaud(settings_.lastBaud());
-    connect(&portWatcher_, &PortWatcher::portsChanged, connection_, &ConnectionBar::setPorts);
-    connect(connection_, &ConnectionBar::openRequested, this, &MainWindow::onOpenRequested);
-    connect(connection_, &ConnectionBar::closeRequested, this, &MainWindow::closeLink);
+    connect(&portWatcher_, &link::PortWatcher::portsChanged, connection_, &widgets::ConnectionBar::setPorts);
+    connect(connection_, &widgets::ConnectionBar::openRequested, this, &MainWindow::onOpenRequested);
+    connect(connection_, &widgets::ConnectionBar::closeRequested, this, &MainWindow::closeLink);
 
-    connect(teleop_, &TeleopController::frameReady, this, &MainWindow::sendFrame);
-    connect(tuning_, &TuningPanel::frameReady, this, &MainWindow::sendFrame);
-    connect(tuning_, &TuningPanel::valuesSent, this,
-            [this](const TuningValues &values) { settings_.setTuning(values); });
-    connect(&models_.robot(), &RobotState::modeChanged, this, &MainWindow::updateSendingPermission);
+    connect(teleop_, &widgets::TeleopController::frameReady, this, &MainWindow::sendFrame);
+    connect(tuning_, &widgets::TuningPanel::frameReady, this, &MainWindow::sendFrame);
+    connect(tuning_, &widgets::TuningPanel::valuesSent, this,
+            [this](const widgets::TuningValues &values) { settings_.setTuning(values); });
+    connect(&models_.robot(), &model::RobotState::modeChanged, this, &MainWindow::updateSendingPermission);
 
     statsTimer_.start(1000);
     connect(&statsTimer_, &QTimer::timeout, this, [this] { models_.stats().sample(nowMs()); });
@@ -118,7 +113,7 @@ void MainWindow::buildDocks()
     addDockWidget(Qt::RightDockWidgetArea, sessionsDock);
     tabifyDockWidget(inspectorDock, sessionsDock);
     inspectorDock->raise();
-    connect(sessionList_, &SessionList::replayRequested, this, &MainWindow::openReplay);
+    connect(sessionList_, &widgets::SessionList::replayRequested, this, &MainWindow::openReplay);
     replayDock_ = dock(this, tr("Replay"), QStringLiteral("replay"), replayControls_);
     addDockWidget(Qt::BottomDockWidgetArea, replayDock_);
     replayDock_->hide();
@@ -134,7 +129,7 @@ void MainWindow::buildMenus()
     quit->setShortcut(QKeySequence::Quit);
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Ronny Ground Station"), this, [this] {
-        AboutDialog about(this);
+        widgets::AboutDialog about(this);
         about.exec();
     });
 }
@@ -168,26 +163,26 @@ void MainWindow::dropEvent(QDropEvent *event)
 bool MainWindow::openReplay(const QString &path)
 {
     QString error;
-    auto timeline = ReplayTimeline::load(path, &error);
+    auto timeline = link::ReplayTimeline::load(path, &error);
     if (!timeline) {
-        connection_->showState(LinkState::Failed, error);
+        connection_->showState(link::LinkState::Failed, error);
         statusBar()->showMessage(error);
         return false;
     }
-    auto link = std::make_unique<ReplayLink>(std::move(*timeline), path);
-    ReplayLink *replay = link.get();
+    auto link = std::make_unique<link::ReplayLink>(std::move(*timeline), path);
+    link::ReplayLink *replay = link.get();
     models_.clear();
     attachLink(std::move(link));
     history_.clear();
     protocolLog_.clear();
-    connect(replay, &ReplayLink::rewound, this, [this] {
+    connect(replay, &link::ReplayLink::rewound, this, [this] {
         models_.clear();
         history_.clear();
         protocolLog_.clear();
     });
-    connect(replay, &ReplayLink::replayingEvents, this, [this, replay](quint64 from, quint64 to) {
+    connect(replay, &link::ReplayLink::replayingEvents, this, [this, replay](quint64 from, quint64 to) {
         const auto &events = replay->timeline().events();
-        std::vector<ProtocolLog::Entry> entries;
+        std::vector<model::ProtocolLog::Entry> entries;
         for (quint64 i = from; i < to; ++i) {
             const double seconds = static_cast<double>(events[i].timeUs) / 1e6;
             const bool sent = events[i].direction == recording::Direction::Sent;
@@ -203,20 +198,20 @@ bool MainWindow::openReplay(const QString &path)
     return true;
 }
 
-ReplayLink *MainWindow::replay() const { return qobject_cast<ReplayLink *>(link_.get()); }
+link::ReplayLink *MainWindow::replay() const { return qobject_cast<link::ReplayLink *>(link_.get()); }
 
-void MainWindow::attachLink(std::unique_ptr<Link> link)
+void MainWindow::attachLink(std::unique_ptr<link::Link> link)
 {
     closeLink();
     link_ = std::move(link);
     models_.stats().reset();
-    linkOpenedAtNs_ = monotonicNs();
-    connect(link_.get(), &Link::batchReceived, this, [this](const DecodedBatch &batch) {
+    linkOpenedAtNs_ = link::monotonicNs();
+    connect(link_.get(), &link::Link::batchReceived, this, [this](const link::DecodedBatch &batch) {
         models_.stats().addBytesIn(batch.bytes);
         models_.apply(batch.events);
         if (!replay()) { // a replay gives the plot each event's recorded time
             const double seconds = liveSeconds(batch.receivedAtNs);
-            std::vector<ProtocolLog::Entry> entries;
+            std::vector<model::ProtocolLog::Entry> entries;
             for (const ronny::Event &event : batch.events) {
                 history_.add(seconds, event);
                 entries.push_back({seconds, false, event});
@@ -224,9 +219,9 @@ void MainWindow::attachLink(std::unique_ptr<Link> link)
             protocolLog_.add(std::move(entries));
         }
     });
-    connect(link_.get(), &Link::bytesWritten, this,
+    connect(link_.get(), &link::Link::bytesWritten, this,
             [this](qint64 bytes) { models_.stats().addBytesOut(bytes); });
-    connect(link_.get(), &Link::stateChanged, this, &MainWindow::onLinkState);
+    connect(link_.get(), &link::Link::stateChanged, this, &MainWindow::onLinkState);
     startRecording(*link_);
     link_->open();
     mapPanel_->view()->setFocus();
@@ -238,22 +233,22 @@ void MainWindow::setRecordingDirectory(const QString &directory)
     sessionList_->setDirectory(directory);
 }
 
-void MainWindow::startRecording(Link &link)
+void MainWindow::startRecording(link::Link &link)
 {
     recordingPath_.clear();
-    auto *threaded = qobject_cast<ThreadedLink *>(&link);
-    const LinkDescription description = link.description();
+    auto *threaded = qobject_cast<link::ThreadedLink *>(&link);
+    const link::LinkDescription description = link.description();
     if (recordingDirectory_.isEmpty() || !threaded || description.kind.isEmpty()) {
         return;
     }
-    auto recorder = std::make_unique<SessionRecorder>(recordingDirectory_, description,
-                                                      QStringLiteral(RONNY_STATION_VERSION));
-    connect(recorder.get(), &SessionRecorder::recordingStarted, this, [this](const QString &path) {
+    auto recorder = std::make_unique<link::SessionRecorder>(recordingDirectory_, description,
+                                                      QStringLiteral(RONNY_VERSION));
+    connect(recorder.get(), &link::SessionRecorder::recordingStarted, this, [this](const QString &path) {
         recordingPath_ = path;
         sessionList_->setCurrentRecording(path);
         statusBar()->showMessage(tr("Recording to %1").arg(QDir::toNativeSeparators(path)), 5000);
     });
-    connect(recorder.get(), &SessionRecorder::recordingFailed, this, [this](const QString &reason) {
+    connect(recorder.get(), &link::SessionRecorder::recordingFailed, this, [this](const QString &reason) {
         statusBar()->showMessage(tr("Not recording: %1").arg(reason));
     });
     threaded->recordInto(std::move(recorder));
@@ -265,33 +260,27 @@ void MainWindow::openSerial(const QString &path, qint32 baud)
     settings_.setLastBaud(baud);
     connection_->setPortText(path);
     connection_->setBaud(baud);
-    attachLink(std::make_unique<SerialLink>(path, baud, dialect_));
+    attachLink(std::make_unique<link::SerialLink>(path, baud, dialect_));
 }
 
 bool MainWindow::openSimulation(const QString &mazePath)
 {
-#ifdef RONNY_STATION_HAS_SIM
     simulationMaze_ = mazePath;
     QString error;
-    auto link = SimLink::create(mazePath, &error);
+    auto link = link::SimLink::create(mazePath, &error);
     if (!link) {
-        connection_->showState(LinkState::Failed, tr("Could not start the simulated robot: %1").arg(error));
+        connection_->showState(link::LinkState::Failed, tr("Could not start the simulated robot: %1").arg(error));
         return false;
     }
-    SimLink *sim = link.get();
+    link::SimLink *sim = link.get();
     attachLink(std::move(link));
-    connection_->setPortText(ConnectionBar::simulatorEntry());
+    connection_->setPortText(widgets::ConnectionBar::simulatorEntry());
     simControls_->setSimulatorActive(true, QFileInfo(mazePath).fileName());
-    connect(simControls_, &SimControls::autonomousSwitchChanged, sim, &SimLink::setAutonomousSwitch);
-    connect(simControls_, &SimControls::startPressed, sim, &SimLink::pressStartButton);
-    connect(simControls_, &SimControls::resetRequested, sim, &SimLink::resetRobot);
-    connect(sim, &SimLink::missionStateChanged, simControls_, &SimControls::showMissionState);
+    connect(simControls_, &widgets::SimControls::autonomousSwitchChanged, sim, &link::SimLink::setAutonomousSwitch);
+    connect(simControls_, &widgets::SimControls::startPressed, sim, &link::SimLink::pressStartButton);
+    connect(simControls_, &widgets::SimControls::resetRequested, sim, &link::SimLink::resetRobot);
+    connect(sim, &link::SimLink::missionStateChanged, simControls_, &widgets::SimControls::showMissionState);
     return true;
-#else
-    connection_->showState(LinkState::Failed,
-                           tr("This build has no simulated robot; cannot open %1.").arg(mazePath));
-    return false;
-#endif
 }
 
 void MainWindow::startSimulatedMission()
@@ -317,12 +306,12 @@ void MainWindow::closeLink()
     link_.reset();
     recordingPath_.clear();
     sessionList_->setCurrentRecording(QString()); // the file is complete: list it as such
-    onLinkState(LinkState::Closed, tr("Not connected."));
+    onLinkState(link::LinkState::Closed, tr("Not connected."));
 }
 
 void MainWindow::onOpenRequested(const QString &port, qint32 baud)
 {
-    if (port == ConnectionBar::simulatorEntry()) {
+    if (port == widgets::ConnectionBar::simulatorEntry()) {
         if (openSimulation(simulationMaze_)) {
             startSimulatedMission();
         }
@@ -331,7 +320,7 @@ void MainWindow::onOpenRequested(const QString &port, qint32 baud)
     openSerial(port, baud);
 }
 
-void MainWindow::onLinkState(LinkState state, const QString &text)
+void MainWindow::onLinkState(link::LinkState state, const QString &text)
 {
     connection_->showState(state, text);
     statusBar_->showState(state);
@@ -340,13 +329,13 @@ void MainWindow::onLinkState(LinkState state, const QString &text)
 
 void MainWindow::updateSendingPermission()
 {
-    const bool open = link_ && link_->state() == LinkState::Open;
+    const bool open = link_ && link_->state() == link::LinkState::Open;
     QString reason;
     if (!link_ || !link_->acceptsCommands()) {
         reason = link_ ? tr("this link does not send to a robot.") : tr("not connected to a robot.");
     } else if (!open) {
         reason = tr("the link is not open.");
-    } else if (models_.robot().mode() == RobotMode::Autonomous) {
+    } else if (models_.robot().mode() == model::RobotMode::Autonomous) {
         reason = tr("the robot reports autonomous mode; set its switch to manual to drive.");
     }
     teleop_->setBlockedReason(reason);
@@ -357,16 +346,16 @@ double MainWindow::liveSeconds(int64_t atNs) const { return static_cast<double>(
 
 void MainWindow::sendFrame(const QByteArray &frame)
 {
-    if (link_ && link_->state() == LinkState::Open && link_->acceptsCommands()) {
+    if (link_ && link_->state() == link::LinkState::Open && link_->acceptsCommands()) {
         link_->write(frame);
         // The inspector shows what was sent, decoded like what arrives.
         ronny::Decoder decoder(dialect_);
         std::vector<ronny::Event> events;
         decoder.feed(reinterpret_cast<const uint8_t *>(frame.constData()), static_cast<size_t>(frame.size()), events);
         decoder.finish(events);
-        std::vector<ProtocolLog::Entry> entries;
+        std::vector<model::ProtocolLog::Entry> entries;
         for (ronny::Event &event : events) {
-            entries.push_back({liveSeconds(monotonicNs()), true, std::move(event)});
+            entries.push_back({liveSeconds(link::monotonicNs()), true, std::move(event)});
         }
         protocolLog_.add(std::move(entries));
     }

@@ -1,6 +1,6 @@
-#include "station_settings.hpp"
+#include "station/station_settings.hpp"
 
-#include "link/commands.hpp"
+#include "link/command_frames.hpp"
 #include "link/serial_link.hpp"
 
 namespace ronny::station {
@@ -29,8 +29,8 @@ void StationSettings::setLastPort(const QString &port) { settings_->setValue(kPo
 qint32 StationSettings::lastBaud() const
 {
     bool ok = false;
-    const int baud = settings_->value(kBaud, SerialLink::kDefaultBaud).toInt(&ok);
-    return ok && baud > 0 ? baud : SerialLink::kDefaultBaud;
+    const int baud = settings_->value(kBaud, link::SerialLink::kDefaultBaud).toInt(&ok);
+    return ok && baud > 0 ? baud : link::SerialLink::kDefaultBaud;
 }
 
 void StationSettings::setLastBaud(qint32 baud) { settings_->setValue(kBaud, baud); }
@@ -45,14 +45,14 @@ void StationSettings::setWindowLayout(const QByteArray &geometry, const QByteArr
     settings_->setValue(kState, state);
 }
 
-TuningValues StationSettings::tuning() const
+widgets::TuningValues StationSettings::tuning() const
 {
-    return TuningValues{settings_->value(kKp, QString::number(kDefaultKp)).toString(),
-                        settings_->value(kKd, QString::number(kDefaultKd)).toString(),
+    return widgets::TuningValues{settings_->value(kKp, QString::number(link::kDefaultKp)).toString(),
+                        settings_->value(kKd, QString::number(link::kDefaultKd)).toString(),
                         settings_->value(kTrim, QStringLiteral("0")).toString()};
 }
 
-void StationSettings::setTuning(const TuningValues &values)
+void StationSettings::setTuning(const widgets::TuningValues &values)
 {
     settings_->setValue(kKp, values.kp);
     settings_->setValue(kKd, values.kd);

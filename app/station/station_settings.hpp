@@ -30,8 +30,8 @@ public:
     void setWindowLayout(const QByteArray &geometry, const QByteArray &state);
 
     // Defaults: KP 3200, KD 4640, trim 0.
-    TuningValues tuning() const;
-    void setTuning(const TuningValues &values);
+    widgets::TuningValues tuning() const;
+    void setTuning(const widgets::TuningValues &values);
 
     void sync() { settings_->sync(); }
 

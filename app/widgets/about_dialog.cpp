@@ -6,10 +6,10 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "ronny_protocol.h"
-#include "station_version.hpp"
+#include "protocol/ronny_protocol.h"
+#include "ronny_version.h"
 
-namespace ronny::station {
+namespace ronny::widgets {
 namespace {
 
 QString hex(uint8_t byte) { return QStringLiteral("0x%1").arg(byte, 2, 16, QLatin1Char('0')); }
@@ -74,7 +74,7 @@ QString AboutDialog::summaryText() const
               "The ground station of the Ronny rescue robot.\n"
               "Qt %2 (built with Qt %3)\n"
               "Protocol table: %4 messages")
-        .arg(QStringLiteral(RONNY_STATION_VERSION), QString::fromLatin1(qVersion()),
+        .arg(QStringLiteral(RONNY_VERSION), QString::fromLatin1(qVersion()),
              QStringLiteral(QT_VERSION_STR))
         .arg(RONNY_MSG_COUNT);
 }
@@ -87,4 +87,4 @@ QStringList AboutDialog::protocolTableRows()
     return rows;
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

@@ -5,7 +5,7 @@
 
 #include <QDialog>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class AboutDialog : public QDialog {
     Q_OBJECT
@@ -18,6 +18,6 @@ public:
     static QStringList protocolTableRows();
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

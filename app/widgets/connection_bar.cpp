@@ -5,7 +5,7 @@
 #include <QLineEdit>
 #include <QVBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
 const QList<qint32> kCommonBauds = {9600, 19200, 38400, 57600, 115200, 230400};
@@ -43,7 +43,8 @@ ConnectionBar::ConnectionBar(QWidget *parent)
     connect(open_, &QPushButton::clicked, this, &ConnectionBar::requestOpen);
     connect(port_->lineEdit(), &QLineEdit::returnPressed, this, &ConnectionBar::requestOpen);
     connect(close_, &QPushButton::clicked, this, &ConnectionBar::closeRequested);
-    showState(LinkState::Closed, tr("Not connected."));
+    setPorts({});
+    showState(link::LinkState::Closed, tr("Not connected."));
 }
 
 QString ConnectionBar::simulatorEntry() { return tr("Simulated robot"); }
@@ -53,23 +54,9 @@ void ConnectionBar::setPorts(const QStringList &ports)
     // Keep what the user typed while the list under it changes.
     const QString current = portText();
     port_->clear();
-    if (simulatorAvailable_) {
-        port_->addItem(simulatorEntry());
-    }
+    port_->addItem(simulatorEntry());
     port_->addItems(ports);
     port_->setEditText(current);
-}
-
-void ConnectionBar::setSimulatorAvailable(bool available)
-{
-    simulatorAvailable_ = available;
-    QStringList ports;
-    for (int i = 0; i < port_->count(); ++i) {
-        if (port_->itemText(i) != simulatorEntry()) {
-            ports << port_->itemText(i);
-        }
-    }
-    setPorts(ports);
 }
 
 void ConnectionBar::setPortText(const QString &text) { port_->setEditText(text); }
@@ -98,12 +85,12 @@ void ConnectionBar::requestOpen()
     emit openRequested(portText(), baud());
 }
 
-void ConnectionBar::showState(LinkState state, const QString &text)
+void ConnectionBar::showState(link::LinkState state, const QString &text)
 {
     status_->setText(text);
-    const bool active = state == LinkState::Open || state == LinkState::Opening || state == LinkState::Lost;
+    const bool active = state == link::LinkState::Open || state == link::LinkState::Opening || state == link::LinkState::Lost;
     open_->setEnabled(!active);
     close_->setEnabled(active);
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

@@ -1,7 +1,6 @@
 // Choosing the robot: a port from the system's list or any typed path
 // (pseudo-terminals and /dev/rfcommN are not in Qt's list), the baud rate,
-// the simulated robot when one is bundled, Open and Close, and a status line
-// in words.
+// the built-in simulated robot, Open and Close, and a status line in words.
 #ifndef RONNY_WIDGETS_CONNECTION_BAR_HPP
 #define RONNY_WIDGETS_CONNECTION_BAR_HPP
 
@@ -12,7 +11,7 @@
 
 #include "link/link_state.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class ConnectionBar : public QWidget {
     Q_OBJECT
@@ -23,14 +22,13 @@ public:
     static QString simulatorEntry();
 
     void setPorts(const QStringList &ports);
-    void setSimulatorAvailable(bool available);
     void setPortText(const QString &text);
     void setBaud(qint32 baud);
     QString portText() const;
     // 0 when the baud field does not hold a positive whole number.
     qint32 baud() const;
 
-    void showState(LinkState state, const QString &text);
+    void showState(link::LinkState state, const QString &text);
     QString statusText() const { return status_->text(); }
 
     QComboBox *portBox() const { return port_; }
@@ -49,9 +47,8 @@ private:
     QPushButton *open_;
     QPushButton *close_;
     QLabel *status_;
-    bool simulatorAvailable_ = false;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

@@ -2,7 +2,7 @@
 
 #include <QHBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
 QString rate(double perSecond, const QString &unit)
@@ -14,7 +14,7 @@ QString rate(double perSecond, const QString &unit)
 }
 } // namespace
 
-LinkStatusBar::LinkStatusBar(const LinkStats &stats, QWidget *parent)
+LinkStatusBar::LinkStatusBar(const model::LinkStats &stats, QWidget *parent)
     : QWidget(parent), stats_(stats), state_(new QLabel(this)), traffic_(new QLabel(this)),
       errors_(new QLabel(this))
 {
@@ -23,14 +23,14 @@ LinkStatusBar::LinkStatusBar(const LinkStats &stats, QWidget *parent)
     layout->addWidget(state_);
     layout->addWidget(traffic_);
     layout->addWidget(errors_);
-    connect(&stats_, &LinkStats::changed, this, &LinkStatusBar::refresh);
-    showState(LinkState::Closed);
+    connect(&stats_, &model::LinkStats::changed, this, &LinkStatusBar::refresh);
+    showState(link::LinkState::Closed);
     refresh();
 }
 
-void LinkStatusBar::showState(LinkState state)
+void LinkStatusBar::showState(link::LinkState state)
 {
-    state_->setText(tr("Link: %1").arg(QString::fromLatin1(linkStateName(state))));
+    state_->setText(tr("Link: %1").arg(QString::fromLatin1(link::linkStateName(state))));
 }
 
 void LinkStatusBar::refresh()
@@ -49,4 +49,4 @@ void LinkStatusBar::refresh()
     errors_->setText(tr("errors: %1").arg(parts.join(QStringLiteral(", "))));
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

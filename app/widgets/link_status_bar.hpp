@@ -9,14 +9,14 @@
 #include "link/link_state.hpp"
 #include "model/link_stats.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class LinkStatusBar : public QWidget {
     Q_OBJECT
 public:
-    explicit LinkStatusBar(const LinkStats &stats, QWidget *parent = nullptr);
+    explicit LinkStatusBar(const model::LinkStats &stats, QWidget *parent = nullptr);
 
-    void showState(LinkState state);
+    void showState(link::LinkState state);
     QString stateText() const { return state_->text(); }
     QString trafficText() const { return traffic_->text(); }
     QString errorsText() const { return errors_->text(); }
@@ -24,12 +24,12 @@ public:
 private:
     void refresh();
 
-    const LinkStats &stats_;
+    const model::LinkStats &stats_;
     QLabel *state_;
     QLabel *traffic_;
     QLabel *errors_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

@@ -3,10 +3,10 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
-QString cellKind(const MapModel &model, QPoint cell)
+QString cellKind(const model::MapModel &model, QPoint cell)
 {
     QStringList kinds;
     if (model.robot() == cell) {
@@ -16,28 +16,28 @@ QString cellKind(const MapModel &model, QPoint cell)
         kinds << QObject::tr("goal");
     }
     switch (model.cell(cell)) {
-    case CellState::Unexplored: kinds << QObject::tr("unexplored"); break;
-    case CellState::Drivable: kinds << QObject::tr("drivable"); break;
-    case CellState::Wall: kinds << QObject::tr("wall"); break;
+    case model::CellState::Unexplored: kinds << QObject::tr("unexplored"); break;
+    case model::CellState::Drivable: kinds << QObject::tr("drivable"); break;
+    case model::CellState::Wall: kinds << QObject::tr("wall"); break;
     }
     return kinds.join(QStringLiteral(", "));
 }
 } // namespace
 
-MapPanel::MapPanel(MapModel &model, QWidget *parent)
+MapPanel::MapPanel(model::MapModel &model, QWidget *parent)
     : QWidget(parent), model_(model), view_(new MapView(model, this)),
       hoverLabel_(new QLabel(this)), summaryLabel_(new QLabel(this)),
       resetButton_(new QPushButton(tr("Reset map"), this))
 {
     resetButton_->setToolTip(tr("Forget every square received so far"));
     resetButton_->setFocusPolicy(Qt::NoFocus);
-    connect(resetButton_, &QPushButton::clicked, &model_, &MapModel::reset);
+    connect(resetButton_, &QPushButton::clicked, &model_, &model::MapModel::reset);
     connect(view_, &MapView::hoveredCellChanged, this, &MapPanel::showHovered);
-    connect(&model_, &MapModel::changed, this, [this] {
+    connect(&model_, &model::MapModel::changed, this, [this] {
         showHovered(hovered_); // the square under the mouse may have changed kind
         summaryLabel_->setText(tr("%1 drivable, %2 walls%3")
-                                   .arg(model_.count(CellState::Drivable))
-                                   .arg(model_.count(CellState::Wall))
+                                   .arg(model_.count(model::CellState::Drivable))
+                                   .arg(model_.count(model::CellState::Wall))
                                    .arg(model_.goal() ? tr(", goal found") : QString()));
     });
     showHovered(std::nullopt);
@@ -62,4 +62,4 @@ void MapPanel::showHovered(std::optional<QPoint> cell)
     hoverLabel_->setText(tr("x %1, y %2: %3").arg(cell->x()).arg(cell->y()).arg(cellKind(model_, *cell)));
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

@@ -10,12 +10,12 @@
 #include "model/map_model.hpp"
 #include "widgets/map_view.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class MapPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit MapPanel(MapModel &model, QWidget *parent = nullptr);
+    explicit MapPanel(model::MapModel &model, QWidget *parent = nullptr);
 
     MapView *view() const { return view_; }
     QString hoverText() const { return hoverLabel_->text(); }
@@ -24,7 +24,7 @@ public:
 private:
     void showHovered(std::optional<QPoint> cell);
 
-    MapModel &model_;
+    model::MapModel &model_;
     std::optional<QPoint> hovered_;
     MapView *view_;
     QLabel *hoverLabel_;
@@ -32,6 +32,6 @@ private:
     QPushButton *resetButton_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

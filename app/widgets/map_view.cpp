@@ -5,32 +5,32 @@
 #include <QSet>
 #include <algorithm>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
-constexpr int kWindow = MapWindow::kWindowSize;
+constexpr int kWindow = model::MapWindow::kWindowSize;
 
 // Rotation of the heading arrow, in degrees clockwise from "up" (north).
-double arrowAngle(Heading heading)
+double arrowAngle(model::Heading heading)
 {
     switch (heading) {
-    case Heading::North: return 0;
-    case Heading::East: return 90;
-    case Heading::South: return 180;
-    case Heading::West: return 270;
+    case model::Heading::North: return 0;
+    case model::Heading::East: return 90;
+    case model::Heading::South: return 180;
+    case model::Heading::West: return 270;
     }
     return 0;
 }
 } // namespace
 
-MapView::MapView(const MapModel &model, QWidget *parent) : QWidget(parent), model_(model)
+MapView::MapView(const model::MapModel &model, QWidget *parent) : QWidget(parent), model_(model)
 {
     setMouseTracking(true);
     // The map takes the keyboard focus so the driving keys work at once
     // (a focused text field would keep them as text).
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
-    connect(&model_, &MapModel::changed, this, qOverload<>(&QWidget::update));
+    connect(&model_, &model::MapModel::changed, this, qOverload<>(&QWidget::update));
 }
 
 QSize MapView::sizeHint() const { return QSize(kWindow * 28, kWindow * 28); }
@@ -105,9 +105,9 @@ void MapView::paintCells(QPainter &painter) const
                 continue;
             }
             switch (model_.cell(cell)) {
-            case CellState::Unexplored: unexplored.append(rect); break;
-            case CellState::Drivable: drivable.append(rect); break;
-            case CellState::Wall: walls.append(rect); break;
+            case model::CellState::Unexplored: unexplored.append(rect); break;
+            case model::CellState::Drivable: drivable.append(rect); break;
+            case model::CellState::Wall: walls.append(rect); break;
             }
         }
     }
@@ -202,4 +202,4 @@ void MapView::mouseMoveEvent(QMouseEvent *event) { setHovered(cellAt(event->posi
 
 void MapView::leaveEvent(QEvent *) { setHovered(std::nullopt); }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

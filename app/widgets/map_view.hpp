@@ -10,7 +10,7 @@
 
 #include "model/map_model.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 struct MapColors {
     static QColor unexplored() { return QColor(160, 160, 160); }
@@ -25,7 +25,7 @@ struct MapColors {
 class MapView : public QWidget {
     Q_OBJECT
 public:
-    explicit MapView(const MapModel &model, QWidget *parent = nullptr);
+    explicit MapView(const model::MapModel &model, QWidget *parent = nullptr);
 
     // The widget rectangle of a map cell (empty when outside the window).
     QRectF cellRect(QPoint cell) const;
@@ -52,10 +52,10 @@ private:
     void paintRobot(QPainter &painter) const;
     void setHovered(std::optional<QPoint> cell);
 
-    const MapModel &model_;
+    const model::MapModel &model_;
     std::optional<QPoint> hovered_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

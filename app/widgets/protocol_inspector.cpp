@@ -3,13 +3,14 @@
 #include <QHeaderView>
 #include <QVBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
-ProtocolInspector::ProtocolInspector(ProtocolLog &log, QWidget *parent)
+ProtocolInspector::ProtocolInspector(model::ProtocolLog &log, QWidget *parent)
     : QWidget(parent), log_(log), types_(new QComboBox(this)), table_(new QTableView(this)), hex_(new QLabel(this))
 {
-    filter_.setSourceModel(&log_);
-    filter_.setFilterKeyColumn(ProtocolLog::TypeColumn);
+    colours_.setSourceModel(&log_);
+    filter_.setSourceModel(&colours_);
+    filter_.setFilterKeyColumn(model::ProtocolLog::TypeColumn);
     types_->addItem(tr("all messages"), QString());
     table_->setModel(&filter_);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -47,7 +48,7 @@ void ProtocolInspector::setTypeFilter(const QString &type)
 void ProtocolInspector::noteTypes(const QModelIndex &, int first, int last)
 {
     for (int row = first; row <= last; ++row) {
-        const QString type = ProtocolLog::typeOf(log_.entry(row).event);
+        const QString type = model::ProtocolLog::typeOf(log_.entry(row).event);
         if (types_->findData(type) < 0) {
             types_->addItem(type, type);
         }
@@ -60,4 +61,4 @@ void ProtocolInspector::showSelected()
     hex_->setText(current.isValid() ? log_.hexOf(current.row()) : QString());
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

@@ -11,13 +11,14 @@
 #include <QWidget>
 
 #include "model/protocol_log.hpp"
+#include "widgets/error_row_colours.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class ProtocolInspector : public QWidget {
     Q_OBJECT
 public:
-    explicit ProtocolInspector(ProtocolLog &log, QWidget *parent = nullptr);
+    explicit ProtocolInspector(model::ProtocolLog &log, QWidget *parent = nullptr);
 
     // Shows only rows of this type (empty: every row).
     void setTypeFilter(const QString &type);
@@ -30,13 +31,14 @@ private:
     void noteTypes(const QModelIndex &parent, int first, int last);
     void showSelected();
 
-    ProtocolLog &log_;
+    model::ProtocolLog &log_;
+    ErrorRowColours colours_;
     QSortFilterProxyModel filter_;
     QComboBox *types_;
     QTableView *table_;
     QLabel *hex_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

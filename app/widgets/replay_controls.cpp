@@ -3,9 +3,9 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
-#include "record.hpp"
+#include "recording/record.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
 // The slider counts milliseconds: fine enough for a step of one message at
@@ -84,7 +84,7 @@ QString ReplayControls::clockText(uint64_t timeUs)
         .arg(tenths % 10);
 }
 
-void ReplayControls::attach(ReplayLink *replay)
+void ReplayControls::attach(link::ReplayLink *replay)
 {
     if (replay_) {
         replay_->disconnect(this);
@@ -104,8 +104,8 @@ void ReplayControls::attach(ReplayLink *replay)
     slider_->setRange(0, static_cast<int>(replay->durationUs() / kUsPerSliderStep));
     slider_->blockSignals(false);
     replay->setSpeed(speed_->currentData().toDouble());
-    connect(replay, &ReplayLink::positionChanged, this, &ReplayControls::showPosition);
-    connect(replay, &ReplayLink::playingChanged, this, &ReplayControls::showPlaying);
+    connect(replay, &link::ReplayLink::positionChanged, this, &ReplayControls::showPosition);
+    connect(replay, &link::ReplayLink::playingChanged, this, &ReplayControls::showPlaying);
     showPosition(replay->positionUs());
     showPlaying(replay->isPlaying());
     showDamage();
@@ -131,4 +131,4 @@ void ReplayControls::showDamage()
     damage_->setVisible(!lines.isEmpty());
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

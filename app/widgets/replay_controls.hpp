@@ -13,7 +13,7 @@
 
 #include "link/replay_link.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class ReplayControls : public QWidget {
     Q_OBJECT
@@ -21,7 +21,7 @@ public:
     explicit ReplayControls(QWidget *parent = nullptr);
 
     // Controls this replay (nothing: disabled).
-    void attach(ReplayLink *replay);
+    void attach(link::ReplayLink *replay);
 
     // "12:03.4": minutes, seconds and tenths of a session time.
     static QString clockText(uint64_t timeUs);
@@ -40,7 +40,7 @@ private:
     void showPlaying(bool playing);
     void showDamage();
 
-    QPointer<ReplayLink> replay_;
+    QPointer<link::ReplayLink> replay_;
     QPushButton *play_;
     QPushButton *step_;
     QPushButton *start_;
@@ -51,6 +51,6 @@ private:
     QLabel *damage_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

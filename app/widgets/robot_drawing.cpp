@@ -6,7 +6,7 @@
 
 #include "model/ir_sensors.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
 // Where each sensor sits on the round body, as a unit vector from the centre
@@ -24,9 +24,9 @@ const std::array<SensorPlace, RONNY_IR_COUNT> kPlaces = {{
 }};
 } // namespace
 
-RobotDrawing::RobotDrawing(const RobotState &state, QWidget *parent) : QWidget(parent), state_(state)
+RobotDrawing::RobotDrawing(const model::RobotState &state, QWidget *parent) : QWidget(parent), state_(state)
 {
-    connect(&state_, &RobotState::changed, this, qOverload<>(&QWidget::update));
+    connect(&state_, &model::RobotState::changed, this, qOverload<>(&QWidget::update));
 }
 
 QString RobotDrawing::distanceText(int sensor) const
@@ -35,7 +35,7 @@ QString RobotDrawing::distanceText(int sensor) const
     if (!distances) {
         return tr("no reading yet");
     }
-    return formatIrReading(sensor, (*distances)[static_cast<size_t>(sensor)]);
+    return model::formatIrReading(sensor, (*distances)[static_cast<size_t>(sensor)]);
 }
 
 void RobotDrawing::paintEvent(QPaintEvent *)
@@ -77,4 +77,4 @@ void RobotDrawing::paintEvent(QPaintEvent *)
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

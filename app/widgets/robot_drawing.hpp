@@ -7,12 +7,12 @@
 
 #include "model/robot_state.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class RobotDrawing : public QWidget {
     Q_OBJECT
 public:
-    explicit RobotDrawing(const RobotState &state, QWidget *parent = nullptr);
+    explicit RobotDrawing(const model::RobotState &state, QWidget *parent = nullptr);
 
     // The text shown beside a sensor: "123 mm", "below range (< 71 mm)", or
     // "no reading yet".
@@ -25,9 +25,9 @@ protected:
     void paintEvent(QPaintEvent *event) override;
 
 private:
-    const RobotState &state_;
+    const model::RobotState &state_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

@@ -3,9 +3,9 @@
 #include <QFormLayout>
 #include <QVBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
-SensorPanel::SensorPanel(const RobotState &state, QWidget *parent)
+SensorPanel::SensorPanel(const model::RobotState &state, QWidget *parent)
     : QWidget(parent), state_(state), drawing_(new RobotDrawing(state, this)),
       distance_(new QLabel(this)), tapeFound_(new QLabel(this)), tapeReference_(new QLabel(this)),
       mode_(new QLabel(this))
@@ -19,7 +19,7 @@ SensorPanel::SensorPanel(const RobotState &state, QWidget *parent)
     layout->addWidget(drawing_, 1);
     layout->addLayout(facts);
 
-    connect(&state_, &RobotState::changed, this, &SensorPanel::refresh);
+    connect(&state_, &model::RobotState::changed, this, &SensorPanel::refresh);
     refresh();
 }
 
@@ -35,10 +35,10 @@ void SensorPanel::refresh()
     tapeReference_->setText(reference ? QString::number(*reference) : tr("not reported yet"));
 
     switch (state_.mode()) {
-    case RobotMode::Unknown: mode_->setText(tr("not reported yet")); break;
-    case RobotMode::Autonomous: mode_->setText(tr("autonomous")); break;
-    case RobotMode::Manual: mode_->setText(tr("manual")); break;
+    case model::RobotMode::Unknown: mode_->setText(tr("not reported yet")); break;
+    case model::RobotMode::Autonomous: mode_->setText(tr("autonomous")); break;
+    case model::RobotMode::Manual: mode_->setText(tr("manual")); break;
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

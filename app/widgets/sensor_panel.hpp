@@ -9,12 +9,12 @@
 #include "model/robot_state.hpp"
 #include "widgets/robot_drawing.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class SensorPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit SensorPanel(const RobotState &state, QWidget *parent = nullptr);
+    explicit SensorPanel(const model::RobotState &state, QWidget *parent = nullptr);
 
     RobotDrawing *drawing() const { return drawing_; }
     QString distanceDrivenText() const { return distance_->text(); }
@@ -25,7 +25,7 @@ public:
 private:
     void refresh();
 
-    const RobotState &state_;
+    const model::RobotState &state_;
     RobotDrawing *drawing_;
     QLabel *distance_;
     QLabel *tapeFound_;
@@ -33,6 +33,6 @@ private:
     QLabel *mode_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

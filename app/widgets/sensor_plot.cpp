@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
 constexpr double kMarginLeft = 48;
@@ -36,18 +36,18 @@ void breakLine(std::vector<QPolygonF> &lines)
 
 QColor seriesColor(int series)
 {
-    static const QColor colors[SensorHistory::kSeriesCount] = {
+    static const QColor colors[model::SensorHistory::kSeriesCount] = {
         QColor(0x1f, 0x77, 0xb4), QColor(0x2c, 0xa0, 0x2c), QColor(0xd6, 0x27, 0x28),
         QColor(0x94, 0x67, 0xbd), QColor(0xff, 0x7f, 0x0e), QColor(0x40, 0x40, 0x40)};
-    return colors[std::clamp(series, 0, SensorHistory::kSeriesCount - 1)];
+    return colors[std::clamp(series, 0, model::SensorHistory::kSeriesCount - 1)];
 }
 
-SensorPlot::SensorPlot(const SensorHistory &history, QWidget *parent) : QWidget(parent), history_(history)
+SensorPlot::SensorPlot(const model::SensorHistory &history, QWidget *parent) : QWidget(parent), history_(history)
 {
     visible_.fill(true);
     setMouseTracking(true);
     setMinimumSize(320, 160);
-    connect(&history_, &SensorHistory::changed, this, qOverload<>(&QWidget::update));
+    connect(&history_, &model::SensorHistory::changed, this, qOverload<>(&QWidget::update));
 }
 
 TimeRange SensorPlot::viewRange() const
@@ -124,13 +124,13 @@ QString SensorPlot::cursorText() const
         return {};
     }
     QStringList parts;
-    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+    for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
         if (!isSeriesVisible(series)) {
             continue;
         }
         const double value = history_.valueAt(series, *cursorTime_);
         const QString shown = std::isnan(value) ? tr("-") : tr("%1 mm").arg(static_cast<qint64>(value));
-        parts << QStringLiteral("%1 %2").arg(SensorHistory::seriesName(series), shown);
+        parts << QStringLiteral("%1 %2").arg(model::SensorHistory::seriesName(series), shown);
     }
     return tr("%1 s: %2").arg(*cursorTime_, 0, 'f', 3).arg(parts.join(QStringLiteral(", ")));
 }
@@ -242,8 +242,8 @@ double SensorPlot::secondsAtX(double x) const
 double SensorPlot::maximumIn(TimeRange range, bool driven) const
 {
     double maximum = 0;
-    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
-        if ((series == SensorHistory::kDrivenSeries) != driven || !isSeriesVisible(series)) {
+    for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
+        if ((series == model::SensorHistory::kDrivenSeries) != driven || !isSeriesVisible(series)) {
             continue;
         }
         const auto &points = history_.series(series);
@@ -269,9 +269,9 @@ void SensorPlot::paintEvent(QPaintEvent *)
     const double drivenMax = maximumIn(range, true);
     drawAxes(painter, area, range, irMax, drivenMax);
     painter.setClipRect(area);
-    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+    for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
         if (isSeriesVisible(series)) {
-            drawSeries(painter, area, range, series, series == SensorHistory::kDrivenSeries ? drivenMax : irMax);
+            drawSeries(painter, area, range, series, series == model::SensorHistory::kDrivenSeries ? drivenMax : irMax);
         }
     }
     painter.setClipping(false);
@@ -367,4 +367,4 @@ void SensorPlot::mouseReleaseEvent(QMouseEvent *) { dragStartX_.reset(); }
 
 void SensorPlot::leaveEvent(QEvent *) { setCursorTime(std::nullopt); }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

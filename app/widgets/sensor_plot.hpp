@@ -18,7 +18,7 @@
 
 #include "model/sensor_history.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 struct TimeRange {
     double from = 0;
@@ -31,7 +31,7 @@ class SensorPlot : public QWidget {
 public:
     static constexpr double kDefaultSpanSeconds = 30;
 
-    explicit SensorPlot(const SensorHistory &history, QWidget *parent = nullptr);
+    explicit SensorPlot(const model::SensorHistory &history, QWidget *parent = nullptr);
 
     TimeRange viewRange() const;
     bool isFrozen() const { return frozen_.has_value(); }
@@ -83,13 +83,13 @@ private:
     void drawCursor(QPainter &painter, const QRectF &area, TimeRange range) const;
     void drawAxes(QPainter &painter, const QRectF &area, TimeRange range, double irMax, double drivenMax) const;
 
-    const SensorHistory &history_;
+    const model::SensorHistory &history_;
     double spanSeconds_ = kDefaultSpanSeconds;
     std::optional<TimeRange> frozen_;
     // While frozen: the newest data time at the moment of freezing; later
     // data is not drawn, so the paused picture stays exactly as it was.
     double frozenDataEnd_ = 0;
-    std::array<bool, SensorHistory::kSeriesCount> visible_;
+    std::array<bool, model::SensorHistory::kSeriesCount> visible_;
     std::optional<double> cursorTime_;
     std::optional<double> dragStartX_;
 };
@@ -97,6 +97,6 @@ private:
 // The colour of a series, shared by the plot and its toggles.
 QColor seriesColor(int series);
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

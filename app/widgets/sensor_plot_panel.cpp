@@ -4,15 +4,15 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
-SensorPlotPanel::SensorPlotPanel(SensorHistory &history, QWidget *parent)
+SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
     : QWidget(parent), history_(history), plot_(new SensorPlot(history, this)),
       pause_(new QPushButton(tr("Pause"), this)), buffer_(new QComboBox(this)), message_(new QLabel(this))
 {
     const std::pair<QString, double> lengths[] = {
         {tr("keep 1 min"), 60},      {tr("keep 10 min"), 600}, {tr("keep 30 min"), 1800},
-        {tr("keep 2 h"), 7200},      {tr("keep the whole session"), SensorHistory::kWholeSession}};
+        {tr("keep 2 h"), 7200},      {tr("keep the whole session"), model::SensorHistory::kWholeSession}};
     for (const auto &[text, seconds] : lengths) {
         buffer_->addItem(text, seconds);
         if (seconds == history_.bufferSeconds()) {
@@ -27,8 +27,8 @@ SensorPlotPanel::SensorPlotPanel(SensorHistory &history, QWidget *parent)
     auto *controls = new QHBoxLayout;
     controls->addWidget(pause_);
     controls->addWidget(buffer_);
-    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
-        auto *toggle = new QCheckBox(SensorHistory::seriesName(series), this);
+    for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
+        auto *toggle = new QCheckBox(model::SensorHistory::seriesName(series), this);
         toggle->setChecked(true);
         toggle->setStyleSheet(QStringLiteral("color: %1").arg(seriesColor(series).name()));
         connect(toggle, &QCheckBox::toggled, plot_, [this, series](bool on) { plot_->setSeriesVisible(series, on); });
@@ -72,4 +72,4 @@ void SensorPlotPanel::choosePngFile()
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

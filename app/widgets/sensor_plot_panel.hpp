@@ -13,12 +13,12 @@
 #include "model/sensor_history.hpp"
 #include "widgets/sensor_plot.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class SensorPlotPanel : public QWidget {
     Q_OBJECT
 public:
-    SensorPlotPanel(SensorHistory &history, QWidget *parent = nullptr);
+    SensorPlotPanel(model::SensorHistory &history, QWidget *parent = nullptr);
 
     SensorPlot *plot() const { return plot_; }
     QPushButton *pauseButton() const { return pause_; }
@@ -29,14 +29,14 @@ private:
     void chooseCsvFile();
     void choosePngFile();
 
-    SensorHistory &history_;
+    model::SensorHistory &history_;
     SensorPlot *plot_;
     QPushButton *pause_;
     QComboBox *buffer_;
-    std::array<QCheckBox *, SensorHistory::kSeriesCount> toggles_{};
+    std::array<QCheckBox *, model::SensorHistory::kSeriesCount> toggles_{};
     QLabel *message_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

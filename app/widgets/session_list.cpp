@@ -10,10 +10,10 @@
 #include <algorithm>
 #include <system_error>
 
-#include "reader.hpp"
+#include "recording/reader.hpp"
 #include "widgets/replay_controls.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
 SessionInfo readSession(const QFileInfo &file)
@@ -142,4 +142,4 @@ QString SessionList::selectedPath() const
     return row >= 0 && row < sessions_.size() ? sessions_[row].path : QString();
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

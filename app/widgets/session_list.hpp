@@ -9,7 +9,7 @@
 #include <QTableWidget>
 #include <QWidget>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 struct SessionInfo {
     QString path;
@@ -55,6 +55,6 @@ private:
     QLabel *message_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

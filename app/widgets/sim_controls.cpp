@@ -4,7 +4,7 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 SimControls::SimControls(QWidget *parent)
     : QWidget(parent), info_(new QLabel(this)), mode_(new QComboBox(this)),
@@ -52,4 +52,4 @@ void SimControls::setSimulatorActive(bool active, const QString &mazeName)
     reset_->setEnabled(active);
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

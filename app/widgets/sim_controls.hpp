@@ -8,7 +8,7 @@
 #include <QPushButton>
 #include <QWidget>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class SimControls : public QWidget {
     Q_OBJECT
@@ -37,6 +37,6 @@ private:
     QPushButton *reset_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

@@ -10,7 +10,7 @@
 #include <QWindow>
 #include <QWidget>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 TeleopController::TeleopController(QWidget *window, QObject *parent)
     : QObject(parent), window_(window), repeat_(this)
@@ -34,24 +34,24 @@ TeleopController::TeleopController(QWidget *window, QObject *parent)
 
 TeleopController::~TeleopController() { qApp->removeEventFilter(this); }
 
-std::optional<DriveCommand> TeleopController::commandForKey(int key)
+std::optional<link::DriveCommand> TeleopController::commandForKey(int key)
 {
     switch (key) {
     case Qt::Key_W:
-    case Qt::Key_Up: return DriveCommand::Forward;
+    case Qt::Key_Up: return link::DriveCommand::Forward;
     case Qt::Key_S:
-    case Qt::Key_Down: return DriveCommand::Backward;
+    case Qt::Key_Down: return link::DriveCommand::Backward;
     case Qt::Key_A:
-    case Qt::Key_Left: return DriveCommand::RotateLeft;
+    case Qt::Key_Left: return link::DriveCommand::RotateLeft;
     case Qt::Key_D:
-    case Qt::Key_Right: return DriveCommand::RotateRight;
-    case Qt::Key_Q: return DriveCommand::ForwardLeft;
-    case Qt::Key_E: return DriveCommand::ForwardRight;
+    case Qt::Key_Right: return link::DriveCommand::RotateRight;
+    case Qt::Key_Q: return link::DriveCommand::ForwardLeft;
+    case Qt::Key_E: return link::DriveCommand::ForwardRight;
     default: return std::nullopt;
     }
 }
 
-std::optional<DriveCommand> TeleopController::activeCommand() const
+std::optional<link::DriveCommand> TeleopController::activeCommand() const
 {
     if (held_.isEmpty() || isBlocked()) {
         return std::nullopt;
@@ -59,7 +59,7 @@ std::optional<DriveCommand> TeleopController::activeCommand() const
     return held_.constLast();
 }
 
-void TeleopController::press(DriveCommand command)
+void TeleopController::press(link::DriveCommand command)
 {
     const auto before = activeCommand();
     held_.removeAll(command);
@@ -67,7 +67,7 @@ void TeleopController::press(DriveCommand command)
     heldChanged(before);
 }
 
-void TeleopController::release(DriveCommand command)
+void TeleopController::release(link::DriveCommand command)
 {
     const auto before = activeCommand();
     held_.removeAll(command);
@@ -97,7 +97,7 @@ void TeleopController::setBlockedReason(const QString &reason)
     emit blockedReasonChanged(reason);
 }
 
-void TeleopController::heldChanged(std::optional<DriveCommand> before)
+void TeleopController::heldChanged(std::optional<link::DriveCommand> before)
 {
     const auto now = activeCommand();
     if (now == before) {
@@ -116,7 +116,7 @@ void TeleopController::heldChanged(std::optional<DriveCommand> before)
 void TeleopController::sendActive()
 {
     if (const auto command = activeCommand()) {
-        emit frameReady(driveFrame(*command));
+        emit frameReady(link::driveFrame(*command));
     } else {
         repeat_.stop();
     }
@@ -185,4 +185,4 @@ bool TeleopController::eventFilter(QObject *watched, QEvent *event)
     return true;
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

@@ -18,11 +18,11 @@
 #include <QVector>
 #include <optional>
 
-#include "link/commands.hpp"
+#include "link/command_frames.hpp"
 
 class QWidget;
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class TeleopController : public QObject {
     Q_OBJECT
@@ -34,22 +34,22 @@ public:
     explicit TeleopController(QWidget *window, QObject *parent = nullptr);
     ~TeleopController() override;
 
-    static std::optional<DriveCommand> commandForKey(int key);
+    static std::optional<link::DriveCommand> commandForKey(int key);
 
     // Held inputs; a source is a key code or an on-screen button's command.
-    void press(DriveCommand command);
-    void release(DriveCommand command);
+    void press(link::DriveCommand command);
+    void release(link::DriveCommand command);
     void releaseAll();
 
     // Empty reason: driving allowed.
     void setBlockedReason(const QString &reason);
     QString blockedReason() const { return blockedReason_; }
     bool isBlocked() const { return !blockedReason_.isEmpty(); }
-    std::optional<DriveCommand> activeCommand() const;
+    std::optional<link::DriveCommand> activeCommand() const;
 
 signals:
     void frameReady(const QByteArray &frame);
-    void activeCommandChanged(std::optional<ronny::station::DriveCommand> command);
+    void activeCommandChanged(std::optional<ronny::link::DriveCommand> command);
     void blockedReasonChanged(const QString &reason);
 
 protected:
@@ -59,14 +59,14 @@ private:
     bool belongsToWindow(QObject *object) const;
     static bool isTextInput(QObject *object);
     void sendActive();
-    void heldChanged(std::optional<DriveCommand> before);
+    void heldChanged(std::optional<link::DriveCommand> before);
 
     QWidget *window_;
     QTimer repeat_;
-    QVector<DriveCommand> held_; // in order of pressing; last one drives
+    QVector<link::DriveCommand> held_; // in order of pressing; last one drives
     QString blockedReason_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

@@ -3,19 +3,19 @@
 #include <QGridLayout>
 #include <QVBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 TeleopPad::TeleopPad(TeleopController &controller, QWidget *parent)
     : QWidget(parent), controller_(controller), status_(new QLabel(this))
 {
     status_->setWordWrap(true);
     auto *grid = new QGridLayout;
-    grid->addWidget(makeButton(DriveCommand::ForwardLeft, tr("Q\nforward left")), 0, 0);
-    grid->addWidget(makeButton(DriveCommand::Forward, tr("W\nforward")), 0, 1);
-    grid->addWidget(makeButton(DriveCommand::ForwardRight, tr("E\nforward right")), 0, 2);
-    grid->addWidget(makeButton(DriveCommand::RotateLeft, tr("A\nrotate left")), 1, 0);
-    grid->addWidget(makeButton(DriveCommand::Backward, tr("S\nbackward")), 1, 1);
-    grid->addWidget(makeButton(DriveCommand::RotateRight, tr("D\nrotate right")), 1, 2);
+    grid->addWidget(makeButton(link::DriveCommand::ForwardLeft, tr("Q\nforward left")), 0, 0);
+    grid->addWidget(makeButton(link::DriveCommand::Forward, tr("W\nforward")), 0, 1);
+    grid->addWidget(makeButton(link::DriveCommand::ForwardRight, tr("E\nforward right")), 0, 2);
+    grid->addWidget(makeButton(link::DriveCommand::RotateLeft, tr("A\nrotate left")), 1, 0);
+    grid->addWidget(makeButton(link::DriveCommand::Backward, tr("S\nbackward")), 1, 1);
+    grid->addWidget(makeButton(link::DriveCommand::RotateRight, tr("D\nrotate right")), 1, 2);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(grid);
     layout->addWidget(status_);
@@ -25,7 +25,7 @@ TeleopPad::TeleopPad(TeleopController &controller, QWidget *parent)
     refresh();
 }
 
-QPushButton *TeleopPad::makeButton(DriveCommand command, const QString &text)
+QPushButton *TeleopPad::makeButton(link::DriveCommand command, const QString &text)
 {
     auto *button = new QPushButton(text, this);
     // Clicking a button must not take the keyboard focus from the window,
@@ -47,10 +47,10 @@ void TeleopPad::refresh()
     if (blocked) {
         status_->setText(tr("Driving disabled: %1").arg(controller_.blockedReason()));
     } else if (const auto command = controller_.activeCommand()) {
-        status_->setText(tr("Driving: %1 (20 commands a second while held).").arg(driveCommandName(*command)));
+        status_->setText(tr("Driving: %1 (20 commands a second while held).").arg(link::driveCommandName(*command)));
     } else {
         status_->setText(tr("Hold W A S D Q E, the arrow keys or a button to drive."));
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

@@ -10,25 +10,25 @@
 
 #include "widgets/teleop_controller.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class TeleopPad : public QWidget {
     Q_OBJECT
 public:
     explicit TeleopPad(TeleopController &controller, QWidget *parent = nullptr);
 
-    QPushButton *button(DriveCommand command) const { return buttons_.value(command); }
+    QPushButton *button(link::DriveCommand command) const { return buttons_.value(command); }
     QString statusText() const { return status_->text(); }
 
 private:
-    QPushButton *makeButton(DriveCommand command, const QString &text);
+    QPushButton *makeButton(link::DriveCommand command, const QString &text);
     void refresh();
 
     TeleopController &controller_;
-    QMap<DriveCommand, QPushButton *> buttons_;
+    QMap<link::DriveCommand, QPushButton *> buttons_;
     QLabel *status_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

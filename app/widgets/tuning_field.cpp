@@ -2,7 +2,7 @@
 
 #include <QHBoxLayout>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 TuningField::TuningField(Parser parser, const QString &initialText, QWidget *parent)
     : QWidget(parent), parser_(std::move(parser)), edit_(new QLineEdit(initialText, this)),
@@ -40,4 +40,4 @@ void TuningField::trySend()
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

@@ -12,7 +12,7 @@
 
 #include "widgets/tuning_input.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 class TuningField : public QWidget {
     Q_OBJECT
@@ -42,6 +42,6 @@ private:
     QPushButton *send_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

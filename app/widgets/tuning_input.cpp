@@ -2,9 +2,9 @@
 
 #include <QObject>
 
-#include "link/commands.hpp"
+#include "link/command_frames.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 namespace {
 std::optional<long long> wholeNumber(const QString &text)
@@ -19,21 +19,21 @@ TuningInput parseGain(const QString &text)
 {
     if (text.trimmed().isEmpty()) {
         return {std::nullopt, QObject::tr("Enter a gain: a multiple of %1 from 0 to %2.")
-                                  .arg(kGainStep).arg(kMaxGain)};
+                                  .arg(link::kGainStep).arg(link::kMaxGain)};
     }
     const auto value = wholeNumber(text);
     if (!value) {
         return {std::nullopt, QObject::tr("\"%1\" is not a whole number.").arg(text.trimmed())};
     }
-    if (*value < 0 || *value > kMaxGain) {
-        return {std::nullopt, QObject::tr("Out of range: the gain must be from 0 to %1.").arg(kMaxGain)};
+    if (*value < 0 || *value > link::kMaxGain) {
+        return {std::nullopt, QObject::tr("Out of range: the gain must be from 0 to %1.").arg(link::kMaxGain)};
     }
     const int gain = static_cast<int>(*value);
-    const auto byte = gainByte(gain);
+    const auto byte = link::gainByte(gain);
     if (!byte) {
-        const int below = gain / kGainStep * kGainStep;
+        const int below = gain / link::kGainStep * link::kGainStep;
         return {std::nullopt, QObject::tr("Not a multiple of %1: try %2 or %3.")
-                                  .arg(kGainStep).arg(below).arg(std::min(below + kGainStep, kMaxGain))};
+                                  .arg(link::kGainStep).arg(below).arg(std::min(below + link::kGainStep, link::kMaxGain))};
     }
     return {int(*byte), QObject::tr("sends byte %1").arg(*byte)};
 }
@@ -41,15 +41,15 @@ TuningInput parseGain(const QString &text)
 TuningInput parseMotorTrim(const QString &text)
 {
     if (text.trimmed().isEmpty()) {
-        return {std::nullopt, QObject::tr("Enter a trim from %1 to %2.").arg(kMinMotorTrim).arg(kMaxMotorTrim)};
+        return {std::nullopt, QObject::tr("Enter a trim from %1 to %2.").arg(link::kMinMotorTrim).arg(link::kMaxMotorTrim)};
     }
     const auto value = wholeNumber(text);
     if (!value) {
         return {std::nullopt, QObject::tr("\"%1\" is not a whole number.").arg(text.trimmed())};
     }
-    if (*value < kMinMotorTrim || *value > kMaxMotorTrim) {
+    if (*value < link::kMinMotorTrim || *value > link::kMaxMotorTrim) {
         return {std::nullopt, QObject::tr("Out of range: the trim must be from %1 to %2.")
-                                  .arg(kMinMotorTrim).arg(kMaxMotorTrim)};
+                                  .arg(link::kMinMotorTrim).arg(link::kMaxMotorTrim)};
     }
     const int trim = static_cast<int>(*value);
     const QString side = trim < 0 ? QObject::tr(", right motor faster")
@@ -57,4 +57,4 @@ TuningInput parseMotorTrim(const QString &text)
     return {trim, QObject::tr("sends %1%2").arg(trim).arg(side)};
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

@@ -6,7 +6,7 @@
 #include <QString>
 #include <optional>
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 struct TuningInput {
     std::optional<int> wireValue; // the data byte (0..255) or signed trim; empty = refused
@@ -19,6 +19,6 @@ TuningInput parseGain(const QString &text);
 // Motor trim: a whole number from -128 to 127 (negative: right motor faster).
 TuningInput parseMotorTrim(const QString &text);
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

@@ -3,9 +3,9 @@
 #include <QFormLayout>
 #include <QVBoxLayout>
 
-#include "link/commands.hpp"
+#include "link/command_frames.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 TuningPanel::TuningPanel(const TuningValues &initial, QWidget *parent)
     : QWidget(parent), kp_(new TuningField(parseGain, initial.kp, this)),
@@ -25,20 +25,20 @@ TuningPanel::TuningPanel(const TuningValues &initial, QWidget *parent)
 
     connect(kp_, &TuningField::valueAccepted, this, [this](int byte, const QString &text) {
         sent_.kp = text;
-        emit frameReady(setKpFrame(static_cast<uint8_t>(byte)));
+        emit frameReady(link::setKpFrame(static_cast<uint8_t>(byte)));
         emit valuesSent(sent_);
     });
     connect(kd_, &TuningField::valueAccepted, this, [this](int byte, const QString &text) {
         sent_.kd = text;
-        emit frameReady(setKdFrame(static_cast<uint8_t>(byte)));
+        emit frameReady(link::setKdFrame(static_cast<uint8_t>(byte)));
         emit valuesSent(sent_);
     });
     connect(trim_, &TuningField::valueAccepted, this, [this](int trim, const QString &text) {
         sent_.trim = text;
-        emit frameReady(setMotorTrimFrame(static_cast<int8_t>(trim)));
+        emit frameReady(link::setMotorTrimFrame(static_cast<int8_t>(trim)));
         emit valuesSent(sent_);
     });
-    connect(calibrate_, &QPushButton::clicked, this, [this] { emit frameReady(calibrateTapeSensorFrame()); });
+    connect(calibrate_, &QPushButton::clicked, this, [this] { emit frameReady(link::calibrateTapeSensorFrame()); });
 }
 
 void TuningPanel::setSendingEnabled(bool enabled)
@@ -49,4 +49,4 @@ void TuningPanel::setSendingEnabled(bool enabled)
     calibrate_->setEnabled(enabled);
 }
 
-} // namespace ronny::station
+} // namespace ronny::widgets

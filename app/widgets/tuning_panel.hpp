@@ -8,7 +8,7 @@
 
 #include "widgets/tuning_field.hpp"
 
-namespace ronny::station {
+namespace ronny::widgets {
 
 struct TuningValues {
     QString kp;
@@ -33,7 +33,7 @@ public:
 
 signals:
     void frameReady(const QByteArray &frame);
-    void valuesSent(const ronny::station::TuningValues &values);
+    void valuesSent(const ronny::widgets::TuningValues &values);
 
 private:
     TuningField *kp_;
@@ -43,6 +43,6 @@ private:
     TuningValues sent_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::widgets
 
 #endif

@@ -37,3 +37,7 @@ target_link_libraries(ronny_sim
 ronny_warnings(ronny_sim)
 # The ground station links the simulator into a Qt program.
 set_target_properties(ronny_sim_maze ronny_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(ronny::sim_maze ALIAS ronny_sim_maze)
+add_library(ronny::sim ALIAS ronny_sim)
+# The app includes these headers by folder: "sim/maze.hpp".
+target_include_directories(ronny_sim_maze PUBLIC ${PROJECT_SOURCE_DIR}/firmware)

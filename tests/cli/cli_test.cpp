@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process_runner.hpp"
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace {
 

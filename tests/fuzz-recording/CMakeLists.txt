@@ -15,7 +15,7 @@ endif()
 
 option(RONNY_WERROR "Treat compiler warnings as errors" OFF)
 add_executable(fuzz_recording_reader fuzz_reader.cpp ${RONNY_RECORDING_FORMAT_SOURCES})
-target_include_directories(fuzz_recording_reader PRIVATE ${RONNY_RECORDING_DIR})
+target_include_directories(fuzz_recording_reader PRIVATE ${RONNY_RECORDING_DIR}/..)
 target_compile_options(fuzz_recording_reader PRIVATE -g -O1 -Wall -Wextra
   $<$<BOOL:${RONNY_WERROR}>:-Werror>
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)

@@ -11,12 +11,12 @@
 #include <cstdlib>
 #include <vector>
 
-#include "format.hpp"
-#include "parser.hpp"
-#include "reader.hpp"
-#include "record_encoding.hpp"
-#include "session_header.hpp"
-#include "sniff.hpp"
+#include "recording/format.hpp"
+#include "recording/parser.hpp"
+#include "recording/reader.hpp"
+#include "recording/record_encoding.hpp"
+#include "recording/session_header.hpp"
+#include "recording/sniff.hpp"
 
 using namespace ronny::recording;
 

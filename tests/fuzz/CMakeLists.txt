@@ -29,7 +29,7 @@ ExternalProject_Add(ronny_fuzz_targets
              -DCMAKE_BUILD_TYPE=Debug
              -DRONNY_WERROR=${RONNY_WERROR}
              -DRONNY_PROTOCOL_SOURCES=${protocol_sources}
-             -DRONNY_PROTOCOL_INCLUDE=${PROJECT_SOURCE_DIR}/app/protocol
+             -DRONNY_PROTOCOL_INCLUDE=${PROJECT_SOURCE_DIR}/app
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${fuzz_build}/fuzz_decoder)

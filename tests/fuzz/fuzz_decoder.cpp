@@ -13,7 +13,7 @@
 #include <cstring>
 #include <vector>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace {
 

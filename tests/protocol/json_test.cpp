@@ -6,6 +6,7 @@
 #include "event_log.hpp"
 #include "golden_vectors.h"
 #include "ronny_message.hpp"
+#include "ronny_message_json.hpp"
 
 namespace {
 

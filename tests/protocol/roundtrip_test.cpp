@@ -7,6 +7,7 @@
 
 #include "event_log.hpp"
 #include "ronny_message.hpp"
+#include "ronny_message_json.hpp"
 
 namespace {
 

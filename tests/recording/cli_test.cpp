@@ -11,9 +11,9 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include "format.hpp"
-#include "reader.hpp"
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
+#include "recording/format.hpp"
+#include "recording/reader.hpp"
 #include "test_support.hpp"
 
 namespace ronny::recording {

@@ -13,9 +13,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "reader.hpp"
+#include "recording/reader.hpp"
+#include "recording/writer.hpp"
 #include "test_support.hpp"
-#include "writer.hpp"
 
 namespace ronny::recording {
 namespace {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "format.hpp"
-#include "parser.hpp"
-#include "reader.hpp"
+#include "recording/format.hpp"
+#include "recording/parser.hpp"
+#include "recording/reader.hpp"
 #include "test_support.hpp"
 
 namespace ronny::recording {

@@ -8,13 +8,13 @@
 #include <system_error>
 #include <thread>
 
-#include "crc32.hpp"
-#include "format.hpp"
-#include "reader.hpp"
-#include "sniff.hpp"
+#include "recording/crc32.hpp"
+#include "recording/format.hpp"
+#include "recording/reader.hpp"
+#include "recording/sniff.hpp"
+#include "recording/wall_clock.hpp"
+#include "recording/writer.hpp"
 #include "test_support.hpp"
-#include "wall_clock.hpp"
-#include "writer.hpp"
 
 namespace ronny::recording {
 namespace {

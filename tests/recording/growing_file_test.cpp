@@ -4,10 +4,10 @@
 
 #include <fstream>
 
-#include "reader.hpp"
-#include "record_encoding.hpp"
+#include "recording/reader.hpp"
+#include "recording/record_encoding.hpp"
+#include "recording/writer.hpp"
 #include "test_support.hpp"
-#include "writer.hpp"
 
 namespace ronny::recording {
 namespace {

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <exception>
 
+#include "recording/writer.hpp"
 #include "sample_session.hpp"
-#include "writer.hpp"
 
 int main(int argc, char **argv)
 {

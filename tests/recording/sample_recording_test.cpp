@@ -3,9 +3,10 @@
 
 #include <set>
 
-#include "reader.hpp"
+#include "recording/reader.hpp"
+#include "recording/timed_decoder.hpp"
+#include "recording/timed_event_json.hpp"
 #include "sample_session.hpp"
-#include "timed_decoder.hpp"
 
 namespace ronny::recording {
 namespace {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 
-#include "ronny_protocol.h"
-#include "wall_clock.hpp"
+#include "protocol/ronny_protocol.h"
+#include "recording/wall_clock.hpp"
 
 namespace ronny::recording::sample {
 namespace {

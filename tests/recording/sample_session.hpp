@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "record.hpp"
-#include "session_header.hpp"
+#include "recording/record.hpp"
+#include "recording/session_header.hpp"
 
 namespace ronny::recording::sample {
 

@@ -16,8 +16,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "ronny_protocol.h"
-#include "writer.hpp"
+#include "protocol/ronny_protocol.h"
+#include "recording/writer.hpp"
 
 extern char **environ;
 

@@ -7,8 +7,8 @@
 #include <sys/types.h>
 #include <vector>
 
+#include "recording/session_header.hpp"
 #include "sample_session.hpp"
-#include "session_header.hpp"
 
 namespace ronny::recording::testing {
 

@@ -2,8 +2,9 @@
 // separate streams per direction, and no frame across damage.
 #include <gtest/gtest.h>
 
-#include "ronny_protocol.h"
-#include "timed_decoder.hpp"
+#include "protocol/ronny_protocol.h"
+#include "recording/timed_decoder.hpp"
+#include "recording/timed_event_json.hpp"
 
 namespace ronny::recording {
 namespace {

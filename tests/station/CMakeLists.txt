@@ -1,6 +1,6 @@
 # Tests of the ground station (issue 5). They run on Qt's offscreen platform
 # (test_main.cpp sets it), so no display is needed.
-if(NOT TARGET ronny_station_ui)
+if(NOT RONNY_BUILD_STATION)
   return()
 endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
@@ -13,7 +13,7 @@ add_library(ronny_station_test_support STATIC
   model_snapshot.hpp model_snapshot.cpp
   long_session.hpp long_session.cpp)
 target_include_directories(ronny_station_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ronny_station_test_support PUBLIC ronny_station_ui Qt6::Test GTest::gtest)
+target_link_libraries(ronny_station_test_support PUBLIC ronny_station Qt6::Test GTest::gtest)
 ronny_warnings(ronny_station_test_support)
 
 add_executable(ronny_station_tests
@@ -40,12 +40,10 @@ target_compile_definitions(ronny_station_tests PRIVATE
   RONNY_STATION_PROGRAM="$<TARGET_FILE:ronny-station>"
   RONNY_STATION_TEST_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(ronny_station_tests PRIVATE RONNY_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
-# End to end with the in-process simulated robot, when the simulator is built.
-if(TARGET ronny_sim)
-  target_sources(ronny_station_tests PRIVATE test_sim_mission.cpp test_replay_round_trip.cpp)
-  target_compile_definitions(ronny_station_tests PRIVATE
-    RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
-endif()
+# End to end with the in-process simulated robot.
+target_sources(ronny_station_tests PRIVATE test_sim_mission.cpp test_replay_round_trip.cpp)
+target_compile_definitions(ronny_station_tests PRIVATE
+  RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
 ronny_warnings(ronny_station_tests)
 # The timing tests (20 Hz teleop) must not run beside each other.
 gtest_discover_tests(ronny_station_tests
@@ -54,7 +52,7 @@ gtest_discover_tests(ronny_station_tests
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" RUN_SERIAL TRUE TIMEOUT 240)
 
 # Speed figures (not a test: it prints, it does not assert).
-if(RONNY_BUILD_BENCHMARKS AND TARGET ronny AND TARGET ronny_sim)
+if(RONNY_BUILD_BENCHMARKS)
   add_executable(ronny_station_bench bench/station_bench.cpp bench/replay_bench.cpp bench/plot_bench.cpp)
   target_link_libraries(ronny_station_bench PRIVATE ronny_station_test_support)
   target_compile_definitions(ronny_station_bench PRIVATE

@@ -1,7 +1,7 @@
 #include "long_session.hpp"
 
+#include "recording/writer.hpp"
 #include "station_test_support.hpp"
-#include "writer.hpp"
 
 namespace ronny::station::test {
 

@@ -2,6 +2,10 @@
 
 #include <sstream>
 
+#include "protocol/ronny_message_json.hpp"
+
+using namespace ronny::model;
+
 namespace ronny::station::test {
 
 namespace {

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "model/station_models.hpp"
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
 
 namespace ronny::station::test {
 
-std::string snapshotOf(const StationModels &models);
+std::string snapshotOf(const model::StationModels &models);
 
 // The JSON lines of decoded events (as `ronny decode` prints them).
 std::vector<std::string> jsonLinesOf(const std::vector<ronny::Event> &events);

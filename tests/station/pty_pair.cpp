@@ -70,7 +70,7 @@ std::vector<TimedBytes> PtyPair::collect(int durationMs)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
         QByteArray bytes = readAvailable();
         if (!bytes.isEmpty()) {
-            chunks.push_back({monotonicNs(), bytes});
+            chunks.push_back({ronny::link::monotonicNs(), bytes});
         }
         usleep(500);
     }

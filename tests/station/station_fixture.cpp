@@ -1,5 +1,9 @@
 #include "station_fixture.hpp"
 
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
+
 namespace ronny::station::test {
 
 void StationOverPty::SetUp()

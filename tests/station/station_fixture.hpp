@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <memory>
 
-#include "main_window.hpp"
 #include "pty_pair.hpp"
+#include "station/main_window.hpp"
 #include "station_test_support.hpp"
 
 namespace ronny::station::test {

@@ -8,8 +8,8 @@
 #include <functional>
 #include <memory>
 
-#include "ronny_protocol.h"
-#include "station_settings.hpp"
+#include "protocol/ronny_protocol.h"
+#include "station/station_settings.hpp"
 
 namespace ronny::station::test {
 

@@ -4,16 +4,16 @@
 #include <QApplication>
 #include <QLabel>
 
-#include "station_version.hpp"
+#include "ronny_version.h"
 #include "widgets/about_dialog.hpp"
 
-using ronny::station::AboutDialog;
+using ronny::widgets::AboutDialog;
 
 TEST(AboutDialog, ShowsTheProjectVersionAndTheQtVersions)
 {
     AboutDialog dialog;
     const QString text = dialog.summaryText();
-    EXPECT_TRUE(text.contains(QStringLiteral("Ronny Ground Station " RONNY_STATION_VERSION)));
+    EXPECT_TRUE(text.contains(QStringLiteral("Ronny Ground Station " RONNY_VERSION)));
     EXPECT_TRUE(text.contains(QStringLiteral("Qt ") + QString::fromLatin1(qVersion())));
     EXPECT_TRUE(text.contains(QStringLiteral("built with Qt " QT_VERSION_STR)));
     bool shown = false;
@@ -36,6 +36,10 @@ TEST(AboutDialog, ListsEveryProtocolTableEntryWithItsDialects)
 #include <QTimer>
 
 #include "station_fixture.hpp"
+
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 
 namespace ronny::station::test {
 

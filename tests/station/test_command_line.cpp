@@ -1,8 +1,8 @@
 // The command line of ronny-station.
 #include <gtest/gtest.h>
 
-#include "command_line.hpp"
-#include "station_version.hpp"
+#include "station/command_line.hpp"
+#include "ronny_version.h"
 
 using namespace ronny::station;
 
@@ -41,7 +41,7 @@ TEST(CommandLine, VersionComesFromTheProject)
     const auto result = parse({"--version"});
     EXPECT_FALSE(result.run);
     EXPECT_EQ(result.exitCode, 0);
-    EXPECT_EQ(result.output, QStringLiteral("ronny-station " RONNY_STATION_VERSION "\n"));
+    EXPECT_EQ(result.output, QStringLiteral("ronny-station " RONNY_VERSION "\n"));
 }
 
 TEST(CommandLine, HelpListsTheOptions)

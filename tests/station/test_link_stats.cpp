@@ -8,7 +8,8 @@
 #include "link/reconnect_backoff.hpp"
 #include "model/link_stats.hpp"
 
-using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
 
 TEST(LinkStats, RatesOverTheSampleInterval)
 {

@@ -4,6 +4,7 @@
 #include <QStandardPaths>
 #include <gtest/gtest.h>
 
+
 int main(int argc, char **argv)
 {
     qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -4,7 +4,7 @@
 
 #include "model/map_model.hpp"
 
-using namespace ronny::station;
+using namespace ronny::model;
 
 TEST(MapWindow, StartsCentredOnTheStartSquare)
 {

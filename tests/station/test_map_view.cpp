@@ -8,7 +8,8 @@
 #include "widgets/map_panel.hpp"
 #include "widgets/map_view.hpp"
 
-using namespace ronny::station;
+using namespace ronny::model;
+using namespace ronny::widgets;
 
 namespace {
 QImage render(MapView &view)

@@ -4,13 +4,16 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "main_window.hpp"
 #include "pty_pair.hpp"
+#include "recording/writer.hpp"
+#include "station/main_window.hpp"
 #include "station_test_support.hpp"
 #include "widgets/protocol_inspector.hpp"
-#include "writer.hpp"
 
 using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 
 namespace {
@@ -47,8 +50,12 @@ TEST(ProtocolInspector, ShowsFieldsHighlightsErrorsFiltersAndShowsHex)
     EXPECT_EQ(cell(log, 0, ProtocolLog::HeaderColumn), QStringLiteral("0x%1").arg(static_cast<uint8_t>(frame[0]), 2, 16, QLatin1Char('0')));
     EXPECT_TRUE(cell(log, 0, ProtocolLog::FieldsColumn).contains(QStringLiteral("\"x\":3")));
     EXPECT_EQ(cell(log, 1, ProtocolLog::TypeColumn), ProtocolLog::errorType());
-    EXPECT_TRUE(log.data(log.index(1, 0), Qt::ForegroundRole).isValid());
-    EXPECT_FALSE(log.data(log.index(0, 0), Qt::ForegroundRole).isValid());
+    // The log marks the error rows; the inspector draws them in red.
+    EXPECT_TRUE(log.data(log.index(1, 0), ProtocolLog::IsErrorRole).toBool());
+    EXPECT_FALSE(log.data(log.index(0, 0), ProtocolLog::IsErrorRole).toBool());
+    const QAbstractItemModel *shown = inspector.table()->model();
+    EXPECT_TRUE(shown->data(shown->index(1, 0), Qt::ForegroundRole).isValid());
+    EXPECT_FALSE(shown->data(shown->index(0, 0), Qt::ForegroundRole).isValid());
     EXPECT_EQ(cell(log, 3, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
 
     EXPECT_EQ(inspector.visibleRows(), 4);

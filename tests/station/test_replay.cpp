@@ -10,14 +10,17 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "command_line.hpp"
 #include "link/replay_link.hpp"
-#include "main_window.hpp"
 #include "model_snapshot.hpp"
+#include "recording/writer.hpp"
+#include "station/command_line.hpp"
+#include "station/main_window.hpp"
 #include "station_test_support.hpp"
-#include "writer.hpp"
 
 using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 using ronny::recording::Direction;
 

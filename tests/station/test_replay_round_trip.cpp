@@ -5,11 +5,14 @@
 
 #include "link/replay_link.hpp"
 #include "link/sim_link.hpp"
-#include "main_window.hpp"
 #include "model_snapshot.hpp"
+#include "station/main_window.hpp"
 #include "station_test_support.hpp"
 
 using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 
 TEST(ReplayRoundTrip, ARecordedSimulatedMissionReplaysToTheSameModelsAndMessages)

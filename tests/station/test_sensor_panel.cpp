@@ -3,7 +3,8 @@
 
 #include "widgets/sensor_panel.hpp"
 
-using namespace ronny::station;
+using namespace ronny::model;
+using namespace ronny::widgets;
 
 TEST(SensorPanel, ShowsDistancesModeOdometryAndTape)
 {

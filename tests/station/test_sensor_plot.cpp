@@ -7,14 +7,17 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
-#include "main_window.hpp"
 #include "model/sensor_history.hpp"
 #include "pty_pair.hpp"
+#include "recording/writer.hpp"
+#include "station/main_window.hpp"
 #include "station_test_support.hpp"
 #include "widgets/sensor_plot.hpp"
-#include "writer.hpp"
 
 using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 
 namespace {

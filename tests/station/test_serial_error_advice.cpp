@@ -8,6 +8,8 @@
 
 #include "link/serial_error_advice.hpp"
 
+using namespace ronny::link;
+
 namespace {
 
 // GitHub-style anchors of the Markdown headings of a file.
@@ -41,20 +43,20 @@ TEST(SerialErrorAdvice, EveryFixPointsAtAnExistingSectionOfConnectingMd)
         headingAnchors(QStringLiteral(RONNY_DOCS_DIR) + QStringLiteral("/connecting.md"));
     ASSERT_FALSE(anchors.isEmpty());
     for (const auto error : kErrorsWithAFix) {
-        const QString section = ronny::station::connectingSectionFor(error);
+        const QString section = ronny::link::connectingSectionFor(error);
         EXPECT_TRUE(anchors.contains(section)) << section.toStdString();
-        EXPECT_TRUE(ronny::station::adviceFor(error).contains(
+        EXPECT_TRUE(ronny::link::adviceFor(error).contains(
             QStringLiteral("docs/connecting.md#") + section));
     }
 }
 
 TEST(SerialErrorAdvice, PermissionDeniedNamesTheDialoutGroup)
 {
-    EXPECT_TRUE(ronny::station::adviceFor(QSerialPort::PermissionError).contains(QStringLiteral("dialout")));
+    EXPECT_TRUE(ronny::link::adviceFor(QSerialPort::PermissionError).contains(QStringLiteral("dialout")));
 }
 
 TEST(SerialErrorAdvice, ErrorsWithoutAFixGiveNoAdvice)
 {
-    EXPECT_TRUE(ronny::station::adviceFor(QSerialPort::NoError).isEmpty());
-    EXPECT_TRUE(ronny::station::adviceFor(QSerialPort::TimeoutError).isEmpty());
+    EXPECT_TRUE(ronny::link::adviceFor(QSerialPort::NoError).isEmpty());
+    EXPECT_TRUE(ronny::link::adviceFor(QSerialPort::TimeoutError).isEmpty());
 }

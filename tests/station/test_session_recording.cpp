@@ -7,13 +7,16 @@
 #include <csignal>
 #include <gtest/gtest.h>
 
-#include "main_window.hpp"
-#include "widgets/session_list.hpp"
 #include "pty_pair.hpp"
-#include "reader.hpp"
+#include "recording/reader.hpp"
+#include "station/main_window.hpp"
 #include "station_test_support.hpp"
+#include "widgets/session_list.hpp"
 
 using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 using ronny::recording::Direction;
 

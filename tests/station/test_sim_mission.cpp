@@ -4,12 +4,15 @@
 #include <QElapsedTimer>
 
 #include "link/sim_link.hpp"
+#include "station/main_window.hpp"
 #include "station_test_support.hpp"
-#include "main_window.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 
 namespace {

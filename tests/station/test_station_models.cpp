@@ -7,6 +7,8 @@
 #include "station_test_support.hpp"
 
 using namespace ronny::station;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 
 namespace {

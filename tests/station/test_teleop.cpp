@@ -9,6 +9,9 @@
 #include "station_fixture.hpp"
 
 using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 
 namespace {

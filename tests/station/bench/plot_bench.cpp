@@ -11,6 +11,9 @@
 #include "station_test_support.hpp"
 #include "widgets/sensor_plot.hpp"
 
+using namespace ronny::model;
+using namespace ronny::widgets;
+
 namespace ronny::station::test {
 
 namespace {

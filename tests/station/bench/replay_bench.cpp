@@ -10,8 +10,12 @@
 
 #include "link/replay_link.hpp"
 #include "long_session.hpp"
-#include "main_window.hpp"
+#include "station/main_window.hpp"
 #include "station_test_support.hpp"
+
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 
 namespace ronny::station::test {
 

@@ -25,14 +25,17 @@
 
 #include "link/monotonic_clock.hpp"
 #include "link/port_watcher.hpp"
-#include "main_window.hpp"
-#include "pty_pair.hpp"
-#include "station_test_support.hpp"
 #include "plot_bench.hpp"
+#include "pty_pair.hpp"
 #include "replay_bench.hpp"
+#include "station/main_window.hpp"
+#include "station_test_support.hpp"
 #include "widgets/map_view.hpp"
 
 using namespace ronny::station;
+using namespace ronny::link;
+using namespace ronny::model;
+using namespace ronny::widgets;
 using namespace ronny::station::test;
 
 namespace {

@@ -1,8 +1,8 @@
-#include "link/commands.hpp"
+#include "link/command_frames.hpp"
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
-namespace ronny::station {
+namespace ronny::link {
 
 namespace {
 // Wraps a ronny_pack_* call: the frame it writes into a buffer of the longest
@@ -66,4 +66,4 @@ std::optional<uint8_t> gainByte(int gain)
     return static_cast<uint8_t>(gain / kGainStep);
 }
 
-} // namespace ronny::station
+} // namespace ronny::link

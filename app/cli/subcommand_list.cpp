@@ -1,4 +1,4 @@
-#include "command.hpp"
+#include "cli/subcommand.hpp"
 
 namespace ronny::cli {
 
@@ -10,9 +10,9 @@ int runMaze(const std::vector<std::string> &args);
 int runSim(const std::vector<std::string> &args);
 int runMission(const std::vector<std::string> &args);
 
-const std::vector<Command> &commands()
+const std::vector<Subcommand> &subcommands()
 {
-    static const std::vector<Command> list = {
+    static const std::vector<Subcommand> list = {
         {"decode", "decode [--dialect 2015] FILE|-",
          "decode a byte stream into JSON lines (messages and errors)", runDecode},
         {"encode", "encode [--dialect 2015] FILE|-",

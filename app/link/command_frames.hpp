@@ -4,15 +4,15 @@
 // Only one data byte carries KP or KD, so the byte is the gain in steps of
 // 32: byte 100 = gain 3200 and byte 145 = gain 4640, the 2015 firmware's
 // defaults (digest section 2).
-#ifndef RONNY_LINK_COMMANDS_HPP
-#define RONNY_LINK_COMMANDS_HPP
+#ifndef RONNY_LINK_COMMAND_FRAMES_HPP
+#define RONNY_LINK_COMMAND_FRAMES_HPP
 
 #include <QByteArray>
 #include <QString>
 #include <cstdint>
 #include <optional>
 
-namespace ronny::station {
+namespace ronny::link {
 
 enum class DriveCommand { Forward, Backward, RotateLeft, RotateRight, ForwardLeft, ForwardRight };
 
@@ -37,6 +37,6 @@ constexpr int kMaxMotorTrim = 127;
 // (negative, above 8160 or not a multiple of 32).
 std::optional<uint8_t> gainByte(int gain);
 
-} // namespace ronny::station
+} // namespace ronny::link
 
 #endif

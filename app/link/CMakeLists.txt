@@ -1,0 +1,28 @@
+# ronny::link: every source of robot bytes behind one face (Link): serial
+# ports, the in-process simulated robot, replays of session recordings; their
+# threads, decoding, session recording, port watching and the frames the
+# station sends. QtCore and QtSerialPort: no widgets.
+set(CMAKE_AUTOMOC ON)
+add_library(ronny_link STATIC
+    monotonic_clock.hpp
+    link_state.hpp link_state.cpp
+    decoded_batch.hpp decoded_batch.cpp
+    link.hpp link.cpp
+    link_worker.hpp link_worker.cpp
+    threaded_link.hpp threaded_link.cpp
+    reconnect_backoff.hpp reconnect_backoff.cpp
+    serial_error_advice.hpp serial_error_advice.cpp
+    serial_worker.hpp serial_worker.cpp
+    serial_link.hpp serial_link.cpp
+    sim_worker.hpp sim_worker.cpp
+    sim_link.hpp sim_link.cpp
+    replay_timeline.hpp replay_timeline.cpp
+    replay_link.hpp replay_link.cpp
+    session_recorder.hpp session_recorder.cpp
+    port_watcher.hpp port_watcher.cpp
+    command_frames.hpp command_frames.cpp)
+add_library(ronny::link ALIAS ronny_link)
+target_include_directories(ronny_link PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ronny_link PUBLIC ronny::protocol_cpp ronny::recording ronny::sim
+                                        Qt6::Core Qt6::SerialPort)
+ronny_warnings(ronny_link)

@@ -1,0 +1,17 @@
+# ronny::model: what the ground station knows about the robot and the link
+# (map, robot state, traffic, sensor history, protocol log) and the one place
+# decoded events change it. QtCore only: no widgets, no colours.
+set(CMAKE_AUTOMOC ON)
+add_library(ronny_model STATIC
+    ir_sensors.hpp ir_sensors.cpp
+    link_stats.hpp link_stats.cpp
+    map_window.hpp map_window.cpp
+    map_model.hpp map_model.cpp
+    robot_state.hpp robot_state.cpp
+    sensor_history.hpp sensor_history.cpp
+    protocol_log.hpp protocol_log.cpp
+    station_models.hpp station_models.cpp)
+add_library(ronny::model ALIAS ronny_model)
+target_include_directories(ronny_model PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ronny_model PUBLIC ronny::protocol_cpp Qt6::Core)
+ronny_warnings(ronny_model)

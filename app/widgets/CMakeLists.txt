@@ -1,0 +1,29 @@
+# ronny::widgets: the station's panels, one widget per file. They show the
+# models (ronny::model) and turn user intent into frames for a link
+# (ronny::link); the colours live here.
+set(CMAKE_AUTOMOC ON)
+add_library(ronny_widgets STATIC
+    map_view.hpp map_view.cpp
+    map_panel.hpp map_panel.cpp
+    robot_drawing.hpp robot_drawing.cpp
+    sensor_panel.hpp sensor_panel.cpp
+    teleop_controller.hpp teleop_controller.cpp
+    teleop_pad.hpp teleop_pad.cpp
+    tuning_input.hpp tuning_input.cpp
+    tuning_field.hpp tuning_field.cpp
+    tuning_panel.hpp tuning_panel.cpp
+    connection_bar.hpp connection_bar.cpp
+    link_status_bar.hpp link_status_bar.cpp
+    sim_controls.hpp sim_controls.cpp
+    replay_controls.hpp replay_controls.cpp
+    sensor_plot.hpp sensor_plot.cpp
+    sensor_plot_panel.hpp sensor_plot_panel.cpp
+    session_list.hpp session_list.cpp
+    error_row_colours.hpp error_row_colours.cpp
+    protocol_inspector.hpp protocol_inspector.cpp
+    about_dialog.hpp about_dialog.cpp)
+add_library(ronny::widgets ALIAS ronny_widgets)
+target_include_directories(ronny_widgets PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ronny_widgets PUBLIC ronny::link ronny::model Qt6::Gui Qt6::Widgets
+                                    PRIVATE ronny::version)
+ronny_warnings(ronny_widgets)
