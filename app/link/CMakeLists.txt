@@ -1,7 +1,8 @@
 # ronny::link: every source of robot bytes behind one face (Link): serial
 # ports, the in-process simulated robot, replays of session recordings; their
-# threads, decoding, session recording, port watching and the frames the
-# station sends. QtCore and QtSerialPort: no widgets.
+# threads, decoding, session recording, port watching, the frames the
+# station sends, and the Session that joins the current link to the models.
+# QtCore and QtSerialPort: no widgets.
 set(CMAKE_AUTOMOC ON)
 add_library(ronny_link STATIC
     monotonic_clock.hpp
@@ -20,9 +21,11 @@ add_library(ronny_link STATIC
     replay_link.hpp replay_link.cpp
     session_recorder.hpp session_recorder.cpp
     port_watcher.hpp port_watcher.cpp
-    command_frames.hpp command_frames.cpp)
+    command_frames.hpp command_frames.cpp
+    session.hpp session.cpp)
 add_library(ronny::link ALIAS ronny_link)
 target_include_directories(ronny_link PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ronny_link PUBLIC ronny::protocol_cpp ronny::recording ronny::sim
-                                        Qt6::Core Qt6::SerialPort)
+target_link_libraries(ronny_link PUBLIC ronny::protocol_cpp ronny::recording ronny::sim ronny::model
+                                        Qt6::Core Qt6::SerialPort
+                                 PRIVATE ronny::version)
 ronny_warnings(ronny_link)

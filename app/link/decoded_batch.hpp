@@ -1,5 +1,7 @@
-// What a link thread hands to the GUI thread: the events decoded from one
-// chunk of received bytes, in stream order.
+// What a link hands the station: the events decoded from one chunk of bytes
+// that crossed it (received from the robot or sent to it), in stream order,
+// each with its direction and session time. Live links and replays deliver
+// the same thing, so the station cannot tell them apart.
 #ifndef RONNY_LINK_DECODED_BATCH_HPP
 #define RONNY_LINK_DECODED_BATCH_HPP
 
@@ -7,14 +9,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "protocol/ronny_message.hpp"
+#include "recording/timed_event.hpp"
 
 namespace ronny::link {
 
 struct DecodedBatch {
-    std::vector<ronny::Event> events;
-    int64_t bytes = 0;          // received bytes that produced these events
-    int64_t receivedAtNs = 0;   // monotonicNs() when the chunk was read
+    std::vector<recording::TimedEvent> events;
+    int64_t receivedBytes = 0; // received bytes that produced these events
 };
 
 // Registers the queued-signal types of the link layer with Qt's meta-type

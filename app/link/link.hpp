@@ -47,7 +47,8 @@ public:
     QString statusText() const { return statusText_; }
 
 signals:
-    void batchReceived(const ronny::link::DecodedBatch &batch);
+    // What crossed the link (both directions), decoded and timed.
+    void batchDecoded(const ronny::link::DecodedBatch &batch);
     void bytesWritten(qint64 bytes);
     // `text` says in words what is happening ("Connection lost: ...").
     void stateChanged(ronny::link::LinkState state, const QString &text);

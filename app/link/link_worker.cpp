@@ -5,7 +5,7 @@
 namespace ronny::link {
 
 LinkWorker::LinkWorker(ronny_dialect dialect, QObject *parent)
-    : QObject(parent), decoder_(dialect)
+    : QObject(parent), received_(dialect), sent_(dialect), sessionStartNs_(monotonicNs())
 {
     registerLinkMetaTypes();
 }
@@ -15,29 +15,44 @@ void LinkWorker::deliver(const QByteArray &bytes)
     if (bytes.isEmpty()) {
         return;
     }
-    DecodedBatch batch;
-    batch.receivedAtNs = monotonicNs();
-    batch.bytes = bytes.size();
-    emit rawReceived(bytes, batch.receivedAtNs / 1000);
-    decoder_.feed(reinterpret_cast<const uint8_t *>(bytes.constData()),
-                  static_cast<size_t>(bytes.size()), batch.events);
-    emit batchReady(batch);
+    const int64_t atNs = monotonicNs();
+    emit rawReceived(bytes, atNs / 1000);
+    received_.feed(reinterpret_cast<const uint8_t *>(bytes.constData()), static_cast<size_t>(bytes.size()),
+                   scratch_);
+    emitBatch(recording::Direction::Received, scratch_, atNs, bytes.size());
 }
 
 void LinkWorker::endOfStream()
 {
-    DecodedBatch batch;
-    batch.receivedAtNs = monotonicNs();
-    decoder_.finish(batch.events);
-    if (!batch.events.empty()) {
-        emit batchReady(batch);
+    received_.finish(scratch_);
+    if (!scratch_.empty()) {
+        emitBatch(recording::Direction::Received, scratch_, monotonicNs(), 0);
     }
 }
 
 void LinkWorker::noteSent(const QByteArray &bytes)
 {
-    emit rawSent(bytes, monotonicNs() / 1000);
+    const int64_t atNs = monotonicNs();
+    emit rawSent(bytes, atNs / 1000);
+    sent_.feed(reinterpret_cast<const uint8_t *>(bytes.constData()), static_cast<size_t>(bytes.size()), scratch_);
+    if (!scratch_.empty()) {
+        emitBatch(recording::Direction::Sent, scratch_, atNs, 0);
+    }
     emit bytesWritten(bytes.size());
+}
+
+void LinkWorker::emitBatch(recording::Direction direction, std::vector<ronny::Event> &events, int64_t atNs,
+                           int64_t receivedBytes)
+{
+    DecodedBatch batch;
+    batch.receivedBytes = receivedBytes;
+    const auto timeUs = static_cast<uint64_t>((atNs - sessionStartNs_) / 1000);
+    batch.events.reserve(events.size());
+    for (ronny::Event &event : events) {
+        batch.events.push_back({direction, timeUs, std::move(event)});
+    }
+    events.clear();
+    emit batchReady(batch);
 }
 
 } // namespace ronny::link

@@ -1,9 +1,11 @@
 // The part of a link that runs on the link thread: it owns the byte source,
-// decodes what arrives with the shared protocol library and hands the decoded
-// events to the GUI thread in one batch per chunk read.
+// decodes what crosses it with the shared protocol library (what arrives and
+// what is sent, as two streams) and hands the decoded events to the GUI
+// thread in one batch per chunk.
 //
-// Subclasses (SerialWorker, SimWorker, later ReplayWorker) implement start,
-// stop and write; they call deliver() with every chunk of received bytes.
+// Subclasses (SerialWorker, SimWorker) implement start, stop and write; they
+// call deliver() with every chunk of received bytes and noteSent() with
+// every frame written to the robot.
 #ifndef RONNY_LINK_LINK_WORKER_HPP
 #define RONNY_LINK_LINK_WORKER_HPP
 
@@ -49,7 +51,15 @@ protected:
     void noteSent(const QByteArray &bytes);
 
 private:
-    ronny::Decoder decoder_;
+    // Stamps decoded events with their direction and session time.
+    void emitBatch(recording::Direction direction, std::vector<ronny::Event> &events, int64_t atNs,
+                   int64_t receivedBytes);
+
+    ronny::Decoder received_;
+    ronny::Decoder sent_;
+    // Session time zero: when the link was made (it is opened at once).
+    int64_t sessionStartNs_;
+    std::vector<ronny::Event> scratch_;
 };
 
 } // namespace ronny::link

@@ -3,8 +3,6 @@
 #include <QFileInfo>
 #include <algorithm>
 
-#include "link/monotonic_clock.hpp"
-
 namespace ronny::link {
 
 namespace {
@@ -107,18 +105,12 @@ void ReplayLink::deliverUpTo(std::size_t end)
         return;
     }
     DecodedBatch batch;
-    batch.receivedAtNs = monotonicNs();
-    batch.bytes = timeline_.receivedBytesBefore(end) - timeline_.receivedBytesBefore(cursor_);
+    batch.receivedBytes = timeline_.receivedBytesBefore(end) - timeline_.receivedBytesBefore(cursor_);
     const auto &events = timeline_.events();
-    for (std::size_t i = cursor_; i < end; ++i) {
-        // A live link hands the models only what the robot sent.
-        if (events[i].direction == recording::Direction::Received) {
-            batch.events.push_back(events[i].event);
-        }
-    }
-    emit replayingEvents(cursor_, end);
+    batch.events.assign(events.begin() + static_cast<std::ptrdiff_t>(cursor_),
+                        events.begin() + static_cast<std::ptrdiff_t>(end));
     cursor_ = end;
-    emit batchReceived(batch);
+    emit batchDecoded(batch);
 }
 
 void ReplayLink::setPosition(uint64_t timeUs)

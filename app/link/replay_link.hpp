@@ -1,7 +1,8 @@
 // A Link that plays a session recording instead of a robot: the recorded
-// received messages reach the models exactly as they did live (the same
-// protocol decoder, the same StationModels::apply), at the recorded times
-// divided by the speed. Nothing is sent anywhere: teleop and tuning are off.
+// messages of both directions reach the station exactly as they did live
+// (the same protocol decoder, the same batches of timed events), at the
+// recorded times divided by the speed. Nothing is sent anywhere: teleop and
+// tuning are off.
 //
 // Seeking backwards emits rewound() (the models clear themselves) and then one
 // batch with every message up to the new position; forwards it only sends
@@ -57,9 +58,6 @@ signals:
     void rewound();
     void positionChanged(quint64 timeUs);
     void playingChanged(bool playing);
-    // Timeline events [from, to) are being replayed (just before their batch),
-    // for views that need each event's session time.
-    void replayingEvents(quint64 from, quint64 to);
 
 private:
     void tick();

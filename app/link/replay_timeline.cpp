@@ -43,7 +43,7 @@ ReplayTimeline ReplayTimeline::fromRecording(recording::Recording recording, ron
     std::vector<recording::TimedEvent> decoded;
     const auto keep = [&] {
         for (recording::TimedEvent &event : decoded) {
-            timeline.events_.push_back({event.direction, event.timeUs, std::move(event.event)});
+            timeline.events_.push_back(std::move(event));
             timeline.receivedBytes_.push_back(receivedBytes);
         }
         decoded.clear();
@@ -73,7 +73,7 @@ uint64_t ReplayTimeline::durationUs() const { return recording_.durationUs(); }
 std::size_t ReplayTimeline::eventsUpTo(uint64_t timeUs) const
 {
     const auto after = std::upper_bound(events_.begin(), events_.end(), timeUs,
-                                        [](uint64_t t, const ReplayEvent &event) { return t < event.timeUs; });
+                                        [](uint64_t t, const recording::TimedEvent &event) { return t < event.timeUs; });
     return static_cast<std::size_t>(after - events_.begin());
 }
 

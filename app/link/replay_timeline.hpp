@@ -13,16 +13,9 @@
 
 #include "protocol/ronny_message.hpp"
 #include "recording/reader.hpp"
+#include "recording/timed_event.hpp"
 
 namespace ronny::link {
-
-// One decoded message or error of a recording, with its direction and the
-// session time of the record that held its header byte.
-struct ReplayEvent {
-    recording::Direction direction = recording::Direction::Received;
-    uint64_t timeUs = 0;
-    ronny::Event event;
-};
 
 class ReplayTimeline {
 public:
@@ -34,8 +27,9 @@ public:
 
     const recording::SessionHeader &header() const { return *recording_.header; }
     const std::vector<recording::Damage> &damage() const { return recording_.damage; }
-    // Every decoded message and error of both directions, in record order.
-    const std::vector<ReplayEvent> &events() const { return events_; }
+    // Every decoded message and error of both directions, in record order,
+    // with the session time of the record that held its header byte.
+    const std::vector<recording::TimedEvent> &events() const { return events_; }
     // Received bytes per event index range, for the link statistics.
     int64_t receivedBytesBefore(std::size_t eventIndex) const;
     uint64_t durationUs() const;
@@ -45,7 +39,7 @@ public:
 
 private:
     recording::Recording recording_;
-    std::vector<ReplayEvent> events_;
+    std::vector<recording::TimedEvent> events_;
     // Received bytes of the records fed before each event completed.
     std::vector<int64_t> receivedBytes_;
 };

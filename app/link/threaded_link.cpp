@@ -10,7 +10,7 @@ ThreadedLink::ThreadedLink(LinkWorker *worker, QObject *parent) : Link(parent), 
     worker_->moveToThread(&thread_);
     // Worker -> GUI: these connections are queued because the worker lives
     // on another thread.
-    connect(worker_, &LinkWorker::batchReady, this, &Link::batchReceived);
+    connect(worker_, &LinkWorker::batchReady, this, &Link::batchDecoded);
     connect(worker_, &LinkWorker::bytesWritten, this, &Link::bytesWritten);
     connect(worker_, &LinkWorker::stateChanged, this, &ThreadedLink::setState);
     thread_.start();

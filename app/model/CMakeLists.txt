@@ -13,5 +13,5 @@ add_library(ronny_model STATIC
     station_models.hpp station_models.cpp)
 add_library(ronny::model ALIAS ronny_model)
 target_include_directories(ronny_model PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ronny_model PUBLIC ronny::protocol_cpp Qt6::Core)
+target_link_libraries(ronny_model PUBLIC ronny::recording ronny::protocol_cpp Qt6::Core)
 ronny_warnings(ronny_model)

@@ -13,7 +13,7 @@ QString ProtocolLog::typeOf(const ronny::Event &event)
     return event.isError ? errorType() : QString::fromStdString(ronny::nameOf(event.message));
 }
 
-void ProtocolLog::add(std::vector<Entry> entries)
+void ProtocolLog::add(std::vector<recording::TimedEvent> entries)
 {
     if (entries.empty()) {
         return;
@@ -28,7 +28,7 @@ void ProtocolLog::add(std::vector<Entry> entries)
     }
     const int first = static_cast<int>(entries_.size());
     beginInsertRows({}, first, first + static_cast<int>(entries.size()) - 1);
-    for (Entry &entry : entries) {
+    for (recording::TimedEvent &entry : entries) {
         entries_.push_back(std::move(entry));
     }
     endInsertRows();
@@ -55,14 +55,14 @@ int ProtocolLog::rowCount(const QModelIndex &parent) const
 
 int ProtocolLog::columnCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
-QString ProtocolLog::text(const Entry &entry, int column) const
+QString ProtocolLog::text(const recording::TimedEvent &entry, int column) const
 {
     const ronny::Event &event = entry.event;
     switch (column) {
     case TimeColumn:
-        return QString::number(entry.seconds, 'f', 3);
+        return QString::number(static_cast<double>(entry.timeUs) / 1e6, 'f', 3);
     case DirectionColumn:
-        return entry.sent ? QStringLiteral("tx") : QStringLiteral("rx");
+        return QString::fromLatin1(recording::directionName(entry.direction));
     case HeaderColumn:
         return QStringLiteral("0x%1").arg(event.header, 2, 16, QLatin1Char('0'));
     case TypeColumn:
@@ -85,7 +85,7 @@ QVariant ProtocolLog::data(const QModelIndex &index, int role) const
     if (!index.isValid() || index.row() >= rowCount()) {
         return {};
     }
-    const Entry &entry = this->entry(index.row());
+    const recording::TimedEvent &entry = this->entry(index.row());
     if (role == Qt::DisplayRole) {
         return text(entry, index.column());
     }

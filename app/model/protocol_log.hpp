@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "protocol/ronny_message.hpp"
+#include "recording/timed_event.hpp"
 
 namespace ronny::model {
 
@@ -24,18 +25,13 @@ public:
     static QString errorType();
     static constexpr int kMaxRows = 200000;
 
-    struct Entry {
-        double seconds = 0;
-        bool sent = false; // station -> robot
-        ronny::Event event;
-    };
-
     explicit ProtocolLog(QObject *parent = nullptr);
 
-    void add(std::vector<Entry> entries);
+    // Appends events of either direction, each with its session time.
+    void add(std::vector<recording::TimedEvent> entries);
     void clear();
 
-    const Entry &entry(int row) const { return entries_[static_cast<std::size_t>(row)]; }
+    const recording::TimedEvent &entry(int row) const { return entries_[static_cast<std::size_t>(row)]; }
     // "position", "drive_forward", or errorType().
     static QString typeOf(const ronny::Event &event);
     // The raw bytes of a row as hex: "b0 00 8c ...".
@@ -47,9 +43,9 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
 
 private:
-    QString text(const Entry &entry, int column) const;
+    QString text(const recording::TimedEvent &entry, int column) const;
 
-    std::vector<Entry> entries_;
+    std::vector<recording::TimedEvent> entries_;
 };
 
 } // namespace ronny::model

@@ -17,30 +17,37 @@ template <ronny_msg_id Id> QPoint cellOf(const ronny::Message &message)
 
 StationModels::StationModels(QObject *parent) : QObject(parent) {}
 
-void StationModels::apply(const std::vector<ronny::Event> &events)
+void StationModels::apply(std::vector<recording::TimedEvent> events)
 {
     map_.beginBatch();
     robot_.beginBatch();
-    for (const ronny::Event &event : events) {
-        apply(event);
+    for (const recording::TimedEvent &event : events) {
+        if (event.direction == recording::Direction::Received) {
+            applyReceived(event);
+        }
     }
     robot_.endBatch();
     map_.endBatch();
+    log_.add(std::move(events));
 }
 
 void StationModels::clear()
 {
     map_.clear();
     robot_.clear();
+    history_.clear();
+    log_.clear();
 }
 
-void StationModels::apply(const ronny::Event &event)
+void StationModels::applyReceived(const recording::TimedEvent &timed)
 {
+    const ronny::Event &event = timed.event;
     if (event.isError) {
         stats_.addError(event.error);
         return;
     }
     stats_.addMessages(1);
+    history_.add(static_cast<double>(timed.timeUs) / 1e6, event);
     applyMessage(event.message);
 }
 

@@ -1,6 +1,7 @@
 // All models of the station together, and the one place where decoded
-// messages change them. Live links and replays feed the same function, so a
-// replay looks exactly like the live session by construction.
+// events change them. Live links and replays feed the same function with the
+// same timed events, so a replay looks exactly like the live session by
+// construction.
 #ifndef RONNY_MODEL_STATION_MODELS_HPP
 #define RONNY_MODEL_STATION_MODELS_HPP
 
@@ -9,8 +10,10 @@
 
 #include "model/link_stats.hpp"
 #include "model/map_model.hpp"
+#include "model/protocol_log.hpp"
 #include "model/robot_state.hpp"
-#include "protocol/ronny_message.hpp"
+#include "model/sensor_history.hpp"
+#include "recording/timed_event.hpp"
 
 namespace ronny::model {
 
@@ -25,23 +28,31 @@ public:
     const RobotState &robot() const { return robot_; }
     LinkStats &stats() { return stats_; }
     const LinkStats &stats() const { return stats_; }
+    SensorHistory &history() { return history_; }
+    const SensorHistory &history() const { return history_; }
+    ProtocolLog &log() { return log_; }
+    const ProtocolLog &log() const { return log_; }
 
-    // Applies decoded events in order: messages change the map and robot
-    // state, errors are counted by kind. Each model signals one change per
-    // call. Messages the PC itself sends (drive
-    // commands echoed back by a loop-back cable, say) change nothing.
-    void apply(const std::vector<ronny::Event> &events);
-    void apply(const ronny::Event &event);
+    // Applies decoded events in order. Every event of either direction goes
+    // into the protocol log; what the robot sent changes the map, the robot
+    // state and the sensor history, and its decoder errors are counted by
+    // kind. Each model signals one change per call. Messages the PC itself
+    // sends (drive commands echoed back by a loop-back cable, say) change
+    // nothing but the log.
+    void apply(std::vector<recording::TimedEvent> events);
     // Every model back to its state before the first message (not the
     // link statistics, which count traffic, not content).
     void clear();
 
 private:
+    void applyReceived(const recording::TimedEvent &event);
     void applyMessage(const ronny::Message &message);
 
     MapModel map_;
     RobotState robot_;
     LinkStats stats_;
+    SensorHistory history_;
+    ProtocolLog log_;
 };
 
 } // namespace ronny::model

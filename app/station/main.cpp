@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "link/replay_link.hpp"
 #include "ronny_version.h"
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
@@ -51,8 +52,6 @@ void scheduleScreenshot(ronny::station::MainWindow &window, const QString &file,
     });
 }
 
-// Opens what the options ask for; false when an explicitly named maze cannot
-// be used (the reason is on the window's status line).
 // Sessions go to the user's data folder (…/ronny/ronny-station/sessions on
 // Linux) unless the options say otherwise.
 QString sessionDirectory(const StationOptions &options)
@@ -67,28 +66,31 @@ QString sessionDirectory(const StationOptions &options)
         .filePath(QStringLiteral("sessions"));
 }
 
+// Opens what the options ask for; false when an explicitly named maze or a
+// replay cannot be used (the reason is on the window's status line).
 bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &options)
 {
-    window.setDialect(options.dialect);
-    window.setRecordingDirectory(sessionDirectory(options));
+    ronny::link::Session &session = window.session();
+    session.setDialect(options.dialect);
+    session.setRecordingDirectory(sessionDirectory(options));
     if (!options.replay.isEmpty()) {
-        if (!window.openReplay(options.replay)) {
+        if (!session.openReplay(options.replay)) {
             return false;
         }
-        window.replay()->play();
+        session.replay()->play();
         return true;
     }
     const QString bundled = ronny::station::bundledMazePath();
-    window.setSimulationMaze(options.simMaze.isEmpty() ? bundled : options.simMaze);
+    const QString maze = options.simMaze.isEmpty() ? bundled : options.simMaze;
+    session.setSimulationMaze(maze);
     if (!options.port.isEmpty()) {
-        window.openSerial(options.port, options.baud);
+        session.openSerial(options.port, options.baud);
         return true;
     }
-    const QString maze = options.simMaze.isEmpty() ? bundled : options.simMaze;
     if (maze.isEmpty()) {
         return true; // no bundled maze installed: start with nothing open
     }
-    if (!window.openSimulation(maze)) {
+    if (!session.openSimulation(maze)) {
         return options.simMaze.isEmpty();
     }
     window.startSimulatedMission();

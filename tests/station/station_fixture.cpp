@@ -13,8 +13,8 @@ void StationOverPty::SetUp()
     window->resize(1100, 800);
     window->show();
     window->activateWindow();
-    window->openSerial(robot->slavePath(), 115200);
-    ASSERT_TRUE(waitUntil([this] { return window->link()->state() == LinkState::Open; }))
+    window->session().openSerial(robot->slavePath(), 115200);
+    ASSERT_TRUE(waitUntil([this] { return window->session().link()->state() == LinkState::Open; }))
         << window->connectionBar()->statusText().toStdString();
     // The map has the keyboard focus, as after opening in the real program.
     window->mapPanel()->view()->setFocus();

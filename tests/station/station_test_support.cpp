@@ -69,6 +69,24 @@ QByteArray odometryFrame(int distanceMm, int rotationDeg)
     });
 }
 
+std::vector<recording::TimedEvent> received(std::vector<ronny::Event> events, uint64_t timeUs)
+{
+    std::vector<recording::TimedEvent> timed;
+    for (ronny::Event &event : events) {
+        timed.push_back({recording::Direction::Received, timeUs, std::move(event)});
+    }
+    return timed;
+}
+
+void appendEvents(const link::DecodedBatch &batch, recording::Direction direction, std::vector<ronny::Event> &out)
+{
+    for (const recording::TimedEvent &event : batch.events) {
+        if (event.direction == direction) {
+            out.push_back(event.event);
+        }
+    }
+}
+
 TemporarySettings::TemporarySettings()
     : settings_(std::make_unique<StationSettings>(
           std::make_unique<QSettings>(dir_.filePath(QStringLiteral("station.ini")), QSettings::IniFormat)))

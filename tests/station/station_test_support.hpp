@@ -7,8 +7,12 @@
 #include <QTemporaryDir>
 #include <functional>
 #include <memory>
+#include <vector>
 
+#include "link/decoded_batch.hpp"
+#include "protocol/ronny_message.hpp"
 #include "protocol/ronny_protocol.h"
+#include "recording/timed_event.hpp"
 #include "station/station_settings.hpp"
 
 namespace ronny::station::test {
@@ -27,6 +31,12 @@ QByteArray autonomousFrame();
 QByteArray manualFrame();
 QByteArray relayFrame(const uint16_t (&mm)[RONNY_IR_COUNT]);
 QByteArray odometryFrame(int distanceMm, int rotationDeg);
+
+// Decoded events as the robot's, all at one session time: what a link hands
+// the models.
+std::vector<recording::TimedEvent> received(std::vector<ronny::Event> events, uint64_t timeUs = 0);
+// Appends the events of one direction of a batch, without their times.
+void appendEvents(const link::DecodedBatch &batch, recording::Direction direction, std::vector<ronny::Event> &out);
 
 // Settings in an INI file inside a temporary folder that the object owns.
 class TemporarySettings {

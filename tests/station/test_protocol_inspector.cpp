@@ -22,14 +22,15 @@ QString cell(const ProtocolLog &log, int row, int column)
     return log.data(log.index(row, column), Qt::DisplayRole).toString();
 }
 
-std::vector<ProtocolLog::Entry> decodedEntries(const QByteArray &bytes, double seconds, bool sent)
+std::vector<ronny::recording::TimedEvent> decodedEntries(const QByteArray &bytes, double seconds, bool sent)
 {
     ronny::Decoder decoder(RONNY_DIALECT_STANDARD);
     std::vector<ronny::Event> events;
     decoder.feed(reinterpret_cast<const uint8_t *>(bytes.constData()), static_cast<std::size_t>(bytes.size()), events);
-    std::vector<ProtocolLog::Entry> entries;
+    std::vector<ronny::recording::TimedEvent> entries;
     for (const auto &event : events) {
-        entries.push_back({seconds, sent, event});
+        entries.push_back({sent ? ronny::recording::Direction::Sent : ronny::recording::Direction::Received,
+                           static_cast<uint64_t>(seconds * 1e6), event});
     }
     return entries;
 }
@@ -76,13 +77,14 @@ TEST(ProtocolInspector, FedLiveBothWaysAndRebuiltInReplay)
     TemporarySettings settings;
     MainWindow window(settings.settings());
     PtyPair robot;
-    window.openSerial(robot.slavePath(), 115200);
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Open; }));
+    window.session().openSerial(robot.slavePath(), 115200);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     robot.write(positionFrame(1, 2));
-    ASSERT_TRUE(waitUntil([&] { return window.protocolLog().rowCount() == 1; }));
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 1; }));
     window.tuningPanel()->calibrateButton()->click();
-    ASSERT_EQ(window.protocolLog().rowCount(), 2);
-    EXPECT_EQ(cell(window.protocolLog(), 1, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
+    // The sent frame comes back decoded from the link, as a recording has it.
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 2; }));
+    EXPECT_EQ(cell(window.session().models().log(), 1, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
 
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("s.ronnyrec"));
@@ -97,12 +99,12 @@ TEST(ProtocolInspector, FedLiveBothWaysAndRebuiltInReplay)
         writer.appendAt(ronny::recording::Direction::Sent, 2000000, reinterpret_cast<const uint8_t *>(tx.constData()),
                         static_cast<std::size_t>(tx.size()));
     }
-    ASSERT_TRUE(window.openReplay(path));
-    EXPECT_EQ(window.protocolLog().rowCount(), 0);
-    window.replay()->jumpToEnd();
-    ASSERT_EQ(window.protocolLog().rowCount(), 3);
-    EXPECT_EQ(cell(window.protocolLog(), 2, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
-    EXPECT_EQ(cell(window.protocolLog(), 2, ProtocolLog::TimeColumn), QStringLiteral("2.000"));
-    window.replay()->seek(1500000);
-    EXPECT_EQ(window.protocolLog().rowCount(), 2);
+    ASSERT_TRUE(window.session().openReplay(path));
+    EXPECT_EQ(window.session().models().log().rowCount(), 0);
+    window.session().replay()->jumpToEnd();
+    ASSERT_EQ(window.session().models().log().rowCount(), 3);
+    EXPECT_EQ(cell(window.session().models().log(), 2, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
+    EXPECT_EQ(cell(window.session().models().log(), 2, ProtocolLog::TimeColumn), QStringLiteral("2.000"));
+    window.session().replay()->seek(1500000);
+    EXPECT_EQ(window.session().models().log().rowCount(), 2);
 }

@@ -83,7 +83,7 @@ std::string stateDecodedUpTo(const std::vector<TimedChunk> &chunks, uint64_t tim
         }
     }
     StationModels models;
-    models.apply(events);
+    models.apply(received(events));
     return snapshotOf(models);
 }
 
@@ -109,14 +109,14 @@ protected:
 
 TEST_F(Replay, OpensPausedAtTheStartWithSendingDisabled)
 {
-    ASSERT_TRUE(window->openReplay(path));
-    ReplayLink *replay = window->replay();
+    ASSERT_TRUE(window->session().openReplay(path));
+    ReplayLink *replay = window->session().replay();
     ASSERT_NE(replay, nullptr);
     EXPECT_EQ(replay->state(), LinkState::Open);
     EXPECT_FALSE(replay->isPlaying());
     EXPECT_EQ(replay->positionUs(), 0u);
     EXPECT_EQ(replay->durationUs(), chunks.back().timeUs);
-    EXPECT_EQ(snapshotOf(window->models()), stateDecodedUpTo(chunks, 0));
+    EXPECT_EQ(snapshotOf(window->session().models()), stateDecodedUpTo(chunks, 0));
     EXPECT_FALSE(window->teleop().blockedReason().isEmpty());
     EXPECT_FALSE(window->tuningPanel()->calibrateButton()->isEnabled());
     EXPECT_TRUE(window->replayControls()->playButton()->isEnabled());
@@ -125,45 +125,45 @@ TEST_F(Replay, OpensPausedAtTheStartWithSendingDisabled)
 
 TEST_F(Replay, SeekShowsTheStateDecodingUpToThatPointGives)
 {
-    ASSERT_TRUE(window->openReplay(path));
-    ReplayLink *replay = window->replay();
+    ASSERT_TRUE(window->session().openReplay(path));
+    ReplayLink *replay = window->session().replay();
     // Forwards, backwards, to the same point twice, to the end and back.
     const uint64_t targets[] = {1000000, 3000000, 250000, 250000, 4000000, 0, 2050010, 2050020, 2050030, 1500000};
     for (uint64_t target : targets) {
         replay->seek(target);
         EXPECT_EQ(replay->positionUs(), target);
-        EXPECT_EQ(snapshotOf(window->models()), stateDecodedUpTo(chunks, target)) << "at " << target << " us";
+        EXPECT_EQ(snapshotOf(window->session().models()), stateDecodedUpTo(chunks, target)) << "at " << target << " us";
     }
     // Beyond the end is the end.
     replay->seek(chunks.back().timeUs + 5000000);
     EXPECT_EQ(replay->positionUs(), chunks.back().timeUs);
     replay->jumpToStart();
     replay->jumpToEnd();
-    EXPECT_EQ(snapshotOf(window->models()), stateDecodedUpTo(chunks, chunks.back().timeUs));
-    EXPECT_TRUE(window->models().map().goal().has_value());
+    EXPECT_EQ(snapshotOf(window->session().models()), stateDecodedUpTo(chunks, chunks.back().timeUs));
+    EXPECT_TRUE(window->session().models().map().goal().has_value());
     replay->jumpToStart();
-    EXPECT_EQ(snapshotOf(window->models()), stateDecodedUpTo(chunks, 0));
-    EXPECT_FALSE(window->models().map().robot().has_value());
+    EXPECT_EQ(snapshotOf(window->session().models()), stateDecodedUpTo(chunks, 0));
+    EXPECT_FALSE(window->session().models().map().robot().has_value());
 }
 
 TEST_F(Replay, StepReplaysOneReceivedMessageAtATime)
 {
-    ASSERT_TRUE(window->openReplay(path));
-    ReplayLink *replay = window->replay();
+    ASSERT_TRUE(window->session().openReplay(path));
+    ReplayLink *replay = window->session().replay();
     replay->stepToNextMessage();
-    EXPECT_EQ(window->models().robot().mode(), RobotMode::Autonomous);
-    EXPECT_FALSE(window->models().map().robot().has_value());
+    EXPECT_EQ(window->session().models().robot().mode(), RobotMode::Autonomous);
+    EXPECT_FALSE(window->session().models().map().robot().has_value());
     replay->stepToNextMessage();
-    ASSERT_TRUE(window->models().map().robot().has_value());
-    EXPECT_EQ(*window->models().map().robot(), QPoint(16, 16));
-    EXPECT_EQ(window->models().map().count(CellState::Drivable), 0);
+    ASSERT_TRUE(window->session().models().map().robot().has_value());
+    EXPECT_EQ(*window->session().models().map().robot(), QPoint(16, 16));
+    EXPECT_EQ(window->session().models().map().count(CellState::Drivable), 0);
     EXPECT_EQ(replay->positionUs(), chunks[1].timeUs);
 }
 
 TEST_F(Replay, PlayingAtHighSpeedReachesTheEndAndStops)
 {
-    ASSERT_TRUE(window->openReplay(path));
-    ReplayLink *replay = window->replay();
+    ASSERT_TRUE(window->session().openReplay(path));
+    ReplayLink *replay = window->session().replay();
     replay->setSpeed(1000); // clamped to the fastest
     EXPECT_EQ(replay->speed(), ReplayLink::kMaxSpeed);
     replay->play();
@@ -171,14 +171,14 @@ TEST_F(Replay, PlayingAtHighSpeedReachesTheEndAndStops)
     EXPECT_EQ(window->replayControls()->playButton()->text(), QStringLiteral("Pause"));
     ASSERT_TRUE(waitUntil([&] { return !replay->isPlaying(); }, 5000));
     EXPECT_EQ(replay->positionUs(), replay->durationUs());
-    EXPECT_EQ(snapshotOf(window->models()), stateDecodedUpTo(chunks, chunks.back().timeUs));
+    EXPECT_EQ(snapshotOf(window->session().models()), stateDecodedUpTo(chunks, chunks.back().timeUs));
     EXPECT_EQ(window->replayControls()->clockLabel()->text(), QStringLiteral("0:04.0 / 0:04.0"));
 }
 
 TEST_F(Replay, PauseStopsTheClock)
 {
-    ASSERT_TRUE(window->openReplay(path));
-    ReplayLink *replay = window->replay();
+    ASSERT_TRUE(window->session().openReplay(path));
+    ReplayLink *replay = window->session().replay();
     replay->setSpeed(1);
     replay->play();
     spin(300);
@@ -240,9 +240,9 @@ TEST_F(Replay, ACutFileOpensInTheWindowAndShowsTheDamageWithItsOffset)
     const auto damaged = ronny::recording::readRecordingFile(path.toStdString());
     ASSERT_EQ(damaged.damage.size(), 1u);
 
-    ASSERT_TRUE(window->openReplay(path));
-    window->replay()->jumpToEnd();
-    EXPECT_EQ(snapshotOf(window->models()), stateDecodedUpTo(chunks, damaged.records.back().timeUs));
+    ASSERT_TRUE(window->session().openReplay(path));
+    window->session().replay()->jumpToEnd();
+    EXPECT_EQ(snapshotOf(window->session().models()), stateDecodedUpTo(chunks, damaged.records.back().timeUs));
     const QString shown = window->replayControls()->damageLabel()->text();
     EXPECT_TRUE(shown.contains(QStringLiteral("damaged at byte %1").arg(damaged.damage.front().offset)))
         << shown.toStdString();
@@ -255,11 +255,11 @@ TEST_F(Replay, AFileThatIsNoRecordingIsRefusedWithTheReason)
     ASSERT_TRUE(file.open(QIODevice::WriteOnly));
     file.write("just some text\n");
     file.close();
-    EXPECT_FALSE(window->openReplay(other));
-    EXPECT_EQ(window->replay(), nullptr);
+    EXPECT_FALSE(window->session().openReplay(other));
+    EXPECT_EQ(window->session().replay(), nullptr);
     EXPECT_TRUE(window->connectionBar()->statusText().contains(QStringLiteral("not a Ronny recording")))
         << window->connectionBar()->statusText().toStdString();
-    EXPECT_FALSE(window->openReplay(dir.filePath(QStringLiteral("missing.ronnyrec"))));
+    EXPECT_FALSE(window->session().openReplay(dir.filePath(QStringLiteral("missing.ronnyrec"))));
 }
 
 TEST(ReplayCommandLine, ReplayOptionAndItsConflicts)
@@ -285,7 +285,7 @@ TEST_F(Replay, ARecordingDroppedOnTheWindowIsReplayed)
     EXPECT_TRUE(enter.isAccepted());
     QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QCoreApplication::sendEvent(window.get(), &drop);
-    ASSERT_NE(window->replay(), nullptr);
-    EXPECT_EQ(window->replay()->path(), path);
+    ASSERT_NE(window->session().replay(), nullptr);
+    EXPECT_EQ(window->session().replay()->path(), path);
     EXPECT_FALSE(window->replayControls()->isHidden());
 }

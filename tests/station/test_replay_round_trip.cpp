@@ -25,12 +25,12 @@ TEST(ReplayRoundTrip, ARecordedSimulatedMissionReplaysToTheSameModelsAndMessages
     QString recorded;
     {
         MainWindow live(settings.settings());
-        live.setRecordingDirectory(sessions.path());
-        ASSERT_TRUE(live.openSimulation(QStringLiteral(RONNY_TEST_MAZE_DIR "/06-loop.txt")));
-        auto *sim = qobject_cast<SimLink *>(live.link());
+        live.session().setRecordingDirectory(sessions.path());
+        ASSERT_TRUE(live.session().openSimulation(QStringLiteral(RONNY_TEST_MAZE_DIR "/06-loop.txt")));
+        auto *sim = qobject_cast<SimLink *>(live.session().link());
         ASSERT_NE(sim, nullptr);
-        QObject::connect(sim, &Link::batchReceived, [&](const DecodedBatch &batch) {
-            liveEvents.insert(liveEvents.end(), batch.events.begin(), batch.events.end());
+        QObject::connect(sim, &Link::batchDecoded, [&](const DecodedBatch &batch) {
+            appendEvents(batch, ronny::recording::Direction::Received, liveEvents);
         });
         sim->setSpeed(40);
         live.startSimulatedMission();
@@ -40,22 +40,22 @@ TEST(ReplayRoundTrip, ARecordedSimulatedMissionReplaysToTheSameModelsAndMessages
         // that was recorded.
         sim->close();
         ASSERT_TRUE(waitUntil([&] { return sim->state() == LinkState::Closed; }));
-        recorded = live.recordingPath();
-        liveState = snapshotOf(live.models());
-        live.closeLink();
+        recorded = live.session().recordingPath();
+        liveState = snapshotOf(live.session().models());
+        live.session().close();
     }
     ASSERT_FALSE(recorded.isEmpty());
     ASSERT_GT(liveEvents.size(), 100u);
 
     MainWindow replayed(settings.settings());
-    ASSERT_TRUE(replayed.openReplay(recorded));
+    ASSERT_TRUE(replayed.session().openReplay(recorded));
     std::vector<ronny::Event> replayedEvents;
-    QObject::connect(replayed.replay(), &Link::batchReceived, [&](const DecodedBatch &batch) {
-        replayedEvents.insert(replayedEvents.end(), batch.events.begin(), batch.events.end());
+    QObject::connect(replayed.session().replay(), &Link::batchDecoded, [&](const DecodedBatch &batch) {
+        appendEvents(batch, ronny::recording::Direction::Received, replayedEvents);
     });
-    EXPECT_EQ(replayed.replay()->timeline().header().link, "simulator");
-    EXPECT_TRUE(replayed.replay()->timeline().damage().empty());
-    replayed.replay()->jumpToEnd();
-    EXPECT_EQ(snapshotOf(replayed.models()), liveState);
+    EXPECT_EQ(replayed.session().replay()->timeline().header().link, "simulator");
+    EXPECT_TRUE(replayed.session().replay()->timeline().damage().empty());
+    replayed.session().replay()->jumpToEnd();
+    EXPECT_EQ(snapshotOf(replayed.session().models()), liveState);
     EXPECT_EQ(jsonLinesOf(replayedEvents), jsonLinesOf(liveEvents));
 }

@@ -208,12 +208,12 @@ TEST(SensorHistory, TheWindowFeedsThePlotLiveAndInReplay)
 
     // Live: a relay from the robot becomes a point.
     PtyPair robot;
-    window.openSerial(robot.slavePath(), 115200);
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Open; }));
+    window.session().openSerial(robot.slavePath(), 115200);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     const uint16_t mm[RONNY_IR_COUNT] = {140, 150, 160, 170, 400};
     robot.write(relayFrame(mm));
-    ASSERT_TRUE(waitUntil([&] { return window.sensorHistory().series(0).size() == 1; }));
-    EXPECT_EQ(window.sensorHistory().series(4).front().y(), 400);
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().history().series(0).size() == 1; }));
+    EXPECT_EQ(window.session().models().history().series(4).front().y(), 400);
 
     // Replay: every point at its recorded time, rebuilt when seeking back.
     const QString path = dir.filePath(QStringLiteral("relays.ronnyrec"));
@@ -227,14 +227,14 @@ TEST(SensorHistory, TheWindowFeedsThePlotLiveAndInReplay)
                             reinterpret_cast<const uint8_t *>(frame.constData()), static_cast<std::size_t>(frame.size()));
         }
     }
-    ASSERT_TRUE(window.openReplay(path));
-    EXPECT_TRUE(window.sensorHistory().isEmpty());
-    window.replay()->jumpToEnd();
-    ASSERT_EQ(window.sensorHistory().series(0).size(), 10u);
-    EXPECT_DOUBLE_EQ(window.sensorHistory().series(0).back().x(), 5.0);
-    EXPECT_DOUBLE_EQ(window.sensorHistory().valueAt(SensorHistory::kDrivenSeries, 5.0), 100);
-    window.replay()->seek(2000000);
-    EXPECT_EQ(window.sensorHistory().series(0).size(), 4u);
-    window.replay()->jumpToStart();
-    EXPECT_TRUE(window.sensorHistory().isEmpty());
+    ASSERT_TRUE(window.session().openReplay(path));
+    EXPECT_TRUE(window.session().models().history().isEmpty());
+    window.session().replay()->jumpToEnd();
+    ASSERT_EQ(window.session().models().history().series(0).size(), 10u);
+    EXPECT_DOUBLE_EQ(window.session().models().history().series(0).back().x(), 5.0);
+    EXPECT_DOUBLE_EQ(window.session().models().history().valueAt(SensorHistory::kDrivenSeries, 5.0), 100);
+    window.session().replay()->seek(2000000);
+    EXPECT_EQ(window.session().models().history().series(0).size(), 4u);
+    window.session().replay()->jumpToStart();
+    EXPECT_TRUE(window.session().models().history().isEmpty());
 }

@@ -21,9 +21,9 @@ TEST(SerialLink, DecodesOnItsThreadAndDeliversOnTheGuiThread)
     SerialLink link(robot.slavePath());
     std::vector<ronny::Event> events;
     bool allOnGuiThread = true;
-    QObject::connect(&link, &Link::batchReceived, [&](const DecodedBatch &batch) {
+    QObject::connect(&link, &Link::batchDecoded, [&](const DecodedBatch &batch) {
         allOnGuiThread = allOnGuiThread && QThread::currentThread() == qApp->thread();
-        events.insert(events.end(), batch.events.begin(), batch.events.end());
+        appendEvents(batch, ronny::recording::Direction::Received, events);
     });
     link.open();
     ASSERT_TRUE(waitUntil([&] { return link.state() == LinkState::Open; })) << link.statusText().toStdString();
@@ -92,42 +92,42 @@ TEST(LinkLoss, StationShowsItKeepsStateAndReconnects)
     StablePortName port;
     auto robot = std::make_unique<PtyPair>();
     port.pointAt(robot->slavePath());
-    window.openSerial(port.path(), 115200);
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Open; }));
+    window.session().openSerial(port.path(), 115200);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
 
     const uint16_t mm[RONNY_IR_COUNT] = {100, 110, 120, 130, 400};
     robot->write(squareFrame(16, 16) + wallFrame(16, 15) + positionFrame(16, 16) + relayFrame(mm) +
                  odometryFrame(40, 0));
-    ASSERT_TRUE(waitUntil([&] { return window.models().robot().totalDistanceMm() == 40; }));
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().totalDistanceMm() == 40; }));
     // The peer goes away in the middle of a frame.
     robot->write(positionFrame(15, 16).left(2));
     spin(50);
     robot->close();
     port.remove();
 
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Lost; }, 3000));
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Lost; }, 3000));
     EXPECT_TRUE(window.connectionBar()->statusText().contains(QStringLiteral("lost"))) 
         << window.connectionBar()->statusText().toStdString();
     EXPECT_EQ(window.linkStatusBar()->stateText(), QStringLiteral("Link: lost"));
     // Nothing decoded before the loss is forgotten; the cut frame is counted.
-    EXPECT_EQ(window.models().map().cell(QPoint(16, 16)), CellState::Drivable);
-    EXPECT_EQ(window.models().map().cell(QPoint(16, 15)), CellState::Wall);
-    EXPECT_EQ(window.models().map().robot(), QPoint(16, 16));
-    EXPECT_EQ((*window.models().robot().distances())[4], 400);
-    EXPECT_EQ(window.models().stats().totals().errors[RONNY_ERROR_TRUNCATED], 1);
+    EXPECT_EQ(window.session().models().map().cell(QPoint(16, 16)), CellState::Drivable);
+    EXPECT_EQ(window.session().models().map().cell(QPoint(16, 15)), CellState::Wall);
+    EXPECT_EQ(window.session().models().map().robot(), QPoint(16, 16));
+    EXPECT_EQ((*window.session().models().robot().distances())[4], 400);
+    EXPECT_EQ(window.session().models().stats().totals().errors[RONNY_ERROR_TRUNCATED], 1);
     spin(600); // a few failed attempts while no peer is there
-    EXPECT_EQ(window.link()->state(), LinkState::Lost);
+    EXPECT_EQ(window.session().link()->state(), LinkState::Lost);
 
     // A new peer appears under the same name.
     auto newRobot = std::make_unique<PtyPair>();
     port.pointAt(newRobot->slavePath());
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Open; }, 6000))
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }, 6000))
         << window.connectionBar()->statusText().toStdString();
     EXPECT_TRUE(window.connectionBar()->statusText().contains(QStringLiteral("Reconnected")));
     newRobot->write(wallFrame(14, 16) + odometryFrame(10, 0));
-    ASSERT_TRUE(waitUntil([&] { return window.models().robot().totalDistanceMm() == 50; }));
-    EXPECT_EQ(window.models().map().cell(QPoint(14, 16)), CellState::Wall);
-    EXPECT_EQ(window.models().map().cell(QPoint(16, 15)), CellState::Wall);
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().totalDistanceMm() == 50; }));
+    EXPECT_EQ(window.session().models().map().cell(QPoint(14, 16)), CellState::Wall);
+    EXPECT_EQ(window.session().models().map().cell(QPoint(16, 15)), CellState::Wall);
 
     // Driving works over the new peer.
     window.mapPanel()->view()->setFocus();

@@ -52,20 +52,20 @@ TEST(SessionRecording, RecordsEveryByteBothWaysWithTheLinkInTheHeader)
     TemporarySettings settings;
     PtyPair robot;
     MainWindow window(settings.settings());
-    window.setRecordingDirectory(sessions.path());
-    window.openSerial(robot.slavePath(), 57600);
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Open; }));
+    window.session().setRecordingDirectory(sessions.path());
+    window.session().openSerial(robot.slavePath(), 57600);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
 
     const QByteArray received = positionFrame(3, 4) + wallFrame(5, 6) + odometryFrame(120, 0);
     robot.write(received.left(3));
     spin(30);
     robot.write(received.mid(3));
-    ASSERT_TRUE(waitUntil([&] { return !window.recordingPath().isEmpty(); }));
+    ASSERT_TRUE(waitUntil([&] { return !window.session().recordingPath().isEmpty(); }));
     const QByteArray sent = squareFrame(7, 8);
-    window.link()->write(sent);
+    window.session().link()->write(sent);
     ASSERT_TRUE(waitUntil([&] { return robot.readAvailable().size() > 0; }));
 
-    const QString path = window.recordingPath();
+    const QString path = window.session().recordingPath();
     EXPECT_EQ(QFileInfo(path).dir().absolutePath(), QDir(sessions.path()).absolutePath());
     EXPECT_TRUE(QFileInfo(path).fileName().startsWith(QDate::currentDate().toString(Qt::ISODate)));
     ASSERT_TRUE(waitUntil([&] {
@@ -90,11 +90,11 @@ TEST(SessionRecording, WithoutADirectoryNothingIsRecorded)
     TemporarySettings settings;
     PtyPair robot;
     MainWindow window(settings.settings());
-    window.openSerial(robot.slavePath(), 115200);
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Open; }));
+    window.session().openSerial(robot.slavePath(), 115200);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     robot.write(positionFrame(1, 1));
     spin(200);
-    EXPECT_TRUE(window.recordingPath().isEmpty());
+    EXPECT_TRUE(window.session().recordingPath().isEmpty());
     EXPECT_TRUE(sessionFiles(sessions.path()).isEmpty());
 }
 
@@ -149,12 +149,12 @@ TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
     TemporarySettings settings;
     PtyPair robot;
     MainWindow window(settings.settings());
-    window.setRecordingDirectory(sessions.path());
-    window.openSerial(robot.slavePath(), 115200);
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Open; }));
+    window.session().setRecordingDirectory(sessions.path());
+    window.session().openSerial(robot.slavePath(), 115200);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     robot.write(positionFrame(1, 1));
-    ASSERT_TRUE(waitUntil([&] { return !window.recordingPath().isEmpty(); }));
-    const QString first = window.recordingPath();
+    ASSERT_TRUE(waitUntil([&] { return !window.session().recordingPath().isEmpty(); }));
+    const QString first = window.session().recordingPath();
     spin(300);
     robot.write(positionFrame(1, 2));
     spin(100);
@@ -169,7 +169,7 @@ TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
     EXPECT_FALSE(list->deleteSession(first));
     EXPECT_TRUE(QFileInfo::exists(first));
 
-    window.closeLink();
+    window.session().close();
     EXPECT_FALSE(list->table()->item(0, 0)->text().contains(QStringLiteral("(recording)")));
     EXPECT_TRUE(list->deleteSession(first));
     EXPECT_FALSE(QFileInfo::exists(first));

@@ -31,9 +31,9 @@ TEST(SimMission, FullAutonomousMissionEndsWithTheMapComplete)
     TemporarySettings settings;
     MainWindow window(settings.settings());
     window.show();
-    ASSERT_TRUE(window.openSimulation(maze("06-loop.txt")))
+    ASSERT_TRUE(window.session().openSimulation(maze("06-loop.txt")))
         << window.connectionBar()->statusText().toStdString();
-    auto *sim = qobject_cast<SimLink *>(window.link());
+    auto *sim = qobject_cast<SimLink *>(window.session().link());
     ASSERT_NE(sim, nullptr);
     // Faster than real time, so the test takes seconds, not minutes; pacing
     // is the only difference from a live session.
@@ -46,8 +46,8 @@ TEST(SimMission, FullAutonomousMissionEndsWithTheMapComplete)
         << "mission state " << sim->missionState().toStdString() << " after " << clock.elapsed() << " ms";
     spin(200); // the last bytes on their way
 
-    const MapModel &map = window.models().map();
-    EXPECT_EQ(window.models().robot().mode(), RobotMode::Autonomous);
+    const MapModel &map = window.session().models().map();
+    EXPECT_EQ(window.session().models().robot().mode(), RobotMode::Autonomous);
     ASSERT_TRUE(map.goal().has_value());
     EXPECT_GT(map.count(CellState::Wall), 8);
     ASSERT_TRUE(map.robot().has_value());
@@ -59,9 +59,9 @@ TEST(SimMission, FullAutonomousMissionEndsWithTheMapComplete)
     EXPECT_EQ(*map.robot(), startSquare + QPoint(1, 0)) << "robot at " << map.robot()->x() << "," << map.robot()->y();
     // 06-loop.txt has 15 drivable maze squares, all of which the mission maps.
     EXPECT_EQ(map.count(CellState::Drivable), 15);
-    EXPECT_GT(window.models().robot().totalDistanceMm(), 4000);
-    EXPECT_EQ(window.models().stats().totals().errors[RONNY_ERROR_UNKNOWN_HEADER], 0);
-    EXPECT_EQ(window.models().stats().totals().errors[RONNY_ERROR_INVALID_PAYLOAD], 0);
+    EXPECT_GT(window.session().models().robot().totalDistanceMm(), 4000);
+    EXPECT_EQ(window.session().models().stats().totals().errors[RONNY_ERROR_UNKNOWN_HEADER], 0);
+    EXPECT_EQ(window.session().models().stats().totals().errors[RONNY_ERROR_INVALID_PAYLOAD], 0);
     // Everything received stays visible in the sliding window.
     const QRect bounds = map.window().dataBounds();
     EXPECT_TRUE(map.window().contains(bounds.topLeft()));
@@ -76,19 +76,19 @@ TEST(SimMission, ManualSessionDrivesTheSimulatedRobot)
     TemporarySettings settings;
     MainWindow window(settings.settings());
     window.show();
-    ASSERT_TRUE(window.openSimulation(maze("01-straight.txt")));
-    ASSERT_TRUE(waitUntil([&] { return window.link()->state() == LinkState::Open; }));
+    ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     EXPECT_TRUE(window.simControls()->startButton()->isEnabled());
 
     // The robot's switch to manual: the control unit reports manual mode and
     // teleop opens up.
     window.simControls()->modeSwitch()->setCurrentIndex(1);
-    ASSERT_TRUE(waitUntil([&] { return window.models().robot().mode() == RobotMode::Manual; }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Manual; }, 5000));
     ASSERT_FALSE(window.teleop().isBlocked()) << window.teleop().blockedReason().toStdString();
 
     window.teleop().press(DriveCommand::Forward);
-    const bool moved = waitUntil([&] { return window.models().robot().totalDistanceMm() > 50; }, 5000);
+    const bool moved = waitUntil([&] { return window.session().models().robot().totalDistanceMm() > 50; }, 5000);
     window.teleop().releaseAll();
-    EXPECT_TRUE(moved) << "distance " << window.models().robot().totalDistanceMm();
-    EXPECT_GT(window.models().stats().totals().bytesOut, 0);
+    EXPECT_TRUE(moved) << "distance " << window.session().models().robot().totalDistanceMm();
+    EXPECT_GT(window.session().models().stats().totals().bytesOut, 0);
 }

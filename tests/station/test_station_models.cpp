@@ -15,7 +15,7 @@ namespace {
 void feed(StationModels &models, const QByteArray &bytes, ronny_dialect dialect = RONNY_DIALECT_STANDARD)
 {
     ronny::Decoder decoder(dialect);
-    models.apply(decoder.feed(std::vector<uint8_t>(bytes.begin(), bytes.end())));
+    models.apply(received(decoder.feed(std::vector<uint8_t>(bytes.begin(), bytes.end()))));
 }
 } // namespace
 
@@ -98,7 +98,7 @@ TEST(StationModels, DecoderErrorsAreCountedByKind)
     bytes += tail;
     decoder.feed(reinterpret_cast<const uint8_t *>(bytes.constData()), static_cast<size_t>(bytes.size()), events);
     decoder.finish(events);
-    models.apply(events);
+    models.apply(received(events));
     const auto &errors = models.stats().totals().errors;
     EXPECT_GE(errors[RONNY_ERROR_UNKNOWN_HEADER], 1);
     EXPECT_EQ(errors[RONNY_ERROR_INVALID_PAYLOAD], 1);

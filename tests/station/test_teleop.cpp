@@ -100,7 +100,7 @@ TEST_F(StationOverPty, LastPressedKeyDrivesAndReleaseFallsBack)
 TEST_F(StationOverPty, AutonomousModeBlocksDriving)
 {
     robot->write(autonomousFrame());
-    ASSERT_TRUE(waitUntil([this] { return window->models().robot().mode() == RobotMode::Autonomous; }));
+    ASSERT_TRUE(waitUntil([this] { return window->session().models().robot().mode() == RobotMode::Autonomous; }));
     EXPECT_TRUE(window->teleop().isBlocked());
     EXPECT_TRUE(window->teleopPad()->statusText().contains(QStringLiteral("autonomous")));
     EXPECT_FALSE(window->teleopPad()->button(DriveCommand::Forward)->isEnabled());

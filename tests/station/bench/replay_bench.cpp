@@ -31,12 +31,12 @@ void benchReplaySeek(int seeks)
 
     QElapsedTimer clock;
     clock.start();
-    if (!window.openReplay(path)) {
+    if (!window.session().openReplay(path)) {
         std::printf("replay: cannot open the 30-minute session\n");
         return;
     }
     const double loadMs = static_cast<double>(clock.nsecsElapsed()) / 1e6;
-    ReplayLink *replay = window.replay();
+    ReplayLink *replay = window.session().replay();
     std::mt19937 random(6);
     std::uniform_int_distribution<uint64_t> anywhere(0, replay->durationUs());
     std::vector<double> times;

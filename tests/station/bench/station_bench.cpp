@@ -84,8 +84,8 @@ void benchLatency(int samples)
     TemporarySettings settings;
     MainWindow window(settings.settings());
     window.show();
-    window.openSerial(robot.slavePath(), 115200);
-    waitUntil([&] { return window.link()->state() == LinkState::Open; });
+    window.session().openSerial(robot.slavePath(), 115200);
+    waitUntil([&] { return window.session().link()->state() == LinkState::Open; });
 
     std::vector<double> latenciesMs;
     int64_t writtenAt = 0;
@@ -100,7 +100,7 @@ void benchLatency(int samples)
         robot.write(bytes);
         ++sent;
     };
-    QObject::connect(&window.models().map(), &MapModel::changed, &loop, [&] {
+    QObject::connect(&window.session().models().map(), &MapModel::changed, &loop, [&] {
         latenciesMs.push_back(static_cast<double>(monotonicNs() - writtenAt) / 1e6);
         if (static_cast<int>(latenciesMs.size()) >= samples) {
             loop.quit();
@@ -158,8 +158,8 @@ void benchGuiBlocking(int seconds)
     TemporarySettings settings;
     MainWindow window(settings.settings());
     window.show();
-    window.openSerial(robot.slavePath(), 115200);
-    waitUntil([&] { return window.link()->state() == LinkState::Open; });
+    window.session().openSerial(robot.slavePath(), 115200);
+    waitUntil([&] { return window.session().link()->state() == LinkState::Open; });
 
     const uint16_t mm[RONNY_IR_COUNT] = {100, 150, 200, 250, 600};
     QByteArray burst;
@@ -198,7 +198,7 @@ void benchGuiBlocking(int seconds)
     loop.exec();
     feeder.stop();
     heartbeat.stop();
-    const auto &totals = window.models().stats().totals();
+    const auto &totals = window.session().models().stats().totals();
     std::printf("  (decoded %lld messages, %lld bytes, %lld errors in %d s)\n",
                 static_cast<long long>(totals.messages), static_cast<long long>(totals.bytesIn),
                 static_cast<long long>(totals.errors[0] + totals.errors[1] + totals.errors[2]), seconds);
@@ -236,8 +236,8 @@ void benchCpu(int seconds)
     MainWindow window(settings.settings());
     window.resize(1200, 820);
     window.show();
-    window.openSerial(port, 115200);
-    waitUntil([&] { return window.link()->state() == LinkState::Open; });
+    window.session().openSerial(port, 115200);
+    waitUntil([&] { return window.session().link()->state() == LinkState::Open; });
 
     const double cpuBefore = processCpuSeconds();
     QElapsedTimer wall;
@@ -247,12 +247,12 @@ void benchCpu(int seconds)
     loop.exec();
     const double cpu = processCpuSeconds() - cpuBefore;
     const double elapsed = static_cast<double>(wall.elapsed()) / 1000.0;
-    const auto &totals = window.models().stats().totals();
+    const auto &totals = window.session().models().stats().totals();
     std::printf("station CPU during a live simulated mission: %.2f %% of one core "
                 "(%.2f s CPU in %.1f s; %lld messages, %lld bytes; map %d drivable, %d walls)   (goal: < 2 %%)\n",
                 100.0 * cpu / elapsed, cpu, elapsed, static_cast<long long>(totals.messages),
-                static_cast<long long>(totals.bytesIn), window.models().map().count(CellState::Drivable),
-                window.models().map().count(CellState::Wall));
+                static_cast<long long>(totals.bytesIn), window.session().models().map().count(CellState::Drivable),
+                window.session().models().map().count(CellState::Wall));
     sim.terminate();
     sim.waitForFinished(3000);
 }

@@ -1,0 +1,166 @@
+#include "link/session.hpp"
+
+#include <QElapsedTimer>
+
+#include "link/replay_link.hpp"
+#include "link/serial_link.hpp"
+#include "link/session_recorder.hpp"
+#include "link/sim_link.hpp"
+#include "link/threaded_link.hpp"
+#include "ronny_version.h"
+
+namespace ronny::link {
+
+namespace {
+qint64 nowMs()
+{
+    static QElapsedTimer clock = [] {
+        QElapsedTimer timer;
+        timer.start();
+        return timer;
+    }();
+    return clock.elapsed();
+}
+} // namespace
+
+Session::Session(QObject *parent) : QObject(parent), statsTimer_(this)
+{
+    statsTimer_.start(kStatsIntervalMs);
+    connect(&statsTimer_, &QTimer::timeout, this, [this] { models_.stats().sample(nowMs()); });
+    models_.stats().sample(nowMs());
+    connect(&models_.robot(), &model::RobotState::modeChanged, this, &Session::sendingPermissionChanged);
+}
+
+Session::~Session()
+{
+    // The link's last signals must not reach a half-destroyed session.
+    if (link_) {
+        link_->disconnect(this);
+    }
+    link_.reset();
+}
+
+ReplayLink *Session::replay() const { return qobject_cast<ReplayLink *>(link_.get()); }
+
+SimLink *Session::simulation() const { return qobject_cast<SimLink *>(link_.get()); }
+
+void Session::setRecordingDirectory(const QString &directory)
+{
+    recordingDirectory_ = directory;
+    emit recordingDirectoryChanged(directory);
+}
+
+void Session::openSerial(const QString &path, qint32 baud)
+{
+    attach(std::make_unique<SerialLink>(path, baud, dialect_));
+}
+
+bool Session::openSimulation(const QString &mazePath)
+{
+    simulationMaze_ = mazePath;
+    QString error;
+    std::unique_ptr<SimLink> sim = SimLink::create(mazePath, &error);
+    if (!sim) {
+        emit openFailed(tr("Could not start the simulated robot: %1").arg(error));
+        return false;
+    }
+    attach(std::move(sim));
+    return true;
+}
+
+bool Session::openReplay(const QString &path)
+{
+    QString error;
+    auto timeline = ReplayTimeline::load(path, &error);
+    if (!timeline) {
+        emit openFailed(error);
+        return false;
+    }
+    auto replay = std::make_unique<ReplayLink>(std::move(*timeline), path);
+    connect(replay.get(), &ReplayLink::rewound, this, [this] { models_.clear(); });
+    models_.clear();
+    attach(std::move(replay));
+    return true;
+}
+
+void Session::attach(std::unique_ptr<Link> link)
+{
+    close();
+    link_ = std::move(link);
+    models_.stats().reset();
+    connect(link_.get(), &Link::batchDecoded, this, &Session::deliver);
+    connect(link_.get(), &Link::bytesWritten, this, [this](qint64 bytes) { models_.stats().addBytesOut(bytes); });
+    connect(link_.get(), &Link::stateChanged, this, [this](LinkState state, const QString &text) {
+        emit stateChanged(state, text);
+        emit sendingPermissionChanged();
+    });
+    startRecording(*link_);
+    emit linkChanged(link_.get());
+    link_->open();
+}
+
+void Session::close()
+{
+    if (!link_) {
+        return;
+    }
+    link_->disconnect(this);
+    link_.reset();
+    recordingPath_.clear();
+    emit linkChanged(nullptr);
+    emit stateChanged(LinkState::Closed, tr("Not connected."));
+    emit sendingPermissionChanged();
+}
+
+void Session::deliver(const DecodedBatch &batch)
+{
+    models_.stats().addBytesIn(batch.receivedBytes);
+    models_.apply(batch.events);
+}
+
+void Session::startRecording(Link &link)
+{
+    recordingPath_.clear();
+    auto *threaded = qobject_cast<ThreadedLink *>(&link);
+    const LinkDescription description = link.description();
+    if (recordingDirectory_.isEmpty() || !threaded || description.kind.isEmpty()) {
+        return;
+    }
+    auto recorder = std::make_unique<SessionRecorder>(recordingDirectory_, description, QStringLiteral(RONNY_VERSION));
+    connect(recorder.get(), &SessionRecorder::recordingStarted, this, [this](const QString &path) {
+        recordingPath_ = path;
+        emit recordingStarted(path);
+    });
+    connect(recorder.get(), &SessionRecorder::recordingFailed, this, &Session::recordingFailed);
+    threaded->recordInto(std::move(recorder));
+}
+
+bool Session::canSend() const
+{
+    return link_ && link_->state() == LinkState::Open && link_->acceptsCommands();
+}
+
+QString Session::driveRefusal() const
+{
+    if (!link_ || !link_->acceptsCommands()) {
+        return link_ ? tr("this link does not send to a robot.") : tr("not connected to a robot.");
+    }
+    if (link_->state() != LinkState::Open) {
+        return tr("the link is not open.");
+    }
+    if (models_.robot().mode() == model::RobotMode::Autonomous) {
+        return tr("the robot reports autonomous mode; set its switch to manual to drive.");
+    }
+    return {};
+}
+
+bool Session::send(const QByteArray &frame)
+{
+    if (!canSend()) {
+        return false;
+    }
+    link_->write(frame);
+    return true;
+}
+
+} // namespace ronny::link
