@@ -1,16 +1,27 @@
-# Google Benchmark of the decoder's throughput (`bench_protocol`). Not part of
-# pass/fail: the ctest test only runs it briefly, so it cannot rot.
+# Benchmarks: they print figures and assert nothing (timing goals are read,
+# not tested). Build them in a Release tree for real figures.
 if(NOT RONNY_BUILD_BENCHMARKS)
   return()
 endif()
-find_package(benchmark QUIET)
-if(NOT benchmark_FOUND)
-  message(WARNING "tests/bench: Google Benchmark not found; bench_protocol skipped")
-  return()
-endif()
 
-add_executable(bench_protocol bench_decoder.cpp)
-target_link_libraries(bench_protocol PRIVATE ronny_protocol benchmark::benchmark)
-ronny_warnings(bench_protocol)
-add_test(NAME bench.protocol_smoke COMMAND bench_protocol --benchmark_min_time=0.01)
+# The decoder's throughput (Google Benchmark). The ctest test only runs it
+# briefly, so it cannot rot.
+find_package(benchmark REQUIRED)
+add_executable(decoder_bench decoder_bench.cpp)
+target_link_libraries(decoder_bench PRIVATE ronny::protocol benchmark::benchmark)
+ronny_warnings(decoder_bench)
+add_test(NAME bench.protocol_smoke COMMAND decoder_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.protocol_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+
+# The station's speed figures: latency pty -> model, map paint, GUI-thread
+# blocking under a flood, port poll, replay load and seek in a 30-minute
+# session, sensor plot redraw, CPU during a live `ronny sim --pty` mission.
+if(RONNY_BUILD_STATION)
+  add_executable(station_bench station_bench.cpp replay_bench.cpp plot_bench.cpp)
+  target_link_libraries(station_bench PRIVATE ronny_station_window_support)
+  target_compile_definitions(station_bench PRIVATE
+    RONNY_CLI_PATH="$<TARGET_FILE:ronny>"
+    RONNY_BENCH_MAZE="${PROJECT_SOURCE_DIR}/resources/mazes/09-goal-far.txt")
+  add_dependencies(station_bench ronny)
+  ronny_warnings(station_bench)
+endif()

@@ -1,15 +1,17 @@
-# Tests that run the real `ronny` binary (decode and encode).
-if(NOT TARGET ronny)
-  message(WARNING "tests/cli: target ronny is not defined; CLI tests skipped")
-  return()
-endif()
-
+# Tests of app/cli: they run the real `ronny` binary, as a user would, on
+# byte streams, JSON lines and recordings. (`ronny maze|sim|mission` are
+# tested with the simulator, in tests/sim.)
 set(RONNY_CLI_WORK_DIR ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${RONNY_CLI_WORK_DIR})
 
-add_executable(cli_tests cli_test.cpp sample_test.cpp process_runner.cpp)
-# ronny_protocol_cpp brings the C library (to build input streams) and nlohmann json.
-target_link_libraries(cli_tests PRIVATE ronny_protocol_cpp GTest::gtest_main)
+add_executable(cli_tests
+  process_runner.cpp
+  cli_test.cpp
+  sample_test.cpp
+  recording_commands_test.cpp)
+# ronny::protocol_cpp brings the C library (to build input streams) and
+# nlohmann json; the recording test support writes recordings from chunks.
+target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp recording_test_support GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   RONNY_CLI_PATH="$<TARGET_FILE:ronny>"
   RONNY_CLI_WORK_DIR="${RONNY_CLI_WORK_DIR}"

@@ -36,7 +36,7 @@ ProcessResult ronny(const std::vector<std::string> &args, const std::string &std
 {
     std::vector<std::string> argv = {kRonny};
     argv.insert(argv.end(), args.begin(), args.end());
-    return runProcess(argv, stdinPath, kWorkDir);
+    return runProcess(argv, stdinPath);
 }
 
 std::vector<std::string> lines(const std::string &text)

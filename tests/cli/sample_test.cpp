@@ -31,8 +31,7 @@ protected:
     std::string path() const { return std::string(RONNY_SAMPLES_DIR) + "/" + GetParam().file; }
     ProcessResult ronny(const std::string &command, const std::string &file) const
     {
-        return runProcess({RONNY_CLI_PATH, command, "--dialect", GetParam().dialect, file},
-                          "/dev/null", RONNY_CLI_WORK_DIR);
+        return runProcess({RONNY_CLI_PATH, command, "--dialect", GetParam().dialect, file});
     }
 };
 

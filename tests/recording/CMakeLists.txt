@@ -1,14 +1,12 @@
-# Tests of the session recordings (app/recording) and of the `ronny`
-# commands that read them (decode, export, replay).
-if(NOT TARGET ronny_recording)
-  message(WARNING "tests/recording: ronny_recording is not defined; recording tests skipped")
-  return()
-endif()
+# Tests of app/recording: the session file format, its writer and reader,
+# damage, growing files, crashes, and decoding a recording with times. (The
+# `ronny` commands that read recordings are tested in tests/cli; the reader's
+# fuzz target is tests/fuzz/recording.)
 
 # The scripted sample session; also the source of the bundled sample file.
 add_library(recording_sample_session STATIC sample_session.cpp)
 target_include_directories(recording_sample_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(recording_sample_session PUBLIC ronny_recording ronny_protocol)
+target_link_libraries(recording_sample_session PUBLIC ronny::recording ronny::protocol)
 ronny_warnings(recording_sample_session)
 
 add_executable(make_sample_recording make_sample_recording.cpp)
@@ -22,25 +20,21 @@ add_custom_target(ronny_sample_recording
   COMMAND make_sample_recording ${RONNY_SAMPLE_RECORDING}
   COMMENT "Writing resources/recordings/sample-session.ronnyrec" VERBATIM)
 
+# Scratch files and recordings written from chunks (also for tests/cli).
+add_library(recording_test_support STATIC test_support.cpp)
+target_link_libraries(recording_test_support PUBLIC recording_sample_session)
+target_compile_definitions(recording_test_support PRIVATE
+  RONNY_RECORDING_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+ronny_warnings(recording_test_support)
+
 add_executable(recording_tests
-  test_support.cpp
   format_test.cpp
   damage_test.cpp
   growing_file_test.cpp
   crash_test.cpp
   timed_decoder_test.cpp
-  sample_recording_test.cpp
-  cli_test.cpp)
-target_link_libraries(recording_tests PRIVATE recording_sample_session GTest::gtest_main)
-target_compile_definitions(recording_tests PRIVATE
-  RONNY_RECORDING_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch"
-  RONNY_SAMPLE_RECORDING="${RONNY_SAMPLE_RECORDING}"
-  RONNY_CLI_PATH="$<TARGET_FILE:ronny>")
-add_dependencies(recording_tests ronny)
+  sample_recording_test.cpp)
+target_link_libraries(recording_tests PRIVATE recording_test_support GTest::gtest_main)
+target_compile_definitions(recording_tests PRIVATE RONNY_SAMPLE_RECORDING="${RONNY_SAMPLE_RECORDING}")
 ronny_warnings(recording_tests)
 gtest_discover_tests(recording_tests TEST_PREFIX "recording." DISCOVERY_TIMEOUT 60)
-
-# The reader under libFuzzer: a standalone clang project (tests/fuzz-recording).
-if(RONNY_BUILD_FUZZ)
-  include(${PROJECT_SOURCE_DIR}/tests/fuzz-recording/RonnyRecordingFuzz.cmake)
-endif()

@@ -1,61 +1,16 @@
 #include "test_support.hpp"
 
-#include <cerrno>
-#include <chrono>
-#include <csignal>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
-#include <thread>
 
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "protocol/ronny_protocol.h"
 #include "recording/writer.hpp"
 
-extern char **environ;
-
 namespace ronny::recording::testing {
-namespace {
-
-std::vector<char *> argvPointers(const std::vector<std::string> &argv)
-{
-    std::vector<char *> pointers;
-    for (const std::string &arg : argv)
-        pointers.push_back(const_cast<char *>(arg.c_str()));
-    pointers.push_back(nullptr);
-    return pointers;
-}
-
-// Starts argv with stdout (and stderr when given) on pipes; returns the pid.
-pid_t spawn(const std::vector<std::string> &argv, int outPipe[2], int *errPipe)
-{
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, outPipe[1], STDOUT_FILENO);
-    posix_spawn_file_actions_addclose(&actions, outPipe[0]);
-    if (errPipe) {
-        posix_spawn_file_actions_adddup2(&actions, errPipe[1], STDERR_FILENO);
-        posix_spawn_file_actions_addclose(&actions, errPipe[0]);
-    }
-    pid_t pid = -1;
-    auto pointers = argvPointers(argv);
-    const int failed = posix_spawn(&pid, pointers[0], &actions, nullptr, pointers.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (failed != 0)
-        throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(failed));
-    return pid;
-}
-
-int exitCodeOf(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
-
-} // namespace
 
 std::string scratchDirectory(const std::string &testName)
 {
@@ -104,96 +59,6 @@ std::vector<sample::Chunk> smallSession()
     chunks.push_back({Direction::Sent, 300000, bytes(ronny_pack_set_kp(frame, sizeof frame, 100))});
     chunks.push_back({Direction::Received, 400000, bytes(ronny_pack_position(frame, sizeof frame, 16, 17))});
     return chunks;
-}
-
-ProcessResult runProgram(const std::vector<std::string> &argv)
-{
-    int out[2], err[2];
-    if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0)
-        throw std::runtime_error("pipe failed");
-    const pid_t pid = spawn(argv, out, err);
-    ::close(out[1]);
-    ::close(err[1]);
-    ProcessResult result;
-    pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
-    std::string *sinks[2] = {&result.out, &result.err};
-    int open = 2;
-    while (open > 0) {
-        if (::poll(fds, 2, -1) < 0 && errno != EINTR)
-            break;
-        for (int i = 0; i < 2; ++i) {
-            if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP)))
-                continue;
-            char chunk[4096];
-            const ssize_t got = ::read(fds[i].fd, chunk, sizeof chunk);
-            if (got > 0) {
-                sinks[i]->append(chunk, static_cast<std::size_t>(got));
-            } else {
-                ::close(fds[i].fd);
-                fds[i].fd = -1;
-                --open;
-            }
-        }
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    result.exitStatus = exitCodeOf(status);
-    return result;
-}
-
-RunningProgram::RunningProgram(const std::vector<std::string> &argv)
-{
-    int out[2];
-    if (::pipe2(out, O_CLOEXEC) != 0)
-        throw std::runtime_error("pipe failed");
-    pid_ = spawn(argv, out, nullptr);
-    ::close(out[1]);
-    out_ = out[0];
-}
-
-RunningProgram::~RunningProgram()
-{
-    if (pid_ > 0) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
-    }
-    if (out_ >= 0)
-        ::close(out_);
-}
-
-std::string RunningProgram::readLine(int timeoutMs)
-{
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
-    while (buffered_.find('\n') == std::string::npos) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-            deadline - std::chrono::steady_clock::now());
-        pollfd entry{out_, POLLIN, 0};
-        if (left.count() <= 0 || ::poll(&entry, 1, static_cast<int>(left.count())) <= 0)
-            return "";
-        char chunk[256];
-        const ssize_t got = ::read(out_, chunk, sizeof chunk);
-        if (got <= 0)
-            return "";
-        buffered_.append(chunk, static_cast<std::size_t>(got));
-    }
-    const std::size_t end = buffered_.find('\n');
-    std::string line = buffered_.substr(0, end);
-    buffered_.erase(0, end + 1);
-    return line;
-}
-
-int RunningProgram::wait(int timeoutMs)
-{
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
-    while (std::chrono::steady_clock::now() < deadline) {
-        int status = 0;
-        if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-            pid_ = -1;
-            return exitCodeOf(status);
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return -1;
 }
 
 } // namespace ronny::recording::testing

@@ -1,25 +1,33 @@
 # Standalone project for the libFuzzer targets, configured by
 # tests/fuzz/CMakeLists.txt with clang (the main build may use gcc, which has
-# no libFuzzer). It compiles the protocol library's C sources directly.
+# no libFuzzer). It compiles the libraries' sources directly: the protocol's
+# C sources and the recording format's (those that need only the C++
+# standard library and POSIX).
 cmake_minimum_required(VERSION 3.22)
 project(ronny_fuzz LANGUAGES C CXX)
 
+set(RONNY_APP_DIR "" CACHE PATH "The app folder (includes are by library folder)")
 set(RONNY_PROTOCOL_SOURCES "" CACHE STRING "C sources of the protocol library")
-set(RONNY_PROTOCOL_INCLUDE "" CACHE PATH "Include folder of the protocol library")
-if(NOT RONNY_PROTOCOL_SOURCES OR NOT RONNY_PROTOCOL_INCLUDE)
-  message(FATAL_ERROR "RONNY_PROTOCOL_SOURCES and RONNY_PROTOCOL_INCLUDE must be given")
+set(RONNY_RECORDING_SOURCES "" CACHE STRING "Sources of the recording format")
+if(NOT RONNY_APP_DIR OR NOT RONNY_PROTOCOL_SOURCES OR NOT RONNY_RECORDING_SOURCES)
+  message(FATAL_ERROR "RONNY_APP_DIR, RONNY_PROTOCOL_SOURCES and RONNY_RECORDING_SOURCES must be given")
 endif()
-
 option(RONNY_WERROR "Treat compiler warnings as errors" OFF)
-set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-               -fno-omit-frame-pointer -g -O1)
 
-add_executable(fuzz_decoder ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_decoder.cpp
-                            ${RONNY_PROTOCOL_SOURCES})
-target_include_directories(fuzz_decoder PRIVATE ${RONNY_PROTOCOL_INCLUDE})
-set_target_properties(fuzz_decoder PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
-                                              CXX_STANDARD 17 CXX_EXTENSIONS OFF)
-target_compile_options(fuzz_decoder PRIVATE ${fuzz_flags} -Wall -Wextra
-                                            $<$<BOOL:${RONNY_WERROR}>:-Werror>
-                                            $<$<COMPILE_LANGUAGE:C>:-pedantic>)
-target_link_options(fuzz_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(fuzz_sanitizers -fsanitize=fuzzer,address,undefined)
+set(fuzz_flags ${fuzz_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
+               -Wall -Wextra $<$<BOOL:${RONNY_WERROR}>:-Werror> $<$<COMPILE_LANGUAGE:C>:-pedantic>)
+set(tests_dir ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+add_executable(decoder_fuzz ${tests_dir}/decoder/decoder_fuzz.cpp ${RONNY_PROTOCOL_SOURCES})
+add_executable(recording_fuzz ${tests_dir}/recording/recording_fuzz.cpp ${RONNY_RECORDING_SOURCES})
+foreach(target decoder_fuzz recording_fuzz)
+  target_include_directories(${target} PRIVATE ${RONNY_APP_DIR})
+  target_compile_options(${target} PRIVATE ${fuzz_flags})
+  target_link_options(${target} PRIVATE ${fuzz_sanitizers})
+endforeach()

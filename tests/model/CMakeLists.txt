@@ -1,0 +1,10 @@
+# Tests of app/model: the models alone, fed decoded events.
+ronny_station_tests(model
+  SOURCES
+    map_window_test.cpp
+    map_model_test.cpp
+    station_models_test.cpp
+    ir_sensors_test.cpp
+    link_stats_test.cpp
+    sensor_history_test.cpp
+  LIBRARIES ronny::model)

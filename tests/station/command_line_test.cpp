@@ -1,0 +1,83 @@
+// The command line of ronny-station.
+#include <gtest/gtest.h>
+
+#include "ronny_version.h"
+#include "station/command_line.hpp"
+
+using namespace ronny::station;
+
+namespace {
+CommandLineResult parse(QStringList arguments)
+{
+    arguments.prepend(QStringLiteral("ronny-station"));
+    return parseCommandLine(arguments);
+}
+} // namespace
+
+TEST(CommandLine, NoArgumentsRunsWithDefaults)
+{
+    const auto result = parse({});
+    EXPECT_TRUE(result.run);
+    EXPECT_TRUE(result.options.port.isEmpty());
+    EXPECT_TRUE(result.options.simMaze.isEmpty());
+    EXPECT_EQ(result.options.baud, 115200);
+    EXPECT_EQ(result.options.dialect, RONNY_DIALECT_STANDARD);
+}
+
+TEST(CommandLine, PortBaudScreenshot)
+{
+    const auto result = parse({"--port", "/dev/rfcomm0", "--baud", "57600", "--screenshot", "shot.png",
+                               "--after", "2.5", "--dialect", "2015"});
+    ASSERT_TRUE(result.run) << result.error.toStdString();
+    EXPECT_EQ(result.options.port, QStringLiteral("/dev/rfcomm0"));
+    EXPECT_EQ(result.options.baud, 57600);
+    EXPECT_EQ(result.options.screenshot, QStringLiteral("shot.png"));
+    EXPECT_DOUBLE_EQ(result.options.afterSeconds, 2.5);
+    EXPECT_EQ(result.options.dialect, RONNY_DIALECT_2015);
+}
+
+TEST(CommandLine, VersionComesFromTheProject)
+{
+    const auto result = parse({"--version"});
+    EXPECT_FALSE(result.run);
+    EXPECT_EQ(result.exitCode, 0);
+    EXPECT_EQ(result.output, QStringLiteral("ronny-station " RONNY_VERSION "\n"));
+}
+
+TEST(CommandLine, HelpListsTheOptions)
+{
+    const auto result = parse({"--help"});
+    EXPECT_FALSE(result.run);
+    EXPECT_EQ(result.exitCode, 0);
+    for (const char *option : {"--port", "--baud", "--sim", "--screenshot", "--after", "--version"}) {
+        EXPECT_TRUE(result.output.contains(QLatin1String(option))) << option;
+    }
+}
+
+TEST(CommandLine, BadInputGivesAClearErrorAndStatusTwo)
+{
+    const QList<QStringList> bad = {
+        {"--baud", "fast"}, {"--baud", "-5"}, {"--after", "2"}, {"--screenshot", "a.png", "--after", "soon"},
+        {"--port", "/dev/x", "--sim", "m.maze"}, {"--dialect", "1999"}, {"--frobnicate"}, {"stray"},
+    };
+    for (const QStringList &arguments : bad) {
+        const auto result = parse(arguments);
+        EXPECT_FALSE(result.run) << arguments.join(' ').toStdString();
+        EXPECT_EQ(result.exitCode, 2);
+        EXPECT_TRUE(result.error.startsWith(QStringLiteral("ronny-station: "))) << result.error.toStdString();
+    }
+}
+
+TEST(ReplayCommandLine, ReplayOptionAndItsConflicts)
+{
+    const auto parsed = parseCommandLine({QStringLiteral("ronny-station"), QStringLiteral("--replay"), QStringLiteral("a.ronnyrec")});
+    ASSERT_TRUE(parsed.run);
+    EXPECT_EQ(parsed.options.replay, QStringLiteral("a.ronnyrec"));
+    const auto both = parseCommandLine({QStringLiteral("ronny-station"), QStringLiteral("--replay"), QStringLiteral("a"),
+                                        QStringLiteral("--port"), QStringLiteral("/dev/x")});
+    EXPECT_FALSE(both.run);
+    EXPECT_EQ(both.exitCode, 2);
+    const auto noRecord = parseCommandLine({QStringLiteral("ronny-station"), QStringLiteral("--no-record")});
+    ASSERT_TRUE(noRecord.run);
+    EXPECT_FALSE(noRecord.options.record);
+}

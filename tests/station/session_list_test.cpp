@@ -1,0 +1,52 @@
+// The window's list of recorded sessions follows the recording: the current
+// file is listed and cannot be deleted until its link is closed.
+#include <QDir>
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <gtest/gtest.h>
+
+#include "event_loop.hpp"
+#include "pty_pair.hpp"
+#include "robot_frames.hpp"
+#include "station/main_window.hpp"
+#include "temporary_settings.hpp"
+#include "widgets/session_list.hpp"
+
+using namespace ronny::link;
+using namespace ronny::station;
+using namespace ronny::test;
+using namespace ronny::widgets;
+
+TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
+{
+    QTemporaryDir sessions;
+    ASSERT_TRUE(sessions.isValid());
+    TemporarySettings settings;
+    PtyPair robot;
+    MainWindow window(settings.settings());
+    window.session().setRecordingDirectory(sessions.path());
+    window.session().openSerial(robot.slavePath(), 115200);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
+    robot.write(positionFrame(1, 1));
+    ASSERT_TRUE(waitUntil([&] { return !window.session().recordingPath().isEmpty(); }));
+    const QString first = window.session().recordingPath();
+    spin(300);
+    robot.write(positionFrame(1, 2));
+    spin(100);
+
+    SessionList *list = window.sessionList();
+    list->refresh();
+    ASSERT_EQ(list->sessions().size(), 1);
+    EXPECT_EQ(QFileInfo(list->sessions().front().path), QFileInfo(first));
+    EXPECT_GT(list->sessions().front().durationSeconds, 0.2);
+    EXPECT_EQ(list->sessions().front().sizeBytes, QFileInfo(first).size());
+    EXPECT_TRUE(list->table()->item(0, 0)->text().contains(QStringLiteral("(recording)")));
+    EXPECT_FALSE(list->deleteSession(first));
+    EXPECT_TRUE(QFileInfo::exists(first));
+
+    window.session().close();
+    EXPECT_FALSE(list->table()->item(0, 0)->text().contains(QStringLiteral("(recording)")));
+    EXPECT_TRUE(list->deleteSession(first));
+    EXPECT_FALSE(QFileInfo::exists(first));
+    EXPECT_TRUE(list->sessions().isEmpty());
+}

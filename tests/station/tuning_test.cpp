@@ -1,0 +1,77 @@
+// Tuning from the window: each valid input sends exactly the library's frame;
+// each invalid one sends nothing and says why beside the field; what was
+// sent is remembered.
+#include <QTest>
+
+#include "station_over_pty.hpp"
+
+using namespace ronny::test;
+using namespace ronny::widgets;
+
+namespace {
+template <typename Pack> QByteArray packed(Pack pack)
+{
+    uint8_t buffer[RONNY_MAX_FRAME];
+    const size_t n = pack(buffer, sizeof buffer);
+    return QByteArray(reinterpret_cast<const char *>(buffer), static_cast<qsizetype>(n));
+}
+
+void enterAndSend(TuningField *field, const QString &text)
+{
+    field->edit()->setText(text);
+    QTest::mouseClick(field->sendButton(), Qt::LeftButton);
+}
+} // namespace
+
+TEST_F(StationOverPty, ValidTuningInputSendsTheExactFrames)
+{
+    TuningPanel *panel = window->tuningPanel();
+    enterAndSend(panel->kpField(), QStringLiteral("3200"));
+    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_kp(b, c, 100); }));
+    enterAndSend(panel->kdField(), QStringLiteral("4640"));
+    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_kd(b, c, 145); }));
+    enterAndSend(panel->kpField(), QStringLiteral("8160"));
+    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_kp(b, c, 255); }));
+    enterAndSend(panel->trimField(), QStringLiteral("-5"));
+    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_motor_trim(b, c, -5); }));
+    enterAndSend(panel->trimField(), QStringLiteral("127"));
+    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_motor_trim(b, c, 127); }));
+    QTest::mouseClick(panel->calibrateButton(), Qt::LeftButton);
+    EXPECT_EQ(sentWithin(150), packed(ronny_pack_calibrate_tape_sensor));
+    // Return in the field sends as well.
+    panel->kdField()->edit()->setText(QStringLiteral("64"));
+    QTest::keyClick(panel->kdField()->edit(), Qt::Key_Return);
+    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_kd(b, c, 2); }));
+}
+
+TEST_F(StationOverPty, InvalidTuningInputSendsNothing)
+{
+    TuningPanel *panel = window->tuningPanel();
+    const std::vector<std::pair<TuningField *, QString>> cases = {
+        {panel->kpField(), QStringLiteral("3201")}, {panel->kpField(), QStringLiteral("-32")},
+        {panel->kpField(), QStringLiteral("8192")}, {panel->kdField(), QStringLiteral("abc")},
+        {panel->kdField(), QString()},              {panel->trimField(), QStringLiteral("128")},
+        {panel->trimField(), QStringLiteral("-129")}, {panel->trimField(), QStringLiteral("1.5")},
+    };
+    for (const auto &[field, text] : cases) {
+        enterAndSend(field, text);
+        EXPECT_TRUE(sentWithin(120).isEmpty()) << text.toStdString();
+        EXPECT_FALSE(field->message().isEmpty()) << text.toStdString();
+        EXPECT_FALSE(field->message().startsWith(QStringLiteral("sends"))) << text.toStdString();
+    }
+}
+
+TEST_F(StationOverPty, SentTuningValuesAreRemembered)
+{
+    TuningPanel *panel = window->tuningPanel();
+    enterAndSend(panel->kpField(), QStringLiteral("3232"));
+    enterAndSend(panel->trimField(), QStringLiteral("-7"));
+    enterAndSend(panel->kdField(), QStringLiteral("77")); // refused: not remembered
+    sentWithin(100);
+    const auto next = settings.reopen();
+    EXPECT_EQ(next->tuning().kp, QStringLiteral("3232"));
+    EXPECT_EQ(next->tuning().trim, QStringLiteral("-7"));
+    EXPECT_EQ(next->tuning().kd, QStringLiteral("4640"));
+    EXPECT_EQ(next->lastPort(), robot->slavePath());
+    EXPECT_EQ(next->lastBaud(), 115200);
+}

@@ -1,0 +1,64 @@
+#include "exploring_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include "model/station_models.hpp"
+#include "model_snapshot.hpp"
+#include "recording/writer.hpp"
+#include "robot_frames.hpp"
+#include "timed_events.hpp"
+
+namespace ronny::test {
+
+using recording::Direction;
+
+std::vector<TimedChunk> exploringSession()
+{
+    std::vector<TimedChunk> chunks;
+    uint64_t t = 50000;
+    chunks.push_back({Direction::Received, t, autonomousFrame()});
+    for (int step = 0; step < 40; ++step) {
+        t += kStepUs;
+        const int x = 16 - step % 8;
+        const int y = 16 + step / 8;
+        const uint16_t mm[RONNY_IR_COUNT] = {static_cast<uint16_t>(100 + step), 150, 0, 65535,
+                                             static_cast<uint16_t>(300 - step)};
+        chunks.push_back({Direction::Received, t, positionFrame(x, y) + squareFrame(x, y) + wallFrame(x, y + 1)});
+        chunks.push_back({Direction::Received, t + 10, relayFrame(mm) + odometryFrame(40 + step, step % 3)});
+        if (step == 20) {
+            chunks.push_back({Direction::Sent, t + 20, manualFrame()});
+            chunks.push_back({Direction::Received, t + 30, goalFrame(x, y)});
+        }
+    }
+    return chunks;
+}
+
+void writeSession(const QString &path, const std::vector<TimedChunk> &chunks)
+{
+    ronny::recording::SessionHeader header;
+    header.link = "serial";
+    header.linkSettings = {{"port", "/dev/test"}, {"baud", "115200"}};
+    ronny::recording::Writer writer(path.toStdString(), header, ronny::recording::Writer::Mode::Replace);
+    for (const TimedChunk &chunk : chunks) {
+        ASSERT_TRUE(writer.appendAt(chunk.direction, chunk.timeUs,
+                                    reinterpret_cast<const uint8_t *>(chunk.bytes.constData()),
+                                    static_cast<std::size_t>(chunk.bytes.size())));
+    }
+}
+
+std::string stateDecodedUpTo(const std::vector<TimedChunk> &chunks, uint64_t timeUs)
+{
+    ronny::Decoder decoder(RONNY_DIALECT_STANDARD);
+    std::vector<ronny::Event> events;
+    for (const TimedChunk &chunk : chunks) {
+        if (chunk.direction == Direction::Received && chunk.timeUs <= timeUs) {
+            decoder.feed(reinterpret_cast<const uint8_t *>(chunk.bytes.constData()),
+                         static_cast<std::size_t>(chunk.bytes.size()), events);
+        }
+    }
+    model::StationModels models;
+    models.apply(received(events));
+    return snapshotOf(models);
+}
+
+} // namespace ronny::test

@@ -1,0 +1,10 @@
+# Tests of app/widgets: each panel on a model of its own, rendered offscreen.
+ronny_station_tests(widgets SERIAL
+  SOURCES
+    map_view_test.cpp
+    sensor_panel_test.cpp
+    sensor_plot_test.cpp
+    protocol_inspector_test.cpp
+    tuning_input_test.cpp
+    about_dialog_test.cpp
+  LIBRARIES ronny::widgets ronny::version)

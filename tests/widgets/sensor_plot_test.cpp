@@ -1,0 +1,146 @@
+// The sensor history plot: pause keeps the view while data arrives, the CSV
+// export is the data shown, out-of-range readings are gaps, and zoom, pan,
+// cursor and toggles do what they say.
+#include <QFile>
+#include <QImage>
+#include <QTemporaryDir>
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "model/sensor_history.hpp"
+#include "sensor_samples.hpp"
+#include "widgets/sensor_plot.hpp"
+
+using namespace ronny::model;
+using namespace ronny::test;
+using namespace ronny::widgets;
+
+namespace {
+bool hasOutOfRangeValue(const std::vector<QPolygonF> &lines)
+{
+    for (const QPolygonF &line : lines) {
+        for (const QPointF &point : line) {
+            if (point.y() == 0 || point.y() == 65535 || std::isnan(point.y())) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+TEST(SensorPlot, PauseKeepsTheViewWhileDataKeepsArriving)
+{
+    SensorHistory history;
+    SensorPlot plot(history);
+    plot.resize(600, 240);
+    fillSeconds(history, 0, 60);
+    EXPECT_FALSE(plot.isFrozen());
+    EXPECT_NEAR(plot.viewRange().to, history.lastTime(), 1e-9);
+    EXPECT_NEAR(plot.viewRange().span(), SensorPlot::kDefaultSpanSeconds, 1e-9);
+
+    plot.freeze();
+    const TimeRange frozen = plot.viewRange();
+    const QImage before = plot.grab().toImage();
+    fillSeconds(history, 60.2, 120);
+    EXPECT_NEAR(history.lastTime(), 120.1, 1e-6); // the data did arrive
+    plot.pan(0); // moving the paused view still shows only what was there at the pause
+    EXPECT_EQ(plot.viewRange().from, frozen.from);
+    EXPECT_EQ(plot.viewRange().to, frozen.to);
+    EXPECT_EQ(plot.grab().toImage(), before);
+
+    plot.follow();
+    EXPECT_NEAR(plot.viewRange().to, history.lastTime(), 1e-9);
+    EXPECT_NE(plot.grab().toImage(), before);
+}
+
+TEST(SensorPlot, CsvExportIsTheShownRangeOfTheData)
+{
+    SensorHistory history;
+    SensorPlot plot(history);
+    addOdometry(history, 0.5, 100);
+    addRelay(history, 1.0, 140, 150, 210, 205, 880);
+    addOdometry(history, 1.5, 25);
+    addRelay(history, 2.0, 0, 153, 65535, 200, 300);
+    addOdometry(history, 2.5, -5);
+    addRelay(history, 3.0, 100, 101, 102, 103, 104);
+    addRelay(history, 4.0, 90, 91, 92, 93, 94);
+    plot.setFrozenRange({0.9, 3.0});
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("shown.csv"));
+    QString error;
+    ASSERT_TRUE(plot.exportCsv(path, &error)) << error.toStdString();
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    EXPECT_EQ(QString::fromUtf8(file.readAll()),
+              QStringLiteral("t_s,left_rear_mm,left_front_mm,right_front_mm,right_rear_mm,front_mm,driven_mm\n"
+                             "1.000000,140,150,210,205,880,100\n"
+                             "2.000000,,153,,200,300,125\n"
+                             "3.000000,100,101,102,103,104,120\n"));
+    EXPECT_FALSE(plot.exportCsv(dir.filePath(QStringLiteral("no/such/folder/x.csv")), &error));
+    EXPECT_FALSE(error.isEmpty());
+
+    const QString png = dir.filePath(QStringLiteral("shown.png"));
+    ASSERT_TRUE(plot.exportPng(png, &error)) << error.toStdString();
+    EXPECT_FALSE(QImage(png).isNull());
+}
+
+TEST(SensorPlot, OutOfRangeReadingsAreGapsNotSpikes)
+{
+    SensorHistory history;
+    SensorPlot plot(history);
+    addRelay(history, 1, 100, 100, 100, 100, 300);
+    addRelay(history, 2, 0, 110, 110, 110, 310);
+    addRelay(history, 3, 120, 120, 120, 120, 320);
+    addRelay(history, 4, 65535, 130, 130, 130, 330);
+    addRelay(history, 5, 140, 140, 140, 140, 340);
+    EXPECT_TRUE(std::isnan(history.valueAt(0, 2.5)));
+    const auto lines = plot.lines(0, {0, 6}, 500);
+    ASSERT_EQ(lines.size(), 3u);
+    EXPECT_FALSE(hasOutOfRangeValue(lines));
+    EXPECT_EQ(plot.lines(1, {0, 6}, 500).size(), 1u);
+
+    // Drawn from per-pixel minima and maxima, a long view keeps its gaps.
+    SensorHistory many;
+    many.setBufferSeconds(SensorHistory::kWholeSession);
+    SensorPlot longPlot(many);
+    for (int i = 0; i < 20000; ++i) {
+        const uint16_t value = i == 10000 ? 65535 : static_cast<uint16_t>(100 + i % 50);
+        addRelay(many, i * 0.1, value, 100, 100, 100, 300);
+    }
+    const auto decimated = longPlot.lines(0, {0, 2000}, 400);
+    EXPECT_EQ(decimated.size(), 2u);
+    EXPECT_FALSE(hasOutOfRangeValue(decimated));
+    std::size_t points = 0;
+    for (const QPolygonF &line : decimated) {
+        points += static_cast<std::size_t>(line.size());
+    }
+    EXPECT_LE(points, 2u * 402u);
+}
+
+TEST(SensorPlot, ZoomPanCursorAndToggles)
+{
+    SensorHistory history;
+    SensorPlot plot(history);
+    plot.resize(600, 240);
+    fillSeconds(history, 0, 100);
+    plot.setFrozenRange({40, 80});
+    plot.zoom(2, 60);
+    EXPECT_NEAR(plot.viewRange().from, 50, 1e-9);
+    EXPECT_NEAR(plot.viewRange().to, 70, 1e-9);
+    plot.pan(-5);
+    EXPECT_NEAR(plot.viewRange().from, 45, 1e-9);
+
+    addRelay(history, 101, 140, 150, 0, 205, 880);
+    addOdometry(history, 101.05, 7);
+    plot.setCursorTime(101.06);
+    const QString text = plot.cursorText();
+    EXPECT_TRUE(text.contains(QStringLiteral("left rear 140 mm"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("right front -"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("front 880 mm"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("distance driven %1 mm").arg(history.valueAt(SensorHistory::kDrivenSeries, 101.06))));
+    plot.setSeriesVisible(0, false);
+    EXPECT_FALSE(plot.cursorText().contains(QStringLiteral("left rear")));
+}
