@@ -21,6 +21,8 @@ option(RONNY_BUILD_FUZZ "Build the libFuzzer targets with clang" ON)
 option(RONNY_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(RONNY_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(RONNY_WERROR "Treat compiler warnings as errors (on in the debug/CI preset)" OFF)
+option(RONNY_TEST_RELEASE_BUILDS
+       "Tests build the release preset with gcc and clang, and pack the gcc build (on in the debug/CI preset)" OFF)
 
 include(cmake/RonnyWarnings.cmake)
 if(RONNY_SANITIZE)
@@ -29,7 +31,7 @@ if(RONNY_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-include(GNUInstallDirs)
+include(cmake/RonnyLayout.cmake)
 
 if(RONNY_BUILD_TESTS)
   enable_testing()

@@ -10,4 +10,4 @@ cmake --build --preset release --parallel "$(nproc)"
 # The ground station on the built-in simulated robot (a bundled maze) unless
 # arguments name a port (--port PATH). With no display it runs offscreen and
 # writes ronny-station-screenshot.png instead of opening a window.
-exec build/release/app/station/ronny-station "$@"
+exec build/release/bin/ronny-station "$@"

@@ -19,4 +19,7 @@ if(RONNY_BUILD_STATION)
 endif()
 add_subdirectory(fuzz)
 add_subdirectory(bench)
+# The release builds (tests/release) and the package made from one.
+set(RONNY_RELEASE_BUILD_DIR ${PROJECT_BINARY_DIR}/release-builds)
+add_subdirectory(release)
 add_subdirectory(packaging)

@@ -18,4 +18,4 @@ add_executable(ronny
 target_include_directories(ronny PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::sim ronny::version)
 ronny_warnings(ronny)
-install(TARGETS ronny RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+ronny_program(ronny)

@@ -2,7 +2,6 @@
 
 #include <QCoreApplication>
 #include <QDir>
-#include <QFileInfo>
 
 namespace ronny::station {
 
@@ -11,30 +10,21 @@ namespace {
 const QString kDefaultMaze = QStringLiteral(RONNY_DEFAULT_MAZE_NAME);
 } // namespace
 
-QStringList bundledMazeFolders()
+QString bundledMazeFolder(const QString &programDir)
 {
-    QStringList folders;
-    const QDir programDir(QCoreApplication::applicationDirPath());
-    folders << programDir.absoluteFilePath(QStringLiteral("../share/ronny/mazes"));
-#ifdef RONNY_BUILD_TREE_MAZE_DIR
-    folders << QStringLiteral(RONNY_BUILD_TREE_MAZE_DIR);
-#endif
-    return folders;
+    return QDir::cleanPath(QDir(programDir).filePath(QStringLiteral(RONNY_DATA_FROM_PROGRAM "/mazes")));
 }
 
-QString bundledMazePath()
+QString bundledMazePath(const QString &programDir)
 {
-    for (const QString &folder : bundledMazeFolders()) {
-        const QDir dir(folder);
-        if (dir.exists(kDefaultMaze)) {
-            return dir.absoluteFilePath(kDefaultMaze);
-        }
-        const QStringList files = dir.entryList(QDir::Files, QDir::Name);
-        if (!files.isEmpty()) {
-            return dir.absoluteFilePath(files.first());
-        }
+    const QDir dir(bundledMazeFolder(programDir));
+    if (dir.exists(kDefaultMaze)) {
+        return dir.absoluteFilePath(kDefaultMaze);
     }
-    return QString();
+    const QStringList files = dir.entryList({QStringLiteral("*.txt")}, QDir::Files, QDir::Name);
+    return files.isEmpty() ? QString() : dir.absoluteFilePath(files.first());
 }
+
+QString bundledMazePath() { return bundledMazePath(QCoreApplication::applicationDirPath()); }
 
 } // namespace ronny::station

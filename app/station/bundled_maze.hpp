@@ -1,6 +1,8 @@
-// Where the maze that ships with the station is: installed under
-// share/ronny/mazes next to the program, or in the source tree's
-// resources/mazes when run from a build folder.
+// Where the maze that ships with the station is: in share/ronny/mazes beside
+// the program's bin folder. The install puts it there, and the build stages
+// the same layout in the build tree (bin/ and share/ronny side by side), so
+// an installed program and a build-tree run find it the same way and no
+// path of the build machine is compiled in.
 #ifndef RONNY_STATION_BUNDLED_MAZE_HPP
 #define RONNY_STATION_BUNDLED_MAZE_HPP
 
@@ -8,9 +10,12 @@
 
 namespace ronny::station {
 
-// The folders searched for bundled mazes, in order.
-QStringList bundledMazeFolders();
-// The path of the default bundled maze; empty when none is found.
+// The folder of the bundled mazes for a program in `programDir`.
+QString bundledMazeFolder(const QString &programDir);
+// The path of the default bundled maze (any bundled maze when the default is
+// missing) for a program in `programDir`, by default this program's folder;
+// empty when none is found.
+QString bundledMazePath(const QString &programDir);
 QString bundledMazePath();
 
 } // namespace ronny::station

@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# Usage: check_deb.sh BUILD_DIR WORK_DIR VERSION
+# Usage: check_deb.sh BUILD_DIR WORK_DIR VERSION SOURCE_DIR [OTHER_BUILD_DIR...]
+# The .deb as a user gets it, from a release build: built with CPack, its file
+# list and dependencies checked, lintian run on it, unpacked into a folder
+# named for what it is, searched for paths of the build machine, both programs
+# run from there, and the desktop and AppStream files validated.
 set -euo pipefail
-build="$1"; work="$2"; version="$3"
-rm -rf "$work"; mkdir -p "$work/unpacked"
+build="$1"; work="$2"; version="$3"; source="$4"; shift 4
+unpacked="$work/unpacked-package"
+rm -rf "$work"; mkdir -p "$unpacked"
+here="$(cd "$(dirname "$0")" && pwd)"
 
 fail() { echo "check_deb: $*" >&2; exit 1; }
 
@@ -28,6 +34,10 @@ expect=(
   /usr/share/icons/hicolor/scalable/apps/ronny-station.svg
   /usr/share/man/man1/ronny.1.gz
   /usr/share/man/man1/ronny-station.1.gz
+  /usr/share/doc/ronny-station/copyright
+  /usr/share/doc/ronny-station/changelog.gz
+  /usr/share/ronny/recordings/sample-session.ronnyrec
+  /usr/share/ronny/samples/robot-to-pc.bin
 )
 for size in 16 24 32 48 64 128 256; do
   expect+=("/usr/share/icons/hicolor/${size}x${size}/apps/ronny-station.png")
@@ -42,13 +52,32 @@ depends=$(dpkg-deb -f "$deb" Depends)
 echo "depends: $depends"
 echo "$depends" | grep -q 'libqt6widgets6' || fail "Depends lacks the Qt widgets library"
 echo "$depends" | grep -q 'libqt6serialport6' || fail "Depends lacks the Qt serial port library"
+if echo "$depends" | grep -Eq 'lib(asan|ubsan|tsan|lsan)'; then
+  fail "Depends names a sanitizer library: the package is not a release build"
+fi
 
-dpkg-deb -x "$deb" "$work/unpacked"
-out=$("$work/unpacked/usr/bin/ronny" --version)
+# Lintian's errors fail the check; its warnings are shown.
+lintian --fail-on error "$deb" 2>&1 | tee "$work/lintian.txt" ||
+  fail "lintian reports errors"
+echo "lintian: $(grep -c '^E:' "$work/lintian.txt" || true) errors, $(grep -c '^W:' "$work/lintian.txt" || true) warnings"
+
+dpkg-deb -x "$deb" "$unpacked"
+# Nothing installed may name the source tree or a build tree: the programs
+# find their data through the install layout alone.
+for dir in "$source" "$build" "$@"; do
+  if grep -rlF "$dir" "$unpacked" >"$work/paths.txt"; then
+    cat "$work/paths.txt"
+    fail "installed files name $dir"
+  fi
+done
+echo "paths: no installed file names the source or a build folder"
+
+out=$("$unpacked/usr/bin/ronny" --version)
 [ "$out" = "ronny $version" ] || fail "ronny --version said: $out"
-out=$(QT_QPA_PLATFORM=offscreen "$work/unpacked/usr/bin/ronny-station" --version)
+out=$(QT_QPA_PLATFORM=offscreen "$unpacked/usr/bin/ronny-station" --version)
 echo "$out" | grep -q "$version" || fail "ronny-station --version said: $out"
+"$here/station_opens_bundled_maze.sh" "$unpacked/usr/bin/ronny-station" "$work/first-run"
 
-desktop-file-validate "$work/unpacked/usr/share/applications/org.ronnyrobot.Station.desktop"
-appstreamcli validate --no-net "$work/unpacked/usr/share/metainfo/org.ronnyrobot.Station.metainfo.xml"
+desktop-file-validate "$unpacked/usr/share/applications/org.ronnyrobot.Station.desktop"
+appstreamcli validate --no-net "$unpacked/usr/share/metainfo/org.ronnyrobot.Station.metainfo.xml"
 echo "check_deb: $(wc -l <"$work/files.txt") entries, all checks passed"

@@ -1,0 +1,31 @@
+# The release preset built end to end (configure, build with tests on, run
+# the tests) in builds of their own, with gcc and with clang, warnings as
+# errors: what the README's "Install from the package" does must work with
+# both compilers. The gcc build is also the one the packaging test packs.
+# On with RONNY_TEST_RELEASE_BUILDS (the debug/CI preset); the release builds
+# themselves turn it off.
+if(NOT RONNY_TEST_RELEASE_BUILDS)
+  return()
+endif()
+find_program(RONNY_GCC NAMES gcc REQUIRED)
+find_program(RONNY_GXX NAMES g++ REQUIRED)
+find_program(RONNY_CLANG_C NAMES clang clang-14 REQUIRED)
+find_program(RONNY_CLANG_CXX NAMES clang++ clang++-14 REQUIRED)
+
+foreach(compiler gcc clang)
+  if(compiler STREQUAL gcc)
+    set(cc ${RONNY_GCC})
+    set(cxx ${RONNY_GXX})
+  else()
+    set(cc ${RONNY_CLANG_C})
+    set(cxx ${RONNY_CLANG_CXX})
+  endif()
+  add_test(NAME release.${compiler}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_release.sh ${PROJECT_SOURCE_DIR}
+                   ${RONNY_RELEASE_BUILD_DIR}/${compiler} ${cc} ${cxx})
+  # Each build uses every core: one at a time, started first (they are the
+  # longest tests), while the other tests share what is left.
+  set_tests_properties(release.${compiler} PROPERTIES
+    TIMEOUT 1800 COST 10000 RESOURCE_LOCK release_build LABELS release
+    FIXTURES_SETUP release_${compiler})
+endforeach()
