@@ -25,6 +25,7 @@ option(RONNY_TEST_RELEASE_BUILDS
        "Tests build the release preset with gcc and clang, and pack the gcc build (on in the debug/CI preset)" OFF)
 
 include(cmake/RonnyWarnings.cmake)
+include(cmake/RonnyLibraries.cmake)
 if(RONNY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)

@@ -4,7 +4,7 @@
 # station sends, and the Session that joins the current link to the models.
 # QtCore and QtSerialPort: no widgets.
 set(CMAKE_AUTOMOC ON)
-add_library(ronny_link STATIC
+ronny_app_library(link
     monotonic_clock.hpp
     link_state.hpp link_state.cpp
     decoded_batch.hpp decoded_batch.cpp
@@ -23,9 +23,6 @@ add_library(ronny_link STATIC
     port_watcher.hpp port_watcher.cpp
     command_frames.hpp command_frames.cpp
     session.hpp session.cpp)
-add_library(ronny::link ALIAS ronny_link)
-target_include_directories(ronny_link PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ronny_link PUBLIC ronny::protocol_cpp ronny::recording ronny::sim ronny::model
                                         Qt6::Core Qt6::SerialPort
                                  PRIVATE ronny::version)
-ronny_warnings(ronny_link)

@@ -2,7 +2,7 @@
 # (map, robot state, traffic, sensor history, protocol log) and the one place
 # decoded events change it. QtCore only: no widgets, no colours.
 set(CMAKE_AUTOMOC ON)
-add_library(ronny_model STATIC
+ronny_app_library(model
     ir_sensors.hpp ir_sensors.cpp
     link_stats.hpp link_stats.cpp
     map_window.hpp map_window.cpp
@@ -11,7 +11,4 @@ add_library(ronny_model STATIC
     sensor_history.hpp sensor_history.cpp
     protocol_log.hpp protocol_log.cpp
     station_models.hpp station_models.cpp)
-add_library(ronny::model ALIAS ronny_model)
-target_include_directories(ronny_model PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ronny_model PUBLIC ronny::recording ronny::protocol_cpp Qt6::Core)
-ronny_warnings(ronny_model)

@@ -1,7 +1,7 @@
 # Session recordings: the file format, its writer and reader (no Qt), and the
 # decoding of a recording's two byte streams with times.
 # See docs/recording-format.md.
-add_library(ronny_recording STATIC
+ronny_app_library(recording
     crc32.cpp
     record.cpp
     wall_clock.cpp
@@ -13,11 +13,8 @@ add_library(ronny_recording STATIC
     sniff.cpp
     timed_decoder.cpp
     timed_event_json.cpp)
-add_library(ronny::recording ALIAS ronny_recording)
-target_include_directories(ronny_recording PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ronny_recording PUBLIC ronny::protocol_cpp PRIVATE ronny::version)
 set_target_properties(ronny_recording PROPERTIES POSITION_INDEPENDENT_CODE ON)
-ronny_warnings(ronny_recording)
 
 # The sources that need nothing but the C++ standard library and POSIX: the
 # libFuzzer project (tests/fuzz) compiles these with clang.

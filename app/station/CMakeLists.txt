@@ -2,20 +2,17 @@
 # that joins links, models and widgets, its command line and settings;
 # tests and benchmarks link exactly the code the program runs.
 set(CMAKE_AUTOMOC ON)
-add_library(ronny_station STATIC
+ronny_app_library(station
     station_settings.hpp station_settings.cpp
     main_window.hpp main_window.cpp
     command_line.hpp command_line.cpp
     bundled_maze.hpp bundled_maze.cpp)
-add_library(ronny::station ALIAS ronny_station)
 # The maze a new user sees first (resources/mazes, bundled with the
 # programs), and where it lies relative to the program (cmake/RonnyLayout.cmake).
 set_source_files_properties(bundled_maze.cpp PROPERTIES COMPILE_DEFINITIONS
   "RONNY_DEFAULT_MAZE_NAME=\"09-goal-far.txt\";RONNY_DATA_FROM_PROGRAM=\"${RONNY_DATA_FROM_PROGRAM}\"")
-target_include_directories(ronny_station PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ronny_station PUBLIC ronny::widgets ronny::link ronny::model ronny::version
                                            Qt6::Widgets)
-ronny_warnings(ronny_station)
 
 add_executable(ronny-station main.cpp)
 target_link_libraries(ronny-station PRIVATE ronny::station)

@@ -2,7 +2,7 @@
 # models (ronny::model) and turn user intent into frames for a link
 # (ronny::link); the colours live here.
 set(CMAKE_AUTOMOC ON)
-add_library(ronny_widgets STATIC
+ronny_app_library(widgets
     map_view.hpp map_view.cpp
     map_panel.hpp map_panel.cpp
     robot_drawing.hpp robot_drawing.cpp
@@ -22,8 +22,5 @@ add_library(ronny_widgets STATIC
     error_row_colours.hpp error_row_colours.cpp
     protocol_inspector.hpp protocol_inspector.cpp
     about_dialog.hpp about_dialog.cpp)
-add_library(ronny::widgets ALIAS ronny_widgets)
-target_include_directories(ronny_widgets PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ronny_widgets PUBLIC ronny::link ronny::model Qt6::Gui Qt6::Widgets
                                     PRIVATE ronny::version)
-ronny_warnings(ronny_widgets)

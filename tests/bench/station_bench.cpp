@@ -42,6 +42,14 @@ using namespace ronny::test;
 
 namespace {
 
+// Shows the window and opens its session on a serial port (a pty).
+void showOpenOn(MainWindow &window, const QString &port)
+{
+    window.show();
+    window.session().openSerial(port, 115200);
+    waitUntil([&] { return window.session().link()->state() == LinkState::Open; });
+}
+
 struct Summary {
     double mean = 0, p50 = 0, p99 = 0, max = 0;
 };
@@ -85,9 +93,7 @@ void benchLatency(int samples)
     PtyPair robot;
     TemporarySettings settings;
     MainWindow window(settings.settings());
-    window.show();
-    window.session().openSerial(robot.slavePath(), 115200);
-    waitUntil([&] { return window.session().link()->state() == LinkState::Open; });
+    showOpenOn(window, robot.slavePath());
 
     std::vector<double> latenciesMs;
     int64_t writtenAt = 0;
@@ -159,9 +165,7 @@ void benchGuiBlocking(int seconds)
     PtyPair robot;
     TemporarySettings settings;
     MainWindow window(settings.settings());
-    window.show();
-    window.session().openSerial(robot.slavePath(), 115200);
-    waitUntil([&] { return window.session().link()->state() == LinkState::Open; });
+    showOpenOn(window, robot.slavePath());
 
     const uint16_t mm[RONNY_IR_COUNT] = {100, 150, 200, 250, 600};
     QByteArray burst;
@@ -237,9 +241,7 @@ void benchCpu(int seconds)
     TemporarySettings settings;
     MainWindow window(settings.settings());
     window.resize(1200, 820);
-    window.show();
-    window.session().openSerial(port, 115200);
-    waitUntil([&] { return window.session().link()->state() == LinkState::Open; });
+    showOpenOn(window, port);
 
     const double cpuBefore = processCpuSeconds();
     QElapsedTimer wall;

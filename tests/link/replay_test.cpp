@@ -20,19 +20,8 @@ using namespace ronny::test;
 
 namespace {
 
-class Replay : public ::testing::Test {
+class Replay : public ExploringSessionFile {
 protected:
-    void SetUp() override
-    {
-        ASSERT_TRUE(dir.isValid());
-        path = dir.filePath(QStringLiteral("session.ronnyrec"));
-        chunks = exploringSession();
-        writeSession(path, chunks);
-    }
-
-    QTemporaryDir dir;
-    QString path;
-    std::vector<TimedChunk> chunks;
     Session session;
 };
 

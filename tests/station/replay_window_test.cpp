@@ -24,20 +24,14 @@ using namespace ronny::test;
 
 namespace {
 
-class Replay : public ::testing::Test {
+class Replay : public ExploringSessionFile {
 protected:
     void SetUp() override
     {
-        ASSERT_TRUE(dir.isValid());
-        path = dir.filePath(QStringLiteral("session.ronnyrec"));
-        chunks = exploringSession();
-        writeSession(path, chunks);
+        ExploringSessionFile::SetUp();
         window = std::make_unique<MainWindow>(settings.settings());
     }
 
-    QTemporaryDir dir;
-    QString path;
-    std::vector<TimedChunk> chunks;
     TemporarySettings settings;
     std::unique_ptr<MainWindow> window;
 };

@@ -3,19 +3,13 @@
 // sent is remembered.
 #include <QTest>
 
+#include "robot_frames.hpp"
 #include "station_over_pty.hpp"
 
 using namespace ronny::test;
 using namespace ronny::widgets;
 
 namespace {
-template <typename Pack> QByteArray packed(Pack pack)
-{
-    uint8_t buffer[RONNY_MAX_FRAME];
-    const size_t n = pack(buffer, sizeof buffer);
-    return QByteArray(reinterpret_cast<const char *>(buffer), static_cast<qsizetype>(n));
-}
-
 void enterAndSend(TuningField *field, const QString &text)
 {
     field->edit()->setText(text);
@@ -27,21 +21,21 @@ TEST_F(StationOverPty, ValidTuningInputSendsTheExactFrames)
 {
     TuningPanel *panel = window->tuningPanel();
     enterAndSend(panel->kpField(), QStringLiteral("3200"));
-    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_kp(b, c, 100); }));
+    EXPECT_EQ(sentWithin(150), packedFrame([](uint8_t *b, size_t c) { return ronny_pack_set_kp(b, c, 100); }));
     enterAndSend(panel->kdField(), QStringLiteral("4640"));
-    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_kd(b, c, 145); }));
+    EXPECT_EQ(sentWithin(150), packedFrame([](uint8_t *b, size_t c) { return ronny_pack_set_kd(b, c, 145); }));
     enterAndSend(panel->kpField(), QStringLiteral("8160"));
-    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_kp(b, c, 255); }));
+    EXPECT_EQ(sentWithin(150), packedFrame([](uint8_t *b, size_t c) { return ronny_pack_set_kp(b, c, 255); }));
     enterAndSend(panel->trimField(), QStringLiteral("-5"));
-    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_motor_trim(b, c, -5); }));
+    EXPECT_EQ(sentWithin(150), packedFrame([](uint8_t *b, size_t c) { return ronny_pack_set_motor_trim(b, c, -5); }));
     enterAndSend(panel->trimField(), QStringLiteral("127"));
-    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_motor_trim(b, c, 127); }));
+    EXPECT_EQ(sentWithin(150), packedFrame([](uint8_t *b, size_t c) { return ronny_pack_set_motor_trim(b, c, 127); }));
     QTest::mouseClick(panel->calibrateButton(), Qt::LeftButton);
-    EXPECT_EQ(sentWithin(150), packed(ronny_pack_calibrate_tape_sensor));
+    EXPECT_EQ(sentWithin(150), packedFrame(ronny_pack_calibrate_tape_sensor));
     // Return in the field sends as well.
     panel->kdField()->edit()->setText(QStringLiteral("64"));
     QTest::keyClick(panel->kdField()->edit(), Qt::Key_Return);
-    EXPECT_EQ(sentWithin(150), packed([](uint8_t *b, size_t c) { return ronny_pack_set_kd(b, c, 2); }));
+    EXPECT_EQ(sentWithin(150), packedFrame([](uint8_t *b, size_t c) { return ronny_pack_set_kd(b, c, 2); }));
 }
 
 TEST_F(StationOverPty, InvalidTuningInputSendsNothing)

@@ -61,4 +61,12 @@ std::string stateDecodedUpTo(const std::vector<TimedChunk> &chunks, uint64_t tim
     return snapshotOf(models);
 }
 
+void ExploringSessionFile::SetUp()
+{
+    ASSERT_TRUE(dir.isValid());
+    path = dir.filePath(QStringLiteral("session.ronnyrec"));
+    chunks = exploringSession();
+    writeSession(path, chunks);
+}
+
 } // namespace ronny::test

@@ -6,8 +6,10 @@
 
 #include <QByteArray>
 #include <QString>
+#include <QTemporaryDir>
 #include <cstdint>
 #include <string>
+#include <gtest/gtest.h>
 #include <vector>
 
 #include "recording/record.hpp"
@@ -29,6 +31,16 @@ std::vector<TimedChunk> exploringSession();
 void writeSession(const QString &path, const std::vector<TimedChunk> &chunks);
 // The robot's bytes up to timeUs through a fresh decoder into fresh models.
 std::string stateDecodedUpTo(const std::vector<TimedChunk> &chunks, uint64_t timeUs);
+
+// A fixture with the exploring session written to a temporary folder.
+class ExploringSessionFile : public ::testing::Test {
+protected:
+    void SetUp() override;
+
+    QTemporaryDir dir;
+    QString path;
+    std::vector<TimedChunk> chunks;
+};
 
 } // namespace ronny::test
 

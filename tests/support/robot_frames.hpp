@@ -1,4 +1,5 @@
-// Robot -> PC frames for tests, packed by the protocol library.
+// Frames for tests, packed by the protocol library (robot -> PC ones by
+// name; any other with packedFrame).
 #ifndef RONNY_TESTS_SUPPORT_ROBOT_FRAMES_HPP
 #define RONNY_TESTS_SUPPORT_ROBOT_FRAMES_HPP
 
@@ -8,6 +9,14 @@
 #include "protocol/ronny_protocol.h"
 
 namespace ronny::test {
+
+// The frame a ronny_pack_* call (or a lambda around one) writes.
+template <typename Pack> QByteArray packedFrame(Pack pack)
+{
+    uint8_t buffer[RONNY_MAX_FRAME];
+    const size_t length = pack(buffer, sizeof buffer);
+    return QByteArray(reinterpret_cast<const char *>(buffer), static_cast<qsizetype>(length));
+}
 
 QByteArray positionFrame(int x, int y);
 QByteArray squareFrame(int x, int y);
