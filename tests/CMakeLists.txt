@@ -17,6 +17,7 @@ if(RONNY_BUILD_STATION)
   add_subdirectory(widgets)
   add_subdirectory(station)
 endif()
+add_subdirectory(emu)
 add_subdirectory(fuzz)
 add_subdirectory(bench)
 # The release builds (tests/release) and the package made from one.

@@ -14,7 +14,9 @@ add_executable(ronny
     cmd_replay.cpp
     cmd_maze.cpp
     cmd_sim.cpp
-    cmd_mission.cpp)
+    cmd_mission.cpp
+    emulator_program.cpp
+    cmd_emu.cpp)
 target_include_directories(ronny PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::sim ronny::version)
 ronny_warnings(ronny)

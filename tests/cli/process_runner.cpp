@@ -108,37 +108,38 @@ ProcessResult runProcess(const std::vector<std::string> &argv, const std::string
     return result;
 }
 
-RunningProgram::RunningProgram(const std::vector<std::string> &argv)
+BackgroundProcess::BackgroundProcess(const std::vector<std::string> &argv)
 {
     int out[2];
     if (::pipe2(out, O_CLOEXEC) != 0)
-        throw std::runtime_error("pipe failed");
-    pid_ = spawn(argv, out, nullptr, "/dev/null");
-    ::close(out[1]);
-    out_ = out[0];
-}
-
-RunningProgram::~RunningProgram()
-{
-    if (pid_ > 0) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
+        return;
+    try {
+        pid_ = spawn(argv, out, nullptr, "/dev/null");
+    } catch (const std::runtime_error &) {
+        pid_ = -1;
     }
-    if (out_ >= 0)
-        ::close(out_);
+    ::close(out[1]);
+    stdout_ = out[0];
 }
 
-std::string RunningProgram::readLine(int timeoutMs)
+BackgroundProcess::~BackgroundProcess()
 {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+    stop();
+    if (stdout_ >= 0)
+        ::close(stdout_);
+}
+
+std::string BackgroundProcess::readLine(std::chrono::milliseconds limit)
+{
+    const auto deadline = std::chrono::steady_clock::now() + limit;
     while (buffered_.find('\n') == std::string::npos) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-            deadline - std::chrono::steady_clock::now());
-        pollfd entry{out_, POLLIN, 0};
+        const auto left =
+            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        pollfd entry{stdout_, POLLIN, 0};
         if (left.count() <= 0 || ::poll(&entry, 1, static_cast<int>(left.count())) <= 0)
             return "";
         char chunk[256];
-        const ssize_t got = ::read(out_, chunk, sizeof chunk);
+        const ssize_t got = ::read(stdout_, chunk, sizeof chunk);
         if (got <= 0)
             return "";
         buffered_.append(chunk, static_cast<std::size_t>(got));
@@ -149,18 +150,31 @@ std::string RunningProgram::readLine(int timeoutMs)
     return line;
 }
 
-int RunningProgram::wait(int timeoutMs)
+int BackgroundProcess::wait(std::chrono::milliseconds limit)
 {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
-    while (std::chrono::steady_clock::now() < deadline) {
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (pid_ > 0 && std::chrono::steady_clock::now() < deadline) {
         int status = 0;
         if (::waitpid(pid_, &status, WNOHANG) == pid_) {
             pid_ = -1;
-            return exitCodeOf(status);
+            status_ = exitCodeOf(status);
+            return status_;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    return -1;
+    return pid_ > 0 ? -1 : status_;
+}
+
+int BackgroundProcess::stop()
+{
+    if (pid_ <= 0)
+        return status_;
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    status_ = exitCodeOf(status);
+    return status_;
 }
 
 } // namespace ronny_test

@@ -1,9 +1,10 @@
-// Runs programs for the CLI tests, which run the real `ronny` binary: to
-// their end with their output collected, or left running with their
-// standard output on a pipe.
+// Runs programs for the tests that run the real binaries (`ronny`,
+// `ronny-emu`): to their end with their output collected, or in the
+// background with their standard output on a pipe.
 #ifndef RONNY_TESTS_CLI_PROCESS_RUNNER_HPP
 #define RONNY_TESTS_CLI_PROCESS_RUNNER_HPP
 
+#include <chrono>
 #include <string>
 #include <sys/types.h>
 #include <vector>
@@ -20,22 +21,29 @@ struct ProcessResult {
 // stdinPath.
 ProcessResult runProcess(const std::vector<std::string> &argv, const std::string &stdinPath = "/dev/null");
 
-// A program left running, with its stdout on a pipe.
-class RunningProgram {
+// A program running in the background with its standard output on a pipe,
+// e.g. `ronny sim --pty`, whose first line is the pseudo-terminal's path.
+// Stopped (SIGTERM) at the latest when destroyed.
+class BackgroundProcess {
 public:
-    explicit RunningProgram(const std::vector<std::string> &argv);
-    ~RunningProgram(); // kills the program if still running
-    RunningProgram(const RunningProgram &) = delete;
-    RunningProgram &operator=(const RunningProgram &) = delete;
+    explicit BackgroundProcess(const std::vector<std::string> &argv);
+    ~BackgroundProcess();
+    BackgroundProcess(const BackgroundProcess &) = delete;
+    BackgroundProcess &operator=(const BackgroundProcess &) = delete;
 
-    // The next line of its stdout (without '\n'); empty at end or after timeoutMs.
-    std::string readLine(int timeoutMs);
-    // Waits for it to end (at most timeoutMs); its exit code, or -1.
-    int wait(int timeoutMs);
+    bool started() const { return pid_ > 0; }
+    // The next line on its stdout (without '\n'), waiting at most `limit`;
+    // empty at its end or when none came.
+    std::string readLine(std::chrono::milliseconds limit);
+    // Waits at most `limit` for it to end by itself; its exit status, or -1.
+    int wait(std::chrono::milliseconds limit);
+    // SIGTERM, then the exit status (-1 when it did not exit normally).
+    int stop();
 
 private:
     pid_t pid_ = -1;
-    int out_ = -1;
+    int stdout_ = -1;
+    int status_ = -1;
     std::string buffered_;
 };
 

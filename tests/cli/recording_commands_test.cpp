@@ -264,8 +264,8 @@ TEST_F(CliTest, ReplayPlaysTheReceivedBytesIntoAPseudoTerminalAtPace)
     }
     testing::writeRecording(file("s.ronnyrec"), SessionHeader{}, chunks);
     const double speed = 4.0;
-    ronny_test::RunningProgram replay({kRonny, "replay", file("s.ronnyrec"), "--pty", "--speed", "4"});
-    const std::string path = replay.readLine(10000);
+    ronny_test::BackgroundProcess replay({kRonny, "replay", file("s.ronnyrec"), "--pty", "--speed", "4"});
+    const std::string path = replay.readLine(std::chrono::seconds(10));
     ASSERT_FALSE(path.empty());
     const int client = openClient(path);
     ASSERT_GE(client, 0) << path;
@@ -276,7 +276,7 @@ TEST_F(CliTest, ReplayPlaysTheReceivedBytesIntoAPseudoTerminalAtPace)
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(got, expected);
-    EXPECT_EQ(replay.wait(10000), 0);
+    EXPECT_EQ(replay.wait(std::chrono::seconds(10)), 0);
     ::close(client);
     // The last record is due at 2 s / 4 = 0.5 s after the start.
     EXPECT_GE(elapsed, 2.0 / speed - 0.02);
@@ -291,14 +291,14 @@ TEST_F(CliTest, ReplayOfACutFilePlaysTheIntactPartAndReportsTheDamage)
                                           {Direction::Received, 1000, relay({6, 7, 8, 9, 10})}});
     bytes.resize(bytes.size() - 2);
     testing::writeBytes(file("cut.ronnyrec"), bytes);
-    ronny_test::RunningProgram replay({kRonny, "replay", file("cut.ronnyrec"), "--pty", "--speed", "100"});
-    const std::string path = replay.readLine(10000);
+    ronny_test::BackgroundProcess replay({kRonny, "replay", file("cut.ronnyrec"), "--pty", "--speed", "100"});
+    const std::string path = replay.readLine(std::chrono::seconds(10));
     ASSERT_FALSE(path.empty());
     const int client = openClient(path);
     ASSERT_GE(client, 0);
     const auto expected = relay({1, 2, 3, 4, 5});
     EXPECT_EQ(readFromClient(client, expected.size() + 1, 2000), expected);
-    EXPECT_EQ(replay.wait(10000), 0);
+    EXPECT_EQ(replay.wait(std::chrono::seconds(10)), 0);
     ::close(client);
 }
 
