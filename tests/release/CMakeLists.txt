@@ -23,9 +23,10 @@ foreach(compiler gcc clang)
   add_test(NAME release.${compiler}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_release.sh ${PROJECT_SOURCE_DIR}
                    ${RONNY_RELEASE_BUILD_DIR}/${compiler} ${cc} ${cxx})
-  # Each build uses every core: one at a time, started first (they are the
-  # longest tests), while the other tests share what is left.
+  # Each build uses every core, and its timing tests must not compete with
+  # other tests for them (nor the other tests' with it): alone, and first
+  # (they are the longest tests).
   set_tests_properties(release.${compiler} PROPERTIES
-    TIMEOUT 1800 COST 10000 RESOURCE_LOCK release_build LABELS release
+    TIMEOUT 1800 COST 10000 RUN_SERIAL TRUE LABELS release
     FIXTURES_SETUP release_${compiler})
 endforeach()
