@@ -1,5 +1,5 @@
 # Compiles portable C sources with every C compiler the project promises:
-# clang (-std=c99 -pedantic, warnings as errors) and avr-gcc for the
+# clang (-std=c99 -pedantic; warnings are errors with RONNY_WERROR) and avr-gcc for the
 # ATmega1284P (-Os, with the AVR build's flash tables and 16-bit stream
 # counts). Both run as part of the normal build; a ctest test prints the AVR
 # object sizes, another checks that the decoder's header table is in flash.
@@ -11,7 +11,7 @@ find_program(RONNY_AVR_SIZE NAMES avr-size)
 find_program(RONNY_AVR_OBJDUMP NAMES avr-objdump)
 
 function(ronny_portability_checks sources include_dir)
-  set(flags -std=c99 -Wall -Wextra -Werror -pedantic -I${include_dir})
+  set(flags -std=c99 -Wall -Wextra ${RONNY_WERROR_FLAG} -pedantic -I${include_dir})
   set(avr_common_dir ${PROJECT_SOURCE_DIR}/firmware/avr/common)
   set(avr_flags -mmcu=atmega1284p -Os -I${avr_common_dir} [[-DRONNY_FLASH_HEADER="avr_flash.h"]]
                 -DRONNY_STREAM_COUNT_BITS=16)

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
-#include "emulator_program.hpp"
-#include "maze_argument.hpp"
+#include "cli/emulator_program.hpp"
+#include "cli/maze_argument.hpp"
+#include "cli/subcommand.hpp"
 
 namespace ronny::cli {
 

@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "emu_commands.hpp"
-#include "pseudo_terminal.hpp"
+#include "cli/pseudo_terminal.hpp"
 
 namespace ronny::emu {
 

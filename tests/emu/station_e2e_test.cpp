@@ -3,11 +3,8 @@
 // pseudo-terminal (offscreen), the W key held down: the robot in the
 // emulated world drives forward, as the emulator's report shows, and the
 // station hears the robot (its readings arrive).
-#include <QApplication>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -19,29 +16,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "main_window.hpp"
+#include "event_loop.hpp"
 #include "process_runner.hpp"
+#include "station/main_window.hpp"
 
 namespace {
 
+using namespace ronny::link;
 using namespace ronny::station;
-
-void spin(int ms)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (clock.elapsed() < ms)
-        QApplication::processEvents(QEventLoop::AllEvents, 10);
-}
-
-bool waitUntil(const std::function<bool()> &done, int timeoutMs)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done() && clock.elapsed() < timeoutMs)
-        QApplication::processEvents(QEventLoop::AllEvents, 10);
-    return done();
-}
+using ronny::test::spin;
+using ronny::test::waitUntil;
 
 TEST(StationOnEmulatedRobot, AHeldKeyDrivesTheRobot)
 {
@@ -49,7 +33,7 @@ TEST(StationOnEmulatedRobot, AHeldKeyDrivesTheRobot)
     std::remove(report.c_str());
     ronny_test::BackgroundProcess emulator({RONNY_CLI_PROGRAM, "emu", "--maze", std::string(RONNY_EMU_MAZE_DIR) + "/01-straight.txt",
                               "--mode", "manual", "--pty", "--report", report});
-    const std::string pty = emulator.firstLine(std::chrono::seconds(20));
+    const std::string pty = emulator.readLine(std::chrono::seconds(20));
     ASSERT_FALSE(pty.empty()) << "ronny emu printed no pseudo-terminal";
 
     QTemporaryDir settingsDir;
@@ -59,11 +43,11 @@ TEST(StationOnEmulatedRobot, AHeldKeyDrivesTheRobot)
     window.resize(1100, 800);
     window.show();
     window.activateWindow();
-    window.openSerial(QString::fromStdString(pty), 115200);
-    ASSERT_TRUE(waitUntil([&] { return window.link() && window.link()->state() == LinkState::Open; }, 5000));
+    window.session().openSerial(QString::fromStdString(pty), 115200);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link() && window.session().link()->state() == LinkState::Open; }, 5000));
     window.mapPanel()->view()->setFocus();
     // The robot talks: the station receives its bytes (sensor relays, the mode).
-    const auto received = [&] { return window.models().stats().totals().bytesIn; };
+    const auto received = [&] { return window.session().models().stats().totals().bytesIn; };
     ASSERT_TRUE(waitUntil([&] { return received() > 0; }, 15000)) << "nothing from the emulated robot";
 
     QTest::keyPress(window.mapPanel()->view(), Qt::Key_W);
@@ -81,12 +65,3 @@ TEST(StationOnEmulatedRobot, AHeldKeyDrivesTheRobot)
 }
 
 } // namespace
-
-int main(int argc, char **argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

@@ -100,7 +100,7 @@ TEST(SimPty, ManualDrivingMovesTheRobotAndItStopsWithin200ms)
 {
     ronny_test::BackgroundProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZE_DIR "/01-straight.txt", "--mode", "manual", "--pty"});
     ASSERT_TRUE(sim.started());
-    const std::string path = sim.firstLine(std::chrono::seconds(10));
+    const std::string path = sim.readLine(std::chrono::seconds(10));
     ASSERT_EQ(path.rfind("/dev/", 0), 0u) << "first line: " << path;
 
     ClientPort port(path);
@@ -141,7 +141,7 @@ TEST(SimPty, AutonomousModePressesStartWhenTheClientOpensThePort)
 {
     ronny_test::BackgroundProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZE_DIR "/01-straight.txt", "--pty"});
     ASSERT_TRUE(sim.started());
-    const std::string path = sim.firstLine(std::chrono::seconds(10));
+    const std::string path = sim.readLine(std::chrono::seconds(10));
     ASSERT_EQ(path.rfind("/dev/", 0), 0u) << "first line: " << path;
     // Nobody has the port open yet: the robot waits at the start.
     std::this_thread::sleep_for(std::chrono::seconds(2));
