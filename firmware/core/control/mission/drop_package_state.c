@@ -47,10 +47,8 @@ void control_drop_package_enter(control_unit *unit, uint32_t now_ms)
 
 void control_drop_package_tick(control_unit *unit, uint32_t now_ms)
 {
-    if (!unit->motion.done) {
-        return;
+    if (control_steps_motion_finished(unit)) {
+        ++unit->mission.phase;
+        drop_step(unit, now_ms);
     }
-    unit->motion.done = 0;
-    ++unit->mission.phase;
-    drop_step(unit, now_ms);
 }

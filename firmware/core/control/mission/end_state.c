@@ -48,9 +48,8 @@ void control_end_enter(control_unit *unit, uint32_t now_ms)
 
 void control_end_tick(control_unit *unit, uint32_t now_ms)
 {
-    if (!unit->motion.done) {
+    if (!control_steps_motion_finished(unit)) {
         return;
     }
-    unit->motion.done = 0;
     end_step(unit, now_ms);
 }

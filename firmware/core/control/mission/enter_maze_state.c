@@ -29,10 +29,9 @@ void control_enter_maze_tape(control_unit *unit)
 void control_enter_maze_tick(control_unit *unit, uint32_t now_ms)
 {
     (void)now_ms;
-    if (!unit->motion.done) {
+    if (!control_steps_motion_finished(unit)) {
         return;
     }
-    unit->motion.done = 0;
     control_mission *mission = &unit->mission;
     mission->position = control_map_start();
     control_report_position(&unit->reporter, mission->position);

@@ -53,6 +53,17 @@ void control_steps_map_here(control_unit *unit);
 /* 1 when the square next to the robot in `direction` is not known as wall. */
 int control_steps_open(const control_unit *unit, control_direction direction);
 
+/* 1 once the running motion primitive has finished: takes its `done`, so
+ * the next call says 0 until the next primitive finishes. */
+static inline int control_steps_motion_finished(control_unit *unit)
+{
+    if (!unit->motion.done) {
+        return 0;
+    }
+    unit->motion.done = 0;
+    return 1;
+}
+
 /* Claw position (pulse width) through the io. */
 void control_steps_claw(control_unit *unit, uint16_t pulse_us);
 

@@ -63,10 +63,9 @@ void control_navigate_tick(control_unit *unit, uint32_t now_ms)
         mission->follow_up == CONTROL_MISSION_SEARCH) {
         control_motion_request_stop(&unit->motion);
     }
-    if (!unit->motion.done) {
+    if (!control_steps_motion_finished(unit)) {
         return;
     }
-    unit->motion.done = 0;
     if (mission->phase == CONTROL_PHASE_DRIVING) {
         if (!unit->motion.advanced) {
             blocked(unit);

@@ -120,10 +120,9 @@ void control_return_tick(control_unit *unit, uint32_t now_ms)
 {
     (void)now_ms;
     control_mission *mission = &unit->mission;
-    if (!unit->motion.done) {
+    if (!control_steps_motion_finished(unit)) {
         return;
     }
-    unit->motion.done = 0;
     if (mission->phase == CONTROL_PHASE_TURNING) {
         control_coordinate next =
             control_step(mission->position, (control_direction)mission->heading);

@@ -79,10 +79,9 @@ void control_search_tick(control_unit *unit, uint32_t now_ms)
     if (mission->phase == CONTROL_PHASE_DRIVING && mission->tape_seen) {
         control_motion_request_stop(&unit->motion);
     }
-    if (!unit->motion.done) {
+    if (!control_steps_motion_finished(unit)) {
         return;
     }
-    unit->motion.done = 0;
     if (mission->phase == CONTROL_PHASE_TURNING) {
         drive_on(unit);
         return;
