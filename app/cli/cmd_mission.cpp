@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
-#include "emulator_program.hpp"
-#include "maze_argument.hpp"
-#include "mission_run.hpp"
-#include "writer.hpp"
+#include "cli/emulator_program.hpp"
+#include "cli/maze_argument.hpp"
+#include "cli/subcommand.hpp"
+#include "recording/writer.hpp"
+#include "sim/mission_run.hpp"
 
 namespace ronny::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "emulator_program.hpp"
+#include "cli/emulator_program.hpp"
 
 #include <cerrno>
 #include <climits>

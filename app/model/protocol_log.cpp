@@ -1,9 +1,8 @@
 #include "model/protocol_log.hpp"
 
-#include <QBrush>
-#include <QColor>
+#include "protocol/ronny_message_json.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 ProtocolLog::ProtocolLog(QObject *parent) : QAbstractTableModel(parent) {}
 
@@ -14,7 +13,7 @@ QString ProtocolLog::typeOf(const ronny::Event &event)
     return event.isError ? errorType() : QString::fromStdString(ronny::nameOf(event.message));
 }
 
-void ProtocolLog::add(std::vector<Entry> entries)
+void ProtocolLog::add(std::vector<recording::TimedEvent> entries)
 {
     if (entries.empty()) {
         return;
@@ -29,7 +28,7 @@ void ProtocolLog::add(std::vector<Entry> entries)
     }
     const int first = static_cast<int>(entries_.size());
     beginInsertRows({}, first, first + static_cast<int>(entries.size()) - 1);
-    for (Entry &entry : entries) {
+    for (recording::TimedEvent &entry : entries) {
         entries_.push_back(std::move(entry));
     }
     endInsertRows();
@@ -56,14 +55,14 @@ int ProtocolLog::rowCount(const QModelIndex &parent) const
 
 int ProtocolLog::columnCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
-QString ProtocolLog::text(const Entry &entry, int column) const
+QString ProtocolLog::text(const recording::TimedEvent &entry, int column) const
 {
     const ronny::Event &event = entry.event;
     switch (column) {
     case TimeColumn:
-        return QString::number(entry.seconds, 'f', 3);
+        return QString::number(static_cast<double>(entry.timeUs) / 1e6, 'f', 3);
     case DirectionColumn:
-        return entry.sent ? QStringLiteral("tx") : QStringLiteral("rx");
+        return QString::fromLatin1(recording::directionName(entry.direction));
     case HeaderColumn:
         return QStringLiteral("0x%1").arg(event.header, 2, 16, QLatin1Char('0'));
     case TypeColumn:
@@ -86,15 +85,12 @@ QVariant ProtocolLog::data(const QModelIndex &index, int role) const
     if (!index.isValid() || index.row() >= rowCount()) {
         return {};
     }
-    const Entry &entry = this->entry(index.row());
+    const recording::TimedEvent &entry = this->entry(index.row());
     if (role == Qt::DisplayRole) {
         return text(entry, index.column());
     }
-    if (role == Qt::ForegroundRole && entry.event.isError) {
-        return QBrush(QColor(0xb0, 0x00, 0x00));
-    }
-    if (role == Qt::BackgroundRole && entry.event.isError) {
-        return QBrush(QColor(0xff, 0xe4, 0xe4));
+    if (role == IsErrorRole) {
+        return entry.event.isError;
     }
     return {};
 }
@@ -120,4 +116,4 @@ QVariant ProtocolLog::headerData(int section, Qt::Orientation orientation, int r
     }
 }
 
-} // namespace ronny::station
+} // namespace ronny::model

@@ -1,8 +1,8 @@
 // The protocol inspector's list: every decoded message and decoder error of
 // the session with its time and direction, newest last. One row per event;
-// columns time, direction, header, type, fields. Errors are drawn in red.
-// It keeps at most kMaxRows rows (the oldest go first, in bulk). Built into
-// ronny_station_ui: the error colours need QtGui.
+// columns time, direction, header, type, fields. IsErrorRole tells the
+// views which rows are decoder errors (they choose how to show them).
+// It keeps at most kMaxRows rows (the oldest go first, in bulk).
 #ifndef RONNY_MODEL_PROTOCOL_LOG_HPP
 #define RONNY_MODEL_PROTOCOL_LOG_HPP
 
@@ -10,30 +10,28 @@
 #include <QByteArray>
 #include <vector>
 
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
+#include "recording/timed_event.hpp"
 
-namespace ronny::station {
+namespace ronny::model {
 
 class ProtocolLog : public QAbstractTableModel {
     Q_OBJECT
 public:
     enum Column { TimeColumn, DirectionColumn, HeaderColumn, TypeColumn, FieldsColumn, ColumnCount };
+    // data() for this role: true on the rows of decoder errors.
+    enum Role { IsErrorRole = Qt::UserRole + 1 };
     // The type column's text of every decoder error, for filtering.
     static QString errorType();
     static constexpr int kMaxRows = 200000;
 
-    struct Entry {
-        double seconds = 0;
-        bool sent = false; // station -> robot
-        ronny::Event event;
-    };
-
     explicit ProtocolLog(QObject *parent = nullptr);
 
-    void add(std::vector<Entry> entries);
+    // Appends events of either direction, each with its session time.
+    void add(std::vector<recording::TimedEvent> entries);
     void clear();
 
-    const Entry &entry(int row) const { return entries_[static_cast<std::size_t>(row)]; }
+    const recording::TimedEvent &entry(int row) const { return entries_[static_cast<std::size_t>(row)]; }
     // "position", "drive_forward", or errorType().
     static QString typeOf(const ronny::Event &event);
     // The raw bytes of a row as hex: "b0 00 8c ...".
@@ -45,11 +43,11 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
 
 private:
-    QString text(const Entry &entry, int column) const;
+    QString text(const recording::TimedEvent &entry, int column) const;
 
-    std::vector<Entry> entries_;
+    std::vector<recording::TimedEvent> entries_;
 };
 
-} // namespace ronny::station
+} // namespace ronny::model
 
 #endif

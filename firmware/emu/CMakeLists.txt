@@ -64,11 +64,11 @@ add_executable(ronny-emu
     ${PROJECT_SOURCE_DIR}/app/cli/pseudo_terminal.cpp
     ${PROJECT_SOURCE_DIR}/app/cli/maze_argument.cpp
     ${RONNY_EMU_LSAN_SOURCE})
-target_include_directories(ronny-emu PRIVATE ${PROJECT_SOURCE_DIR}/app/cli ${PROJECT_BINARY_DIR}/app/cli/generated)
-target_link_libraries(ronny-emu PRIVATE ronny_emu ronny_sim nlohmann_json::nlohmann_json)
+target_include_directories(ronny-emu PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(ronny-emu PRIVATE ronny_emu ronny::sim ronny::version nlohmann_json::nlohmann_json)
 target_compile_definitions(ronny-emu PRIVATE
     RONNY_EMU_DEFAULT_IMAGE_DIR="${PROJECT_BINARY_DIR}/firmware/avr"
     RONNY_EMU_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
-set_target_properties(ronny-emu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app/cli)
+set_target_properties(ronny-emu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RONNY_BUILD_BIN_DIR})
 add_dependencies(ronny-emu ronny_avr_images)
 ronny_warnings(ronny-emu)

@@ -9,7 +9,7 @@
 
 #include "emu_arguments.hpp"
 #include "maze.hpp"
-#include "maze_argument.hpp"
+#include "cli/maze_argument.hpp"
 
 namespace ronny::emu {
 

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process_runner.hpp"
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace {
 
@@ -36,7 +36,7 @@ ProcessResult ronny(const std::vector<std::string> &args, const std::string &std
 {
     std::vector<std::string> argv = {kRonny};
     argv.insert(argv.end(), args.begin(), args.end());
-    return runProcess(argv, stdinPath, kWorkDir);
+    return runProcess(argv, stdinPath);
 }
 
 std::vector<std::string> lines(const std::string &text)

@@ -1,27 +1,25 @@
-// Runs a program with its standard input taken from a file and captures its
-// standard output, standard error and exit status (for the CLI tests, which
-// run the real `ronny` binary).
-#ifndef RONNY_TESTS_PROCESS_RUNNER_HPP
-#define RONNY_TESTS_PROCESS_RUNNER_HPP
+// Runs programs for the tests that run the real binaries (`ronny`,
+// `ronny-emu`): to their end with their output collected, or in the
+// background with their standard output on a pipe.
+#ifndef RONNY_TESTS_CLI_PROCESS_RUNNER_HPP
+#define RONNY_TESTS_CLI_PROCESS_RUNNER_HPP
 
 #include <chrono>
 #include <string>
-#include <vector>
-
 #include <sys/types.h>
+#include <vector>
 
 namespace ronny_test {
 
 struct ProcessResult {
-    int exitStatus = -1; // -1 when the program did not exit normally
+    int exitStatus = -1; // the exit code, or -1 when the program did not exit normally
     std::string out;
     std::string err;
 };
 
-// Runs argv[0] with the arguments argv[1..]; stdin comes from stdinPath
-// ("/dev/null" for none). workDir holds the capture files.
-ProcessResult runProcess(const std::vector<std::string> &argv, const std::string &stdinPath,
-                         const std::string &workDir);
+// Runs argv[0] with the arguments argv[1..] to its end; stdin comes from
+// stdinPath.
+ProcessResult runProcess(const std::vector<std::string> &argv, const std::string &stdinPath = "/dev/null");
 
 // A program running in the background with its standard output on a pipe,
 // e.g. `ronny sim --pty`, whose first line is the pseudo-terminal's path.
@@ -34,8 +32,11 @@ public:
     BackgroundProcess &operator=(const BackgroundProcess &) = delete;
 
     bool started() const { return pid_ > 0; }
-    // The first line on its stdout, waiting at most `limit` (empty if none).
-    std::string firstLine(std::chrono::milliseconds limit);
+    // The next line on its stdout (without '\n'), waiting at most `limit`;
+    // empty at its end or when none came.
+    std::string readLine(std::chrono::milliseconds limit);
+    // Waits at most `limit` for it to end by itself; its exit status, or -1.
+    int wait(std::chrono::milliseconds limit);
     // SIGTERM, then the exit status (-1 when it did not exit normally).
     int stop();
 
@@ -43,6 +44,7 @@ private:
     pid_t pid_ = -1;
     int stdout_ = -1;
     int status_ = -1;
+    std::string buffered_;
 };
 
 std::string readFile(const std::string &path);

@@ -83,13 +83,11 @@ TEST(Images, BothProgramsNameTheBadImageAndExitWithTwo)
 {
     const std::string wrong = testImage("idle_atmega328p.elf");
     const auto mission = ronny_test::runProcess(
-        {RONNY_CLI_PROGRAM, "mission", "--emulated", "--maze", bundledMaze("01-straight.txt"), "--sensor", wrong},
-        "/dev/null", RONNY_EMU_WORK_DIR);
+        {RONNY_CLI_PROGRAM, "mission", "--emulated", "--maze", bundledMaze("01-straight.txt"), "--sensor", wrong});
     EXPECT_EQ(mission.exitStatus, 2);
     EXPECT_NE(mission.err.find(wrong), std::string::npos) << mission.err;
     const auto serve = ronny_test::runProcess({RONNY_EMU_PROGRAM, "serve", "--maze", bundledMaze("01-straight.txt"),
-                                               "--pty", "--images", testImage("missing")},
-                                              "/dev/null", RONNY_EMU_WORK_DIR);
+                                               "--pty", "--images", testImage("missing")});
     EXPECT_EQ(serve.exitStatus, 2);
     EXPECT_NE(serve.err.find(testImage("missing") + "/ronny_control.elf"), std::string::npos) << serve.err;
     EXPECT_TRUE(serve.out.empty()) << "no pseudo-terminal is opened for a robot that cannot run";
