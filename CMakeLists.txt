@@ -28,6 +28,7 @@ option(RONNY_TEST_RELEASE_BUILDS
 
 include(cmake/RonnyWarnings.cmake)
 include(cmake/RonnyLibraries.cmake)
+include(cmake/RonnyLinkTimeOptimisation.cmake)
 if(RONNY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)

@@ -15,15 +15,16 @@ EncoderEdge risingEdge(Wheel wheel, bool forward)
     return {wheel, connector, forward, true, forward == mirrored};
 }
 
-DriveTrain::DriveTrain(double mismatch) : gain_{1.0 + mismatch / 2.0, 1.0 - mismatch / 2.0} {}
+DriveTrain::DriveTrain(double mismatch)
+    : gain_{1.0 + mismatch / 2.0, 1.0 - mismatch / 2.0}, motorLag_(kMotorTimeConstantS)
+{
+}
 
 void DriveTrain::setPwm(Wheel wheel, int pwm) { pwm_[index(wheel)] = std::clamp(pwm, -kPwmFull, kPwmFull); }
 
 void DriveTrain::accelerate(double dtS)
 {
-    // Exact step response of the lag over dt, so the result does not depend
-    // on the step size.
-    const double blend = 1.0 - std::exp(-dtS / kMotorTimeConstantS);
+    const double blend = motorLag_.forStep(dtS);
     for (int i = 0; i < 2; ++i) {
         const double target = kTopSpeedMmPerS * gain_[i] * pwm_[i] / kPwmFull;
         speed_[i] += (target - speed_[i]) * blend;
@@ -47,9 +48,11 @@ void DriveTrain::rollOne(Wheel wheel, double mm, std::vector<EncoderEdge> &edges
     // Channel A is high during the first half of every tick period and B
     // lags it by a quarter period. A rises at whole ticks going forward (B
     // low then) and at half ticks going backward (B high then).
-    const double before = travelled_[index(wheel)] / kMmPerTick;
-    const double after = (travelled_[index(wheel)] + mm) / kMmPerTick;
+    // The last step's `after`: the same quotient of the same sum.
+    const double before = ticks_[index(wheel)];
     travelled_[index(wheel)] += mm;
+    const double after = travelled_[index(wheel)] / kMmPerTick;
+    ticks_[index(wheel)] = after;
     if (after > before) {
         for (double edge = std::floor(before) + 1.0; edge <= after; edge += 1.0)
             edges.push_back(risingEdge(wheel, true));

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "lag_blend.hpp"
+
 extern "C" {
 #include "encoder_wiring.h"
 }
@@ -56,9 +58,11 @@ private:
     void rollOne(Wheel wheel, double mm, std::vector<EncoderEdge> &edges);
 
     double gain_[2];
+    LagBlend motorLag_;
     int pwm_[2] = {0, 0};
     double speed_[2] = {0.0, 0.0};
     double travelled_[2] = {0.0, 0.0}; // signed, since the start
+    double ticks_[2] = {0.0, 0.0};     // travelled_ / kMmPerTick
 };
 
 } // namespace ronny::sim

@@ -22,19 +22,6 @@ Maze::Maze(int rows, int cols, Cell fill) : rows_(rows), cols_(cols)
     cells_.assign(static_cast<size_t>(rows) * static_cast<size_t>(cols), fill);
 }
 
-bool Maze::contains(Square square) const
-{
-    return square.row >= 0 && square.row < rows_ && square.col >= 0 && square.col < cols_;
-}
-
-Cell Maze::at(Square square) const
-{
-    if (!contains(square))
-        return Cell::Blocked;
-    return cells_[static_cast<size_t>(square.row) * static_cast<size_t>(cols_) +
-                  static_cast<size_t>(square.col)];
-}
-
 void Maze::set(Square square, Cell cell)
 {
     if (!contains(square))

@@ -42,10 +42,20 @@ public:
 
     int rows() const { return rows_; }
     int cols() const { return cols_; }
-    bool contains(Square square) const;
+    bool contains(Square square) const
+    {
+        return square.row >= 0 && square.row < rows_ && square.col >= 0 && square.col < cols_;
+    }
 
     // Blocked for a square outside the grid: walls stand at the grid edge.
-    Cell at(Square square) const;
+    // Inline: the world asks it for the squares around the robot at every step.
+    Cell at(Square square) const
+    {
+        if (!contains(square))
+            return Cell::Blocked;
+        return cells_[static_cast<size_t>(square.row) * static_cast<size_t>(cols_) +
+                      static_cast<size_t>(square.col)];
+    }
     void set(Square square, Cell cell);
     bool drivable(Square square) const { return at(square) != Cell::Blocked; }
 

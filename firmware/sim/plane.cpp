@@ -5,22 +5,55 @@
 
 namespace ronny::sim {
 
+namespace {
+
+// The nearest blocked square of rows first.row..last.row and columns
+// first.col..last.col, if nearer than sqrt(reachSquared). The squared
+// distance rules a square out cheaply; one that may lie within reach gets
+// the same hypot as always, so a distance below reach is exactly what a
+// search of every square would give.
+double nearestBlocked(const Maze &maze, Point point, double reachSquared, Square first, Square last)
+{
+    double best = std::numeric_limits<double>::infinity();
+    for (int row = first.row; row <= last.row; ++row) {
+        const double y0 = row * kSquareMm;
+        const double dy = point.y - std::clamp(point.y, y0, y0 + kSquareMm);
+        for (int col = first.col; col <= last.col; ++col) {
+            const double x0 = col * kSquareMm;
+            const double dx = point.x - std::clamp(point.x, x0, x0 + kSquareMm);
+            if (dx * dx + dy * dy > reachSquared || maze.drivable({row, col}))
+                continue;
+            best = std::min(best, std::hypot(dx, dy));
+        }
+    }
+    return best;
+}
+
+} // namespace
+
 double distanceToWalls(const Maze &maze, Point point, double reach)
 {
-    const Square centre = squareAt(point);
-    const int span = static_cast<int>(std::ceil(reach / kSquareMm));
-    double best = std::numeric_limits<double>::infinity();
-    for (int row = centre.row - span; row <= centre.row + span; ++row)
-        for (int col = centre.col - span; col <= centre.col + span; ++col) {
-            if (maze.drivable({row, col}))
-                continue;
-            // Closest point of the blocked square to the point.
-            const double x0 = col * kSquareMm, y0 = row * kSquareMm;
-            const double cx = std::clamp(point.x, x0, x0 + kSquareMm);
-            const double cy = std::clamp(point.y, y0, y0 + kSquareMm);
-            best = std::min(best, std::hypot(point.x - cx, point.y - cy));
-        }
-    return best;
+    // Only squares whose box comes within reach matter (the world asks at
+    // every step, and the mission stream depends on the answer to the last
+    // bit). A millimetre of margin, so rounding can only add squares.
+    const double reachSquared = reach * reach * (1.0 + 1e-9);
+    const double around = reach + 1.0;
+    if (around >= kSquareMm / 2) {
+        const Square first = squareAt({point.x - around, point.y - around});
+        const Square last = squareAt({point.x + around, point.y + around});
+        return nearestBlocked(maze, point, reachSquared, first, last);
+    }
+    // Within half a square: the point's own square and those across the
+    // sides it is near (mostly none).
+    const Square own = squareAt(point);
+    const double left = own.col * kSquareMm, top = own.row * kSquareMm;
+    const Square first{point.y - top > around ? own.row : own.row - 1,
+                       point.x - left > around ? own.col : own.col - 1};
+    const Square last{top + kSquareMm - point.y > around ? own.row : own.row + 1,
+                      left + kSquareMm - point.x > around ? own.col : own.col + 1};
+    if (first == own && last == own && maze.drivable(own))
+        return std::numeric_limits<double>::infinity();
+    return nearestBlocked(maze, point, reachSquared, first, last);
 }
 
 double castRay(const Maze &maze, Point origin, double angle, double maxMm)

@@ -5,6 +5,7 @@
 #define RONNY_SIM_PLANE_HPP
 
 #include <cmath>
+#include <cstring>
 
 #include "maze.hpp"
 
@@ -20,11 +21,27 @@ struct Pose {
     double heading = 0.0;
 };
 
+// A heading with its cosine and sine, for placing many points with one
+// heading at the cost of one sincos.
+struct HeadingTrig {
+    double angle = 0.0;
+    double cos = 1.0;
+    double sin = 0.0;
+    static HeadingTrig of(double angle) { return {angle, std::cos(angle), std::sin(angle)}; }
+    // The same angle to the last bit (so -0.0 is not +0.0): same cos and sin.
+    bool holds(double other) const { return std::memcmp(&angle, &other, sizeof angle) == 0; }
+};
+
 // A point given in the robot's frame (forward, left) in world coordinates.
+inline Point robotPoint(Point position, const HeadingTrig &heading, double forwardMm, double leftMm)
+{
+    const double c = heading.cos, s = heading.sin;
+    return {position.x + forwardMm * c + leftMm * s, position.y + forwardMm * s - leftMm * c};
+}
+
 inline Point robotPoint(const Pose &pose, double forwardMm, double leftMm)
 {
-    const double c = std::cos(pose.heading), s = std::sin(pose.heading);
-    return {pose.position.x + forwardMm * c + leftMm * s, pose.position.y + forwardMm * s - leftMm * c};
+    return robotPoint(pose.position, HeadingTrig::of(pose.heading), forwardMm, leftMm);
 }
 
 // The square a point lies in (points on a boundary belong to the square east / south of it).
@@ -51,7 +68,8 @@ inline double headingOf(GridDirection direction)
 }
 
 // Shortest distance from a point to the blocked squares near it (the maze's
-// walls); `reach` bounds the search, a larger value means "nothing within reach".
+// walls), exact when it is below `reach`; a value of `reach` or more means
+// "nothing within reach".
 double distanceToWalls(const Maze &maze, Point point, double reach);
 
 // Distance along a ray to the first wall, at most maxMm.

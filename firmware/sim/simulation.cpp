@@ -195,27 +195,36 @@ int Simulation::Machine::uartWrite(void *context, const uint8_t *bytes, uint8_t 
 void Simulation::Machine::runUntil(SimTime until)
 {
     while (true) {
-        const SimTime next = std::min({nextPhysics, nextControl, nextMainLoop, bus.nextEvent(now),
-                                       uart.nextEvent(now)});
+        const SimTime busNext = bus.nextEvent(now);
+        const SimTime uartNext = uart.nextEvent(now);
+        const SimTime next = std::min({nextPhysics, nextControl, nextMainLoop, busNext, uartNext});
         if (next > until)
             break;
         now = next;
-        // Fixed order within one instant keeps runs reproducible.
+        // Fixed order within one instant keeps runs reproducible. The bus
+        // and the UART are asked again only after something that may have
+        // given them work (nothing else changes them).
+        bool gaveWork = false;
         if (now == nextPhysics) {
             physicsStep();
             nextPhysics += kPhysicsStep;
+            gaveWork = true;
         }
         if (now == nextControl) {
             controlTick();
             nextControl += kControlTickPeriod;
+            gaveWork = true;
         }
         if (now == nextMainLoop) {
             mainLoopPass();
             nextMainLoop += kMainLoopPeriod;
+            gaveWork = true;
         }
-        if (bus.nextEvent(now) <= now)
+        if ((gaveWork ? bus.nextEvent(now) : busNext) <= now) {
             busEvent();
-        if (uart.nextEvent(now) <= now)
+            gaveWork = true;
+        }
+        if ((gaveWork ? uart.nextEvent(now) : uartNext) <= now)
             uartEvent();
     }
     now = std::max(now, until);

@@ -29,6 +29,17 @@ TapeLayout::TapeLayout(const Maze &maze)
         }
 }
 
+bool TapeLayout::near(Point point, double reach) const
+{
+    // A millimetre more than asked, so rounding in placing a point cannot
+    // put it on a strip that this test ruled out.
+    const double margin = reach + 1.0;
+    return std::any_of(strips_.begin(), strips_.end(), [&](const TapeStrip &s) {
+        return point.x >= s.left - margin && point.x <= s.right + margin && point.y >= s.top - margin &&
+               point.y <= s.bottom + margin;
+    });
+}
+
 bool TapeLayout::onTape(Point point) const
 {
     return std::any_of(strips_.begin(), strips_.end(), [&](const TapeStrip &s) { return s.contains(point); });

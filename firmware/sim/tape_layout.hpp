@@ -25,6 +25,9 @@ class TapeLayout {
 public:
     explicit TapeLayout(const Maze &maze);
     bool onTape(Point point) const;
+    // False when no point within `reach` of this one can be on tape (a
+    // cheap test before placing a point; true near a strip).
+    bool near(Point point, double reach) const;
     const std::vector<TapeStrip> &strips() const { return strips_; }
 
 private:

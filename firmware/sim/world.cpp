@@ -53,11 +53,11 @@ void World::setClawOpen(bool open)
     }
 }
 
-Point World::clawPoint() const { return robotPoint(pose_, kClawForwardMm, 0.0); }
+Point World::clawPoint() const { return robotPoint(pose_.position, heading(), kClawForwardMm, 0.0); }
 
 bool World::overlapsWall(Point centre) const
 {
-    return distanceToWalls(maze_, centre, kBodyRadiusMm + kSquareMm) < kBodyRadiusMm;
+    return distanceToWalls(maze_, centre, kBodyRadiusMm) < kBodyRadiusMm;
 }
 
 void World::step(double dtS, std::vector<EncoderEdge> &edges)
@@ -69,10 +69,14 @@ void World::step(double dtS, std::vector<EncoderEdge> &edges)
     // The wheels' contact points are kWheelTrackMm apart (robot_geometry.hpp).
     const double turn = (left - right) / kWheelTrackMm; // > 0: clockwise as drawn
     Pose next = pose_;
+    // Driving straight, the heading's cosine and sine serve again.
     const double midHeading = pose_.heading + turn / 2.0;
-    next.position.x += forward * std::cos(midHeading);
-    next.position.y += forward * std::sin(midHeading);
-    next.heading = std::remainder(pose_.heading + turn, 2.0 * kPi);
+    const HeadingTrig mid = heading_.holds(midHeading) ? heading_ : HeadingTrig::of(midHeading);
+    next.position.x += forward * mid.cos;
+    next.position.y += forward * mid.sin;
+    // remainder() returns an angle within [-pi, pi] unchanged, exactly.
+    const double turned = pose_.heading + turn;
+    next.heading = std::abs(turned) <= kPi ? turned : std::remainder(turned, 2.0 * kPi);
 
     if (overlapsWall(next.position)) {
         if (!inContact_)
@@ -83,18 +87,18 @@ void World::step(double dtS, std::vector<EncoderEdge> &edges)
         pose_ = next;
         drive_.roll(left, right, edges);
         if (inContact_ &&
-            distanceToWalls(maze_, pose_.position, kBodyRadiusMm + kSquareMm) >
+            distanceToWalls(maze_, pose_.position, kBodyRadiusMm + kContactReleaseMm) >
                 kBodyRadiusMm + kContactReleaseMm)
             inContact_ = false;
     }
-    const double blend = 1.0 - std::exp(-dtS / kReferenceTimeConstantS);
+    const double blend = referenceLag_.forStep(dtS);
     referenceVolts_ += (referenceFraction() - referenceVolts_) * blend;
 }
 
 double World::trueDistanceMm(ronny_ir_sensor sensor) const
 {
     const SensorMount &mount = kIrMounts[sensor];
-    const Point origin = robotPoint(pose_, mount.forwardMm, mount.leftMm);
+    const Point origin = robotPoint(pose_.position, heading(), mount.forwardMm, mount.leftMm);
     // A mount angle to the left turns against the heading's (clockwise) sense.
     return castRay(maze_, origin, pose_.heading - mount.angle, kRayLimitMm);
 }
@@ -115,7 +119,21 @@ std::array<uint16_t, RONNY_IR_COUNT> World::irAdc()
 // the duty byte: high for duty + 1 of 256 counts.
 double World::referenceFraction() const { return (referenceDuty_ + 1.0) / 256.0; }
 
-bool World::onTape() const { return tape_.onTape(robotPoint(pose_, kReflectanceForwardMm, 0.0)); }
+const HeadingTrig &World::heading() const
+{
+    if (!heading_.holds(pose_.heading))
+        heading_ = HeadingTrig::of(pose_.heading);
+    return heading_;
+}
+
+bool World::onTape() const
+{
+    // Asked at every step: far from every strip, the sensor's point needs
+    // no placing (and no sincos).
+    if (!tape_.near(pose_.position, std::abs(kReflectanceForwardMm)))
+        return false;
+    return tape_.onTape(robotPoint(pose_.position, heading(), kReflectanceForwardMm, 0.0));
+}
 
 double World::reflectanceVolts() const { return onTape() ? kTapeReflectanceVolts : kFloorReflectanceVolts; }
 

@@ -12,6 +12,7 @@
 
 #include "drive_train.hpp"
 #include "ir_adc_model.hpp"
+#include "lag_blend.hpp"
 #include "maze.hpp"
 #include "package.hpp"
 #include "plane.hpp"
@@ -77,6 +78,7 @@ public:
 
 private:
     bool overlapsWall(Point centre) const;
+    const HeadingTrig &heading() const;
     double referenceFraction() const; // the reference PWM's mean, fraction of 5 V
 
     Maze maze_;
@@ -87,6 +89,8 @@ private:
     Random irNoise_;
     Random reflectanceNoise_;
     Pose pose_;
+    mutable HeadingTrig heading_; // of pose_.heading once asked: heading()
+    LagBlend referenceLag_{kReferenceTimeConstantS};
     Package package_;
     bool clawOpen_ = false;
     uint8_t referenceDuty_ = 128;

@@ -1,15 +1,21 @@
 // Headless speed of the simulator (a benchmark, not a test): how many times
 // faster than real time the three firmware cores, bus, UART and world run
-// on one core. Goal: at least 100x.
+// on one core, per mission as `ronny mission` runs it. Goal: at least 1,500x
+// on the bundled 15 x 15 maze. Figures are of the process's CPU time (on a
+// shared machine the wall clock also counts other processes' turns) and,
+// for reference, of the wall clock. Then the mission figures (the score's
+// parts) of the bundled mazes and of generated mazes for seeds 1 to 50.
 //
 //   ronny_sim_benchmark MAZE_DIR
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "maze_file.hpp"
+#include "maze_generate.hpp"
 #include "mission_run.hpp"
 #include "simulation.hpp"
 
@@ -25,6 +31,13 @@ using Clock = std::chrono::steady_clock;
 
 double wallSeconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
+double cpuSeconds()
+{
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
+}
+
 // The busiest steady load: turning in place under manual control, so the
 // encoders, the 0x41 traffic on the bus and the relays never rest.
 double manualTurningSpeedup(const Maze &maze, SimTime duration)
@@ -34,14 +47,46 @@ double manualTurningSpeedup(const Maze &maze, SimTime duration)
     Simulation sim(maze, options);
     uint8_t frame[RONNY_MAX_FRAME];
     const size_t length = ronny_pack_turn_left(frame, sizeof frame);
-    const auto begin = Clock::now();
+    const double begin = cpuSeconds();
     while (sim.now() < duration) {
         sim.pcWrite(frame, length);
         sim.step(50 * kMillisecond);
         sim.pcRead();
     }
-    return seconds(sim.now()) / wallSeconds(begin);
+    return seconds(sim.now()) / (cpuSeconds() - begin);
 }
+
+// Mapping, rescue and total time of a set of missions: the means and the
+// slowest mapping + rescue (the competition allows 5 minutes for both).
+class MissionFigures {
+public:
+    void add(const std::string &name, const MissionReport &report)
+    {
+        ++runs_;
+        successes_ += report.success() ? 1 : 0;
+        mapping_ += report.mappingTimeS;
+        rescue_ += report.rescueTimeS;
+        total_ += report.totalTimeS;
+        const double both = report.mappingTimeS + report.rescueTimeS;
+        if (both > slowest_) {
+            slowest_ = both;
+            slowestName_ = name;
+        }
+    }
+    void print(const char *what) const
+    {
+        std::printf("%s: %d of %d succeeded; mean mapping %.1f s, rescue %.1f s, total %.1f s; "
+                    "slowest mapping + rescue %.1f s (%s)\n",
+                    what, successes_, runs_, mapping_ / runs_, rescue_ / runs_, total_ / runs_, slowest_,
+                    slowestName_.c_str());
+    }
+
+private:
+    int runs_ = 0;
+    int successes_ = 0;
+    double mapping_ = 0, rescue_ = 0, total_ = 0, slowest_ = 0;
+    std::string slowestName_;
+};
 
 } // namespace
 
@@ -60,24 +105,42 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "no mazes in %s\n", argv[1]);
         return 2;
     }
-    double simulated = 0, wall = 0;
+    double simulated = 0, cpu = 0, wall = 0;
     std::vector<Maze> mazes;
+    std::vector<std::string> names;
     for (const auto &file : files) {
         const auto read = readMazeFile(file.string());
         if (!read.maze)
             continue;
         mazes.push_back(*read.maze);
-        const auto begin = Clock::now();
+        names.push_back(file.filename().string());
+        const auto wallBegin = Clock::now();
+        const double cpuBegin = cpuSeconds();
         const MissionRun run = runMission(*read.maze, {});
-        const double took = wallSeconds(begin);
+        const double took = cpuSeconds() - cpuBegin;
+        const double tookWall = wallSeconds(wallBegin);
         simulated += seconds(run.simulated);
-        wall += took;
-        std::printf("%-28s %7.1f s simulated in %6.3f s: %6.0fx real time (%s)\n", file.filename().c_str(),
-                    seconds(run.simulated), took, seconds(run.simulated) / took, run.finalState.c_str());
+        cpu += took;
+        wall += tookWall;
+        std::printf("%-28s %7.1f s simulated in %6.3f s CPU: %6.0fx real time (wall %6.0fx; %s)\n",
+                    file.filename().c_str(), seconds(run.simulated), took, seconds(run.simulated) / took,
+                    seconds(run.simulated) / tookWall, run.finalState.c_str());
     }
-    std::printf("missions: %.1f s simulated in %.2f s of wall time: %.0fx real time\n", simulated, wall,
-                simulated / wall);
+    std::printf("missions: %.1f s simulated in %.2f s of CPU time: %.0fx real time (wall %.0fx)\n", simulated,
+                cpu, simulated / cpu, simulated / wall);
     const double turning = manualTurningSpeedup(mazes.front(), 120 * kSecond);
     std::printf("manual turning (encoders and bus busy): %.0fx real time\n", turning);
+
+    MissionFigures bundled;
+    for (size_t i = 0; i < mazes.size(); ++i)
+        bundled.add(names[i], runMission(mazes[i], {}).report);
+    bundled.print("bundled mazes");
+    MissionFigures generated;
+    for (uint64_t seed = 1; seed <= 50; ++seed) {
+        SimulationOptions options;
+        options.seed = seed;
+        generated.add("seed " + std::to_string(seed), runMission(generateMaze({seed, 15, 0}), options).report);
+    }
+    generated.print("generated mazes, seeds 1-50");
     return 0;
 }
