@@ -2,7 +2,7 @@
 # every 250 us step the world, the simulated bus and UART and the three
 # firmware cores call many small functions of each other's files; inlined
 # across files at link time, a mission runs about a third faster
-# (tests/sim/sim_benchmark.cpp). gcc only: its linker plugin also links
+# (tests/bench/sim_bench.cpp). gcc only: its linker plugin also links
 # these objects into programs that are not optimised so themselves (the
 # tests, the station); clang's objects would need a linker of its own. The
 # results are unchanged: the pinned mission streams hold either way.

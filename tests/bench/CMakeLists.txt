@@ -14,6 +14,15 @@ add_test(NAME bench.protocol_smoke
          COMMAND decoder_bench --benchmark_min_time=0.01 --benchmark_filter=-Past4GiB)
 set_tests_properties(bench.protocol_smoke PROPERTIES TIMEOUT 120 LABELS bench)
 
+# The simulator's speed (times real time) and the mission figures:
+# `sim_bench resources/mazes` in a Release tree. The smoke test runs one
+# maze and one generated mission; the bench fails when a mission does.
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE ronny::sim)
+ronny_warnings(sim_bench)
+add_test(NAME bench.sim_smoke COMMAND sim_bench ${PROJECT_SOURCE_DIR}/resources/mazes --smoke)
+set_tests_properties(bench.sim_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+
 # The station's speed figures: latency pty -> model, map paint, GUI-thread
 # blocking under a flood, port poll, replay load and seek in a 30-minute
 # session, sensor plot redraw, CPU during a live `ronny sim --pty` mission.

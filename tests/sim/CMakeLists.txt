@@ -32,10 +32,3 @@ add_dependencies(sim_tests ronny)
 ronny_warnings(sim_tests)
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1800)
 
-# A benchmark, not a test: ronny_sim_benchmark resources/mazes (build it in
-# Release for meaningful figures).
-if(RONNY_BUILD_BENCHMARKS)
-  add_executable(ronny_sim_benchmark sim_benchmark.cpp)
-  target_link_libraries(ronny_sim_benchmark PRIVATE ronny_sim)
-  ronny_warnings(ronny_sim_benchmark)
-endif()

@@ -6,7 +6,9 @@
 // for reference, of the wall clock. Then the mission figures (the score's
 // parts) of the bundled mazes and of generated mazes for seeds 1 to 50.
 //
-//   ronny_sim_benchmark MAZE_DIR
+//   sim_bench MAZE_DIR [--smoke]
+//
+// Exits 1 when a mission did not succeed, so its smoke test can fail.
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -73,6 +75,7 @@ public:
             slowestName_ = name;
         }
     }
+    bool allSucceeded() const { return successes_ == runs_; }
     void print(const char *what) const
     {
         std::printf("%s: %d of %d succeeded; mean mapping %.1f s, rescue %.1f s, total %.1f s; "
@@ -92,8 +95,11 @@ private:
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: %s MAZE_DIR\n", argv[0]);
+    // --smoke: one maze, a short turn and one generated mission, so the
+    // ctest run only shows that the bench still works.
+    const bool smoke = argc == 3 && std::string(argv[2]) == "--smoke";
+    if (argc != 2 && !smoke) {
+        std::fprintf(stderr, "usage: %s MAZE_DIR [--smoke]\n", argv[0]);
         return 2;
     }
     std::vector<std::filesystem::path> files;
@@ -101,19 +107,16 @@ int main(int argc, char **argv)
         if (entry.path().extension() == ".txt")
             files.push_back(entry.path());
     std::sort(files.begin(), files.end());
-    if (files.empty()) {
-        std::fprintf(stderr, "no mazes in %s\n", argv[1]);
-        return 2;
-    }
+    if (smoke && files.size() > 1)
+        files.resize(1);
     double simulated = 0, cpu = 0, wall = 0;
     std::vector<Maze> mazes;
-    std::vector<std::string> names;
+    MissionFigures bundled;
     for (const auto &file : files) {
         const auto read = readMazeFile(file.string());
         if (!read.maze)
             continue;
         mazes.push_back(*read.maze);
-        names.push_back(file.filename().string());
         const auto wallBegin = Clock::now();
         const double cpuBegin = cpuSeconds();
         const MissionRun run = runMission(*read.maze, {});
@@ -122,25 +125,28 @@ int main(int argc, char **argv)
         simulated += seconds(run.simulated);
         cpu += took;
         wall += tookWall;
+        bundled.add(file.filename().string(), run.report);
         std::printf("%-28s %7.1f s simulated in %6.3f s CPU: %6.0fx real time (wall %6.0fx; %s)\n",
                     file.filename().c_str(), seconds(run.simulated), took, seconds(run.simulated) / took,
                     seconds(run.simulated) / tookWall, run.finalState.c_str());
     }
+    if (mazes.empty()) {
+        std::fprintf(stderr, "no mazes in %s\n", argv[1]);
+        return 2;
+    }
     std::printf("missions: %.1f s simulated in %.2f s of CPU time: %.0fx real time (wall %.0fx)\n", simulated,
                 cpu, simulated / cpu, simulated / wall);
-    const double turning = manualTurningSpeedup(mazes.front(), 120 * kSecond);
+    const double turning = manualTurningSpeedup(mazes.front(), (smoke ? 5 : 120) * kSecond);
     std::printf("manual turning (encoders and bus busy): %.0fx real time\n", turning);
 
-    MissionFigures bundled;
-    for (size_t i = 0; i < mazes.size(); ++i)
-        bundled.add(names[i], runMission(mazes[i], {}).report);
     bundled.print("bundled mazes");
     MissionFigures generated;
-    for (uint64_t seed = 1; seed <= 50; ++seed) {
+    const uint64_t seeds = smoke ? 1 : 50;
+    for (uint64_t seed = 1; seed <= seeds; ++seed) {
         SimulationOptions options;
         options.seed = seed;
         generated.add("seed " + std::to_string(seed), runMission(generateMaze({seed, 15, 0}), options).report);
     }
-    generated.print("generated mazes, seeds 1-50");
-    return 0;
+    generated.print(smoke ? "generated maze, seed 1" : "generated mazes, seeds 1-50");
+    return bundled.allSucceeded() && generated.allSucceeded() ? 0 : 1;
 }
