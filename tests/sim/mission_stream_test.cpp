@@ -62,15 +62,17 @@ TEST_P(MissionStream, IsTheOnePinned)
     EXPECT_EQ(digest, pin.digest) << "the PC stream changed";
 }
 
-// Taken from the mission state machine as it was before it lost its
-// recursion, and unchanged by that rewrite; the same with gcc and clang, in
-// debug, sanitizer and release builds.
+// Taken when the mission learned to drive at the motors' limit (braked
+// stops, faster turns and straight moves); the same with gcc and clang, in
+// debug, sanitizer and release builds. 10-full-15x15 is the bundled 15 x 15
+// maze the simulator's speed is measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
-    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x63b62beb95f24df2ull, 3969},
-                      PinnedMission{"07-loop-replan.txt", 2, 0xe0fccd2ed6f530a8ull, 3429},
-                      PinnedMission{"09-goal-far.txt", 3, 0xcf0dc5b0461efffaull, 5310},
-                      PinnedMission{"11-start-east.txt", 1, 0x81a0163281cd1ad6ull, 3344}),
+    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x9e837bc697c31998ull, 3375},
+                      PinnedMission{"07-loop-replan.txt", 2, 0x038335b7c7d9966eull, 2905},
+                      PinnedMission{"09-goal-far.txt", 3, 0x289252b0fa8ff67cull, 4994},
+                      PinnedMission{"11-start-east.txt", 1, 0x44102c63d823b622ull, 2750},
+                      PinnedMission{"10-full-15x15.txt", 1, 0x6af286d04b70a7e3ull, 10428}),
     [](const ::testing::TestParamInfo<PinnedMission> &info) {
         std::string name = info.param.maze;
         name = name.substr(0, name.find('.'));

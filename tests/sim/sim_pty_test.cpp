@@ -156,7 +156,9 @@ TEST(SimPty, AutonomousModePressesStartWhenTheClientOpensThePort)
                 arrival.message.u.coordinates.y == 16)
                 mappedAtS = arrival.atS;
     }
-    EXPECT_GT(mappedAtS, 0.5) << "mapped before the client could have started the mission";
+    // Entering takes about 0.45 s at full speed; bytes of a mission started
+    // before the port opened would all arrive at once, right at the open.
+    EXPECT_GT(mappedAtS, 0.3) << "mapped before the client could have started the mission";
     EXPECT_LT(mappedAtS, 10.0) << "the start button was not pressed";
     EXPECT_EQ(sim.stop(), 0);
 }

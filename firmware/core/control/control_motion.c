@@ -3,13 +3,14 @@
 
 #include "ronny_protocol.h"
 
-/* After a rotation the wheels coast a little; look again after this. */
-#define ROTATE_SETTLE_MS 60u
+/* After a rotation's brake the wheels rest; look again after this. */
+#define ROTATE_SETTLE_MS 20u
 
 /* The largest odometry step between two front readings taken as one. */
 #define FRONT_STEP_MAX_MM 60
 
 enum { ROTATE_HALTING = 0, ROTATE_TURNING = 1, ROTATE_SETTLING = 2 };
+enum { STRAIGHT_DRIVING = 0, STRAIGHT_BRAKING = 1 };
 
 void control_motion_init(control_motion *motion)
 {
@@ -149,13 +150,15 @@ void control_motion_rotate_to(control_motion *motion, control_drive *drive,
     control_drive_halt(drive);
 }
 
-void control_motion_straight(control_motion *motion, control_drive *drive, int32_t distance_mm)
+void control_motion_straight(control_motion *motion, control_drive *drive, int32_t distance_mm,
+                             uint8_t pwm)
 {
     begin(motion, CONTROL_MOTION_STRAIGHT);
     motion->target = distance_mm;
+    motion->cruise = pwm;
     control_drive_request(drive,
-                          distance_mm >= 0 ? CONTROL_PATTERN_FORWARD : CONTROL_PATTERN_BACKWARD,
-                          CONTROL_SPEED_STRAIGHT, 1);
+                          distance_mm >= 0 ? CONTROL_PATTERN_FORWARD : CONTROL_PATTERN_BACKWARD, pwm,
+                          1);
 }
 
 void control_motion_wait(control_motion *motion, control_drive *drive, uint32_t now_ms,
@@ -198,6 +201,25 @@ static int32_t front_remaining(const control_motion *motion)
     return remaining < 0 ? 0 : remaining;
 }
 
+/* A square that ends with a stop, `remaining` mm from its centre: cruise
+ * speed, then the active brake where it stops the robot there. */
+/* 1 when the active brake, started now, stops the robot within `remaining` mm. */
+static int brake_due(const control_drive *drive, int32_t remaining)
+{
+    return remaining <= (int32_t)drive->current_speed * CONTROL_BRAKE_DISTANCE_MM_PER_100_PWM / 100 +
+                            CONTROL_BRAKE_LEAD_MM;
+}
+
+static void square_stop_tick(control_motion *motion, control_drive *drive, int32_t remaining)
+{
+    if (brake_due(drive, remaining)) {
+        control_drive_brake(drive);
+        finish(motion);
+        return;
+    }
+    control_drive_request(drive, CONTROL_PATTERN_FORWARD, motion->cruise, 1);
+}
+
 /* A square ends at its centre: CONTROL_SQUARE_MM by odometry, or where the
  * front wall says so. Once the front sensor sees the wall that closes this
  * square, the wall decides: the square ends when the reading drops below
@@ -224,14 +246,22 @@ static void square_tick(control_motion *motion, control_drive *drive)
         finish(motion);
         return;
     }
-    uint8_t speed = motion->cruise;
-    if (wall_ahead) {
-        speed = taper(to_wall, CONTROL_TAPER_PWM_PER_MM, CONTROL_SPEED_CREEP, speed);
-    } else if (motion->stop_at_end) {
-        speed = taper(CONTROL_SQUARE_MM - travelled, CONTROL_TAPER_PWM_PER_MM,
-                      CONTROL_SPEED_CREEP, speed);
+    if (wall_ahead || motion->stop_at_end) {
+        square_stop_tick(motion, drive, wall_ahead ? to_wall : CONTROL_SQUARE_MM - travelled);
+        return;
     }
-    control_drive_request(drive, CONTROL_PATTERN_FORWARD, speed, 1);
+    control_drive_request(drive, CONTROL_PATTERN_FORWARD, motion->cruise, 1);
+}
+
+/* How fast the wheels really turn, in PWM units: the drive's model of the
+ * motors' lag, not the PWM just commanded. A turn that has only begun
+ * coasts hardly at all, so a small correction is not cut before the wheels
+ * move. */
+static int32_t wheel_speed_pwm(const control_drive *drive)
+{
+    int32_t left = drive->left_speed_256 < 0 ? -drive->left_speed_256 : drive->left_speed_256;
+    int32_t right = drive->right_speed_256 < 0 ? -drive->right_speed_256 : drive->right_speed_256;
+    return (left + right) / 512;
 }
 
 static void rotate_tick(control_motion *motion, control_drive *drive, uint32_t now_ms)
@@ -241,14 +271,14 @@ static void rotate_tick(control_motion *motion, control_drive *drive, uint32_t n
     switch (motion->phase) {
     case ROTATE_HALTING:
         control_drive_halt(drive);
-        if (drive->current_speed == 0u) {
+        if (control_drive_stopped(drive)) { /* also the end of a brake pulse */
             motion->phase = ROTATE_TURNING;
         }
         break;
     case ROTATE_TURNING:
         if (magnitude <= CONTROL_ROTATE_TOLERANCE_DEG +
-                             drive->current_speed * CONTROL_ROTATE_COAST_DEG_PER_100_PWM / 100) {
-            control_drive_halt(drive);
+                             wheel_speed_pwm(drive) * CONTROL_ROTATE_BRAKE_DEG_PER_100_PWM / 100) {
+            control_drive_brake(drive);
             motion->phase = ROTATE_SETTLING;
             motion->until_ms = now_ms + ROTATE_SETTLE_MS;
             break;
@@ -278,19 +308,21 @@ static void straight_tick(control_motion *motion, control_drive *drive)
     int32_t travelled = control_motion_travelled(motion);
     int32_t remaining = motion->target >= 0 ? motion->target - travelled
                                             : travelled - motion->target;
-    if (remaining <= 0) {
-        control_drive_halt(drive);
-        if (drive->current_speed == 0u) {
+    if (motion->phase == STRAIGHT_BRAKING) {
+        if (control_drive_stopped(drive)) {
             finish(motion);
         }
+        return;
+    }
+    if (brake_due(drive, remaining)) {
+        control_drive_brake(drive);
+        motion->phase = STRAIGHT_BRAKING;
         return;
     }
     control_drive_request(drive,
                           motion->target >= 0 ? CONTROL_PATTERN_FORWARD
                                               : CONTROL_PATTERN_BACKWARD,
-                          taper(remaining, CONTROL_TAPER_PWM_PER_MM, CONTROL_SPEED_CREEP,
-                                CONTROL_SPEED_STRAIGHT),
-                          1);
+                          motion->cruise, 1);
 }
 
 void control_motion_tick(control_motion *motion, control_drive *drive, uint32_t now_ms)

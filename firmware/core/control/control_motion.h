@@ -12,13 +12,15 @@
  *             the front sensor's view from the square's start (630 mm);
  *             once seen it also lets the square run up to 150 mm long, so
  *             the wall and not the odometry places the robot at the
- *             centre, and the speed tapers toward it. With
- *             stop_at_end the speed tapers so the robot halts at the centre;
- *             without it the robot rolls on at cruise speed into the next
+ *             centre. With that wall or stop_at_end the robot keeps its
+ *             cruise speed until the active brake stops it at the centre
+ *             (the motors' limit); otherwise it rolls on into the next
  *             square (the mission chains squares in the same tick).
  *   rotate    turn in place to an odometry heading (the sum of all 0x41
- *             rotations), given as the held heading plus quarter turns.
- *   straight  forward or backward a distance, tapering to a halt.
+ *             rotations), given as the held heading plus quarter turns;
+ *             braked where the wheels' modelled speed stops it on the
+ *             heading, then corrected if still more than 3 deg off.
+ *   straight  forward or backward a distance, braked at its end.
  *   wait      stand still for a time (claw moves).
  *
  * The front reading is 20-60 ms old when it is used (the sensor unit
@@ -68,20 +70,34 @@ extern "C" {
  * than half a square beyond it. */
 #define CONTROL_FRONT_SAME_SQUARE_MM (CONTROL_SQUARE_MM / 2)
 
+/* Speeds near the motors' limit: full PWM on known squares and for the
+ * straight moves of the grab, the drop and the end. Exploring runs a little
+ * below it: in the first squares, before the balance learning has the
+ * motors' mismatch, a large mismatch bends the path into a wall more often
+ * at full speed. A stop is made with the active brake (control_drive.h)
+ * where it brings the robot to rest at the target, not by tapering to a
+ * creep. */
 #define CONTROL_SPEED_CRUISE 230u         /* PWM when exploring square by square */
 #define CONTROL_SPEED_KNOWN 255u          /* PWM on known squares (navigate) */
-#define CONTROL_SPEED_CREEP 40u           /* PWM when arriving */
-#define CONTROL_SPEED_ROTATE 80u
+#define CONTROL_SPEED_STRAIGHT 255u       /* PWM of the grab's, the drop's and the end's moves */
+/* Into the maze at power-on speed: the balance learning (control_balance.h)
+ * has not yet learned the motors' mismatch, and at full speed a few percent
+ * of it bends the path into the entrance's walls before the heading hold
+ * can straighten it. */
+#define CONTROL_SPEED_ENTER 110u
+#define CONTROL_SPEED_ROTATE 180u
 #define CONTROL_SPEED_ROTATE_CREEP 16u
-#define CONTROL_SPEED_STRAIGHT 110u
-#define CONTROL_TAPER_PWM_PER_MM 1        /* deceleration profile slope */
-#define CONTROL_TAPER_PWM_PER_DEG 1
+#define CONTROL_TAPER_PWM_PER_DEG 3       /* a small correction turns slower */
 #define CONTROL_ROTATE_TOLERANCE_DEG 3
-/* Degrees the robot still turns after the PWM is cut, per 100 PWM of
- * turning speed: 1.1 m/s wheel speed at PWM 255 (625 rpm on the 33.6 mm
- * wheel of the odometry scales) on the 62.5 mm track is 7.9 deg/s per PWM,
- * over the motors' 40 ms lag. The turn is cut that much early. */
-#define CONTROL_ROTATE_COAST_DEG_PER_100_PWM 32
+/* The active brake's reverse pulse stops a first-order motor at speed s in
+ * 28 ms over s * 12.4 ms. The wheel speed is 1.1 m/s at PWM 255 (625 rpm
+ * on the 33.6 mm wheel of the odometry scales), 4.31 mm/s per PWM: 5.35 mm
+ * per 100 PWM, taken as 6, plus the odometry's step (a 0x41 every 5 ticks,
+ * 3.5 mm) as a lead. Turning in place on the 62.5 mm track that speed is
+ * 7.9 deg/s per PWM: 0.098 deg per PWM. */
+#define CONTROL_BRAKE_DISTANCE_MM_PER_100_PWM 6
+#define CONTROL_BRAKE_LEAD_MM 4
+#define CONTROL_ROTATE_BRAKE_DEG_PER_100_PWM 10
 #define CONTROL_HEADING_HOLD_PWM_PER_DEG 2
 
 typedef enum {
@@ -104,7 +120,7 @@ typedef struct {
     uint8_t done;
     uint8_t advanced;        /* square: 1 when it reached the next centre */
     uint8_t stop_at_end;     /* square: halt at the centre */
-    uint8_t cruise;          /* square: PWM between the centres */
+    uint8_t cruise;          /* square: PWM between the centres; straight: its PWM */
     uint8_t phase;           /* rotate: 0 = halting, 1 = turning, 2 = settling */
     int32_t start_mm;        /* odometry at the start of the primitive */
     int32_t target;          /* straight: signed mm; rotate: absolute degrees */
@@ -138,7 +154,8 @@ void control_motion_square(control_motion *motion, control_drive *drive, int sto
                           uint8_t cruise_pwm);
 void control_motion_rotate_to(control_motion *motion, control_drive *drive,
                               int32_t heading_deg);
-void control_motion_straight(control_motion *motion, control_drive *drive, int32_t distance_mm);
+void control_motion_straight(control_motion *motion, control_drive *drive, int32_t distance_mm,
+                             uint8_t pwm);
 void control_motion_wait(control_motion *motion, control_drive *drive, uint32_t now_ms,
                          uint32_t duration_ms);
 

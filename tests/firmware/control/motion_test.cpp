@@ -85,14 +85,22 @@ TEST_F(Motion, SquareEndsAfter400MillimetresAndRollsOn)
     EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CRUISE);
 }
 
-TEST_F(Motion, SquareWithStopAtEndTapersAndHalts)
+// Full speed until the active brake's stopping distance before the centre.
+TEST_F(Motion, SquareWithStopAtEndBrakesAtTheMotorsLimit)
 {
     control_motion_square(&m, &d, 1, CONTROL_SPEED_CRUISE);
-    roll(350);
-    EXPECT_LT(d.desired_speed, CONTROL_SPEED_CRUISE);
-    roll(50);
+    const int braking = CONTROL_SPEED_CRUISE * CONTROL_BRAKE_DISTANCE_MM_PER_100_PWM / 100 + CONTROL_BRAKE_LEAD_MM;
+    roll(400 - braking - 1);
+    EXPECT_FALSE(m.done);
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CRUISE);
+    roll(1);
     EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.advanced, 1);
     EXPECT_EQ(d.desired_speed, 0);
+    EXPECT_EQ(d.current_speed, 0);
+    EXPECT_EQ(d.brake_ticks_left, CONTROL_BRAKE_TICKS - 1); // one tick of it ran
+    EXPECT_EQ(d.left.direction, CONTROL_MOTOR_BACKWARD); // the reverse pulse
+    EXPECT_GT(d.left.pwm, 0);
 }
 
 TEST_F(Motion, FrontWallEndsTheSquareEarly)
@@ -149,18 +157,23 @@ TEST_F(Motion, SeenFrontWallEndsTheSquareAtTheLatest150MillimetresLate)
 }
 
 // The wall that closes the square reads 630 mm at its start: the square is
-// measured by it from there and the speed tapers toward it.
+// measured by it from there, at full speed until the active brake stops the
+// robot where the reading comes down to 230 mm.
 TEST_F(Motion, TheWallOfThisSquareIsSeenFromItsStart)
 {
     control_motion_square(&m, &d, 0, CONTROL_SPEED_CRUISE);
     rollTowards(300, 630);
     EXPECT_FALSE(m.done);
-    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CREEP + 100); // 100 mm to the centre
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CRUISE); // 100 mm to the centre
     rollTowards(200, 630);
     EXPECT_TRUE(m.done);
     EXPECT_EQ(m.advanced, 1);
-    EXPECT_EQ(m.odometry_mm, 400); // where the reading came down to 230 mm
+    // The brake began its stopping distance at full speed before 400 mm.
+    const int braking = CONTROL_SPEED_CRUISE * CONTROL_BRAKE_DISTANCE_MM_PER_100_PWM / 100 + CONTROL_BRAKE_LEAD_MM;
+    EXPECT_EQ(m.odometry_mm, 400 - braking);
     EXPECT_EQ(d.desired_speed, 0);
+    EXPECT_EQ(d.current_speed, 0);
+    EXPECT_GT(d.brake_ticks_left, 0); // the reverse pulse runs
 }
 
 // The wall one square farther comes into view (below 891 mm) while this
@@ -204,20 +217,38 @@ TEST_F(Motion, RotationTurnsUntilTheHeadingAndSettles)
     EXPECT_TRUE(control_drive_stopped(&d));
 }
 
-TEST_F(Motion, RotationIsCutEarlyForTheCoast)
+// The brake is applied where the wheels, at the speed the drive's lag model
+// gives them, stop on the heading: 3 degrees plus 0.1 degree per PWM.
+TEST_F(Motion, RotationBrakesWhereTheWheelsStopOnTheHeading)
 {
     control_motion_rotate_to(&m, &d, 90);
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < 200; ++i) {
         tick();
     }
     ASSERT_EQ(d.current_speed, CONTROL_SPEED_ROTATE);
-    turnClockwise(60); // 30 degrees to go: more than the coast
+    const int speed = (d.left_speed_256 + (d.right_speed_256 < 0 ? -d.right_speed_256 : d.right_speed_256)) / 512;
+    ASSERT_GT(speed, CONTROL_SPEED_ROTATE - 2); // the wheels have caught up
+    const int braking = CONTROL_ROTATE_TOLERANCE_DEG + speed * CONTROL_ROTATE_BRAKE_DEG_PER_100_PWM / 100;
+    turnClockwise(90 - braking - 1); // one degree more to go than the brake needs
     tick();
     EXPECT_GT(d.desired_speed, 0);
-    turnClockwise(10); // 20 to go: within 3 + 32 % of the speed
+    turnClockwise(1);
     tick();
     EXPECT_EQ(d.desired_speed, 0);
+    EXPECT_GT(d.brake_ticks_left, 0);
     EXPECT_FALSE(m.done);
+}
+
+// A correction of a few degrees is not cut before the wheels move: the brake
+// point follows their modelled speed, not the PWM just commanded.
+TEST_F(Motion, SmallCorrectionTurnsUntilTheWheelsMove)
+{
+    control_motion_rotate_to(&m, &d, 8);
+    tick();
+    tick();
+    tick();
+    EXPECT_EQ(d.pattern, CONTROL_PATTERN_ROTATE_RIGHT);
+    EXPECT_GT(d.desired_speed, 0); // 8 degrees to go, the wheels still slow
 }
 
 TEST_F(Motion, RotationCorrectsAnOvershoot)
@@ -258,7 +289,7 @@ TEST_F(Motion, HeadingHoldSteersWithoutWalls)
 
 TEST_F(Motion, HeadingHoldReversedSlowsTheOtherMotor)
 {
-    control_motion_straight(&m, &d, -300);
+    control_motion_straight(&m, &d, -300, CONTROL_SPEED_STRAIGHT);
     for (int i = 0; i < 60; ++i) {
         tick();
     }
@@ -297,21 +328,27 @@ TEST_F(Motion, HeadingIsNotLearnedWithOneWall)
     EXPECT_EQ(m.heading_deg, 0);
 }
 
+// Braked at the end of the distance, done once the reverse pulse is over.
 TEST_F(Motion, StraightBackwardStopsAfterTheDistance)
 {
-    control_motion_straight(&m, &d, -100);
-    for (int i = 0; i < 99 && !m.done; ++i) {
+    control_motion_straight(&m, &d, -100, CONTROL_SPEED_STRAIGHT);
+    int driven = 0;
+    while (d.brake_ticks_left == 0 && driven < 100) {
         control_motion_odometry(&m, -1, 0);
+        ++driven;
         tick();
     }
+    // The brake began its stopping distance at full speed before the end.
+    EXPECT_GT(driven, 100 - (CONTROL_SPEED_STRAIGHT * CONTROL_BRAKE_DISTANCE_MM_PER_100_PWM / 100 +
+                             CONTROL_BRAKE_LEAD_MM) - 1);
+    EXPECT_LT(driven, 100);
     EXPECT_FALSE(m.done);
-    EXPECT_EQ(d.pattern, CONTROL_PATTERN_BACKWARD);
-    control_motion_odometry(&m, -1, 0);
+    EXPECT_EQ(d.left.direction, CONTROL_MOTOR_FORWARD); // the reverse pulse of a backward move
     for (int i = 0; i < 100 && !m.done; ++i) {
         tick();
     }
     EXPECT_TRUE(m.done);
-    EXPECT_EQ(d.current_speed, 0);
+    EXPECT_TRUE(control_drive_stopped(&d));
 }
 
 TEST_F(Motion, WaitEndsAtItsTime)

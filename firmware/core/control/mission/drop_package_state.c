@@ -15,7 +15,8 @@ static void drop_step(control_unit *unit, uint32_t now_ms)
     control_mission *mission = &unit->mission;
     switch (mission->phase) {
     case DROP_FIRST_REVERSE:
-        control_motion_straight(&unit->motion, &unit->drive, -CONTROL_DROP_FIRST_MM);
+        control_motion_straight(&unit->motion, &unit->drive, -CONTROL_DROP_FIRST_MM,
+                                CONTROL_SPEED_STRAIGHT);
         break;
     case DROP_OPEN:
         control_steps_claw(unit, CONTROL_CLAW_OPEN_PULSE_US);
@@ -23,7 +24,8 @@ static void drop_step(control_unit *unit, uint32_t now_ms)
         control_motion_wait(&unit->motion, &unit->drive, now_ms, CONTROL_CLAW_MOVE_MS);
         break;
     case DROP_SECOND_REVERSE:
-        control_motion_straight(&unit->motion, &unit->drive, -CONTROL_DROP_SECOND_MM);
+        control_motion_straight(&unit->motion, &unit->drive, -CONTROL_DROP_SECOND_MM,
+                                CONTROL_SPEED_STRAIGHT);
         break;
     case DROP_CLOSE:
         /* Clear of the package: closed, the claw is no wider than the body. */

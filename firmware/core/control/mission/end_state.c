@@ -27,7 +27,8 @@ static void end_step(control_unit *unit, uint32_t now_ms)
         break;
     case END_TURN_OUT:
         mission->phase = END_DRIVE_OUT;
-        control_motion_straight(&unit->motion, &unit->drive, CONTROL_SQUARE_MM);
+        control_motion_straight(&unit->motion, &unit->drive, CONTROL_SQUARE_MM,
+                                CONTROL_SPEED_STRAIGHT);
         break;
     default:
         mission->phase = END_STOPPED;

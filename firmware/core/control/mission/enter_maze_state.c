@@ -12,7 +12,7 @@ void control_enter_maze_enter(control_unit *unit, uint32_t now_ms)
     (void)now_ms;
     unit->mission.phase = CONTROL_PHASE_DRIVING;
     control_regulator_restart(&unit->regulator);
-    control_motion_straight(&unit->motion, &unit->drive, CONTROL_ENTER_MAX_MM);
+    control_motion_straight(&unit->motion, &unit->drive, CONTROL_ENTER_MAX_MM, CONTROL_SPEED_ENTER);
 }
 
 void control_enter_maze_tape(control_unit *unit)

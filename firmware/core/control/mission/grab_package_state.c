@@ -32,7 +32,8 @@ static void grab_step(control_unit *unit, uint32_t now_ms)
         control_motion_wait(&unit->motion, &unit->drive, now_ms, CONTROL_CLAW_MOVE_MS);
         break;
     case GRAB_DRIVE_OUT:
-        control_motion_straight(&unit->motion, &unit->drive, CONTROL_SQUARE_MM);
+        control_motion_straight(&unit->motion, &unit->drive, CONTROL_SQUARE_MM,
+                                CONTROL_SPEED_STRAIGHT);
         break;
     case GRAB_LOAD:
         control_report_sound(&unit->reporter, RONNY_SOUND_TUNE_SIREN);
@@ -47,7 +48,8 @@ static void grab_step(control_unit *unit, uint32_t now_ms)
         break;
     case GRAB_DRIVE_IN:
         control_regulator_restart(&unit->regulator);
-        control_motion_straight(&unit->motion, &unit->drive, CONTROL_SQUARE_MM);
+        control_motion_straight(&unit->motion, &unit->drive, CONTROL_SQUARE_MM,
+                                CONTROL_SPEED_STRAIGHT);
         break;
     default:
         mission->position = control_map_start();
