@@ -49,10 +49,13 @@ endif()
 # every function and object in its own section so the linker drops what no
 # unit uses. No switch-to-table conversion: on the AVR such tables (.rodata)
 # would be copied to RAM; compare chains and jump tables stay in flash.
+# The link keeps its relocations in the .elf (not in the .hex, nor in flash)
+# so the image checks in tests/firmware/avr can tell a function pointer from
+# a number that happens to equal a function's address.
 option(RONNY_WERROR "Treat compiler warnings as errors" OFF)
 add_compile_options(-Os -Wall -Wextra -pedantic -ffunction-sections -fdata-sections
                     -fno-tree-switch-conversion $<$<BOOL:${RONNY_WERROR}>:-Werror>)
-add_link_options(-Wl,--gc-sections)
+add_link_options(-Wl,--gc-sections -Wl,--emit-relocs)
 
 # ---- the protocol library ---------------------------------------------------
 if(NOT RONNY_PROTOCOL_C_SOURCES)

@@ -8,10 +8,11 @@ endif()
 
 set(recursive_source ${CMAKE_CURRENT_SOURCE_DIR}/images/recursive_states.c)
 set(recursive_image ${CMAKE_CURRENT_BINARY_DIR}/recursive_states.elf)
-# The real images' code generation: -Os, a section per function.
+# The real images' code generation and link: -Os, a section per function,
+# relocations kept.
 add_custom_command(OUTPUT ${recursive_image}
   COMMAND ${RONNY_AVR_GCC} -mmcu=atmega1284p -Os -ffunction-sections -fdata-sections
-          -Wl,--gc-sections -Wall -Wextra -o ${recursive_image} ${recursive_source}
+          -Wl,--gc-sections -Wl,--emit-relocs -Wall -Wextra -o ${recursive_image} ${recursive_source}
   DEPENDS ${recursive_source}
   COMMENT "Test image with recursion"
   VERBATIM)

@@ -42,7 +42,7 @@ AvrImage readAvrImage(const std::string &objdump, const std::string &elf)
     const std::string symbols = output(objdump + " -t " + quoted);
     AvrImage image;
     image.graph = CallGraph::parse(symbols, output(objdump + " -d " + quoted),
-                                   output(objdump + " -s -j .data -j .text " + quoted));
+                                   output(objdump + " -r " + quoted));
     image.staticRamBytes = symbolValue(symbols, "__bss_end") - kRamStart;
     return image;
 }

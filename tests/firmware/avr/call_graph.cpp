@@ -46,26 +46,32 @@ std::vector<Symbol> textSymbols(const std::string &table)
     return symbols;
 }
 
-// `avr-objdump -s`: per section, " 800100 0a0b0c0d 0e0f1011 ...  ascii".
-std::map<std::string, std::map<uint32_t, uint8_t>> sectionBytes(const std::string &contents)
+struct Relocation {
+    std::string type;
+    std::string symbol; // a symbol's name, or a section's (".text")
+    uint32_t addend;
+};
+
+// `avr-objdump -r`: "000001cc R_AVR_LO8_LDI_GS  twi_send" or
+// "0000008c R_AVR_16_PM       .text+0x00001138", under a heading per section.
+std::vector<Relocation> relocations(const std::string &records)
 {
-    static const std::regex heading(R"(^Contents of section (\S+):$)");
-    static const std::regex row(R"(^ ([0-9a-f]+) (.{35}))");
-    std::map<std::string, std::map<uint32_t, uint8_t>> sections;
-    std::map<uint32_t, uint8_t> *current = nullptr;
-    for (const std::string &line : lines(contents)) {
+    static const std::regex row(R"(^[0-9a-f]+ (R_AVR_\S+)\s+([^+\s]+)(?:\+0x([0-9a-f]+))?\s*$)");
+    std::vector<Relocation> result;
+    for (const std::string &line : lines(records)) {
         std::smatch m;
-        if (std::regex_match(line, m, heading)) {
-            current = &sections[m[1]];
-        } else if (current && std::regex_search(line, m, row)) {
-            uint32_t address = hex(m[1]);
-            std::string digits = m[2];
-            digits.erase(std::remove(digits.begin(), digits.end(), ' '), digits.end());
-            for (size_t i = 0; i + 1 < digits.size(); i += 2)
-                (*current)[address++] = static_cast<uint8_t>(hex(digits.substr(i, 2)));
-        }
+        if (std::regex_match(line, m, row))
+            result.push_back({m[1], m[2], m[3].matched ? hex(m[3]) : 0});
     }
-    return sections;
+    return result;
+}
+
+// The kinds that hold a program-memory (word) address: a pointer stored in
+// data or flash, and the low half of an ldi pair loading one. The _NEG kinds
+// are the switch helper's table base, not a function.
+bool takesCodeAddress(const std::string &type)
+{
+    return type == "R_AVR_16_PM" || type == "R_AVR_LO8_LDI_PM" || type == "R_AVR_LO8_LDI_GS";
 }
 
 struct Instruction {
@@ -98,16 +104,6 @@ std::vector<Instruction> instructions(const std::string &disassembly)
         result.push_back(instruction);
     }
     return result;
-}
-
-// "r24, 0x3C	; 60" -> (24, 0x3C)
-std::optional<std::pair<int, uint32_t>> registerAndImmediate(const std::string &operands)
-{
-    static const std::regex form(R"(^r(\d+), 0x([0-9A-Fa-f]+))");
-    std::smatch m;
-    if (!std::regex_search(operands, m, form))
-        return std::nullopt;
-    return std::make_pair(std::stoi(m[1]), hex(m[2]));
 }
 
 bool isTableJumpHelper(const std::string &name) { return name.rfind("__tablejump", 0) == 0; }
@@ -151,15 +147,12 @@ std::vector<std::string> CallGraph::addressTaken() const
 }
 
 CallGraph CallGraph::parse(const std::string &symbols, const std::string &disassembly,
-                           const std::string &contents)
+                           const std::string &relocationRecords)
 {
     CallGraph graph;
-    std::vector<Symbol> objects;
     for (const Symbol &symbol : textSymbols(symbols)) {
-        if (!symbol.function) {
-            objects.push_back(symbol);
+        if (!symbol.function)
             continue;
-        }
         AvrFunction function;
         function.name = symbol.name;
         function.start = symbol.address;
@@ -174,37 +167,28 @@ CallGraph CallGraph::parse(const std::string &symbols, const std::string &disass
     if (graph.functions_.empty())
         throw std::runtime_error("no functions in the symbol table");
 
-    std::map<uint32_t, size_t> byWordAddress; // what a function pointer holds
-    for (size_t i = 0; i < graph.functions_.size(); ++i)
-        byWordAddress[graph.functions_[i].start / 2] = i;
-    auto noteWord = [&](uint32_t word) {
-        auto found = byWordAddress.find(word);
-        if (found != byWordAddress.end())
-            graph.addressTaken_.insert(found->second);
-    };
-
-    // Function pointers stored in initialised RAM or in a flash object.
-    auto sections = sectionBytes(contents);
-    auto scan = [&](const std::map<uint32_t, uint8_t> &bytes, uint32_t from, uint32_t to) {
-        for (auto it = bytes.lower_bound(from); it != bytes.end() && it->first + 1 < to; ++it) {
-            auto next = bytes.find(it->first + 1);
-            if (next != bytes.end())
-                noteWord(static_cast<uint32_t>(it->second) | static_cast<uint32_t>(next->second) << 8);
-        }
-    };
-    scan(sections[".data"], 0, UINT32_MAX);
-    for (const Symbol &object : objects)
-        scan(sections[".text"], object.address, object.address + object.size);
+    std::map<std::string, uint32_t> symbolAddress{{".text", 0}};
+    for (const Symbol &symbol : textSymbols(symbols))
+        symbolAddress.emplace(symbol.name, symbol.address);
+    const std::vector<Relocation> records = relocations(relocationRecords);
+    if (records.empty())
+        throw std::runtime_error("the image has no relocations (link it with --emit-relocs)");
+    for (const Relocation &record : records) {
+        auto symbol = symbolAddress.find(record.symbol);
+        if (!takesCodeAddress(record.type) || symbol == symbolAddress.end())
+            continue;
+        const uint32_t target = symbol->second + record.addend;
+        if (auto taken = graph.containing(target); taken && graph.functions_[*taken].start == target)
+            graph.addressTaken_.insert(*taken);
+    }
 
     std::optional<size_t> current;
-    std::map<int, uint32_t> loaded; // register -> last ldi value in this function
     int framePointerStep = 0;       // 1 after "in r28, SPL", 2 after "in r29, SPH"
     uint32_t pendingFrameLow = 0;
     for (const Instruction &instruction : instructions(disassembly)) {
         const auto owner = graph.containing(instruction.address);
         if (owner != current) {
             current = owner;
-            loaded.clear();
             framePointerStep = 0;
         }
         if (!owner)
@@ -227,13 +211,6 @@ CallGraph CallGraph::parse(const std::string &symbols, const std::string &disass
             continue;
         } else if (framePointerStep == 3 && op == "sbci" && instruction.operands.rfind("r29, ", 0) == 0) {
             function.frameBytes += pendingFrameLow + 256u * hex(instruction.operands.substr(5));
-        } else if (op == "ldi") {
-            if (auto value = registerAndImmediate(instruction.operands)) {
-                loaded[value->first] = value->second;
-                auto low = loaded.find(value->first - 1);
-                if (value->first % 2 == 1 && low != loaded.end())
-                    noteWord(low->second | value->second << 8);
-            }
         } else if (op == "icall" || op == "eicall" || op == "ijmp" || op == "eijmp") {
             if (!isTableJumpHelper(function.name))
                 function.indirect = true;

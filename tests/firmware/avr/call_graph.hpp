@@ -3,9 +3,12 @@
 // stack, and the cycles in the graph (recursion).
 //
 // Indirect calls (icall, ijmp) are taken to reach every function whose
-// address the image holds (an ldi pair loading it, or its word address in
-// .data or in a flash object), so recursion through a function pointer is
-// found too. The ijmp of libgcc's switch helper lands in its caller's table
+// address the image takes, so recursion through a function pointer is found
+// too. Which functions those are comes from the relocations the link kept
+// (--emit-relocs): a program-memory address stored in data or flash, or
+// loaded by an ldi pair, pointing at a function's first instruction. Bytes
+// that merely equal a function's word address (a table of numbers) are not
+// pointers, and do not count. The ijmp of libgcc's switch helper lands in its caller's table
 // of jumps, which are read as the caller's own jumps.
 #ifndef RONNY_TEST_FIRMWARE_AVR_CALL_GRAPH_HPP
 #define RONNY_TEST_FIRMWARE_AVR_CALL_GRAPH_HPP
@@ -32,10 +35,11 @@ struct AvrFunction {
 
 class CallGraph {
 public:
-    // From `avr-objdump -t` (symbols), `-d` (disassembly) and
-    // `-s -j .data -j .text` (contents).
+    // From `avr-objdump -t` (symbols), `-d` (disassembly) and `-r`
+    // (relocations). An image linked without its relocations is refused:
+    // its function pointers could not be found.
     static CallGraph parse(const std::string &symbols, const std::string &disassembly,
-                           const std::string &contents);
+                           const std::string &relocations);
 
     const std::vector<AvrFunction> &functions() const { return functions_; }
     std::optional<size_t> find(const std::string &name) const;

@@ -132,6 +132,48 @@ TEST(ControlImage, IndirectCallsReachTheHardwareLayer)
         EXPECT_NE(std::find(taken.begin(), taken.end(), output), taken.end()) << output;
 }
 
+// Two functions in avr-objdump's formats: `dispatch` jumps through a
+// pointer (ijmp), `helper` calls dispatch. Whether the pair is a cycle
+// depends only on whether the image takes helper's address.
+const char *kSymbols = "00000100 g     F .text\t00000004 dispatch\n"
+                       "00000104 g     F .text\t00000004 helper\n";
+const char *kDisassembly = "     100:\t09 94       \tijmp\n"
+                           "     102:\t08 95       \tret\n"
+                           "     104:\t0e 94 80 00 \tcall\t0x100\t; 0x100 <dispatch>\n"
+                           "     108:\t08 95       \tret\n";
+
+CallGraph graphWith(const std::string &relocations)
+{
+    return CallGraph::parse(kSymbols, kDisassembly, "RELOCATION RECORDS FOR [.data]:\nOFFSET   TYPE              VALUE \n" +
+                                                         relocations);
+}
+
+TEST(CallGraph, AStoredCodeAddressIsAFunctionPointer)
+{
+    EXPECT_EQ(graphWith("00000002 R_AVR_16_PM       helper\n").cycles().size(), 1u);
+    EXPECT_EQ(graphWith("00000002 R_AVR_16_PM       .text+0x00000104\n").cycles().size(), 1u);
+    EXPECT_EQ(graphWith("000001cc R_AVR_LO8_LDI_GS  helper\n000001ce R_AVR_HI8_LDI_GS  helper\n").cycles().size(),
+              1u);
+}
+
+TEST(CallGraph, ANumberEqualToAnAddressIsNot)
+{
+    // helper's word address is 0x82: a data pointer to it, a table jump's
+    // base, or a pointer into its middle take no function's address.
+    for (const char *record : {"00000002 R_AVR_16          .data+0x00000082\n",
+                               "00001130 R_AVR_LO8_LDI_PM_NEG  .text+0x00000104\n",
+                               "00000002 R_AVR_16_PM       .text+0x00000106\n"}) {
+        const CallGraph graph = graphWith(record);
+        EXPECT_TRUE(graph.cycles().empty()) << record;
+        EXPECT_TRUE(graph.addressTaken().empty()) << record;
+    }
+}
+
+TEST(CallGraph, AnImageWithoutRelocationsIsRefused)
+{
+    EXPECT_THROW(CallGraph::parse(kSymbols, kDisassembly, ""), std::runtime_error);
+}
+
 TEST(RecursiveImage, BothCyclesAreFound)
 {
     const CallGraph graph = readAvrImage(RONNY_AVR_OBJDUMP, RONNY_AVR_RECURSIVE_IMAGE).graph;
