@@ -61,13 +61,16 @@
 /*
  * Messages of the 2015 documentation's table only (the default dialect),
  * with the ones this system adds to that table: the control unit's regulator
- * settings and the PC's request for them, and the comm unit's bus health.
+ * settings and the PC's request for them, the comm unit's bus health, and
+ * the PC's stop (manual mode brakes at once instead of waiting for the
+ * dead-man; the 2015 robot had none).
  */
 #define RONNY_MESSAGES_STANDARD(X)                                                                   \
     X(ODOMETRY, odometry, 0x41, "odometry", SENSOR, CONTROL, ODOMETRY, BROADCAST)                    \
     X(REGULATOR_SETTINGS, regulator_settings, 0x36, "regulator_settings", CONTROL, PC, REGULATOR, DIRECT) \
     X(BUS_HEALTH, bus_health, 0xB1, "bus_health", COMM, PC, BUS_HEALTH, DIRECT)                      \
-    X(REQUEST_REGULATOR_SETTINGS, request_regulator_settings, 0xCA, "request_regulator_settings", PC, CONTROL, NONE, DIRECT)
+    X(REQUEST_REGULATOR_SETTINGS, request_regulator_settings, 0xCA, "request_regulator_settings", PC, CONTROL, NONE, DIRECT) \
+    X(STOP, stop, 0xCB, "stop", PC, CONTROL, NONE, DIRECT)
 
 /*
  * Messages as the original 2015 firmware really sent them to the PC.

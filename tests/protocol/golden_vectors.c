@@ -110,6 +110,8 @@ const golden_vector golden_vectors[] = {
      "{\"offset\":0,\"header\":\"0xd0\",\"type\":\"calibrate_tape_sensor\",\"from\":\"pc\",\"to\":\"sensor\"}"},
     {RONNY_MSG_REQUEST_REGULATOR_SETTINGS, GOLDEN_IN_STANDARD, 1, {0xCA}, BARE(REQUEST_REGULATOR_SETTINGS),
      "{\"offset\":0,\"header\":\"0xca\",\"type\":\"request_regulator_settings\",\"from\":\"pc\",\"to\":\"control\"}"},
+    {RONNY_MSG_STOP, GOLDEN_IN_STANDARD, 1, {0xCB}, BARE(STOP),
+     "{\"offset\":0,\"header\":\"0xcb\",\"type\":\"stop\",\"from\":\"pc\",\"to\":\"control\"}"},
 
     /* ---- control -> comm (the bits say PC -> sensor: a 2015 header) ---- */
     /* Tune 1 (the siren) and 11 (stop). */

@@ -38,8 +38,8 @@ TEST(ResyncUnknownHeader, EveryUnknownByteIsOneError)
         if (ronny_frame_length(kStd, uint8_t(byte)) == 0)
             unknown.push_back(uint8_t(byte));
     // The 2015 table has 21 headers; this system adds the 2015
-    // sound command 0xD1 and 0x36, 0xB1, 0xCA.
-    ASSERT_EQ(unknown.size(), 256u - 25u);
+    // sound command 0xD1 and 0x36, 0xB1, 0xCA, 0xCB.
+    ASSERT_EQ(unknown.size(), 256u - 26u);
     const DecodeResult result = decodeWhole(kStd, unknown);
     ASSERT_EQ(result.events.size(), unknown.size());
     for (size_t i = 0; i < unknown.size(); ++i)

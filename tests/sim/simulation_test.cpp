@@ -38,7 +38,60 @@ std::vector<uint8_t> driveForwardFrame()
     return {frame, frame + length};
 }
 
+std::vector<uint8_t> stopFrame()
+{
+    uint8_t frame[RONNY_MAX_FRAME];
+    const size_t length = ronny_pack_stop(frame, sizeof frame);
+    return {frame, frame + length};
+}
+
+// Drives forward at 20 Hz for one second; with `stopAfterMs` >= 0 the PC's
+// stop follows the last drive command after that many ms. Returns how long
+// after the last drive command the robot came to rest (below 2 mm/s).
+SimTime restAfterDriving(int stopAfterMs, double *movedMm)
+{
+    SimulationOptions options;
+    options.mode = RobotMode::Manual;
+    Simulation sim(straightCorridor(), options);
+    sim.runUntil(kSecond);
+    const double startY = sim.world().pose().position.y;
+    SimTime lastCommand = 0;
+    for (int i = 0; i < 20; ++i) {
+        lastCommand = sim.now();
+        sim.pcWrite(driveForwardFrame());
+        sim.step(i == 19 && stopAfterMs >= 0 ? stopAfterMs * kMillisecond : 50 * kMillisecond);
+    }
+    if (stopAfterMs >= 0) {
+        sim.pcWrite(stopFrame());
+    }
+    SimTime restAt = kNever;
+    while (sim.now() < lastCommand + 2 * kSecond && restAt == kNever) {
+        sim.step(kMillisecond);
+        if (std::abs(sim.world().speedMmPerS()) < 2.0)
+            restAt = sim.now();
+    }
+    *movedMm = startY - sim.world().pose().position.y;
+    return restAt == kNever ? kNever : restAt - lastCommand;
+}
 } // namespace
+
+TEST(Simulation, StopBrakesTheManualRobotBeforeTheDeadManWould)
+{
+    double movedWithStop = 0, movedWithoutStop = 0;
+    // The stop 10 ms after the last drive command, as the station sends it
+    // when Space is pressed while a key drives.
+    const SimTime withStop = restAfterDriving(10, &movedWithStop);
+    const SimTime withoutStop = restAfterDriving(-1, &movedWithoutStop);
+    ASSERT_NE(withStop, kNever);
+    ASSERT_NE(withoutStop, kNever);
+    EXPECT_GT(movedWithStop, 100.0);
+    // The stop crosses the serial link and the bus in a few ms, then the
+    // brake: at rest well before the 150 ms dead-man would even begin.
+    EXPECT_LT(withStop, 100 * kMillisecond) << "at rest " << withStop / kMillisecond << " ms after the last command";
+    EXPECT_LT(withStop + 80 * kMillisecond, withoutStop)
+        << "stop: " << withStop / kMillisecond << " ms, dead-man: " << withoutStop / kMillisecond << " ms";
+    EXPECT_LT(movedWithStop, movedWithoutStop);
+}
 
 TEST(Simulation, TheSameMazeAndSeedGiveByteIdenticalStreams)
 {

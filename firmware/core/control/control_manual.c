@@ -35,6 +35,14 @@ int control_manual_command(control_manual *manual, control_drive *drive, uint8_t
     case RONNY_HDR_DRIVE_FORWARD_LEFT:
         pattern = CONTROL_PATTERN_FORWARD_LEFT;
         break;
+    case RONNY_HDR_STOP:
+        /* The operator's stop: the dead-man's brake now, not 150 ms later. */
+        if (manual->driving) {
+            control_drive_brake(drive);
+            manual->driving = 0;
+        }
+        manual->last_command_ms = now_ms;
+        return 1;
     default:
         return 0;
     }

@@ -5,6 +5,7 @@
  * at once (not through the ramp) with the drive's active brake (a reverse
  * pulse of CONTROL_BRAKE_MS, then PWM 0; see control_drive.h), so a lost
  * link or a released key can never leave the robot driving or coasting.
+ * The PC's stop (0xCB) applies the same brake at once.
  */
 #ifndef CONTROL_MANUAL_H
 #define CONTROL_MANUAL_H
@@ -28,8 +29,9 @@ typedef struct {
 
 void control_manual_init(control_manual *manual);
 
-/* A drive command header (RONNY_HDR_DRIVE_FORWARD ... _FORWARD_LEFT).
- * Returns 0 for any other header. */
+/* A drive command header (RONNY_HDR_DRIVE_FORWARD ... _FORWARD_LEFT) or the
+ * stop (RONNY_HDR_STOP: brakes now when driving). Returns 0 for any other
+ * header. */
 int control_manual_command(control_manual *manual, control_drive *drive, uint8_t header,
                            uint32_t now_ms);
 

@@ -123,6 +123,7 @@ void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
     case RONNY_MSG_DRIVE_BACKWARD:
     case RONNY_MSG_DRIVE_FORWARD_RIGHT:
     case RONNY_MSG_DRIVE_FORWARD_LEFT:
+    case RONNY_MSG_STOP:
         drive_command(unit, frame[0], now_ms);
         break;
     case RONNY_MSG_SET_KP:

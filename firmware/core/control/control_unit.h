@@ -6,7 +6,7 @@
  * control_unit, calls control_init with its outputs, and then feeds it:
  *
  *   control_bus_frame     a complete bus frame arrived (0x40 sensors,
- *                         0x41 odometry, 0x42 tape, 0xC1..0xCA from the PC)
+ *                         0x41 odometry, 0x42 tape, 0xC1..0xCB from the PC)
  *   control_tick          every 2 ms (500 Hz): ramp, regulator output,
  *                         motion, mission and the manual dead-man
  *   control_start_button  the start button was pressed

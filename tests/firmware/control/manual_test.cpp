@@ -1,4 +1,4 @@
-// Manual mode: PC drive commands and the 150 ms dead-man.
+// Manual mode: PC drive commands, the stop and the 150 ms dead-man.
 #include <gtest/gtest.h>
 
 #include "control_test_io.hpp"
@@ -91,6 +91,49 @@ TEST_F(Manual, ACommandDuringTheBrakeDrivesAgain)
     f.command(RONNY_HDR_DRIVE_FORWARD);
     f.ticks(1);
     EXPECT_TRUE(drivingForward());
+}
+
+TEST_F(Manual, StopBrakesAtOnceNotAfterTheDeadMan)
+{
+    f.command(RONNY_HDR_DRIVE_FORWARD);
+    f.ticks(20); // 40 ms: driving, far from the 150 ms dead-man
+    ASSERT_TRUE(drivingForward());
+    const uint8_t forwardPwm = control_left_motor(&f.unit).pwm;
+    f.command(RONNY_HDR_STOP);
+    f.ticks(1);
+    // The active brake of the dead-man, 110 ms before it would have come.
+    EXPECT_FALSE(drivingForward());
+    EXPECT_EQ(control_left_motor(&f.unit).direction, CONTROL_MOTOR_BACKWARD);
+    EXPECT_EQ(control_right_motor(&f.unit).direction, CONTROL_MOTOR_BACKWARD);
+    EXPECT_GT(control_left_motor(&f.unit).pwm, 0);
+    EXPECT_LT(control_left_motor(&f.unit).pwm, forwardPwm);
+    f.ticks(CONTROL_BRAKE_TICKS);
+    EXPECT_EQ(control_left_motor(&f.unit).pwm, 0);
+    EXPECT_EQ(control_right_motor(&f.unit).pwm, 0);
+    f.ticks(200); // the dead-man has nothing left to do
+    EXPECT_FALSE(driving());
+}
+
+TEST_F(Manual, StopWhileStandingStillDoesNotMoveAndTheNextCommandDrives)
+{
+    f.command(RONNY_HDR_STOP);
+    f.ticks(5);
+    EXPECT_FALSE(driving());
+    f.command(RONNY_HDR_DRIVE_FORWARD);
+    f.ticks(5);
+    EXPECT_TRUE(drivingForward());
+}
+
+TEST_F(Manual, StopIsIgnoredInAutonomousMode)
+{
+    control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
+    control_start_button(&f.unit, f.now);
+    f.ticks(100);
+    ASSERT_TRUE(driving());
+    f.command(RONNY_HDR_STOP);
+    f.ticks(5);
+    EXPECT_TRUE(driving());
+    EXPECT_EQ(control_state(&f.unit), CONTROL_MISSION_ENTER_MAZE);
 }
 
 TEST_F(Manual, RotateRightRunsTheMotorsOpposite)
