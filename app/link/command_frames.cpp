@@ -41,6 +41,14 @@ QByteArray driveFrame(DriveCommand command)
     return QByteArray();
 }
 
+std::optional<QByteArray> stopFrame(ronny_dialect dialect)
+{
+    if (ronny_lookup(dialect, RONNY_HDR_STOP) != RONNY_MSG_STOP) {
+        return std::nullopt;
+    }
+    return frameOf(ronny_pack_stop);
+}
+
 QByteArray setKpFrame(uint8_t gainByte)
 {
     return frameOf([gainByte](uint8_t *buf, size_t cap) { return ronny_pack_set_kp(buf, cap, gainByte); });

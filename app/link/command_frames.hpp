@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "protocol/ronny_protocol.h"
+
 namespace ronny::link {
 
 enum class DriveCommand { Forward, Backward, RotateLeft, RotateRight, ForwardLeft, ForwardRight };
@@ -20,6 +22,10 @@ enum class DriveCommand { Forward, Backward, RotateLeft, RotateRight, ForwardLef
 QString driveCommandName(DriveCommand command);
 
 QByteArray driveFrame(DriveCommand command);
+// The stop the robot of `dialect` understands: 0xCB for this system's
+// firmware; nothing for the 2015 firmware, which stops when the drive
+// commands stop.
+std::optional<QByteArray> stopFrame(ronny_dialect dialect);
 QByteArray setKpFrame(uint8_t gainByte);
 QByteArray setKdFrame(uint8_t gainByte);
 QByteArray setMotorTrimFrame(int8_t trim);

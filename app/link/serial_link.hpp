@@ -19,6 +19,7 @@ public:
     LinkDescription description() const override;
     QString portPath() const { return portPath_; }
     qint32 baud() const { return baud_; }
+    ronny_dialect dialect() const { return dialect_; }
 
 private:
     QString portPath_;

@@ -2,6 +2,7 @@
 
 #include <QElapsedTimer>
 
+#include "link/command_frames.hpp"
 #include "link/replay_link.hpp"
 #include "link/serial_link.hpp"
 #include "link/session_recorder.hpp"
@@ -161,6 +162,20 @@ bool Session::send(const QByteArray &frame)
     }
     link_->write(frame);
     return true;
+}
+
+bool Session::sendStop()
+{
+    const auto frame = stopFrame(linkDialect());
+    return frame && send(*frame);
+}
+
+ronny_dialect Session::linkDialect() const
+{
+    if (auto *serial = qobject_cast<SerialLink *>(link_.get())) {
+        return serial->dialect();
+    }
+    return RONNY_DIALECT_STANDARD;
 }
 
 } // namespace ronny::link

@@ -72,6 +72,11 @@ public:
     // Writes a frame to the robot when canSend(); false (and nothing sent)
     // otherwise. What was sent comes back decoded, as Sent events.
     bool send(const QByteArray &frame);
+    // Sends the current robot's stop, if its dialect has one (see
+    // stopFrame()); false when nothing was sent.
+    bool sendStop();
+    // The dialect the current link speaks (the simulated robot: standard).
+    ronny_dialect linkDialect() const;
 
 signals:
     // The current link changed: a new one attached, or none (closed).

@@ -67,7 +67,8 @@ QString sessionDirectory(const StationOptions &options)
 }
 
 // Opens what the options ask for; false when an explicitly named maze or a
-// replay cannot be used (the reason is on the window's status line).
+// replay cannot be used (the reason is on the window's status line and in
+// its banner).
 bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &options)
 {
     ronny::link::Session &session = window.session();
@@ -117,7 +118,8 @@ int main(int argc, char *argv[])
         return parsed.exitCode;
     }
     StationOptions options = parsed.options;
-    if (headless && options.screenshot.isEmpty()) {
+    const bool autoScreenshot = headless && options.screenshot.isEmpty();
+    if (autoScreenshot) {
         options.screenshot = QStringLiteral("ronny-station-screenshot.png");
         options.afterSeconds = 10;
         print(stdout, QStringLiteral("No display: running offscreen; a screenshot will be saved as %1 "
@@ -128,10 +130,16 @@ int main(int argc, char *argv[])
 
     ronny::station::StationSettings settings;
     ronny::station::MainWindow window(settings);
-    window.resize(1200, 820);
+    if (headless) {
+        window.resize(1280, 720); // the offscreen screen is smaller than a laptop's
+    }
     if (!openTheRobot(window, options)) {
         print(stderr, QStringLiteral("ronny-station: %1\n").arg(window.connectionBar()->statusText()));
-        return 2;
+        // The window says it too and stays open for another choice; only a
+        // run that nobody can see ends here.
+        if (autoScreenshot) {
+            return 2;
+        }
     }
     if (!options.screenshot.isEmpty()) {
         scheduleScreenshot(window, options.screenshot, options.afterSeconds);

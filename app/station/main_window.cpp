@@ -7,27 +7,56 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QScreen>
+#include <QScrollArea>
 #include <QStatusBar>
+#include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "link/replay_link.hpp"
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
 #include "widgets/about_dialog.hpp"
+#include "widgets/dock_on_screen.hpp"
+#include "widgets/keyboard_help_dialog.hpp"
+#include "widgets/reading_order.hpp"
 
 namespace ronny::station {
 
 namespace {
-QDockWidget *dock(QMainWindow *window, const QString &title, const QString &name, QWidget *content)
+// A panel that keeps its own size inside a dock of any size: smaller docks
+// scroll instead of pushing the window past a laptop's screen.
+QWidget *scrolled(QWidget *content)
+{
+    auto *area = new QScrollArea;
+    area->setWidget(content);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    area->setFocusPolicy(Qt::NoFocus); // its content takes the focus
+    return area;
+}
+
+QDockWidget *makeDock(QMainWindow *window, const QString &title, const QString &name, QWidget *content)
 {
     auto *widget = new QDockWidget(title, window);
     widget->setObjectName(name); // saveState() needs names
     widget->setWidget(content);
-    widget->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    widget->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                        QDockWidget::DockWidgetClosable);
+    widgets::keepDockOnScreen(widget);
     return widget;
 }
+
+// The width of the docks' driving column: the teleop pad's own width.
+constexpr int kDrivingColumnMin = 240;
+constexpr int kDrivingColumnMax = 320;
+// The history column never gets less than this; the map takes the rest up
+// to a square.
+constexpr int kHistoryColumnMin = 300;
 } // namespace
 
 MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
@@ -41,18 +70,23 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
       replayControls_(new widgets::ReplayControls(this)),
       plotPanel_(new widgets::SensorPlotPanel(session_.models().history(), this)),
       inspector_(new widgets::ProtocolInspector(session_.models().log(), this)),
-      sessionList_(new widgets::SessionList(this))
+      sessionList_(new widgets::SessionList(this)), banner_(new widgets::BannerArea(this)),
+      openFailure_(new widgets::MessageBanner(this))
 {
     setWindowTitle(tr("Ronny ground station"));
     auto *central = new QWidget(this);
     auto *layout = new QVBoxLayout(central);
-    layout->addWidget(connection_);
+    layout->setContentsMargins(4, 4, 4, 0);
+    layout->addWidget(banner_);
+    banner_->addBanner(openFailure_);
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
     statusBar()->addPermanentWidget(statusBar_, 1);
+    buildToolBars();
     buildDocks();
     buildMenus();
     setAcceptDrops(true);
+    teleop_->setDriveSurfaces({mapPanel_->view(), teleopPad_});
 
     connection_->setPorts(portWatcher_.ports());
     connection_->setPortText(settings_.lastPort());
@@ -62,15 +96,31 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     connect(connection_, &widgets::ConnectionBar::closeRequested, &session_, &link::Session::close);
 
     connect(teleop_, &widgets::TeleopController::frameReady, &session_, &link::Session::send);
+    connect(teleop_, &widgets::TeleopController::stopRequested, &session_, &link::Session::sendStop);
     connect(tuning_, &widgets::TuningPanel::frameReady, &session_, &link::Session::send);
     connect(tuning_, &widgets::TuningPanel::valuesSent, this,
             [this](const widgets::TuningValues &values) { settings_.setTuning(values); });
     connectSession();
 
     mapPanel_->view()->setFocus();
-    restoreGeometry(settings_.windowGeometry());
-    restoreState(settings_.windowState());
+    restoreLayout();
     updateSendingPermission();
+}
+
+QDockWidget *MainWindow::dock(const QString &name) const
+{
+    for (QDockWidget *candidate : docks_) {
+        if (candidate->objectName() == name) {
+            return candidate;
+        }
+    }
+    return nullptr;
+}
+
+void MainWindow::addStatusField(QWidget *field, int stretch)
+{
+    statusBar()->insertPermanentWidget(static_cast<int>(statusFields_.size()), field, stretch);
+    statusFields_.append(field);
 }
 
 void MainWindow::connectSession()
@@ -89,25 +139,46 @@ void MainWindow::connectSession()
             [this](const QString &reason) { statusBar()->showMessage(tr("Not recording: %1").arg(reason)); });
 }
 
+void MainWindow::buildToolBars()
+{
+    connectionToolBar_ = addToolBar(tr("Connection"));
+    connectionToolBar_->setObjectName(QStringLiteral("connection-toolbar"));
+    connectionToolBar_->addWidget(connection_);
+    replayToolBar_ = new QToolBar(tr("Replay"), this);
+    replayToolBar_->setObjectName(QStringLiteral("replay-toolbar"));
+    replayToolBar_->addWidget(replayControls_);
+    addToolBar(Qt::BottomToolBarArea, replayToolBar_);
+    replayToolBar_->hide();
+    replayToolBar_->toggleViewAction()->setEnabled(false); // only while a replay is open
+}
+
 void MainWindow::buildDocks()
 {
-    addDockWidget(Qt::RightDockWidgetArea, dock(this, tr("Sensors"), QStringLiteral("sensors"), sensorPanel_));
-    addDockWidget(Qt::RightDockWidgetArea, dock(this, tr("Manual driving"), QStringLiteral("teleop"), teleopPad_));
-    addDockWidget(Qt::BottomDockWidgetArea, dock(this, tr("Tuning"), QStringLiteral("tuning"), tuning_));
-    addDockWidget(Qt::BottomDockWidgetArea,
-                  dock(this, tr("Simulated robot"), QStringLiteral("simulator"), simControls_));
-    addDockWidget(Qt::BottomDockWidgetArea,
-                  dock(this, tr("Sensor history"), QStringLiteral("sensor-history"), plotPanel_));
-    QDockWidget *inspectorDock = dock(this, tr("Protocol inspector"), QStringLiteral("inspector"), inspector_);
-    QDockWidget *sessionsDock = dock(this, tr("Sessions"), QStringLiteral("sessions"), sessionList_);
-    addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
-    addDockWidget(Qt::RightDockWidgetArea, sessionsDock);
-    tabifyDockWidget(inspectorDock, sessionsDock);
-    inspectorDock->raise();
+    QDockWidget *teleop = makeDock(this, tr("Manual driving"), QStringLiteral("teleop"), scrolled(teleopPad_));
+    QDockWidget *sensors = makeDock(this, tr("Sensors"), QStringLiteral("sensors"), scrolled(sensorPanel_));
+    QDockWidget *tuning = makeDock(this, tr("Tuning"), QStringLiteral("tuning"), scrolled(tuning_));
+    QDockWidget *simulator =
+        makeDock(this, tr("Simulator"), QStringLiteral("simulator"), scrolled(simControls_));
+    QDockWidget *history =
+        makeDock(this, tr("Sensor history"), QStringLiteral("sensor-history"), scrolled(plotPanel_));
+    QDockWidget *inspector = makeDock(this, tr("Inspector"), QStringLiteral("inspector"), inspector_);
+    QDockWidget *sessions = makeDock(this, tr("Sessions"), QStringLiteral("sessions"), sessionList_);
+    docks_ = {teleop, sensors, tuning, simulator, history, inspector, sessions};
+
+    // The right area reaches down to the status bar: the driving column
+    // keeps the window's whole height.
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    setDockOptions(dockOptions() | QMainWindow::AllowTabbedDocks | QMainWindow::AnimatedDocks);
+    addDockWidget(Qt::RightDockWidgetArea, teleop);
+    splitDockWidget(teleop, history, Qt::Horizontal);
+    splitDockWidget(teleop, sensors, Qt::Vertical);
+    splitDockWidget(history, tuning, Qt::Vertical);
+    tabifyDockWidget(tuning, simulator);
+    tabifyDockWidget(simulator, inspector);
+    tabifyDockWidget(inspector, sessions);
+    tuning->raise();
     connect(sessionList_, &widgets::SessionList::replayRequested, &session_, &link::Session::openReplay);
-    replayDock_ = dock(this, tr("Replay"), QStringLiteral("replay"), replayControls_);
-    addDockWidget(Qt::BottomDockWidgetArea, replayDock_);
-    replayDock_->hide();
+    defaultState_ = saveState();
 }
 
 void MainWindow::buildMenus()
@@ -118,11 +189,115 @@ void MainWindow::buildMenus()
     file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget *each : std::as_const(docks_)) {
+        view->addAction(each->toggleViewAction());
+    }
+    view->addSeparator();
+    view->addAction(connectionToolBar_->toggleViewAction());
+    view->addAction(replayToolBar_->toggleViewAction());
+    view->addSeparator();
+    view->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+
+    QMenu *drive = menuBar()->addMenu(tr("&Drive"));
+    QAction *stop = drive->addAction(tr("&Stop"), teleop_, &widgets::TeleopController::stop);
+    stop->setShortcuts({QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_Space)});
+    // The controller acts on both keys itself (Space only where it is no
+    // widget's own key); the shortcut here is shown, never triggered twice.
+    stop->setShortcutContext(Qt::WidgetShortcut);
+
     QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard shortcuts"), this, [this] {
+        widgets::KeyboardHelpDialog shortcuts(this);
+        shortcuts.exec();
+    });
     help->addAction(tr("&About Ronny Ground Station"), this, [this] {
         widgets::AboutDialog about(this);
         about.exec();
     });
+}
+
+// Tab follows the eye: the connection bar, the map, the driving column top
+// to bottom, the history column, then a replay's controls. Built once the
+// panels are laid out (reading order needs their geometry).
+void MainWindow::buildTabOrder()
+{
+    QList<QWidget *> order;
+    for (QWidget *panel : {static_cast<QWidget *>(connection_), static_cast<QWidget *>(mapPanel_),
+                           static_cast<QWidget *>(teleopPad_), static_cast<QWidget *>(tuning_),
+                           static_cast<QWidget *>(simControls_), static_cast<QWidget *>(plotPanel_),
+                           static_cast<QWidget *>(inspector_), static_cast<QWidget *>(sessionList_),
+                           static_cast<QWidget *>(replayControls_)}) {
+        order << widgets::readingOrder(panel);
+    }
+    for (qsizetype i = 1; i < order.size(); ++i) {
+        setTabOrder(order[i - 1], order[i]);
+    }
+}
+
+void MainWindow::resetLayout()
+{
+    for (QDockWidget *each : std::as_const(docks_)) {
+        each->setFloating(false);
+    }
+    restoreState(defaultState_);
+    replayToolBar_->setVisible(replayControls_->isAttached());
+    applyDefaultSizes();
+}
+
+// Column widths: the driving column as wide as the pad needs, the map as
+// wide as it is high (it is square), the history column the rest. Heights:
+// the pad its own, the sensors the rest; the plot over half of its column.
+void MainWindow::applyDefaultSizes()
+{
+    QDockWidget *teleop = dock(QStringLiteral("teleop"));
+    QDockWidget *sensors = dock(QStringLiteral("sensors"));
+    QDockWidget *history = dock(QStringLiteral("sensor-history"));
+    QDockWidget *tabs = dock(QStringLiteral("tuning"));
+    const int drivingWidth = std::clamp(teleopPad_->sizeHint().width() + 24, kDrivingColumnMin, kDrivingColumnMax);
+    const int mapSide = std::max(0, centralWidget()->height());
+    const int historyWidth = std::max(kHistoryColumnMin, width() - drivingWidth - mapSide - 16);
+    resizeDocks({teleop, history}, {drivingWidth, historyWidth}, Qt::Horizontal);
+    const int columnHeight = std::max(2, teleop->height() + sensors->height());
+    const int padHeight = std::min(teleopPad_->sizeHint().height() + 30, columnHeight / 2);
+    resizeDocks({teleop, sensors}, {padHeight, columnHeight - padHeight}, Qt::Vertical);
+    const int historyHeight = std::max(2, history->height() + tabs->height());
+    resizeDocks({history, tabs}, {historyHeight * 55 / 100, historyHeight * 45 / 100}, Qt::Vertical);
+}
+
+QSize MainWindow::screenSize() const
+{
+    const QScreen *current = screen() ? screen() : QGuiApplication::primaryScreen();
+    return current ? current->availableGeometry().size() : QSize();
+}
+
+// The layout saved for this screen size, or the default one sized for the
+// window once it is shown.
+void MainWindow::restoreLayout()
+{
+    const QSize size = screenSize();
+    const bool restored = restoreGeometry(settings_.windowGeometry(size)) && restoreState(settings_.windowState(size));
+    if (!restored) {
+        restoreState(defaultState_);
+        // A laptop's screen is used whole; a big one leaves room around.
+        resize(size.width() > 1920 ? size * 9 / 10 : size);
+        defaultSizesPending_ = true;
+    }
+    replayToolBar_->hide(); // no replay open yet
+}
+
+void MainWindow::showEvent(QShowEvent *event)
+{
+    QMainWindow::showEvent(event);
+    if (!tabOrderBuilt_) {
+        tabOrderBuilt_ = true;
+        QTimer::singleShot(0, this, &MainWindow::buildTabOrder); // once laid out
+    }
+    if (defaultSizesPending_) {
+        defaultSizesPending_ = false;
+        applyDefaultSizes();
+    }
 }
 
 void MainWindow::chooseReplayFile()
@@ -154,10 +329,11 @@ void MainWindow::dropEvent(QDropEvent *event)
 
 void MainWindow::showLink(link::Link *current)
 {
-    teleop_->releaseAll();
+    teleop_->interrupt();
     simControls_->setSimulatorActive(false);
     replayControls_->attach(nullptr);
-    replayDock_->hide();
+    replayToolBar_->hide();
+    replayToolBar_->toggleViewAction()->setEnabled(false);
     if (!current) {
         sessionList_->setCurrentRecording(QString()); // the file is complete: list it as such
         return;
@@ -178,7 +354,8 @@ void MainWindow::showLink(link::Link *current)
     }
     if (auto *replay = qobject_cast<link::ReplayLink *>(current)) {
         replayControls_->attach(replay);
-        replayDock_->show();
+        replayToolBar_->toggleViewAction()->setEnabled(true);
+        replayToolBar_->show();
     }
     mapPanel_->view()->setFocus();
 }
@@ -202,13 +379,22 @@ void MainWindow::onOpenRequested(const QString &port, qint32 baud)
 
 void MainWindow::onLinkState(link::LinkState state, const QString &text)
 {
+    if (state == link::LinkState::Failed) {
+        showOpenFailure(text);
+        return;
+    }
+    if (state == link::LinkState::Open) {
+        openFailure_->hide();
+    }
     connection_->showState(state, text);
     statusBar_->showState(state);
 }
 
 void MainWindow::showOpenFailure(const QString &reason)
 {
+    openFailure_->showMessage(tr("%1 Choose another port, maze or recording (File > Open recording...).").arg(reason));
     connection_->showState(link::LinkState::Failed, reason);
+    statusBar_->showState(link::LinkState::Failed);
     statusBar()->showMessage(reason);
 }
 
@@ -218,10 +404,11 @@ void MainWindow::updateSendingPermission()
     tuning_->setSendingEnabled(session_.canSend());
 }
 
-void MainWindow::saveLayout() { settings_.setWindowLayout(saveGeometry(), saveState()); }
+void MainWindow::saveLayout() { settings_.setWindowLayout(screenSize(), saveGeometry(), saveState()); }
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    teleop_->interrupt(); // nothing may drive a closed window's robot
     saveLayout();
     settings_.sync();
     QMainWindow::closeEvent(event);

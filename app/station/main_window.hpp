@@ -2,18 +2,29 @@
 // the link, the recording and the models. The window shows what the session
 // reports, turns the user's intent into session calls (open, close, send)
 // and keeps the settings.
+//
+// Layout (docs/station.md): the connection bar is a toolbar at the top, the
+// map is the central widget under a banner area, and two dock columns stand
+// right of it: driving (teleop pad, sensors, tuning / simulated robot) and
+// history (sensor plot, protocol inspector / sessions). A replay's controls
+// are a toolbar at the bottom. Every dock scrolls, closes, floats and tabs;
+// the View menu shows them again and resets the layout, which is kept per
+// screen size.
 #ifndef RONNY_STATION_MAIN_WINDOW_HPP
 #define RONNY_STATION_MAIN_WINDOW_HPP
 
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QToolBar>
 
 #include "link/port_watcher.hpp"
 #include "link/session.hpp"
 #include "station/station_settings.hpp"
+#include "widgets/banner_area.hpp"
 #include "widgets/connection_bar.hpp"
 #include "widgets/link_status_bar.hpp"
 #include "widgets/map_panel.hpp"
+#include "widgets/message_banner.hpp"
 #include "widgets/protocol_inspector.hpp"
 #include "widgets/replay_controls.hpp"
 #include "widgets/sensor_panel.hpp"
@@ -48,15 +59,41 @@ public:
     widgets::SensorPlotPanel *sensorPlotPanel() const { return plotPanel_; }
     widgets::ProtocolInspector *protocolInspector() const { return inspector_; }
     widgets::SessionList *sessionList() const { return sessionList_; }
+    QToolBar *connectionToolBar() const { return connectionToolBar_; }
+    QToolBar *replayToolBar() const { return replayToolBar_; }
+    // The docks by object name: "teleop", "sensors", "tuning", "simulator",
+    // "sensor-history", "inspector", "sessions".
+    QDockWidget *dock(const QString &name) const;
+
+    // Notices above the map (a lost link, stale values, a failed recording):
+    // banner()->addBanner(widget); the area is hidden while it holds none.
+    widgets::BannerArea *banner() const { return banner_; }
+    // The banner that says why the last open failed (hidden: none failed).
+    widgets::MessageBanner *openFailureBanner() const { return openFailure_; }
+    // Adds a permanent field to the status bar, left of the link's state and
+    // traffic (which stay rightmost); `stretch` as in QStatusBar.
+    void addStatusField(QWidget *field, int stretch = 0);
+    // The permanent status-bar fields, left to right.
+    QList<QWidget *> statusFields() const { return statusFields_; }
+
+    // The default arrangement and sizes for the window's current size.
+    void resetLayout();
 
 protected:
+    void showEvent(QShowEvent *event) override;
+
     void closeEvent(QCloseEvent *event) override;
     void dragEnterEvent(QDragEnterEvent *event) override;
     void dropEvent(QDropEvent *event) override;
 
 private:
+    void buildToolBars();
     void buildDocks();
     void buildMenus();
+    void buildTabOrder();
+    void applyDefaultSizes();
+    void restoreLayout();
+    QSize screenSize() const;
     void connectSession();
     void chooseReplayFile();
     void onOpenRequested(const QString &port, qint32 baud);
@@ -82,7 +119,15 @@ private:
     widgets::SensorPlotPanel *plotPanel_;
     widgets::ProtocolInspector *inspector_;
     widgets::SessionList *sessionList_;
-    QDockWidget *replayDock_ = nullptr;
+    widgets::BannerArea *banner_;
+    widgets::MessageBanner *openFailure_;
+    QToolBar *connectionToolBar_ = nullptr;
+    QToolBar *replayToolBar_ = nullptr;
+    QList<QDockWidget *> docks_;
+    QList<QWidget *> statusFields_;
+    QByteArray defaultState_;
+    bool defaultSizesPending_ = false;
+    bool tabOrderBuilt_ = false;
 };
 
 } // namespace ronny::station

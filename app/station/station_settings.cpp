@@ -8,8 +8,11 @@ namespace ronny::station {
 namespace {
 const QString kPort = QStringLiteral("link/port");
 const QString kBaud = QStringLiteral("link/baud");
-const QString kGeometry = QStringLiteral("window/geometry");
-const QString kState = QStringLiteral("window/state");
+// "window-1280x696/geometry": one group per screen size.
+QString layoutKey(QSize screenSize, const char *name)
+{
+    return QStringLiteral("window-%1x%2/%3").arg(screenSize.width()).arg(screenSize.height()).arg(QLatin1String(name));
+}
 const QString kKp = QStringLiteral("tuning/kp");
 const QString kKd = QStringLiteral("tuning/kd");
 const QString kTrim = QStringLiteral("tuning/trim");
@@ -35,14 +38,20 @@ qint32 StationSettings::lastBaud() const
 
 void StationSettings::setLastBaud(qint32 baud) { settings_->setValue(kBaud, baud); }
 
-QByteArray StationSettings::windowGeometry() const { return settings_->value(kGeometry).toByteArray(); }
-
-QByteArray StationSettings::windowState() const { return settings_->value(kState).toByteArray(); }
-
-void StationSettings::setWindowLayout(const QByteArray &geometry, const QByteArray &state)
+QByteArray StationSettings::windowGeometry(QSize screenSize) const
 {
-    settings_->setValue(kGeometry, geometry);
-    settings_->setValue(kState, state);
+    return settings_->value(layoutKey(screenSize, "geometry")).toByteArray();
+}
+
+QByteArray StationSettings::windowState(QSize screenSize) const
+{
+    return settings_->value(layoutKey(screenSize, "state")).toByteArray();
+}
+
+void StationSettings::setWindowLayout(QSize screenSize, const QByteArray &geometry, const QByteArray &state)
+{
+    settings_->setValue(layoutKey(screenSize, "geometry"), geometry);
+    settings_->setValue(layoutKey(screenSize, "state"), state);
 }
 
 widgets::TuningValues StationSettings::tuning() const

@@ -1,11 +1,13 @@
 // What the station remembers between runs (QSettings): the last port and
-// baud, the window layout and the last tuning values sent. Tests give it a
+// baud, the window layout for each screen size it ran on, and the last
+// tuning values sent. Tests give it a
 // settings file of their own so they never touch the user's.
 #ifndef RONNY_STATION_STATION_SETTINGS_HPP
 #define RONNY_STATION_STATION_SETTINGS_HPP
 
 #include <QByteArray>
 #include <QSettings>
+#include <QSize>
 #include <QString>
 #include <memory>
 
@@ -25,9 +27,12 @@ public:
     qint32 lastBaud() const;
     void setLastBaud(qint32 baud);
 
-    QByteArray windowGeometry() const;
-    QByteArray windowState() const;
-    void setWindowLayout(const QByteArray &geometry, const QByteArray &state);
+    // The layout last used on a screen whose free area has `screenSize`
+    // (a laptop's and a desk monitor's layouts are kept apart); empty when
+    // none was saved for that size.
+    QByteArray windowGeometry(QSize screenSize) const;
+    QByteArray windowState(QSize screenSize) const;
+    void setWindowLayout(QSize screenSize, const QByteArray &geometry, const QByteArray &state);
 
     // Defaults: KP 3200, KD 4640, trim 0.
     widgets::TuningValues tuning() const;

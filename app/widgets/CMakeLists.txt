@@ -21,6 +21,11 @@ ronny_app_library(widgets
     session_list.hpp session_list.cpp
     error_row_colours.hpp error_row_colours.cpp
     protocol_inspector.hpp protocol_inspector.cpp
-    about_dialog.hpp about_dialog.cpp)
+    about_dialog.hpp about_dialog.cpp
+    keyboard_help_dialog.hpp keyboard_help_dialog.cpp
+    banner_area.hpp banner_area.cpp
+    message_banner.hpp message_banner.cpp
+    dock_on_screen.hpp dock_on_screen.cpp
+    reading_order.hpp reading_order.cpp)
 target_link_libraries(ronny_widgets PUBLIC ronny::link ronny::model Qt6::Gui Qt6::Widgets
                                     PRIVATE ronny::version)

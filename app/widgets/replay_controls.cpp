@@ -28,19 +28,24 @@ ReplayControls::ReplayControls(QWidget *parent)
         speed_->addItem(QStringLiteral("%1x").arg(speed), speed);
     }
     speed_->setCurrentIndex(kDefaultSpeedIndex);
-    damage_->setWordWrap(true);
     damage_->setStyleSheet(QStringLiteral("color: #a00000"));
 
-    auto *buttons = new QHBoxLayout;
+    // One row, for the toolbar under the window: the buttons, the slider
+    // taking the free width, the clock, then the damage (elided; all of it
+    // in the tool tip).
+    slider_->setMinimumWidth(120);
+    damage_->setWordWrap(false);
+    damage_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    auto *row = new QHBoxLayout(this);
+    row->setContentsMargins(2, 2, 2, 2);
     for (QWidget *widget : {static_cast<QWidget *>(start_), static_cast<QWidget *>(play_),
                             static_cast<QWidget *>(step_), static_cast<QWidget *>(end_),
-                            static_cast<QWidget *>(speed_), static_cast<QWidget *>(clock_)}) {
-        buttons->addWidget(widget);
+                            static_cast<QWidget *>(speed_)}) {
+        row->addWidget(widget);
     }
-    auto *layout = new QVBoxLayout(this);
-    layout->addLayout(buttons);
-    layout->addWidget(slider_);
-    layout->addWidget(damage_);
+    row->addWidget(slider_, 3);
+    row->addWidget(clock_);
+    row->addWidget(damage_, 1);
 
     connect(play_, &QPushButton::clicked, this, [this] {
         if (replay_) {
@@ -127,7 +132,8 @@ void ReplayControls::showDamage()
     for (const auto &damage : replay_->timeline().damage()) {
         lines << tr("The file is damaged: %1").arg(QString::fromStdString(recording::describe(damage)));
     }
-    damage_->setText(lines.join(QLatin1Char('\n')));
+    damage_->setText(lines.join(QLatin1Char(' ')));
+    damage_->setToolTip(lines.join(QLatin1Char('\n')));
     damage_->setVisible(!lines.isEmpty());
 }
 

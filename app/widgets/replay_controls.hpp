@@ -22,6 +22,7 @@ public:
 
     // Controls this replay (nothing: disabled).
     void attach(link::ReplayLink *replay);
+    bool isAttached() const { return !replay_.isNull(); }
 
     // "12:03.4": minutes, seconds and tenths of a session time.
     static QString clockText(uint64_t timeUs);

@@ -34,19 +34,25 @@ void breakLine(std::vector<QPolygonF> &lines)
 }
 } // namespace
 
-QColor seriesColor(int series)
+bool isDarkPalette(const QPalette &palette) { return palette.color(QPalette::Base).lightnessF() < 0.5; }
+
+QColor seriesColor(int series, const QPalette &palette)
 {
-    static const QColor colors[model::SensorHistory::kSeriesCount] = {
-        QColor(0x1f, 0x77, 0xb4), QColor(0x2c, 0xa0, 0x2c), QColor(0xd6, 0x27, 0x28),
-        QColor(0x94, 0x67, 0xbd), QColor(0xff, 0x7f, 0x0e), QColor(0x40, 0x40, 0x40)};
-    return colors[std::clamp(series, 0, model::SensorHistory::kSeriesCount - 1)];
+    static const QColor onLight[model::SensorHistory::kSeriesCount] = {
+        QColor(0x1f, 0x5f, 0xb4), QColor(0x1b, 0x7a, 0x1b), QColor(0xc0, 0x1c, 0x1c),
+        QColor(0x7b, 0x3f, 0xb0), QColor(0xb3, 0x5a, 0x00), QColor(0x30, 0x30, 0x30)};
+    static const QColor onDark[model::SensorHistory::kSeriesCount] = {
+        QColor(0x6c, 0xb4, 0xff), QColor(0x5c, 0xd6, 0x5c), QColor(0xff, 0x6b, 0x6b),
+        QColor(0xc9, 0x9c, 0xff), QColor(0xff, 0xb0, 0x4d), QColor(0xe8, 0xe8, 0xe8)};
+    const int index = std::clamp(series, 0, model::SensorHistory::kSeriesCount - 1);
+    return isDarkPalette(palette) ? onDark[index] : onLight[index];
 }
 
 SensorPlot::SensorPlot(const model::SensorHistory &history, QWidget *parent) : QWidget(parent), history_(history)
 {
     visible_.fill(true);
     setMouseTracking(true);
-    setMinimumSize(320, 160);
+    setMinimumSize(200, 120);
     connect(&history_, &model::SensorHistory::changed, this, qOverload<>(&QWidget::update));
 }
 
@@ -282,7 +288,7 @@ void SensorPlot::drawSeries(QPainter &painter, const QRectF &area, TimeRange ran
 {
     const double xScale = area.width() / range.span();
     const double yScale = area.height() / yMax;
-    painter.setPen(QPen(seriesColor(series), 1)); // 1 px: the fast path of the raster engine
+    painter.setPen(QPen(seriesColor(series, palette()), 1)); // 1 px: the fast path of the raster engine
     for (const QPolygonF &line : lines(series, range, static_cast<int>(area.width()))) {
         QPolygonF onScreen;
         onScreen.reserve(line.size());

@@ -94,8 +94,12 @@ private:
     std::optional<double> dragStartX_;
 };
 
-// The colour of a series, shared by the plot and its toggles.
-QColor seriesColor(int series);
+// The colour of a series on `palette`'s base colour, shared by the plot and
+// its toggles: a set for light backgrounds and a set for dark ones, each
+// readable (contrast 3:1 or more) and distinct from the others.
+QColor seriesColor(int series, const QPalette &palette);
+// True when `palette` draws on a dark base (a dark desktop theme).
+bool isDarkPalette(const QPalette &palette);
 
 } // namespace ronny::widgets
 

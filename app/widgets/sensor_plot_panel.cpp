@@ -1,6 +1,8 @@
 #include "widgets/sensor_plot_panel.hpp"
 
+#include <QEvent>
 #include <QFileDialog>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
@@ -19,27 +21,34 @@ SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
             buffer_->setCurrentIndex(buffer_->count() - 1);
         }
     }
+    buffer_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    buffer_->setMinimumContentsLength(9);
     auto *csv = new QPushButton(tr("CSV..."), this);
     auto *png = new QPushButton(tr("PNG..."), this);
     csv->setToolTip(tr("Export the shown range as CSV"));
     png->setToolTip(tr("Export the plot as a PNG image"));
 
+    // Two short rows rather than one long one: the panel fits a narrow
+    // column. The series' toggles come three to a row.
     auto *controls = new QHBoxLayout;
     controls->addWidget(pause_);
     controls->addWidget(buffer_);
-    for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
-        auto *toggle = new QCheckBox(model::SensorHistory::seriesName(series), this);
-        toggle->setChecked(true);
-        toggle->setStyleSheet(QStringLiteral("color: %1").arg(seriesColor(series).name()));
-        connect(toggle, &QCheckBox::toggled, plot_, [this, series](bool on) { plot_->setSeriesVisible(series, on); });
-        toggles_[static_cast<std::size_t>(series)] = toggle;
-        controls->addWidget(toggle);
-    }
     controls->addStretch(1);
     controls->addWidget(csv);
     controls->addWidget(png);
+    auto *toggles = new QGridLayout;
+    toggles->setContentsMargins(0, 0, 0, 0);
+    for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
+        auto *toggle = new QCheckBox(model::SensorHistory::seriesName(series), this);
+        toggle->setChecked(true);
+        connect(toggle, &QCheckBox::toggled, plot_, [this, series](bool on) { plot_->setSeriesVisible(series, on); });
+        toggles_[static_cast<std::size_t>(series)] = toggle;
+        toggles->addWidget(toggle, series / 3, series % 3);
+    }
+    colourToggles();
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(controls);
+    layout->addLayout(toggles);
     layout->addWidget(plot_, 1);
     layout->addWidget(message_);
 
@@ -50,6 +59,22 @@ SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
             [this] { history_.setBufferSeconds(buffer_->currentData().toDouble()); });
     connect(csv, &QPushButton::clicked, this, &SensorPlotPanel::chooseCsvFile);
     connect(png, &QPushButton::clicked, this, &SensorPlotPanel::choosePngFile);
+}
+
+void SensorPlotPanel::colourToggles()
+{
+    for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
+        toggles_[static_cast<std::size_t>(series)]->setStyleSheet(
+            QStringLiteral("color: %1").arg(seriesColor(series, palette()).name()));
+    }
+}
+
+void SensorPlotPanel::changeEvent(QEvent *event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange) {
+        colourToggles();
+    }
 }
 
 void SensorPlotPanel::chooseCsvFile()

@@ -25,7 +25,12 @@ public:
     QComboBox *bufferBox() const { return buffer_; }
     QCheckBox *seriesToggle(int series) const { return toggles_[static_cast<std::size_t>(series)]; }
 
+protected:
+    void changeEvent(QEvent *event) override;
+
 private:
+    // Each toggle's text in its series' colour for the current palette.
+    void colourToggles();
     void chooseCsvFile();
     void choosePngFile();
 

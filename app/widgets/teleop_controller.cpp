@@ -1,14 +1,9 @@
 #include "widgets/teleop_controller.hpp"
 
-#include <QAbstractSpinBox>
 #include <QApplication>
-#include <QComboBox>
 #include <QKeyEvent>
-#include <QLineEdit>
-#include <QPlainTextEdit>
-#include <QTextEdit>
-#include <QWindow>
 #include <QWidget>
+#include <QWindow>
 
 namespace ronny::widgets {
 
@@ -21,15 +16,16 @@ TeleopController::TeleopController(QWidget *window, QObject *parent)
     qApp->installEventFilter(this);
     connect(qApp, &QGuiApplication::applicationStateChanged, this, [this](Qt::ApplicationState state) {
         if (state != Qt::ApplicationActive) {
-            releaseAll();
+            interrupt();
         }
     });
     // Focus moving to another window (ours or not) stops driving at once.
     connect(qApp, &QGuiApplication::focusWindowChanged, this, [this](QWindow *focused) {
         if (!window_ || focused != window_->windowHandle()) {
-            releaseAll();
+            interrupt();
         }
     });
+    connect(qApp, &QApplication::focusChanged, this, &TeleopController::focusMoved);
 }
 
 TeleopController::~TeleopController() { qApp->removeEventFilter(this); }
@@ -49,6 +45,61 @@ std::optional<link::DriveCommand> TeleopController::commandForKey(int key)
     case Qt::Key_E: return link::DriveCommand::ForwardRight;
     default: return std::nullopt;
     }
+}
+
+QList<TeleopController::KeyBinding> TeleopController::keyBindings()
+{
+    const auto drive = [](link::DriveCommand command) {
+        return tr("drive %1 while held (map or pad focused)").arg(link::driveCommandName(command));
+    };
+    return {
+        {tr("W or Up"), drive(link::DriveCommand::Forward)},
+        {tr("S or Down"), drive(link::DriveCommand::Backward)},
+        {tr("A or Left"), drive(link::DriveCommand::RotateLeft)},
+        {tr("D or Right"), drive(link::DriveCommand::RotateRight)},
+        {tr("Q"), drive(link::DriveCommand::ForwardLeft)},
+        {tr("E"), drive(link::DriveCommand::ForwardRight)},
+        {tr("Esc"), tr("Stop: stop sending and send the robot a stop (anywhere in the window)")},
+        {tr("Space"), tr("Stop (map or pad focused; elsewhere Space is the widget's)")},
+        {tr("Tab / Shift+Tab"), tr("next / previous control; click the map or the pad to drive")},
+    };
+}
+
+void TeleopController::setDriveSurfaces(const QList<QWidget *> &surfaces)
+{
+    surfaces_.clear();
+    for (QWidget *surface : surfaces) {
+        surfaces_ << surface;
+    }
+    focusMoved();
+}
+
+bool TeleopController::isArmed() const
+{
+    for (const QWidget *focused = QApplication::focusWidget(); focused; focused = focused->parentWidget()) {
+        for (const QPointer<QWidget> &surface : surfaces_) {
+            if (surface == focused) {
+                return true;
+            }
+        }
+        if (focused->isWindow()) {
+            break;
+        }
+    }
+    return false;
+}
+
+void TeleopController::focusMoved()
+{
+    const bool armed = isArmed();
+    if (armed == armed_) {
+        return;
+    }
+    armed_ = armed;
+    if (!armed) {
+        interrupt(); // a held key may not drive on from a table
+    }
+    emit armedChanged(armed);
 }
 
 std::optional<link::DriveCommand> TeleopController::activeCommand() const
@@ -79,6 +130,21 @@ void TeleopController::releaseAll()
     const auto before = activeCommand();
     held_.clear();
     heldChanged(before);
+}
+
+void TeleopController::stop()
+{
+    releaseAll();
+    emit stopRequested();
+}
+
+void TeleopController::interrupt()
+{
+    if (activeCommand()) {
+        stop();
+    } else {
+        releaseAll();
+    }
 }
 
 void TeleopController::setBlockedReason(const QString &reason)
@@ -128,21 +194,38 @@ bool TeleopController::belongsToWindow(QObject *object) const
     return widget && window_ && widget->window() == window_;
 }
 
-bool TeleopController::isTextInput(QObject *object)
+// True when the key was driving's (and so no widget's).
+bool TeleopController::handleKey(QKeyEvent *event)
 {
-    for (QObject *o = object; o; o = o->parent()) {
-        if (qobject_cast<QLineEdit *>(o) || qobject_cast<QAbstractSpinBox *>(o) ||
-            qobject_cast<QTextEdit *>(o) || qobject_cast<QPlainTextEdit *>(o)) {
-            return true;
-        }
-        if (auto *combo = qobject_cast<QComboBox *>(o); combo && combo->isEditable()) {
-            return true;
-        }
-        if (o->isWidgetType() && static_cast<QWidget *>(o)->isWindow()) {
-            break;
-        }
+    const bool pressed = event->type() == QEvent::KeyPress;
+    if (event->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier)) {
+        return false;
     }
-    return false;
+    if (event->key() == Qt::Key_Escape || (event->key() == Qt::Key_Space && isArmed())) {
+        if (pressed && !event->isAutoRepeat()) {
+            stop();
+        }
+        return true;
+    }
+    const auto command = commandForKey(event->key());
+    if (!command) {
+        return false;
+    }
+    if (!pressed) {
+        // A release always counts (the key may have been pressed before the
+        // focus moved), but only an armed window keeps it from the widget.
+        if (!event->isAutoRepeat()) {
+            release(*command);
+        }
+        return isArmed();
+    }
+    if (!isArmed()) {
+        return false;
+    }
+    if (!event->isAutoRepeat()) {
+        press(*command);
+    }
+    return true;
 }
 
 bool TeleopController::eventFilter(QObject *watched, QEvent *event)
@@ -150,39 +233,27 @@ bool TeleopController::eventFilter(QObject *watched, QEvent *event)
     switch (event->type()) {
     case QEvent::WindowDeactivate:
         if (watched == window_) {
-            releaseAll();
+            interrupt();
+        }
+        return false;
+    case QEvent::WindowStateChange:
+        if (watched == window_ && window_->isMinimized()) {
+            interrupt();
         }
         return false;
     case QEvent::KeyPress:
     case QEvent::KeyRelease:
-        break;
+        // Seen once, at the widget the key goes to first; the same event
+        // climbing to its parents is not a second key.
+        if (auto *focused = QApplication::focusWidget();
+            focused && watched != focused && watched->isWidgetType() &&
+            static_cast<QWidget *>(watched)->isAncestorOf(focused)) {
+            return false;
+        }
+        return belongsToWindow(watched) && handleKey(static_cast<QKeyEvent *>(event));
     default:
         return false;
     }
-    if (!belongsToWindow(watched)) {
-        return false;
-    }
-    auto *keyEvent = static_cast<QKeyEvent *>(event);
-    const auto command = commandForKey(keyEvent->key());
-    if (!command || keyEvent->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier)) {
-        return false;
-    }
-    const bool typing = isTextInput(watched);
-    if (event->type() == QEvent::KeyRelease) {
-        // A release always counts (the key may have been pressed before
-        // the focus moved into a text field), but typing keeps its key.
-        if (!keyEvent->isAutoRepeat()) {
-            release(*command);
-        }
-        return !typing;
-    }
-    if (typing) {
-        return false;
-    }
-    if (!keyEvent->isAutoRepeat()) {
-        press(*command);
-    }
-    return true;
 }
 
 } // namespace ronny::widgets

@@ -1,24 +1,32 @@
-// The on-screen driving buttons (act like the keys while pressed) and a line
-// that says what teleop is doing or why it is disabled.
+// The on-screen driving pad: buttons that act like the keys while pressed,
+// a big Stop, and a line that says whether the keys drive now (the pad or
+// the map has the focus), what teleop is doing, or why it is disabled. The
+// pad itself takes the keyboard focus (one Tab stop): focused, it arms the
+// drive keys.
 #ifndef RONNY_WIDGETS_TELEOP_PAD_HPP
 #define RONNY_WIDGETS_TELEOP_PAD_HPP
 
+#include <QFrame>
 #include <QLabel>
 #include <QMap>
 #include <QPushButton>
-#include <QWidget>
 
 #include "widgets/teleop_controller.hpp"
 
 namespace ronny::widgets {
 
-class TeleopPad : public QWidget {
+class TeleopPad : public QFrame {
     Q_OBJECT
 public:
     explicit TeleopPad(TeleopController &controller, QWidget *parent = nullptr);
 
     QPushButton *button(link::DriveCommand command) const { return buttons_.value(command); }
+    QPushButton *stopButton() const { return stop_; }
     QString statusText() const { return status_->text(); }
+
+protected:
+    void focusInEvent(QFocusEvent *event) override;
+    void focusOutEvent(QFocusEvent *event) override;
 
 private:
     QPushButton *makeButton(link::DriveCommand command, const QString &text);
@@ -26,6 +34,7 @@ private:
 
     TeleopController &controller_;
     QMap<link::DriveCommand, QPushButton *> buttons_;
+    QPushButton *stop_;
     QLabel *status_;
 };
 

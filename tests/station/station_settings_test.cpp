@@ -1,4 +1,6 @@
 // What the station remembers between runs.
+#include <QGuiApplication>
+#include <QScreen>
 #include <gtest/gtest.h>
 
 #include "station/main_window.hpp"
@@ -20,6 +22,9 @@ TEST(StationSettings, DefaultsAndLayout)
         window.show();
         window.close(); // saves the layout
     }
-    EXPECT_FALSE(temporary.reopen()->windowState().isEmpty());
-    EXPECT_FALSE(temporary.reopen()->windowGeometry().isEmpty());
+    // Kept for this screen's size, not for another's.
+    const QSize screen = QGuiApplication::primaryScreen()->availableGeometry().size();
+    EXPECT_FALSE(temporary.reopen()->windowState(screen).isEmpty());
+    EXPECT_FALSE(temporary.reopen()->windowGeometry(screen).isEmpty());
+    EXPECT_TRUE(temporary.reopen()->windowState(screen + QSize(1, 0)).isEmpty());
 }

@@ -1,0 +1,24 @@
+// Help > Keyboard shortcuts: the drive keys, the Stop keys and how driving
+// is armed, from the teleop controller's own list, and the menus' shortcuts.
+#ifndef RONNY_WIDGETS_KEYBOARD_HELP_DIALOG_HPP
+#define RONNY_WIDGETS_KEYBOARD_HELP_DIALOG_HPP
+
+#include <QDialog>
+#include <QTableWidget>
+
+namespace ronny::widgets {
+
+class KeyboardHelpDialog : public QDialog {
+    Q_OBJECT
+public:
+    explicit KeyboardHelpDialog(QWidget *parent = nullptr);
+
+    QTableWidget *table() const { return table_; }
+
+private:
+    QTableWidget *table_;
+};
+
+} // namespace ronny::widgets
+
+#endif
