@@ -56,7 +56,7 @@ constexpr int kDrivingColumnMin = 240;
 constexpr int kDrivingColumnMax = 320;
 // The history column never gets less than this; the map takes the rest up
 // to a square.
-constexpr int kHistoryColumnMin = 300;
+constexpr int kHistoryColumnMin = 420;
 } // namespace
 
 MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
@@ -255,12 +255,12 @@ void MainWindow::applyDefaultSizes()
     QDockWidget *sensors = dock(QStringLiteral("sensors"));
     QDockWidget *history = dock(QStringLiteral("sensor-history"));
     QDockWidget *tabs = dock(QStringLiteral("tuning"));
-    const int drivingWidth = std::clamp(teleopPad_->sizeHint().width() + 24, kDrivingColumnMin, kDrivingColumnMax);
+    const int drivingWidth = std::clamp(sensorPanel_->minimumSizeHint().width() + 24, kDrivingColumnMin, kDrivingColumnMax);
     const int mapSide = std::max(0, centralWidget()->height());
     const int historyWidth = std::max(kHistoryColumnMin, width() - drivingWidth - mapSide - 16);
     resizeDocks({teleop, history}, {drivingWidth, historyWidth}, Qt::Horizontal);
     const int columnHeight = std::max(2, teleop->height() + sensors->height());
-    const int padHeight = std::min(teleopPad_->sizeHint().height() + 30, columnHeight / 2);
+    const int padHeight = std::min(teleopPad_->heightForWidth(drivingWidth - 24) + 36, columnHeight * 55 / 100);
     resizeDocks({teleop, sensors}, {padHeight, columnHeight - padHeight}, Qt::Vertical);
     const int historyHeight = std::max(2, history->height() + tabs->height());
     resizeDocks({history, tabs}, {historyHeight * 55 / 100, historyHeight * 45 / 100}, Qt::Vertical);

@@ -42,6 +42,10 @@ MapPanel::MapPanel(model::MapModel &model, QWidget *parent)
     });
     showHovered(std::nullopt);
 
+    // The footer never makes the map wider than it is high: the hover
+    // text gives way (elided by the layout) on a narrow screen.
+    hoverLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    hoverLabel_->setMinimumWidth(40);
     auto *footer = new QHBoxLayout;
     footer->addWidget(hoverLabel_, 1);
     footer->addWidget(summaryLabel_);

@@ -19,7 +19,7 @@ public:
     QString distanceText(int sensor) const;
 
     QSize sizeHint() const override { return QSize(360, 260); }
-    QSize minimumSizeHint() const override { return QSize(300, 200); }
+    QSize minimumSizeHint() const override { return QSize(260, 180); }
 
 protected:
     void paintEvent(QPaintEvent *event) override;

@@ -25,6 +25,9 @@ SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
     buffer_->setMinimumContentsLength(9);
     auto *csv = new QPushButton(tr("CSV..."), this);
     auto *png = new QPushButton(tr("PNG..."), this);
+    for (QPushButton *button : {pause_, csv, png}) {
+        button->setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Fixed); // no wider than the text
+    }
     csv->setToolTip(tr("Export the shown range as CSV"));
     png->setToolTip(tr("Export the plot as a PNG image"));
 

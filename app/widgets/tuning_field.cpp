@@ -11,7 +11,7 @@ TuningField::TuningField(Parser parser, const QString &initialText, QWidget *par
     // Room for the longest valid entry ("-128", "8160") however narrow the dock gets.
     edit_->setMinimumWidth(edit_->fontMetrics().horizontalAdvance(QStringLiteral("-88888")) + 16);
     edit_->setMaximumWidth(90);
-    message_->setMinimumWidth(220);
+    message_->setMinimumWidth(110);
     message_->setWordWrap(true);
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);

@@ -14,6 +14,8 @@ ronny_station_tests(station SERIAL
     station_settings_test.cpp
     menus_test.cpp
     teleop_test.cpp
+    keyboard_safety_test.cpp
+    layout_test.cpp
     tuning_test.cpp
     link_loss_test.cpp
     replay_window_test.cpp
@@ -27,7 +29,8 @@ ronny_station_tests(station SERIAL
 add_dependencies(station_tests ronny-station)
 target_compile_definitions(station_tests PRIVATE
   RONNY_STATION_PROGRAM="$<TARGET_FILE:ronny-station>"
-  RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
+  RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes"
+  RONNY_TEST_SAMPLE_RECORDING="${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec")
 
 # The program itself: --version prints the project's version; a screenshot
 # run on the offscreen platform writes a PNG and exits 0; bad options exit 2.

@@ -1,0 +1,186 @@
+// The window on laptop and desk screens (offscreen platform): at 1024x600,
+// 1280x720 and 1920x1080 the teleop pad with its Stop, the sensors, tuning,
+// the plot, the status bar and, during a replay, the replay controls lie
+// fully inside the window; the window may be made that small; at 1920x1080
+// the map and the plot get the space. Each size leaves a screenshot in the
+// build folder (layout-WxH.png).
+#include <QAbstractScrollArea>
+#include <QDockWidget>
+#include <QGuiApplication>
+#include <QMenuBar>
+#include <QScreen>
+#include <QStatusBar>
+#include <QTest>
+#include <gtest/gtest.h>
+
+#include "event_loop.hpp"
+#include "station/main_window.hpp"
+#include "temporary_settings.hpp"
+
+using namespace ronny::station;
+using namespace ronny::test;
+
+namespace {
+
+// `widget`'s rectangle in `window`'s coordinates.
+QRect rectIn(const QWidget *widget, const QWidget *window)
+{
+    return QRect(widget->mapTo(window, QPoint(0, 0)), widget->size());
+}
+
+// Fully inside the window and shown, not clipped by a scroll area around it.
+::testing::AssertionResult fullyShown(const QWidget *widget, const QWidget *window, const char *what)
+{
+    if (!widget->isVisible()) {
+        return ::testing::AssertionFailure() << what << " is hidden";
+    }
+    const QRect rect = rectIn(widget, window);
+    if (!window->rect().contains(rect)) {
+        return ::testing::AssertionFailure() << what << " at " << rect.x() << "," << rect.y() << " " << rect.width()
+                                             << "x" << rect.height() << " is not inside the window";
+    }
+    // No scroll area around it cuts it.
+    for (const QWidget *up = widget->parentWidget(); up && up != window; up = up->parentWidget()) {
+        if (qobject_cast<const QAbstractScrollArea *>(up)) {
+            const QWidget *viewport = static_cast<const QAbstractScrollArea *>(up)->viewport();
+            if (!rectIn(viewport, window).contains(rect)) {
+                return ::testing::AssertionFailure() << what << " is partly scrolled away";
+            }
+        }
+    }
+    return ::testing::AssertionSuccess();
+}
+
+class WindowAtSize : public ::testing::TestWithParam<QSize> {
+protected:
+    void SetUp() override
+    {
+        window = std::make_unique<MainWindow>(settings.settings());
+        window->resize(GetParam());
+        window->show();
+        ASSERT_TRUE(waitUntil([this] { return window->size() == GetParam(); }));
+        spin(100); // the default dock sizes come with the first show
+    }
+    void TearDown() override
+    {
+        const QString name = QStringLiteral("layout-%1x%2.png").arg(GetParam().width()).arg(GetParam().height());
+        window->grab().save(name);
+        window.reset();
+    }
+    TemporarySettings settings;
+    std::unique_ptr<MainWindow> window;
+};
+
+} // namespace
+
+TEST_P(WindowAtSize, EveryPanelLiesInsideTheWindow)
+{
+    const QSize minimum = window->minimumSizeHint().expandedTo(window->minimumSize());
+    EXPECT_LE(minimum.width(), 1024);
+    EXPECT_LE(minimum.height(), 600);
+    EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
+    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("teleop")), window.get(), "the teleop dock"));
+    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("sensors")), window.get(), "the sensors dock"));
+    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("tuning")), window.get(), "the tuning dock"));
+    EXPECT_TRUE(fullyShown(window->tuningPanel()->kpField(), window.get(), "the KP field"));
+    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("sensor-history")), window.get(), "the plot dock"));
+    EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
+    EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
+    EXPECT_TRUE(fullyShown(window->linkStatusBar(), window.get(), "the link status"));
+    EXPECT_TRUE(fullyShown(window->mapPanel()->view(), window.get(), "the map"));
+    EXPECT_TRUE(fullyShown(window->connectionBar()->openButton(), window.get(), "the Open button"));
+}
+
+TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)
+{
+    ASSERT_TRUE(window->session().openReplay(QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
+    ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
+    spin(50);
+    EXPECT_TRUE(fullyShown(window->replayControls()->playButton(), window.get(), "Play"));
+    EXPECT_TRUE(fullyShown(window->replayControls()->slider(), window.get(), "the replay slider"));
+    EXPECT_TRUE(fullyShown(window->replayControls()->clockLabel(), window.get(), "the replay clock"));
+    EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
+    EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
+    EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
+}
+
+INSTANTIATE_TEST_SUITE_P(LaptopAndDesk, WindowAtSize,
+                         ::testing::Values(QSize(1024, 600), QSize(1280, 720), QSize(1920, 1080)),
+                         [](const auto &info) {
+                             return std::to_string(info.param.width()) + "x" + std::to_string(info.param.height());
+                         });
+
+TEST(WindowLayout, AtFullHdTheMapAndThePlotGetTheSpace)
+{
+    TemporarySettings settings;
+    MainWindow window(settings.settings());
+    window.resize(1920, 1080);
+    window.show();
+    spin(150);
+    const QSize map = window.mapPanel()->view()->size();
+    const QSize plot = window.sensorPlotPanel()->plot()->size();
+    EXPECT_GE(map.height(), 1080 * 6 / 10) << map.width() << "x" << map.height();
+    // Square map: no wide empty margins beside it.
+    EXPECT_LE(map.width() - map.height(), 120) << map.width() << "x" << map.height();
+    EXPECT_GE(plot.height(), 300) << plot.width() << "x" << plot.height();
+    EXPECT_GE(plot.width(), 500) << plot.width() << "x" << plot.height();
+}
+
+TEST(WindowLayout, TheViewMenuHidesAndShowsEveryDockAndResetLayoutRestoresThem)
+{
+    TemporarySettings settings;
+    MainWindow window(settings.settings());
+    window.resize(1280, 720);
+    window.show();
+    spin(100);
+    const QStringList docks = {QStringLiteral("teleop"),    QStringLiteral("sensors"),
+                               QStringLiteral("tuning"),    QStringLiteral("simulator"),
+                               QStringLiteral("sensor-history"), QStringLiteral("inspector"),
+                               QStringLiteral("sessions")};
+    QMenu *view = nullptr;
+    for (QAction *action : window.menuBar()->actions()) {
+        if (action->text() == QStringLiteral("&View")) {
+            view = action->menu();
+        }
+    }
+    ASSERT_NE(view, nullptr);
+    for (const QString &name : docks) {
+        QDockWidget *dock = window.dock(name);
+        ASSERT_NE(dock, nullptr) << name.toStdString();
+        EXPECT_TRUE(view->actions().contains(dock->toggleViewAction())) << name.toStdString();
+        dock->toggleViewAction()->trigger();
+        EXPECT_TRUE(dock->isHidden()) << name.toStdString();
+    }
+    EXPECT_TRUE(view->actions().contains(window.connectionToolBar()->toggleViewAction()));
+    EXPECT_TRUE(view->actions().contains(window.replayToolBar()->toggleViewAction()));
+    window.dock(QStringLiteral("sensors"))->setFloating(true);
+    window.resetLayout();
+    spin(50);
+    for (const QString &name : docks) {
+        EXPECT_FALSE(window.dock(name)->isHidden()) << name.toStdString();
+        EXPECT_FALSE(window.dock(name)->isFloating()) << name.toStdString();
+    }
+    EXPECT_TRUE(fullyShown(window.teleopPad()->stopButton(), &window, "the Stop button"));
+    EXPECT_FALSE(window.replayToolBar()->isVisible()); // no replay open
+}
+
+TEST(WindowLayout, EachScreenSizeKeepsItsOwnLayout)
+{
+    TemporarySettings settings;
+    const QSize screen = QGuiApplication::primaryScreen()->availableGeometry().size();
+    {
+        MainWindow window(settings.settings());
+        window.resize(1100, 650);
+        window.show();
+        spin(50);
+        window.dock(QStringLiteral("sensors"))->hide();
+        window.close();
+    }
+    MainWindow again(settings.settings());
+    again.show();
+    spin(50);
+    EXPECT_TRUE(again.dock(QStringLiteral("sensors"))->isHidden());
+    EXPECT_EQ(again.size(), QSize(1100, 650));
+    // Another screen size has no saved layout: the default one.
+    EXPECT_TRUE(settings.settings().windowState(screen + QSize(320, 200)).isEmpty());
+}
