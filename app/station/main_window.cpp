@@ -13,6 +13,7 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -219,14 +220,26 @@ void MainWindow::buildMenus()
 }
 
 // Tab follows the eye: the connection bar, the map, the driving column top
-// to bottom, the history column, then a replay's controls. Built once the
+// to bottom (the sensors have no controls), the history column top to
+// bottom (the plot, then the tabs under it), then a replay's controls. Built once the
 // panels are laid out (reading order needs their geometry).
 void MainWindow::buildTabOrder()
 {
+    // The tab bars of tabbed docks come before the docks they switch:
+    // Tab to the bar, arrows to choose a dock, Tab into it.
+    QList<QWidget *> dockTabs;
+    for (QTabBar *bar : findChildren<QTabBar *>(Qt::FindDirectChildrenOnly)) {
+        if (bar->isVisible()) {
+            dockTabs << bar;
+        }
+    }
     QList<QWidget *> order;
     for (QWidget *panel : {static_cast<QWidget *>(connection_), static_cast<QWidget *>(mapPanel_),
-                           static_cast<QWidget *>(teleopPad_), static_cast<QWidget *>(tuning_),
-                           static_cast<QWidget *>(simControls_), static_cast<QWidget *>(plotPanel_),
+                           static_cast<QWidget *>(teleopPad_), static_cast<QWidget *>(plotPanel_)}) {
+        order << widgets::readingOrder(panel);
+    }
+    order << dockTabs;
+    for (QWidget *panel : {static_cast<QWidget *>(tuning_), static_cast<QWidget *>(simControls_),
                            static_cast<QWidget *>(inspector_), static_cast<QWidget *>(sessionList_),
                            static_cast<QWidget *>(replayControls_)}) {
         order << widgets::readingOrder(panel);

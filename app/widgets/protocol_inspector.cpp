@@ -13,6 +13,7 @@ ProtocolInspector::ProtocolInspector(model::ProtocolLog &log, QWidget *parent)
     filter_.setFilterKeyColumn(model::ProtocolLog::TypeColumn);
     types_->addItem(tr("all messages"), QString());
     table_->setModel(&filter_);
+    table_->setTabKeyNavigation(false); // Tab leaves the table; arrows move in it
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->verticalHeader()->hide();

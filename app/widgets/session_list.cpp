@@ -57,6 +57,7 @@ SessionList::SessionList(QWidget *parent)
       message_(new QLabel(this))
 {
     table_->setHorizontalHeaderLabels({tr("started"), tr("duration"), tr("size"), tr("file")});
+    table_->setTabKeyNavigation(false); // Tab leaves the table; arrows move in it
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);

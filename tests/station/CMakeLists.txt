@@ -16,6 +16,7 @@ ronny_station_tests(station SERIAL
     teleop_test.cpp
     keyboard_safety_test.cpp
     layout_test.cpp
+    tab_order_test.cpp
     tuning_test.cpp
     link_loss_test.cpp
     replay_window_test.cpp
