@@ -16,6 +16,8 @@ ronny_app_library(widgets
     link_status_bar.hpp link_status_bar.cpp
     sim_controls.hpp sim_controls.cpp
     replay_controls.hpp replay_controls.cpp
+    palette_colours.hpp palette_colours.cpp
+    axis_ticks.hpp axis_ticks.cpp
     sensor_plot.hpp sensor_plot.cpp
     sensor_plot_panel.hpp sensor_plot_panel.cpp
     session_list.hpp session_list.cpp

@@ -1,11 +1,30 @@
 #include "widgets/map_view.hpp"
 
+#include "widgets/palette_colours.hpp"
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <QSet>
 #include <algorithm>
 
 namespace ronny::widgets {
+
+
+MapColors::MapColors(const QPalette &palette)
+{
+    const QColor base = palette.color(QPalette::Base);
+    const QColor text = palette.color(QPalette::Text);
+    const bool dark = isDarkPalette(palette);
+    drivable = base;
+    wall = text;
+    unexplored = mixedColour(base, text, 0.42);
+    grid = mixedColour(base, text, 0.6);
+    goal = dark ? QColor(0xff, 0x55, 0x55) : QColor(0xd0, 0x1e, 0x1e);
+    robot = dark ? QColor(0x4d, 0x9b, 0xff) : QColor(0x1e, 0x50, 0xe6);
+    robotArrow = dark ? QColor(0x10, 0x10, 0x10) : QColor(0xff, 0xff, 0xff);
+    path = mixedColour(base, robot, 0.4);
+}
+
 
 namespace {
 constexpr int kWindow = model::MapWindow::kWindowSize;
@@ -112,9 +131,9 @@ void MapView::paintCells(QPainter &painter) const
         }
     }
     painter.setPen(Qt::NoPen);
+    const MapColors colours(palette());
     const std::pair<const QVector<QRectF> *, QColor> layers[] = {
-        {&unexplored, MapColors::unexplored()}, {&drivable, MapColors::drivable()},
-        {&walls, MapColors::wall()}, {&goal, MapColors::goal()}};
+        {&unexplored, colours.unexplored}, {&drivable, colours.drivable}, {&walls, colours.wall}, {&goal, colours.goal}};
     for (const auto &[rects, colour] : layers) {
         painter.setBrush(colour);
         painter.drawRects(*rects);
@@ -129,7 +148,7 @@ void MapView::paintCells(QPainter &painter) const
         grid.append(QLineF(topLeft.x() + offset, topLeft.y(), topLeft.x() + offset, topLeft.y() + side));
         grid.append(QLineF(topLeft.x(), topLeft.y() + offset, topLeft.x() + side, topLeft.y() + offset));
     }
-    painter.setPen(QPen(MapColors::grid(), 0));
+    painter.setPen(QPen(colours.grid, 0));
     painter.drawLines(grid);
 }
 
@@ -162,7 +181,7 @@ void MapView::paintPath(QPainter &painter) const
     }
     painter.save();
     painter.setClipRect(QRectF(gridTopLeft(), QSizeF(size * kWindow, size * kWindow)));
-    painter.setPen(QPen(MapColors::path(), std::max(2.0, size / 6), Qt::SolidLine, Qt::RoundCap));
+    painter.setPen(QPen(MapColors(palette()).path, std::max(2.0, size / 6), Qt::SolidLine, Qt::RoundCap));
     painter.drawLines(lines);
     painter.restore();
 }
@@ -174,7 +193,8 @@ void MapView::paintRobot(QPainter &painter) const
         return;
     }
     const QRectF cell = cellRect(*robot);
-    painter.fillRect(cell, MapColors::robot());
+    const MapColors colours(palette());
+    painter.fillRect(cell, colours.robot);
 
     // The heading arrow: a white triangle in the middle half of the square.
     const double half = cell.width() / 4;
@@ -185,7 +205,7 @@ void MapView::paintRobot(QPainter &painter) const
     painter.translate(cell.center());
     painter.rotate(arrowAngle(model_.heading()));
     painter.setPen(Qt::NoPen);
-    painter.setBrush(Qt::white);
+    painter.setBrush(colours.robotArrow);
     painter.drawPolygon(arrow);
     painter.restore();
 }

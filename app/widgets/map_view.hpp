@@ -12,14 +12,20 @@
 
 namespace ronny::widgets {
 
+// The map's colours, from the desktop palette so that the map reads as well
+// on a dark theme as on a light one: drivable squares in the base colour,
+// walls in the text colour, unexplored ones between them; the goal red and
+// the robot blue, each shade chosen for the palette's lightness.
 struct MapColors {
-    static QColor unexplored() { return QColor(160, 160, 160); }
-    static QColor drivable() { return QColor(255, 255, 255); }
-    static QColor wall() { return QColor(0, 0, 0); }
-    static QColor goal() { return QColor(220, 30, 30); }
-    static QColor robot() { return QColor(30, 80, 230); }
-    static QColor path() { return QColor(180, 198, 245); } // a faint robot blue
-    static QColor grid() { return QColor(120, 120, 120); }
+    explicit MapColors(const QPalette &palette);
+    QColor unexplored;
+    QColor drivable;
+    QColor wall;
+    QColor goal;
+    QColor robot;
+    QColor robotArrow;
+    QColor path; // a faint robot colour
+    QColor grid;
 };
 
 class MapView : public QWidget {

@@ -1,5 +1,7 @@
 #include "widgets/replay_controls.hpp"
 
+#include "widgets/palette_colours.hpp"
+
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
@@ -28,7 +30,7 @@ ReplayControls::ReplayControls(QWidget *parent)
         speed_->addItem(QStringLiteral("%1x").arg(speed), speed);
     }
     speed_->setCurrentIndex(kDefaultSpeedIndex);
-    damage_->setStyleSheet(QStringLiteral("color: #a00000"));
+    damage_->setStyleSheet(QStringLiteral("color: %1").arg(errorTextColour(palette()).name()));
 
     // One row, for the toolbar under the window: the buttons, the slider
     // taking the free width, the clock, then the damage (elided; all of it

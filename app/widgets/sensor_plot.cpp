@@ -1,6 +1,10 @@
 #include "widgets/sensor_plot.hpp"
 
+#include "widgets/axis_ticks.hpp"
+#include "widgets/palette_colours.hpp"
+
 #include <QFile>
+#include <QImage>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -13,7 +17,7 @@ namespace ronny::widgets {
 namespace {
 constexpr double kMarginLeft = 48;
 constexpr double kMarginRight = 56;
-constexpr double kMarginTop = 22;
+constexpr double kMarginTop = 26;
 constexpr double kMarginBottom = 20;
 constexpr double kWheelZoomPerNotch = 1.25;
 constexpr double kWheelNotch = 120; // angleDelta units of one notch
@@ -34,16 +38,16 @@ void breakLine(std::vector<QPolygonF> &lines)
 }
 } // namespace
 
-bool isDarkPalette(const QPalette &palette) { return palette.color(QPalette::Base).lightnessF() < 0.5; }
-
 QColor seriesColor(int series, const QPalette &palette)
 {
+    // Blue, green, crimson, purple, orange, and the driven distance in the
+    // text's own darkness (it has the second axis; it must never fade).
     static const QColor onLight[model::SensorHistory::kSeriesCount] = {
-        QColor(0x1f, 0x5f, 0xb4), QColor(0x1b, 0x7a, 0x1b), QColor(0xc0, 0x1c, 0x1c),
-        QColor(0x7b, 0x3f, 0xb0), QColor(0xb3, 0x5a, 0x00), QColor(0x30, 0x30, 0x30)};
+        QColor(0x1f, 0x5f, 0xb4), QColor(0x1b, 0x7a, 0x1b), QColor(0xb0, 0x00, 0x3c),
+        QColor(0x7b, 0x3f, 0xb0), QColor(0xb8, 0x5c, 0x00), QColor(0x00, 0x00, 0x00)};
     static const QColor onDark[model::SensorHistory::kSeriesCount] = {
-        QColor(0x6c, 0xb4, 0xff), QColor(0x5c, 0xd6, 0x5c), QColor(0xff, 0x6b, 0x6b),
-        QColor(0xc9, 0x9c, 0xff), QColor(0xff, 0xb0, 0x4d), QColor(0xe8, 0xe8, 0xe8)};
+        QColor(0x6c, 0xb4, 0xff), QColor(0x5c, 0xd6, 0x5c), QColor(0xff, 0x5c, 0x8a),
+        QColor(0xc9, 0x9c, 0xff), QColor(0xff, 0xb0, 0x4d), QColor(0xff, 0xff, 0xff)};
     const int index = std::clamp(series, 0, model::SensorHistory::kSeriesCount - 1);
     return isDarkPalette(palette) ? onDark[index] : onLight[index];
 }
@@ -223,7 +227,7 @@ bool SensorPlot::exportCsv(const QString &path, QString *error) const
 
 bool SensorPlot::exportPng(const QString &path, QString *error)
 {
-    if (!grab().save(path, "PNG")) {
+    if (!exportImage().save(path, "PNG")) {
         if (error) {
             *error = tr("cannot write the image %1").arg(path);
         }
@@ -281,7 +285,9 @@ void SensorPlot::paintEvent(QPaintEvent *)
         }
     }
     painter.setClipping(false);
-    drawCursor(painter, area, range);
+    if (!exporting_) {
+        drawCursor(painter, area, range);
+    }
 }
 
 void SensorPlot::drawSeries(QPainter &painter, const QRectF &area, TimeRange range, int series, double yMax) const
@@ -305,28 +311,86 @@ void SensorPlot::drawSeries(QPainter &painter, const QRectF &area, TimeRange ran
 
 void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range, double irMax, double drivenMax) const
 {
+    const QFontMetrics metrics(font());
+    const QColor text = palette().text().color();
+    // A light grid: the frame's colour, half seen, under the lines.
+    QColor grid = palette().mid().color();
+    grid.setAlphaF(0.45);
+
+    const double timeStep = niceStep(range.span(), std::max(2, static_cast<int>(area.width() / 90)));
+    for (double t : ticksIn(range.from, range.to, timeStep)) {
+        const double x = area.left() + (t - range.from) / range.span() * area.width();
+        painter.setPen(grid);
+        painter.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+        painter.setPen(text);
+        painter.drawLine(QPointF(x, area.bottom()), QPointF(x, area.bottom() + 3));
+        painter.drawText(QRectF(x - 45, area.bottom() + 3, 90, metrics.height()), Qt::AlignHCenter,
+                         timeTickLabel(t, timeStep));
+    }
+    const int yTicks = std::max(2, static_cast<int>(area.height() / (2.5 * metrics.height())));
+    const double irStep = niceStep(irMax, yTicks);
+    for (double mm : ticksIn(0, irMax, irStep)) {
+        const double y = area.bottom() - mm / irMax * area.height();
+        painter.setPen(grid);
+        painter.drawLine(QPointF(area.left(), y), QPointF(area.right(), y));
+        painter.setPen(text);
+        painter.drawLine(QPointF(area.left() - 3, y), QPointF(area.left(), y));
+        painter.drawText(QRectF(0, y - metrics.height() / 2.0, kMarginLeft - 5, metrics.height()), Qt::AlignRight,
+                         QString::number(mm, 'f', 0));
+    }
+    // The driven distance has its own scale, labelled on the right.
+    const double drivenStep = niceStep(drivenMax, yTicks);
+    for (double mm : ticksIn(0, drivenMax, drivenStep)) {
+        const double y = area.bottom() - mm / drivenMax * area.height();
+        painter.drawLine(QPointF(area.right(), y), QPointF(area.right() + 3, y));
+        painter.drawText(QRectF(area.right() + 5, y - metrics.height() / 2.0, kMarginRight - 5, metrics.height()),
+                         Qt::AlignLeft, QString::number(mm, 'f', 0));
+    }
     painter.setPen(palette().mid().color());
     painter.drawRect(area);
-    painter.setPen(palette().text().color());
-    const QFontMetrics metrics(font());
-    painter.drawText(QRectF(0, area.top() - metrics.height(), kMarginLeft + 60, metrics.height()), Qt::AlignLeft,
+    painter.setPen(text);
+    painter.drawText(QRectF(0, area.top() - metrics.height() - 4, kMarginLeft + 60, metrics.height()), Qt::AlignLeft,
                      tr("IR mm"));
-    painter.drawText(QRectF(0, area.top(), kMarginLeft - 4, metrics.height()), Qt::AlignRight,
-                     QString::number(irMax, 'f', 0));
-    painter.drawText(QRectF(0, area.bottom() - metrics.height(), kMarginLeft - 4, metrics.height()), Qt::AlignRight,
-                     QStringLiteral("0"));
-    painter.drawText(QRectF(area.right() + 4, area.top(), kMarginRight - 4, metrics.height()), Qt::AlignLeft,
-                     QString::number(drivenMax, 'f', 0));
-    painter.drawText(QRectF(area.right() - 120, area.top() - metrics.height(), 120 + kMarginRight, metrics.height()),
+    painter.drawText(QRectF(area.right() - 120, area.top() - metrics.height() - 4, 120 + kMarginRight, metrics.height()),
                      Qt::AlignRight, tr("driven mm"));
-    painter.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), metrics.height()), Qt::AlignLeft,
-                     tr("%1 s").arg(range.from, 0, 'f', 1));
-    painter.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), metrics.height()), Qt::AlignRight,
-                     tr("%1 s").arg(range.to, 0, 'f', 1));
-    if (isFrozen()) {
-        painter.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), metrics.height()), Qt::AlignHCenter,
-                         tr("paused"));
+    if (isFrozen() && !exporting_) {
+        painter.drawText(QRectF(area.left(), area.top() - metrics.height() - 4, area.width(), metrics.height()),
+                         Qt::AlignHCenter, tr("paused"));
     }
+}
+
+void SensorPlot::drawLegend(QPainter &painter, const QRectF &box) const
+{
+    const QFontMetrics metrics(font());
+    double x = box.left() + kMarginLeft;
+    for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
+        if (!isSeriesVisible(series)) {
+            continue;
+        }
+        const QString name = model::SensorHistory::seriesName(series);
+        const double y = box.center().y();
+        painter.setPen(QPen(seriesColor(series, palette()), 2));
+        painter.drawLine(QPointF(x, y), QPointF(x + 18, y));
+        painter.setPen(palette().text().color());
+        painter.drawText(QRectF(x + 22, box.top(), metrics.horizontalAdvance(name) + 4, box.height()),
+                         Qt::AlignLeft | Qt::AlignVCenter, name);
+        x += 22 + metrics.horizontalAdvance(name) + 16;
+    }
+}
+
+QImage SensorPlot::exportImage()
+{
+    const int legendHeight = QFontMetrics(font()).height() + 10;
+    QImage image(size() + QSize(0, legendHeight), QImage::Format_RGB32);
+    image.fill(palette().base().color());
+    exporting_ = true; // no "paused" and no cursor in the picture
+    {
+        QPainter painter(&image);
+        render(&painter);
+        drawLegend(painter, QRectF(0, height(), width(), legendHeight));
+    }
+    exporting_ = false;
+    return image;
 }
 
 void SensorPlot::drawCursor(QPainter &painter, const QRectF &area, TimeRange range) const

@@ -10,6 +10,7 @@
 #ifndef RONNY_WIDGETS_SENSOR_PLOT_HPP
 #define RONNY_WIDGETS_SENSOR_PLOT_HPP
 
+#include <QImage>
 #include <QPolygonF>
 #include <QWidget>
 #include <array>
@@ -62,6 +63,9 @@ public:
     // The shown range as CSV (see SensorHistory::csv) and as a PNG image.
     bool exportCsv(const QString &path, QString *error) const;
     bool exportPng(const QString &path, QString *error);
+    // What exportPng writes: the plot as shown (without the "paused" mark
+    // and the cursor) with a legend of the shown series under it.
+    QImage exportImage();
 
     double secondsAtX(double x) const;
 
@@ -82,6 +86,7 @@ private:
     void drawSeries(QPainter &painter, const QRectF &area, TimeRange range, int series, double yMax) const;
     void drawCursor(QPainter &painter, const QRectF &area, TimeRange range) const;
     void drawAxes(QPainter &painter, const QRectF &area, TimeRange range, double irMax, double drivenMax) const;
+    void drawLegend(QPainter &painter, const QRectF &box) const;
 
     const model::SensorHistory &history_;
     double spanSeconds_ = kDefaultSpanSeconds;
@@ -92,14 +97,13 @@ private:
     std::array<bool, model::SensorHistory::kSeriesCount> visible_;
     std::optional<double> cursorTime_;
     std::optional<double> dragStartX_;
+    bool exporting_ = false;
 };
 
 // The colour of a series on `palette`'s base colour, shared by the plot and
 // its toggles: a set for light backgrounds and a set for dark ones, each
 // readable (contrast 3:1 or more) and distinct from the others.
 QColor seriesColor(int series, const QPalette &palette);
-// True when `palette` draws on a dark base (a dark desktop theme).
-bool isDarkPalette(const QPalette &palette);
 
 } // namespace ronny::widgets
 

@@ -1,5 +1,7 @@
 #include "widgets/tuning_field.hpp"
 
+#include "widgets/palette_colours.hpp"
+
 #include <QHBoxLayout>
 
 namespace ronny::widgets {
@@ -28,7 +30,8 @@ void TuningField::check()
 {
     const TuningInput input = parser_(edit_->text());
     message_->setText(input.message);
-    message_->setStyleSheet(input.accepted() ? QString() : QStringLiteral("color: #c00000;"));
+    message_->setStyleSheet(input.accepted() ? QString()
+                                             : QStringLiteral("color: %1;").arg(errorTextColour(palette()).name()));
 }
 
 void TuningField::trySend()

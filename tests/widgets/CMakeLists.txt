@@ -7,4 +7,5 @@ ronny_station_tests(widgets SERIAL
     protocol_inspector_test.cpp
     tuning_input_test.cpp
     about_dialog_test.cpp
+    palette_test.cpp
   LIBRARIES ronny::widgets ronny::version)

@@ -45,11 +45,11 @@ TEST_F(MapViewTest, EachKindOfSquareHasItsColour)
     map.markGoal(QPoint(10, 20));
     map.moveRobot(QPoint(15, 16));
     const QImage image = render(view);
-    EXPECT_EQ(cornerColour(image, view, QPoint(16, 16)), MapColors::drivable());
-    EXPECT_EQ(cornerColour(image, view, QPoint(16, 15)), MapColors::wall());
-    EXPECT_EQ(cornerColour(image, view, QPoint(10, 20)), MapColors::goal());
-    EXPECT_EQ(cornerColour(image, view, QPoint(15, 16)), MapColors::robot());
-    EXPECT_EQ(cornerColour(image, view, QPoint(20, 20)), MapColors::unexplored());
+    EXPECT_EQ(cornerColour(image, view, QPoint(16, 16)), MapColors(view.palette()).drivable);
+    EXPECT_EQ(cornerColour(image, view, QPoint(16, 15)), MapColors(view.palette()).wall);
+    EXPECT_EQ(cornerColour(image, view, QPoint(10, 20)), MapColors(view.palette()).goal);
+    EXPECT_EQ(cornerColour(image, view, QPoint(15, 16)), MapColors(view.palette()).robot);
+    EXPECT_EQ(cornerColour(image, view, QPoint(20, 20)), MapColors(view.palette()).unexplored);
 }
 
 TEST_F(MapViewTest, NorthIsUpAndEastIsRight)
@@ -60,8 +60,8 @@ TEST_F(MapViewTest, NorthIsUpAndEastIsRight)
     EXPECT_LT(view.cellRect(QPoint(15, 16)).center().y(), start.center().y());
     EXPECT_GT(view.cellRect(QPoint(16, 17)).center().x(), start.center().x());
     const QImage image = render(view);
-    EXPECT_EQ(image.pixelColor((start.center() + QPointF(0, -start.height())).toPoint()), MapColors::wall());
-    EXPECT_EQ(image.pixelColor((start.center() + QPointF(start.width(), 0)).toPoint()), MapColors::wall());
+    EXPECT_EQ(image.pixelColor((start.center() + QPointF(0, -start.height())).toPoint()), MapColors(view.palette()).wall);
+    EXPECT_EQ(image.pixelColor((start.center() + QPointF(start.width(), 0)).toPoint()), MapColors(view.palette()).wall);
 }
 
 TEST_F(MapViewTest, TheSlidWindowShowsDataAtTheEdge)
@@ -69,7 +69,7 @@ TEST_F(MapViewTest, TheSlidWindowShowsDataAtTheEdge)
     map.markWall(QPoint(32, 0));
     EXPECT_EQ(map.window().origin(), QPoint(16, 0));
     const QImage image = render(view);
-    EXPECT_EQ(cornerColour(image, view, QPoint(32, 0)), MapColors::wall());
+    EXPECT_EQ(cornerColour(image, view, QPoint(32, 0)), MapColors(view.palette()).wall);
     // The bottom-left cell of the widget is that wall.
     const QRectF rect = view.cellRect(QPoint(32, 0));
     EXPECT_NEAR(rect.bottom(), view.height(), rect.height() + 1);
@@ -96,8 +96,8 @@ TEST_F(MapViewTest, HeadingArrowIsDrawnInsideTheRobotSquare)
     // The arrow's body lies towards the east; behind its base (west) and
     // beside it (north) the square is the robot's blue.
     EXPECT_EQ(at(0.08, 0), QColor(Qt::white));
-    EXPECT_EQ(at(-0.22, 0), MapColors::robot());
-    EXPECT_EQ(at(0, -0.22), MapColors::robot());
+    EXPECT_EQ(at(-0.22, 0), MapColors(view.palette()).robot);
+    EXPECT_EQ(at(0, -0.22), MapColors(view.palette()).robot);
 
     map.moveRobot(QPoint(17, 17)); // heading south: the arrow turns with it
     const QImage south = render(view);
@@ -105,7 +105,7 @@ TEST_F(MapViewTest, HeadingArrowIsDrawnInsideTheRobotSquare)
     EXPECT_EQ(south.pixelColor((southRect.center() + QPointF(0, southRect.height() * 0.08)).toPoint()),
               QColor(Qt::white));
     EXPECT_EQ(south.pixelColor((southRect.center() + QPointF(0, -southRect.height() * 0.22)).toPoint()),
-              MapColors::robot());
+              MapColors(view.palette()).robot);
 }
 
 TEST_F(MapViewTest, PathIsDrawnFaintlyOverDrivableSquares)
@@ -118,10 +118,10 @@ TEST_F(MapViewTest, PathIsDrawnFaintlyOverDrivableSquares)
     map.moveRobot(QPoint(14, 16));
     const QImage image = render(view);
     const QColor onPath = image.pixelColor(view.cellRect(QPoint(15, 16)).center().toPoint());
-    EXPECT_NE(onPath, MapColors::drivable());
+    EXPECT_NE(onPath, MapColors(view.palette()).drivable);
     // Faint: lighter than the robot's own blue.
-    EXPECT_GT(onPath.lightness(), MapColors::robot().lightness());
-    EXPECT_EQ(cornerColour(image, view, QPoint(15, 16)), MapColors::drivable());
+    EXPECT_GT(onPath.lightness(), MapColors(view.palette()).robot.lightness());
+    EXPECT_EQ(cornerColour(image, view, QPoint(15, 16)), MapColors(view.palette()).drivable);
 }
 
 TEST(MapPanel, NamesTheSquareUnderTheMouse)

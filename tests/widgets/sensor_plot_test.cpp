@@ -9,6 +9,7 @@
 
 #include "model/sensor_history.hpp"
 #include "sensor_samples.hpp"
+#include "widgets/axis_ticks.hpp"
 #include "widgets/sensor_plot.hpp"
 
 using namespace ronny::model;
@@ -143,4 +144,58 @@ TEST(SensorPlot, ZoomPanCursorAndToggles)
     EXPECT_TRUE(text.contains(QStringLiteral("distance driven %1 mm").arg(history.valueAt(SensorHistory::kDrivenSeries, 101.06))));
     plot.setSeriesVisible(0, false);
     EXPECT_FALSE(plot.cursorText().contains(QStringLiteral("left rear")));
+}
+
+TEST(SensorPlot, AxesHaveNiceTicksAndTheExportALegendButNoPausedMark)
+{
+    EXPECT_DOUBLE_EQ(niceStep(30, 6), 5);
+    EXPECT_DOUBLE_EQ(niceStep(1000, 5), 200);
+    EXPECT_DOUBLE_EQ(niceStep(3, 4), 1);
+    EXPECT_DOUBLE_EQ(niceStep(600, 6), 100);
+    const std::vector<double> ticks = ticksIn(12.3, 41, 5);
+    EXPECT_EQ(ticks, (std::vector<double>{15, 20, 25, 30, 35, 40}));
+    EXPECT_EQ(timeTickLabel(20, 5), QStringLiteral("20 s"));
+    EXPECT_EQ(timeTickLabel(2.5, 0.5), QStringLiteral("2.5 s"));
+    EXPECT_EQ(timeTickLabel(150, 60), QStringLiteral("2:30"));
+
+    SensorHistory history;
+    fillSeconds(history, 0, 30);
+    SensorPlot plot(history);
+    plot.resize(600, 240);
+    // The grid: lines of the mid colour across the plot area at several
+    // heights (more than the frame's two).
+    const QImage shown = plot.grab().toImage();
+    int gridRows = 0;
+    for (int y = 30; y < shown.height() - 24; ++y) {
+        int midPixels = 0;
+        for (int x = 60; x < shown.width() - 70; ++x) {
+            const QColor pixel = shown.pixelColor(x, y);
+            midPixels += pixel != plot.palette().color(QPalette::Base) && pixel.saturation() < 20;
+        }
+        gridRows += midPixels > (shown.width() - 130) / 2;
+    }
+    EXPECT_GE(gridRows, 4);
+
+    plot.freeze();
+    const QImage paused = plot.grab().toImage();
+    const QImage exported = plot.exportImage();
+    EXPECT_GT(exported.height(), paused.height()); // the legend under the plot
+    // The plot part of the export is the view without the "paused" mark,
+    // which the window does show.
+    plot.follow();
+    const QImage following = plot.grab().toImage();
+    EXPECT_NE(paused, following);
+    EXPECT_EQ(exported.copy(0, 0, following.width(), following.height()).convertToFormat(QImage::Format_RGB32),
+              following.convertToFormat(QImage::Format_RGB32));
+    // The legend shows each visible series in its colour.
+    const QImage legend = exported.copy(0, following.height(), exported.width(), exported.height() - following.height());
+    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+        bool found = false;
+        for (int y = 0; y < legend.height() && !found; ++y) {
+            for (int x = 0; x < legend.width() && !found; ++x) {
+                found = legend.pixelColor(x, y) == seriesColor(series, plot.palette());
+            }
+        }
+        EXPECT_TRUE(found) << "series " << series << " missing from the legend";
+    }
 }

@@ -1,0 +1,154 @@
+// Light and dark desktop palettes: the plot's series, its toggles' texts and
+// the map's squares are rendered in both, and every colour that carries
+// information stays readable against what it is drawn on (contrast ratio)
+// and distinct from its neighbours. Renders are left in the build folder
+// (palette-light-*.png, palette-dark-*.png).
+#include <QImage>
+#include <QStyle>
+#include <QStyleFactory>
+#include <gtest/gtest.h>
+#include <set>
+
+#include "model/map_model.hpp"
+#include "model/sensor_history.hpp"
+#include "sensor_samples.hpp"
+#include "widgets/map_view.hpp"
+#include "widgets/palette_colours.hpp"
+#include "widgets/sensor_plot.hpp"
+#include "widgets/sensor_plot_panel.hpp"
+
+using namespace ronny::model;
+using namespace ronny::test;
+using namespace ronny::widgets;
+
+namespace {
+
+QPalette lightPalette() { return QStyleFactory::create(QStringLiteral("Fusion"))->standardPalette(); }
+
+// A dark desktop theme as the common ones set it.
+QPalette darkPalette()
+{
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(0x30, 0x30, 0x30));
+    dark.setColor(QPalette::WindowText, QColor(0xe6, 0xe6, 0xe6));
+    dark.setColor(QPalette::Base, QColor(0x1e, 0x1e, 0x1e));
+    dark.setColor(QPalette::AlternateBase, QColor(0x2a, 0x2a, 0x2a));
+    dark.setColor(QPalette::Text, QColor(0xe6, 0xe6, 0xe6));
+    dark.setColor(QPalette::Button, QColor(0x3a, 0x3a, 0x3a));
+    dark.setColor(QPalette::ButtonText, QColor(0xe6, 0xe6, 0xe6));
+    dark.setColor(QPalette::Mid, QColor(0x60, 0x60, 0x60));
+    dark.setColor(QPalette::Highlight, QColor(0x2a, 0x82, 0xda));
+    dark.setColor(QPalette::HighlightedText, Qt::white);
+    return dark;
+}
+
+// Distinct at a glance: far apart in RGB.
+double distance(const QColor &a, const QColor &b)
+{
+    return std::hypot(a.red() - b.red(), a.green() - b.green(), a.blue() - b.blue());
+}
+
+class Palettes : public ::testing::TestWithParam<bool> {
+protected:
+    QPalette palette() const { return GetParam() ? darkPalette() : lightPalette(); }
+    QString name(const char *what) const
+    {
+        return QStringLiteral("palette-%1-%2.png").arg(GetParam() ? QStringLiteral("dark") : QStringLiteral("light"),
+                                                       QLatin1String(what));
+    }
+};
+
+} // namespace
+
+TEST_P(Palettes, SeriesAreReadableOnThePlotAndDistinct)
+{
+    const QPalette colours = palette();
+    EXPECT_EQ(isDarkPalette(colours), GetParam());
+    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+        const QColor colour = seriesColor(series, colours);
+        EXPECT_GE(contrastRatio(colour, colours.color(QPalette::Base)), 3.0) << series;
+        // The toggles' text stands on the window colour.
+        EXPECT_GE(contrastRatio(colour, colours.color(QPalette::Window)), 3.0) << series;
+        for (int other = 0; other < series; ++other) {
+            EXPECT_GE(distance(colour, seriesColor(other, colours)), 90.0) << series << " and " << other;
+        }
+    }
+
+    // The rendered plot: the base colour behind, every series' colour drawn.
+    // Each series at its own height, so none hides another.
+    SensorHistory history;
+    for (int step = 0; step <= 150; ++step) {
+        const double t = step * 0.2;
+        const auto wave = static_cast<uint16_t>(step % 10);
+        addRelay(history, t, 100 + wave, 150 + wave, 200 + wave, 250 + wave, 290 + wave);
+        addOdometry(history, t + 0.1, 10);
+    }
+    SensorPlot plot(history);
+    plot.setPalette(colours);
+    plot.resize(640, 260);
+    const QImage image = plot.grab().toImage();
+    image.save(name("plot"));
+    EXPECT_EQ(image.pixelColor(plot.width() / 2, 2), colours.color(QPalette::Base));
+    std::set<QRgb> drawn;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            drawn.insert(image.pixel(x, y) & 0xffffff);
+        }
+    }
+    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+        EXPECT_TRUE(drawn.count(seriesColor(series, colours).rgb() & 0xffffff)) << "series " << series << " not drawn";
+    }
+}
+
+TEST_P(Palettes, TheTogglesTakeTheirSeriesColour)
+{
+    SensorHistory history;
+    SensorPlotPanel panel(history);
+    panel.setPalette(palette());
+    for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+        EXPECT_TRUE(panel.seriesToggle(series)->styleSheet().contains(seriesColor(series, palette()).name()))
+            << series;
+    }
+    panel.resize(640, 320);
+    panel.grab().save(name("plot-panel"));
+}
+
+TEST_P(Palettes, MapSquaresAreReadableAndDistinct)
+{
+    MapModel map;
+    map.markDrivable(QPoint(16, 16));
+    map.markWall(QPoint(16, 15));
+    map.markGoal(QPoint(10, 20));
+    map.moveRobot(QPoint(15, 16));
+    MapView view(map);
+    view.setPalette(palette());
+    view.resize(17 * 24, 17 * 24);
+    const QImage image = view.grab().toImage();
+    image.save(name("map"));
+    const auto at = [&](QPoint cell) {
+        const QRectF rect = view.cellRect(cell);
+        return image.pixelColor((rect.topLeft() + QPointF(rect.width() / 4, rect.height() / 4)).toPoint());
+    };
+    const MapColors colours(palette());
+    const QColor drivable = at(QPoint(16, 16));
+    const QColor wall = at(QPoint(16, 15));
+    const QColor goal = at(QPoint(10, 20));
+    const QColor robot = at(QPoint(15, 16));
+    const QColor unexplored = at(QPoint(20, 20));
+    EXPECT_EQ(drivable, colours.drivable);
+    EXPECT_EQ(wall, colours.wall);
+    EXPECT_EQ(drivable, palette().color(QPalette::Base)); // the desktop's colours, not fixed ones
+    EXPECT_GE(contrastRatio(wall, drivable), 7.0);
+    EXPECT_GE(contrastRatio(unexplored, drivable), 1.8);
+    EXPECT_GE(contrastRatio(unexplored, wall), 1.8);
+    for (const QColor &mark : {goal, robot}) {
+        EXPECT_GE(contrastRatio(mark, drivable), 3.0) << mark.name().toStdString();
+        EXPECT_GE(distance(mark, unexplored), 90.0) << mark.name().toStdString();
+        EXPECT_GE(distance(mark, wall), 90.0) << mark.name().toStdString();
+    }
+    EXPECT_GE(distance(goal, robot), 90.0);
+    EXPECT_GE(contrastRatio(colours.robotArrow, robot), 3.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(LightAndDark, Palettes, ::testing::Bool(),
+                         [](const auto &info) { return std::string(info.param ? "Dark" : "Light"); });
