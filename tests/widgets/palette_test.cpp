@@ -7,6 +7,7 @@
 #include <QStyle>
 #include <QStyleFactory>
 #include <gtest/gtest.h>
+#include <memory>
 #include <set>
 
 #include "model/map_model.hpp"
@@ -23,7 +24,11 @@ using namespace ronny::widgets;
 
 namespace {
 
-QPalette lightPalette() { return QStyleFactory::create(QStringLiteral("Fusion"))->standardPalette(); }
+QPalette lightPalette()
+{
+    const std::unique_ptr<QStyle> fusion(QStyleFactory::create(QStringLiteral("Fusion")));
+    return fusion->standardPalette();
+}
 
 // A dark desktop theme as the common ones set it.
 QPalette darkPalette()
