@@ -144,6 +144,10 @@ int main(int argc, char *argv[])
     if (!options.screenshot.isEmpty()) {
         scheduleScreenshot(window, options.screenshot, options.afterSeconds);
     }
-    window.show();
+    if (headless) {
+        window.show();
+    } else {
+        window.showForScreen();
+    }
     return app.exec();
 }

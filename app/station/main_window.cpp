@@ -256,6 +256,7 @@ void MainWindow::resetLayout()
     }
     restoreState(defaultState_);
     replayToolBar_->setVisible(replayControls_->isAttached());
+    defaultSizesPending_ = true;
     applyDefaultSizes();
 }
 
@@ -290,14 +291,34 @@ QSize MainWindow::screenSize() const
 void MainWindow::restoreLayout()
 {
     const QSize size = screenSize();
-    const bool restored = restoreGeometry(settings_.windowGeometry(size)) && restoreState(settings_.windowState(size));
-    if (!restored) {
+    layoutRestored_ = restoreGeometry(settings_.windowGeometry(size)) && restoreState(settings_.windowState(size));
+    if (!layoutRestored_) {
         restoreState(defaultState_);
         // A laptop's screen is used whole; a big one leaves room around.
         resize(size.width() > 1920 ? size * 9 / 10 : size);
         defaultSizesPending_ = true;
     }
     replayToolBar_->hide(); // no replay open yet
+}
+
+// While the layout is the default one of this run (nothing saved was
+// restored), its dock sizes follow the window: the window manager's
+// maximising comes after the first show.
+void MainWindow::resizeEvent(QResizeEvent *event)
+{
+    QMainWindow::resizeEvent(event);
+    if (defaultSizesPending_ && isVisible()) {
+        applyDefaultSizes();
+    }
+}
+
+void MainWindow::showForScreen()
+{
+    if (!layoutRestored_ && screenSize().width() <= 1920) {
+        showMaximized();
+    } else {
+        show();
+    }
 }
 
 void MainWindow::showEvent(QShowEvent *event)
@@ -308,7 +329,6 @@ void MainWindow::showEvent(QShowEvent *event)
         QTimer::singleShot(0, this, &MainWindow::buildTabOrder); // once laid out
     }
     if (defaultSizesPending_) {
-        defaultSizesPending_ = false;
         applyDefaultSizes();
     }
 }

@@ -78,9 +78,14 @@ public:
 
     // The default arrangement and sizes for the window's current size.
     void resetLayout();
+    // Shows the window as the program opens it: as it was last time on a
+    // screen of this size, else maximised (on screens up to full HD, where
+    // every pixel counts) or at 90 % of a bigger one.
+    void showForScreen();
 
 protected:
     void showEvent(QShowEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
     void closeEvent(QCloseEvent *event) override;
     void dragEnterEvent(QDragEnterEvent *event) override;
@@ -126,7 +131,8 @@ private:
     QList<QDockWidget *> docks_;
     QList<QWidget *> statusFields_;
     QByteArray defaultState_;
-    bool defaultSizesPending_ = false;
+    bool defaultSizesPending_ = false; // the default layout: dock sizes follow the window
+    bool layoutRestored_ = false;
     bool tabOrderBuilt_ = false;
 };
 

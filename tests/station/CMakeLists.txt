@@ -3,6 +3,7 @@
 # itself. They run on Qt's offscreen platform, so no display is needed.
 add_library(ronny_station_window_support STATIC
     temporary_settings.hpp temporary_settings.cpp
+    window_checks.hpp window_checks.cpp
     station_over_pty.hpp station_over_pty.cpp)
 target_include_directories(ronny_station_window_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ronny_station_window_support PUBLIC ronny::station ronny_station_test_support)
@@ -64,3 +65,19 @@ add_test(NAME station.program.replay_not_a_recording
 set_tests_properties(station.program.replay_not_a_recording PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
   PASS_REGULAR_EXPRESSION "ronny-station: cannot replay .*not a Ronny recording")
+
+# The window under a real X server with a window manager (Xvfb + openbox,
+# started by the test itself on a free display): one run per screen size,
+# and a 4K screen at scale factor 2. Without an X server the tests skip and
+# say why.
+add_executable(station_x11_tests x_main.cpp x_server.hpp x_server.cpp x_window_test.cpp)
+target_link_libraries(station_x11_tests PRIVATE ronny_station_window_support GTest::gtest)
+ronny_warnings(station_x11_tests)
+set(x11_leaks "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/x11-leak-suppressions.txt")
+foreach(screen 1024x600 1280x720 1920x1080)
+  add_test(NAME station_x11.${screen} COMMAND station_x11_tests ${screen})
+  set_tests_properties(station_x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE ENVIRONMENT "${x11_leaks}")
+endforeach()
+add_test(NAME station_x11.3840x2160_scale2 COMMAND station_x11_tests 3840x2160)
+set_tests_properties(station_x11.3840x2160_scale2 PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+  ENVIRONMENT "QT_SCALE_FACTOR=2;${x11_leaks}")

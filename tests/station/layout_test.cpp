@@ -4,7 +4,6 @@
 // fully inside the window; the window may be made that small; at 1920x1080
 // the map and the plot get the space. Each size leaves a screenshot in the
 // build folder (layout-WxH.png).
-#include <QAbstractScrollArea>
 #include <QDockWidget>
 #include <QGuiApplication>
 #include <QMenuBar>
@@ -16,40 +15,12 @@
 #include "event_loop.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
+#include "window_checks.hpp"
 
 using namespace ronny::station;
 using namespace ronny::test;
 
 namespace {
-
-// `widget`'s rectangle in `window`'s coordinates.
-QRect rectIn(const QWidget *widget, const QWidget *window)
-{
-    return QRect(widget->mapTo(window, QPoint(0, 0)), widget->size());
-}
-
-// Fully inside the window and shown, not clipped by a scroll area around it.
-::testing::AssertionResult fullyShown(const QWidget *widget, const QWidget *window, const char *what)
-{
-    if (!widget->isVisible()) {
-        return ::testing::AssertionFailure() << what << " is hidden";
-    }
-    const QRect rect = rectIn(widget, window);
-    if (!window->rect().contains(rect)) {
-        return ::testing::AssertionFailure() << what << " at " << rect.x() << "," << rect.y() << " " << rect.width()
-                                             << "x" << rect.height() << " is not inside the window";
-    }
-    // No scroll area around it cuts it.
-    for (const QWidget *up = widget->parentWidget(); up && up != window; up = up->parentWidget()) {
-        if (qobject_cast<const QAbstractScrollArea *>(up)) {
-            const QWidget *viewport = static_cast<const QAbstractScrollArea *>(up)->viewport();
-            if (!rectIn(viewport, window).contains(rect)) {
-                return ::testing::AssertionFailure() << what << " is partly scrolled away";
-            }
-        }
-    }
-    return ::testing::AssertionSuccess();
-}
 
 class WindowAtSize : public ::testing::TestWithParam<QSize> {
 protected:
