@@ -18,6 +18,7 @@ ronny_station_tests(station SERIAL
     keyboard_safety_test.cpp
     layout_test.cpp
     tab_order_test.cpp
+    open_failure_test.cpp
     tuning_test.cpp
     link_loss_test.cpp
     replay_window_test.cpp
@@ -58,6 +59,15 @@ add_test(NAME station.program.replay
           $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-replay-test.png
           ${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec)
 set_tests_properties(station.program.replay PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
+  TIMEOUT 60)
+# A maze that cannot be used, named on the command line of a program that is
+# seen (here: one asked for a screenshot): the reason goes to stderr, the
+# window stays open with it (the screenshot is written, exit 0).
+add_test(NAME station.program.bad_maze_keeps_the_window_open
+  COMMAND sh -c "rm -f \"$1\" && \"$0\" --no-record --sim \"$1.missing.maze\" --screenshot \"$1\" --after 0.5 2>\"$1.err\" && test -s \"$1\" && grep -q 'ronny-station: Could not start the simulated robot' \"$1.err\""
+          $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-bad-maze-test.png)
+set_tests_properties(station.program.bad_maze_keeps_the_window_open PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
   TIMEOUT 60)
 add_test(NAME station.program.replay_not_a_recording
