@@ -32,6 +32,15 @@ void pressEveryDriveKey(QWidget *target)
     }
 }
 
+// What was on its way (at most one drive command), then the stop, last.
+::testing::AssertionResult endsWithTheStop(const QByteArray &sent)
+{
+    if (!sent.endsWith(kStop) || sent.count(kStop) != 1 || sent.count(kForward) > 1) {
+        return ::testing::AssertionFailure() << "sent " << sent.toHex().toStdString();
+    }
+    return ::testing::AssertionSuccess();
+}
+
 void focus(QWidget *widget)
 {
     widget->setFocus(Qt::TabFocusReason);
@@ -129,11 +138,8 @@ TEST_F(KeyboardSafety, SpaceStopsAtOnceAndSendsTheStop)
     QTest::keyClick(window->mapPanel()->view(), Qt::Key_Space);
     const QByteArray after = sentWithin(300);
     QTest::keyRelease(window->mapPanel()->view(), Qt::Key_W);
-    // What was on its way, then the stop, then nothing: the held key no
-    // longer drives.
-    ASSERT_TRUE(after.endsWith(kStop)) << after.toHex().toStdString();
-    EXPECT_EQ(after.count(kStop), 1);
-    EXPECT_LE(after.count(kForward), 1);
+    // The held key no longer drives.
+    EXPECT_TRUE(endsWithTheStop(after));
     EXPECT_FALSE(window->teleop().activeCommand().has_value());
 }
 
@@ -147,8 +153,7 @@ TEST_F(KeyboardSafety, EscStopsFromAnyControl)
     QTest::keyClick(window->protocolInspector()->table(), Qt::Key_Escape);
     const QByteArray after = sentWithin(300);
     QTest::mouseRelease(forward, Qt::LeftButton);
-    EXPECT_TRUE(after.contains(kStop)) << after.toHex().toStdString();
-    EXPECT_LE(after.count(kForward), 1);
+    EXPECT_TRUE(endsWithTheStop(after));
     EXPECT_TRUE(sentWithin(200).isEmpty());
 }
 
@@ -158,7 +163,7 @@ TEST_F(KeyboardSafety, ThePadsStopButtonStops)
     QTest::mouseClick(window->teleopPad()->stopButton(), Qt::LeftButton);
     const QByteArray after = sentWithin(300);
     QTest::keyRelease(window->mapPanel()->view(), Qt::Key_W);
-    EXPECT_TRUE(after.endsWith(kStop)) << after.toHex().toStdString();
+    EXPECT_TRUE(endsWithTheStop(after));
 }
 
 TEST_F(KeyboardSafety, FocusLeavingTheDriveSurfacesStops)
@@ -166,7 +171,7 @@ TEST_F(KeyboardSafety, FocusLeavingTheDriveSurfacesStops)
     startDriving();
     focus(window->protocolInspector()->table());
     const QByteArray after = sentWithin(300);
-    EXPECT_TRUE(after.endsWith(kStop)) << after.toHex().toStdString();
+    EXPECT_TRUE(endsWithTheStop(after));
     QTest::keyRelease(window->protocolInspector()->table(), Qt::Key_W);
     EXPECT_TRUE(sentWithin(200).isEmpty());
 }
@@ -176,7 +181,7 @@ TEST_F(KeyboardSafety, MinimisingStops)
     startDriving();
     window->showMinimized();
     const QByteArray after = sentWithin(300);
-    EXPECT_TRUE(after.endsWith(kStop)) << after.toHex().toStdString();
+    EXPECT_TRUE(endsWithTheStop(after));
     EXPECT_TRUE(sentWithin(200).isEmpty());
 }
 
@@ -185,7 +190,7 @@ TEST_F(KeyboardSafety, ClosingTheWindowStops)
     startDriving();
     window->close();
     const QByteArray after = sentWithin(300);
-    EXPECT_TRUE(after.endsWith(kStop)) << after.toHex().toStdString();
+    EXPECT_TRUE(endsWithTheStop(after));
 }
 
 TEST_F(KeyboardSafety, The2015DialectStopsSendingButHasNoStopCommand)

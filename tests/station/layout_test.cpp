@@ -22,16 +22,20 @@ using namespace ronny::test;
 
 namespace {
 
+// A new window (no saved layout) shown at `size`, laid out.
+std::unique_ptr<MainWindow> shownWindow(TemporarySettings &settings, QSize size)
+{
+    auto window = std::make_unique<MainWindow>(settings.settings());
+    window->resize(size);
+    window->show();
+    EXPECT_TRUE(waitUntil([&window, size] { return window->size() == size; }));
+    spin(100); // the default dock sizes come with the first show
+    return window;
+}
+
 class WindowAtSize : public ::testing::TestWithParam<QSize> {
 protected:
-    void SetUp() override
-    {
-        window = std::make_unique<MainWindow>(settings.settings());
-        window->resize(GetParam());
-        window->show();
-        ASSERT_TRUE(waitUntil([this] { return window->size() == GetParam(); }));
-        spin(100); // the default dock sizes come with the first show
-    }
+    void SetUp() override { window = shownWindow(settings, GetParam()); }
     void TearDown() override
     {
         const QString name = QStringLiteral("layout-%1x%2.png").arg(GetParam().width()).arg(GetParam().height());
@@ -84,12 +88,9 @@ INSTANTIATE_TEST_SUITE_P(LaptopAndDesk, WindowAtSize,
 TEST(WindowLayout, AtFullHdTheMapAndThePlotGetTheSpace)
 {
     TemporarySettings settings;
-    MainWindow window(settings.settings());
-    window.resize(1920, 1080);
-    window.show();
-    spin(150);
-    const QSize map = window.mapPanel()->view()->size();
-    const QSize plot = window.sensorPlotPanel()->plot()->size();
+    const auto window = shownWindow(settings, QSize(1920, 1080));
+    const QSize map = window->mapPanel()->view()->size();
+    const QSize plot = window->sensorPlotPanel()->plot()->size();
     EXPECT_GE(map.height(), 1080 * 6 / 10) << map.width() << "x" << map.height();
     // Square map: no wide empty margins beside it.
     EXPECT_LE(map.width() - map.height(), 120) << map.width() << "x" << map.height();
@@ -100,10 +101,8 @@ TEST(WindowLayout, AtFullHdTheMapAndThePlotGetTheSpace)
 TEST(WindowLayout, TheViewMenuHidesAndShowsEveryDockAndResetLayoutRestoresThem)
 {
     TemporarySettings settings;
-    MainWindow window(settings.settings());
-    window.resize(1280, 720);
-    window.show();
-    spin(100);
+    const auto shown = shownWindow(settings, QSize(1280, 720));
+    MainWindow &window = *shown;
     const QStringList docks = {QStringLiteral("teleop"),    QStringLiteral("sensors"),
                                QStringLiteral("tuning"),    QStringLiteral("simulator"),
                                QStringLiteral("sensor-history"), QStringLiteral("inspector"),

@@ -23,6 +23,15 @@ protected:
         return (l.pwm > 0 && l.direction == CONTROL_MOTOR_FORWARD) ||
                (r.pwm > 0 && r.direction == CONTROL_MOTOR_FORWARD);
     }
+    // An autonomous mission under way: the robot entering the maze.
+    void startMission()
+    {
+        control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
+        control_start_button(&f.unit, f.now);
+        f.ticks(100);
+        ASSERT_EQ(control_state(&f.unit), CONTROL_MISSION_ENTER_MAZE);
+        ASSERT_TRUE(driving());
+    }
     Fixture f;
 };
 
@@ -126,10 +135,7 @@ TEST_F(Manual, StopWhileStandingStillDoesNotMoveAndTheNextCommandDrives)
 
 TEST_F(Manual, StopIsIgnoredInAutonomousMode)
 {
-    control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
-    control_start_button(&f.unit, f.now);
-    f.ticks(100);
-    ASSERT_TRUE(driving());
+    startMission();
     f.command(RONNY_HDR_STOP);
     f.ticks(5);
     EXPECT_TRUE(driving());
@@ -179,11 +185,7 @@ TEST_F(Manual, DriveCommandsAreIgnoredInAutonomousMode)
 
 TEST_F(Manual, SwitchingToManualStopsARunningMission)
 {
-    control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
-    control_start_button(&f.unit, f.now);
-    f.ticks(100);
-    ASSERT_EQ(control_state(&f.unit), CONTROL_MISSION_ENTER_MAZE);
-    ASSERT_TRUE(driving());
+    startMission();
     control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now);
     EXPECT_FALSE(driving());
     EXPECT_EQ(control_state(&f.unit), CONTROL_MISSION_IDLE);
