@@ -1,5 +1,7 @@
 #include "widgets/tuning_field.hpp"
 
+#include "widgets/palette_colours.hpp"
+
 #include <QHBoxLayout>
 
 namespace ronny::widgets {
@@ -11,7 +13,7 @@ TuningField::TuningField(Parser parser, const QString &initialText, QWidget *par
     // Room for the longest valid entry ("-128", "8160") however narrow the dock gets.
     edit_->setMinimumWidth(edit_->fontMetrics().horizontalAdvance(QStringLiteral("-88888")) + 16);
     edit_->setMaximumWidth(90);
-    message_->setMinimumWidth(220);
+    message_->setMinimumWidth(110);
     message_->setWordWrap(true);
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -28,7 +30,8 @@ void TuningField::check()
 {
     const TuningInput input = parser_(edit_->text());
     message_->setText(input.message);
-    message_->setStyleSheet(input.accepted() ? QString() : QStringLiteral("color: #c00000;"));
+    message_->setStyleSheet(input.accepted() ? QString()
+                                             : QStringLiteral("color: %1;").arg(errorTextColour(palette()).name()));
 }
 
 void TuningField::trySend()

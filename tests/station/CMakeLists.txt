@@ -3,6 +3,7 @@
 # itself. They run on Qt's offscreen platform, so no display is needed.
 add_library(ronny_station_window_support STATIC
     temporary_settings.hpp temporary_settings.cpp
+    window_checks.hpp window_checks.cpp
     station_over_pty.hpp station_over_pty.cpp)
 target_include_directories(ronny_station_window_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ronny_station_window_support PUBLIC ronny::station ronny_station_test_support)
@@ -14,6 +15,10 @@ ronny_station_tests(station SERIAL
     station_settings_test.cpp
     menus_test.cpp
     teleop_test.cpp
+    keyboard_safety_test.cpp
+    layout_test.cpp
+    tab_order_test.cpp
+    open_failure_test.cpp
     tuning_test.cpp
     link_loss_test.cpp
     replay_window_test.cpp
@@ -27,7 +32,8 @@ ronny_station_tests(station SERIAL
 add_dependencies(station_tests ronny-station)
 target_compile_definitions(station_tests PRIVATE
   RONNY_STATION_PROGRAM="$<TARGET_FILE:ronny-station>"
-  RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
+  RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes"
+  RONNY_TEST_SAMPLE_RECORDING="${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec")
 
 # The program itself: --version prints the project's version; a screenshot
 # run on the offscreen platform writes a PNG and exits 0; bad options exit 2.
@@ -55,8 +61,33 @@ add_test(NAME station.program.replay
 set_tests_properties(station.program.replay PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
   TIMEOUT 60)
+# A maze that cannot be used, named on the command line of a program that is
+# seen (here: one asked for a screenshot): the reason goes to stderr, the
+# window stays open with it (the screenshot is written, exit 0).
+add_test(NAME station.program.bad_maze_keeps_the_window_open
+  COMMAND sh -c "rm -f \"$1\" && \"$0\" --no-record --sim \"$1.missing.maze\" --screenshot \"$1\" --after 0.5 2>\"$1.err\" && test -s \"$1\" && grep -q 'ronny-station: Could not start the simulated robot' \"$1.err\""
+          $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-bad-maze-test.png)
+set_tests_properties(station.program.bad_maze_keeps_the_window_open PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
+  TIMEOUT 60)
 add_test(NAME station.program.replay_not_a_recording
   COMMAND ronny-station --replay ${PROJECT_SOURCE_DIR}/docs/recording-format.md)
 set_tests_properties(station.program.replay_not_a_recording PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
   PASS_REGULAR_EXPRESSION "ronny-station: cannot replay .*not a Ronny recording")
+
+# The window under a real X server with a window manager (Xvfb + openbox,
+# started by the test itself on a free display): one run per screen size,
+# and a 4K screen at scale factor 2. Without an X server the tests skip and
+# say why.
+add_executable(station_x11_tests x_main.cpp x_server.hpp x_server.cpp x_window_test.cpp)
+target_link_libraries(station_x11_tests PRIVATE ronny_station_window_support GTest::gtest)
+ronny_warnings(station_x11_tests)
+set(x11_leaks "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/x11-leak-suppressions.txt")
+foreach(screen 1024x600 1280x720 1920x1080)
+  add_test(NAME station_x11.${screen} COMMAND station_x11_tests ${screen})
+  set_tests_properties(station_x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE ENVIRONMENT "${x11_leaks}")
+endforeach()
+add_test(NAME station_x11.3840x2160_scale2 COMMAND station_x11_tests 3840x2160)
+set_tests_properties(station_x11.3840x2160_scale2 PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+  ENVIRONMENT "QT_SCALE_FACTOR=2;${x11_leaks}")
