@@ -4,6 +4,7 @@ add_executable(ronny
     main.cpp
     subcommand_list.cpp
     input.cpp
+    output.cpp
     stream_args.cpp
     cmd_decode.cpp
     cmd_encode.cpp

@@ -1,16 +1,20 @@
 // `ronny decode`: a byte stream to JSON lines, one per message or error, in
 // stream order; a summary on stderr. A recording (recognised by its magic)
 // gives the same lines with its time ("t") and direction ("dir") added.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "cli/input.hpp"
+#include "cli/output.hpp"
 #include "cli/recording_input.hpp"
 #include "cli/stream_args.hpp"
 #include "cli/subcommand.hpp"
 #include "protocol/ronny_message.hpp"
 #include "protocol/ronny_message_json.hpp"
+#include "recording/format.hpp"
 #include "recording/sniff.hpp"
 #include "recording/timed_decoder.hpp"
 #include "recording/timed_event_json.hpp"
@@ -25,7 +29,17 @@ void printEvents(const std::vector<Event> &events)
         text += toJson(event).dump();
         text += '\n';
     }
-    std::fwrite(text.data(), 1, text.size(), stdout);
+    writeOut(text);
+}
+
+void printEvents(const std::vector<recording::TimedEvent> &events)
+{
+    std::string text;
+    for (const recording::TimedEvent &event : events) {
+        text += recording::toJson(event).dump();
+        text += '\n';
+    }
+    writeOut(text);
 }
 
 void printSummary(const ronny_decoder_counters &counters, const char *stream = "")
@@ -40,28 +54,26 @@ void printSummary(const ronny_decoder_counters &counters, const char *stream = "
                  static_cast<unsigned long>(counters.errors[RONNY_ERROR_TRUNCATED]));
 }
 
-// A recording: both directions decoded apart, each line with "t" and "dir".
+// A recording: both directions decoded apart, each line with "t" and "dir",
+// printed record by record as the file is read.
 int decodeRecording(Input &input, const std::vector<uint8_t> &start, ronny_dialect dialect)
 {
-    bool readFailed = false;
-    const recording::Recording recorded =
-        readRecordingStream(input.file(), start.data(), start.size(), readFailed);
+    RecordingStream stream(input, start.data(), start.size());
     recording::TimedDecoder decoder(dialect);
     std::vector<recording::TimedEvent> events;
-    for (const recording::Record &record : recorded.records)
+    recording::Record record;
+    while (stream.next(record)) {
         decoder.feed(record, events);
-    decoder.finish(events);
-    std::string text;
-    for (const recording::TimedEvent &event : events) {
-        text += recording::toJson(event).dump();
-        text += '\n';
+        printEvents(events);
+        events.clear();
     }
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
-    std::fprintf(stderr, "ronny decode: recording, %zu records\n", recorded.records.size());
+    decoder.finish(events);
+    printEvents(events);
+    const bool written = finishOutput("decode");
+    std::fprintf(stderr, "ronny decode: recording, %zu records\n", stream.recordsRead());
     printSummary(decoder.counters(recording::Direction::Received), "rx: ");
     printSummary(decoder.counters(recording::Direction::Sent), "tx: ");
-    return reportDamage("decode", input.name(), recorded, readFailed) ? 0 : 1;
+    return reportDamage("decode", input.name(), stream) && written ? 0 : 1;
 }
 
 } // namespace
@@ -77,30 +89,38 @@ int runDecode(const std::vector<std::string> &args)
         return 1;
     }
     std::vector<uint8_t> chunk(64 * 1024);
-    std::size_t got = std::fread(chunk.data(), 1, chunk.size(), input.file());
-    if (recording::looksLikeRecording(chunk.data(), got)) {
-        chunk.resize(got);
+    // The magic's bytes may come in pieces from a pipe.
+    long got = 0;
+    std::size_t start = 0;
+    while (start < recording::format::kMagicSize && (got = input.readSome(chunk.data() + start, chunk.size() - start)) > 0)
+        start += static_cast<std::size_t>(got);
+    if (recording::looksLikeRecording(chunk.data(), start)) {
+        chunk.resize(start);
         return decodeRecording(input, chunk, parsed->dialect);
     }
     Decoder decoder(parsed->dialect);
     std::vector<Event> events;
-    for (; got > 0; got = std::fread(chunk.data(), 1, chunk.size(), input.file())) {
+    for (std::size_t length = start; length > 0;) {
         events.clear();
-        decoder.feed(chunk.data(), got, events);
+        decoder.feed(chunk.data(), length, events);
         printEvents(events);
+        flushOut();
+        got = input.readSome(chunk.data(), chunk.size());
+        length = got > 0 ? static_cast<std::size_t>(got) : 0;
     }
-    const bool readFailed = std::ferror(input.file()) != 0;
+    const bool readFailed = got < 0;
+    const int readError = errno;
     events.clear();
     decoder.finish(events);
     printEvents(events);
-    std::fflush(stdout);
+    const bool written = finishOutput("decode");
     printSummary(decoder.counters());
     if (readFailed) {
-        std::fprintf(stderr, "ronny decode: read error in %s after %lu bytes\n",
-                     input.name().c_str(), static_cast<unsigned long>(decoder.counters().bytes));
-        return decoder.counters().bytes == 0 ? 1 : 0;
+        std::fprintf(stderr, "ronny decode: read error in %s after %lu bytes: %s\n", input.name().c_str(),
+                     static_cast<unsigned long>(decoder.counters().bytes), std::strerror(readError));
+        return decoder.counters().bytes == 0 || !written ? 1 : 0;
     }
-    return 0;
+    return written ? 0 : 1;
 }
 
 } // namespace ronny::cli

@@ -1,12 +1,15 @@
 // `ronny encode`: JSON lines (as `ronny decode` prints them) back to bytes.
 // Error lines turn back into their byte, so `decode | encode` reproduces a
 // stream, except the data bytes of a truncated final frame.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli/input.hpp"
+#include "cli/output.hpp"
 #include "cli/stream_args.hpp"
 #include "cli/subcommand.hpp"
 #include "protocol/ronny_message.hpp"
@@ -15,16 +18,27 @@
 namespace ronny::cli {
 namespace {
 
-bool readLine(std::FILE *file, std::string &line)
+// A line of `ronny decode` is under 300 bytes; a longer one is not a message.
+constexpr std::size_t kMaxLineBytes = 4096;
+// Problems listed; the rest are only counted.
+constexpr unsigned long kMaxProblemsShown = 20;
+
+enum class LineRead { Line, End, TooLong };
+
+// The next line, without its '\n'. A line above kMaxLineBytes ends the
+// reading: an endless or binary input must not fill the memory.
+LineRead readLine(std::FILE *file, std::string &line)
 {
     line.clear();
     int c;
     while ((c = std::fgetc(file)) != EOF) {
         if (c == '\n')
-            return true;
+            return LineRead::Line;
+        if (line.size() == kMaxLineBytes)
+            return LineRead::TooLong;
         line += static_cast<char>(c);
     }
-    return !line.empty();
+    return line.empty() ? LineRead::End : LineRead::Line;
 }
 
 bool isBlank(const std::string &line)
@@ -38,10 +52,12 @@ std::vector<uint8_t> encodeLine(const std::string &line, ronny_dialect dialect)
     nlohmann::json object;
     try {
         object = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error &e) {
+    } catch (const nlohmann::json::exception &e) {
+        // Syntax errors, and numbers beyond a double (1e999) alike.
         throw std::invalid_argument(std::string("not valid JSON (") + e.what() + ")");
     }
-    if (object.is_object() && object.value("type", "") == "error") {
+    const auto type = object.is_object() ? object.find("type") : object.end();
+    if (type != object.end() && type->is_string() && type->get<std::string>() == "error") {
         auto byte = object.find("byte");
         if (byte == object.end() || !byte->is_string())
             throw std::invalid_argument("error line without \"byte\"");
@@ -74,26 +90,38 @@ int runEncode(const std::vector<std::string> &args)
     std::string line;
     unsigned long lineNumber = 0;
     unsigned long problems = 0;
-    while (readLine(input.file(), line)) {
+    const auto problem = [&](const std::string &why) {
+        if (++problems <= kMaxProblemsShown)
+            std::fprintf(stderr, "ronny encode: %s:%lu: %s\n", input.name().c_str(), lineNumber, why.c_str());
+    };
+    LineRead read;
+    while ((read = readLine(input.file(), line)) != LineRead::End) {
         ++lineNumber;
+        if (read == LineRead::TooLong) {
+            problem("line longer than " + std::to_string(kMaxLineBytes) + " bytes; reading stopped");
+            break;
+        }
         if (isBlank(line))
             continue;
         try {
             const std::vector<uint8_t> bytes = encodeLine(line, parsed->dialect);
             out.insert(out.end(), bytes.begin(), bytes.end());
         } catch (const std::invalid_argument &e) {
-            std::fprintf(stderr, "ronny encode: %s:%lu: %s\n", input.name().c_str(), lineNumber,
-                         e.what());
-            ++problems;
+            problem(e.what());
         }
     }
+    if (std::ferror(input.file()))
+        problem(std::string("read error: ") + std::strerror(errno));
+    if (problems > kMaxProblemsShown)
+        std::fprintf(stderr, "ronny encode: %s: %lu more problems not shown\n", input.name().c_str(),
+                     problems - kMaxProblemsShown);
     if (problems > 0) {
         std::fprintf(stderr, "ronny encode: %lu line(s) could not be encoded; nothing written\n",
                      problems);
         return 1;
     }
-    std::fwrite(out.data(), 1, out.size(), stdout);
-    return std::fflush(stdout) == 0 ? 0 : 1;
+    writeOut(reinterpret_cast<const char *>(out.data()), out.size());
+    return finishOutput("encode") ? 0 : 1;
 }
 
 } // namespace ronny::cli

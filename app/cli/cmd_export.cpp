@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/output.hpp"
 #include "cli/recording_input.hpp"
 #include "cli/stream_args.hpp"
 #include "cli/subcommand.hpp"
@@ -113,32 +114,41 @@ int runExport(const std::vector<std::string> &args)
     auto parsed = parseExportArgs(args);
     if (!parsed)
         return 2;
-    auto recorded = loadRecording("export", parsed->file);
-    if (!recorded)
+    auto opened = openRecording("export", parsed->file);
+    if (!opened)
         return 1;
     recording::TimedDecoder decoder(parsed->dialect);
     std::vector<recording::TimedEvent> events;
-    for (const recording::Record &record : recorded->records)
-        decoder.feed(record, events);
-    decoder.finish(events);
-
-    std::string text = csvHeader();
     long long drivenMm = 0;
     std::size_t rows = 0;
-    for (const recording::TimedEvent &timed : events) {
-        if (timed.direction != recording::Direction::Received || timed.event.isError)
-            continue;
-        if (auto distance = drivenBy(timed.event.message))
-            drivenMm += *distance;
-        if (const Distances *distances = distancesOf(timed.event.message)) {
-            text += csvRow(timed.timeUs, *distances, drivenMm);
-            ++rows;
+    // Rows are written as the records are read.
+    const auto writeRows = [&] {
+        std::string text;
+        for (const recording::TimedEvent &timed : events) {
+            if (timed.direction != recording::Direction::Received || timed.event.isError)
+                continue;
+            if (auto distance = drivenBy(timed.event.message))
+                drivenMm += *distance;
+            if (const Distances *distances = distancesOf(timed.event.message)) {
+                text += csvRow(timed.timeUs, *distances, drivenMm);
+                ++rows;
+            }
         }
+        events.clear();
+        writeOut(text);
+    };
+    writeOut(csvHeader());
+    recording::Record record;
+    while (opened->stream->next(record)) {
+        decoder.feed(record, events);
+        writeRows();
     }
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
+    decoder.finish(events);
+    writeRows();
+    if (!finishOutput("export"))
+        return 1;
     std::fprintf(stderr, "ronny export: %zu rows\n", rows);
-    return 0;
+    return reportDamage("export", opened->input->name(), *opened->stream) ? 0 : 1;
 }
 
 } // namespace ronny::cli

@@ -8,12 +8,14 @@
 #include <charconv>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/emulator_program.hpp"
 #include "cli/maze_argument.hpp"
+#include "cli/output.hpp"
 #include "cli/subcommand.hpp"
 #include "recording/writer.hpp"
 #include "sim/mission_run.hpp"
@@ -70,29 +72,32 @@ std::optional<MissionArgs> parse(const std::vector<std::string> &args)
     return parsed;
 }
 
-// A session file (docs/recording-format.md) of what the PC received, each
-// chunk at its simulated time.
-bool writeRecording(const MissionArgs &args, const sim::MissionRun &run, std::string &error)
+// The session file (docs/recording-format.md) for --record, created before
+// the mission runs so that an unwritable path is refused at once.
+std::unique_ptr<recording::Writer> createRecording(const MissionArgs &args, std::string &error)
 {
     recording::SessionHeader header;
     header.link = "simulator";
     header.linkSettings = {{"maze", args.maze}, {"seed", std::to_string(args.seed)}, {"mode", "autonomous"}};
     try {
-        recording::Writer writer(args.record, header, recording::Writer::Mode::Replace);
-        for (const sim::TimedChunk &chunk : run.chunks) {
-            const auto timeUs = static_cast<uint64_t>(chunk.at / sim::kMicrosecond);
-            if (!writer.appendAt(recording::Direction::Received, timeUs, chunk.bytes.data(), chunk.bytes.size())) {
-                error = writer.error();
-                return false;
-            }
-        }
-        writer.close();
-        error = writer.error();
-        return error.empty();
+        return std::make_unique<recording::Writer>(args.record, header, recording::Writer::Mode::Replace);
     } catch (const std::exception &failure) {
         error = failure.what();
-        return false;
+        return nullptr;
     }
+}
+
+// What the PC received, each chunk at its simulated time.
+bool writeRecording(recording::Writer &writer, const sim::MissionRun &run, std::string &error)
+{
+    for (const sim::TimedChunk &chunk : run.chunks) {
+        const auto timeUs = static_cast<uint64_t>(chunk.at / sim::kMicrosecond);
+        if (!writer.appendAt(recording::Direction::Received, timeUs, chunk.bytes.data(), chunk.bytes.size()))
+            break;
+    }
+    writer.close();
+    error = writer.error();
+    return error.empty();
 }
 
 // One line per slice: what the firmware believes next to what is true.
@@ -137,32 +142,39 @@ int runMission(const std::vector<std::string> &args)
     const auto parsed = parse(args);
     if (!parsed)
         return 2;
-    const auto maze = loadMazeArgument(parsed->maze);
+    const auto maze = loadMazeArgument(parsed->maze, "mission");
     if (!maze)
         return 2;
+    std::string recordError;
+    std::unique_ptr<recording::Writer> recorder;
+    if (!parsed->record.empty() && !(recorder = createRecording(*parsed, recordError))) {
+        std::fprintf(stderr, "ronny mission: cannot write %s: %s\n", parsed->record.c_str(), recordError.c_str());
+        return 2;
+    }
     sim::SimulationOptions options;
     options.seed = parsed->seed;
     const sim::MissionRun run =
         sim::runMission(*maze, options, parsed->trace ? traceLine : std::function<void(const sim::Simulation &)>{});
-    std::string recordError;
-    if (!parsed->record.empty() && !writeRecording(*parsed, run, recordError)) {
+    if (recorder && !writeRecording(*recorder, run, recordError)) {
         std::fprintf(stderr, "ronny mission: cannot write %s: %s\n", parsed->record.c_str(), recordError.c_str());
         return 2;
     }
     if (parsed->json) {
-        std::printf("%s\n", sim::missionReportJson(run.report).c_str());
+        writeOut(sim::missionReportJson(run.report) + "\n");
     } else {
-        std::fputs(sim::missionReportText(run.report).c_str(), stdout);
-        std::printf("final state:      %s after %.1f s simulated\n", run.finalState.c_str(),
+        writeOut(sim::missionReportText(run.report));
+        writeOutf("final state:      %s after %.1f s simulated\n", run.finalState.c_str(),
                     sim::seconds(run.simulated));
         const sim::SimulationCounters &c = run.counters;
-        std::printf("bus:              %u frames, %u arbitrations, %u NACKs, %u dropped, %u refused, "
+        writeOutf("bus:              %u frames, %u arbitrations, %u NACKs, %u dropped, %u refused, "
                     "%.1f %% load\n",
                     c.busTransactions, c.busArbitrations, c.busNacks, c.busDropped, c.busRejected,
                     100.0 * c.busLoad);
-        std::printf("link:             %llu bytes to the PC, %u frames the UART refused, %u decoder errors\n",
+        writeOutf("link:             %llu bytes to the PC, %u frames the UART refused, %u decoder errors\n",
                     static_cast<unsigned long long>(c.bytesToPc), c.uartOverflows, run.decoderErrors);
     }
+    if (!finishOutput("mission"))
+        return 1;
     return run.report.success() ? 0 : 1;
 }
 

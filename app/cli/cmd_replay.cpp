@@ -3,6 +3,7 @@
 // recorded times divided by the speed, so a ground station can be tested
 // against a real session. The terminal's path is the first line on stdout;
 // playing starts once a client has opened it and ends with the recording.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -75,6 +76,37 @@ std::optional<ReplayArgs> parseReplayArgs(const std::vector<std::string> &args)
     return parsed;
 }
 
+// A pause in a session longer than this is played as this long: a damaged or
+// hostile time (2^64-1 us) must not stall the replay for ever.
+constexpr uint64_t kMaxGapUs = 60ull * 1000 * 1000;
+
+// The session time a replay plays: the recorded times, except that a time
+// going backwards plays at once and a gap above kMaxGapUs is shortened.
+class PlayClock {
+public:
+    // The playing time of a record; `shortened` tells when its gap was cut.
+    uint64_t timeOf(uint64_t recordedUs, bool &shortened)
+    {
+        shortened = false;
+        if (first_) {
+            first_ = false;
+            shortened = recordedUs > kMaxGapUs;
+            played_ = std::min(recordedUs, kMaxGapUs);
+        } else if (recordedUs > recorded_) {
+            const uint64_t gap = recordedUs - recorded_;
+            shortened = gap > kMaxGapUs;
+            played_ += std::min(gap, kMaxGapUs);
+        }
+        recorded_ = std::max(recorded_, recordedUs);
+        return played_;
+    }
+
+private:
+    bool first_ = true;
+    uint64_t recorded_ = 0;
+    uint64_t played_ = 0;
+};
+
 // When a record of the session is due, at `speed` times the recorded pace.
 std::chrono::steady_clock::time_point dueTime(std::chrono::steady_clock::time_point start,
                                               uint64_t timeUs, double speed)
@@ -83,15 +115,26 @@ std::chrono::steady_clock::time_point dueTime(std::chrono::steady_clock::time_po
     return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(scaled);
 }
 
-// Plays the received records; false when the client left before the end.
-bool play(PseudoTerminal &terminal, const recording::Recording &recorded, double speed,
-          uint64_t &bytesPlayed)
+// Plays the received records as they are read; false when the client left
+// before the end.
+bool play(PseudoTerminal &terminal, RecordingStream &stream, double speed, uint64_t &bytesPlayed,
+          uint64_t &playedUs)
 {
     const auto start = std::chrono::steady_clock::now();
-    for (const recording::Record &record : recorded.records) {
+    PlayClock clock;
+    recording::Record record;
+    while (stream.next(record)) {
         if (record.direction != recording::Direction::Received)
             continue;
-        if (!terminal.idleUntil(dueTime(start, record.timeUs, speed)) ||
+        bool shortened = false;
+        playedUs = clock.timeOf(record.timeUs, shortened);
+        if (shortened)
+            std::fprintf(stderr, "ronny replay: the record at byte %llu comes after a pause above %llu s; "
+                         "played after %llu s\n",
+                         static_cast<unsigned long long>(record.fileOffset),
+                         static_cast<unsigned long long>(kMaxGapUs / 1000000),
+                         static_cast<unsigned long long>(kMaxGapUs / 1000000));
+        if (!terminal.idleUntil(dueTime(start, playedUs, speed)) ||
             !terminal.write(record.bytes.data(), record.bytes.size()))
             return false;
         bytesPlayed += record.bytes.size();
@@ -106,8 +149,8 @@ int runReplay(const std::vector<std::string> &args)
     auto parsed = parseReplayArgs(args);
     if (!parsed)
         return 2;
-    auto recorded = loadRecording("replay", parsed->file);
-    if (!recorded)
+    auto opened = openRecording("replay", parsed->file);
+    if (!opened)
         return 1;
     try {
         PseudoTerminal terminal;
@@ -116,16 +159,18 @@ int runReplay(const std::vector<std::string> &args)
         std::fprintf(stderr, "ronny replay: waiting for a client to open %s\n",
                      terminal.path().c_str());
         terminal.waitForClient();
-        std::fprintf(stderr, "ronny replay: playing %.3f s of session at %gx\n",
-                     static_cast<double>(recorded->durationUs()) / 1e6, parsed->speed);
+        std::fprintf(stderr, "ronny replay: playing the session at %gx\n", parsed->speed);
         uint64_t bytesPlayed = 0;
-        const bool complete = play(terminal, *recorded, parsed->speed, bytesPlayed);
+        uint64_t playedUs = 0;
+        const bool complete = play(terminal, *opened->stream, parsed->speed, bytesPlayed, playedUs);
         if (complete)
             terminal.drain(std::chrono::seconds(2));
-        std::fprintf(stderr, "ronny replay: %s: %llu bytes played, %llu client bytes ignored\n",
-                     complete ? "done" : "the client closed the port",
+        std::fprintf(stderr, "ronny replay: %s: %.3f s of session, %llu bytes played, %llu client bytes ignored\n",
+                     complete ? "done" : "the client closed the port", static_cast<double>(playedUs) / 1e6,
                      static_cast<unsigned long long>(bytesPlayed),
                      static_cast<unsigned long long>(terminal.bytesDiscarded()));
+        if (!reportDamage("replay", opened->input->name(), *opened->stream))
+            return 1;
     } catch (const std::system_error &error) {
         std::fprintf(stderr, "ronny replay: pseudo-terminal: %s\n", error.what());
         return 1;

@@ -169,7 +169,7 @@ int runSim(const std::vector<std::string> &args)
     const auto parsed = parse(args);
     if (!parsed)
         return 2;
-    const auto maze = loadMazeArgument(parsed->maze);
+    const auto maze = loadMazeArgument(parsed->maze, "sim");
     if (!maze)
         return 2;
     try {

@@ -2,6 +2,7 @@
 // file (see subcommand_list.cpp); this file only dispatches and prints the help.
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,18 @@ void printHelp(std::FILE *out)
                      command.summary, command.usage);
     std::fprintf(out, "\nOptions:\n  -h, --help     show this help\n"
                       "  -v, --version  show the version\n");
+}
+
+// Runs a command; an exception it did not expect (memory exhausted, a
+// library's error) ends it with a message and status 1, never an abort.
+int runGuarded(const ronny::cli::Subcommand &command, const std::vector<std::string> &args)
+{
+    try {
+        return command.run(args);
+    } catch (const std::exception &error) {
+        std::fprintf(stderr, "ronny %s: %s\n", command.name, error.what());
+        return 1;
+    }
 }
 
 } // namespace
@@ -41,7 +54,7 @@ int main(int argc, char **argv)
     }
     for (const auto &command : ronny::cli::subcommands()) {
         if (first == command.name)
-            return command.run(std::vector<std::string>(argv + 2, argv + argc));
+            return runGuarded(command, std::vector<std::string>(argv + 2, argv + argc));
     }
     std::fprintf(stderr, "ronny: unknown command \"%s\" (see ronny --help)\n", first.c_str());
     return 2;

@@ -7,13 +7,16 @@
 
 namespace ronny::cli {
 
-std::optional<sim::Maze> loadMazeArgument(const std::string &path)
+std::optional<sim::Maze> loadMazeArgument(const std::string &path, const char *command)
 {
     std::vector<std::string> problems;
     auto maze = sim::loadValidMaze(path, problems);
     if (!maze) {
-        for (const std::string &problem : problems)
+        for (const std::string &problem : problems) {
+            if (command)
+                std::fprintf(stderr, "ronny %s: ", command);
             std::fprintf(stderr, "%s\n", problem.c_str());
+        }
     }
     return maze;
 }

@@ -9,9 +9,10 @@
 
 namespace ronny::cli {
 
-// The valid maze of a file, or nothing after printing each of its problems
-// ("FILE:LINE:COLUMN: problem") to stderr.
-std::optional<sim::Maze> loadMazeArgument(const std::string &path);
+// The valid maze of a file, or nothing after printing its problems
+// ("ronny COMMAND: FILE:LINE:COLUMN: problem", the first 20 and a count) to
+// stderr; without a command the lines start with the file.
+std::optional<sim::Maze> loadMazeArgument(const std::string &path, const char *command = nullptr);
 
 // Whether the arguments ask for help alone (-h or --help); prints `usage` then.
 bool printedHelp(const std::vector<std::string> &args, const char *usage);

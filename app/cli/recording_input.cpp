@@ -1,67 +1,93 @@
 #include "cli/recording_input.hpp"
 
-#include <vector>
+#include <cerrno>
+#include <cstring>
 
-#include "recording/parser.hpp"
+#include "cli/output.hpp"
 
 namespace ronny::cli {
 
-recording::Recording readRecordingStream(std::FILE *file, const uint8_t *start, std::size_t length,
-                                         bool &readFailed)
+RecordingStream::RecordingStream(Input &input, const uint8_t *start, std::size_t length)
+    : input_(input), chunk_(64 * 1024)
 {
-    recording::RecordingParser parser;
-    parser.feed(start, length);
-    recording::Recording recording;
-    std::vector<uint8_t> chunk(64 * 1024);
-    std::size_t got;
-    while ((got = std::fread(chunk.data(), 1, chunk.size(), file)) > 0) {
-        parser.feed(chunk.data(), got);
-        auto records = parser.takeRecords();
-        recording.records.insert(recording.records.end(), std::make_move_iterator(records.begin()),
-                                 std::make_move_iterator(records.end()));
-    }
-    readFailed = std::ferror(file) != 0;
-    parser.finish();
-    auto last = parser.takeRecords();
-    recording.records.insert(recording.records.end(), std::make_move_iterator(last.begin()),
-                             std::make_move_iterator(last.end()));
-    recording.header = parser.header();
-    recording.damage = parser.damage();
-    recording.fileSize = parser.bytesFed();
-    return recording;
+    parser_.feed(start, length);
+    for (recording::Record &record : parser_.takeRecords())
+        ready_.push_back(std::move(record));
 }
 
-bool reportDamage(const char *command, const std::string &name,
-                  const recording::Recording &recording, bool readFailed)
+bool RecordingStream::readMore()
 {
-    for (const recording::Damage &damage : recording.damage)
-        std::fprintf(stderr, "ronny %s: %s: %s\n", command, name.c_str(),
-                     recording::describe(damage).c_str());
-    if (readFailed)
-        std::fprintf(stderr, "ronny %s: %s: read error after %lu bytes\n", command, name.c_str(),
-                     static_cast<unsigned long>(recording.fileSize));
-    if (!recording.readable()) {
-        std::fprintf(stderr, "ronny %s: %s: nothing could be read\n", command, name.c_str());
+    if (ended_)
         return false;
+    flushOut();
+    const long got = input_.readSome(chunk_.data(), chunk_.size());
+    if (got > 0) {
+        parser_.feed(chunk_.data(), static_cast<std::size_t>(got));
+    } else {
+        readFailed_ = got < 0;
+        readError_ = readFailed_ ? errno : 0;
+        parser_.finish();
+        ended_ = true;
     }
-    if (!recording.damage.empty())
-        std::fprintf(stderr, "ronny %s: %s: using the %zu intact records\n", command,
-                     name.c_str(), recording.records.size());
+    for (recording::Record &record : parser_.takeRecords())
+        ready_.push_back(std::move(record));
     return true;
 }
 
-std::optional<recording::Recording> loadRecording(const char *command, const std::string &path)
+bool RecordingStream::next(recording::Record &record)
 {
-    Input input(path);
-    if (!input.ok()) {
-        std::fprintf(stderr, "ronny %s: cannot read %s\n", command, input.error().c_str());
+    while (ready_.empty()) {
+        if (!readMore())
+            return false;
+    }
+    record = std::move(ready_.front());
+    ready_.pop_front();
+    ++recordsRead_;
+    return true;
+}
+
+bool RecordingStream::readHeader()
+{
+    while (!parser_.header() && !parser_.failed() && readMore()) {
+    }
+    return readable();
+}
+
+bool reportDamage(const char *command, const std::string &name, const RecordingStream &stream)
+{
+    const recording::RecordingParser &parser = stream.parser();
+    for (const recording::Damage &damage : parser.damage())
+        std::fprintf(stderr, "ronny %s: %s: %s\n", command, name.c_str(), recording::describe(damage).c_str());
+    if (parser.damageCount() > parser.damage().size())
+        std::fprintf(stderr, "ronny %s: %s: %llu more damaged stretches not shown\n", command, name.c_str(),
+                     static_cast<unsigned long long>(parser.damageCount() - parser.damage().size()));
+    if (stream.readFailed())
+        std::fprintf(stderr, "ronny %s: %s: read error after %llu bytes: %s\n", command, name.c_str(),
+                     static_cast<unsigned long long>(parser.bytesFed()), std::strerror(stream.readError()));
+    if (!stream.readable()) {
+        std::fprintf(stderr, "ronny %s: %s: nothing could be read\n", command, name.c_str());
+        return false;
+    }
+    if (parser.damageCount() > 0)
+        std::fprintf(stderr, "ronny %s: %s: using the %zu intact records\n", command, name.c_str(),
+                     stream.recordsRead());
+    return true;
+}
+
+std::optional<OpenedRecording> openRecording(const char *command, const std::string &path)
+{
+    OpenedRecording opened;
+    opened.input = std::make_unique<Input>(path);
+    if (!opened.input->ok()) {
+        std::fprintf(stderr, "ronny %s: cannot read %s\n", command, opened.input->error().c_str());
         return std::nullopt;
     }
-    bool readFailed = false;
-    recording::Recording recording = readRecordingStream(input.file(), nullptr, 0, readFailed);
-    if (!reportDamage(command, input.name(), recording, readFailed))
+    opened.stream = std::make_unique<RecordingStream>(*opened.input);
+    if (!opened.stream->readHeader()) {
+        reportDamage(command, opened.input->name(), *opened.stream);
         return std::nullopt;
-    return recording;
+    }
+    return opened;
 }
 
 } // namespace ronny::cli

@@ -55,8 +55,15 @@ int getInt(const nlohmann::json &j, const char *key, long low, long high)
     auto it = j.find(key);
     if (it == j.end())
         throw std::invalid_argument(std::string("missing field \"") + key + "\"");
+    const auto outside = [&](const std::string &shown) {
+        return std::invalid_argument(std::string("field \"") + key + "\" = " + shown + " is outside " +
+                                     std::to_string(low) + ".." + std::to_string(high));
+    };
     long value = 0;
-    if (it->is_number_integer()) {
+    if (it->is_number_unsigned() && it->get<unsigned long long>() > static_cast<unsigned long long>(high)) {
+        // Shown as given, not wrapped into a negative long.
+        throw outside(std::to_string(it->get<unsigned long long>()));
+    } else if (it->is_number_integer()) {
         value = it->get<long>();
     } else if (it->is_string()) {
         const std::string text = it->get<std::string>();
@@ -72,9 +79,7 @@ int getInt(const nlohmann::json &j, const char *key, long low, long high)
         throw std::invalid_argument(std::string("field \"") + key + "\" is not an integer");
     }
     if (value < low || value > high)
-        throw std::invalid_argument(std::string("field \"") + key + "\" = " + std::to_string(value) +
-                                    " is outside " + std::to_string(low) + ".." +
-                                    std::to_string(high));
+        throw outside(std::to_string(value));
     return static_cast<int>(value);
 }
 

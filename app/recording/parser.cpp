@@ -21,6 +21,7 @@ void RecordingParser::feed(const uint8_t *data, std::size_t length)
         return;
     }
     buffer_.insert(buffer_.end(), data, data + length);
+    crc_.append(data, length);
     parse(false);
 }
 
@@ -42,7 +43,9 @@ std::vector<Record> RecordingParser::takeRecords()
 
 uint64_t RecordingParser::bytesPending() const
 {
-    return failed_ ? 0 : buffer_.size() - pos_;
+    if (failed_)
+        return 0;
+    return damageStart_ ? fed_ - *damageStart_ : buffer_.size() - pos_;
 }
 
 void RecordingParser::parse(bool atEnd)
@@ -97,61 +100,86 @@ void RecordingParser::parseHeader(bool atEnd)
 
 void RecordingParser::parseRecords(bool atEnd)
 {
-    while (pos_ < buffer_.size()) {
-        RecordScan scan = scanRecord(buffer_.data() + pos_, buffer_.size() - pos_);
-        if (scan.status == RecordScan::Status::Complete) {
-            scan.record.fileOffset = offsetOf(pos_);
-            scan.record.followsDamage = afterDamage_;
-            afterDamage_ = false;
-            records_.push_back(std::move(scan.record));
-            pos_ += scan.size;
-            continue;
+    while (pos_ < buffer_.size() || (damageStart_ && atEnd)) {
+        if (!damageStart_) {
+            RecordScan scan = scanRecord(buffer_.data() + pos_, buffer_.size() - pos_);
+            if (scan.status == RecordScan::Status::Complete) {
+                scan.record.fileOffset = offsetOf(pos_);
+                scan.record.followsDamage = afterDamage_;
+                afterDamage_ = false;
+                records_.push_back(std::move(scan.record));
+                pos_ += scan.size;
+                continue;
+            }
+            if (scan.status == RecordScan::Status::NeedMore && !atEnd)
+                return; // the rest of the record is still to come
+            damageStart_ = offsetOf(pos_);
+            damageReason_ = scan.status == RecordScan::Status::Invalid
+                                ? scan.reason
+                                : "file ends inside a record (" + std::to_string(buffer_.size() - pos_) +
+                                      " of " + std::to_string(scan.size) + " bytes)";
+            ++pos_;
         }
-        if (scan.status == RecordScan::Status::NeedMore && !atEnd)
-            return; // the rest of the record is still to come
-        const std::string reason =
-            scan.status == RecordScan::Status::Invalid
-                ? scan.reason
-                : "file ends inside a record (" + std::to_string(buffer_.size() - pos_) + " of " +
-                      std::to_string(scan.size) + " bytes)";
         bool undecided = false;
-        auto next = findNextRecord(pos_ + 1, atEnd, undecided);
+        auto next = findNextRecord(atEnd, undecided);
         if (undecided)
             return; // where the damage ends depends on bytes still to come
         const std::size_t resume = next ? *next : buffer_.size();
-        addDamage(pos_, resume, reason);
+        addDamage(*damageStart_, offsetOf(resume), std::move(damageReason_));
+        damageStart_.reset();
         pos_ = resume;
     }
 }
 
-std::optional<std::size_t> RecordingParser::findNextRecord(std::size_t from, bool atEnd,
-                                                           bool &undecided) const
+std::optional<std::size_t> RecordingParser::findNextRecord(bool atEnd, bool &undecided)
 {
-    for (std::size_t at = from; at < buffer_.size(); ++at) {
-        const RecordScan scan = scanRecord(buffer_.data() + at, buffer_.size() - at);
-        if (scan.status == RecordScan::Status::Complete)
-            return at;
-        if (scan.status == RecordScan::Status::NeedMore && !atEnd) {
-            undecided = true;
+    for (; pos_ < buffer_.size(); ++pos_) {
+        if (recordStartsAt(pos_, atEnd, undecided))
+            return pos_;
+        if (undecided)
             return std::nullopt;
-        }
     }
     // Before the end, the next record may begin in bytes still to come.
     undecided = !atEnd;
     return std::nullopt;
 }
 
+bool RecordingParser::recordStartsAt(std::size_t at, bool atEnd, bool &undecided) const
+{
+    const std::size_t available = buffer_.size() - at;
+    const uint8_t *data = buffer_.data() + at;
+    if (data[0] != format::kKindReceived && data[0] != format::kKindSent)
+        return false;
+    if (available < format::kRecordPrefixSize) {
+        undecided = !atEnd;
+        return false;
+    }
+    const auto length = static_cast<std::size_t>(getLittleEndian(data + format::kKindSize, format::kDataLengthSize));
+    if (length == 0 || length > format::kMaxRecordData)
+        return false;
+    const std::size_t crcAt = format::kRecordPrefixSize + length;
+    if (available < crcAt + format::kCrcSize) {
+        undecided = !atEnd;
+        return false;
+    }
+    return crc_.crcOf(at, at + crcAt) == getLittleEndian(data + crcAt, format::kCrcSize);
+}
+
 void RecordingParser::fail(uint64_t offset, std::string reason)
 {
     failed_ = true;
+    ++damageCount_;
     damage_.push_back(Damage{offset, fed_ - offset, std::move(reason)});
     buffer_.clear();
+    crc_.clear();
     pos_ = 0;
 }
 
-void RecordingParser::addDamage(std::size_t from, std::size_t to, std::string reason)
+void RecordingParser::addDamage(uint64_t from, uint64_t to, std::string reason)
 {
-    damage_.push_back(Damage{offsetOf(from), to - from, std::move(reason)});
+    ++damageCount_;
+    if (damage_.size() < kMaxDamageKept)
+        damage_.push_back(Damage{from, to - from, std::move(reason)});
     afterDamage_ = true;
 }
 
@@ -160,6 +188,7 @@ void RecordingParser::discardParsedBytes()
     if (pos_ == 0)
         return;
     buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(pos_));
+    crc_.dropFront(pos_);
     bufferOffset_ += pos_;
     pos_ = 0;
 }

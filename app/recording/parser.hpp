@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "recording/crc32.hpp"
 #include "recording/record.hpp"
 #include "recording/session_header.hpp"
 
@@ -33,8 +34,11 @@ public:
     // The header, once its bytes have all arrived intact.
     const std::optional<SessionHeader> &header() const { return header_; }
 
-    // Every damaged stretch found so far, in file order.
+    // The damaged stretches found so far, in file order: the first
+    // kMaxDamageKept of them (a file can hold any number; they are counted).
     const std::vector<Damage> &damage() const { return damage_; }
+    uint64_t damageCount() const { return damageCount_; }
+    static constexpr std::size_t kMaxDamageKept = 100;
 
     // True when the file cannot be read as a recording at all (not one, a
     // newer format version, or a damaged header): no record will ever come,
@@ -50,17 +54,25 @@ private:
     void parse(bool atEnd);
     void parseHeader(bool atEnd);
     void parseRecords(bool atEnd);
-    // Offset in buffer_ of the next intact record after `from`: nothing when
-    // there is none, or (before the end) when it is too early to tell.
-    std::optional<std::size_t> findNextRecord(std::size_t from, bool atEnd, bool &undecided) const;
+    // Offset in buffer_ of the next intact record at or after pos_: nothing
+    // when there is none, or (before the end) when it is too early to tell;
+    // pos_ is then where the search goes on when more bytes come. Each
+    // offset is tried once, in constant time, so resynchronising is linear.
+    std::optional<std::size_t> findNextRecord(bool atEnd, bool &undecided);
+    bool recordStartsAt(std::size_t at, bool atEnd, bool &undecided) const;
     void fail(uint64_t offset, std::string reason);
-    void addDamage(std::size_t from, std::size_t to, std::string reason);
+    void addDamage(uint64_t from, uint64_t to, std::string reason);
     void discardParsedBytes();
     uint64_t offsetOf(std::size_t index) const { return bufferOffset_ + index; }
 
     std::vector<uint8_t> buffer_; // unparsed bytes of the file
+    RunningCrc crc_;              // over buffer_, for the search after damage
     uint64_t bufferOffset_ = 0;   // file offset of buffer_[0]
     std::size_t pos_ = 0;         // next index of buffer_ to parse
+    // A damaged stretch whose end is not found yet: where it starts, and why.
+    std::optional<uint64_t> damageStart_;
+    std::string damageReason_;
+    uint64_t damageCount_ = 0;
     uint64_t fed_ = 0;
     std::optional<SessionHeader> header_;
     std::vector<Record> records_;

@@ -1,7 +1,14 @@
 #include "maze_file.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace ronny::sim {
 
@@ -25,20 +32,33 @@ struct TextLine {
     std::string text;
 };
 
-// Splits into lines, dropping a trailing '\r' (files edited on Windows).
+// Splits into lines ended by "\n", "\r\n" or a lone "\r" (files edited on
+// Windows or old Macs), after a UTF-8 byte order mark some editors write.
 std::vector<TextLine> splitLines(const std::string &text)
 {
+    static const std::string byteOrderMark = "\xEF\xBB\xBF";
     std::vector<TextLine> lines;
-    std::istringstream stream(text);
-    std::string line;
+    std::size_t at = text.compare(0, byteOrderMark.size(), byteOrderMark) == 0 ? byteOrderMark.size() : 0;
     int number = 0;
-    while (std::getline(stream, line)) {
-        ++number;
-        if (!line.empty() && line.back() == '\r')
-            line.pop_back();
-        lines.push_back({number, line});
+    while (at < text.size()) {
+        const std::size_t end = text.find_first_of("\r\n", at);
+        lines.push_back({++number, text.substr(at, end == std::string::npos ? std::string::npos : end - at)});
+        if (end == std::string::npos)
+            break;
+        at = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
     }
     return lines;
+}
+
+// A character for a message: itself when printable, else its code, so that a
+// NUL or a control byte never cuts or garbles the message.
+std::string shown(char c)
+{
+    if (c >= 0x20 && c < 0x7f)
+        return std::string("'") + c + "'";
+    char code[8];
+    std::snprintf(code, sizeof code, "0x%02x", static_cast<unsigned char>(c));
+    return code;
 }
 
 bool isMazeCharacter(char c)
@@ -88,8 +108,7 @@ MazeReadResult parseMaze(const std::string &text)
         for (size_t col = 0; col < row.text.size(); ++col)
             if (!isMazeCharacter(row.text[col]))
                 result.problems.push_back({row.number, static_cast<int>(col) + 1,
-                                           std::string("unknown character '") + row.text[col] +
-                                               "' (use # . G S)"});
+                                           "unknown character " + shown(row.text[col]) + " (use # . G S)"});
     }
     if (!result.problems.empty())
         return result;
@@ -106,17 +125,60 @@ MazeReadResult parseMaze(const std::string &text)
     return result;
 }
 
+namespace {
+
+MazeReadResult refusal(const std::string &why)
+{
+    MazeReadResult result;
+    result.problems.push_back({0, 0, why});
+    return result;
+}
+
+// Reads at most kMaxMazeFileBytes + 1 bytes, so an endless or huge input
+// (a device, a wrong file) is refused instead of filling the memory.
+MazeReadResult readBoundedFile(int fd)
+{
+    struct stat status {};
+    if (::fstat(fd, &status) == 0 && S_ISDIR(status.st_mode))
+        return refusal("cannot read the file: " + std::string(std::strerror(EISDIR)));
+    std::string text;
+    char chunk[4096];
+    while (text.size() <= kMaxMazeFileBytes) {
+        const ssize_t got = ::read(fd, chunk, sizeof chunk);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got < 0)
+            return refusal("cannot read the file: " + std::string(std::strerror(errno)));
+        if (got == 0)
+            return parseMaze(text);
+        text.append(chunk, static_cast<std::size_t>(got));
+    }
+    return refusal("the file is larger than " + std::to_string(kMaxMazeFileBytes) +
+                   " bytes, the limit for a maze");
+}
+
+} // namespace
+
 MazeReadResult readMazeFile(const std::string &path)
 {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        MazeReadResult result;
-        result.problems.push_back({0, 0, "cannot open the file"});
-        return result;
-    }
-    std::ostringstream contents;
-    contents << file.rdbuf();
-    return parseMaze(contents.str());
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return refusal("cannot open the file: " + std::string(std::strerror(errno)));
+    MazeReadResult result = readBoundedFile(fd);
+    ::close(fd);
+    return result;
+}
+
+std::vector<std::string> describeProblems(const std::vector<MazeProblem> &problems,
+                                          const std::string &fileName)
+{
+    std::vector<std::string> lines;
+    for (std::size_t i = 0; i < problems.size() && i < kMaxProblemsShown; ++i)
+        lines.push_back(describe(problems[i], fileName));
+    if (problems.size() > kMaxProblemsShown)
+        lines.push_back(fileName + ": " + std::to_string(problems.size() - kMaxProblemsShown) +
+                        " more problems not shown");
+    return lines;
 }
 
 std::string formatMaze(const Maze &maze, const std::vector<std::string> &comments)
@@ -140,7 +202,7 @@ bool writeMazeFile(const std::string &path, const Maze &maze,
         file << formatMaze(maze, comments);
     if (!file) {
         if (error)
-            *error = "cannot write " + path;
+            *error = "cannot write " + path + ": " + std::strerror(errno);
         return false;
     }
     return true;

@@ -4,6 +4,7 @@
 #ifndef RONNY_SIM_MAZE_FILE_HPP
 #define RONNY_SIM_MAZE_FILE_HPP
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,8 +21,20 @@ struct MazeReadResult {
     std::vector<MazeProblem> problems;
 };
 
+// The largest maze file read: a competition maze is well under 2 KB.
+constexpr std::size_t kMaxMazeFileBytes = 16 * 1024;
+// Problems listed for one file; the rest are only counted.
+constexpr std::size_t kMaxProblemsShown = 20;
+
 MazeReadResult parseMaze(const std::string &text);
+// Refuses files above kMaxMazeFileBytes, directories and unreadable files
+// with one problem that says why (the system's reason included).
 MazeReadResult readMazeFile(const std::string &path);
+
+// describe() of the first kMaxProblemsShown problems, then a line counting
+// the rest.
+std::vector<std::string> describeProblems(const std::vector<MazeProblem> &problems,
+                                          const std::string &fileName);
 
 // The file text of a maze, with each comment line written as "; comment".
 std::string formatMaze(const Maze &maze, const std::vector<std::string> &comments = {});

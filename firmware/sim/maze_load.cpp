@@ -12,8 +12,8 @@ std::optional<Maze> loadValidMaze(const std::string &path, std::vector<std::stri
     if (read.maze) {
         found = checkMaze(*read.maze);
     }
-    for (const MazeProblem &problem : found)
-        problems.push_back(describe(problem, path));
+    for (std::string &line : describeProblems(found, path))
+        problems.push_back(std::move(line));
     if (!found.empty())
         return std::nullopt;
     return read.maze;

@@ -8,14 +8,16 @@ add_executable(cli_tests
   process_runner.cpp
   cli_test.cpp
   sample_test.cpp
-  recording_commands_test.cpp)
+  recording_commands_test.cpp
+  hostile_input_test.cpp)
 # ronny::protocol_cpp brings the C library (to build input streams) and
 # nlohmann json; the recording test support writes recordings from chunks.
 target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp recording_test_support GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   RONNY_CLI_PATH="$<TARGET_FILE:ronny>"
   RONNY_CLI_WORK_DIR="${RONNY_CLI_WORK_DIR}"
-  RONNY_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples")
+  RONNY_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples"
+  RONNY_MAZES_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
 ronny_warnings(cli_tests)
 # The tests run the binary: build it whenever the tests are built.
 add_dependencies(cli_tests ronny)

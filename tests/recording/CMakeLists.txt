@@ -33,6 +33,7 @@ add_executable(recording_tests
   growing_file_test.cpp
   crash_test.cpp
   timed_decoder_test.cpp
+  resync_test.cpp
   sample_recording_test.cpp)
 target_link_libraries(recording_tests PRIVATE recording_test_support GTest::gtest_main)
 target_compile_definitions(recording_tests PRIVATE RONNY_SAMPLE_RECORDING="${RONNY_SAMPLE_RECORDING}")

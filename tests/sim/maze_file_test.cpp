@@ -74,7 +74,7 @@ TEST(MazeFile, ReportsAMissingFile)
     const auto result = readMazeFile("/nonexistent/dir/no-such-maze.txt");
     EXPECT_FALSE(result.maze);
     ASSERT_EQ(result.problems.size(), 1u);
-    EXPECT_EQ(describe(result.problems[0], "x.txt"), "x.txt: cannot open the file");
+    EXPECT_EQ(describe(result.problems[0], "x.txt"), "x.txt: cannot open the file: No such file or directory");
 }
 
 TEST(MazeFile, FormatReadsBackTheSameMaze)
@@ -91,3 +91,28 @@ TEST(MazeFile, DescribesProblemsWithTheirLocation)
     EXPECT_EQ(describe({3, 7, "bad"}, "m.txt"), "m.txt:3:7: bad");
     EXPECT_EQ(describe({3, 0, "bad"}, "m.txt"), "m.txt:3: bad");
 }
+
+namespace ronny::sim {
+namespace {
+
+TEST(MazeFileEndings, CrOnlyCrLfAndLfLineEndingsGiveTheSameMaze)
+{
+    const auto lf = parseMaze("; comment\n#G.#\n##.#\n##S#\n");
+    const auto cr = parseMaze("; comment\r#G.#\r##.#\r##S#\r");
+    const auto crlf = parseMaze("; comment\r\n#G.#\r\n##.#\r\n##S#\r\n");
+    ASSERT_TRUE(lf.maze && cr.maze && crlf.maze) << (cr.problems.empty() ? "" : cr.problems[0].message);
+    EXPECT_EQ(formatMaze(*cr.maze), formatMaze(*lf.maze));
+    EXPECT_EQ(formatMaze(*crlf.maze), formatMaze(*lf.maze));
+    EXPECT_EQ(cr.maze->sourceLine(2), 4);
+}
+
+TEST(MazeFileEndings, AByteOrderMarkIsSkippedAndTheCommentStaysAComment)
+{
+    const auto marked = parseMaze("\xEF\xBB\xBF; made in an editor\n#G.#\n##.#\n##S#\n");
+    ASSERT_TRUE(marked.maze) << marked.problems.front().message;
+    EXPECT_EQ(marked.maze->rows(), 3);
+    EXPECT_EQ(formatMaze(*marked.maze), "#G.#\n##.#\n##S#\n");
+}
+
+} // namespace
+} // namespace ronny::sim
