@@ -302,6 +302,27 @@ TEST_F(CliTest, ReplayOfACutFilePlaysTheIntactPartAndReportsTheDamage)
     ::close(client);
 }
 
+TEST_F(CliTest, ReplayOfHostileTimesNeitherStallsNorWaitsForEver)
+{
+    // A time of 2^64-1 us, then one going backwards: both play, the pause
+    // before the first shortened to 60 s of session time (60 us at 10^6x).
+    testing::writeRecording(file("times.ronnyrec"), SessionHeader{},
+                            {{Direction::Received, 0, relay({1, 2, 3, 4, 5})},
+                             {Direction::Received, UINT64_MAX, relay({6, 7, 8, 9, 10})},
+                             {Direction::Received, 1000, relay({11, 12, 13, 14, 15})}});
+    ronny_test::BackgroundProcess replay({kRonny, "replay", file("times.ronnyrec"), "--pty", "--speed", "1000000"});
+    const std::string path = replay.readLine(std::chrono::seconds(10));
+    ASSERT_FALSE(path.empty());
+    const int client = openClient(path);
+    ASSERT_GE(client, 0);
+    std::vector<uint8_t> expected = relay({1, 2, 3, 4, 5});
+    for (const auto &frame : {relay({6, 7, 8, 9, 10}), relay({11, 12, 13, 14, 15})})
+        expected.insert(expected.end(), frame.begin(), frame.end());
+    EXPECT_EQ(readFromClient(client, expected.size(), 5000), expected);
+    EXPECT_EQ(replay.wait(std::chrono::seconds(10)), 0);
+    ::close(client);
+}
+
 TEST_F(CliTest, ReplayRefusesUnreadableFilesAndBadArguments)
 {
     testing::writeBytes(file("raw.bin"), relay({1, 2, 3, 4, 5}));
