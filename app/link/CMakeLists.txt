@@ -10,6 +10,7 @@ ronny_app_library(link
     decoded_batch.hpp decoded_batch.cpp
     link.hpp link.cpp
     link_worker.hpp link_worker.cpp
+    pending_events.hpp pending_events.cpp
     threaded_link.hpp threaded_link.cpp
     reconnect_backoff.hpp reconnect_backoff.cpp
     serial_error_advice.hpp serial_error_advice.cpp

@@ -16,6 +16,7 @@ namespace ronny::link {
 struct DecodedBatch {
     std::vector<recording::TimedEvent> events;
     int64_t receivedBytes = 0; // received bytes that produced these events
+    int64_t droppedEvents = 0; // events decoded but not delivered: the GUI thread fell behind
 };
 
 // Registers the queued-signal types of the link layer with Qt's meta-type

@@ -44,15 +44,14 @@ void LinkWorker::noteSent(const QByteArray &bytes)
 void LinkWorker::emitBatch(recording::Direction direction, std::vector<ronny::Event> &events, int64_t atNs,
                            int64_t receivedBytes)
 {
-    DecodedBatch batch;
-    batch.receivedBytes = receivedBytes;
     const auto timeUs = static_cast<uint64_t>((atNs - sessionStartNs_) / 1000);
-    batch.events.reserve(events.size());
     for (ronny::Event &event : events) {
-        batch.events.push_back({direction, timeUs, std::move(event)});
+        stamped_.push_back({direction, timeUs, std::move(event)});
     }
     events.clear();
-    emit batchReady(batch);
+    if (pending_.add(stamped_, receivedBytes)) {
+        emit eventsWaiting();
+    }
 }
 
 } // namespace ronny::link

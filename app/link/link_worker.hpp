@@ -1,7 +1,8 @@
 // The part of a link that runs on the link thread: it owns the byte source,
 // decodes what crosses it with the shared protocol library (what arrives and
 // what is sent, as two streams) and hands the decoded events to the GUI
-// thread in one batch per chunk.
+// thread through a bounded queue (PendingEvents): eventsWaiting() wakes the
+// GUI thread, which takes them with takeEvents().
 //
 // Subclasses (SerialWorker, SimWorker) implement start, stop and write; they
 // call deliver() with every chunk of received bytes and noteSent() with
@@ -15,6 +16,7 @@
 
 #include "link/decoded_batch.hpp"
 #include "link/link_state.hpp"
+#include "link/pending_events.hpp"
 #include "protocol/ronny_message.hpp"
 
 namespace ronny::link {
@@ -31,8 +33,12 @@ public:
     // Last call before the thread ends: release every resource.
     virtual void shutdown() { stop(); }
 
+    // GUI thread: the events waiting (see PendingEvents::take).
+    DecodedBatch takeEvents(bool &more) { return pending_.take(more); }
+
 signals:
-    void batchReady(const ronny::link::DecodedBatch &batch);
+    // Events wait to be taken (emitted once until they all are).
+    void eventsWaiting();
     void bytesWritten(qint64 bytes);
     void stateChanged(ronny::link::LinkState state, const QString &text);
     // Every chunk of bytes as it crosses the link, with its monotonic time in
@@ -60,6 +66,8 @@ private:
     // Session time zero: when the link was made (it is opened at once).
     int64_t sessionStartNs_;
     std::vector<ronny::Event> scratch_;
+    std::vector<recording::TimedEvent> stamped_;
+    PendingEvents pending_;
 };
 
 } // namespace ronny::link

@@ -115,6 +115,7 @@ void Session::close()
 void Session::deliver(const DecodedBatch &batch)
 {
     models_.stats().addBytesIn(batch.receivedBytes);
+    models_.stats().addDroppedEvents(batch.droppedEvents);
     models_.apply(batch.events);
 }
 

@@ -10,7 +10,7 @@ ThreadedLink::ThreadedLink(LinkWorker *worker, QObject *parent) : Link(parent), 
     worker_->moveToThread(&thread_);
     // Worker -> GUI: these connections are queued because the worker lives
     // on another thread.
-    connect(worker_, &LinkWorker::batchReady, this, &Link::batchDecoded);
+    connect(worker_, &LinkWorker::eventsWaiting, this, &ThreadedLink::takeEvents);
     connect(worker_, &LinkWorker::bytesWritten, this, &Link::bytesWritten);
     connect(worker_, &LinkWorker::stateChanged, this, &ThreadedLink::setState);
     thread_.start();
@@ -25,6 +25,17 @@ ThreadedLink::~ThreadedLink()
     thread_.quit();
     thread_.wait();
     delete worker_;
+}
+
+void ThreadedLink::takeEvents()
+{
+    bool more = false;
+    const DecodedBatch batch = worker_->takeEvents(more);
+    if (more) {
+        // The rest after what else waits on the GUI thread (input, painting).
+        QMetaObject::invokeMethod(this, &ThreadedLink::takeEvents, Qt::QueuedConnection);
+    }
+    emit batchDecoded(batch);
 }
 
 void ThreadedLink::onLinkThread(std::function<void()> call)

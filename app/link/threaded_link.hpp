@@ -39,6 +39,9 @@ protected:
     void onLinkThread(std::function<void()> call);
 
 private:
+    // GUI thread: delivers the events the worker has waiting.
+    void takeEvents();
+
     QThread thread_;
     LinkWorker *worker_;
     std::unique_ptr<SessionRecorder> recorder_; // destroyed after the thread has ended

@@ -16,6 +16,7 @@ struct TrafficCounters {
     qint64 bytesOut = 0;
     qint64 messages = 0;
     std::array<qint64, RONNY_ERROR_KIND_COUNT> errors{};
+    qint64 droppedEvents = 0; // decoded while the GUI thread was behind, not shown (still recorded)
 };
 
 class LinkStats : public QObject {
@@ -27,6 +28,7 @@ public:
     void addBytesOut(qint64 bytes) { totals_.bytesOut += bytes; }
     void addMessages(qint64 messages) { totals_.messages += messages; }
     void addError(ronny_error_kind kind);
+    void addDroppedEvents(qint64 events) { totals_.droppedEvents += events; }
 
     const TrafficCounters &totals() const { return totals_; }
     double bytesInPerSecond() const { return bytesInPerSecond_; }

@@ -99,6 +99,10 @@ void SensorHistory::dropOld()
         if (!points.empty() && points.front().x() < oldest - bufferSeconds_ / 10) {
             points.erase(points.begin(), firstAtOrAfter(points, oldest));
         }
+        // The point budget: a flood must not fill the memory within the seconds.
+        if (points.size() > kMaxPointsPerSeries) {
+            points.erase(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(kMaxPointsPerSeries / 8));
+        }
     }
 }
 

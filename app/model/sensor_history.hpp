@@ -4,7 +4,9 @@
 // sensor's range) are kept as gaps (NaN), never as values.
 //
 // It keeps at most `bufferSeconds` of the newest data (the user sets it:
-// seconds up to a whole session).
+// seconds up to a whole session), and at most kMaxPointsPerSeries points per
+// series (about 8 MB each): the oldest go first when a flood of messages
+// would exceed it within the seconds.
 #ifndef RONNY_MODEL_SENSOR_HISTORY_HPP
 #define RONNY_MODEL_SENSOR_HISTORY_HPP
 
@@ -25,7 +27,9 @@ public:
     static constexpr int kIrSeries = RONNY_IR_COUNT;
     static constexpr int kDrivenSeries = kIrSeries;
     static constexpr int kSeriesCount = kIrSeries + 1;
-    static constexpr double kWholeSession = 1e12; // a buffer that never drops data
+    static constexpr double kWholeSession = 1e12; // a buffer that never drops data by age
+    // Sensor messages come at 5 to 50 Hz: 524,288 points hold 3 hours at 50 Hz.
+    static constexpr std::size_t kMaxPointsPerSeries = 512 * 1024;
 
     explicit SensorHistory(QObject *parent = nullptr);
 

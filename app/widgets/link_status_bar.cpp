@@ -46,7 +46,11 @@ void LinkStatusBar::refresh()
                               .replace(QLatin1Char('_'), QLatin1Char(' ')))
                      .arg(stats_.totals().errors[static_cast<size_t>(kind)]);
     }
-    errors_->setText(tr("errors: %1").arg(parts.join(QStringLiteral(", "))));
+    QString text = tr("errors: %1").arg(parts.join(QStringLiteral(", ")));
+    if (stats_.totals().droppedEvents > 0) {
+        text += tr(" · %1 messages not shown (too fast; all recorded)").arg(stats_.totals().droppedEvents);
+    }
+    errors_->setText(text);
 }
 
 } // namespace ronny::widgets

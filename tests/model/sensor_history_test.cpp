@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "model/sensor_history.hpp"
+#include "robot_frames.hpp"
 #include "sensor_samples.hpp"
 
 using namespace ronny::model;
@@ -17,4 +18,21 @@ TEST(SensorHistory, KeepsTheBufferLengthTheUserSets)
     history.setBufferSeconds(SensorHistory::kWholeSession);
     fillSeconds(history, 100.2, 200);
     EXPECT_LT(history.firstTime(), 100);
+}
+
+TEST(SensorHistory, AFloodWithinTheSecondsStaysWithinThePointBudget)
+{
+    // 100x the link rate for a minute: far more relays than the budget holds.
+    SensorHistory history;
+    const uint16_t mm[RONNY_IR_COUNT] = {100, 200, 300, 400, 500};
+    const auto relay = decodeOne(relayFrame(mm));
+    const std::size_t count = SensorHistory::kMaxPointsPerSeries + SensorHistory::kMaxPointsPerSeries / 2;
+    for (std::size_t i = 0; i < count; ++i)
+        history.add(60.0 * static_cast<double>(i) / static_cast<double>(count), relay);
+    for (int series = 0; series < SensorHistory::kIrSeries; ++series) {
+        EXPECT_LE(history.series(series).size(), SensorHistory::kMaxPointsPerSeries);
+        EXPECT_GT(history.series(series).size(), SensorHistory::kMaxPointsPerSeries / 2);
+    }
+    EXPECT_GT(history.firstTime(), 10.0); // the oldest went first
+    EXPECT_NEAR(history.lastTime(), 60.0, 0.01);
 }
