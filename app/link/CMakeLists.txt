@@ -11,6 +11,7 @@ ronny_app_library(link
     link.hpp link.cpp
     link_worker.hpp link_worker.cpp
     pending_events.hpp pending_events.cpp
+    session_folder.hpp session_folder.cpp
     threaded_link.hpp threaded_link.cpp
     reconnect_backoff.hpp reconnect_backoff.cpp
     serial_error_advice.hpp serial_error_advice.cpp

@@ -46,6 +46,9 @@ signals:
     // that connect with Qt::DirectConnection.
     void rawReceived(const QByteArray &bytes, qint64 monotonicUs);
     void rawSent(const QByteArray &bytes, qint64 monotonicUs);
+    // On the link thread, after shutdown(), before the thread ends: for the
+    // observers of the raw traffic to finish their work there.
+    void shutDown();
 
 protected:
     // Decodes a chunk of received bytes and emits one batch.

@@ -127,7 +127,8 @@ void Session::startRecording(Link &link)
     if (recordingDirectory_.isEmpty() || !threaded || description.kind.isEmpty()) {
         return;
     }
-    auto recorder = std::make_unique<SessionRecorder>(recordingDirectory_, description, QStringLiteral(RONNY_VERSION));
+    auto recorder = std::make_unique<SessionRecorder>(recordingDirectory_, description, QStringLiteral(RONNY_VERSION),
+                                                       recordingLimits_);
     connect(recorder.get(), &SessionRecorder::recordingStarted, this, [this](const QString &path) {
         recordingPath_ = path;
         emit recordingStarted(path);

@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "link/link.hpp"
+#include "link/session_recorder.hpp"
 #include "model/station_models.hpp"
 #include "protocol/ronny_protocol.h"
 
@@ -45,6 +46,8 @@ public:
     // Where live sessions are recorded; empty (the default) records nothing.
     void setRecordingDirectory(const QString &directory);
     QString recordingDirectory() const { return recordingDirectory_; }
+    // For the recordings of links opened from now on.
+    void setRecordingLimits(const RecordingLimits &limits) { recordingLimits_ = limits; }
     // The current session's file, once its first bytes were written.
     QString recordingPath() const { return recordingPath_; }
     // The maze the simulated robot opens in when none is named.
@@ -94,6 +97,7 @@ private:
     QTimer statsTimer_;
     ronny_dialect dialect_ = RONNY_DIALECT_STANDARD;
     QString recordingDirectory_;
+    RecordingLimits recordingLimits_;
     QString recordingPath_;
     QString simulationMaze_;
 };

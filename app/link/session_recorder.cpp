@@ -1,7 +1,10 @@
 #include "link/session_recorder.hpp"
 
+#include "link/session_folder.hpp"
+
 #include <QDateTime>
 #include <QDir>
+#include <QThread>
 #include <cerrno>
 #include <chrono>
 #include <system_error>
@@ -24,8 +27,9 @@ QString sessionBaseName()
     return QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd_HH-mm-ss"));
 }
 
-SessionRecorder::SessionRecorder(QString directory, const LinkDescription &link, QString appVersion)
-    : directory_(std::move(directory))
+SessionRecorder::SessionRecorder(QString directory, const LinkDescription &link, QString appVersion,
+                                 RecordingLimits limits)
+    : directory_(std::move(directory)), limits_(limits)
 {
     header_.appVersion = appVersion.toStdString();
     header_.link = link.kind.toStdString();
@@ -34,7 +38,11 @@ SessionRecorder::SessionRecorder(QString directory, const LinkDescription &link,
     }
 }
 
-SessionRecorder::~SessionRecorder() = default;
+SessionRecorder::~SessionRecorder()
+{
+    // The link thread has ended (see ThreadedLink): nothing runs concurrently.
+    closeFile();
+}
 
 void SessionRecorder::observe(LinkWorker *worker)
 {
@@ -46,13 +54,48 @@ void SessionRecorder::observe(LinkWorker *worker)
         worker, &LinkWorker::rawSent, this,
         [this](const QByteArray &bytes, qint64 us) { record(recording::Direction::Sent, bytes, us); },
         Qt::DirectConnection);
+    flushTimer_ = std::make_unique<QTimer>();
+    flushTimer_->setSingleShot(true);
+    flushTimer_->setInterval(static_cast<int>(recording::CoalescingWriter::kMaxSpanUs / 1000));
+    flushTimer_->moveToThread(worker->thread());
+    connect(flushTimer_.get(), &QTimer::timeout, flushTimer_.get(), [this] { flushPending(); });
+    // Before the link thread ends: the pending record is written and the
+    // timer stopped on its own thread.
+    connect(worker, &LinkWorker::shutDown, this, [this] { closeFile(); }, Qt::DirectConnection);
+}
+
+void SessionRecorder::flushPending()
+{
+    if (coalescer_ && !coalescer_->flush()) {
+        fail(tr("recording stopped: %1").arg(QString::fromStdString(writer_->error())));
+    }
+}
+
+void SessionRecorder::closeFile()
+{
+    if (flushTimer_ && flushTimer_->thread() == QThread::currentThread()) {
+        flushTimer_->stop();
+    }
+    flushPending();
+    coalescer_.reset();
+    writer_.reset();
+}
+
+void SessionRecorder::fail(const QString &reason)
+{
+    coalescer_.reset();
+    writer_.reset();
+    failed_ = true;
+    if (reason != lastReason_) {
+        lastReason_ = reason;
+        emit recordingFailed(reason);
+    }
 }
 
 bool SessionRecorder::createFile()
 {
     if (!QDir().mkpath(directory_)) {
-        failed_ = true;
-        emit recordingFailed(tr("cannot create the session folder %1").arg(directory_));
+        fail(tr("cannot create the session folder %1").arg(directory_));
         return false;
     }
     const QString base = QDir(directory_).filePath(sessionBaseName());
@@ -61,38 +104,53 @@ bool SessionRecorder::createFile()
         try {
             writer_ = std::make_unique<recording::Writer>(path.toStdString(), header_,
                                                           recording::Writer::Mode::CreateNew);
+            coalescer_ = std::make_unique<recording::CoalescingWriter>(*writer_);
+            failed_ = false;
+            lastReason_.clear();
+            trimSessionFolder(directory_, limits_.folderBytes, path);
             emit recordingStarted(path);
             return true;
         } catch (const std::system_error &error) {
             if (error.code() != std::errc::file_exists) {
-                failed_ = true;
-                emit recordingFailed(tr("cannot create %1: %2").arg(path, QString::fromLocal8Bit(error.what())));
+                fail(tr("cannot create %1: %2").arg(path, QString::fromLocal8Bit(error.what())));
                 return false;
             }
         } catch (const std::invalid_argument &error) {
-            failed_ = true;
-            emit recordingFailed(tr("cannot record this link: %1").arg(QString::fromLocal8Bit(error.what())));
+            fail(tr("cannot record this link: %1").arg(QString::fromLocal8Bit(error.what())));
             return false;
         }
     }
-    failed_ = true;
-    emit recordingFailed(tr("too many sessions named %1").arg(base));
+    fail(tr("too many sessions named %1").arg(base));
     return false;
 }
 
 void SessionRecorder::record(recording::Direction direction, const QByteArray &bytes, qint64 monotonicUs)
 {
-    if (failed_ || bytes.isEmpty()) {
+    if (bytes.isEmpty()) {
         return;
     }
-    if (!writer_ && !createFile()) {
-        return;
+    if (!writer_) {
+        // After a failure, a new file is tried now and then, not per chunk.
+        if (failed_ && monotonicUs - lastAttemptUs_ < kRetryIntervalUs) {
+            return;
+        }
+        lastAttemptUs_ = monotonicUs;
+        if (!createFile()) {
+            return;
+        }
     }
     const uint64_t timeUs = writer_->sessionTimeUs(steadyTimeFromUs(monotonicUs));
-    if (!writer_->appendAt(direction, timeUs, reinterpret_cast<const uint8_t *>(bytes.constData()),
-                           static_cast<std::size_t>(bytes.size()))) {
-        failed_ = true;
-        emit recordingFailed(tr("recording stopped: %1").arg(QString::fromStdString(writer_->error())));
+    if (!coalescer_->append(direction, timeUs, reinterpret_cast<const uint8_t *>(bytes.constData()),
+                            static_cast<std::size_t>(bytes.size()))) {
+        fail(tr("recording stopped: %1").arg(QString::fromStdString(writer_->error())));
+        return;
+    }
+    if (static_cast<qint64>(writer_->bytesWritten()) >= limits_.sessionBytes) {
+        closeFile(); // the next chunk starts the session's next file
+        return;
+    }
+    if (coalescer_->hasPending() && flushTimer_ && !flushTimer_->isActive()) {
+        flushTimer_->start();
     }
 }
 

@@ -21,7 +21,12 @@ ThreadedLink::~ThreadedLink()
     // Release the port on its own thread, then end the thread; only then is
     // it safe to delete the worker from here.
     QMetaObject::invokeMethod(
-        worker_, [worker = worker_] { worker->shutdown(); }, Qt::BlockingQueuedConnection);
+        worker_,
+        [worker = worker_] {
+            worker->shutdown();
+            emit worker->shutDown();
+        },
+        Qt::BlockingQueuedConnection);
     thread_.quit();
     thread_.wait();
     delete worker_;

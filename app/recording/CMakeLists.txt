@@ -9,7 +9,9 @@ ronny_app_library(recording
     record_encoding.cpp
     parser.cpp
     reader.cpp
+    session_summary.cpp
     writer.cpp
+    coalescing_writer.cpp
     sniff.cpp
     timed_decoder.cpp
     timed_event_json.cpp)
@@ -26,5 +28,6 @@ set(RONNY_RECORDING_FORMAT_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/record_encoding.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/parser.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/reader.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/session_summary.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sniff.cpp
     CACHE INTERNAL "Recording format sources without dependencies")

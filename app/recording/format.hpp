@@ -1,5 +1,7 @@
 // The constants of the session file format (docs/recording-format.md is the
-// full description). A file is one header followed by records:
+// full description). A file is its header followed by records; version 2
+// stores the header twice in a row (two identical blocks), so that damage to
+// one still leaves the session readable; version 1 stored it once:
 //
 //   header:  magic "RONNYREC" | u16 format version | u32 body length N |
 //            N bytes of "key=value\n" text | u32 CRC-32 of version..body
@@ -20,9 +22,15 @@ namespace ronny::recording::format {
 constexpr char kMagic[] = {'R', 'O', 'N', 'N', 'Y', 'R', 'E', 'C'};
 constexpr std::size_t kMagicSize = sizeof kMagic;
 
-// Raised whenever the record layout changes; readers refuse newer versions.
+// Raised whenever the file layout changes; readers refuse newer versions.
 // New header keys do not change it (readers ignore keys they do not know).
-constexpr uint16_t kVersion = 1;
+constexpr uint16_t kVersion = 2;
+// The first version with the header's copy; readers still read version 1.
+constexpr uint16_t kVersionWithHeaderCopy = 2;
+constexpr uint16_t kOldestVersion = 1;
+// How many magic bytes may differ for a file still to count as a recording
+// (one flipped bit; a raw byte stream matching 7 of 8 is not to be expected).
+constexpr std::size_t kMagicBytesMayDiffer = 1;
 
 constexpr std::size_t kVersionSize = 2;
 constexpr std::size_t kBodyLengthSize = 4;

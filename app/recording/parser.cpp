@@ -62,40 +62,51 @@ void RecordingParser::parseHeader(bool atEnd)
     const std::size_t have = buffer_.size();
     if (have == 0)
         return atEnd ? fail(0, "file is empty") : void();
-    const std::size_t magicBytes = std::min(have, format::kMagicSize);
-    if (std::memcmp(buffer_.data(), format::kMagic, magicBytes) != 0)
-        return fail(0, "not a Ronny recording (the file does not start with \"RONNYREC\")");
-    const char *cutShort = "file ends inside the header";
-    if (have < format::kHeaderPrefixSize)
-        return atEnd ? fail(0, cutShort) : void();
-
-    const uint8_t *prefix = buffer_.data();
-    const auto version =
-        static_cast<uint16_t>(getLittleEndian(prefix + format::kMagicSize, format::kVersionSize));
-    if (version != format::kVersion)
-        return fail(format::kMagicSize, "format version " + std::to_string(version) +
-                                            " is not supported (this program reads version " +
-                                            std::to_string(format::kVersion) + ")");
-    const std::size_t bodyAt = format::kHeaderPrefixSize;
-    const auto bodyLength = static_cast<std::size_t>(
-        getLittleEndian(prefix + format::kMagicSize + format::kVersionSize, format::kBodyLengthSize));
-    if (bodyLength > format::kMaxHeaderBody)
-        return fail(format::kMagicSize + format::kVersionSize,
-                    "header length " + std::to_string(bodyLength) + " above the limit " +
-                        std::to_string(format::kMaxHeaderBody));
-    const std::size_t crcAt = bodyAt + bodyLength;
-    if (have < crcAt + format::kCrcSize)
-        return atEnd ? fail(0, cutShort) : void();
-    const uint32_t crc = crc32(prefix + format::kMagicSize, crcAt - format::kMagicSize);
-    if (crc != getLittleEndian(prefix + crcAt, format::kCrcSize))
-        return fail(0, "header checksum mismatch");
-
-    auto header = parseHeaderBody(
-        std::string(reinterpret_cast<const char *>(prefix + bodyAt), bodyLength), version);
-    if (!header)
-        return fail(bodyAt, "header text is malformed");
-    header_ = std::move(header);
-    pos_ = crcAt + format::kCrcSize;
+    const HeaderScan first = scanHeaderBlock(buffer_.data(), have);
+    if (first.status == HeaderScan::Status::NeedMore && !atEnd)
+        return;
+    if (first.status == HeaderScan::Status::Complete) {
+        const bool copied = first.header->formatVersion >= format::kVersionWithHeaderCopy;
+        // The copy is skipped unread: the first block is intact.
+        const std::size_t end = copied ? 2 * first.size : first.size;
+        if (have < end && !atEnd)
+            return;
+        header_ = first.header;
+        pos_ = std::min(end, have);
+        if (std::memcmp(buffer_.data(), format::kMagic, format::kMagicSize) != 0)
+            addDamage(0, format::kMagicSize, "a byte of the magic \"RONNYREC\" is damaged");
+        if (have < end) {
+            if (have > first.size)
+                addDamage(offsetOf(first.size), offsetOf(have), "file ends inside the header's copy");
+        } else if (copied && (std::memcmp(buffer_.data() + first.size, format::kMagic, format::kMagicSize) != 0 ||
+                            std::memcmp(buffer_.data() + format::kMagicSize, buffer_.data() + first.size + format::kMagicSize,
+                                        first.size - format::kMagicSize) != 0))
+            addDamage(offsetOf(first.size), offsetOf(end), "the header's copy is damaged (the header is intact)");
+        return;
+    }
+    if (first.newerVersion || !startsWithMagic(buffer_.data(), have))
+        return fail(first.reasonAt, first.reason);
+    // The first block is damaged: its copy follows it, wherever the damage
+    // (a wrong length, say) put the first block's end.
+    for (std::size_t at = 1; at < have && at <= kMaxHeaderCopyOffset; ++at) {
+        if (!startsWithMagic(buffer_.data() + at, have - at))
+            continue;
+        const HeaderScan copy = scanHeaderBlock(buffer_.data() + at, have - at);
+        if (copy.status == HeaderScan::Status::NeedMore && !atEnd)
+            return;
+        if (copy.status == HeaderScan::Status::Complete &&
+            copy.header->formatVersion >= format::kVersionWithHeaderCopy) {
+            header_ = copy.header;
+            addDamage(0, offsetOf(at), (first.status == HeaderScan::Status::Invalid ? first.reason : "file ends inside the header") +
+                                           "; the header's copy is used");
+            pos_ = at + copy.size;
+            return;
+        }
+    }
+    if (!atEnd && have <= kMaxHeaderCopyOffset)
+        return; // the copy may still come
+    fail(first.status == HeaderScan::Status::Invalid ? first.reasonAt : 0,
+         first.status == HeaderScan::Status::Invalid ? first.reason : "file ends inside the header");
 }
 
 void RecordingParser::parseRecords(bool atEnd)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "recording/crc32.hpp"
+#include "recording/format.hpp"
 #include "recording/record.hpp"
 #include "recording/session_header.hpp"
 
@@ -51,6 +52,10 @@ public:
     uint64_t bytesPending() const;
 
 private:
+    // The farthest a header's copy can start: after the largest first block.
+    static constexpr std::size_t kMaxHeaderCopyOffset =
+        format::kHeaderPrefixSize + format::kMaxHeaderBody + format::kCrcSize;
+
     void parse(bool atEnd);
     void parseHeader(bool atEnd);
     void parseRecords(bool atEnd);

@@ -1,5 +1,6 @@
 #include "recording/session_header.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "recording/byte_order.hpp"
@@ -73,17 +74,71 @@ std::optional<std::string> SessionHeader::setting(const std::string &key) const
     return std::nullopt;
 }
 
-std::vector<uint8_t> encodeHeader(const SessionHeader &header)
+std::vector<uint8_t> encodeHeader(const SessionHeader &header, uint16_t version)
 {
     const std::string body = encodeBody(header);
     std::vector<uint8_t> bytes(format::kMagic, format::kMagic + format::kMagicSize);
-    putLittleEndian(bytes, format::kVersion, format::kVersionSize);
+    putLittleEndian(bytes, version, format::kVersionSize);
     putLittleEndian(bytes, body.size(), format::kBodyLengthSize);
     bytes.insert(bytes.end(), body.begin(), body.end());
     // The CRC covers everything after the magic.
     const uint32_t crc = crc32(bytes.data() + format::kMagicSize, bytes.size() - format::kMagicSize);
     putLittleEndian(bytes, crc, format::kCrcSize);
+    if (version >= format::kVersionWithHeaderCopy) {
+        const std::size_t block = bytes.size();
+        bytes.reserve(2 * block);
+        bytes.insert(bytes.end(), bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(block));
+    }
     return bytes;
+}
+
+bool startsWithMagic(const uint8_t *data, std::size_t available)
+{
+    std::size_t differing = 0;
+    const std::size_t compared = std::min(available, format::kMagicSize);
+    for (std::size_t i = 0; i < compared; ++i)
+        differing += data[i] != static_cast<uint8_t>(format::kMagic[i]);
+    return compared > differing && differing <= format::kMagicBytesMayDiffer;
+}
+
+HeaderScan scanHeaderBlock(const uint8_t *data, std::size_t available)
+{
+    HeaderScan scan;
+    const auto invalid = [&scan](uint64_t at, std::string reason) {
+        scan.status = HeaderScan::Status::Invalid;
+        scan.reasonAt = at;
+        scan.reason = std::move(reason);
+        return scan;
+    };
+    if (!startsWithMagic(data, available))
+        return invalid(0, "not a Ronny recording (the file does not start with \"RONNYREC\")");
+    if (available < format::kHeaderPrefixSize)
+        return scan; // NeedMore
+    const auto version = static_cast<uint16_t>(getLittleEndian(data + format::kMagicSize, format::kVersionSize));
+    const auto bodyLength = static_cast<std::size_t>(
+        getLittleEndian(data + format::kMagicSize + format::kVersionSize, format::kBodyLengthSize));
+    if (bodyLength > format::kMaxHeaderBody)
+        return invalid(format::kMagicSize + format::kVersionSize,
+                       "header length " + std::to_string(bodyLength) + " above the limit " +
+                           std::to_string(format::kMaxHeaderBody));
+    const std::size_t crcAt = format::kHeaderPrefixSize + bodyLength;
+    if (available < crcAt + format::kCrcSize)
+        return scan; // NeedMore
+    if (crc32(data + format::kMagicSize, crcAt - format::kMagicSize) != getLittleEndian(data + crcAt, format::kCrcSize))
+        return invalid(0, "header checksum mismatch");
+    if (version < format::kOldestVersion || version > format::kVersion) {
+        scan.newerVersion = version > format::kVersion;
+        return invalid(format::kMagicSize, "format version " + std::to_string(version) +
+                                               " is not supported (this program reads versions " +
+                                               std::to_string(format::kOldestVersion) + " to " +
+                                               std::to_string(format::kVersion) + ")");
+    }
+    scan.header = parseHeaderBody(std::string(reinterpret_cast<const char *>(data + format::kHeaderPrefixSize), bodyLength), version);
+    if (!scan.header)
+        return invalid(format::kHeaderPrefixSize, "header text is malformed");
+    scan.status = HeaderScan::Status::Complete;
+    scan.size = crcAt + format::kCrcSize;
+    return scan;
 }
 
 std::optional<SessionHeader> parseHeaderBody(const std::string &body, uint16_t formatVersion)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -26,10 +27,29 @@ struct SessionHeader {
     std::optional<std::string> setting(const std::string &key) const;
 };
 
-// The header's bytes as the file stores them: magic, version, body, CRC.
+// The header's bytes as the file stores them: the block (magic, version,
+// body, CRC) once for version 1, twice from version 2 on.
 // Throws std::invalid_argument when a text cannot be stored: a key with '=',
 // or any text with a line break or a NUL byte, or a body above the size limit.
-std::vector<uint8_t> encodeHeader(const SessionHeader &header);
+std::vector<uint8_t> encodeHeader(const SessionHeader &header, uint16_t version = format::kVersion);
+
+// What the bytes at some position hold: one intact header block, or not.
+struct HeaderScan {
+    enum class Status { Complete, Invalid, NeedMore };
+    Status status = Status::NeedMore;
+    std::size_t size = 0;  // bytes of the block (Complete)
+    std::string reason;    // for Invalid
+    uint64_t reasonAt = 0; // offset of the fault within the block (Invalid)
+    bool newerVersion = false;  // Invalid only because this program is too old
+    std::optional<SessionHeader> header; // for Complete
+};
+
+// Whether data starts with the magic, give or take format::kMagicBytesMayDiffer
+// bytes (of those present).
+bool startsWithMagic(const uint8_t *data, std::size_t available);
+
+// Examines the header block that would start at data[0].
+HeaderScan scanHeaderBlock(const uint8_t *data, std::size_t available);
 
 // The header body's "key=value" lines -> the fields. Unknown keys are ignored
 // (newer writers may add some); nothing when a known value is malformed.

@@ -5,13 +5,15 @@
 #include <fstream>
 
 #include "recording/format.hpp"
+#include "recording/session_header.hpp"
 
 namespace ronny::recording {
 
 bool looksLikeRecording(const uint8_t *data, std::size_t length)
 {
-    const std::size_t compared = std::min(length, format::kMagicSize);
-    return compared > 0 && std::memcmp(data, format::kMagic, compared) == 0;
+    // A flipped bit in the magic still names a recording: reading it as raw
+    // bytes would say nothing of the damage.
+    return startsWithMagic(data, length);
 }
 
 bool isRecordingFile(const std::string &path)

@@ -2,6 +2,7 @@
 
 #include <QCommandLineParser>
 #include <QObject>
+#include <utility>
 
 #include "link/serial_link.hpp"
 #include "ronny_version.h"
@@ -48,12 +49,19 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     const QCommandLineOption sessionDir(QStringLiteral("session-dir"),
                                         QObject::tr("Record sessions into DIR instead of the user's data folder."),
                                         QStringLiteral("DIR"));
+    const QCommandLineOption maxSession(QStringLiteral("max-session-mb"),
+                                        QObject::tr("Continue a session in a new file after MB megabytes (default 256)."),
+                                        QStringLiteral("MB"), QStringLiteral("256"));
+    const QCommandLineOption maxFolder(QStringLiteral("max-folder-mb"),
+                                       QObject::tr("Keep at most MB megabytes of sessions; the oldest go first "
+                                                   "(default 4096)."),
+                                       QStringLiteral("MB"), QStringLiteral("4096"));
     const QCommandLineOption replay(QStringLiteral("replay"),
                                     QObject::tr("Replay the session recording FILE (nothing is sent)."),
                                     QStringLiteral("FILE"));
     const QCommandLineOption help = parser.addHelpOption();
     const QCommandLineOption version = parser.addVersionOption();
-    parser.addOptions({port, baud, sim, screenshot, after, dialect, noRecord, sessionDir, replay});
+    parser.addOptions({port, baud, sim, screenshot, after, dialect, noRecord, sessionDir, maxSession, maxFolder, replay});
 
     if (!parser.parse(arguments)) {
         return failure(parser.errorText());
@@ -99,6 +107,15 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     options.sessionDir = parser.value(sessionDir);
     if (!options.record && !options.sessionDir.isEmpty()) {
         return failure(QObject::tr("--no-record and --session-dir exclude each other"));
+    }
+    for (const auto &[option, limit] : {std::pair{&maxSession, &options.recordingLimits.sessionBytes},
+                                        std::pair{&maxFolder, &options.recordingLimits.folderBytes}}) {
+        const qint64 megabytes = parser.value(*option).toLongLong(&ok);
+        if (!ok || megabytes < 1 || megabytes > (qint64{1} << 30)) {
+            return failure(QObject::tr("--%1 needs a whole number of megabytes, not '%2'")
+                               .arg(option->names().first(), parser.value(*option)));
+        }
+        *limit = megabytes << 20;
     }
     const QString dialectName = parser.value(dialect);
     if (dialectName == QLatin1String("standard")) {

@@ -6,6 +6,7 @@
 #include <QString>
 #include <QStringList>
 
+#include "link/session_recorder.hpp"
 #include "protocol/ronny_protocol.h"
 
 namespace ronny::station {
@@ -20,6 +21,7 @@ struct StationOptions {
     bool record = true;        // false with --no-record
     QString replay;            // --replay FILE
     QString sessionDir;        // --session-dir DIR (empty: the user's data folder)
+    link::RecordingLimits recordingLimits; // --max-session-mb, --max-folder-mb
 };
 
 struct CommandLineResult {

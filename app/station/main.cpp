@@ -73,6 +73,7 @@ bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &opti
     ronny::link::Session &session = window.session();
     session.setDialect(options.dialect);
     session.setRecordingDirectory(sessionDirectory(options));
+    session.setRecordingLimits(options.recordingLimits);
     if (!options.replay.isEmpty()) {
         if (!session.openReplay(options.replay)) {
             return false;

@@ -16,6 +16,7 @@
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
 #include "widgets/about_dialog.hpp"
+#include "widgets/recording_notice.hpp"
 
 namespace ronny::station {
 
@@ -47,6 +48,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     auto *central = new QWidget(this);
     auto *layout = new QVBoxLayout(central);
     layout->addWidget(connection_);
+    layout->addWidget(new widgets::RecordingNotice(session_, central));
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
     statusBar()->addPermanentWidget(statusBar_, 1);

@@ -19,6 +19,7 @@ ronny_app_library(widgets
     sensor_plot.hpp sensor_plot.cpp
     sensor_plot_panel.hpp sensor_plot_panel.cpp
     session_list.hpp session_list.cpp
+    recording_notice.hpp recording_notice.cpp
     error_row_colours.hpp error_row_colours.cpp
     protocol_inspector.hpp protocol_inspector.cpp
     about_dialog.hpp about_dialog.cpp)

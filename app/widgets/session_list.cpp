@@ -6,11 +6,13 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLocale>
+#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <memory>
 #include <system_error>
 
-#include "recording/reader.hpp"
+#include "recording/session_summary.hpp"
 #include "widgets/replay_controls.hpp"
 
 namespace ronny::widgets {
@@ -21,19 +23,14 @@ SessionInfo readSession(const QFileInfo &file)
     SessionInfo info;
     info.path = file.absoluteFilePath();
     info.sizeBytes = file.size();
-    try {
-        const auto recording = recording::readRecordingFile(info.path.toStdString());
-        if (recording.header) {
-            info.started = QDateTime::fromMSecsSinceEpoch(recording.header->startUnixUs / 1000)
-                               .toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
-        }
-        info.durationSeconds = static_cast<double>(recording.durationUs()) / 1e6;
-        if (!recording.damage.empty()) {
-            info.problem = QString::fromStdString(recording::describe(recording.damage.front()));
-        }
-    } catch (const std::system_error &error) {
-        info.problem = QString::fromLocal8Bit(error.what());
+    const recording::SessionSummary summary = recording::readSessionSummary(info.path.toStdString());
+    if (summary.header) {
+        info.started = QDateTime::fromMSecsSinceEpoch(summary.header->startUnixUs / 1000)
+                           .toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
     }
+    info.durationSeconds = static_cast<double>(summary.durationUs) / 1e6;
+    info.problem = QString::fromStdString(summary.problem);
+    info.header = summary.header;
     return info;
 }
 } // namespace
@@ -90,18 +87,46 @@ SessionList::SessionList(QWidget *parent)
 void SessionList::setDirectory(const QString &directory)
 {
     directory_ = directory;
+    message_->setText(directory_.isEmpty() ? tr("Recording is off.") : tr("Sessions in %1").arg(QDir::toNativeSeparators(directory_)));
     refresh();
 }
 
 void SessionList::setCurrentRecording(const QString &path)
 {
     current_ = path;
+    fillTable();
     refresh();
 }
 
 void SessionList::refresh()
 {
-    sessions_ = directory_.isEmpty() ? QList<SessionInfo>() : listSessions(directory_);
+    const quint64 generation = ++generation_;
+    auto found = std::make_shared<QList<SessionInfo>>();
+    QThread *reader = QThread::create([found, directory = directory_] {
+        if (!directory.isEmpty()) {
+            *found = listSessions(directory);
+        }
+    });
+    // Delivered on the GUI thread; dropped when this list is gone or a newer
+    // refresh was asked for meanwhile.
+    connect(reader, &QThread::finished, this, [this, found, generation] {
+        if (generation == generation_) {
+            show(std::move(*found));
+        }
+    });
+    connect(reader, &QThread::finished, reader, &QObject::deleteLater);
+    reader->start(QThread::LowPriority);
+}
+
+void SessionList::show(QList<SessionInfo> sessions)
+{
+    sessions_ = std::move(sessions);
+    fillTable();
+    emit refreshed();
+}
+
+void SessionList::fillTable()
+{
     table_->setRowCount(static_cast<int>(sessions_.size()));
     const QLocale locale;
     for (int row = 0; row < sessions_.size(); ++row) {
@@ -118,7 +143,6 @@ void SessionList::refresh()
             table_->setItem(row, column, item);
         }
     }
-    message_->setText(directory_.isEmpty() ? tr("Recording is off.") : tr("Sessions in %1").arg(QDir::toNativeSeparators(directory_)));
 }
 
 bool SessionList::deleteSession(const QString &path)
@@ -131,6 +155,8 @@ bool SessionList::deleteSession(const QString &path)
         message_->setText(tr("Could not delete %1.").arg(QDir::toNativeSeparators(path)));
         return false;
     }
+    sessions_.removeIf([&path](const SessionInfo &session) { return QFileInfo(session.path) == QFileInfo(path); });
+    fillTable();
     refresh();
     message_->setText(tr("Deleted %1.").arg(QFileInfo(path).fileName()));
     return true;

@@ -1,6 +1,9 @@
 // The recorded sessions in the session folder: date, duration and size,
 // newest first. A session can be replayed (double-click or Replay) or
-// deleted; the session being recorded now cannot be deleted.
+// deleted; the session being recorded now cannot be deleted. The folder is
+// read on a thread of its own, and of each file only its header and its end
+// (recording::readSessionSummary), so a folder of long or damaged files never
+// holds up the window.
 #ifndef RONNY_WIDGETS_SESSION_LIST_HPP
 #define RONNY_WIDGETS_SESSION_LIST_HPP
 
@@ -8,6 +11,9 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QWidget>
+#include <optional>
+
+#include "recording/session_header.hpp"
 
 namespace ronny::widgets {
 
@@ -17,9 +23,10 @@ struct SessionInfo {
     double durationSeconds = 0;
     qint64 sizeBytes = 0;
     QString problem; // why the file is not readable or what damage it has
+    std::optional<recording::SessionHeader> header; // link kind and settings, when readable
 };
 
-// Reads the sessions of a folder, newest first.
+// Reads the sessions of a folder, newest first (any thread).
 QList<SessionInfo> listSessions(const QString &directory);
 
 class SessionList : public QWidget {
@@ -30,6 +37,7 @@ public:
     void setDirectory(const QString &directory);
     // The file being written now: listed, not deletable.
     void setCurrentRecording(const QString &path);
+    // Reads the folder again, off the GUI thread; refreshed() follows.
     void refresh();
     // Deletes a listed session; false (and the reason shown) when it is the
     // current recording or cannot be removed.
@@ -41,13 +49,18 @@ public:
 
 signals:
     void replayRequested(const QString &path);
+    // sessions() and the table show the folder as read by the last refresh().
+    void refreshed();
 
 private:
     QString selectedPath() const;
+    void show(QList<SessionInfo> sessions);
+    void fillTable();
 
     QString directory_;
     QString current_;
     QList<SessionInfo> sessions_;
+    quint64 generation_ = 0; // of the newest refresh; older results are dropped
     QTableWidget *table_;
     QPushButton *replay_;
     QPushButton *delete_;

@@ -95,9 +95,15 @@ TEST_F(Replay, EveryCutOfTheFileOpensReplaysWhatCameBeforeAndReportsTheDamage)
         out.close();
         QString error;
         auto timeline = ReplayTimeline::load(cutPath, &error);
-        if (static_cast<uint64_t>(cut) < firstRecord) {
+        if (static_cast<uint64_t>(cut) < firstRecord / 2) {
             EXPECT_FALSE(timeline.has_value()) << "cut at " << cut;
             EXPECT_FALSE(error.isEmpty());
+            continue;
+        }
+        if (static_cast<uint64_t>(cut) < firstRecord) {
+            // The header is whole, its copy (format version 2) cut.
+            ASSERT_TRUE(timeline.has_value()) << "cut at " << cut << ": " << error.toStdString();
+            EXPECT_EQ(timeline->damage().size(), static_cast<std::size_t>(cut) > firstRecord / 2 ? 1u : 0u) << "cut at " << cut;
             continue;
         }
         ASSERT_TRUE(timeline.has_value()) << "cut at " << cut << ": " << error.toStdString();

@@ -66,3 +66,28 @@ TEST(SessionRecording, WithoutADirectoryNothingIsRecorded)
     EXPECT_TRUE(session.recordingPath().isEmpty());
     EXPECT_TRUE(sessionFiles(sessions.path()).isEmpty());
 }
+
+TEST(SessionRecording, ChunksAreMergedAndOnDiskWithinTwentyMillisecondsOfQuiet)
+{
+    QTemporaryDir sessions;
+    PtyPair robot;
+    Session session;
+    session.setRecordingDirectory(sessions.path());
+    session.openSerial(robot.slavePath(), 115200);
+    ASSERT_TRUE(waitUntil([&] { return session.link()->state() == LinkState::Open; }));
+    // Byte by byte, faster than 20 ms apart: a few records, not one per byte.
+    QByteArray received;
+    for (int i = 0; i < 30; ++i) {
+        received += positionFrame(i, 1);
+    }
+    for (char byte : received) {
+        robot.write(QByteArray(1, byte));
+    }
+    ASSERT_TRUE(waitUntil([&] { return !session.recordingPath().isEmpty(); }));
+    const std::string path = session.recordingPath().toStdString();
+    // No more traffic: the timer writes what is pending.
+    ASSERT_TRUE(waitUntil([&] { return bytesOf(ronny::recording::readRecordingFile(path), Direction::Received) == received; }, 2000));
+    const auto recording = ronny::recording::readRecordingFile(path);
+    EXPECT_LT(recording.records.size(), 10u) << "one record per chunk";
+    EXPECT_TRUE(recording.damage.empty());
+}

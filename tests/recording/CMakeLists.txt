@@ -34,6 +34,7 @@ add_executable(recording_tests
   crash_test.cpp
   timed_decoder_test.cpp
   resync_test.cpp
+  session_summary_test.cpp
   sample_recording_test.cpp)
 target_link_libraries(recording_tests PRIVATE recording_test_support GTest::gtest_main)
 target_compile_definitions(recording_tests PRIVATE RONNY_SAMPLE_RECORDING="${RONNY_SAMPLE_RECORDING}")

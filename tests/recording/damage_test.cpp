@@ -9,6 +9,7 @@
 #include "recording/format.hpp"
 #include "recording/parser.hpp"
 #include "recording/reader.hpp"
+#include "recording/record_encoding.hpp"
 #include "test_support.hpp"
 
 namespace ronny::recording {
@@ -16,7 +17,8 @@ namespace {
 
 struct Layout {
     std::vector<uint8_t> bytes;
-    std::size_t headerSize = 0;
+    std::size_t headerSize = 0; // both header blocks
+    std::size_t blockSize = 0;  // one header block
     std::vector<std::size_t> recordStarts; // plus the file size at the end
 };
 
@@ -32,6 +34,7 @@ Layout smallRecording(const std::string &testName)
                                            header, testing::smallSession());
     const Recording read = parseRecording(layout.bytes.data(), layout.bytes.size());
     layout.headerSize = read.records.front().fileOffset;
+    layout.blockSize = layout.headerSize / 2;
     for (const Record &record : read.records)
         layout.recordStarts.push_back(record.fileOffset);
     layout.recordStarts.push_back(layout.bytes.size());
@@ -50,11 +53,24 @@ TEST(Truncation, EveryCutOpensAndReportsTheDamageOffset)
     for (std::size_t cut = 0; cut <= layout.bytes.size(); ++cut) {
         SCOPED_TRACE("cut at byte " + std::to_string(cut));
         const Recording read = parsePrefix(layout.bytes, cut);
-        if (cut < layout.headerSize) {
+        if (cut < layout.blockSize) {
             EXPECT_FALSE(read.readable());
             ASSERT_EQ(read.damage.size(), 1u);
             EXPECT_EQ(read.damage[0].offset, 0u);
             EXPECT_EQ(read.damage[0].length, cut);
+            EXPECT_TRUE(read.records.empty());
+            continue;
+        }
+        if (cut < layout.headerSize) {
+            // The first block is whole: readable, the copy reported cut.
+            EXPECT_TRUE(read.readable());
+            if (cut == layout.blockSize) {
+                EXPECT_TRUE(read.damage.empty());
+                continue;
+            }
+            ASSERT_EQ(read.damage.size(), 1u);
+            EXPECT_EQ(read.damage[0].offset, layout.blockSize);
+            EXPECT_EQ(read.damage[0].offset + read.damage[0].length, cut);
             EXPECT_TRUE(read.records.empty());
             continue;
         }
@@ -115,19 +131,51 @@ TEST(Damage, AChangedByteLosesOnlyItsRecord)
     }
 }
 
-TEST(Damage, AChangedHeaderByteMakesTheFileUnreadable)
+TEST(Damage, AChangedHeaderByteLosesNoRecordAndIsReported)
 {
     const Layout layout = smallRecording("flipheader");
+    const Recording whole = parseRecording(layout.bytes.data(), layout.bytes.size());
     for (std::size_t at = 0; at < layout.headerSize; ++at) {
+        for (uint8_t bit : {0x01, 0x80}) {
+            SCOPED_TRACE("header byte " + std::to_string(at) + " changed by " + std::to_string(bit));
+            std::vector<uint8_t> damaged = layout.bytes;
+            damaged[at] ^= bit;
+            const Recording read = parseRecording(damaged.data(), damaged.size());
+            ASSERT_TRUE(read.readable());
+            EXPECT_EQ(read.header->link, whole.header->link);
+            EXPECT_EQ(read.header->linkSettings, whole.header->linkSettings);
+            ASSERT_EQ(read.records.size(), whole.records.size());
+            EXPECT_EQ(read.records.back().bytes, whole.records.back().bytes);
+            ASSERT_EQ(read.damage.size(), 1u);
+            EXPECT_LE(read.damage[0].offset, at);
+            EXPECT_GT(read.damage[0].offset + read.damage[0].length, at);
+        }
+    }
+}
+
+TEST(Damage, Version1FilesStillReadAndAChangedHeaderByteMakesThemUnreadable)
+{
+    SessionHeader header;
+    header.link = "simulator";
+    std::vector<uint8_t> bytes = encodeHeader(header, 1);
+    const std::size_t headerSize = bytes.size();
+    const uint8_t data[] = {0x30, 0x03, 0x1d};
+    encodeRecord(bytes, Direction::Received, 5000, data, sizeof data);
+    const Recording read = parseRecording(bytes.data(), bytes.size());
+    ASSERT_TRUE(read.readable());
+    EXPECT_EQ(read.header->formatVersion, 1);
+    EXPECT_EQ(read.header->link, "simulator");
+    ASSERT_EQ(read.records.size(), 1u);
+    EXPECT_EQ(read.records[0].timeUs, 5000u);
+    EXPECT_TRUE(read.damage.empty());
+    for (std::size_t at = format::kMagicSize; at < headerSize; ++at) {
         SCOPED_TRACE("header byte " + std::to_string(at) + " changed");
-        std::vector<uint8_t> damaged = layout.bytes;
+        std::vector<uint8_t> damaged = bytes;
         damaged[at] ^= 0x01;
-        const Recording read = parseRecording(damaged.data(), damaged.size());
-        EXPECT_FALSE(read.readable());
-        ASSERT_EQ(read.damage.size(), 1u);
-        EXPECT_LE(read.damage[0].offset, at);
-        EXPECT_EQ(read.damage[0].offset + read.damage[0].length, damaged.size());
-        EXPECT_TRUE(read.records.empty());
+        const Recording broken = parseRecording(damaged.data(), damaged.size());
+        EXPECT_FALSE(broken.readable());
+        ASSERT_EQ(broken.damage.size(), 1u);
+        EXPECT_EQ(broken.damage[0].offset + broken.damage[0].length, damaged.size());
     }
 }
 
@@ -159,13 +207,14 @@ TEST(Damage, ARawByteStreamIsNotARecording)
 
 TEST(Damage, ANewerFormatVersionIsRefusedAtItsOffset)
 {
-    std::vector<uint8_t> bytes = smallRecording("version").bytes;
-    bytes[format::kMagicSize] = 2;
+    // A later writer's header, intact: its checksum holds, its version is new.
+    std::vector<uint8_t> bytes = encodeHeader(SessionHeader{}, format::kVersion + 1);
     const Recording read = parseRecording(bytes.data(), bytes.size());
     EXPECT_FALSE(read.readable());
     ASSERT_EQ(read.damage.size(), 1u);
     EXPECT_EQ(read.damage[0].offset, format::kMagicSize);
-    EXPECT_NE(read.damage[0].reason.find("format version 2 is not supported"), std::string::npos);
+    EXPECT_NE(read.damage[0].reason.find("format version " + std::to_string(format::kVersion + 1) + " is not supported"),
+              std::string::npos) << read.damage[0].reason;
 }
 
 TEST(Parser, AnySplitGivesTheSameResultAsTheWholeFile)

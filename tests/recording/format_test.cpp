@@ -206,7 +206,10 @@ TEST(Sniff, TellsRecordingsFromRawStreams)
     EXPECT_TRUE(looksLikeRecording(recording, 3)); // cut inside the magic
     const uint8_t raw[] = {0xB0, 0x00, 0x78, 0x00, 0x96};
     EXPECT_FALSE(looksLikeRecording(raw, sizeof raw));
-    const uint8_t almost[] = {'R', 'O', 'N', 'N', 'Y', 'R', 'E', 'X'};
+    // One damaged byte of the magic still names a recording; two do not.
+    const uint8_t flipped[] = {'R', 'O', 'N', 'N', 'Y', 'R', 'E', 'C' ^ 0x01};
+    EXPECT_TRUE(looksLikeRecording(flipped, sizeof flipped));
+    const uint8_t almost[] = {'R', 'O', 'N', 'N', 'Y', 'R', 'X', 'X'};
     EXPECT_FALSE(looksLikeRecording(almost, sizeof almost));
     EXPECT_FALSE(looksLikeRecording(raw, 0));
     EXPECT_FALSE(isRecordingFile("no/such/file"));

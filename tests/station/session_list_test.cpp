@@ -2,6 +2,7 @@
 // file is listed and cannot be deleted until its link is closed.
 #include <QDir>
 #include <QFileInfo>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
@@ -35,7 +36,9 @@ TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
     spin(100);
 
     SessionList *list = window.sessionList();
-    list->refresh();
+    QSignalSpy refreshed(list, &SessionList::refreshed);
+    list->refresh(); // read on a thread of its own
+    ASSERT_TRUE(waitUntil([&] { return !refreshed.isEmpty(); }));
     ASSERT_EQ(list->sessions().size(), 1);
     EXPECT_EQ(QFileInfo(list->sessions().front().path), QFileInfo(first));
     EXPECT_GT(list->sessions().front().durationSeconds, 0.2);
@@ -48,5 +51,7 @@ TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
     EXPECT_FALSE(list->table()->item(0, 0)->text().contains(QStringLiteral("(recording)")));
     EXPECT_TRUE(list->deleteSession(first));
     EXPECT_FALSE(QFileInfo::exists(first));
+    EXPECT_TRUE(list->sessions().isEmpty());
+    spin(200); // the folder read again: still nothing
     EXPECT_TRUE(list->sessions().isEmpty());
 }
