@@ -22,6 +22,7 @@ ronny_station_tests(station SERIAL
     live_and_replay_views_test.cpp
     sim_mission_test.cpp
     replay_round_trip_test.cpp
+    recording_failure_test.cpp
   LIBRARIES ronny_station_window_support ronny::version)
 # The crash-safety test runs the real program.
 add_dependencies(station_tests ronny-station)
