@@ -13,6 +13,14 @@ ronny_warnings(decoder_bench)
 add_test(NAME bench.protocol_smoke COMMAND decoder_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.protocol_smoke PROPERTIES TIMEOUT 120 LABELS bench)
 
+# Resynchronising after worst-case damage (1 MB must take under 0.5 s in a
+# Release build). The ctest test runs the small sizes only.
+add_executable(resync_bench resync_bench.cpp)
+target_link_libraries(resync_bench PRIVATE ronny::recording)
+ronny_warnings(resync_bench)
+add_test(NAME bench.resync_smoke COMMAND resync_bench --quick)
+set_tests_properties(bench.resync_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+
 # The station's speed figures: latency pty -> model, map paint, GUI-thread
 # blocking under a flood, port poll, replay load and seek in a 30-minute
 # session, sensor plot redraw, CPU during a live `ronny sim --pty` mission.
