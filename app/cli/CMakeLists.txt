@@ -8,6 +8,7 @@ add_executable(ronny
     stream_args.cpp
     cmd_decode.cpp
     cmd_encode.cpp
+    json_line.cpp
     recording_input.cpp
     pseudo_terminal.cpp
     maze_argument.cpp

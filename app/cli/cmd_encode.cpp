@@ -9,11 +9,10 @@
 #include <vector>
 
 #include "cli/input.hpp"
+#include "cli/json_line.hpp"
 #include "cli/output.hpp"
 #include "cli/stream_args.hpp"
 #include "cli/subcommand.hpp"
-#include "protocol/ronny_message.hpp"
-#include "protocol/ronny_message_json.hpp"
 
 namespace ronny::cli {
 namespace {
@@ -46,34 +45,6 @@ bool isBlank(const std::string &line)
     return line.find_first_not_of(" \t\r") == std::string::npos;
 }
 
-// The bytes of one JSON line; throws std::invalid_argument saying why not.
-std::vector<uint8_t> encodeLine(const std::string &line, ronny_dialect dialect)
-{
-    nlohmann::json object;
-    try {
-        object = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception &e) {
-        // Syntax errors, and numbers beyond a double (1e999) alike.
-        throw std::invalid_argument(std::string("not valid JSON (") + e.what() + ")");
-    }
-    const auto type = object.is_object() ? object.find("type") : object.end();
-    if (type != object.end() && type->is_string() && type->get<std::string>() == "error") {
-        auto byte = object.find("byte");
-        if (byte == object.end() || !byte->is_string())
-            throw std::invalid_argument("error line without \"byte\"");
-        std::size_t used = 0;
-        long value = -1;
-        try {
-            value = std::stol(byte->get<std::string>(), &used, 16);
-        } catch (const std::exception &) {
-        }
-        if (value < 0 || value > 255 || used != byte->get<std::string>().size())
-            throw std::invalid_argument("\"byte\" is not a byte like \"0x7f\"");
-        return {static_cast<uint8_t>(value)};
-    }
-    return encode(fromJson(object, dialect));
-}
-
 } // namespace
 
 int runEncode(const std::vector<std::string> &args)
@@ -104,7 +75,7 @@ int runEncode(const std::vector<std::string> &args)
         if (isBlank(line))
             continue;
         try {
-            const std::vector<uint8_t> bytes = encodeLine(line, parsed->dialect);
+            const std::vector<uint8_t> bytes = encodeJsonLine(line, parsed->dialect);
             out.insert(out.end(), bytes.begin(), bytes.end());
         } catch (const std::invalid_argument &e) {
             problem(e.what());

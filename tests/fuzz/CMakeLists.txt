@@ -32,20 +32,30 @@ ExternalProject_Add(ronny_fuzz_targets
              -DRONNY_RECORDING_SOURCES=${recording_sources}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
-  BUILD_BYPRODUCTS ${fuzz_build}/decoder_fuzz ${fuzz_build}/recording_fuzz)
+  BUILD_BYPRODUCTS ${fuzz_build}/decoder_fuzz ${fuzz_build}/recording_fuzz ${fuzz_build}/encode_fuzz
+                   ${fuzz_build}/timed_decoder_fuzz ${fuzz_build}/maze_fuzz)
 
 # libFuzzer adds new inputs to the first corpus folder: a writable one in the
 # build tree; the committed seeds are only read.
 set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/work)
-file(MAKE_DIRECTORY ${fuzz_work}/decoder/corpus ${fuzz_work}/decoder/artifacts
-                    ${fuzz_work}/recording/corpus ${fuzz_work}/recording/artifacts)
-add_test(NAME fuzz.decoder
-  COMMAND ${fuzz_build}/decoder_fuzz -max_total_time=30 -timeout=10 -rss_limit_mb=2048
-          -print_final_stats=1 -artifact_prefix=${fuzz_work}/decoder/artifacts/
-          ${fuzz_work}/decoder/corpus ${CMAKE_CURRENT_SOURCE_DIR}/decoder/corpus)
+foreach(target decoder recording encode timed_decoder maze)
+  file(MAKE_DIRECTORY ${fuzz_work}/${target}/corpus ${fuzz_work}/${target}/artifacts)
+endforeach()
+# fuzz.NAME: NAME_fuzz for 30 s on its writable corpus and the given seed
+# folders; -timeout is the time budget per input (a slow input is a finding).
+function(ronny_fuzz_test name max_len)
+  add_test(NAME fuzz.${name}
+    COMMAND ${fuzz_build}/${name}_fuzz -max_total_time=30 -timeout=2 -max_len=${max_len} -rss_limit_mb=2048
+            -print_final_stats=1 -artifact_prefix=${fuzz_work}/${name}/artifacts/
+            ${fuzz_work}/${name}/corpus ${ARGN})
+  set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 120 LABELS fuzz)
+endfunction()
+
+ronny_fuzz_test(decoder 4096 ${CMAKE_CURRENT_SOURCE_DIR}/decoder/corpus)
 # The bundled sample recordings are the reader's seeds.
-add_test(NAME fuzz.recording
-  COMMAND ${fuzz_build}/recording_fuzz -max_total_time=20 -max_len=8192
-          -print_final_stats=1 -artifact_prefix=${fuzz_work}/recording/artifacts/
-          ${fuzz_work}/recording/corpus ${PROJECT_SOURCE_DIR}/resources/recordings)
-set_tests_properties(fuzz.decoder fuzz.recording PROPERTIES TIMEOUT 120 LABELS fuzz)
+ronny_fuzz_test(recording 8192 ${PROJECT_SOURCE_DIR}/resources/recordings)
+# The JSON lines of `ronny encode` (seeds: lines of `ronny decode`).
+ronny_fuzz_test(encode 512 ${CMAKE_CURRENT_SOURCE_DIR}/encode/corpus)
+ronny_fuzz_test(timed_decoder 4096)
+# The bundled mazes are the maze reader's seeds.
+ronny_fuzz_test(maze 2048 ${PROJECT_SOURCE_DIR}/resources/mazes)

@@ -81,3 +81,16 @@ TEST(ReplayCommandLine, ReplayOptionAndItsConflicts)
     ASSERT_TRUE(noRecord.run);
     EXPECT_FALSE(noRecord.options.record);
 }
+
+TEST(CommandLine, RecordingLimitsInMegabytes)
+{
+    const auto defaults = parse({});
+    EXPECT_EQ(defaults.options.recordingLimits.sessionBytes, 256ll << 20);
+    EXPECT_EQ(defaults.options.recordingLimits.folderBytes, 4096ll << 20);
+    const auto set = parse({"--max-session-mb", "64", "--max-folder-mb", "1024"});
+    ASSERT_TRUE(set.error.isEmpty()) << set.error.toStdString();
+    EXPECT_EQ(set.options.recordingLimits.sessionBytes, 64ll << 20);
+    EXPECT_EQ(set.options.recordingLimits.folderBytes, 1024ll << 20);
+    const auto bad = parse({"--max-folder-mb", "lots"});
+    EXPECT_TRUE(bad.error.contains(QStringLiteral("--max-folder-mb needs a whole number of megabytes"))) << bad.error.toStdString();
+}

@@ -24,10 +24,20 @@ set(fuzz_flags ${fuzz_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-poin
                -Wall -Wextra $<$<BOOL:${RONNY_WERROR}>:-Werror> $<$<COMPILE_LANGUAGE:C>:-pedantic>)
 set(tests_dir ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
+set(protocol_cpp_sources ${RONNY_APP_DIR}/protocol/ronny_message.cpp ${RONNY_APP_DIR}/protocol/ronny_message_json.cpp)
+set(maze_dir ${RONNY_APP_DIR}/../firmware/sim)
 add_executable(decoder_fuzz ${tests_dir}/decoder/decoder_fuzz.cpp ${RONNY_PROTOCOL_SOURCES})
 add_executable(recording_fuzz ${tests_dir}/recording/recording_fuzz.cpp ${RONNY_RECORDING_SOURCES})
-foreach(target decoder_fuzz recording_fuzz)
-  target_include_directories(${target} PRIVATE ${RONNY_APP_DIR})
+add_executable(encode_fuzz ${tests_dir}/encode/encode_fuzz.cpp ${RONNY_APP_DIR}/cli/json_line.cpp
+               ${protocol_cpp_sources} ${RONNY_PROTOCOL_SOURCES})
+add_executable(timed_decoder_fuzz ${tests_dir}/timed_decoder/timed_decoder_fuzz.cpp
+               ${RONNY_APP_DIR}/recording/timed_decoder.cpp ${RONNY_APP_DIR}/recording/record.cpp
+               ${protocol_cpp_sources} ${RONNY_PROTOCOL_SOURCES})
+add_executable(maze_fuzz ${tests_dir}/maze/maze_fuzz.cpp ${maze_dir}/maze.cpp ${maze_dir}/maze_file.cpp
+               ${maze_dir}/maze_check.cpp ${maze_dir}/maze_paths.cpp)
+target_include_directories(maze_fuzz PRIVATE ${maze_dir})
+foreach(target decoder_fuzz recording_fuzz encode_fuzz timed_decoder_fuzz maze_fuzz)
+  target_include_directories(${target} PRIVATE ${RONNY_APP_DIR} ${RONNY_APP_DIR}/protocol)
   target_compile_options(${target} PRIVATE ${fuzz_flags})
   target_link_options(${target} PRIVATE ${fuzz_sanitizers})
 endforeach()
