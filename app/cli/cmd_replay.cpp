@@ -3,7 +3,6 @@
 // recorded times divided by the speed, so a ground station can be tested
 // against a real session. The terminal's path is the first line on stdout;
 // playing starts once a client has opened it and ends with the recording.
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include "cli/pseudo_terminal.hpp"
 #include "cli/recording_input.hpp"
 #include "cli/subcommand.hpp"
+#include "recording/play_clock.hpp"
 
 namespace ronny::cli {
 namespace {
@@ -76,37 +76,6 @@ std::optional<ReplayArgs> parseReplayArgs(const std::vector<std::string> &args)
     return parsed;
 }
 
-// A pause in a session longer than this is played as this long: a damaged or
-// hostile time (2^64-1 us) must not stall the replay for ever.
-constexpr uint64_t kMaxGapUs = 60ull * 1000 * 1000;
-
-// The session time a replay plays: the recorded times, except that a time
-// going backwards plays at once and a gap above kMaxGapUs is shortened.
-class PlayClock {
-public:
-    // The playing time of a record; `shortened` tells when its gap was cut.
-    uint64_t timeOf(uint64_t recordedUs, bool &shortened)
-    {
-        shortened = false;
-        if (first_) {
-            first_ = false;
-            shortened = recordedUs > kMaxGapUs;
-            played_ = std::min(recordedUs, kMaxGapUs);
-        } else if (recordedUs > recorded_) {
-            const uint64_t gap = recordedUs - recorded_;
-            shortened = gap > kMaxGapUs;
-            played_ += std::min(gap, kMaxGapUs);
-        }
-        recorded_ = std::max(recorded_, recordedUs);
-        return played_;
-    }
-
-private:
-    bool first_ = true;
-    uint64_t recorded_ = 0;
-    uint64_t played_ = 0;
-};
-
 // When a record of the session is due, at `speed` times the recorded pace.
 std::chrono::steady_clock::time_point dueTime(std::chrono::steady_clock::time_point start,
                                               uint64_t timeUs, double speed)
@@ -121,7 +90,7 @@ bool play(PseudoTerminal &terminal, RecordingStream &stream, double speed, uint6
           uint64_t &playedUs)
 {
     const auto start = std::chrono::steady_clock::now();
-    PlayClock clock;
+    recording::PlayClock clock;
     recording::Record record;
     while (stream.next(record)) {
         if (record.direction != recording::Direction::Received)
@@ -132,8 +101,8 @@ bool play(PseudoTerminal &terminal, RecordingStream &stream, double speed, uint6
             std::fprintf(stderr, "ronny replay: the record at byte %llu comes after a pause above %llu s; "
                          "played after %llu s\n",
                          static_cast<unsigned long long>(record.fileOffset),
-                         static_cast<unsigned long long>(kMaxGapUs / 1000000),
-                         static_cast<unsigned long long>(kMaxGapUs / 1000000));
+                         static_cast<unsigned long long>(recording::PlayClock::kMaxGapUs / 1000000),
+                         static_cast<unsigned long long>(recording::PlayClock::kMaxGapUs / 1000000));
         if (!terminal.idleUntil(dueTime(start, playedUs, speed)) ||
             !terminal.write(record.bytes.data(), record.bytes.size()))
             return false;

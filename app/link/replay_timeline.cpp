@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <system_error>
 
+#include "recording/play_clock.hpp"
 #include "recording/timed_decoder.hpp"
 
 namespace ronny::link {
@@ -48,7 +49,11 @@ ReplayTimeline ReplayTimeline::fromRecording(recording::Recording recording, ron
         }
         decoded.clear();
     };
-    for (const recording::Record &record : timeline.recording_.records) {
+    // Times as they play: never backwards, no pause above a minute.
+    recording::PlayClock clock;
+    for (recording::Record &record : timeline.recording_.records) {
+        bool shortened = false;
+        record.timeUs = clock.timeOf(record.timeUs, shortened);
         if (record.direction == recording::Direction::Received) {
             receivedBytes += static_cast<int64_t>(record.bytes.size());
         }

@@ -12,6 +12,7 @@ ronny_app_library(recording
     session_summary.cpp
     writer.cpp
     coalescing_writer.cpp
+    play_clock.cpp
     sniff.cpp
     timed_decoder.cpp
     timed_event_json.cpp)

@@ -11,6 +11,7 @@
 #include "link/replay_link.hpp"
 #include "link/session.hpp"
 #include "model_snapshot.hpp"
+#include "robot_frames.hpp"
 #include "recording/parser.hpp"
 #include "recording/reader.hpp"
 
@@ -123,4 +124,27 @@ TEST_F(Replay, EveryCutOfTheFileOpensReplaysWhatCameBeforeAndReportsTheDamage)
             EXPECT_EQ(timeline->damage().front().offset, intact.records[complete].fileOffset);
         }
     }
+}
+
+TEST(ReplayTimes, ATimeOf2To64AndATimeGoingBackwardsNeitherStallNorReorderTheReplay)
+{
+    ronny::recording::Recording recording;
+    recording.header = ronny::recording::SessionHeader{};
+    const QByteArray frames[] = {positionFrame(1, 1), positionFrame(2, 2), positionFrame(3, 3)};
+    const uint64_t times[] = {1000, UINT64_MAX, 500};
+    for (int i = 0; i < 3; ++i) {
+        ronny::recording::Record record;
+        record.timeUs = times[i];
+        record.bytes.assign(frames[i].begin(), frames[i].end());
+        recording.records.push_back(record);
+    }
+    const ReplayTimeline timeline = ReplayTimeline::fromRecording(std::move(recording), RONNY_DIALECT_STANDARD);
+    ASSERT_EQ(timeline.events().size(), 3u);
+    EXPECT_EQ(timeline.events()[0].timeUs, 1000u);
+    // The pause before the second is played as one minute; the third, recorded
+    // "earlier", plays right after it.
+    EXPECT_EQ(timeline.events()[1].timeUs, 1000u + 60000000u);
+    EXPECT_EQ(timeline.events()[2].timeUs, 1000u + 60000000u);
+    EXPECT_EQ(timeline.durationUs(), 1000u + 60000000u);
+    EXPECT_EQ(timeline.eventsUpTo(1000u + 60000000u), 3u);
 }
