@@ -4,9 +4,11 @@ add_executable(ronny
     main.cpp
     subcommand_list.cpp
     input.cpp
+    output.cpp
     stream_args.cpp
     cmd_decode.cpp
     cmd_encode.cpp
+    json_line.cpp
     recording_input.cpp
     pseudo_terminal.cpp
     maze_argument.cpp

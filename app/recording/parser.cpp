@@ -21,6 +21,7 @@ void RecordingParser::feed(const uint8_t *data, std::size_t length)
         return;
     }
     buffer_.insert(buffer_.end(), data, data + length);
+    crc_.append(data, length);
     parse(false);
 }
 
@@ -42,7 +43,9 @@ std::vector<Record> RecordingParser::takeRecords()
 
 uint64_t RecordingParser::bytesPending() const
 {
-    return failed_ ? 0 : buffer_.size() - pos_;
+    if (failed_)
+        return 0;
+    return damageStart_ ? fed_ - *damageStart_ : buffer_.size() - pos_;
 }
 
 void RecordingParser::parse(bool atEnd)
@@ -59,99 +62,135 @@ void RecordingParser::parseHeader(bool atEnd)
     const std::size_t have = buffer_.size();
     if (have == 0)
         return atEnd ? fail(0, "file is empty") : void();
-    const std::size_t magicBytes = std::min(have, format::kMagicSize);
-    if (std::memcmp(buffer_.data(), format::kMagic, magicBytes) != 0)
-        return fail(0, "not a Ronny recording (the file does not start with \"RONNYREC\")");
-    const char *cutShort = "file ends inside the header";
-    if (have < format::kHeaderPrefixSize)
-        return atEnd ? fail(0, cutShort) : void();
-
-    const uint8_t *prefix = buffer_.data();
-    const auto version =
-        static_cast<uint16_t>(getLittleEndian(prefix + format::kMagicSize, format::kVersionSize));
-    if (version != format::kVersion)
-        return fail(format::kMagicSize, "format version " + std::to_string(version) +
-                                            " is not supported (this program reads version " +
-                                            std::to_string(format::kVersion) + ")");
-    const std::size_t bodyAt = format::kHeaderPrefixSize;
-    const auto bodyLength = static_cast<std::size_t>(
-        getLittleEndian(prefix + format::kMagicSize + format::kVersionSize, format::kBodyLengthSize));
-    if (bodyLength > format::kMaxHeaderBody)
-        return fail(format::kMagicSize + format::kVersionSize,
-                    "header length " + std::to_string(bodyLength) + " above the limit " +
-                        std::to_string(format::kMaxHeaderBody));
-    const std::size_t crcAt = bodyAt + bodyLength;
-    if (have < crcAt + format::kCrcSize)
-        return atEnd ? fail(0, cutShort) : void();
-    const uint32_t crc = crc32(prefix + format::kMagicSize, crcAt - format::kMagicSize);
-    if (crc != getLittleEndian(prefix + crcAt, format::kCrcSize))
-        return fail(0, "header checksum mismatch");
-
-    auto header = parseHeaderBody(
-        std::string(reinterpret_cast<const char *>(prefix + bodyAt), bodyLength), version);
-    if (!header)
-        return fail(bodyAt, "header text is malformed");
-    header_ = std::move(header);
-    pos_ = crcAt + format::kCrcSize;
+    const HeaderScan first = scanHeaderBlock(buffer_.data(), have);
+    if (first.status == HeaderScan::Status::NeedMore && !atEnd)
+        return;
+    if (first.status == HeaderScan::Status::Complete) {
+        const bool copied = first.header->formatVersion >= format::kVersionWithHeaderCopy;
+        // The copy is skipped unread: the first block is intact.
+        const std::size_t end = copied ? 2 * first.size : first.size;
+        if (have < end && !atEnd)
+            return;
+        header_ = first.header;
+        pos_ = std::min(end, have);
+        if (std::memcmp(buffer_.data(), format::kMagic, format::kMagicSize) != 0)
+            addDamage(0, format::kMagicSize, "a byte of the magic \"RONNYREC\" is damaged");
+        if (have < end) {
+            if (have > first.size)
+                addDamage(offsetOf(first.size), offsetOf(have), "file ends inside the header's copy");
+        } else if (copied && (std::memcmp(buffer_.data() + first.size, format::kMagic, format::kMagicSize) != 0 ||
+                            std::memcmp(buffer_.data() + format::kMagicSize, buffer_.data() + first.size + format::kMagicSize,
+                                        first.size - format::kMagicSize) != 0))
+            addDamage(offsetOf(first.size), offsetOf(end), "the header's copy is damaged (the header is intact)");
+        return;
+    }
+    if (first.newerVersion || !startsWithMagic(buffer_.data(), have))
+        return fail(first.reasonAt, first.reason);
+    // The first block is damaged: its copy follows it, wherever the damage
+    // (a wrong length, say) put the first block's end.
+    for (std::size_t at = 1; at < have && at <= kMaxHeaderCopyOffset; ++at) {
+        if (!startsWithMagic(buffer_.data() + at, have - at))
+            continue;
+        const HeaderScan copy = scanHeaderBlock(buffer_.data() + at, have - at);
+        if (copy.status == HeaderScan::Status::NeedMore && !atEnd)
+            return;
+        if (copy.status == HeaderScan::Status::Complete &&
+            copy.header->formatVersion >= format::kVersionWithHeaderCopy) {
+            header_ = copy.header;
+            addDamage(0, offsetOf(at), (first.status == HeaderScan::Status::Invalid ? first.reason : "file ends inside the header") +
+                                           "; the header's copy is used");
+            pos_ = at + copy.size;
+            return;
+        }
+    }
+    if (!atEnd && have <= kMaxHeaderCopyOffset)
+        return; // the copy may still come
+    fail(first.status == HeaderScan::Status::Invalid ? first.reasonAt : 0,
+         first.status == HeaderScan::Status::Invalid ? first.reason : "file ends inside the header");
 }
 
 void RecordingParser::parseRecords(bool atEnd)
 {
-    while (pos_ < buffer_.size()) {
-        RecordScan scan = scanRecord(buffer_.data() + pos_, buffer_.size() - pos_);
-        if (scan.status == RecordScan::Status::Complete) {
-            scan.record.fileOffset = offsetOf(pos_);
-            scan.record.followsDamage = afterDamage_;
-            afterDamage_ = false;
-            records_.push_back(std::move(scan.record));
-            pos_ += scan.size;
-            continue;
+    while (pos_ < buffer_.size() || (damageStart_ && atEnd)) {
+        if (!damageStart_) {
+            RecordScan scan = scanRecord(buffer_.data() + pos_, buffer_.size() - pos_);
+            if (scan.status == RecordScan::Status::Complete) {
+                scan.record.fileOffset = offsetOf(pos_);
+                scan.record.followsDamage = afterDamage_;
+                afterDamage_ = false;
+                records_.push_back(std::move(scan.record));
+                pos_ += scan.size;
+                continue;
+            }
+            if (scan.status == RecordScan::Status::NeedMore && !atEnd)
+                return; // the rest of the record is still to come
+            damageStart_ = offsetOf(pos_);
+            damageReason_ = scan.status == RecordScan::Status::Invalid
+                                ? scan.reason
+                                : "file ends inside a record (" + std::to_string(buffer_.size() - pos_) +
+                                      " of " + std::to_string(scan.size) + " bytes)";
+            ++pos_;
         }
-        if (scan.status == RecordScan::Status::NeedMore && !atEnd)
-            return; // the rest of the record is still to come
-        const std::string reason =
-            scan.status == RecordScan::Status::Invalid
-                ? scan.reason
-                : "file ends inside a record (" + std::to_string(buffer_.size() - pos_) + " of " +
-                      std::to_string(scan.size) + " bytes)";
         bool undecided = false;
-        auto next = findNextRecord(pos_ + 1, atEnd, undecided);
+        auto next = findNextRecord(atEnd, undecided);
         if (undecided)
             return; // where the damage ends depends on bytes still to come
         const std::size_t resume = next ? *next : buffer_.size();
-        addDamage(pos_, resume, reason);
+        addDamage(*damageStart_, offsetOf(resume), std::move(damageReason_));
+        damageStart_.reset();
         pos_ = resume;
     }
 }
 
-std::optional<std::size_t> RecordingParser::findNextRecord(std::size_t from, bool atEnd,
-                                                           bool &undecided) const
+std::optional<std::size_t> RecordingParser::findNextRecord(bool atEnd, bool &undecided)
 {
-    for (std::size_t at = from; at < buffer_.size(); ++at) {
-        const RecordScan scan = scanRecord(buffer_.data() + at, buffer_.size() - at);
-        if (scan.status == RecordScan::Status::Complete)
-            return at;
-        if (scan.status == RecordScan::Status::NeedMore && !atEnd) {
-            undecided = true;
+    for (; pos_ < buffer_.size(); ++pos_) {
+        if (recordStartsAt(pos_, atEnd, undecided))
+            return pos_;
+        if (undecided)
             return std::nullopt;
-        }
     }
     // Before the end, the next record may begin in bytes still to come.
     undecided = !atEnd;
     return std::nullopt;
 }
 
+bool RecordingParser::recordStartsAt(std::size_t at, bool atEnd, bool &undecided) const
+{
+    const std::size_t available = buffer_.size() - at;
+    const uint8_t *data = buffer_.data() + at;
+    if (data[0] != format::kKindReceived && data[0] != format::kKindSent)
+        return false;
+    if (available < format::kRecordPrefixSize) {
+        undecided = !atEnd;
+        return false;
+    }
+    const auto length = static_cast<std::size_t>(getLittleEndian(data + format::kKindSize, format::kDataLengthSize));
+    if (length == 0 || length > format::kMaxRecordData)
+        return false;
+    const std::size_t crcAt = format::kRecordPrefixSize + length;
+    if (available < crcAt + format::kCrcSize) {
+        undecided = !atEnd;
+        return false;
+    }
+    return crc_.crcOf(at, at + crcAt) == getLittleEndian(data + crcAt, format::kCrcSize);
+}
+
 void RecordingParser::fail(uint64_t offset, std::string reason)
 {
     failed_ = true;
+    ++damageCount_;
     damage_.push_back(Damage{offset, fed_ - offset, std::move(reason)});
     buffer_.clear();
+    crc_.clear();
     pos_ = 0;
 }
 
-void RecordingParser::addDamage(std::size_t from, std::size_t to, std::string reason)
+void RecordingParser::addDamage(uint64_t from, uint64_t to, std::string reason)
 {
-    damage_.push_back(Damage{offsetOf(from), to - from, std::move(reason)});
+    ++damageCount_;
+    if (damage_.size() < kMaxDamageKept)
+        damage_.push_back(Damage{from, to - from, std::move(reason)});
     afterDamage_ = true;
 }
 
@@ -160,6 +199,7 @@ void RecordingParser::discardParsedBytes()
     if (pos_ == 0)
         return;
     buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(pos_));
+    crc_.dropFront(pos_);
     bufferOffset_ += pos_;
     pos_ = 0;
 }

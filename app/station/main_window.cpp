@@ -25,6 +25,7 @@
 #include "widgets/dock_on_screen.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
 #include "widgets/reading_order.hpp"
+#include "widgets/recording_notice.hpp"
 
 namespace ronny::station {
 
@@ -80,6 +81,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     layout->setContentsMargins(4, 4, 4, 0);
     layout->addWidget(banner_);
     banner_->addBanner(openFailure_);
+    banner_->addBanner(new widgets::RecordingNotice(session_, central));
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
     statusBar()->addPermanentWidget(statusBar_, 1);
