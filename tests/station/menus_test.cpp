@@ -6,6 +6,7 @@
 #include "event_loop.hpp"
 #include "station_over_pty.hpp"
 #include "widgets/about_dialog.hpp"
+#include "widgets/keyboard_help_dialog.hpp"
 
 using namespace ronny::test;
 using namespace ronny::widgets;
@@ -32,6 +33,33 @@ TEST_F(MainWindowMenus, HelpAboutOpensTheAboutDialog)
     });
     aboutAction->trigger();
     EXPECT_TRUE(seen);
+}
+
+TEST_F(MainWindowMenus, HelpKeyboardShortcutsListsTheDriveKeysAndTheStop)
+{
+    QAction *shortcuts = nullptr;
+    for (QAction *action : window->menuBar()->findChildren<QAction *>())
+        if (action->text() == QStringLiteral("&Keyboard shortcuts"))
+            shortcuts = action;
+    ASSERT_NE(shortcuts, nullptr);
+    QStringList keys;
+    QTimer::singleShot(0, [&keys] {
+        for (QWidget *widget : QApplication::topLevelWidgets()) {
+            if (auto *help = qobject_cast<KeyboardHelpDialog *>(widget); help && help->isVisible()) {
+                for (int row = 0; row < help->table()->rowCount(); ++row)
+                    keys << help->table()->item(row, 0)->text() + QStringLiteral(": ") +
+                                help->table()->item(row, 1)->text();
+                help->reject();
+            }
+        }
+    });
+    shortcuts->trigger();
+    const QString all = keys.join(QLatin1Char('\n'));
+    for (const char *expected : {"W or Up: drive forward", "S or Down: drive backward", "A or Left: drive rotate left",
+                                 "D or Right: drive rotate right", "Q: drive forward left", "E: drive forward right",
+                                 "Esc: Stop", "Space: Stop"}) {
+        EXPECT_TRUE(all.contains(QLatin1String(expected))) << expected << " not in:\n" << all.toStdString();
+    }
 }
 
 } // namespace ronny::test

@@ -1,5 +1,7 @@
 #include "x_server.hpp"
 
+#include <QDir>
+
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -75,7 +77,20 @@ XServer::XServer(QSize screen)
     }
     display_ = QStringLiteral(":%1").arg(QString::fromStdString(number));
     setenv("DISPLAY", display_.toLocal8Bit().constData(), 1);
-    windowManager_ = spawn({"openbox"});
+    // openbox runs its --startup command once it manages the screen: the
+    // tests begin only then (a window mapped before would stay unmanaged).
+    const std::string readyFile = QDir::tempPath().toStdString() + "/ronny-x-ready-" + std::to_string(getpid()) + "-" + number;
+    unlink(readyFile.c_str());
+    windowManager_ = spawn({"openbox", "--startup", "touch " + readyFile});
+    for (int waited = 0; access(readyFile.c_str(), F_OK) != 0 && waited < 600; ++waited) {
+        usleep(50 * 1000); // up to 30 s on a loaded machine
+    }
+    if (access(readyFile.c_str(), F_OK) != 0) {
+        error_ = QStringLiteral("openbox did not start (is the openbox package installed?)");
+        display_.clear();
+        return;
+    }
+    unlink(readyFile.c_str());
 }
 
 XServer::~XServer()
