@@ -47,4 +47,46 @@ QString adviceFor(QSerialPort::SerialPortError error)
         .arg(fix, connectingSectionFor(error));
 }
 
+namespace {
+QString see(QSerialPort::SerialPortError error)
+{
+    return QStringLiteral("see docs/connecting.md#%1").arg(connectingSectionFor(error));
+}
+} // namespace
+
+QString openFailureCause(QSerialPort::SerialPortError error, const QString &qtText)
+{
+    switch (error) {
+    case QSerialPort::PermissionError:
+        return QCoreApplication::translate("SerialErrorAdvice", "permission denied");
+    case QSerialPort::DeviceNotFoundError:
+        return QCoreApplication::translate("SerialErrorAdvice", "the device does not exist");
+    case QSerialPort::OpenError:
+        return QCoreApplication::translate("SerialErrorAdvice", "the port is busy");
+    case QSerialPort::UnsupportedOperationError:
+        return QCoreApplication::translate("SerialErrorAdvice", "this is not a serial port (%1)").arg(qtText);
+    default:
+        return qtText;
+    }
+}
+
+QString lossCause(QSerialPort::SerialPortError error, bool deviceStillThere, const QString &qtText)
+{
+    if (!deviceStillThere) {
+        return QCoreApplication::translate("SerialErrorAdvice", "the device disappeared");
+    }
+    switch (error) {
+    case QSerialPort::ResourceError:
+        return QCoreApplication::translate("SerialErrorAdvice", "the device stopped answering (the other end hung up)");
+    case QSerialPort::PermissionError:
+        return QCoreApplication::translate("SerialErrorAdvice", "permission denied: %1").arg(see(error));
+    case QSerialPort::ReadError:
+        return QCoreApplication::translate("SerialErrorAdvice", "reading from the device failed");
+    case QSerialPort::WriteError:
+        return QCoreApplication::translate("SerialErrorAdvice", "writing to the device failed");
+    default:
+        return qtText;
+    }
+}
+
 } // namespace ronny::link

@@ -17,6 +17,17 @@ QString connectingSectionFor(QSerialPort::SerialPortError error);
 // when there is no advice for the error.
 QString adviceFor(QSerialPort::SerialPortError error);
 
+// Why a port could not be opened, in words that do not rely on errno
+// (which Qt may report stale): "permission denied", "the device does not
+// exist", "the port is busy"; adviceFor() adds the fix and its section.
+// `qtText` is Qt's own text, used only when the error has no better name.
+QString openFailureCause(QSerialPort::SerialPortError error, const QString &qtText);
+
+// Why an open port stopped working. `deviceStillThere` says whether the
+// path still names a device after the failure: a Bluetooth link or a USB
+// adapter that goes away takes its device node with it.
+QString lossCause(QSerialPort::SerialPortError error, bool deviceStillThere, const QString &qtText);
+
 } // namespace ronny::link
 
 #endif

@@ -1,5 +1,7 @@
 #include "link/serial_worker.hpp"
 
+#include <QFileInfo>
+
 #include "link/serial_error_advice.hpp"
 
 namespace ronny::link {
@@ -58,9 +60,10 @@ void SerialWorker::start()
     emit stateChanged(LinkState::Opening, tr("Opening %1 at %2 baud...").arg(portPath_).arg(baud_));
     if (!openPort()) {
         const QString advice = adviceFor(port_.error());
-        emit stateChanged(LinkState::Failed, tr("Could not open %1: %2.%3")
-                                                 .arg(portPath_, port_.errorString(),
-                                                      advice.isEmpty() ? QString() : QLatin1Char(' ') + advice));
+        emit stateChanged(LinkState::Failed,
+                          tr("Could not open %1: %2.%3")
+                              .arg(portPath_, openFailureCause(port_.error(), port_.errorString()),
+                                   advice.isEmpty() ? QString() : QLatin1Char(' ') + advice));
         return;
     }
     emit stateChanged(LinkState::Open, tr("Port %1 open at %2 baud.").arg(portPath_).arg(baud_));
@@ -96,7 +99,9 @@ void SerialWorker::handleError(QSerialPort::SerialPortError error)
     if (!isFatal(error) || !port_.isOpen()) {
         return;
     }
-    onLost(port_.errorString());
+    // Qt's text carries whatever errno was left over ("File exists"): name
+    // the cause from what is known now instead.
+    onLost(lossCause(error, QFileInfo::exists(portPath_), port_.errorString()));
 }
 
 void SerialWorker::onLost(const QString &reason)

@@ -23,8 +23,9 @@ qint64 nowMs()
 }
 } // namespace
 
-Session::Session(QObject *parent) : QObject(parent), statsTimer_(this)
+Session::Session(QObject *parent) : QObject(parent), statsTimer_(this), healthTimer_(this)
 {
+    connect(&healthTimer_, &QTimer::timeout, this, [this] { models_.health().tick(nowMs()); });
     statsTimer_.start(kStatsIntervalMs);
     connect(&statsTimer_, &QTimer::timeout, this, [this] { models_.stats().sample(nowMs()); });
     models_.stats().sample(nowMs());
@@ -78,7 +79,6 @@ bool Session::openReplay(const QString &path)
     }
     auto replay = std::make_unique<ReplayLink>(std::move(*timeline), path);
     connect(replay.get(), &ReplayLink::rewound, this, [this] { models_.clear(); });
-    models_.clear();
     attach(std::move(replay));
     return true;
 }
@@ -87,11 +87,15 @@ void Session::attach(std::unique_ptr<Link> link)
 {
     close();
     link_ = std::move(link);
-    models_.stats().reset();
+    linkIsLive_ = qobject_cast<ReplayLink *>(link_.get()) == nullptr;
+    linkWasOpen_ = false;
+    // A replay shows the recorded session alone, map included.
+    models_.startSession(linkIsLive_ && keepMapOnNewLink_);
     connect(link_.get(), &Link::batchDecoded, this, &Session::deliver);
     connect(link_.get(), &Link::bytesWritten, this, [this](qint64 bytes) { models_.stats().addBytesOut(bytes); });
     connect(link_.get(), &Link::stateChanged, this, [this](LinkState state, const QString &text) {
         emit stateChanged(state, text);
+        followHealth(state);
         emit sendingPermissionChanged();
     });
     startRecording(*link_);
@@ -107,13 +111,48 @@ void Session::close()
     link_->disconnect(this);
     link_.reset();
     recordingPath_.clear();
+    healthTimer_.stop();
+    models_.health().linkClosed();
     emit linkChanged(nullptr);
     emit stateChanged(LinkState::Closed, tr("Not connected."));
     emit sendingPermissionChanged();
 }
 
+void Session::followHealth(LinkState state)
+{
+    if (!linkIsLive_) {
+        return;
+    }
+    model::LinkHealth &health = models_.health();
+    switch (state) {
+    case LinkState::Open:
+        if (linkWasOpen_) {
+            health.linkReturned(nowMs());
+        } else {
+            health.linkOpened(nowMs());
+        }
+        linkWasOpen_ = true;
+        healthTimer_.start(kHealthIntervalMs);
+        break;
+    case LinkState::Lost:
+    case LinkState::Failed:
+        health.linkLost(nowMs());
+        healthTimer_.start(kHealthIntervalMs);
+        break;
+    case LinkState::Closed:
+        health.linkClosed();
+        healthTimer_.stop();
+        break;
+    case LinkState::Opening:
+        break;
+    }
+}
+
 void Session::deliver(const DecodedBatch &batch)
 {
+    if (linkIsLive_ && batch.receivedBytes > 0) {
+        models_.health().bytesArrived(nowMs());
+    }
     models_.stats().addBytesIn(batch.receivedBytes);
     models_.apply(batch.events);
 }

@@ -27,6 +27,8 @@ class Session : public QObject {
 public:
     // How often the traffic rates are computed.
     static constexpr int kStatsIntervalMs = 1000;
+    // How often the link's health and the age of its last byte are updated.
+    static constexpr int kHealthIntervalMs = 250;
 
     explicit Session(QObject *parent = nullptr);
     ~Session() override;
@@ -50,6 +52,14 @@ public:
     // The maze the simulated robot opens in when none is named.
     void setSimulationMaze(const QString &mazePath) { simulationMaze_ = mazePath; }
     QString simulationMaze() const { return simulationMaze_; }
+
+    // Every opening of a link starts a new session: the link's clock starts
+    // at zero and the plot, inspector, robot state and statistics start
+    // empty. The map is kept (the default: the robot does not send it again
+    // until End) or cleared, as the user chose. A link that comes back by
+    // itself after a loss stays in its session and keeps everything.
+    void setKeepMapOnNewLink(bool keep) { keepMapOnNewLink_ = keep; }
+    bool keepMapOnNewLink() const { return keepMapOnNewLink_; }
 
     // Opens a serial port (any path, a pseudo-terminal too).
     void openSerial(const QString &path, qint32 baud);
@@ -88,10 +98,15 @@ signals:
 private:
     void deliver(const DecodedBatch &batch);
     void startRecording(Link &link);
+    void followHealth(LinkState state);
 
     model::StationModels models_;
     std::unique_ptr<Link> link_;
     QTimer statsTimer_;
+    QTimer healthTimer_;
+    bool linkIsLive_ = false;  // a robot's link, not a replay
+    bool linkWasOpen_ = false; // the current link has been open once
+    bool keepMapOnNewLink_ = true;
     ronny_dialect dialect_ = RONNY_DIALECT_STANDARD;
     QString recordingDirectory_;
     QString recordingPath_;

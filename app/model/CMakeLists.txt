@@ -4,6 +4,7 @@
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(model
     ir_sensors.hpp ir_sensors.cpp
+    link_health.hpp link_health.cpp
     link_stats.hpp link_stats.cpp
     map_window.hpp map_window.cpp
     map_model.hpp map_model.cpp

@@ -40,6 +40,7 @@ void SensorHistory::add(double seconds, const ronny::Event &event)
     if (event.isError) {
         return;
     }
+    noteMessageAt(seconds);
     switch (ronny::idOf(event.message)) {
     case RONNY_MSG_SENSOR_RELAY:
         addDistances(seconds, as<RONNY_MSG_SENSOR_RELAY>(event.message).mm);
@@ -58,6 +59,23 @@ void SensorHistory::add(double seconds, const ronny::Event &event)
     }
     dropOld();
     emit changed();
+}
+
+void SensorHistory::noteMessageAt(double seconds)
+{
+    if (lastMessageSeconds_ >= 0 && seconds - lastMessageSeconds_ > kOutageSeconds) {
+        outages_.push_back({lastMessageSeconds_, seconds});
+    }
+    lastMessageSeconds_ = seconds;
+}
+
+bool SensorHistory::outageBetween(double from, double to) const
+{
+    // The first outage that ends after `from`: it is between when it also
+    // starts before `to`.
+    const auto it = std::upper_bound(outages_.begin(), outages_.end(), from,
+                                     [](double t, const Outage &outage) { return t < outage.to; });
+    return it != outages_.end() && it->from >= from && it->to <= to;
 }
 
 void SensorHistory::addDistances(double seconds, const std::array<uint16_t, RONNY_IR_COUNT> &mm)
@@ -80,6 +98,8 @@ void SensorHistory::clear()
     for (auto &points : series_) {
         points.clear();
     }
+    outages_.clear();
+    lastMessageSeconds_ = -1;
     drivenMm_ = 0;
     emit changed();
 }
@@ -100,6 +120,9 @@ void SensorHistory::dropOld()
             points.erase(points.begin(), firstAtOrAfter(points, oldest));
         }
     }
+    const auto kept = std::find_if(outages_.begin(), outages_.end(),
+                                   [oldest](const Outage &outage) { return outage.to >= oldest; });
+    outages_.erase(outages_.begin(), kept);
 }
 
 double SensorHistory::valueAt(int series, double seconds) const

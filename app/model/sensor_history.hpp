@@ -3,6 +3,11 @@
 // with their session times. Out-of-range readings (0 below, 65535 above the
 // sensor's range) are kept as gaps (NaN), never as values.
 //
+// It also notes the outages: the robot sends sensor data at 5 Hz, so a
+// silence of more than a second between two messages (a link that went
+// quiet or was lost, live or in a replay) is an outage the plot must not
+// draw a line across.
+//
 // It keeps at most `bufferSeconds` of the newest data (the user sets it:
 // seconds up to a whole session).
 #ifndef RONNY_MODEL_SENSOR_HISTORY_HPP
@@ -26,6 +31,13 @@ public:
     static constexpr int kDrivenSeries = kIrSeries;
     static constexpr int kSeriesCount = kIrSeries + 1;
     static constexpr double kWholeSession = 1e12; // a buffer that never drops data
+    // Longer silences between two messages are outages.
+    static constexpr double kOutageSeconds = 1.0;
+
+    struct Outage {
+        double from; // the last message before the silence
+        double to;   // the first message after it
+    };
 
     explicit SensorHistory(QObject *parent = nullptr);
 
@@ -33,6 +45,10 @@ public:
 
     // Adds what the event says at session time `seconds` (non-decreasing).
     void add(double seconds, const ronny::Event &event);
+    // Oldest first.
+    const std::vector<Outage> &outages() const { return outages_; }
+    // Whether an outage lies between two times (from <= to).
+    bool outageBetween(double from, double to) const;
     void clear();
 
     void setBufferSeconds(double seconds);
@@ -59,7 +75,11 @@ private:
     void addDriven(double seconds, int distanceMm);
     void dropOld();
 
+    void noteMessageAt(double seconds);
+
     std::array<std::vector<QPointF>, kSeriesCount> series_;
+    std::vector<Outage> outages_;
+    double lastMessageSeconds_ = -1;
     double drivenMm_ = 0;
     double bufferSeconds_ = 600;
 };

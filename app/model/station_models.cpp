@@ -34,9 +34,23 @@ void StationModels::apply(std::vector<recording::TimedEvent> events)
 void StationModels::clear()
 {
     map_.clear();
+    clearAllButTheMap();
+}
+
+void StationModels::clearAllButTheMap()
+{
     robot_.clear();
     history_.clear();
     log_.clear();
+}
+
+void StationModels::startSession(bool keepMap)
+{
+    if (!keepMap) {
+        map_.clear();
+    }
+    clearAllButTheMap();
+    stats_.reset();
 }
 
 void StationModels::applyReceived(const recording::TimedEvent &timed)

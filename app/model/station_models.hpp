@@ -8,6 +8,7 @@
 #include <QObject>
 #include <vector>
 
+#include "model/link_health.hpp"
 #include "model/link_stats.hpp"
 #include "model/map_model.hpp"
 #include "model/protocol_log.hpp"
@@ -26,6 +27,8 @@ public:
     const MapModel &map() const { return map_; }
     RobotState &robot() { return robot_; }
     const RobotState &robot() const { return robot_; }
+    LinkHealth &health() { return health_; }
+    const LinkHealth &health() const { return health_; }
     LinkStats &stats() { return stats_; }
     const LinkStats &stats() const { return stats_; }
     SensorHistory &history() { return history_; }
@@ -43,13 +46,18 @@ public:
     // Every model back to its state before the first message (not the
     // link statistics, which count traffic, not content).
     void clear();
+    // A new link's session begins: every model and the statistics start
+    // empty; the map too unless `keepMap`.
+    void startSession(bool keepMap);
 
 private:
+    void clearAllButTheMap();
     void applyReceived(const recording::TimedEvent &event);
     void applyMessage(const ronny::Message &message);
 
     MapModel map_;
     RobotState robot_;
+    LinkHealth health_;
     LinkStats stats_;
     SensorHistory history_;
     ProtocolLog log_;

@@ -16,6 +16,7 @@
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
 #include "widgets/about_dialog.hpp"
+#include "widgets/link_banner.hpp"
 
 namespace ronny::station {
 
@@ -33,7 +34,7 @@ QDockWidget *dock(QMainWindow *window, const QString &title, const QString &name
 MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     : QMainWindow(parent), settings_(settings), teleop_(new widgets::TeleopController(this, this)),
       connection_(new widgets::ConnectionBar(this)),
-      statusBar_(new widgets::LinkStatusBar(session_.models().stats(), this)),
+      statusBar_(new widgets::LinkStatusBar(session_.models().stats(), session_.models().health(), this)),
       mapPanel_(new widgets::MapPanel(session_.models().map(), this)),
       sensorPanel_(new widgets::SensorPanel(session_.models().robot(), this)),
       teleopPad_(new widgets::TeleopPad(*teleop_, this)),
@@ -46,6 +47,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     setWindowTitle(tr("Ronny ground station"));
     auto *central = new QWidget(this);
     auto *layout = new QVBoxLayout(central);
+    layout->addWidget(new widgets::LinkBanner(session_, central));
     layout->addWidget(connection_);
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
@@ -66,6 +68,14 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     connect(tuning_, &widgets::TuningPanel::valuesSent, this,
             [this](const widgets::TuningValues &values) { settings_.setTuning(values); });
     connectSession();
+    sensorPanel_->followHealth(session_.models().health());
+    mapPanel_->keepMapBox()->setChecked(settings_.keepMapOnNewLink());
+    session_.setKeepMapOnNewLink(settings_.keepMapOnNewLink());
+    connect(mapPanel_->keepMapBox(), &QCheckBox::toggled, this, [this](bool keep) {
+        settings_.setKeepMapOnNewLink(keep);
+        session_.setKeepMapOnNewLink(keep);
+    });
+    mapPanel_->view()->followHealth(session_.models().health());
 
     mapPanel_->view()->setFocus();
     restoreGeometry(settings_.windowGeometry());

@@ -13,6 +13,7 @@ const QString kState = QStringLiteral("window/state");
 const QString kKp = QStringLiteral("tuning/kp");
 const QString kKd = QStringLiteral("tuning/kd");
 const QString kTrim = QStringLiteral("tuning/trim");
+const QString kKeepMap = QStringLiteral("map/keepOnNewLink");
 } // namespace
 
 StationSettings::StationSettings()
@@ -58,5 +59,9 @@ void StationSettings::setTuning(const widgets::TuningValues &values)
     settings_->setValue(kKd, values.kd);
     settings_->setValue(kTrim, values.trim);
 }
+
+bool StationSettings::keepMapOnNewLink() const { return settings_->value(kKeepMap, true).toBool(); }
+
+void StationSettings::setKeepMapOnNewLink(bool keep) { settings_->setValue(kKeepMap, keep); }
 
 } // namespace ronny::station

@@ -33,6 +33,10 @@ public:
     widgets::TuningValues tuning() const;
     void setTuning(const widgets::TuningValues &values);
 
+    // Whether a new link keeps the map of the previous session (default yes).
+    bool keepMapOnNewLink() const;
+    void setKeepMapOnNewLink(bool keep);
+
     void sync() { settings_->sync(); }
 
 private:

@@ -14,6 +14,7 @@ ronny_app_library(widgets
     tuning_panel.hpp tuning_panel.cpp
     connection_bar.hpp connection_bar.cpp
     link_status_bar.hpp link_status_bar.cpp
+    link_banner.hpp link_banner.cpp
     sim_controls.hpp sim_controls.cpp
     replay_controls.hpp replay_controls.cpp
     sensor_plot.hpp sensor_plot.cpp

@@ -14,18 +14,35 @@ QString rate(double perSecond, const QString &unit)
 }
 } // namespace
 
-LinkStatusBar::LinkStatusBar(const model::LinkStats &stats, QWidget *parent)
-    : QWidget(parent), stats_(stats), state_(new QLabel(this)), traffic_(new QLabel(this)),
-      errors_(new QLabel(this))
+LinkStatusBar::LinkStatusBar(const model::LinkStats &stats, const model::LinkHealth &health, QWidget *parent)
+    : QWidget(parent), stats_(stats), linkHealth_(health), state_(new QLabel(this)), health_(new QLabel(this)),
+      traffic_(new QLabel(this)), errors_(new QLabel(this))
 {
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(state_);
+    layout->addWidget(health_);
     layout->addWidget(traffic_);
     layout->addWidget(errors_);
     connect(&stats_, &model::LinkStats::changed, this, &LinkStatusBar::refresh);
+    connect(&linkHealth_, &model::LinkHealth::changed, this, &LinkStatusBar::refreshHealth);
     showState(link::LinkState::Closed);
     refresh();
+    refreshHealth();
+}
+
+void LinkStatusBar::refreshHealth()
+{
+    const model::Health health = linkHealth_.health();
+    if (health == model::Health::NoLink) {
+        health_->clear();
+        return;
+    }
+    const QString age = linkHealth_.ageText();
+    const QString name = QString::fromLatin1(model::healthName(health));
+    // Setting the same text again repaints nothing.
+    health_->setText(age.isEmpty() ? tr("%1 · no message yet").arg(name)
+                                   : tr("%1 · last message %2 ago").arg(name, age));
 }
 
 void LinkStatusBar::showState(link::LinkState state)

@@ -1,5 +1,6 @@
-// The status bar's link figures: state, bytes per second in and out, messages
-// per second and decoder errors by kind.
+// The status bar's link figures: state, health with the age of the last
+// message, bytes per second in and out, messages per second and decoder
+// errors by kind.
 #ifndef RONNY_WIDGETS_LINK_STATUS_BAR_HPP
 #define RONNY_WIDGETS_LINK_STATUS_BAR_HPP
 
@@ -7,6 +8,7 @@
 #include <QWidget>
 
 #include "link/link_state.hpp"
+#include "model/link_health.hpp"
 #include "model/link_stats.hpp"
 
 namespace ronny::widgets {
@@ -14,18 +16,23 @@ namespace ronny::widgets {
 class LinkStatusBar : public QWidget {
     Q_OBJECT
 public:
-    explicit LinkStatusBar(const model::LinkStats &stats, QWidget *parent = nullptr);
+    LinkStatusBar(const model::LinkStats &stats, const model::LinkHealth &health, QWidget *parent = nullptr);
 
     void showState(link::LinkState state);
     QString stateText() const { return state_->text(); }
+    // "live · last message 0.2 s ago", "quiet · ...", "lost · ...".
+    QString healthText() const { return health_->text(); }
     QString trafficText() const { return traffic_->text(); }
     QString errorsText() const { return errors_->text(); }
 
 private:
     void refresh();
+    void refreshHealth();
 
     const model::LinkStats &stats_;
+    const model::LinkHealth &linkHealth_;
     QLabel *state_;
+    QLabel *health_;
     QLabel *traffic_;
     QLabel *errors_;
 };

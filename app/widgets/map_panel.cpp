@@ -27,8 +27,12 @@ QString cellKind(const model::MapModel &model, QPoint cell)
 MapPanel::MapPanel(model::MapModel &model, QWidget *parent)
     : QWidget(parent), model_(model), view_(new MapView(model, this)),
       hoverLabel_(new QLabel(this)), summaryLabel_(new QLabel(this)),
-      resetButton_(new QPushButton(tr("Reset map"), this))
+      resetButton_(new QPushButton(tr("Reset map"), this)),
+      keepMapBox_(new QCheckBox(tr("Keep on new link"), this))
 {
+    keepMapBox_->setToolTip(tr("When a link is opened, keep the map of the previous session (the robot "
+                               "sends its map again only at the end of a mission)"));
+    keepMapBox_->setFocusPolicy(Qt::NoFocus);
     resetButton_->setToolTip(tr("Forget every square received so far"));
     resetButton_->setFocusPolicy(Qt::NoFocus);
     connect(resetButton_, &QPushButton::clicked, &model_, &model::MapModel::reset);
@@ -46,10 +50,14 @@ MapPanel::MapPanel(model::MapModel &model, QWidget *parent)
     footer->addWidget(hoverLabel_, 1);
     footer->addWidget(summaryLabel_);
     footer->addWidget(resetButton_);
+    auto *sessionRow = new QHBoxLayout;
+    sessionRow->addStretch(1);
+    sessionRow->addWidget(keepMapBox_);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(view_, 1);
     layout->addLayout(footer);
+    layout->addLayout(sessionRow);
 }
 
 void MapPanel::showHovered(std::optional<QPoint> cell)

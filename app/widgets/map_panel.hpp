@@ -1,8 +1,10 @@
 // The map with what belongs around it: the coordinates and kind of the
-// square under the mouse, and the Reset map button.
+// square under the mouse, the Reset map button and whether a new link keeps
+// the map.
 #ifndef RONNY_WIDGETS_MAP_PANEL_HPP
 #define RONNY_WIDGETS_MAP_PANEL_HPP
 
+#include <QCheckBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QWidget>
@@ -20,6 +22,8 @@ public:
     MapView *view() const { return view_; }
     QString hoverText() const { return hoverLabel_->text(); }
     QPushButton *resetButton() const { return resetButton_; }
+    // "Keep the map on a new link": what a new session does with the map.
+    QCheckBox *keepMapBox() const { return keepMapBox_; }
 
 private:
     void showHovered(std::optional<QPoint> cell);
@@ -30,6 +34,7 @@ private:
     QLabel *hoverLabel_;
     QLabel *summaryLabel_;
     QPushButton *resetButton_;
+    QCheckBox *keepMapBox_;
 };
 
 } // namespace ronny::widgets

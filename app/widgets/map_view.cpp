@@ -174,7 +174,7 @@ void MapView::paintRobot(QPainter &painter) const
         return;
     }
     const QRectF cell = cellRect(*robot);
-    painter.fillRect(cell, MapColors::robot());
+    painter.fillRect(cell, staleRobot_ ? MapColors::staleRobot() : MapColors::robot());
 
     // The heading arrow: a white triangle in the middle half of the square.
     const double half = cell.width() / 4;
@@ -188,6 +188,17 @@ void MapView::paintRobot(QPainter &painter) const
     painter.setBrush(Qt::white);
     painter.drawPolygon(arrow);
     painter.restore();
+}
+
+void MapView::followHealth(const model::LinkHealth &health)
+{
+    connect(&health, &model::LinkHealth::healthChanged, this, [this, &health] {
+        if (staleRobot_ != !health.isCurrent()) {
+            staleRobot_ = !health.isCurrent();
+            update();
+        }
+    });
+    staleRobot_ = !health.isCurrent();
 }
 
 void MapView::setHovered(std::optional<QPoint> cell)

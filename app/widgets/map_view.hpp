@@ -8,6 +8,7 @@
 #include <QWidget>
 #include <optional>
 
+#include "model/link_health.hpp"
 #include "model/map_model.hpp"
 
 namespace ronny::widgets {
@@ -18,6 +19,7 @@ struct MapColors {
     static QColor wall() { return QColor(0, 0, 0); }
     static QColor goal() { return QColor(220, 30, 30); }
     static QColor robot() { return QColor(30, 80, 230); }
+    static QColor staleRobot() { return QColor(125, 135, 160); } // the robot blue, greyed
     static QColor path() { return QColor(180, 198, 245); } // a faint robot blue
     static QColor grid() { return QColor(120, 120, 120); }
 };
@@ -26,6 +28,11 @@ class MapView : public QWidget {
     Q_OBJECT
 public:
     explicit MapView(const model::MapModel &model, QWidget *parent = nullptr);
+
+    // Draws the robot marker greyed whenever the link is not live: where it
+    // was, not where it is.
+    void followHealth(const model::LinkHealth &health);
+    bool showsStaleRobot() const { return staleRobot_; }
 
     // The widget rectangle of a map cell (empty when outside the window).
     QRectF cellRect(QPoint cell) const;
@@ -54,6 +61,7 @@ private:
 
     const model::MapModel &model_;
     std::optional<QPoint> hovered_;
+    bool staleRobot_ = false;
 };
 
 } // namespace ronny::widgets

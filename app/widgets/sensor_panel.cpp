@@ -6,21 +6,48 @@
 namespace ronny::widgets {
 
 SensorPanel::SensorPanel(const model::RobotState &state, QWidget *parent)
-    : QWidget(parent), state_(state), drawing_(new RobotDrawing(state, this)),
+    : QWidget(parent), state_(state), stale_(new QLabel(this)), facts_(new QWidget(this)),
+      drawing_(new RobotDrawing(state, this)),
       distance_(new QLabel(this)), tapeFound_(new QLabel(this)), tapeReference_(new QLabel(this)),
       mode_(new QLabel(this))
 {
-    auto *facts = new QFormLayout;
+    auto *facts = new QFormLayout(facts_);
+    facts->setContentsMargins(0, 0, 0, 0);
     facts->addRow(tr("Mode:"), mode_);
     facts->addRow(tr("Distance driven:"), distance_);
     facts->addRow(tr("Tape found:"), tapeFound_);
     facts->addRow(tr("Tape reference:"), tapeReference_);
+    stale_->setWordWrap(true);
+    stale_->hide();
     auto *layout = new QVBoxLayout(this);
+    layout->addWidget(stale_);
     layout->addWidget(drawing_, 1);
-    layout->addLayout(facts);
+    layout->addWidget(facts_);
 
     connect(&state_, &model::RobotState::changed, this, &SensorPanel::refresh);
     refresh();
+}
+
+void SensorPanel::followHealth(const model::LinkHealth &health)
+{
+    connect(&health, &model::LinkHealth::changed, this, [this, &health] { showHealth(health); });
+    showHealth(health);
+}
+
+void SensorPanel::showHealth(const model::LinkHealth &health)
+{
+    const bool current = health.isCurrent();
+    // Disabled widgets draw with the palette's disabled (grey) colours.
+    drawing_->setEnabled(current);
+    facts_->setEnabled(current);
+    stale_->setVisible(!current);
+    if (current) {
+        return;
+    }
+    const QString age = health.ageText();
+    const QString why = health.health() == model::Health::Lost ? tr("the link is lost") : tr("the link is quiet");
+    stale_->setText(age.isEmpty() ? tr("Not current: %1; no message yet.").arg(why)
+                                  : tr("Not current: %1; the last message came %2 ago.").arg(why, age));
 }
 
 void SensorPanel::refresh()

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QWidget>
 
+#include "model/link_health.hpp"
 #include "model/robot_state.hpp"
 #include "widgets/robot_drawing.hpp"
 
@@ -16,6 +17,14 @@ class SensorPanel : public QWidget {
 public:
     explicit SensorPanel(const model::RobotState &state, QWidget *parent = nullptr);
 
+    // Draws the values as stale (greyed, with their age) whenever the link
+    // is not live.
+    void followHealth(const model::LinkHealth &health);
+    // "Not current: the link is lost; the last message came 3.2 s ago."
+    // Empty while the values are current.
+    QString staleText() const { return stale_->isHidden() ? QString() : stale_->text(); }
+    bool showsStale() const { return !stale_->isHidden(); }
+
     RobotDrawing *drawing() const { return drawing_; }
     QString distanceDrivenText() const { return distance_->text(); }
     QString tapeFoundText() const { return tapeFound_->text(); }
@@ -24,8 +33,11 @@ public:
 
 private:
     void refresh();
+    void showHealth(const model::LinkHealth &health);
 
     const model::RobotState &state_;
+    QLabel *stale_;
+    QWidget *facts_;
     RobotDrawing *drawing_;
     QLabel *distance_;
     QLabel *tapeFound_;

@@ -156,12 +156,21 @@ std::vector<QPolygonF> SensorPlot::lines(int series, TimeRange range, int widthP
     }
     const auto count = end - begin;
     const int buckets = std::max(1, widthPx);
+    // The last point drawn: no line is drawn from it across an outage.
+    std::optional<double> lastX;
+    const auto breakAtOutage = [&](double x) {
+        if (lastX && history_.outageBetween(*lastX, x)) {
+            breakLine(lines);
+        }
+    };
     if (count <= 2 * buckets) {
         for (auto it = begin; it != end; ++it) {
             if (std::isnan(it->y())) {
                 breakLine(lines);
             } else {
+                breakAtOutage(it->x());
                 lines.back() << *it;
+                lastX = it->x();
             }
         }
     } else {
@@ -188,7 +197,9 @@ std::vector<QPolygonF> SensorPlot::lines(int series, TimeRange range, int widthP
             }
             if (low) {
                 const bool lowFirst = low->x() <= high->x();
+                breakAtOutage(std::min(low->x(), high->x()));
                 lines.back() << (lowFirst ? *low : *high) << (lowFirst ? *high : *low);
+                lastX = std::max(low->x(), high->x());
             }
             if (gap) {
                 breakLine(lines);

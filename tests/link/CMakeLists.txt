@@ -9,6 +9,7 @@ ronny_station_tests(link SERIAL
     port_watcher_test.cpp
     replay_test.cpp
     session_recording_test.cpp
+    link_health_test.cpp
   LIBRARIES ronny::link)
 target_compile_definitions(link_tests PRIVATE
   RONNY_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"

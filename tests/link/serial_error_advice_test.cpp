@@ -60,3 +60,21 @@ TEST(SerialErrorAdvice, ErrorsWithoutAFixGiveNoAdvice)
     EXPECT_TRUE(ronny::link::adviceFor(QSerialPort::NoError).isEmpty());
     EXPECT_TRUE(ronny::link::adviceFor(QSerialPort::TimeoutError).isEmpty());
 }
+
+TEST(SerialErrorCause, OpenFailuresNameTheCauseNotAStaleErrno)
+{
+    EXPECT_EQ(openFailureCause(QSerialPort::PermissionError, QStringLiteral("File exists")),
+              QStringLiteral("permission denied"));
+    EXPECT_EQ(openFailureCause(QSerialPort::DeviceNotFoundError, QStringLiteral("File exists")),
+              QStringLiteral("the device does not exist"));
+    EXPECT_EQ(openFailureCause(QSerialPort::OpenError, QString()), QStringLiteral("the port is busy"));
+}
+
+TEST(SerialErrorCause, ALossNamesTheVanishedDeviceOrTheFailure)
+{
+    const QString stale = QStringLiteral("Inappropriate ioctl for device");
+    EXPECT_EQ(lossCause(QSerialPort::ResourceError, false, stale), QStringLiteral("the device disappeared"));
+    EXPECT_FALSE(lossCause(QSerialPort::ResourceError, true, stale).contains(stale));
+    EXPECT_TRUE(lossCause(QSerialPort::PermissionError, true, stale)
+                    .contains(QStringLiteral("docs/connecting.md#serial-permissions-on-linux")));
+}

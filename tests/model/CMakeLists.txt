@@ -6,5 +6,6 @@ ronny_station_tests(model
     station_models_test.cpp
     ir_sensors_test.cpp
     link_stats_test.cpp
+    link_health_test.cpp
     sensor_history_test.cpp
   LIBRARIES ronny::model)

@@ -18,3 +18,19 @@ TEST(SensorHistory, KeepsTheBufferLengthTheUserSets)
     fillSeconds(history, 100.2, 200);
     EXPECT_LT(history.firstTime(), 100);
 }
+
+TEST(SensorHistory, ASilenceOfMoreThanASecondIsAnOutage)
+{
+    SensorHistory history;
+    fillSeconds(history, 0, 2);
+    EXPECT_TRUE(history.outages().empty());
+    fillSeconds(history, 5, 6);
+    ASSERT_EQ(history.outages().size(), 1u);
+    EXPECT_NEAR(history.outages()[0].from, 2.1, 1e-9); // the last odometry before the silence
+    EXPECT_NEAR(history.outages()[0].to, 5.0, 1e-9);
+    EXPECT_TRUE(history.outageBetween(2.0, 5.2));
+    EXPECT_FALSE(history.outageBetween(0.0, 2.0));
+    EXPECT_FALSE(history.outageBetween(5.0, 6.0));
+    history.clear();
+    EXPECT_TRUE(history.outages().empty());
+}

@@ -8,6 +8,7 @@
 #include "event_loop.hpp"
 #include "pty_pair.hpp"
 #include "robot_frames.hpp"
+#include "stable_port_name.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
 
@@ -15,22 +16,6 @@ using namespace ronny::link;
 using namespace ronny::model;
 using namespace ronny::station;
 using namespace ronny::test;
-
-// The robot's port under a stable name (like /dev/rfcomm0), pointing at
-// whichever pseudo-terminal currently plays the robot.
-class StablePortName {
-public:
-    QString path() const { return dir_.filePath(QStringLiteral("robot")); }
-    void pointAt(const QString &target)
-    {
-        QFile::remove(path());
-        ASSERT_TRUE(QFile::link(target, path()));
-    }
-    void remove() { QFile::remove(path()); }
-
-private:
-    QTemporaryDir dir_;
-};
 
 TEST(LinkLoss, StationShowsItKeepsStateAndReconnects)
 {

@@ -9,6 +9,7 @@ add_library(ronny_station_test_support STATIC
     robot_frames.hpp robot_frames.cpp
     timed_events.hpp timed_events.cpp
     pty_pair.hpp pty_pair.cpp
+    stable_port_name.hpp
     model_snapshot.hpp model_snapshot.cpp
     sensor_samples.hpp sensor_samples.cpp
     exploring_session.hpp exploring_session.cpp

@@ -1,0 +1,33 @@
+// A banner across the window that says when the link to the robot is lost
+// (with the cause the link gives) and, for a few seconds, when it is back.
+// Hidden while the link is healthy or closed by the user.
+#ifndef RONNY_WIDGETS_LINK_BANNER_HPP
+#define RONNY_WIDGETS_LINK_BANNER_HPP
+
+#include <QLabel>
+#include <QTimer>
+
+#include "link/session.hpp"
+
+namespace ronny::widgets {
+
+class LinkBanner : public QLabel {
+    Q_OBJECT
+public:
+    // How long "link back" stays up.
+    static constexpr int kBackShownMs = 5000;
+
+    explicit LinkBanner(link::Session &session, QWidget *parent = nullptr);
+
+private:
+    void followHealth(model::Health health);
+    void showBanner(const QString &text, const QColor &colour);
+
+    QString linkText_;
+    bool wasLost_ = false;
+    QTimer hideTimer_;
+};
+
+} // namespace ronny::widgets
+
+#endif
