@@ -58,6 +58,8 @@ QByteArray setMotorTrimFrame(int8_t trim)
 
 QByteArray calibrateTapeSensorFrame() { return frameOf(ronny_pack_calibrate_tape_sensor); }
 
+QByteArray requestRegulatorSettingsFrame() { return frameOf(ronny_pack_request_regulator_settings); }
+
 std::optional<uint8_t> gainByte(int gain)
 {
     if (gain < 0 || gain > kMaxGain || gain % kGainStep != 0) {

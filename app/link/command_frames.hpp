@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "protocol/ronny_protocol.h"
+
 namespace ronny::link {
 
 enum class DriveCommand { Forward, Backward, RotateLeft, RotateRight, ForwardLeft, ForwardRight };
@@ -24,8 +26,10 @@ QByteArray setKpFrame(uint8_t gainByte);
 QByteArray setKdFrame(uint8_t gainByte);
 QByteArray setMotorTrimFrame(int8_t trim);
 QByteArray calibrateTapeSensorFrame();
+// Asks the control unit for a 0x36 report of its regulator settings.
+QByteArray requestRegulatorSettingsFrame();
 
-constexpr int kGainStep = 32;
+constexpr int kGainStep = RONNY_GAIN_UNIT;
 constexpr int kMaxGainByte = 255;
 constexpr int kMaxGain = kMaxGainByte * kGainStep; // 8160
 constexpr int kDefaultKp = 3200;

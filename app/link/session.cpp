@@ -2,6 +2,7 @@
 
 #include <QElapsedTimer>
 
+#include "link/command_frames.hpp"
 #include "link/replay_link.hpp"
 #include "link/serial_link.hpp"
 #include "link/session_recorder.hpp"
@@ -87,7 +88,11 @@ void Session::attach(std::unique_ptr<Link> link)
 {
     close();
     link_ = std::move(link);
-    linkIsLive_ = qobject_cast<ReplayLink *>(link_.get()) == nullptr;
+    const ReplayLink *replay = qobject_cast<ReplayLink *>(link_.get());
+    linkIsLive_ = replay == nullptr;
+    // Only bytes that crossed a wire can have been damaged on the way.
+    models_.setPlausibilityChecked(qobject_cast<SerialLink *>(link_.get()) ||
+                                   (replay && replay->timeline().header().link == "serial"));
     linkWasOpen_ = false;
     // A replay shows the recorded session alone, map included.
     models_.startSession(linkIsLive_ && keepMapOnNewLink_);
@@ -96,6 +101,7 @@ void Session::attach(std::unique_ptr<Link> link)
     connect(link_.get(), &Link::stateChanged, this, [this](LinkState state, const QString &text) {
         emit stateChanged(state, text);
         followHealth(state);
+        askForRobotSettings(state);
         emit sendingPermissionChanged();
     });
     startRecording(*link_);
@@ -116,6 +122,15 @@ void Session::close()
     emit linkChanged(nullptr);
     emit stateChanged(LinkState::Closed, tr("Not connected."));
     emit sendingPermissionChanged();
+}
+
+void Session::askForRobotSettings(LinkState state)
+{
+    // The 2015 control unit knows no 0xCA: its settings stay unknown.
+    const bool standardRobot = simulation() || dialect_ == RONNY_DIALECT_STANDARD;
+    if (state == LinkState::Open && linkIsLive_ && standardRobot) {
+        send(requestRegulatorSettingsFrame());
+    }
 }
 
 void Session::followHealth(LinkState state)

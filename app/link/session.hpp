@@ -99,6 +99,9 @@ private:
     void deliver(const DecodedBatch &batch);
     void startRecording(Link &link);
     void followHealth(LinkState state);
+    // Whenever a robot's link opens, asks it for its regulator settings, so
+    // the tuning panel shows what it runs.
+    void askForRobotSettings(LinkState state);
 
     model::StationModels models_;
     std::unique_ptr<Link> link_;

@@ -8,6 +8,8 @@ ronny_app_library(model
     link_stats.hpp link_stats.cpp
     map_window.hpp map_window.cpp
     map_model.hpp map_model.cpp
+    plausibility_check.hpp plausibility_check.cpp
+    regulator_tuning.hpp regulator_tuning.cpp
     robot_state.hpp robot_state.cpp
     sensor_history.hpp sensor_history.cpp
     protocol_log.hpp protocol_log.cpp

@@ -15,6 +15,7 @@ struct TrafficCounters {
     qint64 bytesIn = 0;
     qint64 bytesOut = 0;
     qint64 messages = 0;
+    qint64 suspect = 0; // frames with readings no robot can produce
     std::array<qint64, RONNY_ERROR_KIND_COUNT> errors{};
 };
 
@@ -27,6 +28,7 @@ public:
     void addBytesOut(qint64 bytes) { totals_.bytesOut += bytes; }
     void addMessages(qint64 messages) { totals_.messages += messages; }
     void addError(ronny_error_kind kind);
+    void addSuspect() { ++totals_.suspect; }
 
     const TrafficCounters &totals() const { return totals_; }
     double bytesInPerSecond() const { return bytesInPerSecond_; }

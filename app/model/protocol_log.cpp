@@ -24,6 +24,8 @@ void ProtocolLog::add(std::vector<recording::TimedEvent> entries)
         const int drop = static_cast<int>(std::min<long long>(static_cast<long long>(entries_.size()), excess + kMaxRows / 10));
         beginRemoveRows({}, 0, drop - 1);
         entries_.erase(entries_.begin(), entries_.begin() + drop);
+        dropped_ += drop;
+        suspects_.erase(suspects_.begin(), suspects_.lower_bound(dropped_));
         endRemoveRows();
     }
     const int first = static_cast<int>(entries_.size());
@@ -38,7 +40,21 @@ void ProtocolLog::clear()
 {
     beginResetModel();
     entries_.clear();
+    suspects_.clear();
+    dropped_ = 0;
     endResetModel();
+}
+
+void ProtocolLog::markSuspect(int row, const QString &reason)
+{
+    suspects_[dropped_ + row] = reason;
+    emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
+}
+
+QString ProtocolLog::suspectReason(int row) const
+{
+    const auto it = suspects_.find(dropped_ + row);
+    return it == suspects_.end() ? QString() : it->second;
 }
 
 QString ProtocolLog::hexOf(int row) const
@@ -80,6 +96,16 @@ QString ProtocolLog::text(const recording::TimedEvent &entry, int column) const
     }
 }
 
+QString ProtocolLog::rowText(int row, int column) const
+{
+    const QString shown = text(entry(row), column);
+    if (column != FieldsColumn || suspects_.empty()) {
+        return shown;
+    }
+    const QString reason = suspectReason(row);
+    return reason.isEmpty() ? shown : tr("%1  suspect: %2").arg(shown, reason);
+}
+
 QVariant ProtocolLog::data(const QModelIndex &index, int role) const
 {
     if (!index.isValid() || index.row() >= rowCount()) {
@@ -87,10 +113,13 @@ QVariant ProtocolLog::data(const QModelIndex &index, int role) const
     }
     const recording::TimedEvent &entry = this->entry(index.row());
     if (role == Qt::DisplayRole) {
-        return text(entry, index.column());
+        return rowText(index.row(), index.column());
     }
     if (role == IsErrorRole) {
         return entry.event.isError;
+    }
+    if (role == SuspectRole) {
+        return suspectReason(index.row());
     }
     return {};
 }

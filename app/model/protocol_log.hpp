@@ -8,6 +8,7 @@
 
 #include <QAbstractTableModel>
 #include <QByteArray>
+#include <map>
 #include <vector>
 
 #include "protocol/ronny_message.hpp"
@@ -20,7 +21,11 @@ class ProtocolLog : public QAbstractTableModel {
 public:
     enum Column { TimeColumn, DirectionColumn, HeaderColumn, TypeColumn, FieldsColumn, ColumnCount };
     // data() for this role: true on the rows of decoder errors.
-    enum Role { IsErrorRole = Qt::UserRole + 1 };
+    enum Role {
+        IsErrorRole = Qt::UserRole + 1,
+        // Why the row's frame is suspect (PlausibilityCheck); empty when it is not.
+        SuspectRole
+    };
     // The type column's text of every decoder error, for filtering.
     static QString errorType();
     static constexpr int kMaxRows = 200000;
@@ -30,6 +35,9 @@ public:
     // Appends events of either direction, each with its session time.
     void add(std::vector<recording::TimedEvent> entries);
     void clear();
+    // Marks a row (just added) as a suspect frame, with the reason.
+    void markSuspect(int row, const QString &reason);
+    QString suspectReason(int row) const;
 
     const recording::TimedEvent &entry(int row) const { return entries_[static_cast<std::size_t>(row)]; }
     // "position", "drive_forward", or errorType().
@@ -44,8 +52,13 @@ public:
 
 private:
     QString text(const recording::TimedEvent &entry, int column) const;
+    QString rowText(int row, int column) const;
 
     std::vector<recording::TimedEvent> entries_;
+    // Suspect rows by their number since the log began (rows dropped
+    // from the front do not renumber them), with the reason.
+    std::map<qint64, QString> suspects_;
+    qint64 dropped_ = 0;
 };
 
 } // namespace ronny::model

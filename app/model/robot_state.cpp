@@ -1,5 +1,7 @@
 #include "model/robot_state.hpp"
 
+#include <cstdlib>
+
 namespace ronny::model {
 
 const char *robotModeName(RobotMode mode)
@@ -39,6 +41,8 @@ void RobotState::clear()
     distances_.reset();
     totalDistanceMm_ = 0;
     totalRotationDeg_ = 0;
+    odometerMm_ = 0;
+    busHealth_.reset();
     tapeFoundCount_ = 0;
     tapeReference_.reset();
     busErrorReports_ = 0;
@@ -65,7 +69,14 @@ void RobotState::setDistances(const Distances &distances)
 void RobotState::addOdometry(int distanceMm, int rotationDeg)
 {
     totalDistanceMm_ += distanceMm;
+    odometerMm_ += std::abs(distanceMm);
     totalRotationDeg_ += rotationDeg;
+    notifyChanged();
+}
+
+void RobotState::setBusHealth(const BusHealth &health)
+{
+    busHealth_ = health;
     notifyChanged();
 }
 

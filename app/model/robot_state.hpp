@@ -21,6 +21,14 @@ class RobotState : public QObject {
     Q_OBJECT
 public:
     using Distances = std::array<uint16_t, RONNY_IR_COUNT>;
+    // The communication unit's bus counters (0xB1, once a second), counted
+    // since it started.
+    struct BusHealth {
+        int arbitrationLost = 0;
+        int retries = 0;
+        int droppedFrames = 0;
+        int uartOverruns = 0;
+    };
 
     explicit RobotState(QObject *parent = nullptr);
 
@@ -30,6 +38,8 @@ public:
     // Sum of the distance_mm of every odometry message (signed: reversing
     // counts back).
     qint64 totalDistanceMm() const { return totalDistanceMm_; }
+    // Everything driven, forwards and backwards alike: never decreases.
+    qint64 odometerMm() const { return odometerMm_; }
     qint64 totalRotationDeg() const { return totalRotationDeg_; }
     int tapeFoundCount() const { return tapeFoundCount_; }
     std::optional<int> tapeReference() const { return tapeReference_; }
@@ -37,6 +47,8 @@ public:
     // not know.
     int busErrorReports() const { return busErrorReports_; }
     std::optional<int> lastUnknownBusHeader() const { return lastUnknownBusHeader_; }
+    // Empty until the first 0xB1 (the 2015 robot sends none).
+    std::optional<BusHealth> busHealth() const { return busHealth_; }
 
     void setMode(RobotMode mode);
     void setDistances(const Distances &distances);
@@ -44,6 +56,7 @@ public:
     void noteTapeFound();
     void setTapeReference(int value);
     void noteBusErrorReport(int busHeader);
+    void setBusHealth(const BusHealth &health);
 
     // Between beginBatch() and endBatch() changed() is emitted once, at the
     // end (odometry arrives at up to 1 kHz; the panel needs one refresh).
@@ -66,6 +79,8 @@ private:
     std::optional<Distances> distances_;
     qint64 totalDistanceMm_ = 0;
     qint64 totalRotationDeg_ = 0;
+    qint64 odometerMm_ = 0;
+    std::optional<BusHealth> busHealth_;
     int tapeFoundCount_ = 0;
     std::optional<int> tapeReference_;
     int busErrorReports_ = 0;

@@ -21,14 +21,23 @@ void StationModels::apply(std::vector<recording::TimedEvent> events)
 {
     map_.beginBatch();
     robot_.beginBatch();
-    for (const recording::TimedEvent &event : events) {
-        if (event.direction == recording::Direction::Received) {
-            applyReceived(event);
+    std::vector<std::pair<std::size_t, QString>> suspects;
+    for (std::size_t i = 0; i < events.size(); ++i) {
+        QString reason = applyReceived(events[i]);
+        if (!reason.isEmpty()) {
+            suspects.emplace_back(i, std::move(reason));
         }
     }
     robot_.endBatch();
     map_.endBatch();
+    tuning_.apply(events);
+    const auto added = static_cast<int>(events.size());
     log_.add(std::move(events));
+    // The log may have dropped old rows to make room: count from its end.
+    const int firstRow = log_.rowCount() - added;
+    for (const auto &[index, reason] : suspects) {
+        log_.markSuspect(firstRow + static_cast<int>(index), reason);
+    }
 }
 
 void StationModels::clear()
@@ -42,6 +51,8 @@ void StationModels::clearAllButTheMap()
     robot_.clear();
     history_.clear();
     log_.clear();
+    tuning_.clear();
+    plausibility_.reset();
 }
 
 void StationModels::startSession(bool keepMap)
@@ -53,16 +64,26 @@ void StationModels::startSession(bool keepMap)
     stats_.reset();
 }
 
-void StationModels::applyReceived(const recording::TimedEvent &timed)
+QString StationModels::applyReceived(const recording::TimedEvent &timed)
 {
+    if (timed.direction != recording::Direction::Received) {
+        return {};
+    }
     const ronny::Event &event = timed.event;
     if (event.isError) {
         stats_.addError(event.error);
-        return;
+        return {};
     }
     stats_.addMessages(1);
-    history_.add(static_cast<double>(timed.timeUs) / 1e6, event);
+    const double seconds = static_cast<double>(timed.timeUs) / 1e6;
+    QString suspect = plausibilityChecked_ ? plausibility_.suspectReason(event.message, seconds) : QString();
+    if (!suspect.isEmpty()) {
+        stats_.addSuspect();
+        return suspect;
+    }
+    history_.add(seconds, event);
     applyMessage(event.message);
+    return {};
 }
 
 void StationModels::applyMessage(const ronny::Message &message)
@@ -106,6 +127,11 @@ void StationModels::applyMessage(const ronny::Message &message)
     case RONNY_MSG_TAPE_REFERENCE:
         robot_.setTapeReference(as<RONNY_MSG_TAPE_REFERENCE>(message).value);
         break;
+    case RONNY_MSG_BUS_HEALTH: {
+        const auto &health = as<RONNY_MSG_BUS_HEALTH>(message);
+        robot_.setBusHealth({health.arbitration_lost, health.retries, health.dropped_frames, health.uart_overruns});
+        break;
+    }
     case RONNY_MSG_COMM_ERROR_REPORT:
         robot_.noteBusErrorReport(as<RONNY_MSG_COMM_ERROR_REPORT>(message).bus_header);
         break;

@@ -11,7 +11,9 @@
 #include "model/link_health.hpp"
 #include "model/link_stats.hpp"
 #include "model/map_model.hpp"
+#include "model/plausibility_check.hpp"
 #include "model/protocol_log.hpp"
+#include "model/regulator_tuning.hpp"
 #include "model/robot_state.hpp"
 #include "model/sensor_history.hpp"
 #include "recording/timed_event.hpp"
@@ -33,16 +35,25 @@ public:
     const LinkStats &stats() const { return stats_; }
     SensorHistory &history() { return history_; }
     const SensorHistory &history() const { return history_; }
+    RegulatorTuning &tuning() { return tuning_; }
+    const RegulatorTuning &tuning() const { return tuning_; }
     ProtocolLog &log() { return log_; }
     const ProtocolLog &log() const { return log_; }
 
     // Applies decoded events in order. Every event of either direction goes
     // into the protocol log; what the robot sent changes the map, the robot
     // state and the sensor history, and its decoder errors are counted by
-    // kind. Each model signals one change per call. Messages the PC itself
+    // kind. Suspect frames (PlausibilityCheck) change nothing but the log,
+    // which marks them, and the suspect count. Each model signals one change per call. Messages the PC itself
     // sends (drive commands echoed back by a loop-back cable, say) change
     // nothing but the log.
     void apply(std::vector<recording::TimedEvent> events);
+    // Whether received frames are checked for readings no robot can produce
+    // (the default). Only bytes that crossed a wire need it: the in-process
+    // simulated robot loses no byte, and it may run faster than real time,
+    // which would make real speeds look impossible.
+    void setPlausibilityChecked(bool checked) { plausibilityChecked_ = checked; }
+
     // Every model back to its state before the first message (not the
     // link statistics, which count traffic, not content).
     void clear();
@@ -52,7 +63,9 @@ public:
 
 private:
     void clearAllButTheMap();
-    void applyReceived(const recording::TimedEvent &event);
+    // Applies what the robot sent; returns why the frame is suspect (and
+    // applies nothing) when it is.
+    QString applyReceived(const recording::TimedEvent &event);
     void applyMessage(const ronny::Message &message);
 
     MapModel map_;
@@ -61,6 +74,9 @@ private:
     LinkStats stats_;
     SensorHistory history_;
     ProtocolLog log_;
+    PlausibilityCheck plausibility_;
+    RegulatorTuning tuning_;
+    bool plausibilityChecked_ = true;
 };
 
 } // namespace ronny::model

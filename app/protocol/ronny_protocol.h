@@ -133,6 +133,9 @@ typedef enum {
 /* "left_rear", "left_front", "right_front", "right_rear", "front" (JSON keys). */
 const char *ronny_ir_sensor_name(unsigned sensor);
 
+/* One step of the KP/KD bytes (0xC7, 0xC8, 0x36): byte 100 is gain 3200. */
+#define RONNY_GAIN_UNIT 32
+
 /* Values of play_sound (0xD1): a tune (the comm unit has RONNY_SOUND_TUNE_COUNT
  * slots; the mission uses the siren and the fanfare), or stop. */
 #define RONNY_SOUND_TUNE_COUNT 10u

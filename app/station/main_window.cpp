@@ -76,6 +76,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
         session_.setKeepMapOnNewLink(keep);
     });
     mapPanel_->view()->followHealth(session_.models().health());
+    tuning_->followRobot(session_.models().tuning());
 
     mapPanel_->view()->setFocus();
     restoreGeometry(settings_.windowGeometry());

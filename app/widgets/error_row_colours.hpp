@@ -1,5 +1,6 @@
 // How the protocol inspector shows decoder errors: the rows the log marks
-// with ProtocolLog::IsErrorRole in dark red on light red. A pass-through
+// with ProtocolLog::IsErrorRole in dark red on light red, suspect frames
+// (ProtocolLog::SuspectRole) in brown on light amber. A pass-through
 // model between the log and the view, so the log itself knows no colours.
 #ifndef RONNY_WIDGETS_ERROR_ROW_COLOURS_HPP
 #define RONNY_WIDGETS_ERROR_ROW_COLOURS_HPP

@@ -16,7 +16,7 @@ QString rate(double perSecond, const QString &unit)
 
 LinkStatusBar::LinkStatusBar(const model::LinkStats &stats, const model::LinkHealth &health, QWidget *parent)
     : QWidget(parent), stats_(stats), linkHealth_(health), state_(new QLabel(this)), health_(new QLabel(this)),
-      traffic_(new QLabel(this)), errors_(new QLabel(this))
+      traffic_(new QLabel(this)), errors_(new QLabel(this)), suspect_(new QLabel(this))
 {
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -24,6 +24,9 @@ LinkStatusBar::LinkStatusBar(const model::LinkStats &stats, const model::LinkHea
     layout->addWidget(health_);
     layout->addWidget(traffic_);
     layout->addWidget(errors_);
+    suspect_->setToolTip(tr("Frames with readings no robot can produce (a lost byte on the link): "
+                            "kept out of the map, the sensors and the plot, marked in the inspector"));
+    layout->addWidget(suspect_);
     connect(&stats_, &model::LinkStats::changed, this, &LinkStatusBar::refresh);
     connect(&linkHealth_, &model::LinkHealth::changed, this, &LinkStatusBar::refreshHealth);
     showState(link::LinkState::Closed);
@@ -64,6 +67,7 @@ void LinkStatusBar::refresh()
                      .arg(stats_.totals().errors[static_cast<size_t>(kind)]);
     }
     errors_->setText(tr("errors: %1").arg(parts.join(QStringLiteral(", "))));
+    suspect_->setText(tr("suspect frames: %1").arg(stats_.totals().suspect));
 }
 
 } // namespace ronny::widgets

@@ -1,6 +1,6 @@
 // The status bar's link figures: state, health with the age of the last
 // message, bytes per second in and out, messages per second and decoder
-// errors by kind.
+// errors by kind, suspect frames.
 #ifndef RONNY_WIDGETS_LINK_STATUS_BAR_HPP
 #define RONNY_WIDGETS_LINK_STATUS_BAR_HPP
 
@@ -24,6 +24,7 @@ public:
     QString healthText() const { return health_->text(); }
     QString trafficText() const { return traffic_->text(); }
     QString errorsText() const { return errors_->text(); }
+    QString suspectText() const { return suspect_->text(); }
 
 private:
     void refresh();
@@ -35,6 +36,7 @@ private:
     QLabel *health_;
     QLabel *traffic_;
     QLabel *errors_;
+    QLabel *suspect_;
 };
 
 } // namespace ronny::widgets

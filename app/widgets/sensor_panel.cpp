@@ -9,14 +9,17 @@ SensorPanel::SensorPanel(const model::RobotState &state, QWidget *parent)
     : QWidget(parent), state_(state), stale_(new QLabel(this)), facts_(new QWidget(this)),
       drawing_(new RobotDrawing(state, this)),
       distance_(new QLabel(this)), tapeFound_(new QLabel(this)), tapeReference_(new QLabel(this)),
-      mode_(new QLabel(this))
+      mode_(new QLabel(this)), odometer_(new QLabel(this)), busHealth_(new QLabel(this))
 {
+    busHealth_->setWordWrap(true);
     auto *facts = new QFormLayout(facts_);
     facts->setContentsMargins(0, 0, 0, 0);
     facts->addRow(tr("Mode:"), mode_);
-    facts->addRow(tr("Distance driven:"), distance_);
+    facts->addRow(tr("Distance driven (net):"), distance_);
+    facts->addRow(tr("Odometer:"), odometer_);
     facts->addRow(tr("Tape found:"), tapeFound_);
     facts->addRow(tr("Tape reference:"), tapeReference_);
+    facts->addRow(tr("Bus health:"), busHealth_);
     stale_->setWordWrap(true);
     stale_->hide();
     auto *layout = new QVBoxLayout(this);
@@ -54,6 +57,18 @@ void SensorPanel::refresh()
 {
     const qint64 mm = state_.totalDistanceMm();
     distance_->setText(tr("%1 mm (%2 m)").arg(mm).arg(mm / 1000.0, 0, 'f', 2));
+
+    const qint64 odometer = state_.odometerMm();
+    odometer_->setText(tr("%1 mm (%2 m)").arg(odometer).arg(odometer / 1000.0, 0, 'f', 2));
+    if (const auto bus = state_.busHealth()) {
+        busHealth_->setText(tr("%1 lost arbitration, %2 retries, %3 dropped, %4 UART overruns")
+                                .arg(bus->arbitrationLost)
+                                .arg(bus->retries)
+                                .arg(bus->droppedFrames)
+                                .arg(bus->uartOverruns));
+    } else {
+        busHealth_->setText(tr("not reported"));
+    }
 
     const int tapes = state_.tapeFoundCount();
     tapeFound_->setText(tapes == 0 ? tr("not yet") : (tapes == 1 ? tr("yes (once)") : tr("yes (%1 times)").arg(tapes)));

@@ -1,5 +1,6 @@
 // The robot's sensors in words and numbers: the drawing with the five IR
-// distances, the distance driven, the tape sensor and the reported mode.
+// distances, the distance driven (net and odometer), the tape sensor, the
+// reported mode and the communication unit's bus health.
 #ifndef RONNY_WIDGETS_SENSOR_PANEL_HPP
 #define RONNY_WIDGETS_SENSOR_PANEL_HPP
 
@@ -30,6 +31,8 @@ public:
     QString tapeFoundText() const { return tapeFound_->text(); }
     QString tapeReferenceText() const { return tapeReference_->text(); }
     QString modeText() const { return mode_->text(); }
+    QString odometerText() const { return odometer_->text(); }
+    QString busHealthText() const { return busHealth_->text(); }
 
 private:
     void refresh();
@@ -43,6 +46,8 @@ private:
     QLabel *tapeFound_;
     QLabel *tapeReference_;
     QLabel *mode_;
+    QLabel *odometer_;
+    QLabel *busHealth_;
 };
 
 } // namespace ronny::widgets

@@ -64,6 +64,8 @@ public:
     bool exportPng(const QString &path, QString *error);
 
     double secondsAtX(double x) const;
+    // The top of the IR axis (millimetres) as the current view draws it.
+    double irAxisMaximum() const { return maximumIn(viewRange(), false); }
 
 signals:
     void frozenChanged(bool frozen);

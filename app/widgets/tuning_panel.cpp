@@ -11,17 +11,27 @@ TuningPanel::TuningPanel(const TuningValues &initial, QWidget *parent)
     : QWidget(parent), kp_(new TuningField(parseGain, initial.kp, this)),
       kd_(new TuningField(parseGain, initial.kd, this)),
       trim_(new TuningField(parseMotorTrim, initial.trim, this)),
-      calibrate_(new QPushButton(tr("Calibrate tape sensor"), this)), sent_(initial)
+      calibrate_(new QPushButton(tr("Calibrate tape sensor"), this)),
+      robot_{new QLabel(this), new QLabel(this), new QLabel(this)}, log_(new QPlainTextEdit(this)), sent_(initial)
 {
+    for (QLabel *label : robot_) {
+        label->setText(tr("robot: unknown"));
+    }
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(model::RegulatorTuning::kMaxLogEntries);
+    log_->setPlaceholderText(tr("Tuning log: what was sent and what the robot reported"));
     calibrate_->setToolTip(tr("Place the robot on the floor (not on tape), then press."));
     auto *form = new QFormLayout;
     form->addRow(tr("KP gain:"), kp_);
+    form->addRow(QString(), robot_[static_cast<std::size_t>(model::TuningValue::Kp)]);
     form->addRow(tr("KD gain:"), kd_);
+    form->addRow(QString(), robot_[static_cast<std::size_t>(model::TuningValue::Kd)]);
     form->addRow(tr("Motor trim:"), trim_);
+    form->addRow(QString(), robot_[static_cast<std::size_t>(model::TuningValue::Trim)]);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(calibrate_, 0, Qt::AlignLeft);
-    layout->addStretch(1);
+    layout->addWidget(log_, 1);
 
     connect(kp_, &TuningField::valueAccepted, this, [this](int byte, const QString &text) {
         sent_.kp = text;
@@ -39,6 +49,24 @@ TuningPanel::TuningPanel(const TuningValues &initial, QWidget *parent)
         emit valuesSent(sent_);
     });
     connect(calibrate_, &QPushButton::clicked, this, [this] { emit frameReady(link::calibrateTapeSensorFrame()); });
+}
+
+void TuningPanel::followRobot(const model::RegulatorTuning &tuning)
+{
+    const auto refresh = [this, &tuning] {
+        for (int value = 0; value < model::RegulatorTuning::kValueCount; ++value) {
+            robot_[static_cast<std::size_t>(value)]->setText(
+                tr("robot: %1").arg(tuning.describe(static_cast<model::TuningValue>(value))));
+        }
+        log_->setPlainText(tuning.log().join(QLatin1Char('\n')));
+    };
+    connect(&tuning, &model::RegulatorTuning::changed, this, refresh);
+    refresh();
+}
+
+QString TuningPanel::robotText(model::TuningValue value) const
+{
+    return robot_[static_cast<std::size_t>(value)]->text();
 }
 
 void TuningPanel::setSendingEnabled(bool enabled)

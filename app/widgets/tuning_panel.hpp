@@ -1,11 +1,17 @@
 // Regulator and sensor tuning: KP and KD (gains in steps of 32), motor trim,
-// and the tape sensor calibration. Emits the encoded frames to send.
+// and the tape sensor calibration. Emits the encoded frames to send. Beside
+// each field: what the robot reports it runs ("sent, not yet confirmed"
+// while waiting, "unknown (last sent ...)" without a report), and below,
+// the session's tuning log.
 #ifndef RONNY_WIDGETS_TUNING_PANEL_HPP
 #define RONNY_WIDGETS_TUNING_PANEL_HPP
 
+#include <QLabel>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QWidget>
 
+#include "model/regulator_tuning.hpp"
 #include "widgets/tuning_field.hpp"
 
 namespace ronny::widgets {
@@ -28,6 +34,12 @@ public:
     // The values last sent (for the settings).
     TuningValues sentValues() const { return sent_; }
 
+    // Shows what the robot reports, and the log.
+    void followRobot(const model::RegulatorTuning &tuning);
+    // "robot: 3200", "robot: unknown (last sent 3232 at 1.200 s)", ...
+    QString robotText(model::TuningValue value) const;
+    QString logText() const { return log_->toPlainText(); }
+
     // Whether Send buttons work (no link, a replay: disabled).
     void setSendingEnabled(bool enabled);
 
@@ -40,6 +52,8 @@ private:
     TuningField *kd_;
     TuningField *trim_;
     QPushButton *calibrate_;
+    std::array<QLabel *, model::RegulatorTuning::kValueCount> robot_;
+    QPlainTextEdit *log_;
     TuningValues sent_;
 };
 

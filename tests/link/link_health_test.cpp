@@ -80,7 +80,9 @@ TEST(SessionsOverPty, EveryOpeningStartsANewEmptySessionAndKeepsTheMapAsChosen)
     session.close();
     session.openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return linkIs(session, LinkState::Open); }));
-    EXPECT_EQ(session.models().log().rowCount(), 0);
+    // Only the new session's first words: asking the robot for its settings.
+    ASSERT_TRUE(waitUntil([&] { return session.models().log().rowCount() == 1; }));
+    EXPECT_EQ(session.models().log().entry(0).direction, ronny::recording::Direction::Sent);
     EXPECT_TRUE(session.models().history().isEmpty());
     EXPECT_FALSE(session.models().robot().distances().has_value());
     EXPECT_EQ(session.models().robot().totalDistanceMm(), 0);
@@ -88,8 +90,8 @@ TEST(SessionsOverPty, EveryOpeningStartsANewEmptySessionAndKeepsTheMapAsChosen)
     EXPECT_EQ(session.models().map().cell(QPoint(16, 16)), CellState::Drivable); // kept: the default
     // The new session's clock starts at zero.
     robot.write(relayFrame(kMm));
-    ASSERT_TRUE(waitUntil([&] { return session.models().log().rowCount() == 1; }));
-    EXPECT_LT(session.models().log().entry(0).timeUs, 2'000'000u);
+    ASSERT_TRUE(waitUntil([&] { return session.models().log().rowCount() == 2; }));
+    EXPECT_LT(session.models().log().entry(1).timeUs, 2'000'000u);
 
     session.setKeepMapOnNewLink(false);
     session.close();

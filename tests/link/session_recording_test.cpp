@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "event_loop.hpp"
+#include "link/command_frames.hpp"
 #include "link/session.hpp"
 #include "pty_pair.hpp"
 #include "recording/reader.hpp"
@@ -40,7 +41,8 @@ TEST(SessionRecording, RecordsEveryByteBothWaysWithTheLinkInTheHeader)
     EXPECT_TRUE(QFileInfo(path).fileName().startsWith(QDate::currentDate().toString(Qt::ISODate)));
     ASSERT_TRUE(waitUntil([&] {
         const auto recording = ronny::recording::readRecordingFile(path.toStdString());
-        return bytesOf(recording, Direction::Received) == received && bytesOf(recording, Direction::Sent) == sent;
+        return bytesOf(recording, Direction::Received) == received &&
+               bytesOf(recording, Direction::Sent) == requestRegulatorSettingsFrame() + sent;
     }));
     const auto recording = ronny::recording::readRecordingFile(path.toStdString());
     ASSERT_TRUE(recording.readable());

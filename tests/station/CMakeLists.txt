@@ -17,6 +17,7 @@ ronny_station_tests(station SERIAL
     tuning_test.cpp
     link_loss_test.cpp
     link_health_view_test.cpp
+    suspect_frames_test.cpp
     replay_window_test.cpp
     session_list_test.cpp
     killed_station_test.cpp

@@ -104,12 +104,14 @@ TEST(LinkHealthView, ANewOpeningStartsAnEmptySessionAndTheMapIsKeptOrClearedAsCh
     window.session().openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     robot.write(squareFrame(16, 16) + relayFrame(kMm));
-    ASSERT_TRUE(waitUntil([&] { return window.protocolInspector()->table()->model()->rowCount() == 2; }));
+    // With the station's request for the robot's settings.
+    ASSERT_TRUE(waitUntil([&] { return window.protocolInspector()->table()->model()->rowCount() == 3; }));
 
     window.connectionBar()->closeButton()->click();
     window.session().openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
-    EXPECT_EQ(window.protocolInspector()->table()->model()->rowCount(), 0);
+    ASSERT_TRUE(waitUntil([&] { return window.protocolInspector()->table()->model()->rowCount() == 1; }));
+    EXPECT_EQ(window.session().models().log().entry(0).direction, ronny::recording::Direction::Sent);
     EXPECT_TRUE(window.sensorPlotPanel()->plot()->lines(0, {0, 100}, 500).empty());
     EXPECT_EQ(window.sensorPanel()->drawing()->distanceText(RONNY_IR_FRONT), QStringLiteral("no reading yet"));
     EXPECT_EQ(window.session().models().map().cell(QPoint(16, 16)), CellState::Drivable);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "event_loop.hpp"
+#include "link/command_frames.hpp"
 #include "pty_pair.hpp"
 #include "robot_frames.hpp"
 #include "stable_port_name.hpp"
@@ -68,8 +69,10 @@ TEST(LinkLoss, StationShowsItKeepsStateAndReconnects)
     QByteArray sent;
     ASSERT_TRUE(waitUntil([&] {
         sent += newRobot->readAvailable();
-        return !sent.isEmpty();
+        return sent.size() > requestRegulatorSettingsFrame().size();
     }));
     window.teleop().releaseAll();
-    EXPECT_EQ(static_cast<uint8_t>(sent[0]), RONNY_HDR_DRIVE_FORWARD);
+    // Back, the station first asks the robot for its settings again.
+    EXPECT_TRUE(sent.startsWith(requestRegulatorSettingsFrame()));
+    EXPECT_EQ(static_cast<uint8_t>(sent[requestRegulatorSettingsFrame().size()]), RONNY_HDR_DRIVE_FORWARD);
 }

@@ -25,12 +25,14 @@ TEST(ProtocolInspector, FedLiveBothWaysAndRebuiltInReplay)
     PtyPair robot;
     window.session().openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
-    robot.write(positionFrame(1, 2));
+    // The station's request for the robot's settings, sent on opening.
     ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 1; }));
+    robot.write(positionFrame(1, 2));
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 2; }));
     window.tuningPanel()->calibrateButton()->click();
     // The sent frame comes back decoded from the link, as a recording has it.
-    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 2; }));
-    EXPECT_EQ(cell(window.session().models().log(), 1, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 3; }));
+    EXPECT_EQ(cell(window.session().models().log(), 2, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
 
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("s.ronnyrec"));

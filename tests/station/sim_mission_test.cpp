@@ -13,6 +13,7 @@ using namespace ronny::link;
 using namespace ronny::model;
 using namespace ronny::station;
 using namespace ronny::test;
+using ronny::model::TuningValue;
 
 namespace {
 QString maze(const char *name) { return QStringLiteral(RONNY_TEST_MAZE_DIR "/") + QLatin1String(name); }
@@ -90,4 +91,58 @@ TEST(SimMission, ManualSessionDrivesTheSimulatedRobot)
     window.teleop().releaseAll();
     EXPECT_TRUE(moved) << "distance " << window.session().models().robot().totalDistanceMm();
     EXPECT_GT(window.session().models().stats().totals().bytesOut, 0);
+}
+
+TEST(SimMission, TuningPanelShowsWhatTheSimulatedFirmwareReports)
+{
+    TemporarySettings settings;
+    MainWindow window(settings.settings());
+    window.show();
+    ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
+    ronny::widgets::TuningPanel *panel = window.tuningPanel();
+    // The station asks on opening; the control unit answers with its defaults.
+    ASSERT_TRUE(waitUntil([&] { return panel->robotText(TuningValue::Kp) != QStringLiteral("robot: unknown"); }, 5000));
+    EXPECT_EQ(panel->robotText(TuningValue::Kp), QStringLiteral("robot: 3200"));
+    EXPECT_EQ(panel->robotText(TuningValue::Kd), QStringLiteral("robot: 4640"));
+
+    panel->kpField()->edit()->setText(QStringLiteral("3264"));
+    panel->kpField()->sendButton()->click();
+    ASSERT_TRUE(waitUntil([&] { return panel->robotText(TuningValue::Kp) == QStringLiteral("robot: 3264"); }, 5000))
+        << panel->robotText(TuningValue::Kp).toStdString();
+    EXPECT_TRUE(panel->logText().contains(QStringLiteral("robot reports KP 3264, KD 4640")))
+        << panel->logText().toStdString();
+    // The communication unit reports its bus counters once a second.
+    ASSERT_TRUE(waitUntil([&] { return window.sensorPanel()->busHealthText() != QStringLiteral("not reported"); }, 3000));
+    EXPECT_TRUE(window.sensorPanel()->busHealthText().contains(QStringLiteral("retries")));
+}
+
+TEST(SimMission, TheOdometerNeverDecreasesWhileNetDistanceFollowsReversing)
+{
+    TemporarySettings settings;
+    MainWindow window(settings.settings());
+    window.show();
+    ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
+    window.simControls()->modeSwitch()->setCurrentIndex(1);
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Manual; }, 5000));
+    const RobotState &robot = window.session().models().robot();
+    qint64 lastOdometer = 0;
+    bool decreased = false;
+    QObject::connect(&robot, &RobotState::changed, [&] {
+        decreased = decreased || robot.odometerMm() < lastOdometer;
+        lastOdometer = robot.odometerMm();
+    });
+    window.teleop().press(DriveCommand::Forward);
+    ASSERT_TRUE(waitUntil([&] { return robot.totalDistanceMm() > 60; }, 5000));
+    window.teleop().releaseAll();
+    spin(300);
+    const qint64 forward = robot.totalDistanceMm();
+    window.teleop().press(DriveCommand::Backward);
+    ASSERT_TRUE(waitUntil([&] { return robot.totalDistanceMm() < forward - 40; }, 5000));
+    window.teleop().releaseAll();
+    spin(300);
+    EXPECT_FALSE(decreased);
+    EXPECT_GE(robot.odometerMm(), forward + (forward - robot.totalDistanceMm()));
+    EXPECT_TRUE(window.sensorPanel()->odometerText().startsWith(QString::number(robot.odometerMm()) + QStringLiteral(" mm")));
 }

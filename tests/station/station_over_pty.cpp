@@ -1,6 +1,7 @@
 #include "station_over_pty.hpp"
 
 #include "event_loop.hpp"
+#include "link/command_frames.hpp"
 
 namespace ronny::test {
 
@@ -16,7 +17,8 @@ void StationOverPty::SetUp()
         << window->connectionBar()->statusText().toStdString();
     // The map has the keyboard focus, as after opening in the real program.
     window->mapPanel()->view()->setFocus();
-    spin(20);
+    // The station's first words: asking the robot for its regulator settings.
+    ASSERT_EQ(sentWithin(150), link::requestRegulatorSettingsFrame());
 }
 
 void StationOverPty::TearDown()

@@ -3,6 +3,7 @@
 // sent is remembered.
 #include <QTest>
 
+#include "event_loop.hpp"
 #include "robot_frames.hpp"
 #include "station_over_pty.hpp"
 
@@ -68,4 +69,27 @@ TEST_F(StationOverPty, SentTuningValuesAreRemembered)
     EXPECT_EQ(next->tuning().kd, QStringLiteral("4640"));
     EXPECT_EQ(next->lastPort(), robot->slavePath());
     EXPECT_EQ(next->lastBaud(), 115200);
+}
+
+TEST_F(StationOverPty, TheRobotsReportIsShownAndSentValuesWaitForIt)
+{
+    TuningPanel *panel = window->tuningPanel();
+    EXPECT_EQ(panel->robotText(ronny::model::TuningValue::Kp), QStringLiteral("robot: unknown"));
+    robot->write(packedFrame([](uint8_t *b, size_t c) { return ronny_pack_regulator_settings(b, c, 100, 145, -5); }));
+    ASSERT_TRUE(waitUntil([&] { return panel->robotText(ronny::model::TuningValue::Trim) == QStringLiteral("robot: -5"); }));
+    EXPECT_EQ(panel->robotText(ronny::model::TuningValue::Kp), QStringLiteral("robot: 3200"));
+    EXPECT_EQ(panel->robotText(ronny::model::TuningValue::Kd), QStringLiteral("robot: 4640"));
+
+    enterAndSend(panel->kpField(), QStringLiteral("3232"));
+    sentWithin(100);
+    EXPECT_EQ(panel->robotText(ronny::model::TuningValue::Kp),
+              QStringLiteral("robot: 3232 (sent, not yet confirmed; robot reported 3200)"));
+    robot->write(packedFrame([](uint8_t *b, size_t c) { return ronny_pack_regulator_settings(b, c, 101, 145, -5); }));
+    ASSERT_TRUE(waitUntil([&] { return panel->robotText(ronny::model::TuningValue::Kp) == QStringLiteral("robot: 3232"); }));
+    const QStringList log = panel->logText().split(QLatin1Char('\n'));
+    ASSERT_EQ(log.size(), 4) << panel->logText().toStdString();
+    EXPECT_TRUE(log[0].endsWith(QStringLiteral("asked the robot for its settings")));
+    EXPECT_TRUE(log[1].endsWith(QStringLiteral("robot reports KP 3200, KD 4640, trim -5")));
+    EXPECT_TRUE(log[2].endsWith(QStringLiteral("sent KP 3232")));
+    EXPECT_TRUE(log[3].endsWith(QStringLiteral("robot reports KP 3232, KD 4640, trim -5")));
 }

@@ -19,12 +19,14 @@ std::vector<TimedChunk> exploringSession()
     chunks.push_back({Direction::Received, t, autonomousFrame()});
     for (int step = 0; step < 40; ++step) {
         t += kStepUs;
-        const int x = 16 - step % 8;
-        const int y = 16 + step / 8;
+        // A snake through the squares: one square per step, as a robot drives.
+        const int row = step / 8;
+        const int x = row % 2 == 0 ? 16 - step % 8 : 9 + step % 8;
+        const int y = 16 + row;
         const uint16_t mm[RONNY_IR_COUNT] = {static_cast<uint16_t>(100 + step), 150, 0, 65535,
                                              static_cast<uint16_t>(300 - step)};
         chunks.push_back({Direction::Received, t, positionFrame(x, y) + squareFrame(x, y) + wallFrame(x, y + 1)});
-        chunks.push_back({Direction::Received, t + 10, relayFrame(mm) + odometryFrame(40 + step, step % 3)});
+        chunks.push_back({Direction::Received, t + 10, relayFrame(mm) + odometryFrame(20 + step % 10, step % 3)});
         if (step == 20) {
             chunks.push_back({Direction::Sent, t + 20, manualFrame()});
             chunks.push_back({Direction::Received, t + 30, goalFrame(x, y)});

@@ -32,3 +32,34 @@ TEST(SensorPanel, ShowsDistancesModeOdometryAndTape)
     EXPECT_EQ(panel.tapeFoundText(), QStringLiteral("yes (2 times)"));
     EXPECT_EQ(panel.tapeReferenceText(), QStringLiteral("131"));
 }
+
+TEST(SensorPanel, ShowsTheOdometerBesideNetDistanceAndTheBusHealth)
+{
+    RobotState state;
+    SensorPanel panel(state);
+    EXPECT_EQ(panel.busHealthText(), QStringLiteral("not reported"));
+    state.addOdometry(100, 0);
+    state.addOdometry(-30, 0);
+    EXPECT_EQ(panel.distanceDrivenText(), QStringLiteral("70 mm (0.07 m)"));
+    EXPECT_EQ(panel.odometerText(), QStringLiteral("130 mm (0.13 m)"));
+    state.setBusHealth({3, 258, 0, 65535});
+    EXPECT_EQ(panel.busHealthText(), QStringLiteral("3 lost arbitration, 258 retries, 0 dropped, 65535 UART overruns"));
+}
+
+TEST(SensorPanel, StaleValuesAreGreyedWithTheirAge)
+{
+    RobotState state;
+    LinkHealth health;
+    SensorPanel panel(state);
+    panel.followHealth(health);
+    EXPECT_FALSE(panel.showsStale());
+    health.linkOpened(0);
+    health.bytesArrived(100);
+    health.tick(2300);
+    EXPECT_TRUE(panel.showsStale());
+    EXPECT_EQ(panel.staleText(), QStringLiteral("Not current: the link is quiet; the last message came 2.2 s ago."));
+    EXPECT_FALSE(panel.drawing()->isEnabled());
+    health.bytesArrived(2400);
+    EXPECT_FALSE(panel.showsStale());
+    EXPECT_TRUE(panel.drawing()->isEnabled());
+}
