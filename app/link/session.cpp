@@ -217,4 +217,18 @@ bool Session::send(const QByteArray &frame)
     return true;
 }
 
+bool Session::sendStop()
+{
+    const auto frame = stopFrame(linkDialect());
+    return frame && send(*frame);
+}
+
+ronny_dialect Session::linkDialect() const
+{
+    if (auto *serial = qobject_cast<SerialLink *>(link_.get())) {
+        return serial->dialect();
+    }
+    return RONNY_DIALECT_STANDARD;
+}
+
 } // namespace ronny::link
