@@ -113,6 +113,8 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     });
     mapPanel_->view()->followHealth(session_.models().health());
     tuning_->followRobot(session_.models().tuning());
+    connect(&session_.models().robot(), &model::RobotState::modeChanged, simControls_,
+            &widgets::SimControls::showReportedMode);
 
     mapPanel_->view()->setFocus();
     restoreLayout();

@@ -1,6 +1,7 @@
 #include "widgets/protocol_inspector.hpp"
 
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QVBoxLayout>
 
 namespace ronny::widgets {
@@ -29,6 +30,15 @@ ProtocolInspector::ProtocolInspector(model::ProtocolLog &log, QWidget *parent)
     connect(types_, &QComboBox::currentIndexChanged, this,
             [this] { setTypeFilter(types_->currentData().toString()); });
     connect(&log_, &QAbstractItemModel::rowsInserted, this, &ProtocolInspector::noteTypes);
+    // Following is the user's choice, read from the scroll bar: at the
+    // bottom means follow.
+    QScrollBar *bar = table_->verticalScrollBar();
+    connect(bar, &QScrollBar::valueChanged, this, [this, bar](int value) { following_ = value >= bar->maximum(); });
+    connect(bar, &QScrollBar::rangeChanged, this, [this, bar] {
+        if (following_) {
+            bar->setValue(bar->maximum());
+        }
+    });
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &ProtocolInspector::showSelected);
 }
 

@@ -1,6 +1,8 @@
 // The protocol inspector panel (live and in replay): the decoded messages with
 // time, direction, header and fields, errors in red, a filter by type and the
-// raw bytes of the selected row in hex.
+// raw bytes of the selected row in hex. It follows new rows while the view
+// is at the bottom, as a terminal does, and stays where the user scrolled
+// to otherwise.
 #ifndef RONNY_WIDGETS_PROTOCOL_INSPECTOR_HPP
 #define RONNY_WIDGETS_PROTOCOL_INSPECTOR_HPP
 
@@ -26,6 +28,8 @@ public:
     QTableView *table() const { return table_; }
     QLabel *hexLabel() const { return hex_; }
     int visibleRows() const { return filter_.rowCount(); }
+    // Whether new rows scroll into view (the view is at its bottom).
+    bool isFollowing() const { return following_; }
 
 private:
     void noteTypes(const QModelIndex &parent, int first, int last);
@@ -37,6 +41,7 @@ private:
     QComboBox *types_;
     QTableView *table_;
     QLabel *hex_;
+    bool following_ = true;
 };
 
 } // namespace ronny::widgets

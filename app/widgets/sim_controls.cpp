@@ -2,6 +2,7 @@
 
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 namespace ronny::widgets {
@@ -40,6 +41,16 @@ void SimControls::showMissionState(const QString &state, bool stopped)
 {
     info_->setText(stopped ? tr("Simulated robot in maze %1: mission ended (%2).").arg(mazeName_, state)
                            : tr("Simulated robot in maze %1: mission state %2.").arg(mazeName_, state));
+}
+
+void SimControls::showReportedMode(model::RobotMode mode)
+{
+    if (mode == model::RobotMode::Unknown) {
+        return;
+    }
+    // Showing the robot's state is no request to change it.
+    const QSignalBlocker quiet(mode_);
+    mode_->setCurrentIndex(mode == model::RobotMode::Autonomous ? 0 : 1);
 }
 
 void SimControls::setSimulatorActive(bool active, const QString &mazeName)

@@ -8,6 +8,8 @@
 #include <QPushButton>
 #include <QWidget>
 
+#include "model/robot_state.hpp"
+
 namespace ronny::widgets {
 
 class SimControls : public QWidget {
@@ -19,6 +21,9 @@ public:
     void setSimulatorActive(bool active, const QString &mazeName = QString());
     // The firmware's mission state, as the simulated control unit reports it.
     void showMissionState(const QString &state, bool stopped);
+    // The mode switch shows what the robot reports (after a reset too),
+    // never only what was last chosen here.
+    void showReportedMode(model::RobotMode mode);
     QString infoText() const { return info_->text(); }
     QComboBox *modeSwitch() const { return mode_; }
     QPushButton *startButton() const { return start_; }

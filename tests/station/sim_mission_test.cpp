@@ -146,3 +146,21 @@ TEST(SimMission, TheOdometerNeverDecreasesWhileNetDistanceFollowsReversing)
     EXPECT_GE(robot.odometerMm(), forward + (forward - robot.totalDistanceMm()));
     EXPECT_TRUE(window.sensorPanel()->odometerText().startsWith(QString::number(robot.odometerMm()) + QStringLiteral(" mm")));
 }
+
+TEST(SimMission, TheModeSwitchShowsWhatTheRobotReportsAlsoAfterAReset)
+{
+    TemporarySettings settings;
+    MainWindow window(settings.settings());
+    window.show();
+    ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
+    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
+    QComboBox *modeSwitch = window.simControls()->modeSwitch();
+    modeSwitch->setCurrentIndex(1);
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Manual; }, 5000));
+    EXPECT_EQ(modeSwitch->currentIndex(), 1);
+    window.simControls()->resetButton()->click();
+    // The reset robot starts with its switch on autonomous, and says so.
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Autonomous; }, 5000));
+    EXPECT_EQ(modeSwitch->currentIndex(), 0);
+    EXPECT_EQ(modeSwitch->currentText(), QStringLiteral("autonomous"));
+}

@@ -1,5 +1,7 @@
 // The protocol inspector: decoded messages of both directions with time and
 // fields, errors in red, the filter by type and the raw bytes in hex.
+#include <QCoreApplication>
+#include <QScrollBar>
 #include <gtest/gtest.h>
 
 #include "log_cells.hpp"
@@ -58,4 +60,34 @@ TEST(ProtocolInspector, ShowsFieldsHighlightsErrorsFiltersAndShowsHex)
 
     inspector.table()->selectRow(0);
     EXPECT_EQ(inspector.hexLabel()->text(), QString::fromLatin1(frame.toHex(' ')));
+}
+
+TEST(ProtocolInspector, FollowsNewRowsUnlessTheUserScrolledAway)
+{
+    ProtocolLog log;
+    ProtocolInspector inspector(log);
+    inspector.resize(600, 300);
+    inspector.show();
+    QScrollBar *bar = inspector.table()->verticalScrollBar();
+    for (int i = 0; i < 200; ++i) {
+        log.add(decodedEntries(positionFrame(i % 30, 1), i * 0.1, false));
+    }
+    QCoreApplication::processEvents();
+    ASSERT_GT(bar->maximum(), 0);
+    EXPECT_EQ(bar->value(), bar->maximum()); // the newest row is in view
+    EXPECT_TRUE(inspector.isFollowing());
+
+    bar->setValue(0); // the user scrolls up to read
+    EXPECT_FALSE(inspector.isFollowing());
+    for (int i = 0; i < 50; ++i) {
+        log.add(decodedEntries(wallFrame(1, 1), 20 + i * 0.1, false));
+    }
+    QCoreApplication::processEvents();
+    EXPECT_EQ(bar->value(), 0);
+
+    bar->setValue(bar->maximum()); // back at the bottom: following again
+    log.add(decodedEntries(goalFrame(2, 2), 30, false));
+    QCoreApplication::processEvents();
+    EXPECT_EQ(bar->value(), bar->maximum());
+    EXPECT_EQ(inspector.table()->rowAt(inspector.table()->viewport()->height() - 2), log.rowCount() - 1);
 }
