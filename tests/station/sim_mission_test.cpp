@@ -17,6 +17,21 @@ using ronny::model::TuningValue;
 
 namespace {
 QString maze(const char *name) { return QStringLiteral(RONNY_TEST_MAZE_DIR "/") + QLatin1String(name); }
+
+// The window with the simulated robot open in a maze, at real-time pace.
+class SimulatedRobotWindow : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        window.show();
+        ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
+        ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
+    }
+    const RobotState &robot() { return window.session().models().robot(); }
+
+    TemporarySettings settings;
+    MainWindow window{settings.settings()};
+};
 } // namespace
 
 TEST(SimMission, UnreadableMazeIsRefusedWithTheProblem)
@@ -93,13 +108,8 @@ TEST(SimMission, ManualSessionDrivesTheSimulatedRobot)
     EXPECT_GT(window.session().models().stats().totals().bytesOut, 0);
 }
 
-TEST(SimMission, TuningPanelShowsWhatTheSimulatedFirmwareReports)
+TEST_F(SimulatedRobotWindow, TuningPanelShowsWhatTheSimulatedFirmwareReports)
 {
-    TemporarySettings settings;
-    MainWindow window(settings.settings());
-    window.show();
-    ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
-    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     ronny::widgets::TuningPanel *panel = window.tuningPanel();
     // The station asks on opening; the control unit answers with its defaults.
     ASSERT_TRUE(waitUntil([&] { return panel->robotText(TuningValue::Kp) != QStringLiteral("robot: unknown"); }, 5000));
@@ -117,16 +127,11 @@ TEST(SimMission, TuningPanelShowsWhatTheSimulatedFirmwareReports)
     EXPECT_TRUE(window.sensorPanel()->busHealthText().contains(QStringLiteral("retries")));
 }
 
-TEST(SimMission, TheOdometerNeverDecreasesWhileNetDistanceFollowsReversing)
+TEST_F(SimulatedRobotWindow, TheOdometerNeverDecreasesWhileNetDistanceFollowsReversing)
 {
-    TemporarySettings settings;
-    MainWindow window(settings.settings());
-    window.show();
-    ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
-    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     window.simControls()->modeSwitch()->setCurrentIndex(1);
     ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Manual; }, 5000));
-    const RobotState &robot = window.session().models().robot();
+    const RobotState &robot = this->robot();
     qint64 lastOdometer = 0;
     bool decreased = false;
     QObject::connect(&robot, &RobotState::changed, [&] {
@@ -147,13 +152,8 @@ TEST(SimMission, TheOdometerNeverDecreasesWhileNetDistanceFollowsReversing)
     EXPECT_TRUE(window.sensorPanel()->odometerText().startsWith(QString::number(robot.odometerMm()) + QStringLiteral(" mm")));
 }
 
-TEST(SimMission, TheModeSwitchShowsWhatTheRobotReportsAlsoAfterAReset)
+TEST_F(SimulatedRobotWindow, TheModeSwitchShowsWhatTheRobotReportsAlsoAfterAReset)
 {
-    TemporarySettings settings;
-    MainWindow window(settings.settings());
-    window.show();
-    ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
-    ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     QComboBox *modeSwitch = window.simControls()->modeSwitch();
     modeSwitch->setCurrentIndex(1);
     ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Manual; }, 5000));
