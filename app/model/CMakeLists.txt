@@ -4,9 +4,12 @@
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(model
     ir_sensors.hpp ir_sensors.cpp
+    link_health.hpp link_health.cpp
     link_stats.hpp link_stats.cpp
     map_window.hpp map_window.cpp
     map_model.hpp map_model.cpp
+    plausibility_check.hpp plausibility_check.cpp
+    regulator_tuning.hpp regulator_tuning.cpp
     robot_state.hpp robot_state.cpp
     sensor_history.hpp sensor_history.cpp
     protocol_log.hpp protocol_log.cpp

@@ -15,6 +15,7 @@ struct TrafficCounters {
     qint64 bytesIn = 0;
     qint64 bytesOut = 0;
     qint64 messages = 0;
+    qint64 suspect = 0; // frames with readings no robot can produce
     std::array<qint64, RONNY_ERROR_KIND_COUNT> errors{};
     qint64 droppedEvents = 0; // decoded while the GUI thread was behind, not shown (still recorded)
 };
@@ -29,6 +30,7 @@ public:
     void addMessages(qint64 messages) { totals_.messages += messages; }
     void addError(ronny_error_kind kind);
     void addDroppedEvents(qint64 events) { totals_.droppedEvents += events; }
+    void addSuspect() { ++totals_.suspect; }
 
     const TrafficCounters &totals() const { return totals_; }
     double bytesInPerSecond() const { return bytesInPerSecond_; }

@@ -3,6 +3,11 @@
 // with their session times. Out-of-range readings (0 below, 65535 above the
 // sensor's range) are kept as gaps (NaN), never as values.
 //
+// It also notes the outages: the robot sends sensor data at 5 Hz, so a
+// silence of more than a second between two messages (a link that went
+// quiet or was lost, live or in a replay) is an outage the plot must not
+// draw a line across.
+//
 // It keeps at most `bufferSeconds` of the newest data (the user sets it:
 // seconds up to a whole session), and at most kMaxPointsPerSeries points per
 // series (about 8 MB each): the oldest go first when a flood of messages
@@ -30,6 +35,13 @@ public:
     static constexpr double kWholeSession = 1e12; // a buffer that never drops data by age
     // Sensor messages come at 5 to 50 Hz: 524,288 points hold 3 hours at 50 Hz.
     static constexpr std::size_t kMaxPointsPerSeries = 512 * 1024;
+    // Longer silences between two messages are outages.
+    static constexpr double kOutageSeconds = 1.0;
+
+    struct Outage {
+        double from; // the last message before the silence
+        double to;   // the first message after it
+    };
 
     explicit SensorHistory(QObject *parent = nullptr);
 
@@ -37,6 +49,10 @@ public:
 
     // Adds what the event says at session time `seconds` (non-decreasing).
     void add(double seconds, const ronny::Event &event);
+    // Oldest first.
+    const std::vector<Outage> &outages() const { return outages_; }
+    // Whether an outage lies between two times (from <= to).
+    bool outageBetween(double from, double to) const;
     void clear();
 
     void setBufferSeconds(double seconds);
@@ -63,7 +79,11 @@ private:
     void addDriven(double seconds, int distanceMm);
     void dropOld();
 
+    void noteMessageAt(double seconds);
+
     std::array<std::vector<QPointF>, kSeriesCount> series_;
+    std::vector<Outage> outages_;
+    double lastMessageSeconds_ = -1;
     double drivenMm_ = 0;
     double bufferSeconds_ = 600;
 };

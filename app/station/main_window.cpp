@@ -22,6 +22,7 @@
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
 #include "widgets/about_dialog.hpp"
+#include "widgets/link_banner.hpp"
 #include "widgets/dock_on_screen.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
 #include "widgets/reading_order.hpp"
@@ -64,7 +65,7 @@ constexpr int kHistoryColumnMin = 420;
 MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     : QMainWindow(parent), settings_(settings), teleop_(new widgets::TeleopController(this, this)),
       connection_(new widgets::ConnectionBar(this)),
-      statusBar_(new widgets::LinkStatusBar(session_.models().stats(), this)),
+      statusBar_(new widgets::LinkStatusBar(session_.models().stats(), session_.models().health(), this)),
       mapPanel_(new widgets::MapPanel(session_.models().map(), this)),
       sensorPanel_(new widgets::SensorPanel(session_.models().robot(), this)),
       teleopPad_(new widgets::TeleopPad(*teleop_, this)),
@@ -82,6 +83,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     layout->addWidget(banner_);
     banner_->addBanner(openFailure_);
     banner_->addBanner(new widgets::RecordingNotice(session_, central));
+    banner_->addBanner(new widgets::LinkBanner(session_, banner_));
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
     statusBar()->addPermanentWidget(statusBar_, 1);
@@ -104,6 +106,17 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     connect(tuning_, &widgets::TuningPanel::valuesSent, this,
             [this](const widgets::TuningValues &values) { settings_.setTuning(values); });
     connectSession();
+    sensorPanel_->followHealth(session_.models().health());
+    mapPanel_->keepMapBox()->setChecked(settings_.keepMapOnNewLink());
+    session_.setKeepMapOnNewLink(settings_.keepMapOnNewLink());
+    connect(mapPanel_->keepMapBox(), &QCheckBox::toggled, this, [this](bool keep) {
+        settings_.setKeepMapOnNewLink(keep);
+        session_.setKeepMapOnNewLink(keep);
+    });
+    mapPanel_->view()->followHealth(session_.models().health());
+    tuning_->followRobot(session_.models().tuning());
+    connect(&session_.models().robot(), &model::RobotState::modeChanged, simControls_,
+            &widgets::SimControls::showReportedMode);
 
     mapPanel_->view()->setFocus();
     restoreLayout();

@@ -21,6 +21,7 @@ MapColors::MapColors(const QPalette &palette)
     grid = mixedColour(base, text, 0.6);
     goal = dark ? QColor(0xff, 0x55, 0x55) : QColor(0xd0, 0x1e, 0x1e);
     robot = dark ? QColor(0x4d, 0x9b, 0xff) : QColor(0x1e, 0x50, 0xe6);
+    staleRobot = mixedColour(robot, unexplored, 0.65);
     robotArrow = dark ? QColor(0x10, 0x10, 0x10) : QColor(0xff, 0xff, 0xff);
     path = mixedColour(base, robot, 0.4);
 }
@@ -194,7 +195,7 @@ void MapView::paintRobot(QPainter &painter) const
     }
     const QRectF cell = cellRect(*robot);
     const MapColors colours(palette());
-    painter.fillRect(cell, colours.robot);
+    painter.fillRect(cell, staleRobot_ ? colours.staleRobot : colours.robot);
 
     // The heading arrow: a white triangle in the middle half of the square.
     const double half = cell.width() / 4;
@@ -208,6 +209,17 @@ void MapView::paintRobot(QPainter &painter) const
     painter.setBrush(colours.robotArrow);
     painter.drawPolygon(arrow);
     painter.restore();
+}
+
+void MapView::followHealth(const model::LinkHealth &health)
+{
+    connect(&health, &model::LinkHealth::healthChanged, this, [this, &health] {
+        if (staleRobot_ != !health.isCurrent()) {
+            staleRobot_ = !health.isCurrent();
+            update();
+        }
+    });
+    staleRobot_ = !health.isCurrent();
 }
 
 void MapView::setHovered(std::optional<QPoint> cell)

@@ -8,6 +8,7 @@
 #include <QWidget>
 #include <optional>
 
+#include "model/link_health.hpp"
 #include "model/map_model.hpp"
 
 namespace ronny::widgets {
@@ -23,6 +24,7 @@ struct MapColors {
     QColor wall;
     QColor goal;
     QColor robot;
+    QColor staleRobot; // the robot colour, greyed: where it was
     QColor robotArrow;
     QColor path; // a faint robot colour
     QColor grid;
@@ -32,6 +34,11 @@ class MapView : public QWidget {
     Q_OBJECT
 public:
     explicit MapView(const model::MapModel &model, QWidget *parent = nullptr);
+
+    // Draws the robot marker greyed whenever the link is not live: where it
+    // was, not where it is.
+    void followHealth(const model::LinkHealth &health);
+    bool showsStaleRobot() const { return staleRobot_; }
 
     // The widget rectangle of a map cell (empty when outside the window).
     QRectF cellRect(QPoint cell) const;
@@ -60,6 +67,7 @@ private:
 
     const model::MapModel &model_;
     std::optional<QPoint> hovered_;
+    bool staleRobot_ = false;
 };
 
 } // namespace ronny::widgets

@@ -1,11 +1,13 @@
 // The robot's sensors in words and numbers: the drawing with the five IR
-// distances, the distance driven, the tape sensor and the reported mode.
+// distances, the distance driven (net and odometer), the tape sensor, the
+// reported mode and the communication unit's bus health.
 #ifndef RONNY_WIDGETS_SENSOR_PANEL_HPP
 #define RONNY_WIDGETS_SENSOR_PANEL_HPP
 
 #include <QLabel>
 #include <QWidget>
 
+#include "model/link_health.hpp"
 #include "model/robot_state.hpp"
 #include "widgets/robot_drawing.hpp"
 
@@ -16,21 +18,36 @@ class SensorPanel : public QWidget {
 public:
     explicit SensorPanel(const model::RobotState &state, QWidget *parent = nullptr);
 
+    // Draws the values as stale (greyed, with their age) whenever the link
+    // is not live.
+    void followHealth(const model::LinkHealth &health);
+    // "Not current: the link is lost; the last message came 3.2 s ago."
+    // Empty while the values are current.
+    QString staleText() const { return stale_->isHidden() ? QString() : stale_->text(); }
+    bool showsStale() const { return !stale_->isHidden(); }
+
     RobotDrawing *drawing() const { return drawing_; }
     QString distanceDrivenText() const { return distance_->text(); }
     QString tapeFoundText() const { return tapeFound_->text(); }
     QString tapeReferenceText() const { return tapeReference_->text(); }
     QString modeText() const { return mode_->text(); }
+    QString odometerText() const { return odometer_->text(); }
+    QString busHealthText() const { return busHealth_->text(); }
 
 private:
     void refresh();
+    void showHealth(const model::LinkHealth &health);
 
     const model::RobotState &state_;
+    QLabel *stale_;
+    QWidget *facts_;
     RobotDrawing *drawing_;
     QLabel *distance_;
     QLabel *tapeFound_;
     QLabel *tapeReference_;
     QLabel *mode_;
+    QLabel *odometer_;
+    QLabel *busHealth_;
 };
 
 } // namespace ronny::widgets

@@ -68,6 +68,8 @@ public:
     QImage exportImage();
 
     double secondsAtX(double x) const;
+    // The top of the IR axis (millimetres) as the current view draws it.
+    double irAxisMaximum() const { return maximumIn(viewRange(), false); }
 
 signals:
     void frozenChanged(bool frozen);

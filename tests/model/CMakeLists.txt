@@ -6,5 +6,8 @@ ronny_station_tests(model
     station_models_test.cpp
     ir_sensors_test.cpp
     link_stats_test.cpp
+    link_health_test.cpp
+    plausibility_check_test.cpp
+    regulator_tuning_test.cpp
     sensor_history_test.cpp
   LIBRARIES ronny::model)

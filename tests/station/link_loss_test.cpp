@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "event_loop.hpp"
+#include "link/command_frames.hpp"
 #include "pty_pair.hpp"
 #include "robot_frames.hpp"
+#include "stable_port_name.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
 
@@ -15,22 +17,6 @@ using namespace ronny::link;
 using namespace ronny::model;
 using namespace ronny::station;
 using namespace ronny::test;
-
-// The robot's port under a stable name (like /dev/rfcomm0), pointing at
-// whichever pseudo-terminal currently plays the robot.
-class StablePortName {
-public:
-    QString path() const { return dir_.filePath(QStringLiteral("robot")); }
-    void pointAt(const QString &target)
-    {
-        QFile::remove(path());
-        ASSERT_TRUE(QFile::link(target, path()));
-    }
-    void remove() { QFile::remove(path()); }
-
-private:
-    QTemporaryDir dir_;
-};
 
 TEST(LinkLoss, StationShowsItKeepsStateAndReconnects)
 {
@@ -83,8 +69,10 @@ TEST(LinkLoss, StationShowsItKeepsStateAndReconnects)
     QByteArray sent;
     ASSERT_TRUE(waitUntil([&] {
         sent += newRobot->readAvailable();
-        return !sent.isEmpty();
+        return sent.size() > requestRegulatorSettingsFrame().size();
     }));
     window.teleop().releaseAll();
-    EXPECT_EQ(static_cast<uint8_t>(sent[0]), RONNY_HDR_DRIVE_FORWARD);
+    // Back, the station first asks the robot for its settings again.
+    EXPECT_TRUE(sent.startsWith(requestRegulatorSettingsFrame()));
+    EXPECT_EQ(static_cast<uint8_t>(sent[requestRegulatorSettingsFrame().size()]), RONNY_HDR_DRIVE_FORWARD);
 }
