@@ -24,6 +24,9 @@ void LinkBanner::followHealth(model::Health health)
 {
     switch (health) {
     case model::Health::Lost:
+        if (!wasLive_) {
+            break;
+        }
         wasLost_ = true;
         hideTimer_.stop();
         showBanner(tr("Link lost: %1 What you see is from before the loss.").arg(linkText_),
@@ -31,6 +34,7 @@ void LinkBanner::followHealth(model::Health health)
         break;
     case model::Health::Live:
     case model::Health::Quiet:
+        wasLive_ = true;
         if (wasLost_) {
             wasLost_ = false;
             showBanner(tr("Link back: %1").arg(linkText_), QColor(215, 240, 215));
@@ -39,6 +43,7 @@ void LinkBanner::followHealth(model::Health health)
         break;
     case model::Health::NoLink:
         wasLost_ = false;
+        wasLive_ = false;
         hideTimer_.stop();
         hide();
         break;

@@ -25,6 +25,9 @@ private:
 
     QString linkText_;
     bool wasLost_ = false;
+    // The link has been live since it was opened: only such a link can be
+    // lost (a port that never opened is the open-failure banner's news).
+    bool wasLive_ = false;
     QTimer hideTimer_;
 };
 

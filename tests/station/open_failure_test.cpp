@@ -25,6 +25,15 @@ protected:
         spin(50);
     }
     QString bannerText() const { return window->openFailureBanner()->text(); }
+    // The object names of the banners shown, for a failure's message.
+    std::string shownBanners() const
+    {
+        std::string names;
+        for (QWidget *banner : window->banner()->findChildren<QWidget *>(QString(), Qt::FindDirectChildrenOnly))
+            if (banner->isVisible())
+                names += banner->objectName().toStdString() + " ";
+        return names;
+    }
     bool bannerShown() const { return window->openFailureBanner()->isVisible() && window->banner()->isVisible(); }
     TemporarySettings settings;
     std::unique_ptr<MainWindow> window;
@@ -59,5 +68,5 @@ TEST_F(OpenFailure, APortThatCannotOpenIsSaidAndDismissable)
     EXPECT_TRUE(bannerText().contains(QStringLiteral("ttyNothing"))) << bannerText().toStdString();
     QTest::mouseClick(window->openFailureBanner()->dismissButton(), Qt::LeftButton);
     EXPECT_FALSE(window->openFailureBanner()->isVisible());
-    EXPECT_FALSE(window->banner()->isVisible()); // it takes no room once empty
+    EXPECT_FALSE(window->banner()->isVisible()) << shownBanners(); // it takes no room once empty
 }
