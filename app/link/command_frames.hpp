@@ -3,7 +3,7 @@
 //
 // Only one data byte carries KP or KD, so the byte is the gain in steps of
 // 32: byte 100 = gain 3200 and byte 145 = gain 4640, the 2015 firmware's
-// defaults (digest section 2).
+// defaults (2015 system section 2.2).
 #ifndef RONNY_LINK_COMMAND_FRAMES_HPP
 #define RONNY_LINK_COMMAND_FRAMES_HPP
 

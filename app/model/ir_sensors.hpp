@@ -1,5 +1,5 @@
 // The five IR distance sensors as the user sees them: names, measuring ranges
-// (digest section 1) and how a reported value reads in words. The sensor unit
+// (2015 system section 7.1) and how a reported value reads in words. The sensor unit
 // reports a reading below range as 0 and above range as 65535; the station
 // never shows those numbers as distances.
 #ifndef RONNY_MODEL_IR_SENSORS_HPP

@@ -1,4 +1,4 @@
-// Speed figures of the ground station (issue 5). Prints figures; asserts
+// Speed figures of the ground station. Prints figures; asserts
 // nothing (timings depend on the machine).
 //
 //   station_bench [--cpu-seconds N] [--skip-cpu] [--only replay|plot]
@@ -9,7 +9,7 @@
 // 3. GUI thread blocking: the longest gap of a 1 ms GUI-thread timer while
 //    the link thread decodes a flood at ten times the robot's byte rate;
 // 4. replay: loading and seeking in a 30-minute session; the sensor plot
-//    redrawing a 30-minute session (issue 6);
+//    redrawing a 30-minute session;
 // 5. CPU: the station's own CPU use while `ronny sim --pty` (another process)
 //    runs a live real-time autonomous mission against it.
 #include <QApplication>
