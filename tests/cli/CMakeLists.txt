@@ -1,6 +1,6 @@
 # Tests of app/cli: they run the real `ronny` binary, as a user would, on
-# byte streams, JSON lines and recordings. (`ronny maze|sim|mission` are
-# tested with the simulator, in tests/sim.)
+# byte streams, JSON lines and recordings, and `ronny maze|sim|mission` on
+# the bundled mazes (a simulated robot through a real pseudo-terminal too).
 set(RONNY_CLI_WORK_DIR ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${RONNY_CLI_WORK_DIR})
 
@@ -9,10 +9,12 @@ add_executable(cli_tests
   cli_test.cpp
   sample_test.cpp
   recording_commands_test.cpp
-  hostile_input_test.cpp)
+  hostile_input_test.cpp
+  sim_commands_test.cpp
+  sim_pty_test.cpp)
 # ronny::protocol_cpp brings the C library (to build input streams) and
 # nlohmann json; the recording test support writes recordings from chunks.
-target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp recording_test_support GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp ronny::sim recording_test_support GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   RONNY_CLI_PATH="$<TARGET_FILE:ronny>"
   RONNY_CLI_WORK_DIR="${RONNY_CLI_WORK_DIR}"

@@ -1,12 +1,12 @@
-# Tests of the simulator (firmware/sim) and of `ronny maze|sim|mission`.
+# Tests of the simulator (firmware/sim): mazes, world, simulation, missions.
 set(RONNY_MAZE_DIR ${PROJECT_SOURCE_DIR}/resources/mazes)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 # One executable, sim_tests (ctest names "sim."): the maze model, the world
 # and its parts, the simulation, whole missions (slow in the sanitizer build:
 # a few minutes, so each mission suite is its own ctest test that ctest -j
-# runs side by side), and the `ronny` tool's simulator commands, run as a
-# user would.
+# runs side by side). The `ronny` tool's simulator commands are tested in
+# tests/cli, with the other commands.
 add_executable(sim_tests
     maze_file_test.cpp
     maze_check_test.cpp
@@ -20,15 +20,9 @@ add_executable(sim_tests
     simulation_test.cpp
     reports_test.cpp
     mission_test.cpp
-    mission_stream_test.cpp
-    sim_pty_test.cpp
-    cli_commands_test.cpp
-    ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp)
-target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+    mission_stream_test.cpp)
 target_link_libraries(sim_tests PRIVATE ronny_sim ronny_protocol nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(sim_tests PRIVATE RONNY_CLI_PATH="$<TARGET_FILE:ronny>"
-                                             RONNY_MAZE_DIR="${RONNY_MAZE_DIR}")
-add_dependencies(sim_tests ronny)
+target_compile_definitions(sim_tests PRIVATE RONNY_MAZE_DIR="${RONNY_MAZE_DIR}")
 ronny_warnings(sim_tests)
 gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1800)
 

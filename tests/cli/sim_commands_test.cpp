@@ -47,7 +47,7 @@ std::string tempFile(const std::string &name, const std::string &contents)
 
 TEST(CliMaze, CheckAcceptsABundledMaze)
 {
-    const Result result = runRonny(std::string("maze check '") + RONNY_MAZE_DIR + "/07-loop-replan.txt'");
+    const Result result = runRonny(std::string("maze check '") + RONNY_MAZES_DIR + "/07-loop-replan.txt'");
     EXPECT_EQ(result.status, 0);
     EXPECT_NE(result.out.find("valid maze"), std::string::npos);
 }
@@ -91,7 +91,7 @@ TEST(CliMission, JsonHasExactlyTheListedKeysAndTheExitStatusFollowsThem)
 {
     const std::string record = (std::filesystem::temp_directory_path() / "ronny-sim-test-record.bin").string();
     const Result result =
-        runRonny(std::string("mission --maze '") + RONNY_MAZE_DIR + "/01-straight.txt' --seed 3 --json --record '" + record + "'");
+        runRonny(std::string("mission --maze '") + RONNY_MAZES_DIR + "/01-straight.txt' --seed 3 --json --record '" + record + "'");
     const auto json = nlohmann::json::parse(result.out); // exactly one object, nothing else
     ASSERT_TRUE(json.is_object());
     const std::vector<std::string> keys = {"completed",        "mapping_time_s",       "rescue_time_s",
