@@ -15,10 +15,10 @@
 
 namespace {
 
-using ronny_test::ProcessResult;
-using ronny_test::readFile;
-using ronny_test::runProcess;
-using ronny_test::writeFile;
+using ronny::test::ProcessResult;
+using ronny::test::readFile;
+using ronny::test::runProcess;
+using ronny::test::writeFile;
 
 const std::string kRonny = RONNY_CLI_PATH;
 const std::string kWorkDir = RONNY_CLI_WORK_DIR;

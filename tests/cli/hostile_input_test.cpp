@@ -22,9 +22,9 @@
 namespace ronny::recording {
 namespace {
 
-using ronny_test::ProcessResult;
-using ronny_test::runProcess;
-using ronny_test::writeFile;
+using ronny::test::ProcessResult;
+using ronny::test::runProcess;
+using ronny::test::writeFile;
 
 const std::string kRonny = RONNY_CLI_PATH;
 const std::string kMaze = std::string(RONNY_MAZES_DIR) + "/02-turns.txt";
@@ -207,7 +207,7 @@ TEST_F(HostileInput, DecodePrintsRecordsWhileTheFileIsStillComing)
 {
     const std::string fifo = file("live.fifo");
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-    ronny_test::BackgroundProcess decode({kRonny, "decode", fifo});
+    ronny::test::BackgroundProcess decode({kRonny, "decode", fifo});
     const int writer = ::open(fifo.c_str(), O_WRONLY);
     ASSERT_GE(writer, 0);
     const std::vector<uint8_t> bytes = testing::writeRecording(file("s.ronnyrec"), SessionHeader{}, testing::smallSession());

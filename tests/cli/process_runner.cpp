@@ -17,7 +17,7 @@
 
 extern char **environ;
 
-namespace ronny_test {
+namespace ronny::test {
 namespace {
 
 std::vector<char *> argvPointers(const std::vector<std::string> &argv)
@@ -177,4 +177,4 @@ int BackgroundProcess::stop()
     return status_;
 }
 
-} // namespace ronny_test
+} // namespace ronny::test

@@ -9,7 +9,7 @@
 #include <sys/types.h>
 #include <vector>
 
-namespace ronny_test {
+namespace ronny::test {
 
 struct ProcessResult {
     int exitStatus = -1; // the exit code, or -1 when the program did not exit normally
@@ -50,6 +50,6 @@ private:
 std::string readFile(const std::string &path);
 void writeFile(const std::string &path, const std::string &contents);
 
-} // namespace ronny_test
+} // namespace ronny::test
 
 #endif

@@ -20,7 +20,7 @@
 namespace ronny::recording {
 namespace {
 
-using ronny_test::runProcess;
+using ronny::test::runProcess;
 
 const std::string kRonny = RONNY_CLI_PATH;
 
@@ -264,7 +264,7 @@ TEST_F(CliTest, ReplayPlaysTheReceivedBytesIntoAPseudoTerminalAtPace)
     }
     testing::writeRecording(file("s.ronnyrec"), SessionHeader{}, chunks);
     const double speed = 4.0;
-    ronny_test::BackgroundProcess replay({kRonny, "replay", file("s.ronnyrec"), "--pty", "--speed", "4"});
+    ronny::test::BackgroundProcess replay({kRonny, "replay", file("s.ronnyrec"), "--pty", "--speed", "4"});
     const std::string path = replay.readLine(std::chrono::seconds(10));
     ASSERT_FALSE(path.empty());
     const int client = openClient(path);
@@ -291,7 +291,7 @@ TEST_F(CliTest, ReplayOfACutFilePlaysTheIntactPartAndReportsTheDamage)
                                           {Direction::Received, 1000, relay({6, 7, 8, 9, 10})}});
     bytes.resize(bytes.size() - 2);
     testing::writeBytes(file("cut.ronnyrec"), bytes);
-    ronny_test::BackgroundProcess replay({kRonny, "replay", file("cut.ronnyrec"), "--pty", "--speed", "100"});
+    ronny::test::BackgroundProcess replay({kRonny, "replay", file("cut.ronnyrec"), "--pty", "--speed", "100"});
     const std::string path = replay.readLine(std::chrono::seconds(10));
     ASSERT_FALSE(path.empty());
     const int client = openClient(path);
@@ -310,7 +310,7 @@ TEST_F(CliTest, ReplayOfHostileTimesNeitherStallsNorWaitsForEver)
                             {{Direction::Received, 0, relay({1, 2, 3, 4, 5})},
                              {Direction::Received, UINT64_MAX, relay({6, 7, 8, 9, 10})},
                              {Direction::Received, 1000, relay({11, 12, 13, 14, 15})}});
-    ronny_test::BackgroundProcess replay({kRonny, "replay", file("times.ronnyrec"), "--pty", "--speed", "1000000"});
+    ronny::test::BackgroundProcess replay({kRonny, "replay", file("times.ronnyrec"), "--pty", "--speed", "1000000"});
     const std::string path = replay.readLine(std::chrono::seconds(10));
     ASSERT_FALSE(path.empty());
     const int client = openClient(path);

@@ -13,10 +13,10 @@
 
 namespace {
 
-using ronny_test::ProcessResult;
-using ronny_test::readFile;
-using ronny_test::runProcess;
-using ronny_test::writeFile;
+using ronny::test::ProcessResult;
+using ronny::test::readFile;
+using ronny::test::runProcess;
+using ronny::test::writeFile;
 
 struct Sample {
     const char *file;

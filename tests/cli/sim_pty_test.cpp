@@ -98,7 +98,7 @@ private:
 
 TEST(SimPty, ManualDrivingMovesTheRobotAndItStopsWithin200ms)
 {
-    ronny_test::BackgroundProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZES_DIR "/01-straight.txt", "--mode", "manual", "--pty"});
+    ronny::test::BackgroundProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZES_DIR "/01-straight.txt", "--mode", "manual", "--pty"});
     ASSERT_TRUE(sim.started());
     const std::string path = sim.readLine(std::chrono::seconds(10));
     ASSERT_EQ(path.rfind("/dev/", 0), 0u) << "first line: " << path;
@@ -139,7 +139,7 @@ TEST(SimPty, ManualDrivingMovesTheRobotAndItStopsWithin200ms)
 
 TEST(SimPty, AutonomousModePressesStartWhenTheClientOpensThePort)
 {
-    ronny_test::BackgroundProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZES_DIR "/01-straight.txt", "--pty"});
+    ronny::test::BackgroundProcess sim({RONNY_CLI_PATH, "sim", "--maze", RONNY_MAZES_DIR "/01-straight.txt", "--pty"});
     ASSERT_TRUE(sim.started());
     const std::string path = sim.readLine(std::chrono::seconds(10));
     ASSERT_EQ(path.rfind("/dev/", 0), 0u) << "first line: " << path;

@@ -6,12 +6,12 @@ if(NOT TARGET ronny_emu_bus)
   return()
 endif()
 
-add_executable(ronny_emu_bus_tests
+add_executable(emu_bus_tests
     twi_test_bench.cpp
     twi_bus_test.cpp)
-target_link_libraries(ronny_emu_bus_tests PRIVATE ronny_emu_bus GTest::gtest_main)
-ronny_warnings(ronny_emu_bus_tests)
-gtest_discover_tests(ronny_emu_bus_tests TEST_PREFIX "emu.bus." PROPERTIES LABELS emu)
+target_link_libraries(emu_bus_tests PRIVATE ronny_emu_bus GTest::gtest_main)
+ronny_warnings(emu_bus_tests)
+gtest_discover_tests(emu_bus_tests TEST_PREFIX "emu.bus." PROPERTIES LABELS emu)
 
 if(NOT TARGET ronny_emu)
   return()
@@ -48,59 +48,59 @@ set(RONNY_EMU_TEST_DEFINITIONS
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 # Quick tests: the images, the crash reports, the register map.
-add_executable(ronny_emu_chip_tests
+add_executable(emu_chip_tests
     image_test.cpp
     crash_test.cpp
     register_map_test.cpp
     emu_test_support.cpp
     ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp
     ${RONNY_EMU_LSAN_SOURCE})
-target_include_directories(ronny_emu_chip_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-target_link_libraries(ronny_emu_chip_tests PRIVATE ronny_emu GTest::gtest_main)
-target_compile_definitions(ronny_emu_chip_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS}
+target_include_directories(emu_chip_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_link_libraries(emu_chip_tests PRIVATE ronny_emu GTest::gtest_main)
+target_compile_definitions(emu_chip_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS}
     RONNY_AVR_IO_HEADER="${RONNY_AVR_IO_HEADER}")
-add_dependencies(ronny_emu_chip_tests ronny_emu_test_images ronny-emu ronny ronny_avr_images)
-ronny_warnings(ronny_emu_chip_tests)
-gtest_discover_tests(ronny_emu_chip_tests TEST_PREFIX "emu.chip." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS emu)
+add_dependencies(emu_chip_tests ronny_emu_test_images ronny-emu ronny ronny_avr_images)
+ronny_warnings(emu_chip_tests)
+gtest_discover_tests(emu_chip_tests TEST_PREFIX "emu.chip." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS emu)
 
 # The project's images measured on the emulated pins (a few emulated
 # seconds each).
-add_executable(ronny_emu_board_tests
+add_executable(emu_board_tests
     board_measure_test.cpp
     emu_test_support.cpp
     ${RONNY_EMU_LSAN_SOURCE})
-target_link_libraries(ronny_emu_board_tests PRIVATE ronny_emu GTest::gtest_main)
-target_compile_definitions(ronny_emu_board_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
-add_dependencies(ronny_emu_board_tests ronny_avr_images)
-ronny_warnings(ronny_emu_board_tests)
-gtest_discover_tests(ronny_emu_board_tests TEST_PREFIX "emu.board." DISCOVERY_TIMEOUT 60
+target_link_libraries(emu_board_tests PRIVATE ronny_emu GTest::gtest_main)
+target_compile_definitions(emu_board_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
+add_dependencies(emu_board_tests ronny_avr_images)
+ronny_warnings(emu_board_tests)
+gtest_discover_tests(emu_board_tests TEST_PREFIX "emu.board." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS emu TIMEOUT 300)
 
 # Whole missions (a minute of wall time each or more, so each in its own
 # process: ctest runs them side by side).
 find_package(nlohmann_json 3.10 REQUIRED)
-add_executable(ronny_emu_mission_tests
+add_executable(emu_mission_tests
     mission_test.cpp
     emu_test_support.cpp
     ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp
     ${RONNY_EMU_LSAN_SOURCE})
-target_include_directories(ronny_emu_mission_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-target_link_libraries(ronny_emu_mission_tests PRIVATE ronny_emu nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(ronny_emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
-add_dependencies(ronny_emu_mission_tests ronny-emu ronny ronny_avr_images)
-ronny_warnings(ronny_emu_mission_tests)
-gtest_discover_tests(ronny_emu_mission_tests TEST_PREFIX "emu.mission." DISCOVERY_TIMEOUT 60
+target_include_directories(emu_mission_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_link_libraries(emu_mission_tests PRIVATE ronny_emu nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
+add_dependencies(emu_mission_tests ronny-emu ronny ronny_avr_images)
+ronny_warnings(emu_mission_tests)
+gtest_discover_tests(emu_mission_tests TEST_PREFIX "emu.mission." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS emu TIMEOUT 900)
 
 # The ground station on the emulated robot's pseudo-terminal (offscreen).
 if(RONNY_BUILD_STATION)
-  add_executable(ronny_emu_station_tests station_e2e_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp)
-  target_include_directories(ronny_emu_station_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-  target_link_libraries(ronny_emu_station_tests PRIVATE ronny::station ronny_station_test_support ronny_qt_test_main
+  add_executable(emu_station_tests station_e2e_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp)
+  target_include_directories(emu_station_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+  target_link_libraries(emu_station_tests PRIVATE ronny::station ronny_station_test_support ronny_qt_test_main
                                                         nlohmann_json::nlohmann_json)
-  target_compile_definitions(ronny_emu_station_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
-  add_dependencies(ronny_emu_station_tests ronny-emu ronny ronny_avr_images)
-  ronny_warnings(ronny_emu_station_tests)
-  gtest_discover_tests(ronny_emu_station_tests TEST_PREFIX "emu.station." DISCOVERY_TIMEOUT 60
+  target_compile_definitions(emu_station_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
+  add_dependencies(emu_station_tests ronny-emu ronny ronny_avr_images)
+  ronny_warnings(emu_station_tests)
+  gtest_discover_tests(emu_station_tests TEST_PREFIX "emu.station." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS emu TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()

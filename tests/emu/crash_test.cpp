@@ -42,7 +42,7 @@ TEST(Crashes, SleepWithInterruptsOffIsReported)
 
 TEST(Crashes, TheProgramsExitWithThreeAndSayWhichChip)
 {
-    const auto run = ronny_test::runProcess({RONNY_EMU_PROGRAM, "run", "--maze", bundledMaze("01-straight.txt"),
+    const auto run = ronny::test::runProcess({RONNY_EMU_PROGRAM, "run", "--maze", bundledMaze("01-straight.txt"),
                                              "--seconds", "1", "--comm", testImage("crash_sleep_atmega1284p.elf")});
     EXPECT_EQ(run.exitStatus, 3);
     EXPECT_NE(run.err.find("comm unit crashed after"), std::string::npos) << run.err;

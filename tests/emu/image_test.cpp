@@ -82,11 +82,11 @@ TEST(Images, TheRobotChecksEveryImageBeforeRunning)
 TEST(Images, BothProgramsNameTheBadImageAndExitWithTwo)
 {
     const std::string wrong = testImage("idle_atmega328p.elf");
-    const auto mission = ronny_test::runProcess(
+    const auto mission = ronny::test::runProcess(
         {RONNY_CLI_PROGRAM, "mission", "--emulated", "--maze", bundledMaze("01-straight.txt"), "--sensor", wrong});
     EXPECT_EQ(mission.exitStatus, 2);
     EXPECT_NE(mission.err.find(wrong), std::string::npos) << mission.err;
-    const auto serve = ronny_test::runProcess({RONNY_EMU_PROGRAM, "serve", "--maze", bundledMaze("01-straight.txt"),
+    const auto serve = ronny::test::runProcess({RONNY_EMU_PROGRAM, "serve", "--maze", bundledMaze("01-straight.txt"),
                                                "--pty", "--images", testImage("missing")});
     EXPECT_EQ(serve.exitStatus, 2);
     EXPECT_NE(serve.err.find(testImage("missing") + "/ronny_control.elf"), std::string::npos) << serve.err;

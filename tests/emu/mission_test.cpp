@@ -111,9 +111,9 @@ nlohmann::json lastJsonLine(const std::string &out)
 TEST(Mission, RonnyMissionEmulatedScoresAsTheSimulatorDoes)
 {
     const std::string maze = bundledMaze("08-goal-next-to-start.txt");
-    const auto emulated = ronny_test::runProcess({RONNY_CLI_PROGRAM, "mission", "--emulated", "--json", "--maze", maze});
+    const auto emulated = ronny::test::runProcess({RONNY_CLI_PROGRAM, "mission", "--emulated", "--json", "--maze", maze});
     const auto simulated =
-        ronny_test::runProcess({RONNY_CLI_PROGRAM, "mission", "--json", "--maze", maze});
+        ronny::test::runProcess({RONNY_CLI_PROGRAM, "mission", "--json", "--maze", maze});
     ASSERT_EQ(simulated.exitStatus, 0) << simulated.err;
     EXPECT_EQ(emulated.exitStatus, 0) << emulated.out << emulated.err;
     const nlohmann::json e = lastJsonLine(emulated.out), s = lastJsonLine(simulated.out);

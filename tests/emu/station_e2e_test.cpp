@@ -31,7 +31,7 @@ TEST(StationOnEmulatedRobot, AHeldKeyDrivesTheRobot)
 {
     const std::string report = std::string(RONNY_EMU_WORK_DIR) + "/station_e2e_report.json";
     std::remove(report.c_str());
-    ronny_test::BackgroundProcess emulator({RONNY_CLI_PROGRAM, "emu", "--maze", std::string(RONNY_EMU_MAZE_DIR) + "/01-straight.txt",
+    ronny::test::BackgroundProcess emulator({RONNY_CLI_PROGRAM, "emu", "--maze", std::string(RONNY_EMU_MAZE_DIR) + "/01-straight.txt",
                               "--mode", "manual", "--pty", "--report", report});
     const std::string pty = emulator.readLine(std::chrono::seconds(20));
     ASSERT_FALSE(pty.empty()) << "ronny emu printed no pseudo-terminal";

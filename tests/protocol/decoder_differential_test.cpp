@@ -20,7 +20,7 @@
 
 namespace {
 
-using namespace ronny_test;
+using namespace ronny::test;
 
 constexpr ronny_stream_count kCountMax = std::numeric_limits<ronny_stream_count>::max();
 

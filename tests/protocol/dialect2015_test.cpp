@@ -6,7 +6,7 @@
 
 namespace {
 
-using namespace ronny_test;
+using namespace ronny::test;
 
 const ronny_dialect kStd = RONNY_DIALECT_STANDARD;
 const ronny_dialect k2015 = RONNY_DIALECT_2015;

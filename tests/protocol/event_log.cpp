@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
-namespace ronny_test {
+namespace ronny::test {
 
 bool messagesEqual(const ronny_message &a, const ronny_message &b)
 {
@@ -205,4 +205,4 @@ size_t bytesAccountedFor(const LoggedEvent &event)
     return event.frame.size();
 }
 
-} // namespace ronny_test
+} // namespace ronny::test

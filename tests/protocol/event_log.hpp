@@ -10,7 +10,7 @@
 
 #include "ronny_protocol.h"
 
-namespace ronny_test {
+namespace ronny::test {
 
 using Bytes = std::vector<uint8_t>;
 
@@ -66,6 +66,6 @@ std::vector<Seen> summarize(const std::vector<LoggedEvent> &events);
 // invalid frame is scanned again).
 size_t bytesAccountedFor(const LoggedEvent &event);
 
-} // namespace ronny_test
+} // namespace ronny::test
 
 #endif

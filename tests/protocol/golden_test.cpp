@@ -12,7 +12,7 @@
 
 namespace {
 
-using ronny_test::Bytes;
+using ronny::test::Bytes;
 
 Bytes bytesOf(const golden_vector &vector)
 {
@@ -98,9 +98,9 @@ TEST_P(Golden, UnpackGivesTheSpecifiedFields)
             continue;
         ronny_message decoded{};
         ASSERT_EQ(ronny_unpack(dialect, vector().bytes, vector().length, &decoded), 1);
-        EXPECT_TRUE(ronny_test::messagesEqual(decoded, vector().message))
-            << ronny_test::describeMessage(decoded) << " vs "
-            << ronny_test::describeMessage(vector().message);
+        EXPECT_TRUE(ronny::test::messagesEqual(decoded, vector().message))
+            << ronny::test::describeMessage(decoded) << " vs "
+            << ronny::test::describeMessage(vector().message);
     }
 }
 
@@ -122,14 +122,14 @@ TEST_P(Golden, StreamingDecoderEmitsOneMessage)
     for (ronny_dialect dialect : kDialects) {
         if (!inDialect(vector(), dialect))
             continue;
-        const ronny_test::DecodeResult result = ronny_test::decodeWhole(dialect, bytesOf(vector()));
+        const ronny::test::DecodeResult result = ronny::test::decodeWhole(dialect, bytesOf(vector()));
         ASSERT_EQ(result.events.size(), 1u);
-        const ronny_test::LoggedEvent &event = result.events[0];
+        const ronny::test::LoggedEvent &event = result.events[0];
         EXPECT_EQ(event.kind, RONNY_EVENT_MESSAGE);
         EXPECT_EQ(event.offset, 0u);
         EXPECT_EQ(event.header, vector().bytes[0]);
         EXPECT_EQ(event.frame, bytesOf(vector()));
-        EXPECT_TRUE(ronny_test::messagesEqual(event.message, vector().message));
+        EXPECT_TRUE(ronny::test::messagesEqual(event.message, vector().message));
         EXPECT_EQ(result.counters.messages, 1u);
         EXPECT_EQ(result.counters.bytes, vector().length);
     }

@@ -10,7 +10,7 @@
 
 namespace {
 
-using ronny_test::Bytes;
+using ronny::test::Bytes;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
@@ -51,7 +51,7 @@ TEST(Json, TypedMessagesAgreeWithTheC)
         EXPECT_EQ(ronny::idOf(message), vector.id);
         EXPECT_EQ(ronny::headerOf(message), vector.bytes[0]);
         EXPECT_EQ(ronny::nameOf(message), ronny_message_name(vector.id));
-        EXPECT_TRUE(ronny_test::messagesEqual(ronny::toC(message), vector.message));
+        EXPECT_TRUE(ronny::test::messagesEqual(ronny::toC(message), vector.message));
         EXPECT_EQ(ronny::encode(message), Bytes(vector.bytes, vector.bytes + vector.length));
     }
 }

@@ -12,7 +12,7 @@
 
 namespace {
 
-using namespace ronny_test;
+using namespace ronny::test;
 
 const ronny_dialect kStd = RONNY_DIALECT_STANDARD;
 

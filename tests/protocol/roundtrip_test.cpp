@@ -11,7 +11,7 @@
 
 namespace {
 
-using ronny_test::Bytes;
+using ronny::test::Bytes;
 
 struct Entry {
     ronny_msg_id id;
@@ -98,8 +98,8 @@ TEST(RoundTrip, CPackThenUnpack)
             ASSERT_EQ(frame.size(), ronny_info(entry.id)->length);
             ronny_message decoded{};
             ASSERT_EQ(ronny_unpack(dialectFor(entry.id), frame.data(), frame.size(), &decoded), 1);
-            ASSERT_TRUE(ronny_test::messagesEqual(decoded, original))
-                << ronny_test::describeMessage(original);
+            ASSERT_TRUE(ronny::test::messagesEqual(decoded, original))
+                << ronny::test::describeMessage(original);
         }
     }
 }
@@ -119,12 +119,12 @@ TEST(RoundTrip, CPackThenStreamingDecoder)
                 const Bytes frame = pack(sent.back());
                 stream.insert(stream.end(), frame.begin(), frame.end());
             }
-        const ronny_test::DecodeResult result = ronny_test::decodeWhole(dialect, stream);
+        const ronny::test::DecodeResult result = ronny::test::decodeWhole(dialect, stream);
         ASSERT_EQ(result.events.size(), sent.size());
         for (size_t i = 0; i < sent.size(); ++i) {
             ASSERT_EQ(result.events[i].kind, RONNY_EVENT_MESSAGE);
-            EXPECT_TRUE(ronny_test::messagesEqual(result.events[i].message, sent[i]))
-                << ronny_test::describeMessage(sent[i]);
+            EXPECT_TRUE(ronny::test::messagesEqual(result.events[i].message, sent[i]))
+                << ronny::test::describeMessage(sent[i]);
         }
         EXPECT_EQ(result.counters.messages, sent.size());
         EXPECT_EQ(result.counters.bytes, stream.size());
@@ -146,7 +146,7 @@ TEST(RoundTrip, CppEncodeMatchesCPackAndDecodesBack)
             decoder.finish(events);
             ASSERT_EQ(events.size(), 1u);
             ASSERT_FALSE(events[0].isError);
-            EXPECT_TRUE(ronny_test::messagesEqual(ronny::toC(events[0].message), original));
+            EXPECT_TRUE(ronny::test::messagesEqual(ronny::toC(events[0].message), original));
             EXPECT_EQ(events[0].frame, frame);
         }
     }

@@ -2,7 +2,7 @@
 
 #include "golden_vectors.h"
 
-namespace ronny_test {
+namespace ronny::test {
 
 namespace {
 
@@ -75,4 +75,4 @@ Bytes mixedStream(ronny_dialect dialect)
     return stream;
 }
 
-} // namespace ronny_test
+} // namespace ronny::test

@@ -5,7 +5,7 @@
 
 #include "event_log.hpp"
 
-namespace ronny_test {
+namespace ronny::test {
 
 // Every golden vector valid in the dialect, one after the other.
 Bytes goldenStream(ronny_dialect dialect);
@@ -16,6 +16,6 @@ Bytes goldenStream(ronny_dialect dialect);
 // the end, so every event kind occurs.
 Bytes mixedStream(ronny_dialect dialect);
 
-} // namespace ronny_test
+} // namespace ronny::test
 
 #endif

@@ -10,7 +10,7 @@
 
 namespace {
 
-using namespace ronny_test;
+using namespace ronny::test;
 
 class Split : public ::testing::TestWithParam<ronny_dialect> {
 protected:
