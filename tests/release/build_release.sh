@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Usage: build_release.sh SOURCE_DIR BUILD_DIR C_COMPILER CXX_COMPILER
+# Usage: build_release.sh SOURCE_DIR BUILD_DIR C_COMPILER CXX_COMPILER [build-only]
 # The README's release build in a build folder of its own, with the given
 # compilers and warnings as errors: configure the release preset (tests on),
 # build everything, run its tests (but the package check: the build that
-# runs this test checks the package of its gcc release build once).
+# runs this test checks the package of its gcc release build once). With
+# "build-only" the tests are built but not run: one compiler's run of the
+# same tests is enough, and CI time is short.
 set -euo pipefail
-source="$1"; build="$2"; cc="$3"; cxx="$4"
+source="$1"; build="$2"; cc="$3"; cxx="$4"; mode="${5:-build-and-test}"
 jobs="$(nproc)"
 cd "$source"
 # The AVR images and the fuzz targets do not depend on the host compiler:
@@ -14,4 +16,7 @@ cd "$source"
 cmake --preset release -B "$build" -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" \
       -DRONNY_WERROR=ON -DRONNY_BUILD_AVR=OFF -DRONNY_BUILD_FUZZ=OFF -DRONNY_TEST_RELEASE_BUILDS=OFF
 cmake --build "$build" --parallel "$jobs"
+if [[ "$mode" == build-only ]]; then
+  exit 0
+fi
 ctest --test-dir "$build" --output-on-failure --parallel "$jobs" --exclude-regex '^packaging\.deb$'
