@@ -6,10 +6,13 @@
 # these objects into programs that are not optimised so themselves (the
 # tests, the station); clang's objects would need a linker of its own. The
 # results are unchanged: the pinned mission streams hold either way.
+# RONNY_LTO turns it off: the nested release builds of the test suite
+# (tests/release) do, since it only changes the link and costs CI minutes.
 include(CheckIPOSupported)
+option(RONNY_LTO "Link the simulator with link-time optimisation (gcc Release builds)" ON)
 
 function(ronny_link_time_optimised)
-  if(NOT CMAKE_BUILD_TYPE STREQUAL "Release" OR NOT CMAKE_C_COMPILER_ID STREQUAL "GNU"
+  if(NOT RONNY_LTO OR NOT CMAKE_BUILD_TYPE STREQUAL "Release" OR NOT CMAKE_C_COMPILER_ID STREQUAL "GNU"
      OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     return()
   endif()

@@ -6,4 +6,6 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh test
 cmake --preset debug
 cmake --build --preset debug --parallel "$(nproc)"
-ctest --preset debug --parallel "$(nproc)"
+# One slot more than cores: the clang release build (release.clang) runs at
+# the lowest priority beside the other tests (tests/release/CMakeLists.txt).
+ctest --preset debug --parallel "$(( $(nproc) + 1 ))"

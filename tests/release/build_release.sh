@@ -12,9 +12,12 @@ jobs="$(nproc)"
 cd "$source"
 # The AVR images and the fuzz targets do not depend on the host compiler:
 # the build that runs this test makes and checks them. This build must not
-# start release builds of its own.
+# start release builds of its own. Link-time optimisation only changes how
+# the simulator is linked (the pinned mission streams hold either way) and
+# costs minutes of every CI run: off here.
 cmake --preset release -B "$build" -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" \
-      -DRONNY_WERROR=ON -DRONNY_BUILD_AVR=OFF -DRONNY_BUILD_FUZZ=OFF -DRONNY_TEST_RELEASE_BUILDS=OFF
+      -DRONNY_WERROR=ON -DRONNY_BUILD_AVR=OFF -DRONNY_BUILD_FUZZ=OFF -DRONNY_TEST_RELEASE_BUILDS=OFF \
+      -DRONNY_LTO=OFF
 cmake --build "$build" --parallel "$jobs"
 if [[ "$mode" == build-only ]]; then
   exit 0
