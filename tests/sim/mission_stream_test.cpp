@@ -62,17 +62,17 @@ TEST_P(MissionStream, IsTheOnePinned)
     EXPECT_EQ(digest, pin.digest) << "the PC stream changed";
 }
 
-// Taken when the mission learned to drive at the motors' limit (braked
-// stops, faster turns and straight moves); the same with gcc and clang, in
-// debug, sanitizer and release builds. 10-full-15x15 is the bundled 15 x 15
+// Taken when the mission learned to take known corners on the move (arcs
+// instead of stop, turn, start) and to drive the start square on known
+// routes without a stop at it, after the grab and on the way home. 10-full-15x15 is the bundled 15 x 15
 // maze the simulator's speed is measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
-    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x9e837bc697c31998ull, 3375},
-                      PinnedMission{"07-loop-replan.txt", 2, 0x038335b7c7d9966eull, 2905},
-                      PinnedMission{"09-goal-far.txt", 3, 0x289252b0fa8ff67cull, 4994},
-                      PinnedMission{"11-start-east.txt", 1, 0x44102c63d823b622ull, 2750},
-                      PinnedMission{"10-full-15x15.txt", 1, 0x6af286d04b70a7e3ull, 10428}),
+    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0xf491292d10ca5f15ull, 3056},
+                      PinnedMission{"07-loop-replan.txt", 2, 0x62afb33c97799a50ull, 2745},
+                      PinnedMission{"09-goal-far.txt", 3, 0x8d7989905164c4c3ull, 4915},
+                      PinnedMission{"11-start-east.txt", 1, 0xdd0ef0d0a94c1b7aull, 2454},
+                      PinnedMission{"10-full-15x15.txt", 1, 0x6738ba00c0bd60a7ull, 9946}),
     [](const ::testing::TestParamInfo<PinnedMission> &info) {
         std::string name = info.param.maze;
         name = name.substr(0, name.find('.'));

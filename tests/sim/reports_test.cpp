@@ -94,12 +94,13 @@ TEST(SimulationReports, ThePcCannotPlayTheBuzzer)
 TEST(SimulationReports, TheMissionSoundsAndTheMapIsSentAgainAtTheEnd)
 {
     std::set<uint16_t> tonesBeforeGrab, tonesCarrying, tonesAfterDrop, tonesDone;
-    bool grabbed = false, dropped = false;
+    bool grabbed = false, dropping = false, dropped = false;
     const MissionRun run = runMission(straightCorridor(), {}, [&](const Simulation &sim) {
         const int state = sim.missionState();
         grabbed = grabbed || state == CONTROL_MISSION_GRAB_PACKAGE;
         const bool inDrop = state == CONTROL_MISSION_DROP_PACKAGE;
-        dropped = dropped || state == CONTROL_MISSION_END;
+        dropped = dropped || (dropping && !inDrop); // the drive home after the drop
+        dropping = dropping || inDrop;
         if (!grabbed)
             tonesBeforeGrab.insert(sim.buzzerHz());
         else if (state == CONTROL_MISSION_DONE)

@@ -25,6 +25,9 @@ void control_motion_init(control_motion *motion)
     motion->done = 0;
     motion->advanced = 0;
     motion->stop_at_end = 0;
+    motion->arc_after = 0;
+    motion->arc_carry = 0;
+    motion->arc_sign = 0;
     motion->cruise = CONTROL_SPEED_CRUISE;
     motion->phase = 0;
     motion->start_mm = 0;
@@ -95,6 +98,29 @@ static int16_t limit(int32_t u, uint8_t speed)
     return (int16_t)(u < -most ? -most : u);
 }
 
+/* The heading the arc should have reached after `travelled` mm of it. */
+static int32_t arc_heading(const control_motion *motion, int32_t travelled)
+{
+    int32_t turned = travelled * CONTROL_ARC_DEG_PER_MM_1024 / 1024;
+    if (turned < 0) {
+        turned = 0;
+    } else if (turned > 90) {
+        turned = 90;
+    }
+    return motion->target - motion->arc_sign * (90 - turned);
+}
+
+/* The inner wheel slowed by the arc's share, plus the heading hold toward
+ * where the arc should be by now. */
+static int16_t arc_steering(const control_motion *motion, const control_drive *drive)
+{
+    int32_t feed = (int32_t)drive->current_speed * CONTROL_ARC_STEER_256 / 256;
+    int32_t behind = motion->rotation_deg -
+                     arc_heading(motion, control_motion_travelled(motion) - CONTROL_ARC_LAG_MM);
+    int32_t u = -motion->arc_sign * feed + behind * CONTROL_HEADING_HOLD_PWM_PER_DEG;
+    return limit(u, drive->current_speed);
+}
+
 int16_t control_motion_steering(const control_motion *motion, const control_regulator *regulator,
                                 const control_drive *drive)
 {
@@ -102,6 +128,9 @@ int16_t control_motion_steering(const control_motion *motion, const control_regu
         return 0;
     }
     int forward = drive->pattern == CONTROL_PATTERN_FORWARD;
+    if (motion->kind == CONTROL_MOTION_ARC) {
+        return arc_steering(motion, drive);
+    }
     if (forward && regulator->usable_sides != 0u) {
         return control_regulator_output(regulator, drive->current_speed);
     }
@@ -114,6 +143,8 @@ int16_t control_motion_steering(const control_motion *motion, const control_regu
 static void begin(control_motion *motion, control_motion_kind kind)
 {
     motion->kind = (uint8_t)kind;
+    motion->arc_after = 0;
+    motion->arc_carry = 0;
     motion->done = 0;
     motion->phase = 0;
     motion->start_mm = motion->odometry_mm;
@@ -134,7 +165,12 @@ int32_t control_motion_travelled(const control_motion *motion)
 void control_motion_square(control_motion *motion, control_drive *drive, int stop_at_end,
                           uint8_t cruise_pwm)
 {
+    int after_arc = motion->arc_carry;
     begin(motion, CONTROL_MOTION_SQUARE);
+    if (after_arc) {
+        /* Driven already: the arc ended this far into the square. */
+        motion->start_mm -= CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM;
+    }
     motion->stop_at_end = stop_at_end ? 1u : 0u;
     motion->cruise = cruise_pwm;
     control_drive_request(drive, CONTROL_PATTERN_FORWARD, cruise_pwm, 1);
@@ -148,6 +184,23 @@ void control_motion_rotate_to(control_motion *motion, control_drive *drive,
     motion->heading_deg = heading_deg;
     motion->heading_16 = heading_deg * 16;
     control_drive_halt(drive);
+}
+
+void control_motion_square_into_arc(control_motion *motion, control_drive *drive,
+                                    uint8_t cruise_pwm)
+{
+    control_motion_square(motion, drive, 0, cruise_pwm);
+    motion->arc_after = 1;
+}
+
+void control_motion_arc(control_motion *motion, control_drive *drive, int clockwise)
+{
+    begin(motion, CONTROL_MOTION_ARC);
+    motion->arc_sign = clockwise ? 1 : -1;
+    motion->target = motion->heading_deg + motion->arc_sign * 90;
+    motion->heading_deg = motion->target;
+    motion->heading_16 = motion->target * 16;
+    control_drive_request(drive, CONTROL_PATTERN_FORWARD, CONTROL_SPEED_ARC, 1);
 }
 
 void control_motion_straight(control_motion *motion, control_drive *drive, int32_t distance_mm,
@@ -220,6 +273,44 @@ static void square_stop_tick(control_motion *motion, control_drive *drive, int32
     control_drive_request(drive, CONTROL_PATTERN_FORWARD, motion->cruise, 1);
 }
 
+/* A square into an arc: it ends where the arc must begin, by odometry or,
+ * with the corner's far wall in view, by that wall; on the way it slows to
+ * the arc's speed. */
+static void arc_approach_tick(control_motion *motion, control_drive *drive, int32_t travelled,
+                              int32_t to_wall)
+{
+    int32_t expected = CONTROL_SQUARE_MM - travelled;
+    int32_t remaining = expected - CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM;
+    /* A reading far closer than the corner's far wall is one taken before
+     * a turn in place had ended: not this wall. */
+    int plausible = to_wall >= 0 && to_wall > expected - CONTROL_ARC_WALL_SLACK_MM;
+    if (plausible && to_wall - CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM < remaining) {
+        remaining = to_wall - CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM;
+    }
+    if (remaining <= 0) {
+        finish(motion);
+        motion->arc_after = 1;
+        return;
+    }
+    control_drive_request(drive, CONTROL_PATTERN_FORWARD,
+                          remaining <= CONTROL_ARC_SLOW_MM && motion->cruise > CONTROL_SPEED_ARC
+                              ? CONTROL_SPEED_ARC
+                              : motion->cruise,
+                          1);
+}
+
+/* The wheels follow the steering a lag's distance late, so the arc the
+ * robot drives begins and ends that much after the steering's: the steering
+ * stops after a quarter circle, and the robot, then a lag's distance short
+ * of the exit, is carried on by the lag and the next square's heading hold. */
+static void arc_tick(control_motion *motion)
+{
+    if (control_motion_travelled(motion) >= CONTROL_ARC_LENGTH_MM) {
+        finish(motion);
+        motion->arc_carry = 1;
+    }
+}
+
 /* A square ends at its centre: CONTROL_SQUARE_MM by odometry, or where the
  * front wall says so. Once the front sensor sees the wall that closes this
  * square, the wall decides: the square ends when the reading drops below
@@ -232,6 +323,13 @@ static void square_tick(control_motion *motion, control_drive *drive)
     int wall_ahead = to_wall >= 0;
     int front_close = wall_ahead && to_wall == 0;
     int32_t length = CONTROL_SQUARE_MM + (wall_ahead ? CONTROL_SQUARE_FRONT_GRACE_MM : 0);
+    if (motion->stop_at_end) {
+        motion->arc_after = 0; /* asked to halt: no arc after all */
+    }
+    if (motion->arc_after) {
+        arc_approach_tick(motion, drive, travelled, to_wall);
+        return;
+    }
     if (front_close && travelled < CONTROL_SQUARE_MM / 2) {
         /* Never drive on into a wall: still the centre the square began at. */
         control_drive_halt(drive);
@@ -336,6 +434,9 @@ void control_motion_tick(control_motion *motion, control_drive *drive, uint32_t 
         break;
     case CONTROL_MOTION_STRAIGHT:
         straight_tick(motion, drive);
+        break;
+    case CONTROL_MOTION_ARC:
+        arc_tick(motion);
         break;
     case CONTROL_MOTION_WAIT:
         control_drive_halt(drive);

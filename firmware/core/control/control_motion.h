@@ -20,6 +20,14 @@
  *             rotations), given as the held heading plus quarter turns;
  *             braked where the wheels' modelled speed stops it on the
  *             heading, then corrected if still more than 3 deg off.
+ *   arc       a quarter turn on the move through a known corner square:
+ *             the previous square hands over CONTROL_ARC_RADIUS_MM before
+ *             the corner's centre (no stop), the robot follows a circle of
+ *             that radius round the corner's inner edge (the corridor's
+ *             middle line) at CONTROL_SPEED_ARC, steered by the odometry
+ *             heading along the arc, and hands over to the next square
+ *             CONTROL_ARC_RADIUS_MM past the centre (control_motion_square
+ *             counts those millimetres as driven).
  *   straight  forward or backward a distance, braked at its end.
  *   wait      stand still for a time (claw moves).
  *
@@ -100,12 +108,37 @@ extern "C" {
 #define CONTROL_ROTATE_BRAKE_DEG_PER_100_PWM 10
 #define CONTROL_HEADING_HOLD_PWM_PER_DEG 2
 
+/* Arcs through corners. The radius puts the path on the corridor's middle
+ * line (half a square from the inner corner). The speed is the outer
+ * wheel's PWM: the centre then runs at 0.86 of it, 0.82 m/s at 220, and
+ * the lateral acceleration v^2 / r is 3.4 m/s^2, about a third of g: about
+ * half the grip of rubber wheels on a board floor, so the path does not
+ * slide outward. The
+ * inner wheel runs slower by the share track / (radius + track / 2),
+ * 62.5 / 231 (the track of the odometry scales): in 1/256, the steering
+ * that arc needs per PWM. The heading follows 180 / (pi r) deg per mm of
+ * the arc: 0.2865 deg/mm at 200 mm, in 1/1024. The wheels' lag (40 ms)
+ * holds the turn back at the start and carries it on at the end, each
+ * about a lag's distance at arc speed: the previous square hands over that
+ * much earlier and the arc ends that much short of its quarter circle. */
+#define CONTROL_ARC_RADIUS_MM 200
+#define CONTROL_SPEED_ARC 220u
+#define CONTROL_ARC_STEER_256 69
+#define CONTROL_ARC_DEG_PER_MM_1024 293
+#define CONTROL_ARC_LENGTH_MM 314        /* pi r / 2 */
+#define CONTROL_ARC_LAG_MM 30            /* about 40 ms at 0.82 m/s */
+#define CONTROL_ARC_SLOW_MM 60           /* down to arc speed this far before */
+/* The corner's far wall may hand over to the arc at most this much
+ * earlier than the odometry would (it corrects the odometry's error). */
+#define CONTROL_ARC_WALL_SLACK_MM 100
+
 typedef enum {
     CONTROL_MOTION_IDLE = 0,
     CONTROL_MOTION_SQUARE = 1,
     CONTROL_MOTION_ROTATE = 2,
     CONTROL_MOTION_STRAIGHT = 3,
-    CONTROL_MOTION_WAIT = 4
+    CONTROL_MOTION_WAIT = 4,
+    CONTROL_MOTION_ARC = 5
 } control_motion_kind;
 
 typedef struct {
@@ -120,6 +153,9 @@ typedef struct {
     uint8_t done;
     uint8_t advanced;        /* square: 1 when it reached the next centre */
     uint8_t stop_at_end;     /* square: halt at the centre */
+    uint8_t arc_after;       /* square: hand over to an arc before the centre */
+    uint8_t arc_carry;       /* the next square starts where an arc left it */
+    int8_t arc_sign;         /* arc: +1 clockwise (right), -1 counter-clockwise */
     uint8_t cruise;          /* square: PWM between the centres; straight: its PWM */
     uint8_t phase;           /* rotate: 0 = halting, 1 = turning, 2 = settling */
     int32_t start_mm;        /* odometry at the start of the primitive */
@@ -154,6 +190,13 @@ void control_motion_square(control_motion *motion, control_drive *drive, int sto
                           uint8_t cruise_pwm);
 void control_motion_rotate_to(control_motion *motion, control_drive *drive,
                               int32_t heading_deg);
+/* A square that hands over to an arc (see above) instead of reaching its
+ * centre; the mission counts it as reached when it finishes. */
+void control_motion_square_into_arc(control_motion *motion, control_drive *drive,
+                                    uint8_t cruise_pwm);
+/* The arc itself, a quarter turn to the held heading + 90 (clockwise 1)
+ * or - 90 (clockwise 0). */
+void control_motion_arc(control_motion *motion, control_drive *drive, int clockwise);
 void control_motion_straight(control_motion *motion, control_drive *drive, int32_t distance_mm,
                              uint8_t pwm);
 void control_motion_wait(control_motion *motion, control_drive *drive, uint32_t now_ms,

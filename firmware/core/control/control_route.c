@@ -39,6 +39,19 @@ int control_route_append(control_route *route, control_direction direction)
     return 1;
 }
 
+int control_route_prepend(control_route *route, control_direction direction)
+{
+    if (route->length >= CONTROL_ROUTE_CAPACITY) {
+        return 0;
+    }
+    for (uint8_t i = route->length; i > 0u; --i) {
+        control_route_set_step(route, i, control_route_step(route, (uint8_t)(i - 1u)));
+    }
+    control_route_set_step(route, 0, direction);
+    ++route->length;
+    return 1;
+}
+
 control_direction control_route_pop(control_route *route)
 {
     if (route->length == 0u) {

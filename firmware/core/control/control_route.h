@@ -35,6 +35,9 @@ void control_route_set_step(control_route *route, uint8_t index, control_directi
 /* Appends a step. Returns 0 when the route is full. */
 int control_route_append(control_route *route, control_direction direction);
 
+/* Puts a step before the first. Returns 0 when the route is full. */
+int control_route_prepend(control_route *route, control_direction direction);
+
 /* Removes and returns the last step; the route must not be empty. */
 control_direction control_route_pop(control_route *route);
 

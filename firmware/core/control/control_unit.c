@@ -77,7 +77,10 @@ static void sensor_readings(control_unit *unit, const ronny_message *message)
     control_regulator_sample(&unit->regulator, unit->sensors_mm);
     control_motion_front(&unit->motion, unit->sensors_mm[RONNY_IR_FRONT]);
     control_motion_learn_heading(&unit->motion, &unit->regulator, &unit->drive);
-    control_balance_learn(&unit->drive, &unit->regulator);
+    if (unit->motion.kind != CONTROL_MOTION_ARC) {
+        /* On an arc the steering is the arc's, not the motors' mismatch. */
+        control_balance_learn(&unit->drive, &unit->regulator);
+    }
 }
 
 static void report_regulator(control_unit *unit)

@@ -172,4 +172,19 @@ TEST_F(FloodFill, OriginOutsideTheMapIsRejected)
     EXPECT_EQ(route.length, 0);
 }
 
+// A step put before a route (the grab's way back in to the start square).
+TEST(Route, PrependPutsTheStepFirstAndKeepsTheRest)
+{
+    control_route route;
+    control_route_clear(&route);
+    for (control_direction step : {CONTROL_EAST, CONTROL_EAST, CONTROL_SOUTH, CONTROL_WEST, CONTROL_NORTH})
+        ASSERT_EQ(control_route_append(&route, step), 1);
+    ASSERT_EQ(control_route_prepend(&route, CONTROL_NORTH), 1);
+    EXPECT_EQ(control_test::routeText(route), "NEESWN");
+    while (route.length < CONTROL_ROUTE_CAPACITY)
+        control_route_append(&route, CONTROL_WEST);
+    EXPECT_EQ(control_route_prepend(&route, CONTROL_NORTH), 0); // full
+    EXPECT_EQ(control_test::routeText(route).substr(0, 6), "NEESWN");
+}
+
 } // namespace

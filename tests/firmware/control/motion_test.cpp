@@ -1,4 +1,5 @@
-// Motion primitives: squares ended by odometry or the front wall, rotations,
+// Motion primitives: squares ended by odometry or the front wall, arcs
+// through known corners, rotations,
 // the front reading moved on by odometry, the heading hold and its learning.
 #include <gtest/gtest.h>
 
@@ -188,6 +189,93 @@ TEST_F(Motion, TheWallOfTheNextSquareDoesNotEndThisOne)
     EXPECT_TRUE(m.done);
     EXPECT_EQ(m.advanced, 1);
     EXPECT_EQ(d.desired_speed, CONTROL_SPEED_CRUISE);
+}
+
+// A known corner on the move: the square before it hands over to the arc
+// a radius (and the wheels' lag) before the corner's centre, slowing to the
+// arc's speed on the way, without a stop.
+TEST_F(Motion, SquareIntoAnArcHandsOverBeforeTheCentreWithoutStopping)
+{
+    control_motion_square_into_arc(&m, &d, CONTROL_SPEED_KNOWN);
+    const int handover = CONTROL_SQUARE_MM - CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM;
+    roll(handover - CONTROL_ARC_SLOW_MM - 1);
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_KNOWN);
+    roll(1);
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_ARC);
+    roll(CONTROL_ARC_SLOW_MM - 1);
+    EXPECT_FALSE(m.done);
+    roll(1);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.advanced, 1);
+    EXPECT_EQ(m.arc_after, 1);
+    EXPECT_GT(d.current_speed, 0);
+}
+
+// The corner's far wall in view hands over where it says; a reading far
+// closer than that wall (taken during a turn in place) does not.
+TEST_F(Motion, TheCornersFarWallPlacesTheHandover)
+{
+    control_motion_square_into_arc(&m, &d, CONTROL_SPEED_KNOWN);
+    control_motion_front(&m, 240); // a stale reading: 10 mm to a centre
+    tick();
+    EXPECT_FALSE(m.done);
+    // The far wall 30 mm nearer than the odometry expects it.
+    const int wallMm = CONTROL_SQUARE_FRONT_END_MM + CONTROL_SQUARE_MM - 30;
+    const int handover = CONTROL_SQUARE_MM - CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM;
+    rollTowards(handover - 30 - 1, wallMm);
+    EXPECT_FALSE(m.done);
+    rollTowards(1, wallMm);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.arc_after, 1);
+}
+
+TEST_F(Motion, AStopRequestOnTheWayCancelsTheArc)
+{
+    control_motion_square_into_arc(&m, &d, CONTROL_SPEED_KNOWN);
+    roll(50);
+    control_motion_request_stop(&m);
+    roll(400);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.arc_after, 0);
+    EXPECT_EQ(d.desired_speed, 0);
+}
+
+// The arc slows the inner wheel by its share and steers toward the heading
+// the arc should have by now; it ends after a quarter circle, and the next
+// square counts what the arc drove of it.
+TEST_F(Motion, ArcSlowsTheInnerWheelAndHandsOverAfterAQuarterCircle)
+{
+    control_motion_arc(&m, &d, 1);
+    EXPECT_EQ(m.heading_deg, 90);
+    for (int i = 0; i < 60; ++i) {
+        tick();
+    }
+    ASSERT_EQ(d.current_speed, CONTROL_SPEED_ARC);
+    const int feed = CONTROL_SPEED_ARC * CONTROL_ARC_STEER_256 / 256;
+    EXPECT_EQ(control_motion_steering(&m, &r, &d), -feed); // clockwise: the right wheel slower
+    roll(CONTROL_ARC_LAG_MM + 100);
+    // 100 mm into the arc it should have turned 28 degrees; 10 short, it steers harder.
+    turnClockwise(100 * CONTROL_ARC_DEG_PER_MM_1024 / 1024 - 10);
+    EXPECT_EQ(control_motion_steering(&m, &r, &d), -feed - 10 * CONTROL_HEADING_HOLD_PWM_PER_DEG);
+    roll(CONTROL_ARC_LENGTH_MM);
+    EXPECT_TRUE(m.done);
+    EXPECT_EQ(m.kind, CONTROL_MOTION_IDLE);
+    EXPECT_EQ(d.desired_speed, CONTROL_SPEED_ARC); // no stop
+    control_motion_square(&m, &d, 0, CONTROL_SPEED_KNOWN);
+    roll(CONTROL_SQUARE_MM - (CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM) - 1);
+    EXPECT_FALSE(m.done);
+    roll(1);
+    EXPECT_TRUE(m.done);
+}
+
+TEST_F(Motion, ArcCounterClockwiseSlowsTheLeftWheel)
+{
+    control_motion_arc(&m, &d, 0);
+    EXPECT_EQ(m.heading_deg, -90);
+    for (int i = 0; i < 60; ++i) {
+        tick();
+    }
+    EXPECT_EQ(control_motion_steering(&m, &r, &d), CONTROL_SPEED_ARC * CONTROL_ARC_STEER_256 / 256);
 }
 
 TEST_F(Motion, OdometryRotationIsCounterClockwiseTheHeadingClockwise)

@@ -10,18 +10,49 @@
 
 enum { END_HOMEWARD = 0, END_TURN_OUT, END_DRIVE_OUT, END_STOPPED };
 
+/* The shortest known way home, ending with the step south into the start
+ * area: navigate drives it like any known square (a corner before it on
+ * the move, no stop at the start square). */
+static int route_home(control_unit *unit)
+{
+    control_mission *mission = &unit->mission;
+    if (control_same_coordinate(mission->position, control_map_start())) {
+        control_route_clear(&mission->route);
+    } else if (!control_flood_fill_to_destination(&unit->flood, &unit->map, mission->position,
+                                                  control_map_start(), &mission->route)) {
+        return 0;
+    }
+    return control_route_append(&mission->route, CONTROL_SOUTH);
+}
+
+static void stop_home(control_unit *unit, uint32_t now_ms)
+{
+    control_mission *mission = &unit->mission;
+    mission->phase = END_STOPPED;
+    if (!control_same_coordinate(mission->position, control_map_start_area())) {
+        mission->position = control_map_start_area();
+        control_report_position(&unit->reporter, mission->position);
+    }
+    control_drive_halt(&unit->drive);
+    control_report_sound(&unit->reporter, RONNY_SOUND_TUNE_FANFARE);
+    control_map_resend_start(&unit->resend, now_ms);
+    control_mission_request(unit, CONTROL_MISSION_DONE);
+}
+
 static void end_step(control_unit *unit, uint32_t now_ms)
 {
     control_mission *mission = &unit->mission;
     switch (mission->phase) {
     case END_HOMEWARD:
-        if (!control_same_coordinate(mission->position, control_map_start()) &&
-            control_flood_fill_to_destination(&unit->flood, &unit->map, mission->position,
-                                              control_map_start(), &mission->route)) {
-            control_mission_navigate(unit, CONTROL_MISSION_END);
-            /* Navigate comes back to End; go on from the turn then. */
+        if (control_same_coordinate(mission->position, control_map_start_area())) {
+            stop_home(unit, now_ms); /* navigate is back: home */
             return;
         }
+        if (route_home(unit)) {
+            control_mission_navigate(unit, CONTROL_MISSION_END);
+            return;
+        }
+        /* No known way: south from here and stop, as far as it goes. */
         mission->phase = END_TURN_OUT;
         control_steps_face(unit, CONTROL_SOUTH);
         break;
@@ -31,13 +62,7 @@ static void end_step(control_unit *unit, uint32_t now_ms)
                                 CONTROL_SPEED_STRAIGHT);
         break;
     default:
-        mission->phase = END_STOPPED;
-        mission->position = control_map_start_area();
-        control_report_position(&unit->reporter, mission->position);
-        control_drive_halt(&unit->drive);
-        control_report_sound(&unit->reporter, RONNY_SOUND_TUNE_FANFARE);
-        control_map_resend_start(&unit->resend, now_ms);
-        control_mission_request(unit, CONTROL_MISSION_DONE);
+        stop_home(unit, now_ms);
         break;
     }
 }

@@ -3,8 +3,8 @@
  * the start square after Return: turn south, open the claw, drive 400 mm
  * into the start area with it open (a package standing there ends up inside
  * the claw, the rules' autonomous pick-up), stop, start the siren (tune 1),
- * wait, close the claw, turn north and drive back to the start square; then
- * navigate the shortest known way to the goal.
+ * wait, close the claw, turn north; then navigate the shortest known way to
+ * the goal, from the start area through the start square.
  */
 #include "mission/mission_handlers.h"
 #include "mission/mission_steps.h"
@@ -16,7 +16,6 @@ enum {
     GRAB_LOAD,
     GRAB_CLOSE,
     GRAB_TURN_IN,
-    GRAB_DRIVE_IN,
     GRAB_FINISHED
 };
 
@@ -46,19 +45,18 @@ static void grab_step(control_unit *unit, uint32_t now_ms)
     case GRAB_TURN_IN:
         control_steps_face(unit, CONTROL_NORTH);
         break;
-    case GRAB_DRIVE_IN:
-        control_regulator_restart(&unit->regulator);
-        control_motion_straight(&unit->motion, &unit->drive, CONTROL_SQUARE_MM,
-                                CONTROL_SPEED_STRAIGHT);
-        break;
     default:
-        mission->position = control_map_start();
-        control_report_position(&unit->reporter, mission->position);
-        if (!control_flood_fill_to_destination(&unit->flood, &unit->map, mission->position,
-                                               mission->goal, &mission->route)) {
-            control_mission_request(unit, CONTROL_MISSION_END);
+        /* The way back in to the start square is the route's first step:
+         * driven like any known square, it rolls on into the route (or
+         * takes its first corner on the move) instead of stopping there. */
+        mission->position = control_map_start_area();
+        if (!control_flood_fill_to_destination(&unit->flood, &unit->map, control_map_start(),
+                                               mission->goal, &mission->route) ||
+            !control_route_prepend(&mission->route, CONTROL_NORTH)) {
+            control_mission_request(unit, CONTROL_MISSION_END); /* already home */
             return;
         }
+        control_regulator_restart(&unit->regulator);
         control_mission_navigate(unit, CONTROL_MISSION_DROP_PACKAGE);
         break;
     }

@@ -12,12 +12,17 @@ void control_steps_face(control_unit *unit, control_direction direction)
                              unit->motion.heading_deg + turns * DEGREES_PER_QUARTER_TURN);
 }
 
-void control_steps_drive_square(control_unit *unit, int stop_at_end, uint8_t cruise_pwm)
+static void restart_regulator_if_standing(control_unit *unit)
 {
     if (unit->drive.current_speed == 0u) {
         /* Standing (after a turn): no derivative across the pause. */
         control_regulator_restart(&unit->regulator);
     }
+}
+
+void control_steps_drive_square(control_unit *unit, int stop_at_end, uint8_t cruise_pwm)
+{
+    restart_regulator_if_standing(unit);
     control_motion_square(&unit->motion, &unit->drive, stop_at_end, cruise_pwm);
 }
 
@@ -31,6 +36,22 @@ void control_steps_drive_phase(control_unit *unit, int stop_at_end, uint8_t crui
 {
     unit->mission.phase = CONTROL_PHASE_DRIVING;
     control_steps_drive_square(unit, stop_at_end, cruise_pwm);
+}
+
+void control_steps_drive_into_arc_phase(control_unit *unit, uint8_t cruise_pwm)
+{
+    unit->mission.phase = CONTROL_PHASE_DRIVING;
+    restart_regulator_if_standing(unit);
+    control_motion_square_into_arc(&unit->motion, &unit->drive, cruise_pwm);
+}
+
+void control_steps_arc_phase(control_unit *unit, control_direction direction)
+{
+    control_mission *mission = &unit->mission;
+    int clockwise = direction == control_turn_right((control_direction)mission->heading);
+    mission->phase = CONTROL_PHASE_TURNING;
+    mission->heading = (uint8_t)direction;
+    control_motion_arc(&unit->motion, &unit->drive, clockwise);
 }
 
 void control_steps_advance(control_unit *unit)

@@ -43,6 +43,19 @@ void control_steps_drive_square(control_unit *unit, int stop_at_end, uint8_t cru
 void control_steps_turn_phase(control_unit *unit, control_direction direction);
 void control_steps_drive_phase(control_unit *unit, int stop_at_end, uint8_t cruise_pwm);
 
+/* Known corners taken on the move (control_motion.h, arc): the square
+ * into the corner, handing over before its centre, and the arc after it
+ * to face `direction`, a quarter turn from the heading. Both in the
+ * caller's DRIVING and TURNING phase. */
+void control_steps_drive_into_arc_phase(control_unit *unit, uint8_t cruise_pwm);
+void control_steps_arc_phase(control_unit *unit, control_direction direction);
+
+/* 1 when the square just finished handed over to an arc. */
+static inline int control_steps_arc_due(const control_unit *unit)
+{
+    return unit->motion.arc_after != 0u;
+}
+
 /* The square just driven is reached: updates the position, sends 0x30. */
 void control_steps_advance(control_unit *unit);
 

@@ -8,6 +8,20 @@
 #include "mission/mission_handlers.h"
 #include "mission/mission_steps.h"
 
+/* The corner at the end of the square being started can be taken on the
+ * move: a quarter turn (not a half one), and the square after the corner,
+ * where the arc ends, is known to be drivable. */
+static int arc_possible(const control_unit *unit, control_direction direction, uint8_t after)
+{
+    const control_mission *mission = &unit->mission;
+    control_direction next = control_route_step(&mission->route, after);
+    if (next != control_turn_left(direction) && next != control_turn_right(direction)) {
+        return 0;
+    }
+    control_coordinate corner = control_step(mission->position, direction);
+    return control_map_get(&unit->map, control_step(corner, next)) == CONTROL_CELL_NOT_WALL;
+}
+
 static void next_leg(control_unit *unit)
 {
     control_mission *mission = &unit->mission;
@@ -17,12 +31,20 @@ static void next_leg(control_unit *unit)
     }
     control_direction direction = control_route_step(&mission->route, mission->route_index);
     if (direction != (control_direction)mission->heading) {
-        control_steps_turn_phase(unit, direction);
+        if (control_steps_arc_due(unit)) {
+            control_steps_arc_phase(unit, direction);
+        } else {
+            control_steps_turn_phase(unit, direction);
+        }
         return;
     }
     uint8_t after = (uint8_t)(mission->route_index + 1u);
     int last = after >= mission->route.length;
     int turn_next = !last && control_route_step(&mission->route, after) != direction;
+    if (turn_next && arc_possible(unit, direction, after)) {
+        control_steps_drive_into_arc_phase(unit, CONTROL_SPEED_KNOWN);
+        return;
+    }
     control_steps_drive_phase(unit, last || turn_next, CONTROL_SPEED_KNOWN);
 }
 
