@@ -7,6 +7,11 @@
 // parts) of the bundled mazes and of generated mazes for seeds 1 to 50.
 //
 //   sim_bench MAZE_DIR [--smoke]
+//   sim_bench --robustness
+//
+// --robustness runs the mission figures of the robustness checks instead:
+// generated seeds 51-150, seeds 1-30 with doubled IR noise and with other
+// motor mismatches than the default world's, and full 15 x 15 mazes.
 //
 // Exits 1 when a mission did not succeed, so its smoke test can fail.
 #include <chrono>
@@ -91,15 +96,56 @@ private:
     std::string slowestName_;
 };
 
+// Generated mazes for seeds first..last in one world.
+MissionFigures generatedMissions(uint64_t first, uint64_t last, const WorldOptions &world, double fill = 0.5)
+{
+    MissionFigures figures;
+    for (uint64_t seed = first; seed <= last; ++seed) {
+        SimulationOptions options;
+        options.seed = seed;
+        options.world = world;
+        MazeGenerateOptions maze;
+        maze.seed = seed;
+        maze.fill = fill;
+        figures.add("seed " + std::to_string(seed), runMission(generateMaze(maze), options).report);
+    }
+    return figures;
+}
+
+int robustness()
+{
+    const WorldOptions nominal;
+    WorldOptions noisy;
+    noisy.irNoiseScale = 2.0;
+    bool all = true;
+    auto show = [&all](const MissionFigures &figures, const char *what) {
+        figures.print(what);
+        all = all && figures.allSucceeded();
+    };
+    show(generatedMissions(51, 150, nominal), "generated seeds 51-150");
+    show(generatedMissions(1, 30, noisy), "seeds 1-30, 2 x IR noise");
+    for (const double mismatch : {-0.06, 0.0, 0.06}) {
+        WorldOptions world;
+        world.motorMismatch = mismatch;
+        const std::string what = "seeds 1-30, motor mismatch " + std::to_string(int(mismatch * 100)) + " %";
+        show(generatedMissions(1, 30, world), what.c_str());
+    }
+    show(generatedMissions(1, 10, nominal, 1.0), "full 15 x 15, seeds 1-10");
+    show(generatedMissions(11, 30, nominal, 1.0), "full 15 x 15, seeds 11-30");
+    return all ? 0 : 1;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
 {
+    if (argc == 2 && std::string(argv[1]) == "--robustness")
+        return robustness();
     // --smoke: one maze, a short turn and one generated mission, so the
     // ctest run only shows that the bench still works.
     const bool smoke = argc == 3 && std::string(argv[2]) == "--smoke";
     if (argc != 2 && !smoke) {
-        std::fprintf(stderr, "usage: %s MAZE_DIR [--smoke]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s MAZE_DIR [--smoke] | --robustness\n", argv[0]);
         return 2;
     }
     std::vector<std::filesystem::path> files;
