@@ -111,10 +111,10 @@ int16_t control_regulator_output(const control_regulator *regulator, uint8_t spe
 
 void control_regulator_set_kp_byte(control_regulator *regulator, uint8_t value)
 {
-    regulator->kp = (uint16_t)(value * CONTROL_GAIN_BYTE_UNIT);
+    regulator->kp = (uint16_t)(value * RONNY_GAIN_UNIT);
 }
 
 void control_regulator_set_kd_byte(control_regulator *regulator, uint8_t value)
 {
-    regulator->kd = (uint16_t)(value * CONTROL_GAIN_BYTE_UNIT);
+    regulator->kd = (uint16_t)(value * RONNY_GAIN_UNIT);
 }

@@ -39,10 +39,9 @@ extern "C" {
 #define CONTROL_REGULATOR_CENTRE_MM 140        /* edge to wall, centred in 400 mm */
 #define CONTROL_REGULATOR_SHIFT 16             /* fixed point of KP, KD: >> 16 */
 
-/* The 2015 defaults; on the wire one byte in units of 32. */
+/* The 2015 defaults; on the wire one byte in units of RONNY_GAIN_UNIT. */
 #define CONTROL_KP_DEFAULT 3200u
 #define CONTROL_KD_DEFAULT 4640u
-#define CONTROL_GAIN_BYTE_UNIT 32u
 
 #define CONTROL_SIDE_LEFT 0x01u
 #define CONTROL_SIDE_RIGHT 0x02u

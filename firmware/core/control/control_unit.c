@@ -85,8 +85,8 @@ static void sensor_readings(control_unit *unit, const ronny_message *message)
 
 static void report_regulator(control_unit *unit)
 {
-    control_report_regulator(&unit->reporter, (uint8_t)(unit->regulator.kp / CONTROL_GAIN_BYTE_UNIT),
-                             (uint8_t)(unit->regulator.kd / CONTROL_GAIN_BYTE_UNIT),
+    control_report_regulator(&unit->reporter, (uint8_t)(unit->regulator.kp / RONNY_GAIN_UNIT),
+                             (uint8_t)(unit->regulator.kd / RONNY_GAIN_UNIT),
                              unit->drive.trim);
 }
 
