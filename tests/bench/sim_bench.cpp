@@ -14,6 +14,7 @@
 // motor mismatches than the default world's, and full 15 x 15 mazes.
 //
 // Exits 1 when a mission did not succeed, so its smoke test can fail.
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -74,6 +75,7 @@ public:
         mapping_ += report.mappingTimeS;
         rescue_ += report.rescueTimeS;
         total_ += report.totalTimeS;
+        slowestTotal_ = std::max(slowestTotal_, report.totalTimeS);
         const double both = report.mappingTimeS + report.rescueTimeS;
         if (both > slowest_) {
             slowest_ = both;
@@ -84,15 +86,15 @@ public:
     void print(const char *what) const
     {
         std::printf("%s: %d of %d succeeded; mean mapping %.1f s, rescue %.1f s, total %.1f s; "
-                    "slowest mapping + rescue %.1f s (%s)\n",
-                    what, successes_, runs_, mapping_ / runs_, rescue_ / runs_, total_ / runs_, slowest_,
-                    slowestName_.c_str());
+                    "slowest total %.1f s; slowest mapping + rescue %.1f s (%s)\n",
+                    what, successes_, runs_, mapping_ / runs_, rescue_ / runs_, total_ / runs_, slowestTotal_,
+                    slowest_, slowestName_.c_str());
     }
 
 private:
     int runs_ = 0;
     int successes_ = 0;
-    double mapping_ = 0, rescue_ = 0, total_ = 0, slowest_ = 0;
+    double mapping_ = 0, rescue_ = 0, total_ = 0, slowestTotal_ = 0, slowest_ = 0;
     std::string slowestName_;
 };
 
