@@ -64,8 +64,9 @@ TEST_P(MissionStream, IsTheOnePinned)
 
 // Taken when the mission learned to take known corners on the move (arcs
 // instead of stop, turn, start) and to drive the start square on known
-// routes without a stop at it, after the grab and on the way home. 10-full-15x15 is the bundled 15 x 15
-// maze the simulator's speed is measured on.
+// routes without a stop at it, after the grab and on the way home; the same
+// in the debug (sanitizer) build and the gcc release build. 10-full-15x15 is
+// the bundled 15 x 15 maze the simulator's speed is measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
     ::testing::Values(PinnedMission{"02-turns.txt", 1, 0xf491292d10ca5f15ull, 3056},
