@@ -13,6 +13,7 @@ add_executable(ronny
     pseudo_terminal.cpp
     maze_argument.cpp
     cmd_export.cpp
+    csv_rows.cpp
     cmd_replay.cpp
     cmd_maze.cpp
     cmd_sim.cpp

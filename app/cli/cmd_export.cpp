@@ -1,17 +1,15 @@
-// `ronny export FILE --csv`: a recording's sensor readings as CSV, one row per
-// sensor message the robot sent (0xB0, and 0x40 when the robot relays that):
-// time, the five IR distances, and the distance driven so far (the sum of the
-// odometry messages' distance_mm up to that row).
+// `ronny export FILE --csv`: a recording's sensor readings as CSV (the rows:
+// cli/csv_rows.hpp).
 #include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/csv_rows.hpp"
 #include "cli/output.hpp"
 #include "cli/recording_input.hpp"
 #include "cli/stream_args.hpp"
 #include "cli/subcommand.hpp"
-#include "protocol/ronny_message.hpp"
 #include "recording/timed_decoder.hpp"
 
 namespace ronny::cli {
@@ -59,54 +57,6 @@ std::optional<ExportArgs> parseExportArgs(const std::vector<std::string> &args)
     return parsed;
 }
 
-// The five distances of a sensor message, or nothing for any other message.
-const Distances *distancesOf(const Message &message)
-{
-    if (auto *relay = std::get_if<Msg<RONNY_MSG_SENSOR_RELAY>>(&message))
-        return relay;
-    if (auto *readings = std::get_if<Msg<RONNY_MSG_SENSOR_READINGS>>(&message))
-        return readings;
-    return nullptr;
-}
-
-// The distance of an odometry message (either dialect), or nothing.
-std::optional<int> drivenBy(const Message &message)
-{
-    if (auto *odometry = std::get_if<Msg<RONNY_MSG_ODOMETRY>>(&message))
-        return odometry->distance_mm;
-    if (auto *odometry2015 = std::get_if<Msg<RONNY_MSG_ODOMETRY_2015>>(&message))
-        return odometry2015->distance_mm;
-    return std::nullopt;
-}
-
-std::string csvHeader()
-{
-    std::string line = "t_s";
-    for (unsigned sensor = 0; sensor < RONNY_IR_COUNT; ++sensor)
-        line += std::string(",") + ronny_ir_sensor_name(sensor) + "_mm";
-    return line + ",driven_mm\n";
-}
-
-// Out-of-range readings are empty cells: they are not distances.
-std::string distanceCell(uint16_t mm)
-{
-    if (mm == RONNY_IR_BELOW_RANGE || mm == RONNY_IR_ABOVE_RANGE)
-        return "";
-    return std::to_string(mm);
-}
-
-std::string csvRow(uint64_t timeUs, const Distances &distances, long long drivenMm)
-{
-    char time[32];
-    std::snprintf(time, sizeof time, "%llu.%06llu",
-                  static_cast<unsigned long long>(timeUs / 1000000),
-                  static_cast<unsigned long long>(timeUs % 1000000));
-    std::string line = time;
-    for (uint16_t mm : distances.mm)
-        line += "," + distanceCell(mm);
-    return line + "," + std::to_string(drivenMm) + "\n";
-}
-
 } // namespace
 
 int runExport(const std::vector<std::string> &args)
@@ -119,25 +69,16 @@ int runExport(const std::vector<std::string> &args)
         return 1;
     recording::TimedDecoder decoder(parsed->dialect);
     std::vector<recording::TimedEvent> events;
-    long long drivenMm = 0;
-    std::size_t rows = 0;
+    CsvRows rows;
     // Rows are written as the records are read.
     const auto writeRows = [&] {
         std::string text;
-        for (const recording::TimedEvent &timed : events) {
-            if (timed.direction != recording::Direction::Received || timed.event.isError)
-                continue;
-            if (auto distance = drivenBy(timed.event.message))
-                drivenMm += *distance;
-            if (const Distances *distances = distancesOf(timed.event.message)) {
-                text += csvRow(timed.timeUs, *distances, drivenMm);
-                ++rows;
-            }
-        }
+        for (const recording::TimedEvent &timed : events)
+            rows.add(timed, text);
         events.clear();
         writeOut(text);
     };
-    writeOut(csvHeader());
+    writeOut(CsvRows::header());
     recording::Record record;
     while (opened->stream->next(record)) {
         decoder.feed(record, events);
@@ -147,7 +88,7 @@ int runExport(const std::vector<std::string> &args)
     writeRows();
     if (!finishOutput("export"))
         return 1;
-    std::fprintf(stderr, "ronny export: %zu rows\n", rows);
+    std::fprintf(stderr, "ronny export: %zu rows\n", rows.rows());
     return reportDamage("export", opened->input->name(), *opened->stream) ? 0 : 1;
 }
 

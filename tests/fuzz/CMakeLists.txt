@@ -33,12 +33,14 @@ ExternalProject_Add(ronny_fuzz_targets
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${fuzz_build}/decoder_fuzz ${fuzz_build}/recording_fuzz ${fuzz_build}/encode_fuzz
-                   ${fuzz_build}/timed_decoder_fuzz ${fuzz_build}/maze_fuzz)
+                   ${fuzz_build}/timed_decoder_fuzz ${fuzz_build}/maze_fuzz
+                   ${fuzz_build}/csv_export_fuzz ${fuzz_build}/pc_frames_fuzz ${fuzz_build}/bus_ring_fuzz
+                   ${fuzz_build}/comm_relay_fuzz)
 
 # libFuzzer adds new inputs to the first corpus folder: a writable one in the
 # build tree; the committed seeds are only read.
 set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/work)
-foreach(target decoder recording encode timed_decoder maze)
+foreach(target decoder recording encode timed_decoder maze csv_export pc_frames bus_ring comm_relay)
   file(MAKE_DIRECTORY ${fuzz_work}/${target}/corpus ${fuzz_work}/${target}/artifacts)
 endforeach()
 # fuzz.NAME: NAME_fuzz for 30 s on its writable corpus and the given seed
@@ -59,3 +61,11 @@ ronny_fuzz_test(encode 512 ${CMAKE_CURRENT_SOURCE_DIR}/encode/corpus)
 ronny_fuzz_test(timed_decoder 4096)
 # The bundled mazes are the maze reader's seeds.
 ronny_fuzz_test(maze 2048 ${PROJECT_SOURCE_DIR}/resources/mazes)
+# `ronny export --csv` on any file (seeds: the bundled recordings).
+ronny_fuzz_test(csv_export 8192 ${PROJECT_SOURCE_DIR}/resources/recordings)
+# The firmware: the PC's bytes into the comm unit's frame reader and on to
+# the control unit; the bus queue and the byte ring against a model; the comm
+# unit's relay between the bus and the PC.
+ronny_fuzz_test(pc_frames 1024)
+ronny_fuzz_test(bus_ring 1024)
+ronny_fuzz_test(comm_relay 2048)

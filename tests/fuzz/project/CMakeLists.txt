@@ -36,7 +36,26 @@ add_executable(timed_decoder_fuzz ${tests_dir}/timed_decoder/timed_decoder_fuzz.
 add_executable(maze_fuzz ${tests_dir}/maze/maze_fuzz.cpp ${maze_dir}/maze.cpp ${maze_dir}/maze_file.cpp
                ${maze_dir}/maze_check.cpp ${maze_dir}/maze_paths.cpp)
 target_include_directories(maze_fuzz PRIVATE ${maze_dir})
-foreach(target decoder_fuzz recording_fuzz encode_fuzz timed_decoder_fuzz maze_fuzz)
+add_executable(csv_export_fuzz ${tests_dir}/csv_export/csv_export_fuzz.cpp ${RONNY_APP_DIR}/cli/csv_rows.cpp
+               ${RONNY_APP_DIR}/recording/timed_decoder.cpp ${RONNY_RECORDING_SOURCES}
+               ${protocol_cpp_sources} ${RONNY_PROTOCOL_SOURCES})
+
+# The firmware cores, from the lists their AVR images use.
+set(firmware_dir ${RONNY_APP_DIR}/../firmware/core)
+include(${firmware_dir}/bus/sources.cmake)
+include(${firmware_dir}/comm/sources.cmake)
+include(${firmware_dir}/control/sources.cmake)
+add_executable(pc_frames_fuzz ${tests_dir}/pc_frames/pc_frames_fuzz.cpp ${firmware_dir}/comm/pc_frame_reader.c
+               ${RONNY_FW_CONTROL_SOURCES} ${RONNY_FW_BUS_SOURCES} ${RONNY_PROTOCOL_SOURCES})
+target_include_directories(pc_frames_fuzz PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR} ${RONNY_FW_CONTROL_INCLUDE_DIR}
+                                                  ${RONNY_FW_BUS_INCLUDE_DIR})
+add_executable(bus_ring_fuzz ${tests_dir}/bus_ring/bus_ring_fuzz.cpp ${RONNY_FW_BUS_SOURCES} ${RONNY_PROTOCOL_SOURCES})
+target_include_directories(bus_ring_fuzz PRIVATE ${RONNY_FW_BUS_INCLUDE_DIR})
+add_executable(comm_relay_fuzz ${tests_dir}/comm_relay/comm_relay_fuzz.cpp ${RONNY_FW_COMM_SOURCES}
+               ${RONNY_FW_BUS_SOURCES} ${RONNY_PROTOCOL_SOURCES})
+target_include_directories(comm_relay_fuzz PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR} ${RONNY_FW_BUS_INCLUDE_DIR})
+foreach(target decoder_fuzz recording_fuzz encode_fuzz timed_decoder_fuzz maze_fuzz csv_export_fuzz
+               pc_frames_fuzz bus_ring_fuzz comm_relay_fuzz)
   target_include_directories(${target} PRIVATE ${RONNY_APP_DIR} ${RONNY_APP_DIR}/protocol)
   target_compile_options(${target} PRIVATE ${fuzz_flags})
   target_link_options(${target} PRIVATE ${fuzz_sanitizers})
