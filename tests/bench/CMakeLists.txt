@@ -43,3 +43,34 @@ if(RONNY_BUILD_STATION)
   add_dependencies(station_bench ronny)
   ronny_warnings(station_bench)
 endif()
+
+# Endurance and flood figures of the whole window over a pty, recording on
+# (the load: tests/bench/station_load.hpp). soak_bench: memory and CPU over
+# an hour at ten times the link's byte rate; its test is a 2-minute run that
+# fails when the memory grows after the warm-up (a behaviour: every budget is
+# full by then, so growth means something unbounded). flood_bench (figures
+# only): the GUI's longest gap and the memory under a flood, the recording's
+# overhead on disk.
+if(RONNY_BUILD_STATION)
+  add_library(ronny_station_load STATIC station_load.hpp station_load.cpp)
+  target_link_libraries(ronny_station_load PUBLIC ronny_station_test_support ronny::sim)
+  ronny_warnings(ronny_station_load)
+  foreach(bench soak_bench flood_bench)
+    add_executable(${bench} ${bench}.cpp)
+    target_link_libraries(${bench} PRIVATE ronny_station_load ronny_station_window_support)
+    target_compile_definitions(${bench} PRIVATE
+      RONNY_BENCH_MAZE="${PROJECT_SOURCE_DIR}/resources/mazes/09-goal-far.txt")
+    ronny_warnings(${bench})
+  endforeach()
+  # The sensor history is cut to 20 s so that every budget is full within
+  # the 45 s warm-up. 16 MiB in the next 75 s is the bound: an unbounded
+  # store grows far faster at this rate (before the budgets the station grew
+  # 36 bytes per byte received: 300 MB here), while the debug build's
+  # allocator alone creeps by about 4-5 MiB (the Release build stays flat:
+  # docs/performance.md). ASan keeps no quarantine here, so freed memory is
+  # reused as in a normal build.
+  add_test(NAME bench.soak_short
+           COMMAND soak_bench --seconds 120 --warmup 45 --history-seconds 20 --max-growth-mib 16)
+  set_tests_properties(bench.soak_short PROPERTIES TIMEOUT 300 LABELS bench
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=quarantine_size_mb=0:thread_local_quarantine_size_kb=0:malloc_context_size=0")
+endif()
