@@ -25,8 +25,9 @@ public:
     // high baud rate) ever reaches it.
     static constexpr std::size_t kMaxWaiting = 50000;
     // The most events the GUI thread takes at once, so that applying them
-    // stays well under a frame and input and painting go on during a flood.
-    static constexpr std::size_t kMaxTaken = 4000;
+    // stays well under a frame and input and painting go on during a flood
+    // (4,000 left gaps of 250 ms under flood_bench; docs/performance.md).
+    static constexpr std::size_t kMaxTaken = 1000;
 
     // Link thread. True when the GUI thread must be woken (nothing was
     // waiting before, or it had taken everything).
