@@ -18,6 +18,15 @@ CommandLineResult failure(const QString &message)
     result.error = QStringLiteral("ronny-station: %1\nTry 'ronny-station --help'.\n").arg(message);
     return result;
 }
+
+// An option whose value is a size in megabytes, defaulting to
+// `defaultBytes` (the recorder's own default, so it is written once);
+// `description` says "%1" where the default goes.
+QCommandLineOption megabytesOption(const QString &name, const QString &description, qint64 defaultBytes)
+{
+    const QString megabytes = QString::number(defaultBytes >> 20);
+    return QCommandLineOption(name, description.arg(megabytes), QStringLiteral("MB"), megabytes);
+}
 } // namespace
 
 CommandLineResult parseCommandLine(const QStringList &arguments)
@@ -49,13 +58,13 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     const QCommandLineOption sessionDir(QStringLiteral("session-dir"),
                                         QObject::tr("Record sessions into DIR instead of the user's data folder."),
                                         QStringLiteral("DIR"));
-    const QCommandLineOption maxSession(QStringLiteral("max-session-mb"),
-                                        QObject::tr("Continue a session in a new file after MB megabytes (default 256)."),
-                                        QStringLiteral("MB"), QStringLiteral("256"));
-    const QCommandLineOption maxFolder(QStringLiteral("max-folder-mb"),
-                                       QObject::tr("Keep at most MB megabytes of sessions; the oldest go first "
-                                                   "(default 4096)."),
-                                       QStringLiteral("MB"), QStringLiteral("4096"));
+    const link::RecordingLimits defaults;
+    const QCommandLineOption maxSession = megabytesOption(
+        QStringLiteral("max-session-mb"), QObject::tr("Continue a session in a new file after MB megabytes (default %1)."),
+        defaults.sessionBytes);
+    const QCommandLineOption maxFolder = megabytesOption(
+        QStringLiteral("max-folder-mb"),
+        QObject::tr("Keep at most MB megabytes of sessions; the oldest go first (default %1)."), defaults.folderBytes);
     const QCommandLineOption replay(QStringLiteral("replay"),
                                     QObject::tr("Replay the session recording FILE (nothing is sent)."),
                                     QStringLiteral("FILE"));
