@@ -15,7 +15,7 @@
 
 namespace ronny::test {
 
-// The robot's link: 115200 baud, 10 bits a byte (2015 system section 5).
+// The robot's link: 115200 baud, 10 bits a byte (2015 system section 11.3).
 constexpr double kLinkBytesPerSecond = 11520.0;
 
 // What the simulated robot sends the PC in `seconds` of an autonomous
