@@ -29,6 +29,9 @@ public:
     void resetRobot();
     // Simulated seconds per wall-clock second; 1 (real time) by default.
     void setSpeed(double speed);
+    // The simulated robot's true pose and its maze (SimWorker::truePose).
+    ronny::sim::Pose truePose() const { return simWorker()->truePose(); }
+    const ronny::sim::Maze &maze() const { return simWorker()->maze(); }
 
 signals:
     void missionStateChanged(const QString &state, bool stopped);

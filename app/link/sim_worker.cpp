@@ -36,6 +36,7 @@ void SimWorker::start()
         }
     }
     restartPacing();
+    notePose();
     timer_.start();
     emit stateChanged(LinkState::Open, tr("Simulated robot running in maze %1.").arg(mazeName_));
     reportMissionState();
@@ -102,7 +103,20 @@ void SimWorker::resetRobot()
     startPending_ = false;
     endOfStream();
     restartPacing();
+    notePose();
     reportMissionState();
+}
+
+ronny::sim::Pose SimWorker::truePose() const
+{
+    const std::lock_guard<std::mutex> lock(poseMutex_);
+    return truePose_;
+}
+
+void SimWorker::notePose()
+{
+    const std::lock_guard<std::mutex> lock(poseMutex_);
+    truePose_ = simulation_->world().pose();
 }
 
 void SimWorker::setSpeed(double speed)
@@ -129,6 +143,7 @@ void SimWorker::tick()
     const int64_t longest = static_cast<int64_t>(static_cast<double>(kLongestStepNs) * std::max(1.0, speed_));
     const int64_t until = std::min(target, now + longest);
     simulation_->runUntil(until);
+    notePose();
     if (until < target) {
         restartPacing(); // the slip: carry on from here in step with the clock
     }

@@ -8,9 +8,11 @@
 #include <QElapsedTimer>
 #include <QTimer>
 #include <memory>
+#include <mutex>
 
 #include "link/link_worker.hpp"
 #include "sim/maze.hpp"
+#include "sim/plane.hpp"
 
 namespace ronny::sim {
 class Simulation;
@@ -39,6 +41,11 @@ public:
     // Simulated seconds per wall-clock second (1 = real time).
     void setSpeed(double speed);
 
+    // Where the simulated robot really is (world millimetres, as of the last
+    // tick): what the station's estimate is measured against. Any thread.
+    ronny::sim::Pose truePose() const;
+    const ronny::sim::Maze &maze() const { return maze_; }
+
 signals:
     // The control unit's mission state ("search", "return", ...) whenever it
     // changes; `stopped` once the mission has ended.
@@ -49,6 +56,7 @@ private:
     void restartPacing();
     void reportMissionState();
     void pressPendingStart();
+    void notePose();
 
     ronny::sim::Maze maze_;
     QString mazeName_;
@@ -60,6 +68,8 @@ private:
     QString lastMissionState_;
     bool lastStopped_ = false;
     bool startPending_ = false;
+    mutable std::mutex poseMutex_;
+    ronny::sim::Pose truePose_;
 };
 
 } // namespace ronny::link

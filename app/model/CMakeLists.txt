@@ -8,6 +8,7 @@ ronny_app_library(model
     link_stats.hpp link_stats.cpp
     map_window.hpp map_window.cpp
     map_model.hpp map_model.cpp
+    pose_estimate.hpp pose_estimate.cpp
     plausibility_check.hpp plausibility_check.cpp
     regulator_tuning.hpp regulator_tuning.cpp
     robot_state.hpp robot_state.cpp

@@ -16,6 +16,17 @@ const char *headingName(Heading heading)
     return "?";
 }
 
+double headingDegrees(Heading heading)
+{
+    switch (heading) {
+    case Heading::North: return 0.0;
+    case Heading::West: return 90.0;
+    case Heading::South: return 180.0;
+    case Heading::East: return 270.0;
+    }
+    return 0.0;
+}
+
 namespace {
 int indexOf(QPoint cell) { return cell.x() * MapModel::kSize + cell.y(); }
 
@@ -110,6 +121,7 @@ bool MapModel::moveRobot(QPoint cell)
         heading_ = headingOfMove(*robot_, cell, heading_);
     }
     robot_ = cell;
+    estimate_.snapTo(cell, odometryTurns_ ? std::nullopt : std::optional<double>(headingDegrees(heading_)));
     if (path_.isEmpty() || path_.constLast() != cell) {
         path_.append(cell);
     }
@@ -118,10 +130,22 @@ bool MapModel::moveRobot(QPoint cell)
     return true;
 }
 
+void MapModel::addOdometry(int distanceMm, std::optional<int> rotationDeg)
+{
+    if (distanceMm == 0 && rotationDeg.value_or(0) == 0 && estimate_.pose()) {
+        return;
+    }
+    odometryTurns_ = odometryTurns_ || rotationDeg.has_value();
+    estimate_.drive(distanceMm, rotationDeg.value_or(0));
+    notifyChanged();
+}
+
 void MapModel::clear()
 {
     robot_.reset();
     heading_ = Heading::North;
+    estimate_.clear();
+    odometryTurns_ = false;
     reset();
 }
 

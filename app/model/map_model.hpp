@@ -1,6 +1,7 @@
 // The station's copy of the robot's map: what the control unit has reported
 // (drivable squares, walls, the goal, the robot's positions), the path it has
-// driven, its heading from the last move, and the sliding view window.
+// driven, its heading from the last move, the pose dead-reckoned from
+// odometry between positions, and the sliding view window.
 #ifndef RONNY_MODEL_MAP_MODEL_HPP
 #define RONNY_MODEL_MAP_MODEL_HPP
 
@@ -11,6 +12,7 @@
 #include <optional>
 
 #include "model/map_window.hpp"
+#include "model/pose_estimate.hpp"
 
 namespace ronny::model {
 
@@ -21,6 +23,8 @@ enum class CellState { Unexplored, Drivable, Wall };
 enum class Heading { North, East, South, West };
 
 const char *headingName(Heading heading);
+// The compass heading in degrees counter-clockwise from north (east is 270).
+double headingDegrees(Heading heading);
 
 class MapModel : public QObject {
     Q_OBJECT
@@ -35,6 +39,9 @@ public:
     std::optional<QPoint> goal() const { return goal_; }
     std::optional<QPoint> robot() const { return robot_; }
     Heading heading() const { return heading_; }
+    // The robot's estimated pose: the last position, moved on by the odometry
+    // received since. Empty before the first position or odometry message.
+    std::optional<MapPose> pose() const { return estimate_.pose(); }
     // Every distinct position in order of arrival (repeats of the same square
     // in a row are kept once).
     const QVector<QPoint> &path() const { return path_; }
@@ -49,6 +56,9 @@ public:
     bool markWall(QPoint cell);
     bool markGoal(QPoint cell);
     bool moveRobot(QPoint cell);
+    // Odometry (0x41); the 2015 dialect's carries no rotation, and then the
+    // pose's heading is the last move's.
+    void addOdometry(int distanceMm, std::optional<int> rotationDeg);
 
     // Between beginBatch() and endBatch() changes emit changed() once, at
     // the end: a batch of decoded messages repaints the map once.
@@ -76,6 +86,8 @@ private:
     std::optional<QPoint> goal_;
     std::optional<QPoint> robot_;
     Heading heading_ = Heading::North;
+    PoseEstimate estimate_;
+    bool odometryTurns_ = false; // rotation received: the estimate's heading is the odometry's
     QVector<QPoint> path_;
     MapWindow window_;
     int batchDepth_ = 0;

@@ -116,11 +116,15 @@ void StationModels::applyMessage(const ronny::Message &message)
     case RONNY_MSG_ODOMETRY: {
         const auto &odometry = as<RONNY_MSG_ODOMETRY>(message);
         robot_.addOdometry(odometry.distance_mm, odometry.rotation_deg);
+        map_.addOdometry(odometry.distance_mm, odometry.rotation_deg);
         break;
     }
-    case RONNY_MSG_ODOMETRY_2015:
-        robot_.addOdometry(as<RONNY_MSG_ODOMETRY_2015>(message).distance_mm, 0);
+    case RONNY_MSG_ODOMETRY_2015: {
+        const int distanceMm = as<RONNY_MSG_ODOMETRY_2015>(message).distance_mm;
+        robot_.addOdometry(distanceMm, 0);
+        map_.addOdometry(distanceMm, std::nullopt);
         break;
+    }
     case RONNY_MSG_TAPE_FOUND:
         robot_.noteTapeFound();
         break;

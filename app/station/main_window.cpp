@@ -107,6 +107,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
             [this](const widgets::TuningValues &values) { settings_.setTuning(values); });
     connectSession();
     sensorPanel_->followHealth(session_.models().health());
+    sensorPanel_->followPose(session_.models().map());
     mapPanel_->keepMapBox()->setChecked(settings_.keepMapOnNewLink());
     session_.setKeepMapOnNewLink(settings_.keepMapOnNewLink());
     connect(mapPanel_->keepMapBox(), &QCheckBox::toggled, this, [this](bool keep) {

@@ -29,18 +29,6 @@ MapColors::MapColors(const QPalette &palette)
 
 namespace {
 constexpr int kWindow = model::MapWindow::kWindowSize;
-
-// Rotation of the heading arrow, in degrees clockwise from "up" (north).
-double arrowAngle(model::Heading heading)
-{
-    switch (heading) {
-    case model::Heading::North: return 0;
-    case model::Heading::East: return 90;
-    case model::Heading::South: return 180;
-    case model::Heading::West: return 270;
-    }
-    return 0;
-}
 } // namespace
 
 MapView::MapView(const model::MapModel &model, QWidget *parent) : QWidget(parent), model_(model)
@@ -189,22 +177,26 @@ void MapView::paintPath(QPainter &painter) const
 
 void MapView::paintRobot(QPainter &painter) const
 {
-    const auto robot = model_.robot();
-    if (!robot || !model_.window().contains(*robot)) {
+    const auto pose = model_.pose();
+    if (!pose || !model_.window().contains(pose->square())) {
         return;
     }
-    const QRectF cell = cellRect(*robot);
+    const QPoint origin = model_.window().origin();
+    const double size = cellSize();
+    const QPointF centre = gridTopLeft() + QPointF((pose->cell.y() - origin.y() + 0.5) * size,
+                                                   (pose->cell.x() - origin.x() + 0.5) * size);
     const MapColors colours(palette());
-    painter.fillRect(cell, staleRobot_ ? colours.staleRobot : colours.robot);
-
+    painter.save();
+    painter.translate(centre);
+    // The pose's heading counts counter-clockwise; the painter turns
+    // clockwise on screen.
+    painter.rotate(-pose->headingDeg);
+    painter.fillRect(QRectF(-size / 2, -size / 2, size, size), staleRobot_ ? colours.staleRobot : colours.robot);
     // The heading arrow: a white triangle in the middle half of the square.
-    const double half = cell.width() / 4;
+    const double half = size / 4;
     QPolygonF arrow;
     arrow << QPointF(0, -half) << QPointF(half * 0.8, half * 0.7) << QPointF(-half * 0.8, half * 0.7);
-    painter.save();
     painter.setRenderHint(QPainter::Antialiasing);
-    painter.translate(cell.center());
-    painter.rotate(arrowAngle(model_.heading()));
     painter.setPen(Qt::NoPen);
     painter.setBrush(colours.robotArrow);
     painter.drawPolygon(arrow);

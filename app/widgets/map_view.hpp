@@ -1,6 +1,7 @@
 // The map as the user sees it: the 17x17 window of the 33x33 model. Gray is
 // unexplored, white drivable, black wall, red the goal, blue the robot with an
-// arrow for its heading; the path driven is drawn faintly on top.
+// arrow for its heading, drawn where the pose estimate puts it (turned with
+// it); the path driven is drawn faintly on top.
 #ifndef RONNY_WIDGETS_MAP_VIEW_HPP
 #define RONNY_WIDGETS_MAP_VIEW_HPP
 

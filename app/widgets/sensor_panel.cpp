@@ -2,6 +2,7 @@
 
 #include <QFormLayout>
 #include <QVBoxLayout>
+#include <cmath>
 
 namespace ronny::widgets {
 
@@ -9,7 +10,8 @@ SensorPanel::SensorPanel(const model::RobotState &state, QWidget *parent)
     : QWidget(parent), state_(state), stale_(new QLabel(this)), facts_(new QWidget(this)),
       drawing_(new RobotDrawing(state, this)),
       distance_(new QLabel(this)), tapeFound_(new QLabel(this)), tapeReference_(new QLabel(this)),
-      mode_(new QLabel(this)), odometer_(new QLabel(this)), busHealth_(new QLabel(this))
+      mode_(new QLabel(this)), odometer_(new QLabel(this)),
+      heading_(new QLabel(tr("not known yet"), this)), busHealth_(new QLabel(this))
 {
     busHealth_->setWordWrap(true);
     auto *facts = new QFormLayout(facts_);
@@ -17,6 +19,8 @@ SensorPanel::SensorPanel(const model::RobotState &state, QWidget *parent)
     facts->addRow(tr("Mode:"), mode_);
     facts->addRow(tr("Distance driven (net):"), distance_);
     facts->addRow(tr("Odometer:"), odometer_);
+    facts->addRow(tr("Heading:"), heading_);
+    heading_->setToolTip(tr("Degrees counter-clockwise from the map's north, dead-reckoned from odometry"));
     facts->addRow(tr("Tape found:"), tapeFound_);
     facts->addRow(tr("Tape reference:"), tapeReference_);
     facts->addRow(tr("Bus health:"), busHealth_);
@@ -35,6 +39,28 @@ void SensorPanel::followHealth(const model::LinkHealth &health)
 {
     connect(&health, &model::LinkHealth::changed, this, [this, &health] { showHealth(health); });
     showHealth(health);
+}
+
+void SensorPanel::followPose(const model::MapModel &map)
+{
+    connect(&map, &model::MapModel::changed, this, [this, &map] { showPose(map); });
+    showPose(map);
+}
+
+void SensorPanel::showPose(const model::MapModel &map)
+{
+    const auto pose = map.pose();
+    if (!pose) {
+        heading_->setText(tr("not known yet"));
+        return;
+    }
+    // Eight compass points, counter-clockwise from north like the degrees.
+    static const char *const kPoints[] = {QT_TR_NOOP("north"), QT_TR_NOOP("north-west"), QT_TR_NOOP("west"),
+                                          QT_TR_NOOP("south-west"), QT_TR_NOOP("south"), QT_TR_NOOP("south-east"),
+                                          QT_TR_NOOP("east"), QT_TR_NOOP("north-east")};
+    const int degrees = static_cast<int>(std::lround(pose->headingDeg)) % 360;
+    const int point = static_cast<int>(std::lround(pose->headingDeg / 45.0)) % 8;
+    heading_->setText(tr("%1° (%2)").arg(degrees).arg(tr(kPoints[point])));
 }
 
 void SensorPanel::showHealth(const model::LinkHealth &health)

@@ -1,5 +1,6 @@
 // The 33x33 map model: squares, walls, goal, the robot, its path and heading.
 #include <QSignalSpy>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "model/map_model.hpp"
@@ -101,4 +102,68 @@ TEST(MapModel, ResetClearsTheMapButKeepsTheRobot)
     EXPECT_EQ(map.robot(), QPoint(15, 16));
     EXPECT_EQ(map.path(), QVector<QPoint>{QPoint(15, 16)});
     EXPECT_EQ(map.window().origin(), QPoint(8, 8));
+}
+
+TEST(MapModel, OdometryDeadReckonsThePoseFromTheStartArea)
+{
+    MapModel map;
+    EXPECT_FALSE(map.pose().has_value());
+    QSignalSpy changed(&map, &MapModel::changed);
+    // 400 mm is a square; the robot starts south of the start square, facing north.
+    map.addOdometry(200, 0);
+    map.addOdometry(200, 0);
+    ASSERT_TRUE(map.pose().has_value());
+    EXPECT_NEAR(map.pose()->cell.x(), 16.0, 1e-9);
+    EXPECT_NEAR(map.pose()->cell.y(), 16.0, 1e-9);
+    EXPECT_EQ(changed.count(), 2);
+    // Counter-clockwise is positive: a quarter turn left faces west.
+    for (int i = 0; i < 9; ++i) {
+        map.addOdometry(0, 10);
+    }
+    EXPECT_NEAR(map.pose()->headingDeg, 90.0, 1e-9);
+    map.addOdometry(-120, 0); // reversing: east
+    map.addOdometry(-120, 0);
+    EXPECT_NEAR(map.pose()->cell.y(), 16.6, 1e-9);
+    EXPECT_NEAR(map.pose()->cell.x(), 16.0, 1e-9);
+    map.addOdometry(0, -100); // right past north: wraps into [0, 360)
+    EXPECT_NEAR(map.pose()->headingDeg, 350.0, 1e-9);
+    EXPECT_EQ(map.pose()->square(), QPoint(16, 17));
+    // The robot is never drawn as moved on the map's own data.
+    EXPECT_FALSE(map.robot().has_value());
+    EXPECT_TRUE(map.path().isEmpty());
+}
+
+TEST(MapModel, TurningWhileDrivingMovesAlongTheMeanHeading)
+{
+    MapModel map;
+    map.moveRobot(QPoint(16, 16));
+    map.addOdometry(400, 90); // an arc: on average north-west
+    EXPECT_NEAR(map.pose()->cell.x(), 16.0 - std::sqrt(0.5), 1e-9);
+    EXPECT_NEAR(map.pose()->cell.y(), 16.0 - std::sqrt(0.5), 1e-9);
+}
+
+TEST(MapModel, APositionSnapsTheEstimateAndKeepsTheOdometryHeading)
+{
+    MapModel map;
+    map.addOdometry(300, 30);
+    map.moveRobot(QPoint(14, 16));
+    EXPECT_EQ(map.pose()->cell, QPointF(14, 16));
+    EXPECT_NEAR(map.pose()->headingDeg, 30.0, 1e-9);
+    map.addOdometry(0, -30);
+    map.addOdometry(100, 0);
+    EXPECT_NEAR(map.pose()->cell.x(), 13.75, 1e-9);
+    map.clear();
+    EXPECT_FALSE(map.pose().has_value());
+}
+
+TEST(MapModel, WithoutRotationTheHeadingIsTheLastMoves)
+{
+    MapModel map; // the 2015 dialect: odometry carries distance only
+    map.moveRobot(QPoint(16, 16));
+    map.moveRobot(QPoint(16, 17)); // east
+    EXPECT_NEAR(map.pose()->headingDeg, 270.0, 1e-9);
+    map.addOdometry(200, std::nullopt);
+    EXPECT_NEAR(map.pose()->cell.y(), 17.5, 1e-9);
+    map.moveRobot(QPoint(17, 17)); // south
+    EXPECT_NEAR(map.pose()->headingDeg, 180.0, 1e-9);
 }

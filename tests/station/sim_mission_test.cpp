@@ -2,10 +2,13 @@
 // full autonomous mission; afterwards its map model shows the goal, the walls
 // seen, and the robot back where it started.
 #include <QElapsedTimer>
+#include <cmath>
 #include <gtest/gtest.h>
+#include <QtMath>
 
 #include "event_loop.hpp"
 #include "link/sim_link.hpp"
+#include "sim/robot_frame.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
 
@@ -28,6 +31,7 @@ protected:
         ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     }
     const RobotState &robot() { return window.session().models().robot(); }
+    SimLink *sim() { return qobject_cast<SimLink *>(window.session().link()); }
 
     TemporarySettings settings;
     MainWindow window{settings.settings()};
@@ -163,4 +167,93 @@ TEST_F(SimulatedRobotWindow, TheModeSwitchShowsWhatTheRobotReportsAlsoAfterARese
     ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Autonomous; }, 5000));
     EXPECT_EQ(modeSwitch->currentIndex(), 0);
     EXPECT_EQ(modeSwitch->currentText(), QStringLiteral("autonomous"));
+}
+
+namespace {
+// The simulated robot's true pose in the robot's map frame (MapPose's units),
+// for a maze whose start area lies south of its entrance on the file's grid.
+MapPose trueMapPose(const SimLink &sim)
+{
+    const ronny::sim::RobotFrame frame(sim.maze());
+    const ronny::sim::MapCoordinate origin = frame.toMap(ronny::sim::Square{0, 0});
+    const ronny::sim::Pose pose = sim.truePose();
+    const double side = PoseEstimate::kSquareMm;
+    // World heading: 0 east, clockwise; map heading: 0 north, counter-clockwise.
+    const double heading = -(pose.heading * 180.0 / M_PI + 90.0);
+    return MapPose{QPointF(origin.x + pose.position.y / side - 0.5, origin.y + pose.position.x / side - 0.5),
+                   normalisedDegrees(heading)};
+}
+
+double squaresApart(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+} // namespace
+
+TEST_F(SimulatedRobotWindow, TheMarkerFollowsTheTruePoseThroughManualDriving)
+{
+    ASSERT_EQ(ronny::sim::RobotFrame(sim()->maze()).north(), ronny::sim::GridDirection::North);
+    window.simControls()->modeSwitch()->setCurrentIndex(1);
+    ASSERT_TRUE(waitUntil([&] { return robot().mode() == RobotMode::Manual; }, 5000));
+    // Twice real time: ten simulated seconds of driving in five; the drive
+    // commands' 20 Hz still beats the robot's dead-man.
+    sim()->setSpeed(2.0);
+    const MapModel &map = window.session().models().map();
+    const QPointF start = trueMapPose(*sim()).cell;
+
+    qint64 lastOdometer = 0;
+    bool odometerDecreased = false;
+    double worstSquares = 0, farthestSquares = 0, turnedDeg = 0;
+    int samples = 0;
+    const auto drive = [&](DriveCommand command, int simulatedMs) {
+        window.teleop().press(command);
+        QElapsedTimer clock;
+        clock.start();
+        while (clock.elapsed() < simulatedMs / 2) {
+            spin(25);
+            const auto estimate = map.pose();
+            const MapPose truth = trueMapPose(*sim());
+            if (!estimate) {
+                // No odometry yet: the robot has not moved.
+                EXPECT_LT(squaresApart(start, truth.cell), 0.1);
+                continue;
+            }
+            ++samples;
+            worstSquares = std::max(worstSquares, squaresApart(estimate->cell, truth.cell));
+            farthestSquares = std::max(farthestSquares, squaresApart(start, truth.cell));
+            const double off = std::abs(std::remainder(truth.headingDeg, 360.0));
+            turnedDeg = std::max(turnedDeg, off);
+            odometerDecreased = odometerDecreased || robot().odometerMm() < lastOdometer;
+            lastOdometer = robot().odometerMm();
+        }
+        window.teleop().releaseAll();
+    };
+    drive(DriveCommand::Forward, 2200);
+    drive(DriveCommand::RotateLeft, 1000);
+    drive(DriveCommand::RotateRight, 1000);
+    drive(DriveCommand::Backward, 1400);
+    drive(DriveCommand::ForwardRight, 700);
+    drive(DriveCommand::RotateRight, 500);
+    drive(DriveCommand::Forward, 1200);
+    drive(DriveCommand::RotateLeft, 1000);
+    drive(DriveCommand::Backward, 1000);
+    spin(300);
+
+    const MapPose truth = trueMapPose(*sim());
+    ASSERT_TRUE(map.pose().has_value());
+    const MapPose estimate = *map.pose();
+    std::printf("manual driving: worst %.2f squares apart, %.2f squares from the start, turned up to %.0f deg; "
+                "end: estimate (%.2f, %.2f) %.0f deg, true (%.2f, %.2f) %.0f deg\n",
+                worstSquares, farthestSquares, turnedDeg, estimate.cell.x(), estimate.cell.y(), estimate.headingDeg,
+                truth.cell.x(), truth.cell.y(), truth.headingDeg);
+    // The drive went somewhere and turned, so a marker left at the start
+    // could not pass.
+    EXPECT_GT(samples, 100);
+    EXPECT_GT(farthestSquares, 1.2);
+    EXPECT_GT(turnedDeg, 30.0);
+    EXPECT_LT(worstSquares, 1.0);
+    EXPECT_LT(squaresApart(estimate.cell, truth.cell), 1.0);
+    EXPECT_LT(std::abs(std::remainder(estimate.headingDeg - truth.headingDeg, 360.0)), 20.0);
+    EXPECT_FALSE(odometerDecreased);
+    // The panel shows the estimate's heading in degrees.
+    EXPECT_TRUE(window.sensorPanel()->headingText().startsWith(
+        QString::number(std::lround(estimate.headingDeg) % 360) + QStringLiteral("°")))
+        << window.sensorPanel()->headingText().toStdString();
 }

@@ -108,6 +108,30 @@ TEST_F(MapViewTest, HeadingArrowIsDrawnInsideTheRobotSquare)
               MapColors(view.palette()).robot);
 }
 
+TEST_F(MapViewTest, TheMarkerMovesAndTurnsWithTheDeadReckonedPose)
+{
+    view.resize(17 * 40, 17 * 40);
+    map.markDrivable(QPoint(16, 16));
+    map.markDrivable(QPoint(15, 16));
+    map.moveRobot(QPoint(16, 16));
+    map.addOdometry(400, 0); // a square north, no position message
+    QImage image = render(view);
+    EXPECT_EQ(cornerColour(image, view, QPoint(15, 16)), MapColors(view.palette()).robot);
+    EXPECT_EQ(cornerColour(image, view, QPoint(16, 16)), MapColors(view.palette()).drivable);
+
+    map.addOdometry(0, 45); // half-way to west: the square marker stands on a corner
+    image = render(view);
+    const QRectF rect = view.cellRect(QPoint(15, 16));
+    const auto at = [&](double dx, double dy) {
+        return image.pixelColor((rect.center() + QPointF(rect.width() * dx, rect.height() * dy)).toPoint());
+    };
+    EXPECT_EQ(at(-0.45, -0.45), MapColors(view.palette()).drivable) << "the corner is left uncovered";
+    EXPECT_EQ(at(0, -0.6), MapColors(view.palette()).robot) << "the turned marker reaches past the edge";
+    // The arrow points up and to the left (north-west).
+    EXPECT_EQ(at(-0.1, -0.1), QColor(Qt::white));
+    EXPECT_EQ(at(0, -0.2), MapColors(view.palette()).robot) << "where the unturned arrow would point";
+}
+
 TEST_F(MapViewTest, PathIsDrawnFaintlyOverDrivableSquares)
 {
     map.markDrivable(QPoint(16, 16));

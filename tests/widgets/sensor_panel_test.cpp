@@ -1,6 +1,7 @@
 // The sensor panel shows the robot state in words.
 #include <gtest/gtest.h>
 
+#include "model/map_model.hpp"
 #include "widgets/sensor_panel.hpp"
 
 using namespace ronny::model;
@@ -62,4 +63,17 @@ TEST(SensorPanel, StaleValuesAreGreyedWithTheirAge)
     health.bytesArrived(2400);
     EXPECT_FALSE(panel.showsStale());
     EXPECT_TRUE(panel.drawing()->isEnabled());
+}
+
+TEST(SensorPanel, ShowsTheDeadReckonedHeadingInDegrees)
+{
+    RobotState state;
+    MapModel map;
+    SensorPanel panel(state);
+    panel.followPose(map);
+    EXPECT_EQ(panel.headingText(), QStringLiteral("not known yet"));
+    map.addOdometry(10, 90);
+    EXPECT_EQ(panel.headingText(), QStringLiteral("90° (west)"));
+    map.addOdometry(0, -135);
+    EXPECT_EQ(panel.headingText(), QStringLiteral("315° (north-east)"));
 }
