@@ -24,6 +24,7 @@ ronny_app_library(widgets
     session_list.hpp session_list.cpp
     recording_notice.hpp recording_notice.cpp
     error_row_colours.hpp error_row_colours.cpp
+    inspector_filter.hpp inspector_filter.cpp
     protocol_inspector.hpp protocol_inspector.cpp
     about_dialog.hpp about_dialog.cpp
     keyboard_help_dialog.hpp keyboard_help_dialog.cpp
