@@ -84,6 +84,12 @@ void MapModel::notifyChanged()
 
 void MapModel::noteData(QPoint cell) { window_.include(cell); }
 
+void MapModel::noteDataChanged()
+{
+    ++revision_;
+    notifyChanged();
+}
+
 bool MapModel::setCell(QPoint cell, CellState state)
 {
     if (!inMap(cell)) {
@@ -91,7 +97,7 @@ bool MapModel::setCell(QPoint cell, CellState state)
     }
     cells_[indexOf(cell)] = state;
     noteData(cell);
-    notifyChanged();
+    noteDataChanged();
     return true;
 }
 
@@ -108,7 +114,7 @@ bool MapModel::markGoal(QPoint cell)
     goal_ = cell;
     cells_[indexOf(cell)] = CellState::Drivable;
     noteData(cell);
-    notifyChanged();
+    noteDataChanged();
     return true;
 }
 
@@ -126,7 +132,7 @@ bool MapModel::moveRobot(QPoint cell)
         path_.append(cell);
     }
     noteData(cell);
-    notifyChanged();
+    noteDataChanged();
     return true;
 }
 
@@ -159,7 +165,7 @@ void MapModel::reset()
         path_.append(*robot_);
         noteData(*robot_);
     }
-    notifyChanged();
+    noteDataChanged();
 }
 
 } // namespace ronny::model

@@ -46,6 +46,9 @@ public:
     // in a row are kept once).
     const QVector<QPoint> &path() const { return path_; }
     const MapWindow &window() const { return window_; }
+    // Counts the changes of everything but the pose estimate: a view that
+    // sees it unchanged after changed() knows only the robot moved on.
+    quint64 dataRevision() const { return revision_; }
     // Counts of squares by kind, for tests and the status line.
     int count(CellState state) const;
 
@@ -81,6 +84,7 @@ private:
     bool setCell(QPoint cell, CellState state);
     void notifyChanged();
     void noteData(QPoint cell);
+    void noteDataChanged();
 
     std::array<CellState, kSize * kSize> cells_{};
     std::optional<QPoint> goal_;
@@ -92,6 +96,7 @@ private:
     MapWindow window_;
     int batchDepth_ = 0;
     bool changedInBatch_ = false;
+    quint64 revision_ = 0;
 };
 
 } // namespace ronny::model

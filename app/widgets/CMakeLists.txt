@@ -3,6 +3,7 @@
 # (ronny::link); the colours live here.
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(widgets
+    paint_throttle.hpp paint_throttle.cpp
     map_view.hpp map_view.cpp
     map_panel.hpp map_panel.cpp
     robot_drawing.hpp robot_drawing.cpp

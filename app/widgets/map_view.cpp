@@ -38,7 +38,44 @@ MapView::MapView(const model::MapModel &model, QWidget *parent) : QWidget(parent
     // (a focused text field would keep them as text).
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
-    connect(&model_, &model::MapModel::changed, this, qOverload<>(&QWidget::update));
+    connect(&model_, &model::MapModel::changed, this, &MapView::onModelChanged);
+    paintedRevision_ = model_.dataRevision();
+}
+
+void MapView::onModelChanged()
+{
+    // Odometry alone moves only the marker: repaint where it was and where
+    // it is, not the 289 squares.
+    const QRect marker = markerRect();
+    if (model_.dataRevision() != paintedRevision_) {
+        paintedRevision_ = model_.dataRevision();
+        throttle_.request();
+    } else if (marker != requestedMarker_) {
+        throttle_.request(marker | requestedMarker_);
+    }
+    requestedMarker_ = marker;
+}
+
+std::optional<QPointF> MapView::markerCentre() const
+{
+    const auto pose = model_.pose();
+    if (!pose || !model_.window().contains(pose->square())) {
+        return std::nullopt;
+    }
+    const QPoint origin = model_.window().origin();
+    const double size = cellSize();
+    return gridTopLeft() + QPointF((pose->cell.y() - origin.y() + 0.5) * size, (pose->cell.x() - origin.x() + 0.5) * size);
+}
+
+QRect MapView::markerRect() const
+{
+    const auto centre = markerCentre();
+    if (!centre) {
+        return QRect();
+    }
+    // A turned square reaches half its diagonal from its centre.
+    const double reach = cellSize() * 0.7072 + 2;
+    return QRectF(*centre - QPointF(reach, reach), QSizeF(2 * reach, 2 * reach)).toAlignedRect();
 }
 
 QSize MapView::sizeHint() const { return QSize(kWindow * 28, kWindow * 28); }
@@ -177,20 +214,17 @@ void MapView::paintPath(QPainter &painter) const
 
 void MapView::paintRobot(QPainter &painter) const
 {
-    const auto pose = model_.pose();
-    if (!pose || !model_.window().contains(pose->square())) {
+    const auto centre = markerCentre();
+    if (!centre) {
         return;
     }
-    const QPoint origin = model_.window().origin();
     const double size = cellSize();
-    const QPointF centre = gridTopLeft() + QPointF((pose->cell.y() - origin.y() + 0.5) * size,
-                                                   (pose->cell.x() - origin.x() + 0.5) * size);
     const MapColors colours(palette());
     painter.save();
-    painter.translate(centre);
+    painter.translate(*centre);
     // The pose's heading counts counter-clockwise; the painter turns
     // clockwise on screen.
-    painter.rotate(-pose->headingDeg);
+    painter.rotate(-model_.pose()->headingDeg);
     painter.fillRect(QRectF(-size / 2, -size / 2, size, size), staleRobot_ ? colours.staleRobot : colours.robot);
     // The heading arrow: a white triangle in the middle half of the square.
     const double half = size / 4;

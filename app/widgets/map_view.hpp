@@ -11,6 +11,7 @@
 
 #include "model/link_health.hpp"
 #include "model/map_model.hpp"
+#include "widgets/paint_throttle.hpp"
 
 namespace ronny::widgets {
 
@@ -46,6 +47,11 @@ public:
     // The map cell under a widget position, if any.
     std::optional<QPoint> cellAt(QPointF position) const;
 
+    // Repaints asked for (at most 30 a second; tests and the bench count them).
+    const PaintThrottle &paintThrottle() const { return throttle_; }
+    // The widget area the robot marker covers (empty when it is not shown).
+    QRect markerRect() const;
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -65,10 +71,15 @@ private:
     void paintPath(QPainter &painter) const;
     void paintRobot(QPainter &painter) const;
     void setHovered(std::optional<QPoint> cell);
+    void onModelChanged();
+    std::optional<QPointF> markerCentre() const;
 
     const model::MapModel &model_;
     std::optional<QPoint> hovered_;
     bool staleRobot_ = false;
+    PaintThrottle throttle_{this};
+    quint64 paintedRevision_ = 0;
+    QRect requestedMarker_; // where the marker was when last asked to repaint
 };
 
 } // namespace ronny::widgets

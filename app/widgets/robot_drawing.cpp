@@ -26,7 +26,12 @@ const std::array<SensorPlace, RONNY_IR_COUNT> kPlaces = {{
 
 RobotDrawing::RobotDrawing(const model::RobotState &state, QWidget *parent) : QWidget(parent), state_(state)
 {
-    connect(&state_, &model::RobotState::changed, this, qOverload<>(&QWidget::update));
+    connect(&state_, &model::RobotState::changed, this, [this] {
+        if (state_.distances() != requested_) {
+            requested_ = state_.distances();
+            throttle_.request();
+        }
+    });
 }
 
 QString RobotDrawing::distanceText(int sensor) const

@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include "model/robot_state.hpp"
+#include "widgets/paint_throttle.hpp"
 
 namespace ronny::widgets {
 
@@ -18,6 +19,8 @@ public:
     // "no reading yet".
     QString distanceText(int sensor) const;
 
+    const PaintThrottle &paintThrottle() const { return throttle_; }
+
     QSize sizeHint() const override { return QSize(360, 260); }
     QSize minimumSizeHint() const override { return QSize(260, 180); }
 
@@ -26,6 +29,10 @@ protected:
 
 private:
     const model::RobotState &state_;
+    // The drawing shows the distances only: the robot state's other changes
+    // (odometry many times a second) leave it alone.
+    std::optional<model::RobotState::Distances> requested_;
+    PaintThrottle throttle_{this};
 };
 
 } // namespace ronny::widgets

@@ -57,7 +57,12 @@ SensorPlot::SensorPlot(const model::SensorHistory &history, QWidget *parent) : Q
     visible_.fill(true);
     setMouseTracking(true);
     setMinimumSize(200, 120);
-    connect(&history_, &model::SensorHistory::changed, this, qOverload<>(&QWidget::update));
+    // Paused, the picture stays as it was: new data repaints nothing.
+    connect(&history_, &model::SensorHistory::changed, this, [this] {
+        if (!frozen_) {
+            throttle_.request();
+        }
+    });
 }
 
 TimeRange SensorPlot::viewRange() const

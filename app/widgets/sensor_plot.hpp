@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "model/sensor_history.hpp"
+#include "widgets/paint_throttle.hpp"
 
 namespace ronny::widgets {
 
@@ -70,6 +71,8 @@ public:
     double secondsAtX(double x) const;
     // The top of the IR axis (millimetres) as the current view draws it.
     double irAxisMaximum() const { return maximumIn(viewRange(), false); }
+    // Repaints asked for by new data (at most 30 a second).
+    const PaintThrottle &paintThrottle() const { return throttle_; }
 
 signals:
     void frozenChanged(bool frozen);
@@ -98,6 +101,7 @@ private:
     double frozenDataEnd_ = 0;
     std::array<bool, model::SensorHistory::kSeriesCount> visible_;
     std::optional<double> cursorTime_;
+    PaintThrottle throttle_{this};
     std::optional<double> dragStartX_;
     bool exporting_ = false;
 };

@@ -1,7 +1,7 @@
 // Speed figures of the ground station. Prints figures; asserts
 // nothing (timings depend on the machine).
 //
-//   station_bench [--cpu-seconds N] [--skip-cpu] [--only replay|plot]
+//   station_bench [--cpu-seconds N] [--skip-cpu] [--only replay|plot|cpu|paint]
 //
 // 1. latency: bytes written into a pseudo-terminal -> map model updated
 //    (the whole path: port, link thread, decoder, queued batch, model);
@@ -11,7 +11,9 @@
 // 4. replay: loading and seeking in a 30-minute session; the sensor plot
 //    redrawing a 30-minute session;
 // 5. CPU: the station's own CPU use while `ronny sim --pty` (another process)
-//    runs a live real-time autonomous mission against it.
+//    runs a live real-time autonomous mission against it, and while the
+//    built-in simulated robot stands idle (link open, no mission), each with
+//    the GUI thread's share and the repaints of the map and the plot.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -21,6 +23,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
+#include <ctime>
 #include <sys/resource.h>
 
 #include "event_loop.hpp"
@@ -32,7 +35,10 @@
 #include "robot_frames.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
+#include "widgets/map_panel.hpp"
 #include "widgets/map_view.hpp"
+#include "widgets/sensor_plot.hpp"
+#include "widgets/sensor_plot_panel.hpp"
 
 using namespace ronny::station;
 using namespace ronny::link;
@@ -84,6 +90,40 @@ double processCpuSeconds()
     getrusage(RUSAGE_SELF, &usage);
     return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
            static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
+}
+
+// The calling thread's CPU time (the GUI thread when called from main).
+double threadCpuSeconds()
+{
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) / 1e9;
+}
+
+// CPU use of the process and of the GUI thread while `window` runs for
+// `seconds`, with the repaints the throttled widgets asked for.
+void measureCpu(MainWindow &window, int seconds, const char *what, const char *goal)
+{
+    const int mapBefore = window.mapPanel()->view()->paintThrottle().flushCount();
+    const int plotBefore = window.sensorPlotPanel()->plot()->paintThrottle().flushCount();
+    const double cpuBefore = processCpuSeconds();
+    const double guiBefore = threadCpuSeconds();
+    QElapsedTimer wall;
+    wall.start();
+    QEventLoop loop;
+    QTimer::singleShot(seconds * 1000, &loop, &QEventLoop::quit);
+    loop.exec();
+    const double cpu = processCpuSeconds() - cpuBefore;
+    const double gui = threadCpuSeconds() - guiBefore;
+    const double elapsed = static_cast<double>(wall.elapsed()) / 1000.0;
+    const auto &totals = window.session().models().stats().totals();
+    std::printf("station CPU %s: %.2f %% of one core, GUI thread %.2f %% "
+                "(%.2f s CPU in %.1f s; %lld messages, %lld bytes; map repaints %.1f/s, plot %.1f/s)   (goal: %s)\n",
+                what, 100.0 * cpu / elapsed, 100.0 * gui / elapsed, cpu, elapsed,
+                static_cast<long long>(totals.messages), static_cast<long long>(totals.bytesIn),
+                (window.mapPanel()->view()->paintThrottle().flushCount() - mapBefore) / elapsed,
+                (window.sensorPlotPanel()->plot()->paintThrottle().flushCount() - plotBefore) / elapsed, goal);
+    std::fflush(stdout);
 }
 
 // 1. Every sample writes one position frame (after a few odometry frames, as
@@ -156,6 +196,17 @@ void benchPaint(int frames)
         timesMs.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
     }
     print("map widget paint (612x612 px)", summarize(timesMs), "ms", "< 2 ms");
+
+    // What odometry alone costs: the marker's region, not the grid.
+    const QRegion marker(view.markerRect());
+    timesMs.clear();
+    for (int i = 0; i < frames; ++i) {
+        QElapsedTimer timer;
+        timer.start();
+        view.render(&image, marker.boundingRect().topLeft(), marker);
+        timesMs.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+    }
+    print("map marker repaint (odometry only)", summarize(timesMs), "ms", "< 0.5 ms");
 }
 
 // 3. A GUI-thread timer every millisecond; its longest gap is the longest
@@ -243,22 +294,25 @@ void benchCpu(int seconds)
     window.resize(1200, 820);
     showOpenOn(window, port);
 
-    const double cpuBefore = processCpuSeconds();
-    QElapsedTimer wall;
-    wall.start();
-    QEventLoop loop;
-    QTimer::singleShot(seconds * 1000, &loop, &QEventLoop::quit);
-    loop.exec();
-    const double cpu = processCpuSeconds() - cpuBefore;
-    const double elapsed = static_cast<double>(wall.elapsed()) / 1000.0;
-    const auto &totals = window.session().models().stats().totals();
-    std::printf("station CPU during a live simulated mission: %.2f %% of one core "
-                "(%.2f s CPU in %.1f s; %lld messages, %lld bytes; map %d drivable, %d walls)   (goal: < 2 %%)\n",
-                100.0 * cpu / elapsed, cpu, elapsed, static_cast<long long>(totals.messages),
-                static_cast<long long>(totals.bytesIn), window.session().models().map().count(CellState::Drivable),
-                window.session().models().map().count(CellState::Wall));
+    measureCpu(window, seconds, "during a live mission on a pty", "< 2 %");
     sim.terminate();
     sim.waitForFinished(3000);
+}
+
+// 6. The built-in simulated robot, link open, standing in its start area.
+void benchIdleSimulator(int seconds)
+{
+    TemporarySettings settings;
+    MainWindow window(settings.settings());
+    window.resize(1200, 820);
+    window.show();
+    if (!window.session().openSimulation(QStringLiteral(RONNY_BENCH_MAZE)) ||
+        !waitUntil([&] { return window.session().link()->state() == LinkState::Open; })) {
+        std::printf("CPU idle: the simulated robot did not start\n");
+        return;
+    }
+    spin(1500); // past the units' start-up
+    measureCpu(window, seconds, "idle on the simulator", "< 1 %");
 }
 
 } // namespace
@@ -271,7 +325,7 @@ int main(int argc, char **argv)
     QApplication app(argc, argv);
     int cpuSeconds = 60;
     bool cpu = true;
-    QString only; // one figure: "replay" or "plot"
+    QString only; // one group of figures: replay, plot, cpu or paint
     const QStringList args = QApplication::arguments();
     for (int i = 1; i < args.size(); ++i) {
         if (args[i] == QLatin1String("--skip-cpu")) {
@@ -281,12 +335,21 @@ int main(int argc, char **argv)
         } else if (args[i] == QLatin1String("--cpu-seconds") && i + 1 < args.size()) {
             cpuSeconds = std::max(1, args[++i].toInt());
         } else {
-            std::fprintf(stderr, "usage: station_bench [--cpu-seconds N] [--skip-cpu] [--only replay|plot]\n");
+            std::fprintf(stderr, "usage: station_bench [--cpu-seconds N] [--skip-cpu] [--only replay|plot|cpu|paint]\n");
             return 2;
         }
     }
     if (only == QLatin1String("replay")) {
         benchReplaySeek(40);
+        return 0;
+    }
+    if (only == QLatin1String("cpu")) {
+        benchCpu(cpuSeconds);
+        benchIdleSimulator(cpuSeconds);
+        return 0;
+    }
+    if (only == QLatin1String("paint")) {
+        benchPaint(2000);
         return 0;
     }
     if (only == QLatin1String("plot")) {
@@ -301,6 +364,7 @@ int main(int argc, char **argv)
     benchSensorPlot(200);
     if (cpu) {
         benchCpu(cpuSeconds);
+        benchIdleSimulator(cpuSeconds);
     }
     return 0;
 }

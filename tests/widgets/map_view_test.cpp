@@ -5,11 +5,13 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "event_loop.hpp"
 #include "widgets/map_panel.hpp"
 #include "widgets/map_view.hpp"
 
 using namespace ronny::model;
 using namespace ronny::widgets;
+using namespace ronny::test;
 
 namespace {
 QImage render(MapView &view)
@@ -165,4 +167,59 @@ TEST(MapPanel, NamesTheSquareUnderTheMouse)
     // Reset map clears it.
     QTest::mouseClick(panel.resetButton(), Qt::LeftButton);
     EXPECT_EQ(map.count(CellState::Drivable), 0);
+}
+
+namespace {
+// The regions of the paint events a widget receives.
+class PaintSpy : public QObject {
+public:
+    explicit PaintSpy(QWidget *widget) { widget->installEventFilter(this); }
+    std::vector<QRect> painted;
+
+protected:
+    bool eventFilter(QObject *, QEvent *event) override
+    {
+        if (event->type() == QEvent::Paint) {
+            painted.push_back(static_cast<QPaintEvent *>(event)->region().boundingRect());
+        }
+        return false;
+    }
+};
+} // namespace
+
+TEST_F(MapViewTest, RepaintsAtMostThirtyTimesASecondAndOnlyTheMarkerForOdometry)
+{
+    map.moveRobot(QPoint(16, 16));
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    spin(100);
+    PaintSpy spy(&view);
+    // Odometry every 5 ms for a second: 200 changes of the model.
+    QElapsedTimer clock;
+    clock.start();
+    int changes = 0;
+    while (clock.elapsed() < 1000) {
+        map.addOdometry(8, 0); // 0.4 px a change: each one moves the marker
+        ++changes;
+        spin(5);
+    }
+    spin(100);
+    const int flushes = view.paintThrottle().flushCount();
+    std::printf("%d model changes in %lld ms: %d repaints asked, %zu paint events\n", changes,
+                static_cast<long long>(clock.elapsed()), flushes, spy.painted.size());
+    EXPECT_GT(changes, 60);
+    EXPECT_LE(flushes, static_cast<int>(clock.elapsed() / PaintThrottle::kIntervalMs) + 2);
+    EXPECT_GE(flushes, 5);
+    ASSERT_FALSE(spy.painted.empty());
+    // Only around the marker: a few squares, not the whole grid.
+    const double cell = view.cellRect(QPoint(16, 16)).width();
+    for (const QRect &region : spy.painted) {
+        EXPECT_LE(region.width(), 3 * cell) << region.width();
+        EXPECT_LE(region.height(), 4 * cell) << region.height();
+    }
+    // New map data repaints the grid.
+    spy.painted.clear();
+    map.markWall(QPoint(8, 8));
+    ASSERT_TRUE(waitUntil([&] { return !spy.painted.empty(); }, 1000));
+    EXPECT_EQ(spy.painted.back(), view.rect());
 }

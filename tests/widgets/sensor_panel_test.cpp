@@ -1,11 +1,13 @@
 // The sensor panel shows the robot state in words.
 #include <gtest/gtest.h>
 
+#include "event_loop.hpp"
 #include "model/map_model.hpp"
 #include "widgets/sensor_panel.hpp"
 
 using namespace ronny::model;
 using namespace ronny::widgets;
+using namespace ronny::test;
 
 TEST(SensorPanel, ShowsDistancesModeOdometryAndTape)
 {
@@ -76,4 +78,21 @@ TEST(SensorPanel, ShowsTheDeadReckonedHeadingInDegrees)
     EXPECT_EQ(panel.headingText(), QStringLiteral("90° (west)"));
     map.addOdometry(0, -135);
     EXPECT_EQ(panel.headingText(), QStringLiteral("315° (north-east)"));
+}
+
+TEST(SensorPanel, TheDrawingRepaintsForNewDistancesOnlyNotForOdometry)
+{
+    RobotState state;
+    SensorPanel panel(state);
+    const PaintThrottle &throttle = panel.drawing()->paintThrottle();
+    for (int i = 0; i < 50; ++i) {
+        state.addOdometry(3, 1);
+    }
+    spin(60);
+    EXPECT_EQ(throttle.flushCount(), 0);
+    state.setDistances({100, 200, 300, 400, 500});
+    state.setDistances({100, 200, 300, 400, 510});
+    ASSERT_TRUE(waitUntil([&] { return throttle.flushCount() == 1; }, 1000));
+    spin(60);
+    EXPECT_EQ(throttle.flushCount(), 1) << "two changes within 33 ms: one repaint";
 }
