@@ -4,6 +4,7 @@
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(widgets
     paint_throttle.hpp paint_throttle.cpp
+    elided_label.hpp elided_label.cpp
     map_view.hpp map_view.cpp
     map_panel.hpp map_panel.cpp
     robot_drawing.hpp robot_drawing.cpp

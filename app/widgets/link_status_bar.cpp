@@ -15,8 +15,9 @@ QString rate(double perSecond, const QString &unit)
 } // namespace
 
 LinkStatusBar::LinkStatusBar(const model::LinkStats &stats, const model::LinkHealth &health, QWidget *parent)
-    : QWidget(parent), stats_(stats), linkHealth_(health), state_(new QLabel(this)), health_(new QLabel(this)),
-      traffic_(new QLabel(this)), errors_(new QLabel(this)), suspect_(new QLabel(this))
+    : QWidget(parent), stats_(stats), linkHealth_(health), state_(new ElidedLabel(this)),
+      health_(new ElidedLabel(this)), traffic_(new ElidedLabel(this)), errors_(new ElidedLabel(this)),
+      suspect_(new ElidedLabel(this))
 {
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -24,7 +25,7 @@ LinkStatusBar::LinkStatusBar(const model::LinkStats &stats, const model::LinkHea
     layout->addWidget(health_);
     layout->addWidget(traffic_);
     layout->addWidget(errors_);
-    suspect_->setToolTip(tr("Frames with readings no robot can produce (a lost byte on the link): "
+    suspect_->setExplanation(tr("Frames with readings no robot can produce (a lost byte on the link): "
                             "kept out of the map, the sensors and the plot, marked in the inspector"));
     layout->addWidget(suspect_);
     connect(&stats_, &model::LinkStats::changed, this, &LinkStatusBar::refresh);
@@ -38,7 +39,7 @@ void LinkStatusBar::refreshHealth()
 {
     const model::Health health = linkHealth_.health();
     if (health == model::Health::NoLink) {
-        health_->clear();
+        health_->setText(QString());
         return;
     }
     const QString age = linkHealth_.ageText();

@@ -1,15 +1,16 @@
 // The status bar's link figures: state, health with the age of the last
 // message, bytes per second in and out, messages per second and decoder
-// errors by kind, suspect frames.
+// errors by kind, suspect frames. On a narrow screen each text is elided,
+// with the whole text in its tooltip.
 #ifndef RONNY_WIDGETS_LINK_STATUS_BAR_HPP
 #define RONNY_WIDGETS_LINK_STATUS_BAR_HPP
 
-#include <QLabel>
 #include <QWidget>
 
 #include "link/link_state.hpp"
 #include "model/link_health.hpp"
 #include "model/link_stats.hpp"
+#include "widgets/elided_label.hpp"
 
 namespace ronny::widgets {
 
@@ -25,6 +26,7 @@ public:
     QString trafficText() const { return traffic_->text(); }
     QString errorsText() const { return errors_->text(); }
     QString suspectText() const { return suspect_->text(); }
+    QList<ElidedLabel *> labels() const { return {state_, health_, traffic_, errors_, suspect_}; }
 
 private:
     void refresh();
@@ -32,11 +34,11 @@ private:
 
     const model::LinkStats &stats_;
     const model::LinkHealth &linkHealth_;
-    QLabel *state_;
-    QLabel *health_;
-    QLabel *traffic_;
-    QLabel *errors_;
-    QLabel *suspect_;
+    ElidedLabel *state_;
+    ElidedLabel *health_;
+    ElidedLabel *traffic_;
+    ElidedLabel *errors_;
+    ElidedLabel *suspect_;
 };
 
 } // namespace ronny::widgets

@@ -26,7 +26,7 @@ QString cellKind(const model::MapModel &model, QPoint cell)
 
 MapPanel::MapPanel(model::MapModel &model, QWidget *parent)
     : QWidget(parent), model_(model), view_(new MapView(model, this)),
-      hoverLabel_(new QLabel(this)), summaryLabel_(new QLabel(this)),
+      hoverLabel_(new ElidedLabel(this)), summaryLabel_(new ElidedLabel(this)),
       resetButton_(new QPushButton(tr("Reset map"), this)),
       keepMapBox_(new QCheckBox(tr("Keep on new link"), this))
 {
@@ -46,13 +46,11 @@ MapPanel::MapPanel(model::MapModel &model, QWidget *parent)
     });
     showHovered(std::nullopt);
 
-    // The footer never makes the map wider than it is high: the hover
-    // text gives way (elided by the layout) on a narrow screen.
-    hoverLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    hoverLabel_->setMinimumWidth(40);
+    // The footer never makes the map wider than it is high: the hover text
+    // has a row of its own, as wide as the map, and on a screen narrower
+    // than 1024 pixels it and the summary are elided (the tooltip has all).
     auto *footer = new QHBoxLayout;
-    footer->addWidget(hoverLabel_, 1);
-    footer->addWidget(summaryLabel_);
+    footer->addWidget(summaryLabel_, 1);
     footer->addWidget(resetButton_);
     auto *sessionRow = new QHBoxLayout;
     sessionRow->addStretch(1);
@@ -60,6 +58,7 @@ MapPanel::MapPanel(model::MapModel &model, QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(view_, 1);
+    layout->addWidget(hoverLabel_);
     layout->addLayout(footer);
     layout->addLayout(sessionRow);
 }
@@ -68,7 +67,7 @@ void MapPanel::showHovered(std::optional<QPoint> cell)
 {
     hovered_ = cell;
     if (!cell) {
-        hoverLabel_->setText(tr("Point at a square to see its coordinates."));
+        hoverLabel_->setText(tr("Point at a square for its coordinates."));
         return;
     }
     hoverLabel_->setText(tr("x %1, y %2: %3").arg(cell->x()).arg(cell->y()).arg(cellKind(model_, *cell)));

@@ -5,11 +5,11 @@
 #define RONNY_WIDGETS_MAP_PANEL_HPP
 
 #include <QCheckBox>
-#include <QLabel>
 #include <QPushButton>
 #include <QWidget>
 
 #include "model/map_model.hpp"
+#include "widgets/elided_label.hpp"
 #include "widgets/map_view.hpp"
 
 namespace ronny::widgets {
@@ -21,6 +21,7 @@ public:
 
     MapView *view() const { return view_; }
     QString hoverText() const { return hoverLabel_->text(); }
+    ElidedLabel *hoverLabel() const { return hoverLabel_; }
     QPushButton *resetButton() const { return resetButton_; }
     // "Keep the map on a new link": what a new session does with the map.
     QCheckBox *keepMapBox() const { return keepMapBox_; }
@@ -31,8 +32,8 @@ private:
     model::MapModel &model_;
     std::optional<QPoint> hovered_;
     MapView *view_;
-    QLabel *hoverLabel_;
-    QLabel *summaryLabel_;
+    ElidedLabel *hoverLabel_;
+    ElidedLabel *summaryLabel_;
     QPushButton *resetButton_;
     QCheckBox *keepMapBox_;
 };

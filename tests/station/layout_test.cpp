@@ -2,10 +2,13 @@
 // 1280x720 and 1920x1080 the teleop pad with its Stop, the sensors, tuning,
 // the plot, the status bar and, during a replay, the replay controls lie
 // fully inside the window; the window may be made that small; at 1920x1080
-// the map and the plot get the space. Each size leaves a screenshot in the
-// build folder (layout-WxH.png).
+// the map and the plot get the space; no label is cut (a text that does not
+// fit is elided on purpose, with all of it in the tooltip; the map's hover
+// text fits whole). Each size leaves a screenshot in the build folder
+// (layout-WxH.png).
 #include <QDockWidget>
 #include <QGuiApplication>
+#include <QLabel>
 #include <QMenuBar>
 #include <QScreen>
 #include <QStatusBar>
@@ -15,6 +18,7 @@
 #include "event_loop.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
+#include "widgets/elided_label.hpp"
 #include "window_checks.hpp"
 
 using namespace ronny::station;
@@ -77,6 +81,48 @@ TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
     EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
+}
+
+namespace {
+// Every shown one-line label is as wide as its text, or elided with the
+// whole text in its tooltip.
+void expectNoLabelCut(const QWidget &window)
+{
+    for (const QLabel *label : window.findChildren<QLabel *>()) {
+        if (!label->isVisibleTo(&window) || label->text().isEmpty() || label->wordWrap() ||
+            label->visibleRegion().isEmpty()) {
+            continue;
+        }
+        if (const auto *elided = qobject_cast<const ronny::widgets::ElidedLabel *>(label)) {
+            if (elided->isElided()) {
+                EXPECT_TRUE(elided->toolTip().contains(elided->text()))
+                    << "elided without the text in its tooltip: " << elided->text().toStdString();
+            }
+            continue;
+        }
+        const int needed = label->minimumSizeHint().width();
+        EXPECT_GE(label->width(), needed) << "cut: \"" << label->text().toStdString() << "\" is " << label->width()
+                                          << " px wide, needs " << needed;
+    }
+}
+} // namespace
+
+TEST_P(WindowAtSize, NoLabelIsCut)
+{
+    expectNoLabelCut(*window);
+    // The map's hover text fits whole, pointing at nothing and at a square.
+    const ronny::widgets::ElidedLabel *hover = window->mapPanel()->hoverLabel();
+    EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
+    ronny::widgets::MapView *map = window->mapPanel()->view();
+    QTest::mouseMove(map, map->cellRect(QPoint(16, 16)).center().toPoint());
+    ASSERT_TRUE(waitUntil([&] { return hover->text().startsWith(QStringLiteral("x 16, y 16")); }))
+        << hover->text().toStdString();
+    EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
+    // A link's texts in the status bar: the longest it shows.
+    ASSERT_TRUE(window->session().openReplay(QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
+    ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
+    spin(50);
+    expectNoLabelCut(*window);
 }
 
 INSTANTIATE_TEST_SUITE_P(LaptopAndDesk, WindowAtSize,
