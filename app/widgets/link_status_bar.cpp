@@ -42,8 +42,15 @@ void LinkStatusBar::refreshHealth()
         health_->setText(QString());
         return;
     }
-    const QString age = linkHealth_.ageText();
     const QString name = QString::fromLatin1(model::healthName(health));
+    // While data flows the age changes with every tick: a steady text then
+    // repaints and relays out nothing.
+    const std::optional<qint64> ageMs = linkHealth_.ageMs();
+    if (health == model::Health::Live && ageMs && *ageMs < 1000) {
+        health_->setText(tr("%1 · last message under 1 s ago").arg(name));
+        return;
+    }
+    const QString age = linkHealth_.ageText();
     // Setting the same text again repaints nothing.
     health_->setText(age.isEmpty() ? tr("%1 · no message yet").arg(name)
                                    : tr("%1 · last message %2 ago").arg(name, age));
