@@ -3,6 +3,8 @@
 # (ronny::link); the colours live here.
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(widgets
+    paint_throttle.hpp paint_throttle.cpp
+    elided_label.hpp elided_label.cpp
     map_view.hpp map_view.cpp
     map_panel.hpp map_panel.cpp
     robot_drawing.hpp robot_drawing.cpp
@@ -24,6 +26,7 @@ ronny_app_library(widgets
     session_list.hpp session_list.cpp
     recording_notice.hpp recording_notice.cpp
     error_row_colours.hpp error_row_colours.cpp
+    inspector_filter.hpp inspector_filter.cpp
     protocol_inspector.hpp protocol_inspector.cpp
     about_dialog.hpp about_dialog.cpp
     keyboard_help_dialog.hpp keyboard_help_dialog.cpp

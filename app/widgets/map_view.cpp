@@ -29,18 +29,6 @@ MapColors::MapColors(const QPalette &palette)
 
 namespace {
 constexpr int kWindow = model::MapWindow::kWindowSize;
-
-// Rotation of the heading arrow, in degrees clockwise from "up" (north).
-double arrowAngle(model::Heading heading)
-{
-    switch (heading) {
-    case model::Heading::North: return 0;
-    case model::Heading::East: return 90;
-    case model::Heading::South: return 180;
-    case model::Heading::West: return 270;
-    }
-    return 0;
-}
 } // namespace
 
 MapView::MapView(const model::MapModel &model, QWidget *parent) : QWidget(parent), model_(model)
@@ -50,7 +38,44 @@ MapView::MapView(const model::MapModel &model, QWidget *parent) : QWidget(parent
     // (a focused text field would keep them as text).
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
-    connect(&model_, &model::MapModel::changed, this, qOverload<>(&QWidget::update));
+    connect(&model_, &model::MapModel::changed, this, &MapView::onModelChanged);
+    paintedRevision_ = model_.dataRevision();
+}
+
+void MapView::onModelChanged()
+{
+    // Odometry alone moves only the marker: repaint where it was and where
+    // it is, not the 289 squares.
+    const QRect marker = markerRect();
+    if (model_.dataRevision() != paintedRevision_) {
+        paintedRevision_ = model_.dataRevision();
+        throttle_.request();
+    } else if (marker != requestedMarker_) {
+        throttle_.request(marker | requestedMarker_);
+    }
+    requestedMarker_ = marker;
+}
+
+std::optional<QPointF> MapView::markerCentre() const
+{
+    const auto pose = model_.pose();
+    if (!pose || !model_.window().contains(pose->square())) {
+        return std::nullopt;
+    }
+    const QPoint origin = model_.window().origin();
+    const double size = cellSize();
+    return gridTopLeft() + QPointF((pose->cell.y() - origin.y() + 0.5) * size, (pose->cell.x() - origin.x() + 0.5) * size);
+}
+
+QRect MapView::markerRect() const
+{
+    const auto centre = markerCentre();
+    if (!centre) {
+        return QRect();
+    }
+    // A turned square reaches half its diagonal from its centre.
+    const double reach = cellSize() * 0.7072 + 2;
+    return QRectF(*centre - QPointF(reach, reach), QSizeF(2 * reach, 2 * reach)).toAlignedRect();
 }
 
 QSize MapView::sizeHint() const { return QSize(kWindow * 28, kWindow * 28); }
@@ -189,22 +214,23 @@ void MapView::paintPath(QPainter &painter) const
 
 void MapView::paintRobot(QPainter &painter) const
 {
-    const auto robot = model_.robot();
-    if (!robot || !model_.window().contains(*robot)) {
+    const auto centre = markerCentre();
+    if (!centre) {
         return;
     }
-    const QRectF cell = cellRect(*robot);
+    const double size = cellSize();
     const MapColors colours(palette());
-    painter.fillRect(cell, staleRobot_ ? colours.staleRobot : colours.robot);
-
+    painter.save();
+    painter.translate(*centre);
+    // The pose's heading counts counter-clockwise; the painter turns
+    // clockwise on screen.
+    painter.rotate(-model_.pose()->headingDeg);
+    painter.fillRect(QRectF(-size / 2, -size / 2, size, size), staleRobot_ ? colours.staleRobot : colours.robot);
     // The heading arrow: a white triangle in the middle half of the square.
-    const double half = cell.width() / 4;
+    const double half = size / 4;
     QPolygonF arrow;
     arrow << QPointF(0, -half) << QPointF(half * 0.8, half * 0.7) << QPointF(-half * 0.8, half * 0.7);
-    painter.save();
     painter.setRenderHint(QPainter::Antialiasing);
-    painter.translate(cell.center());
-    painter.rotate(arrowAngle(model_.heading()));
     painter.setPen(Qt::NoPen);
     painter.setBrush(colours.robotArrow);
     painter.drawPolygon(arrow);

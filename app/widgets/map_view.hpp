@@ -1,6 +1,7 @@
 // The map as the user sees it: the 17x17 window of the 33x33 model. Gray is
 // unexplored, white drivable, black wall, red the goal, blue the robot with an
-// arrow for its heading; the path driven is drawn faintly on top.
+// arrow for its heading, drawn where the pose estimate puts it (turned with
+// it); the path driven is drawn faintly on top.
 #ifndef RONNY_WIDGETS_MAP_VIEW_HPP
 #define RONNY_WIDGETS_MAP_VIEW_HPP
 
@@ -10,6 +11,7 @@
 
 #include "model/link_health.hpp"
 #include "model/map_model.hpp"
+#include "widgets/paint_throttle.hpp"
 
 namespace ronny::widgets {
 
@@ -45,6 +47,11 @@ public:
     // The map cell under a widget position, if any.
     std::optional<QPoint> cellAt(QPointF position) const;
 
+    // Repaints asked for (at most 30 a second; tests and the bench count them).
+    const PaintThrottle &paintThrottle() const { return throttle_; }
+    // The widget area the robot marker covers (empty when it is not shown).
+    QRect markerRect() const;
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -64,10 +71,15 @@ private:
     void paintPath(QPainter &painter) const;
     void paintRobot(QPainter &painter) const;
     void setHovered(std::optional<QPoint> cell);
+    void onModelChanged();
+    std::optional<QPointF> markerCentre() const;
 
     const model::MapModel &model_;
     std::optional<QPoint> hovered_;
     bool staleRobot_ = false;
+    PaintThrottle throttle_{this};
+    quint64 paintedRevision_ = 0;
+    QRect requestedMarker_; // where the marker was when last asked to repaint
 };
 
 } // namespace ronny::widgets

@@ -5,11 +5,13 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "event_loop.hpp"
 #include "widgets/map_panel.hpp"
 #include "widgets/map_view.hpp"
 
 using namespace ronny::model;
 using namespace ronny::widgets;
+using namespace ronny::test;
 
 namespace {
 QImage render(MapView &view)
@@ -108,6 +110,30 @@ TEST_F(MapViewTest, HeadingArrowIsDrawnInsideTheRobotSquare)
               MapColors(view.palette()).robot);
 }
 
+TEST_F(MapViewTest, TheMarkerMovesAndTurnsWithTheDeadReckonedPose)
+{
+    view.resize(17 * 40, 17 * 40);
+    map.markDrivable(QPoint(16, 16));
+    map.markDrivable(QPoint(15, 16));
+    map.moveRobot(QPoint(16, 16));
+    map.addOdometry(400, 0); // a square north, no position message
+    QImage image = render(view);
+    EXPECT_EQ(cornerColour(image, view, QPoint(15, 16)), MapColors(view.palette()).robot);
+    EXPECT_EQ(cornerColour(image, view, QPoint(16, 16)), MapColors(view.palette()).drivable);
+
+    map.addOdometry(0, 45); // half-way to west: the square marker stands on a corner
+    image = render(view);
+    const QRectF rect = view.cellRect(QPoint(15, 16));
+    const auto at = [&](double dx, double dy) {
+        return image.pixelColor((rect.center() + QPointF(rect.width() * dx, rect.height() * dy)).toPoint());
+    };
+    EXPECT_EQ(at(-0.45, -0.45), MapColors(view.palette()).drivable) << "the corner is left uncovered";
+    EXPECT_EQ(at(0, -0.6), MapColors(view.palette()).robot) << "the turned marker reaches past the edge";
+    // The arrow points up and to the left (north-west).
+    EXPECT_EQ(at(-0.1, -0.1), QColor(Qt::white));
+    EXPECT_EQ(at(0, -0.2), MapColors(view.palette()).robot) << "where the unturned arrow would point";
+}
+
 TEST_F(MapViewTest, PathIsDrawnFaintlyOverDrivableSquares)
 {
     map.markDrivable(QPoint(16, 16));
@@ -141,4 +167,59 @@ TEST(MapPanel, NamesTheSquareUnderTheMouse)
     // Reset map clears it.
     QTest::mouseClick(panel.resetButton(), Qt::LeftButton);
     EXPECT_EQ(map.count(CellState::Drivable), 0);
+}
+
+namespace {
+// The regions of the paint events a widget receives.
+class PaintSpy : public QObject {
+public:
+    explicit PaintSpy(QWidget *widget) { widget->installEventFilter(this); }
+    std::vector<QRect> painted;
+
+protected:
+    bool eventFilter(QObject *, QEvent *event) override
+    {
+        if (event->type() == QEvent::Paint) {
+            painted.push_back(static_cast<QPaintEvent *>(event)->region().boundingRect());
+        }
+        return false;
+    }
+};
+} // namespace
+
+TEST_F(MapViewTest, RepaintsAtMostThirtyTimesASecondAndOnlyTheMarkerForOdometry)
+{
+    map.moveRobot(QPoint(16, 16));
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    spin(100);
+    PaintSpy spy(&view);
+    // Odometry every 5 ms for a second: 200 changes of the model.
+    QElapsedTimer clock;
+    clock.start();
+    int changes = 0;
+    while (clock.elapsed() < 1000) {
+        map.addOdometry(8, 0); // 0.4 px a change: each one moves the marker
+        ++changes;
+        spin(5);
+    }
+    spin(100);
+    const int flushes = view.paintThrottle().flushCount();
+    std::printf("%d model changes in %lld ms: %d repaints asked, %zu paint events\n", changes,
+                static_cast<long long>(clock.elapsed()), flushes, spy.painted.size());
+    EXPECT_GT(changes, 60);
+    EXPECT_LE(flushes, static_cast<int>(clock.elapsed() / PaintThrottle::kIntervalMs) + 2);
+    EXPECT_GE(flushes, 5);
+    ASSERT_FALSE(spy.painted.empty());
+    // Only around the marker: a few squares, not the whole grid.
+    const double cell = view.cellRect(QPoint(16, 16)).width();
+    for (const QRect &region : spy.painted) {
+        EXPECT_LE(region.width(), 3 * cell) << region.width();
+        EXPECT_LE(region.height(), 4 * cell) << region.height();
+    }
+    // New map data repaints the grid.
+    spy.painted.clear();
+    map.markWall(QPoint(8, 8));
+    ASSERT_TRUE(waitUntil([&] { return !spy.painted.empty(); }, 1000));
+    EXPECT_EQ(spy.painted.back(), view.rect());
 }
