@@ -8,49 +8,13 @@
 namespace ronny::cli {
 
 RecordingStream::RecordingStream(Input &input, const uint8_t *start, std::size_t length)
-    : input_(input), chunk_(64 * 1024)
+    : recording::RecordStream(
+          [&input](uint8_t *into, std::size_t size) {
+              flushOut();
+              return input.readSome(into, size);
+          },
+          start, length)
 {
-    parser_.feed(start, length);
-    for (recording::Record &record : parser_.takeRecords())
-        ready_.push_back(std::move(record));
-}
-
-bool RecordingStream::readMore()
-{
-    if (ended_)
-        return false;
-    flushOut();
-    const long got = input_.readSome(chunk_.data(), chunk_.size());
-    if (got > 0) {
-        parser_.feed(chunk_.data(), static_cast<std::size_t>(got));
-    } else {
-        readFailed_ = got < 0;
-        readError_ = readFailed_ ? errno : 0;
-        parser_.finish();
-        ended_ = true;
-    }
-    for (recording::Record &record : parser_.takeRecords())
-        ready_.push_back(std::move(record));
-    return true;
-}
-
-bool RecordingStream::next(recording::Record &record)
-{
-    while (ready_.empty()) {
-        if (!readMore())
-            return false;
-    }
-    record = std::move(ready_.front());
-    ready_.pop_front();
-    ++recordsRead_;
-    return true;
-}
-
-bool RecordingStream::readHeader()
-{
-    while (!parser_.header() && !parser_.failed() && readMore()) {
-    }
-    return readable();
 }
 
 bool reportDamage(const char *command, const std::string &name, const RecordingStream &stream)

@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,40 +14,16 @@
 
 #include "cli/input.hpp"
 #include "recording/parser.hpp"
+#include "recording/record_stream.hpp"
 
 namespace ronny::cli {
 
-class RecordingStream {
+class RecordingStream : public recording::RecordStream {
 public:
     // Reads `input` from where it is; its first `length` bytes were already
     // read into `start`. Before waiting for more input, flushes what the
     // command wrote to stdout, so its output follows a live file.
     explicit RecordingStream(Input &input, const uint8_t *start = nullptr, std::size_t length = 0);
-
-    // The next intact record, or false at the end of the file.
-    bool next(recording::Record &record);
-    // Reads until the header is known (or cannot be); false when the file
-    // is not a readable recording.
-    bool readHeader();
-
-    const recording::RecordingParser &parser() const { return parser_; }
-    bool readable() const { return parser_.header().has_value(); }
-    bool readFailed() const { return readFailed_; }
-    int readError() const { return readError_; } // errno of the failed read
-    std::size_t recordsRead() const { return recordsRead_; }
-
-private:
-    // Reads one more piece of the file; false at its end.
-    bool readMore();
-
-    Input &input_;
-    recording::RecordingParser parser_;
-    std::deque<recording::Record> ready_;
-    std::vector<uint8_t> chunk_;
-    bool ended_ = false;
-    bool readFailed_ = false;
-    int readError_ = 0;
-    std::size_t recordsRead_ = 0;
 };
 
 // Prints every damage report as "ronny COMMAND: NAME: damaged at byte ...".

@@ -19,6 +19,8 @@ ronny_app_library(link
     serial_link.hpp serial_link.cpp
     sim_worker.hpp sim_worker.cpp
     sim_link.hpp sim_link.cpp
+    replay_cursor.hpp replay_cursor.cpp
+    replay_marks.hpp replay_marks.cpp
     replay_timeline.hpp replay_timeline.cpp
     replay_link.hpp replay_link.cpp
     session_recorder.hpp session_recorder.cpp

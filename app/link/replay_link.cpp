@@ -10,8 +10,19 @@ namespace {
 constexpr int kTickMs = 15;
 } // namespace
 
-ReplayLink::ReplayLink(ReplayTimeline timeline, QString path, QObject *parent)
-    : Link(parent), timeline_(std::move(timeline)), path_(std::move(path)), timer_(this)
+std::unique_ptr<ReplayLink> ReplayLink::create(const QString &path, QString *error)
+{
+    std::unique_ptr<ReplayCursor> cursor = ReplayCursor::open(path, error);
+    if (!cursor) {
+        return nullptr;
+    }
+    ReplayTimeline timeline = ReplayTimeline::scan(*cursor);
+    cursor->restart();
+    return std::make_unique<ReplayLink>(std::move(timeline), std::move(cursor), path);
+}
+
+ReplayLink::ReplayLink(ReplayTimeline timeline, std::unique_ptr<ReplayCursor> cursor, QString path, QObject *parent)
+    : Link(parent), timeline_(std::move(timeline)), path_(std::move(path)), timer_(this), cursor_(std::move(cursor))
 {
     timer_.setInterval(kTickMs);
     connect(&timer_, &QTimer::timeout, this, &ReplayLink::tick);
@@ -63,7 +74,7 @@ void ReplayLink::tick()
     const auto elapsedUs = static_cast<double>(sinceTick_.nsecsElapsed()) / 1000.0;
     sinceTick_.start();
     const uint64_t target = std::min<uint64_t>(durationUs(), positionUs_ + static_cast<uint64_t>(elapsedUs * speed_));
-    deliverUpTo(timeline_.eventsUpTo(target));
+    deliverUpTo(target);
     setPosition(target);
     if (target >= durationUs()) {
         pause();
@@ -73,44 +84,58 @@ void ReplayLink::tick()
 void ReplayLink::seek(uint64_t timeUs)
 {
     timeUs = std::min(timeUs, durationUs());
-    const std::size_t end = timeline_.eventsUpTo(timeUs);
-    if (end < cursor_) {
-        cursor_ = 0;
+    if (deliveredUs_ && *deliveredUs_ > timeUs) {
+        cursor_->restart();
+        deliveredUs_.reset();
         emit rewound();
     }
-    deliverUpTo(end);
+    deliverUpTo(timeUs);
     setPosition(timeUs);
 }
 
 void ReplayLink::stepToNextMessage()
 {
     pause();
-    const auto &events = timeline_.events();
-    std::size_t next = cursor_;
-    while (next < events.size() && events[next].direction != recording::Direction::Received) {
-        ++next;
-    }
-    if (next == events.size()) {
-        deliverUpTo(next);
+    bool passedReceived = false;
+    const bool more = deliverWhile([&passedReceived](const recording::TimedEvent &event) {
+        if (passedReceived) {
+            return false;
+        }
+        passedReceived = event.direction == recording::Direction::Received;
+        return true;
+    });
+    if (!more && !passedReceived) {
         setPosition(durationUs());
         return;
     }
-    deliverUpTo(next + 1);
-    setPosition(std::max(positionUs_, events[next].timeUs));
+    setPosition(std::max(positionUs_, deliveredUs_.value_or(0)));
 }
 
-void ReplayLink::deliverUpTo(std::size_t end)
+void ReplayLink::deliverUpTo(uint64_t timeUs)
 {
-    if (end <= cursor_) {
-        return;
+    deliverWhile([timeUs](const recording::TimedEvent &event) { return event.timeUs <= timeUs; });
+}
+
+template <typename More> bool ReplayLink::deliverWhile(More more)
+{
+    for (;;) {
+        DecodedBatch batch;
+        const recording::TimedEvent *next = cursor_->peek();
+        while (next && batch.events.size() < kMaxBatchEvents && more(*next)) {
+            deliveredUs_ = std::max(deliveredUs_.value_or(0), next->timeUs);
+            cursor_->take(batch);
+            next = cursor_->peek();
+        }
+        if (!batch.events.empty()) {
+            emit batchDecoded(batch);
+        }
+        if (!next) {
+            return false;
+        }
+        if (batch.events.size() < kMaxBatchEvents) {
+            return true; // `more` said no
+        }
     }
-    DecodedBatch batch;
-    batch.receivedBytes = timeline_.receivedBytesBefore(end) - timeline_.receivedBytesBefore(cursor_);
-    const auto &events = timeline_.events();
-    batch.events.assign(events.begin() + static_cast<std::ptrdiff_t>(cursor_),
-                        events.begin() + static_cast<std::ptrdiff_t>(end));
-    cursor_ = end;
-    emit batchDecoded(batch);
 }
 
 void ReplayLink::setPosition(uint64_t timeUs)

@@ -4,16 +4,22 @@
 // recorded times divided by the speed. Nothing is sent anywhere: teleop and
 // tuning are off.
 //
-// Seeking backwards emits rewound() (the models clear themselves) and then one
-// batch with every message up to the new position; forwards it only sends
-// the messages in between. All decoding happened when the file was loaded.
+// The file is read as the replay moves (ReplayCursor), never held whole:
+// memory is the same for a minute or a day. Seeking forwards sends the
+// messages in between; backwards it emits rewound() (the models clear
+// themselves) and reads again from the start up to the new position, since
+// the map and the robot's state build on every message before. Messages go
+// out in batches of at most kMaxBatchEvents.
 #ifndef RONNY_LINK_REPLAY_LINK_HPP
 #define RONNY_LINK_REPLAY_LINK_HPP
 
 #include <QElapsedTimer>
 #include <QTimer>
+#include <memory>
+#include <optional>
 
 #include "link/link.hpp"
+#include "link/replay_cursor.hpp"
 #include "link/replay_timeline.hpp"
 
 namespace ronny::link {
@@ -24,7 +30,13 @@ public:
     static constexpr double kMinSpeed = 0.25;
     static constexpr double kMaxSpeed = 64.0;
 
-    ReplayLink(ReplayTimeline timeline, QString path, QObject *parent = nullptr);
+    static constexpr std::size_t kMaxBatchEvents = 2048;
+
+    // Opens a recording and reads it once (its length, damage and marks);
+    // nothing (and the reason in `error`) when it cannot be replayed.
+    static std::unique_ptr<ReplayLink> create(const QString &path, QString *error);
+    ReplayLink(ReplayTimeline timeline, std::unique_ptr<ReplayCursor> cursor, QString path,
+               QObject *parent = nullptr);
 
     QString name() const override;
     bool acceptsCommands() const override { return false; }
@@ -38,7 +50,9 @@ public:
     uint64_t positionUs() const { return positionUs_; }
     uint64_t durationUs() const { return timeline_.durationUs(); }
     // Events (of both directions) replayed so far.
-    std::size_t eventsReplayed() const { return cursor_; }
+    std::size_t eventsReplayed() const { return cursor_->eventsTaken(); }
+    // Decoded events held, not yet replayed (a bounded number).
+    std::size_t eventsHeld() const { return cursor_->eventsHeld(); }
     bool isPlaying() const { return playing_; }
     double speed() const { return speed_; }
 
@@ -61,15 +75,20 @@ signals:
 
 private:
     void tick();
-    // Delivers events [cursor_, end) and moves the cursor there.
-    void deliverUpTo(std::size_t end);
+    // Delivers the events up to and including timeUs.
+    void deliverUpTo(uint64_t timeUs);
+    // Delivers events while `more` says so of the next one; false when the
+    // recording ended first.
+    template <typename More> bool deliverWhile(More more);
     void setPosition(uint64_t timeUs);
 
     ReplayTimeline timeline_;
     QString path_;
     QTimer timer_;
     QElapsedTimer sinceTick_;
-    std::size_t cursor_ = 0;
+    std::unique_ptr<ReplayCursor> cursor_;
+    // Session time of the last event delivered (none since the start).
+    std::optional<uint64_t> deliveredUs_;
     uint64_t positionUs_ = 0;
     bool playing_ = false;
     double speed_ = 1.0;

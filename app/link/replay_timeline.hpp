@@ -1,8 +1,7 @@
-// A recording made ready for replay: read from its file once, every record
-// decoded once (received and sent streams apart, as docs/recording-format.md
-// says), and kept in memory with its session time. Seeking is then a binary
-// search plus re-applying the decoded messages up to that point, which takes
-// milliseconds even for a 30-minute session.
+// What a replay knows of its recording as a whole, learnt by reading the
+// file once when it opens (record by record, see ReplayCursor): the header,
+// the session's length, the damage, and the marks for the seek bar. None of
+// the records is kept: the replay reads them again as it plays.
 #ifndef RONNY_LINK_REPLAY_TIMELINE_HPP
 #define RONNY_LINK_REPLAY_TIMELINE_HPP
 
@@ -11,37 +10,42 @@
 #include <optional>
 #include <vector>
 
-#include "protocol/ronny_message.hpp"
-#include "recording/reader.hpp"
-#include "recording/timed_event.hpp"
+#include "link/replay_cursor.hpp"
+#include "link/replay_marks.hpp"
+#include "recording/record.hpp"
+#include "recording/session_header.hpp"
 
 namespace ronny::link {
 
 class ReplayTimeline {
 public:
-    // Reads and decodes a file. Nothing (and the reason in `error`) when it
-    // cannot be opened or is not a readable recording; a damaged file loads
+    // Reads a whole recording through `cursor` (left at its end).
+    static ReplayTimeline scan(ReplayCursor &cursor);
+    // Opens and reads a file. Nothing (and the reason in `error`) when it
+    // cannot be opened or is not a readable recording; a damaged file reads
     // up to and around its damage, which damage() reports.
     static std::optional<ReplayTimeline> load(const QString &path, QString *error);
-    static ReplayTimeline fromRecording(recording::Recording recording, ronny_dialect dialect);
 
-    const recording::SessionHeader &header() const { return *recording_.header; }
-    const std::vector<recording::Damage> &damage() const { return recording_.damage; }
-    // Every decoded message and error of both directions, in record order,
-    // with the session time of the record that held its header byte.
-    const std::vector<recording::TimedEvent> &events() const { return events_; }
-    // Received bytes per event index range, for the link statistics.
-    int64_t receivedBytesBefore(std::size_t eventIndex) const;
-    uint64_t durationUs() const;
-
-    // The number of events whose time is at or before timeUs.
-    std::size_t eventsUpTo(uint64_t timeUs) const;
+    const recording::SessionHeader &header() const { return header_; }
+    // The first damaged stretches (recording::RecordingParser::kMaxDamageKept),
+    // and how many there are in all.
+    const std::vector<recording::Damage> &damage() const { return damage_; }
+    uint64_t damageCount() const { return damageCount_; }
+    // The session's length: the playing time of its last record.
+    uint64_t durationUs() const { return durationUs_; }
+    // Decoded messages and decoder errors of both directions.
+    std::size_t eventCount() const { return eventCount_; }
+    uint64_t fileSize() const { return fileSize_; }
+    const std::vector<ReplayMark> &marks() const { return marks_; }
 
 private:
-    recording::Recording recording_;
-    std::vector<recording::TimedEvent> events_;
-    // Received bytes of the records fed before each event completed.
-    std::vector<int64_t> receivedBytes_;
+    recording::SessionHeader header_;
+    std::vector<recording::Damage> damage_;
+    uint64_t damageCount_ = 0;
+    uint64_t durationUs_ = 0;
+    std::size_t eventCount_ = 0;
+    uint64_t fileSize_ = 0;
+    std::vector<ReplayMark> marks_;
 };
 
 } // namespace ronny::link

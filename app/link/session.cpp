@@ -73,12 +73,11 @@ bool Session::openSimulation(const QString &mazePath)
 bool Session::openReplay(const QString &path)
 {
     QString error;
-    auto timeline = ReplayTimeline::load(path, &error);
-    if (!timeline) {
+    std::unique_ptr<ReplayLink> replay = ReplayLink::create(path, &error);
+    if (!replay) {
         emit openFailed(error);
         return false;
     }
-    auto replay = std::make_unique<ReplayLink>(std::move(*timeline), path);
     connect(replay.get(), &ReplayLink::rewound, this, [this] { models_.clear(); });
     attach(std::move(replay));
     return true;

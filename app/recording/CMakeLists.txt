@@ -9,6 +9,7 @@ ronny_app_library(recording
     record_encoding.cpp
     parser.cpp
     reader.cpp
+    record_stream.cpp
     session_summary.cpp
     writer.cpp
     coalescing_writer.cpp
@@ -29,6 +30,7 @@ set(RONNY_RECORDING_FORMAT_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/record_encoding.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/parser.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/reader.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/record_stream.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/session_summary.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/sniff.cpp
     CACHE INTERNAL "Recording format sources without dependencies")

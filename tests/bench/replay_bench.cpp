@@ -52,7 +52,7 @@ void benchReplaySeek(int seeks)
     std::sort(times.begin(), times.end());
     std::printf("replay: 30-minute session, %d records, %zu events: load %.1f ms; seek (models rebuilt, "
                 "repainted) p50 %.2f ms  max %.2f ms   (goal: feels instant, < 100 ms)\n",
-                records, replay->timeline().events().size(), loadMs, times[times.size() / 2], times.back());
+                records, replay->timeline().eventCount(), loadMs, times[times.size() / 2], times.back());
 }
 
 } // namespace ronny::test

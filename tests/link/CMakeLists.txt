@@ -8,6 +8,7 @@ ronny_station_tests(link SERIAL
     reconnect_backoff_test.cpp
     port_watcher_test.cpp
     replay_test.cpp
+    large_replay_test.cpp
     session_recording_test.cpp
     flood_test.cpp
     link_health_test.cpp

@@ -128,23 +128,26 @@ TEST_F(Replay, EveryCutOfTheFileOpensReplaysWhatCameBeforeAndReportsTheDamage)
 
 TEST(ReplayTimes, ATimeOf2To64AndATimeGoingBackwardsNeitherStallNorReorderTheReplay)
 {
-    ronny::recording::Recording recording;
-    recording.header = ronny::recording::SessionHeader{};
-    const QByteArray frames[] = {positionFrame(1, 1), positionFrame(2, 2), positionFrame(3, 3)};
-    const uint64_t times[] = {1000, UINT64_MAX, 500};
-    for (int i = 0; i < 3; ++i) {
-        ronny::recording::Record record;
-        record.timeUs = times[i];
-        record.bytes.assign(frames[i].begin(), frames[i].end());
-        recording.records.push_back(record);
-    }
-    const ReplayTimeline timeline = ReplayTimeline::fromRecording(std::move(recording), RONNY_DIALECT_STANDARD);
-    ASSERT_EQ(timeline.events().size(), 3u);
-    EXPECT_EQ(timeline.events()[0].timeUs, 1000u);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("times.ronnyrec"));
+    const std::vector<TimedChunk> chunks = {
+        {ronny::recording::Direction::Received, 1000, positionFrame(1, 1)},
+        {ronny::recording::Direction::Received, UINT64_MAX, positionFrame(2, 2)},
+        {ronny::recording::Direction::Received, 500, positionFrame(3, 3)}};
+    writeSession(path, chunks);
+    Session session;
+    ASSERT_TRUE(session.openReplay(path));
+    ReplayLink *replay = session.replay();
     // The pause before the second is played as one minute; the third, recorded
     // "earlier", plays right after it.
-    EXPECT_EQ(timeline.events()[1].timeUs, 1000u + 60000000u);
-    EXPECT_EQ(timeline.events()[2].timeUs, 1000u + 60000000u);
-    EXPECT_EQ(timeline.durationUs(), 1000u + 60000000u);
-    EXPECT_EQ(timeline.eventsUpTo(1000u + 60000000u), 3u);
+    EXPECT_EQ(replay->durationUs(), 1000u + 60000000u);
+    EXPECT_EQ(replay->timeline().eventCount(), 3u);
+    replay->seek(1000);
+    EXPECT_EQ(replay->eventsReplayed(), 1u);
+    EXPECT_EQ(*session.models().map().robot(), QPoint(1, 1));
+    replay->seek(1000u + 60000000u - 1);
+    EXPECT_EQ(replay->eventsReplayed(), 1u);
+    replay->jumpToEnd();
+    EXPECT_EQ(replay->eventsReplayed(), 3u);
+    EXPECT_EQ(*session.models().map().robot(), QPoint(3, 3));
 }
