@@ -15,6 +15,11 @@ QString bundledMazeFolder(const QString &programDir)
     return QDir::cleanPath(QDir(programDir).filePath(QStringLiteral(RONNY_DATA_FROM_PROGRAM "/mazes")));
 }
 
+QString bundledRecordingFolder(const QString &programDir)
+{
+    return QDir::cleanPath(QDir(programDir).filePath(QStringLiteral(RONNY_DATA_FROM_PROGRAM "/recordings")));
+}
+
 QString bundledMazePath(const QString &programDir)
 {
     const QDir dir(bundledMazeFolder(programDir));

@@ -1,5 +1,6 @@
-// Where the maze that ships with the station is: in share/ronny/mazes beside
-// the program's bin folder. The install puts it there, and the build stages
+// Where the maze and the sample recordings that ship with the station are:
+// in share/ronny/mazes and share/ronny/recordings beside the program's bin
+// folder. The install puts it there, and the build stages
 // the same layout in the build tree (bin/ and share/ronny side by side), so
 // an installed program and a build-tree run find it the same way and no
 // path of the build machine is compiled in.
@@ -17,6 +18,8 @@ QString bundledMazeFolder(const QString &programDir);
 // empty when none is found.
 QString bundledMazePath(const QString &programDir);
 QString bundledMazePath();
+// The folder of the bundled sample recordings for a program in `programDir`.
+QString bundledRecordingFolder(const QString &programDir);
 
 } // namespace ronny::station
 

@@ -21,6 +21,7 @@
 #include "link/replay_link.hpp"
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
+#include "station/bundled_maze.hpp"
 #include "widgets/about_dialog.hpp"
 #include "widgets/link_banner.hpp"
 #include "widgets/dock_on_screen.hpp"
@@ -147,6 +148,7 @@ void MainWindow::connectSession()
     connect(&session_, &link::Session::openFailed, this, &MainWindow::showOpenFailure);
     connect(&session_, &link::Session::recordingDirectoryChanged, sessionList_,
             &widgets::SessionList::setDirectory);
+    sessionList_->setSampleDirectory(bundledRecordingFolder(QCoreApplication::applicationDirPath()));
     connect(&session_, &link::Session::recordingStarted, this, [this](const QString &path) {
         sessionList_->setCurrentRecording(path);
         statusBar()->showMessage(tr("Recording to %1").arg(QDir::toNativeSeparators(path)), 5000);

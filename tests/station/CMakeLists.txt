@@ -35,6 +35,7 @@ ronny_station_tests(station SERIAL
 add_dependencies(station_tests ronny-station)
 target_compile_definitions(station_tests PRIVATE
   RONNY_STATION_PROGRAM="$<TARGET_FILE:ronny-station>"
+  RONNY_STATION_PROGRAM_DIR="$<TARGET_FILE_DIR:ronny-station>"
   RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes"
   RONNY_TEST_SAMPLE_RECORDING="${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec")
 

@@ -9,6 +9,7 @@
 #include "event_loop.hpp"
 #include "pty_pair.hpp"
 #include "robot_frames.hpp"
+#include "station/bundled_maze.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
 #include "widgets/session_list.hpp"
@@ -54,4 +55,22 @@ TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
     EXPECT_TRUE(list->sessions().isEmpty());
     spin(200); // the folder read again: still nothing
     EXPECT_TRUE(list->sessions().isEmpty());
+}
+
+TEST(SessionList, ListsTheSampleRecordingBundledBesideTheProgram)
+{
+    SessionList list;
+    QSignalSpy refreshed(&list, &SessionList::refreshed);
+    list.setSampleDirectory(bundledRecordingFolder(QStringLiteral(RONNY_STATION_PROGRAM_DIR)));
+    ASSERT_TRUE(waitUntil([&] { return !refreshed.isEmpty(); }));
+    const auto sample = std::find_if(list.sessions().begin(), list.sessions().end(), [](const SessionInfo &info) {
+        return QFileInfo(info.path).fileName() == QStringLiteral("sample-session.ronnyrec");
+    });
+    ASSERT_NE(sample, list.sessions().end());
+    EXPECT_TRUE(sample->sample);
+    EXPECT_TRUE(sample->problem.isEmpty()) << sample->problem.toStdString();
+    EXPECT_GT(sample->durationSeconds, 10.0);
+    const int row = static_cast<int>(sample - list.sessions().begin());
+    EXPECT_TRUE(list.table()->item(row, SessionList::Started)->text().endsWith(QStringLiteral("(sample)")));
+    EXPECT_EQ(list.table()->item(row, SessionList::LinkKind)->text(), QString::fromStdString(sample->header->link));
 }

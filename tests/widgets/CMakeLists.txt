@@ -8,4 +8,5 @@ ronny_station_tests(widgets SERIAL
     tuning_input_test.cpp
     about_dialog_test.cpp
     palette_test.cpp
+    session_list_test.cpp
   LIBRARIES ronny::widgets ronny::version)
