@@ -1,5 +1,6 @@
 #include "link/replay_link.hpp"
 
+#include <QDateTime>
 #include <QFileInfo>
 #include <algorithm>
 
@@ -29,6 +30,12 @@ ReplayLink::ReplayLink(ReplayTimeline timeline, std::unique_ptr<ReplayCursor> cu
 }
 
 QString ReplayLink::name() const { return tr("replay of %1").arg(QFileInfo(path_).fileName()); }
+
+QString ReplayLink::whatIsReplayed() const
+{
+    const QDateTime started = QDateTime::fromMSecsSinceEpoch(timeline_.header().startUnixUs / 1000);
+    return tr("replay of %1, started %2").arg(QFileInfo(path_).fileName(), started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")));
+}
 
 void ReplayLink::open()
 {

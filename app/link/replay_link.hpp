@@ -39,6 +39,9 @@ public:
                QObject *parent = nullptr);
 
     QString name() const override;
+    // What is replayed, for the window's Robot field: "replay of FILE,
+    // started 2026-01-02 10:00:00" (the session's local start time).
+    QString whatIsReplayed() const;
     bool acceptsCommands() const override { return false; }
     // Opens paused at the start; play() starts it.
     void open() override;

@@ -10,7 +10,6 @@
 #include <QTimer>
 #include <cstdio>
 
-#include "link/replay_link.hpp"
 #include "ronny_version.h"
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
@@ -76,11 +75,7 @@ bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &opti
     session.setRecordingDirectory(sessionDirectory(options));
     session.setRecordingLimits(options.recordingLimits);
     if (!options.replay.isEmpty()) {
-        if (!session.openReplay(options.replay)) {
-            return false;
-        }
-        session.replay()->play();
-        return true;
+        return session.openReplay(options.replay); // paused at the start, as from the session list
     }
     const QString bundled = ronny::station::bundledMazePath();
     const QString maze = options.simMaze.isEmpty() ? bundled : options.simMaze;

@@ -403,6 +403,7 @@ void MainWindow::showLink(link::Link *current)
         connect(sim, &link::SimLink::missionStateChanged, simControls_, &widgets::SimControls::showMissionState);
     }
     if (auto *replay = qobject_cast<link::ReplayLink *>(current)) {
+        connection_->setPortText(replay->whatIsReplayed());
         replayControls_->attach(replay);
         replayToolBar_->toggleViewAction()->setEnabled(true);
         replayToolBar_->show();

@@ -16,6 +16,7 @@ ronny_app_library(widgets
     link_status_bar.hpp link_status_bar.cpp
     link_banner.hpp link_banner.cpp
     sim_controls.hpp sim_controls.cpp
+    replay_seek_bar.hpp replay_seek_bar.cpp
     replay_controls.hpp replay_controls.cpp
     palette_colours.hpp palette_colours.cpp
     axis_ticks.hpp axis_ticks.cpp

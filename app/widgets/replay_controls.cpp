@@ -20,7 +20,7 @@ constexpr int kDefaultSpeedIndex = 2;
 ReplayControls::ReplayControls(QWidget *parent)
     : QWidget(parent), play_(new QPushButton(tr("Play"), this)), step_(new QPushButton(tr("Step"), this)),
       start_(new QPushButton(tr("|<"), this)), end_(new QPushButton(tr(">|"), this)),
-      speed_(new QComboBox(this)), slider_(new QSlider(Qt::Horizontal, this)), clock_(new QLabel(this)),
+      speed_(new QComboBox(this)), slider_(new ReplaySeekBar(this)), clock_(new QLabel(this)),
       damage_(new QLabel(this))
 {
     start_->setToolTip(tr("Jump to the start"));
@@ -103,6 +103,7 @@ void ReplayControls::attach(link::ReplayLink *replay)
         widget->setEnabled(replay != nullptr);
     }
     if (!replay) {
+        slider_->setMarks({}, kUsPerSliderStep);
         clock_->setText(tr("No replay"));
         damage_->clear();
         return;
@@ -110,6 +111,7 @@ void ReplayControls::attach(link::ReplayLink *replay)
     slider_->blockSignals(true);
     slider_->setRange(0, static_cast<int>(replay->durationUs() / kUsPerSliderStep));
     slider_->blockSignals(false);
+    slider_->setMarks(replay->timeline().marks(), kUsPerSliderStep);
     replay->setSpeed(speed_->currentData().toDouble());
     connect(replay, &link::ReplayLink::positionChanged, this, &ReplayControls::showPosition);
     connect(replay, &link::ReplayLink::playingChanged, this, &ReplayControls::showPlaying);

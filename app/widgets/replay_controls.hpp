@@ -1,6 +1,7 @@
-// The controls of a replay: play/pause, speed (0.25x to 64x), a seek slider
-// with the session clock, step to the next message, jump to start and end,
-// and the damage the file had, if any.
+// The controls of a replay: play/pause, speed (0.25x to 64x), the seek bar
+// (click to jump, marks for what happened) with the session clock, step to
+// the next message, jump to start and end, and the damage the file had, if
+// any.
 #ifndef RONNY_WIDGETS_REPLAY_CONTROLS_HPP
 #define RONNY_WIDGETS_REPLAY_CONTROLS_HPP
 
@@ -8,10 +9,10 @@
 #include <QLabel>
 #include <QPointer>
 #include <QPushButton>
-#include <QSlider>
 #include <QWidget>
 
 #include "link/replay_link.hpp"
+#include "widgets/replay_seek_bar.hpp"
 
 namespace ronny::widgets {
 
@@ -32,7 +33,7 @@ public:
     QPushButton *startButton() const { return start_; }
     QPushButton *endButton() const { return end_; }
     QComboBox *speedBox() const { return speed_; }
-    QSlider *slider() const { return slider_; }
+    ReplaySeekBar *slider() const { return slider_; }
     QLabel *clockLabel() const { return clock_; }
     QLabel *damageLabel() const { return damage_; }
 
@@ -47,7 +48,7 @@ private:
     QPushButton *start_;
     QPushButton *end_;
     QComboBox *speed_;
-    QSlider *slider_;
+    ReplaySeekBar *slider_;
     QLabel *clock_;
     QLabel *damage_;
 };

@@ -1,6 +1,8 @@
 // Replaying a session recording in the window: it opens paused with sending
 // disabled, plays to the end with the controls following, shows a cut file's
 // damage, refuses what is no recording and replays a file dropped on it.
+#include <QDateTime>
+#include <QFileInfo>
 #include <QCoreApplication>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -52,6 +54,11 @@ TEST_F(Replay, OpensPausedAtTheStartWithSendingDisabled)
     EXPECT_FALSE(window->tuningPanel()->calibrateButton()->isEnabled());
     EXPECT_TRUE(window->replayControls()->playButton()->isEnabled());
     EXPECT_TRUE(window->replayControls()->damageLabel()->text().isEmpty());
+    // The Robot field says what is replayed: the file and when its session started.
+    const QString robot = window->connectionBar()->portText();
+    EXPECT_TRUE(robot.contains(QFileInfo(path).fileName())) << robot.toStdString();
+    const QDateTime started = QDateTime::fromMSecsSinceEpoch(replay->timeline().header().startUnixUs / 1000);
+    EXPECT_TRUE(robot.contains(started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")))) << robot.toStdString();
 }
 
 TEST_F(Replay, PlayingAtHighSpeedReachesTheEndAndStops)

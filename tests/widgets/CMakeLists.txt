@@ -9,4 +9,5 @@ ronny_station_tests(widgets SERIAL
     about_dialog_test.cpp
     palette_test.cpp
     session_list_test.cpp
+    replay_seek_bar_test.cpp
   LIBRARIES ronny::widgets ronny::version)

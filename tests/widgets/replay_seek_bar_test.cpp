@@ -1,0 +1,132 @@
+// The replay's seek bar on a recording built here with known moments: the
+// marks sit at the mode changes, the goal, the robot's silence, the decoder
+// error and the damaged record; a click anywhere on the bar moves the replay
+// there, forwards and backwards, and the models show the state of that time.
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+#include <gtest/gtest.h>
+
+#include "exploring_session.hpp"
+#include "link/replay_link.hpp"
+#include "link/session.hpp"
+#include "recording/reader.hpp"
+#include "robot_frames.hpp"
+#include "widgets/replay_controls.hpp"
+
+using namespace ronny::link;
+using namespace ronny::test;
+using namespace ronny::widgets;
+using Kind = ReplayMark::Kind;
+using ronny::recording::Direction;
+
+namespace {
+
+constexpr uint64_t kSecond = 1000000;
+constexpr uint64_t kDamagedRecordUs = 9 * kSecond;
+
+// Autonomous at 0, the goal at 1 s, manual at 2 s (reported again at 2.2 s),
+// silence from 5 s to 8 s, a byte no message starts with at 8.5 s, and a
+// damaged record at 9 s; positions every 0.5 s otherwise, the last at 10 s.
+std::vector<TimedChunk> eventfulSession()
+{
+    std::vector<TimedChunk> chunks = {{Direction::Received, 0, autonomousFrame()},
+                                      {Direction::Received, 1 * kSecond, goalFrame(3, 3)},
+                                      {Direction::Received, 2 * kSecond, manualFrame()},
+                                      {Direction::Received, 2 * kSecond + 200000, manualFrame()},
+                                      {Direction::Received, 8 * kSecond + 500000, QByteArray(1, '\xff')}};
+    for (uint64_t t = kSecond / 2; t <= 10 * kSecond; t += kSecond / 2) {
+        if (t <= 5 * kSecond || t >= 8 * kSecond) {
+            chunks.push_back({Direction::Received, t, positionFrame(2, 2)});
+        }
+    }
+    std::stable_sort(chunks.begin(), chunks.end(), [](const TimedChunk &a, const TimedChunk &b) { return a.timeUs < b.timeUs; });
+    return chunks;
+}
+
+// Changes one data byte of the record at timeUs, so its CRC no longer holds.
+void damageRecordAt(const QString &path, uint64_t timeUs)
+{
+    const auto recording = ronny::recording::readRecordingFile(path.toStdString());
+    const auto record = std::find_if(recording.records.begin(), recording.records.end(),
+                                     [timeUs](const ronny::recording::Record &r) { return r.timeUs == timeUs; });
+    ASSERT_NE(record, recording.records.end());
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::ReadWrite));
+    ASSERT_TRUE(file.seek(static_cast<qint64>(record->fileOffset) + 11));
+    char byte = 0;
+    ASSERT_TRUE(file.getChar(&byte));
+    ASSERT_TRUE(file.seek(static_cast<qint64>(record->fileOffset) + 11));
+    ASSERT_TRUE(file.putChar(static_cast<char>(byte ^ 0x5a)));
+}
+
+class SeekBar : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        path = dir.filePath(QStringLiteral("eventful.ronnyrec"));
+        writeSession(path, eventfulSession());
+        damageRecordAt(path, kDamagedRecordUs);
+        ASSERT_TRUE(session.openReplay(path));
+        replay = session.replay();
+        controls.resize(900, 40);
+        controls.attach(replay);
+        controls.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&controls));
+    }
+
+    // Clicks the bar where `timeUs` is.
+    void clickAt(uint64_t timeUs)
+    {
+        ReplaySeekBar *bar = controls.slider();
+        const int x = bar->xOfValue(static_cast<int>(timeUs / 1000));
+        QTest::mouseClick(bar, Qt::LeftButton, {}, QPoint(x, bar->height() / 2));
+    }
+    // One pixel of the bar in session time.
+    uint64_t pixelUs() const
+    {
+        ReplaySeekBar *bar = controls.slider();
+        const int span = std::max(1, bar->xOfValue(bar->maximum()) - bar->xOfValue(0));
+        return replay->durationUs() / static_cast<uint64_t>(span) + 1000;
+    }
+
+    QTemporaryDir dir;
+    QString path;
+    Session session;
+    ReplayLink *replay = nullptr;
+    ReplayControls controls;
+};
+
+} // namespace
+
+TEST_F(SeekBar, MarksTheModeChangesTheGoalTheSilenceTheDecoderErrorAndTheDamage)
+{
+    std::vector<std::pair<Kind, uint64_t>> marks;
+    for (const ReplayMark &mark : controls.slider()->marks()) {
+        marks.emplace_back(mark.kind, mark.timeUs);
+    }
+    std::sort(marks.begin(), marks.end(), [](const auto &a, const auto &b) { return a.second < b.second; });
+    const std::vector<std::pair<Kind, uint64_t>> expected = {
+        {Kind::ModeChange, 0},
+        {Kind::GoalFound, 1 * kSecond},
+        {Kind::ModeChange, 2 * kSecond},                  // the repeat at 2.2 s is no change
+        {Kind::LinkLoss, 5 * kSecond},                    // the last byte before the silence
+        {Kind::DecoderError, 8 * kSecond + 500000},
+        {Kind::Damage, kDamagedRecordUs + kSecond / 2}}; // the first record after the damage
+    EXPECT_EQ(marks, expected);
+    EXPECT_EQ(replay->timeline().damageCount(), 1u);
+}
+
+TEST_F(SeekBar, AClickAnywhereOnTheBarMovesTheReplayThere)
+{
+    clickAt(6 * kSecond);
+    EXPECT_NEAR(static_cast<double>(replay->positionUs()), 6e6, static_cast<double>(pixelUs()));
+    EXPECT_EQ(session.models().robot().mode(), ronny::model::RobotMode::Manual);
+    EXPECT_TRUE(session.models().map().goal().has_value());
+
+    clickAt(kSecond / 2); // backwards: before the goal and the manual mode
+    EXPECT_NEAR(static_cast<double>(replay->positionUs()), 5e5, static_cast<double>(pixelUs()));
+    EXPECT_EQ(session.models().robot().mode(), ronny::model::RobotMode::Autonomous);
+    EXPECT_FALSE(session.models().map().goal().has_value());
+    EXPECT_EQ(controls.slider()->value(), static_cast<int>(replay->positionUs() / 1000));
+}
