@@ -46,15 +46,7 @@ ReplayCursor::~ReplayCursor() { ::close(fd_); }
 void ReplayCursor::restart()
 {
     ::lseek(fd_, 0, SEEK_SET);
-    const int fd = fd_;
-    stream_ = std::make_unique<recording::RecordStream>([fd](uint8_t *into, std::size_t length) -> long {
-        for (;;) {
-            const ssize_t got = ::read(fd, into, length);
-            if (got >= 0 || errno != EINTR) {
-                return static_cast<long>(got);
-            }
-        }
-    });
+    stream_ = std::make_unique<recording::RecordStream>(recording::RecordStream::readingDescriptor(fd_));
     decoder_ = std::make_unique<recording::TimedDecoder>(dialect_);
     clock_ = recording::PlayClock();
     pending_.clear();

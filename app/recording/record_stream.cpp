@@ -1,24 +1,13 @@
 #include "recording/record_stream.hpp"
 
 #include <cerrno>
-#include <system_error>
 
-#include <fcntl.h>
 #include <unistd.h>
 
 namespace ronny::recording {
 
 namespace {
 constexpr std::size_t kChunkBytes = 64 * 1024;
-
-// Closes the file when the last copy of the reading function goes.
-struct FileDescriptor {
-    int fd = -1;
-    explicit FileDescriptor(int opened) : fd(opened) {}
-    ~FileDescriptor() { ::close(fd); }
-    FileDescriptor(const FileDescriptor &) = delete;
-    FileDescriptor &operator=(const FileDescriptor &) = delete;
-};
 } // namespace
 
 RecordStream::RecordStream(ReadSome readSome, const uint8_t *start, std::size_t length)
@@ -29,19 +18,15 @@ RecordStream::RecordStream(ReadSome readSome, const uint8_t *start, std::size_t 
         ready_.push_back(std::move(record));
 }
 
-std::unique_ptr<RecordStream> RecordStream::openFile(const std::string &path)
+RecordStream::ReadSome RecordStream::readingDescriptor(int fd)
 {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
-        throw std::system_error(errno, std::generic_category(), "cannot open " + path);
-    auto file = std::make_shared<FileDescriptor>(fd);
-    return std::make_unique<RecordStream>([file](uint8_t *into, std::size_t length) -> long {
+    return [fd](uint8_t *into, std::size_t length) -> long {
         for (;;) {
-            const ssize_t got = ::read(file->fd, into, length);
+            const ssize_t got = ::read(fd, into, length);
             if (got >= 0 || errno != EINTR)
                 return static_cast<long>(got);
         }
-    });
+    };
 }
 
 bool RecordStream::readMore()

@@ -9,8 +9,6 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
-#include <memory>
-#include <string>
 #include <vector>
 
 #include "recording/parser.hpp"
@@ -27,9 +25,9 @@ public:
     // already read into `start`.
     explicit RecordStream(ReadSome readSome, const uint8_t *start = nullptr, std::size_t length = 0);
 
-    // A stream over a file from its first byte; throws std::system_error
-    // when it cannot be opened.
-    static std::unique_ptr<RecordStream> openFile(const std::string &path);
+    // Reads an open file descriptor (the caller keeps it open), going on
+    // after an interrupted read.
+    static ReadSome readingDescriptor(int fd);
 
     // The next intact record, or false at the end of the file.
     bool next(Record &record);
