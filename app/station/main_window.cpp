@@ -387,6 +387,11 @@ void MainWindow::showLink(link::Link *current)
     replayToolBar_->toggleViewAction()->setEnabled(false);
     if (!current) {
         sessionList_->setCurrentRecording(QString()); // the file is complete: list it as such
+        // The Robot field said what was replayed: that is no port to open.
+        if (!replayShown_.isEmpty() && connection_->portText() == replayShown_.trimmed()) {
+            connection_->setPortText(settings_.lastPort());
+        }
+        replayShown_.clear();
         return;
     }
     if (auto *serial = qobject_cast<link::SerialLink *>(current)) {
@@ -404,7 +409,8 @@ void MainWindow::showLink(link::Link *current)
         connect(sim, &link::SimLink::missionStateChanged, simControls_, &widgets::SimControls::showMissionState);
     }
     if (auto *replay = qobject_cast<link::ReplayLink *>(current)) {
-        connection_->setPortText(replay->whatIsReplayed());
+        replayShown_ = replay->whatIsReplayed();
+        connection_->setPortText(replayShown_);
         replayControls_->attach(replay);
         replayToolBar_->toggleViewAction()->setEnabled(true);
         replayToolBar_->show();

@@ -128,6 +128,7 @@ private:
     widgets::MessageBanner *openFailure_;
     QToolBar *connectionToolBar_ = nullptr;
     QToolBar *replayToolBar_ = nullptr;
+    QString replayShown_; // what the Robot field says while a replay is open
     QList<QDockWidget *> docks_;
     QList<QWidget *> statusFields_;
     QByteArray defaultState_;

@@ -61,6 +61,19 @@ TEST_F(Replay, OpensPausedAtTheStartWithSendingDisabled)
     EXPECT_TRUE(robot.contains(started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")))) << robot.toStdString();
 }
 
+TEST_F(Replay, ClosedTheRobotFieldNoLongerOffersTheReplayAsAPort)
+{
+    window->connectionBar()->setPortText(QStringLiteral("/dev/rfcomm0"));
+    ASSERT_TRUE(window->session().openReplay(path));
+    const QString replayed = window->connectionBar()->portText();
+    ASSERT_TRUE(replayed.contains(QFileInfo(path).fileName()));
+    window->session().close();
+    QCoreApplication::processEvents();
+    // Open now opens a robot, not a port named after the replayed file.
+    EXPECT_FALSE(window->connectionBar()->portText().contains(QFileInfo(path).fileName()))
+        << window->connectionBar()->portText().toStdString();
+}
+
 TEST_F(Replay, PlayingAtHighSpeedReachesTheEndAndStops)
 {
     ASSERT_TRUE(window->session().openReplay(path));
