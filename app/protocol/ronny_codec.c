@@ -87,5 +87,5 @@ int ronny_unpack(ronny_dialect dialect, const uint8_t *frame, size_t length, ron
     if (!info || length != info->length)
         return 0;
     out->id = (uint8_t)id;
-    return ronny_read_payload(info->payload, frame + 1, out);
+    return ronny_read_payload(info->payload, frame + 1, out) != 0;
 }

@@ -77,13 +77,14 @@ static void init_message_event(ronny_event *event)
 }
 
 /* A whole frame whose header row is `row`, read into *event (a message
- * event): reports it and returns 1, or returns 0 for an invalid payload,
- * which the caller reports. */
-static inline int emit_frame(ronny_decoder *d, ronny_event *event, header_row row,
-                             const uint8_t *frame, ronny_stream_count offset, ronny_event_fn emit,
-                             void *context)
+ * event): reports it and returns its length, or returns 0 for an invalid
+ * payload, which the caller reports. */
+static inline unsigned emit_frame(ronny_decoder *d, ronny_event *event, header_row row,
+                                  const uint8_t *frame, ronny_stream_count offset,
+                                  ronny_event_fn emit, void *context)
 {
-    if (!ronny_read_payload(row.payload, frame + 1, &event->message))
+    const unsigned length = ronny_read_payload(row.payload, frame + 1, &event->message);
+    if (length == 0)
         return 0;
     event->message.id = row.id;
     event->header = frame[0];
@@ -92,7 +93,7 @@ static inline int emit_frame(ronny_decoder *d, ronny_event *event, header_row ro
     event->frame = frame;
     d->counters.messages++;
     emit(context, event);
-    return 1;
+    return length;
 }
 
 /* The frame in frame[] is complete: a message, or an invalid frame whose
@@ -120,6 +121,30 @@ static void hold(ronny_decoder *d, const uint8_t *bytes, size_t count)
     for (i = 0; i < count; ++i)
         d->frame[d->frame_length + i] = bytes[i];
     d->frame_length = (uint8_t)(d->frame_length + count);
+}
+
+/* The frame whose header is at `at` (stream offset `offset`), known to lie
+ * whole in the buffer, or an unknown header: reports it and returns where
+ * decoding goes on. */
+static inline const uint8_t *decode_whole(ronny_decoder *d, ronny_event *event, header_row row,
+                                          const uint8_t *at, ronny_stream_count offset,
+                                          ronny_event_fn emit, void *context)
+{
+    unsigned taken;
+    if (row.length == 0) {
+        ronny_decoder_emit_error(d, RONNY_ERROR_UNKNOWN_HEADER, offset, at, 1, emit, context);
+        return at + 1;
+    }
+    /* The length the payload's reader returns is a constant of its shape:
+     * the next frame's address need not wait for the row's load. */
+    taken = emit_frame(d, event, row, at, offset, emit, context);
+    if (taken != 0)
+        return at + taken;
+    /* Rule 2: the bytes after the header are scanned again, and they are
+     * right here. */
+    ronny_decoder_emit_error(d, RONNY_ERROR_INVALID_PAYLOAD, offset, at, row.length, emit,
+                             context);
+    return at + 1;
 }
 
 /* ---- The decoder ------------------------------------------------------------ */
@@ -172,31 +197,25 @@ void ronny_decoder_feed(ronny_decoder *decoder, const uint8_t *data, size_t leng
             complete_held_frame(decoder, rows, emit, context);
     }
 
+    /* A frame whose header lies before roomy_end lies whole in the buffer
+     * (none is longer than RONNY_MAX_FRAME): this loop tests no length
+     * against the bytes left. */
+    if (length >= RONNY_MAX_FRAME) {
+        const uint8_t *const roomy_end = end - (RONNY_MAX_FRAME - 1);
+        while (at < roomy_end)
+            at = decode_whole(decoder, &event, row_of(rows, *at), at, OFFSET_OF(at), emit,
+                              context);
+    }
     while (at < end) {
         const header_row row = row_of(rows, *at);
-        if (row.length == 0) {
-            ronny_decoder_emit_error(decoder, RONNY_ERROR_UNKNOWN_HEADER, OFFSET_OF(at), at, 1,
-                                     emit, context);
-            ++at;
-        } else if (row.length > (size_t)(end - at)) {
+        if (row.length > (size_t)(end - at)) {
             /* Cut by the end of the buffer: held until the next one. */
             decoder->frame_offset = OFFSET_OF(at);
             decoder->frame_expected = row.length;
             hold(decoder, at, (size_t)(end - at));
             at = end;
         } else {
-            /* Computed before the callback, so the next frame's address does
-             * not wait for a register saved across the call. */
-            const uint8_t *const next = at + row.length;
-            if (emit_frame(decoder, &event, row, at, OFFSET_OF(at), emit, context)) {
-                at = next;
-            } else {
-                /* Rule 2: the bytes after the header are scanned again, and
-                 * they are right here. */
-                ronny_decoder_emit_error(decoder, RONNY_ERROR_INVALID_PAYLOAD, OFFSET_OF(at), at,
-                                         row.length, emit, context);
-                ++at;
-            }
+            at = decode_whole(decoder, &event, row, at, OFFSET_OF(at), emit, context);
         }
     }
 #undef OFFSET_OF

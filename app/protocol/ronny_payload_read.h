@@ -29,66 +29,77 @@ static inline int ronny_coordinate_valid(uint8_t value)
     return value <= RONNY_MAP_MAX_COORDINATE;
 }
 
-/* Reads the payload after the header into out->u; returns 0 when it is out
- * of range (a map coordinate above RONNY_MAP_MAX_COORDINATE, wrong marker
- * bytes). out->id is the caller's.
+/* The length of a frame of the payload shape, header included. */
+#define RONNY_FRAME_LEN(shape) (1u + RONNY_PAYLOAD_LEN_##shape)
+
+/* Reads the payload after the header into out->u; returns the frame's length
+ * (header included), or 0 when the payload is out of range (a map coordinate
+ * above RONNY_MAP_MAX_COORDINATE, wrong marker bytes). out->id is the
+ * caller's.
  *
  * Tests in the order of how often the robot sends each shape (sensor
  * values, odometry, map squares, bus health, then the rare ones), and no
  * switch: a switch becomes one indirect jump, which a mixed stream
  * mispredicts often enough to take half the decoder's time on the host;
- * conditional branches in this order are predicted well. (The compiler may
- * turn such a chain back into a jump table, so ronny_decoder.c is compiled
- * without jump tables: app/protocol/CMakeLists.txt.) */
-static inline int ronny_read_payload(uint8_t payload, const uint8_t *in, ronny_message *out)
+ * conditional branches in this order are predicted well. Each test returns
+ * its own constant length, so a caller that steps to the next frame by it
+ * does not wait for the header's table row (the branch is predicted; the
+ * row's load is not). (The compiler may turn such a chain back into a jump
+ * table, so ronny_decoder.c is compiled without jump tables:
+ * app/protocol/CMakeLists.txt.) */
+static inline unsigned ronny_read_payload(uint8_t payload, const uint8_t *in, ronny_message *out)
 {
     unsigned i;
     if (payload == RONNY_PAYLOAD_DISTANCES) {
         for (i = 0; i < RONNY_IR_COUNT; ++i)
             out->u.distances_mm[i] = ronny_read_u16(in + 2 * i);
-        return 1;
+        return RONNY_FRAME_LEN(DISTANCES);
     }
     if (payload == RONNY_PAYLOAD_ODOMETRY) {
         out->u.odometry.distance_mm = ronny_to_signed(in[0]);
         out->u.odometry.rotation_deg = ronny_to_signed(in[1]);
-        return 1;
+        return RONNY_FRAME_LEN(ODOMETRY);
     }
     if (payload == RONNY_PAYLOAD_COORDINATES) {
         out->u.coordinates.x = in[0];
         out->u.coordinates.y = in[1];
-        return ronny_coordinate_valid(in[0]) && ronny_coordinate_valid(in[1]);
+        return ronny_coordinate_valid(in[0]) && ronny_coordinate_valid(in[1])
+                   ? RONNY_FRAME_LEN(COORDINATES)
+                   : 0;
     }
     if (payload == RONNY_PAYLOAD_BUS_HEALTH) {
         out->u.bus_health.arbitration_lost = ronny_read_u16(in);
         out->u.bus_health.retries = ronny_read_u16(in + 2);
         out->u.bus_health.dropped_frames = ronny_read_u16(in + 4);
         out->u.bus_health.uart_overruns = ronny_read_u16(in + 6);
-        return 1;
+        return RONNY_FRAME_LEN(BUS_HEALTH);
     }
     if (payload == RONNY_PAYLOAD_NONE)
-        return 1;
+        return RONNY_FRAME_LEN(NONE);
     if (payload == RONNY_PAYLOAD_DISTANCE_ONLY) {
         out->u.odometry.distance_mm = ronny_to_signed(in[0]);
         out->u.odometry.rotation_deg = 0;
-        return 1;
+        return RONNY_FRAME_LEN(DISTANCE_ONLY);
     }
     if (payload == RONNY_PAYLOAD_BYTE) {
         out->u.value = in[0];
-        return 1;
+        return RONNY_FRAME_LEN(BYTE);
     }
     if (payload == RONNY_PAYLOAD_SIGNED_BYTE) {
         out->u.signed_value = ronny_to_signed(in[0]);
-        return 1;
+        return RONNY_FRAME_LEN(SIGNED_BYTE);
     }
     if (payload == RONNY_PAYLOAD_REGULATOR) {
         out->u.regulator.kp_byte = in[0];
         out->u.regulator.kd_byte = in[1];
         out->u.regulator.trim = ronny_to_signed(in[2]);
-        return 1;
+        return RONNY_FRAME_LEN(REGULATOR);
     }
     if (payload == RONNY_PAYLOAD_BUS_ERROR) {
         out->u.bus_header = in[2];
-        return in[0] == RONNY_BUS_ERROR_MARK_1 && in[1] == RONNY_BUS_ERROR_MARK_2;
+        return in[0] == RONNY_BUS_ERROR_MARK_1 && in[1] == RONNY_BUS_ERROR_MARK_2
+                   ? RONNY_FRAME_LEN(BUS_ERROR)
+                   : 0;
     }
     return 0; /* not a payload shape */
 }
