@@ -9,9 +9,12 @@
  *     payload shape) instead of a lookup, a table row and a validity check
  *     in three files;
  *   - ronny_decoder_feed reads every frame that lies whole inside the
- *     caller's buffer in place, without a copy; an invalid frame there
- *     resumes right after its header in the same buffer (rule 2 needs no
- *     rescan). A frame cut by the buffer's end is kept in frame[] and
+ *     caller's buffer in place, without a copy, and steps to the next one by
+ *     the length the payload's reader returns, a constant of each shape (the
+ *     row's length, loaded from the header byte just loaded, would put two
+ *     loads in a row on the path from one frame to the next); an invalid
+ *     frame there resumes right after its header in the same buffer (rule 2
+ *     needs no rescan). A frame cut by the buffer's end is kept in frame[] and
  *     finished from the next buffer with one copy;
  *   - ronny_decoder_feed_byte keeps the state machine inline: a byte inside
  *     a frame is one store; the frame is read when its last byte arrives.
