@@ -157,12 +157,14 @@ void SimWorker::reportMissionState()
     if (!simulation_) {
         return;
     }
-    const QString state = QString::fromLatin1(simulation_->missionStateName());
+    // Asked after every slice: compared as plain bytes, turned into a
+    // QString only when it changed.
+    const char *state = simulation_->missionStateName();
     const bool stopped = simulation_->missionStopped();
-    if (state != lastMissionState_ || stopped != lastStopped_) {
+    if (lastMissionState_ != state || stopped != lastStopped_) {
         lastMissionState_ = state;
         lastStopped_ = stopped;
-        emit missionStateChanged(state, stopped);
+        emit missionStateChanged(QString::fromLatin1(state), stopped);
     }
 }
 

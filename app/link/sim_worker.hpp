@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include "link/link_worker.hpp"
 #include "sim/maze.hpp"
@@ -23,8 +24,12 @@ namespace ronny::link {
 class SimWorker : public LinkWorker {
     Q_OBJECT
 public:
-    // How often simulated time catches up with the wall clock.
-    static constexpr int kTickMs = 10;
+    // How often simulated time catches up with the wall clock. A slice costs
+    // far more in waking the thread than in simulating (the simulator runs
+    // well over a thousand times faster than real time), so slices are as
+    // long as a user cannot notice: the robot's data comes at 5-25 Hz, and a
+    // command written to the robot enters its link within one slice.
+    static constexpr int kTickMs = 20;
 
     SimWorker(const ronny::sim::Maze &maze, QString mazeName);
     ~SimWorker() override;
@@ -65,7 +70,7 @@ private:
     QElapsedTimer wallClock_;
     int64_t simulatedAtPacingStartNs_ = 0;
     double speed_ = 1.0;
-    QString lastMissionState_;
+    std::string lastMissionState_;
     bool lastStopped_ = false;
     bool startPending_ = false;
     mutable std::mutex poseMutex_;
