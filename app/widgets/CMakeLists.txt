@@ -21,6 +21,7 @@ ronny_app_library(widgets
     replay_controls.hpp replay_controls.cpp
     palette_colours.hpp palette_colours.cpp
     axis_ticks.hpp axis_ticks.cpp
+    label_cache.hpp label_cache.cpp
     sensor_plot.hpp sensor_plot.cpp
     sensor_plot_panel.hpp sensor_plot_panel.cpp
     session_list.hpp session_list.cpp

@@ -340,7 +340,7 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
         painter.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
         painter.setPen(text);
         painter.drawLine(QPointF(x, area.bottom()), QPointF(x, area.bottom() + 3));
-        painter.drawText(QRectF(x - 45, area.bottom() + 3, 90, metrics.height()), Qt::AlignHCenter,
+        labels_.draw(painter, QRectF(x - 45, area.bottom() + 3, 90, metrics.height()), Qt::AlignHCenter,
                          timeTickLabel(t, timeStep));
     }
     const int yTicks = std::max(2, static_cast<int>(area.height() / (2.5 * metrics.height())));
@@ -351,7 +351,7 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
         painter.drawLine(QPointF(area.left(), y), QPointF(area.right(), y));
         painter.setPen(text);
         painter.drawLine(QPointF(area.left() - 3, y), QPointF(area.left(), y));
-        painter.drawText(QRectF(0, y - metrics.height() / 2.0, kMarginLeft - 5, metrics.height()), Qt::AlignRight,
+        labels_.draw(painter, QRectF(0, y - metrics.height() / 2.0, kMarginLeft - 5, metrics.height()), Qt::AlignRight,
                          QString::number(mm, 'f', 0));
     }
     // The driven distance has its own scale, labelled on the right.
@@ -359,18 +359,18 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
     for (double mm : ticksIn(0, drivenMax, drivenStep)) {
         const double y = area.bottom() - mm / drivenMax * area.height();
         painter.drawLine(QPointF(area.right(), y), QPointF(area.right() + 3, y));
-        painter.drawText(QRectF(area.right() + 5, y - metrics.height() / 2.0, kMarginRight - 5, metrics.height()),
+        labels_.draw(painter, QRectF(area.right() + 5, y - metrics.height() / 2.0, kMarginRight - 5, metrics.height()),
                          Qt::AlignLeft, QString::number(mm, 'f', 0));
     }
     painter.setPen(palette().mid().color());
     painter.drawRect(area);
     painter.setPen(text);
-    painter.drawText(QRectF(0, area.top() - metrics.height() - 4, kMarginLeft + 60, metrics.height()), Qt::AlignLeft,
+    labels_.draw(painter, QRectF(0, area.top() - metrics.height() - 4, kMarginLeft + 60, metrics.height()), Qt::AlignLeft,
                      tr("IR mm"));
-    painter.drawText(QRectF(area.right() - 120, area.top() - metrics.height() - 4, 120 + kMarginRight, metrics.height()),
+    labels_.draw(painter, QRectF(area.right() - 120, area.top() - metrics.height() - 4, 120 + kMarginRight, metrics.height()),
                      Qt::AlignRight, tr("driven mm"));
     if (isFrozen() && !exporting_) {
-        painter.drawText(QRectF(area.left(), area.top() - metrics.height() - 4, area.width(), metrics.height()),
+        labels_.draw(painter, QRectF(area.left(), area.top() - metrics.height() - 4, area.width(), metrics.height()),
                          Qt::AlignHCenter, tr("paused"));
     }
 }

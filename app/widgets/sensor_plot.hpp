@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "model/sensor_history.hpp"
+#include "widgets/label_cache.hpp"
 #include "widgets/paint_throttle.hpp"
 
 namespace ronny::widgets {
@@ -104,6 +105,8 @@ private:
     PaintThrottle throttle_{this};
     std::optional<double> dragStartX_;
     bool exporting_ = false;
+    // The axes' labels, laid out once (drawAxes is const: a cache only).
+    mutable LabelCache labels_;
 };
 
 // The colour of a series on `palette`'s base colour, shared by the plot and

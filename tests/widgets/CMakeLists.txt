@@ -4,6 +4,7 @@ ronny_station_tests(widgets SERIAL
     map_view_test.cpp
     sensor_panel_test.cpp
     sensor_plot_test.cpp
+    label_cache_test.cpp
     protocol_inspector_test.cpp
     tuning_input_test.cpp
     about_dialog_test.cpp
