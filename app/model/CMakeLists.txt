@@ -12,6 +12,7 @@ ronny_app_library(model
     regulator_tuning.hpp regulator_tuning.cpp
     robot_state.hpp robot_state.cpp
     sensor_history.hpp sensor_history.cpp
+    series_extremes.hpp series_extremes.cpp
     protocol_log.hpp protocol_log.cpp
     station_models.hpp station_models.cpp)
 target_link_libraries(ronny_model PUBLIC ronny::recording ronny::protocol_cpp Qt6::Core)

@@ -83,20 +83,37 @@ void SensorHistory::addDistances(double seconds, const std::array<uint16_t, RONN
     for (int sensor = 0; sensor < kIrSeries; ++sensor) {
         const uint16_t value = mm[static_cast<std::size_t>(sensor)];
         const bool inRange = classifyIrReading(value) == IrReading::InRange;
-        series_[static_cast<std::size_t>(sensor)].emplace_back(seconds, inRange ? value : kGap);
+        append(sensor, seconds, inRange ? value : kGap);
     }
 }
 
 void SensorHistory::addDriven(double seconds, int distanceMm)
 {
     drivenMm_ += distanceMm;
-    series_[kDrivenSeries].emplace_back(seconds, drivenMm_);
+    append(kDrivenSeries, seconds, drivenMm_);
+}
+
+void SensorHistory::append(int series, double seconds, double value)
+{
+    auto &points = series_[static_cast<std::size_t>(series)];
+    points.emplace_back(seconds, value);
+    extremes_[static_cast<std::size_t>(series)].appended(points);
+}
+
+void SensorHistory::dropOldest(std::size_t series, std::size_t count)
+{
+    auto &points = series_[series];
+    points.erase(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(count));
+    extremes_[series].droppedOldest(count);
 }
 
 void SensorHistory::clear()
 {
     for (auto &points : series_) {
         points.clear();
+    }
+    for (auto &extremes : extremes_) {
+        extremes.clear();
     }
     outages_.clear();
     lastMessageSeconds_ = -1;
@@ -114,14 +131,15 @@ void SensorHistory::setBufferSeconds(double seconds)
 void SensorHistory::dropOld()
 {
     const double oldest = lastTime() - bufferSeconds_;
-    for (auto &points : series_) {
+    for (std::size_t series = 0; series < series_.size(); ++series) {
+        const auto &points = series_[series];
         // Erasing in bulk (a tenth of the buffer at a time) keeps adding cheap.
         if (!points.empty() && points.front().x() < oldest - bufferSeconds_ / 10) {
-            points.erase(points.begin(), firstAtOrAfter(points, oldest));
+            dropOldest(series, static_cast<std::size_t>(firstAtOrAfter(points, oldest) - points.begin()));
         }
         // The point budget: a flood must not fill the memory within the seconds.
         if (points.size() > kMaxPointsPerSeries) {
-            points.erase(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(kMaxPointsPerSeries / 8));
+            dropOldest(series, kMaxPointsPerSeries / 8);
         }
     }
     const auto kept = std::find_if(outages_.begin(), outages_.end(),

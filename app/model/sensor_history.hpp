@@ -11,7 +11,9 @@
 // It keeps at most `bufferSeconds` of the newest data (the user sets it:
 // seconds up to a whole session), and at most kMaxPointsPerSeries points per
 // series (about 8 MB each): the oldest go first when a flood of messages
-// would exceed it within the seconds.
+// would exceed it within the seconds. Beside each series it keeps the
+// extremes of every block of points (model/series_extremes.hpp), about 2 %
+// more, so that the plot's repaints do not walk every point.
 #ifndef RONNY_MODEL_SENSOR_HISTORY_HPP
 #define RONNY_MODEL_SENSOR_HISTORY_HPP
 
@@ -21,6 +23,7 @@
 #include <array>
 #include <vector>
 
+#include "model/series_extremes.hpp"
 #include "protocol/ronny_message.hpp"
 
 namespace ronny::model {
@@ -60,6 +63,12 @@ public:
 
     // Points (x = seconds, y = millimetres or NaN for a gap), oldest first.
     const std::vector<QPointF> &series(int series) const { return series_[static_cast<std::size_t>(series)]; }
+    // The lowest and highest values of series(series)[from, to), and whether
+    // a gap lies there, without walking every point.
+    SeriesExtremes::Extremes extremes(int series, std::size_t from, std::size_t to) const
+    {
+        return extremes_[static_cast<std::size_t>(series)].in(this->series(series), from, to);
+    }
     // The value at `seconds`: the last point at or before it (NaN when none or a gap).
     double valueAt(int series, double seconds) const;
     double firstTime() const;
@@ -77,11 +86,14 @@ signals:
 private:
     void addDistances(double seconds, const std::array<uint16_t, RONNY_IR_COUNT> &mm);
     void addDriven(double seconds, int distanceMm);
+    void append(int series, double seconds, double value);
+    void dropOldest(std::size_t series, std::size_t count);
     void dropOld();
 
     void noteMessageAt(double seconds);
 
     std::array<std::vector<QPointF>, kSeriesCount> series_;
+    std::array<SeriesExtremes, kSeriesCount> extremes_;
     std::vector<Outage> outages_;
     double lastMessageSeconds_ = -1;
     double drivenMm_ = 0;

@@ -23,10 +23,21 @@ constexpr double kWheelZoomPerNotch = 1.25;
 constexpr double kWheelNotch = 120; // angleDelta units of one notch
 constexpr double kMinSpanSeconds = 0.5;
 
-std::vector<QPointF>::const_iterator firstAtOrAfter(const std::vector<QPointF> &points, double seconds)
+using PointIt = std::vector<QPointF>::const_iterator;
+
+PointIt firstAtOrAfter(PointIt begin, PointIt end, double seconds)
 {
-    return std::lower_bound(points.begin(), points.end(), seconds,
-                            [](const QPointF &point, double t) { return point.x() < t; });
+    return std::lower_bound(begin, end, seconds, [](const QPointF &point, double t) { return point.x() < t; });
+}
+
+PointIt firstAtOrAfter(const std::vector<QPointF> &points, double seconds)
+{
+    return firstAtOrAfter(points.begin(), points.end(), seconds);
+}
+
+std::size_t indexOf(const std::vector<QPointF> &points, PointIt it)
+{
+    return static_cast<std::size_t>(it - points.begin());
 }
 
 // Closes the run being built and starts a new one.
@@ -185,33 +196,27 @@ std::vector<QPolygonF> SensorPlot::lines(int series, TimeRange range, int widthP
         }
     } else {
         // Many points per pixel: the minimum and maximum of each pixel column
-        // draw the same picture as all of them.
+        // draw the same picture as all of them. The history's block extremes
+        // give them without walking every point.
         const double secondsPerBucket = range.span() / buckets;
         auto it = begin;
         while (it != end) {
             const double bucketEnd = range.from + (std::floor((it->x() - range.from) / secondsPerBucket) + 1) * secondsPerBucket;
-            std::optional<QPointF> low;
-            std::optional<QPointF> high;
-            bool gap = false;
-            for (; it != end && it->x() < bucketEnd; ++it) {
-                if (std::isnan(it->y())) {
-                    gap = true;
-                    continue;
-                }
-                if (!low || it->y() < low->y()) {
-                    low = *it;
-                }
-                if (!high || it->y() > high->y()) {
-                    high = *it;
-                }
+            auto bucketStop = firstAtOrAfter(it, end, bucketEnd);
+            if (bucketStop == it) {
+                ++bucketStop; // a rounding that put the column's end at its first point
             }
-            if (low) {
-                const bool lowFirst = low->x() <= high->x();
-                breakAtOutage(std::min(low->x(), high->x()));
-                lines.back() << (lowFirst ? *low : *high) << (lowFirst ? *high : *low);
-                lastX = std::max(low->x(), high->x());
+            const auto extremes = history_.extremes(series, indexOf(points, it), indexOf(points, bucketStop));
+            it = bucketStop;
+            if (extremes.low) {
+                const QPointF &low = points[*extremes.low];
+                const QPointF &high = points[*extremes.high];
+                const bool lowFirst = low.x() <= high.x();
+                breakAtOutage(std::min(low.x(), high.x()));
+                lines.back() << (lowFirst ? low : high) << (lowFirst ? high : low);
+                lastX = std::max(low.x(), high.x());
             }
-            if (gap) {
+            if (extremes.gap) {
                 breakLine(lines);
             }
         }
@@ -269,10 +274,13 @@ double SensorPlot::maximumIn(TimeRange range, bool driven) const
         }
         const auto &points = history_.series(series);
         const double to = frozen_ ? std::min(range.to, frozenDataEnd_) : range.to;
-        for (auto it = firstAtOrAfter(points, range.from); it != points.end() && it->x() <= to; ++it) {
-            if (!std::isnan(it->y())) {
-                maximum = std::max(maximum, std::abs(it->y()));
-            }
+        const auto first = firstAtOrAfter(points, range.from);
+        const auto last = std::upper_bound(first, points.end(), to,
+                                           [](double t, const QPointF &point) { return t < point.x(); });
+        // The largest magnitude is that of the lowest or of the highest value.
+        const auto extremes = history_.extremes(series, indexOf(points, first), indexOf(points, last));
+        if (extremes.low) {
+            maximum = std::max({maximum, std::abs(points[*extremes.low].y()), std::abs(points[*extremes.high].y())});
         }
     }
     // A round top for the axis, never zero.

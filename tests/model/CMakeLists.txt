@@ -10,4 +10,5 @@ ronny_station_tests(model
     plausibility_check_test.cpp
     regulator_tuning_test.cpp
     sensor_history_test.cpp
+    series_extremes_test.cpp
   LIBRARIES ronny::model)

@@ -6,6 +6,7 @@
 #include <QTemporaryDir>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <random>
 
 #include "model/sensor_history.hpp"
 #include "sensor_samples.hpp"
@@ -27,6 +28,65 @@ bool hasOutOfRangeValue(const std::vector<QPolygonF> &lines)
         }
     }
     return false;
+}
+
+// What the plot draws, found the slow way: every point of each pixel column
+// (or every point, when there are few), its first lowest and first highest
+// drawn in time order, broken at gaps and across outages.
+std::vector<QPolygonF> linesByWalkingEveryPoint(const SensorHistory &history, int series, TimeRange range,
+                                                int widthPx)
+{
+    const auto &points = history.series(series);
+    const auto before = [](const QPointF &point, double t) { return point.x() < t; };
+    auto begin = std::lower_bound(points.begin(), points.end(), range.from, before);
+    begin = begin == points.begin() ? begin : std::prev(begin);
+    auto end = std::lower_bound(points.begin(), points.end(), range.to, before);
+    end = end == points.end() ? end : std::next(end);
+    std::vector<QPolygonF> lines(1);
+    const auto breakLine = [&] {
+        if (!lines.back().isEmpty()) {
+            lines.emplace_back();
+        }
+    };
+    double column = range.span() / widthPx;
+    std::optional<double> lastX;
+    if (end - begin <= 2 * widthPx) {
+        column = 0; // few points: every one is drawn
+    }
+    for (auto it = begin; it != end;) {
+        const double columnEnd =
+            column > 0 ? range.from + (std::floor((it->x() - range.from) / column) + 1) * column : it->x();
+        const QPointF *low = nullptr;
+        const QPointF *high = nullptr;
+        bool gap = false;
+        for (const auto first = it; it != end && (it == first || it->x() < columnEnd); ++it) {
+            if (std::isnan(it->y())) {
+                gap = true;
+            } else {
+                low = !low || it->y() < low->y() ? &*it : low;
+                high = !high || it->y() > high->y() ? &*it : high;
+            }
+        }
+        if (low) {
+            const QPointF &first = low->x() <= high->x() ? *low : *high;
+            const QPointF &second = low->x() <= high->x() ? *high : *low;
+            if (lastX && history.outageBetween(*lastX, first.x())) {
+                breakLine();
+            }
+            lines.back() << first;
+            if (column > 0) {
+                lines.back() << second;
+            }
+            lastX = second.x();
+        }
+        if (gap) {
+            breakLine();
+        }
+    }
+    if (lines.back().isEmpty()) {
+        lines.pop_back();
+    }
+    return lines;
 }
 
 } // namespace
@@ -119,6 +179,49 @@ TEST(SensorPlot, OutOfRangeReadingsAreGapsNotSpikes)
         points += static_cast<std::size_t>(line.size());
     }
     EXPECT_LE(points, 2u * 402u);
+}
+
+TEST(SensorPlot, ALongViewDrawsWhatWalkingEveryPointDraws)
+{
+    // Random readings with out-of-range gaps and outages, some dropped by
+    // the buffer's length: the lines and the axis from the history's block
+    // extremes are those of every point of each pixel column.
+    SensorHistory history;
+    history.setBufferSeconds(250);
+    SensorPlot plot(history);
+    std::mt19937 random(7);
+    std::uniform_int_distribution<int> mm(80, 1400);
+    std::uniform_int_distribution<int> percent(0, 99);
+    double t = 0;
+    for (int i = 0; i < 14000; ++i) {
+        t += percent(random) == 0 ? 1.5 : 0.01 * (1 + percent(random) % 3);
+        const auto reading = [&] {
+            const int roll = percent(random);
+            return static_cast<uint16_t>(roll < 2 ? 0 : roll < 4 ? 65535 : mm(random));
+        };
+        addRelay(history, t, reading(), reading(), reading(), reading(), reading());
+        addOdometry(history, t + 0.005, std::uniform_int_distribution<int>(-30, 30)(random));
+    }
+    ASSERT_GT(history.firstTime(), 10); // the oldest went
+    const TimeRange ranges[] = {{history.firstTime() - 5, history.lastTime() + 5},
+                                {history.firstTime() + 17.3, history.firstTime() + 140.9},
+                                {history.lastTime() - 60, history.lastTime()}};
+    for (const TimeRange &range : ranges) {
+        for (int width : {97, 400, 1000}) {
+            for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
+                const auto drawn = plot.lines(series, range, width);
+                const auto walked = linesByWalkingEveryPoint(history, series, range, width);
+                ASSERT_EQ(drawn, walked) << "series " << series << " width " << width << " from " << range.from;
+            }
+        }
+    }
+    double highest = 0;
+    for (int series = 0; series < SensorHistory::kIrSeries; ++series) {
+        for (const QPointF &point : history.series(series)) {
+            highest = std::isnan(point.y()) || point.x() < plot.viewRange().from ? highest : std::max(highest, point.y());
+        }
+    }
+    EXPECT_EQ(plot.irAxisMaximum(), std::ceil(highest / 1000) * 1000);
 }
 
 TEST(SensorPlot, ZoomPanCursorAndToggles)
