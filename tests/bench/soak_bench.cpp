@@ -7,14 +7,17 @@
 // docs/architecture.md, "Limits"): the goal is under 1 MB an hour of growth
 // after the warm-up.
 //
-//   soak_bench [--seconds N] [--warmup N] [--history-seconds N] [--max-growth-mib M]
+//   soak_bench [--seconds N] [--warmup N] [--history-seconds N] [--max-session-mb N]
+//              [--max-growth-mib M]
 //
 // --seconds: how long (default 3600); --warmup: seconds before the memory
 // that counts is taken (default 900: the default 600 s sensor history fills
 // first); --history-seconds: a shorter sensor history, so a short run fills
-// its budgets sooner; --max-growth-mib: exit 1 when the memory grew more than
+// its budgets sooner; --max-session-mb: a smaller session file, so a short
+// run changes files often (default the station's 256); --max-growth-mib: exit 1 when the memory grew more than
 // this after the warm-up (the test command's short run uses it).
 #include <QApplication>
+#include <QDir>
 #include <QEventLoop>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -35,6 +38,7 @@ struct Options {
     int seconds = 3600;
     int warmup = 900;
     double historySeconds = 0; // 0: the station's default
+    double maxSessionMb = 0;   // 0: the station's default
     double maxGrowthMiB = -1;  // < 0: report only
 };
 
@@ -78,6 +82,11 @@ int soak(const Options &options)
     if (options.historySeconds > 0) {
         window.session().models().history().setBufferSeconds(options.historySeconds);
     }
+    if (options.maxSessionMb > 0) {
+        ronny::link::RecordingLimits limits;
+        limits.sessionBytes = static_cast<qint64>(options.maxSessionMb * (1 << 20));
+        window.session().setRecordingLimits(limits);
+    }
     window.session().setRecordingDirectory(sessions.path());
     window.session().openSerial(robot.slavePath(), 115200);
     waitUntil([&] { return window.session().link()->state() == ronny::link::LinkState::Open; });
@@ -88,7 +97,8 @@ int soak(const Options &options)
     std::vector<Sample> afterWarmup;
     double lastCpu = startCpu, lastFeederCpu = 0, peak = startResident;
     int elapsed = 0;
-    std::printf("%6s %10s %10s %12s %12s %12s\n", "s", "RSS MiB", "CPU %", "messages", "not shown", "recorded MB");
+    std::printf("%6s %10s %10s %12s %12s %12s %6s\n", "s", "RSS MiB", "CPU %", "messages", "not shown", "recorded MB",
+                "files");
     QEventLoop loop;
     QTimer sampler;
     QObject::connect(&sampler, &QTimer::timeout, &loop, [&] {
@@ -103,10 +113,11 @@ int soak(const Options &options)
             afterWarmup.push_back({static_cast<double>(elapsed), resident});
         }
         const auto &totals = window.session().models().stats().totals();
-        std::printf("%6d %10.1f %10.1f %12lld %12lld %12.1f\n", elapsed, resident, 10.0 * stationCpu,
+        std::printf("%6d %10.1f %10.1f %12lld %12lld %12.1f %6lld\n", elapsed, resident, 10.0 * stationCpu,
                     static_cast<long long>(totals.messages),
                     static_cast<long long>(totals.droppedEvents),
-                    static_cast<double>(folderBytes(sessions.path())) / 1e6);
+                    static_cast<double>(folderBytes(sessions.path())) / 1e6,
+                    static_cast<long long>(QDir(sessions.path()).entryList(QDir::Files).size()));
         std::fflush(stdout);
         if (elapsed >= options.seconds) {
             loop.quit();
@@ -160,11 +171,13 @@ int main(int argc, char **argv)
             options.warmup = static_cast<int>(value);
         } else if (ok && args[i] == QLatin1String("--history-seconds")) {
             options.historySeconds = value;
+        } else if (ok && args[i] == QLatin1String("--max-session-mb")) {
+            options.maxSessionMb = value;
         } else if (ok && args[i] == QLatin1String("--max-growth-mib")) {
             options.maxGrowthMiB = value;
         } else {
             std::fprintf(stderr, "usage: soak_bench [--seconds N] [--warmup N] [--history-seconds N] "
-                                 "[--max-growth-mib M]\n");
+                                 "[--max-session-mb N] [--max-growth-mib M]\n");
             return 2;
         }
     }
