@@ -12,7 +12,7 @@
 // seconds up to a whole session), and at most kMaxPointsPerSeries points per
 // series (about 8 MB each): the oldest go first when a flood of messages
 // would exceed it within the seconds. Beside each series it keeps the
-// extremes of every block of points (model/series_extremes.hpp), about 2 %
+// extremes of every block of points (model/series_extremes.hpp), 2 to 3 %
 // more, so that the plot's repaints do not walk every point.
 #ifndef RONNY_MODEL_SENSOR_HISTORY_HPP
 #define RONNY_MODEL_SENSOR_HISTORY_HPP
