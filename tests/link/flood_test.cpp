@@ -83,6 +83,15 @@ TEST(SerialLinkFlood, WhileTheGuiThreadIsBusyWhatWaitsIsBoundedAndEveryByteIsSee
     while (rawBytes < flood.size() && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     ASSERT_EQ(rawBytes.load(), flood.size());
+    // The worker decodes a chunk right after reporting its bytes: a call
+    // queued to its thread now runs when the last chunk's events wait, so
+    // the GUI thread starts taking only then (on a loaded machine it would
+    // otherwise take while the worker still adds, and more get through).
+    std::atomic<bool> workerDone{false};
+    QMetaObject::invokeMethod(link.worker(), [&] { workerDone = true; }, Qt::QueuedConnection);
+    while (!workerDone && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ASSERT_TRUE(workerDone.load());
 
     ASSERT_TRUE(waitUntil([&] { return delivered + dropped == frames; }, 10000))
         << delivered << " delivered, " << dropped << " dropped";

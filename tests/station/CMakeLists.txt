@@ -87,11 +87,16 @@ set_tests_properties(station.program.replay_not_a_recording PROPERTIES
 add_executable(station_x11_tests x_main.cpp x_server.hpp x_server.cpp x_window_test.cpp)
 target_link_libraries(station_x11_tests PRIVATE ronny_station_window_support GTest::gtest)
 ronny_warnings(station_x11_tests)
-set(x11_leaks "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/x11-leak-suppressions.txt")
+# A session bus that cannot exist: with none set, Qt's D-Bus thread has
+# libdbus start one, which forks a multi-threaded sanitizer process, and the
+# child can hang for ever on a lock another thread held at the fork.
+set(x11_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/x11-leak-suppressions.txt"
+    "DBUS_SESSION_BUS_ADDRESS=unix:path=/nonexistent/ronny-test-no-session-bus")
 foreach(screen 1024x600 1280x720 1920x1080)
   add_test(NAME station_x11.${screen} COMMAND station_x11_tests ${screen})
-  set_tests_properties(station_x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE ENVIRONMENT "${x11_leaks}")
+  set_tests_properties(station_x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+    ENVIRONMENT "${x11_environment}")
 endforeach()
 add_test(NAME station_x11.3840x2160_scale2 COMMAND station_x11_tests 3840x2160)
 set_tests_properties(station_x11.3840x2160_scale2 PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
-  ENVIRONMENT "QT_SCALE_FACTOR=2;${x11_leaks}")
+  ENVIRONMENT "QT_SCALE_FACTOR=2;${x11_environment}")
