@@ -22,4 +22,7 @@ cmake --build "$build" --parallel "$jobs"
 if [[ "$mode" == build-only ]]; then
   exit 0
 fi
-ctest --test-dir "$build" --output-on-failure --parallel "$jobs" --exclude-regex '^packaging\.deb$'
+# Not the package check (see above), nor the 2-minute soak: a test of the
+# station's memory over time, which the sanitizer build runs (it would be the
+# longest test here by far).
+ctest --test-dir "$build" --output-on-failure --parallel "$jobs" --exclude-regex '^(packaging\.deb|bench\.soak_short)$'
