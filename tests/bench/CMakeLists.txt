@@ -36,7 +36,7 @@ set_tests_properties(bench.resync_smoke PROPERTIES TIMEOUT 120 LABELS bench)
 # session, sensor plot redraw, CPU during a live `ronny sim --pty` mission.
 if(RONNY_BUILD_STATION)
   add_executable(station_bench station_bench.cpp replay_bench.cpp plot_bench.cpp)
-  target_link_libraries(station_bench PRIVATE ronny_station_window_support)
+  target_link_libraries(station_bench PRIVATE ronny_station_window_support ronny_station_load)
   target_compile_definitions(station_bench PRIVATE
     RONNY_CLI_PATH="$<TARGET_FILE:ronny>"
     RONNY_BENCH_MAZE="${PROJECT_SOURCE_DIR}/resources/mazes/09-goal-far.txt")

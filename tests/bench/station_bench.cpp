@@ -24,7 +24,6 @@
 #include <cstdio>
 #include <random>
 #include <ctime>
-#include <sys/resource.h>
 
 #include "event_loop.hpp"
 #include "link/monotonic_clock.hpp"
@@ -33,6 +32,7 @@
 #include "pty_pair.hpp"
 #include "replay_bench.hpp"
 #include "robot_frames.hpp"
+#include "station_load.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
 #include "widgets/map_panel.hpp"
@@ -82,14 +82,6 @@ void print(const char *what, const Summary &s, const char *unit, const char *goa
     std::printf("%-38s mean %7.3f  p50 %7.3f  p99 %7.3f  max %7.3f %s   (goal: %s)\n", what, s.mean, s.p50,
                 s.p99, s.max, unit, goal);
     std::fflush(stdout);
-}
-
-double processCpuSeconds()
-{
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-           static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
 }
 
 // The calling thread's CPU time (the GUI thread when called from main).
