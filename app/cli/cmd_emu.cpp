@@ -14,14 +14,14 @@
 namespace ronny::cli {
 
 namespace {
-constexpr const char *kUsage =
+constexpr const char *kEmuUsage =
     "usage: ronny emu --maze FILE [--seed N] [--mode autonomous|manual] --pty\n"
     "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE]\n";
 } // namespace
 
 int runEmu(const std::vector<std::string> &args)
 {
-    if (printedHelp(args, kUsage))
+    if (printedHelp(args, kEmuUsage))
         return 0;
     std::vector<std::string> forwarded{"serve"};
     forwarded.insert(forwarded.end(), args.begin(), args.end());

@@ -17,12 +17,12 @@
 namespace ronny::cli {
 namespace {
 
-constexpr const char *kUsage = "usage: ronny maze check FILE\n"
+constexpr const char *kMazeUsage = "usage: ronny maze check FILE\n"
                                "       ronny maze generate --seed N [--size 15] [--loops K] [--fill 0.5]\n";
 
 int usage(const std::string &why)
 {
-    std::fprintf(stderr, "ronny maze: %s\n%s", why.c_str(), kUsage);
+    std::fprintf(stderr, "ronny maze: %s\n%s", why.c_str(), kMazeUsage);
     return 2;
 }
 
@@ -117,7 +117,7 @@ int runMaze(const std::vector<std::string> &args)
     if (args.empty())
         return usage("say check or generate");
     if (args[0] == "--help" || args[0] == "-h") {
-        std::fputs(kUsage, stdout);
+        std::fputs(kMazeUsage, stdout);
         return 0;
     }
     if (args[0] == "check")

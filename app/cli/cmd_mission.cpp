@@ -23,7 +23,7 @@
 namespace ronny::cli {
 namespace {
 
-constexpr const char *kUsage =
+constexpr const char *kMissionUsage =
     "usage: ronny mission --maze FILE [--seed N] [--json] [--record FILE] [--trace]\n"
     "       ronny mission --emulated --maze FILE [--seed N] [--json] [--images DIR]\n"
     "  --trace     print the robot's state every 10 ms of simulated time to stderr\n"
@@ -39,7 +39,7 @@ struct MissionArgs {
 
 std::optional<MissionArgs> fail(const std::string &why)
 {
-    std::fprintf(stderr, "ronny mission: %s\n%s", why.c_str(), kUsage);
+    std::fprintf(stderr, "ronny mission: %s\n%s", why.c_str(), kMissionUsage);
     return std::nullopt;
 }
 
@@ -124,7 +124,7 @@ int runEmulatedMission(const std::vector<std::string> &args)
     for (const std::string &arg : args) {
         if (arg == "--record" || arg == "--trace") {
             std::fprintf(stderr, "ronny mission: %s works with the simulator only, not with --emulated\n%s",
-                         arg.c_str(), kUsage);
+                         arg.c_str(), kMissionUsage);
             return 2;
         }
         if (arg != "--emulated")
@@ -135,7 +135,7 @@ int runEmulatedMission(const std::vector<std::string> &args)
 
 int runMission(const std::vector<std::string> &args)
 {
-    if (printedHelp(args, kUsage))
+    if (printedHelp(args, kMissionUsage))
         return 0;
     if (std::find(args.begin(), args.end(), "--emulated") != args.end())
         return runEmulatedMission(args);

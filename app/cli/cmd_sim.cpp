@@ -25,7 +25,7 @@
 namespace ronny::cli {
 namespace {
 
-constexpr const char *kUsage =
+constexpr const char *kSimUsage =
     "usage: ronny sim --maze FILE [--seed N] [--mode autonomous|manual] --pty\n";
 // Bytes kept for a client that reads slower than the robot writes; beyond
 // this the link drops bytes, as a Bluetooth module's buffer would.
@@ -45,7 +45,7 @@ struct SimArgs {
 
 std::optional<SimArgs> fail(const std::string &why)
 {
-    std::fprintf(stderr, "ronny sim: %s\n%s", why.c_str(), kUsage);
+    std::fprintf(stderr, "ronny sim: %s\n%s", why.c_str(), kSimUsage);
     return std::nullopt;
 }
 
@@ -164,7 +164,7 @@ int serve(const SimArgs &args, const sim::Maze &maze)
 
 int runSim(const std::vector<std::string> &args)
 {
-    if (printedHelp(args, kUsage))
+    if (printedHelp(args, kSimUsage))
         return 0;
     const auto parsed = parse(args);
     if (!parsed)

@@ -9,11 +9,6 @@
 namespace ronny::model {
 
 namespace {
-template <ronny_msg_id Id> const ronny::Msg<Id> &as(const ronny::Message &message)
-{
-    return std::get<ronny::Msg<Id>>(message);
-}
-
 QString tr(const char *text) { return QCoreApplication::translate("PlausibilityCheck", text); }
 } // namespace
 

@@ -4,11 +4,6 @@
 namespace ronny::model {
 
 namespace {
-template <ronny_msg_id Id> const ronny::Msg<Id> &as(const ronny::Message &message)
-{
-    return std::get<ronny::Msg<Id>>(message);
-}
-
 QString nameOf(TuningValue value)
 {
     switch (value) {

@@ -12,11 +12,6 @@ namespace ronny::model {
 namespace {
 constexpr double kGap = std::numeric_limits<double>::quiet_NaN();
 
-template <ronny_msg_id Id> const ronny::Msg<Id> &as(const ronny::Message &message)
-{
-    return std::get<ronny::Msg<Id>>(message);
-}
-
 // The first point at or after `seconds`.
 std::vector<QPointF>::const_iterator firstAtOrAfter(const std::vector<QPointF> &points, double seconds)
 {

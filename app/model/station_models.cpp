@@ -3,11 +3,6 @@
 namespace ronny::model {
 
 namespace {
-template <ronny_msg_id Id> const ronny::Msg<Id> &as(const ronny::Message &message)
-{
-    return std::get<ronny::Msg<Id>>(message);
-}
-
 template <ronny_msg_id Id> QPoint cellOf(const ronny::Message &message)
 {
     const auto &fields = as<Id>(message);

@@ -87,6 +87,13 @@ struct Msg : detail::FieldsOfPayload<detail::PayloadOf<Id>::value>::type {
 using Message = std::variant<std::monostate RONNY_MESSAGES_ALL(RONNY_X_VARIANT_ALT)>;
 #undef RONNY_X_VARIANT_ALT
 
+// The fields of a message already known to be of type Id (by idOf or a
+// switch on it); std::bad_variant_access otherwise.
+template <ronny_msg_id Id> const Msg<Id> &as(const Message &message)
+{
+    return std::get<Msg<Id>>(message);
+}
+
 // Table facts of a message value.
 ronny_msg_id idOf(const Message &message);   // RONNY_MSG_COUNT for monostate
 std::string nameOf(const Message &message);  // "position"

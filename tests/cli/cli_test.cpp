@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process_runner.hpp"
+#include "ronny_command.hpp"
 #include "protocol/ronny_protocol.h"
 
 namespace {
@@ -20,7 +21,7 @@ using ronny::test::readFile;
 using ronny::test::runProcess;
 using ronny::test::writeFile;
 
-const std::string kRonny = RONNY_CLI_PATH;
+using ronny::test::kRonny;
 const std::string kWorkDir = RONNY_CLI_WORK_DIR;
 const std::string kSamples = RONNY_SAMPLES_DIR;
 

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "process_runner.hpp"
+#include "ronny_command.hpp"
 #include "protocol/ronny_protocol.h"
 #include "recording/record_encoding.hpp"
 #include "test_support.hpp"
@@ -26,7 +27,7 @@ using ronny::test::ProcessResult;
 using ronny::test::runProcess;
 using ronny::test::writeFile;
 
-const std::string kRonny = RONNY_CLI_PATH;
+using ronny::test::kRonny;
 const std::string kMaze = std::string(RONNY_MAZES_DIR) + "/02-turns.txt";
 
 std::size_t countLines(const std::string &text)

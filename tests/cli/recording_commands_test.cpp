@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "process_runner.hpp"
+#include "ronny_command.hpp"
 #include "protocol/ronny_protocol.h"
 #include "recording/format.hpp"
 #include "recording/reader.hpp"
@@ -22,7 +23,7 @@ namespace {
 
 using ronny::test::runProcess;
 
-const std::string kRonny = RONNY_CLI_PATH;
+using ronny::test::kRonny;
 
 std::vector<nlohmann::json> jsonLines(const std::string &text)
 {

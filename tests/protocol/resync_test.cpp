@@ -14,12 +14,12 @@ namespace {
 
 using namespace ronny::test;
 
-const ronny_dialect kStd = RONNY_DIALECT_STANDARD;
+const ronny_dialect kStandard = RONNY_DIALECT_STANDARD;
 
 TEST(ResyncUnknownHeader, IsReportedAndSkipped)
 {
     // 0x00 (control -> control) and 0x7f are no headers; 0x31 is.
-    const DecodeResult result = decodeWhole(kStd, {0x00, 0x7F, RONNY_HDR_AUTONOMOUS_MODE});
+    const DecodeResult result = decodeWhole(kStandard, {0x00, 0x7F, RONNY_HDR_AUTONOMOUS_MODE});
     const std::vector<Seen> expected = {
         error(RONNY_ERROR_UNKNOWN_HEADER, 0, 0x00),
         error(RONNY_ERROR_UNKNOWN_HEADER, 1, 0x7F),
@@ -35,12 +35,12 @@ TEST(ResyncUnknownHeader, EveryUnknownByteIsOneError)
 {
     Bytes unknown;
     for (unsigned byte = 0; byte < 256; ++byte)
-        if (ronny_frame_length(kStd, uint8_t(byte)) == 0)
+        if (ronny_frame_length(kStandard, uint8_t(byte)) == 0)
             unknown.push_back(uint8_t(byte));
     // The 2015 table has 21 headers; this system adds the 2015
     // sound command 0xD1 and 0x36, 0xB1, 0xCA, 0xCB.
     ASSERT_EQ(unknown.size(), 256u - 26u);
-    const DecodeResult result = decodeWhole(kStd, unknown);
+    const DecodeResult result = decodeWhole(kStandard, unknown);
     ASSERT_EQ(result.events.size(), unknown.size());
     for (size_t i = 0; i < unknown.size(); ++i)
         EXPECT_EQ(summarize(result.events)[i], error(RONNY_ERROR_UNKNOWN_HEADER, uint64_t(i), unknown[i]));
@@ -51,7 +51,7 @@ TEST(ResyncInvalidPayload, PayloadBytesAreScannedAgainAsHeaders)
     // mapped_wall with x = 0xC1 (193): invalid. 0xC1 is drive_forward and
     // 0x32 manual_mode, so both reappear as messages.
     const Bytes stream = {RONNY_HDR_MAPPED_WALL, RONNY_HDR_DRIVE_FORWARD, RONNY_HDR_MANUAL_MODE};
-    const DecodeResult result = decodeWhole(kStd, stream);
+    const DecodeResult result = decodeWhole(kStandard, stream);
     const std::vector<Seen> expected = {
         error(RONNY_ERROR_INVALID_PAYLOAD, 0, RONNY_HDR_MAPPED_WALL),
         message(RONNY_MSG_DRIVE_FORWARD, 1, RONNY_HDR_DRIVE_FORWARD),
@@ -70,21 +70,21 @@ TEST(ResyncInvalidPayload, CoordinateBoundaryForEveryCoordinateMessage)
     for (uint8_t header : {uint8_t(RONNY_HDR_POSITION), uint8_t(RONNY_HDR_MAPPED_SQUARE),
                            uint8_t(RONNY_HDR_MAPPED_WALL), uint8_t(RONNY_HDR_MAPPED_GOAL)}) {
         SCOPED_TRACE(int(header));
-        const ronny_msg_id id = ronny_lookup(kStd, header);
-        EXPECT_EQ(summarize(decodeWhole(kStd, {header, 32, 32}).events),
+        const ronny_msg_id id = ronny_lookup(kStandard, header);
+        EXPECT_EQ(summarize(decodeWhole(kStandard, {header, 32, 32}).events),
                   std::vector<Seen>({message(id, 0, header)}));
         // 0x21 (33) is not a header: it is skipped after the invalid frame.
-        EXPECT_EQ(summarize(decodeWhole(kStd, {header, 33, 0x00}).events),
+        EXPECT_EQ(summarize(decodeWhole(kStandard, {header, 33, 0x00}).events),
                   std::vector<Seen>({error(RONNY_ERROR_INVALID_PAYLOAD, 0, header),
                                      error(RONNY_ERROR_UNKNOWN_HEADER, 1, 33),
                                      error(RONNY_ERROR_UNKNOWN_HEADER, 2, 0x00)}));
-        EXPECT_EQ(summarize(decodeWhole(kStd, {header, 0x00, 33}).events),
+        EXPECT_EQ(summarize(decodeWhole(kStandard, {header, 0x00, 33}).events),
                   std::vector<Seen>({error(RONNY_ERROR_INVALID_PAYLOAD, 0, header),
                                      error(RONNY_ERROR_UNKNOWN_HEADER, 1, 0x00),
                                      error(RONNY_ERROR_UNKNOWN_HEADER, 2, 33)}));
         ronny_message out{};
         const uint8_t bad[] = {header, 33, 0};
-        EXPECT_EQ(ronny_unpack(kStd, bad, sizeof bad, &out), 0);
+        EXPECT_EQ(ronny_unpack(kStandard, bad, sizeof bad, &out), 0);
     }
 }
 
@@ -102,7 +102,7 @@ TEST(ResyncInvalidPayload, ChainedInvalidFramesAndAFrameReachingBeyond)
     uint8_t *const relay = bytes + kHeaders;
     ASSERT_EQ(ronny_pack_sensor_relay(relay, RONNY_MAX_FRAME, mm), size_t{RONNY_LEN_SENSOR_RELAY});
     const Bytes stream(bytes, relay + RONNY_LEN_SENSOR_RELAY);
-    const DecodeResult result = decodeWhole(kStd, stream);
+    const DecodeResult result = decodeWhole(kStandard, stream);
     const std::vector<Seen> expected = {
         error(RONNY_ERROR_INVALID_PAYLOAD, 0, RONNY_HDR_POSITION),      // x=0x33
         error(RONNY_ERROR_INVALID_PAYLOAD, 1, RONNY_HDR_MAPPED_SQUARE), // x=0x34
@@ -123,7 +123,7 @@ TEST(ResyncInvalidPayload, ReplayedBytesCanStartAFrameCompletedLater)
     for (uint8_t i = 0; i < RONNY_LEN_SENSOR_READINGS - 2; ++i)
         stream.push_back(i);
     stream.push_back(RONNY_HDR_TAPE_FOUND);
-    const DecodeResult result = decodeWhole(kStd, stream);
+    const DecodeResult result = decodeWhole(kStandard, stream);
     ASSERT_EQ(summarize(result.events),
               std::vector<Seen>({error(RONNY_ERROR_INVALID_PAYLOAD, 0, RONNY_HDR_POSITION),
                                  message(RONNY_MSG_SENSOR_READINGS, 1, RONNY_HDR_SENSOR_READINGS),
@@ -138,7 +138,7 @@ TEST(ResyncInvalidPayload, ReplayedBytesCanStartAFrameCompletedLater)
 TEST(ResyncTruncated, IncompleteFrameIsReportedOnFinish)
 {
     ronny_decoder decoder;
-    ronny_decoder_init(&decoder, kStd);
+    ronny_decoder_init(&decoder, kStandard);
     std::vector<LoggedEvent> events;
     const uint8_t partial[] = {RONNY_HDR_TAPE_FOUND, RONNY_HDR_SENSOR_RELAY, 0x01, 0x02};
     ronny_decoder_feed(&decoder, partial, sizeof partial,
@@ -158,7 +158,7 @@ TEST(ResyncTruncated, IncompleteFrameIsReportedOnFinish)
     EXPECT_EQ(ronny_decoder_in_frame(&decoder), 1);
     EXPECT_EQ(decoder.counters.errors[RONNY_ERROR_TRUNCATED], 0u);
 
-    const DecodeResult result = decodeWhole(kStd, Bytes(partial, partial + sizeof partial));
+    const DecodeResult result = decodeWhole(kStandard, Bytes(partial, partial + sizeof partial));
     EXPECT_EQ(summarize(result.events),
               std::vector<Seen>({message(RONNY_MSG_TAPE_FOUND, 0, RONNY_HDR_TAPE_FOUND),
                                  error(RONNY_ERROR_TRUNCATED, 1, RONNY_HDR_SENSOR_RELAY)}));
@@ -168,7 +168,7 @@ TEST(ResyncTruncated, IncompleteFrameIsReportedOnFinish)
 
 TEST(ResyncTruncated, HeaderAloneAtTheEnd)
 {
-    const DecodeResult result = decodeWhole(kStd, {RONNY_HDR_SET_KP});
+    const DecodeResult result = decodeWhole(kStandard, {RONNY_HDR_SET_KP});
     EXPECT_EQ(summarize(result.events),
               std::vector<Seen>({error(RONNY_ERROR_TRUNCATED, 0, RONNY_HDR_SET_KP)}));
 }
@@ -176,7 +176,7 @@ TEST(ResyncTruncated, HeaderAloneAtTheEnd)
 TEST(ResyncTruncated, FinishResetsButOffsetsKeepCounting)
 {
     ronny_decoder decoder;
-    ronny_decoder_init(&decoder, kStd);
+    ronny_decoder_init(&decoder, kStandard);
     std::vector<Seen> seen;
     auto record = [](void *context, const ronny_event *event) {
         auto *list = static_cast<std::vector<Seen> *>(context);
@@ -196,7 +196,7 @@ TEST(ResyncTruncated, FinishResetsButOffsetsKeepCounting)
 
 TEST(ResyncTruncated, EmptyInputGivesNothing)
 {
-    const DecodeResult result = decodeWhole(kStd, {});
+    const DecodeResult result = decodeWhole(kStandard, {});
     EXPECT_TRUE(result.events.empty());
     EXPECT_EQ(result.counters.bytes, 0u);
     EXPECT_EQ(result.counters.messages, 0u);

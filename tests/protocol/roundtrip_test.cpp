@@ -13,12 +13,12 @@ namespace {
 
 using ronny::test::Bytes;
 
-struct Entry {
+struct RoundTripEntry {
     ronny_msg_id id;
     const char *ident;
 };
 #define ENTRY(ident, fn, header, name, from, to, payload, cast) {RONNY_MSG_##ident, #ident},
-const Entry kEntries[] = {RONNY_MESSAGES_ALL(ENTRY)};
+const RoundTripEntry kRoundTripEntries[] = {RONNY_MESSAGES_ALL(ENTRY)};
 #undef ENTRY
 
 // The dialect that decodes this entry's header as this entry.
@@ -90,7 +90,7 @@ Bytes pack(const ronny_message &m)
 TEST(RoundTrip, CPackThenUnpack)
 {
     std::mt19937 random(42);
-    for (const Entry &entry : kEntries) {
+    for (const RoundTripEntry &entry : kRoundTripEntries) {
         SCOPED_TRACE(entry.ident);
         for (int trial = 0; trial < 200; ++trial) {
             const ronny_message original = randomMessage(entry.id, random);
@@ -112,7 +112,7 @@ TEST(RoundTrip, CPackThenStreamingDecoder)
         Bytes stream;
         std::vector<ronny_message> sent;
         for (int round = 0; round < 20; ++round)
-            for (const Entry &entry : kEntries) {
+            for (const RoundTripEntry &entry : kRoundTripEntries) {
                 if (ronny_lookup(dialect, ronny_info(entry.id)->header) != entry.id)
                     continue;
                 sent.push_back(randomMessage(entry.id, random));
@@ -134,7 +134,7 @@ TEST(RoundTrip, CPackThenStreamingDecoder)
 TEST(RoundTrip, CppEncodeMatchesCPackAndDecodesBack)
 {
     std::mt19937 random(99);
-    for (const Entry &entry : kEntries) {
+    for (const RoundTripEntry &entry : kRoundTripEntries) {
         SCOPED_TRACE(entry.ident);
         for (int trial = 0; trial < 50; ++trial) {
             const ronny_message original = randomMessage(entry.id, random);
@@ -155,7 +155,7 @@ TEST(RoundTrip, CppEncodeMatchesCPackAndDecodesBack)
 TEST(RoundTrip, JsonLineBackToTheSameFrame)
 {
     std::mt19937 random(2015);
-    for (const Entry &entry : kEntries) {
+    for (const RoundTripEntry &entry : kRoundTripEntries) {
         SCOPED_TRACE(entry.ident);
         const ronny_dialect dialect = dialectFor(entry.id);
         for (int trial = 0; trial < 50; ++trial) {
