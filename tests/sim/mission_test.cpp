@@ -3,6 +3,11 @@
 // (completed within the time limit, shortest rescue path, no collision,
 // package in the goal). Prints the mean total time (the competition score;
 // lower is better).
+//
+// Under the sanitizers a mission runs about ten times slower, so the
+// sanitizer build runs the first seeds of each set and skips the rest,
+// saying so; the release build's tests (release.gcc in the test command) run
+// every seed.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -59,25 +64,51 @@ TEST(Mission, EveryBundledMazeSucceeds)
     tally.print("bundled mazes");
 }
 
-TEST(Mission, GeneratedMazesForSeeds1To50Succeed)
+namespace {
+
+// Missions on 15 x 15 mazes generated like `shape` for seeds first..last (the
+// simulation's seed the same).
+void runGeneratedMazes(const char *what, uint64_t first, uint64_t last, MazeGenerateOptions shape)
 {
     Tally tally;
-    for (uint64_t seed = 1; seed <= 50; ++seed) {
+    for (uint64_t seed = first; seed <= last; ++seed) {
         SimulationOptions options;
         options.seed = seed;
-        tally.add("generated seed " + std::to_string(seed), runMission(generateMaze({seed, 15, 0}), options));
+        shape.seed = seed;
+        tally.add(std::string(what) + " seed " + std::to_string(seed), runMission(generateMaze(shape), options));
     }
-    tally.print("generated mazes");
+    tally.print(what);
 }
 
-TEST(Mission, FullFifteenByFifteenMazesForSeeds1To10Succeed)
+// The hardest generated case: corridors through the whole box.
+const MazeGenerateOptions kFullBox = {1, 15, 0, 1.0};
+
+#ifdef RONNY_SANITIZED_BUILD
+constexpr bool kSanitizedBuild = true;
+#else
+constexpr bool kSanitizedBuild = false;
+#endif
+constexpr const char *kReleaseOnly = "sanitizer build: these seeds run in the release build's tests (release.gcc)";
+
+} // namespace
+
+TEST(Mission, GeneratedMazesForSeeds1To10Succeed) { runGeneratedMazes("generated maze", 1, 10, {}); }
+
+TEST(Mission, GeneratedMazesForSeeds11To50Succeed)
 {
-    // The hardest generated case: corridors through the whole box.
-    Tally tally;
-    for (uint64_t seed = 1; seed <= 10; ++seed) {
-        SimulationOptions options;
-        options.seed = seed;
-        tally.add("full maze seed " + std::to_string(seed), runMission(generateMaze({seed, 15, 0, 1.0}), options));
-    }
-    tally.print("full generated mazes");
+    if (kSanitizedBuild)
+        GTEST_SKIP() << kReleaseOnly;
+    runGeneratedMazes("generated maze", 11, 50, {});
+}
+
+TEST(Mission, FullFifteenByFifteenMazesForSeeds1To3Succeed)
+{
+    runGeneratedMazes("full maze", 1, 3, kFullBox);
+}
+
+TEST(Mission, FullFifteenByFifteenMazesForSeeds4To10Succeed)
+{
+    if (kSanitizedBuild)
+        GTEST_SKIP() << kReleaseOnly;
+    runGeneratedMazes("full maze", 4, 10, kFullBox);
 }
