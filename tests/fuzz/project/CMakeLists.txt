@@ -20,43 +20,60 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(fuzz_sanitizers -fsanitize=fuzzer,address,undefined)
-set(fuzz_flags ${fuzz_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
-               -Wall -Wextra $<$<BOOL:${RONNY_WERROR}>:-Werror> $<$<COMPILE_LANGUAGE:C>:-pedantic>)
+set(fuzz_flags_common -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
+                      -Wall -Wextra $<$<BOOL:${RONNY_WERROR}>:-Werror> $<$<COMPILE_LANGUAGE:C>:-pedantic>)
 set(tests_dir ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
-set(protocol_cpp_sources ${RONNY_APP_DIR}/protocol/ronny_message.cpp ${RONNY_APP_DIR}/protocol/ronny_message_json.cpp)
-set(maze_dir ${RONNY_APP_DIR}/../firmware/sim)
-add_executable(decoder_fuzz ${tests_dir}/decoder/decoder_fuzz.cpp ${RONNY_PROTOCOL_SOURCES})
-add_executable(recording_fuzz ${tests_dir}/recording/recording_fuzz.cpp ${RONNY_RECORDING_SOURCES})
-add_executable(encode_fuzz ${tests_dir}/encode/encode_fuzz.cpp ${RONNY_APP_DIR}/cli/json_line.cpp
-               ${protocol_cpp_sources} ${RONNY_PROTOCOL_SOURCES})
-add_executable(timed_decoder_fuzz ${tests_dir}/timed_decoder/timed_decoder_fuzz.cpp
-               ${RONNY_APP_DIR}/recording/timed_decoder.cpp ${RONNY_APP_DIR}/recording/record.cpp
-               ${protocol_cpp_sources} ${RONNY_PROTOCOL_SOURCES})
-add_executable(maze_fuzz ${tests_dir}/maze/maze_fuzz.cpp ${maze_dir}/maze.cpp ${maze_dir}/maze_file.cpp
-               ${maze_dir}/maze_check.cpp ${maze_dir}/maze_paths.cpp)
-target_include_directories(maze_fuzz PRIVATE ${maze_dir})
-add_executable(csv_export_fuzz ${tests_dir}/csv_export/csv_export_fuzz.cpp ${RONNY_APP_DIR}/cli/csv_rows.cpp
-               ${RONNY_APP_DIR}/recording/timed_decoder.cpp ${RONNY_RECORDING_SOURCES}
-               ${protocol_cpp_sources} ${RONNY_PROTOCOL_SOURCES})
-
-# The firmware cores, from the lists their AVR images use.
+# Each library's sources are compiled once, instrumented for the fuzzer
+# (fuzzer-no-link), into a static library that the targets share.
 set(firmware_dir ${RONNY_APP_DIR}/../firmware/core)
 include(${firmware_dir}/bus/sources.cmake)
 include(${firmware_dir}/comm/sources.cmake)
 include(${firmware_dir}/control/sources.cmake)
-add_executable(pc_frames_fuzz ${tests_dir}/pc_frames/pc_frames_fuzz.cpp ${firmware_dir}/comm/pc_frame_reader.c
-               ${RONNY_FW_CONTROL_SOURCES} ${RONNY_FW_BUS_SOURCES} ${RONNY_PROTOCOL_SOURCES})
-target_include_directories(pc_frames_fuzz PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR} ${RONNY_FW_CONTROL_INCLUDE_DIR}
-                                                  ${RONNY_FW_BUS_INCLUDE_DIR})
-add_executable(bus_ring_fuzz ${tests_dir}/bus_ring/bus_ring_fuzz.cpp ${RONNY_FW_BUS_SOURCES} ${RONNY_PROTOCOL_SOURCES})
-target_include_directories(bus_ring_fuzz PRIVATE ${RONNY_FW_BUS_INCLUDE_DIR})
-add_executable(comm_relay_fuzz ${tests_dir}/comm_relay/comm_relay_fuzz.cpp ${RONNY_FW_COMM_SOURCES}
-               ${RONNY_FW_BUS_SOURCES} ${RONNY_PROTOCOL_SOURCES})
-target_include_directories(comm_relay_fuzz PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR} ${RONNY_FW_BUS_INCLUDE_DIR})
-foreach(target decoder_fuzz recording_fuzz encode_fuzz timed_decoder_fuzz maze_fuzz csv_export_fuzz
-               pc_frames_fuzz bus_ring_fuzz comm_relay_fuzz)
-  target_include_directories(${target} PRIVATE ${RONNY_APP_DIR} ${RONNY_APP_DIR}/protocol)
-  target_compile_options(${target} PRIVATE ${fuzz_flags})
-  target_link_options(${target} PRIVATE ${fuzz_sanitizers})
-endforeach()
+set(maze_dir ${RONNY_APP_DIR}/../firmware/sim)
+function(fuzz_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${RONNY_APP_DIR} ${RONNY_APP_DIR}/protocol)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link,address,undefined ${fuzz_flags_common})
+endfunction()
+fuzz_library(fuzz_protocol ${RONNY_PROTOCOL_SOURCES})
+fuzz_library(fuzz_protocol_cpp ${RONNY_APP_DIR}/protocol/ronny_message.cpp ${RONNY_APP_DIR}/protocol/ronny_message_json.cpp)
+target_link_libraries(fuzz_protocol_cpp PUBLIC fuzz_protocol)
+fuzz_library(fuzz_recording ${RONNY_RECORDING_SOURCES})
+fuzz_library(fuzz_timed_decoder ${RONNY_APP_DIR}/recording/timed_decoder.cpp)
+target_link_libraries(fuzz_timed_decoder PUBLIC fuzz_recording fuzz_protocol_cpp)
+fuzz_library(fuzz_maze ${maze_dir}/maze.cpp ${maze_dir}/maze_file.cpp ${maze_dir}/maze_check.cpp
+             ${maze_dir}/maze_paths.cpp)
+target_include_directories(fuzz_maze PUBLIC ${maze_dir})
+fuzz_library(fuzz_fw_bus ${RONNY_FW_BUS_SOURCES})
+target_include_directories(fuzz_fw_bus PUBLIC ${RONNY_FW_BUS_INCLUDE_DIR})
+target_link_libraries(fuzz_fw_bus PUBLIC fuzz_protocol)
+fuzz_library(fuzz_fw_comm ${RONNY_FW_COMM_SOURCES})
+target_include_directories(fuzz_fw_comm PUBLIC ${RONNY_FW_COMM_INCLUDE_DIR})
+target_link_libraries(fuzz_fw_comm PUBLIC fuzz_fw_bus)
+fuzz_library(fuzz_fw_control ${RONNY_FW_CONTROL_SOURCES})
+target_include_directories(fuzz_fw_control PUBLIC ${RONNY_FW_CONTROL_INCLUDE_DIR})
+target_link_libraries(fuzz_fw_control PUBLIC fuzz_fw_bus)
+
+# fuzz_target(NAME SOURCE LIBRARIES...): the libFuzzer executable NAME_fuzz.
+function(fuzz_target name source)
+  add_executable(${name}_fuzz ${source})
+  target_link_libraries(${name}_fuzz PRIVATE ${ARGN})
+  target_compile_options(${name}_fuzz PRIVATE ${fuzz_sanitizers} ${fuzz_flags_common})
+  target_link_options(${name}_fuzz PRIVATE ${fuzz_sanitizers})
+endfunction()
+fuzz_target(decoder ${tests_dir}/decoder/decoder_fuzz.cpp fuzz_protocol)
+fuzz_target(recording ${tests_dir}/recording/recording_fuzz.cpp fuzz_recording)
+fuzz_target(encode ${tests_dir}/encode/encode_fuzz.cpp fuzz_protocol_cpp)
+target_sources(encode_fuzz PRIVATE ${RONNY_APP_DIR}/cli/json_line.cpp)
+fuzz_target(timed_decoder ${tests_dir}/timed_decoder/timed_decoder_fuzz.cpp fuzz_timed_decoder)
+fuzz_target(maze ${tests_dir}/maze/maze_fuzz.cpp fuzz_maze)
+fuzz_target(csv_export ${tests_dir}/csv_export/csv_export_fuzz.cpp fuzz_timed_decoder)
+target_sources(csv_export_fuzz PRIVATE ${RONNY_APP_DIR}/cli/csv_rows.cpp)
+# The firmware cores, from the lists their AVR images use; pc_frame_reader.c
+# is the comm unit's, without the rest of that unit.
+fuzz_target(pc_frames ${tests_dir}/pc_frames/pc_frames_fuzz.cpp fuzz_fw_control)
+target_sources(pc_frames_fuzz PRIVATE ${firmware_dir}/comm/pc_frame_reader.c)
+target_include_directories(pc_frames_fuzz PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR})
+fuzz_target(bus_ring ${tests_dir}/bus_ring/bus_ring_fuzz.cpp fuzz_fw_bus)
+fuzz_target(comm_relay ${tests_dir}/comm_relay/comm_relay_fuzz.cpp fuzz_fw_comm)
