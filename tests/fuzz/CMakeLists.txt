@@ -43,14 +43,21 @@ set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 foreach(target decoder recording encode timed_decoder maze csv_export pc_frames bus_ring comm_relay)
   file(MAKE_DIRECTORY ${fuzz_work}/${target}/corpus ${fuzz_work}/${target}/artifacts)
 endforeach()
-# fuzz.NAME: NAME_fuzz for 30 s on its writable corpus and the given seed
-# folders; -timeout is the time budget per input (a slow input is a finding).
+# How long each fuzz test runs. The test command's runs are a regression
+# check of every target on its corpus (which grows in the build tree from run
+# to run); a search for new faults wants minutes or hours per target:
+# -DRONNY_FUZZ_SECONDS=600, or the target by hand (docs/architecture.md, "Tests").
+set(RONNY_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.* test runs its target")
+# fuzz.NAME: NAME_fuzz for RONNY_FUZZ_SECONDS on its writable corpus and the
+# given seed folders; -timeout is the time budget per input (a slow input is
+# a finding).
 function(ronny_fuzz_test name max_len)
   add_test(NAME fuzz.${name}
-    COMMAND ${fuzz_build}/${name}_fuzz -max_total_time=30 -timeout=2 -max_len=${max_len} -rss_limit_mb=2048
+    COMMAND ${fuzz_build}/${name}_fuzz -max_total_time=${RONNY_FUZZ_SECONDS} -timeout=2 -max_len=${max_len} -rss_limit_mb=2048
             -print_final_stats=1 -artifact_prefix=${fuzz_work}/${name}/artifacts/
             ${fuzz_work}/${name}/corpus ${ARGN})
-  set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 120 LABELS fuzz)
+  math(EXPR timeout "${RONNY_FUZZ_SECONDS} + 90")
+  set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT ${timeout} LABELS fuzz)
 endfunction()
 
 ronny_fuzz_test(decoder 4096 ${CMAKE_CURRENT_SOURCE_DIR}/decoder/corpus)
