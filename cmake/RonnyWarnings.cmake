@@ -12,7 +12,15 @@ else()
   set(RONNY_WERROR_FLAG "")
 endif()
 
+# In a unity build (CMAKE_UNITY_BUILD: the release test builds) each source
+# is included into a batch file, so gcc takes it for a header and warns that a
+# test's fixture in an anonymous namespace is the base of a class outside it
+# (-Wsubobject-linkage), a warning meant for headers only.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(ronny_unity_flags $<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage>)
+endif()
+
 function(ronny_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra ${RONNY_WERROR_FLAG}
-    $<$<COMPILE_LANGUAGE:C>:-pedantic>)
+    $<$<COMPILE_LANGUAGE:C>:-pedantic> ${ronny_unity_flags})
 endfunction()

@@ -5,6 +5,12 @@
 # simulator. Chip side: firmware/avr, a CMake project of its own, built with
 # avr-gcc through cmake/avr-gcc.cmake as an ExternalProject; it compiles the
 # very same core files (each core folder's sources.cmake).
+# File by file, as the AVR images compile them, also when the rest of a
+# build compiles its sources in batches (the release test builds: a unity
+# build): batches let gcc -O3 inline across the cores' files and warn about
+# paths the code never takes (an index its callers have bounded), and these
+# small C files gain nothing from batching.
+set(CMAKE_UNITY_BUILD OFF)
 add_subdirectory(core/bus)
 add_subdirectory(core/control)
 add_subdirectory(core/sensor)

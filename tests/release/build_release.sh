@@ -14,10 +14,15 @@ cd "$source"
 # the build that runs this test makes and checks them. This build must not
 # start release builds of its own. Link-time optimisation only changes how
 # the simulator is linked (the pinned mission streams hold either way) and
-# costs minutes of every CI run: off here.
+# costs minutes of every CI run: off here. The sources are compiled together
+# in batches (a unity build): Qt's and GoogleTest's headers are parsed once
+# per batch, not once per file, which halves this build's CPU time. Each file
+# alone is compiled by the build that runs this test, so a file that misses
+# an include still fails there; a name defined twice in one folder's files
+# fails here (give it a file-specific name).
 cmake --preset release -B "$build" -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" \
       -DRONNY_WERROR=ON -DRONNY_BUILD_AVR=OFF -DRONNY_BUILD_FUZZ=OFF -DRONNY_TEST_RELEASE_BUILDS=OFF \
-      -DRONNY_LTO=OFF
+      -DRONNY_LTO=OFF -DCMAKE_UNITY_BUILD=ON
 cmake --build "$build" --parallel "$jobs"
 if [[ "$mode" == build-only ]]; then
   exit 0
