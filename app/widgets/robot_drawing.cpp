@@ -1,8 +1,10 @@
 #include "widgets/robot_drawing.hpp"
 
 #include <QPainter>
+#include <QPaintEvent>
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "model/ir_sensors.hpp"
 
@@ -22,6 +24,36 @@ const std::array<SensorPlace, RONNY_IR_COUNT> kPlaces = {{
     {{1.0, 0.45}, Qt::AlignLeft},     // right rear
     {{0.0, -1.0}, Qt::AlignHCenter},  // front
 }};
+constexpr double kTextGap = 10; // between a sensor's mark and its text
+
+QPointF unitOf(const SensorPlace &place)
+{
+    return place.direction / std::hypot(place.direction.x(), place.direction.y());
+}
+
+// "above range (> 304 mm)" goes on two lines so it fits beside the body.
+QStringList linesOf(const QString &text)
+{
+    const qsizetype split = text.indexOf(QStringLiteral(" ("));
+    return split < 0 ? QStringList{text} : QStringList{text.left(split), text.mid(split + 1)};
+}
+
+// The widest line a side sensor's text can have: the body leaves room for it.
+double widestSideLine(const QFontMetrics &metrics)
+{
+    double widest = 0;
+    for (int sensor = 0; sensor < RONNY_IR_COUNT; ++sensor) {
+        if (kPlaces[static_cast<size_t>(sensor)].textSide == Qt::AlignHCenter) {
+            continue;
+        }
+        for (const uint16_t value : {uint16_t{RONNY_IR_BELOW_RANGE}, uint16_t{RONNY_IR_ABOVE_RANGE}, uint16_t{9999}}) {
+            for (const QString &line : linesOf(model::formatIrReading(sensor, value))) {
+                widest = std::max(widest, static_cast<double>(metrics.horizontalAdvance(line)));
+            }
+        }
+    }
+    return widest + 4;
+}
 } // namespace
 
 RobotDrawing::RobotDrawing(const model::RobotState &state, QWidget *parent) : QWidget(parent), state_(state)
@@ -43,42 +75,104 @@ QString RobotDrawing::distanceText(int sensor) const
     return model::formatIrReading(sensor, (*distances)[static_cast<size_t>(sensor)]);
 }
 
+RobotDrawing::Geometry RobotDrawing::geometry() const
+{
+    const QFontMetrics metrics(font());
+    const double sideRoom = kTextGap + widestSideLine(metrics) + 2;
+    const QPointF centre(width() / 2.0, height() / 2.0 + metrics.height());
+    const double radius = std::max(20.0, std::min({width() / 5.0, height() / 2.0 - 2.5 * metrics.height(),
+                                                   width() / 2.0 - sideRoom}));
+    return {centre, radius};
+}
+
+QRectF RobotDrawing::bodyRect() const
+{
+    const Geometry body = geometry();
+    return QRectF(body.centre - QPointF(body.radius, body.radius), QSizeF(2 * body.radius, 2 * body.radius));
+}
+
+std::vector<RobotDrawing::Text> RobotDrawing::texts() const
+{
+    const QFontMetrics metrics(font());
+    const Geometry body = geometry();
+    const auto boxAt = [&](const SensorPlace &place, const QString &text) {
+        const QStringList lines = linesOf(text);
+        double textWidth = 0;
+        for (const QString &line : lines) {
+            textWidth = std::max(textWidth, static_cast<double>(metrics.horizontalAdvance(line)) + 4);
+        }
+        const QSizeF size(textWidth, metrics.height() + (lines.size() - 1) * metrics.lineSpacing());
+        const QPointF unit = unitOf(place);
+        const QPointF onBody = body.centre + unit * body.radius;
+        QPointF anchor = onBody;
+        if (place.textSide == Qt::AlignHCenter) {
+            anchor += QPointF(-size.width() / 2.0, -6 - size.height());
+        } else {
+            anchor.rx() += place.textSide == Qt::AlignRight ? -kTextGap - size.width() : kTextGap;
+            // A front sensor's text grows upwards from its mark, a rear one's
+            // downwards: the two on a side never meet, however many lines.
+            anchor.ry() += unit.y() < 0 ? metrics.height() / 2.0 - size.height() : -metrics.height() / 2.0;
+        }
+        // Never outside the widget, however narrow the dock.
+        anchor.setX(std::clamp(anchor.x(), 1.0, std::max(1.0, width() - size.width() - 1.0)));
+        anchor.setY(std::max(anchor.y(), 1.0));
+        return Text{QRectF(anchor, size), text};
+    };
+    if (!state_.distances()) {
+        return {boxAt(kPlaces[RONNY_IR_FRONT], tr("no readings yet"))};
+    }
+    std::vector<Text> shown;
+    for (int sensor = 0; sensor < RONNY_IR_COUNT; ++sensor) {
+        shown.push_back(boxAt(kPlaces[static_cast<size_t>(sensor)], distanceText(sensor)));
+    }
+    return shown;
+}
+
+const QPixmap &RobotDrawing::body()
+{
+    const qreal ratio = devicePixelRatioF();
+    const Geometry body = geometry();
+    if (body_.size() == size() * ratio && body_.devicePixelRatio() == ratio && bodyKey_ == palette().cacheKey() &&
+        bodyEnabled_ == isEnabled() && bodyDrawn_.centre == body.centre && bodyDrawn_.radius == body.radius) {
+        return body_;
+    }
+    body_ = QPixmap(size() * ratio);
+    body_.setDevicePixelRatio(ratio);
+    body_.fill(Qt::transparent);
+    bodyKey_ = palette().cacheKey();
+    bodyEnabled_ = isEnabled();
+    bodyDrawn_ = body;
+
+    QPainter painter(&body_);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(palette().windowText(), 2));
+    painter.setBrush(palette().button());
+    painter.drawEllipse(body.centre, body.radius, body.radius);
+    // The front, so it is clear which way the drawing faces.
+    painter.drawLine(body.centre, body.centre + QPointF(0, -body.radius * 0.6));
+    painter.setBrush(palette().highlight());
+    for (const SensorPlace &place : kPlaces) {
+        const QPointF onBody = body.centre + unitOf(place) * body.radius;
+        painter.drawRect(QRectF(onBody - QPointF(4, 4), QSizeF(8, 8)));
+    }
+    return body_;
+}
+
 void RobotDrawing::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
-    painter.setRenderHint(QPainter::Antialiasing);
+    // A repaint for new distances blits the body and draws five short texts:
+    // the antialiased body, drawn anew, cost more than all of them.
+    painter.drawPixmap(0, 0, body());
+    painter.setPen(palette().windowText().color());
     const QFontMetrics metrics(font());
-    const QPointF centre(width() / 2.0, height() / 2.0 + metrics.height());
-    const double radius = std::max(20.0, std::min(width() / 5.0, height() / 2.0 - 2.5 * metrics.height()));
-
-    painter.setPen(QPen(palette().windowText(), 2));
-    painter.setBrush(palette().button());
-    painter.drawEllipse(centre, radius, radius);
-    // The front, so it is clear which way the drawing faces.
-    painter.drawLine(centre, centre + QPointF(0, -radius * 0.6));
-
-    for (int sensor = 0; sensor < RONNY_IR_COUNT; ++sensor) {
-        const SensorPlace &place = kPlaces[static_cast<size_t>(sensor)];
-        QPointF unit = place.direction / std::hypot(place.direction.x(), place.direction.y());
-        const QPointF onBody = centre + unit * radius;
-        painter.setBrush(palette().highlight());
-        painter.drawRect(QRectF(onBody - QPointF(4, 4), QSizeF(8, 8)));
-
-        // "above range (> 304 mm)" goes on two lines so it fits beside the body.
-        const QString text = distanceText(sensor).replace(QStringLiteral(" ("), QStringLiteral("\n("));
-        const QSize textSize = metrics.size(0, text) + QSize(4, 0);
-        QPointF anchor = onBody;
-        if (place.textSide == Qt::AlignRight) {
-            anchor += QPointF(-10 - textSize.width(), -textSize.height() / 2.0);
-        } else if (place.textSide == Qt::AlignLeft) {
-            anchor += QPointF(10, -textSize.height() / 2.0);
-        } else {
-            anchor += QPointF(-textSize.width() / 2.0, -6 - textSize.height());
+    for (const Text &text : texts()) {
+        const QStringList lines = linesOf(text.text);
+        for (qsizetype line = 0; line < lines.size(); ++line) {
+            const QRectF box(text.box.left(), text.box.top() + static_cast<double>(line) * metrics.lineSpacing(),
+                             text.box.width(), metrics.height());
+            labels_.draw(painter, box, Qt::AlignHCenter | Qt::AlignTop, lines[line]);
         }
-        // Never outside the widget, however narrow the dock.
-        anchor.setX(std::clamp(anchor.x(), 1.0, std::max(1.0, width() - textSize.width() - 1.0)));
-        anchor.setY(std::max(anchor.y(), 1.0));
-        painter.drawText(QRectF(anchor, QSizeF(textSize)), Qt::AlignCenter, text);
     }
 }
 

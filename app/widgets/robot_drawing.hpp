@@ -3,9 +3,12 @@
 #ifndef RONNY_WIDGETS_ROBOT_DRAWING_HPP
 #define RONNY_WIDGETS_ROBOT_DRAWING_HPP
 
+#include <QPixmap>
 #include <QWidget>
+#include <vector>
 
 #include "model/robot_state.hpp"
+#include "widgets/label_cache.hpp"
 #include "widgets/paint_throttle.hpp"
 
 namespace ronny::widgets {
@@ -19,6 +22,17 @@ public:
     // "no reading yet".
     QString distanceText(int sensor) const;
 
+    // What the drawing writes and where, at its present size: a text beside
+    // each sensor, or, before the first reading, one "no readings yet" above
+    // the body. A range text ("above range (> 304 mm)") takes two lines.
+    struct Text {
+        QRectF box;
+        QString text;
+    };
+    std::vector<Text> texts() const;
+    // Where the round body is drawn.
+    QRectF bodyRect() const;
+
     const PaintThrottle &paintThrottle() const { return throttle_; }
 
     QSize sizeHint() const override { return QSize(360, 260); }
@@ -28,11 +42,25 @@ protected:
     void paintEvent(QPaintEvent *event) override;
 
 private:
+    struct Geometry {
+        QPointF centre;
+        double radius;
+    };
+    Geometry geometry() const;
+    // The body and its sensors, which change only with the size, the font,
+    // the colours and the enabled state: drawn once into a pixmap.
+    const QPixmap &body();
+
     const model::RobotState &state_;
     // The drawing shows the distances only: the robot state's other changes
     // (odometry many times a second) leave it alone.
     std::optional<model::RobotState::Distances> requested_;
     PaintThrottle throttle_{this};
+    QPixmap body_;
+    qint64 bodyKey_ = 0; // the palette's cache key the pixmap was drawn with
+    bool bodyEnabled_ = true;
+    Geometry bodyDrawn_{};
+    LabelCache labels_;
 };
 
 } // namespace ronny::widgets

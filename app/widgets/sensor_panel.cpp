@@ -6,6 +6,26 @@
 
 namespace ronny::widgets {
 
+namespace {
+// For values that change several times a second (the distance driven, the
+// heading). A label whose size may change makes the dock lay itself out
+// again for every new text, a tenth of the GUI thread's time in a live
+// mission; this one keeps a fixed size with room for a few more digits, and
+// grows only when a text does not fit.
+void setSteadyText(QLabel *label, const QString &text)
+{
+    if (label->text() == text) {
+        return;
+    }
+    label->setText(text);
+    const QSize needed = label->sizeHint();
+    if (needed.width() > label->maximumWidth() || needed.height() != label->maximumHeight()) {
+        label->setFixedSize(needed.width() + label->fontMetrics().horizontalAdvance(QStringLiteral("000")),
+                            needed.height());
+    }
+}
+} // namespace
+
 SensorPanel::SensorPanel(const model::RobotState &state, QWidget *parent)
     : QWidget(parent), state_(state), stale_(new QLabel(this)), facts_(new QWidget(this)),
       drawing_(new RobotDrawing(state, this)),
@@ -51,7 +71,7 @@ void SensorPanel::showPose(const model::MapModel &map)
 {
     const auto pose = map.pose();
     if (!pose) {
-        heading_->setText(tr("not known yet"));
+        setSteadyText(heading_, tr("not known yet"));
         return;
     }
     // Eight compass points, counter-clockwise from north like the degrees.
@@ -60,7 +80,7 @@ void SensorPanel::showPose(const model::MapModel &map)
                                           QT_TR_NOOP("east"), QT_TR_NOOP("north-east")};
     const int degrees = static_cast<int>(std::lround(pose->headingDeg)) % 360;
     const int point = static_cast<int>(std::lround(pose->headingDeg / 45.0)) % 8;
-    heading_->setText(tr("%1° (%2)").arg(degrees).arg(tr(kPoints[point])));
+    setSteadyText(heading_, tr("%1° (%2)").arg(degrees).arg(tr(kPoints[point])));
 }
 
 void SensorPanel::showHealth(const model::LinkHealth &health)
@@ -82,10 +102,10 @@ void SensorPanel::showHealth(const model::LinkHealth &health)
 void SensorPanel::refresh()
 {
     const qint64 mm = state_.totalDistanceMm();
-    distance_->setText(tr("%1 mm (%2 m)").arg(mm).arg(mm / 1000.0, 0, 'f', 2));
+    setSteadyText(distance_, tr("%1 mm (%2 m)").arg(mm).arg(mm / 1000.0, 0, 'f', 2));
 
     const qint64 odometer = state_.odometerMm();
-    odometer_->setText(tr("%1 mm (%2 m)").arg(odometer).arg(odometer / 1000.0, 0, 'f', 2));
+    setSteadyText(odometer_, tr("%1 mm (%2 m)").arg(odometer).arg(odometer / 1000.0, 0, 'f', 2));
     if (const auto bus = state_.busHealth()) {
         busHealth_->setText(tr("%1 lost arbitration, %2 retries, %3 dropped, %4 UART overruns")
                                 .arg(bus->arbitrationLost)

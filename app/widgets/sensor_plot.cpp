@@ -337,15 +337,18 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
 {
     const QFontMetrics metrics(font());
     const QColor text = palette().text().color();
-    // A light grid: the frame's colour, half seen, under the lines.
-    QColor grid = palette().mid().color();
-    grid.setAlphaF(0.45);
+    // A light grid: the frame's colour, half seen, under the lines. Mixed
+    // into the background beforehand and filled as one-pixel rectangles: an
+    // opaque rectangle is one memory fill, where a translucent line is a
+    // span per row that the raster engine hands to its thread pool once a
+    // line is taller than about a hundred pixels (a wake-up per grid line
+    // and repaint, more than the drawing itself).
+    const QColor grid = mixedColour(palette().base().color(), palette().mid().color(), 0.45);
 
     const double timeStep = niceStep(range.span(), std::max(2, static_cast<int>(area.width() / 90)));
     for (double t : ticksIn(range.from, range.to, timeStep)) {
         const double x = area.left() + (t - range.from) / range.span() * area.width();
-        painter.setPen(grid);
-        painter.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+        painter.fillRect(QRectF(std::floor(x), area.top(), 1, area.height()).toRect(), grid);
         painter.setPen(text);
         painter.drawLine(QPointF(x, area.bottom()), QPointF(x, area.bottom() + 3));
         labels_.draw(painter, QRectF(x - 45, area.bottom() + 3, 90, metrics.height()), Qt::AlignHCenter,
@@ -355,8 +358,7 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
     const double irStep = niceStep(irMax, yTicks);
     for (double mm : ticksIn(0, irMax, irStep)) {
         const double y = area.bottom() - mm / irMax * area.height();
-        painter.setPen(grid);
-        painter.drawLine(QPointF(area.left(), y), QPointF(area.right(), y));
+        painter.fillRect(QRectF(area.left(), std::floor(y), area.width(), 1).toRect(), grid);
         painter.setPen(text);
         painter.drawLine(QPointF(area.left() - 3, y), QPointF(area.left(), y));
         labels_.draw(painter, QRectF(0, y - metrics.height() / 2.0, kMarginLeft - 5, metrics.height()), Qt::AlignRight,

@@ -4,7 +4,7 @@
 // fully inside the window; the window may be made that small; at 1920x1080
 // the map and the plot get the space; no label is cut (a text that does not
 // fit is elided on purpose, with all of it in the tooltip; the map's hover
-// text fits whole). Each size leaves a screenshot in the build folder
+// text fits whole; the robot drawing's texts lie apart). Each size leaves a screenshot in the build folder
 // (layout-WxH.png).
 #include <QDockWidget>
 #include <QGuiApplication>
@@ -68,6 +68,16 @@ TEST_P(WindowAtSize, EveryPanelLiesInsideTheWindow)
     EXPECT_TRUE(fullyShown(window->linkStatusBar(), window.get(), "the link status"));
     EXPECT_TRUE(fullyShown(window->mapPanel()->view(), window.get(), "the map"));
     EXPECT_TRUE(fullyShown(window->connectionBar()->openButton(), window.get(), "the Open button"));
+}
+
+TEST_P(WindowAtSize, TheRobotDrawingsTextsLieApart)
+{
+    const ronny::widgets::RobotDrawing &drawing = *window->sensorPanel()->drawing();
+    EXPECT_TRUE(textsApart(drawing)) << "before any reading";
+    // The longest texts: every side sensor out of range, on two lines.
+    window->session().models().robot().setDistances(
+        {RONNY_IR_ABOVE_RANGE, RONNY_IR_BELOW_RANGE, RONNY_IR_ABOVE_RANGE, RONNY_IR_BELOW_RANGE, RONNY_IR_ABOVE_RANGE});
+    EXPECT_TRUE(textsApart(drawing)) << "out of range";
 }
 
 TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)

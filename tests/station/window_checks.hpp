@@ -8,12 +8,20 @@
 
 class QWidget;
 
+namespace ronny::widgets {
+class RobotDrawing;
+}
+
 namespace ronny::test {
 
 // `widget`'s rectangle in `window`'s coordinates.
 QRect rectIn(const QWidget *widget, const QWidget *window);
 // Shown, fully inside the window, and not cut by a scroll area around it.
 ::testing::AssertionResult fullyShown(const QWidget *widget, const QWidget *window, const char *what);
+
+// The robot drawing's distance texts lie inside it, apart from each other
+// and off the round body.
+::testing::AssertionResult textsApart(const widgets::RobotDrawing &drawing);
 
 } // namespace ronny::test
 
