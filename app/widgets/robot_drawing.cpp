@@ -78,7 +78,11 @@ QString RobotDrawing::distanceText(int sensor) const
 RobotDrawing::Geometry RobotDrawing::geometry() const
 {
     const QFontMetrics metrics(font());
-    const double sideRoom = kTextGap + widestSideLine(metrics) + 2;
+    if (sideLineFont_ != font() || sideLine_ == 0) {
+        sideLineFont_ = font();
+        sideLine_ = widestSideLine(metrics);
+    }
+    const double sideRoom = kTextGap + sideLine_ + 2;
     const QPointF centre(width() / 2.0, height() / 2.0 + metrics.height());
     const double radius = std::max(20.0, std::min({width() / 5.0, height() / 2.0 - 2.5 * metrics.height(),
                                                    width() / 2.0 - sideRoom}));

@@ -61,6 +61,9 @@ private:
     bool bodyEnabled_ = true;
     Geometry bodyDrawn_{};
     LabelCache labels_;
+    // The widest line a side text can have, measured once per font.
+    mutable QFont sideLineFont_;
+    mutable double sideLine_ = 0;
 };
 
 } // namespace ronny::widgets
