@@ -1,4 +1,5 @@
 // The sensor panel shows the robot state in words.
+#include <QEvent>
 #include <gtest/gtest.h>
 
 #include "event_loop.hpp"
@@ -95,4 +96,43 @@ TEST(SensorPanel, TheDrawingRepaintsForNewDistancesOnlyNotForOdometry)
     ASSERT_TRUE(waitUntil([&] { return throttle.flushCount() == 1; }, 1000));
     spin(60);
     EXPECT_EQ(throttle.flushCount(), 1) << "two changes within 33 ms: one repaint";
+}
+
+namespace {
+// Counts the requests to lay out a widget or any widget inside it.
+class LayoutRequests : public QObject {
+public:
+    explicit LayoutRequests(QWidget &top)
+    {
+        top.installEventFilter(this);
+        for (QWidget *child : top.findChildren<QWidget *>()) {
+            child->installEventFilter(this);
+        }
+    }
+    int count = 0;
+
+protected:
+    bool eventFilter(QObject *, QEvent *event) override
+    {
+        count += event->type() == QEvent::LayoutRequest;
+        return false;
+    }
+};
+} // namespace
+
+TEST(SensorPanel, ANewDistanceDrivenDoesNotLayThePanelOutAgain)
+{
+    RobotState state;
+    SensorPanel panel(state);
+    panel.show();
+    state.addOdometry(1000, 0);
+    spin(30);
+    const LayoutRequests requests(panel);
+    for (int i = 0; i < 40; ++i) {
+        state.addOdometry(3, 0);
+        spin(0);
+    }
+    spin(30);
+    EXPECT_EQ(panel.odometerText(), QStringLiteral("1120 mm (1.12 m)"));
+    EXPECT_EQ(requests.count, 0) << "a text of the same length asked for a new layout";
 }
