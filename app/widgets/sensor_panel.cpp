@@ -10,8 +10,10 @@ namespace {
 // For values that change several times a second (the distance driven, the
 // heading). A label whose size may change makes the dock lay itself out
 // again for every new text, a tenth of the GUI thread's time in a live
-// mission; this one keeps a fixed size with room for a few more digits, and
-// grows only when a text does not fit.
+// mission; this one keeps a fixed size, and grows only when a text does not
+// fit (digits have one width, so about once per added digit). No room is
+// kept beyond the text: that would widen the dock past its width on a
+// laptop screen and give it a horizontal scroll bar.
 void setSteadyText(QLabel *label, const QString &text)
 {
     if (label->text() == text) {
@@ -20,8 +22,7 @@ void setSteadyText(QLabel *label, const QString &text)
     label->setText(text);
     const QSize needed = label->sizeHint();
     if (needed.width() > label->maximumWidth() || needed.height() != label->maximumHeight()) {
-        label->setFixedSize(needed.width() + label->fontMetrics().horizontalAdvance(QStringLiteral("000")),
-                            needed.height());
+        label->setFixedSize(needed);
     }
 }
 } // namespace
