@@ -16,8 +16,10 @@
  *     frame there resumes right after its header in the same buffer (rule 2
  *     needs no rescan). A frame cut by the buffer's end is kept in frame[] and
  *     finished from the next buffer with one copy;
- *   - ronny_decoder_feed_byte keeps the state machine inline: a byte inside
- *     a frame is one store; the frame is read when its last byte arrives.
+ *   - ronny_decoder_feed_byte stores a byte inside a frame inline, in the
+ *     caller (ronny_protocol.h); the first and the last byte of a frame come
+ *     here, each on a path that saves no register and, for the first, sets
+ *     up no stack frame (the rare cases are functions of their own).
  * The plain path keeps only the rescan of an invalid frame held in frame[].
  */
 #include <string.h>
@@ -99,8 +101,25 @@ static inline unsigned emit_frame(ronny_decoder *d, ronny_event *event, header_r
     return length;
 }
 
-/* The frame in frame[] is complete: a message, or an invalid frame whose
- * bytes after the header are scanned again. */
+/* Not inline where a rare path would make the common one save registers
+ * and set up a stack frame it does not need. */
+#if defined(__GNUC__)
+#define RONNY_NOT_INLINE __attribute__((noinline))
+#else
+#define RONNY_NOT_INLINE
+#endif
+
+/* The frame in frame[] was complete and invalid: its bytes after the header
+ * are scanned again. */
+static RONNY_NOT_INLINE void reject_held_frame(ronny_decoder *d, uint8_t length,
+                                               ronny_event_fn emit, void *context)
+{
+    ronny_decoder_emit_error(d, RONNY_ERROR_INVALID_PAYLOAD, d->frame_offset, d->frame, length,
+                             emit, context);
+    ronny_decoder_plain_rescan(d, d->frame, length, d->frame_offset, emit, context);
+}
+
+/* The frame in frame[] is complete: a message, or an invalid frame. */
 static void complete_held_frame(ronny_decoder *d, const header_row *rows, ronny_event_fn emit,
                                 void *context)
 {
@@ -111,9 +130,7 @@ static void complete_held_frame(ronny_decoder *d, const header_row *rows, ronny_
     d->frame_length = 0;
     if (emit_frame(d, &event, row, d->frame, d->frame_offset, emit, context))
         return;
-    ronny_decoder_emit_error(d, RONNY_ERROR_INVALID_PAYLOAD, d->frame_offset, d->frame,
-                             row.length, emit, context);
-    ronny_decoder_plain_rescan(d, d->frame, row.length, d->frame_offset, emit, context);
+    reject_held_frame(d, row.length, emit, context);
 }
 
 /* Appends bytes of the current frame to frame[]: a few bytes, so a loop
@@ -224,19 +241,11 @@ void ronny_decoder_feed(ronny_decoder *decoder, const uint8_t *data, size_t leng
 #undef OFFSET_OF
 }
 
-/* An idle decoder's byte: an unknown header, a header-only message, or the
- * first byte of a longer frame. */
-static void begin_frame(ronny_decoder *d, uint8_t byte, ronny_stream_count offset,
-                        ronny_event_fn emit, void *context)
+/* An idle decoder's byte that is an unknown header or a whole message. */
+static RONNY_NOT_INLINE void take_short_frame(ronny_decoder *d, header_row row,
+                                              ronny_stream_count offset, ronny_event_fn emit,
+                                              void *context)
 {
-    const header_row row = row_of(rows_of(d->dialect), byte);
-    d->frame[0] = byte;
-    if (row.length > 1) {
-        d->frame_offset = offset;
-        d->frame_length = 1;
-        d->frame_expected = row.length;
-        return;
-    }
     if (!emit)
         emit = ignore_event;
     if (row.length == 0) {
@@ -249,19 +258,32 @@ static void begin_frame(ronny_decoder *d, uint8_t byte, ronny_stream_count offse
     }
 }
 
-void ronny_decoder_feed_byte(ronny_decoder *decoder, uint8_t byte, ronny_event_fn emit,
-                             void *context)
+/* An idle decoder's byte: the first byte of a frame, or a short one. */
+static void begin_frame(ronny_decoder *d, uint8_t byte, ronny_event_fn emit, void *context)
 {
-    const ronny_stream_count offset =
-        (ronny_stream_count)(decoder->first_offset + decoder->counters.bytes++);
-    if (decoder->frame_expected == 0) {
-        begin_frame(decoder, byte, offset, emit, context);
+    const header_row row = row_of(rows_of(d->dialect), byte);
+    const ronny_stream_count offset = (ronny_stream_count)(d->first_offset + d->counters.bytes);
+    d->counters.bytes++;
+    d->frame[0] = byte;
+    if (row.length > 1) {
+        d->frame_offset = offset;
+        d->frame_length = 1;
+        d->frame_expected = row.length;
         return;
     }
-    decoder->frame[decoder->frame_length++] = byte;
-    if (decoder->frame_length == decoder->frame_expected)
-        complete_held_frame(decoder, rows_of(decoder->dialect), emit ? emit : ignore_event,
-                            context);
+    take_short_frame(d, row, offset, emit, context);
+}
+
+void ronny_decoder_feed_edge_byte(ronny_decoder *decoder, uint8_t byte, ronny_event_fn emit,
+                                  void *context)
+{
+    if (decoder->frame_expected == 0) {
+        begin_frame(decoder, byte, emit, context);
+        return;
+    }
+    decoder->counters.bytes++;
+    decoder->frame[decoder->frame_length] = byte;
+    complete_held_frame(decoder, rows_of(decoder->dialect), emit ? emit : ignore_event, context);
 }
 
 void ronny_decoder_finish(ronny_decoder *decoder, ronny_event_fn emit, void *context)

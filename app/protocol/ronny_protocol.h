@@ -287,8 +287,27 @@ void ronny_decoder_init_at(ronny_decoder *decoder, ronny_dialect dialect,
  * Splitting a stream into any chunks gives the same events. */
 void ronny_decoder_feed(ronny_decoder *decoder, const uint8_t *data, size_t length,
                         ronny_event_fn emit, void *context);
-void ronny_decoder_feed_byte(ronny_decoder *decoder, uint8_t byte, ronny_event_fn emit,
-                             void *context);
+
+/* The part of ronny_decoder_feed_byte that is not inline: a byte that begins
+ * or completes a frame (or is an unknown header). */
+void ronny_decoder_feed_edge_byte(ronny_decoder *decoder, uint8_t byte, ronny_event_fn emit,
+                                  void *context);
+
+/* One byte. Inline only for a byte inside a frame that does not complete
+ * it (one compare, the byte's store and two counts), which is most bytes of
+ * a stream: such a byte then costs no call. */
+static inline void ronny_decoder_feed_byte(ronny_decoder *decoder, uint8_t byte,
+                                           ronny_event_fn emit, void *context)
+{
+    const uint8_t held = decoder->frame_length;
+    if ((uint8_t)(held + 1u) < decoder->frame_expected) {
+        decoder->frame[held] = byte;
+        decoder->frame_length = (uint8_t)(held + 1u);
+        decoder->counters.bytes++;
+        return;
+    }
+    ronny_decoder_feed_edge_byte(decoder, byte, emit, context);
+}
 
 /* End of input: reports a frame still incomplete as truncated, then resets to
  * idle (offsets and counters keep counting). */
