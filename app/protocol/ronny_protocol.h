@@ -289,15 +289,17 @@ void ronny_decoder_feed(ronny_decoder *decoder, const uint8_t *data, size_t leng
                         ronny_event_fn emit, void *context);
 
 /* The part of ronny_decoder_feed_byte that is not inline: a byte that begins
- * or completes a frame (or is an unknown header). */
+ * or completes a frame (or is an unknown header). Only that function calls
+ * it; a byte inside a frame passed here directly would end the frame. */
 void ronny_decoder_feed_edge_byte(ronny_decoder *decoder, uint8_t byte, ronny_event_fn emit,
                                   void *context);
 
 /* One byte. Inline only for a byte inside a frame that does not complete
  * it (one compare, the byte's store and two counts), which is most bytes of
- * a stream: such a byte then costs no call. */
+ * a stream: such a byte then costs no call. (The callback is not named
+ * `emit` here: Qt defines that word as a macro.) */
 static inline void ronny_decoder_feed_byte(ronny_decoder *decoder, uint8_t byte,
-                                           ronny_event_fn emit, void *context)
+                                           ronny_event_fn on_event, void *context)
 {
     const uint8_t held = decoder->frame_length;
     if ((uint8_t)(held + 1u) < decoder->frame_expected) {
@@ -306,7 +308,7 @@ static inline void ronny_decoder_feed_byte(ronny_decoder *decoder, uint8_t byte,
         decoder->counters.bytes++;
         return;
     }
-    ronny_decoder_feed_edge_byte(decoder, byte, emit, context);
+    ronny_decoder_feed_edge_byte(decoder, byte, on_event, context);
 }
 
 /* End of input: reports a frame still incomplete as truncated, then resets to
