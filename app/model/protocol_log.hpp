@@ -8,6 +8,7 @@
 
 #include <QAbstractTableModel>
 #include <QByteArray>
+#include <deque>
 #include <map>
 #include <vector>
 
@@ -54,7 +55,10 @@ private:
     QString text(const recording::TimedEvent &entry, int column) const;
     QString rowText(int row, int column) const;
 
-    std::vector<recording::TimedEvent> entries_;
+    // A deque: rows come at the back and go from the front, neither moves
+    // the others (a vector moved all 200,000 rows on each trim, and again
+    // whenever it grew).
+    std::deque<recording::TimedEvent> entries_;
     // Suspect rows by their number since the log began (rows dropped
     // from the front do not renumber them), with the reason.
     std::map<qint64, QString> suspects_;

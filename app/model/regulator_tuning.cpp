@@ -1,6 +1,5 @@
 #include "model/regulator_tuning.hpp"
 
-
 namespace ronny::model {
 
 namespace {
@@ -101,6 +100,7 @@ void RegulatorTuning::clear()
 {
     known_ = {};
     log_.clear();
+    logged_ = 0;
     emit changed();
 }
 
@@ -128,6 +128,7 @@ void RegulatorTuning::addLog(double seconds, const QString &text)
         log_.removeFirst();
     }
     log_.append(QStringLiteral("%1 %2").arg(secondsText(seconds), text));
+    ++logged_;
 }
 
 } // namespace ronny::model

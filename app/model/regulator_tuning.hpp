@@ -46,6 +46,10 @@ public:
     QString describe(TuningValue value) const;
     // "12.300 s sent KP 3232", "12.350 s robot reports KP 3232, KD 4640, trim 0".
     const QStringList &log() const { return log_; }
+    // Entries logged since the last clear(), those gone from log() too: a
+    // view appends only what is new (rebuilding a long log on every report
+    // is what a flood of reports would make expensive).
+    qint64 loggedCount() const { return logged_; }
 
     // Takes the tuning messages of either direction from a batch.
     void apply(const std::vector<recording::TimedEvent> &events);
@@ -68,6 +72,7 @@ private:
 
     std::array<Known, kValueCount> known_{};
     QStringList log_;
+    qint64 logged_ = 0;
 };
 
 } // namespace ronny::model

@@ -96,6 +96,14 @@ void SensorHistory::addDriven(double seconds, int distanceMm)
 void SensorHistory::append(int series, double seconds, double value)
 {
     auto &points = series_[static_cast<std::size_t>(series)];
+    if (points.size() == kReserveFrom) {
+        // Growing by doubling to the point budget would copy all five IR
+        // series in the same batch (they grow in step): 25 ms of the GUI
+        // thread at once under a flood. A series this long is in a flood or a
+        // long session, and takes its whole budget in one go; the pages are
+        // only resident once points fill them.
+        points.reserve(kMaxPointsPerSeries + 1);
+    }
     points.emplace_back(seconds, value);
     extremes_[static_cast<std::size_t>(series)].appended(points);
 }

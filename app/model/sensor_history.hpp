@@ -38,6 +38,8 @@ public:
     static constexpr double kWholeSession = 1e12; // a buffer that never drops data by age
     // Sensor messages come at 5 to 50 Hz: 524,288 points hold 3 hours at 50 Hz.
     static constexpr std::size_t kMaxPointsPerSeries = 512 * 1024;
+    // A series reaching this many points reserves room for the budget.
+    static constexpr std::size_t kReserveFrom = 4096;
     // Longer silences between two messages are outages.
     static constexpr double kOutageSeconds = 1.0;
 

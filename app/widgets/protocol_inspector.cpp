@@ -113,9 +113,17 @@ void ProtocolInspector::applyCheckedTypes()
 
 void ProtocolInspector::noteTypes(const QModelIndex &, int first, int last)
 {
+    // Only a type not seen before costs a name and a search of the list:
+    // a flood brings thousands of rows a batch, nearly all of known types.
     bool added = false;
     for (int row = first; row <= last; ++row) {
-        const QString type = model::ProtocolLog::typeOf(log_.entry(row).event);
+        const ronny::Event &event = log_.entry(row).event;
+        const std::size_t key = event.isError ? kErrorTypeKey : static_cast<std::size_t>(ronny::idOf(event.message));
+        if (seenTypes_.test(key)) {
+            continue;
+        }
+        seenTypes_.set(key);
+        const QString type = model::ProtocolLog::typeOf(event);
         if (types_->findItems(type, Qt::MatchExactly).isEmpty()) {
             const QSignalBlocker quiet(types_);
             auto *item = new QListWidgetItem(type, types_);

@@ -14,6 +14,7 @@
 #include <QTableView>
 #include <QToolButton>
 #include <QWidget>
+#include <bitset>
 
 #include "model/protocol_log.hpp"
 #include "widgets/error_row_colours.hpp"
@@ -63,6 +64,10 @@ private:
     QTableView *table_;
     QLabel *hex_;
     bool following_ = true;
+    // The types already in the list, by message id (and one for decoder
+    // errors); the list keeps every type seen, so this is never cleared.
+    static constexpr std::size_t kErrorTypeKey = RONNY_MSG_COUNT + 1;
+    std::bitset<kErrorTypeKey + 1> seenTypes_;
 };
 
 } // namespace ronny::widgets

@@ -58,10 +58,23 @@ void TuningPanel::followRobot(const model::RegulatorTuning &tuning)
             robot_[static_cast<std::size_t>(value)]->setText(
                 tr("robot: %1").arg(tuning.describe(static_cast<model::TuningValue>(value))));
         }
-        log_->setPlainText(tuning.log().join(QLatin1Char('\n')));
+        showLog(tuning);
     };
     connect(&tuning, &model::RegulatorTuning::changed, this, refresh);
     refresh();
+}
+
+void TuningPanel::showLog(const model::RegulatorTuning &tuning)
+{
+    const qint64 added = tuning.loggedCount() - logShown_;
+    const QStringList &log = tuning.log();
+    if (added < 0 || added > log.size()) {
+        // Cleared, or more new entries than the log keeps: show it afresh.
+        log_->setPlainText(log.join(QLatin1Char('\n')));
+    } else if (added > 0) {
+        log_->appendPlainText(log.mid(log.size() - static_cast<qsizetype>(added)).join(QLatin1Char('\n')));
+    }
+    logShown_ = tuning.loggedCount();
 }
 
 QString TuningPanel::robotText(model::TuningValue value) const

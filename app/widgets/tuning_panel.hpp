@@ -48,6 +48,8 @@ signals:
     void valuesSent(const ronny::widgets::TuningValues &values);
 
 private:
+    void showLog(const model::RegulatorTuning &tuning);
+
     TuningField *kp_;
     TuningField *kd_;
     TuningField *trim_;
@@ -55,6 +57,7 @@ private:
     std::array<QLabel *, model::RegulatorTuning::kValueCount> robot_;
     QPlainTextEdit *log_;
     TuningValues sent_;
+    qint64 logShown_ = 0; // the model's loggedCount() the log shows
 };
 
 } // namespace ronny::widgets

@@ -62,6 +62,7 @@ if(RONNY_BUILD_STATION)
       RONNY_BENCH_MAZE="${PROJECT_SOURCE_DIR}/resources/mazes/09-goal-far.txt")
     ronny_warnings(${bench})
   endforeach()
+  target_sources(flood_bench PRIVATE gui_task_timer.hpp gui_task_timer.cpp)
   # The sensor history is cut to 20 s so that every budget is full within
   # the 45 s warm-up. 16 MiB in the next 75 s is the bound: an unbounded
   # store grows far faster at this rate (before the budgets the station grew

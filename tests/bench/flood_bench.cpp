@@ -8,7 +8,9 @@
 //    (default 20). The GUI's longest gap (a 1 ms GUI-thread timer; goal
 //    under 100 ms), the bytes taken, the messages not shown (the queue to the
 //    GUI thread is capped; docs/architecture.md, "Limits"), and the resident
-//    memory before, at its peak during, and after the flood.
+//    memory before, at its peak during, and after the flood; and the GUI
+//    thread's longest tasks and what it spent its time on, in its own CPU
+//    time (gui_task_timer.hpp).
 // 2. Recording overhead: bytes on disk per byte received, with the link full
 //    (11,520 bytes/s of mission traffic; goal under 10 % overhead), and at
 //    the rate a real mission sends.
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "event_loop.hpp"
+#include "gui_task_timer.hpp"
 #include "link/monotonic_clock.hpp"
 #include "station/main_window.hpp"
 #include "station_load.hpp"
@@ -60,7 +63,7 @@ void runFor(int ms, F every100Ms)
     loop.exec();
 }
 
-void flood(const QByteArray &traffic, int seconds)
+void flood(const QByteArray &traffic, int seconds, GuiTaskTimer &tasks)
 {
     Station station;
     runFor(2000, [] {});
@@ -76,6 +79,7 @@ void flood(const QByteArray &traffic, int seconds)
         last = now;
     });
     heartbeat.start(1);
+    tasks.setTiming(true);
     int64_t written = 0;
     {
         PacedFeeder feeder(station.robot, traffic, 0);
@@ -84,6 +88,7 @@ void flood(const QByteArray &traffic, int seconds)
         written = feeder.bytesWritten();
     }
     heartbeat.stop();
+    tasks.setTiming(false);
     // What was taken is decoded and shown (or counted as not shown) first.
     runFor(3000, [&] { peak = std::max(peak, residentMiB()); });
     const double after = residentMiB();
@@ -104,6 +109,8 @@ void flood(const QByteArray &traffic, int seconds)
     std::printf("memory: %.1f MiB before the flood, %.1f MiB at its peak, %.1f MiB 3 s after it   "
                 "(goal: bounded)\n",
                 before, peak, after);
+    std::printf("GUI thread's tasks under the flood (a long gap is a long task, or a short one preempted):\n");
+    tasks.print(stdout);
     std::printf("recorded: %.1f MB on disk for %.1f MB received\n",
                 static_cast<double>(folderBytes(station.sessions.path())) / 1e6,
                 static_cast<double>(station.totals().bytesIn) / 1e6);
@@ -136,7 +143,7 @@ int main(int argc, char **argv)
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
-    QApplication app(argc, argv);
+    GuiTaskTimer app(argc, argv);
     int seconds = 20;
     const QStringList args = QApplication::arguments();
     if (args.size() == 3 && args[1] == QLatin1String("--seconds") && args[2].toInt() > 0) {
@@ -149,7 +156,7 @@ int main(int argc, char **argv)
     const QByteArray traffic = missionTraffic(QStringLiteral(RONNY_BENCH_MAZE), missionSeconds);
     std::printf("traffic: %lld bytes of a %.0f s simulated mission (%.0f bytes/s)\n",
                 static_cast<long long>(traffic.size()), missionSeconds, traffic.size() / missionSeconds);
-    flood(traffic, seconds);
+    flood(traffic, seconds, app);
     recordingOverhead("at the link rate", traffic, kLinkBytesPerSecond, seconds, "< 10 %");
     recordingOverhead("at a mission's own rate", traffic, traffic.size() / missionSeconds, seconds, "-");
     return 0;

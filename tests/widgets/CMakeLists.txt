@@ -7,6 +7,7 @@ ronny_station_tests(widgets SERIAL
     label_cache_test.cpp
     protocol_inspector_test.cpp
     tuning_input_test.cpp
+    tuning_panel_test.cpp
     about_dialog_test.cpp
     palette_test.cpp
     session_list_test.cpp

@@ -203,3 +203,19 @@ TEST(ProtocolInspector, TheTypeColumnFitsTheLongestTypeName)
     // The user cannot drag it narrower than its text.
     EXPECT_EQ(inspector.table()->horizontalHeader()->sectionResizeMode(ProtocolLog::TypeColumn), QHeaderView::Fixed);
 }
+
+TEST(ProtocolInspector, TheTypeListHoldsEveryTypeSeenOnceAcrossBatchesAndAClear)
+{
+    ProtocolLog log;
+    ProtocolInspector inspector(log);
+    log.add(decodedEntries(positionFrame(1, 1) + positionFrame(1, 2) + wallFrame(2, 2), 1.0, false));
+    log.add(decodedEntries(positionFrame(1, 3) + QByteArray(1, '\xff'), 2.0, false));
+    log.clear();
+    log.add(decodedEntries(positionFrame(1, 4) + manualFrame(), 3.0, true));
+    QStringList listed;
+    for (int i = 0; i < inspector.typeList()->count(); ++i) {
+        listed << inspector.typeList()->item(i)->text();
+    }
+    EXPECT_EQ(listed, (QStringList{ProtocolLog::errorType(), QStringLiteral("manual_mode"),
+                                   QStringLiteral("mapped_wall"), QStringLiteral("position")}));
+}
