@@ -56,8 +56,8 @@ private:
     QString rowText(int row, int column) const;
 
     // A deque: rows come at the back and go from the front, neither moves
-    // the others (a vector moved all 200,000 rows on each trim, and again
-    // whenever it grew).
+    // the others (a vector moved the 180,000 rows kept on each trim, and
+    // all of them whenever it grew).
     std::deque<recording::TimedEvent> entries_;
     // Suspect rows by their number since the log began (rows dropped
     // from the front do not renumber them), with the reason.
