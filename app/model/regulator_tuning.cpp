@@ -1,6 +1,5 @@
 #include "model/regulator_tuning.hpp"
 
-
 namespace ronny::model {
 
 namespace {
@@ -96,6 +95,7 @@ void RegulatorTuning::clear()
 {
     known_ = {};
     log_.clear();
+    logged_ = 0;
     emit changed();
 }
 
@@ -123,6 +123,7 @@ void RegulatorTuning::addLog(double seconds, const QString &text)
         log_.removeFirst();
     }
     log_.append(QStringLiteral("%1 %2").arg(secondsText(seconds), text));
+    ++logged_;
 }
 
 } // namespace ronny::model
