@@ -44,6 +44,14 @@ if(RONNY_BUILD_STATION)
   ronny_warnings(station_bench)
 endif()
 
+# A big replay (150 MB of the full link rate by default): how long opening
+# blocks the GUI thread, when the length and marks are known, a backward seek.
+if(RONNY_BUILD_STATION)
+  add_executable(replay_open_bench replay_open_bench.cpp)
+  target_link_libraries(replay_open_bench PRIVATE ronny_station_test_support)
+  ronny_warnings(replay_open_bench)
+endif()
+
 # Endurance and flood figures of the whole window over a pty, recording on
 # (the load: tests/bench/station_load.hpp). soak_bench: memory and CPU over
 # an hour at ten times the link's byte rate; its test is a 2-minute run that

@@ -45,4 +45,43 @@ int writeLongSession(const QString &path, int minutes)
     return records;
 }
 
+uint64_t writeFullLinkSession(const QString &path, qint64 bytes)
+{
+    constexpr uint64_t kRecordUs = 20000;
+    constexpr qsizetype kRecordBytes = 230; // 20 ms of 115200 baud
+    ronny::recording::SessionHeader header;
+    header.link = "serial";
+    header.linkSettings = {{"port", "/dev/rfcomm0"}, {"baud", "115200"}};
+    ronny::recording::Writer writer(path.toStdString(), header, ronny::recording::Writer::Mode::Replace);
+    const auto put = [&writer](ronny::recording::Direction direction, uint64_t timeUs, const QByteArray &frames) {
+        writer.appendAt(direction, timeUs, reinterpret_cast<const uint8_t *>(frames.constData()),
+                        static_cast<std::size_t>(frames.size()));
+    };
+    uint64_t t = 0;
+    for (uint64_t record = 0; static_cast<qint64>(writer.bytesWritten()) < bytes; ++record, t += kRecordUs) {
+        const int i = static_cast<int>(record % 100000);
+        QByteArray frames;
+        if (record % 50 == 0) {
+            const int step = static_cast<int>(record / 50);
+            const int x = 8 + step % 17;
+            const int y = 8 + (step / 17) % 17;
+            frames += positionFrame(x, y) + squareFrame(x, y);
+        }
+        if (record % 3000 == 0) {
+            frames += (record / 3000) % 2 ? manualFrame() : autonomousFrame();
+        }
+        for (int k = 0; frames.size() < kRecordBytes; ++k) {
+            const uint16_t mm[RONNY_IR_COUNT] = {static_cast<uint16_t>(80 + (i + k) % 200),
+                                                 static_cast<uint16_t>(120 + i % 150), 200, 65535,
+                                                 static_cast<uint16_t>(100 + (i * 7 + k) % 900)};
+            frames += odometryFrame(20 + (i + k) % 7, (i + k) % 5 - 2) + relayFrame(mm);
+        }
+        put(ronny::recording::Direction::Received, t, frames);
+        if (record % 100 == 0) {
+            put(ronny::recording::Direction::Sent, t + 10000, manualFrame());
+        }
+    }
+    return t - kRecordUs;
+}
+
 } // namespace ronny::test
