@@ -22,6 +22,7 @@ ronny_app_library(link
     replay_cursor.hpp replay_cursor.cpp
     replay_marks.hpp replay_marks.cpp
     replay_timeline.hpp replay_timeline.cpp
+    replay_scan.hpp replay_scan.cpp
     replay_link.hpp replay_link.cpp
     session_recorder.hpp session_recorder.cpp
     port_watcher.hpp port_watcher.cpp

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace ronny::link {
@@ -42,6 +43,12 @@ std::unique_ptr<ReplayCursor> ReplayCursor::open(const QString &path, QString *e
 ReplayCursor::ReplayCursor(int fd) : fd_(fd) {}
 
 ReplayCursor::~ReplayCursor() { ::close(fd_); }
+
+uint64_t ReplayCursor::fileSize() const
+{
+    struct stat status {};
+    return ::fstat(fd_, &status) == 0 ? static_cast<uint64_t>(status.st_size) : 0;
+}
 
 void ReplayCursor::restart()
 {

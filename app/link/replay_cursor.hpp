@@ -48,6 +48,9 @@ public:
     // Called with every record read (its time as it plays).
     void setRecordObserver(std::function<void(const recording::Record &)> observer) { observer_ = std::move(observer); }
 
+    // The file's size in bytes now (0 when it cannot be known).
+    uint64_t fileSize() const;
+
     std::size_t eventsTaken() const { return taken_; }
     // Decoded events waiting to be taken: those of the last record read.
     std::size_t eventsHeld() const { return pending_.size(); }

@@ -17,23 +17,31 @@ std::unique_ptr<ReplayLink> ReplayLink::create(const QString &path, QString *err
     if (!cursor) {
         return nullptr;
     }
-    ReplayTimeline timeline = ReplayTimeline::scan(*cursor);
-    cursor->restart();
-    return std::make_unique<ReplayLink>(std::move(timeline), std::move(cursor), path);
+    return std::make_unique<ReplayLink>(std::move(cursor), path);
 }
 
-ReplayLink::ReplayLink(ReplayTimeline timeline, std::unique_ptr<ReplayCursor> cursor, QString path, QObject *parent)
-    : Link(parent), timeline_(std::move(timeline)), path_(std::move(path)), timer_(this), cursor_(std::move(cursor))
+ReplayLink::ReplayLink(std::unique_ptr<ReplayCursor> cursor, QString path, QObject *parent)
+    : Link(parent), header_(cursor->header()), path_(std::move(path)), timer_(this),
+      scan_(std::make_unique<ReplayScan>(std::move(cursor)))
 {
     timer_.setInterval(kTickMs);
     connect(&timer_, &QTimer::timeout, this, &ReplayLink::tick);
+    connect(scan_.get(), &ReplayScan::progress, this, &ReplayLink::scanProgress);
+    connect(scan_.get(), &ReplayScan::finished, this, &ReplayLink::takeScan);
+}
+
+void ReplayLink::takeScan()
+{
+    timeline_ = scan_->takeTimeline();
+    cursor_ = scan_->takeCursor();
+    emit scanned();
 }
 
 QString ReplayLink::name() const { return tr("replay of %1").arg(QFileInfo(path_).fileName()); }
 
 QString ReplayLink::whatIsReplayed() const
 {
-    const QDateTime started = QDateTime::fromMSecsSinceEpoch(timeline_.header().startUnixUs / 1000);
+    const QDateTime started = QDateTime::fromMSecsSinceEpoch(header_.startUnixUs / 1000);
     return tr("replay of %1, started %2").arg(QFileInfo(path_).fileName(), started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")));
 }
 
@@ -52,7 +60,7 @@ void ReplayLink::write(const QByteArray &) {}
 
 void ReplayLink::play()
 {
-    if (playing_) {
+    if (playing_ || !isScanned()) {
         return;
     }
     if (positionUs_ >= durationUs()) {
@@ -90,6 +98,9 @@ void ReplayLink::tick()
 
 void ReplayLink::seek(uint64_t timeUs)
 {
+    if (!isScanned()) {
+        return;
+    }
     timeUs = std::min(timeUs, durationUs());
     if (deliveredUs_ && *deliveredUs_ > timeUs) {
         cursor_->restart();
@@ -103,6 +114,9 @@ void ReplayLink::seek(uint64_t timeUs)
 void ReplayLink::stepToNextMessage()
 {
     pause();
+    if (!isScanned()) {
+        return;
+    }
     bool passedReceived = false;
     const bool more = deliverWhile([&passedReceived](const recording::TimedEvent &event) {
         if (passedReceived) {

@@ -5,7 +5,10 @@
 // tuning are off.
 //
 // The file is read as the replay moves (ReplayCursor), never held whole:
-// memory is the same for a minute or a day. Seeking forwards sends the
+// memory is the same for a minute or a day. It is read through once first,
+// on a thread of its own (ReplayScan), for its length, damage and marks:
+// until scanned() the replay holds still (play and seek do nothing) and
+// reports how far the scan is (scanProgress). Seeking forwards sends the
 // messages in between; backwards it emits rewound() (the models clear
 // themselves) and reads again from the start up to the new position, since
 // the map and the robot's state build on every message before. Messages go
@@ -20,6 +23,7 @@
 
 #include "link/link.hpp"
 #include "link/replay_cursor.hpp"
+#include "link/replay_scan.hpp"
 #include "link/replay_timeline.hpp"
 
 namespace ronny::link {
@@ -32,11 +36,11 @@ public:
 
     static constexpr std::size_t kMaxBatchEvents = 2048;
 
-    // Opens a recording and reads it once (its length, damage and marks);
-    // nothing (and the reason in `error`) when it cannot be replayed.
+    // Opens a recording (its header is read at once) and starts reading it
+    // through on a thread; nothing (and the reason in `error`) when it
+    // cannot be replayed.
     static std::unique_ptr<ReplayLink> create(const QString &path, QString *error);
-    ReplayLink(ReplayTimeline timeline, std::unique_ptr<ReplayCursor> cursor, QString path,
-               QObject *parent = nullptr);
+    ReplayLink(std::unique_ptr<ReplayCursor> cursor, QString path, QObject *parent = nullptr);
 
     QString name() const override;
     // What is replayed, for the window's Robot field: "replay of FILE,
@@ -48,14 +52,20 @@ public:
     void close() override;
     void write(const QByteArray &frame) override;
 
+    const recording::SessionHeader &header() const { return header_; }
+    // The recording was read through: timeline() is known, the replay can move.
+    bool isScanned() const { return cursor_ != nullptr; }
+    // How much of the recording the scan has read, 0 to 100.
+    int scanPercent() const { return isScanned() ? 100 : scan_->percent(); }
+    // Empty until scanned().
     const ReplayTimeline &timeline() const { return timeline_; }
     QString path() const { return path_; }
     uint64_t positionUs() const { return positionUs_; }
     uint64_t durationUs() const { return timeline_.durationUs(); }
     // Events (of both directions) replayed so far.
-    std::size_t eventsReplayed() const { return cursor_->eventsTaken(); }
+    std::size_t eventsReplayed() const { return cursor_ ? cursor_->eventsTaken() : 0; }
     // Decoded events held, not yet replayed (a bounded number).
-    std::size_t eventsHeld() const { return cursor_->eventsHeld(); }
+    std::size_t eventsHeld() const { return cursor_ ? cursor_->eventsHeld() : 0; }
     bool isPlaying() const { return playing_; }
     double speed() const { return speed_; }
 
@@ -71,12 +81,16 @@ public:
     void jumpToEnd() { seek(durationUs()); }
 
 signals:
+    void scanProgress(int percent);
+    // The recording was read through: its length, damage and marks are known.
+    void scanned();
     // The models must forget everything: a batch with the new state follows.
     void rewound();
     void positionChanged(quint64 timeUs);
     void playingChanged(bool playing);
 
 private:
+    void takeScan();
     void tick();
     // Delivers the events up to and including timeUs.
     void deliverUpTo(uint64_t timeUs);
@@ -85,10 +99,13 @@ private:
     template <typename More> bool deliverWhile(More more);
     void setPosition(uint64_t timeUs);
 
+    recording::SessionHeader header_;
     ReplayTimeline timeline_;
     QString path_;
     QTimer timer_;
     QElapsedTimer sinceTick_;
+    // The scan has the cursor until it ends; then the replay has it.
+    std::unique_ptr<ReplayScan> scan_;
     std::unique_ptr<ReplayCursor> cursor_;
     // Session time of the last event delivered (none since the start).
     std::optional<uint64_t> deliveredUs_;

@@ -2,7 +2,7 @@
 
 namespace ronny::link {
 
-ReplayTimeline ReplayTimeline::scan(ReplayCursor &cursor)
+ReplayTimeline ReplayTimeline::scan(ReplayCursor &cursor, ScanControl *control)
 {
     ReplayTimeline timeline;
     ReplayMarks marks;
@@ -13,9 +13,17 @@ ReplayTimeline ReplayTimeline::scan(ReplayCursor &cursor)
         timeline.durationUs_ = record.timeUs;
         lastRecordOffset = record.fileOffset;
         anyRecord = true;
+        if (control) {
+            control->bytesRead.store(cursor.parser().bytesFed(), std::memory_order_relaxed);
+        }
     });
     DecodedBatch scratch;
-    while (const recording::TimedEvent *event = cursor.peek()) {
+    const auto goOn = [control] { return !control || !control->cancelled.load(std::memory_order_relaxed); };
+    while (goOn()) {
+        const recording::TimedEvent *event = cursor.peek();
+        if (!event) {
+            break;
+        }
         marks.addEvent(*event);
         cursor.take(scratch);
         scratch.events.clear();

@@ -6,6 +6,7 @@
 #define RONNY_LINK_REPLAY_TIMELINE_HPP
 
 #include <QString>
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -17,10 +18,18 @@
 
 namespace ronny::link {
 
+// How a scan on another thread is followed and stopped: the bytes read so
+// far, and a flag that stops it at the next event.
+struct ScanControl {
+    std::atomic<bool> cancelled{false};
+    std::atomic<uint64_t> bytesRead{0};
+};
+
 class ReplayTimeline {
 public:
-    // Reads a whole recording through `cursor` (left at its end).
-    static ReplayTimeline scan(ReplayCursor &cursor);
+    // Reads a whole recording through `cursor` (left at its end), or up to
+    // control->cancelled (then what was read: an incomplete timeline).
+    static ReplayTimeline scan(ReplayCursor &cursor, ScanControl *control = nullptr);
     // Opens and reads a file. Nothing (and the reason in `error`) when it
     // cannot be opened or is not a readable recording; a damaged file reads
     // up to and around its damage, which damage() reports.

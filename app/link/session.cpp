@@ -91,7 +91,7 @@ void Session::attach(std::unique_ptr<Link> link)
     linkIsLive_ = replay == nullptr;
     // Only bytes that crossed a wire can have been damaged on the way.
     models_.setPlausibilityChecked(qobject_cast<SerialLink *>(link_.get()) ||
-                                   (replay && replay->timeline().header().link == "serial"));
+                                   (replay && replay->header().link == "serial"));
     linkWasOpen_ = false;
     // A replay shows the recorded session alone, map included.
     models_.startSession(linkIsLive_ && keepMapOnNewLink_);

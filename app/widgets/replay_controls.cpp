@@ -97,15 +97,24 @@ void ReplayControls::attach(link::ReplayLink *replay)
         replay_->disconnect(this);
     }
     replay_ = replay;
+    const bool movable = replay && replay->isScanned();
     for (QWidget *widget : {static_cast<QWidget *>(play_), static_cast<QWidget *>(step_),
                             static_cast<QWidget *>(start_), static_cast<QWidget *>(end_),
                             static_cast<QWidget *>(speed_), static_cast<QWidget *>(slider_)}) {
-        widget->setEnabled(replay != nullptr);
+        widget->setEnabled(movable);
     }
-    if (!replay) {
+    if (!movable) {
         slider_->setMarks({}, kUsPerSliderStep);
-        clock_->setText(tr("No replay"));
         damage_->clear();
+        damage_->hide();
+        if (!replay) {
+            clock_->setText(tr("No replay"));
+            return;
+        }
+        // The length and the marks come when the whole file was read.
+        showScanProgress(replay->scanPercent());
+        connect(replay, &link::ReplayLink::scanProgress, this, &ReplayControls::showScanProgress);
+        connect(replay, &link::ReplayLink::scanned, this, [this] { attach(replay_); });
         return;
     }
     slider_->blockSignals(true);
@@ -126,6 +135,11 @@ void ReplayControls::showPosition(quint64 timeUs)
     slider_->setValue(static_cast<int>(timeUs / kUsPerSliderStep));
     slider_->blockSignals(false);
     clock_->setText(QStringLiteral("%1 / %2").arg(clockText(timeUs), clockText(replay_ ? replay_->durationUs() : 0)));
+}
+
+void ReplayControls::showScanProgress(int percent)
+{
+    clock_->setText(tr("reading the recording... %1 %").arg(percent));
 }
 
 void ReplayControls::showPlaying(bool playing) { play_->setText(playing ? tr("Pause") : tr("Play")); }

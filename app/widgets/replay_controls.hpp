@@ -1,7 +1,8 @@
 // The controls of a replay: play/pause, speed (0.25x to 64x), the seek bar
 // (click to jump, marks for what happened) with the session clock, step to
 // the next message, jump to start and end, and the damage the file had, if
-// any.
+// any. While the replay's file is still read through, they are disabled and
+// the clock says how far the reading is.
 #ifndef RONNY_WIDGETS_REPLAY_CONTROLS_HPP
 #define RONNY_WIDGETS_REPLAY_CONTROLS_HPP
 
@@ -38,6 +39,7 @@ public:
     QLabel *damageLabel() const { return damage_; }
 
 private:
+    void showScanProgress(int percent);
     void showPosition(quint64 timeUs);
     void showPlaying(bool playing);
     void showDamage();

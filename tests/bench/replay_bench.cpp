@@ -12,6 +12,7 @@
 #include "link/replay_link.hpp"
 #include "long_session.hpp"
 #include "robot_frames.hpp"
+#include "scanned_replay.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
 
@@ -33,7 +34,7 @@ void benchReplaySeek(int seeks)
 
     QElapsedTimer clock;
     clock.start();
-    if (!window.session().openReplay(path)) {
+    if (!openScannedReplay(window.session(), path)) {
         std::printf("replay: cannot open the 30-minute session\n");
         return;
     }

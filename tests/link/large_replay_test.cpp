@@ -8,6 +8,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "link/replay_link.hpp"
 #include "link/session.hpp"
 #include "long_session.hpp"
@@ -64,7 +65,7 @@ TEST(LargeReplay, HoldsABoundedNumberOfEventsAndSeeksOverTheWholeFile)
     const double before = residentMb();
 
     Session session;
-    ASSERT_TRUE(session.openReplay(path));
+    ASSERT_TRUE(openScannedReplay(session, path));
     ReplayLink *replay = session.replay();
     EXPECT_EQ(replay->timeline().eventCount(), times.size());
     EXPECT_EQ(replay->durationUs(), static_cast<uint64_t>(kMinutes) * 60 * 1000000 - 100000);

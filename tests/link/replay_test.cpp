@@ -6,6 +6,7 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "event_loop.hpp"
 #include "exploring_session.hpp"
 #include "link/replay_link.hpp"
@@ -30,7 +31,7 @@ protected:
 
 TEST_F(Replay, SeekShowsTheStateDecodingUpToThatPointGives)
 {
-    ASSERT_TRUE(session.openReplay(path));
+    ASSERT_TRUE(openScannedReplay(session, path));
     ReplayLink *replay = session.replay();
     // Forwards, backwards, to the same point twice, to the end and back.
     const uint64_t targets[] = {1000000, 3000000, 250000, 250000, 4000000, 0, 2050010, 2050020, 2050030, 1500000};
@@ -53,7 +54,7 @@ TEST_F(Replay, SeekShowsTheStateDecodingUpToThatPointGives)
 
 TEST_F(Replay, StepReplaysOneReceivedMessageAtATime)
 {
-    ASSERT_TRUE(session.openReplay(path));
+    ASSERT_TRUE(openScannedReplay(session, path));
     ReplayLink *replay = session.replay();
     replay->stepToNextMessage();
     EXPECT_EQ(session.models().robot().mode(), RobotMode::Autonomous);
@@ -67,7 +68,7 @@ TEST_F(Replay, StepReplaysOneReceivedMessageAtATime)
 
 TEST_F(Replay, PauseStopsTheClock)
 {
-    ASSERT_TRUE(session.openReplay(path));
+    ASSERT_TRUE(openScannedReplay(session, path));
     ReplayLink *replay = session.replay();
     replay->setSpeed(1);
     replay->play();
@@ -136,7 +137,7 @@ TEST(ReplayTimes, ATimeOf2To64AndATimeGoingBackwardsNeitherStallNorReorderTheRep
         {ronny::recording::Direction::Received, 500, positionFrame(3, 3)}};
     writeSession(path, chunks);
     Session session;
-    ASSERT_TRUE(session.openReplay(path));
+    ASSERT_TRUE(openScannedReplay(session, path));
     ReplayLink *replay = session.replay();
     // The pause before the second is played as one minute; the third, recorded
     // "earlier", plays right after it.

@@ -15,6 +15,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "event_loop.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
@@ -82,7 +83,7 @@ TEST_P(WindowAtSize, TheRobotDrawingsTextsLieApart)
 
 TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)
 {
-    ASSERT_TRUE(window->session().openReplay(QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
+    ASSERT_TRUE(openScannedReplay(window->session(), QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
     ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
     spin(50);
     EXPECT_TRUE(fullyShown(window->replayControls()->playButton(), window.get(), "Play"));
@@ -129,7 +130,7 @@ TEST_P(WindowAtSize, NoLabelIsCut)
         << hover->text().toStdString();
     EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
     // A link's texts in the status bar: the longest it shows.
-    ASSERT_TRUE(window->session().openReplay(QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
+    ASSERT_TRUE(openScannedReplay(window->session(), QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
     ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
     spin(50);
     expectNoLabelCut(*window);

@@ -3,6 +3,7 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "event_loop.hpp"
 #include "link/replay_link.hpp"
 #include "log_cells.hpp"
@@ -47,7 +48,7 @@ TEST(ProtocolInspector, FedLiveBothWaysAndRebuiltInReplay)
         writer.appendAt(ronny::recording::Direction::Sent, 2000000, reinterpret_cast<const uint8_t *>(tx.constData()),
                         static_cast<std::size_t>(tx.size()));
     }
-    ASSERT_TRUE(window.session().openReplay(path));
+    ASSERT_TRUE(openScannedReplay(window.session(), path));
     EXPECT_EQ(window.session().models().log().rowCount(), 0);
     window.session().replay()->jumpToEnd();
     ASSERT_EQ(window.session().models().log().rowCount(), 3);
@@ -91,7 +92,7 @@ TEST(SensorHistory, TheWindowFeedsThePlotLiveAndInReplay)
                             reinterpret_cast<const uint8_t *>(frame.constData()), static_cast<std::size_t>(frame.size()));
         }
     }
-    ASSERT_TRUE(window.session().openReplay(path));
+    ASSERT_TRUE(openScannedReplay(window.session(), path));
     EXPECT_TRUE(window.session().models().history().isEmpty());
     window.session().replay()->jumpToEnd();
     ASSERT_EQ(window.session().models().history().series(0).size(), 10u);

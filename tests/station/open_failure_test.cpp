@@ -5,6 +5,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "event_loop.hpp"
 #include "pty_pair.hpp"
 #include "station/main_window.hpp"
@@ -55,7 +56,7 @@ TEST_F(OpenFailure, AFileThatIsNoRecordingIsSaidAndThenAWorkingOpenHidesIt)
     ASSERT_FALSE(window->session().openReplay(QStringLiteral(RONNY_TEST_MAZE_DIR "/01-straight.txt")));
     EXPECT_TRUE(bannerShown());
     EXPECT_TRUE(bannerText().contains(QStringLiteral("recording"))) << bannerText().toStdString();
-    ASSERT_TRUE(window->session().openReplay(QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
+    ASSERT_TRUE(openScannedReplay(window->session(), QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
     EXPECT_TRUE(waitUntil([this] { return !window->openFailureBanner()->isVisible(); }));
     EXPECT_FALSE(window->banner()->isVisible());
 }

@@ -3,6 +3,7 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "event_loop.hpp"
 #include "link/replay_link.hpp"
 #include "link/sim_link.hpp"
@@ -48,7 +49,7 @@ TEST(ReplayRoundTrip, ARecordedSimulatedMissionReplaysToTheSameModelsAndMessages
     ASSERT_GT(liveEvents.size(), 100u);
 
     MainWindow replayed(settings.settings());
-    ASSERT_TRUE(replayed.session().openReplay(recorded));
+    ASSERT_TRUE(openScannedReplay(replayed.session(), recorded));
     std::vector<ronny::Event> replayedEvents;
     QObject::connect(replayed.session().replay(), &Link::batchDecoded, [&](const DecodedBatch &batch) {
         appendEvents(batch, ronny::recording::Direction::Received, replayedEvents);

@@ -12,6 +12,7 @@
 #include <QUrl>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "event_loop.hpp"
 #include "exploring_session.hpp"
 #include "link/replay_link.hpp"
@@ -42,7 +43,7 @@ protected:
 
 TEST_F(Replay, OpensPausedAtTheStartWithSendingDisabled)
 {
-    ASSERT_TRUE(window->session().openReplay(path));
+    ASSERT_TRUE(openScannedReplay(window->session(), path));
     ReplayLink *replay = window->session().replay();
     ASSERT_NE(replay, nullptr);
     EXPECT_EQ(replay->state(), LinkState::Open);
@@ -64,7 +65,7 @@ TEST_F(Replay, OpensPausedAtTheStartWithSendingDisabled)
 TEST_F(Replay, ClosedTheRobotFieldNoLongerOffersTheReplayAsAPort)
 {
     window->connectionBar()->setPortText(QStringLiteral("/dev/rfcomm0"));
-    ASSERT_TRUE(window->session().openReplay(path));
+    ASSERT_TRUE(openScannedReplay(window->session(), path));
     const QString replayed = window->connectionBar()->portText();
     ASSERT_TRUE(replayed.contains(QFileInfo(path).fileName()));
     window->session().close();
@@ -76,7 +77,7 @@ TEST_F(Replay, ClosedTheRobotFieldNoLongerOffersTheReplayAsAPort)
 
 TEST_F(Replay, PlayingAtHighSpeedReachesTheEndAndStops)
 {
-    ASSERT_TRUE(window->session().openReplay(path));
+    ASSERT_TRUE(openScannedReplay(window->session(), path));
     ReplayLink *replay = window->session().replay();
     replay->setSpeed(1000); // clamped to the fastest
     EXPECT_EQ(replay->speed(), ReplayLink::kMaxSpeed);
@@ -99,7 +100,7 @@ TEST_F(Replay, ACutFileOpensInTheWindowAndShowsTheDamageWithItsOffset)
     const auto damaged = ronny::recording::readRecordingFile(path.toStdString());
     ASSERT_EQ(damaged.damage.size(), 1u);
 
-    ASSERT_TRUE(window->session().openReplay(path));
+    ASSERT_TRUE(openScannedReplay(window->session(), path));
     window->session().replay()->jumpToEnd();
     EXPECT_EQ(snapshotOf(window->session().models()), stateDecodedUpTo(chunks, damaged.records.back().timeUs));
     const QString shown = window->replayControls()->damageLabel()->text();

@@ -7,6 +7,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "event_loop.hpp"
 #include "link/replay_link.hpp"
 #include "station/main_window.hpp"
@@ -68,7 +69,7 @@ protected:
         window->activateWindow();
         // A replay at its end: the inspector has rows (a table with rows
         // is where Tab used to stick) and the replay toolbar is shown.
-        ASSERT_TRUE(window->session().openReplay(QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
+        ASSERT_TRUE(openScannedReplay(window->session(), QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
         window->session().replay()->jumpToEnd();
         ASSERT_TRUE(waitUntil([this] { return window->session().models().log().rowCount() > 3; }));
         window->dock(QStringLiteral("inspector"))->raise();

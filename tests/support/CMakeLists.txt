@@ -15,7 +15,8 @@ add_library(ronny_station_test_support STATIC
     exploring_session.hpp exploring_session.cpp
     session_files.hpp session_files.cpp
     log_cells.hpp
-    long_session.hpp long_session.cpp)
+    long_session.hpp long_session.cpp
+    scanned_replay.hpp scanned_replay.cpp)
 target_include_directories(ronny_station_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ronny_station_test_support PUBLIC ronny::link ronny::model ronny::recording
                                                         Qt6::Test GTest::gtest)

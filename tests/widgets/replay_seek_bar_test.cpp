@@ -7,6 +7,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "scanned_replay.hpp"
 #include "exploring_session.hpp"
 #include "link/replay_link.hpp"
 #include "link/session.hpp"
@@ -67,7 +68,7 @@ protected:
         path = dir.filePath(QStringLiteral("eventful.ronnyrec"));
         writeSession(path, eventfulSession());
         damageRecordAt(path, kDamagedRecordUs);
-        ASSERT_TRUE(session.openReplay(path));
+        ASSERT_TRUE(openScannedReplay(session, path));
         replay = session.replay();
         controls.resize(900, 40);
         controls.attach(replay);

@@ -1,0 +1,16 @@
+#include "scanned_replay.hpp"
+
+#include "event_loop.hpp"
+#include "link/replay_link.hpp"
+
+namespace ronny::test {
+
+bool openScannedReplay(link::Session &session, const QString &path, int timeoutMs)
+{
+    if (!session.openReplay(path)) {
+        return false;
+    }
+    return waitUntil([&session] { return session.replay() && session.replay()->isScanned(); }, timeoutMs);
+}
+
+} // namespace ronny::test
