@@ -8,6 +8,7 @@
 //   replay_open_bench [--mb N] [--runs N] [--dir DIR]
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QTemporaryDir>
 #include <algorithm>
@@ -62,8 +63,10 @@ int main(int argc, char **argv)
         }
         blocked.push_back(msSince(clock));
         ReplayLink *replay = session.replay();
-        while (!replay->isScanned()) {
-            QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+        if (!replay->isScanned()) {
+            QEventLoop idle; // as the window's loop waits: asleep until something happens
+            QObject::connect(replay, &ReplayLink::scanned, &idle, &QEventLoop::quit);
+            idle.exec();
         }
         known.push_back(msSince(clock));
         replay->seek(replay->durationUs());
