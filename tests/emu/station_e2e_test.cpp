@@ -50,8 +50,11 @@ TEST(StationOnEmulatedRobot, AHeldKeyDrivesTheRobot)
     const auto received = [&] { return window.session().models().stats().totals().bytesIn; };
     ASSERT_TRUE(waitUntil([&] { return received() > 0; }, 15000)) << "nothing from the emulated robot";
 
+    // Held for 2 s: at the manual top speed (about 0.5 m/s) the robot stays
+    // well short of the goal's wall six squares ahead even when the
+    // emulator keeps real time (held 5 s, it reached the wall: 2.5 m).
     QTest::keyPress(window.mapPanel()->view(), Qt::Key_W);
-    spin(5000);
+    spin(2000);
     QTest::keyRelease(window.mapPanel()->view(), Qt::Key_W);
     spin(500);
     EXPECT_EQ(emulator.stop(), 0) << "ronny-emu stops cleanly on SIGTERM";
