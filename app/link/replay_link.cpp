@@ -21,11 +21,14 @@ std::unique_ptr<ReplayLink> ReplayLink::create(const QString &path, QString *err
 }
 
 ReplayLink::ReplayLink(std::unique_ptr<ReplayCursor> cursor, QString path, QObject *parent)
-    : Link(parent), header_(cursor->header()), path_(std::move(path)), timer_(this),
+    : Link(parent), header_(cursor->header()), path_(std::move(path)), timer_(this), seekSliceTimer_(this),
       scan_(std::make_unique<ReplayScan>(std::move(cursor)))
 {
     timer_.setInterval(kTickMs);
     connect(&timer_, &QTimer::timeout, this, &ReplayLink::tick);
+    seekSliceTimer_.setSingleShot(true);
+    seekSliceTimer_.setInterval(0);
+    connect(&seekSliceTimer_, &QTimer::timeout, this, [this] { continueSeek(); });
     connect(scan_.get(), &ReplayScan::progress, this, &ReplayLink::scanProgress);
     connect(scan_.get(), &ReplayScan::finished, this, &ReplayLink::takeScan);
 }
@@ -86,6 +89,9 @@ void ReplayLink::setSpeed(double speed) { speed_ = std::clamp(speed, kMinSpeed, 
 
 void ReplayLink::tick()
 {
+    if (isSeeking()) {
+        return; // the play goes on from the seek's position when it ends
+    }
     const auto elapsedUs = static_cast<double>(sinceTick_.nsecsElapsed()) / 1000.0;
     sinceTick_.start();
     const uint64_t target = std::min<uint64_t>(durationUs(), positionUs_ + static_cast<uint64_t>(elapsedUs * speed_));
@@ -107,18 +113,59 @@ void ReplayLink::seek(uint64_t timeUs)
         deliveredUs_.reset();
         emit rewound();
     }
-    deliverUpTo(timeUs);
+    seekFromUs_ = deliveredUs_.value_or(0);
+    seekTargetUs_ = timeUs;
     setPosition(timeUs);
+    continueSeek();
+}
+
+void ReplayLink::finishSeek()
+{
+    if (isSeeking()) {
+        continueSeek(true);
+    }
+}
+
+void ReplayLink::continueSeek(bool withoutLimit)
+{
+    seekSliceTimer_.stop();
+    if (!isSeeking()) {
+        return;
+    }
+    QElapsedTimer slice;
+    slice.start();
+    const uint64_t target = *seekTargetUs_;
+    const Delivery delivery = deliverWhile(
+        [target](const recording::TimedEvent &event) { return event.timeUs <= target; },
+        [&slice, withoutLimit] { return withoutLimit || slice.elapsed() < kSeekSliceMs; });
+    if (delivery == Delivery::OutOfTime) {
+        emit seekProgress(seekPercent());
+        seekSliceTimer_.start();
+        return;
+    }
+    seekTargetUs_.reset();
+    sinceTick_.start(); // a play waiting for the seek starts from here
+    emit seekFinished();
+}
+
+int ReplayLink::seekPercent() const
+{
+    if (!seekTargetUs_ || *seekTargetUs_ <= seekFromUs_) {
+        return 0;
+    }
+    const double done = static_cast<double>(deliveredUs_.value_or(seekFromUs_) - seekFromUs_) /
+                        static_cast<double>(*seekTargetUs_ - seekFromUs_);
+    return std::clamp(static_cast<int>(done * 100.0), 0, 99);
 }
 
 void ReplayLink::stepToNextMessage()
 {
     pause();
-    if (!isScanned()) {
+    if (!isScanned() || isSeeking()) {
         return;
     }
     bool passedReceived = false;
-    const bool more = deliverWhile([&passedReceived](const recording::TimedEvent &event) {
+    const bool more = Delivery::Ended != deliverWhile([&passedReceived](const recording::TimedEvent &event) {
         if (passedReceived) {
             return false;
         }
@@ -137,7 +184,7 @@ void ReplayLink::deliverUpTo(uint64_t timeUs)
     deliverWhile([timeUs](const recording::TimedEvent &event) { return event.timeUs <= timeUs; });
 }
 
-template <typename More> bool ReplayLink::deliverWhile(More more)
+template <typename More, typename MayGoOn> ReplayLink::Delivery ReplayLink::deliverWhile(More more, MayGoOn mayGoOn)
 {
     for (;;) {
         DecodedBatch batch;
@@ -151,10 +198,13 @@ template <typename More> bool ReplayLink::deliverWhile(More more)
             emit batchDecoded(batch);
         }
         if (!next) {
-            return false;
+            return Delivery::Ended;
         }
         if (batch.events.size() < kMaxBatchEvents) {
-            return true; // `more` said no
+            return Delivery::Stopped;
+        }
+        if (!mayGoOn()) {
+            return Delivery::OutOfTime;
         }
     }
 }

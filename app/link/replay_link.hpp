@@ -13,6 +13,13 @@
 // themselves) and reads again from the start up to the new position, since
 // the map and the robot's state build on every message before. Messages go
 // out in batches of at most kMaxBatchEvents.
+//
+// A seek over much of a big recording is millions of messages for the
+// models (seconds of work for an hour at the full link rate), so it is done
+// in slices of kSeekSliceMs between which the event loop runs: the window
+// keeps answering, shows the models filling and the seek's progress
+// (seekProgress), and a new seek, Close or play meanwhile take effect at
+// once. A seek over a few batches ends inside seek().
 #ifndef RONNY_LINK_REPLAY_LINK_HPP
 #define RONNY_LINK_REPLAY_LINK_HPP
 
@@ -35,6 +42,9 @@ public:
     static constexpr double kMaxSpeed = 64.0;
 
     static constexpr std::size_t kMaxBatchEvents = 2048;
+    // The work a seek does before the event loop runs again: well under a
+    // frame at 60 Hz with the repaint it causes.
+    static constexpr int kSeekSliceMs = 10;
 
     // Opens a recording (its header is read at once) and starts reading it
     // through on a thread; nothing (and the reason in `error`) when it
@@ -73,9 +83,16 @@ public:
     void pause();
     // Clamped to kMinSpeed..kMaxSpeed.
     void setSpeed(double speed);
-    // Shows the state at timeUs (clamped to the session).
+    // Shows the state at timeUs (clamped to the session): positionUs() is
+    // timeUs at once, the models get there slice by slice (isSeeking()).
     void seek(uint64_t timeUs);
-    // Replays up to and including the next received message, then pauses.
+    // A seek has not yet delivered every message up to its position.
+    bool isSeeking() const { return seekTargetUs_.has_value(); }
+    // Ends the seek now, without returning to the event loop: for callers
+    // that need the state at once (benchmarks, tests of the result).
+    void finishSeek();
+    // Replays up to and including the next received message, then pauses
+    // (nothing while a seek is under way).
     void stepToNextMessage();
     void jumpToStart() { seek(0); }
     void jumpToEnd() { seek(durationUs()); }
@@ -88,15 +105,33 @@ signals:
     void rewound();
     void positionChanged(quint64 timeUs);
     void playingChanged(bool playing);
+    // A seek's progress, 0 to 99, after each slice that did not end it.
+    void seekProgress(int percent);
+    // The models show positionUs(): the seek is over.
+    void seekFinished();
 
 private:
+    enum class Delivery {
+        Stopped,  // `more` said no to the next event
+        Ended,    // the recording ended first
+        OutOfTime // `mayGoOn` said no after a batch
+    };
+
     void takeScan();
     void tick();
     // Delivers the events up to and including timeUs.
     void deliverUpTo(uint64_t timeUs);
-    // Delivers events while `more` says so of the next one; false when the
-    // recording ended first.
-    template <typename More> bool deliverWhile(More more);
+    // Delivers events while `more` says so of the next one, asking
+    // `mayGoOn` after each full batch.
+    template <typename More, typename MayGoOn> Delivery deliverWhile(More more, MayGoOn mayGoOn);
+    template <typename More> Delivery deliverWhile(More more)
+    {
+        return deliverWhile(more, [] { return true; });
+    }
+    // One slice of the seek under way (all of it with no limit), then the
+    // next one is scheduled or the seek ends.
+    void continueSeek(bool withoutLimit = false);
+    int seekPercent() const;
     void setPosition(uint64_t timeUs);
 
     recording::SessionHeader header_;
@@ -104,6 +139,11 @@ private:
     QString path_;
     QTimer timer_;
     QElapsedTimer sinceTick_;
+    // Fires (at once, once) for the next slice of a seek.
+    QTimer seekSliceTimer_;
+    // Where the seek under way goes, and where its delivering began.
+    std::optional<uint64_t> seekTargetUs_;
+    uint64_t seekFromUs_ = 0;
     // The scan has the cursor until it ends; then the replay has it.
     std::unique_ptr<ReplayScan> scan_;
     std::unique_ptr<ReplayCursor> cursor_;

@@ -124,6 +124,8 @@ void ReplayControls::attach(link::ReplayLink *replay)
     replay->setSpeed(speed_->currentData().toDouble());
     connect(replay, &link::ReplayLink::positionChanged, this, &ReplayControls::showPosition);
     connect(replay, &link::ReplayLink::playingChanged, this, &ReplayControls::showPlaying);
+    connect(replay, &link::ReplayLink::seekProgress, this, &ReplayControls::showSeekProgress);
+    connect(replay, &link::ReplayLink::seekFinished, this, &ReplayControls::showSeekFinished);
     showPosition(replay->positionUs());
     showPlaying(replay->isPlaying());
     showDamage();
@@ -135,6 +137,20 @@ void ReplayControls::showPosition(quint64 timeUs)
     slider_->setValue(static_cast<int>(timeUs / kUsPerSliderStep));
     slider_->blockSignals(false);
     clock_->setText(QStringLiteral("%1 / %2").arg(clockText(timeUs), clockText(replay_ ? replay_->durationUs() : 0)));
+}
+
+void ReplayControls::showSeekProgress(int percent)
+{
+    step_->setEnabled(false);
+    clock_->setText(tr("%1 / %2, seeking... %3 %")
+                        .arg(clockText(replay_->positionUs()), clockText(replay_->durationUs()))
+                        .arg(percent));
+}
+
+void ReplayControls::showSeekFinished()
+{
+    step_->setEnabled(true);
+    showPosition(replay_->positionUs());
 }
 
 void ReplayControls::showScanProgress(int percent)

@@ -2,7 +2,8 @@
 // (click to jump, marks for what happened) with the session clock, step to
 // the next message, jump to start and end, and the damage the file had, if
 // any. While the replay's file is still read through, they are disabled and
-// the clock says how far the reading is.
+// the clock says how far the reading is; while a long seek is under way the
+// clock says how far it is and Step waits for it.
 #ifndef RONNY_WIDGETS_REPLAY_CONTROLS_HPP
 #define RONNY_WIDGETS_REPLAY_CONTROLS_HPP
 
@@ -41,6 +42,8 @@ public:
 private:
     void showScanProgress(int percent);
     void showPosition(quint64 timeUs);
+    void showSeekProgress(int percent);
+    void showSeekFinished();
     void showPlaying(bool playing);
     void showDamage();
 

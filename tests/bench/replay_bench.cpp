@@ -47,6 +47,7 @@ void benchReplaySeek(int seeks)
         const uint64_t target = i % 2 ? anywhere(random) : 0; // every other seek rewinds
         clock.restart();
         replay->seek(target);
+        replay->finishSeek();
         QCoreApplication::processEvents(); // the repaint the seek asked for
         times.push_back(static_cast<double>(clock.nsecsElapsed()) / 1e6);
     }

@@ -4,13 +4,16 @@
 // (--dir, else the system's). Prints, as medians of --runs openings: how long
 // opening blocks the GUI thread, how long until the length and marks are
 // known, and a backward seek to the middle (the models rebuilt) after the
-// replay reached the end. Figures only.
+// replay reached the end: the longest time the GUI thread went without
+// handling events during it (the seek works in slices), and how long until
+// the models showed the middle. Figures only.
 //   replay_open_bench [--mb N] [--runs N] [--dir DIR]
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <algorithm>
 #include <cstdio>
 #include <vector>
@@ -53,7 +56,7 @@ int main(int argc, char **argv)
     std::printf("replay_open_bench: wrote %.1f MB in %.0f ms\n", static_cast<double>(QFileInfo(path).size()) / 1e6,
                 msSince(clock));
 
-    std::vector<double> blocked, known, backward;
+    std::vector<double> blocked, known, seekBlocked, seekDone;
     Session session;
     for (int run = 0; run < runs; ++run) {
         clock.restart();
@@ -70,16 +73,40 @@ int main(int argc, char **argv)
         }
         known.push_back(msSince(clock));
         replay->seek(replay->durationUs());
+        replay->finishSeek();
+        // The backward seek as the window sees it: the event loop runs
+        // between the seek's slices; the longest stretch without it is
+        // the longest the window could not answer.
+        double longestBlockMs = 0;
+        QElapsedTimer sinceLoop;
+        QTimer loopProbe;
+        loopProbe.setInterval(0);
+        QObject::connect(&loopProbe, &QTimer::timeout, [&] {
+            longestBlockMs = std::max(longestBlockMs, msSince(sinceLoop));
+            sinceLoop.restart();
+        });
+        QEventLoop seeking;
+        QObject::connect(replay, &ReplayLink::seekFinished, &seeking, &QEventLoop::quit);
         clock.restart();
+        sinceLoop.start();
         replay->seek(replay->durationUs() / 2);
-        backward.push_back(msSince(clock));
+        longestBlockMs = msSince(sinceLoop); // the part inside seek()
+        if (replay->isSeeking()) {
+            sinceLoop.restart();
+            loopProbe.start();
+            seeking.exec();
+            loopProbe.stop();
+        }
+        seekDone.push_back(msSince(clock));
+        seekBlocked.push_back(longestBlockMs);
         std::printf("  run %d: open blocks %.1f ms, length known after %.1f ms, %zu events; "
-                    "backward seek end -> middle %.1f ms\n",
-                    run + 1, blocked.back(), known.back(), replay->timeline().eventCount(), backward.back());
+                    "backward seek end -> middle: done after %.1f ms, GUI thread blocked %.1f ms at most\n",
+                    run + 1, blocked.back(), known.back(), replay->timeline().eventCount(), seekDone.back(),
+                    seekBlocked.back());
         session.close();
     }
     std::printf("replay_open_bench: medians of %d: open blocks the GUI thread %.1f ms; length and marks known after "
-                "%.1f ms; backward seek to the middle %.1f ms\n",
-                runs, median(blocked), median(known), median(backward));
+                "%.1f ms; backward seek to the middle done after %.1f ms, blocking the GUI thread %.1f ms at most\n",
+                runs, median(blocked), median(known), median(seekDone), median(seekBlocked));
     return 0;
 }

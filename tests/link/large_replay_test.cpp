@@ -79,6 +79,7 @@ TEST(LargeReplay, HoldsABoundedNumberOfEventsAndSeeksOverTheWholeFile)
     const uint64_t targets[] = {replay->durationUs(), replay->durationUs() / 3, replay->durationUs() * 3 / 4, 0};
     for (uint64_t target : targets) {
         replay->seek(target);
+        replay->finishSeek();
         EXPECT_EQ(replay->positionUs(), target);
         EXPECT_EQ(replay->eventsReplayed(), countUpTo(times, target)) << "at " << target << " us";
     }

@@ -37,6 +37,7 @@ TEST_F(Replay, SeekShowsTheStateDecodingUpToThatPointGives)
     const uint64_t targets[] = {1000000, 3000000, 250000, 250000, 4000000, 0, 2050010, 2050020, 2050030, 1500000};
     for (uint64_t target : targets) {
         replay->seek(target);
+        replay->finishSeek();
         EXPECT_EQ(replay->positionUs(), target);
         EXPECT_EQ(snapshotOf(session.models()), stateDecodedUpTo(chunks, target)) << "at " << target << " us";
     }
@@ -45,6 +46,7 @@ TEST_F(Replay, SeekShowsTheStateDecodingUpToThatPointGives)
     EXPECT_EQ(replay->positionUs(), chunks.back().timeUs);
     replay->jumpToStart();
     replay->jumpToEnd();
+    replay->finishSeek();
     EXPECT_EQ(snapshotOf(session.models()), stateDecodedUpTo(chunks, chunks.back().timeUs));
     EXPECT_TRUE(session.models().map().goal().has_value());
     replay->jumpToStart();

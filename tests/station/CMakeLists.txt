@@ -25,6 +25,7 @@ ronny_station_tests(station SERIAL
     suspect_frames_test.cpp
     replay_window_test.cpp
     replay_scan_test.cpp
+    replay_seek_in_slices_test.cpp
     session_list_test.cpp
     killed_station_test.cpp
     live_and_replay_views_test.cpp

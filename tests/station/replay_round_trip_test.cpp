@@ -57,6 +57,7 @@ TEST(ReplayRoundTrip, ARecordedSimulatedMissionReplaysToTheSameModelsAndMessages
     EXPECT_EQ(replayed.session().replay()->timeline().header().link, "simulator");
     EXPECT_TRUE(replayed.session().replay()->timeline().damage().empty());
     replayed.session().replay()->jumpToEnd();
+    replayed.session().replay()->finishSeek();
     EXPECT_EQ(snapshotOf(replayed.session().models()), liveState);
     EXPECT_EQ(jsonLinesOf(replayedEvents), jsonLinesOf(liveEvents));
 }

@@ -102,6 +102,7 @@ TEST_F(Replay, ACutFileOpensInTheWindowAndShowsTheDamageWithItsOffset)
 
     ASSERT_TRUE(openScannedReplay(window->session(), path));
     window->session().replay()->jumpToEnd();
+    window->session().replay()->finishSeek();
     EXPECT_EQ(snapshotOf(window->session().models()), stateDecodedUpTo(chunks, damaged.records.back().timeUs));
     const QString shown = window->replayControls()->damageLabel()->text();
     EXPECT_TRUE(shown.contains(QStringLiteral("damaged at byte %1").arg(damaged.damage.front().offset)))

@@ -71,6 +71,7 @@ protected:
         // is where Tab used to stick) and the replay toolbar is shown.
         ASSERT_TRUE(openScannedReplay(window->session(), QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
         window->session().replay()->jumpToEnd();
+        window->session().replay()->finishSeek();
         ASSERT_TRUE(waitUntil([this] { return window->session().models().log().rowCount() > 3; }));
         window->dock(QStringLiteral("inspector"))->raise();
         spin(150); // laid out, the tab order built
