@@ -26,7 +26,7 @@ namespace {
 
 // About four minutes at the full link rate, some 450,000 messages: many
 // slices in any build, a few seconds of work in the sanitizer build.
-constexpr qint64 kBigBytes = 3 * 1000 * 1000;
+constexpr qint64 kSeekRecordingBytes = 3 * 1000 * 1000;
 constexpr int kSeekTimeoutMs = 120000;
 
 class ReplaySeekInSlices : public ::testing::Test {
@@ -34,7 +34,7 @@ protected:
     void SetUp() override
     {
         path = dir.filePath(QStringLiteral("big.ronnyrec"));
-        writeFullLinkSession(path, kBigBytes);
+        writeFullLinkSession(path, kSeekRecordingBytes);
         window = std::make_unique<MainWindow>(settings.settings());
         window->show();
         ASSERT_TRUE(openScannedReplay(window->session(), path, kSeekTimeoutMs));
