@@ -137,7 +137,7 @@ void ReplayLink::continueSeek(bool withoutLimit)
     const uint64_t target = *seekTargetUs_;
     const Delivery delivery = deliverWhile(
         [target](const recording::TimedEvent &event) { return event.timeUs <= target; },
-        [&slice, withoutLimit] { return withoutLimit || slice.elapsed() < kSeekSliceMs; });
+        [this, &slice, withoutLimit] { return withoutLimit || slice.elapsed() < seekSliceMs_; });
     if (delivery == Delivery::OutOfTime) {
         emit seekProgress(seekPercent());
         seekSliceTimer_.start();

@@ -25,6 +25,7 @@
 
 #include <QElapsedTimer>
 #include <QTimer>
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -86,6 +87,10 @@ public:
     // Shows the state at timeUs (clamped to the session): positionUs() is
     // timeUs at once, the models get there slice by slice (isSeeking()).
     void seek(uint64_t timeUs);
+    // The work of one slice of a seek (kSeekSliceMs unless set): tests
+    // shorten it so that a seek of a given size takes many slices on any
+    // machine.
+    void setSeekSliceMs(int ms) { seekSliceMs_ = std::max(1, ms); }
     // A seek has not yet delivered every message up to its position.
     bool isSeeking() const { return seekTargetUs_.has_value(); }
     // Ends the seek now, without returning to the event loop: for callers
@@ -144,6 +149,7 @@ private:
     // Where the seek under way goes, and where its delivering began.
     std::optional<uint64_t> seekTargetUs_;
     uint64_t seekFromUs_ = 0;
+    int seekSliceMs_ = kSeekSliceMs;
     // The scan has the cursor until it ends; then the replay has it.
     std::unique_ptr<ReplayScan> scan_;
     std::unique_ptr<ReplayCursor> cursor_;

@@ -24,8 +24,8 @@ using namespace ronny::test;
 
 namespace {
 
-// About four minutes at the full link rate, some 450,000 messages: many
-// slices in any build, a few seconds of work in the sanitizer build.
+// About four minutes at the full link rate, some 450,000 messages (220
+// batches): a few seconds of work in the sanitizer build.
 constexpr qint64 kSeekRecordingBytes = 3 * 1000 * 1000;
 constexpr int kSeekTimeoutMs = 120000;
 
@@ -39,6 +39,9 @@ protected:
         window->show();
         ASSERT_TRUE(openScannedReplay(window->session(), path, kSeekTimeoutMs));
         replay = window->session().replay();
+        // Slices of 1 ms (a few batches each): every seek below takes many
+        // of them however fast the machine.
+        replay->setSeekSliceMs(1);
         ticker.setInterval(5);
         QObject::connect(&ticker, &QTimer::timeout, [this] { ++ticks; });
         QObject::connect(replay, &ReplayLink::seekProgress, [this](int percent) { progress.push_back(percent); });
