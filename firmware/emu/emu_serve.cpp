@@ -42,7 +42,7 @@ void writeReport(const std::string &path, const EmulatedRobot &robot, const sim:
     nlohmann::ordered_json report;
     const sim::Pose &pose = robot.world().pose();
     report["emulated_s"] = sim::seconds(robot.now());
-    report["wall_s"] = robot.wallSecondsTotal();
+    report["wall_s"] = robot.wallSecondsTotal(); // spent emulating, not the time served
     report["moved_mm"] = std::hypot(pose.position.x - start.position.x, pose.position.y - start.position.y);
     // Along the heading at power-on: positive is forward.
     report["forward_mm"] = (pose.position.x - start.position.x) * std::cos(start.heading) +
@@ -117,7 +117,7 @@ int runServe(const EmuArguments &args)
         std::fprintf(stderr, "ronny-emu: %llu bytes from the client did not fit the link (more than 115200 baud)\n",
                      static_cast<unsigned long long>(droppedFromClient));
     const sim::Pose &pose = robot.world().pose();
-    std::fprintf(stderr, "ronny-emu: stopped after %.1f s emulated (%.1f s of wall time), robot moved %.0f mm, "
+    std::fprintf(stderr, "ronny-emu: stopped after %.1f s emulated (the emulation took %.1f s of wall time), robot moved %.0f mm, "
                          "%d collisions, stack free: %s\n",
                  sim::seconds(robot.now()), robot.wallSecondsTotal(),
                  std::hypot(pose.position.x - start.position.x, pose.position.y - start.position.y),

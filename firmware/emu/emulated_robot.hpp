@@ -102,6 +102,9 @@ public:
     std::optional<Crash> crash() const;
     // Wall time each chip used (when options.timeEachUnit), seconds.
     double wallSeconds(Unit unit) const;
+    // Wall time spent emulating (inside runUntil), seconds: a run paced to
+    // the wall clock spends the rest waiting, so this is less than the time
+    // it lasted.
     double wallSecondsTotal() const { return wallTotal_; }
     SwitchPosition mode() const { return mode_; }
 
