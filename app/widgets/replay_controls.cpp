@@ -131,20 +131,23 @@ void ReplayControls::attach(link::ReplayLink *replay)
     showDamage();
 }
 
+QString ReplayControls::positionText(uint64_t timeUs) const
+{
+    return QStringLiteral("%1 / %2").arg(clockText(timeUs), clockText(replay_ ? replay_->durationUs() : 0));
+}
+
 void ReplayControls::showPosition(quint64 timeUs)
 {
     slider_->blockSignals(true);
     slider_->setValue(static_cast<int>(timeUs / kUsPerSliderStep));
     slider_->blockSignals(false);
-    clock_->setText(QStringLiteral("%1 / %2").arg(clockText(timeUs), clockText(replay_ ? replay_->durationUs() : 0)));
+    clock_->setText(positionText(timeUs));
 }
 
 void ReplayControls::showSeekProgress(int percent)
 {
     step_->setEnabled(false);
-    clock_->setText(tr("%1 / %2, seeking... %3 %")
-                        .arg(clockText(replay_->positionUs()), clockText(replay_->durationUs()))
-                        .arg(percent));
+    clock_->setText(tr("%1, seeking... %2 %").arg(positionText(replay_->positionUs())).arg(percent));
 }
 
 void ReplayControls::showSeekFinished()

@@ -41,6 +41,8 @@ public:
 
 private:
     void showScanProgress(int percent);
+    // "1:02.3 / 4:05.6": timeUs and the replay's length.
+    QString positionText(uint64_t timeUs) const;
     void showPosition(quint64 timeUs);
     void showSeekProgress(int percent);
     void showSeekFinished();
