@@ -18,6 +18,10 @@ namespace {
 // lowest address that lost it.
 constexpr uint8_t kStackPaint = 0xA5;
 constexpr uint64_t kNanosecondsPerSecond = 1000000000u;
+// An opcode simavr's core refuses as invalid (a reserved one): it reports
+// it through its log and the chip stops at once, at that PC. It fills the
+// flash past the program and the reset vector (see installTraps()).
+constexpr uint16_t kTrapOpcode = 0x0001;
 
 std::map<const avr_t *, Chip *> &chipsByCore()
 {
@@ -44,7 +48,7 @@ void coreLogger(avr_t *avr, const int level, const char *format, va_list argumen
     }
     const auto found = chipsByCore().find(avr);
     if (found != chipsByCore().end() && message.find("avr_sadly_crashed") == std::string::npos)
-        found->second->fail("the CPU core stopped: " + message);
+        found->second->coreStopped(message);
 }
 
 avr_regbit_t regbitOf(RegisterBit bit)
@@ -116,7 +120,7 @@ void InterruptLine::setRequest(bool on)
 
 void InterruptLine::refresh()
 {
-    if (vector_->pending || !flagged() || !avr_regbit_get(chip_.avr(), vector_->enable))
+    if (!flagged() || vector_->pending || !avr_regbit_get(chip_.avr(), vector_->enable))
         return;
     avr_raise_interrupt(chip_.avr(), vector_.get());
 }
@@ -132,19 +136,42 @@ Chip::Chip(std::string unit, const ElfImage &image, uint32_t frequencyHz)
         throw ImageError("this simavr has no " + std::string(mega::kDeviceName) + " core");
     chipsByCore()[avr_] = this;
     avr_init(avr_);
+    data_ = avr_->data;
     avr_->frequency = hz_;
     avr_->vcc = avr_->avcc = avr_->aref = 5000; // millivolts: VCC, AVCC and AREF are tied on the board
     if (image_.flash.size() > mega::kFlashBytes)
         throw ImageError(image_.path + ": " + std::to_string(image_.flash.size()) + " bytes do not fit the flash");
     avr_loadcode(avr_, image_.flash.data(), static_cast<uint32_t>(image_.flash.size()), 0);
     avr_->codeend = image_.codeEnd;
+    installTraps();
     // The modules of simavr that this emulator replaces hook some registers
     // through per-address IRQs; none of them may act any more.
     for (auto &io : avr_->io)
         io.irq = nullptr;
-    stackLimit_ = image_.dataEnd();
+    stackLimit_ = std::max(image_.dataEnd(), mega::kRamStart);
     for (unsigned address = stackLimit_; address <= mega::kRamEnd; ++address)
         avr_->data[address] = kStackPaint;
+}
+
+// simavr's core runs many instructions in one call (runInstructions()), so
+// two crashes that must be caught at the instruction are caught by the
+// flash itself: the words past the program and the reset vector hold an
+// opcode the core refuses. A jump out of the program, or back to address 0
+// (a call through a null pointer, an interrupt without a handler), stops
+// the core right there; coreStopped() names it. The reset vector's own
+// instruction runs once, at power-on (runPowerOnInstruction()). The price:
+// a program that reads its own reset vector or the erased flash with LPM
+// reads the trap there instead of 0xFF (no robot image does).
+void Chip::installTraps()
+{
+    const auto writeWord = [this](uint32_t address, uint16_t word) {
+        avr_->flash[address] = static_cast<uint8_t>(word & 0xFF);
+        avr_->flash[address + 1] = static_cast<uint8_t>(word >> 8);
+    };
+    for (uint32_t address = (image_.codeEnd + 1) & ~1u; address + 1 <= avr_->flashend; address += 2)
+        writeWord(address, kTrapOpcode);
+    resetWord_ = static_cast<uint16_t>(avr_->flash[0] | (avr_->flash[1] << 8));
+    writeWord(0, kTrapOpcode);
 }
 
 Chip::~Chip()
@@ -163,19 +190,21 @@ SimTime Chip::timeOfCycle(uint64_t cycle) const
     return static_cast<SimTime>(static_cast<unsigned __int128>(cycle) * kNanosecondsPerSecond / hz_);
 }
 
+// Whole seconds apart from the rest, so that every product fits 64 bits
+// (this runs for every chip at every slice: no 128-bit division).
 uint64_t Chip::firstCycleAtOrAfter(SimTime time) const
 {
     if (time <= 0)
         return 0;
-    const auto scaled = static_cast<unsigned __int128>(time) * hz_;
-    return static_cast<uint64_t>((scaled + kNanosecondsPerSecond - 1) / kNanosecondsPerSecond);
+    const auto nanoseconds = static_cast<uint64_t>(time);
+    const uint64_t seconds = nanoseconds / kNanosecondsPerSecond, rest = nanoseconds % kNanosecondsPerSecond;
+    return seconds * hz_ + (rest * hz_ + kNanosecondsPerSecond - 1) / kNanosecondsPerSecond;
 }
 
-uint8_t &Chip::reg(mega::Address address) { return avr_->data[address]; }
-uint8_t Chip::reg(mega::Address address) const { return avr_->data[address]; }
 uint32_t Chip::pc() const { return avr_->pc; }
 uint16_t Chip::sp() const { return static_cast<uint16_t>(avr_->data[mega::kSpl] | (avr_->data[mega::kSph] << 8)); }
 bool Chip::interruptsEnabled() const { return avr_->sreg[S_I] != 0; }
+bool Chip::asleep() const { return avr_->state == cpu_Sleeping && avr_->sreg[S_I]; }
 
 uint8_t Chip::readTrampoline(avr_t *avr, uint16_t address, void *param)
 {
@@ -208,7 +237,13 @@ void Chip::onWrite(mega::Address address, std::function<void(uint8_t)> write)
 void Chip::at(uint64_t cycle, std::function<void()> action)
 {
     events_.schedule(cycle, std::move(action));
-    stopCycle_ = std::min(stopCycle_, cycle);
+    if (cycle < stopCycle_) {
+        stopCycle_ = cycle;
+        // Inside an instruction: the core's own loop must stop there too
+        // (it goes on while its budget exceeds the instruction's cycles).
+        const uint64_t budget = cycle > avr_->cycle ? cycle - avr_->cycle : 0;
+        avr_->run_cycle_count = std::min<uint64_t>(avr_->run_cycle_count, budget);
+    }
 }
 
 void Chip::unregisterLine(InterruptLine *line)
@@ -230,67 +265,89 @@ void Chip::fail(const std::string &reason)
     avr_->state = cpu_Crashed;
 }
 
-bool Chip::checkAfterStep()
+void Chip::coreStopped(const std::string &message)
+{
+    char text[120];
+    if (avr_->pc >= image_.codeEnd) {
+        std::snprintf(text, sizeof text, "jumped outside the program (code ends at 0x%05x)", image_.codeEnd);
+        fail(text);
+    } else if (avr_->pc == 0) {
+        fail("jumped to the reset vector (a call through a null pointer, or a return into nothing)");
+    } else {
+        fail("the CPU core stopped: " + message);
+    }
+}
+
+// The stack ran into .data/.bss: the stack pointer is there now, or a push
+// went there meanwhile (the lowest byte of the paint, just above .bss, is
+// written only by a push that leaves SP below it).
+bool Chip::stackOverflowed() const { return sp() < stackLimit_ || avr_->data[stackLimit_] != kStackPaint; }
+
+// After the instruction loop stopped for something else than its budget:
+// false (and the crash report) when the chip cannot go on.
+bool Chip::checkAfterInstructions()
 {
     if (crash_)
         return false;
-    if (avr_->state == cpu_Crashed) {
-        fail("the CPU core stopped");
-        return false;
-    }
     if (avr_->state == cpu_Sleeping && !avr_->sreg[S_I]) {
         fail("SLEEP with interrupts disabled: nothing can wake the chip");
         return false;
     }
-    if (avr_->pc >= image_.codeEnd) {
-        char text[120];
-        std::snprintf(text, sizeof text, "jumped outside the program (code ends at 0x%05x)", image_.codeEnd);
-        fail(text);
-        return false;
-    }
-    if (avr_->pc == 0 && avr_->cycle > 0) {
-        fail("jumped to the reset vector (a call through a null pointer, or a return into nothing)");
-        return false;
-    }
-    if (sp() < stackLimit_) {
-        char text[120];
-        std::snprintf(text, sizeof text, "stack overflow: SP 0x%04x is inside .data/.bss (they end at 0x%04x)", sp(),
-                      stackLimit_);
-        fail(text);
+    if (avr_->state != cpu_Running && avr_->state != cpu_Sleeping) {
+        coreStopped("it left the running state");
         return false;
     }
     return true;
 }
 
-// The instruction loop: one instruction, simavr's own timers (only while a
-// module of its own has one), the interrupt dispatch, in the order
-// simavr's run loop uses, and the cheap crash checks. It runs without the
-// sanitizers' checks and touches nothing but the core's plain data: it
-// only moves simavr's (uninstrumented) core along, and instrumenting it
-// makes the sanitizer build about three times slower.
+// The reset vector holds a trap (installTraps()): its own instruction runs
+// from a copy, once.
+void Chip::runPowerOnInstruction()
+{
+    const uint16_t trap = static_cast<uint16_t>(avr_->flash[0] | (avr_->flash[1] << 8));
+    avr_->flash[0] = static_cast<uint8_t>(resetWord_ & 0xFF);
+    avr_->flash[1] = static_cast<uint8_t>(resetWord_ >> 8);
+    avr_->run_cycle_count = 1;
+    avr_->pc = avr_run_one(avr_);
+    avr_->flash[0] = static_cast<uint8_t>(trap & 0xFF);
+    avr_->flash[1] = static_cast<uint8_t>(trap >> 8);
+    if (countInstructions_)
+        ++instructions_;
+}
+
+// The instruction loop, in the order simavr's own run loop uses: the
+// instructions, simavr's own timers (only while a module of its own has
+// one), the interrupt dispatch. simavr's core runs instructions by itself
+// while its budget (run_cycle_count) lasts, no interrupt is due and the CPU
+// runs, so one call covers many instructions; counting them, or a timer of
+// simavr's, makes it one instruction per call. Crashes that must be caught
+// at the instruction stop the core by themselves (installTraps()); the
+// stack is checked when the loop stops. It runs without the sanitizers'
+// checks: it only moves simavr's (uninstrumented) core along, and
+// instrumenting it makes the sanitizer build about three times slower.
 __attribute__((no_sanitize("address", "undefined"))) void Chip::runInstructions()
 {
     avr_t *const avr = avr_;
-    const uint32_t codeEnd = image_.codeEnd;
-    const uint16_t limit = stackLimit_;
-    uint16_t lowest = lowestSp_;
-    uint64_t count = 0;
-    while (avr->cycle < stopCycle_ && avr->state == cpu_Running) {
+    if (avr->pc == 0 && avr->cycle == 0)
+        runPowerOnInstruction();
+    uint64_t calls = 0;
+    while (avr->cycle < stopCycle_) {
+        const bool oneByOne = countInstructions_ || avr->cycle_timers.timer != nullptr;
+        avr->run_cycle_count = oneByOne ? 1 : stopCycle_ - avr->cycle;
         const avr_flashaddr_t next = avr_run_one(avr);
-        ++count;
+        ++calls;
         if (avr->cycle_timers.timer)
             avr_cycle_timer_process(avr);
+        if (avr->state == cpu_Crashed)
+            break; // the PC stays where the core stopped
         avr->pc = next;
         if (avr->interrupt_state && (avr->state == cpu_Running || avr->state == cpu_Sleeping))
             avr_service_interrupts(avr);
-        const uint16_t sp = static_cast<uint16_t>(avr->data[mega::kSpl] | (avr->data[mega::kSph] << 8));
-        if (sp < lowest)
-            lowest = sp;
-        if (avr->pc >= codeEnd || avr->pc == 0 || sp < limit)
+        if (avr->state != cpu_Running)
             break;
     }
-    lowestSp_ = lowest;
-    instructions_ += count;
+    if (countInstructions_)
+        instructions_ += calls;
 }
 
 void Chip::runUntilCycle(uint64_t target)
@@ -298,16 +355,20 @@ void Chip::runUntilCycle(uint64_t target)
     while (!crash_ && avr_->cycle < target) {
         stopCycle_ = std::min(target, events_.next());
         while (avr_->cycle < stopCycle_) {
-            const bool asleep = avr_->state == cpu_Sleeping && avr_->sreg[S_I];
-            if (asleep) {
+            if (asleep()) {
                 avr_->cycle = stopCycle_; // nothing happens until the next event
                 break;
             }
             runInstructions();
-            const bool unusual =
-                avr_->state != cpu_Running || avr_->pc >= image_.codeEnd || avr_->pc == 0 || sp() < stackLimit_;
-            if (unusual && !(avr_->state == cpu_Sleeping && avr_->sreg[S_I]) && !checkAfterStep())
+            if (avr_->state != cpu_Running && !checkAfterInstructions())
                 return;
+            if (stackOverflowed()) {
+                char text[120];
+                std::snprintf(text, sizeof text, "stack overflow: the stack reached .data/.bss (they end at 0x%04x), SP 0x%04x",
+                              stackLimit_, sp());
+                fail(text);
+                return;
+            }
         }
         inEvent_ = true;
         events_.runDue(avr_->cycle);
@@ -323,7 +384,6 @@ StackUsage Chip::stackUsage() const
 {
     StackUsage usage;
     usage.dataEnd = stackLimit_;
-    usage.lowestSp = lowestSp_;
     usage.deepest = static_cast<uint16_t>(mega::kRamEnd + 1);
     for (unsigned address = stackLimit_; address <= mega::kRamEnd; ++address) {
         if (avr_->data[address] != kStackPaint) {

@@ -44,7 +44,6 @@ struct Crash {
 struct StackUsage {
     uint16_t dataEnd = 0;      // first address after .data/.bss
     uint16_t deepest = 0;      // lowest address the stack has written (the paint's first change)
-    uint16_t lowestSp = 0;     // the lowest stack pointer seen
     int freeBytes() const { return static_cast<int>(deepest) - static_cast<int>(dataEnd); }
     int usedBytes() const { return mega::kRamEnd + 1 - deepest; }
 };
@@ -115,11 +114,20 @@ public:
     void runUntil(SimTime time) { runUntilCycle(firstCycleAtOrAfter(time)); }
     bool crashed() const { return crash_.has_value(); }
     const std::optional<Crash> &crash() const { return crash_; }
+    // Asleep (SLEEP with interrupts on): only an event or another chip can
+    // wake it, so it needs no time of the host until then.
+    bool asleep() const;
+    // The cycle of the chip's next event (EventQueue::kNever: none).
+    uint64_t nextEventCycle() const { return events_.next(); }
+    // Counting the instructions makes the core stop after each one (about a
+    // tenth slower); off, simavr's core runs many in one call and
+    // instructions() stays 0. The chip does the same either way.
+    void countInstructions(bool on) { countInstructions_ = on; }
     uint64_t instructions() const { return instructions_; }
 
     // ---- For the peripheral models.
-    uint8_t &reg(mega::Address address);
-    uint8_t reg(mega::Address address) const;
+    uint8_t &reg(mega::Address address) { return data_[address]; }
+    uint8_t reg(mega::Address address) const { return data_[address]; }
     void onRead(mega::Address address, std::function<uint8_t()> read);
     void onWrite(mega::Address address, std::function<void(uint8_t)> write);
     void at(uint64_t cycle, std::function<void()> action);
@@ -136,15 +144,20 @@ public:
     // ---- Stack.
     StackUsage stackUsage() const;
 
-    // Stops the chip with a crash report (also from the core's log).
+    // Stops the chip with a crash report.
     void fail(const std::string &reason);
+    // What simavr's core reported when it stopped (its log at LOG_ERROR).
+    void coreStopped(const std::string &message);
 
 private:
     friend class InterruptLine;
     static uint8_t readTrampoline(avr_t *avr, uint16_t address, void *param);
     static void writeTrampoline(avr_t *avr, uint16_t address, uint8_t value, void *param);
+    void installTraps();
+    void runPowerOnInstruction();
     void runInstructions();
-    bool checkAfterStep();
+    bool checkAfterInstructions();
+    bool stackOverflowed() const;
     void registerLine(InterruptLine *line) { lines_.push_back(line); }
     void unregisterLine(InterruptLine *line);
 
@@ -152,6 +165,7 @@ private:
     ElfImage image_;
     uint32_t hz_;
     avr_t *avr_ = nullptr;
+    uint8_t *data_ = nullptr; // the core's data space: registers, I/O, RAM
     EventQueue<uint64_t> events_;
     std::array<std::function<uint8_t()>, 0x100> reads_;
     std::array<std::function<void(uint8_t)>, 0x100> writes_;
@@ -159,7 +173,8 @@ private:
     std::optional<Crash> crash_;
     std::vector<std::string> warnings_;
     uint16_t stackLimit_ = 0;
-    uint16_t lowestSp_ = mega::kRamEnd;
+    uint16_t resetWord_ = 0; // the program's first instruction word (a trap stands there)
+    bool countInstructions_ = false;
     uint64_t instructions_ = 0;
     // Where the instruction loop stops: the next event, lowered when an
     // instruction schedules an earlier one (a USART bit, a timer edge).

@@ -66,7 +66,7 @@ int runBench(const EmuArguments &args)
                  std::string(RONNY_EMU_MAZE_DIR) + "/08-goal-next-to-start.txt"};
     std::printf("ronny-emu bench: images %s, %s, %s\n", args.images.control.c_str(), args.images.sensor.c_str(),
                 args.images.comm.c_str());
-    double emulatedTotal = 0.0, wallTotal = 0.0;
+    double emulatedTotal = 0.0, wallTotal = 0.0, cpuTotal = 0.0;
     std::array<double, kUnitCount> unitWall{};
     std::array<StackUsage, kUnitCount> deepest{};
     for (auto &usage : deepest)
@@ -84,6 +84,7 @@ int runBench(const EmuArguments &args)
         compare(file.substr(file.find_last_of('/') + 1), simulated, emulated);
         emulatedTotal += sim::seconds(emulated.emulated);
         wallTotal += emulated.wallSeconds;
+        cpuTotal += emulated.cpuSeconds;
         for (size_t i = 0; i < kUnitCount; ++i) {
             unitWall[i] += emulated.unitWallSeconds[i];
             if (emulated.stack[i].deepest < deepest[i].deepest)
@@ -93,6 +94,9 @@ int runBench(const EmuArguments &args)
     std::printf("\nspeed (emulated seconds per wall second)\n");
     std::printf("  all three chips together: %.2f (%.1f s emulated in %.1f s)\n", emulatedTotal / wallTotal,
                 emulatedTotal, wallTotal);
+    std::printf("  per CPU second:           %.2f (%.1f s of CPU: on a shared machine the wall time also\n"
+                "                            counts the other processes' turns)\n",
+                emulatedTotal / cpuTotal, cpuTotal);
     for (Unit unit : kUnits) {
         const size_t i = static_cast<size_t>(unit);
         std::printf("  %-8s alone:           %.2f (its share of the wall time: %.1f s)\n", unitName(unit),

@@ -25,7 +25,9 @@ int runRunCommand(const EmuArguments &args)
     const auto maze = loadMazeForEmulator(args.mazes.front());
     if (!maze)
         return 2;
-    EmulatedRobot robot(*maze, args.images, args.emulatorOptions());
+    EmulatorOptions options = args.emulatorOptions();
+    options.countInstructions = true; // what each chip did, to the instruction
+    EmulatedRobot robot(*maze, args.images, options);
     const auto end = static_cast<SimTime>(args.seconds * sim::kSecond);
     const auto startAt = static_cast<SimTime>(args.startAfter * sim::kSecond);
     bool pressed = args.startAfter < 0.0;

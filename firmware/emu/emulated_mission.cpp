@@ -51,6 +51,7 @@ EmulatedMissionRun runEmulatedMission(const sim::Maze &maze, const EmulatorImage
     run.report = robot.missionReport();
     run.emulated = robot.now();
     run.wallSeconds = robot.wallSecondsTotal();
+    run.cpuSeconds = robot.cpuSecondsTotal();
     run.crash = robot.crash();
     run.decoderErrors = robot.pcStream().errors();
     run.bytesToPc = robot.serialLine().bytesReceived();

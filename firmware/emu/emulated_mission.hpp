@@ -23,6 +23,7 @@ struct EmulatedMissionRun {
     sim::MissionReport report;
     SimTime emulated = 0;
     double wallSeconds = 0.0;
+    double cpuSeconds = 0.0;
     std::array<double, kUnitCount> unitWallSeconds{};
     std::optional<Crash> crash;
     bool stoodStill = false;

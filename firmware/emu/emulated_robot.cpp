@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
+#include <limits>
 
 #include "robot_geometry.hpp"
 
@@ -34,6 +36,14 @@ const std::string &EmulatorImages::of(Unit unit) const
 
 namespace {
 constexpr double kSupplyMillivolts = 5000.0;
+
+double threadCpuSeconds()
+{
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
+
 // The middle of an ADC code's voltage span, so the chip reads that code back.
 double millivoltsForCode(uint16_t code) { return (code + 0.5) * kSupplyMillivolts / 1024.0; }
 } // namespace
@@ -47,6 +57,7 @@ EmulatedRobot::EmulatedRobot(const sim::Maze &maze, const EmulatorImages &images
         loaded[index(unit)] = loadElfImage(images.of(unit), mega::kDeviceName);
     for (Unit unit : kUnits) {
         chips_[index(unit)] = std::make_unique<Chip>(unitName(unit), loaded[index(unit)], board::clockOf(unit));
+        chips_[index(unit)]->countInstructions(options.countInstructions);
         AnalogBoard analog;
         analog.adcInput = [this, unit](int channel) { return analogInput(unit, channel); };
         peripherals_[index(unit)] = std::make_unique<ChipPeripherals>(*chips_[index(unit)], wire_, *this, analog);
@@ -148,18 +159,50 @@ void EmulatedRobot::runChips(SimTime until)
     }
 }
 
+// While every chip sleeps and the bus is idle, nothing changes until a
+// chip's next event: the end of the first slice (of those that follow
+// `sliceEnd`, `slice` apart) in which one comes due. Running the chips up
+// to there at once leaves them as the slices one by one would have (each
+// would only have moved the sleeping chips' clocks).
+SimTime EmulatedRobot::endOfSleep(SimTime sliceEnd, SimTime slice) const
+{
+    SimTime wake = std::numeric_limits<SimTime>::max();
+    for (const auto &chip : chips_) {
+        if (!chip->asleep())
+            return sliceEnd;
+        const uint64_t event = chip->nextEventCycle();
+        if (event == EventQueue<uint64_t>::kNever)
+            continue;
+        // A chip runs its event at `event` in the first slice that ends
+        // after the event's moment.
+        wake = std::min(wake, chip->timeOfCycle(event) + 1);
+    }
+    if (wake <= sliceEnd)
+        return sliceEnd;
+    if (wake == std::numeric_limits<SimTime>::max())
+        return wake;
+    const SimTime slices = (wake - sliceEnd + slice - 1) / slice;
+    return sliceEnd + slices * slice;
+}
+
 void EmulatedRobot::runUntil(SimTime until)
 {
     const auto begin = std::chrono::steady_clock::now();
+    const double cpuBegin = threadCpuSeconds();
     while (now_ < until && !crashed_) {
         const bool busBusy = monitor_.inTransfer() || !wire_.scl() || !wire_.sda();
         const SimTime slice = busBusy ? options_.quantum : options_.idleQuantum;
-        const SimTime next = std::min({until, events_.next(), now_ + slice});
+        SimTime sliceEnd = now_ + slice;
+        if (!busBusy && options_.skipSleep)
+            sliceEnd = endOfSleep(sliceEnd, slice);
+        const SimTime next = std::min({until, events_.next(), sliceEnd});
         runChips(next);
+        ++steps_;
         now_ = next;
         events_.runDue(now_);
     }
     wallTotal_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    cpuTotal_ += threadCpuSeconds() - cpuBegin;
 }
 
 double EmulatedRobot::wallSeconds(Unit unit) const { return wall_[index(unit)]; }

@@ -13,9 +13,11 @@
 // of `quantum` (1 us), each up to the same moment; the bus, the world and
 // the serial line act between the slices, so a chip sees another's doing
 // at most one slice late (the TWIs stretch the clock meanwhile, as real
-// ones do). The world is stepped every 250 us with the motor duty of the
-// step before, and the encoder edges of each step are put on the pins at
-// the moments they happen.
+// ones do). While every chip sleeps and the bus is idle, the slices in
+// which nothing can happen are skipped at once, up to the one in which the
+// first chip's next event comes due. The world is stepped every 250 us with
+// the motor duty of the step before, and the encoder edges of each step are
+// put on the pins at the moments they happen.
 #ifndef RONNY_EMU_EMULATED_ROBOT_HPP
 #define RONNY_EMU_EMULATED_ROBOT_HPP
 
@@ -57,6 +59,10 @@ struct EmulatorOptions {
     SimTime quantum = 1 * sim::kMicrosecond;
     SimTime idleQuantum = 4 * sim::kMicrosecond;
     bool timeEachUnit = false; // wall time per chip, for the bench
+    bool countInstructions = false; // Chip::countInstructions (slower)
+    // Skip the slices in which every chip sleeps (off: run them one by one,
+    // for the tests that compare the two).
+    bool skipSleep = true;
 };
 
 constexpr SimTime kPhysicsStep = 250 * sim::kMicrosecond;
@@ -106,6 +112,12 @@ public:
     // the wall clock spends the rest waiting, so this is less than the time
     // it lasted.
     double wallSecondsTotal() const { return wallTotal_; }
+    // The CPU time of this thread inside runUntil, seconds: on a shared
+    // machine the wall time also counts the other processes' turns.
+    double cpuSecondsTotal() const { return cpuTotal_; }
+    // How many times the chips were run up to a moment (slices, less those
+    // skipped while all slept).
+    uint64_t steps() const { return steps_; }
     SwitchPosition mode() const { return mode_; }
 
     // BusClock.
@@ -120,6 +132,7 @@ private:
     void physicsStep();
     double analogInput(Unit unit, int channel);
     void runChips(SimTime until);
+    SimTime endOfSleep(SimTime sliceEnd, SimTime slice) const;
 
     EmulatorOptions options_;
     std::unique_ptr<sim::World> world_;
@@ -147,6 +160,8 @@ private:
 
     std::array<double, kUnitCount> wall_{};
     double wallTotal_ = 0.0;
+    double cpuTotal_ = 0.0;
+    uint64_t steps_ = 0;
 };
 
 } // namespace ronny::emu

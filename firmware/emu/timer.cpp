@@ -109,6 +109,7 @@ void Timer::installRegisters()
     chip_.onWrite(timsk, [this, timsk](uint8_t value) {
         sync();
         chip_.reg(timsk) = value;
+        invalidateNeeds();
         reschedule();
         overflow_->refresh();
         compare_[0]->refresh();
@@ -242,6 +243,7 @@ void Timer::writeControl(mega::Address address, uint8_t value)
     }
     chip_.reg(address) = value;
     mode_ = decodeMode();
+    invalidateNeeds();
     const int cs = chip_.reg(spec_.tccrB) & 7;
     const uint32_t prescaler = prescalerOf(cs, spec_.ownPrescaler);
     if (prescaler == 0 && cs != 0)
@@ -267,6 +269,7 @@ void Timer::writeOcr(int channel, uint16_t value)
     ocrBuffer_[channel] = value;
     if (!pwm())
         ocr_[channel] = value;
+    invalidateNeeds();
     reschedule();
     updatePins();
 }
@@ -275,6 +278,7 @@ void Timer::writeIcr(uint16_t value)
 {
     sync();
     icr_ = value;
+    invalidateNeeds();
     reschedule();
 }
 
@@ -391,7 +395,16 @@ std::optional<uint16_t> Timer::overflowValue() const
     return std::nullopt;
 }
 
-Timer::Needs Timer::needs() const
+const Timer::Needs &Timer::needs() const
+{
+    if (!needsValid_) {
+        needs_ = computeNeeds();
+        needsValid_ = true;
+    }
+    return needs_;
+}
+
+Timer::Needs Timer::computeNeeds() const
 {
     Needs n;
     const bool buffered = pwm() && (ocr_[0] != ocrBuffer_[0] || ocr_[1] != ocrBuffer_[1]);
@@ -469,8 +482,11 @@ void Timer::onEvent(uint64_t generation)
 
 void Timer::updateBuffers()
 {
+    if (ocr_[0] == ocrBuffer_[0] && ocr_[1] == ocrBuffer_[1])
+        return;
     ocr_[0] = ocrBuffer_[0];
     ocr_[1] = ocrBuffer_[1];
+    invalidateNeeds();
 }
 
 // The counter has just taken its new value: the flags, buffers and outputs
@@ -572,6 +588,10 @@ void Timer::updatePins()
     for (int channel = 0; channel < 2; ++channel) {
         const bool on = connected(channel);
         const bool level = pwm() && com(channel) >= 2 ? pwmLevel(channel) : outputLevel_[channel];
+        const int state = (on ? 2 : 0) | (level ? 1 : 0);
+        if (state == pinState_[channel])
+            continue;
+        pinState_[channel] = state;
         gpio_.takeOver(channel == 0 ? spec_.outputA : spec_.outputB, on, level);
     }
 }

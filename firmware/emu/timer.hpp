@@ -89,7 +89,11 @@ private:
         bool compare[2] = {false, false};
         bool falling[2] = {false, false}; // fast PWM: the output drops after OCR
     };
-    Needs needs() const;
+    // Computed once per change of what it depends on (the mode, COM bits,
+    // TIMSK, OCR and ICR): every timer edge asks.
+    const Needs &needs() const;
+    Needs computeNeeds() const;
+    void invalidateNeeds() { needsValid_ = false; }
     bool enabled(int bit) const;
     std::optional<uint16_t> overflowValue() const;
 
@@ -128,6 +132,11 @@ private:
     uint16_t icr_ = 0;
     uint8_t temp_ = 0;
     bool outputLevel_[2] = {false, false}; // the compare output registers (non-PWM and toggle modes)
+    mutable Needs needs_;
+    mutable bool needsValid_ = false;
+    // What updatePins() last gave each output pin (-1: nothing yet): a
+    // timer edge that leaves a pin as it was costs the port nothing.
+    int pinState_[2] = {-1, -1};
 };
 
 } // namespace ronny::emu

@@ -83,3 +83,21 @@ if(RONNY_BUILD_STATION)
   set_tests_properties(bench.soak_short PROPERTIES TIMEOUT 300 LABELS bench
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=quarantine_size_mb=0:thread_local_quarantine_size_kb=0:malloc_context_size=0")
 endif()
+
+# The emulator's speed per AVR instruction against simavr's bare
+# avr_run_one loop, and its fast loop checked against the counting one
+# (`emu_core_bench` in a Release tree). The smoke test fails when the two
+# runs end in different states.
+if(TARGET ronny_emu)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(RONNY_BENCH_SIMAVR REQUIRED IMPORTED_TARGET simavr)
+  add_executable(emu_core_bench emu_core_bench.cpp ${RONNY_EMU_LSAN_SOURCE})
+  target_link_libraries(emu_core_bench PRIVATE ronny_emu PkgConfig::RONNY_BENCH_SIMAVR)
+  target_compile_definitions(emu_core_bench PRIVATE
+    RONNY_BENCH_IMAGE_DIR="${PROJECT_BINARY_DIR}/firmware/avr"
+    RONNY_BENCH_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
+  add_dependencies(emu_core_bench ronny_avr_images)
+  ronny_warnings(emu_core_bench)
+  add_test(NAME bench.emu_core_smoke COMMAND emu_core_bench --seconds 0.8 --rounds 1)
+  set_tests_properties(bench.emu_core_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+endif()

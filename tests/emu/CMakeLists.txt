@@ -21,7 +21,8 @@ endif()
 set(RONNY_EMU_TEST_IMAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/images)
 file(MAKE_DIRECTORY ${RONNY_EMU_TEST_IMAGE_DIR})
 set(ronny_emu_test_images)
-foreach(spec "crash_bad_jump:atmega1284p" "crash_sleep:atmega1284p" "idle:atmega328p")
+foreach(spec "crash_bad_jump:atmega1284p" "crash_sleep:atmega1284p" "crash_stack_overflow:atmega1284p" "crash_null_call:atmega1284p"
+             "sleep_timer:atmega1284p" "idle:atmega328p")
   string(REPLACE ":" ";" parts ${spec})
   list(GET parts 0 name)
   list(GET parts 1 mcu)
@@ -51,6 +52,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
 add_executable(emu_chip_tests
     image_test.cpp
     crash_test.cpp
+    sleep_test.cpp
     register_map_test.cpp
     emu_test_support.cpp
     ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp

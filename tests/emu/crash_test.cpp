@@ -1,6 +1,7 @@
 // A chip that crashes stops the robot and is reported with its unit, its
 // program counter and the emulated time: a jump past the end of the
-// program, and SLEEP with interrupts disabled.
+// program, a call through a null pointer, SLEEP with interrupts disabled,
+// and a stack that runs into .bss.
 #include <gtest/gtest.h>
 
 #include "emu_test_support.hpp"
@@ -38,6 +39,23 @@ TEST(Crashes, SleepWithInterruptsOffIsReported)
     EXPECT_EQ(crash.unit, "sensor");
     EXPECT_NE(crash.reason.find("SLEEP with interrupts disabled"), std::string::npos) << crash.reason;
     EXPECT_GT(crash.pc, 0u);
+}
+
+TEST(Crashes, ACallThroughANullPointerIsReportedAtTheResetVector)
+{
+    const Crash crash = crashOf(Unit::Comm, "crash_null_call_atmega1284p.elf");
+    EXPECT_EQ(crash.unit, "comm");
+    EXPECT_EQ(crash.pc, 0u);
+    EXPECT_GT(crash.at, 0);
+    EXPECT_NE(crash.reason.find("reset vector"), std::string::npos) << crash.reason;
+}
+
+TEST(Crashes, AStackOverflowIntoBssIsReported)
+{
+    const Crash crash = crashOf(Unit::Sensor, "crash_stack_overflow_atmega1284p.elf");
+    EXPECT_EQ(crash.unit, "sensor");
+    EXPECT_NE(crash.reason.find("stack overflow"), std::string::npos) << crash.reason;
+    EXPECT_GT(crash.at, 0);
 }
 
 TEST(Crashes, TheProgramsExitWithThreeAndSayWhichChip)
