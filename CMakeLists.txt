@@ -53,6 +53,7 @@ target_include_directories(ronny_version INTERFACE ${PROJECT_BINARY_DIR}/generat
 add_subdirectory(app/protocol)
 add_subdirectory(app/recording)
 add_subdirectory(firmware)
+add_subdirectory(app/pose)
 add_subdirectory(app/cli)
 if(RONNY_BUILD_STATION)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets SerialPort)

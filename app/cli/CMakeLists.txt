@@ -14,6 +14,7 @@ add_executable(ronny
     maze_argument.cpp
     cmd_export.cpp
     csv_rows.cpp
+    track_rows.cpp
     cmd_replay.cpp
     cmd_maze.cpp
     cmd_sim.cpp
@@ -21,6 +22,6 @@ add_executable(ronny
     emulator_program.cpp
     cmd_emu.cpp)
 target_include_directories(ronny PRIVATE ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::sim ronny::version)
+target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::pose ronny::sim ronny::version)
 ronny_warnings(ronny)
 ronny_program(ronny)

@@ -16,7 +16,7 @@ namespace ronny::cli {
 namespace {
 constexpr const char *kEmuUsage =
     "usage: ronny emu --maze FILE [--seed N] [--mode autonomous|manual] --pty\n"
-    "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE]\n";
+    "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE] [--truth FILE]\n";
 } // namespace
 
 int runEmu(const std::vector<std::string> &args)

@@ -1,5 +1,6 @@
 // `ronny export FILE --csv`: a recording's sensor readings as CSV (the rows:
-// cli/csv_rows.hpp).
+// cli/csv_rows.hpp). `ronny export FILE --track`: the station's estimate of
+// the robot's pose through the recording as CSV (cli/track_rows.hpp).
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include "cli/recording_input.hpp"
 #include "cli/stream_args.hpp"
 #include "cli/subcommand.hpp"
+#include "cli/track_rows.hpp"
 #include "recording/timed_decoder.hpp"
 
 namespace ronny::cli {
@@ -17,12 +19,17 @@ namespace {
 
 struct ExportArgs {
     std::string file;
-    ronny_dialect dialect = RONNY_DIALECT_STANDARD;
+    std::optional<ronny_dialect> dialect;
+    bool track = false;
 };
 
 std::optional<ExportArgs> exportUsage(const std::string &why)
 {
-    std::fprintf(stderr, "ronny export: %s\nusage: ronny export FILE|- --csv [--dialect standard|2015]\n",
+    std::fprintf(stderr,
+                 "ronny export: %s\nusage: ronny export FILE|- --csv|--track [--dialect standard|2015]\n"
+                 "  --csv    the sensor readings: time_s, the five IR distances, driven_mm\n"
+                 "  --track  the station's estimate of the robot's pose: time_s, x_mm, y_mm, heading_deg, source\n"
+                 "           (the dialect is the recording's own unless --dialect says otherwise)\n",
                  why.c_str());
     return std::nullopt;
 }
@@ -35,6 +42,8 @@ std::optional<ExportArgs> parseExportArgs(const std::vector<std::string> &args)
         const std::string &arg = args[i];
         if (arg == "--csv") {
             csv = true;
+        } else if (arg == "--track") {
+            parsed.track = true;
         } else if (arg == "--dialect") {
             if (i + 1 >= args.size())
                 return exportUsage("--dialect needs a value");
@@ -52,9 +61,33 @@ std::optional<ExportArgs> parseExportArgs(const std::vector<std::string> &args)
     }
     if (parsed.file.empty())
         return exportUsage("FILE is missing");
-    if (!csv)
-        return exportUsage("choose the output format (--csv)");
+    if (csv == parsed.track)
+        return exportUsage(csv ? "choose one output format, --csv or --track" : "choose the output format (--csv or --track)");
     return parsed;
+}
+
+// Writes one row per event as the records are read (a recording of any
+// length in constant memory): `Rows` is CsvRows or TrackRows.
+template <typename Rows> bool exportRows(OpenedRecording &opened, ronny_dialect dialect, Rows &rows)
+{
+    recording::TimedDecoder decoder(dialect);
+    std::vector<recording::TimedEvent> events;
+    const auto writeRows = [&] {
+        std::string text;
+        for (const recording::TimedEvent &timed : events)
+            rows.add(timed, text);
+        events.clear();
+        writeOut(text);
+    };
+    writeOut(Rows::header());
+    recording::Record record;
+    while (opened.stream->next(record)) {
+        decoder.feed(record, events);
+        writeRows();
+    }
+    decoder.finish(events);
+    writeRows();
+    return finishOutput("export");
 }
 
 } // namespace
@@ -67,28 +100,22 @@ int runExport(const std::vector<std::string> &args)
     auto opened = openRecording("export", parsed->file);
     if (!opened)
         return 1;
-    recording::TimedDecoder decoder(parsed->dialect);
-    std::vector<recording::TimedEvent> events;
-    CsvRows rows;
-    // Rows are written as the records are read.
-    const auto writeRows = [&] {
-        std::string text;
-        for (const recording::TimedEvent &timed : events)
-            rows.add(timed, text);
-        events.clear();
-        writeOut(text);
-    };
-    writeOut(CsvRows::header());
-    recording::Record record;
-    while (opened->stream->next(record)) {
-        decoder.feed(record, events);
-        writeRows();
+    if (parsed->track) {
+        // As the station replays it: the recording's dialect, and speeds
+        // checked for bytes that crossed a wire.
+        const auto &header = opened->stream->parser().header();
+        const ronny_dialect dialect = parsed->dialect.value_or(header ? header->dialect() : RONNY_DIALECT_STANDARD);
+        TrackRows rows(header && header->crossedAWire());
+        if (!exportRows(*opened, dialect, rows))
+            return 1;
+        std::fprintf(stderr, "ronny export: %zu rows, %llu messages refused as impossible\n", rows.rows(),
+                     static_cast<unsigned long long>(rows.suspect()));
+    } else {
+        CsvRows rows;
+        if (!exportRows(*opened, parsed->dialect.value_or(RONNY_DIALECT_STANDARD), rows))
+            return 1;
+        std::fprintf(stderr, "ronny export: %zu rows\n", rows.rows());
     }
-    decoder.finish(events);
-    writeRows();
-    if (!finishOutput("export"))
-        return 1;
-    std::fprintf(stderr, "ronny export: %zu rows\n", rows.rows());
     return reportDamage("export", opened->input->name(), *opened->stream) ? 0 : 1;
 }
 

@@ -1,24 +1,27 @@
-// `ronny sim --maze FILE [--seed N] [--mode autonomous|manual] --pty`: runs
+// `ronny sim --maze FILE [--seed N] [--mode autonomous|manual] [--truth FILE] --pty`: runs
 // the simulated robot in real time and serves the communication unit's side
 // of the Bluetooth serial link on a new pseudo-terminal, so any serial
 // program (the ground station, a terminal) can open it like the robot. The
 // terminal's path is the first line on stdout. In autonomous mode the start
-// button is pressed when a client first opens the port. Runs until
-// interrupted (SIGINT or SIGTERM).
+// button is pressed when a client first opens the port. --truth writes the
+// robot's true pose as it drives (sim/truth_trace.hpp), to measure the
+// station's estimate against. Runs until interrupted (SIGINT or SIGTERM).
 #include <charconv>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "cli/maze_argument.hpp"
 #include "cli/pseudo_terminal.hpp"
 #include "cli/subcommand.hpp"
 #include "sim/simulation.hpp"
+#include "sim/truth_trace.hpp"
 
 #include "protocol/ronny_protocol.h"
 
@@ -26,7 +29,8 @@ namespace ronny::cli {
 namespace {
 
 constexpr const char *kSimUsage =
-    "usage: ronny sim --maze FILE [--seed N] [--mode autonomous|manual] --pty\n";
+    "usage: ronny sim --maze FILE [--seed N] [--mode autonomous|manual] [--truth FILE] --pty\n"
+    "  --truth FILE  write the robot's true pose every 10 ms of simulated time (CSV)\n";
 // Bytes kept for a client that reads slower than the robot writes; beyond
 // this the link drops bytes, as a Bluetooth module's buffer would.
 constexpr size_t kMaxPendingBytes = 64 * 1024;
@@ -41,6 +45,7 @@ struct SimArgs {
     std::string maze;
     uint64_t seed = 1;
     sim::RobotMode mode = sim::RobotMode::Autonomous;
+    std::string truth;
 };
 
 std::optional<SimArgs> fail(const std::string &why)
@@ -59,13 +64,15 @@ std::optional<SimArgs> parse(const std::vector<std::string> &args)
             pty = true;
             continue;
         }
-        if (arg != "--maze" && arg != "--seed" && arg != "--mode")
+        if (arg != "--maze" && arg != "--seed" && arg != "--mode" && arg != "--truth")
             return fail("unknown argument " + arg);
         if (i + 1 >= args.size())
             return fail(arg + " needs a value");
         const std::string &value = args[++i];
         if (arg == "--maze") {
             parsed.maze = value;
+        } else if (arg == "--truth") {
+            parsed.truth = value;
         } else if (arg == "--mode") {
             if (value == "autonomous")
                 parsed.mode = sim::RobotMode::Autonomous;
@@ -110,9 +117,12 @@ public:
             }
             aligned_ = true;
             toClient.push_back(byte);
+            ++passed_;
         }
     }
     uint64_t dropped() const { return dropped_; }
+    // Bytes given to the client so far.
+    uint64_t passed() const { return passed_; }
 
 private:
     static void ignore(void *, const ronny_event *) {}
@@ -120,6 +130,7 @@ private:
     ronny_decoder tracker_;
     bool aligned_ = false;
     uint64_t dropped_ = 0;
+    uint64_t passed_ = 0;
 };
 
 int serve(const SimArgs &args, const sim::Maze &maze)
@@ -128,6 +139,9 @@ int serve(const SimArgs &args, const sim::Maze &maze)
     options.seed = args.seed;
     options.mode = args.mode;
     sim::Simulation simulation(maze, options);
+    std::unique_ptr<sim::TruthTrace> truth;
+    if (!args.truth.empty())
+        truth = std::make_unique<sim::TruthTrace>(args.truth, maze);
     PseudoTerminal terminal;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
@@ -149,6 +163,8 @@ int serve(const SimArgs &args, const sim::Maze &maze)
         const auto elapsed = std::chrono::steady_clock::now() - begin;
         simulation.runUntil(std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count());
         relay.pass(simulation.pcRead(), connected, toClient);
+        if (truth)
+            truth->sample(simulation.now(), simulation.world(), relay.passed());
         if (connected)
             terminal.writeAvailable(toClient);
         else
@@ -157,6 +173,10 @@ int serve(const SimArgs &args, const sim::Maze &maze)
     std::fprintf(stderr, "ronny sim: stopped after %.1f s (%s, %d collisions, %llu bytes not delivered)\n",
                  sim::seconds(simulation.now()), simulation.missionStateName(), simulation.world().collisions(),
                  static_cast<unsigned long long>(relay.dropped()));
+    if (truth && !truth->error().empty()) {
+        std::fprintf(stderr, "ronny sim: %s\n", truth->error().c_str());
+        return 1;
+    }
     return 0;
 }
 
@@ -174,7 +194,7 @@ int runSim(const std::vector<std::string> &args)
         return 2;
     try {
         return serve(*parsed, *maze);
-    } catch (const std::system_error &error) {
+    } catch (const std::runtime_error &error) { // the pseudo-terminal, the truth file
         std::fprintf(stderr, "ronny sim: %s\n", error.what());
         return 1;
     }

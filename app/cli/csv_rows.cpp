@@ -6,6 +6,15 @@
 #include "protocol/ronny_message.hpp"
 
 namespace ronny::cli {
+
+std::string csvTime(uint64_t timeUs)
+{
+    char time[32];
+    std::snprintf(time, sizeof time, "%llu.%06llu", static_cast<unsigned long long>(timeUs / 1000000),
+                  static_cast<unsigned long long>(timeUs % 1000000));
+    return time;
+}
+
 namespace {
 
 // The five distances of a sensor message, or nothing for any other message.
@@ -38,11 +47,7 @@ std::string distanceCell(uint16_t mm)
 
 std::string csvRow(uint64_t timeUs, const Distances &distances, long long drivenMm)
 {
-    char time[32];
-    std::snprintf(time, sizeof time, "%llu.%06llu",
-                  static_cast<unsigned long long>(timeUs / 1000000),
-                  static_cast<unsigned long long>(timeUs % 1000000));
-    std::string line = time;
+    std::string line = csvTime(timeUs);
     for (uint16_t mm : distances.mm)
         line += "," + distanceCell(mm);
     return line + "," + std::to_string(drivenMm) + "\n";

@@ -7,11 +7,15 @@
 #define RONNY_CLI_CSV_ROWS_HPP
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "recording/timed_event.hpp"
 
 namespace ronny::cli {
+
+// A session time as the CSV exports write it: seconds with six decimals.
+std::string csvTime(uint64_t timeUs);
 
 class CsvRows {
 public:

@@ -34,8 +34,7 @@ std::unique_ptr<ReplayCursor> ReplayCursor::open(const QString &path, QString *e
         return nullptr;
     }
     cursor->header_ = *cursor->parser().header();
-    const auto dialectName = cursor->header_.setting("dialect");
-    cursor->dialect_ = dialectName && *dialectName == "2015" ? RONNY_DIALECT_2015 : RONNY_DIALECT_STANDARD;
+    cursor->dialect_ = cursor->header_.dialect();
     cursor->decoder_ = std::make_unique<recording::TimedDecoder>(cursor->dialect_);
     return cursor;
 }

@@ -74,6 +74,12 @@ std::optional<std::string> SessionHeader::setting(const std::string &key) const
     return std::nullopt;
 }
 
+ronny_dialect SessionHeader::dialect() const
+{
+    const auto name = setting("dialect");
+    return name && *name == "2015" ? RONNY_DIALECT_2015 : RONNY_DIALECT_STANDARD;
+}
+
 std::vector<uint8_t> encodeHeader(const SessionHeader &header, uint16_t version)
 {
     const std::string body = encodeBody(header);

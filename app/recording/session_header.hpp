@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "protocol/ronny_protocol.h"
 #include "recording/format.hpp"
 
 namespace ronny::recording {
@@ -25,6 +26,12 @@ struct SessionHeader {
 
     // The value of a link setting, if present.
     std::optional<std::string> setting(const std::string &key) const;
+    // The protocol dialect the recorded robot spoke (its "dialect" setting;
+    // the standard one unless it says 2015).
+    ronny_dialect dialect() const;
+    // Whether the bytes crossed a wire (a serial link), where they may have
+    // been damaged on the way; the simulated robot's never did.
+    bool crossedAWire() const { return link == "serial"; }
 };
 
 // The header's bytes as the file stores them: the block (magic, version,

@@ -8,9 +8,10 @@ namespace ronny::emu {
 
 const char *const kEmuUsage =
     "usage: ronny-emu COMMAND [OPTIONS]\n"
-    "  serve   --maze FILE [--seed N] [--mode autonomous|manual] --pty [--report FILE]\n"
+    "  serve   --maze FILE [--seed N] [--mode autonomous|manual] --pty [--report FILE] [--truth FILE]\n"
     "          the robot on emulated chips behind a new pseudo-terminal (path on the first line);\n"
-    "          the start button is pressed when a client first opens it\n"
+    "          the start button is pressed when a client first opens it; --truth writes the\n"
+    "          robot's true pose every 10 ms of emulated time (CSV)\n"
     "  mission --maze FILE [--seed N] [--json]\n"
     "          a whole autonomous mission, scored as `ronny mission` scores it\n"
     "  run     --maze FILE [--seconds S] [--start-after S] [--mode autonomous|manual] [--trace]\n"
@@ -71,7 +72,8 @@ std::optional<EmuArguments> parseEmuArguments(const std::vector<std::string> &ar
             continue;
         }
         static const char *const kValued[] = {"--maze",   "--seed",    "--mode",    "--seconds", "--start-after",
-                                              "--report", "--images",  "--control", "--sensor",  "--comm"};
+                                              "--report", "--images",  "--control", "--sensor",  "--comm",
+                                              "--truth"};
         bool known = false;
         for (const char *name : kValued)
             known = known || arg == name;
@@ -97,6 +99,8 @@ std::optional<EmuArguments> parseEmuArguments(const std::vector<std::string> &ar
             (arg == "--seconds" ? parsed.seconds : parsed.startAfter) = seconds;
         } else if (arg == "--report") {
             parsed.report = value;
+        } else if (arg == "--truth") {
+            parsed.truth = value;
         } else if (arg == "--images") {
             directory = value;
         } else {

@@ -22,6 +22,7 @@ struct EmuArguments {
     double seconds = 10.0;     // run: how long
     double startAfter = -1.0;  // run: press start after this many seconds (never when negative)
     std::string report;        // serve: a JSON summary written here on exit
+    std::string truth;         // serve: the true pose written here as the robot moves
     EmulatorImages images;
 
     // The robot's options these arguments choose (seed, switch position).

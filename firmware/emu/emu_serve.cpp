@@ -12,11 +12,14 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
 
 #include "emu_commands.hpp"
+#include "sim/truth_trace.hpp"
 #include "cli/pseudo_terminal.hpp"
 
 namespace ronny::emu {
@@ -68,9 +71,12 @@ int runServe(const EmuArguments &args)
     EmulatedRobot robot(*maze, args.images, args.emulatorOptions());
     const sim::Pose start = robot.world().pose();
     std::unique_ptr<cli::PseudoTerminal> terminal;
+    std::unique_ptr<sim::TruthTrace> truth;
     try {
+        if (!args.truth.empty())
+            truth = std::make_unique<sim::TruthTrace>(args.truth, *maze);
         terminal = std::make_unique<cli::PseudoTerminal>();
-    } catch (const std::system_error &error) {
+    } catch (const std::runtime_error &error) { // the truth file, the pseudo-terminal
         std::fprintf(stderr, "ronny-emu: %s\n", error.what());
         return 1;
     }
@@ -84,7 +90,7 @@ int runServe(const EmuArguments &args)
         return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - begin).count();
     };
     bool everConnected = false;
-    uint64_t dropped = 0, droppedFromClient = 0;
+    uint64_t dropped = 0, droppedFromClient = 0, given = 0;
     std::vector<uint8_t> fromClient, toClient;
     while (!stopRequested && !robot.crash()) {
         const bool behind = robot.now() + kPollMs * sim::kMillisecond < wallNow();
@@ -109,6 +115,9 @@ int runServe(const EmuArguments &args)
         const size_t room = kMaxPendingBytes - std::min(kMaxPendingBytes, toClient.size());
         toClient.insert(toClient.end(), bytes.begin(), bytes.begin() + static_cast<long>(std::min(room, bytes.size())));
         dropped += bytes.size() - std::min(room, bytes.size());
+        given += std::min(room, bytes.size());
+        if (truth)
+            truth->sample(robot.now(), robot.world(), given);
         terminal->writeAvailable(toClient);
     }
     if (!args.report.empty())
@@ -125,6 +134,10 @@ int runServe(const EmuArguments &args)
     if (const auto crash = robot.crash()) {
         std::fprintf(stderr, "ronny-emu: %s\n", crash->describe().c_str());
         return kExitCrash;
+    }
+    if (truth && !truth->error().empty()) {
+        std::fprintf(stderr, "ronny-emu: %s\n", truth->error().c_str());
+        return 1;
     }
     return 0;
 }

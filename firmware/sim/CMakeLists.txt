@@ -30,6 +30,7 @@ add_library(ronny_sim_world STATIC
     package.cpp
     world.cpp
     robot_frame.cpp
+    truth_trace.cpp
     pc_stream_monitor.cpp
     mission_report.cpp
     mission_observer.cpp

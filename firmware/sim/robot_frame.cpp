@@ -1,5 +1,6 @@
 #include "robot_frame.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace ronny::sim {
@@ -36,6 +37,27 @@ Square RobotFrame::toSquare(MapCoordinate coordinate) const
     // Inverse of toMap: offset = ahead * north + right * east, east = (c, -r).
     return {entrance_.row + ahead * northRow_ + right * northCol_,
             entrance_.col + ahead * northCol_ - right * northRow_};
+}
+
+MapPose RobotFrame::toMapPose(const Pose &pose) const
+{
+    // The same turn as toMap, on millimetres from the entrance square's
+    // centre (plane.hpp: x along the file's columns, y along its rows).
+    const Point entrance = squareCentre(entrance_);
+    const double dRow = pose.position.y - entrance.y;
+    const double dCol = pose.position.x - entrance.x;
+    const double ahead = dRow * northRow_ + dCol * northCol_;
+    const double right = dRow * northCol_ - dCol * northRow_;
+    // The heading as a unit step on the file's grid, turned the same way.
+    const double headingRow = std::sin(pose.heading);
+    const double headingCol = std::cos(pose.heading);
+    const double headingAhead = headingRow * northRow_ + headingCol * northCol_;
+    const double headingRight = headingRow * northCol_ - headingCol * northRow_;
+    // Counter-clockwise from north: towards the left, away from the right.
+    double degrees = std::atan2(-headingRight, headingAhead) * 180.0 / M_PI;
+    if (degrees < 0)
+        degrees += 360.0;
+    return {kMapStart.x * kSquareMm - ahead, kMapStart.y * kSquareMm + right, degrees};
 }
 
 } // namespace ronny::sim

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "maze.hpp"
+#include "plane.hpp"
 
 namespace ronny::sim {
 
@@ -23,6 +24,17 @@ struct MapCoordinate {
 constexpr int kMapSize = 33;
 constexpr MapCoordinate kMapStart = {16, 16};
 
+// A pose in the robot's map frame, continuous: millimetres along the map's x
+// (the row; north decreases it) and y (the column; east increases it), with
+// the centre of map square (x, y) at (400 x, 400 y); the heading in degrees
+// counter-clockwise from the map's north (as the odometry's rotation counts),
+// in [0, 360). The station's pose estimate uses the same frame.
+struct MapPose {
+    double xMm = 0.0;
+    double yMm = 0.0;
+    double headingDeg = 0.0;
+};
+
 class RobotFrame {
 public:
     // Throws std::invalid_argument when the maze has no single start area
@@ -31,6 +43,9 @@ public:
 
     MapCoordinate toMap(Square square) const;
     Square toSquare(MapCoordinate coordinate) const;
+    // Where a pose of the world (plane.hpp) is on the robot's map: the
+    // simulator's true pose as the station's estimate would put it.
+    MapPose toMapPose(const Pose &pose) const;
     // The file direction the robot calls north.
     GridDirection north() const { return north_; }
 

@@ -6,6 +6,17 @@
  * - 0x41 odometry (up to 1 kHz): distance and rotation are summed; at most
  *   every RELAY_ODOMETRY_PERIOD_MS the sums go to the PC as one 0x41, each
  *   saturated to a signed byte, the rest carried into the next relay.
+ *
+ * The period is short: the station dead-reckons the robot from these
+ * messages (manual mode has nothing else), and a robot turning in place
+ * turns some 700 degrees a second. Summed over 200 ms (as this unit once
+ * did) a relay said 127 degrees where the robot had turned 140 and the map's
+ * marker lagged the robot by a third of a turn. At 2 ms the sensor unit's
+ * own messages (one per 5 encoder ticks of a wheel: about 6.5 degrees
+ * turning in place, 3.5 mm driving) pass one by one at every speed the robot
+ * drives and turns, and the link carries at most 1,500 bytes a second of them
+ * (13 % of 115200 baud; about 900 at the robot's top speed).
+ * docs/pose-estimation.md has the error budget.
  */
 #ifndef RONNY_RELAY_H
 #define RONNY_RELAY_H
@@ -17,7 +28,7 @@ extern "C" {
 #endif
 
 #define RELAY_SENSOR_EVERY 5u
-#define RELAY_ODOMETRY_PERIOD_MS 200u
+#define RELAY_ODOMETRY_PERIOD_MS 2u
 
 typedef struct {
     uint8_t sensor_count; /* 0x40 seen since the last relayed one, mod 5 */

@@ -246,7 +246,7 @@ TEST_F(CommUnitTest, EveryFifthSensorReadingGoesToThePcAsB0WithTheSameData)
     EXPECT_EQ(Bytes(hw.uart[1].begin() + 1, hw.uart[1].end()), Bytes(sixth.begin() + 1, sixth.end()));
 }
 
-TEST_F(CommUnitTest, OdometryIsSummedToAtMostFiveRelaysASecond)
+TEST_F(CommUnitTest, OdometryIsSummedToAtMostOneRelayAPeriod)
 {
     // 1 kHz of 0x41 for one second: 3 mm and 1 degree each.
     size_t relays_in_the_second = 0;
@@ -256,8 +256,8 @@ TEST_F(CommUnitTest, OdometryIsSummedToAtMostFiveRelaysASecond)
         comm_unit_tick(&unit, now);
         relays_in_the_second += to_pc_with(RONNY_HDR_ODOMETRY) - before;
     }
-    EXPECT_EQ(relays_in_the_second, 5u); // at 0, 200, 400, 600 and 800 ms
-    // Afterwards the carried rest drains, one saturated relay per period.
+    EXPECT_EQ(relays_in_the_second, 1000u / RELAY_ODOMETRY_PERIOD_MS); // at 0, 5, 10, ... ms
+    // Afterwards the rest still summed drains.
     for (uint32_t now = 1000; now < 10000; now += RELAY_ODOMETRY_PERIOD_MS) {
         comm_unit_tick(&unit, now);
     }
@@ -278,8 +278,10 @@ TEST_F(CommUnitTest, OdometryIsSummedToAtMostFiveRelaysASecond)
 
 TEST_F(CommUnitTest, OdometryRelaysAreAtLeastAPeriodApart)
 {
+    // Every 0x41 goes at once when they come further apart than the period;
+    // closer ones are summed into one relay a period.
     std::vector<uint32_t> relay_times;
-    for (uint32_t now = 0; now < 2000; now += 7) {
+    for (uint32_t now = 0; now < 2000; now += RELAY_ODOMETRY_PERIOD_MS + 2) {
         size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
         from_bus(odometry_frame(1, -1), now);
         comm_unit_tick(&unit, now);
@@ -287,8 +289,18 @@ TEST_F(CommUnitTest, OdometryRelaysAreAtLeastAPeriodApart)
             relay_times.push_back(now);
         }
     }
-    ASSERT_GE(relay_times.size(), 9u);
-    EXPECT_LE(relay_times.size(), 11u);
+    EXPECT_EQ(relay_times.size(), static_cast<size_t>(2000 / (RELAY_ODOMETRY_PERIOD_MS + 2) + 1));
+    relay_times.clear();
+    for (uint32_t now = 2000; now < 4000; now += 1) {
+        size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
+        from_bus(odometry_frame(1, -1), now);
+        comm_unit_tick(&unit, now);
+        if (to_pc_with(RONNY_HDR_ODOMETRY) != before) {
+            relay_times.push_back(now);
+        }
+    }
+    ASSERT_GE(relay_times.size(), 2000u / RELAY_ODOMETRY_PERIOD_MS - 1);
+    EXPECT_LE(relay_times.size(), 2000u / RELAY_ODOMETRY_PERIOD_MS + 1);
     for (size_t i = 1; i < relay_times.size(); i++) {
         EXPECT_GE(relay_times[i] - relay_times[i - 1], RELAY_ODOMETRY_PERIOD_MS);
     }
@@ -298,7 +310,7 @@ TEST_F(CommUnitTest, OdometryRelaySaturatesAndCarries)
 {
     from_bus(odometry_frame(1, 0), 0); // relayed at once
     for (int i = 0; i < 50; i++) {
-        from_bus(odometry_frame(4, -3), 10); // 200 mm, -150 degrees
+        from_bus(odometry_frame(4, -3), 1); // 200 mm, -150 degrees within the period
     }
     comm_unit_tick(&unit, 200);
     comm_unit_tick(&unit, 400);

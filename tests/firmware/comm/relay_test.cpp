@@ -59,9 +59,9 @@ TEST(OdometrySummer, SaturatesAndCarriesTheRest)
     odometry_summer_take(&summer, 0, &distance, &rotation);
     EXPECT_EQ(distance, 127);
     EXPECT_EQ(rotation, -128);
-    EXPECT_FALSE(odometry_summer_due(&summer, 100));
-    ASSERT_TRUE(odometry_summer_due(&summer, 200));
-    odometry_summer_take(&summer, 200, &distance, &rotation);
+    EXPECT_FALSE(odometry_summer_due(&summer, RELAY_ODOMETRY_PERIOD_MS - 1));
+    ASSERT_TRUE(odometry_summer_due(&summer, RELAY_ODOMETRY_PERIOD_MS));
+    odometry_summer_take(&summer, RELAY_ODOMETRY_PERIOD_MS, &distance, &rotation);
     EXPECT_EQ(distance, 73);
     EXPECT_EQ(rotation, -22);
     EXPECT_FALSE(odometry_summer_due(&summer, 10000));
@@ -76,8 +76,8 @@ TEST(OdometrySummer, GiveBackKeepsTheValues)
     int8_t rotation = 0;
     odometry_summer_take(&summer, 0, &distance, &rotation);
     odometry_summer_give_back(&summer, distance, rotation);
-    EXPECT_FALSE(odometry_summer_due(&summer, 199)); // waits a period
-    odometry_summer_take(&summer, 200, &distance, &rotation);
+    EXPECT_FALSE(odometry_summer_due(&summer, RELAY_ODOMETRY_PERIOD_MS - 1)); // waits a period
+    odometry_summer_take(&summer, RELAY_ODOMETRY_PERIOD_MS, &distance, &rotation);
     EXPECT_EQ(distance, 10);
     EXPECT_EQ(rotation, 5);
 }
