@@ -149,12 +149,17 @@ PoseEstimator::Verdict PoseEstimator::applyMode(Mode mode, double timeS)
 std::optional<double> PoseEstimator::headingAtPosition(const std::optional<double> &compass) const
 {
     const std::optional<double> current = pose_ ? pose_->headingDeg : std::nullopt;
-    if (!rotationReported_) {
-        // Nothing turns the heading but the moves between positions.
-        return compass ? compass : current;
-    }
-    if (current && compass && std::abs(degreesBetween(*current, *compass)) <= kAnchorHeadingWithinDeg) {
+    // Without odometry's rotation nothing but the moves turns the heading.
+    if (compass && (!current || !rotationReported_)) {
         return compass;
+    }
+    // With it, a move close to it draws it a part of the way towards the
+    // move's direction (the robot drives the corridor's middle, held
+    // parallel to its walls): so the odometry's error cannot grow without
+    // end, while a report at the start of an arc, already turning, moves it
+    // little. A move far from it is a turn under way.
+    if (compass && std::abs(degreesBetween(*current, *compass)) <= kAnchorHeadingWithinDeg) {
+        return normalisedDegrees(*current + kAnchorShare * degreesBetween(*current, *compass));
     }
     return current;
 }
@@ -182,7 +187,9 @@ PoseEstimator::Verdict PoseEstimator::applyPosition(int x, int y, double timeS)
     const std::optional<double> heading = headingAtPosition(compass);
     PoseSource headingSource = PoseSource::Unknown;
     if (heading) {
-        headingSource = compass && *heading == *compass ? PoseSource::Position : pose_->headingSource;
+        headingSource = current && heading == current ? pose_->headingSource
+                        : rotationReported_ && current ? PoseSource::Odometry
+                                                       : PoseSource::Position;
     }
     const auto [xMm, yMm] = placeInSquare(square, compass ? compass : nearestCompass(heading));
     if (heading != current) {
@@ -199,22 +206,22 @@ std::pair<double, double> PoseEstimator::placeInSquare(MapSquare square, const s
 {
     const double centreX = centreMm(square.x);
     const double centreY = centreMm(square.y);
-    if (!pose_ || pose_->positionSource == PoseSource::Unknown) {
+    // Only odometry with rotation (the standard dialect's) says how far into
+    // the square the robot has come; the 2015 robot's comes in 100 mm
+    // pieces and its control unit reports squares at their centres.
+    if (!travel || !rotationReported_ || !pose_ || pose_->positionSource != PoseSource::Odometry) {
         return {centreX, centreY};
     }
     // Along the way the robot came, the odometry says how far into the
     // square it is (a report comes at the centre, or as the robot enters the
-    // square to take a corner on an arc); across it, the robot is on the
-    // middle line, where the wall regulator holds it.
-    const double reach = kSquareMm / 2 + kPositionSlackMm;
-    double x = std::clamp(pose_->xMm, centreX - reach, centreX + reach);
-    double y = std::clamp(pose_->yMm, centreY - reach, centreY + reach);
-    if (!travel) {
-        return {centreX, centreY};
-    }
+    // square to take a corner on an arc), within the square; across it, the
+    // robot is on the middle line, where the wall regulator holds it.
+    const double reach = kSquareMm / 2 - 1.0;
     const bool alongX = *travel == 0.0 || *travel == 180.0;
-    (alongX ? y : x) = alongX ? centreY : centreX;
-    return {x, y};
+    if (alongX) {
+        return {std::clamp(pose_->xMm, centreX - reach, centreX + reach), centreY};
+    }
+    return {centreX, std::clamp(pose_->yMm, centreY - reach, centreY + reach)};
 }
 
 bool PoseEstimator::refuseOdometry(double distanceMm, double rotationDeg, double timeS, Verdict &verdict)

@@ -43,14 +43,12 @@ namespace ronny::pose {
 class PoseEstimator {
 public:
     // A heading from odometry within this of the compass direction of the
-    // last move between two positions is taken to be that direction (the
-    // robot drives the middle of a corridor, held parallel to its walls).
-    static constexpr double kAnchorHeadingWithinDeg = 30.0;
+    // last move between two positions goes this share of the way towards it
+    // (the robot drives the middle of a corridor, held parallel to its walls).
+    static constexpr double kAnchorHeadingWithinDeg = 15.0;
+    static constexpr double kAnchorShare = 0.25;
     // A pose this far from the previous one is not joined to it by the path.
     static constexpr double kPathBreakMm = 600.0;
-    // How far beyond a reported square's edge the odometry may still put the
-    // robot (it reports a square as it enters it, for an arc).
-    static constexpr double kPositionSlackMm = 60.0;
 
     struct Counters {
         std::uint64_t suspectPositions = 0;

@@ -4,8 +4,8 @@
 // the wall clock; where the host cannot keep up, it runs as fast as it can
 // and the robot's clock falls behind (the link's byte timing stays exact in
 // emulated time). The start button is pressed when a client first opens
-// the port (the 2015 firmware reads the auto/manual switch only after the
-// button, in either position). Runs until SIGINT or SIGTERM, or a crash.
+// the port, but no earlier than a second after power-on (the 2015 firmware
+// reads the auto/manual switch only after the button, in either position). Runs until SIGINT or SIGTERM, or a crash.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "emu_commands.hpp"
+#include "sim/mission_timeline.hpp"
 #include "sim/truth_trace.hpp"
 #include "cli/pseudo_terminal.hpp"
 
@@ -100,7 +101,10 @@ int runServe(const EmuArguments &args)
             droppedFromClient += fromClient.size() - std::max(before, kMaxPendingBytes);
             fromClient.resize(std::max(before, kMaxPendingBytes));
         }
-        if (connected && !everConnected) {
+        // The first client presses the start button, once the chips have
+        // been on for as long as the mission runs wait (sim/mission_timeline.hpp):
+        // pressed at power-on, the firmware would not see it.
+        if (connected && !everConnected && robot.now() >= sim::kMissionStartDelay) {
             everConnected = true;
             robot.pressStart();
         }

@@ -11,6 +11,9 @@ add_executable(pose_tests
     in_process_robot.cpp
     pty_robot.cpp
     ${PROJECT_SOURCE_DIR}/tests/cli/process_runner.cpp
+    pose_estimator_test.cpp
+    pose_track_test.cpp
+    seen_walls_test.cpp
     truth_in_process_test.cpp
     truth_over_pty_test.cpp)
 target_include_directories(pose_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
