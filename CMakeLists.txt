@@ -29,6 +29,7 @@ option(RONNY_TEST_RELEASE_BUILDS
 include(cmake/RonnyWarnings.cmake)
 include(cmake/RonnyLibraries.cmake)
 include(cmake/RonnyLinkTimeOptimisation.cmake)
+include(cmake/RonnyArchitecture.cmake)
 if(RONNY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
@@ -48,16 +49,20 @@ add_library(ronny_version INTERFACE)
 add_library(ronny::version ALIAS ronny_version)
 target_include_directories(ronny_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
-# One folder, one library (or program); docs/architecture.md draws how they
-# depend on each other. Code includes headers by folder: "recording/writer.hpp".
+# Each folder makes its own libraries and programs from its own sources;
+# docs/architecture.md draws how they depend on each other, and
+# cmake/RonnyArchitecture.cmake holds the links allowed. Code includes headers
+# by folder: "recording/writer.hpp".
 add_subdirectory(app/protocol)
 add_subdirectory(app/recording)
+add_subdirectory(app/os)
 add_subdirectory(firmware)
 add_subdirectory(app/cli)
 if(RONNY_BUILD_STATION)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets SerialPort)
   add_subdirectory(app/model)
   add_subdirectory(app/link)
+  add_subdirectory(app/session)
   add_subdirectory(app/widgets)
   add_subdirectory(app/station)
 endif()
@@ -67,3 +72,7 @@ if(RONNY_BUILD_TESTS)
 endif()
 
 add_subdirectory(packaging)
+
+# Every library links what cmake/RonnyArchitecture.cmake (and the table of
+# docs/architecture.md) allows it, and nothing else.
+ronny_check_architecture()

@@ -1,8 +1,9 @@
 # Compiles portable C sources with every C compiler the project promises:
 # clang (-std=c99 -pedantic; warnings are errors with RONNY_WERROR) and avr-gcc for the
 # ATmega1284P (-Os, with the AVR build's flash tables and 16-bit stream
-# counts). Both run as part of the normal build; a ctest test prints the AVR
-# object sizes, another checks that the decoder's header table is in flash.
+# counts). Both run as part of the normal build; the AVR objects are listed
+# in RONNY_PROTOCOL_AVR_OBJECTS for the tests of tests/protocol (their sizes,
+# the decoder's header table in flash).
 # Missing compilers are an error when the matching option asks for them,
 # because CI installs them.
 find_program(RONNY_CLANG NAMES clang clang-14)
@@ -47,15 +48,6 @@ function(ronny_portability_checks sources include_dir)
       message(FATAL_ERROR "avr-gcc/avr-size not found (Debian: gcc-avr binutils-avr avr-libc); "
                           "configure with -DRONNY_BUILD_AVR=OFF to build without them")
     endif()
-    if(RONNY_BUILD_TESTS)
-      add_test(NAME protocol_avr_object_size
-               COMMAND ${RONNY_AVR_SIZE} --totals ${avr_objects})
-      # An image that links the decoder carries its 2 KiB header table in
-      # flash, not in RAM.
-      add_test(NAME protocol_avr_decoder_table_in_flash
-               COMMAND ${CMAKE_COMMAND} -DAVR_OBJDUMP=${RONNY_AVR_OBJDUMP}
-                       -DELF=${CMAKE_CURRENT_BINARY_DIR}/portability/avr/ronny_decoder.o
-                       -DSYMBOLS=header_rows -P ${avr_common_dir}/avr_in_flash.cmake)
-    endif()
   endif()
+  set(RONNY_PROTOCOL_AVR_OBJECTS ${avr_objects} CACHE INTERNAL "The protocol library's AVR objects")
 endfunction()

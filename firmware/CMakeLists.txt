@@ -19,7 +19,7 @@ add_subdirectory(sim)
 
 # ---- the AVR images ----------------------------------------------------------
 # Built by the normal build (target ronny_avr_images, part of ALL) and checked
-# by the ctest test firmware_avr_size. RONNY_BUILD_AVR=OFF leaves them out.
+# by the tests of tests/firmware/avr. RONNY_BUILD_AVR=OFF leaves them out.
 if(RONNY_BUILD_AVR)
   include(ExternalProject)
   find_program(RONNY_AVR_SIZE NAMES avr-size)
@@ -42,21 +42,6 @@ if(RONNY_BUILD_AVR)
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON
     DEPENDS ronny_ir_tables)
-
-  if(RONNY_BUILD_TESTS)
-    # All three images must exist and be within budget.
-    add_test(NAME firmware_avr_size
-      COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${RONNY_AVR_SIZE} -DIMAGE_DIR=${ronny_avr_binary_dir}
-              -DIMAGES=control,sensor,comm -DFLASH_LIMIT=32768 -DRAM_LIMIT=4096
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/avr/common/avr_size.cmake)
-    # The IR lookup tables (4 KiB) must be in flash, not copied to RAM.
-    find_program(RONNY_AVR_OBJDUMP NAMES avr-objdump REQUIRED)
-    add_test(NAME firmware_avr_ir_tables_in_flash
-      COMMAND ${CMAKE_COMMAND} -DAVR_OBJDUMP=${RONNY_AVR_OBJDUMP}
-              -DELF=${ronny_avr_binary_dir}/ronny_sensor.elf
-              -DSYMBOLS=ir_table_short,ir_table_long
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/avr/common/avr_in_flash.cmake)
-  endif()
 endif()
 
 # ---- the emulator ---------------------------------------------------------------

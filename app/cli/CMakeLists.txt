@@ -10,8 +10,7 @@ add_executable(ronny
     cmd_encode.cpp
     json_line.cpp
     recording_input.cpp
-    pseudo_terminal.cpp
-    maze_argument.cpp
+    help_argument.cpp
     cmd_export.cpp
     csv_rows.cpp
     cmd_replay.cpp
@@ -21,6 +20,6 @@ add_executable(ronny
     emulator_program.cpp
     cmd_emu.cpp)
 target_include_directories(ronny PRIVATE ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::sim ronny::version)
+target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::sim ronny::os ronny::version)
 ronny_warnings(ronny)
 ronny_program(ronny)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cli/emulator_program.hpp"
-#include "cli/maze_argument.hpp"
+#include "cli/help_argument.hpp"
 #include "cli/subcommand.hpp"
 
 namespace ronny::cli {

@@ -14,10 +14,11 @@
 #include <vector>
 
 #include "cli/emulator_program.hpp"
-#include "cli/maze_argument.hpp"
+#include "cli/help_argument.hpp"
 #include "cli/output.hpp"
 #include "cli/subcommand.hpp"
 #include "recording/writer.hpp"
+#include "sim/maze_argument.hpp"
 #include "sim/mission_run.hpp"
 
 namespace ronny::cli {
@@ -142,7 +143,7 @@ int runMission(const std::vector<std::string> &args)
     const auto parsed = parse(args);
     if (!parsed)
         return 2;
-    const auto maze = loadMazeArgument(parsed->maze, "mission");
+    const auto maze = sim::loadMazeArgument(parsed->maze, "ronny mission: ");
     if (!maze)
         return 2;
     std::string recordError;

@@ -12,7 +12,7 @@
 #include <system_error>
 #include <vector>
 
-#include "cli/pseudo_terminal.hpp"
+#include "os/pseudo_terminal.hpp"
 #include "cli/recording_input.hpp"
 #include "cli/subcommand.hpp"
 #include "recording/play_clock.hpp"
@@ -86,7 +86,7 @@ std::chrono::steady_clock::time_point dueTime(std::chrono::steady_clock::time_po
 
 // Plays the received records as they are read; false when the client left
 // before the end.
-bool play(PseudoTerminal &terminal, RecordingStream &stream, double speed, uint64_t &bytesPlayed,
+bool play(os::PseudoTerminal &terminal, RecordingStream &stream, double speed, uint64_t &bytesPlayed,
           uint64_t &playedUs)
 {
     const auto start = std::chrono::steady_clock::now();
@@ -122,7 +122,7 @@ int runReplay(const std::vector<std::string> &args)
     if (!opened)
         return 1;
     try {
-        PseudoTerminal terminal;
+        os::PseudoTerminal terminal;
         std::printf("%s\n", terminal.path().c_str());
         std::fflush(stdout);
         std::fprintf(stderr, "ronny replay: waiting for a client to open %s\n",

@@ -15,9 +15,10 @@
 #include <system_error>
 #include <vector>
 
-#include "cli/maze_argument.hpp"
-#include "cli/pseudo_terminal.hpp"
+#include "cli/help_argument.hpp"
 #include "cli/subcommand.hpp"
+#include "os/pseudo_terminal.hpp"
+#include "sim/maze_argument.hpp"
 #include "sim/simulation.hpp"
 
 #include "protocol/ronny_protocol.h"
@@ -128,7 +129,7 @@ int serve(const SimArgs &args, const sim::Maze &maze)
     options.seed = args.seed;
     options.mode = args.mode;
     sim::Simulation simulation(maze, options);
-    PseudoTerminal terminal;
+    os::PseudoTerminal terminal;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
     std::printf("%s\n", terminal.path().c_str());
@@ -169,7 +170,7 @@ int runSim(const std::vector<std::string> &args)
     const auto parsed = parse(args);
     if (!parsed)
         return 2;
-    const auto maze = loadMazeArgument(parsed->maze, "sim");
+    const auto maze = sim::loadMazeArgument(parsed->maze, "ronny sim: ");
     if (!maze)
         return 2;
     try {

@@ -1,13 +1,14 @@
 #include "cli/emulator_program.hpp"
 
 #include <cerrno>
-#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
 
 #include <unistd.h>
+
+#include "os/program_folder.hpp"
 
 namespace ronny::cli {
 
@@ -21,11 +22,8 @@ std::optional<std::string> findEmulator()
 {
     if (const char *chosen = std::getenv("RONNY_EMU"); chosen && *chosen)
         return executable(chosen) ? std::optional<std::string>(chosen) : std::nullopt;
-    char self[PATH_MAX];
-    const ssize_t length = ::readlink("/proc/self/exe", self, sizeof self - 1);
-    if (length > 0) {
-        std::string beside(self, static_cast<size_t>(length));
-        beside = beside.substr(0, beside.find_last_of('/') + 1) + kProgram;
+    if (const std::string folder = os::programFolder(); !folder.empty()) {
+        const std::string beside = folder + "/" + kProgram;
         if (executable(beside))
             return beside;
     }

@@ -1,8 +1,8 @@
 # ronny::link: every source of robot bytes behind one face (Link): serial
 # ports, the in-process simulated robot, replays of session recordings; their
-# threads, decoding, session recording, port watching, the frames the
-# station sends, and the Session that joins the current link to the models.
-# QtCore and QtSerialPort: no widgets.
+# threads, decoding, the recording of a link's bytes into the session folder,
+# port watching. It knows nothing of the models (the Session, app/session,
+# joins a link to them). QtCore and QtSerialPort: no widgets.
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(link
     monotonic_clock.hpp
@@ -25,9 +25,6 @@ ronny_app_library(link
     replay_scan.hpp replay_scan.cpp
     replay_link.hpp replay_link.cpp
     session_recorder.hpp session_recorder.cpp
-    port_watcher.hpp port_watcher.cpp
-    command_frames.hpp command_frames.cpp
-    session.hpp session.cpp)
-target_link_libraries(ronny_link PUBLIC ronny::protocol_cpp ronny::recording ronny::sim ronny::model
-                                        Qt6::Core Qt6::SerialPort
-                                 PRIVATE ronny::version)
+    port_watcher.hpp port_watcher.cpp)
+target_link_libraries(ronny_link PUBLIC ronny::protocol_cpp ronny::recording ronny::sim
+                                        Qt6::Core Qt6::SerialPort)

@@ -8,11 +8,12 @@ ronny_app_library(station
     command_line.hpp command_line.cpp
     bundled_maze.hpp bundled_maze.cpp)
 # The maze a new user sees first (resources/mazes, bundled with the
-# programs), and where it lies relative to the program (cmake/RonnyLayout.cmake).
+# programs; its folder: ronny::os).
 set_source_files_properties(bundled_maze.cpp PROPERTIES COMPILE_DEFINITIONS
-  "RONNY_DEFAULT_MAZE_NAME=\"09-goal-far.txt\";RONNY_DATA_FROM_PROGRAM=\"${RONNY_DATA_FROM_PROGRAM}\"")
-target_link_libraries(ronny_station PUBLIC ronny::widgets ronny::link ronny::model ronny::version
-                                           Qt6::Widgets)
+  "RONNY_DEFAULT_MAZE_NAME=\"09-goal-far.txt\"")
+target_link_libraries(ronny_station PUBLIC ronny::widgets ronny::session ronny::link ronny::model ronny::version
+                                           Qt6::Widgets
+                                    PRIVATE ronny::os)
 
 add_executable(ronny-station main.cpp)
 target_link_libraries(ronny-station PRIVATE ronny::station)

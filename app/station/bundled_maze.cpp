@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <QDir>
 
+#include "os/program_folder.hpp"
+
 namespace ronny::station {
 
 namespace {
@@ -10,15 +12,16 @@ namespace {
 const QString kDefaultMaze = QStringLiteral(RONNY_DEFAULT_MAZE_NAME);
 } // namespace
 
-QString bundledMazeFolder(const QString &programDir)
+namespace {
+QString bundledDataFolder(const QString &programDir, const char *kind)
 {
-    return QDir::cleanPath(QDir(programDir).filePath(QStringLiteral(RONNY_DATA_FROM_PROGRAM "/mazes")));
+    return QString::fromStdString(os::dataFolder(programDir.toStdString())) + QLatin1Char('/') + QLatin1String(kind);
 }
+} // namespace
 
-QString bundledRecordingFolder(const QString &programDir)
-{
-    return QDir::cleanPath(QDir(programDir).filePath(QStringLiteral(RONNY_DATA_FROM_PROGRAM "/recordings")));
-}
+QString bundledMazeFolder(const QString &programDir) { return bundledDataFolder(programDir, "mazes"); }
+
+QString bundledRecordingFolder(const QString &programDir) { return bundledDataFolder(programDir, "recordings"); }
 
 QString bundledMazePath(const QString &programDir)
 {

@@ -1,9 +1,6 @@
 // Where the maze and the sample recordings that ship with the station are:
-// in share/ronny/mazes and share/ronny/recordings beside the program's bin
-// folder. The install puts it there, and the build stages
-// the same layout in the build tree (bin/ and share/ronny side by side), so
-// an installed program and a build-tree run find it the same way and no
-// path of the build machine is compiled in.
+// in mazes/ and recordings/ of the bundled data folder (os/program_folder.hpp,
+// share/ronny beside the program's bin folder, installed or in the build tree).
 #ifndef RONNY_STATION_BUNDLED_MAZE_HPP
 #define RONNY_STATION_BUNDLED_MAZE_HPP
 

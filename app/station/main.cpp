@@ -70,7 +70,7 @@ QString sessionDirectory(const StationOptions &options)
 // its banner).
 bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &options)
 {
-    ronny::link::Session &session = window.session();
+    ronny::session::Session &session = window.session();
     session.setDialect(options.dialect);
     session.setRecordingDirectory(sessionDirectory(options));
     session.setRecordingLimits(options.recordingLimits);

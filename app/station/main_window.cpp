@@ -99,11 +99,11 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     connection_->setBaud(settings_.lastBaud());
     connect(&portWatcher_, &link::PortWatcher::portsChanged, connection_, &widgets::ConnectionBar::setPorts);
     connect(connection_, &widgets::ConnectionBar::openRequested, this, &MainWindow::onOpenRequested);
-    connect(connection_, &widgets::ConnectionBar::closeRequested, &session_, &link::Session::close);
+    connect(connection_, &widgets::ConnectionBar::closeRequested, &session_, &session::Session::close);
 
-    connect(teleop_, &widgets::TeleopController::frameReady, &session_, &link::Session::send);
-    connect(teleop_, &widgets::TeleopController::stopRequested, &session_, &link::Session::sendStop);
-    connect(tuning_, &widgets::TuningPanel::frameReady, &session_, &link::Session::send);
+    connect(teleop_, &widgets::TeleopController::frameReady, &session_, &session::Session::send);
+    connect(teleop_, &widgets::TeleopController::stopRequested, &session_, &session::Session::sendStop);
+    connect(tuning_, &widgets::TuningPanel::frameReady, &session_, &session::Session::send);
     connect(tuning_, &widgets::TuningPanel::valuesSent, this,
             [this](const widgets::TuningValues &values) { settings_.setTuning(values); });
     connectSession();
@@ -143,18 +143,18 @@ void MainWindow::addStatusField(QWidget *field, int stretch)
 
 void MainWindow::connectSession()
 {
-    connect(&session_, &link::Session::linkChanged, this, &MainWindow::showLink);
-    connect(&session_, &link::Session::stateChanged, this, &MainWindow::onLinkState);
-    connect(&session_, &link::Session::sendingPermissionChanged, this, &MainWindow::updateSendingPermission);
-    connect(&session_, &link::Session::openFailed, this, &MainWindow::showOpenFailure);
-    connect(&session_, &link::Session::recordingDirectoryChanged, sessionList_,
+    connect(&session_, &session::Session::linkChanged, this, &MainWindow::showLink);
+    connect(&session_, &session::Session::stateChanged, this, &MainWindow::onLinkState);
+    connect(&session_, &session::Session::sendingPermissionChanged, this, &MainWindow::updateSendingPermission);
+    connect(&session_, &session::Session::openFailed, this, &MainWindow::showOpenFailure);
+    connect(&session_, &session::Session::recordingDirectoryChanged, sessionList_,
             &widgets::SessionList::setDirectory);
     sessionList_->setSampleDirectory(bundledRecordingFolder(QCoreApplication::applicationDirPath()));
-    connect(&session_, &link::Session::recordingStarted, this, [this](const QString &path) {
+    connect(&session_, &session::Session::recordingStarted, this, [this](const QString &path) {
         sessionList_->setCurrentRecording(path);
         statusBar()->showMessage(tr("Recording to %1").arg(QDir::toNativeSeparators(path)), 5000);
     });
-    connect(&session_, &link::Session::recordingFailed, this,
+    connect(&session_, &session::Session::recordingFailed, this,
             [this](const QString &reason) { statusBar()->showMessage(tr("Not recording: %1").arg(reason)); });
 }
 
@@ -196,7 +196,7 @@ void MainWindow::buildDocks()
     tabifyDockWidget(simulator, inspector);
     tabifyDockWidget(inspector, sessions);
     tuning->raise();
-    connect(sessionList_, &widgets::SessionList::replayRequested, &session_, &link::Session::openReplay);
+    connect(sessionList_, &widgets::SessionList::replayRequested, &session_, &session::Session::openReplay);
     defaultState_ = saveState();
 }
 

@@ -18,7 +18,7 @@
 #include <QToolBar>
 
 #include "link/port_watcher.hpp"
-#include "link/session.hpp"
+#include "session/session.hpp"
 #include "station/station_settings.hpp"
 #include "widgets/banner_area.hpp"
 #include "widgets/connection_bar.hpp"
@@ -42,7 +42,7 @@ class MainWindow : public QMainWindow {
 public:
     explicit MainWindow(StationSettings &settings, QWidget *parent = nullptr);
 
-    link::Session &session() { return session_; }
+    session::Session &session() { return session_; }
     // Starts an autonomous mission of the simulated robot as a user does:
     // the robot's switch to autonomous, then its start button.
     void startSimulatedMission();
@@ -110,7 +110,7 @@ private:
     void saveLayout();
 
     StationSettings &settings_;
-    link::Session session_;
+    session::Session session_;
     link::PortWatcher portWatcher_;
     widgets::TeleopController *teleop_;
     widgets::ConnectionBar *connection_;

@@ -1,6 +1,6 @@
 #include "station/station_settings.hpp"
 
-#include "link/command_frames.hpp"
+#include "session/command_frames.hpp"
 #include "link/serial_link.hpp"
 
 namespace ronny::station {
@@ -57,8 +57,8 @@ void StationSettings::setWindowLayout(QSize screenSize, const QByteArray &geomet
 
 widgets::TuningValues StationSettings::tuning() const
 {
-    return widgets::TuningValues{settings_->value(kKp, QString::number(link::kDefaultKp)).toString(),
-                        settings_->value(kKd, QString::number(link::kDefaultKd)).toString(),
+    return widgets::TuningValues{settings_->value(kKp, QString::number(session::kDefaultKp)).toString(),
+                        settings_->value(kKd, QString::number(session::kDefaultKd)).toString(),
                         settings_->value(kTrim, QStringLiteral("0")).toString()};
 }
 

@@ -1,6 +1,6 @@
 # ronny::widgets: the station's panels, one widget per file. They show the
-# models (ronny::model) and turn user intent into frames for a link
-# (ronny::link); the colours live here.
+# models (ronny::model) and the links (ronny::link), and turn user intent
+# into frames the session sends (ronny::session); the colours live here.
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(widgets
     paint_throttle.hpp paint_throttle.cpp
@@ -36,5 +36,5 @@ ronny_app_library(widgets
     message_banner.hpp message_banner.cpp
     dock_on_screen.hpp dock_on_screen.cpp
     reading_order.hpp reading_order.cpp)
-target_link_libraries(ronny_widgets PUBLIC ronny::link ronny::model Qt6::Gui Qt6::Widgets
+target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::link ronny::model Qt6::Gui Qt6::Widgets
                                     PRIVATE ronny::version)

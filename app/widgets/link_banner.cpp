@@ -2,7 +2,7 @@
 
 namespace ronny::widgets {
 
-LinkBanner::LinkBanner(link::Session &session, QWidget *parent) : QLabel(parent), hideTimer_(this)
+LinkBanner::LinkBanner(session::Session &session, QWidget *parent) : QLabel(parent), hideTimer_(this)
 {
     setObjectName(QStringLiteral("linkBanner"));
     setWordWrap(true);
@@ -10,7 +10,7 @@ LinkBanner::LinkBanner(link::Session &session, QWidget *parent) : QLabel(parent)
     setAutoFillBackground(true);
     hideTimer_.setSingleShot(true);
     connect(&hideTimer_, &QTimer::timeout, this, &QWidget::hide);
-    connect(&session, &link::Session::stateChanged, this, [this](link::LinkState, const QString &text) {
+    connect(&session, &session::Session::stateChanged, this, [this](link::LinkState, const QString &text) {
         linkText_ = text;
         if (wasLost_ && !isHidden()) {
             setText(tr("Link lost: %1").arg(linkText_)); // the next attempt's time

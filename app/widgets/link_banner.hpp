@@ -7,7 +7,7 @@
 #include <QLabel>
 #include <QTimer>
 
-#include "link/session.hpp"
+#include "session/session.hpp"
 
 namespace ronny::widgets {
 
@@ -17,7 +17,7 @@ public:
     // How long "link back" stays up.
     static constexpr int kBackShownMs = 5000;
 
-    explicit LinkBanner(link::Session &session, QWidget *parent = nullptr);
+    explicit LinkBanner(session::Session &session, QWidget *parent = nullptr);
 
 private:
     void followHealth(model::Health health);

@@ -5,7 +5,7 @@
 
 namespace ronny::widgets {
 
-RecordingNotice::RecordingNotice(const link::Session &session, QWidget *parent)
+RecordingNotice::RecordingNotice(const session::Session &session, QWidget *parent)
     : QFrame(parent), text_(new QLabel(this))
 {
     setObjectName(QStringLiteral("recordingNotice"));
@@ -18,9 +18,9 @@ RecordingNotice::RecordingNotice(const link::Session &session, QWidget *parent)
     auto *layout = new QHBoxLayout(this);
     layout->addWidget(text_, 1);
     hide();
-    connect(&session, &link::Session::recordingFailed, this, &RecordingNotice::showFailure);
-    connect(&session, &link::Session::recordingStarted, this, &QWidget::hide);
-    connect(&session, &link::Session::linkChanged, this, [this](link::Link *link) {
+    connect(&session, &session::Session::recordingFailed, this, &RecordingNotice::showFailure);
+    connect(&session, &session::Session::recordingStarted, this, &QWidget::hide);
+    connect(&session, &session::Session::linkChanged, this, [this](link::Link *link) {
         if (!link) {
             hide(); // no link, nothing to record
         }

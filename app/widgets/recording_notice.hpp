@@ -8,7 +8,7 @@
 #include <QFrame>
 #include <QLabel>
 
-#include "link/session.hpp"
+#include "session/session.hpp"
 
 namespace ronny::widgets {
 
@@ -16,7 +16,7 @@ class RecordingNotice : public QFrame {
     Q_OBJECT
 public:
     // Follows the session's recording.
-    explicit RecordingNotice(const link::Session &session, QWidget *parent = nullptr);
+    explicit RecordingNotice(const session::Session &session, QWidget *parent = nullptr);
 
     void showFailure(const QString &reason);
     QString text() const { return text_->text(); }

@@ -30,35 +30,35 @@ TeleopController::TeleopController(QWidget *window, QObject *parent)
 
 TeleopController::~TeleopController() { qApp->removeEventFilter(this); }
 
-std::optional<link::DriveCommand> TeleopController::commandForKey(int key)
+std::optional<session::DriveCommand> TeleopController::commandForKey(int key)
 {
     switch (key) {
     case Qt::Key_W:
-    case Qt::Key_Up: return link::DriveCommand::Forward;
+    case Qt::Key_Up: return session::DriveCommand::Forward;
     case Qt::Key_S:
-    case Qt::Key_Down: return link::DriveCommand::Backward;
+    case Qt::Key_Down: return session::DriveCommand::Backward;
     case Qt::Key_A:
-    case Qt::Key_Left: return link::DriveCommand::RotateLeft;
+    case Qt::Key_Left: return session::DriveCommand::RotateLeft;
     case Qt::Key_D:
-    case Qt::Key_Right: return link::DriveCommand::RotateRight;
-    case Qt::Key_Q: return link::DriveCommand::ForwardLeft;
-    case Qt::Key_E: return link::DriveCommand::ForwardRight;
+    case Qt::Key_Right: return session::DriveCommand::RotateRight;
+    case Qt::Key_Q: return session::DriveCommand::ForwardLeft;
+    case Qt::Key_E: return session::DriveCommand::ForwardRight;
     default: return std::nullopt;
     }
 }
 
 QList<TeleopController::KeyBinding> TeleopController::keyBindings()
 {
-    const auto drive = [](link::DriveCommand command) {
-        return tr("drive %1 while held (map or pad focused)").arg(link::driveCommandName(command));
+    const auto drive = [](session::DriveCommand command) {
+        return tr("drive %1 while held (map or pad focused)").arg(session::driveCommandName(command));
     };
     return {
-        {tr("W or Up"), drive(link::DriveCommand::Forward)},
-        {tr("S or Down"), drive(link::DriveCommand::Backward)},
-        {tr("A or Left"), drive(link::DriveCommand::RotateLeft)},
-        {tr("D or Right"), drive(link::DriveCommand::RotateRight)},
-        {tr("Q"), drive(link::DriveCommand::ForwardLeft)},
-        {tr("E"), drive(link::DriveCommand::ForwardRight)},
+        {tr("W or Up"), drive(session::DriveCommand::Forward)},
+        {tr("S or Down"), drive(session::DriveCommand::Backward)},
+        {tr("A or Left"), drive(session::DriveCommand::RotateLeft)},
+        {tr("D or Right"), drive(session::DriveCommand::RotateRight)},
+        {tr("Q"), drive(session::DriveCommand::ForwardLeft)},
+        {tr("E"), drive(session::DriveCommand::ForwardRight)},
         {tr("Esc"), tr("Stop: stop sending and send the robot a stop (anywhere in the window)")},
         {tr("Space"), tr("Stop (map or pad focused; elsewhere Space is the widget's)")},
         {tr("Tab / Shift+Tab"), tr("next / previous control; click the map or the pad to drive")},
@@ -102,7 +102,7 @@ void TeleopController::focusMoved()
     emit armedChanged(armed);
 }
 
-std::optional<link::DriveCommand> TeleopController::activeCommand() const
+std::optional<session::DriveCommand> TeleopController::activeCommand() const
 {
     if (held_.isEmpty() || isBlocked()) {
         return std::nullopt;
@@ -110,7 +110,7 @@ std::optional<link::DriveCommand> TeleopController::activeCommand() const
     return held_.constLast();
 }
 
-void TeleopController::press(link::DriveCommand command)
+void TeleopController::press(session::DriveCommand command)
 {
     const auto before = activeCommand();
     held_.removeAll(command);
@@ -118,7 +118,7 @@ void TeleopController::press(link::DriveCommand command)
     heldChanged(before);
 }
 
-void TeleopController::release(link::DriveCommand command)
+void TeleopController::release(session::DriveCommand command)
 {
     const auto before = activeCommand();
     held_.removeAll(command);
@@ -163,7 +163,7 @@ void TeleopController::setBlockedReason(const QString &reason)
     emit blockedReasonChanged(reason);
 }
 
-void TeleopController::heldChanged(std::optional<link::DriveCommand> before)
+void TeleopController::heldChanged(std::optional<session::DriveCommand> before)
 {
     const auto now = activeCommand();
     if (now == before) {
@@ -182,7 +182,7 @@ void TeleopController::heldChanged(std::optional<link::DriveCommand> before)
 void TeleopController::sendActive()
 {
     if (const auto command = activeCommand()) {
-        emit frameReady(link::driveFrame(*command));
+        emit frameReady(session::driveFrame(*command));
     } else {
         repeat_.stop();
     }

@@ -25,7 +25,7 @@
 #include <QVector>
 #include <optional>
 
-#include "link/command_frames.hpp"
+#include "session/command_frames.hpp"
 
 class QKeyEvent;
 class QWidget;
@@ -42,7 +42,7 @@ public:
     explicit TeleopController(QWidget *window, QObject *parent = nullptr);
     ~TeleopController() override;
 
-    static std::optional<link::DriveCommand> commandForKey(int key);
+    static std::optional<session::DriveCommand> commandForKey(int key);
     // Each drive key and the Stop keys with what they do, for the help.
     struct KeyBinding {
         QString keys;
@@ -55,8 +55,8 @@ public:
     bool isArmed() const;
 
     // Held inputs; a source is a key code or an on-screen button's command.
-    void press(link::DriveCommand command);
-    void release(link::DriveCommand command);
+    void press(session::DriveCommand command);
+    void release(session::DriveCommand command);
     void releaseAll();
     // The user's Stop: releaseAll() and stopRequested(), always.
     void stop();
@@ -68,13 +68,13 @@ public:
     void setBlockedReason(const QString &reason);
     QString blockedReason() const { return blockedReason_; }
     bool isBlocked() const { return !blockedReason_.isEmpty(); }
-    std::optional<link::DriveCommand> activeCommand() const;
+    std::optional<session::DriveCommand> activeCommand() const;
 
 signals:
     void frameReady(const QByteArray &frame);
     // Send the robot a stop now (the session knows the frame, if any).
     void stopRequested();
-    void activeCommandChanged(std::optional<ronny::link::DriveCommand> command);
+    void activeCommandChanged(std::optional<ronny::session::DriveCommand> command);
     void blockedReasonChanged(const QString &reason);
     void armedChanged(bool armed);
 
@@ -86,12 +86,12 @@ private:
     bool handleKey(QKeyEvent *event);
     void focusMoved();
     void sendActive();
-    void heldChanged(std::optional<link::DriveCommand> before);
+    void heldChanged(std::optional<session::DriveCommand> before);
 
     QWidget *window_;
     QList<QPointer<QWidget>> surfaces_;
     QTimer repeat_;
-    QVector<link::DriveCommand> held_; // in order of pressing; last one drives
+    QVector<session::DriveCommand> held_; // in order of pressing; last one drives
     QString blockedReason_;
     bool armed_ = false;
 };

@@ -15,12 +15,12 @@ TeleopPad::TeleopPad(TeleopController &controller, QWidget *parent)
     setToolTip(tr("Click here or on the map (or Tab here) to drive with the keys."));
     status_->setWordWrap(true);
     auto *grid = new QGridLayout;
-    grid->addWidget(makeButton(link::DriveCommand::ForwardLeft, tr("Q\nfwd left")), 0, 0);
-    grid->addWidget(makeButton(link::DriveCommand::Forward, tr("W\nforward")), 0, 1);
-    grid->addWidget(makeButton(link::DriveCommand::ForwardRight, tr("E\nfwd right")), 0, 2);
-    grid->addWidget(makeButton(link::DriveCommand::RotateLeft, tr("A\nrotate left")), 1, 0);
-    grid->addWidget(makeButton(link::DriveCommand::Backward, tr("S\nbackward")), 1, 1);
-    grid->addWidget(makeButton(link::DriveCommand::RotateRight, tr("D\nrotate right")), 1, 2);
+    grid->addWidget(makeButton(session::DriveCommand::ForwardLeft, tr("Q\nfwd left")), 0, 0);
+    grid->addWidget(makeButton(session::DriveCommand::Forward, tr("W\nforward")), 0, 1);
+    grid->addWidget(makeButton(session::DriveCommand::ForwardRight, tr("E\nfwd right")), 0, 2);
+    grid->addWidget(makeButton(session::DriveCommand::RotateLeft, tr("A\nrotate left")), 1, 0);
+    grid->addWidget(makeButton(session::DriveCommand::Backward, tr("S\nbackward")), 1, 1);
+    grid->addWidget(makeButton(session::DriveCommand::RotateRight, tr("D\nrotate right")), 1, 2);
     // Stop is the biggest control: the whole width, twice a button's height.
     stop_->setFocusPolicy(Qt::NoFocus);
     stop_->setMinimumHeight(48);
@@ -43,7 +43,7 @@ TeleopPad::TeleopPad(TeleopController &controller, QWidget *parent)
     refresh();
 }
 
-QPushButton *TeleopPad::makeButton(link::DriveCommand command, const QString &text)
+QPushButton *TeleopPad::makeButton(session::DriveCommand command, const QString &text)
 {
     auto *button = new QPushButton(text, this);
     // The pad, not the button, takes the focus: a click arms the keys.
@@ -84,7 +84,7 @@ void TeleopPad::refresh()
     if (blocked) {
         status_->setText(tr("Driving disabled: %1").arg(controller_.blockedReason()));
     } else if (const auto command = controller_.activeCommand()) {
-        status_->setText(tr("Driving: %1 (20 commands a second while held).").arg(link::driveCommandName(*command)));
+        status_->setText(tr("Driving: %1 (20 commands a second while held).").arg(session::driveCommandName(*command)));
     } else if (controller_.isArmed()) {
         status_->setText(tr("Keys drive: hold W A S D Q E or the arrows. Space or Esc stops."));
     } else {

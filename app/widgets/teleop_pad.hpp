@@ -20,7 +20,7 @@ class TeleopPad : public QFrame {
 public:
     explicit TeleopPad(TeleopController &controller, QWidget *parent = nullptr);
 
-    QPushButton *button(link::DriveCommand command) const { return buttons_.value(command); }
+    QPushButton *button(session::DriveCommand command) const { return buttons_.value(command); }
     QPushButton *stopButton() const { return stop_; }
     QString statusText() const { return status_->text(); }
 
@@ -29,11 +29,11 @@ protected:
     void focusOutEvent(QFocusEvent *event) override;
 
 private:
-    QPushButton *makeButton(link::DriveCommand command, const QString &text);
+    QPushButton *makeButton(session::DriveCommand command, const QString &text);
     void refresh();
 
     TeleopController &controller_;
-    QMap<link::DriveCommand, QPushButton *> buttons_;
+    QMap<session::DriveCommand, QPushButton *> buttons_;
     QPushButton *stop_;
     QLabel *status_;
 };

@@ -2,7 +2,7 @@
 
 #include <QObject>
 
-#include "link/command_frames.hpp"
+#include "session/command_frames.hpp"
 
 namespace ronny::widgets {
 
@@ -19,21 +19,21 @@ TuningInput parseGain(const QString &text)
 {
     if (text.trimmed().isEmpty()) {
         return {std::nullopt, QObject::tr("Enter a gain: a multiple of %1 from 0 to %2.")
-                                  .arg(link::kGainStep).arg(link::kMaxGain)};
+                                  .arg(session::kGainStep).arg(session::kMaxGain)};
     }
     const auto value = wholeNumber(text);
     if (!value) {
         return {std::nullopt, QObject::tr("\"%1\" is not a whole number.").arg(text.trimmed())};
     }
-    if (*value < 0 || *value > link::kMaxGain) {
-        return {std::nullopt, QObject::tr("Out of range: the gain must be from 0 to %1.").arg(link::kMaxGain)};
+    if (*value < 0 || *value > session::kMaxGain) {
+        return {std::nullopt, QObject::tr("Out of range: the gain must be from 0 to %1.").arg(session::kMaxGain)};
     }
     const int gain = static_cast<int>(*value);
-    const auto byte = link::gainByte(gain);
+    const auto byte = session::gainByte(gain);
     if (!byte) {
-        const int below = gain / link::kGainStep * link::kGainStep;
+        const int below = gain / session::kGainStep * session::kGainStep;
         return {std::nullopt, QObject::tr("Not a multiple of %1: try %2 or %3.")
-                                  .arg(link::kGainStep).arg(below).arg(std::min(below + link::kGainStep, link::kMaxGain))};
+                                  .arg(session::kGainStep).arg(below).arg(std::min(below + session::kGainStep, session::kMaxGain))};
     }
     return {int(*byte), QObject::tr("sends byte %1").arg(*byte)};
 }
@@ -41,15 +41,15 @@ TuningInput parseGain(const QString &text)
 TuningInput parseMotorTrim(const QString &text)
 {
     if (text.trimmed().isEmpty()) {
-        return {std::nullopt, QObject::tr("Enter a trim from %1 to %2.").arg(link::kMinMotorTrim).arg(link::kMaxMotorTrim)};
+        return {std::nullopt, QObject::tr("Enter a trim from %1 to %2.").arg(session::kMinMotorTrim).arg(session::kMaxMotorTrim)};
     }
     const auto value = wholeNumber(text);
     if (!value) {
         return {std::nullopt, QObject::tr("\"%1\" is not a whole number.").arg(text.trimmed())};
     }
-    if (*value < link::kMinMotorTrim || *value > link::kMaxMotorTrim) {
+    if (*value < session::kMinMotorTrim || *value > session::kMaxMotorTrim) {
         return {std::nullopt, QObject::tr("Out of range: the trim must be from %1 to %2.")
-                                  .arg(link::kMinMotorTrim).arg(link::kMaxMotorTrim)};
+                                  .arg(session::kMinMotorTrim).arg(session::kMaxMotorTrim)};
     }
     const int trim = static_cast<int>(*value);
     const QString side = trim < 0 ? QObject::tr(", right motor faster")

@@ -3,7 +3,7 @@
 #include <QFormLayout>
 #include <QVBoxLayout>
 
-#include "link/command_frames.hpp"
+#include "session/command_frames.hpp"
 
 namespace ronny::widgets {
 
@@ -35,20 +35,20 @@ TuningPanel::TuningPanel(const TuningValues &initial, QWidget *parent)
 
     connect(kp_, &TuningField::valueAccepted, this, [this](int byte, const QString &text) {
         sent_.kp = text;
-        emit frameReady(link::setKpFrame(static_cast<uint8_t>(byte)));
+        emit frameReady(session::setKpFrame(static_cast<uint8_t>(byte)));
         emit valuesSent(sent_);
     });
     connect(kd_, &TuningField::valueAccepted, this, [this](int byte, const QString &text) {
         sent_.kd = text;
-        emit frameReady(link::setKdFrame(static_cast<uint8_t>(byte)));
+        emit frameReady(session::setKdFrame(static_cast<uint8_t>(byte)));
         emit valuesSent(sent_);
     });
     connect(trim_, &TuningField::valueAccepted, this, [this](int trim, const QString &text) {
         sent_.trim = text;
-        emit frameReady(link::setMotorTrimFrame(static_cast<int8_t>(trim)));
+        emit frameReady(session::setMotorTrimFrame(static_cast<int8_t>(trim)));
         emit valuesSent(sent_);
     });
-    connect(calibrate_, &QPushButton::clicked, this, [this] { emit frameReady(link::calibrateTapeSensorFrame()); });
+    connect(calibrate_, &QPushButton::clicked, this, [this] { emit frameReady(session::calibrateTapeSensorFrame()); });
 }
 
 void TuningPanel::followRobot(const model::RegulatorTuning &tuning)

@@ -112,7 +112,7 @@ function(ronny_avr_image name f_cpu)
 endfunction()
 
 # A unit folder that is still empty is skipped here (the ctest test
-# firmware_avr_size then fails on the missing image); adding its
+# firmware.avr.image_size then fails on the missing image); adding its
 # CMakeLists.txt re-runs this configuration.
 foreach(unit control sensor comm)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS

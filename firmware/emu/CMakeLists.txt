@@ -21,6 +21,7 @@ add_library(ronny_emu_bus STATIC
     i2c_wire.cpp
     i2c_monitor.cpp
     twi_controller.cpp)
+add_library(ronny::emu_bus ALIAS ronny_emu_bus)
 target_include_directories(ronny_emu_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/firmware/sim)
 ronny_warnings(ronny_emu_bus)
 # Three chips run instruction by instruction: the peripheral models are on
@@ -41,18 +42,39 @@ add_library(ronny_emu STATIC
     pc_serial_line.cpp
     emulated_robot.cpp
     emulated_mission.cpp)
+add_library(ronny::emu ALIAS ronny_emu)
 target_include_directories(ronny_emu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(ronny_emu SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIRS})
 target_link_libraries(ronny_emu PUBLIC ronny_emu_bus ronny_sim_world PRIVATE PkgConfig::SIMAVR)
 ronny_warnings(ronny_emu)
 target_compile_options(ronny_emu PRIVATE -O2)
 
-# Every program that links the emulator takes this file too (simavr's leaks).
-set(RONNY_EMU_LSAN_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.cpp CACHE INTERNAL "")
+# simavr's leaks, told to the sanitizer build's leak checker: an object
+# library, since every program that links the emulator must hold the hook
+# itself (from a static library the linker would leave it out).
+add_library(ronny_emu_leak_suppressions OBJECT lsan_suppressions.cpp)
+add_library(ronny::emu_leak_suppressions ALIAS ronny_emu_leak_suppressions)
+ronny_warnings(ronny_emu_leak_suppressions)
+
+# The images ronny-emu runs unless told otherwise, in its data folder
+# (share/ronny/firmware beside bin/, as the programs find their data:
+# app/os/program_folder.hpp). Staged in the build tree only: ronny-emu is
+# not installed.
+set(ronny_emu_image_folder ${RONNY_BUILD_DATA_DIR}/firmware)
+set(ronny_emu_images)
+foreach(unit control sensor comm)
+  list(APPEND ronny_emu_images ${PROJECT_BINARY_DIR}/firmware/avr/ronny_${unit}.elf)
+endforeach()
+add_custom_target(ronny_emu_images ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ronny_emu_image_folder}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ronny_emu_images} ${ronny_emu_image_folder}
+  COMMENT "The AVR images in the data folder of ronny-emu"
+  VERBATIM)
+add_dependencies(ronny_emu_images ronny_avr_images)
 
 # The program. It sits beside `ronny`, which runs it for `ronny emu` and
-# `ronny mission --emulated`; the pseudo-terminal and the maze argument are
-# those of `ronny sim`.
+# `ronny mission --emulated`; the pseudo-terminal (ronny::os) and the maze
+# argument (ronny::sim_maze) are those of `ronny sim`.
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(ronny-emu
     emu_main.cpp
@@ -60,15 +82,9 @@ add_executable(ronny-emu
     emu_serve.cpp
     emu_mission_command.cpp
     emu_run.cpp
-    emu_bench.cpp
-    ${PROJECT_SOURCE_DIR}/app/cli/pseudo_terminal.cpp
-    ${PROJECT_SOURCE_DIR}/app/cli/maze_argument.cpp
-    ${RONNY_EMU_LSAN_SOURCE})
-target_include_directories(ronny-emu PRIVATE ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(ronny-emu PRIVATE ronny_emu ronny::sim ronny::version nlohmann_json::nlohmann_json)
-target_compile_definitions(ronny-emu PRIVATE
-    RONNY_EMU_DEFAULT_IMAGE_DIR="${PROJECT_BINARY_DIR}/firmware/avr"
-    RONNY_EMU_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
+    emu_bench.cpp)
+target_link_libraries(ronny-emu PRIVATE ronny_emu ronny_emu_leak_suppressions ronny::sim ronny::os ronny::version
+                                        nlohmann_json::nlohmann_json)
 set_target_properties(ronny-emu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RONNY_BUILD_BIN_DIR})
-add_dependencies(ronny-emu ronny_avr_images)
+add_dependencies(ronny-emu ronny_emu_images)
 ronny_warnings(ronny-emu)

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "os/program_folder.hpp"
+
 namespace ronny::emu {
 
 const char *const kEmuUsage =
@@ -17,7 +19,7 @@ const char *const kEmuUsage =
     "          run for S emulated seconds and print what the chips did\n"
     "  bench   [--maze FILE]...\n"
     "          speed, stack use and mission results next to the simulator's\n"
-    "images (default: the build's firmware/avr, or $RONNY_IMAGES):\n"
+    "images (default: $RONNY_IMAGES, else firmware/ in the data folder, share/ronny beside bin/):\n"
     "  --images DIR   ronny_control.elf, ronny_sensor.elf, ronny_comm.elf in DIR\n"
     "  --control FILE, --sensor FILE, --comm FILE   one image each\n";
 
@@ -40,7 +42,7 @@ std::string defaultImageDirectory()
 {
     if (const char *fromEnvironment = std::getenv("RONNY_IMAGES"); fromEnvironment && *fromEnvironment)
         return fromEnvironment;
-    return RONNY_EMU_DEFAULT_IMAGE_DIR;
+    return os::dataFolder() + "/firmware";
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 #include "emu_commands.hpp"
 #include "emulated_mission.hpp"
 #include "mission_run.hpp"
+#include "os/program_folder.hpp"
 
 namespace ronny::emu {
 
@@ -62,8 +63,7 @@ int runBench(const EmuArguments &args)
 {
     std::vector<std::string> mazes = args.mazes;
     if (mazes.empty())
-        mazes = {std::string(RONNY_EMU_MAZE_DIR) + "/01-straight.txt",
-                 std::string(RONNY_EMU_MAZE_DIR) + "/08-goal-next-to-start.txt"};
+        mazes = {os::dataFolder() + "/mazes/01-straight.txt", os::dataFolder() + "/mazes/08-goal-next-to-start.txt"};
     std::printf("ronny-emu bench: images %s, %s, %s\n", args.images.control.c_str(), args.images.sensor.c_str(),
                 args.images.comm.c_str());
     double emulatedTotal = 0.0, wallTotal = 0.0;

@@ -9,7 +9,7 @@
 
 #include "emu_arguments.hpp"
 #include "maze.hpp"
-#include "cli/maze_argument.hpp"
+#include "maze_argument.hpp"
 
 namespace ronny::emu {
 
@@ -21,7 +21,7 @@ int runRunCommand(const EmuArguments &args);
 int runBench(const EmuArguments &args);
 
 // The maze, or nullopt after telling why on stderr (as `ronny` does).
-inline std::optional<sim::Maze> loadMazeForEmulator(const std::string &path) { return cli::loadMazeArgument(path); }
+inline std::optional<sim::Maze> loadMazeForEmulator(const std::string &path) { return sim::loadMazeArgument(path); }
 // "control 12818 B, sensor 15700 B, comm 15510 B".
 std::string describeStackFree(const class EmulatedRobot &robot);
 

@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "emu_commands.hpp"
-#include "cli/pseudo_terminal.hpp"
+#include "os/pseudo_terminal.hpp"
 
 namespace ronny::emu {
 
@@ -67,9 +67,9 @@ int runServe(const EmuArguments &args)
         return 2;
     EmulatedRobot robot(*maze, args.images, args.emulatorOptions());
     const sim::Pose start = robot.world().pose();
-    std::unique_ptr<cli::PseudoTerminal> terminal;
+    std::unique_ptr<os::PseudoTerminal> terminal;
     try {
-        terminal = std::make_unique<cli::PseudoTerminal>();
+        terminal = std::make_unique<os::PseudoTerminal>();
     } catch (const std::system_error &error) {
         std::fprintf(stderr, "ronny-emu: %s\n", error.what());
         return 1;

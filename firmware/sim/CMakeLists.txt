@@ -12,6 +12,7 @@ add_library(ronny_sim_maze STATIC
     maze_generate.cpp
     maze_paths.cpp
     maze_load.cpp
+    maze_argument.cpp
     random.cpp)
 target_include_directories(ronny_sim_maze PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ronny_warnings(ronny_sim_maze)

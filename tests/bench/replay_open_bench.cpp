@@ -19,10 +19,11 @@
 #include <vector>
 
 #include "link/replay_link.hpp"
-#include "link/session.hpp"
+#include "session/session.hpp"
 #include "long_session.hpp"
 
 using namespace ronny::link;
+using namespace ronny::session;
 
 namespace {
 

@@ -5,7 +5,6 @@ set(RONNY_CLI_WORK_DIR ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${RONNY_CLI_WORK_DIR})
 
 add_executable(cli_tests
-  process_runner.cpp
   cli_test.cpp
   sample_test.cpp
   recording_commands_test.cpp
@@ -13,8 +12,9 @@ add_executable(cli_tests
   sim_commands_test.cpp
   sim_pty_test.cpp)
 # ronny::protocol_cpp brings the C library (to build input streams) and
-# nlohmann json; the recording test support writes recordings from chunks.
-target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp ronny::sim recording_test_support GTest::gtest_main)
+# nlohmann json; the recording test files write recordings from chunks.
+target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp ronny::sim ronny_recording_test_files ronny_test_process
+                                        GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   RONNY_CLI_PATH="$<TARGET_FILE:ronny>"
   RONNY_CLI_WORK_DIR="${RONNY_CLI_WORK_DIR}"
@@ -23,4 +23,4 @@ target_compile_definitions(cli_tests PRIVATE
 ronny_warnings(cli_tests)
 # The tests run the binary: build it whenever the tests are built.
 add_dependencies(cli_tests ronny)
-gtest_discover_tests(cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60)
+ronny_discover_tests(cli_tests)

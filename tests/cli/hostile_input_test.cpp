@@ -18,7 +18,7 @@
 #include "ronny_command.hpp"
 #include "protocol/ronny_protocol.h"
 #include "recording/record_encoding.hpp"
-#include "test_support.hpp"
+#include "recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

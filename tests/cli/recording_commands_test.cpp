@@ -16,7 +16,7 @@
 #include "protocol/ronny_protocol.h"
 #include "recording/format.hpp"
 #include "recording/reader.hpp"
-#include "test_support.hpp"
+#include "recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

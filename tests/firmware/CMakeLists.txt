@@ -1,8 +1,10 @@
-# Host tests of the firmware: tests/firmware/<folder> tests firmware/core/<folder>
-# (executable firmware_<folder>_tests, ctest names "fw_<folder>."), and
-# tests/firmware/avr checks the AVR images themselves.
-add_subdirectory(bus)
-add_subdirectory(control)
-add_subdirectory(sensor)
-add_subdirectory(comm)
+# Tests of the firmware, folder by folder as firmware/ is: the portable cores
+# on the host (core/<unit>), the AVR images themselves (avr), the simulator
+# (sim) and the emulator (emu).
+add_subdirectory(core/bus)
+add_subdirectory(core/control)
+add_subdirectory(core/sensor)
+add_subdirectory(core/comm)
 add_subdirectory(avr)
+add_subdirectory(sim)
+add_subdirectory(emu)

@@ -21,7 +21,7 @@ set_target_properties(protocol_tests PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_include_directories(protocol_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(protocol_tests PRIVATE ronny_protocol_cpp GTest::gtest_main)
 ronny_warnings(protocol_tests)
-gtest_discover_tests(protocol_tests TEST_PREFIX "protocol." DISCOVERY_TIMEOUT 60)
+ronny_discover_tests(protocol_tests)
 
 # The differential test once more against the library compiled with 16-bit
 # stream offsets and counts, the width the AVR build chooses.
@@ -34,4 +34,16 @@ add_executable(protocol_count16_tests event_log.cpp decoder_differential_test.cp
 target_include_directories(protocol_count16_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(protocol_count16_tests PRIVATE ronny_protocol_count16 GTest::gtest_main)
 ronny_warnings(protocol_count16_tests)
-gtest_discover_tests(protocol_count16_tests TEST_PREFIX "protocol.count16." DISCOVERY_TIMEOUT 60)
+ronny_discover_tests(protocol_count16_tests PART count16)
+
+# The protocol library compiled for the ATmega1284P (cmake/RonnyPortabilityChecks.cmake):
+# the objects' sizes, and an image that links the decoder carries its 2 KiB
+# header table in flash, not in RAM.
+if(RONNY_BUILD_AVR)
+  ronny_add_test(avr_object_size COMMAND ${RONNY_AVR_SIZE} --totals ${RONNY_PROTOCOL_AVR_OBJECTS})
+  set(decoder_object ${RONNY_PROTOCOL_AVR_OBJECTS})
+  list(FILTER decoder_object INCLUDE REGEX "/ronny_decoder\\.o$")
+  ronny_add_test(avr_decoder_table_in_flash
+    COMMAND ${CMAKE_COMMAND} -DAVR_OBJDUMP=${RONNY_AVR_OBJDUMP} -DELF=${decoder_object}
+            -DSYMBOLS=header_rows -P ${PROJECT_SOURCE_DIR}/firmware/avr/common/avr_in_flash.cmake)
+endif()

@@ -3,29 +3,18 @@
 # `ronny` commands that read recordings are tested in tests/cli; the reader's
 # fuzz target is tests/fuzz/recording.)
 
-# The scripted sample session; also the source of the bundled sample file.
-add_library(recording_sample_session STATIC sample_session.cpp)
-target_include_directories(recording_sample_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(recording_sample_session PUBLIC ronny::recording ronny::protocol)
-ronny_warnings(recording_sample_session)
-
+# The scripted sample session (tests/support/sample_session.cpp) is the
+# source of the bundled sample file.
 add_executable(make_sample_recording make_sample_recording.cpp)
-target_link_libraries(make_sample_recording PRIVATE recording_sample_session)
+target_link_libraries(make_sample_recording PRIVATE ronny_recording_sample_session)
 ronny_warnings(make_sample_recording)
 
 # Rewrites resources/recordings/sample-session.ronnyrec (run by hand after
-# changing sample_session.cpp; the sample test says when it is stale).
+# changing tests/support/sample_session.cpp; the sample test says when it is stale).
 set(RONNY_SAMPLE_RECORDING ${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec)
 add_custom_target(ronny_sample_recording
   COMMAND make_sample_recording ${RONNY_SAMPLE_RECORDING}
   COMMENT "Writing resources/recordings/sample-session.ronnyrec" VERBATIM)
-
-# Scratch files and recordings written from chunks (also for tests/cli).
-add_library(recording_test_support STATIC test_support.cpp)
-target_link_libraries(recording_test_support PUBLIC recording_sample_session)
-target_compile_definitions(recording_test_support PRIVATE
-  RONNY_RECORDING_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
-ronny_warnings(recording_test_support)
 
 add_executable(recording_tests
   format_test.cpp
@@ -36,7 +25,7 @@ add_executable(recording_tests
   resync_test.cpp
   session_summary_test.cpp
   sample_recording_test.cpp)
-target_link_libraries(recording_tests PRIVATE recording_test_support GTest::gtest_main)
+target_link_libraries(recording_tests PRIVATE ronny_recording_test_files GTest::gtest_main)
 target_compile_definitions(recording_tests PRIVATE RONNY_SAMPLE_RECORDING="${RONNY_SAMPLE_RECORDING}")
 ronny_warnings(recording_tests)
-gtest_discover_tests(recording_tests TEST_PREFIX "recording." DISCOVERY_TIMEOUT 60)
+ronny_discover_tests(recording_tests)

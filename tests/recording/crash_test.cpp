@@ -15,7 +15,7 @@
 
 #include "recording/reader.hpp"
 #include "recording/writer.hpp"
-#include "test_support.hpp"
+#include "recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

@@ -14,7 +14,7 @@
 #include "recording/sniff.hpp"
 #include "recording/wall_clock.hpp"
 #include "recording/writer.hpp"
-#include "test_support.hpp"
+#include "recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

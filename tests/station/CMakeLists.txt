@@ -1,13 +1,7 @@
 # Tests of app/station: the whole window around its session, over real
 # pseudo-terminals and the in-process simulated robot, and the program
 # itself. They run on Qt's offscreen platform, so no display is needed.
-add_library(ronny_station_window_support STATIC
-    temporary_settings.hpp temporary_settings.cpp
-    window_checks.hpp window_checks.cpp
-    station_over_pty.hpp station_over_pty.cpp)
-target_include_directories(ronny_station_window_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ronny_station_window_support PUBLIC ronny::station ronny_station_test_support)
-ronny_warnings(ronny_station_window_support)
+# The window's helpers are tests/support's ronny_station_window_support.
 
 ronny_station_tests(station SERIAL
   SOURCES
@@ -33,8 +27,10 @@ ronny_station_tests(station SERIAL
     replay_round_trip_test.cpp
     recording_failure_test.cpp
   LIBRARIES ronny_station_window_support ronny::version)
-# The crash-safety test runs the real program.
+# The crash-safety test runs the real program; the layout test writes its
+# renders (layout-WxH.png) into the output folder.
 add_dependencies(station_tests ronny-station)
+ronny_test_output_folder(station_tests)
 target_compile_definitions(station_tests PRIVATE
   RONNY_STATION_PROGRAM="$<TARGET_FILE:ronny-station>"
   RONNY_STATION_PROGRAM_DIR="$<TARGET_FILE_DIR:ronny-station>"
@@ -43,15 +39,15 @@ target_compile_definitions(station_tests PRIVATE
 
 # The program itself: --version prints the project's version; a screenshot
 # run on the offscreen platform writes a PNG and exits 0; bad options exit 2.
-add_test(NAME station.program.version COMMAND ronny-station --version)
+ronny_add_test(program.version COMMAND ronny-station --version)
 set_tests_properties(station.program.version PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
   PASS_REGULAR_EXPRESSION "(^|\n)ronny-station ${PROJECT_VERSION}\n")
-add_test(NAME station.program.bad_option COMMAND ronny-station --baud fast)
+ronny_add_test(program.bad_option COMMAND ronny-station --baud fast)
 set_tests_properties(station.program.bad_option PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
   PASS_REGULAR_EXPRESSION "ronny-station: --baud needs a positive whole number, not .fast.")
-add_test(NAME station.program.screenshot
+ronny_add_test(program.screenshot
   COMMAND sh -c "rm -f \"$1\" && \"$0\" --port \"$1.missing-port\" --screenshot \"$1\" --after 0.5 && test -s \"$1\""
           $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-screenshot-test.png)
 set_tests_properties(station.program.screenshot PROPERTIES
@@ -60,7 +56,7 @@ set_tests_properties(station.program.screenshot PROPERTIES
 
 # Replay from the command line: the bundled sample session opens, plays and
 # is shown; a file that is no recording is refused with the reason (exit 2).
-add_test(NAME station.program.replay
+ronny_add_test(program.replay
   COMMAND sh -c "rm -f \"$1\" && \"$0\" --replay \"$2\" --screenshot \"$1\" --after 0.5 && test -s \"$1\""
           $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-replay-test.png
           ${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec)
@@ -70,13 +66,13 @@ set_tests_properties(station.program.replay PROPERTIES
 # A maze that cannot be used, named on the command line of a program that is
 # seen (here: one asked for a screenshot): the reason goes to stderr, the
 # window stays open with it (the screenshot is written, exit 0).
-add_test(NAME station.program.bad_maze_keeps_the_window_open
+ronny_add_test(program.bad_maze_keeps_the_window_open
   COMMAND sh -c "rm -f \"$1\" && \"$0\" --no-record --sim \"$1.missing.maze\" --screenshot \"$1\" --after 0.5 2>\"$1.err\" && test -s \"$1\" && grep -q 'ronny-station: Could not start the simulated robot' \"$1.err\""
           $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-bad-maze-test.png)
 set_tests_properties(station.program.bad_maze_keeps_the_window_open PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
   TIMEOUT 60)
-add_test(NAME station.program.replay_not_a_recording
+ronny_add_test(program.replay_not_a_recording
   COMMAND ronny-station --replay ${PROJECT_SOURCE_DIR}/docs/recording-format.md)
 set_tests_properties(station.program.replay_not_a_recording PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
@@ -89,16 +85,17 @@ set_tests_properties(station.program.replay_not_a_recording PROPERTIES
 add_executable(station_x11_tests x_main.cpp x_server.hpp x_server.cpp x_window_test.cpp)
 target_link_libraries(station_x11_tests PRIVATE ronny_station_window_support GTest::gtest)
 ronny_warnings(station_x11_tests)
+ronny_test_output_folder(station_x11_tests)
 # A session bus that cannot exist: with none set, Qt's D-Bus thread has
 # libdbus start one, which forks a multi-threaded sanitizer process, and the
 # child can hang for ever on a lock another thread held at the fork.
 set(x11_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/x11-leak-suppressions.txt"
     "DBUS_SESSION_BUS_ADDRESS=unix:path=/nonexistent/ronny-test-no-session-bus")
 foreach(screen 1024x600 1280x720 1920x1080)
-  add_test(NAME station_x11.${screen} COMMAND station_x11_tests ${screen})
-  set_tests_properties(station_x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+  ronny_add_test(x11.${screen} COMMAND station_x11_tests ${screen})
+  set_tests_properties(station.x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
     ENVIRONMENT "${x11_environment}")
 endforeach()
-add_test(NAME station_x11.3840x2160_scale2 COMMAND station_x11_tests 3840x2160)
-set_tests_properties(station_x11.3840x2160_scale2 PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+ronny_add_test(x11.3840x2160_scale2 COMMAND station_x11_tests 3840x2160)
+set_tests_properties(station.x11.3840x2160_scale2 PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
   ENVIRONMENT "QT_SCALE_FACTOR=2;${x11_environment}")

@@ -13,6 +13,7 @@
 #include "station_over_pty.hpp"
 
 using namespace ronny::link;
+using namespace ronny::session;
 using namespace ronny::test;
 using namespace ronny::widgets;
 

@@ -4,8 +4,8 @@
 // fully inside the window; the window may be made that small; at 1920x1080
 // the map and the plot get the space; no label is cut (a text that does not
 // fit is elided on purpose, with all of it in the tooltip; the map's hover
-// text fits whole; the robot drawing's texts lie apart). Each size leaves a screenshot in the build folder
-// (layout-WxH.png).
+// text fits whole; the robot drawing's texts lie apart). Each size leaves a
+// screenshot in the tests' output folder of the build tree (layout-WxH.png).
 #include <QDockWidget>
 #include <QGuiApplication>
 #include <QLabel>
@@ -43,8 +43,10 @@ protected:
     void SetUp() override { window = shownWindow(settings, GetParam()); }
     void TearDown() override
     {
-        const QString name = QStringLiteral("layout-%1x%2.png").arg(GetParam().width()).arg(GetParam().height());
-        window->grab().save(name);
+        const QString name = QStringLiteral(RONNY_TEST_OUTPUT_DIR "/layout-%1x%2.png")
+                                 .arg(GetParam().width())
+                                 .arg(GetParam().height());
+        EXPECT_TRUE(window->grab().save(name)) << name.toStdString();
         window.reset();
     }
     TemporarySettings settings;

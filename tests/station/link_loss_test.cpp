@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "event_loop.hpp"
-#include "link/command_frames.hpp"
+#include "session/command_frames.hpp"
 #include "pty_pair.hpp"
 #include "robot_frames.hpp"
 #include "stable_port_name.hpp"
@@ -14,6 +14,7 @@
 #include "temporary_settings.hpp"
 
 using namespace ronny::link;
+using namespace ronny::session;
 using namespace ronny::model;
 using namespace ronny::station;
 using namespace ronny::test;

@@ -11,7 +11,7 @@
 
 #include "event_loop.hpp"
 #include "link/replay_link.hpp"
-#include "link/session.hpp"
+#include "session/session.hpp"
 #include "long_session.hpp"
 #include "model_snapshot.hpp"
 #include "scanned_replay.hpp"
@@ -19,6 +19,7 @@
 #include "temporary_settings.hpp"
 
 using namespace ronny::link;
+using namespace ronny::session;
 using namespace ronny::station;
 using namespace ronny::test;
 

@@ -13,6 +13,7 @@
 #include "temporary_settings.hpp"
 
 using namespace ronny::link;
+using namespace ronny::session;
 using namespace ronny::model;
 using namespace ronny::station;
 using namespace ronny::test;

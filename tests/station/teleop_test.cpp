@@ -11,6 +11,7 @@
 #include "station_over_pty.hpp"
 
 using namespace ronny::link;
+using namespace ronny::session;
 using namespace ronny::model;
 using namespace ronny::station;
 using namespace ronny::test;

@@ -80,8 +80,10 @@ TEST_F(RealWindow, TheWindowFitsTheScreenWithEveryPanelOnIt)
     const int slack = window->devicePixelRatio() == 1.0 ? 0 : 1;
     const QRect screen = window->screen()->availableGeometry().adjusted(-slack, -slack, slack, slack);
     const QRect frame = window->frameGeometry();
-    window->screen()->grabWindow(0).save(
-        QStringLiteral("x11-%1x%2.png").arg(window->screen()->size().width()).arg(window->screen()->size().height()));
+    const QString render = QStringLiteral(RONNY_TEST_OUTPUT_DIR "/x11-%1x%2.png")
+                               .arg(window->screen()->size().width())
+                               .arg(window->screen()->size().height());
+    EXPECT_TRUE(window->screen()->grabWindow(0).save(render)) << render.toStdString();
     EXPECT_TRUE(screen.contains(frame)) << "frame " << frame.x() << "," << frame.y() << " " << frame.width() << "x"
                                         << frame.height() << " on a screen of " << screen.width() << "x"
                                         << screen.height();

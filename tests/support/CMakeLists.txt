@@ -1,6 +1,35 @@
-# Helpers shared by the tests of the station's folders (model, link,
-# widgets, station) and its benchmark: the Qt event loop, robot frames,
-# timed events, a pseudo-terminal pair, model snapshots, scripted sessions.
+# The helpers that tests of more than one folder use (and only those: a
+# helper of one folder stays in it), one library per kind of helper.
+
+# ronny_test_process: runs the real programs (`ronny`, `ronny-emu`) to their
+# end or in the background (tests/cli, tests/firmware/emu).
+add_library(ronny_test_process STATIC process_runner.hpp process_runner.cpp)
+target_include_directories(ronny_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+ronny_warnings(ronny_test_process)
+
+# ronny_recording_sample_session: the scripted sample session, also the
+# source of the bundled sample file (tests/recording/make_sample_recording).
+add_library(ronny_recording_sample_session STATIC sample_session.hpp sample_session.cpp)
+target_include_directories(ronny_recording_sample_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ronny_recording_sample_session PUBLIC ronny::recording ronny::protocol)
+ronny_warnings(ronny_recording_sample_session)
+
+# ronny_recording_test_files: scratch files under the build tree and
+# recordings written from chunks (tests/recording, tests/cli).
+add_library(ronny_recording_test_files STATIC recording_files.hpp recording_files.cpp)
+target_link_libraries(ronny_recording_test_files PUBLIC ronny_recording_sample_session)
+target_compile_definitions(ronny_recording_test_files PRIVATE
+  RONNY_RECORDING_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+ronny_warnings(ronny_recording_test_files)
+
+if(NOT RONNY_BUILD_STATION)
+  return()
+endif()
+
+# ronny_station_test_support: what the tests of the station's folders
+# (model, link, session, widgets, station), the emulator's station test and
+# the benchmarks share: the Qt event loop, robot frames, timed events, a
+# pseudo-terminal pair, model snapshots, scripted sessions.
 # ronny_qt_test_main: the GoogleTest main of the Qt tests (one QApplication,
 # offscreen).
 find_package(Qt6 REQUIRED COMPONENTS Test)
@@ -18,13 +47,23 @@ add_library(ronny_station_test_support STATIC
     long_session.hpp long_session.cpp
     scanned_replay.hpp scanned_replay.cpp)
 target_include_directories(ronny_station_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ronny_station_test_support PUBLIC ronny::link ronny::model ronny::recording
+target_link_libraries(ronny_station_test_support PUBLIC ronny::session ronny::link ronny::model ronny::recording
                                                         Qt6::Test GTest::gtest)
 ronny_warnings(ronny_station_test_support)
 
 add_library(ronny_qt_test_main STATIC qt_test_main.cpp)
 target_link_libraries(ronny_qt_test_main PUBLIC Qt6::Widgets GTest::gtest)
 ronny_warnings(ronny_qt_test_main)
+
+# ronny_station_window_support: the whole window in a test (tests/station,
+# the benchmarks): settings in a temporary file, checks of what a window
+# shows, the window on a robot behind a pseudo-terminal.
+add_library(ronny_station_window_support STATIC
+    temporary_settings.hpp temporary_settings.cpp
+    window_checks.hpp window_checks.cpp
+    station_over_pty.hpp station_over_pty.cpp)
+target_link_libraries(ronny_station_window_support PUBLIC ronny::station ronny_station_test_support)
+ronny_warnings(ronny_station_window_support)
 
 # ronny_station_tests(<folder> SOURCES <files...> LIBRARIES <libraries...>
 #                     [SERIAL]): the test executable <folder>_tests of one
@@ -40,6 +79,5 @@ function(ronny_station_tests folder)
   if(arg_SERIAL)
     list(APPEND properties RUN_SERIAL TRUE)
   endif()
-  gtest_discover_tests(${folder}_tests TEST_PREFIX "${folder}." DISCOVERY_TIMEOUT 60
-                       PROPERTIES ${properties})
+  ronny_discover_tests(${folder}_tests PROPERTIES ${properties})
 endfunction()

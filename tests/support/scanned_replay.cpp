@@ -5,7 +5,7 @@
 
 namespace ronny::test {
 
-bool openScannedReplay(link::Session &session, const QString &path, int timeoutMs)
+bool openScannedReplay(session::Session &session, const QString &path, int timeoutMs)
 {
     if (!session.openReplay(path)) {
         return false;

@@ -5,13 +5,13 @@
 
 #include <QString>
 
-#include "link/session.hpp"
+#include "session/session.hpp"
 
 namespace ronny::test {
 
 // Session::openReplay, then events processed until the file was read
 // through; false when it could not be opened or read in `timeoutMs`.
-bool openScannedReplay(link::Session &session, const QString &path, int timeoutMs = 30000);
+bool openScannedReplay(session::Session &session, const QString &path, int timeoutMs = 30000);
 
 } // namespace ronny::test
 

@@ -13,3 +13,6 @@ ronny_station_tests(widgets SERIAL
     session_list_test.cpp
     replay_seek_bar_test.cpp
   LIBRARIES ronny::widgets ronny::version)
+# The palette test writes its renders (palette-light-*.png, palette-dark-*.png)
+# into the output folder.
+ronny_test_output_folder(widgets_tests)

@@ -1,8 +1,8 @@
 // Light and dark desktop palettes: the plot's series, its toggles' texts and
 // the map's squares are rendered in both, and every colour that carries
 // information stays readable against what it is drawn on (contrast ratio)
-// and distinct from its neighbours. Renders are left in the build folder
-// (palette-light-*.png, palette-dark-*.png).
+// and distinct from its neighbours. Renders are left in the tests' output
+// folder of the build tree (palette-light-*.png, palette-dark-*.png).
 #include <QImage>
 #include <QStyle>
 #include <QStyleFactory>
@@ -58,8 +58,8 @@ protected:
     QPalette palette() const { return GetParam() ? darkPalette() : lightPalette(); }
     QString name(const char *what) const
     {
-        return QStringLiteral("palette-%1-%2.png").arg(GetParam() ? QStringLiteral("dark") : QStringLiteral("light"),
-                                                       QLatin1String(what));
+        return QStringLiteral(RONNY_TEST_OUTPUT_DIR "/palette-%1-%2.png")
+            .arg(GetParam() ? QStringLiteral("dark") : QStringLiteral("light"), QLatin1String(what));
     }
 };
 
@@ -92,7 +92,7 @@ TEST_P(Palettes, SeriesAreReadableOnThePlotAndDistinct)
     plot.setPalette(colours);
     plot.resize(640, 260);
     const QImage image = plot.grab().toImage();
-    image.save(name("plot"));
+    EXPECT_TRUE(image.save(name("plot")));
     EXPECT_EQ(image.pixelColor(plot.width() / 2, 2), colours.color(QPalette::Base));
     std::set<QRgb> drawn;
     for (int y = 0; y < image.height(); ++y) {
@@ -115,7 +115,7 @@ TEST_P(Palettes, TheTogglesTakeTheirSeriesColour)
             << series;
     }
     panel.resize(640, 320);
-    panel.grab().save(name("plot-panel"));
+    EXPECT_TRUE(panel.grab().save(name("plot-panel")));
 }
 
 TEST_P(Palettes, MapSquaresAreReadableAndDistinct)
@@ -129,7 +129,7 @@ TEST_P(Palettes, MapSquaresAreReadableAndDistinct)
     view.setPalette(palette());
     view.resize(17 * 24, 17 * 24);
     const QImage image = view.grab().toImage();
-    image.save(name("map"));
+    EXPECT_TRUE(image.save(name("map")));
     const auto at = [&](QPoint cell) {
         const QRectF rect = view.cellRect(cell);
         return image.pixelColor((rect.topLeft() + QPointF(rect.width() / 4, rect.height() / 4)).toPoint());

@@ -10,12 +10,13 @@
 #include "scanned_replay.hpp"
 #include "exploring_session.hpp"
 #include "link/replay_link.hpp"
-#include "link/session.hpp"
+#include "session/session.hpp"
 #include "recording/reader.hpp"
 #include "robot_frames.hpp"
 #include "widgets/replay_controls.hpp"
 
 using namespace ronny::link;
+using namespace ronny::session;
 using namespace ronny::test;
 using namespace ronny::widgets;
 using Kind = ReplayMark::Kind;

@@ -8,7 +8,7 @@
 # initial values of .data are stored in flash); RAM is .data + .bss +
 # .noinit. Fails when an image is missing or over a limit, unless CHECK is
 # OFF (after each link, to record the sizes without failing the build; the
-# ctest test firmware_avr_size checks). With REPORT, the output is also
+# ctest test firmware.avr.image_size checks). With REPORT, the output is also
 # written to that file.
 foreach(required AVR_SIZE IMAGE_DIR IMAGES)
   if(NOT DEFINED ${required})

@@ -5,6 +5,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 # The IR polynomials, in double precision: used by the generator, the tests
 # that check the tables and the simulator's IR model (never by the chip).
 add_library(ronny_ir_polynomial STATIC ${RONNY_FW_SENSOR_POLYNOMIAL_SOURCES})
+add_library(ronny::ir_polynomial ALIAS ronny_ir_polynomial)
 target_include_directories(ronny_ir_polynomial PUBLIC ${RONNY_FW_SENSOR_INCLUDE_DIR})
 target_link_libraries(ronny_ir_polynomial PUBLIC ronny_protocol m)
 set_target_properties(ronny_ir_polynomial PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
@@ -28,6 +29,7 @@ add_custom_command(
 add_custom_target(ronny_ir_tables DEPENDS ${RONNY_IR_TABLES_C})
 
 add_library(ronny_fw_sensor STATIC ${RONNY_FW_SENSOR_SOURCES} ${RONNY_IR_TABLES_C})
+add_library(ronny::fw_sensor ALIAS ronny_fw_sensor)
 target_include_directories(ronny_fw_sensor PUBLIC ${RONNY_FW_SENSOR_INCLUDE_DIR})
 target_link_libraries(ronny_fw_sensor PUBLIC ronny_fw_bus ronny_protocol)
 set_target_properties(ronny_fw_sensor PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

@@ -29,4 +29,17 @@ target_compile_definitions(firmware_avr_tests PRIVATE
   RONNY_AVR_RECURSIVE_IMAGE="${recursive_image}")
 add_dependencies(firmware_avr_tests ronny_avr_images firmware_avr_test_images)
 ronny_warnings(firmware_avr_tests)
-gtest_discover_tests(firmware_avr_tests TEST_PREFIX "fw_avr.")
+ronny_discover_tests(firmware_avr_tests)
+
+# All three images must exist and be within budget.
+set(avr_common_dir ${PROJECT_SOURCE_DIR}/firmware/avr/common)
+ronny_add_test(image_size
+  COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${RONNY_AVR_SIZE} -DIMAGE_DIR=${PROJECT_BINARY_DIR}/firmware/avr
+          -DIMAGES=control,sensor,comm -DFLASH_LIMIT=32768 -DRAM_LIMIT=4096
+          -P ${avr_common_dir}/avr_size.cmake)
+# The IR lookup tables (4 KiB) must be in flash, not copied to RAM.
+ronny_add_test(ir_tables_in_flash
+  COMMAND ${CMAKE_COMMAND} -DAVR_OBJDUMP=${RONNY_AVR_OBJDUMP}
+          -DELF=${PROJECT_BINARY_DIR}/firmware/avr/ronny_sensor.elf
+          -DSYMBOLS=ir_table_short,ir_table_long
+          -P ${avr_common_dir}/avr_in_flash.cmake)

@@ -1,0 +1,37 @@
+// What the emulator's tests share: the paths of the programs, images and
+// mazes, and a robot on the project's images.
+#ifndef RONNY_TESTS_EMU_EMU_TEST_SUPPORT_HPP
+#define RONNY_TESTS_EMU_EMU_TEST_SUPPORT_HPP
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "emulated_robot.hpp"
+#include "pin_signals.hpp"
+
+namespace ronny::emu::test {
+
+std::string projectImage(Unit unit);      // the build's ronny_<unit>.elf
+std::string testImage(const std::string &name); // tests/firmware/emu/images, built for the tests
+EmulatorImages projectImages();
+std::string bundledMaze(const std::string &name); // resources/mazes/<name>
+sim::Maze loadTestMaze(const std::string &name);
+std::string workPath(const std::string &name);
+
+// A recorded pin, measured over [from, to): the rate of its rising edges,
+// the share of time it was high, and each high pulse's width.
+struct Waveform {
+    double frequencyHz = 0.0;
+    double duty = 0.0;
+    std::vector<SimTime> highWidths;
+    int risingEdges = 0;
+};
+Waveform measure(const PinRecorder &recorder, SimTime from, SimTime to);
+
+// The median of some values (0 for none).
+double median(std::vector<double> values);
+
+} // namespace ronny::emu::test
+
+#endif
