@@ -91,8 +91,8 @@ endif()
 if(TARGET ronny_emu)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(RONNY_BENCH_SIMAVR REQUIRED IMPORTED_TARGET simavr)
-  add_executable(emu_core_bench emu_core_bench.cpp ${RONNY_EMU_LSAN_SOURCE})
-  target_link_libraries(emu_core_bench PRIVATE ronny_emu PkgConfig::RONNY_BENCH_SIMAVR)
+  add_executable(emu_core_bench emu_core_bench.cpp)
+  target_link_libraries(emu_core_bench PRIVATE ronny_emu ronny_emu_leak_suppressions PkgConfig::RONNY_BENCH_SIMAVR)
   target_compile_definitions(emu_core_bench PRIVATE
     RONNY_BENCH_IMAGE_DIR="${PROJECT_BINARY_DIR}/firmware/avr"
     RONNY_BENCH_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
