@@ -17,9 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/maze_argument.hpp"
-#include "cli/pseudo_terminal.hpp"
+#include "cli/help_argument.hpp"
 #include "cli/subcommand.hpp"
+#include "os/pseudo_terminal.hpp"
+#include "sim/maze_argument.hpp"
 #include "sim/simulation.hpp"
 #include "sim/truth_trace.hpp"
 
@@ -142,7 +143,7 @@ int serve(const SimArgs &args, const sim::Maze &maze)
     std::unique_ptr<sim::TruthTrace> truth;
     if (!args.truth.empty())
         truth = std::make_unique<sim::TruthTrace>(args.truth, maze);
-    PseudoTerminal terminal;
+    os::PseudoTerminal terminal;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
     std::printf("%s\n", terminal.path().c_str());
@@ -189,7 +190,7 @@ int runSim(const std::vector<std::string> &args)
     const auto parsed = parse(args);
     if (!parsed)
         return 2;
-    const auto maze = loadMazeArgument(parsed->maze, "sim");
+    const auto maze = sim::loadMazeArgument(parsed->maze, "ronny sim: ");
     if (!maze)
         return 2;
     try {

@@ -21,7 +21,7 @@
 #include "emu_commands.hpp"
 #include "sim/mission_timeline.hpp"
 #include "sim/truth_trace.hpp"
-#include "cli/pseudo_terminal.hpp"
+#include "os/pseudo_terminal.hpp"
 
 namespace ronny::emu {
 
@@ -71,12 +71,12 @@ int runServe(const EmuArguments &args)
         return 2;
     EmulatedRobot robot(*maze, args.images, args.emulatorOptions());
     const sim::Pose start = robot.world().pose();
-    std::unique_ptr<cli::PseudoTerminal> terminal;
+    std::unique_ptr<os::PseudoTerminal> terminal;
     std::unique_ptr<sim::TruthTrace> truth;
     try {
         if (!args.truth.empty())
             truth = std::make_unique<sim::TruthTrace>(args.truth, *maze);
-        terminal = std::make_unique<cli::PseudoTerminal>();
+        terminal = std::make_unique<os::PseudoTerminal>();
     } catch (const std::runtime_error &error) { // the truth file, the pseudo-terminal
         std::fprintf(stderr, "ronny-emu: %s\n", error.what());
         return 1;
