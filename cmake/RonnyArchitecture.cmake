@@ -25,7 +25,7 @@ ronny_may_link(ronny::protocol_cpp     ronny::protocol nlohmann_json::nlohmann_j
 ronny_may_link(ronny::recording        ronny::protocol_cpp ronny::version)
 ronny_may_link(ronny::os)
 ronny_may_link(ronny::pose             ronny::protocol_cpp ronny::sim_world)
-ronny_may_link(ronny::model            ronny::recording ronny::protocol_cpp Qt6::Core)
+ronny_may_link(ronny::model            ronny::recording ronny::protocol_cpp ronny::pose Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)
 ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol ronny::version Qt6::Core)
 ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model ronny::version Qt6::Gui Qt6::Widgets)

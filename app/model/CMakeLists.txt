@@ -8,7 +8,6 @@ ronny_app_library(model
     link_stats.hpp link_stats.cpp
     map_window.hpp map_window.cpp
     map_model.hpp map_model.cpp
-    pose_estimate.hpp pose_estimate.cpp
     plausibility_check.hpp plausibility_check.cpp
     regulator_tuning.hpp regulator_tuning.cpp
     robot_state.hpp robot_state.cpp
@@ -16,4 +15,4 @@ ronny_app_library(model
     series_extremes.hpp series_extremes.cpp
     protocol_log.hpp protocol_log.cpp
     station_models.hpp station_models.cpp)
-target_link_libraries(ronny_model PUBLIC ronny::recording ronny::protocol_cpp Qt6::Core)
+target_link_libraries(ronny_model PUBLIC ronny::recording ronny::protocol_cpp ronny::pose Qt6::Core)

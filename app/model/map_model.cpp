@@ -1,52 +1,39 @@
 #include "model/map_model.hpp"
 
 #include <algorithm>
-#include <cstdlib>
+
+#include "model/ir_sensors.hpp"
 
 namespace ronny::model {
-
-const char *headingName(Heading heading)
-{
-    switch (heading) {
-    case Heading::North: return "north";
-    case Heading::East: return "east";
-    case Heading::South: return "south";
-    case Heading::West: return "west";
-    }
-    return "?";
-}
-
-double headingDegrees(Heading heading)
-{
-    switch (heading) {
-    case Heading::North: return 0.0;
-    case Heading::West: return 90.0;
-    case Heading::South: return 180.0;
-    case Heading::East: return 270.0;
-    }
-    return 0.0;
-}
 
 namespace {
 int indexOf(QPoint cell) { return cell.x() * MapModel::kSize + cell.y(); }
 
-// The heading of a move from `from` to `to`; the larger component wins when
-// the robot jumped diagonally (a lost position message).
-Heading headingOfMove(QPoint from, QPoint to, Heading previous)
+pose::MapSquare squareOf(QPoint cell) { return {cell.x(), cell.y()}; }
+
+template <ronny_msg_id Id> QPoint cellOf(const ronny::Message &message)
 {
-    const int rows = to.x() - from.x();
-    const int columns = to.y() - from.y();
-    if (rows == 0 && columns == 0) {
-        return previous;
+    const auto &fields = as<Id>(message);
+    return QPoint(fields.x, fields.y);
+}
+
+// The sensors' ranges as the pose library takes them.
+std::array<pose::IrRange, RONNY_IR_COUNT> irRanges()
+{
+    std::array<pose::IrRange, RONNY_IR_COUNT> ranges{};
+    for (int sensor = 0; sensor < RONNY_IR_COUNT; ++sensor) {
+        const IrSensorInfo &info = irSensorInfo(sensor);
+        ranges[static_cast<std::size_t>(sensor)] = {info.minimumMm, info.maximumMm};
     }
-    if (std::abs(rows) >= std::abs(columns)) {
-        return rows < 0 ? Heading::North : Heading::South;
-    }
-    return columns > 0 ? Heading::East : Heading::West;
+    return ranges;
 }
 } // namespace
 
-MapModel::MapModel(QObject *parent) : QObject(parent) { cells_.fill(CellState::Unexplored); }
+MapModel::MapModel(QObject *parent) : QObject(parent)
+{
+    cells_.fill(CellState::Unexplored);
+    estimator_.setSpeedChecked(false);
+}
 
 bool MapModel::inMap(QPoint cell)
 {
@@ -56,6 +43,20 @@ bool MapModel::inMap(QPoint cell)
 CellState MapModel::cell(QPoint cell) const
 {
     return inMap(cell) ? cells_[indexOf(cell)] : CellState::Unexplored;
+}
+
+bool MapModel::seenWall(QPoint cell) const
+{
+    return inMap(cell) && cells_[indexOf(cell)] == CellState::Unexplored && seen_.isWall(squareOf(cell));
+}
+
+std::optional<QPoint> MapModel::robot() const
+{
+    if (!pose()) {
+        return std::nullopt;
+    }
+    const pose::MapSquare square = pose()->square();
+    return QPoint(square.x, square.y);
 }
 
 int MapModel::count(CellState state) const
@@ -82,12 +83,26 @@ void MapModel::notifyChanged()
     emit changed();
 }
 
-void MapModel::noteData(QPoint cell) { window_.include(cell); }
+void MapModel::noteData(QPoint cell)
+{
+    window_.include(cell);
+    keepRobotInView();
+}
 
 void MapModel::noteDataChanged()
 {
     ++revision_;
     notifyChanged();
+}
+
+void MapModel::keepRobotInView()
+{
+    // The window slides to the robot as to any data: the marker is always
+    // in view while the pose is known (the estimate never leaves the area
+    // where a maze can be, so it never drags the window off the maze).
+    if (const auto square = robot(); square && inMap(*square) && window_.include(*square)) {
+        ++revision_;
+    }
 }
 
 bool MapModel::setCell(QPoint cell, CellState state)
@@ -118,41 +133,71 @@ bool MapModel::markGoal(QPoint cell)
     return true;
 }
 
+pose::PoseEstimator::Verdict MapModel::apply(const ronny::Message &message, double seconds)
+{
+    lastSeconds_ = seconds;
+    switch (ronny::idOf(message)) {
+    case RONNY_MSG_MAPPED_SQUARE:
+        markDrivable(cellOf<RONNY_MSG_MAPPED_SQUARE>(message));
+        return {};
+    case RONNY_MSG_MAPPED_WALL:
+        markWall(cellOf<RONNY_MSG_MAPPED_WALL>(message));
+        return {};
+    case RONNY_MSG_MAPPED_GOAL:
+        markGoal(cellOf<RONNY_MSG_MAPPED_GOAL>(message));
+        return {};
+    default:
+        break;
+    }
+    const std::uint64_t segment = estimator_.segment();
+    pose::PoseEstimator::Verdict verdict = estimator_.apply(message, seconds);
+    if (verdict.poseChanged || estimator_.segment() != segment) {
+        followPose();
+    }
+    return verdict;
+}
+
+void MapModel::followPose()
+{
+    if (const auto &now = pose()) {
+        path_.add(now->xMm, now->yMm, estimator_.segment());
+        keepRobotInView();
+    }
+    notifyChanged();
+}
+
+void MapModel::seeWithIr(const std::array<uint16_t, RONNY_IR_COUNT> &mm)
+{
+    const auto &now = pose();
+    if (!now || !now->headingDeg || now->positionSource == pose::PoseSource::Unknown) {
+        return;
+    }
+    static const std::array<pose::IrRange, RONNY_IR_COUNT> ranges = irRanges();
+    if (seen_.add(pose::sightIrWalls(*now, mm, ranges))) {
+        noteDataChanged();
+    }
+}
+
 bool MapModel::moveRobot(QPoint cell)
 {
-    if (!inMap(cell)) {
-        return false;
-    }
-    if (robot_) {
-        heading_ = headingOfMove(*robot_, cell, heading_);
-    }
-    robot_ = cell;
-    estimate_.snapTo(cell, odometryTurns_ ? std::nullopt : std::optional<double>(headingDegrees(heading_)));
-    if (path_.isEmpty() || path_.constLast() != cell) {
-        path_.append(cell);
-    }
-    noteData(cell);
-    noteDataChanged();
-    return true;
+    Msg<RONNY_MSG_POSITION> position;
+    position.x = cell.x();
+    position.y = cell.y();
+    return inMap(cell) && apply(position, lastSeconds_).suspect.empty();
 }
 
 void MapModel::addOdometry(int distanceMm, std::optional<int> rotationDeg)
 {
-    if (distanceMm == 0 && rotationDeg.value_or(0) == 0 && estimate_.pose()) {
-        return;
+    if (rotationDeg) {
+        Msg<RONNY_MSG_ODOMETRY> odometry;
+        odometry.distance_mm = distanceMm;
+        odometry.rotation_deg = *rotationDeg;
+        apply(odometry, lastSeconds_);
+    } else {
+        Msg<RONNY_MSG_ODOMETRY_2015> odometry;
+        odometry.distance_mm = distanceMm;
+        apply(odometry, lastSeconds_);
     }
-    odometryTurns_ = odometryTurns_ || rotationDeg.has_value();
-    estimate_.drive(distanceMm, rotationDeg.value_or(0));
-    notifyChanged();
-}
-
-void MapModel::clear()
-{
-    robot_.reset();
-    heading_ = Heading::North;
-    estimate_.clear();
-    odometryTurns_ = false;
-    reset();
 }
 
 void MapModel::reset()
@@ -160,12 +205,27 @@ void MapModel::reset()
     cells_.fill(CellState::Unexplored);
     goal_.reset();
     path_.clear();
+    seen_.clear();
     window_.reset();
-    if (robot_) {
-        path_.append(*robot_);
-        noteData(*robot_);
+    if (const auto &now = pose()) {
+        path_.add(now->xMm, now->yMm, estimator_.segment());
     }
+    keepRobotInView();
     noteDataChanged();
 }
+
+void MapModel::startSession(bool keepMap)
+{
+    estimator_.startSession();
+    if (keepMap) {
+        // The squares stay; the old path too, never joined to the new one
+        // (the estimate's segment changed).
+        noteDataChanged();
+        return;
+    }
+    reset();
+}
+
+void MapModel::clear() { startSession(false); }
 
 } // namespace ronny::model

@@ -4,22 +4,15 @@
 // kept out of the map, the robot state and the sensor plot. The recording
 // keeps every byte regardless.
 //
-// A frame is suspect when
-// - an IR distance is neither a range code (below/above) nor within what the
-//   sensor measures (ir_sensors.hpp),
-// - a position is further from the previous one than the robot can drive in
-//   the time between them (it reports every square it enters, so two
-//   positions are neighbours unless the link was silent in between).
-// Odometry is not checked: the comm unit sums it over 200 ms, in which the
-// robot at full speed covers more than a signed byte can say, and a
-// Bluetooth link may deliver several relays at once, so no value of one
-// message is impossible.
+// A frame is suspect when an IR distance is neither a range code
+// (below/above) nor within what the sensor measures (ir_sensors.hpp).
+// Positions and odometry the robot cannot have driven (a jump, a flood, a
+// square outside any maze) are the pose estimate's to refuse
+// (pose/pose_estimator.hpp), so that `ronny export --track` refuses the same.
 #ifndef RONNY_MODEL_PLAUSIBILITY_CHECK_HPP
 #define RONNY_MODEL_PLAUSIBILITY_CHECK_HPP
 
-#include <QPoint>
 #include <QString>
-#include <optional>
 
 #include "protocol/ronny_message.hpp"
 
@@ -27,23 +20,11 @@ namespace ronny::model {
 
 class PlausibilityCheck {
 public:
-    // Generous bounds: a real robot stays inside them. 1.1 m/s is the wheel
-    // speed at full PWM (firmware/core/control/control_motion.h), 400 mm a
-    // square.
-    static constexpr double kTopSpeedMmPerS = 1100.0;
-    static constexpr double kMaxSquaresPerSecond = kTopSpeedMmPerS / 400.0 + 0.5;
-
-    // Why `message`, received at session time `seconds`, cannot be physical;
-    // empty when it can. Only plausible positions are remembered.
-    QString suspectReason(const ronny::Message &message, double seconds);
-    void reset();
+    // Why `message` cannot be physical; empty when it can.
+    QString suspectReason(const ronny::Message &message) const;
 
 private:
     QString checkDistances(const std::array<uint16_t, RONNY_IR_COUNT> &mm) const;
-    QString checkPosition(QPoint cell, double seconds);
-
-    std::optional<QPoint> lastPosition_;
-    double lastPositionSeconds_ = 0;
 };
 
 } // namespace ronny::model

@@ -2,15 +2,13 @@
 
 namespace ronny::model {
 
-namespace {
-template <ronny_msg_id Id> QPoint cellOf(const ronny::Message &message)
-{
-    const auto &fields = as<Id>(message);
-    return QPoint(fields.x, fields.y);
-}
-} // namespace
+StationModels::StationModels(QObject *parent) : QObject(parent) { map_.setSpeedChecked(plausibilityChecked_); }
 
-StationModels::StationModels(QObject *parent) : QObject(parent) {}
+void StationModels::setPlausibilityChecked(bool checked)
+{
+    plausibilityChecked_ = checked;
+    map_.setSpeedChecked(checked);
+}
 
 void StationModels::apply(std::vector<recording::TimedEvent> events)
 {
@@ -47,14 +45,11 @@ void StationModels::clearAllButTheMap()
     history_.clear();
     log_.clear();
     tuning_.clear();
-    plausibility_.reset();
 }
 
 void StationModels::startSession(bool keepMap)
 {
-    if (!keepMap) {
-        map_.clear();
-    }
+    map_.startSession(keepMap);
     clearAllButTheMap();
     stats_.reset();
 }
@@ -71,7 +66,12 @@ QString StationModels::applyReceived(const recording::TimedEvent &timed)
     }
     stats_.addMessages(1);
     const double seconds = static_cast<double>(timed.timeUs) / 1e6;
-    QString suspect = plausibilityChecked_ ? plausibility_.suspectReason(event.message, seconds) : QString();
+    QString suspect = plausibilityChecked_ ? plausibility_.suspectReason(event.message) : QString();
+    // The map first: the pose estimate refuses what the robot cannot have
+    // done (pose_estimator.hpp), and then no other model takes it either.
+    if (suspect.isEmpty()) {
+        suspect = QString::fromStdString(map_.apply(event.message, seconds).suspect);
+    }
     if (!suspect.isEmpty()) {
         stats_.addSuspect();
         return suspect;
@@ -84,18 +84,6 @@ QString StationModels::applyReceived(const recording::TimedEvent &timed)
 void StationModels::applyMessage(const ronny::Message &message)
 {
     switch (ronny::idOf(message)) {
-    case RONNY_MSG_POSITION:
-        map_.moveRobot(cellOf<RONNY_MSG_POSITION>(message));
-        break;
-    case RONNY_MSG_MAPPED_SQUARE:
-        map_.markDrivable(cellOf<RONNY_MSG_MAPPED_SQUARE>(message));
-        break;
-    case RONNY_MSG_MAPPED_WALL:
-        map_.markWall(cellOf<RONNY_MSG_MAPPED_WALL>(message));
-        break;
-    case RONNY_MSG_MAPPED_GOAL:
-        map_.markGoal(cellOf<RONNY_MSG_MAPPED_GOAL>(message));
-        break;
     case RONNY_MSG_AUTONOMOUS_MODE:
         robot_.setMode(RobotMode::Autonomous);
         break;
@@ -103,23 +91,19 @@ void StationModels::applyMessage(const ronny::Message &message)
         robot_.setMode(RobotMode::Manual);
         break;
     case RONNY_MSG_SENSOR_RELAY:
-        robot_.setDistances(as<RONNY_MSG_SENSOR_RELAY>(message).mm);
+        applyDistances(as<RONNY_MSG_SENSOR_RELAY>(message).mm);
         break;
     case RONNY_MSG_SENSOR_READINGS: // the 2015 communication unit relays 0x40
-        robot_.setDistances(as<RONNY_MSG_SENSOR_READINGS>(message).mm);
+        applyDistances(as<RONNY_MSG_SENSOR_READINGS>(message).mm);
         break;
     case RONNY_MSG_ODOMETRY: {
         const auto &odometry = as<RONNY_MSG_ODOMETRY>(message);
         robot_.addOdometry(odometry.distance_mm, odometry.rotation_deg);
-        map_.addOdometry(odometry.distance_mm, odometry.rotation_deg);
         break;
     }
-    case RONNY_MSG_ODOMETRY_2015: {
-        const int distanceMm = as<RONNY_MSG_ODOMETRY_2015>(message).distance_mm;
-        robot_.addOdometry(distanceMm, 0);
-        map_.addOdometry(distanceMm, std::nullopt);
+    case RONNY_MSG_ODOMETRY_2015:
+        robot_.addOdometry(as<RONNY_MSG_ODOMETRY_2015>(message).distance_mm, 0);
         break;
-    }
     case RONNY_MSG_TAPE_FOUND:
         robot_.noteTapeFound();
         break;
@@ -137,6 +121,16 @@ void StationModels::applyMessage(const ronny::Message &message)
     default:
         // PC -> robot commands: nothing to show.
         break;
+    }
+}
+
+void StationModels::applyDistances(const RobotState::Distances &mm)
+{
+    robot_.setDistances(mm);
+    // In manual mode the robot maps nothing: the station maps what its
+    // sensors see.
+    if (robot_.mode() == RobotMode::Manual) {
+        map_.seeWithIr(mm);
     }
 }
 

@@ -43,7 +43,8 @@ public:
     // Applies decoded events in order. Every event of either direction goes
     // into the protocol log; what the robot sent changes the map, the robot
     // state and the sensor history, and its decoder errors are counted by
-    // kind. Suspect frames (PlausibilityCheck) change nothing but the log,
+    // kind. Suspect frames (PlausibilityCheck, and what the pose estimate
+    // refuses: pose_estimator.hpp) change nothing but the log,
     // which marks them, and the suspect count. Each model signals one change per call. Messages the PC itself
     // sends (drive commands echoed back by a loop-back cable, say) change
     // nothing but the log.
@@ -52,7 +53,8 @@ public:
     // (the default). Only bytes that crossed a wire need it: the in-process
     // simulated robot loses no byte, and it may run faster than real time,
     // which would make real speeds look impossible.
-    void setPlausibilityChecked(bool checked) { plausibilityChecked_ = checked; }
+    // The pose estimate's speed checks follow it.
+    void setPlausibilityChecked(bool checked);
 
     // Every model back to its state before the first message (not the
     // link statistics, which count traffic, not content).
@@ -67,6 +69,7 @@ private:
     // applies nothing) when it is.
     QString applyReceived(const recording::TimedEvent &event);
     void applyMessage(const ronny::Message &message);
+    void applyDistances(const RobotState::Distances &mm);
 
     MapModel map_;
     RobotState robot_;

@@ -18,6 +18,7 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kTurnPerMessageDeg =
     2.0 * ODOMETRY_TICKS_PER_MESSAGE * ODOMETRY_ROTATION_PER_TICK_256 / 256.0;
 constexpr double kLeastTurnDeg = 2.0;
+constexpr double kUnsentTurnShare = 1.0 / 3.0;
 
 // The compass heading of a move between two squares (counter-clockwise from
 // north); the larger component wins when the robot seems to have jumped
@@ -146,9 +147,9 @@ PoseEstimator::Verdict PoseEstimator::applyMode(Mode mode, double timeS)
     return {false, {}};
 }
 
-std::optional<double> PoseEstimator::headingAtPosition(const std::optional<double> &compass) const
+std::optional<double> PoseEstimator::headingAtPosition(const std::optional<double> &compass,
+                                                       const std::optional<double> &current) const
 {
-    const std::optional<double> current = pose_ ? pose_->headingDeg : std::nullopt;
     // Without odometry's rotation nothing but the moves turns the heading.
     if (compass && (!current || !rotationReported_)) {
         return compass;
@@ -183,11 +184,16 @@ PoseEstimator::Verdict PoseEstimator::applyPosition(int x, int y, double timeS)
         return verdict;
     }
     const std::optional<double> compass = lastPosition_ ? compassOfMove(*lastPosition_, square) : std::nullopt;
-    const std::optional<double> current = pose_ ? pose_->headingDeg : std::nullopt;
-    const std::optional<double> heading = headingAtPosition(compass);
+    // The robot enters the maze at the start square facing north: the first
+    // report of a mission.
+    const bool entering = square == kStartSquare && !lastPosition_ && (!pose_ || !pose_->headingDeg);
+    const std::optional<double> current =
+        pose_ && pose_->headingDeg ? pose_->headingDeg : entering ? std::optional<double>(0.0) : std::nullopt;
+    const std::optional<double> heading = headingAtPosition(compass, current);
     PoseSource headingSource = PoseSource::Unknown;
     if (heading) {
-        headingSource = current && heading == current ? pose_->headingSource
+        headingSource = current && heading == current ? (pose_ && pose_->headingDeg ? pose_->headingSource
+                                                                                    : PoseSource::Position)
                         : rotationReported_ && current ? PoseSource::Odometry
                                                        : PoseSource::Position;
     }
@@ -257,12 +263,15 @@ PoseEstimator::Verdict PoseEstimator::applyOdometry(double distanceMm, double ro
         // y): counter-clockwise seen from above.
         next.xMm -= chord * std::cos(directionRad);
         next.yMm -= chord * std::sin(directionRad);
-        // About half of a message's worth of the same turn waits in the
-        // sensor unit; a degree or so is the whole-degree rounding of a
-        // straight drive, not a turn.
-        const double unsentTurn = std::abs(rotationDeg) < kLeastTurnDeg
-                                      ? 0.0
-                                      : std::copysign(std::min(std::abs(rotationDeg), kTurnPerMessageDeg) / 2, rotationDeg);
+        // Up to a message's worth of the same turn waits in the sensor unit
+        // (half of it on average while the turn goes on); a degree or so is
+        // the whole-degree rounding of a straight drive, not a turn. A third
+        // is the guess with the least worst error when the robot may also
+        // brake against the turn (a reverse pulse the waiting ticks undo).
+        const double unsentTurn =
+            std::abs(rotationDeg) < kLeastTurnDeg
+                ? 0.0
+                : std::copysign(std::min(std::abs(rotationDeg), kTurnPerMessageDeg) * kUnsentTurnShare, rotationDeg);
         next.headingDeg = normalisedDegrees(*next.headingDeg - unsentTurnDeg_ + rotationDeg + unsentTurn);
         unsentTurnDeg_ = unsentTurn;
         next.headingSource = PoseSource::Odometry;

@@ -3,8 +3,13 @@
 // `ronny export --track`): fed the messages the robot sent, in order, with
 // their session times.
 //
-// - A 0x30 position puts the robot at the centre of the reported square (the
-//   control unit reports a square when it has driven to its centre).
+// - A 0x30 position puts the robot in the reported square: at its centre,
+//   or, when odometry tells how far into it the robot came, there along the
+//   way it came and on the square's middle line across it (the control unit
+//   reports a square when it has driven to its centre, or as it enters it to
+//   take a corner on an arc). The first report of a mission, the start
+//   square, comes facing north; any other first report has no heading until
+//   the robot moves to the next square.
 // - 0x41 odometry moves it between positions along the arc it drove:
 //   distance along the heading, turning by the rotation. In manual mode the
 //   control unit reports no positions, so this is all there is (dead
@@ -89,7 +94,8 @@ private:
     Verdict applyMode(Mode mode, double timeS);
     // The pose odometry starts from: the current one, or the start area.
     Pose base(double timeS) const;
-    std::optional<double> headingAtPosition(const std::optional<double> &compass) const;
+    std::optional<double> headingAtPosition(const std::optional<double> &compass,
+                                            const std::optional<double> &current) const;
     // Where in a reported square the robot is, given the compass direction
     // it travels (if known).
     std::pair<double, double> placeInSquare(MapSquare square, const std::optional<double> &travel) const;

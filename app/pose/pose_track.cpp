@@ -23,6 +23,7 @@ bool PoseTrack::add(double xMm, double yMm, std::uint64_t segment)
         if (!runStarts_.empty() && runStarts_.back() + 1 == points_.size()) {
             points_.pop_back();
             runStarts_.pop_back();
+            ++reshapes_;
         }
         runStarts_.push_back(points_.size());
         lastSegment_ = segment;

@@ -43,7 +43,8 @@ public:
     std::size_t runEnd(std::size_t run) const;
     // Counts every change: points added, a thinning, a clear.
     std::uint64_t revision() const { return revision_; }
-    // Counts thinnings and clears: a drawing of the old points is out of date.
+    // Counts thinnings, clears and dropped points: a drawing of the old
+    // points is out of date.
     std::uint64_t reshapes() const { return reshapes_; }
     // Every point ever kept, thinned away or not (for the bench and tests).
     std::uint64_t kept() const { return kept_; }

@@ -115,7 +115,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
         settings_.setKeepMapOnNewLink(keep);
         session_.setKeepMapOnNewLink(keep);
     });
-    mapPanel_->view()->followHealth(session_.models().health());
+    mapPanel_->view()->followSession(session_);
     tuning_->followRobot(session_.models().tuning());
     connect(&session_.models().robot(), &model::RobotState::modeChanged, simControls_,
             &widgets::SimControls::showReportedMode);

@@ -6,6 +6,8 @@ ronny_app_library(widgets
     paint_throttle.hpp paint_throttle.cpp
     elided_label.hpp elided_label.cpp
     map_view.hpp map_view.cpp
+    map_path_layer.hpp map_path_layer.cpp
+    heading_text.hpp heading_text.cpp
     map_panel.hpp map_panel.cpp
     robot_drawing.hpp robot_drawing.cpp
     sensor_panel.hpp sensor_panel.cpp

@@ -16,7 +16,10 @@ QString cellKind(const model::MapModel &model, QPoint cell)
         kinds << QObject::tr("goal");
     }
     switch (model.cell(cell)) {
-    case model::CellState::Unexplored: kinds << QObject::tr("unexplored"); break;
+    case model::CellState::Unexplored:
+        kinds << (model.seenWall(cell) ? QObject::tr("wall seen by the station (not reported by the robot)")
+                                       : QObject::tr("unexplored"));
+        break;
     case model::CellState::Drivable: kinds << QObject::tr("drivable"); break;
     case model::CellState::Wall: kinds << QObject::tr("wall"); break;
     }
@@ -33,15 +36,17 @@ MapPanel::MapPanel(model::MapModel &model, QWidget *parent)
     keepMapBox_->setToolTip(tr("When a link is opened, keep the map of the previous session (the robot "
                                "sends its map again only at the end of a mission)"));
     keepMapBox_->setFocusPolicy(Qt::NoFocus);
-    resetButton_->setToolTip(tr("Forget every square received so far"));
+    resetButton_->setToolTip(tr("Forget every square received so far, the walls the station saw and the path"));
     resetButton_->setFocusPolicy(Qt::NoFocus);
     connect(resetButton_, &QPushButton::clicked, &model_, &model::MapModel::reset);
     connect(view_, &MapView::hoveredCellChanged, this, &MapPanel::showHovered);
     connect(&model_, &model::MapModel::changed, this, [this] {
         showHovered(hovered_); // the square under the mouse may have changed kind
-        summaryLabel_->setText(tr("%1 drivable, %2 walls%3")
+        const int seen = model_.seenWallCount();
+        summaryLabel_->setText(tr("%1 drivable, %2 walls%3%4")
                                    .arg(model_.count(model::CellState::Drivable))
                                    .arg(model_.count(model::CellState::Wall))
+                                   .arg(seen > 0 ? tr(", %1 seen by the station").arg(seen) : QString())
                                    .arg(model_.goal() ? tr(", goal found") : QString()));
     });
     showHovered(std::nullopt);

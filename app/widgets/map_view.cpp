@@ -1,14 +1,16 @@
 #include "widgets/map_view.hpp"
 
-#include "widgets/palette_colours.hpp"
-
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QSet>
+#include <QToolTip>
 #include <algorithm>
 
-namespace ronny::widgets {
+#include "session/session.hpp"
+#include "widgets/heading_text.hpp"
+#include "widgets/palette_colours.hpp"
 
+namespace ronny::widgets {
 
 MapColors::MapColors(const QPalette &palette)
 {
@@ -24,8 +26,9 @@ MapColors::MapColors(const QPalette &palette)
     staleRobot = mixedColour(robot, unexplored, 0.65);
     robotArrow = dark ? QColor(0x10, 0x10, 0x10) : QColor(0xff, 0xff, 0xff);
     path = mixedColour(base, robot, 0.4);
+    // Amber: a wall, but not one the robot reported.
+    seenWall = mixedColour(dark ? QColor(0xff, 0xb0, 0x30) : QColor(0xa0, 0x60, 0x00), text, 0.25);
 }
-
 
 namespace {
 constexpr int kWindow = model::MapWindow::kWindowSize;
@@ -40,31 +43,99 @@ MapView::MapView(const model::MapModel &model, QWidget *parent) : QWidget(parent
     setAttribute(Qt::WA_OpaquePaintEvent);
     connect(&model_, &model::MapModel::changed, this, &MapView::onModelChanged);
     paintedRevision_ = model_.dataRevision();
+    paintedReshapes_ = model_.path().reshapes();
 }
 
 void MapView::onModelChanged()
 {
-    // Odometry alone moves only the marker: repaint where it was and where
-    // it is, not the 289 squares.
+    // Odometry moves only the marker and the end of the path: repaint where
+    // the marker was and where it is (the new stretch of path lies between),
+    // not the 289 squares.
     const QRect marker = markerRect();
-    if (model_.dataRevision() != paintedRevision_) {
+    if (model_.dataRevision() != paintedRevision_ || model_.path().reshapes() != paintedReshapes_) {
         paintedRevision_ = model_.dataRevision();
+        paintedReshapes_ = model_.path().reshapes();
         throttle_.request();
     } else if (marker != requestedMarker_) {
         throttle_.request(marker | requestedMarker_);
     }
     requestedMarker_ = marker;
+    onStalenessChanged(); // an unknown position greys it
+}
+
+void MapView::followSession(const session::Session &session)
+{
+    session_ = &session;
+    connect(&session, &session::Session::linkChanged, this, &MapView::onStalenessChanged);
+    connect(&session.models().health(), &model::LinkHealth::healthChanged, this, &MapView::onStalenessChanged);
+    onStalenessChanged();
+}
+
+void MapView::onStalenessChanged()
+{
+    const QString reason = staleReason();
+    if (reason.isEmpty() != shownStaleReason_.isEmpty()) {
+        throttle_.request(markerRect());
+    }
+    shownStaleReason_ = reason;
+}
+
+QString MapView::staleReason() const
+{
+    const auto &pose = model_.pose();
+    if (!pose) {
+        return {};
+    }
+    if (session_ && !session_->link()) {
+        return tr("the link is closed: this is where the robot was when it closed");
+    }
+    if (session_) {
+        const model::LinkHealth &health = session_->models().health();
+        const QString age = health.ageText();
+        if (health.health() == model::Health::Lost) {
+            return age.isEmpty() ? tr("the link is lost: this is where the robot was")
+                                 : tr("the link is lost: this is where the robot was %1 ago").arg(age);
+        }
+        if (health.health() == model::Health::Quiet) {
+            return tr("nothing has come from the robot for %1: this is where it was then").arg(age);
+        }
+    }
+    if (pose->positionSource == pose::PoseSource::Unknown) {
+        return tr("its position is not known: it drove in manual mode, and the 2015 robot's odometry says how far "
+                  "but not which way; this is where it was last known");
+    }
+    return {};
+}
+
+QString MapView::markerToolTip() const
+{
+    const auto &pose = model_.pose();
+    if (!pose) {
+        return {};
+    }
+    const pose::MapSquare square = pose->square();
+    QString text = tr("Robot at x %1 mm, y %2 mm (square %3, %4), heading %5")
+                       .arg(std::lround(pose->xMm))
+                       .arg(std::lround(pose->yMm))
+                       .arg(square.x)
+                       .arg(square.y)
+                       .arg(pose->headingDeg ? headingText(*pose->headingDeg) : tr("unknown"));
+    text += QLatin1Char('\n') + tr("Position from %1, heading from %2")
+                                    .arg(QString::fromLatin1(pose::poseSourceName(pose->positionSource)),
+                                         QString::fromLatin1(pose::poseSourceName(pose->headingSource)));
+    if (const QString reason = staleReason(); !reason.isEmpty()) {
+        text += QLatin1Char('\n') + tr("Grey: %1.").arg(reason);
+    }
+    return text;
 }
 
 std::optional<QPointF> MapView::markerCentre() const
 {
-    const auto pose = model_.pose();
-    if (!pose || !model_.window().contains(pose->square())) {
+    const auto &pose = model_.pose();
+    if (!pose) {
         return std::nullopt;
     }
-    const QPoint origin = model_.window().origin();
-    const double size = cellSize();
-    return gridTopLeft() + QPointF((pose->cell.y() - origin.y() + 0.5) * size, (pose->cell.x() - origin.x() + 0.5) * size);
+    return MapPathLayer::toWidget(pathFrame(), pose->xMm, pose->yMm);
 }
 
 QRect MapView::markerRect() const
@@ -90,6 +161,12 @@ QPointF MapView::gridTopLeft() const
 {
     const double side = cellSize() * kWindow;
     return QPointF(std::floor((width() - side) / 2), std::floor((height() - side) / 2));
+}
+
+MapPathLayer::Frame MapView::pathFrame() const
+{
+    return {size(), devicePixelRatioF(), gridTopLeft(), cellSize(), model_.window().origin(),
+            MapColors(palette()).path};
 }
 
 QRectF MapView::cellRect(QPoint cell) const
@@ -131,7 +208,7 @@ void MapView::paintEvent(QPaintEvent *)
         painter.fillRect(margin, palette().window());
     }
     paintCells(painter);
-    paintPath(painter);
+    pathLayer_.paint(painter, model_.path(), pathFrame());
     paintRobot(painter);
 }
 
@@ -139,7 +216,7 @@ void MapView::paintCells(QPainter &painter) const
 {
     // One call per colour and one for all grid lines: a few large calls are
     // much cheaper than 289 small ones.
-    QVector<QRectF> unexplored, drivable, walls, goal;
+    QVector<QRectF> unexplored, drivable, walls, seenWalls, goal;
     const QPoint origin = model_.window().origin();
     for (int row = 0; row < kWindow; ++row) {
         for (int column = 0; column < kWindow; ++column) {
@@ -150,7 +227,9 @@ void MapView::paintCells(QPainter &painter) const
                 continue;
             }
             switch (model_.cell(cell)) {
-            case model::CellState::Unexplored: unexplored.append(rect); break;
+            case model::CellState::Unexplored:
+                (model_.seenWall(cell) ? seenWalls : unexplored).append(rect);
+                break;
             case model::CellState::Drivable: drivable.append(rect); break;
             case model::CellState::Wall: walls.append(rect); break;
             }
@@ -158,8 +237,11 @@ void MapView::paintCells(QPainter &painter) const
     }
     painter.setPen(Qt::NoPen);
     const MapColors colours(palette());
-    const std::pair<const QVector<QRectF> *, QColor> layers[] = {
-        {&unexplored, colours.unexplored}, {&drivable, colours.drivable}, {&walls, colours.wall}, {&goal, colours.goal}};
+    const std::pair<const QVector<QRectF> *, QColor> layers[] = {{&unexplored, colours.unexplored},
+                                                                 {&drivable, colours.drivable},
+                                                                 {&walls, colours.wall},
+                                                                 {&seenWalls, colours.seenWall},
+                                                                 {&goal, colours.goal}};
     for (const auto &[rects, colour] : layers) {
         painter.setBrush(colour);
         painter.drawRects(*rects);
@@ -178,74 +260,53 @@ void MapView::paintCells(QPainter &painter) const
     painter.drawLines(grid);
 }
 
-void MapView::paintPath(QPainter &painter) const
-{
-    const QVector<QPoint> &path = model_.path();
-    if (path.size() < 2) {
-        return;
-    }
-    // Each square-to-square step once, however often it was driven: a long
-    // mission stays as cheap to draw as a short one, and one opaque colour
-    // keeps overlaps from darkening.
-    QSet<QPair<QPoint, QPoint>> steps;
-    QVector<QLineF> lines;
-    const QPoint origin = model_.window().origin();
-    const double size = cellSize();
-    const auto centre = [&](QPoint cell) {
-        // Cells outside the window give off-grid centres so the line leaves
-        // the grid in the right direction; the clip keeps it inside.
-        return gridTopLeft() + QPointF((cell.y() - origin.y() + 0.5) * size, (cell.x() - origin.x() + 0.5) * size);
-    };
-    for (int i = 1; i < path.size(); ++i) {
-        const QPoint a = path[i - 1];
-        const QPoint b = path[i];
-        const auto key = (a.x() < b.x() || (a.x() == b.x() && a.y() < b.y())) ? qMakePair(a, b) : qMakePair(b, a);
-        if (!steps.contains(key)) {
-            steps.insert(key);
-            lines.append(QLineF(centre(a), centre(b)));
-        }
-    }
-    painter.save();
-    painter.setClipRect(QRectF(gridTopLeft(), QSizeF(size * kWindow, size * kWindow)));
-    painter.setPen(QPen(MapColors(palette()).path, std::max(2.0, size / 6), Qt::SolidLine, Qt::RoundCap));
-    painter.drawLines(lines);
-    painter.restore();
-}
-
 void MapView::paintRobot(QPainter &painter) const
 {
     const auto centre = markerCentre();
     if (!centre) {
         return;
     }
+    const auto &pose = model_.pose();
     const double size = cellSize();
     const MapColors colours(palette());
+    const QColor body = staleReason().isEmpty() ? colours.robot : colours.staleRobot;
     painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
     painter.translate(*centre);
+    painter.setPen(Qt::NoPen);
+    if (!pose->headingDeg) {
+        // Which way it faces is not known: a disc, no arrow.
+        painter.setBrush(body);
+        painter.drawEllipse(QPointF(0, 0), size * 0.45, size * 0.45);
+        painter.restore();
+        return;
+    }
     // The pose's heading counts counter-clockwise; the painter turns
     // clockwise on screen.
-    painter.rotate(-model_.pose()->headingDeg);
-    painter.fillRect(QRectF(-size / 2, -size / 2, size, size), staleRobot_ ? colours.staleRobot : colours.robot);
+    painter.rotate(-*pose->headingDeg);
+    painter.fillRect(QRectF(-size / 2, -size / 2, size, size), body);
     // The heading arrow: a white triangle in the middle half of the square.
     const double half = size / 4;
     QPolygonF arrow;
     arrow << QPointF(0, -half) << QPointF(half * 0.8, half * 0.7) << QPointF(-half * 0.8, half * 0.7);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.setPen(Qt::NoPen);
     painter.setBrush(colours.robotArrow);
     painter.drawPolygon(arrow);
     painter.restore();
 }
 
-void MapView::followHealth(const model::LinkHealth &health)
+bool MapView::event(QEvent *event)
 {
-    connect(&health, &model::LinkHealth::healthChanged, this, [this, &health] {
-        if (staleRobot_ != !health.isCurrent()) {
-            staleRobot_ = !health.isCurrent();
-            update();
+    if (event->type() == QEvent::ToolTip) {
+        auto *help = static_cast<QHelpEvent *>(event);
+        if (markerRect().contains(help->pos())) {
+            QToolTip::showText(help->globalPos(), markerToolTip(), this, markerRect());
+        } else {
+            QToolTip::hideText();
+            event->ignore();
         }
-    });
-    staleRobot_ = !health.isCurrent();
+        return true;
+    }
+    return QWidget::event(event);
 }
 
 void MapView::setHovered(std::optional<QPoint> cell)

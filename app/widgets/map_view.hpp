@@ -1,7 +1,11 @@
 // The map as the user sees it: the 17x17 window of the 33x33 model. Gray is
-// unexplored, white drivable, black wall, red the goal, blue the robot with an
-// arrow for its heading, drawn where the pose estimate puts it (turned with
-// it); the path driven is drawn faintly on top.
+// unexplored, white drivable, black wall, red the goal; walls the station saw
+// itself with the IR sensors (manual mode) in a colour of their own; the
+// path driven in a faint robot colour (map_path_layer.hpp); the robot a blue
+// square turned to its estimated heading with an arrow (a disc when the
+// heading is unknown), drawn wherever the pose estimate puts it whenever one
+// is known, greyed when it is not current (a lost, quiet or closed link, an
+// unknown position), with the reason in its tooltip.
 #ifndef RONNY_WIDGETS_MAP_VIEW_HPP
 #define RONNY_WIDGETS_MAP_VIEW_HPP
 
@@ -11,7 +15,12 @@
 
 #include "model/link_health.hpp"
 #include "model/map_model.hpp"
+#include "widgets/map_path_layer.hpp"
 #include "widgets/paint_throttle.hpp"
+
+namespace ronny::session {
+class Session;
+}
 
 namespace ronny::widgets {
 
@@ -24,6 +33,7 @@ struct MapColors {
     QColor unexplored;
     QColor drivable;
     QColor wall;
+    QColor seenWall; // a wall the station saw, not one the robot reported
     QColor goal;
     QColor robot;
     QColor staleRobot; // the robot colour, greyed: where it was
@@ -37,10 +47,15 @@ class MapView : public QWidget {
 public:
     explicit MapView(const model::MapModel &model, QWidget *parent = nullptr);
 
-    // Draws the robot marker greyed whenever the link is not live: where it
-    // was, not where it is.
-    void followHealth(const model::LinkHealth &health);
-    bool showsStaleRobot() const { return staleRobot_; }
+    // Greys the robot marker whenever what it shows is not current: the
+    // session's link closed, lost or quiet (a replay is current).
+    void followSession(const session::Session &session);
+    bool showsStaleRobot() const { return !staleReason().isEmpty(); }
+    // Why the marker is grey ("the link is closed: ..."); empty when it is not.
+    QString staleReason() const;
+    // The marker's tooltip: where the robot is, where that came from, and
+    // why it is grey if it is. Empty when no pose is known.
+    QString markerToolTip() const;
 
     // The widget rectangle of a map cell (empty when outside the window).
     QRectF cellRect(QPoint cell) const;
@@ -49,8 +64,11 @@ public:
 
     // Repaints asked for (at most 30 a second; tests and the bench count them).
     const PaintThrottle &paintThrottle() const { return throttle_; }
+    const MapPathLayer &pathLayer() const { return pathLayer_; }
     // The widget area the robot marker covers (empty when it is not shown).
     QRect markerRect() const;
+    // Where the marker's centre is (nothing when no pose is known).
+    std::optional<QPointF> markerCentre() const;
 
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
@@ -60,6 +78,7 @@ signals:
     void hoveredCellChanged(std::optional<QPoint> cell);
 
 protected:
+    bool event(QEvent *event) override;
     void paintEvent(QPaintEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
     void leaveEvent(QEvent *event) override;
@@ -67,19 +86,22 @@ protected:
 private:
     double cellSize() const;
     QPointF gridTopLeft() const;
+    MapPathLayer::Frame pathFrame() const;
     void paintCells(QPainter &painter) const;
-    void paintPath(QPainter &painter) const;
     void paintRobot(QPainter &painter) const;
     void setHovered(std::optional<QPoint> cell);
     void onModelChanged();
-    std::optional<QPointF> markerCentre() const;
+    void onStalenessChanged();
 
     const model::MapModel &model_;
+    const session::Session *session_ = nullptr;
     std::optional<QPoint> hovered_;
-    bool staleRobot_ = false;
     PaintThrottle throttle_{this};
+    MapPathLayer pathLayer_;
     quint64 paintedRevision_ = 0;
+    quint64 paintedReshapes_ = 0;
     QRect requestedMarker_; // where the marker was when last asked to repaint
+    QString shownStaleReason_;
 };
 
 } // namespace ronny::widgets

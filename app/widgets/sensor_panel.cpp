@@ -1,5 +1,7 @@
 #include "widgets/sensor_panel.hpp"
 
+#include "widgets/heading_text.hpp"
+
 #include <QFormLayout>
 #include <QVBoxLayout>
 #include <cmath>
@@ -70,18 +72,16 @@ void SensorPanel::followPose(const model::MapModel &map)
 
 void SensorPanel::showPose(const model::MapModel &map)
 {
-    const auto pose = map.pose();
+    const auto &pose = map.pose();
     if (!pose) {
         setSteadyText(heading_, tr("not known yet"));
         return;
     }
-    // Eight compass points, counter-clockwise from north like the degrees.
-    static const char *const kPoints[] = {QT_TR_NOOP("north"), QT_TR_NOOP("north-west"), QT_TR_NOOP("west"),
-                                          QT_TR_NOOP("south-west"), QT_TR_NOOP("south"), QT_TR_NOOP("south-east"),
-                                          QT_TR_NOOP("east"), QT_TR_NOOP("north-east")};
-    const int degrees = static_cast<int>(std::lround(pose->headingDeg)) % 360;
-    const int point = static_cast<int>(std::lround(pose->headingDeg / 45.0)) % 8;
-    setSteadyText(heading_, tr("%1° (%2)").arg(degrees).arg(tr(kPoints[point])));
+    if (!pose->headingDeg) {
+        setSteadyText(heading_, tr("unknown (the 2015 robot's odometry has no rotation)"));
+        return;
+    }
+    setSteadyText(heading_, widgets::headingText(*pose->headingDeg));
 }
 
 void SensorPanel::showHealth(const model::LinkHealth &health)

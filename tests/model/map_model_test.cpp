@@ -1,4 +1,5 @@
-// The 33x33 map model: squares, walls, goal, the robot, its path and heading.
+// The 33x33 map model: squares, walls, goal, seen walls, the robot's pose
+// (pose::PoseEstimator, tested in tests/pose), its path and the window.
 #include <QSignalSpy>
 #include <cmath>
 #include <gtest/gtest.h>
@@ -49,33 +50,45 @@ TEST(MapModel, AcceptsDataOnTheOuterRing)
     EXPECT_TRUE(map.window().contains(QPoint(32, 32)));
 }
 
-TEST(MapModel, HeadingFollowsTheLastMove)
+namespace {
+// The path's points as map squares, run by run.
+std::vector<std::vector<QPoint>> runsOf(const MapModel &map)
+{
+    std::vector<std::vector<QPoint>> runs;
+    const auto &path = map.path();
+    for (std::size_t run = 0; run < path.runCount(); ++run) {
+        runs.emplace_back();
+        for (std::size_t i = path.runBegin(run); i < path.runEnd(run); ++i) {
+            const auto &point = path.points()[i];
+            runs.back().push_back(QPoint(static_cast<int>(std::lround(point.xMm / 400)),
+                                         static_cast<int>(std::lround(point.yMm / 400))));
+        }
+    }
+    return runs;
+}
+} // namespace
+
+TEST(MapModel, TheRobotIsWhereThePoseEstimateIs)
 {
     MapModel map;
-    EXPECT_EQ(map.heading(), Heading::North);
-    map.moveRobot(QPoint(16, 16));
-    EXPECT_EQ(map.heading(), Heading::North);
-    map.moveRobot(QPoint(16, 17));
-    EXPECT_EQ(map.heading(), Heading::East);
-    map.moveRobot(QPoint(17, 17));
-    EXPECT_EQ(map.heading(), Heading::South);
-    map.moveRobot(QPoint(17, 17)); // no move: heading kept
-    EXPECT_EQ(map.heading(), Heading::South);
-    map.moveRobot(QPoint(17, 16));
-    EXPECT_EQ(map.heading(), Heading::West);
-    map.moveRobot(QPoint(16, 16));
-    EXPECT_EQ(map.heading(), Heading::North);
+    EXPECT_FALSE(map.robot().has_value());
+    map.moveRobot(QPoint(16, 16)); // entering the maze, facing north
+    EXPECT_EQ(map.robot(), QPoint(16, 16));
+    map.addOdometry(0, 90);
+    map.addOdometry(300, 0); // west, into the next square
+    EXPECT_EQ(map.robot(), QPoint(16, 15));
+    EXPECT_EQ(map.pose()->square(), (ronny::pose::MapSquare{16, 15}));
 }
 
-TEST(MapModel, PathKeepsEachDistinctPositionOnce)
+TEST(MapModel, ThePathFollowsThePose)
 {
     MapModel map;
     map.moveRobot(QPoint(16, 16));
     map.moveRobot(QPoint(16, 16));
     map.moveRobot(QPoint(15, 16));
     map.moveRobot(QPoint(16, 16));
-    const QVector<QPoint> expected{QPoint(16, 16), QPoint(15, 16), QPoint(16, 16)};
-    EXPECT_EQ(map.path(), expected);
+    const std::vector<std::vector<QPoint>> expected{{QPoint(16, 16), QPoint(15, 16), QPoint(16, 16)}};
+    EXPECT_EQ(runsOf(map), expected);
 }
 
 TEST(MapModel, RobotPositionsSlideTheWindow)
@@ -85,6 +98,24 @@ TEST(MapModel, RobotPositionsSlideTheWindow)
     map.moveRobot(QPoint(4, 16));
     EXPECT_TRUE(map.window().contains(QPoint(4, 16)));
     EXPECT_EQ(map.window().origin(), QPoint(4, 8));
+}
+
+TEST(MapModel, TheWindowKeepsTheRobotInViewWhateverElseArrives)
+{
+    // The maze reaches north to row 2; the robot comes back to the start
+    // area at row 17 at the end of the mission: both fit in 17 rows, and the
+    // window shows both (the marker went missing below the window's edge).
+    MapModel map;
+    map.markWall(QPoint(1, 16));
+    map.markDrivable(QPoint(2, 16));
+    map.moveRobot(QPoint(16, 16));
+    map.moveRobot(QPoint(17, 16));
+    EXPECT_TRUE(map.window().contains(QPoint(17, 16)));
+    EXPECT_TRUE(map.window().contains(QPoint(1, 16)));
+    // Data farther than any maze: the robot stays in view.
+    map.markWall(QPoint(0, 0));
+    map.markWall(QPoint(32, 32));
+    EXPECT_TRUE(map.window().contains(*map.robot()));
 }
 
 TEST(MapModel, ResetClearsTheMapButKeepsTheRobot)
@@ -100,70 +131,54 @@ TEST(MapModel, ResetClearsTheMapButKeepsTheRobot)
     EXPECT_EQ(map.count(CellState::Unexplored), 33 * 33);
     EXPECT_FALSE(map.goal().has_value());
     EXPECT_EQ(map.robot(), QPoint(15, 16));
-    EXPECT_EQ(map.path(), QVector<QPoint>{QPoint(15, 16)});
+    EXPECT_EQ(runsOf(map), (std::vector<std::vector<QPoint>>{{QPoint(15, 16)}}));
     EXPECT_EQ(map.window().origin(), QPoint(8, 8));
 }
 
-TEST(MapModel, OdometryDeadReckonsThePoseFromTheStartArea)
-{
-    MapModel map;
-    EXPECT_FALSE(map.pose().has_value());
-    QSignalSpy changed(&map, &MapModel::changed);
-    // 400 mm is a square; the robot starts south of the start square, facing north.
-    map.addOdometry(200, 0);
-    map.addOdometry(200, 0);
-    ASSERT_TRUE(map.pose().has_value());
-    EXPECT_NEAR(map.pose()->cell.x(), 16.0, 1e-9);
-    EXPECT_NEAR(map.pose()->cell.y(), 16.0, 1e-9);
-    EXPECT_EQ(changed.count(), 2);
-    // Counter-clockwise is positive: a quarter turn left faces west.
-    for (int i = 0; i < 9; ++i) {
-        map.addOdometry(0, 10);
-    }
-    EXPECT_NEAR(map.pose()->headingDeg, 90.0, 1e-9);
-    map.addOdometry(-120, 0); // reversing: east
-    map.addOdometry(-120, 0);
-    EXPECT_NEAR(map.pose()->cell.y(), 16.6, 1e-9);
-    EXPECT_NEAR(map.pose()->cell.x(), 16.0, 1e-9);
-    map.addOdometry(0, -100); // right past north: wraps into [0, 360)
-    EXPECT_NEAR(map.pose()->headingDeg, 350.0, 1e-9);
-    EXPECT_EQ(map.pose()->square(), QPoint(16, 17));
-    // The robot is never drawn as moved on the map's own data.
-    EXPECT_FALSE(map.robot().has_value());
-    EXPECT_TRUE(map.path().isEmpty());
-}
-
-TEST(MapModel, TurningWhileDrivingMovesAlongTheMeanHeading)
+TEST(MapModel, ANewSessionForgetsThePoseAndNeverJoinsThePaths)
 {
     MapModel map;
     map.moveRobot(QPoint(16, 16));
-    map.addOdometry(400, 90); // an arc: on average north-west
-    EXPECT_NEAR(map.pose()->cell.x(), 16.0 - std::sqrt(0.5), 1e-9);
-    EXPECT_NEAR(map.pose()->cell.y(), 16.0 - std::sqrt(0.5), 1e-9);
-}
-
-TEST(MapModel, APositionSnapsTheEstimateAndKeepsTheOdometryHeading)
-{
-    MapModel map;
-    map.addOdometry(300, 30);
-    map.moveRobot(QPoint(14, 16));
-    EXPECT_EQ(map.pose()->cell, QPointF(14, 16));
-    EXPECT_NEAR(map.pose()->headingDeg, 30.0, 1e-9);
-    map.addOdometry(0, -30);
-    map.addOdometry(100, 0);
-    EXPECT_NEAR(map.pose()->cell.x(), 13.75, 1e-9);
+    map.moveRobot(QPoint(15, 16));
+    map.markDrivable(QPoint(15, 16));
+    // "Keep on new link": the squares and the old path stay.
+    map.startSession(true);
+    EXPECT_FALSE(map.pose().has_value());
+    EXPECT_EQ(map.cell(QPoint(15, 16)), CellState::Drivable);
+    // The new robot starts in the start area; its path is a run of its own.
+    map.addOdometry(200, 0);
+    map.addOdometry(200, 0);
+    const auto runs = runsOf(map);
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_EQ(runs[0], (std::vector<QPoint>{QPoint(16, 16), QPoint(15, 16)}));
+    EXPECT_EQ(runs[1].front(), QPoint(17, 16));
+    // Without keeping the map nothing of the old session is left.
+    map.startSession(false);
+    EXPECT_EQ(map.path().runCount(), 0u);
+    EXPECT_EQ(map.cell(QPoint(15, 16)), CellState::Unexplored);
     map.clear();
     EXPECT_FALSE(map.pose().has_value());
 }
 
-TEST(MapModel, WithoutRotationTheHeadingIsTheLastMoves)
+TEST(MapModel, IrReadingsMapWallsThatResetMapForgets)
 {
-    MapModel map; // the 2015 dialect: odometry carries distance only
-    map.moveRobot(QPoint(16, 16));
-    map.moveRobot(QPoint(16, 17)); // east
-    EXPECT_NEAR(map.pose()->headingDeg, 270.0, 1e-9);
-    map.addOdometry(200, std::nullopt);
-    EXPECT_NEAR(map.pose()->cell.y(), 17.5, 1e-9);
-    map.moveRobot(QPoint(17, 17)); // south
-    EXPECT_NEAR(map.pose()->headingDeg, 180.0, 1e-9);
+    MapModel map;
+    map.moveRobot(QPoint(10, 16)); // no heading yet
+    map.seeWithIr({140, 140, 140, 140, 230});
+    EXPECT_EQ(map.seenWallCount(), 0);
+    map.moveRobot(QPoint(9, 16)); // north
+    QSignalSpy changed(&map, &MapModel::changed);
+    for (int i = 0; i < 3; ++i)
+        map.seeWithIr({140, 140, 140, 140, 230});
+    EXPECT_TRUE(map.seenWall(QPoint(9, 15)));
+    EXPECT_TRUE(map.seenWall(QPoint(9, 17)));
+    EXPECT_TRUE(map.seenWall(QPoint(8, 16)));
+    EXPECT_EQ(map.seenWallCount(), 3);
+    EXPECT_GE(changed.count(), 1);
+    // A wall the robot reports is the robot's, not the station's.
+    map.markWall(QPoint(9, 15));
+    EXPECT_FALSE(map.seenWall(QPoint(9, 15)));
+    map.reset();
+    EXPECT_EQ(map.seenWallCount(), 0);
+    EXPECT_FALSE(map.seenWall(QPoint(8, 16)));
 }

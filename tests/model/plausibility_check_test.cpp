@@ -1,4 +1,5 @@
-// Frames no robot can produce are suspect; every real reading is not.
+// Frames no robot can produce are suspect; every real reading is not. (The
+// positions and odometry the pose estimate refuses: tests/pose.)
 #include <gtest/gtest.h>
 
 #include "model/plausibility_check.hpp"
@@ -17,10 +18,7 @@ ronny::Message messageOf(const QByteArray &frame)
     return events.front().message;
 }
 
-QString reasonFor(PlausibilityCheck &check, const QByteArray &frame, double seconds = 0)
-{
-    return check.suspectReason(messageOf(frame), seconds);
-}
+QString reasonFor(const PlausibilityCheck &check, const QByteArray &frame) { return check.suspectReason(messageOf(frame)); }
 } // namespace
 
 TEST(PlausibilityCheck, DistancesOutsideTheSensorsSpanAreSuspectRangeCodesAreNot)
@@ -33,26 +31,6 @@ TEST(PlausibilityCheck, DistancesOutsideTheSensorsSpanAreSuspectRangeCodesAreNot
     EXPECT_TRUE(reason.contains(QStringLiteral("front 45056 mm"))) << reason.toStdString();
     const uint16_t tooNear[RONNY_IR_COUNT] = {70, 100, 100, 100, 400};
     EXPECT_FALSE(reasonFor(check, relayFrame(tooNear)).isEmpty());
-}
-
-TEST(PlausibilityCheck, NoOdometryValueIsImpossible)
-{
-    // 200 ms of summed odometry at full speed exceeds a signed byte.
-    PlausibilityCheck check;
-    EXPECT_TRUE(reasonFor(check, odometryFrame(127, 10), 1.0).isEmpty());
-    EXPECT_TRUE(reasonFor(check, odometryFrame(-128, -128), 1.0).isEmpty());
-}
-
-TEST(PlausibilityCheck, PositionJumpsAreSuspectUnlessTimeAllowsThemOrTheRobotRestarted)
-{
-    PlausibilityCheck check;
-    EXPECT_TRUE(reasonFor(check, positionFrame(16, 16), 1.0).isEmpty());
-    EXPECT_TRUE(reasonFor(check, positionFrame(16, 15), 1.1).isEmpty());
-    EXPECT_FALSE(reasonFor(check, positionFrame(3, 30), 1.2).isEmpty());
-    EXPECT_TRUE(reasonFor(check, positionFrame(16, 14), 1.3).isEmpty()); // the suspect one was not remembered
-    EXPECT_TRUE(reasonFor(check, positionFrame(16, 8), 4.0).isEmpty());   // after an outage of 2.7 s
-    EXPECT_TRUE(reasonFor(check, autonomousFrame(), 4.1).isEmpty());
-    EXPECT_TRUE(reasonFor(check, positionFrame(30, 30), 4.2).isEmpty());  // a restart may be anywhere
 }
 
 TEST(StationModels, SuspectFramesAreCountedMarkedAndChangeNothingElse)

@@ -72,20 +72,27 @@ public:
     }
 
     // Short taps until the heading is within kAlignWithinDeg of `heading`.
+    // A tap too short for the motors is undone by the brake's reverse pulse
+    // (the emulated chips' motors take longer to start than the
+    // simulator's), so a tap that did not help is made longer.
     void align(double heading, const char *what)
     {
         if (!result_.failure.empty())
             return;
+        double tapS = 0.012;
         for (int tap = 0; tap < 40 && result_.failure.empty(); ++tap) {
             const double off = degreesBetween(robot_.truth().headingDeg, heading);
             if (std::abs(off) <= kAlignWithinDeg)
                 return;
             robot_.send(off > 0 ? RONNY_HDR_TURN_LEFT : RONNY_HDR_TURN_RIGHT);
-            pass(std::abs(off) > 20 ? 0.03 : 0.012);
+            pass(std::abs(off) > 20 ? 2 * tapS : tapS);
             robot_.send(RONNY_HDR_STOP);
             pass(0.2);
+            const double after = degreesBetween(robot_.truth().headingDeg, heading);
+            if (std::abs(after) >= std::abs(off) - 0.2)
+                tapS = std::min(0.08, tapS * 1.5);
             if (std::getenv("ROUTE_TRACE"))
-                std::fprintf(stderr, "   tap: off %.1f -> heading %.1f\n", off, robot_.truth().headingDeg);
+                std::fprintf(stderr, "   tap %.0f ms: off %.1f -> %.1f\n", tapS * 1000, off, after);
         }
         result_.failure = what;
     }

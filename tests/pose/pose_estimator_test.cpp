@@ -75,9 +75,9 @@ TEST(PoseEstimator, TurningInPlaceTurnsAndAddsTheTurnStillInTheSensorUnit)
     estimator.apply(position(16, 16), 0.0);
     for (int i = 0; i < 10; ++i)
         EXPECT_TRUE(estimator.apply(odometry(0, 6), 0.01 * i).poseChanged);
-    // Sixty degrees reported, and half a message's turn (3 of the last 6)
-    // most likely made but not yet sent.
-    EXPECT_NEAR(*estimator.pose()->headingDeg, 63.0, 1e-9);
+    // Sixty degrees reported, and a third of a message's turn (2 of the last
+    // 6) most likely made but not yet sent.
+    EXPECT_NEAR(*estimator.pose()->headingDeg, 62.0, 1e-9);
     EXPECT_DOUBLE_EQ(estimator.pose()->xMm, 16 * 400.0);
     EXPECT_DOUBLE_EQ(estimator.pose()->yMm, 16 * 400.0);
     EXPECT_EQ(estimator.pose()->positionSource, PoseSource::Position); // it did not move
@@ -88,7 +88,7 @@ TEST(PoseEstimator, TurningInPlaceTurnsAndAddsTheTurnStillInTheSensorUnit)
     // Right turns go the other way round, past north.
     for (int i = 0; i < 20; ++i)
         estimator.apply(odometry(0, -6), 0.3 + 0.01 * i);
-    EXPECT_NEAR(*estimator.pose()->headingDeg, 360.0 - 60.0 - 3.0, 1e-9);
+    EXPECT_NEAR(*estimator.pose()->headingDeg, 360.0 - 60.0 - 2.0, 1e-9);
 }
 
 TEST(PoseEstimator, APositionPlacesTheRobotInItsSquareOnTheMiddleLine)
@@ -131,6 +131,14 @@ TEST(PoseEstimator, AMoveDrawsAnOdometryHeadingCloseToItTowardsIt)
     estimator.apply(odometry(20, 0), 0.9);
     estimator.apply(position(14, 16), 1.6); // 50 degrees off: it is turning, the odometry's stays
     EXPECT_DOUBLE_EQ(*estimator.pose()->headingDeg, 50.0);
+}
+
+TEST(PoseEstimator, TheStartSquareComesFacingNorthAnyOtherFirstPositionWithNoHeading)
+{
+    PoseEstimator entering;
+    entering.apply(position(16, 16), 0.0);
+    EXPECT_DOUBLE_EQ(*entering.pose()->headingDeg, 0.0);
+    EXPECT_EQ(entering.pose()->headingSource, PoseSource::Position);
 }
 
 TEST(PoseEstimator, AFirstPositionHasNoHeadingUntilTheRobotMoves)

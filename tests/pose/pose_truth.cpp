@@ -22,17 +22,26 @@ struct Arrival {
     ronny::Message message;
 };
 
+// An event's time is that of the chunk holding its header byte, as a
+// recording's (recording/timed_decoder.hpp).
 std::vector<Arrival> decodeChunks(const std::vector<Chunk> &chunks, ronny_dialect dialect)
 {
     ronny::Decoder decoder(dialect);
     std::vector<Arrival> arrivals;
     std::vector<ronny::Event> events;
+    std::vector<std::pair<uint64_t, double>> chunkStarts; // stream offset -> time
+    uint64_t offset = 0;
     for (const Chunk &chunk : chunks) {
+        chunkStarts.emplace_back(offset, chunk.timeS);
+        offset += chunk.bytes.size();
         events.clear();
         decoder.feed(chunk.bytes.data(), chunk.bytes.size(), events);
         for (ronny::Event &event : events) {
-            if (!event.isError)
-                arrivals.push_back({event.offset + event.frame.size(), chunk.timeS, std::move(event.message)});
+            if (event.isError)
+                continue;
+            const auto holder = std::upper_bound(chunkStarts.begin(), chunkStarts.end(),
+                                                 std::pair<uint64_t, double>(event.offset, 1e300)) - 1;
+            arrivals.push_back({event.offset + event.frame.size(), holder->second, std::move(event.message)});
         }
     }
     return arrivals;

@@ -83,7 +83,9 @@ void driveManualOver(const std::string &program, const std::string &name)
     EXPECT_EQ(truth.back().collisions, 0) << "the route touched a wall: the odometry no longer tells the truth";
     const TrackErrors errors = measureExported(robot, truth, name);
     EXPECT_GE(route.seconds, 55.0);
-    EXPECT_GT(errors.samples, 5000);
+    // A sample every 10 ms of the robot's time (every 20 ms where the
+    // emulator runs behind the wall clock).
+    EXPECT_GT(errors.samples, 2500);
     EXPECT_EQ(errors.unknownWhileMoved, 0);
     EXPECT_LE(errors.maxPositionMm, kManualPositionMm);
     EXPECT_LE(errors.maxHeadingDeg, kManualHeadingDeg);

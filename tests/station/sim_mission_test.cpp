@@ -171,21 +171,17 @@ TEST_F(SimulatedRobotWindow, TheModeSwitchShowsWhatTheRobotReportsAlsoAfterARese
 }
 
 namespace {
-// The simulated robot's true pose in the robot's map frame (MapPose's units),
-// for a maze whose start area lies south of its entrance on the file's grid.
-MapPose trueMapPose(const SimLink &sim)
+// The simulated robot's true pose in the robot's map frame, as the estimate
+// has it (pose/pose.hpp).
+ronny::sim::MapPose trueMapPose(const SimLink &sim)
 {
-    const ronny::sim::RobotFrame frame(sim.maze());
-    const ronny::sim::MapCoordinate origin = frame.toMap(ronny::sim::Square{0, 0});
-    const ronny::sim::Pose pose = sim.truePose();
-    const double side = PoseEstimate::kSquareMm;
-    // World heading: 0 east, clockwise; map heading: 0 north, counter-clockwise.
-    const double heading = -(pose.heading * 180.0 / M_PI + 90.0);
-    return MapPose{QPointF(origin.x + pose.position.y / side - 0.5, origin.y + pose.position.x / side - 0.5),
-                   normalisedDegrees(heading)};
+    return ronny::sim::RobotFrame(sim.maze()).toMapPose(sim.truePose());
 }
 
-double squaresApart(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+double mmApart(const ronny::pose::Pose &estimate, const ronny::sim::MapPose &truth)
+{
+    return std::hypot(estimate.xMm - truth.xMm, estimate.yMm - truth.yMm);
+}
 } // namespace
 
 TEST_F(SimulatedRobotWindow, TheMarkerFollowsTheTruePoseThroughManualDriving)
@@ -197,11 +193,11 @@ TEST_F(SimulatedRobotWindow, TheMarkerFollowsTheTruePoseThroughManualDriving)
     // commands' 20 Hz still beats the robot's dead-man.
     sim()->setSpeed(2.0);
     const MapModel &map = window.session().models().map();
-    const QPointF start = trueMapPose(*sim()).cell;
+    const ronny::sim::MapPose start = trueMapPose(*sim());
 
     qint64 lastOdometer = 0;
     bool odometerDecreased = false;
-    double worstSquares = 0, farthestSquares = 0, turnedDeg = 0;
+    double worstMm = 0, farthestMm = 0, turnedDeg = 0;
     int samples = 0;
     const auto drive = [&](DriveCommand command, int simulatedMs) {
         window.teleop().press(command);
@@ -209,18 +205,13 @@ TEST_F(SimulatedRobotWindow, TheMarkerFollowsTheTruePoseThroughManualDriving)
         clock.start();
         while (clock.elapsed() < simulatedMs / 2) {
             spin(25);
-            const auto estimate = map.pose();
-            const MapPose truth = trueMapPose(*sim());
-            if (!estimate) {
-                // No odometry yet: the robot has not moved.
-                EXPECT_LT(squaresApart(start, truth.cell), 0.1);
-                continue;
-            }
+            const auto &estimate = map.pose();
+            const ronny::sim::MapPose truth = trueMapPose(*sim());
+            ASSERT_TRUE(estimate.has_value()); // the mode report started it in the start area
             ++samples;
-            worstSquares = std::max(worstSquares, squaresApart(estimate->cell, truth.cell));
-            farthestSquares = std::max(farthestSquares, squaresApart(start, truth.cell));
-            const double off = std::abs(std::remainder(truth.headingDeg, 360.0));
-            turnedDeg = std::max(turnedDeg, off);
+            worstMm = std::max(worstMm, mmApart(*estimate, truth));
+            farthestMm = std::max(farthestMm, std::hypot(truth.xMm - start.xMm, truth.yMm - start.yMm));
+            turnedDeg = std::max(turnedDeg, std::abs(ronny::pose::degreesBetween(start.headingDeg, truth.headingDeg)));
             odometerDecreased = odometerDecreased || robot().odometerMm() < lastOdometer;
             lastOdometer = robot().odometerMm();
         }
@@ -237,24 +228,27 @@ TEST_F(SimulatedRobotWindow, TheMarkerFollowsTheTruePoseThroughManualDriving)
     drive(DriveCommand::Backward, 1000);
     spin(300);
 
-    const MapPose truth = trueMapPose(*sim());
+    const ronny::sim::MapPose truth = trueMapPose(*sim());
     ASSERT_TRUE(map.pose().has_value());
-    const MapPose estimate = *map.pose();
-    std::printf("manual driving: worst %.2f squares apart, %.2f squares from the start, turned up to %.0f deg; "
-                "end: estimate (%.2f, %.2f) %.0f deg, true (%.2f, %.2f) %.0f deg\n",
-                worstSquares, farthestSquares, turnedDeg, estimate.cell.x(), estimate.cell.y(), estimate.headingDeg,
-                truth.cell.x(), truth.cell.y(), truth.headingDeg);
+    const ronny::pose::Pose estimate = *map.pose();
+    std::printf("manual driving in the window: worst %.0f mm apart, %.0f mm from the start, turned up to %.0f deg; "
+                "end: estimate (%.0f, %.0f) %.0f deg, true (%.0f, %.0f) %.0f deg\n",
+                worstMm, farthestMm, turnedDeg, estimate.xMm, estimate.yMm, estimate.headingDeg.value_or(-1),
+                truth.xMm, truth.yMm, truth.headingDeg);
     // The drive went somewhere and turned, so a marker left at the start
-    // could not pass.
+    // could not pass. (The station's own clock and the robot's differ by a
+    // busy event loop here; the measurement against the truth at the moment
+    // the bytes left the robot is tests/pose.)
     EXPECT_GT(samples, 100);
-    EXPECT_GT(farthestSquares, 1.2);
+    EXPECT_GT(farthestMm, 480.0);
     EXPECT_GT(turnedDeg, 30.0);
-    EXPECT_LT(worstSquares, 1.0);
-    EXPECT_LT(squaresApart(estimate.cell, truth.cell), 1.0);
-    EXPECT_LT(std::abs(std::remainder(estimate.headingDeg - truth.headingDeg, 360.0)), 20.0);
+    EXPECT_LT(worstMm, 400.0);
+    EXPECT_LT(mmApart(estimate, truth), 100.0);
+    ASSERT_TRUE(estimate.headingDeg.has_value());
+    EXPECT_LT(std::abs(ronny::pose::degreesBetween(*estimate.headingDeg, truth.headingDeg)), 10.0);
     EXPECT_FALSE(odometerDecreased);
     // The panel shows the estimate's heading in degrees.
     EXPECT_TRUE(window.sensorPanel()->headingText().startsWith(
-        QString::number(std::lround(estimate.headingDeg) % 360) + QStringLiteral("°")))
+        QString::number(std::lround(*estimate.headingDeg) % 360) + QStringLiteral("°")))
         << window.sensorPanel()->headingText().toStdString();
 }

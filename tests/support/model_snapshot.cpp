@@ -33,9 +33,17 @@ std::string snapshotOf(const StationModels &models)
     }
     putPoint(out, "goal", map.goal());
     putPoint(out, "robot", map.robot());
-    out << "heading=" << headingName(map.heading()) << "\npath=";
-    for (const QPoint &point : map.path()) {
-        out << point.x() << ',' << point.y() << ' ';
+    if (const auto &pose = map.pose()) {
+        out << "pose=" << pose->xMm << ',' << pose->yMm << ',' << pose->headingDeg.value_or(-1) << ' '
+            << ronny::pose::poseSourceName(pose->positionSource) << '\n';
+    }
+    out << "path=";
+    const auto &path = map.path();
+    for (std::size_t run = 0; run < path.runCount(); ++run) {
+        for (std::size_t i = path.runBegin(run); i < path.runEnd(run); ++i) {
+            out << path.points()[i].xMm << ',' << path.points()[i].yMm << ' ';
+        }
+        out << "| ";
     }
     const RobotState &robot = models.robot();
     out << "\nmode=" << robotModeName(robot.mode()) << "\ndistances=";

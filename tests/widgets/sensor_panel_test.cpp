@@ -75,10 +75,21 @@ TEST(SensorPanel, ShowsTheDeadReckonedHeadingInDegrees)
     SensorPanel panel(state);
     panel.followPose(map);
     EXPECT_EQ(panel.headingText(), QStringLiteral("not known yet"));
+    // The estimate adds a third of a message's turn, still in the sensor
+    // unit (pose/pose_estimator.hpp): 90 and 2.
     map.addOdometry(10, 90);
+    EXPECT_EQ(panel.headingText(), QStringLiteral("92° (west)"));
+    map.addOdometry(10, 0);
     EXPECT_EQ(panel.headingText(), QStringLiteral("90° (west)"));
-    map.addOdometry(0, -135);
-    EXPECT_EQ(panel.headingText(), QStringLiteral("315° (north-east)"));
+    map.addOdometry(10, -135);
+    EXPECT_EQ(panel.headingText(), QStringLiteral("313° (north-east)"));
+    // The 2015 robot's odometry in manual mode: which way it faces is unknown.
+    map.apply(ronny::Msg<RONNY_MSG_MANUAL_MODE>{}, 1.0);
+    map.apply(ronny::Msg<RONNY_MSG_MANUAL_MODE>{}, 1.1); // the same again: a restart
+    ronny::Msg<RONNY_MSG_ODOMETRY_2015> drive;
+    drive.distance_mm = 100;
+    map.apply(drive, 1.2);
+    EXPECT_TRUE(panel.headingText().startsWith(QStringLiteral("unknown"))) << panel.headingText().toStdString();
 }
 
 TEST(SensorPanel, TheDrawingRepaintsForNewDistancesOnlyNotForOdometry)
