@@ -51,15 +51,20 @@ void MapView::onModelChanged()
     // Odometry moves only the marker and the end of the path: repaint where
     // the marker was and where it is (the new stretch of path lies between),
     // not the 289 squares.
+    // A turn in place leaves the marker's rectangle where it was but turns
+    // it: the heading counts as a move (it did not, and the marker kept
+    // pointing north until the robot next drove).
     const QRect marker = markerRect();
+    const std::optional<double> heading = model_.pose() ? model_.pose()->headingDeg : std::nullopt;
     if (model_.dataRevision() != paintedRevision_ || model_.path().reshapes() != paintedReshapes_) {
         paintedRevision_ = model_.dataRevision();
         paintedReshapes_ = model_.path().reshapes();
         throttle_.request();
-    } else if (marker != requestedMarker_) {
+    } else if (marker != requestedMarker_ || heading != requestedHeading_) {
         throttle_.request(marker | requestedMarker_);
     }
     requestedMarker_ = marker;
+    requestedHeading_ = heading;
     onStalenessChanged(); // an unknown position greys it
 }
 

@@ -101,6 +101,7 @@ private:
     quint64 paintedRevision_ = 0;
     quint64 paintedReshapes_ = 0;
     QRect requestedMarker_; // where the marker was when last asked to repaint
+    std::optional<double> requestedHeading_; // and which way it pointed
     QString shownStaleReason_;
 };
 

@@ -11,4 +11,6 @@ ronny_station_tests(model
     regulator_tuning_test.cpp
     sensor_history_test.cpp
     series_extremes_test.cpp
-  LIBRARIES ronny::model)
+    ir_mapping_test.cpp
+  LIBRARIES ronny::model ronny_pose_truth)
+ronny_test_output_folder(model_tests)

@@ -3,16 +3,13 @@
 # (in this process on every bundled maze; over a pseudo-terminal through
 # `ronny export --track` on the simulator and on the emulated chips).
 add_executable(pose_tests
-    pose_truth.cpp
-    manual_route.cpp
-    in_process_robot.cpp
     pty_robot.cpp
     pose_estimator_test.cpp
     pose_track_test.cpp
     seen_walls_test.cpp
     truth_in_process_test.cpp
     truth_over_pty_test.cpp)
-target_link_libraries(pose_tests PRIVATE ronny::pose ronny::sim ronny::recording ronny_test_process GTest::gtest_main)
+target_link_libraries(pose_tests PRIVATE ronny_pose_truth ronny::recording GTest::gtest_main)
 target_compile_definitions(pose_tests PRIVATE
     RONNY_CLI_PROGRAM="$<TARGET_FILE:ronny>"
     RONNY_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
@@ -23,6 +20,12 @@ add_dependencies(pose_tests ronny)
 if(TARGET ronny-emu)
   target_compile_definitions(pose_tests PRIVATE RONNY_POSE_EMULATOR)
   add_dependencies(pose_tests ronny-emu ronny_avr_images)
+endif()
+if(RONNY_SANITIZE)
+  # The emulated chips run slower than real time under the sanitizers (a
+  # minute's drive took three on a busy machine): those runs are the release
+  # build's (release.gcc in the test command), as the long mission sets are.
+  target_compile_definitions(pose_tests PRIVATE RONNY_SANITIZED_BUILD)
 endif()
 ronny_warnings(pose_tests)
 # The runs over a pseudo-terminal take their time in real time (a minute's

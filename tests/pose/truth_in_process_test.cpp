@@ -8,6 +8,7 @@
 #include <string>
 
 #include "in_process_robot.hpp"
+#include "output_file.hpp"
 #include "manual_route.hpp"
 #include "pose_truth.hpp"
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "in_process_robot.hpp"
+#include "output_file.hpp"
 #include "manual_route.hpp"
 #include "pose_truth.hpp"
 #include "process_runner.hpp"
@@ -101,6 +102,11 @@ void runMissionOver(const std::string &program, const std::string &maze, double 
     ASSERT_FALSE(truth.empty());
     EXPECT_EQ(truth.back().collisions, 0);
     // The mission ended where it began: in the start area, after driving.
+    double farthest = 0;
+    for (const TruthSample &sample : truth)
+        farthest = std::max(farthest, std::hypot(sample.pose.xMm - truth.front().pose.xMm,
+                                                 sample.pose.yMm - truth.front().pose.yMm));
+    EXPECT_GT(farthest, 800.0) << "the robot did not drive the mission";
     EXPECT_LT(std::hypot(truth.back().pose.xMm - truth.front().pose.xMm, truth.back().pose.yMm - truth.front().pose.yMm),
               200.0);
     const TrackErrors errors = measureExported(robot, truth, name);
@@ -114,9 +120,14 @@ TEST(PoseOverPty, ManualRouteOnTheSimulator) { driveManualOver("sim", "pty_sim_m
 TEST(PoseOverPty, MissionOnTheSimulator) { runMissionOver("sim", "04-four-way.txt", 22.0, "pty_sim_mission"); }
 
 #ifdef RONNY_POSE_EMULATOR
+#ifdef RONNY_SANITIZED_BUILD
+constexpr const char *kReleaseOnly = "sanitizer build: the emulated runs are the release build's (release.gcc)";
+TEST(PoseOverPty, ManualRouteOnTheEmulatedChips) { GTEST_SKIP() << kReleaseOnly; }
+TEST(PoseOverPty, MissionOnTheEmulatedChips) { GTEST_SKIP() << kReleaseOnly; }
+#else
 TEST(PoseOverPty, ManualRouteOnTheEmulatedChips) { driveManualOver("emu", "pty_emu_manual"); }
-
 TEST(PoseOverPty, MissionOnTheEmulatedChips) { runMissionOver("emu", "04-four-way.txt", 22.0, "pty_emu_mission"); }
+#endif
 #endif
 
 } // namespace

@@ -24,6 +24,7 @@ ronny_station_tests(station SERIAL
     killed_station_test.cpp
     live_and_replay_views_test.cpp
     sim_mission_test.cpp
+    robot_marker_test.cpp
     replay_round_trip_test.cpp
     recording_failure_test.cpp
   LIBRARIES ronny_station_window_support ronny::version)

@@ -8,6 +8,7 @@
 
 #include "event_loop.hpp"
 #include "link/sim_link.hpp"
+#include "pose/map_area.hpp"
 #include "sim/robot_frame.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
@@ -71,12 +72,19 @@ TEST(SimMission, FullAutonomousMissionEndsWithTheMapComplete)
     ASSERT_TRUE(map.goal().has_value());
     EXPECT_GT(map.count(CellState::Wall), 8);
     ASSERT_TRUE(map.robot().has_value());
-    ASSERT_FALSE(map.path().isEmpty());
-    // The mission begins on the start square (16,16), entered from the start
-    // area south of it, and ends back in the start area.
-    const QPoint startSquare(MapWindow::kStartCoordinate, MapWindow::kStartCoordinate);
-    EXPECT_EQ(map.path().first(), startSquare);
-    EXPECT_EQ(*map.robot(), startSquare + QPoint(1, 0)) << "robot at " << map.robot()->x() << "," << map.robot()->y();
+    ASSERT_GT(map.path().runCount(), 0u);
+    // The mission begins in the start area south of the start square
+    // (16,16) and ends back there, the marker drawn (before, it went missing
+    // below the window's edge) and where the robot is.
+    const QPoint startArea(MapWindow::kStartCoordinate + 1, MapWindow::kStartCoordinate);
+    const auto &first = map.path().points()[map.path().runBegin(map.path().runCount() - 1)];
+    EXPECT_EQ(ronny::pose::squareAt(first.xMm, first.yMm), (ronny::pose::MapSquare{startArea.x(), startArea.y()}));
+    EXPECT_EQ(*map.robot(), startArea) << "robot at " << map.robot()->x() << "," << map.robot()->y();
+    const QRect marker = window.mapPanel()->view()->markerRect();
+    EXPECT_FALSE(marker.isEmpty());
+    EXPECT_TRUE(window.mapPanel()->view()->rect().contains(marker.center()));
+    const ronny::sim::MapPose truth = ronny::sim::RobotFrame(sim->maze()).toMapPose(sim->truePose());
+    EXPECT_LT(std::hypot(map.pose()->xMm - truth.xMm, map.pose()->yMm - truth.yMm), 200.0);
     // 06-loop.txt has 15 drivable maze squares, all of which the mission maps.
     EXPECT_EQ(map.count(CellState::Drivable), 15);
     EXPECT_GT(window.session().models().robot().totalDistanceMm(), 4000);

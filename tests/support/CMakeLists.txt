@@ -22,6 +22,18 @@ target_compile_definitions(ronny_recording_test_files PRIVATE
   RONNY_RECORDING_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 ronny_warnings(ronny_recording_test_files)
 
+# ronny_pose_truth: the station's pose estimate measured against the
+# simulator's true pose, the simulated robot in this process and the scripted
+# manual routes (tests/pose, tests/model).
+add_library(ronny_pose_truth STATIC
+    pose_truth.hpp pose_truth.cpp
+    manual_route.hpp manual_route.cpp
+    in_process_robot.hpp in_process_robot.cpp)
+target_include_directories(ronny_pose_truth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ronny_pose_truth PUBLIC ronny::pose ronny::sim ronny_test_process)
+target_compile_definitions(ronny_pose_truth PRIVATE RONNY_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
+ronny_warnings(ronny_pose_truth)
+
 if(NOT RONNY_BUILD_STATION)
   return()
 endif()

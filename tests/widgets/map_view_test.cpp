@@ -223,3 +223,61 @@ TEST_F(MapViewTest, RepaintsAtMostThirtyTimesASecondAndOnlyTheMarkerForOdometry)
     ASSERT_TRUE(waitUntil([&] { return !spy.painted.empty(); }, 1000));
     EXPECT_EQ(spy.painted.back(), view.rect());
 }
+
+TEST_F(MapViewTest, ATurnInPlaceRepaintsTheMarker)
+{
+    // Held A turns the robot where it stands: the marker's rectangle stays,
+    // its heading does not (the marker went on pointing north until the
+    // robot next drove).
+    view.resize(17 * 40, 17 * 40);
+    map.moveRobot(QPoint(16, 16));
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    spin(100);
+    PaintSpy spy(&view);
+    map.addOdometry(0, 90);
+    ASSERT_TRUE(waitUntil([&] { return !spy.painted.empty(); }, 1000)) << "no repaint for a turn";
+    EXPECT_TRUE(spy.painted.back().contains(view.markerRect()));
+    // What the screen shows now: the arrow points west (left).
+    const QImage shown = view.grab().toImage();
+    const QRectF rect = view.cellRect(QPoint(16, 16));
+    const QColor arrow = shown.pixelColor((rect.center() + QPointF(-rect.width() * 0.12, 0)).toPoint());
+    EXPECT_EQ(arrow, MapColors(view.palette()).robotArrow);
+    EXPECT_EQ(shown.pixelColor((rect.center() + QPointF(0, -rect.height() * 0.2)).toPoint()),
+              MapColors(view.palette()).robot)
+        << "where the unturned arrow would point";
+}
+
+TEST_F(MapViewTest, AnUnknownHeadingIsADiscAndAnUnknownPositionIsGrey)
+{
+    view.resize(17 * 40, 17 * 40);
+    // The 2015 robot in manual mode: its odometry has no rotation.
+    map.apply(ronny::Msg<RONNY_MSG_MANUAL_MODE>{}, 0.0);
+    ronny::Msg<RONNY_MSG_ODOMETRY_2015> drive;
+    drive.distance_mm = 100;
+    map.apply(drive, 0.5);
+    ASSERT_TRUE(map.pose().has_value());
+    EXPECT_TRUE(view.showsStaleRobot());
+    EXPECT_TRUE(view.markerToolTip().contains(QStringLiteral("heading unknown"))) << view.markerToolTip().toStdString();
+    EXPECT_TRUE(view.staleReason().contains(QStringLiteral("2015"))) << view.staleReason().toStdString();
+    const QImage image = render(view);
+    const QRectF rect = view.cellRect(QPoint(17, 16));
+    // A grey disc: its middle is the greyed robot colour, a corner of its
+    // square is not covered.
+    EXPECT_EQ(image.pixelColor(rect.center().toPoint()), MapColors(view.palette()).staleRobot);
+    EXPECT_NE(image.pixelColor((rect.topLeft() + QPointF(2, 2)).toPoint()), MapColors(view.palette()).staleRobot);
+}
+
+TEST_F(MapViewTest, WallsTheStationSawHaveAColourOfTheirOwn)
+{
+    map.moveRobot(QPoint(16, 16)); // facing north
+    for (int i = 0; i < 3; ++i)
+        map.seeWithIr({140, 140, 140, 140, 230});
+    const QImage image = render(view);
+    const MapColors colours(view.palette());
+    EXPECT_EQ(cornerColour(image, view, QPoint(16, 15)), colours.seenWall);
+    EXPECT_EQ(cornerColour(image, view, QPoint(15, 16)), colours.seenWall);
+    EXPECT_NE(colours.seenWall, colours.wall);
+    map.markWall(QPoint(16, 15)); // now the robot's own
+    EXPECT_EQ(cornerColour(render(view), view, QPoint(16, 15)), colours.wall);
+}

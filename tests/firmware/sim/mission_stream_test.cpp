@@ -69,11 +69,11 @@ TEST_P(MissionStream, IsTheOnePinned)
 // the bundled 15 x 15 maze the simulator's speed is measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
-    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0xf491292d10ca5f15ull, 3056},
-                      PinnedMission{"07-loop-replan.txt", 2, 0x62afb33c97799a50ull, 2745},
-                      PinnedMission{"09-goal-far.txt", 3, 0x8d7989905164c4c3ull, 4915},
-                      PinnedMission{"11-start-east.txt", 1, 0xdd0ef0d0a94c1b7aull, 2454},
-                      PinnedMission{"10-full-15x15.txt", 1, 0x6738ba00c0bd60a7ull, 9946}),
+    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x5c07c815fa363924ull, 26567},
+                      PinnedMission{"07-loop-replan.txt", 2, 0xdd6557684db135f0ull, 20094},
+                      PinnedMission{"09-goal-far.txt", 3, 0x4df7380e625fbf15ull, 48979},
+                      PinnedMission{"11-start-east.txt", 1, 0xa6d33044d059faa2ull, 19782},
+                      PinnedMission{"10-full-15x15.txt", 1, 0x038465e9f67a77feull, 91999}),
     [](const ::testing::TestParamInfo<PinnedMission> &info) {
         std::string name = info.param.maze;
         name = name.substr(0, name.find('.'));

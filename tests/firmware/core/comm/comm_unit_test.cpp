@@ -281,7 +281,8 @@ TEST_F(CommUnitTest, OdometryRelaysAreAtLeastAPeriodApart)
     // Every 0x41 goes at once when they come further apart than the period;
     // closer ones are summed into one relay a period.
     std::vector<uint32_t> relay_times;
-    for (uint32_t now = 0; now < 2000; now += RELAY_ODOMETRY_PERIOD_MS + 2) {
+    size_t sent = 0;
+    for (uint32_t now = 0; now < 2000; now += RELAY_ODOMETRY_PERIOD_MS + 2, ++sent) {
         size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
         from_bus(odometry_frame(1, -1), now);
         comm_unit_tick(&unit, now);
@@ -289,7 +290,7 @@ TEST_F(CommUnitTest, OdometryRelaysAreAtLeastAPeriodApart)
             relay_times.push_back(now);
         }
     }
-    EXPECT_EQ(relay_times.size(), static_cast<size_t>(2000 / (RELAY_ODOMETRY_PERIOD_MS + 2) + 1));
+    EXPECT_EQ(relay_times.size(), sent);
     relay_times.clear();
     for (uint32_t now = 2000; now < 4000; now += 1) {
         size_t before = to_pc_with(RONNY_HDR_ODOMETRY);

@@ -5,8 +5,8 @@
 // compared with the truth at every sample, fed exactly the bytes the robot
 // had sent by that moment, so the link's delay (a pty, a busy machine) is not
 // counted against it.
-#ifndef RONNY_TESTS_POSE_POSE_TRUTH_HPP
-#define RONNY_TESTS_POSE_POSE_TRUTH_HPP
+#ifndef RONNY_TESTS_SUPPORT_POSE_TRUTH_HPP
+#define RONNY_TESTS_SUPPORT_POSE_TRUTH_HPP
 
 #include <cstdint>
 #include <string>

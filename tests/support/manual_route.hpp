@@ -1,4 +1,4 @@
-// The scripted manual drive of the truth tests: forward, turns in place both
+// The scripted manual drives of the truth tests: forward, turns in place both
 // ways, arcs both ways (forward-left and forward-right: a circle of about
 // 94 mm), backward, and standing still, about 60 s in all, in the corridor
 // of resources/mazes/01-straight.txt. The driver watches the robot as a
@@ -6,8 +6,8 @@
 // is done, and sends what the station's teleop sends: a drive command every
 // 50 ms while a key is held, the stop when it is let go. The estimate under
 // test never sees the truth.
-#ifndef RONNY_TESTS_POSE_MANUAL_ROUTE_HPP
-#define RONNY_TESTS_POSE_MANUAL_ROUTE_HPP
+#ifndef RONNY_TESTS_SUPPORT_MANUAL_ROUTE_HPP
+#define RONNY_TESTS_SUPPORT_MANUAL_ROUTE_HPP
 
 #include <cstdint>
 #include <string>
@@ -37,6 +37,12 @@ struct RouteResult {
 };
 
 RouteResult driveManualRoute(RouteRobot &robot);
+
+// A drive through the corners of resources/mazes/02-turns.txt: from the
+// start area north, west, north, east along a long corridor, north, and
+// west towards the goal, turning in place at each corner (about 40 s): the
+// route of the station's own mapping test.
+RouteResult driveThroughTheTurns(RouteRobot &robot);
 
 } // namespace ronny::pose::test
 

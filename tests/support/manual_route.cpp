@@ -174,4 +174,32 @@ RouteResult driveManualRoute(RouteRobot &robot)
     return d.finish();
 }
 
+RouteResult driveThroughTheTurns(RouteRobot &robot)
+{
+    using P = sim::MapPose;
+    // Map square x, y has its centre at (400 x, 400 y); the file's row r and
+    // column c are map square (r + 10, c + 13) in this maze.
+    const auto centre = [](int coordinate) { return coordinate * 400.0; };
+    Driver d(robot);
+    d.stand(1.0);
+    d.driveTo(RONNY_HDR_DRIVE_FORWARD, &P::xMm, centre(15), false, "north to the first corner");
+    d.turn(RONNY_HDR_TURN_LEFT, 90, "face west");
+    d.align(90, "face west");
+    d.driveTo(RONNY_HDR_DRIVE_FORWARD, &P::yMm, centre(14), false, "west to the second corner");
+    d.turn(RONNY_HDR_TURN_RIGHT, -90, "face north");
+    d.align(0, "face north");
+    d.driveTo(RONNY_HDR_DRIVE_FORWARD, &P::xMm, centre(13), false, "north to the third corner");
+    d.turn(RONNY_HDR_TURN_RIGHT, -90, "face east");
+    d.align(270, "face east");
+    d.driveTo(RONNY_HDR_DRIVE_FORWARD, &P::yMm, centre(18), true, "east along the long corridor");
+    d.turn(RONNY_HDR_TURN_LEFT, 90, "face north at the end");
+    d.align(0, "face north at the end");
+    d.driveTo(RONNY_HDR_DRIVE_FORWARD, &P::xMm, centre(11), false, "north to the last corridor");
+    d.turn(RONNY_HDR_TURN_LEFT, 90, "face west to the goal");
+    d.align(90, "face west to the goal");
+    d.driveTo(RONNY_HDR_DRIVE_FORWARD, &P::yMm, centre(15), false, "west towards the goal");
+    d.stand(1.0);
+    return d.finish();
+}
+
 } // namespace ronny::pose::test

@@ -76,6 +76,4 @@ sim::Maze bundledMaze(const std::string &name)
     return *read.maze;
 }
 
-std::string testFile(const std::string &name) { return std::string(RONNY_TEST_OUTPUT_DIR) + "/" + name; }
-
 } // namespace ronny::pose::test

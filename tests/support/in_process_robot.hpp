@@ -2,8 +2,8 @@
 // the PC receives (chunks every 2 ms of simulated time) and the true pose
 // (the simulator's truth trace, sim/truth_trace.hpp, the same file `ronny
 // sim --truth` writes) for the truth tests of every bundled maze.
-#ifndef RONNY_TESTS_POSE_IN_PROCESS_ROBOT_HPP
-#define RONNY_TESTS_POSE_IN_PROCESS_ROBOT_HPP
+#ifndef RONNY_TESTS_SUPPORT_IN_PROCESS_ROBOT_HPP
+#define RONNY_TESTS_SUPPORT_IN_PROCESS_ROBOT_HPP
 
 #include <memory>
 #include <string>
@@ -53,7 +53,6 @@ MissionTruth runMissionInProcess(const sim::Maze &maze, const std::string &truth
 
 // A bundled maze, read from resources/mazes.
 sim::Maze bundledMaze(const std::string &name);
-std::string testFile(const std::string &name); // a path in the tests' work folder
 
 } // namespace ronny::pose::test
 
