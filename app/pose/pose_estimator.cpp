@@ -89,6 +89,8 @@ PoseEstimator::Verdict PoseEstimator::apply(const ronny::Message &message, doubl
         return applyMode(Mode::Autonomous, timeS);
     case RONNY_MSG_MANUAL_MODE:
         return applyMode(Mode::Manual, timeS);
+    case RONNY_MSG_REGULATOR_SETTINGS:
+        return applyRegulatorReport(timeS);
     default:
         return {};
     }
@@ -99,6 +101,7 @@ void PoseEstimator::startSession()
     mode_ = Mode::Unknown;
     pose_.reset();
     unsentTurnDeg_ = 0.0;
+    switchedAtS_.reset();
     lastPosition_.reset();
     rotationReported_ = false;
     budget_.reset();
@@ -125,6 +128,7 @@ Pose PoseEstimator::base(double timeS) const
 
 void PoseEstimator::restartInStartArea(double timeS)
 {
+    switchedAtS_.reset();
     pose_.reset();
     pose_ = base(timeS);
     unsentTurnDeg_ = 0.0;
@@ -142,9 +146,26 @@ PoseEstimator::Verdict PoseEstimator::applyMode(Mode mode, double timeS)
         restartInStartArea(timeS);
         return {true, {}};
     }
-    // The switch flipped: the robot is where it was, doing something else.
+    // The switch flipped (the robot is where it was, doing something else),
+    // unless the control unit's regulator report follows: then it started
+    // afresh with its switch the other way (applyRegulatorReport).
+    switchedAtS_ = timeS;
     ++segment_;
     return {false, {}};
+}
+
+PoseEstimator::Verdict PoseEstimator::applyRegulatorReport(double timeS)
+{
+    // The control unit reports its regulator after the mode at power-on and
+    // when a mission starts, never after a flip of the switch alone (nor in
+    // answer to the station's request, which no mode report precedes).
+    const bool restarted = switchedAtS_ && timeS - *switchedAtS_ <= kRestartReportWithinS;
+    switchedAtS_.reset();
+    if (!restarted) {
+        return {};
+    }
+    restartInStartArea(timeS);
+    return {true, {}};
 }
 
 std::optional<double> PoseEstimator::headingAtPosition(const std::optional<double> &compass,

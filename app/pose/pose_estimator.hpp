@@ -19,10 +19,12 @@
 //   between two positions carries it on; in manual mode it may turn at any
 //   time, so once it drives there its heading and position are unknown.
 // - A reported mode starts the robot afresh: the same mode again (the control
-//   unit reports it at power-on and when the start button begins a mission)
-//   or the first of a session puts it in the start area facing north, where
-//   every run begins; a switch to the other mode leaves it where it is. Either
-//   way the path is broken there, as at a new session (startSession).
+//   unit reports it at power-on and when the start button begins a mission),
+//   the first of a session, or a change followed by the control unit's
+//   regulator report (which comes with the mode at power-on and at a start,
+//   not after a flip of the switch) put it in the start area facing north,
+//   where every run begins; a flip of the switch leaves it where it is.
+//   Either way the path is broken there, as at a new session (startSession).
 // - Impossible input is refused, counted and named (a suspect frame): a
 //   position outside the 33 x 33 map or outside any maze (map_area.hpp),
 //   a position or odometry beyond the robot's speed (speed_limits.hpp; only
@@ -54,6 +56,9 @@ public:
     static constexpr double kAnchorShare = 0.25;
     // A pose this far from the previous one is not joined to it by the path.
     static constexpr double kPathBreakMm = 600.0;
+    // A regulator report this soon after a change of mode means the control
+    // unit started afresh (power-on, a reset) with its switch the other way.
+    static constexpr double kRestartReportWithinS = 0.5;
 
     struct Counters {
         std::uint64_t suspectPositions = 0;
@@ -92,6 +97,7 @@ private:
     Verdict applyOdometry(double distanceMm, double rotationDeg, double timeS);
     Verdict applyDistanceOnly(double distanceMm, double timeS);
     Verdict applyMode(Mode mode, double timeS);
+    Verdict applyRegulatorReport(double timeS);
     // The pose odometry starts from: the current one, or the start area.
     Pose base(double timeS) const;
     std::optional<double> headingAtPosition(const std::optional<double> &compass,
@@ -114,6 +120,9 @@ private:
     // of a turn wait in it. Part of pose_.headingDeg, not of the odometry's
     // sum.
     double unsentTurnDeg_ = 0.0;
+    // When the last mode report that was a change came (until the next
+    // message says whether it was a restart).
+    std::optional<double> switchedAtS_;
     OdometryBudget budget_;
     std::uint64_t segment_ = 0;
     Counters counters_;

@@ -176,6 +176,19 @@ TEST(PoseEstimator, ReportedModesRestartInTheStartAreaOrLeaveTheRobotWhereItIs)
     EXPECT_EQ(estimator.pose()->square(), kStartArea);
     EXPECT_DOUBLE_EQ(*estimator.pose()->headingDeg, 0.0);
     EXPECT_EQ(estimator.counters().restarts, 2u);
+    // A change of mode with the regulator report right after it: the control
+    // unit powered up (reset) with its switch the other way.
+    estimator.apply(odometry(300, 0), 5.0);
+    ASSERT_NE(estimator.pose()->square(), kStartArea);
+    estimator.apply(autonomous(), 6.0);
+    EXPECT_NE(estimator.pose()->square(), kStartArea);
+    Msg<RONNY_MSG_REGULATOR_SETTINGS> regulator;
+    EXPECT_TRUE(estimator.apply(regulator, 6.01).poseChanged);
+    EXPECT_EQ(estimator.pose()->square(), kStartArea);
+    // The same report in answer to the station's request moves nothing.
+    estimator.apply(odometry(300, 0), 7.0);
+    EXPECT_FALSE(estimator.apply(regulator, 8.0).poseChanged);
+    EXPECT_NE(estimator.pose()->square(), kStartArea);
 }
 
 TEST(PoseEstimator, ANewSessionForgetsEverything)

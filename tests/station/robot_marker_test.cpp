@@ -18,6 +18,7 @@
 #include "widgets/sim_controls.hpp"
 
 using namespace ronny::link;
+using namespace ronny::session;
 using namespace ronny::model;
 using namespace ronny::station;
 using namespace ronny::test;
