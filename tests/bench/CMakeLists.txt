@@ -44,6 +44,18 @@ if(RONNY_BUILD_STATION)
   ronny_warnings(station_bench)
 endif()
 
+# The map's path at 10 k, 1 M and 10 M positions (its budget, the repaint's
+# cost) and a position-heavy stream at ten times the link rate. Its test is
+# the quick run (10 k and 100 k positions, 3 s of stream).
+if(RONNY_BUILD_STATION)
+  add_executable(map_path_bench map_path_bench.cpp)
+  target_link_libraries(map_path_bench PRIVATE ronny_station_load ronny_station_window_support)
+  ronny_warnings(map_path_bench)
+  add_test(NAME bench.map_path_smoke COMMAND map_path_bench --quick)
+  set_tests_properties(bench.map_path_smoke PROPERTIES TIMEOUT 300 LABELS bench
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
+
 # A big replay (150 MB of the full link rate by default): how long opening
 # blocks the GUI thread, when the length and marks are known, a backward seek.
 if(RONNY_BUILD_STATION)
