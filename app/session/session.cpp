@@ -91,7 +91,7 @@ void Session::attach(std::unique_ptr<link::Link> link)
     linkIsLive_ = replay == nullptr;
     // Only bytes that crossed a wire can have been damaged on the way.
     models_.setPlausibilityChecked(qobject_cast<link::SerialLink *>(link_.get()) ||
-                                   (replay && replay->header().link == "serial"));
+                                   (replay && replay->header().crossedAWire()));
     linkWasOpen_ = false;
     // A replay shows the recorded session alone, map included.
     models_.startSession(linkIsLive_ && keepMapOnNewLink_);
