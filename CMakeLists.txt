@@ -42,9 +42,9 @@ if(RONNY_BUILD_TESTS)
   enable_testing()
 endif()
 
-# The one version number as a header (ronny_version.h: RONNY_VERSION) for
-# every program and library that shows or records it.
-configure_file(cmake/ronny_version.h.in ${PROJECT_BINARY_DIR}/generated/ronny_version.h @ONLY)
+# The one version number as a header ("version/ronny_version.h":
+# RONNY_VERSION) for every program and library that shows or records it.
+configure_file(cmake/ronny_version.h.in ${PROJECT_BINARY_DIR}/generated/version/ronny_version.h @ONLY)
 add_library(ronny_version INTERFACE)
 add_library(ronny::version ALIAS ronny_version)
 target_include_directories(ronny_version INTERFACE ${PROJECT_BINARY_DIR}/generated)

@@ -11,11 +11,12 @@ find_program(RONNY_AVR_GCC NAMES avr-gcc)
 find_program(RONNY_AVR_SIZE NAMES avr-size)
 find_program(RONNY_AVR_OBJDUMP NAMES avr-objdump)
 
-function(ronny_portability_checks sources include_dir)
-  set(flags -std=c99 -Wall -Wextra ${RONNY_WERROR_FLAG} -pedantic -I${include_dir})
-  set(avr_common_dir ${PROJECT_SOURCE_DIR}/firmware/avr/common)
-  set(avr_flags -mmcu=atmega1284p -Os -I${avr_common_dir} [[-DRONNY_FLASH_HEADER="avr_flash.h"]]
-                -DRONNY_STREAM_COUNT_BITS=16)
+# Includes are by folder from app/ ("protocol/ronny_protocol.h") and, for the
+# AVR's flash header, from firmware/ ("avr/common/avr_flash.h").
+function(ronny_portability_checks sources)
+  set(flags -std=c99 -Wall -Wextra ${RONNY_WERROR_FLAG} -pedantic -I${PROJECT_SOURCE_DIR}/app)
+  set(avr_flags -mmcu=atmega1284p -Os -I${PROJECT_SOURCE_DIR}/firmware
+                [[-DRONNY_FLASH_HEADER="avr/common/avr_flash.h"]] -DRONNY_STREAM_COUNT_BITS=16)
   set(clang_objects)
   set(avr_objects)
   foreach(src IN LISTS sources)

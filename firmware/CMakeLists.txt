@@ -11,6 +11,9 @@
 # paths the code never takes (an index its callers have bounded), and these
 # small C files gain nothing from batching.
 set(CMAKE_UNITY_BUILD OFF)
+# Firmware headers are included by their path from here: "core/bus/bus_queue.h",
+# "sim/maze.hpp", "emu/chip.hpp".
+set(RONNY_FIRMWARE_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(core/bus)
 add_subdirectory(core/control)
 add_subdirectory(core/sensor)

@@ -1,13 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The tests' own headers are included by their path from the repository's
+# root ("tests/support/event_loop.hpp"); the libraries' by folder from app/
+# and firmware/, as everywhere.
+include_directories(${PROJECT_SOURCE_DIR})
 
 # The test folders mirror the source tree, with app/ left out: app/<folder>
 # is tested in tests/<folder>, firmware/<path> in tests/firmware/<path>
-# (tests/firmware/core/control for firmware/core/control), packaging/ in
-# tests/packaging. Four folders are kinds of tests, not sources: support (the
-# helpers more than one folder uses, and only those), fuzz (one folder per
-# libFuzzer target), bench (benchmarks that print figures) and release (the
-# release builds).
+# (tests/firmware/core/control for firmware/core/control), cmake/ and
+# packaging/ in tests/cmake and tests/packaging. Four folders are kinds of
+# tests, not sources: support (the helpers more than one folder uses, and
+# only those), fuzz (one folder per libFuzzer target), bench (benchmarks that
+# print figures) and release (the release builds).
 #
 # A folder's ctest names start with the folder's path, its slashes as dots
 # ("firmware.core.control.Drive.StopsAtTheWall"), and the folder's path so
@@ -60,6 +64,7 @@ function(ronny_test_output_folder target)
 endfunction()
 
 add_subdirectory(support)
+add_subdirectory(cmake)
 add_subdirectory(protocol)
 add_subdirectory(recording)
 add_subdirectory(cli)

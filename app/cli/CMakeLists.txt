@@ -19,7 +19,6 @@ add_executable(ronny
     cmd_mission.cpp
     emulator_program.cpp
     cmd_emu.cpp)
-target_include_directories(ronny PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::sim ronny::os ronny::version)
 ronny_warnings(ronny)
 ronny_program(ronny)

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cli/subcommand.hpp"
-#include "ronny_version.h"
+#include "version/ronny_version.h"
 
 namespace {
 

@@ -10,11 +10,11 @@ set(RONNY_PROTOCOL_C_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/ronny_decoder.c
     CACHE INTERNAL "C sources of the protocol library (also compiled for the AVR)")
 
-# The firmware includes "ronny_protocol.h"; the app says where it comes
-# from: "protocol/ronny_protocol.h".
+# Everything, the firmware too, includes its headers from app/:
+# "protocol/ronny_protocol.h".
 add_library(ronny_protocol STATIC ${RONNY_PROTOCOL_C_SOURCES})
 add_library(ronny::protocol ALIAS ronny_protocol)
-target_include_directories(ronny_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app)
+target_include_directories(ronny_protocol PUBLIC ${PROJECT_SOURCE_DIR}/app)
 set_target_properties(ronny_protocol PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
                                                 POSITION_INDEPENDENT_CODE ON)
 ronny_warnings(ronny_protocol)
@@ -30,7 +30,7 @@ ronny_warnings(ronny_protocol_cpp)
 # other host compiler as well (clang when building with gcc), and for the
 # ATmega1284P, whenever those compilers are present.
 include(${PROJECT_SOURCE_DIR}/cmake/RonnyPortabilityChecks.cmake)
-ronny_portability_checks("${RONNY_PROTOCOL_C_SOURCES}" ${CMAKE_CURRENT_SOURCE_DIR})
+ronny_portability_checks("${RONNY_PROTOCOL_C_SOURCES}")
 # The decoder reads a frame's payload through a chain of tests in order of
 # frequency (ronny_payload_read.h); as one jump table it mispredicts on a
 # mixed stream and the decoder runs at less than half the speed.

@@ -1,7 +1,7 @@
 /* Payload shapes to bytes and back. Byte order is big-endian (high byte
  * first), as the 2015 firmware sent it. */
-#include "ronny_payload_read.h"
-#include "ronny_protocol.h"
+#include "protocol/ronny_payload_read.h"
+#include "protocol/ronny_protocol.h"
 
 int ronny_message_valid(const ronny_message *message)
 {

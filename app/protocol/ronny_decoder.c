@@ -24,9 +24,9 @@
  */
 #include <string.h>
 
-#include "ronny_decoder_plain.h"
-#include "ronny_flash.h"
-#include "ronny_payload_read.h"
+#include "protocol/ronny_decoder_plain.h"
+#include "protocol/ronny_flash.h"
+#include "protocol/ronny_payload_read.h"
 
 /* ---- The header rows, generated from the message table ----------------- */
 

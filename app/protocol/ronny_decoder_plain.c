@@ -17,7 +17,7 @@
  */
 #include <string.h>
 
-#include "ronny_decoder_plain.h"
+#include "protocol/ronny_decoder_plain.h"
 
 void ronny_decoder_emit_error(ronny_decoder *d, ronny_error_kind kind, ronny_stream_count offset,
                               const uint8_t *bytes, uint8_t length, ronny_event_fn emit,

@@ -10,7 +10,7 @@
 #ifndef RONNY_DECODER_PLAIN_H
 #define RONNY_DECODER_PLAIN_H
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 #ifdef __cplusplus
 extern "C" {

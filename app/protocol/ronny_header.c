@@ -1,5 +1,5 @@
 /* Header bit fields XXYYZZZZ and module names. */
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 uint8_t ronny_header_make(ronny_module sender, ronny_module receiver, unsigned type)
 {

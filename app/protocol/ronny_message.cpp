@@ -1,5 +1,5 @@
 // Typed messages <-> the C representation, encoding and the event decoder.
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
 
 #include <cstring>
 #include <type_traits>

@@ -13,7 +13,7 @@
 #include <variant>
 #include <vector>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace ronny {
 

@@ -1,6 +1,6 @@
 // Messages and events as JSON objects: the format of `ronny decode` and
 // `ronny encode` (docs/protocol.md).
-#include "ronny_message_json.hpp"
+#include "protocol/ronny_message_json.hpp"
 
 #include <cstring>
 #include <type_traits>

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ronny_message.hpp"
+#include "protocol/ronny_message.hpp"
 
 namespace ronny {
 

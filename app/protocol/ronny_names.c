@@ -1,6 +1,6 @@
 /* Names of messages and errors, for JSON and user interfaces. A separate
  * object file so that firmware, which never prints names, does not carry them. */
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 static const char *const message_names[RONNY_MSG_COUNT] = {
 #define RONNY_X_NAME(ident, fn, header, name, from, to, payload, cast) name,

@@ -2,7 +2,7 @@
  * ronny_message from its parameters and hands it to ronny_pack. */
 #include <string.h>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 #define RONNY_FILL_NONE
 #define RONNY_FILL_COORDINATES \

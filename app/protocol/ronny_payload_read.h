@@ -7,7 +7,7 @@
 #ifndef RONNY_PAYLOAD_READ_H
 #define RONNY_PAYLOAD_READ_H
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 /* The two ASCII bytes that follow 'F' in the 2015 error report ("FEL"). */
 #define RONNY_BUS_ERROR_MARK_1 0x45u /* 'E' */

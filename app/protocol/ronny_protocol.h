@@ -10,7 +10,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "ronny_message_table.h"
+#include "protocol/ronny_message_table.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,5 +1,5 @@
 /* The message table as data, and header lookup per dialect. */
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 /* Compile-time checks of every row: the FROM/TO columns must say what the
  * header bits say, and no frame may be longer than RONNY_MAX_FRAME. */

@@ -11,7 +11,7 @@
 #include "recording/format.hpp"
 #include "recording/record_encoding.hpp"
 #include "recording/wall_clock.hpp"
-#include "ronny_version.h"
+#include "version/ronny_version.h"
 
 namespace ronny::recording {
 

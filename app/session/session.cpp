@@ -2,13 +2,13 @@
 
 #include <QElapsedTimer>
 
-#include "session/command_frames.hpp"
 #include "link/replay_link.hpp"
 #include "link/serial_link.hpp"
 #include "link/session_recorder.hpp"
 #include "link/sim_link.hpp"
 #include "link/threaded_link.hpp"
-#include "ronny_version.h"
+#include "session/command_frames.hpp"
+#include "version/ronny_version.h"
 
 namespace ronny::session {
 

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "link/serial_link.hpp"
-#include "ronny_version.h"
+#include "version/ronny_version.h"
 
 namespace ronny::station {
 

@@ -10,11 +10,11 @@
 #include <QTimer>
 #include <cstdio>
 
-#include "ronny_version.h"
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
 #include "station/main_window.hpp"
 #include "station/station_settings.hpp"
+#include "version/ronny_version.h"
 
 namespace {
 

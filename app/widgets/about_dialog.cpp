@@ -7,7 +7,7 @@
 #include <QVBoxLayout>
 
 #include "protocol/ronny_protocol.h"
-#include "ronny_version.h"
+#include "version/ronny_version.h"
 
 namespace ronny::widgets {
 namespace {

@@ -14,14 +14,15 @@
 #   library of everything the units share: the protocol library, the bus
 #   layer (firmware/core/bus: addresses, queues, retry rule, byte ring) and
 #   the drivers in firmware/avr/common (twi.h, uart.h, avr_atomic.h,
-#   avr_flash.h). Its include directories come with it. The millisecond
+#   avr_flash.h). Its include directories come with it: app/ and firmware/,
+#   from which every header is included by its path ("avr/common/twi.h",
+#   "avr/control/control_hardware.h", "core/bus/bus_queue.h"). The millisecond
 #   clock (clock.h) is the unit's own choice of timer: list
 #   ${RONNY_AVR_COMMON_DIR}/clock.c (Timer3) or clock_timer2.c (Timer2).
 # - Make the image with
 #     include(${RONNY_FIRMWARE_DIR}/core/<unit>/sources.cmake)
 #     ronny_avr_image(<unit> <F_CPU in Hz> main.c ${RONNY_AVR_COMMON_DIR}/clock.c ...
 #                     ${RONNY_FW_<UNIT>_SOURCES})
-#     target_include_directories(ronny_<unit> PRIVATE ${RONNY_FW_<UNIT>_INCLUDE_DIR})
 #   which builds ronny_<unit>.elf, ronny_<unit>.hex (Intel HEX, flash only)
 #   and ronny_<unit>.size.txt (avr-size output) in this build folder, with
 #   F_CPU defined for the image's sources. The control unit: <unit> control,
@@ -72,12 +73,13 @@ add_library(ronny_avr_common STATIC
   ${RONNY_FW_BUS_SOURCES}
   ${RONNY_AVR_COMMON_DIR}/twi.c
   ${RONNY_AVR_COMMON_DIR}/uart.c)
+# Headers are included by folder from app/ ("protocol/ronny_protocol.h") and
+# from firmware/ ("core/bus/bus_queue.h", "avr/common/twi.h").
 target_include_directories(ronny_avr_common PUBLIC
-  ${RONNY_SOURCE_ROOT}/app/protocol
-  ${RONNY_FW_BUS_INCLUDE_DIR}
-  ${RONNY_AVR_COMMON_DIR})
+  ${RONNY_SOURCE_ROOT}/app
+  ${RONNY_FIRMWARE_DIR})
 # Protocol and core tables go to flash (app/protocol/ronny_flash.h).
-target_compile_definitions(ronny_avr_common PUBLIC [[RONNY_FLASH_HEADER="avr_flash.h"]])
+target_compile_definitions(ronny_avr_common PUBLIC [[RONNY_FLASH_HEADER="avr/common/avr_flash.h"]])
 # A unit never sees 4 GiB of one stream: 16-bit decoder offsets and counts
 # (ronny_protocol.h).
 target_compile_definitions(ronny_avr_common PUBLIC RONNY_STREAM_COUNT_BITS=16)

@@ -22,7 +22,7 @@ add_library(ronny_emu_bus STATIC
     i2c_monitor.cpp
     twi_controller.cpp)
 add_library(ronny::emu_bus ALIAS ronny_emu_bus)
-target_include_directories(ronny_emu_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/firmware/sim)
+target_include_directories(ronny_emu_bus PUBLIC ${RONNY_FIRMWARE_INCLUDE_DIR})
 ronny_warnings(ronny_emu_bus)
 # Three chips run instruction by instruction: the peripheral models are on
 # that path, so they are optimised in every build (sanitizers stay on).
@@ -43,7 +43,6 @@ add_library(ronny_emu STATIC
     emulated_robot.cpp
     emulated_mission.cpp)
 add_library(ronny::emu ALIAS ronny_emu)
-target_include_directories(ronny_emu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(ronny_emu SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIRS})
 target_link_libraries(ronny_emu PUBLIC ronny_emu_bus ronny_sim_world PRIVATE PkgConfig::SIMAVR)
 ronny_warnings(ronny_emu)

@@ -1,4 +1,4 @@
-#include "adc.hpp"
+#include "emu/adc.hpp"
 
 #include <algorithm>
 #include <cmath>

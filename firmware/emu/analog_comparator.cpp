@@ -1,4 +1,4 @@
-#include "analog_comparator.hpp"
+#include "emu/analog_comparator.hpp"
 
 namespace ronny::emu {
 

@@ -8,7 +8,7 @@
 #include <functional>
 #include <memory>
 
-#include "chip.hpp"
+#include "emu/chip.hpp"
 
 namespace ronny::emu {
 

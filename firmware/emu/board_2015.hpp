@@ -8,8 +8,8 @@
 
 #include <cstdint>
 
-#include "gpio.hpp"
-#include "sim_time.hpp"
+#include "emu/gpio.hpp"
+#include "sim/sim_time.hpp"
 
 namespace ronny::emu {
 

@@ -1,14 +1,14 @@
-#include "chip.hpp"
+#include "emu/chip.hpp"
 
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <map>
 
-#include "sim_avr.h"
-#include "sim_core.h"
-#include "sim_interrupts.h"
-#include "sim_regbit.h"
+#include <sim_avr.h>
+#include <sim_core.h>
+#include <sim_interrupts.h>
+#include <sim_regbit.h>
 
 namespace ronny::emu {
 

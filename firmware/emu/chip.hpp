@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "atmega1284p.hpp"
-#include "elf_image.hpp"
-#include "event_queue.hpp"
-#include "sim_time.hpp"
+#include "emu/atmega1284p.hpp"
+#include "emu/elf_image.hpp"
+#include "emu/event_queue.hpp"
+#include "sim/sim_time.hpp"
 
 struct avr_t;
 struct avr_int_vector_t;

@@ -1,4 +1,4 @@
-#include "chip_peripherals.hpp"
+#include "emu/chip_peripherals.hpp"
 
 namespace ronny::emu {
 

@@ -8,13 +8,13 @@
 #include <array>
 #include <memory>
 
-#include "adc.hpp"
-#include "analog_comparator.hpp"
-#include "chip.hpp"
-#include "gpio.hpp"
-#include "timer.hpp"
-#include "twi_port.hpp"
-#include "usart.hpp"
+#include "emu/adc.hpp"
+#include "emu/analog_comparator.hpp"
+#include "emu/chip.hpp"
+#include "emu/gpio.hpp"
+#include "emu/timer.hpp"
+#include "emu/twi_port.hpp"
+#include "emu/usart.hpp"
 
 namespace ronny::emu {
 

@@ -1,4 +1,4 @@
-#include "elf_image.hpp"
+#include "emu/elf_image.hpp"
 
 #include <cstring>
 #include <elf.h>

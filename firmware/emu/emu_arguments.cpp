@@ -1,4 +1,4 @@
-#include "emu_arguments.hpp"
+#include "emu/emu_arguments.hpp"
 
 #include <charconv>
 #include <cstdio>

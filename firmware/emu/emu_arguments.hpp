@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "emulated_robot.hpp"
+#include "emu/emulated_robot.hpp"
 
 namespace ronny::emu {
 

@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <string>
 
-#include "emu_commands.hpp"
-#include "emulated_mission.hpp"
-#include "mission_run.hpp"
+#include "emu/emu_commands.hpp"
+#include "emu/emulated_mission.hpp"
 #include "os/program_folder.hpp"
+#include "sim/mission_run.hpp"
 
 namespace ronny::emu {
 

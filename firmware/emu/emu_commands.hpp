@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
-#include "emu_arguments.hpp"
-#include "maze.hpp"
-#include "maze_argument.hpp"
+#include "emu/emu_arguments.hpp"
+#include "sim/maze.hpp"
+#include "sim/maze_argument.hpp"
 
 namespace ronny::emu {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "emu_commands.hpp"
-#include "ronny_version.h"
+#include "emu/emu_commands.hpp"
+#include "version/ronny_version.h"
 
 namespace ronny::emu {
 

@@ -5,8 +5,8 @@
 // chip crashed.
 #include <cstdio>
 
-#include "emu_commands.hpp"
-#include "emulated_mission.hpp"
+#include "emu/emu_commands.hpp"
+#include "emu/emulated_mission.hpp"
 
 namespace ronny::emu {
 

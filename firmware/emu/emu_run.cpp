@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <map>
 
-#include "emu_commands.hpp"
+#include "emu/emu_commands.hpp"
 
 namespace ronny::emu {
 

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "emu_commands.hpp"
+#include "emu/emu_commands.hpp"
 #include "os/pseudo_terminal.hpp"
 
 namespace ronny::emu {

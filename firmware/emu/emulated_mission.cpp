@@ -1,4 +1,4 @@
-#include "emulated_mission.hpp"
+#include "emu/emulated_mission.hpp"
 
 #include <algorithm>
 #include <cmath>

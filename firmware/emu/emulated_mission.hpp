@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "emulated_robot.hpp"
-#include "mission_timeline.hpp"
+#include "emu/emulated_robot.hpp"
+#include "sim/mission_timeline.hpp"
 
 namespace ronny::emu {
 

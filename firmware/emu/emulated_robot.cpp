@@ -1,11 +1,11 @@
-#include "emulated_robot.hpp"
+#include "emu/emulated_robot.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <limits>
 
-#include "robot_geometry.hpp"
+#include "sim/robot_geometry.hpp"
 
 namespace ronny::emu {
 

@@ -28,19 +28,19 @@
 #include <string>
 #include <vector>
 
-#include "board_2015.hpp"
-#include "chip.hpp"
-#include "chip_peripherals.hpp"
-#include "event_queue.hpp"
-#include "i2c_monitor.hpp"
-#include "i2c_wire.hpp"
-#include "maze.hpp"
-#include "mission_observer.hpp"
-#include "mission_report.hpp"
-#include "pc_serial_line.hpp"
-#include "pc_stream_monitor.hpp"
-#include "pin_signals.hpp"
-#include "world.hpp"
+#include "emu/board_2015.hpp"
+#include "emu/chip.hpp"
+#include "emu/chip_peripherals.hpp"
+#include "emu/event_queue.hpp"
+#include "emu/i2c_monitor.hpp"
+#include "emu/i2c_wire.hpp"
+#include "emu/pc_serial_line.hpp"
+#include "emu/pin_signals.hpp"
+#include "sim/maze.hpp"
+#include "sim/mission_observer.hpp"
+#include "sim/mission_report.hpp"
+#include "sim/pc_stream_monitor.hpp"
+#include "sim/world.hpp"
 
 namespace ronny::emu {
 

@@ -1,4 +1,4 @@
-#include "gpio.hpp"
+#include "emu/gpio.hpp"
 
 namespace ronny::emu {
 

@@ -17,7 +17,7 @@
 #include <memory>
 #include <vector>
 
-#include "chip.hpp"
+#include "emu/chip.hpp"
 
 namespace ronny::emu {
 

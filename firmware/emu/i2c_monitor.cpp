@@ -1,4 +1,4 @@
-#include "i2c_monitor.hpp"
+#include "emu/i2c_monitor.hpp"
 
 #include <algorithm>
 

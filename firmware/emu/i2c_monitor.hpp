@@ -9,7 +9,7 @@
 #include <deque>
 #include <vector>
 
-#include "i2c_wire.hpp"
+#include "emu/i2c_wire.hpp"
 
 namespace ronny::emu {
 

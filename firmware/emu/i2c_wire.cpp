@@ -1,4 +1,4 @@
-#include "i2c_wire.hpp"
+#include "emu/i2c_wire.hpp"
 
 #include <algorithm>
 

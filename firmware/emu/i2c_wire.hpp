@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim_time.hpp"
+#include "sim/sim_time.hpp"
 
 namespace ronny::emu {
 

@@ -1,4 +1,4 @@
-#include "pc_serial_line.hpp"
+#include "emu/pc_serial_line.hpp"
 
 #include <algorithm>
 

@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "chip.hpp"
-#include "gpio.hpp"
+#include "emu/chip.hpp"
+#include "emu/gpio.hpp"
 
 namespace ronny::emu {
 

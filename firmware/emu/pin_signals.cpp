@@ -1,4 +1,4 @@
-#include "pin_signals.hpp"
+#include "emu/pin_signals.hpp"
 
 #include <cmath>
 

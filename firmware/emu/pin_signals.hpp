@@ -11,8 +11,8 @@
 #include <optional>
 #include <vector>
 
-#include "chip.hpp"
-#include "gpio.hpp"
+#include "emu/chip.hpp"
+#include "emu/gpio.hpp"
 
 namespace ronny::emu {
 

@@ -1,4 +1,4 @@
-#include "timer.hpp"
+#include "emu/timer.hpp"
 
 #include <algorithm>
 #include <limits>

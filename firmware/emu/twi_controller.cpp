@@ -1,8 +1,8 @@
-#include "twi_controller.hpp"
+#include "emu/twi_controller.hpp"
 
 #include <algorithm>
 
-#include "atmega1284p.hpp"
+#include "emu/atmega1284p.hpp"
 
 namespace ronny::emu {
 

@@ -29,7 +29,7 @@
 #include <functional>
 #include <string>
 
-#include "i2c_wire.hpp"
+#include "emu/i2c_wire.hpp"
 
 namespace ronny::emu {
 

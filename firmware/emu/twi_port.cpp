@@ -1,4 +1,4 @@
-#include "twi_port.hpp"
+#include "emu/twi_port.hpp"
 
 #include <algorithm>
 

@@ -7,8 +7,8 @@
 #include <functional>
 #include <memory>
 
-#include "chip.hpp"
-#include "twi_controller.hpp"
+#include "emu/chip.hpp"
+#include "emu/twi_controller.hpp"
 
 namespace ronny::emu {
 

@@ -1,4 +1,4 @@
-#include "usart.hpp"
+#include "emu/usart.hpp"
 
 namespace ronny::emu {
 

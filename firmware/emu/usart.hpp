@@ -16,8 +16,8 @@
 #include <memory>
 #include <optional>
 
-#include "chip.hpp"
-#include "gpio.hpp"
+#include "emu/chip.hpp"
+#include "emu/gpio.hpp"
 
 namespace ronny::emu {
 

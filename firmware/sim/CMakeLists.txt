@@ -14,7 +14,7 @@ add_library(ronny_sim_maze STATIC
     maze_load.cpp
     maze_argument.cpp
     random.cpp)
-target_include_directories(ronny_sim_maze PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ronny_sim_maze PUBLIC ${RONNY_FIRMWARE_INCLUDE_DIR})
 ronny_warnings(ronny_sim_maze)
 
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -58,5 +58,3 @@ ronny_link_time_optimised(ronny_sim_maze ronny_sim_world ronny_sim ronny_fw_cont
 add_library(ronny::sim_maze ALIAS ronny_sim_maze)
 add_library(ronny::sim_world ALIAS ronny_sim_world)
 add_library(ronny::sim ALIAS ronny_sim)
-# The app includes these headers by folder: "sim/maze.hpp".
-target_include_directories(ronny_sim_maze PUBLIC ${PROJECT_SOURCE_DIR}/firmware)

@@ -1,9 +1,9 @@
-#include "drive_train.hpp"
+#include "sim/drive_train.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "robot_geometry.hpp"
+#include "sim/robot_geometry.hpp"
 
 namespace ronny::sim {
 

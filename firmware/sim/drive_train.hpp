@@ -5,10 +5,10 @@
 
 #include <vector>
 
-#include "lag_blend.hpp"
+#include "sim/lag_blend.hpp"
 
 extern "C" {
-#include "encoder_wiring.h"
+#include "core/sensor/encoder_wiring.h"
 }
 
 namespace ronny::sim {

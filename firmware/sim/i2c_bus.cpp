@@ -1,9 +1,9 @@
-#include "i2c_bus.hpp"
+#include "sim/i2c_bus.hpp"
 
 #include <algorithm>
 
 extern "C" {
-#include "bus_address.h"
+#include "core/bus/bus_address.h"
 }
 
 namespace ronny::sim {

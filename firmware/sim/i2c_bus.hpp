@@ -12,11 +12,11 @@
 #include <array>
 #include <cstdint>
 
-#include "sim_time.hpp"
+#include "sim/sim_time.hpp"
 
 extern "C" {
-#include "bus_queue.h"
-#include "bus_transmit.h"
+#include "core/bus/bus_queue.h"
+#include "core/bus/bus_transmit.h"
 }
 
 namespace ronny::sim {

@@ -1,10 +1,10 @@
-#include "ir_adc_model.hpp"
+#include "sim/ir_adc_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 extern "C" {
-#include "ir_polynomial.h"
+#include "core/sensor/ir_polynomial.h"
 }
 
 namespace ronny::sim {

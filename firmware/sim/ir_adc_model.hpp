@@ -10,7 +10,7 @@
 #include <cstdint>
 
 extern "C" {
-#include "ir_distance.h"
+#include "core/sensor/ir_distance.h"
 }
 
 namespace ronny::sim {

@@ -1,4 +1,4 @@
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 #include <stdexcept>
 

@@ -1,9 +1,9 @@
-#include "maze_argument.hpp"
+#include "sim/maze_argument.hpp"
 
 #include <cstdio>
 #include <vector>
 
-#include "maze_load.hpp"
+#include "sim/maze_load.hpp"
 
 namespace ronny::sim {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 namespace ronny::sim {
 

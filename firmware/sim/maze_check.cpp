@@ -1,9 +1,9 @@
-#include "maze_check.hpp"
+#include "sim/maze_check.hpp"
 
 #include <algorithm>
 #include <string>
 
-#include "maze_paths.hpp"
+#include "sim/maze_paths.hpp"
 
 namespace ronny::sim {
 

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "maze.hpp"
-#include "maze_problem.hpp"
+#include "sim/maze.hpp"
+#include "sim/maze_problem.hpp"
 
 namespace ronny::sim {
 

@@ -1,4 +1,4 @@
-#include "maze_file.hpp"
+#include "sim/maze_file.hpp"
 
 #include <cerrno>
 #include <cstdio>

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "maze.hpp"
-#include "maze_problem.hpp"
+#include "sim/maze.hpp"
+#include "sim/maze_problem.hpp"
 
 namespace ronny::sim {
 

@@ -1,12 +1,12 @@
-#include "maze_generate.hpp"
+#include "sim/maze_generate.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-#include "maze_check.hpp"
-#include "random.hpp"
+#include "sim/maze_check.hpp"
+#include "sim/random.hpp"
 
 namespace ronny::sim {
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 namespace ronny::sim {
 

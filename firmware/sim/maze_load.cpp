@@ -1,7 +1,7 @@
-#include "maze_load.hpp"
+#include "sim/maze_load.hpp"
 
-#include "maze_check.hpp"
-#include "maze_file.hpp"
+#include "sim/maze_check.hpp"
+#include "sim/maze_file.hpp"
 
 namespace ronny::sim {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 namespace ronny::sim {
 

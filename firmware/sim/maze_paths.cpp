@@ -1,4 +1,4 @@
-#include "maze_paths.hpp"
+#include "sim/maze_paths.hpp"
 
 #include <deque>
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 namespace ronny::sim {
 

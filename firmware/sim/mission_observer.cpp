@@ -1,11 +1,11 @@
-#include "mission_observer.hpp"
+#include "sim/mission_observer.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "maze_paths.hpp"
-#include "robot_geometry.hpp"
+#include "sim/maze_paths.hpp"
+#include "sim/robot_geometry.hpp"
 
 namespace ronny::sim {
 

@@ -1,4 +1,4 @@
-#include "mission_report.hpp"
+#include "sim/mission_report.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "mission_run.hpp"
+#include "sim/mission_run.hpp"
 
 namespace ronny::sim {
 

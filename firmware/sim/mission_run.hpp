@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "maze.hpp"
-#include "mission_report.hpp"
-#include "mission_timeline.hpp"
-#include "simulation.hpp"
+#include "sim/maze.hpp"
+#include "sim/mission_report.hpp"
+#include "sim/mission_timeline.hpp"
+#include "sim/simulation.hpp"
 
 namespace ronny::sim {
 

@@ -1,4 +1,4 @@
-#include "mission_timeline.hpp"
+#include "sim/mission_timeline.hpp"
 
 namespace ronny::sim {
 

@@ -5,8 +5,8 @@
 #ifndef RONNY_SIM_MISSION_TIMELINE_HPP
 #define RONNY_SIM_MISSION_TIMELINE_HPP
 
-#include "mission_report.hpp"
-#include "sim_time.hpp"
+#include "sim/mission_report.hpp"
+#include "sim/sim_time.hpp"
 
 namespace ronny::sim {
 

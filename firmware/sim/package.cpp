@@ -1,4 +1,4 @@
-#include "package.hpp"
+#include "sim/package.hpp"
 
 namespace ronny::sim {
 

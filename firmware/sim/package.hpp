@@ -4,8 +4,8 @@
 #ifndef RONNY_SIM_PACKAGE_HPP
 #define RONNY_SIM_PACKAGE_HPP
 
-#include "maze.hpp"
-#include "plane.hpp"
+#include "sim/maze.hpp"
+#include "sim/plane.hpp"
 
 namespace ronny::sim {
 

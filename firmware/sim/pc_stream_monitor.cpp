@@ -1,4 +1,4 @@
-#include "pc_stream_monitor.hpp"
+#include "sim/pc_stream_monitor.hpp"
 
 namespace ronny::sim {
 

@@ -10,11 +10,11 @@
 #include <set>
 #include <vector>
 
-#include "robot_frame.hpp"
-#include "sim_time.hpp"
+#include "sim/robot_frame.hpp"
+#include "sim/sim_time.hpp"
 
 extern "C" {
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 }
 
 namespace ronny::sim {

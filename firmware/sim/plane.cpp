@@ -1,4 +1,4 @@
-#include "plane.hpp"
+#include "sim/plane.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 namespace ronny::sim {
 

@@ -1,4 +1,4 @@
-#include "robot_frame.hpp"
+#include "sim/robot_frame.hpp"
 
 #include <stdexcept>
 

@@ -9,7 +9,7 @@
 
 #include <optional>
 
-#include "maze.hpp"
+#include "sim/maze.hpp"
 
 namespace ronny::sim {
 

@@ -5,7 +5,7 @@
 #define RONNY_SIM_ROBOT_GEOMETRY_HPP
 
 extern "C" {
-#include "odometry.h"
+#include "core/sensor/odometry.h"
 }
 
 namespace ronny::sim {

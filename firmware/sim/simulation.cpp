@@ -1,17 +1,17 @@
-#include "simulation.hpp"
+#include "sim/simulation.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "i2c_bus.hpp"
-#include "maze_check.hpp"
-#include "uart_link.hpp"
+#include "sim/i2c_bus.hpp"
+#include "sim/maze_check.hpp"
+#include "sim/uart_link.hpp"
 
 extern "C" {
-#include "adc_rounds.h"
-#include "comm_unit.h"
-#include "control_unit.h"
-#include "sensor_unit.h"
+#include "core/comm/comm_unit.h"
+#include "core/control/control_unit.h"
+#include "core/sensor/adc_rounds.h"
+#include "core/sensor/sensor_unit.h"
 }
 
 namespace ronny::sim {

@@ -25,13 +25,13 @@
 #include <memory>
 #include <vector>
 
-#include "maze.hpp"
-#include "mission_observer.hpp"
-#include "mission_report.hpp"
-#include "pc_stream_monitor.hpp"
-#include "robot_frame.hpp"
-#include "sim_time.hpp"
-#include "world.hpp"
+#include "sim/maze.hpp"
+#include "sim/mission_observer.hpp"
+#include "sim/mission_report.hpp"
+#include "sim/pc_stream_monitor.hpp"
+#include "sim/robot_frame.hpp"
+#include "sim/sim_time.hpp"
+#include "sim/world.hpp"
 
 namespace ronny::sim {
 

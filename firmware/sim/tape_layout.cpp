@@ -1,4 +1,4 @@
-#include "tape_layout.hpp"
+#include "sim/tape_layout.hpp"
 
 #include <algorithm>
 

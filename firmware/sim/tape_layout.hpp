@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "maze.hpp"
-#include "plane.hpp"
+#include "sim/maze.hpp"
+#include "sim/plane.hpp"
 
 namespace ronny::sim {
 

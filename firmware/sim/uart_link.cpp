@@ -1,4 +1,4 @@
-#include "uart_link.hpp"
+#include "sim/uart_link.hpp"
 
 #include <algorithm>
 

@@ -11,10 +11,10 @@
 #include <deque>
 #include <vector>
 
-#include "sim_time.hpp"
+#include "sim/sim_time.hpp"
 
 extern "C" {
-#include "byte_ring.h"
+#include "core/bus/byte_ring.h"
 }
 
 namespace ronny::sim {

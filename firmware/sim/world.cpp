@@ -1,10 +1,10 @@
-#include "world.hpp"
+#include "sim/world.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "robot_geometry.hpp"
+#include "sim/robot_geometry.hpp"
 
 namespace ronny::sim {
 

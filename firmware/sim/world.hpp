@@ -10,14 +10,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "drive_train.hpp"
-#include "ir_adc_model.hpp"
-#include "lag_blend.hpp"
-#include "maze.hpp"
-#include "package.hpp"
-#include "plane.hpp"
-#include "random.hpp"
-#include "tape_layout.hpp"
+#include "sim/drive_train.hpp"
+#include "sim/ir_adc_model.hpp"
+#include "sim/lag_blend.hpp"
+#include "sim/maze.hpp"
+#include "sim/package.hpp"
+#include "sim/plane.hpp"
+#include "sim/random.hpp"
+#include "sim/tape_layout.hpp"
 
 namespace ronny::sim {
 

@@ -24,11 +24,11 @@
 #include <string>
 #include <vector>
 
-#include "emulated_robot.hpp"
-#include "maze_file.hpp"
+#include "emu/emulated_robot.hpp"
+#include "sim/maze_file.hpp"
 
-#include "sim_avr.h"
-#include "sim_core.h"
+#include <sim_avr.h>
+#include <sim_core.h>
 
 using namespace ronny;
 using namespace ronny::emu;

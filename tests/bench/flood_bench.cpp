@@ -22,12 +22,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "event_loop.hpp"
-#include "gui_task_timer.hpp"
 #include "link/monotonic_clock.hpp"
 #include "station/main_window.hpp"
-#include "station_load.hpp"
-#include "temporary_settings.hpp"
+#include "tests/bench/gui_task_timer.hpp"
+#include "tests/bench/station_load.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::test;
 

@@ -1,4 +1,4 @@
-#include "gui_task_timer.hpp"
+#include "tests/bench/gui_task_timer.hpp"
 
 #include <QElapsedTimer>
 #include <QEvent>

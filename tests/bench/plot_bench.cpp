@@ -1,4 +1,4 @@
-#include "plot_bench.hpp"
+#include "tests/bench/plot_bench.hpp"
 
 #include <QElapsedTimer>
 #include <QImage>
@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "event_loop.hpp"
 #include "model/sensor_history.hpp"
-#include "robot_frames.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/robot_frames.hpp"
 #include "widgets/sensor_plot.hpp"
 
 using namespace ronny::model;

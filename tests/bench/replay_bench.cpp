@@ -1,4 +1,4 @@
-#include "replay_bench.hpp"
+#include "tests/bench/replay_bench.hpp"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -8,13 +8,13 @@
 #include <random>
 #include <vector>
 
-#include "event_loop.hpp"
 #include "link/replay_link.hpp"
-#include "long_session.hpp"
-#include "robot_frames.hpp"
-#include "scanned_replay.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/long_session.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::link;
 using namespace ronny::model;

@@ -20,7 +20,7 @@
 
 #include "link/replay_link.hpp"
 #include "session/session.hpp"
-#include "long_session.hpp"
+#include "tests/support/long_session.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

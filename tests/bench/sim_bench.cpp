@@ -22,13 +22,13 @@
 #include <string>
 #include <vector>
 
-#include "maze_file.hpp"
-#include "maze_generate.hpp"
-#include "mission_run.hpp"
-#include "simulation.hpp"
+#include "sim/maze_file.hpp"
+#include "sim/maze_generate.hpp"
+#include "sim/mission_run.hpp"
+#include "sim/simulation.hpp"
 
 extern "C" {
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 }
 
 using namespace ronny::sim;

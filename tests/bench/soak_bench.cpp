@@ -25,10 +25,10 @@
 #include <cstdio>
 #include <vector>
 
-#include "event_loop.hpp"
 #include "station/main_window.hpp"
-#include "station_load.hpp"
-#include "temporary_settings.hpp"
+#include "tests/bench/station_load.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::test;
 

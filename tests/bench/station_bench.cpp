@@ -25,16 +25,16 @@
 #include <random>
 #include <ctime>
 
-#include "event_loop.hpp"
 #include "link/monotonic_clock.hpp"
 #include "link/port_watcher.hpp"
-#include "plot_bench.hpp"
-#include "pty_pair.hpp"
-#include "replay_bench.hpp"
-#include "robot_frames.hpp"
-#include "station_load.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/bench/plot_bench.hpp"
+#include "tests/bench/replay_bench.hpp"
+#include "tests/bench/station_load.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/temporary_settings.hpp"
 #include "widgets/map_panel.hpp"
 #include "widgets/map_view.hpp"
 #include "widgets/sensor_plot.hpp"

@@ -1,4 +1,4 @@
-#include "station_load.hpp"
+#include "tests/bench/station_load.hpp"
 
 #include <QDirIterator>
 #include <QFileInfo>
@@ -9,8 +9,8 @@
 #include <sys/resource.h>
 #include <vector>
 
-#include "maze_load.hpp"
-#include "simulation.hpp"
+#include "sim/maze_load.hpp"
+#include "sim/simulation.hpp"
 
 namespace ronny::test {
 

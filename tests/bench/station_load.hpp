@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <thread>
 
-#include "pty_pair.hpp"
+#include "tests/support/pty_pair.hpp"
 
 namespace ronny::test {
 

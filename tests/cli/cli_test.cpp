@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "process_runner.hpp"
-#include "ronny_command.hpp"
 #include "protocol/ronny_protocol.h"
+#include "tests/cli/ronny_command.hpp"
+#include "tests/support/process_runner.hpp"
 
 namespace {
 

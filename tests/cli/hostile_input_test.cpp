@@ -14,11 +14,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "process_runner.hpp"
-#include "ronny_command.hpp"
 #include "protocol/ronny_protocol.h"
 #include "recording/record_encoding.hpp"
-#include "recording_files.hpp"
+#include "tests/cli/ronny_command.hpp"
+#include "tests/support/process_runner.hpp"
+#include "tests/support/recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

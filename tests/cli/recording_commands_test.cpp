@@ -11,12 +11,12 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include "process_runner.hpp"
-#include "ronny_command.hpp"
 #include "protocol/ronny_protocol.h"
 #include "recording/format.hpp"
 #include "recording/reader.hpp"
-#include "recording_files.hpp"
+#include "tests/cli/ronny_command.hpp"
+#include "tests/support/process_runner.hpp"
+#include "tests/support/recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

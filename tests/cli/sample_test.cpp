@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "process_runner.hpp"
+#include "tests/support/process_runner.hpp"
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
-#include "maze_check.hpp"
-#include "maze_file.hpp"
+#include "sim/maze_check.hpp"
+#include "sim/maze_file.hpp"
 
 namespace {
 

@@ -16,10 +16,10 @@
 #include <unistd.h>
 
 extern "C" {
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 }
 
-#include "process_runner.hpp"
+#include "tests/support/process_runner.hpp"
 
 namespace {
 

@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 #include <thread>
 
-#include "event_loop.hpp"
 #include "link/pending_events.hpp"
 #include "link/serial_link.hpp"
-#include "pty_pair.hpp"
-#include "robot_frames.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
 
 using namespace ronny::link;
 using namespace ronny::test;

@@ -5,11 +5,11 @@
 #include <QThread>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
 #include "link/serial_link.hpp"
-#include "pty_pair.hpp"
-#include "robot_frames.hpp"
-#include "timed_events.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/timed_events.hpp"
 
 using namespace ronny::link;
 using namespace ronny::test;

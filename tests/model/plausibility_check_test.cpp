@@ -3,8 +3,8 @@
 
 #include "model/plausibility_check.hpp"
 #include "model/station_models.hpp"
-#include "robot_frames.hpp"
-#include "timed_events.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/timed_events.hpp"
 
 using namespace ronny::model;
 using namespace ronny::test;

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "model/sensor_history.hpp"
-#include "robot_frames.hpp"
-#include "sensor_samples.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/sensor_samples.hpp"
 
 using namespace ronny::model;
 using namespace ronny::test;

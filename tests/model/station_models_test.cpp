@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "model/station_models.hpp"
-#include "robot_frames.hpp"
-#include "timed_events.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/timed_events.hpp"
 
 using namespace ronny::model;
 using namespace ronny::test;

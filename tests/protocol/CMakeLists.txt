@@ -18,7 +18,6 @@ add_executable(protocol_tests
   json_test.cpp
   decoder_differential_test.cpp)
 set_target_properties(protocol_tests PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_include_directories(protocol_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(protocol_tests PRIVATE ronny_protocol_cpp GTest::gtest_main)
 ronny_warnings(protocol_tests)
 ronny_discover_tests(protocol_tests)
@@ -26,12 +25,11 @@ ronny_discover_tests(protocol_tests)
 # The differential test once more against the library compiled with 16-bit
 # stream offsets and counts, the width the AVR build chooses.
 add_library(ronny_protocol_count16 STATIC ${RONNY_PROTOCOL_C_SOURCES})
-target_include_directories(ronny_protocol_count16 PUBLIC ${PROJECT_SOURCE_DIR}/app/protocol)
+target_include_directories(ronny_protocol_count16 PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_compile_definitions(ronny_protocol_count16 PUBLIC RONNY_STREAM_COUNT_BITS=16)
 set_target_properties(ronny_protocol_count16 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 ronny_warnings(ronny_protocol_count16)
 add_executable(protocol_count16_tests event_log.cpp decoder_differential_test.cpp)
-target_include_directories(protocol_count16_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(protocol_count16_tests PRIVATE ronny_protocol_count16 GTest::gtest_main)
 ronny_warnings(protocol_count16_tests)
 ronny_discover_tests(protocol_count16_tests PART count16)

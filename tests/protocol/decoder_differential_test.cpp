@@ -15,8 +15,8 @@
 #include <limits>
 #include <random>
 
-#include "event_log.hpp"
-#include "ronny_decoder_plain.h"
+#include "protocol/ronny_decoder_plain.h"
+#include "tests/protocol/event_log.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 // (2015 system section 2.3) next to the standard dialect of its table.
 #include <gtest/gtest.h>
 
-#include "event_log.hpp"
+#include "tests/protocol/event_log.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "event_log.hpp"
+#include "tests/protocol/event_log.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace ronny::test {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "event_log.hpp"
-#include "golden_vectors.h"
+#include "tests/protocol/event_log.hpp"
+#include "tests/protocol/golden_vectors.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
  * motor trim are two's-complement signed bytes; map coordinates 0..32;
  * KP/KD travel as one byte in units of 32 (100 = 3200, 145 = 4640).
  */
-#include "golden_vectors.h"
+#include "tests/protocol/golden_vectors.h"
 
 #define COORD(ident, xv, yv) {.id = RONNY_MSG_##ident, .u.coordinates = {.x = (xv), .y = (yv)}}
 #define BARE(ident) {.id = RONNY_MSG_##ident}

@@ -13,7 +13,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 #ifdef __cplusplus
 extern "C" {

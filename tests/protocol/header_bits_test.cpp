@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 namespace {
 

@@ -3,10 +3,10 @@
 // offset, byte) and fromJson's handling of bad input.
 #include <gtest/gtest.h>
 
-#include "event_log.hpp"
-#include "golden_vectors.h"
-#include "ronny_message.hpp"
-#include "ronny_message_json.hpp"
+#include "protocol/ronny_message.hpp"
+#include "protocol/ronny_message_json.hpp"
+#include "tests/protocol/event_log.hpp"
+#include "tests/protocol/golden_vectors.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 
 #include <numeric>
 
-#include "event_log.hpp"
-#include "sample_streams.hpp"
+#include "tests/protocol/event_log.hpp"
+#include "tests/protocol/sample_streams.hpp"
 
 namespace {
 

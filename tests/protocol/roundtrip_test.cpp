@@ -5,9 +5,9 @@
 
 #include <random>
 
-#include "event_log.hpp"
-#include "ronny_message.hpp"
-#include "ronny_message_json.hpp"
+#include "protocol/ronny_message.hpp"
+#include "protocol/ronny_message_json.hpp"
+#include "tests/protocol/event_log.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
-#include "sample_streams.hpp"
+#include "tests/protocol/sample_streams.hpp"
 
-#include "golden_vectors.h"
+#include "tests/protocol/golden_vectors.h"
 
 namespace ronny::test {
 

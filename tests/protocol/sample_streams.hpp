@@ -3,7 +3,7 @@
 #ifndef RONNY_TESTS_SAMPLE_STREAMS_HPP
 #define RONNY_TESTS_SAMPLE_STREAMS_HPP
 
-#include "event_log.hpp"
+#include "tests/protocol/event_log.hpp"
 
 namespace ronny::test {
 

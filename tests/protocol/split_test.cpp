@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "event_log.hpp"
-#include "ronny_message.hpp"
-#include "sample_streams.hpp"
+#include "protocol/ronny_message.hpp"
+#include "tests/protocol/event_log.hpp"
+#include "tests/protocol/sample_streams.hpp"
 
 namespace {
 

@@ -15,7 +15,7 @@
 
 #include "recording/reader.hpp"
 #include "recording/writer.hpp"
-#include "recording_files.hpp"
+#include "tests/support/recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

@@ -10,7 +10,7 @@
 #include "recording/parser.hpp"
 #include "recording/reader.hpp"
 #include "recording/record_encoding.hpp"
-#include "recording_files.hpp"
+#include "tests/support/recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

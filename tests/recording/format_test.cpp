@@ -14,7 +14,7 @@
 #include "recording/sniff.hpp"
 #include "recording/wall_clock.hpp"
 #include "recording/writer.hpp"
-#include "recording_files.hpp"
+#include "tests/support/recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

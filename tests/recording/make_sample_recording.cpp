@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "recording/writer.hpp"
-#include "sample_session.hpp"
+#include "tests/support/sample_session.hpp"
 
 int main(int argc, char **argv)
 {

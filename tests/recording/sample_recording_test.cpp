@@ -6,7 +6,7 @@
 #include "recording/reader.hpp"
 #include "recording/timed_decoder.hpp"
 #include "recording/timed_event_json.hpp"
-#include "sample_session.hpp"
+#include "tests/support/sample_session.hpp"
 
 namespace ronny::recording {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "recording/record_encoding.hpp"
 #include "recording/session_summary.hpp"
-#include "recording_files.hpp"
+#include "tests/support/recording_files.hpp"
 
 namespace ronny::recording {
 namespace {

@@ -8,12 +8,12 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
 #include "link/replay_link.hpp"
-#include "session/session.hpp"
-#include "long_session.hpp"
 #include "recording/reader.hpp"
 #include "recording/timed_decoder.hpp"
+#include "session/session.hpp"
+#include "tests/support/long_session.hpp"
+#include "tests/support/scanned_replay.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

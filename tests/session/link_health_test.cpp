@@ -4,11 +4,11 @@
 // a new opening starts a new, empty session.
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
 #include "session/session.hpp"
-#include "pty_pair.hpp"
-#include "robot_frames.hpp"
-#include "stable_port_name.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/stable_port_name.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

@@ -6,15 +6,15 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
-#include "event_loop.hpp"
-#include "exploring_session.hpp"
 #include "link/replay_link.hpp"
-#include "session/session.hpp"
-#include "model_snapshot.hpp"
-#include "robot_frames.hpp"
 #include "recording/parser.hpp"
 #include "recording/reader.hpp"
+#include "session/session.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/exploring_session.hpp"
+#include "tests/support/model_snapshot.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/scanned_replay.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

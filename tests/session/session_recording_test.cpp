@@ -5,13 +5,13 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
+#include "recording/reader.hpp"
 #include "session/command_frames.hpp"
 #include "session/session.hpp"
-#include "pty_pair.hpp"
-#include "recording/reader.hpp"
-#include "robot_frames.hpp"
-#include "session_files.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/session_files.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

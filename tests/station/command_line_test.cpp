@@ -1,8 +1,8 @@
 // The command line of ronny-station.
 #include <gtest/gtest.h>
 
-#include "ronny_version.h"
 #include "station/command_line.hpp"
+#include "version/ronny_version.h"
 
 using namespace ronny::station;
 

@@ -8,9 +8,9 @@
 #include <QSpinBox>
 #include <QTest>
 
-#include "event_loop.hpp"
-#include "robot_frames.hpp"
-#include "station_over_pty.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/station_over_pty.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

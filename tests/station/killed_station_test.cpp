@@ -6,11 +6,11 @@
 #include <csignal>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "pty_pair.hpp"
 #include "recording/reader.hpp"
-#include "robot_frames.hpp"
-#include "session_files.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/session_files.hpp"
 
 using namespace ronny::test;
 using ronny::recording::Direction;

@@ -15,12 +15,12 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
-#include "event_loop.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
+#include "tests/support/window_checks.hpp"
 #include "widgets/elided_label.hpp"
-#include "window_checks.hpp"
 
 using namespace ronny::station;
 using namespace ronny::test;

@@ -6,12 +6,12 @@
 #include <QCheckBox>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "pty_pair.hpp"
-#include "robot_frames.hpp"
-#include "stable_port_name.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/stable_port_name.hpp"
+#include "tests/support/temporary_settings.hpp"
 #include "widgets/link_banner.hpp"
 
 using namespace ronny::link;

@@ -3,15 +3,15 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
-#include "event_loop.hpp"
 #include "link/replay_link.hpp"
-#include "log_cells.hpp"
-#include "pty_pair.hpp"
 #include "recording/writer.hpp"
-#include "robot_frames.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/log_cells.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::link;
 using namespace ronny::model;

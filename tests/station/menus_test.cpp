@@ -3,8 +3,8 @@
 #include <QMenuBar>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "station_over_pty.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/station_over_pty.hpp"
 #include "widgets/about_dialog.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
 

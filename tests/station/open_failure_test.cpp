@@ -5,11 +5,11 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
-#include "event_loop.hpp"
-#include "pty_pair.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::link;
 using namespace ronny::station;

@@ -8,12 +8,12 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "pty_pair.hpp"
-#include "robot_frames.hpp"
-#include "session_files.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/session_files.hpp"
+#include "tests/support/temporary_settings.hpp"
 #include "widgets/recording_notice.hpp"
 
 using namespace ronny::link;

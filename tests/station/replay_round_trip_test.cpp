@@ -3,14 +3,14 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
-#include "event_loop.hpp"
 #include "link/replay_link.hpp"
 #include "link/sim_link.hpp"
-#include "model_snapshot.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
-#include "timed_events.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/model_snapshot.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
+#include "tests/support/timed_events.hpp"
 
 using namespace ronny::link;
 using namespace ronny::station;

@@ -11,13 +11,13 @@
 #include <cstdio>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
 #include "link/replay_link.hpp"
 #include "link/replay_timeline.hpp"
-#include "long_session.hpp"
-#include "scanned_replay.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/long_session.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::link;
 using namespace ronny::station;

@@ -9,14 +9,14 @@
 #include <QTimer>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
 #include "link/replay_link.hpp"
 #include "session/session.hpp"
-#include "long_session.hpp"
-#include "model_snapshot.hpp"
-#include "scanned_replay.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/long_session.hpp"
+#include "tests/support/model_snapshot.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

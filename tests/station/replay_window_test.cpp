@@ -12,14 +12,14 @@
 #include <QUrl>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
-#include "event_loop.hpp"
-#include "exploring_session.hpp"
 #include "link/replay_link.hpp"
-#include "model_snapshot.hpp"
 #include "recording/reader.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/exploring_session.hpp"
+#include "tests/support/model_snapshot.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::link;
 using namespace ronny::station;

@@ -6,12 +6,12 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "pty_pair.hpp"
-#include "robot_frames.hpp"
 #include "station/bundled_maze.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/temporary_settings.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::link;

@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 #include <QtMath>
 
-#include "event_loop.hpp"
 #include "link/sim_link.hpp"
 #include "sim/robot_frame.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::station;
 using namespace ronny::test;

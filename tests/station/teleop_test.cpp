@@ -5,10 +5,10 @@
 #include <QTest>
 #include <algorithm>
 
-#include "event_loop.hpp"
 #include "link/monotonic_clock.hpp"
-#include "robot_frames.hpp"
-#include "station_over_pty.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/station_over_pty.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;

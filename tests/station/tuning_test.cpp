@@ -3,9 +3,9 @@
 // sent is remembered.
 #include <QTest>
 
-#include "event_loop.hpp"
-#include "robot_frames.hpp"
-#include "station_over_pty.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/station_over_pty.hpp"
 
 using namespace ronny::test;
 using namespace ronny::widgets;

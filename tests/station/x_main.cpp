@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <memory>
 
-#include "x_server.hpp"
+#include "tests/station/x_server.hpp"
 
 namespace {
 QString skipReason;

@@ -1,4 +1,4 @@
-#include "x_server.hpp"
+#include "tests/station/x_server.hpp"
 
 #include <QDir>
 

@@ -11,12 +11,12 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "pty_pair.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
-#include "window_checks.hpp"
-#include "x_server.hpp"
+#include "tests/station/x_server.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/temporary_settings.hpp"
+#include "tests/support/window_checks.hpp"
 
 using namespace ronny::link;
 using namespace ronny::station;

@@ -4,13 +4,11 @@
 # ronny_test_process: runs the real programs (`ronny`, `ronny-emu`) to their
 # end or in the background (tests/cli, tests/firmware/emu).
 add_library(ronny_test_process STATIC process_runner.hpp process_runner.cpp)
-target_include_directories(ronny_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ronny_warnings(ronny_test_process)
 
 # ronny_recording_sample_session: the scripted sample session, also the
 # source of the bundled sample file (tests/recording/make_sample_recording).
 add_library(ronny_recording_sample_session STATIC sample_session.hpp sample_session.cpp)
-target_include_directories(ronny_recording_sample_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ronny_recording_sample_session PUBLIC ronny::recording ronny::protocol)
 ronny_warnings(ronny_recording_sample_session)
 
@@ -46,7 +44,6 @@ add_library(ronny_station_test_support STATIC
     log_cells.hpp
     long_session.hpp long_session.cpp
     scanned_replay.hpp scanned_replay.cpp)
-target_include_directories(ronny_station_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ronny_station_test_support PUBLIC ronny::session ronny::link ronny::model ronny::recording
                                                         Qt6::Test GTest::gtest)
 ronny_warnings(ronny_station_test_support)

@@ -1,4 +1,4 @@
-#include "event_loop.hpp"
+#include "tests/support/event_loop.hpp"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

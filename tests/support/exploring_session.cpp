@@ -1,12 +1,12 @@
-#include "exploring_session.hpp"
+#include "tests/support/exploring_session.hpp"
 
 #include <gtest/gtest.h>
 
 #include "model/station_models.hpp"
-#include "model_snapshot.hpp"
 #include "recording/writer.hpp"
-#include "robot_frames.hpp"
-#include "timed_events.hpp"
+#include "tests/support/model_snapshot.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/timed_events.hpp"
 
 namespace ronny::test {
 

@@ -1,7 +1,7 @@
-#include "long_session.hpp"
+#include "tests/support/long_session.hpp"
 
 #include "recording/writer.hpp"
-#include "robot_frames.hpp"
+#include "tests/support/robot_frames.hpp"
 
 namespace ronny::test {
 

@@ -1,4 +1,4 @@
-#include "model_snapshot.hpp"
+#include "tests/support/model_snapshot.hpp"
 
 #include <sstream>
 

@@ -1,4 +1,4 @@
-#include "process_runner.hpp"
+#include "tests/support/process_runner.hpp"
 
 #include <cerrno>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "pty_pair.hpp"
+#include "tests/support/pty_pair.hpp"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

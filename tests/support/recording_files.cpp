@@ -1,4 +1,4 @@
-#include "recording_files.hpp"
+#include "tests/support/recording_files.hpp"
 
 #include <filesystem>
 #include <fstream>

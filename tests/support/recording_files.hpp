@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "recording/session_header.hpp"
-#include "sample_session.hpp"
+#include "tests/support/sample_session.hpp"
 
 namespace ronny::recording::testing {
 

@@ -1,4 +1,4 @@
-#include "robot_frames.hpp"
+#include "tests/support/robot_frames.hpp"
 
 namespace ronny::test {
 

@@ -1,4 +1,4 @@
-#include "sample_session.hpp"
+#include "tests/support/sample_session.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
-#include "scanned_replay.hpp"
+#include "tests/support/scanned_replay.hpp"
 
-#include "event_loop.hpp"
 #include "link/replay_link.hpp"
+#include "tests/support/event_loop.hpp"
 
 namespace ronny::test {
 

@@ -1,9 +1,9 @@
-#include "sensor_samples.hpp"
+#include "tests/support/sensor_samples.hpp"
 
 #include <gtest/gtest.h>
 
-#include "robot_frames.hpp"
-#include "timed_events.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/timed_events.hpp"
 
 namespace ronny::test {
 

@@ -1,4 +1,4 @@
-#include "session_files.hpp"
+#include "tests/support/session_files.hpp"
 
 #include <QDir>
 

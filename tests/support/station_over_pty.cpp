@@ -1,7 +1,7 @@
-#include "station_over_pty.hpp"
+#include "tests/support/station_over_pty.hpp"
 
-#include "event_loop.hpp"
 #include "session/command_frames.hpp"
+#include "tests/support/event_loop.hpp"
 
 namespace ronny::test {
 

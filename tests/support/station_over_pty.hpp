@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 #include <memory>
 
-#include "pty_pair.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 namespace ronny::test {
 

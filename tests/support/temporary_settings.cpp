@@ -1,4 +1,4 @@
-#include "temporary_settings.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 namespace ronny::test {
 

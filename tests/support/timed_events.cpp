@@ -1,4 +1,4 @@
-#include "timed_events.hpp"
+#include "tests/support/timed_events.hpp"
 
 namespace ronny::test {
 

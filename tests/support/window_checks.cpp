@@ -1,4 +1,4 @@
-#include "window_checks.hpp"
+#include "tests/support/window_checks.hpp"
 
 #include <QAbstractScrollArea>
 #include <QWidget>

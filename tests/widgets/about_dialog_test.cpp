@@ -4,7 +4,7 @@
 #include <QApplication>
 #include <QLabel>
 
-#include "ronny_version.h"
+#include "version/ronny_version.h"
 #include "widgets/about_dialog.hpp"
 
 using ronny::widgets::AboutDialog;

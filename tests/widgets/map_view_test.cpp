@@ -5,7 +5,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
+#include "tests/support/event_loop.hpp"
 #include "widgets/map_panel.hpp"
 #include "widgets/map_view.hpp"
 

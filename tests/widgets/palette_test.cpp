@@ -12,7 +12,7 @@
 
 #include "model/map_model.hpp"
 #include "model/sensor_history.hpp"
-#include "sensor_samples.hpp"
+#include "tests/support/sensor_samples.hpp"
 #include "widgets/map_view.hpp"
 #include "widgets/palette_colours.hpp"
 #include "widgets/sensor_plot.hpp"

@@ -6,10 +6,10 @@
 #include <QScrollBar>
 #include <gtest/gtest.h>
 
-#include "log_cells.hpp"
 #include "model/protocol_log.hpp"
-#include "robot_frames.hpp"
-#include "timed_events.hpp"
+#include "tests/support/log_cells.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/timed_events.hpp"
 #include "widgets/protocol_inspector.hpp"
 
 using namespace ronny::model;

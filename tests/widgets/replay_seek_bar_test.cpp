@@ -7,12 +7,12 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
-#include "exploring_session.hpp"
 #include "link/replay_link.hpp"
-#include "session/session.hpp"
 #include "recording/reader.hpp"
-#include "robot_frames.hpp"
+#include "session/session.hpp"
+#include "tests/support/exploring_session.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/scanned_replay.hpp"
 #include "widgets/replay_controls.hpp"
 
 using namespace ronny::link;

@@ -2,8 +2,8 @@
 #include <QEvent>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
 #include "model/map_model.hpp"
+#include "tests/support/event_loop.hpp"
 #include "widgets/sensor_panel.hpp"
 
 using namespace ronny::model;

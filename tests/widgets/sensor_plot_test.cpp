@@ -9,7 +9,7 @@
 #include <random>
 
 #include "model/sensor_history.hpp"
-#include "sensor_samples.hpp"
+#include "tests/support/sensor_samples.hpp"
 #include "widgets/axis_ticks.hpp"
 #include "widgets/sensor_plot.hpp"
 

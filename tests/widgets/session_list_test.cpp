@@ -8,9 +8,9 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
 #include "recording/writer.hpp"
-#include "robot_frames.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/robot_frames.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::recording;

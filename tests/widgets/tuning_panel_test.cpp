@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "model/regulator_tuning.hpp"
-#include "robot_frames.hpp"
-#include "timed_events.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/timed_events.hpp"
 #include "widgets/tuning_panel.hpp"
 
 using namespace ronny::model;

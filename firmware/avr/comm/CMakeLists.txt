@@ -5,5 +5,3 @@ ronny_avr_image(comm 18432000
   ${RONNY_AVR_COMMON_DIR}/clock_timer2.c
   comm_buzzer.c
   ${RONNY_FW_COMM_SOURCES})
-target_include_directories(ronny_comm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                                              ${RONNY_FW_COMM_INCLUDE_DIR})

@@ -1,10 +1,10 @@
-#include "comm_buzzer.h"
+#include "avr/comm/comm_buzzer.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
-#include "avr_atomic.h"
-#include "comm_pins.h"
+#include "avr/comm/comm_pins.h"
+#include "avr/common/avr_atomic.h"
 
 /* Phase- and frequency-correct PWM counts up and down: two counts of the
  * clk/8 timer per ICR1 step. */

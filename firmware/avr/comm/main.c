@@ -5,13 +5,13 @@
  */
 #include <avr/interrupt.h>
 
-#include "bus_address.h"
-#include "clock.h"
-#include "comm_buzzer.h"
-#include "comm_pins.h"
-#include "comm_unit.h"
-#include "twi.h"
-#include "uart.h"
+#include "avr/comm/comm_buzzer.h"
+#include "avr/comm/comm_pins.h"
+#include "avr/common/clock.h"
+#include "avr/common/twi.h"
+#include "avr/common/uart.h"
+#include "core/bus/bus_address.h"
+#include "core/comm/comm_unit.h"
 
 static comm_unit unit;
 

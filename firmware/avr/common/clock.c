@@ -1,10 +1,10 @@
 /* The millisecond clock on Timer/Counter3 (clock.h). */
-#include "clock.h"
+#include "avr/common/clock.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
-#include "avr_atomic.h"
+#include "avr/common/avr_atomic.h"
 
 #define CLOCK_PRESCALER 8u
 #define CLOCK_TICKS_PER_SECOND 1000u

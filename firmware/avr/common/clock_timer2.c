@@ -4,12 +4,12 @@
  * clk/128, OCR2A 143, exactly 1 kHz at 18.432 MHz. The other units use
  * Timer3 (clock.c).
  */
-#include "clock.h"
+#include "avr/common/clock.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
-#include "avr_atomic.h"
+#include "avr/common/avr_atomic.h"
 
 #define CLOCK_PRESCALER 128u
 #define CLOCK_TICKS_PER_SECOND 1000u

@@ -1,12 +1,12 @@
-#include "twi.h"
+#include "avr/common/twi.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <util/twi.h>
 
-#include "avr_atomic.h"
-#include "bus_address.h"
-#include "bus_queue.h"
+#include "avr/common/avr_atomic.h"
+#include "core/bus/bus_address.h"
+#include "core/bus/bus_queue.h"
 
 /* Written by the main loop only inside atomic sections. */
 static bus_transmit transmit;

@@ -18,8 +18,8 @@
 
 #include <stdint.h>
 
-#include "bus_frame.h"
-#include "bus_transmit.h"
+#include "core/bus/bus_frame.h"
+#include "core/bus/bus_transmit.h"
 
 /* The bus speed of the 2015 board ("about 400 kbit/s" in the 2015
  * documentation, 2015 system section 2.4): asked

@@ -1,10 +1,10 @@
-#include "uart.h"
+#include "avr/common/uart.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
-#include "avr_atomic.h"
-#include "byte_ring.h"
+#include "avr/common/avr_atomic.h"
+#include "core/bus/byte_ring.h"
 
 /* Each ring has one producer and one consumer (ISR / main loop), which
  * byte_ring handles without locks. */

@@ -6,5 +6,3 @@ ronny_avr_image(control 20000000
   control_hardware.c
   control_inputs.c
   ${RONNY_FW_CONTROL_SOURCES})
-target_include_directories(ronny_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                                                 ${RONNY_FW_CONTROL_INCLUDE_DIR})

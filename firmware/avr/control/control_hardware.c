@@ -1,13 +1,13 @@
 /* The control unit's peripherals; see control_hardware.h and control_pins.h. */
-#include "control_hardware.h"
+#include "avr/control/control_hardware.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
-#include "avr_atomic.h"
-#include "control_drive.h"
-#include "control_io.h"
-#include "control_pins.h"
+#include "avr/common/avr_atomic.h"
+#include "avr/control/control_pins.h"
+#include "core/control/control_drive.h"
+#include "core/control/control_io.h"
 
 /* Timer1 (CTC, clk/64) interrupts at exactly 500 Hz: F_CPU / 64 / 625.
  * (2015 used OCR1A 625, one count long: 499.2 Hz.) */

@@ -6,12 +6,12 @@
  */
 #include <avr/interrupt.h>
 
-#include "bus_address.h"
-#include "clock.h"
-#include "control_hardware.h"
-#include "control_inputs.h"
-#include "control_unit.h"
-#include "twi.h"
+#include "avr/common/clock.h"
+#include "avr/common/twi.h"
+#include "avr/control/control_hardware.h"
+#include "avr/control/control_inputs.h"
+#include "core/bus/bus_address.h"
+#include "core/control/control_unit.h"
 
 static control_unit unit;
 static control_debounce start_button;

@@ -11,5 +11,3 @@ ronny_avr_image(sensor 20000000
   sensor_inputs.c
   ${RONNY_FW_SENSOR_SOURCES}
   ${RONNY_IR_TABLES_C})
-target_include_directories(ronny_sensor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                                                ${RONNY_FW_SENSOR_INCLUDE_DIR})

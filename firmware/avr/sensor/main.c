@@ -5,13 +5,13 @@
  */
 #include <avr/interrupt.h>
 
-#include "adc_rounds.h"
-#include "bus_address.h"
-#include "clock.h"
-#include "sensor_adc.h"
-#include "sensor_inputs.h"
-#include "sensor_unit.h"
-#include "twi.h"
+#include "avr/common/clock.h"
+#include "avr/common/twi.h"
+#include "avr/sensor/sensor_adc.h"
+#include "avr/sensor/sensor_inputs.h"
+#include "core/bus/bus_address.h"
+#include "core/sensor/adc_rounds.h"
+#include "core/sensor/sensor_unit.h"
 
 static sensor_unit unit;
 static adc_rounds rounds;

@@ -1,10 +1,10 @@
-#include "sensor_adc.h"
+#include "avr/sensor/sensor_adc.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
-#include "avr_atomic.h"
-#include "sensor_pins.h"
+#include "avr/common/avr_atomic.h"
+#include "avr/sensor/sensor_pins.h"
 
 #define ROUND_CHANNELS (RONNY_IR_COUNT + 1u) /* five IR, then reflectance */
 

@@ -8,7 +8,7 @@
 
 #include <stdint.h>
 
-#include "sensor_unit.h"
+#include "core/sensor/sensor_unit.h"
 
 /* AREF reference (the board ties AREF to +5 V), ADC clock F_CPU/128
  * (156 kHz at 20 MHz). */

@@ -1,10 +1,10 @@
-#include "sensor_inputs.h"
+#include "avr/sensor/sensor_inputs.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
-#include "byte_ring.h"
-#include "sensor_pins.h"
+#include "avr/sensor/sensor_pins.h"
+#include "core/bus/byte_ring.h"
 
 /* Encoder edges packed in a byte: bit 0 connector, bit 1 A, bit 2 B. Both
  * interrupts produce (they never nest), the main loop consumes. 64 slots

@@ -10,7 +10,7 @@
 
 #include <stdint.h>
 
-#include "quadrature.h"
+#include "core/sensor/quadrature.h"
 
 /* One encoder edge as recorded by its interrupt. */
 typedef struct {

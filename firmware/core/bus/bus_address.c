@@ -1,4 +1,4 @@
-#include "bus_address.h"
+#include "core/bus/bus_address.h"
 
 uint8_t bus_address_of_module(ronny_module module)
 {

@@ -10,7 +10,7 @@
 
 #include <stdint.h>
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,4 +1,4 @@
-#include "bus_queue.h"
+#include "core/bus/bus_queue.h"
 
 #include <string.h>
 

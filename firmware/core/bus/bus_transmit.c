@@ -1,4 +1,4 @@
-#include "bus_transmit.h"
+#include "core/bus/bus_transmit.h"
 
 #include <string.h>
 

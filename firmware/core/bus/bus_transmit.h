@@ -14,8 +14,8 @@
 
 #include <stdint.h>
 
-#include "bus_frame.h"
-#include "bus_queue.h"
+#include "core/bus/bus_frame.h"
+#include "core/bus/bus_queue.h"
 
 #ifdef __cplusplus
 extern "C" {

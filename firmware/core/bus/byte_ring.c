@@ -1,4 +1,4 @@
-#include "byte_ring.h"
+#include "core/bus/byte_ring.h"
 
 int byte_ring_init(byte_ring *ring, volatile uint8_t *storage, uint8_t size)
 {

@@ -1,8 +1,8 @@
-#include "comm_unit.h"
+#include "core/comm/comm_unit.h"
 
 #include <string.h>
 
-#include "bus_address.h"
+#include "core/bus/bus_address.h"
 
 void comm_unit_init(comm_unit *unit, const comm_unit_outputs *outputs, uint32_t now_ms)
 {

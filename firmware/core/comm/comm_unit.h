@@ -23,10 +23,10 @@
 
 #include <stdint.h>
 
-#include "bus_frame.h"
-#include "pc_frame_reader.h"
-#include "relay.h"
-#include "sound_player.h"
+#include "core/bus/bus_frame.h"
+#include "core/comm/pc_frame_reader.h"
+#include "core/comm/relay.h"
+#include "core/comm/sound_player.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,4 +1,4 @@
-#include "pc_frame_reader.h"
+#include "core/comm/pc_frame_reader.h"
 
 #include <string.h>
 

@@ -1,4 +1,4 @@
-#include "relay.h"
+#include "core/comm/relay.h"
 
 #include <string.h>
 

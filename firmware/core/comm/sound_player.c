@@ -1,6 +1,6 @@
-#include "sound_player.h"
+#include "core/comm/sound_player.h"
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 void sound_player_init(sound_player *player)
 {

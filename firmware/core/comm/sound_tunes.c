@@ -3,8 +3,8 @@
  * pitches it really played (its note constants are named one octave above
  * what they sound: "A4" gives 220 Hz).
  */
-#include "ronny_protocol.h"
-#include "sound_player.h"
+#include "core/comm/sound_player.h"
+#include "protocol/ronny_protocol.h"
 
 #define QUARTER SOUND_QUARTER_TICKS
 #define EIGHTH (SOUND_QUARTER_TICKS / 2u)

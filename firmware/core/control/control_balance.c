@@ -1,5 +1,5 @@
 /* Motor balance learning; see control_balance.h. */
-#include "control_balance.h"
+#include "core/control/control_balance.h"
 
 #define LIMIT_256 ((int32_t)CONTROL_BALANCE_LIMIT * 256)
 

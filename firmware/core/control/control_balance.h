@@ -20,8 +20,8 @@
 
 #include <stdint.h>
 
-#include "control_drive.h"
-#include "control_regulator.h"
+#include "core/control/control_drive.h"
+#include "core/control/control_regulator.h"
 
 #ifdef __cplusplus
 extern "C" {

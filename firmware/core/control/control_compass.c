@@ -1,5 +1,5 @@
 /* Compass directions and coordinates; see control_compass.h. */
-#include "control_compass.h"
+#include "core/control/control_compass.h"
 
 control_coordinate control_step(control_coordinate from, control_direction direction)
 {

@@ -1,5 +1,5 @@
 /* Motor ramp, regulator output and trim; see control_drive.h. */
-#include "control_drive.h"
+#include "core/control/control_drive.h"
 
 void control_drive_init(control_drive *drive)
 {

@@ -3,7 +3,7 @@
  * one square per distance step from the origin; each variant differs only
  * in which squares it may enter and where it stops. See control_flood_fill.h.
  */
-#include "control_flood_fill.h"
+#include "core/control/control_flood_fill.h"
 
 typedef enum {
     FILL_TO_DESTINATION, /* enter NOT_WALL; stop at the destination */

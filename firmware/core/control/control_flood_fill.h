@@ -17,9 +17,9 @@
 
 #include <stdint.h>
 
-#include "control_compass.h"
-#include "control_map.h"
-#include "control_route.h"
+#include "core/control/control_compass.h"
+#include "core/control/control_map.h"
+#include "core/control/control_route.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -8,7 +8,7 @@
 
 #include <stdint.h>
 
-#include "bus_frame.h"
+#include "core/bus/bus_frame.h"
 
 #ifdef __cplusplus
 extern "C" {

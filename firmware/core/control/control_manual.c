@@ -1,7 +1,7 @@
 /* Manual driving from PC commands with the dead-man stop; see control_manual.h. */
-#include "control_manual.h"
+#include "core/control/control_manual.h"
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 void control_manual_init(control_manual *manual)
 {

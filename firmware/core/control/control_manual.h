@@ -12,7 +12,7 @@
 
 #include <stdint.h>
 
-#include "control_drive.h"
+#include "core/control/control_drive.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,5 +1,5 @@
 /* The 33 x 33 map; see control_map.h. */
-#include "control_map.h"
+#include "core/control/control_map.h"
 
 static int on_border(uint8_t x, uint8_t y)
 {

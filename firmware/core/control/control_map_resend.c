@@ -1,5 +1,5 @@
 /* The map sent again at the end of a mission; see control_map_resend.h. */
-#include "control_map_resend.h"
+#include "core/control/control_map_resend.h"
 
 #define FIRST_INSIDE 1u
 #define LAST_INSIDE (CONTROL_MAP_SIZE - 2u)

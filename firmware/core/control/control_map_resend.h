@@ -13,8 +13,8 @@
 
 #include <stdint.h>
 
-#include "control_map.h"
-#include "control_reports.h"
+#include "core/control/control_map.h"
+#include "core/control/control_reports.h"
 
 #ifdef __cplusplus
 extern "C" {

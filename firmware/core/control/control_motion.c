@@ -1,7 +1,7 @@
 /* Motion primitives finished by odometry and the front sensor; see control_motion.h. */
-#include "control_motion.h"
+#include "core/control/control_motion.h"
 
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 
 /* After a rotation's brake the wheels rest; look again after this. */
 #define ROTATE_SETTLE_MS 20u

@@ -1,5 +1,5 @@
 /* The PD wall regulator (2015 system section 3); see control_regulator.h. */
-#include "control_regulator.h"
+#include "core/control/control_regulator.h"
 
 /* mm per sample -> mm/s: 1000 / Ts. */
 #define RATE_PER_SAMPLE (1000 / CONTROL_REGULATOR_SAMPLE_MS)

@@ -1,8 +1,8 @@
 /* Map and mode messages to the PC; see control_reports.h. */
-#include "control_reports.h"
+#include "core/control/control_reports.h"
 
-#include "bus_address.h"
-#include "ronny_protocol.h"
+#include "core/bus/bus_address.h"
+#include "protocol/ronny_protocol.h"
 
 static int send(control_reporter *reporter, const uint8_t *frame, size_t length)
 {

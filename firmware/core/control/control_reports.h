@@ -9,8 +9,8 @@
 
 #include <stdint.h>
 
-#include "control_compass.h"
-#include "control_io.h"
+#include "core/control/control_compass.h"
+#include "core/control/control_io.h"
 
 #ifdef __cplusplus
 extern "C" {

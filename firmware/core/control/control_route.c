@@ -1,5 +1,5 @@
 /* Routes of compass directions, packed two bits per step; see control_route.h. */
-#include "control_route.h"
+#include "core/control/control_route.h"
 
 void control_route_clear(control_route *route)
 {

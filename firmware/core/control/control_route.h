@@ -9,7 +9,7 @@
 
 #include <stdint.h>
 
-#include "control_compass.h"
+#include "core/control/control_compass.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,5 +1,5 @@
 /* The control unit's inputs, tick and views; see control_unit.h. */
-#include "control_unit.h"
+#include "core/control/control_unit.h"
 
 static uint8_t leds_for(const control_unit *unit)
 {

@@ -42,21 +42,21 @@
 
 #include <stdint.h>
 
-#include "control_balance.h"
-#include "control_claw.h"
-#include "control_compass.h"
-#include "control_drive.h"
-#include "control_flood_fill.h"
-#include "control_io.h"
-#include "control_manual.h"
-#include "control_map.h"
-#include "control_map_resend.h"
-#include "mission/mission.h"
-#include "control_motion.h"
-#include "control_regulator.h"
-#include "control_reports.h"
-#include "control_route.h"
-#include "ronny_protocol.h"
+#include "core/control/control_balance.h"
+#include "core/control/control_claw.h"
+#include "core/control/control_compass.h"
+#include "core/control/control_drive.h"
+#include "core/control/control_flood_fill.h"
+#include "core/control/control_io.h"
+#include "core/control/control_manual.h"
+#include "core/control/control_map.h"
+#include "core/control/control_map_resend.h"
+#include "core/control/control_motion.h"
+#include "core/control/control_regulator.h"
+#include "core/control/control_reports.h"
+#include "core/control/control_route.h"
+#include "core/control/mission/mission.h"
+#include "protocol/ronny_protocol.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,7 +1,7 @@
 # The control core's sources, shared by the host library (CMakeLists.txt here)
 # and the AVR image (firmware/avr/control): the very same files on both.
-# The mission's files are in mission/ and include each other by folder
-# ("mission/mission.h") from the one include directory.
+# The mission's files are in mission/, part of this library. Headers are
+# included by their path from firmware/: "core/control/mission/mission.h".
 set(RONNY_FW_CONTROL_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/control_compass.c
     ${CMAKE_CURRENT_LIST_DIR}/control_map.c
@@ -25,4 +25,3 @@ set(RONNY_FW_CONTROL_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/mission/drop_package_state.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/end_state.c
     ${CMAKE_CURRENT_LIST_DIR}/control_unit.c)
-set(RONNY_FW_CONTROL_INCLUDE_DIR ${CMAKE_CURRENT_LIST_DIR})

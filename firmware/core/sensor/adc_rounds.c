@@ -1,4 +1,4 @@
-#include "adc_rounds.h"
+#include "core/sensor/adc_rounds.h"
 
 void adc_rounds_init(adc_rounds *rounds, const adc_round_port *port)
 {

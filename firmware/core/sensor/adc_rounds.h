@@ -18,7 +18,7 @@
 
 #include <stdint.h>
 
-#include "sensor_unit.h"
+#include "core/sensor/sensor_unit.h"
 
 #ifdef __cplusplus
 extern "C" {

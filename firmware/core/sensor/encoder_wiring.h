@@ -14,7 +14,7 @@
 #ifndef RONNY_ENCODER_WIRING_H
 #define RONNY_ENCODER_WIRING_H
 
-#include "quadrature.h"
+#include "core/sensor/quadrature.h"
 
 #ifdef __cplusplus
 extern "C" {

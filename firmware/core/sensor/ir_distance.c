@@ -1,4 +1,4 @@
-#include "ir_distance.h"
+#include "core/sensor/ir_distance.h"
 
 ir_model ir_model_of_sensor(ronny_ir_sensor sensor)
 {

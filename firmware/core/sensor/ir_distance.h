@@ -11,8 +11,8 @@
 
 #include <stdint.h>
 
-#include "ronny_flash.h"
-#include "ronny_protocol.h"
+#include "protocol/ronny_flash.h"
+#include "protocol/ronny_protocol.h"
 
 #ifdef __cplusplus
 extern "C" {

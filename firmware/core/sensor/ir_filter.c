@@ -1,4 +1,4 @@
-#include "ir_filter.h"
+#include "core/sensor/ir_filter.h"
 
 #include <string.h>
 

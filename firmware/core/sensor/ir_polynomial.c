@@ -1,4 +1,4 @@
-#include "ir_polynomial.h"
+#include "core/sensor/ir_polynomial.h"
 
 #include <math.h>
 

@@ -11,7 +11,7 @@
 #ifndef RONNY_IR_POLYNOMIAL_H
 #define RONNY_IR_POLYNOMIAL_H
 
-#include "ir_distance.h"
+#include "core/sensor/ir_distance.h"
 
 #ifdef __cplusplus
 extern "C" {

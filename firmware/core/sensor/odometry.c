@@ -1,4 +1,4 @@
-#include "odometry.h"
+#include "core/sensor/odometry.h"
 
 #include <string.h>
 

@@ -18,7 +18,7 @@
 
 #include <stdint.h>
 
-#include "quadrature.h"
+#include "core/sensor/quadrature.h"
 
 #ifdef __cplusplus
 extern "C" {

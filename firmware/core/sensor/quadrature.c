@@ -1,4 +1,4 @@
-#include "quadrature.h"
+#include "core/sensor/quadrature.h"
 
 int8_t quadrature_direction(sensor_encoder encoder, uint8_t a_level, uint8_t b_level)
 {

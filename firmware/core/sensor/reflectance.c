@@ -1,4 +1,4 @@
-#include "reflectance.h"
+#include "core/sensor/reflectance.h"
 
 void reflectance_init(reflectance *refl)
 {

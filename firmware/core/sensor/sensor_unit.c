@@ -1,8 +1,8 @@
-#include "sensor_unit.h"
+#include "core/sensor/sensor_unit.h"
 
 #include <string.h>
 
-#include "bus_address.h"
+#include "core/bus/bus_address.h"
 
 /* Hands a packed frame to the bus driver (length 0: packing failed).
  * Returns 1 when the driver took it; counts the outcome either way. */

@@ -21,14 +21,14 @@
 
 #include <stdint.h>
 
-#include "bus_frame.h"
-#include "encoder_wiring.h"
-#include "ir_distance.h"
-#include "ir_filter.h"
-#include "odometry.h"
-#include "quadrature.h"
-#include "reflectance.h"
-#include "ronny_protocol.h"
+#include "core/bus/bus_frame.h"
+#include "core/sensor/encoder_wiring.h"
+#include "core/sensor/ir_distance.h"
+#include "core/sensor/ir_filter.h"
+#include "core/sensor/odometry.h"
+#include "core/sensor/quadrature.h"
+#include "core/sensor/reflectance.h"
+#include "protocol/ronny_protocol.h"
 
 #ifdef __cplusplus
 extern "C" {

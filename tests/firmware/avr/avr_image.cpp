@@ -1,4 +1,4 @@
-#include "avr_image.hpp"
+#include "tests/firmware/avr/avr_image.hpp"
 
 #include <cstdio>
 #include <regex>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "call_graph.hpp"
+#include "tests/firmware/avr/call_graph.hpp"
 
 namespace ronny::firmware::test {
 

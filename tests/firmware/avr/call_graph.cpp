@@ -1,4 +1,4 @@
-#include "call_graph.hpp"
+#include "tests/firmware/avr/call_graph.hpp"
 
 #include <algorithm>
 #include <functional>

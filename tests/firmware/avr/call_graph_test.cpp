@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "avr_image.hpp"
+#include "tests/firmware/avr/avr_image.hpp"
 
 using ronny::firmware::test::AvrImage;
 using ronny::firmware::test::CallGraph;

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "emu_test_support.hpp"
+#include "tests/firmware/emu/emu_test_support.hpp"
 
 extern "C" {
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 }
 
 namespace ronny::emu::test {

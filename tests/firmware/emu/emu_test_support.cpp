@@ -1,11 +1,11 @@
-#include "emu_test_support.hpp"
+#include "tests/firmware/emu/emu_test_support.hpp"
 
 #include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <vector>
 
-#include "maze_load.hpp"
+#include "sim/maze_load.hpp"
 
 namespace ronny::emu::test {
 

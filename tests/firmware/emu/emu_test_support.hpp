@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "emulated_robot.hpp"
-#include "pin_signals.hpp"
+#include "emu/emulated_robot.hpp"
+#include "emu/pin_signals.hpp"
 
 namespace ronny::emu::test {
 

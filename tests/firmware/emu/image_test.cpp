@@ -3,9 +3,9 @@
 // the file and says what is wrong, by the library and by both programs.
 #include <gtest/gtest.h>
 
-#include "elf_image.hpp"
-#include "emu_test_support.hpp"
-#include "process_runner.hpp"
+#include "emu/elf_image.hpp"
+#include "tests/firmware/emu/emu_test_support.hpp"
+#include "tests/support/process_runner.hpp"
 
 namespace ronny::emu::test {
 namespace {

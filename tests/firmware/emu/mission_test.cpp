@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "emu_test_support.hpp"
-#include "emulated_mission.hpp"
-#include "process_runner.hpp"
+#include "emu/emulated_mission.hpp"
+#include "tests/firmware/emu/emu_test_support.hpp"
+#include "tests/support/process_runner.hpp"
 
 extern "C" {
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 }
 
 namespace ronny::emu::test {

@@ -2,7 +2,7 @@
 // avr-libc's header for the device, value by value.
 #include <gtest/gtest.h>
 
-#include "atmega1284p.hpp"
+#include "emu/atmega1284p.hpp"
 
 // avr-libc's header gives data-space addresses when read as assembler.
 #define _SFR_IO8(address) ((address) + 0x20)

@@ -3,7 +3,7 @@
 // to the next event, and every chip still wakes at its exact cycle.
 #include <gtest/gtest.h>
 
-#include "emu_test_support.hpp"
+#include "tests/firmware/emu/emu_test_support.hpp"
 
 namespace ronny::emu::test {
 namespace {

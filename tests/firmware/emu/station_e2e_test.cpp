@@ -16,9 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "event_loop.hpp"
-#include "process_runner.hpp"
 #include "station/main_window.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/process_runner.hpp"
 
 namespace {
 

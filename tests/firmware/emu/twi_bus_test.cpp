@@ -7,8 +7,8 @@
 
 #include <algorithm>
 
-#include "atmega1284p.hpp"
-#include "twi_test_bench.hpp"
+#include "emu/atmega1284p.hpp"
+#include "tests/firmware/emu/twi_test_bench.hpp"
 
 namespace ronny::emu::test {
 namespace {

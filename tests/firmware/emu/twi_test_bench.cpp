@@ -1,8 +1,8 @@
-#include "twi_test_bench.hpp"
+#include "tests/firmware/emu/twi_test_bench.hpp"
 
 #include <algorithm>
 
-#include "atmega1284p.hpp"
+#include "emu/atmega1284p.hpp"
 
 namespace ronny::emu::test {
 

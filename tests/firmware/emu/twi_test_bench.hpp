@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "event_queue.hpp"
-#include "i2c_monitor.hpp"
-#include "twi_controller.hpp"
+#include "emu/event_queue.hpp"
+#include "emu/i2c_monitor.hpp"
+#include "emu/twi_controller.hpp"
 
 namespace ronny::emu::test {
 

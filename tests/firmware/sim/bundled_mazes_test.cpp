@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "maze_check.hpp"
-#include "maze_file.hpp"
+#include "sim/maze_check.hpp"
+#include "sim/maze_file.hpp"
 
 using namespace ronny::sim;
 

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "drive_train.hpp"
-#include "robot_geometry.hpp"
+#include "sim/drive_train.hpp"
+#include "sim/robot_geometry.hpp"
 
 extern "C" {
-#include "encoder_wiring.h"
-#include "quadrature.h"
+#include "core/sensor/encoder_wiring.h"
+#include "core/sensor/quadrature.h"
 }
 
 using namespace ronny::sim;

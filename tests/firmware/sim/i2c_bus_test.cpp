@@ -1,10 +1,10 @@
 #include <gtest/gtest.h>
 
-#include "i2c_bus.hpp"
+#include "sim/i2c_bus.hpp"
 
 extern "C" {
-#include "bus_address.h"
-#include "ronny_protocol.h"
+#include "core/bus/bus_address.h"
+#include "protocol/ronny_protocol.h"
 }
 
 using namespace ronny::sim;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "maze_file.hpp"
+#include "sim/maze_file.hpp"
 
 using namespace ronny::sim;
 

@@ -2,10 +2,10 @@
 
 #include <stdexcept>
 
-#include "maze_check.hpp"
-#include "maze_file.hpp"
-#include "maze_generate.hpp"
-#include "maze_paths.hpp"
+#include "sim/maze_check.hpp"
+#include "sim/maze_file.hpp"
+#include "sim/maze_generate.hpp"
+#include "sim/maze_paths.hpp"
 
 using namespace ronny::sim;
 

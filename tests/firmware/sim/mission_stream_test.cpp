@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <string>
 
-#include "maze_file.hpp"
-#include "mission_run.hpp"
+#include "sim/maze_file.hpp"
+#include "sim/mission_run.hpp"
 
 using namespace ronny::sim;
 

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "maze_file.hpp"
-#include "maze_generate.hpp"
-#include "mission_run.hpp"
+#include "sim/maze_file.hpp"
+#include "sim/maze_generate.hpp"
+#include "sim/mission_run.hpp"
 
 using namespace ronny::sim;
 

@@ -5,13 +5,13 @@
 #include <set>
 #include <vector>
 
-#include "mission_run.hpp"
-#include "sim_test_mazes.hpp"
-#include "simulation.hpp"
+#include "sim/mission_run.hpp"
+#include "sim/simulation.hpp"
+#include "tests/firmware/sim/sim_test_mazes.hpp"
 
 extern "C" {
-#include "mission/mission.h"
-#include "ronny_protocol.h"
+#include "core/control/mission/mission.h"
+#include "protocol/ronny_protocol.h"
 }
 
 using namespace ronny::sim;

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "robot_frame.hpp"
-#include "sim_test_mazes.hpp"
+#include "sim/robot_frame.hpp"
+#include "tests/firmware/sim/sim_test_mazes.hpp"
 
 using namespace ronny::sim;
 using ronny::sim::test::mazeFromText;

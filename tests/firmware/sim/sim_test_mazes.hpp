@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "maze_file.hpp"
+#include "sim/maze_file.hpp"
 
 namespace ronny::sim::test {
 

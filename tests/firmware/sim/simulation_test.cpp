@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "mission_run.hpp"
-#include "sim_test_mazes.hpp"
-#include "simulation.hpp"
+#include "sim/mission_run.hpp"
+#include "sim/simulation.hpp"
+#include "tests/firmware/sim/sim_test_mazes.hpp"
 
 extern "C" {
-#include "ronny_protocol.h"
+#include "protocol/ronny_protocol.h"
 }
 
 using namespace ronny::sim;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "uart_link.hpp"
+#include "sim/uart_link.hpp"
 
 using namespace ronny::sim;
 

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "robot_geometry.hpp"
-#include "sim_test_mazes.hpp"
-#include "world.hpp"
+#include "sim/robot_geometry.hpp"
+#include "sim/world.hpp"
+#include "tests/firmware/sim/sim_test_mazes.hpp"
 
 extern "C" {
-#include "ir_distance.h"
+#include "core/sensor/ir_distance.h"
 }
 
 using namespace ronny::sim;

@@ -14,8 +14,8 @@
 #include <vector>
 
 extern "C" {
-#include "bus_queue.h"
-#include "byte_ring.h"
+#include "core/bus/bus_queue.h"
+#include "core/bus/byte_ring.h"
 }
 
 namespace {

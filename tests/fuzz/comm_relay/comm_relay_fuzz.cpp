@@ -15,9 +15,9 @@
 #include <cstring>
 
 extern "C" {
-#include "bus_address.h"
-#include "comm_unit.h"
-#include "ronny_protocol.h"
+#include "core/bus/bus_address.h"
+#include "core/comm/comm_unit.h"
+#include "protocol/ronny_protocol.h"
 }
 
 namespace {

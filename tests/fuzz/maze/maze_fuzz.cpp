@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "maze_check.hpp"
-#include "maze_file.hpp"
+#include "sim/maze_check.hpp"
+#include "sim/maze_file.hpp"
 
 using namespace ronny::sim;
 

@@ -11,10 +11,10 @@
 #include <cstdlib>
 
 extern "C" {
-#include "control_claw.h"
-#include "control_unit.h"
-#include "pc_frame_reader.h"
-#include "ronny_protocol.h"
+#include "core/comm/pc_frame_reader.h"
+#include "core/control/control_claw.h"
+#include "core/control/control_unit.h"
+#include "protocol/ronny_protocol.h"
 }
 
 namespace {

@@ -23,6 +23,9 @@ set(fuzz_sanitizers -fsanitize=fuzzer,address,undefined)
 set(fuzz_flags_common -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
                       -Wall -Wextra $<$<BOOL:${RONNY_WERROR}>:-Werror> $<$<COMPILE_LANGUAGE:C>:-pedantic>)
 set(tests_dir ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# Includes are by folder from app/ ("protocol/ronny_protocol.h") and
+# firmware/ ("core/bus/bus_queue.h", "sim/maze.hpp"), as in the main build.
+get_filename_component(firmware_root ${RONNY_APP_DIR}/../firmware ABSOLUTE)
 
 # Each library's sources are compiled once, instrumented for the fuzzer
 # (fuzzer-no-link), into a static library that the targets share.
@@ -33,7 +36,7 @@ include(${firmware_dir}/control/sources.cmake)
 set(maze_dir ${RONNY_APP_DIR}/../firmware/sim)
 function(fuzz_library name)
   add_library(${name} STATIC ${ARGN})
-  target_include_directories(${name} PUBLIC ${RONNY_APP_DIR} ${RONNY_APP_DIR}/protocol)
+  target_include_directories(${name} PUBLIC ${RONNY_APP_DIR} ${firmware_root})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link,address,undefined ${fuzz_flags_common})
 endfunction()
 fuzz_library(fuzz_protocol ${RONNY_PROTOCOL_SOURCES})
@@ -44,15 +47,11 @@ fuzz_library(fuzz_timed_decoder ${RONNY_APP_DIR}/recording/timed_decoder.cpp)
 target_link_libraries(fuzz_timed_decoder PUBLIC fuzz_recording fuzz_protocol_cpp)
 fuzz_library(fuzz_maze ${maze_dir}/maze.cpp ${maze_dir}/maze_file.cpp ${maze_dir}/maze_check.cpp
              ${maze_dir}/maze_paths.cpp)
-target_include_directories(fuzz_maze PUBLIC ${maze_dir})
 fuzz_library(fuzz_fw_bus ${RONNY_FW_BUS_SOURCES})
-target_include_directories(fuzz_fw_bus PUBLIC ${RONNY_FW_BUS_INCLUDE_DIR})
 target_link_libraries(fuzz_fw_bus PUBLIC fuzz_protocol)
 fuzz_library(fuzz_fw_comm ${RONNY_FW_COMM_SOURCES})
-target_include_directories(fuzz_fw_comm PUBLIC ${RONNY_FW_COMM_INCLUDE_DIR})
 target_link_libraries(fuzz_fw_comm PUBLIC fuzz_fw_bus)
 fuzz_library(fuzz_fw_control ${RONNY_FW_CONTROL_SOURCES})
-target_include_directories(fuzz_fw_control PUBLIC ${RONNY_FW_CONTROL_INCLUDE_DIR})
 target_link_libraries(fuzz_fw_control PUBLIC fuzz_fw_bus)
 
 # fuzz_target(NAME SOURCE LIBRARIES...): the libFuzzer executable NAME_fuzz.
@@ -74,6 +73,5 @@ target_sources(csv_export_fuzz PRIVATE ${RONNY_APP_DIR}/cli/csv_rows.cpp)
 # is the comm unit's, without the rest of that unit.
 fuzz_target(pc_frames ${tests_dir}/pc_frames/pc_frames_fuzz.cpp fuzz_fw_control)
 target_sources(pc_frames_fuzz PRIVATE ${firmware_dir}/comm/pc_frame_reader.c)
-target_include_directories(pc_frames_fuzz PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR})
 fuzz_target(bus_ring ${tests_dir}/bus_ring/bus_ring_fuzz.cpp fuzz_fw_bus)
 fuzz_target(comm_relay ${tests_dir}/comm_relay/comm_relay_fuzz.cpp fuzz_fw_comm)

@@ -5,8 +5,8 @@
  * square the robot came from (the first square of the way home), close the
  * claw; then End.
  */
-#include "mission/mission_handlers.h"
-#include "mission/mission_steps.h"
+#include "core/control/mission/mission_handlers.h"
+#include "core/control/mission/mission_steps.h"
 
 enum { DROP_FIRST_REVERSE = 0, DROP_OPEN, DROP_SECOND_REVERSE, DROP_CLOSE, DROP_FINISHED };
 

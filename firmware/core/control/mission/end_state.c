@@ -5,8 +5,8 @@
  * as in 2015. Also where Search ends when nothing is left to explore
  * without the goal being found.
  */
-#include "mission/mission_handlers.h"
-#include "mission/mission_steps.h"
+#include "core/control/mission/mission_handlers.h"
+#include "core/control/mission/mission_steps.h"
 
 enum { END_HOMEWARD = 0, END_TURN_OUT, END_DRIVE_OUT, END_STOPPED };
 

@@ -4,8 +4,8 @@
  * robot stops CONTROL_ENTER_AFTER_TAPE_MM past it (the tape sensor sits at
  * the axle); should the tape be missed it stops after CONTROL_ENTER_MAX_MM.
  */
-#include "mission/mission_handlers.h"
-#include "mission/mission_steps.h"
+#include "core/control/mission/mission_handlers.h"
+#include "core/control/mission/mission_steps.h"
 
 void control_enter_maze_enter(control_unit *unit, uint32_t now_ms)
 {

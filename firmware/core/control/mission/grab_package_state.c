@@ -6,8 +6,8 @@
  * wait, close the claw, turn north; then navigate the shortest known way to
  * the goal, from the start area through the start square.
  */
-#include "mission/mission_handlers.h"
-#include "mission/mission_steps.h"
+#include "core/control/mission/mission_handlers.h"
+#include "core/control/mission/mission_steps.h"
 
 enum {
     GRAB_TURN_OUT = 0,

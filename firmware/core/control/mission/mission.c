@@ -10,9 +10,9 @@
  * motion is a few entries long (search -> end -> navigate, say), and a
  * longer one waits for the next tick.
  */
-#include "mission/mission.h"
+#include "core/control/mission/mission.h"
 
-#include "mission/mission_handlers.h"
+#include "core/control/mission/mission_handlers.h"
 
 /* More entries in a row than there are states means states that hand over
  * without driving; the rest of such a chain is left to the next tick. */

@@ -35,9 +35,9 @@
 
 #include <stdint.h>
 
-#include "control_compass.h"
-#include "control_route.h"
-#include "mission/mission_states.h"
+#include "core/control/control_compass.h"
+#include "core/control/control_route.h"
+#include "core/control/mission/mission_states.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -8,8 +8,8 @@
 
 #include <stdint.h>
 
-#include "control_unit.h"
-#include "mission/mission_states.h"
+#include "core/control/control_unit.h"
+#include "core/control/mission/mission_states.h"
 
 #ifdef __cplusplus
 extern "C" {

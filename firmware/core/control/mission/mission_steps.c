@@ -1,5 +1,5 @@
 /* Building blocks shared by the mission states; see mission_steps.h. */
-#include "mission/mission_steps.h"
+#include "core/control/mission/mission_steps.h"
 
 #define DEGREES_PER_QUARTER_TURN 90
 

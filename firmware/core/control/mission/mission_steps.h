@@ -10,7 +10,7 @@
 
 #include <stdint.h>
 
-#include "control_unit.h"
+#include "core/control/control_unit.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -5,8 +5,8 @@
  * then continue with the follow-up state set by whoever started it
  * (control_mission_navigate).
  */
-#include "mission/mission_handlers.h"
-#include "mission/mission_steps.h"
+#include "core/control/mission/mission_handlers.h"
+#include "core/control/mission/mission_steps.h"
 
 /* The corner at the end of the square being started can be taken on the
  * move: a quarter turn (not a half one), and the square after the corner,

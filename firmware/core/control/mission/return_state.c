@@ -13,8 +13,8 @@
  * Every square on the final plan has then been driven, so the known way
  * home equals the optimistic bound: it is the shortest.
  */
-#include "mission/mission_handlers.h"
-#include "mission/mission_steps.h"
+#include "core/control/mission/mission_handlers.h"
+#include "core/control/mission/mission_steps.h"
 
 /* 1 while no square of the plan is known as wall. */
 static int plan_clear(const control_unit *unit)

@@ -9,8 +9,8 @@
  *   4. else the same flood fill. Nothing left to explore -> End.
  * "Possible" means the neighbouring square is not known as wall.
  */
-#include "mission/mission_handlers.h"
-#include "mission/mission_steps.h"
+#include "core/control/mission/mission_handlers.h"
+#include "core/control/mission/mission_steps.h"
 
 static void explore_elsewhere(control_unit *unit)
 {

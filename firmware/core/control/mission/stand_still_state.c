@@ -2,7 +2,7 @@
  * IDLE (waiting for the start button) and DONE (stopped in the start area):
  * the motors halted, nothing to follow.
  */
-#include "mission/mission_handlers.h"
+#include "core/control/mission/mission_handlers.h"
 
 void control_stand_still_enter(control_unit *unit, uint32_t now_ms)
 {

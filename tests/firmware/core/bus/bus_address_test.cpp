@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "bus_address.h"
+#include "core/bus/bus_address.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "bus_queue.h"
+#include "core/bus/bus_queue.h"
 
 namespace {
 

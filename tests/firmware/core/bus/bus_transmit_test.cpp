@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "bus_transmit.h"
+#include "core/bus/bus_transmit.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "byte_ring.h"
+#include "core/bus/byte_ring.h"
 
 namespace {
 

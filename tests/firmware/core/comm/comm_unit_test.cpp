@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "bus_address.h"
-#include "comm_unit.h"
+#include "core/bus/bus_address.h"
+#include "core/comm/comm_unit.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "pc_frame_reader.h"
+#include "core/comm/pc_frame_reader.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "relay.h"
+#include "core/comm/relay.h"
 
 namespace {
 

@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "bus_address.h"
-#include "bus_queue.h"
-#include "comm_unit.h"
-#include "sensor_unit.h"
+#include "core/bus/bus_address.h"
+#include "core/bus/bus_queue.h"
+#include "core/comm/comm_unit.h"
+#include "core/sensor/sensor_unit.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 // Motor balance learning: the learned trim moves against the regulator.
 #include <gtest/gtest.h>
 
-#include "control_balance.h"
+#include "core/control/control_balance.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "control_test_io.hpp"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 namespace control_test {
 

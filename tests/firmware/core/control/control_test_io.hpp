@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "control_unit.h"
-#include "ronny_protocol.h"
+#include "core/control/control_unit.h"
+#include "protocol/ronny_protocol.h"
 
 namespace control_test {
 

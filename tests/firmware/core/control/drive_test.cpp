@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "control_drive.h"
+#include "core/control/control_drive.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
 // The three flood fills and route building (2015 system section 5) on hand-made maps.
 #include <gtest/gtest.h>
 
-#include "control_flood_fill.h"
-#include "control_test_io.hpp"
+#include "core/control/control_flood_fill.h"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 using control_test::drawMap;
 using control_test::routeText;

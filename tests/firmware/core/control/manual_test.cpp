@@ -1,7 +1,7 @@
 // Manual mode: PC drive commands, the stop and the 150 ms dead-man.
 #include <gtest/gtest.h>
 
-#include "control_test_io.hpp"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 using control_test::Fixture;
 

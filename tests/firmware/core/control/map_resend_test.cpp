@@ -3,8 +3,8 @@
 
 #include <optional>
 
-#include "bus_address.h"
-#include "control_test_io.hpp"
+#include "core/bus/bus_address.h"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 using control_test::drawMap;
 using control_test::Fixture;

@@ -1,9 +1,9 @@
 // What the control unit sends and accepts on the bus, as exact bytes.
 #include <gtest/gtest.h>
 
-#include "bus_address.h"
-#include "mission/mission_steps.h"
-#include "control_test_io.hpp"
+#include "core/bus/bus_address.h"
+#include "core/control/mission/mission_steps.h"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 using control_test::Fixture;
 using control_test::SentFrame;

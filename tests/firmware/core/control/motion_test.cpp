@@ -3,7 +3,7 @@
 // the front reading moved on by odometry, the heading hold and its learning.
 #include <gtest/gtest.h>
 
-#include "control_motion.h"
+#include "core/control/control_motion.h"
 
 namespace {
 

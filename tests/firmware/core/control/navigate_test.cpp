@@ -1,8 +1,8 @@
 // Navigate: following a route, and a route found walled off on the way.
 #include <gtest/gtest.h>
 
-#include "mission/mission_steps.h"
-#include "control_test_io.hpp"
+#include "core/control/mission/mission_steps.h"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 using control_test::drawMap;
 using control_test::Fixture;

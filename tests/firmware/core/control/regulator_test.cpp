@@ -1,7 +1,7 @@
 // The PD regulator, equations (3)-(6) of 2015 system section 3, every case.
 #include <gtest/gtest.h>
 
-#include "control_regulator.h"
+#include "core/control/control_regulator.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
 // Return: optimistic estimate versus the known way, re-planning, backing up.
 #include <gtest/gtest.h>
 
-#include "mission/mission_steps.h"
-#include "control_test_io.hpp"
+#include "core/control/mission/mission_steps.h"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 using control_test::drawMap;
 using control_test::Fixture;

@@ -1,8 +1,8 @@
 // Search decisions at every kind of junction (2015 system section 4.1).
 #include <gtest/gtest.h>
 
-#include "mission/mission_steps.h"
-#include "control_test_io.hpp"
+#include "core/control/mission/mission_steps.h"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 using control_test::drawMap;
 using control_test::Fixture;

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "adc_rounds.h"
+#include "core/sensor/adc_rounds.h"
 
 namespace {
 

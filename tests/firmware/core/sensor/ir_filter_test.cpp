@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "ir_filter.h"
+#include "core/sensor/ir_filter.h"
 
 namespace {
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "ir_distance.h"
-#include "ir_polynomial.h"
+#include "core/sensor/ir_distance.h"
+#include "core/sensor/ir_polynomial.h"
 
 namespace {
 

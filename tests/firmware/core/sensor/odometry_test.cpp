@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "odometry.h"
+#include "core/sensor/odometry.h"
 
 namespace {
 

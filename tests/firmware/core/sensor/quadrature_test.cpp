@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "encoder_wiring.h"
-#include "quadrature.h"
+#include "core/sensor/encoder_wiring.h"
+#include "core/sensor/quadrature.h"
 
 namespace {
 

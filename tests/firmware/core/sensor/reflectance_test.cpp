@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "reflectance.h"
+#include "core/sensor/reflectance.h"
 
 namespace {
 

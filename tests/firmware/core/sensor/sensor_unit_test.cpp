@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "bus_address.h"
-#include "sensor_unit.h"
+#include "core/bus/bus_address.h"
+#include "core/sensor/sensor_unit.h"
 
 namespace {
 
