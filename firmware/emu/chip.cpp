@@ -148,7 +148,7 @@ Chip::Chip(std::string unit, const ElfImage &image, uint32_t frequencyHz)
     // through per-address IRQs; none of them may act any more.
     for (auto &io : avr_->io)
         io.irq = nullptr;
-    stackLimit_ = std::max(image_.dataEnd(), mega::kRamStart);
+    stackLimit_ = std::clamp(image_.dataEnd(), mega::kRamStart, mega::kRamEnd);
     for (unsigned address = stackLimit_; address <= mega::kRamEnd; ++address)
         avr_->data[address] = kStackPaint;
 }

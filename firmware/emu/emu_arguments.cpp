@@ -1,6 +1,7 @@
 #include "emu_arguments.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -25,17 +26,17 @@ const char *const kEmuUsage =
 
 namespace {
 
-std::optional<EmuArguments> fail(const std::string &why)
-{
-    std::fprintf(stderr, "ronny-emu: %s\n%s", why.c_str(), kEmuUsage);
-    return std::nullopt;
-}
+using Result = std::variant<EmuArguments, std::string>;
 
-bool number(const std::string &text, double &out)
+Result fail(const std::string &why) { return why; }
+
+// A plain decimal number of seconds (no sign, no blanks, no hex, not inf
+// or nan) from 0 to kMaxEmulatedSeconds.
+bool seconds(const std::string &text, double &out)
 {
-    char *end = nullptr;
-    out = std::strtod(text.c_str(), &end);
-    return !text.empty() && end == text.c_str() + text.size() && out >= 0.0;
+    const char *const end = text.data() + text.size();
+    const auto [stop, error] = std::from_chars(text.data(), end, out);
+    return error == std::errc() && stop == end && std::isfinite(out) && out >= 0.0 && out <= kMaxEmulatedSeconds;
 }
 
 std::string defaultImageDirectory()
@@ -56,6 +57,16 @@ EmulatorOptions EmuArguments::emulatorOptions() const
 }
 
 std::optional<EmuArguments> parseEmuArguments(const std::vector<std::string> &args)
+{
+    Result result = readEmuArguments(args);
+    if (auto *problem = std::get_if<std::string>(&result)) {
+        std::fprintf(stderr, "ronny-emu: %s\n%s", problem->c_str(), kEmuUsage);
+        return std::nullopt;
+    }
+    return std::get<EmuArguments>(std::move(result));
+}
+
+Result readEmuArguments(const std::vector<std::string> &args)
 {
     if (args.empty())
         return fail("no command");
@@ -93,10 +104,11 @@ std::optional<EmuArguments> parseEmuArguments(const std::vector<std::string> &ar
                 return fail("--mode is autonomous or manual, not \"" + value + "\"");
             parsed.mode = value == "manual" ? SwitchPosition::Manual : SwitchPosition::Autonomous;
         } else if (arg == "--seconds" || arg == "--start-after") {
-            double seconds = 0.0;
-            if (!number(value, seconds))
-                return fail(arg + " must be a number of seconds, not \"" + value + "\"");
-            (arg == "--seconds" ? parsed.seconds : parsed.startAfter) = seconds;
+            double number = 0.0;
+            if (!seconds(value, number))
+                return fail(arg + " must be a number of seconds from 0 to " +
+                            std::to_string(static_cast<long>(kMaxEmulatedSeconds)) + ", not \"" + value + "\"");
+            (arg == "--seconds" ? parsed.seconds : parsed.startAfter) = number;
         } else if (arg == "--report") {
             parsed.report = value;
         } else if (arg == "--images") {

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "emulated_robot.hpp"
@@ -30,6 +31,13 @@ struct EmuArguments {
 
 extern const char *const kEmuUsage;
 
+// The most emulated seconds an option may ask for: about 11.6 days, beyond
+// any run, and far below the 292 years the nanosecond clock holds, so
+// every value converts to it exactly as asked.
+constexpr double kMaxEmulatedSeconds = 1e6;
+
+// The arguments, or what is wrong with them (one line).
+std::variant<EmuArguments, std::string> readEmuArguments(const std::vector<std::string> &args);
 // Prints the problem and the usage to stderr and returns nullopt on bad input.
 std::optional<EmuArguments> parseEmuArguments(const std::vector<std::string> &args);
 

@@ -16,6 +16,17 @@ endif()
 
 include(ExternalProject)
 set(fuzz_build ${CMAKE_CURRENT_BINARY_DIR}/clang-build)
+# The emulator's targets, when the emulator is built: its folder and the
+# include folders ronny-emu is compiled with.
+set(fuzz_emu_args)
+set(fuzz_emu_products)
+if(TARGET ronny-emu)
+  set(fuzz_emu_args -DRONNY_EMU_DIR=${PROJECT_SOURCE_DIR}/firmware/emu
+      "-DRONNY_EMU_INCLUDE_DIRS=$<JOIN:$<TARGET_PROPERTY:ronny-emu,INCLUDE_DIRECTORIES>,|>"
+      -DRONNY_DATA_FROM_PROGRAM=${RONNY_DATA_FROM_PROGRAM})
+  set(fuzz_emu_products ${fuzz_build}/elf_image_fuzz ${fuzz_build}/elf_image_seeds ${fuzz_build}/emu_arguments_fuzz
+      ${fuzz_build}/emu_usart_fuzz)
+endif()
 # A list inside CMAKE_ARGS needs a separator other than ';'.
 string(REPLACE ";" "|" protocol_sources "${RONNY_PROTOCOL_C_SOURCES}")
 string(REPLACE ";" "|" recording_sources "${RONNY_RECORDING_FORMAT_SOURCES}")
@@ -30,19 +41,22 @@ ExternalProject_Add(ronny_fuzz_targets
              -DRONNY_APP_DIR=${PROJECT_SOURCE_DIR}/app
              -DRONNY_PROTOCOL_SOURCES=${protocol_sources}
              -DRONNY_RECORDING_SOURCES=${recording_sources}
+             ${fuzz_emu_args}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${fuzz_build}/decoder_fuzz ${fuzz_build}/recording_fuzz ${fuzz_build}/encode_fuzz
                    ${fuzz_build}/timed_decoder_fuzz ${fuzz_build}/maze_fuzz
                    ${fuzz_build}/csv_export_fuzz ${fuzz_build}/pc_frames_fuzz ${fuzz_build}/bus_ring_fuzz
-                   ${fuzz_build}/comm_relay_fuzz)
+                   ${fuzz_build}/comm_relay_fuzz ${fuzz_emu_products})
 
 # libFuzzer adds new inputs to the first corpus folder: a writable one in the
 # build tree; the committed seeds are only read.
 set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/work)
-foreach(target decoder recording encode timed_decoder maze csv_export pc_frames bus_ring comm_relay)
+foreach(target decoder recording encode timed_decoder maze csv_export pc_frames bus_ring comm_relay
+               elf_image emu_arguments emu_usart)
   file(MAKE_DIRECTORY ${fuzz_work}/${target}/corpus ${fuzz_work}/${target}/artifacts)
 endforeach()
+file(MAKE_DIRECTORY ${fuzz_work}/elf_image/seeds)
 # How long each fuzz test runs. The test command's runs are a regression
 # check of every target on its corpus (which grows in the build tree from run
 # to run); a search for new faults wants minutes or hours per target:
@@ -76,3 +90,21 @@ ronny_fuzz_test(csv_export 8192 ${PROJECT_SOURCE_DIR}/resources/recordings)
 ronny_fuzz_test(pc_frames 1024)
 ronny_fuzz_test(bus_ring 1024)
 ronny_fuzz_test(comm_relay 2048)
+
+# The emulator: the image loader on the project's images and on variants
+# with header fields at every boundary (written by fuzz.elf_image_seeds;
+# the limit is past kMaxImageBytes, 8 MiB); ronny-emu's command line;
+# the communication unit's USART fed by the PC's serial line (the limit is
+# past the line's 64-byte backlog).
+if(TARGET ronny-emu)
+  set(fuzz_images ${PROJECT_BINARY_DIR}/firmware/avr)
+  add_test(NAME fuzz.elf_image_seeds
+           COMMAND ${fuzz_build}/elf_image_seeds ${fuzz_work}/elf_image/seeds ${fuzz_images}/ronny_comm.elf
+                   ${fuzz_images}/ronny_control.elf ${fuzz_images}/ronny_sensor.elf)
+  set_tests_properties(fuzz.elf_image_seeds PROPERTIES FIXTURES_SETUP fuzz_elf_image_seeds LABELS fuzz)
+  ronny_fuzz_test(elf_image 8388672 ${fuzz_work}/elf_image/seeds)
+  set_tests_properties(fuzz.elf_image PROPERTIES FIXTURES_REQUIRED fuzz_elf_image_seeds)
+  ronny_fuzz_test(emu_arguments 4096 ${CMAKE_CURRENT_SOURCE_DIR}/emu_arguments/corpus)
+  ronny_fuzz_test(emu_usart 256 ${CMAKE_CURRENT_SOURCE_DIR}/emu_usart/corpus ${CMAKE_CURRENT_SOURCE_DIR}/decoder/corpus)
+  set_tests_properties(fuzz.emu_usart PROPERTIES ENVIRONMENT RONNY_FUZZ_COMM_IMAGE=${fuzz_images}/ronny_comm.elf)
+endif()

@@ -51,6 +51,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
 # Quick tests: the images, the crash reports, the register map.
 add_executable(emu_chip_tests
     image_test.cpp
+    hostile_image_test.cpp
+    emu_arguments_test.cpp
     crash_test.cpp
     sleep_test.cpp
     register_map_test.cpp

@@ -77,3 +77,39 @@ target_sources(pc_frames_fuzz PRIVATE ${firmware_dir}/comm/pc_frame_reader.c)
 target_include_directories(pc_frames_fuzz PRIVATE ${RONNY_FW_COMM_INCLUDE_DIR})
 fuzz_target(bus_ring ${tests_dir}/bus_ring/bus_ring_fuzz.cpp fuzz_fw_bus)
 fuzz_target(comm_relay ${tests_dir}/comm_relay/comm_relay_fuzz.cpp fuzz_fw_comm)
+
+# The emulator (firmware/emu), when the main build has it (simavr found):
+# its image loader, ronny-emu's command line, and the communication unit's
+# USART behind the PC's serial line on a chip of simavr's core (linked as
+# the system has it, uninstrumented, as the emulator links it). The include
+# folders are those the main build compiles ronny-emu with.
+set(RONNY_EMU_DIR "" CACHE PATH "firmware/emu, when the main build has the emulator")
+set(RONNY_EMU_INCLUDE_DIRS "" CACHE STRING "The include folders of ronny-emu ('|'-separated)")
+set(RONNY_DATA_FROM_PROGRAM "" CACHE STRING "Where the data folder lies relative to the programs")
+if(RONNY_EMU_DIR)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr)
+  string(REPLACE "|" ";" emu_includes "${RONNY_EMU_INCLUDE_DIRS}")
+  fuzz_library(fuzz_emu_image ${RONNY_EMU_DIR}/elf_image.cpp)
+  target_include_directories(fuzz_emu_image PUBLIC ${RONNY_EMU_DIR} ${emu_includes})
+  fuzz_target(elf_image ${tests_dir}/elf_image/elf_image_fuzz.cpp fuzz_emu_image)
+  # The seeds' writer is a plain program (elf_image_seeds.cpp).
+  add_executable(elf_image_seeds ${tests_dir}/elf_image/elf_image_seeds.cpp)
+  target_compile_options(elf_image_seeds PRIVATE -Wall -Wextra $<$<BOOL:${RONNY_WERROR}>:-Werror>)
+
+  fuzz_target(emu_arguments ${tests_dir}/emu_arguments/emu_arguments_fuzz.cpp)
+  target_sources(emu_arguments_fuzz PRIVATE ${RONNY_EMU_DIR}/emu_arguments.cpp ${RONNY_APP_DIR}/os/program_folder.cpp)
+  target_include_directories(emu_arguments_fuzz PRIVATE ${RONNY_EMU_DIR} ${emu_includes})
+  set_source_files_properties(${RONNY_APP_DIR}/os/program_folder.cpp PROPERTIES COMPILE_DEFINITIONS
+    "RONNY_DATA_FROM_PROGRAM=\"${RONNY_DATA_FROM_PROGRAM}\"")
+
+  fuzz_library(fuzz_emu_chip
+      ${RONNY_EMU_DIR}/chip.cpp ${RONNY_EMU_DIR}/chip_peripherals.cpp ${RONNY_EMU_DIR}/gpio.cpp
+      ${RONNY_EMU_DIR}/timer.cpp ${RONNY_EMU_DIR}/adc.cpp ${RONNY_EMU_DIR}/analog_comparator.cpp
+      ${RONNY_EMU_DIR}/usart.cpp ${RONNY_EMU_DIR}/twi_port.cpp ${RONNY_EMU_DIR}/twi_controller.cpp
+      ${RONNY_EMU_DIR}/i2c_wire.cpp ${RONNY_EMU_DIR}/pc_serial_line.cpp)
+  target_include_directories(fuzz_emu_chip SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIRS})
+  target_link_libraries(fuzz_emu_chip PUBLIC fuzz_emu_image PkgConfig::SIMAVR)
+  fuzz_target(emu_usart ${tests_dir}/emu_usart/emu_usart_fuzz.cpp fuzz_emu_chip)
+  target_sources(emu_usart_fuzz PRIVATE ${RONNY_EMU_DIR}/lsan_suppressions.cpp)
+endif()
