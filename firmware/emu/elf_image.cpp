@@ -9,7 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "atmega1284p.hpp"
+#include "emu/atmega1284p.hpp"
 
 namespace ronny::emu {
 

@@ -4,8 +4,8 @@
 // anything runs; the limits themselves are accepted.
 #include <gtest/gtest.h>
 
-#include "emu_test_support.hpp"
-#include "process_runner.hpp"
+#include "tests/firmware/emu/emu_test_support.hpp"
+#include "tests/support/process_runner.hpp"
 
 namespace ronny::emu::test {
 namespace {

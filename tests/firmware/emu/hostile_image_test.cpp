@@ -14,9 +14,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "elf_image.hpp"
-#include "emu_test_support.hpp"
-#include "process_runner.hpp"
+#include "emu/elf_image.hpp"
+#include "tests/firmware/emu/emu_test_support.hpp"
+#include "tests/support/process_runner.hpp"
 
 namespace ronny::emu::test {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "atmega1284p.hpp"
-#include "elf_image.hpp"
+#include "emu/atmega1284p.hpp"
+#include "emu/elf_image.hpp"
 
 using namespace ronny::emu;
 

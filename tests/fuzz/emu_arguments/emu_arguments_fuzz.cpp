@@ -13,7 +13,7 @@
 #include <variant>
 #include <vector>
 
-#include "emu_arguments.hpp"
+#include "emu/emu_arguments.hpp"
 
 using namespace ronny::emu;
 

@@ -15,14 +15,14 @@
 #include <cstdlib>
 #include <memory>
 
-#include "atmega1284p.hpp"
-#include "board_2015.hpp"
-#include "chip.hpp"
-#include "chip_peripherals.hpp"
-#include "elf_image.hpp"
-#include "event_queue.hpp"
-#include "i2c_wire.hpp"
-#include "pc_serial_line.hpp"
+#include "emu/atmega1284p.hpp"
+#include "emu/board_2015.hpp"
+#include "emu/chip.hpp"
+#include "emu/chip_peripherals.hpp"
+#include "emu/elf_image.hpp"
+#include "emu/event_queue.hpp"
+#include "emu/i2c_wire.hpp"
+#include "emu/pc_serial_line.hpp"
 
 using namespace ronny::emu;
 using ronny::sim::kMicrosecond;

@@ -89,7 +89,7 @@ if(RONNY_EMU_DIR)
   pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr)
   string(REPLACE "|" ";" emu_includes "${RONNY_EMU_INCLUDE_DIRS}")
   fuzz_library(fuzz_emu_image ${RONNY_EMU_DIR}/elf_image.cpp)
-  target_include_directories(fuzz_emu_image PUBLIC ${RONNY_EMU_DIR} ${emu_includes})
+  target_include_directories(fuzz_emu_image PUBLIC ${emu_includes})
   fuzz_target(elf_image ${tests_dir}/elf_image/elf_image_fuzz.cpp fuzz_emu_image)
   # The seeds' writer is a plain program (elf_image_seeds.cpp).
   add_executable(elf_image_seeds ${tests_dir}/elf_image/elf_image_seeds.cpp)
@@ -97,7 +97,7 @@ if(RONNY_EMU_DIR)
 
   fuzz_target(emu_arguments ${tests_dir}/emu_arguments/emu_arguments_fuzz.cpp)
   target_sources(emu_arguments_fuzz PRIVATE ${RONNY_EMU_DIR}/emu_arguments.cpp ${RONNY_APP_DIR}/os/program_folder.cpp)
-  target_include_directories(emu_arguments_fuzz PRIVATE ${RONNY_EMU_DIR} ${emu_includes})
+  target_include_directories(emu_arguments_fuzz PRIVATE ${emu_includes})
   set_source_files_properties(${RONNY_APP_DIR}/os/program_folder.cpp PROPERTIES COMPILE_DEFINITIONS
     "RONNY_DATA_FROM_PROGRAM=\"${RONNY_DATA_FROM_PROGRAM}\"")
 
