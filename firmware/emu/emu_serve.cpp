@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "emu_commands.hpp"
+#include "emu/emu_commands.hpp"
 #include "sim/mission_timeline.hpp"
 #include "sim/truth_trace.hpp"
 #include "os/pseudo_terminal.hpp"

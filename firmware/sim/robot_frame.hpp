@@ -9,8 +9,8 @@
 
 #include <optional>
 
-#include "maze.hpp"
-#include "plane.hpp"
+#include "sim/maze.hpp"
+#include "sim/plane.hpp"
 
 namespace ronny::sim {
 

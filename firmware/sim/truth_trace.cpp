@@ -1,4 +1,4 @@
-#include "truth_trace.hpp"
+#include "sim/truth_trace.hpp"
 
 #include <cerrno>
 #include <cstring>

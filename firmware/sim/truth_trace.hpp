@@ -15,10 +15,10 @@
 #include <cstdio>
 #include <string>
 
-#include "maze.hpp"
-#include "robot_frame.hpp"
-#include "sim_time.hpp"
-#include "world.hpp"
+#include "sim/maze.hpp"
+#include "sim/robot_frame.hpp"
+#include "sim/sim_time.hpp"
+#include "sim/world.hpp"
 
 namespace ronny::sim {
 

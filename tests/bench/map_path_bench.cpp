@@ -24,11 +24,11 @@
 #include <random>
 #include <vector>
 
-#include "event_loop.hpp"
+#include "tests/support/event_loop.hpp"
 #include "model/map_model.hpp"
 #include "station/main_window.hpp"
-#include "station_load.hpp"
-#include "temporary_settings.hpp"
+#include "tests/bench/station_load.hpp"
+#include "tests/support/temporary_settings.hpp"
 #include "widgets/map_view.hpp"
 
 using namespace ronny::test;

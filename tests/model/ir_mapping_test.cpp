@@ -8,8 +8,8 @@
 #include <set>
 #include <utility>
 
-#include "in_process_robot.hpp"
-#include "manual_route.hpp"
+#include "tests/support/in_process_robot.hpp"
+#include "tests/support/manual_route.hpp"
 #include "model/station_models.hpp"
 #include "protocol/ronny_message.hpp"
 #include "sim/robot_frame.hpp"

@@ -1,4 +1,4 @@
-#include "pty_robot.hpp"
+#include "tests/pose/pty_robot.hpp"
 
 #include <stdexcept>
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "manual_route.hpp"
-#include "pose_truth.hpp"
-#include "process_runner.hpp"
+#include "tests/support/manual_route.hpp"
+#include "tests/support/pose_truth.hpp"
+#include "tests/support/process_runner.hpp"
 
 namespace ronny::pose::test {
 

@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <string>
 
-#include "in_process_robot.hpp"
-#include "output_file.hpp"
-#include "manual_route.hpp"
-#include "pose_truth.hpp"
+#include "tests/support/in_process_robot.hpp"
+#include "tests/pose/output_file.hpp"
+#include "tests/support/manual_route.hpp"
+#include "tests/support/pose_truth.hpp"
 
 namespace ronny::pose::test {
 namespace {

@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "in_process_robot.hpp"
-#include "output_file.hpp"
-#include "manual_route.hpp"
-#include "pose_truth.hpp"
-#include "process_runner.hpp"
-#include "pty_robot.hpp"
+#include "tests/support/in_process_robot.hpp"
+#include "tests/pose/output_file.hpp"
+#include "tests/support/manual_route.hpp"
+#include "tests/support/pose_truth.hpp"
+#include "tests/support/process_runner.hpp"
+#include "tests/pose/pty_robot.hpp"
 
 namespace ronny::pose::test {
 namespace {

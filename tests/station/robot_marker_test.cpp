@@ -8,12 +8,12 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
+#include "tests/support/event_loop.hpp"
 #include "link/sim_link.hpp"
 #include "pose/map_area.hpp"
 #include "sim/robot_frame.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/temporary_settings.hpp"
 #include "widgets/map_panel.hpp"
 #include "widgets/sim_controls.hpp"
 

@@ -1,8 +1,8 @@
-#include "in_process_robot.hpp"
+#include "tests/support/in_process_robot.hpp"
 
 #include <stdexcept>
 
-#include "process_runner.hpp"
+#include "tests/support/process_runner.hpp"
 #include "sim/maze_file.hpp"
 
 namespace ronny::pose::test {

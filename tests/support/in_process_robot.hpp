@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "manual_route.hpp"
-#include "pose_truth.hpp"
+#include "tests/support/manual_route.hpp"
+#include "tests/support/pose_truth.hpp"
 #include "sim/simulation.hpp"
 #include "sim/truth_trace.hpp"
 

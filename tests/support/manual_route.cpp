@@ -1,4 +1,4 @@
-#include "manual_route.hpp"
+#include "tests/support/manual_route.hpp"
 
 #include <cmath>
 #include <algorithm>

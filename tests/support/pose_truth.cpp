@@ -1,4 +1,4 @@
-#include "pose_truth.hpp"
+#include "tests/support/pose_truth.hpp"
 
 #include <algorithm>
 #include <cmath>
