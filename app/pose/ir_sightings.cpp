@@ -76,6 +76,19 @@ void addOpen(Vec face, Vec direction, double length, std::vector<MapSquare> &ope
 
 } // namespace
 
+IrRay irRay(const Pose &pose, int sensor)
+{
+    const double heading = pose.headingDeg.value_or(0.0) * sim::kPi / 180.0;
+    // The robot's forward and left in the map frame (x south, y east;
+    // heading 0 faces north, 90 west).
+    const Vec forward{-std::cos(heading), -std::sin(heading)};
+    const Vec left{std::sin(heading), -std::cos(heading)};
+    const sim::SensorMount &mount = sim::kIrMounts[static_cast<std::size_t>(sensor)];
+    const Vec face = Vec{pose.xMm, pose.yMm} + mount.forwardMm * forward + mount.leftMm * left;
+    const Vec direction = std::cos(mount.angle) * forward + std::sin(mount.angle) * left;
+    return {face.x, face.y, direction.x, direction.y};
+}
+
 IrSightings sightIrWalls(const Pose &pose, const std::array<uint16_t, RONNY_IR_COUNT> &mm,
                          const std::array<IrRange, RONNY_IR_COUNT> &ranges)
 {
@@ -83,17 +96,11 @@ IrSightings sightIrWalls(const Pose &pose, const std::array<uint16_t, RONNY_IR_C
     if (!pose.headingDeg) {
         return sightings;
     }
-    const double heading = *pose.headingDeg * sim::kPi / 180.0;
-    // The robot's forward and left in the map frame (x south, y east;
-    // heading 0 faces north, 90 west).
-    const Vec forward{-std::cos(heading), -std::sin(heading)};
-    const Vec left{std::sin(heading), -std::cos(heading)};
-    const Vec centre{pose.xMm, pose.yMm};
     sightings.open.push_back(pose.square());
     for (int sensor = 0; sensor < RONNY_IR_COUNT; ++sensor) {
-        const sim::SensorMount &mount = sim::kIrMounts[sensor];
-        const Vec face = centre + mount.forwardMm * forward + mount.leftMm * left;
-        const Vec direction = std::cos(mount.angle) * forward + std::sin(mount.angle) * left;
+        const IrRay ray = irRay(pose, sensor);
+        const Vec face{ray.faceXMm, ray.faceYMm};
+        const Vec direction{ray.dirX, ray.dirY};
         const double reach = sensor == RONNY_IR_FRONT ? kFrontReachMm : kSideReachMm;
         const uint16_t value = mm[static_cast<std::size_t>(sensor)];
         const IrRange &range = ranges[static_cast<std::size_t>(sensor)];

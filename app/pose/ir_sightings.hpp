@@ -39,6 +39,17 @@ constexpr double kMaxIncidenceDeg = 35.0;
 constexpr double kBoundaryToleranceMm = 70.0;
 constexpr double kCornerMarginMm = 60.0;
 
+// Where one sensor's beam starts and which way it points, in the map frame
+// (millimetres; a unit direction): its mount on the robot's body placed at
+// `pose`, which must have a heading. The map draws the readings along it.
+struct IrRay {
+    double faceXMm;
+    double faceYMm;
+    double dirX;
+    double dirY;
+};
+IrRay irRay(const Pose &pose, int sensor);
+
 // The readings (in the order of 0x40: left rear, left front, right front,
 // right rear, front; range codes RONNY_IR_BELOW_RANGE and ..._ABOVE_RANGE
 // allowed) seen from `pose`, which must have a heading.

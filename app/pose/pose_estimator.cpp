@@ -211,12 +211,16 @@ PoseEstimator::Verdict PoseEstimator::applyPosition(int x, int y, double timeS)
     const std::optional<double> current =
         pose_ && pose_->headingDeg ? pose_->headingDeg : entering ? std::optional<double>(0.0) : std::nullopt;
     const std::optional<double> heading = headingAtPosition(compass, current);
+    // Kept as it was, drawn towards the move (still the odometry's), or the
+    // move's (or the entrance's) own.
+    const bool hadHeading = pose_ && pose_->headingDeg;
     PoseSource headingSource = PoseSource::Unknown;
-    if (heading) {
-        headingSource = current && heading == current ? (pose_ && pose_->headingDeg ? pose_->headingSource
-                                                                                    : PoseSource::Position)
-                        : rotationReported_ && current ? PoseSource::Odometry
-                                                       : PoseSource::Position;
+    if (heading && hadHeading) {
+        headingSource = heading == current ? pose_->headingSource
+                        : rotationReported_ ? PoseSource::Odometry
+                                            : PoseSource::Position;
+    } else if (heading) {
+        headingSource = PoseSource::Position;
     }
     const auto [xMm, yMm] = placeInSquare(square, compass ? compass : nearestCompass(heading));
     if (heading != current) {
@@ -275,6 +279,7 @@ PoseEstimator::Verdict PoseEstimator::applyOdometry(double distanceMm, double ro
     }
     Pose next = base(timeS);
     next.timeS = timeS;
+    double unsentTurnAfter = unsentTurnDeg_;
     if (next.headingDeg) {
         const double startRad = (*next.headingDeg - unsentTurnDeg_) * kDegToRad;
         const double turnRad = rotationDeg * kDegToRad;
@@ -294,7 +299,7 @@ PoseEstimator::Verdict PoseEstimator::applyOdometry(double distanceMm, double ro
                 ? 0.0
                 : std::copysign(std::min(std::abs(rotationDeg), kTurnPerMessageDeg) * kUnsentTurnShare, rotationDeg);
         next.headingDeg = normalisedDegrees(*next.headingDeg - unsentTurnDeg_ + rotationDeg + unsentTurn);
-        unsentTurnDeg_ = unsentTurn;
+        unsentTurnAfter = unsentTurn;
         next.headingSource = PoseSource::Odometry;
         if (distanceMm != 0) {
             next.positionSource = PoseSource::Odometry;
@@ -309,6 +314,7 @@ PoseEstimator::Verdict PoseEstimator::applyOdometry(double distanceMm, double ro
         ++counters_.suspectOdometry;
         return verdict;
     }
+    unsentTurnDeg_ = unsentTurnAfter;
     rotationReported_ = true;
     setPose(next);
     verdict.poseChanged = true;

@@ -58,7 +58,7 @@ public:
     static constexpr double kPathBreakMm = 600.0;
     // A regulator report this soon after a change of mode means the control
     // unit started afresh (power-on, a reset) with its switch the other way.
-    static constexpr double kRestartReportWithinS = 0.5;
+    static constexpr double kRestartReportWithinS = 0.2;
 
     struct Counters {
         std::uint64_t suspectPositions = 0;

@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "pose/ir_sightings.hpp"
 #include "pose/seen_walls.hpp"
+#include "sim/robot_frame.hpp"
+#include "sim/robot_geometry.hpp"
+#include "tests/support/in_process_robot.hpp"
 
 namespace ronny::pose {
 namespace {
@@ -57,6 +62,36 @@ TEST(IrSightings, DoubtfulReadingsNameNoWall)
     Pose unknown = at(4000, 6400, 0);
     unknown.headingDeg.reset();
     EXPECT_TRUE(sightIrWalls(unknown, {140, 140, 140, 140, 230}, kRanges).walls.empty());
+}
+
+// The simulator's own sensor geometry (world.cpp: where a reading's ray
+// starts and which way it goes) seen on the robot's map must be irRay's: a
+// maze whose start area is on its east edge turns the file's grid.
+TEST(IrSightings, EachRayIsTheSimulatorsBeamOnTheMap)
+{
+    const sim::Maze maze = test::bundledMaze("11-start-east.txt");
+    const sim::RobotFrame frame(maze);
+    const sim::Point entrance = sim::squareCentre(frame.toSquare(sim::kMapStart));
+    const auto onMap = [&frame](sim::Point point) { return frame.toMapPose({point, 0.0}); };
+    for (const double heading : {0.0, 0.7, -2.2, sim::kPi}) {
+        const sim::Pose world{{entrance.x + 37.0, entrance.y - 21.0}, heading};
+        const sim::MapPose mapPose = frame.toMapPose(world);
+        const Pose estimate = at(mapPose.xMm, mapPose.yMm, mapPose.headingDeg);
+        for (int sensor = 0; sensor < RONNY_IR_COUNT; ++sensor) {
+            const sim::SensorMount &mount = sim::kIrMounts[sensor];
+            const sim::Point origin = sim::robotPoint(world, mount.forwardMm, mount.leftMm);
+            const double angle = world.heading - mount.angle;
+            const double reading = sim::castRay(maze, origin, angle, 2000.0);
+            const sim::Point hit{origin.x + reading * std::cos(angle), origin.y + reading * std::sin(angle)};
+            const IrRay ray = irRay(estimate, sensor);
+            SCOPED_TRACE("heading " + std::to_string(heading) + ", sensor " + std::to_string(sensor));
+            EXPECT_NEAR(std::hypot(ray.dirX, ray.dirY), 1.0, 1e-9);
+            EXPECT_NEAR(ray.faceXMm, onMap(origin).xMm, 1e-6);
+            EXPECT_NEAR(ray.faceYMm, onMap(origin).yMm, 1e-6);
+            EXPECT_NEAR(ray.faceXMm + reading * ray.dirX, onMap(hit).xMm, 1e-6);
+            EXPECT_NEAR(ray.faceYMm + reading * ray.dirY, onMap(hit).yMm, 1e-6);
+        }
+    }
 }
 
 TEST(SeenWalls, AWallNeedsSightingsThatOutnumberTheRaysThatCrossedIt)

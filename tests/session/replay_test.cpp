@@ -61,7 +61,10 @@ TEST_F(Replay, StepReplaysOneReceivedMessageAtATime)
     ReplayLink *replay = session.replay();
     replay->stepToNextMessage();
     EXPECT_EQ(session.models().robot().mode(), RobotMode::Autonomous);
-    EXPECT_FALSE(session.models().map().robot().has_value());
+    // The first mode report of a session: the robot waits in the start area
+    // (docs/pose-estimation.md).
+    ASSERT_TRUE(session.models().map().robot().has_value());
+    EXPECT_EQ(*session.models().map().robot(), QPoint(17, 16));
     replay->stepToNextMessage();
     ASSERT_TRUE(session.models().map().robot().has_value());
     EXPECT_EQ(*session.models().map().robot(), QPoint(16, 16));
@@ -134,10 +137,12 @@ TEST(ReplayTimes, ATimeOf2To64AndATimeGoingBackwardsNeitherStallNorReorderTheRep
 {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("times.ronnyrec"));
+    // Squares side by side inside the maze's area (the pose estimate refuses
+    // any other as impossible).
     const std::vector<TimedChunk> chunks = {
-        {ronny::recording::Direction::Received, 1000, positionFrame(1, 1)},
-        {ronny::recording::Direction::Received, UINT64_MAX, positionFrame(2, 2)},
-        {ronny::recording::Direction::Received, 500, positionFrame(3, 3)}};
+        {ronny::recording::Direction::Received, 1000, positionFrame(10, 10)},
+        {ronny::recording::Direction::Received, UINT64_MAX, positionFrame(10, 11)},
+        {ronny::recording::Direction::Received, 500, positionFrame(10, 12)}};
     writeSession(path, chunks);
     Session session;
     ASSERT_TRUE(openScannedReplay(session, path));
@@ -148,10 +153,10 @@ TEST(ReplayTimes, ATimeOf2To64AndATimeGoingBackwardsNeitherStallNorReorderTheRep
     EXPECT_EQ(replay->timeline().eventCount(), 3u);
     replay->seek(1000);
     EXPECT_EQ(replay->eventsReplayed(), 1u);
-    EXPECT_EQ(*session.models().map().robot(), QPoint(1, 1));
+    EXPECT_EQ(*session.models().map().robot(), QPoint(10, 10));
     replay->seek(1000u + 60000000u - 1);
     EXPECT_EQ(replay->eventsReplayed(), 1u);
     replay->jumpToEnd();
     EXPECT_EQ(replay->eventsReplayed(), 3u);
-    EXPECT_EQ(*session.models().map().robot(), QPoint(3, 3));
+    EXPECT_EQ(*session.models().map().robot(), QPoint(10, 12));
 }
