@@ -31,6 +31,7 @@ target_compile_options(ronny_emu_bus PRIVATE -O2)
 add_library(ronny_emu STATIC
     elf_image.cpp
     chip.cpp
+    idle_loop.cpp
     gpio.cpp
     timer.cpp
     adc.cpp

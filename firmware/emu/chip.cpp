@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <map>
 
+#include "idle_loop.hpp"
 #include "sim_avr.h"
 #include "sim_core.h"
 #include "sim_interrupts.h"
@@ -92,15 +94,19 @@ InterruptLine::~InterruptLine()
 void InterruptLine::raise()
 {
     request_ = true;
-    if (avr_regbit_get(chip_.avr(), vector_->enable))
+    if (avr_regbit_get(chip_.avr_, vector_->enable)) {
         ++requestsWhileEnabled_;
-    avr_raise_interrupt(chip_.avr(), vector_.get());
+        chip_.touchCore(); // the request reaches the CPU
+    }
+    avr_raise_interrupt(chip_.avr_, vector_.get());
 }
 
 void InterruptLine::clear()
 {
     request_ = false;
-    avr_clear_interrupt(chip_.avr(), vector_.get());
+    if (vector_->pending)
+        chip_.touchCore();
+    avr_clear_interrupt(chip_.avr_, vector_.get());
 }
 
 bool InterruptLine::flagged() const
@@ -120,15 +126,16 @@ void InterruptLine::setRequest(bool on)
 
 void InterruptLine::refresh()
 {
-    if (!flagged() || vector_->pending || !avr_regbit_get(chip_.avr(), vector_->enable))
+    if (!flagged() || vector_->pending || !avr_regbit_get(chip_.avr_, vector_->enable))
         return;
-    avr_raise_interrupt(chip_.avr(), vector_.get());
+    chip_.touchCore();
+    avr_raise_interrupt(chip_.avr_, vector_.get());
 }
 
 // ---- Chip ---------------------------------------------------------------------
 
 Chip::Chip(std::string unit, const ElfImage &image, uint32_t frequencyHz)
-    : unit_(std::move(unit)), image_(image), hz_(frequencyHz)
+    : unit_(std::move(unit)), image_(image), hz_(frequencyHz), idleLoop_(std::make_unique<IdleLoop>())
 {
     avr_global_logger_set(coreLogger);
     avr_ = avr_make_mcu_by_name(mega::kDeviceName);
@@ -261,6 +268,7 @@ void Chip::fail(const std::string &reason)
 {
     if (crash_)
         return;
+    touchCore(); // the report's PC is the CPU's own
     crash_ = Crash{unit_, reason, avr_->pc, now()};
     avr_->state = cpu_Crashed;
 }
@@ -350,16 +358,130 @@ __attribute__((no_sanitize("address", "undefined"))) void Chip::runInstructions(
         instructions_ += calls;
 }
 
+// ---- Idle loops (idle_loop.hpp) ------------------------------------------------
+//
+// Watching: the CPU steps one instruction at a time while IdleLoop judges
+// the round. Locked: the CPU's registers and RAM stay as at the start of a
+// round while the cycle moves on from boundary to boundary of the rounds;
+// whatever would reach the CPU (an enabled interrupt request, a crash
+// report, the owner's settle()) first runs it from the last round's start
+// to that boundary, which leaves it as running it all along would have.
+
+// Watches one round from here, when the chip may lock at all and nothing
+// but the CPU could act in it.
+// Where an idle loop was found before, at once (unless such a watch just
+// failed); elsewhere now and then, less often while the chip keeps working.
+void Chip::considerWatching()
+{
+    if (!idleLoops_ || idle_ != IdleState::Running)
+        return;
+    idleWait_ -= idleWait_ > 0 ? 1 : 0;
+    likelyWait_ -= likelyWait_ > 0 ? 1 : 0;
+    if (avr_->state != cpu_Running || avr_->cycle_timers.timer || avr_has_pending_interrupts(avr_))
+        return;
+    watchIsLikely_ = likelyWait_ == 0 && idleLoop_->knownIdlePc(avr_->pc);
+    if (!watchIsLikely_ && idleWait_ > 0)
+        return;
+    idleLoop_->watch(*avr_, stackLimit_);
+    idle_ = IdleState::Watching;
+}
+
+void Chip::stopWatching(bool idle)
+{
+    if (idle) {
+        idle_ = IdleState::Locked;
+        ++idleRounds_;
+        return;
+    }
+    idle_ = IdleState::Running;
+    if (watchIsLikely_) {
+        likelyWait_ = kLikelyPause;
+        return;
+    }
+    idleBackoff_ = std::min<uint32_t>(idleBackoff_ * 2, kMaxIdleBackoff);
+    idleWait_ = idleBackoff_;
+}
+
+void Chip::touchCore()
+{
+    if (idle_ == IdleState::Watching) {
+        stopWatching(false);
+    } else if (idle_ == IdleState::Locked) {
+        const uint64_t boundary = avr_->cycle;
+        avr_->cycle = idleLoop_->roundStartAtOrBefore(boundary);
+        idle_ = IdleState::Running;
+        stopCycle_ = boundary;
+        runInstructions();
+        if (avr_->cycle != boundary) {
+            char text[120];
+            std::snprintf(text, sizeof text, "the idle loop ran to cycle %llu instead of %llu (an emulator fault)",
+                          static_cast<unsigned long long>(avr_->cycle), static_cast<unsigned long long>(boundary));
+            fail(text);
+        }
+    }
+}
+
+void Chip::settle() { touchCore(); }
+
+// runUntilCycle(target) does nothing for a target the chip has reached,
+// and runs an event at cycle c once the CPU stops at or past it: asleep,
+// the CPU stops at the target itself, so from a target of c on; in an idle
+// loop at the first boundary at or after the target, so from a target just
+// past the boundary before c. A target of t is the first cycle at or after
+// every moment after timeOfCycle(t - 1).
+SimTime Chip::nextWakeTime() const
+{
+    const uint64_t event = events_.next();
+    if (event == EventQueue<uint64_t>::kNever)
+        return std::numeric_limits<SimTime>::max();
+    const uint64_t now = avr_->cycle;
+    uint64_t firstTarget = now + 1;
+    if (event > now)
+        firstTarget = idle_ == IdleState::Locked ? idleLoop_->boundaryBefore(event) + 1 : event;
+    return timeOfCycle(firstTarget - 1) + 1;
+}
+
+// The watched round, instruction by instruction.
+__attribute__((no_sanitize("address", "undefined"))) void Chip::runWatchedInstructions()
+{
+    avr_t *const avr = avr_;
+    while (avr->cycle < stopCycle_ && idle_ == IdleState::Watching) {
+        if (!idleLoop_->keepsToTheCpu(*avr) || avr->cycle_timers.timer) {
+            stopWatching(false);
+            return;
+        }
+        avr->run_cycle_count = 1;
+        const avr_flashaddr_t next = avr_run_one(avr);
+        if (avr->state == cpu_Crashed)
+            return;
+        avr->pc = next;
+        if (avr->interrupt_state && (avr->state == cpu_Running || avr->state == cpu_Sleeping))
+            avr_service_interrupts(avr);
+        const IdleLoop::Verdict verdict = idleLoop_->stepped(*avr);
+        if (verdict != IdleLoop::Verdict::Watching) {
+            stopWatching(verdict == IdleLoop::Verdict::Idle);
+            return;
+        }
+    }
+}
+
 void Chip::runUntilCycle(uint64_t target)
 {
     while (!crash_ && avr_->cycle < target) {
         stopCycle_ = std::min(target, events_.next());
         while (avr_->cycle < stopCycle_) {
+            if (idle_ == IdleState::Locked) {
+                avr_->cycle = idleLoop_->boundaryAtOrAfter(stopCycle_); // the loop, in no time
+                break;
+            }
             if (asleep()) {
                 avr_->cycle = stopCycle_; // nothing happens until the next event
                 break;
             }
-            runInstructions();
+            if (idle_ == IdleState::Watching)
+                runWatchedInstructions();
+            else
+                runInstructions();
             if (avr_->state != cpu_Running && !checkAfterInstructions())
                 return;
             if (stackOverflowed()) {
@@ -378,6 +500,8 @@ void Chip::runUntilCycle(uint64_t target)
     // (or an enable bit set over a standing flag) asks again.
     for (InterruptLine *line : lines_)
         line->refresh();
+    if (!crash_)
+        considerWatching();
 }
 
 StackUsage Chip::stackUsage() const

@@ -31,6 +31,8 @@ struct avr_int_vector_t;
 
 namespace ronny::emu {
 
+class IdleLoop;
+
 using sim::SimTime;
 
 struct Crash {
@@ -117,13 +119,28 @@ public:
     // Asleep (SLEEP with interrupts on): only an event or another chip can
     // wake it, so it needs no time of the host until then.
     bool asleep() const;
-    // The cycle of the chip's next event (EventQueue::kNever: none).
-    uint64_t nextEventCycle() const { return events_.next(); }
+    // Asleep or in an idle loop: the earliest moment up to which running
+    // the chip runs its next event (the largest SimTime: it has none).
+    SimTime nextWakeTime() const;
     // Counting the instructions makes the core stop after each one (about a
     // tenth slower); off, simavr's core runs many in one call and
     // instructions() stays 0. The chip does the same either way.
-    void countInstructions(bool on) { countInstructions_ = on; }
+    void countInstructions(bool on)
+    {
+        countInstructions_ = on;
+        idleLoops_ = idleLoops_ && !on;
+    }
     uint64_t instructions() const { return instructions_; }
+    // Idle loops (idle_loop.hpp): with this on, a CPU found going round a
+    // loop without effect is not run until something would reach it; its
+    // registers and RAM then lag behind its clock until settle(). Only for
+    // an owner that settles the chip before anyone looks at them (the
+    // robot does, at the end of each runUntil); off while counting.
+    void skipIdleLoops(bool on) { idleLoops_ = on && !countInstructions_; }
+    void settle();
+    bool inIdleLoop() const { return idle_ == IdleState::Locked; }
+    // How many times an idle loop was found.
+    uint64_t idleLoopsFound() const { return idleRounds_; }
 
     // ---- For the peripheral models.
     uint8_t &reg(mega::Address address) { return data_[address]; }
@@ -156,6 +173,12 @@ private:
     void installTraps();
     void runPowerOnInstruction();
     void runInstructions();
+    void runWatchedInstructions();
+    void considerWatching();
+    void stopWatching(bool idle);
+    // Brings the CPU's registers and RAM up to its clock (an idle loop) or
+    // stops watching a round: before anything that reaches the CPU.
+    void touchCore();
     bool checkAfterInstructions();
     bool stackOverflowed() const;
     void registerLine(InterruptLine *line) { lines_.push_back(line); }
@@ -176,6 +199,17 @@ private:
     uint16_t resetWord_ = 0; // the program's first instruction word (a trap stands there)
     bool countInstructions_ = false;
     uint64_t instructions_ = 0;
+    enum class IdleState { Running, Watching, Locked };
+    // Calls of runUntilCycle between watches: elsewhere at most, and where
+    // an idle loop was found after a watch there failed.
+    static constexpr uint32_t kMaxIdleBackoff = 1024;
+    static constexpr uint32_t kLikelyPause = 8;
+    bool idleLoops_ = false;
+    IdleState idle_ = IdleState::Running;
+    std::unique_ptr<IdleLoop> idleLoop_;
+    uint32_t idleWait_ = 0, idleBackoff_ = 1, likelyWait_ = 0;
+    bool watchIsLikely_ = false;
+    uint64_t idleRounds_ = 0;
     // Where the instruction loop stops: the next event, lowered when an
     // instruction schedules an earlier one (a USART bit, a timer edge).
     uint64_t stopCycle_ = 0;

@@ -1,10 +1,11 @@
 // `ronny-emu bench [--maze FILE]...`: the emulator's figures. For each maze
 // (two small bundled ones by default) a whole mission on the emulated chips
 // and the same mission in the simulator (`ronny mission`), side by side,
-// then the speed (emulated seconds per wall second, all three chips and
-// each one) and each chip's stack high-water mark. It prints; it asserts
-// nothing.
+// then the speed (emulated seconds per wall second and per CPU second, and
+// each chip's share of the time) and each chip's stack high-water mark. It
+// prints; it asserts nothing.
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "emu_commands.hpp"
@@ -57,6 +58,25 @@ void compare(const std::string &name, const sim::MissionRun &simulated, const Em
         std::printf("  the emulated robot stood still for %.0f s and was stopped\n", sim::seconds(kStandstillLimit));
 }
 
+// Where the time goes, chip by chip: timing each chip's turns costs a
+// tenth of the time, so this is a run of its own (the first maze's first
+// ten emulated seconds, the start pressed at once).
+void printShares(const sim::Maze &maze, const EmuArguments &args)
+{
+    EmulatorOptions options = args.emulatorOptions();
+    options.timeEachUnit = true;
+    EmulatedRobot robot(maze, args.images, options);
+    robot.pressStart();
+    robot.runUntil(10 * sim::kSecond);
+    double total = 0.0;
+    for (Unit unit : kUnits)
+        total += robot.wallSeconds(unit);
+    std::printf("  each chip's share of the chips' time (10 s of the first mission, timed chip by chip):\n   ");
+    for (Unit unit : kUnits)
+        std::printf(" %s %.0f %%", unitName(unit), 100.0 * robot.wallSeconds(unit) / total);
+    std::printf("\n");
+}
+
 } // namespace
 
 int runBench(const EmuArguments &args)
@@ -67,8 +87,8 @@ int runBench(const EmuArguments &args)
     std::printf("ronny-emu bench: images %s, %s, %s\n", args.images.control.c_str(), args.images.sensor.c_str(),
                 args.images.comm.c_str());
     double emulatedTotal = 0.0, wallTotal = 0.0, cpuTotal = 0.0;
-    std::array<double, kUnitCount> unitWall{};
     std::array<StackUsage, kUnitCount> deepest{};
+    std::optional<sim::Maze> first;
     for (auto &usage : deepest)
         usage.deepest = mega::kRamEnd + 1;
     for (const std::string &file : mazes) {
@@ -78,15 +98,14 @@ int runBench(const EmuArguments &args)
         sim::SimulationOptions simulation;
         simulation.seed = args.seed;
         const sim::MissionRun simulated = sim::runMission(*maze, simulation);
-        EmulatorOptions options = args.emulatorOptions();
-        options.timeEachUnit = true;
-        const EmulatedMissionRun emulated = runEmulatedMission(*maze, args.images, options);
+        if (!first)
+            first = maze;
+        const EmulatedMissionRun emulated = runEmulatedMission(*maze, args.images, args.emulatorOptions());
         compare(file.substr(file.find_last_of('/') + 1), simulated, emulated);
         emulatedTotal += sim::seconds(emulated.emulated);
         wallTotal += emulated.wallSeconds;
         cpuTotal += emulated.cpuSeconds;
         for (size_t i = 0; i < kUnitCount; ++i) {
-            unitWall[i] += emulated.unitWallSeconds[i];
             if (emulated.stack[i].deepest < deepest[i].deepest)
                 deepest[i] = emulated.stack[i];
         }
@@ -97,11 +116,7 @@ int runBench(const EmuArguments &args)
     std::printf("  per CPU second:           %.2f (%.1f s of CPU: on a shared machine the wall time also\n"
                 "                            counts the other processes' turns)\n",
                 emulatedTotal / cpuTotal, cpuTotal);
-    for (Unit unit : kUnits) {
-        const size_t i = static_cast<size_t>(unit);
-        std::printf("  %-8s alone:           %.2f (its share of the wall time: %.1f s)\n", unitName(unit),
-                    emulatedTotal / unitWall[i], unitWall[i]);
-    }
+    printShares(*first, args);
     std::printf("\nstack high-water mark (deepest over the missions)\n");
     for (Unit unit : kUnits) {
         const StackUsage &usage = deepest[static_cast<size_t>(unit)];

@@ -57,7 +57,6 @@ EmulatedMissionRun runEmulatedMission(const sim::Maze &maze, const EmulatorImage
     run.bytesToPc = robot.serialLine().bytesReceived();
     for (Unit unit : kUnits) {
         const size_t i = static_cast<size_t>(unit);
-        run.unitWallSeconds[i] = robot.wallSeconds(unit);
         run.stack[i] = robot.chip(unit).stackUsage();
         run.warnings[i] = robot.chip(unit).warnings();
         run.twi[i] = robot.peripherals(unit).twi.controller().counters();

@@ -24,7 +24,6 @@ struct EmulatedMissionRun {
     SimTime emulated = 0;
     double wallSeconds = 0.0;
     double cpuSeconds = 0.0;
-    std::array<double, kUnitCount> unitWallSeconds{};
     std::optional<Crash> crash;
     bool stoodStill = false;
     std::array<StackUsage, kUnitCount> stack{};

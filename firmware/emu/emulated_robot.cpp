@@ -58,6 +58,7 @@ EmulatedRobot::EmulatedRobot(const sim::Maze &maze, const EmulatorImages &images
     for (Unit unit : kUnits) {
         chips_[index(unit)] = std::make_unique<Chip>(unitName(unit), loaded[index(unit)], board::clockOf(unit));
         chips_[index(unit)]->countInstructions(options.countInstructions);
+        chips_[index(unit)]->skipIdleLoops(options.skipIdleLoops);
         AnalogBoard analog;
         analog.adcInput = [this, unit](int channel) { return analogInput(unit, channel); };
         peripherals_[index(unit)] = std::make_unique<ChipPeripherals>(*chips_[index(unit)], wire_, *this, analog);
@@ -166,17 +167,13 @@ void EmulatedRobot::runChips(SimTime until)
 // would only have moved the sleeping chips' clocks).
 SimTime EmulatedRobot::endOfSleep(SimTime sliceEnd, SimTime slice) const
 {
-    SimTime wake = std::numeric_limits<SimTime>::max();
     for (const auto &chip : chips_) {
-        if (!chip->asleep())
+        if (!chip->asleep() && !chip->inIdleLoop())
             return sliceEnd;
-        const uint64_t event = chip->nextEventCycle();
-        if (event == EventQueue<uint64_t>::kNever)
-            continue;
-        // A chip runs its event at `event` in the first slice that ends
-        // after the event's moment.
-        wake = std::min(wake, chip->timeOfCycle(event) + 1);
     }
+    SimTime wake = std::numeric_limits<SimTime>::max();
+    for (const auto &chip : chips_)
+        wake = std::min(wake, chip->nextWakeTime());
     if (wake <= sliceEnd)
         return sliceEnd;
     if (wake == std::numeric_limits<SimTime>::max())
@@ -201,6 +198,9 @@ void EmulatedRobot::runUntil(SimTime until)
         now_ = next;
         events_.runDue(now_);
     }
+    // Whoever looks at the chips now sees their CPUs as they are.
+    for (const auto &chip : chips_)
+        chip->settle();
     wallTotal_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     cpuTotal_ += threadCpuSeconds() - cpuBegin;
 }

@@ -13,9 +13,11 @@
 // of `quantum` (1 us), each up to the same moment; the bus, the world and
 // the serial line act between the slices, so a chip sees another's doing
 // at most one slice late (the TWIs stretch the clock meanwhile, as real
-// ones do). While every chip sleeps and the bus is idle, the slices in
-// which nothing can happen are skipped at once, up to the one in which the
-// first chip's next event comes due. The world is stepped every 250 us with
+// ones do). A chip whose CPU goes round an idle loop (idle_loop.hpp) is not
+// run until an event or another chip reaches it, and every chip is settled
+// at the end of runUntil. While every chip sleeps or idles and the bus is
+// idle, the slices in which nothing can happen are skipped at once, up to
+// the one in which the first chip's next event comes due. The world is stepped every 250 us with
 // the motor duty of the step before, and the encoder edges of each step are
 // put on the pins at the moments they happen.
 #ifndef RONNY_EMU_EMULATED_ROBOT_HPP
@@ -63,6 +65,10 @@ struct EmulatorOptions {
     // Skip the slices in which every chip sleeps (off: run them one by one,
     // for the tests that compare the two).
     bool skipSleep = true;
+    // Do not run a CPU going round an idle loop until something reaches it
+    // (Chip::skipIdleLoops; off: every instruction runs, for the tests and
+    // the bench that compare the two).
+    bool skipIdleLoops = true;
 };
 
 constexpr SimTime kPhysicsStep = 250 * sim::kMicrosecond;

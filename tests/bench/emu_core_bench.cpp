@@ -1,21 +1,22 @@
 // The emulator's speed per AVR instruction against simavr's bare core (a
 // benchmark, not a test): the project's three images run as a robot for a
-// stretch of a mission, first with every instruction counted, then as
-// missions run them (simavr's core running many instructions per call),
-// and the same number of instructions of each image in a bare loop of
-// avr_run_one on a fresh simavr core (no peripherals, no events: the
-// fastest simavr can go). Figures are per CPU second of this process (on a
-// shared machine the wall clock also counts other processes' turns).
+// stretch of a mission three ways (every instruction counted; every
+// instruction run, many per call of simavr's core; as missions run them,
+// idle loops not run), and the same number of instructions of each image
+// in a bare loop of avr_run_one on a fresh simavr core (no peripherals, no
+// events: the fastest simavr can go), alone and with the three cores in
+// turns as the robot's slices make them. Figures are per CPU second of
+// this process (on a shared machine the wall clock also counts other
+// processes' turns), the best of some rounds.
 //
 //   emu_core_bench [--seconds S] [--rounds N] [--maze FILE] [--fast-only]
 //
 // --fast-only runs the robot as missions run it and nothing else (for a
 // profiler: valgrind --tool=callgrind emu_core_bench --fast-only).
 //
-// The two robot runs must end in the same state, chip for chip (cycles,
-// PC, registers and RAM), and the same world and bus: the fast loop does
-// what the counting one does. Exits 1 when they differ, so its smoke test
-// can fail.
+// Every robot run must end in the state of the counting one, chip for chip
+// (cycles, PC, registers and RAM), and the same world and bus. Exits 1 when
+// one differs, so its smoke test can fail.
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -73,15 +74,23 @@ uint64_t hashOfData(const Chip &chip)
 
 struct RobotRun {
     double cpu = 0.0;
-    std::array<uint64_t, kUnitCount> instructions{};
+    std::array<uint64_t, kUnitCount> instructions{}, idleLoops{};
     uint64_t steps = 0;
     EndState end;
 };
 
-RobotRun runRobot(const sim::Maze &maze, SimTime length, bool count)
+// The robot's three ways to run its chips.
+enum class Mode {
+    Counting,    // every instruction run, one per call of simavr's core, and counted
+    EveryOne,    // every instruction run, many per call
+    AsMissions   // idle loops not run (as missions run the chips)
+};
+
+RobotRun runRobot(const sim::Maze &maze, SimTime length, Mode mode)
 {
     EmulatorOptions options;
-    options.countInstructions = count;
+    options.countInstructions = mode == Mode::Counting;
+    options.skipIdleLoops = mode == Mode::AsMissions;
     EmulatedRobot robot(maze, projectImages(), options);
     const double begin = cpuSeconds();
     robot.runUntil(500 * sim::kMillisecond);
@@ -94,6 +103,7 @@ RobotRun runRobot(const sim::Maze &maze, SimTime length, bool count)
         const size_t i = static_cast<size_t>(unit);
         const Chip &chip = robot.chip(unit);
         run.instructions[i] = chip.instructions();
+        run.idleLoops[i] = chip.idleLoopsFound();
         run.end.cycles[i] = chip.cycle();
         run.end.pc[i] = chip.pc();
         run.end.ramHash[i] = hashOfData(chip);
@@ -221,15 +231,18 @@ int main(int argc, char **argv)
     std::printf("emu_core_bench: %s, %.1f emulated seconds (start pressed at 0.5 s), best of %d rounds\n",
                 args.maze.c_str(), args.seconds, args.rounds);
     if (args.fastOnly) {
-        const RobotRun fast = runRobot(*maze.maze, length, false);
-        std::printf("three chips: %.2f emulated seconds per CPU second\n", args.seconds / fast.cpu);
+        const RobotRun fast = runRobot(*maze.maze, length, Mode::AsMissions);
+        std::printf("three chips: %.2f emulated seconds per CPU second; idle loops found: control %llu, sensor %llu, "
+                    "comm %llu\n",
+                    args.seconds / fast.cpu, static_cast<unsigned long long>(fast.idleLoops[0]),
+                    static_cast<unsigned long long>(fast.idleLoops[1]), static_cast<unsigned long long>(fast.idleLoops[2]));
         return 0;
     }
 
     // Rounds of all three, each timed at its best: on a shared machine the
     // others' load comes and goes, and the best round is the one least
     // disturbed.
-    const RobotRun counted = runRobot(*maze.maze, length, true);
+    const RobotRun counted = runRobot(*maze.maze, length, Mode::Counting);
     const EmulatorImages images = projectImages();
     std::array<double, kUnitCount> bare{};
     bare.fill(1e300);
@@ -237,14 +250,18 @@ int main(int argc, char **argv)
     for (uint64_t n : counted.instructions)
         total += n;
     const uint64_t perTurn = std::max<uint64_t>(1, total / (kUnitCount * counted.steps));
-    double countedCpu = counted.cpu, fastCpu = 1e300, inTurns = 1e300;
+    double countedCpu = counted.cpu, everyCpu = 1e300, fastCpu = 1e300, inTurns = 1e300;
+    std::array<uint64_t, kUnitCount> idleLoops{};
     bool same = true;
     for (int round = 0; round < args.rounds; ++round) {
         if (round > 0)
-            countedCpu = std::min(countedCpu, runRobot(*maze.maze, length, true).cpu);
-        const RobotRun fast = runRobot(*maze.maze, length, false);
+            countedCpu = std::min(countedCpu, runRobot(*maze.maze, length, Mode::Counting).cpu);
+        const RobotRun every = runRobot(*maze.maze, length, Mode::EveryOne);
+        const RobotRun fast = runRobot(*maze.maze, length, Mode::AsMissions);
+        everyCpu = std::min(everyCpu, every.cpu);
         fastCpu = std::min(fastCpu, fast.cpu);
-        same = same && fast.end == counted.end;
+        idleLoops = fast.idleLoops;
+        same = same && every.end == counted.end && fast.end == counted.end;
         for (Unit unit : kUnits) {
             const size_t i = static_cast<size_t>(unit);
             bare[i] = std::min(bare[i], bareLoopSeconds(images.of(unit), counted.instructions[i]));
@@ -265,16 +282,24 @@ int main(int argc, char **argv)
     std::printf("  the same, the three cores in turns of %llu instructions (the robot's slices): %.1f M/s  %5.1f %%\n",
                 static_cast<unsigned long long>(perTurn), millions(total, inTurns),
                 100.0 * millions(total, inTurns) / bareRate);
-    std::printf("  the emulator, counting instructions:   %6.1f M/s  %5.1f %%\n", millions(total, countedCpu),
+    std::printf("  the robot (all three chips, every peripheral, the bus and the world), every instruction run:\n");
+    std::printf("    counting them:                       %6.1f M/s  %5.1f %%\n", millions(total, countedCpu),
                 100.0 * millions(total, countedCpu) / bareRate);
-    std::printf("  the emulator as missions run it:       %6.1f M/s  %5.1f %%\n", millions(total, fastCpu),
-                100.0 * millions(total, fastCpu) / bareRate);
-    std::printf("  (the robot: all three chips, every peripheral, the bus and the world;\n"
-                "   %.1f %% of the bare loop in turns)\n", 100.0 * millions(total, fastCpu) / millions(total, inTurns));
-    std::printf("\nthree chips: %.2f emulated seconds per CPU second (counting: %.2f); %llu steps\n",
-                args.seconds / fastCpu, args.seconds / countedCpu, static_cast<unsigned long long>(counted.steps));
+    std::printf("    many per call of the core:           %6.1f M/s  %5.1f %%  (%.1f %% of the bare loop in turns)\n",
+                millions(total, everyCpu), 100.0 * millions(total, everyCpu) / bareRate,
+                100.0 * millions(total, everyCpu) / millions(total, inTurns));
+    std::printf("  as missions run it, idle loops not run (the same instructions, emulated):\n");
+    std::printf("                                         %6.1f M/s  %5.1f %%  (idle loops found: control %llu, "
+                "sensor %llu, comm %llu)\n",
+                millions(total, fastCpu), 100.0 * millions(total, fastCpu) / bareRate,
+                static_cast<unsigned long long>(idleLoops[0]), static_cast<unsigned long long>(idleLoops[1]),
+                static_cast<unsigned long long>(idleLoops[2]));
+    std::printf("\nthree chips, emulated seconds per CPU second: %.2f as missions run (every instruction run: %.2f, "
+                "counting: %.2f); %llu steps\n",
+                args.seconds / fastCpu, args.seconds / everyCpu, args.seconds / countedCpu,
+                static_cast<unsigned long long>(counted.steps));
     if (!same) {
-        std::printf("\nthe fast run ended in another state than the counting run\n");
+        std::printf("\na run ended in another state than the counting run\n");
         return 1;
     }
     std::printf("every run ended in the same state (each chip's cycles, PC, registers and RAM; world; bus)\n");

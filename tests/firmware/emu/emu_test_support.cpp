@@ -67,6 +67,15 @@ Waveform measure(const PinRecorder &recorder, SimTime from, SimTime to)
     return wave;
 }
 
+SameImageRobot::SameImageRobot(const std::string &image, const EmulatorOptions &options)
+    : robot(loadTestMaze("01-straight.txt"), EmulatorImages{testImage(image), testImage(image), testImage(image)},
+            options)
+{
+    for (Unit unit : kUnits)
+        pb0[static_cast<size_t>(unit)] =
+            std::make_unique<PinRecorder>(robot.chip(unit), robot.peripherals(unit).gpio, pins::pb(0));
+}
+
 double median(std::vector<double> values)
 {
     if (values.empty())

@@ -3,6 +3,7 @@
 #ifndef RONNY_TESTS_EMU_EMU_TEST_SUPPORT_HPP
 #define RONNY_TESTS_EMU_EMU_TEST_SUPPORT_HPP
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,13 @@ struct Waveform {
     int risingEdges = 0;
 };
 Waveform measure(const PinRecorder &recorder, SimTime from, SimTime to);
+
+// One of the tests' own images on all three units, PB0 of each recorded.
+struct SameImageRobot {
+    SameImageRobot(const std::string &image, const EmulatorOptions &options);
+    EmulatedRobot robot;
+    std::array<std::unique_ptr<PinRecorder>, kUnitCount> pb0;
+};
 
 // The median of some values (0 for none).
 double median(std::vector<double> values);

@@ -17,20 +17,15 @@ struct SleepRun {
 // toggle PB0) on all three units, for half a second.
 SleepRun runSleepingChips(bool skipSleep)
 {
-    const std::string image = testImage("sleep_timer_atmega1284p.elf");
     EmulatorOptions options;
     options.skipSleep = skipSleep;
-    EmulatedRobot robot(loadTestMaze("01-straight.txt"), EmulatorImages{image, image, image}, options);
-    std::vector<std::unique_ptr<PinRecorder>> recorders;
-    for (Unit unit : kUnits)
-        recorders.push_back(
-            std::make_unique<PinRecorder>(robot.chip(unit), robot.peripherals(unit).gpio, pins::pb(0)));
-    robot.runUntil(500 * sim::kMillisecond);
-    EXPECT_FALSE(robot.crash().has_value()) << robot.crash()->describe();
+    SameImageRobot chips("sleep_timer_atmega1284p.elf", options);
+    chips.robot.runUntil(500 * sim::kMillisecond);
+    EXPECT_FALSE(chips.robot.crash().has_value()) << chips.robot.crash()->describe();
     SleepRun run;
     for (Unit unit : kUnits)
-        run.toggles[static_cast<size_t>(unit)] = recorders[static_cast<size_t>(unit)]->changes();
-    run.steps = robot.steps();
+        run.toggles[static_cast<size_t>(unit)] = chips.pb0[static_cast<size_t>(unit)]->changes();
+    run.steps = chips.robot.steps();
     return run;
 }
 

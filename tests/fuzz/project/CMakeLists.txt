@@ -104,7 +104,7 @@ if(RONNY_EMU_DIR)
     "RONNY_DATA_FROM_PROGRAM=\"${RONNY_DATA_FROM_PROGRAM}\"")
 
   fuzz_library(fuzz_emu_chip
-      ${RONNY_EMU_DIR}/chip.cpp ${RONNY_EMU_DIR}/chip_peripherals.cpp ${RONNY_EMU_DIR}/gpio.cpp
+      ${RONNY_EMU_DIR}/chip.cpp ${RONNY_EMU_DIR}/idle_loop.cpp ${RONNY_EMU_DIR}/chip_peripherals.cpp ${RONNY_EMU_DIR}/gpio.cpp
       ${RONNY_EMU_DIR}/timer.cpp ${RONNY_EMU_DIR}/adc.cpp ${RONNY_EMU_DIR}/analog_comparator.cpp
       ${RONNY_EMU_DIR}/usart.cpp ${RONNY_EMU_DIR}/twi_port.cpp ${RONNY_EMU_DIR}/twi_controller.cpp
       ${RONNY_EMU_DIR}/i2c_wire.cpp ${RONNY_EMU_DIR}/pc_serial_line.cpp)

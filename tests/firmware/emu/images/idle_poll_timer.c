@@ -1,0 +1,3 @@
+/* Test image: idle_poll.c with the loop polling Timer1's flag register. */
+#define POLL_THE_TIMER
+#include "idle_poll.c"
