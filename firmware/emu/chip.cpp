@@ -1,4 +1,4 @@
-#include "chip.hpp"
+#include "emu/chip.hpp"
 
 #include <algorithm>
 #include <cstdarg>
@@ -6,11 +6,12 @@
 #include <limits>
 #include <map>
 
-#include "idle_loop.hpp"
-#include "sim_avr.h"
-#include "sim_core.h"
-#include "sim_interrupts.h"
-#include "sim_regbit.h"
+#include <sim_avr.h>
+#include <sim_core.h>
+#include <sim_interrupts.h>
+#include <sim_regbit.h>
+
+#include "emu/idle_loop.hpp"
 
 namespace ronny::emu {
 

@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "emulated_robot.hpp"
+#include "emu/emulated_robot.hpp"
 
 namespace ronny::emu {
 

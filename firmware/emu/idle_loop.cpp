@@ -1,11 +1,12 @@
-#include "idle_loop.hpp"
+#include "emu/idle_loop.hpp"
 
 #include <algorithm>
 #include <cstring>
 
-#include "atmega1284p.hpp"
-#include "sim_avr.h"
-#include "sim_interrupts.h"
+#include <sim_avr.h>
+#include <sim_interrupts.h>
+
+#include "emu/atmega1284p.hpp"
 
 namespace ronny::emu {
 

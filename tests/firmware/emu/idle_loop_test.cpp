@@ -5,7 +5,7 @@
 // the end. A loop that polls an I/O register is no idle loop.
 #include <gtest/gtest.h>
 
-#include "emu_test_support.hpp"
+#include "tests/firmware/emu/emu_test_support.hpp"
 
 namespace ronny::emu::test {
 namespace {
