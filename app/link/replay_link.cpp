@@ -44,6 +44,9 @@ QString ReplayLink::name() const { return tr("replay of %1").arg(QFileInfo(path_
 
 QString ReplayLink::whatIsReplayed() const
 {
+    if (header_.startUnixUs == 0) { // a start_time that could not be read
+        return tr("replay of %1, started at an unknown time").arg(QFileInfo(path_).fileName());
+    }
     const QDateTime started = QDateTime::fromMSecsSinceEpoch(header_.startUnixUs / 1000);
     return tr("replay of %1, started %2").arg(QFileInfo(path_).fileName(), started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")));
 }

@@ -75,6 +75,7 @@ void RecordingParser::parseHeader(bool atEnd)
         pos_ = std::min(end, have);
         if (std::memcmp(buffer_.data(), format::kMagic, format::kMagicSize) != 0)
             addDamage(0, format::kMagicSize, "a byte of the magic \"RONNYREC\" is damaged");
+        noteHeaderWarning(first, 0);
         if (have < end) {
             if (have > first.size)
                 addDamage(offsetOf(first.size), offsetOf(have), "file ends inside the header's copy");
@@ -99,6 +100,7 @@ void RecordingParser::parseHeader(bool atEnd)
             header_ = copy.header;
             addDamage(0, offsetOf(at), (first.status == HeaderScan::Status::Invalid ? first.reason : "file ends inside the header") +
                                            "; the header's copy is used");
+            noteHeaderWarning(copy, at);
             pos_ = at + copy.size;
             return;
         }
@@ -184,6 +186,18 @@ void RecordingParser::fail(uint64_t offset, std::string reason)
     buffer_.clear();
     crc_.clear();
     pos_ = 0;
+}
+
+void RecordingParser::noteHeaderWarning(const HeaderScan &scan, std::size_t blockAt)
+{
+    if (!scan.warning)
+        return;
+    // Reported like damage, of no bytes: nothing was skipped, and the records
+    // after the header follow no damage.
+    const bool afterDamage = afterDamage_;
+    const uint64_t at = offsetOf(blockAt) + scan.warning->at;
+    addDamage(at, at, scan.warning->reason);
+    afterDamage_ = afterDamage;
 }
 
 void RecordingParser::addDamage(uint64_t from, uint64_t to, std::string reason)

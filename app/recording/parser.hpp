@@ -66,6 +66,8 @@ private:
     std::optional<std::size_t> findNextRecord(bool atEnd, bool &undecided);
     bool recordStartsAt(std::size_t at, bool atEnd, bool &undecided) const;
     void fail(uint64_t offset, std::string reason);
+    // A value of an intact header that could not be read, as a damage report.
+    void noteHeaderWarning(const HeaderScan &scan, std::size_t blockAt);
     void addDamage(uint64_t from, uint64_t to, std::string reason);
     void discardParsedBytes();
     uint64_t offsetOf(std::size_t index) const { return bufferOffset_ + index; }

@@ -16,6 +16,25 @@ const std::string kStartTimeKey = "start_time";
 const std::string kLinkKey = "link";
 const std::string kLinkSettingPrefix = "link.";
 
+// A value as people may read it: quoted, at most 40 bytes, control
+// characters as \xNN (a header's text may hold any byte but a line break).
+std::string quotedForPeople(const std::string &value)
+{
+    constexpr std::size_t kShown = 40;
+    std::string text = "\"";
+    for (std::size_t i = 0; i < value.size() && i < kShown; ++i) {
+        const auto c = static_cast<unsigned char>(value[i]);
+        if (c < 0x20 || c == 0x7f || c == '"' || c == '\\') {
+            static const char kHex[] = "0123456789abcdef";
+            text += c == '"' || c == '\\' ? std::string("\\") + static_cast<char>(c)
+                                          : std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
+        } else {
+            text += static_cast<char>(c);
+        }
+    }
+    return text + (value.size() > kShown ? "\"..." : "\"");
+}
+
 bool storable(const std::string &text)
 {
     return text.find_first_of(std::string("\n\r\0", 3)) == std::string::npos;
@@ -45,22 +64,23 @@ std::string encodeBody(const SessionHeader &header)
     return body;
 }
 
-// Stores one parsed line; false when its value is malformed.
-bool applyLine(SessionHeader &header, const std::string &key, const std::string &value)
+// Stores one parsed line; a value that cannot be read is left unset and
+// described in `unread`.
+void applyLine(SessionHeader &header, const std::string &key, const std::string &value, std::string &unread)
 {
     if (key == kAppVersionKey) {
         header.appVersion = value;
     } else if (key == kStartTimeKey) {
-        auto start = parseUtc(value);
-        if (!start)
-            return false;
-        header.startUnixUs = *start;
+        if (const auto start = parseUtc(value))
+            header.startUnixUs = *start;
+        else
+            unread = "the header's start_time " + quotedForPeople(value) +
+                     " is not a time like 2026-05-17T09:30:00Z (the session's start is unknown)";
     } else if (key == kLinkKey) {
         header.link = value;
     } else if (key.rfind(kLinkSettingPrefix, 0) == 0 && key.size() > kLinkSettingPrefix.size()) {
         header.linkSettings.emplace_back(key.substr(kLinkSettingPrefix.size()), value);
     }
-    return true;
 }
 
 } // namespace
@@ -133,15 +153,22 @@ HeaderScan scanHeaderBlock(const uint8_t *data, std::size_t available)
                                                std::to_string(format::kOldestVersion) + " to " +
                                                std::to_string(format::kVersion) + ")");
     }
-    scan.header = parseHeaderBody(std::string(reinterpret_cast<const char *>(data + format::kHeaderPrefixSize), bodyLength), version);
+    HeaderWarning warning;
+    scan.header = parseHeaderBody(std::string(reinterpret_cast<const char *>(data + format::kHeaderPrefixSize), bodyLength),
+                                  version, &warning);
     if (!scan.header)
         return invalid(format::kHeaderPrefixSize, "header text is malformed");
+    if (!warning.reason.empty()) {
+        warning.at += format::kHeaderPrefixSize;
+        scan.warning = std::move(warning);
+    }
     scan.status = HeaderScan::Status::Complete;
     scan.size = crcAt + format::kCrcSize;
     return scan;
 }
 
-std::optional<SessionHeader> parseHeaderBody(const std::string &body, uint16_t formatVersion)
+std::optional<SessionHeader> parseHeaderBody(const std::string &body, uint16_t formatVersion,
+                                             HeaderWarning *warning)
 {
     SessionHeader header;
     header.formatVersion = formatVersion;
@@ -154,8 +181,12 @@ std::optional<SessionHeader> parseHeaderBody(const std::string &body, uint16_t f
         const std::size_t equals = line.find('=');
         if (equals == std::string::npos || equals == 0)
             return std::nullopt;
-        if (!applyLine(header, line.substr(0, equals), line.substr(equals + 1)))
-            return std::nullopt;
+        std::string unread;
+        applyLine(header, line.substr(0, equals), line.substr(equals + 1), unread);
+        if (!unread.empty() && warning) {
+            warning->at = lineStart;
+            warning->reason = std::move(unread);
+        }
         lineStart = lineEnd + 1;
     }
     return header;

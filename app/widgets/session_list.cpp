@@ -51,7 +51,7 @@ SessionInfo readSession(const QString &path)
     info.path = QFileInfo(path).absoluteFilePath();
     const recording::SessionSummary summary = recording::readSessionSummary(info.path.toStdString());
     info.sizeBytes = static_cast<qint64>(summary.fileSize);
-    if (summary.header) {
+    if (summary.header && summary.header->startUnixUs != 0) { // 0: the header's start_time was unreadable
         info.started = QDateTime::fromMSecsSinceEpoch(summary.header->startUnixUs / 1000)
                            .toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
     }

@@ -3,9 +3,11 @@
 // each damaged stretch with its offset, and never crashes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "recording/crc32.hpp"
 #include "recording/format.hpp"
 #include "recording/parser.hpp"
 #include "recording/reader.hpp"
@@ -151,6 +153,49 @@ TEST(Damage, AChangedHeaderByteLosesNoRecordAndIsReported)
             EXPECT_GT(read.damage[0].offset + read.damage[0].length, at);
         }
     }
+}
+
+// The small recording with the start_time in both header blocks replaced by
+// `value` (as long as the time), the checksums made good: only the value is wrong.
+std::vector<uint8_t> withStartTime(const Layout &layout, const std::string &value)
+{
+    std::vector<uint8_t> bytes = layout.bytes;
+    const std::string key = "start_time=";
+    for (std::size_t block = 0; block < layout.headerSize; block += layout.blockSize) {
+        const auto from = bytes.begin() + static_cast<std::ptrdiff_t>(block);
+        const auto found = std::search(from, from + static_cast<std::ptrdiff_t>(layout.blockSize), key.begin(), key.end());
+        const auto valueAt = found + static_cast<std::ptrdiff_t>(key.size());
+        EXPECT_EQ(std::find(valueAt, bytes.end(), '\n') - valueAt, static_cast<std::ptrdiff_t>(value.size()));
+        std::copy(value.begin(), value.end(), valueAt);
+        const std::size_t crcAt = block + layout.blockSize - format::kCrcSize;
+        const uint32_t crc = crc32(bytes.data() + block + format::kMagicSize, crcAt - block - format::kMagicSize);
+        for (std::size_t i = 0; i < format::kCrcSize; ++i)
+            bytes[crcAt + i] = static_cast<uint8_t>(crc >> (8 * i));
+    }
+    return bytes;
+}
+
+TEST(Damage, AStartTimeThatIsNoTimeLeavesEveryRecordReadable)
+{
+    const Layout layout = smallRecording("starttime");
+    const Recording whole = parseRecording(layout.bytes.data(), layout.bytes.size());
+    const std::vector<uint8_t> bytes = withStartTime(layout, "2025-13-99T99:99:99.\x01" "00000Z");
+    const Recording read = parseRecording(bytes.data(), bytes.size());
+    ASSERT_TRUE(read.readable());
+    EXPECT_EQ(read.header->startUnixUs, 0) << "unknown";
+    EXPECT_EQ(read.header->link, whole.header->link);
+    EXPECT_EQ(read.header->linkSettings, whole.header->linkSettings);
+    ASSERT_EQ(read.records.size(), whole.records.size());
+    for (std::size_t i = 0; i < read.records.size(); ++i) {
+        EXPECT_EQ(read.records[i].bytes, whole.records[i].bytes);
+        EXPECT_FALSE(read.records[i].followsDamage);
+    }
+    // Said once, as damage of no bytes at the value's line, control bytes escaped.
+    ASSERT_EQ(read.damage.size(), 1u);
+    EXPECT_EQ(read.damage[0].length, 0u);
+    EXPECT_LT(read.damage[0].offset, layout.blockSize);
+    EXPECT_EQ(read.damage[0].reason, "the header's start_time \"2025-13-99T99:99:99.\\x0100000Z\" is not a time like "
+                                     "2026-05-17T09:30:00Z (the session's start is unknown)");
 }
 
 TEST(Damage, Version1FilesStillReadAndAChangedHeaderByteMakesThemUnreadable)
