@@ -67,7 +67,7 @@ void SessionRecorder::observe(LinkWorker *worker)
 void SessionRecorder::flushPending()
 {
     if (coalescer_ && !coalescer_->flush()) {
-        fail(tr("recording stopped: %1").arg(QString::fromStdString(writer_->error())));
+        fail(tr("cannot write %1").arg(QString::fromStdString(writer_->error())), writer_->errorCode());
     }
 }
 
@@ -81,13 +81,15 @@ void SessionRecorder::closeFile()
     writer_.reset();
 }
 
-void SessionRecorder::fail(const QString &reason)
+void SessionRecorder::fail(const QString &reason, int code)
 {
     coalescer_.reset();
     writer_.reset();
     failed_ = true;
-    if (reason != lastReason_) {
-        lastReason_ = reason;
+    const bool toldAlready = code != 0 ? code == lastCode_ : reason == lastReason_;
+    lastReason_ = reason;
+    lastCode_ = code;
+    if (!toldAlready) {
         emit recordingFailed(reason);
     }
 }
@@ -95,32 +97,37 @@ void SessionRecorder::fail(const QString &reason)
 bool SessionRecorder::createFile()
 {
     if (!QDir().mkpath(directory_)) {
-        fail(tr("cannot create the session folder %1").arg(directory_));
+        fail(tr("cannot create the session folder %1").arg(directory_), 0);
         return false;
     }
-    const QString base = QDir(directory_).filePath(sessionBaseName());
+    if (sessionBase_.isEmpty()) {
+        sessionBase_ = QDir(directory_).filePath(sessionBaseName());
+    }
     for (int attempt = 1; attempt <= kMaxNameAttempts; ++attempt) {
-        const QString path = attempt == 1 ? base + kFileSuffix : QStringLiteral("%1-%2%3").arg(base).arg(attempt).arg(kFileSuffix);
+        const QString path = attempt == 1 ? sessionBase_ + kFileSuffix
+                                          : QStringLiteral("%1-%2%3").arg(sessionBase_).arg(attempt).arg(kFileSuffix);
         try {
             writer_ = std::make_unique<recording::Writer>(path.toStdString(), header_,
                                                           recording::Writer::Mode::CreateNew);
             coalescer_ = std::make_unique<recording::CoalescingWriter>(*writer_);
             failed_ = false;
             lastReason_.clear();
+            lastCode_ = 0;
             trimSessionFolder(directory_, limits_.folderBytes, path);
             emit recordingStarted(path);
             return true;
         } catch (const std::system_error &error) {
+            // what() is "PATH: REASON".
             if (error.code() != std::errc::file_exists) {
-                fail(tr("cannot create %1: %2").arg(path, QString::fromLocal8Bit(error.what())));
+                fail(tr("cannot create %1").arg(QString::fromLocal8Bit(error.what())), error.code().value());
                 return false;
             }
         } catch (const std::invalid_argument &error) {
-            fail(tr("cannot record this link: %1").arg(QString::fromLocal8Bit(error.what())));
+            fail(tr("cannot record this link: %1").arg(QString::fromLocal8Bit(error.what())), 0);
             return false;
         }
     }
-    fail(tr("too many sessions named %1").arg(base));
+    fail(tr("too many sessions named %1").arg(sessionBase_), 0);
     return false;
 }
 
@@ -142,11 +149,12 @@ void SessionRecorder::record(recording::Direction direction, const QByteArray &b
     const uint64_t timeUs = writer_->sessionTimeUs(steadyTimeFromUs(monotonicUs));
     if (!coalescer_->append(direction, timeUs, reinterpret_cast<const uint8_t *>(bytes.constData()),
                             static_cast<std::size_t>(bytes.size()))) {
-        fail(tr("recording stopped: %1").arg(QString::fromStdString(writer_->error())));
+        fail(tr("cannot write %1").arg(QString::fromStdString(writer_->error())), writer_->errorCode());
         return;
     }
     if (static_cast<qint64>(writer_->bytesWritten()) >= limits_.sessionBytes) {
         closeFile(); // the next chunk starts the session's next file
+        sessionBase_.clear();
         return;
     }
     if (coalescer_->hasPending() && flushTimer_ && !flushTimer_->isActive()) {

@@ -10,9 +10,14 @@
 // created with the first chunk, so a port that never delivers leaves no file.
 //
 // When the file cannot be made or written (a full disk, a read-only or
-// missing folder) recordingFailed() says why; the recorder tries again every
-// kRetryIntervalUs with the chunks that keep coming, into a new file, and
-// recordingStarted() tells when it works again. A session longer than the
+// missing folder) recordingFailed() says why, once for a kind of failure
+// (the retries failing alike say nothing new); the recorder tries again every
+// kRetryIntervalUs with the chunks that keep coming, and recordingStarted()
+// tells when it works again. The file it resumes in continues the session's
+// numbering ("2026-05-17_09-30-00-2.ronnyrec" after "...-00.ronnyrec").
+// On a full disk the file being written keeps every whole record written
+// before the failure, and a retry that cannot even write a header leaves no
+// file (recording::Writer removes it). A session longer than the
 // session limit continues in a new file; after each new file the folder is
 // trimmed to its limit, the oldest sessions first.
 #ifndef RONNY_LINK_SESSION_RECORDER_HPP
@@ -62,7 +67,8 @@ private:
     // Link thread only.
     void record(recording::Direction direction, const QByteArray &bytes, qint64 monotonicUs);
     bool createFile();
-    void fail(const QString &reason);
+    // `code` is the errno when there is one: failures of one code are told once.
+    void fail(const QString &reason, int code);
     void flushPending();
     void closeFile();
 
@@ -75,6 +81,10 @@ private:
     bool failed_ = false;
     qint64 lastAttemptUs_ = 0;
     QString lastReason_; // the failure last reported (a retry failing alike says nothing new)
+    int lastCode_ = 0;
+    // The name the session's files are numbered under: kept across failures,
+    // new for each session (and for each continuation past the session limit).
+    QString sessionBase_;
 };
 
 // A new session file's name for the local time now: "2026-05-17_09-30-00".

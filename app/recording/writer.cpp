@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "recording/format.hpp"
@@ -27,15 +28,31 @@ Writer::Writer(const std::string &path, SessionHeader header, Mode mode)
     header_.formatVersion = format::kVersion;
     const std::vector<uint8_t> headerBytes = encodeHeader(header_); // may throw invalid_argument
 
-    const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (mode == Mode::CreateNew ? O_EXCL : O_TRUNC);
-    fd_ = ::open(path.c_str(), flags, 0644);
-    if (fd_ < 0)
-        throw std::system_error(errno, std::generic_category(), "cannot create " + path);
+    open(mode);
     if (!writeAll(headerBytes.data(), headerBytes.size())) {
-        const std::string why = error_;
         close();
-        throw std::system_error(EIO, std::generic_category(), why);
+        if (created_)
+            ::unlink(path_.c_str());
+        throw std::system_error(errorCode_, std::generic_category(), path_);
     }
+}
+
+void Writer::open(Mode mode)
+{
+    constexpr int kWrite = O_WRONLY | O_CLOEXEC;
+    fd_ = ::open(path_.c_str(), kWrite | O_CREAT | O_EXCL, 0644);
+    created_ = fd_ >= 0;
+    if (fd_ < 0 && errno == EEXIST && mode != Mode::CreateNew) {
+        fd_ = ::open(path_.c_str(), kWrite | (mode == Mode::Replace ? O_TRUNC : 0));
+        struct stat status {};
+        if (fd_ >= 0 && mode == Mode::NoClobber && ::fstat(fd_, &status) == 0 && S_ISREG(status.st_mode)) {
+            ::close(fd_);
+            fd_ = -1;
+            errno = EEXIST;
+        }
+    }
+    if (fd_ < 0)
+        throw std::system_error(errno, std::generic_category(), path_);
 }
 
 Writer::~Writer() { close(); }
@@ -54,8 +71,10 @@ bool Writer::appendAt(Direction direction, uint64_t timeUs, const uint8_t *data,
                       std::size_t length)
 {
     if (fd_ < 0) {
-        if (error_.empty())
+        if (error_.empty()) {
             error_ = path_ + ": the recording is closed";
+            errorCode_ = EBADF;
+        }
         return false;
     }
     if (!error_.empty())
@@ -65,8 +84,14 @@ bool Writer::appendAt(Direction direction, uint64_t timeUs, const uint8_t *data,
         scratch_.clear();
         encodeRecord(scratch_, direction, timeUs, data, piece);
         // One write per record, so a record is never interleaved with another.
-        if (!writeAll(scratch_.data(), scratch_.size()))
+        const uint64_t recordStart = bytesWritten_;
+        if (!writeAll(scratch_.data(), scratch_.size())) {
+            // A full disk took part of the record: cut it off, so the file
+            // ends with its last whole record (a device cannot be cut; no matter).
+            if (bytesWritten_ != recordStart && ::ftruncate(fd_, static_cast<off_t>(recordStart)) == 0)
+                bytesWritten_ = recordStart;
             return false;
+        }
         data += piece;
         length -= piece;
     }
@@ -86,7 +111,7 @@ bool Writer::syncToDisk()
     if (fd_ < 0 || !error_.empty())
         return false;
     if (::fdatasync(fd_) != 0) {
-        error_ = path_ + ": " + std::strerror(errno);
+        fail(errno);
         return false;
     }
     return true;
@@ -99,6 +124,12 @@ void Writer::close()
     fd_ = -1;
 }
 
+void Writer::fail(int code)
+{
+    errorCode_ = code;
+    error_ = path_ + ": " + std::strerror(code);
+}
+
 bool Writer::writeAll(const uint8_t *data, std::size_t length)
 {
     while (length > 0) {
@@ -106,7 +137,7 @@ bool Writer::writeAll(const uint8_t *data, std::size_t length)
         if (written < 0 && errno == EINTR)
             continue;
         if (written <= 0) {
-            error_ = path_ + ": " + (written < 0 ? std::strerror(errno) : "nothing written");
+            fail(written < 0 ? errno : EIO); // 0 bytes written: the device takes no more
             return false;
         }
         data += written;

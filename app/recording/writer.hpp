@@ -21,23 +21,29 @@ namespace ronny::recording {
 class Writer {
 public:
     enum class Mode {
-        CreateNew, // fail when the file exists (session files named by date and time)
-        Replace    // truncate an existing file (an explicit output path)
+        CreateNew,  // fail when the path exists (session files named by date and time)
+        NoClobber,  // fail when a regular file exists; a device or a pipe (/dev/null,
+                    // /dev/stdout, a FIFO) is written to, as the shell's noclobber does
+        Replace     // truncate an existing file (an output path given with --force)
     };
 
     // Creates the file and writes the header. An empty appVersion becomes this
     // build's version; startUnixUs 0 becomes the wall clock now. The session
     // clock (the records' times) starts now as well.
-    // Throws std::system_error when the file cannot be created or written,
-    // std::invalid_argument when a header text cannot be stored.
+    // Throws std::system_error when the file cannot be created or its header
+    // written: its code is the system's (EEXIST, ENOSPC, ...), its what() is
+    // "PATH: REASON". A file made here whose header could not be written is
+    // removed again (a full disk leaves no empty or headless file behind).
+    // Throws std::invalid_argument when a header text cannot be stored.
     Writer(const std::string &path, SessionHeader header, Mode mode = Mode::CreateNew);
     ~Writer();
     Writer(const Writer &) = delete;
     Writer &operator=(const Writer &) = delete;
 
     // Records a chunk at the session time now. False when it could not be
-    // written (see error()); after a failure nothing more is written, so the
-    // file stays readable up to the failure.
+    // written (see error()); after a failure nothing more is written, and the
+    // part of a record that was written is cut off again, so the file stays
+    // intact up to the failure.
     bool append(Direction direction, const uint8_t *data, std::size_t length);
     bool append(Direction direction, const std::vector<uint8_t> &bytes);
     // Records a chunk at a given session time, e.g. one the link took on
@@ -57,17 +63,23 @@ public:
     const SessionHeader &header() const { return header_; }
     const std::string &path() const { return path_; }
     uint64_t bytesWritten() const { return bytesWritten_; }
-    const std::string &error() const { return error_; } // empty while all is well
+    // "PATH: REASON", empty while all is well; errorCode() is the errno (0 then).
+    const std::string &error() const { return error_; }
+    int errorCode() const { return errorCode_; }
 
 private:
+    void open(Mode mode);
     bool writeAll(const uint8_t *data, std::size_t length);
+    void fail(int code);
 
     std::string path_;
     SessionHeader header_;
     std::chrono::steady_clock::time_point start_;
     int fd_ = -1;
+    bool created_ = false; // the file did not exist before
     uint64_t bytesWritten_ = 0;
     std::string error_;
+    int errorCode_ = 0;
     std::vector<uint8_t> scratch_; // one record's bytes, reused
 };
 

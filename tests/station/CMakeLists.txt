@@ -26,6 +26,7 @@ ronny_station_tests(station SERIAL
     sim_mission_test.cpp
     replay_round_trip_test.cpp
     recording_failure_test.cpp
+    full_disk_test.cpp
   LIBRARIES ronny_station_window_support ronny::version)
 # The crash-safety test runs the real program; the layout test writes its
 # renders (layout-WxH.png) into the output folder.
