@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/help_argument.hpp"
 #include "cli/input.hpp"
 #include "cli/output.hpp"
 #include "cli/recording_input.hpp"
@@ -22,24 +23,16 @@
 namespace ronny::cli {
 namespace {
 
-void printEvents(const std::vector<Event> &events)
+// One line per event; none more once a write has failed (a chunk of garbage
+// is thousands of lines, and nothing of them could be shown).
+template <typename Events>
+void printEvents(const Events &events)
 {
-    std::string text;
-    for (const Event &event : events) {
-        text += toJson(event).dump();
-        text += '\n';
+    for (const auto &event : events) {
+        if (outputFailed())
+            return;
+        writeOut(toJson(event).dump() + '\n');
     }
-    writeOut(text);
-}
-
-void printEvents(const std::vector<recording::TimedEvent> &events)
-{
-    std::string text;
-    for (const recording::TimedEvent &event : events) {
-        text += recording::toJson(event).dump();
-        text += '\n';
-    }
-    writeOut(text);
 }
 
 void printSummary(const ronny_decoder_counters &counters, const char *stream = "")
@@ -55,14 +48,15 @@ void printSummary(const ronny_decoder_counters &counters, const char *stream = "
 }
 
 // A recording: both directions decoded apart, each line with "t" and "dir",
-// printed record by record as the file is read.
+// printed record by record as the file is read. Reading stops at the first
+// failed write (a full disk, a closed pipe): the rest could not be shown.
 int decodeRecording(Input &input, const std::vector<uint8_t> &start, ronny_dialect dialect)
 {
     RecordingStream stream(input, start.data(), start.size());
     recording::TimedDecoder decoder(dialect);
     std::vector<recording::TimedEvent> events;
     recording::Record record;
-    while (stream.next(record)) {
+    while (!outputFailed() && stream.next(record)) {
         decoder.feed(record, events);
         printEvents(events);
         events.clear();
@@ -80,6 +74,8 @@ int decodeRecording(Input &input, const std::vector<uint8_t> &start, ronny_diale
 
 int runDecode(const std::vector<std::string> &args)
 {
+    if (const auto status = answerHelp(args, "decode", streamUsage("decode")))
+        return *status;
     auto parsed = parseStreamArgs(args, "decode");
     if (!parsed)
         return 2;
@@ -100,7 +96,7 @@ int runDecode(const std::vector<std::string> &args)
     }
     Decoder decoder(parsed->dialect);
     std::vector<Event> events;
-    for (std::size_t length = start; length > 0;) {
+    for (std::size_t length = start; length > 0 && !outputFailed();) {
         events.clear();
         decoder.feed(chunk.data(), length, events);
         printEvents(events);

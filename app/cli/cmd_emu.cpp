@@ -21,8 +21,8 @@ constexpr const char *kEmuUsage =
 
 int runEmu(const std::vector<std::string> &args)
 {
-    if (printedHelp(args, kEmuUsage))
-        return 0;
+    if (const auto status = answerHelp(args, "emu", kEmuUsage))
+        return *status;
     std::vector<std::string> forwarded{"serve"};
     forwarded.insert(forwarded.end(), args.begin(), args.end());
     return execEmulator(forwarded, "ronny emu");

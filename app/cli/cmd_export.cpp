@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/csv_rows.hpp"
+#include "cli/help_argument.hpp"
 #include "cli/output.hpp"
 #include "cli/recording_input.hpp"
 #include "cli/stream_args.hpp"
@@ -20,10 +21,11 @@ struct ExportArgs {
     ronny_dialect dialect = RONNY_DIALECT_STANDARD;
 };
 
+constexpr const char *kExportUsage = "usage: ronny export FILE|- --csv [--dialect standard|2015]\n";
+
 std::optional<ExportArgs> exportUsage(const std::string &why)
 {
-    std::fprintf(stderr, "ronny export: %s\nusage: ronny export FILE|- --csv [--dialect standard|2015]\n",
-                 why.c_str());
+    std::fprintf(stderr, "ronny export: %s\n%s", why.c_str(), kExportUsage);
     return std::nullopt;
 }
 
@@ -61,6 +63,8 @@ std::optional<ExportArgs> parseExportArgs(const std::vector<std::string> &args)
 
 int runExport(const std::vector<std::string> &args)
 {
+    if (const auto status = answerHelp(args, "export", kExportUsage))
+        return *status;
     auto parsed = parseExportArgs(args);
     if (!parsed)
         return 2;
@@ -80,7 +84,7 @@ int runExport(const std::vector<std::string> &args)
     };
     writeOut(CsvRows::header());
     recording::Record record;
-    while (opened->stream->next(record)) {
+    while (!outputFailed() && opened->stream->next(record)) { // nothing more can be written after a failure
         decoder.feed(record, events);
         writeRows();
     }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/help_argument.hpp"
 #include "cli/output.hpp"
 #include "cli/subcommand.hpp"
 #include "sim/maze_check.hpp"
@@ -116,10 +117,8 @@ int runMaze(const std::vector<std::string> &args)
 {
     if (args.empty())
         return usage("say check or generate");
-    if (args[0] == "--help" || args[0] == "-h") {
-        std::fputs(kMazeUsage, stdout);
-        return 0;
-    }
+    if (const auto status = answerHelp(args, "maze", kMazeUsage))
+        return *status;
     if (args[0] == "check")
         return check(std::vector<std::string>(args.begin() + 1, args.end()));
     if (args[0] == "generate")

@@ -1,7 +1,9 @@
-// `ronny mission --maze FILE [--seed N] [--json] [--record FILE]`: runs the
-// whole autonomous mission in the simulator, headless, and scores it per
-// the competition rules. Exit status 0 only when the mission completed,
-// took the shortest path, had no collision and left the package in the goal.
+// `ronny mission --maze FILE [--seed N] [--json] [--record FILE [--force]]`:
+// runs the whole autonomous mission in the simulator, headless, and scores it
+// per the competition rules. Exit status 0 only when the mission completed,
+// took the shortest path, had no collision and left the package in the goal;
+// 1 too when the recording could not be written (an existing file is not
+// replaced without --force); 2 for arguments that cannot be used.
 // With --emulated the mission runs on the real firmware images on emulated
 // chips instead (ronny-emu, docs/emulator.md), scored the same way.
 #include <algorithm>
@@ -11,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "cli/emulator_program.hpp"
@@ -25,8 +28,10 @@ namespace ronny::cli {
 namespace {
 
 constexpr const char *kMissionUsage =
-    "usage: ronny mission --maze FILE [--seed N] [--json] [--record FILE] [--trace]\n"
+    "usage: ronny mission --maze FILE [--seed N] [--json] [--record FILE [--force]] [--trace]\n"
     "       ronny mission --emulated --maze FILE [--seed N] [--json] [--images DIR]\n"
+    "  --record    write what the PC received to a session file (not over an existing one)\n"
+    "  --force     replace the --record file if it exists\n"
     "  --trace     print the robot's state every 10 ms of simulated time to stderr\n"
     "  --emulated  run the firmware images on emulated chips (ronny-emu) instead of the simulator\n";
 
@@ -35,6 +40,7 @@ struct MissionArgs {
     uint64_t seed = 1;
     bool json = false;
     bool trace = false;
+    bool force = false;
     std::string record;
 };
 
@@ -49,8 +55,8 @@ std::optional<MissionArgs> parse(const std::vector<std::string> &args)
     MissionArgs parsed;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &arg = args[i];
-        if (arg == "--json" || arg == "--trace") {
-            (arg == "--json" ? parsed.json : parsed.trace) = true;
+        if (arg == "--json" || arg == "--trace" || arg == "--force") {
+            (arg == "--json" ? parsed.json : arg == "--trace" ? parsed.trace : parsed.force) = true;
             continue;
         }
         if (arg != "--maze" && arg != "--seed" && arg != "--record")
@@ -70,26 +76,37 @@ std::optional<MissionArgs> parse(const std::vector<std::string> &args)
     }
     if (parsed.maze.empty())
         return fail("--maze FILE is missing");
+    if (parsed.force && parsed.record.empty())
+        return fail("--force goes with --record FILE");
     return parsed;
 }
 
 // The session file (docs/recording-format.md) for --record, created before
-// the mission runs so that an unwritable path is refused at once.
-std::unique_ptr<recording::Writer> createRecording(const MissionArgs &args, std::string &error)
+// the mission runs so that an unwritable path is refused at once: nothing,
+// after saying why, when it cannot be made. An existing file is kept unless
+// --force (a device such as /dev/null is written to).
+std::unique_ptr<recording::Writer> createRecording(const MissionArgs &args)
 {
     recording::SessionHeader header;
     header.link = "simulator";
     header.linkSettings = {{"maze", args.maze}, {"seed", std::to_string(args.seed)}, {"mode", "autonomous"}};
+    const auto mode = args.force ? recording::Writer::Mode::Replace : recording::Writer::Mode::NoClobber;
     try {
-        return std::make_unique<recording::Writer>(args.record, header, recording::Writer::Mode::Replace);
-    } catch (const std::exception &failure) {
-        error = failure.what();
-        return nullptr;
+        return std::make_unique<recording::Writer>(args.record, header, mode);
+    } catch (const std::system_error &failure) {
+        if (failure.code() == std::errc::file_exists)
+            std::fprintf(stderr, "ronny mission: %s exists (give --force to replace it)\n", args.record.c_str());
+        else
+            std::fprintf(stderr, "ronny mission: cannot write %s\n", failure.what());
+    } catch (const std::invalid_argument &failure) {
+        std::fprintf(stderr, "ronny mission: cannot record: %s\n", failure.what());
     }
+    return nullptr;
 }
 
-// What the PC received, each chunk at its simulated time.
-bool writeRecording(recording::Writer &writer, const sim::MissionRun &run, std::string &error)
+// What the PC received, each chunk at its simulated time; false after saying
+// why when it could not all be written.
+bool writeRecording(recording::Writer &writer, const sim::MissionRun &run)
 {
     for (const sim::TimedChunk &chunk : run.chunks) {
         const auto timeUs = static_cast<uint64_t>(chunk.at / sim::kMicrosecond);
@@ -97,8 +114,10 @@ bool writeRecording(recording::Writer &writer, const sim::MissionRun &run, std::
             break;
     }
     writer.close();
-    error = writer.error();
-    return error.empty();
+    if (writer.error().empty())
+        return true;
+    std::fprintf(stderr, "ronny mission: cannot write %s\n", writer.error().c_str());
+    return false;
 }
 
 // One line per slice: what the firmware believes next to what is true.
@@ -136,8 +155,8 @@ int runEmulatedMission(const std::vector<std::string> &args)
 
 int runMission(const std::vector<std::string> &args)
 {
-    if (printedHelp(args, kMissionUsage))
-        return 0;
+    if (const auto status = answerHelp(args, "mission", kMissionUsage))
+        return *status;
     if (std::find(args.begin(), args.end(), "--emulated") != args.end())
         return runEmulatedMission(args);
     const auto parsed = parse(args);
@@ -146,20 +165,15 @@ int runMission(const std::vector<std::string> &args)
     const auto maze = sim::loadMazeArgument(parsed->maze, "ronny mission: ");
     if (!maze)
         return 2;
-    std::string recordError;
     std::unique_ptr<recording::Writer> recorder;
-    if (!parsed->record.empty() && !(recorder = createRecording(*parsed, recordError))) {
-        std::fprintf(stderr, "ronny mission: cannot write %s: %s\n", parsed->record.c_str(), recordError.c_str());
-        return 2;
-    }
+    if (!parsed->record.empty() && !(recorder = createRecording(*parsed)))
+        return 1;
     sim::SimulationOptions options;
     options.seed = parsed->seed;
     const sim::MissionRun run =
         sim::runMission(*maze, options, parsed->trace ? traceLine : std::function<void(const sim::Simulation &)>{});
-    if (recorder && !writeRecording(*recorder, run, recordError)) {
-        std::fprintf(stderr, "ronny mission: cannot write %s: %s\n", parsed->record.c_str(), recordError.c_str());
-        return 2;
-    }
+    if (recorder && !writeRecording(*recorder, run))
+        return 1;
     if (parsed->json) {
         writeOut(sim::missionReportJson(run.report) + "\n");
     } else {

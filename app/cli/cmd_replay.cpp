@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "os/pseudo_terminal.hpp"
+#include "cli/help_argument.hpp"
 #include "cli/recording_input.hpp"
 #include "cli/subcommand.hpp"
 #include "recording/play_clock.hpp"
@@ -28,10 +29,11 @@ struct ReplayArgs {
     double speed = 1.0;
 };
 
+constexpr const char *kReplayUsage = "usage: ronny replay FILE --pty [--speed X]\n";
+
 std::optional<ReplayArgs> replayUsage(const std::string &why)
 {
-    std::fprintf(stderr, "ronny replay: %s\nusage: ronny replay FILE --pty [--speed X]\n",
-                 why.c_str());
+    std::fprintf(stderr, "ronny replay: %s\n%s", why.c_str(), kReplayUsage);
     return std::nullopt;
 }
 
@@ -115,6 +117,8 @@ bool play(os::PseudoTerminal &terminal, RecordingStream &stream, double speed, u
 
 int runReplay(const std::vector<std::string> &args)
 {
+    if (const auto status = answerHelp(args, "replay", kReplayUsage))
+        return *status;
     auto parsed = parseReplayArgs(args);
     if (!parsed)
         return 2;

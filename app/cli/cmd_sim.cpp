@@ -165,8 +165,8 @@ int serve(const SimArgs &args, const sim::Maze &maze)
 
 int runSim(const std::vector<std::string> &args)
 {
-    if (printedHelp(args, kSimUsage))
-        return 0;
+    if (const auto status = answerHelp(args, "sim", kSimUsage))
+        return *status;
     const auto parsed = parse(args);
     if (!parsed)
         return 2;

@@ -6,21 +6,33 @@
 #include <string>
 #include <vector>
 
+#include "cli/output.hpp"
 #include "cli/subcommand.hpp"
 #include "version/ronny_version.h"
 
 namespace {
 
-void printHelp(std::FILE *out)
+std::string helpText()
 {
-    std::fprintf(out, "Usage: ronny COMMAND [OPTIONS]\n\n"
-                      "The Ronny rescue robot's tools: protocol, simulator and recordings.\n\n"
-                      "Commands:\n");
-    for (const auto &command : ronny::cli::subcommands())
-        std::fprintf(out, "  %-10s %s\n             usage: ronny %s\n", command.name,
-                     command.summary, command.usage);
-    std::fprintf(out, "\nOptions:\n  -h, --help     show this help\n"
-                      "  -v, --version  show the version\n");
+    std::string text = "Usage: ronny COMMAND [OPTIONS]\n\n"
+                       "The Ronny rescue robot's tools: protocol, simulator and recordings.\n\n"
+                       "Commands:\n";
+    for (const auto &command : ronny::cli::subcommands()) {
+        char line[512];
+        std::snprintf(line, sizeof line, "  %-10s %s\n             usage: ronny %s\n", command.name,
+                      command.summary, command.usage);
+        text += line;
+    }
+    return text + "\nOptions:\n  -h, --help     show this help\n"
+                  "  -v, --version  show the version\n"
+                  "  COMMAND --help  show a command's usage\n";
+}
+
+// The answer to --help or --version: 0, or 1 when it could not be written.
+int answer(const std::string &text)
+{
+    ronny::cli::writeOut(text);
+    return ronny::cli::finishOutput(nullptr) ? 0 : 1;
 }
 
 // Runs a command; an exception it did not expect (memory exhausted, a
@@ -40,18 +52,14 @@ int runGuarded(const ronny::cli::Subcommand &command, const std::vector<std::str
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        printHelp(stderr);
+        std::fputs(helpText().c_str(), stderr);
         return 2;
     }
     const std::string first = argv[1];
-    if (first == "-h" || first == "--help" || first == "help") {
-        printHelp(stdout);
-        return 0;
-    }
-    if (first == "-v" || first == "--version") {
-        std::printf("ronny %s\n", RONNY_VERSION);
-        return 0;
-    }
+    if (first == "-h" || first == "--help" || first == "help")
+        return answer(helpText());
+    if (first == "-v" || first == "--version")
+        return answer(std::string("ronny ") + RONNY_VERSION + "\n");
     for (const auto &command : ronny::cli::subcommands()) {
         if (first == command.name)
             return runGuarded(command, std::vector<std::string>(argv + 2, argv + argc));

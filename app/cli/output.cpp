@@ -48,6 +48,8 @@ void flushOut()
         noteError();
 }
 
+bool outputFailed() { return firstError != 0; }
+
 bool finishOutput(const char *command)
 {
     flushOut();
@@ -55,7 +57,8 @@ bool finishOutput(const char *command)
         noteError();
     if (firstError == 0)
         return true;
-    std::fprintf(stderr, "ronny %s: cannot write the output: %s\n", command, std::strerror(firstError));
+    std::fprintf(stderr, "ronny%s%s: cannot write the output: %s\n", command ? " " : "", command ? command : "",
+                 std::strerror(firstError));
     return false;
 }
 

@@ -19,8 +19,13 @@ void writeOutf(const char *format, ...) __attribute__((format(printf, 1, 2)));
 // Hands what was written so far to the system (a reader of a pipe sees it).
 void flushOut();
 
+// Whether a write has failed (a full disk, a closed pipe): a command stops
+// reading its input then, since nothing more can reach its output.
+bool outputFailed();
+
 // Flushes stdout. When anything could not be written, prints "ronny
-// COMMAND: cannot write the output: REASON" and returns false.
+// COMMAND: cannot write the output: REASON" ("ronny: ..." for a null
+// command) and returns false.
 bool finishOutput(const char *command);
 
 } // namespace ronny::cli

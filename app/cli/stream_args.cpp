@@ -13,11 +13,15 @@ std::optional<ronny_dialect> parseDialect(const std::string &word)
     return std::nullopt;
 }
 
+std::string streamUsage(const char *command)
+{
+    return std::string("usage: ronny ") + command + " [--dialect standard|2015] FILE|-\n";
+}
+
 namespace {
 std::optional<StreamArgs> fail(const char *command, const std::string &why)
 {
-    std::fprintf(stderr, "ronny %s: %s\nusage: ronny %s [--dialect standard|2015] FILE|-\n",
-                 command, why.c_str(), command);
+    std::fprintf(stderr, "ronny %s: %s\n%s", command, why.c_str(), streamUsage(command).c_str());
     return std::nullopt;
 }
 } // namespace

@@ -18,6 +18,9 @@ struct StreamArgs {
 // "standard" and "2015"; nothing for any other word.
 std::optional<ronny_dialect> parseDialect(const std::string &word);
 
+// "usage: ronny COMMAND [--dialect standard|2015] FILE|-\n"
+std::string streamUsage(const char *command);
+
 // Parses the arguments, or prints what is wrong (naming the command) to
 // stderr and returns nothing.
 std::optional<StreamArgs> parseStreamArgs(const std::vector<std::string> &args,

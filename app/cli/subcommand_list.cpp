@@ -27,7 +27,7 @@ const std::vector<Subcommand> &subcommands()
          "check a maze file against the track rules, or write a random valid maze", runMaze},
         {"sim", "sim --maze FILE [--seed N] [--mode autonomous|manual] --pty",
          "run the simulated robot in real time behind a new pseudo-terminal (path on stdout)", runSim},
-        {"mission", "mission --maze FILE [--seed N] [--json] [--record FILE] [--emulated]",
+        {"mission", "mission --maze FILE [--seed N] [--json] [--record FILE [--force]] [--emulated]",
          "run a whole autonomous mission headless and score it (exit 0 only on full success)",
          runMission},
         {"emu", "emu --maze FILE [--seed N] [--mode autonomous|manual] --pty",

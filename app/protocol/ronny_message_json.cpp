@@ -194,7 +194,9 @@ Message fromJson(const nlohmann::json &object, ronny_dialect dialect)
     const std::string name = type->get<std::string>();
     const ronny_msg_id id = idForName(name, dialect);
     if (id == RONNY_MSG_COUNT)
-        throw std::invalid_argument("unknown message type \"" + name + "\"" +
+        // Quoted as JSON: a NUL or a terminal's control character in the
+        // name is shown escaped, not cut or obeyed.
+        throw std::invalid_argument("unknown message type " + nlohmann::json(name).dump() +
                                     (dialect == RONNY_DIALECT_2015 ? " in the 2015 dialect" : ""));
     if (auto header = object.find("header"); header != object.end()) {
         const int given = getInt(object, "header", 0, 255);

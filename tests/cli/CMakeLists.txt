@@ -9,6 +9,7 @@ add_executable(cli_tests
   sample_test.cpp
   recording_commands_test.cpp
   hostile_input_test.cpp
+  output_failure_test.cpp
   sim_commands_test.cpp
   sim_pty_test.cpp)
 # ronny::protocol_cpp brings the C library (to build input streams) and

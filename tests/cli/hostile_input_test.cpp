@@ -103,6 +103,16 @@ TEST_F(HostileInput, EncodeOfAnEndlessLineStopsWithAMessage)
     EXPECT_TRUE(contains(result.err, "/dev/zero:1: line longer than 4096 bytes")) << result.err;
 }
 
+TEST_F(HostileInput, EncodeShowsAnUnknownTypeWholeWithItsControlCharactersEscaped)
+{
+    const auto result = encodeLines(R"({"type":"fl\u0000y\u001b[2J"})"
+                                    "\n");
+    EXPECT_EQ(result.exitStatus, 1);
+    EXPECT_TRUE(contains(result.err, R"(in.jsonl:1: unknown message type "fl\u0000y\u001b[2J")"
+                                     "\n"))
+        << result.err;
+}
+
 TEST_F(HostileInput, EncodeListsTheFirstTwentyProblemsAndCountsTheRest)
 {
     std::string text;
@@ -194,10 +204,11 @@ TEST_F(HostileInput, MissionRefusesAnUnwritableRecordPathBeforeItRuns)
     const auto start = std::chrono::steady_clock::now();
     const auto result = ronny({"mission", "--maze", kMaze, "--record", dir + "/no/such/dir/m.ronnyrec", "--trace"});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_EQ(result.exitStatus, 2);
-    EXPECT_TRUE(contains(result.err, "ronny mission: cannot write " + dir + "/no/such/dir/m.ronnyrec"))
+    EXPECT_EQ(result.exitStatus, 1);
+    // The path once, the reason once.
+    EXPECT_TRUE(contains(result.err, "ronny mission: cannot write " + dir +
+                                         "/no/such/dir/m.ronnyrec: No such file or directory\n"))
         << result.err;
-    EXPECT_TRUE(contains(result.err, "No such file or directory")) << result.err;
     // --trace prints a line per simulated slice: none came, so the mission never ran.
     EXPECT_EQ(countLines(result.err), 1u) << result.err;
     EXPECT_TRUE(result.out.empty());

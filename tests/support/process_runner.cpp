@@ -129,20 +129,37 @@ BackgroundProcess::~BackgroundProcess()
         ::close(stdout_);
 }
 
+bool BackgroundProcess::readMore(std::chrono::steady_clock::time_point deadline)
+{
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    pollfd entry{stdout_, POLLIN, 0};
+    if (left.count() <= 0 || ::poll(&entry, 1, static_cast<int>(left.count())) <= 0)
+        return false;
+    char chunk[256];
+    const ssize_t got = ::read(stdout_, chunk, sizeof chunk);
+    if (got <= 0)
+        return false;
+    buffered_.append(chunk, static_cast<std::size_t>(got));
+    return true;
+}
+
+std::string BackgroundProcess::readBytes(std::size_t count, std::chrono::milliseconds limit)
+{
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (buffered_.size() < count && readMore(deadline)) {
+    }
+    std::string bytes = buffered_.substr(0, count);
+    buffered_.erase(0, bytes.size());
+    return bytes;
+}
+
 std::string BackgroundProcess::readLine(std::chrono::milliseconds limit)
 {
     const auto deadline = std::chrono::steady_clock::now() + limit;
     while (buffered_.find('\n') == std::string::npos) {
-        const auto left =
-            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-        pollfd entry{stdout_, POLLIN, 0};
-        if (left.count() <= 0 || ::poll(&entry, 1, static_cast<int>(left.count())) <= 0)
+        if (!readMore(deadline))
             return "";
-        char chunk[256];
-        const ssize_t got = ::read(stdout_, chunk, sizeof chunk);
-        if (got <= 0)
-            return "";
-        buffered_.append(chunk, static_cast<std::size_t>(got));
     }
     const std::size_t end = buffered_.find('\n');
     std::string line = buffered_.substr(0, end);

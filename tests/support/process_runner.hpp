@@ -35,12 +35,19 @@ public:
     // The next line on its stdout (without '\n'), waiting at most `limit`;
     // empty at its end or when none came.
     std::string readLine(std::chrono::milliseconds limit);
+    // The next `count` bytes on its stdout, waiting at most `limit`; fewer
+    // (what came) at its end or when the time is up.
+    std::string readBytes(std::size_t count, std::chrono::milliseconds limit);
     // Waits at most `limit` for it to end by itself; its exit status, or -1.
     int wait(std::chrono::milliseconds limit);
     // SIGTERM, then the exit status (-1 when it did not exit normally).
     int stop();
 
 private:
+    // Reads what stdout has into buffered_, waiting until `deadline` at most;
+    // false at its end or when nothing came in time.
+    bool readMore(std::chrono::steady_clock::time_point deadline);
+
     pid_t pid_ = -1;
     int stdout_ = -1;
     int status_ = -1;
