@@ -16,6 +16,7 @@ ronny_app_library(link
     reconnect_backoff.hpp reconnect_backoff.cpp
     serial_error_advice.hpp serial_error_advice.cpp
     serial_worker.hpp serial_worker.cpp
+    port_path.hpp port_path.cpp
     serial_link.hpp serial_link.cpp
     sim_worker.hpp sim_worker.cpp
     sim_link.hpp sim_link.cpp

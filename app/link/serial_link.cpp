@@ -1,12 +1,13 @@
 #include "link/serial_link.hpp"
 
+#include "link/port_path.hpp"
 #include "link/serial_worker.hpp"
 
 namespace ronny::link {
 
 SerialLink::SerialLink(const QString &portPath, qint32 baud, ronny_dialect dialect, QObject *parent)
-    : ThreadedLink(new SerialWorker(portPath, baud, dialect), parent), portPath_(portPath),
-      baud_(baud), dialect_(dialect)
+    : ThreadedLink(new SerialWorker(serialPortPath(portPath), baud, dialect), parent),
+      portPath_(serialPortPath(portPath)), baud_(baud), dialect_(dialect)
 {
 }
 

@@ -12,6 +12,7 @@ class SerialLink : public ThreadedLink {
 public:
     static constexpr qint32 kDefaultBaud = 115200;
 
+    // A relative portPath is taken against the working directory (port_path.hpp).
     SerialLink(const QString &portPath, qint32 baud = kDefaultBaud,
                ronny_dialect dialect = RONNY_DIALECT_STANDARD, QObject *parent = nullptr);
 

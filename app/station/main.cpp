@@ -9,6 +9,7 @@
 #include <QStandardPaths>
 #include <QTimer>
 #include <cstdio>
+#include <memory>
 
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
@@ -94,6 +95,28 @@ bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &opti
     return true;
 }
 
+// A port opens on the link's thread, so its outcome comes after start-up. A
+// port that cannot be opened is said on stderr too (the window says it in
+// its banner and stays open); a run that nobody can see ends then, status 2.
+void reportAFailedPortOpen(ronny::session::Session &session, bool endTheRun)
+{
+    auto watch = std::make_shared<QMetaObject::Connection>();
+    *watch = QObject::connect(&session, &ronny::session::Session::stateChanged, &session,
+                              [watch, endTheRun](ronny::link::LinkState state, const QString &text) {
+                                  if (state == ronny::link::LinkState::Opening) {
+                                      return;
+                                  }
+                                  QObject::disconnect(*watch); // the first outcome only
+                                  if (state != ronny::link::LinkState::Failed) {
+                                      return;
+                                  }
+                                  print(stderr, QStringLiteral("ronny-station: %1\n").arg(text));
+                                  if (endTheRun) {
+                                      QCoreApplication::exit(2);
+                                  }
+                              });
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -128,6 +151,9 @@ int main(int argc, char *argv[])
     ronny::station::MainWindow window(settings);
     if (headless) {
         window.resize(1280, 720); // the offscreen screen is smaller than a laptop's
+    }
+    if (!options.port.isEmpty()) {
+        reportAFailedPortOpen(window.session(), autoScreenshot);
     }
     if (!openTheRobot(window, options)) {
         print(stderr, QStringLiteral("ronny-station: %1\n").arg(window.connectionBar()->statusText()));

@@ -1,5 +1,7 @@
 // The serial link: decoding on its own thread, batches on the GUI thread,
 // and closing by the user while it reconnects.
+#include <QDir>
+#include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QThread>
@@ -79,4 +81,27 @@ TEST(LinkLoss, ClosingByTheUserStopsReconnecting)
     ASSERT_TRUE(waitUntil([&] { return link.state() == LinkState::Closed; }));
     spin(700);
     EXPECT_EQ(link.state(), LinkState::Closed);
+}
+
+// "runs/x/tty" names a file under the working directory, as for every other
+// program (QSerialPort alone would look for /dev/runs/x/tty).
+TEST(SerialLink, ARelativePortPathIsTakenAgainstTheWorkingDirectory)
+{
+    PtyPair robot;
+    QTemporaryDir dir;
+    ASSERT_TRUE(QDir().mkpath(dir.filePath(QStringLiteral("runs/x"))));
+    const QString linkPath = dir.filePath(QStringLiteral("runs/x/tty"));
+    ASSERT_TRUE(QFile::link(robot.slavePath(), linkPath));
+    const QString relative = QDir::current().relativeFilePath(linkPath);
+    ASSERT_FALSE(QDir::isAbsolutePath(relative)) << relative.toStdString();
+    SerialLink link(relative);
+    std::vector<ronny::Event> events;
+    QObject::connect(&link, &Link::batchDecoded, [&](const DecodedBatch &batch) {
+        appendEvents(batch, ronny::recording::Direction::Received, events);
+    });
+    link.open();
+    ASSERT_TRUE(waitUntil([&] { return link.state() == LinkState::Open; })) << link.statusText().toStdString();
+    robot.write(positionFrame(7, 8));
+    ASSERT_TRUE(waitUntil([&] { return events.size() >= 1; }));
+    EXPECT_EQ(ronny::idOf(events[0].message), RONNY_MSG_POSITION);
 }

@@ -73,6 +73,14 @@ ronny_add_test(program.bad_maze_keeps_the_window_open
 set_tests_properties(station.program.bad_maze_keeps_the_window_open PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
   TIMEOUT 60)
+# A port that cannot be opened at start-up is said on stderr too, naming it;
+# the window (asked for a screenshot) stays open with it (exit 0).
+ronny_add_test(program.port_failure_on_stderr
+  COMMAND sh -c "rm -f \"$1\" && \"$0\" --no-record --port \"$1.missing-port\" --screenshot \"$1\" --after 0.5 2>\"$1.err\" && test -s \"$1\" && grep -q \"ronny-station: .*$1.missing-port\" \"$1.err\""
+          $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-port-failure-test.png)
+set_tests_properties(station.program.port_failure_on_stderr PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
+  TIMEOUT 60)
 ronny_add_test(program.replay_not_a_recording
   COMMAND ronny-station --replay ${PROJECT_SOURCE_DIR}/docs/recording-format.md)
 set_tests_properties(station.program.replay_not_a_recording PROPERTIES
