@@ -38,7 +38,7 @@ std::size_t countLines(const std::string &text)
     return lines;
 }
 
-bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
+using ronny::test::contains;
 
 class HostileInput : public ::testing::Test {
 protected:

@@ -35,7 +35,7 @@ using ronny::test::writeFile;
 
 const std::string kMissionMaze = std::string(RONNY_MAZES_DIR) + "/02-turns.txt";
 
-bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
+using ronny::test::contains;
 
 double secondsSince(std::chrono::steady_clock::time_point start)
 {

@@ -9,6 +9,10 @@ namespace ronny::test {
 
 inline const std::string kRonny = RONNY_CLI_PATH;
 
+// Whether a command's output holds `part` (one helper for every test file:
+// the unity builds join them).
+inline bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
+
 } // namespace ronny::test
 
 #endif
