@@ -44,7 +44,8 @@ ExternalProject_Add(ronny_fuzz_targets
              ${fuzz_emu_args}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
-  BUILD_BYPRODUCTS ${fuzz_build}/decoder_fuzz ${fuzz_build}/recording_fuzz ${fuzz_build}/encode_fuzz
+  BUILD_BYPRODUCTS ${fuzz_build}/decoder_fuzz ${fuzz_build}/recording_fuzz ${fuzz_build}/session_files_fuzz
+                   ${fuzz_build}/encode_fuzz
                    ${fuzz_build}/timed_decoder_fuzz ${fuzz_build}/maze_fuzz
                    ${fuzz_build}/csv_export_fuzz ${fuzz_build}/pc_frames_fuzz ${fuzz_build}/bus_ring_fuzz
                    ${fuzz_build}/comm_relay_fuzz ${fuzz_emu_products})
@@ -52,7 +53,7 @@ ExternalProject_Add(ronny_fuzz_targets
 # libFuzzer adds new inputs to the first corpus folder: a writable one in the
 # build tree; the committed seeds are only read.
 set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/work)
-foreach(target decoder recording encode timed_decoder maze csv_export pc_frames bus_ring comm_relay
+foreach(target decoder recording session_files encode timed_decoder maze csv_export pc_frames bus_ring comm_relay
                elf_image emu_arguments emu_usart)
   file(MAKE_DIRECTORY ${fuzz_work}/${target}/corpus ${fuzz_work}/${target}/artifacts)
 endforeach()
@@ -75,13 +76,18 @@ function(ronny_fuzz_test name max_len)
 endfunction()
 
 ronny_fuzz_test(decoder 4096 ${CMAKE_CURRENT_SOURCE_DIR}/decoder/corpus)
+# Each size limit reaches past the limit the target tests: a header text of
+# 64 KB (twice, as version 2 stores it), a JSON line of 4 KB, a maze of 16 KB.
 # The bundled sample recordings are the reader's seeds.
-ronny_fuzz_test(recording 8192 ${PROJECT_SOURCE_DIR}/resources/recordings)
+ronny_fuzz_test(recording 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)
+# The readers of files on disk: a growing file polled piece by piece, and the
+# session list's summary of a file's head and end (same seeds).
+ronny_fuzz_test(session_files 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)
 # The JSON lines of `ronny encode` (seeds: lines of `ronny decode`).
-ronny_fuzz_test(encode 512 ${CMAKE_CURRENT_SOURCE_DIR}/encode/corpus)
+ronny_fuzz_test(encode 4500 ${CMAKE_CURRENT_SOURCE_DIR}/encode/corpus)
 ronny_fuzz_test(timed_decoder 4096)
 # The bundled mazes are the maze reader's seeds.
-ronny_fuzz_test(maze 2048 ${PROJECT_SOURCE_DIR}/resources/mazes)
+ronny_fuzz_test(maze 17000 ${PROJECT_SOURCE_DIR}/resources/mazes)
 # `ronny export --csv` on any file (seeds: the bundled recordings).
 ronny_fuzz_test(csv_export 8192 ${PROJECT_SOURCE_DIR}/resources/recordings)
 # The firmware: the PC's bytes into the comm unit's frame reader and on to
