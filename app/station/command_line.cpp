@@ -102,7 +102,8 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     }
     options.screenshot = parser.value(screenshot);
     options.afterSeconds = parser.value(after).toDouble(&ok);
-    if (!ok || options.afterSeconds < 0 || options.afterSeconds > 24 * 3600) {
+    // Written so that NaN ("nan" reads as a number) is refused too.
+    if (!ok || !(options.afterSeconds >= 0 && options.afterSeconds <= 24 * 3600)) {
         return failure(QObject::tr("--after needs a number of seconds, not '%1'").arg(parser.value(after)));
     }
     if (parser.isSet(after) && options.screenshot.isEmpty()) {

@@ -41,10 +41,12 @@ ExternalProject_Add(ronny_fuzz_targets
              -DRONNY_APP_DIR=${PROJECT_SOURCE_DIR}/app
              -DRONNY_PROTOCOL_SOURCES=${protocol_sources}
              -DRONNY_RECORDING_SOURCES=${recording_sources}
+             -DRONNY_GENERATED_DIR=${PROJECT_BINARY_DIR}/generated
              ${fuzz_emu_args}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${fuzz_build}/decoder_fuzz ${fuzz_build}/recording_fuzz ${fuzz_build}/session_files_fuzz
+                   ${fuzz_build}/replay_fuzz ${fuzz_build}/station_arguments_fuzz
                    ${fuzz_build}/encode_fuzz
                    ${fuzz_build}/timed_decoder_fuzz ${fuzz_build}/maze_fuzz
                    ${fuzz_build}/csv_export_fuzz ${fuzz_build}/pc_frames_fuzz ${fuzz_build}/bus_ring_fuzz
@@ -53,7 +55,7 @@ ExternalProject_Add(ronny_fuzz_targets
 # libFuzzer adds new inputs to the first corpus folder: a writable one in the
 # build tree; the committed seeds are only read.
 set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/work)
-foreach(target decoder recording session_files encode timed_decoder maze csv_export pc_frames bus_ring comm_relay
+foreach(target decoder recording session_files replay station_arguments encode timed_decoder maze csv_export pc_frames bus_ring comm_relay
                elf_image emu_arguments emu_usart)
   file(MAKE_DIRECTORY ${fuzz_work}/${target}/corpus ${fuzz_work}/${target}/artifacts)
 endforeach()
@@ -83,6 +85,11 @@ ronny_fuzz_test(recording 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)
 # The readers of files on disk: a growing file polled piece by piece, and the
 # session list's summary of a file's head and end (same seeds).
 ronny_fuzz_test(session_files 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)
+# The station's replay of a file: cursor, timeline scan and seek-bar marks
+# (same seeds); ronny-station's command line (seeds: argument lists, NUL
+# between arguments).
+ronny_fuzz_test(replay 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)
+ronny_fuzz_test(station_arguments 4096 ${CMAKE_CURRENT_SOURCE_DIR}/station_arguments/corpus)
 # The JSON lines of `ronny encode` (seeds: lines of `ronny decode`).
 ronny_fuzz_test(encode 4500 ${CMAKE_CURRENT_SOURCE_DIR}/encode/corpus)
 ronny_fuzz_test(timed_decoder 4096)

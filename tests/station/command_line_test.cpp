@@ -58,6 +58,7 @@ TEST(CommandLine, BadInputGivesAClearErrorAndStatusTwo)
 {
     const QList<QStringList> bad = {
         {"--baud", "fast"}, {"--baud", "-5"}, {"--after", "2"}, {"--screenshot", "a.png", "--after", "soon"},
+        {"--screenshot", "a.png", "--after", "nan"}, {"--screenshot", "a.png", "--after", "inf"},
         {"--port", "/dev/x", "--sim", "m.maze"}, {"--dialect", "1999"}, {"--frobnicate"}, {"stray"},
     };
     for (const QStringList &arguments : bad) {

@@ -112,3 +112,19 @@ if(RONNY_EMU_DIR)
   fuzz_target(emu_usart ${tests_dir}/emu_usart/emu_usart_fuzz.cpp fuzz_emu_chip)
   target_sources(emu_usart_fuzz PRIVATE ${RONNY_EMU_DIR}/lsan_suppressions.cpp)
 endif()
+
+# The station's parts without a window, when the main build gives its
+# generated headers' folder: a replay's reading of a file (app/link's
+# ReplayCursor, ReplayTimeline, ReplayMarks) and ronny-station's command line.
+# Qt itself is linked as the system has it, uninstrumented.
+set(RONNY_GENERATED_DIR "" CACHE PATH "The main build's generated headers (version/ronny_version.h)")
+if(RONNY_GENERATED_DIR)
+  find_package(Qt6 REQUIRED COMPONENTS Core)
+  fuzz_library(fuzz_replay ${RONNY_APP_DIR}/link/replay_cursor.cpp ${RONNY_APP_DIR}/link/replay_timeline.cpp
+               ${RONNY_APP_DIR}/link/replay_marks.cpp ${RONNY_APP_DIR}/recording/play_clock.cpp)
+  target_link_libraries(fuzz_replay PUBLIC fuzz_timed_decoder Qt6::Core)
+  fuzz_target(replay ${tests_dir}/replay/replay_fuzz.cpp fuzz_replay)
+  fuzz_target(station_arguments ${tests_dir}/station_arguments/station_arguments_fuzz.cpp Qt6::Core)
+  target_sources(station_arguments_fuzz PRIVATE ${RONNY_APP_DIR}/station/command_line.cpp)
+  target_include_directories(station_arguments_fuzz PRIVATE ${RONNY_APP_DIR} ${RONNY_GENERATED_DIR})
+endif()
