@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/csv_rows.hpp"
+#include "cli/help_argument.hpp"
 #include "cli/output.hpp"
 #include "cli/recording_input.hpp"
 #include "cli/stream_args.hpp"
@@ -23,14 +24,15 @@ struct ExportArgs {
     bool track = false;
 };
 
+constexpr const char *kExportUsage =
+    "usage: ronny export FILE|- --csv|--track [--dialect standard|2015]\n"
+    "  --csv    the sensor readings: time_s, the five IR distances, driven_mm\n"
+    "  --track  the station's estimate of the robot's pose: time_s, x_mm, y_mm, heading_deg, source\n"
+    "           (the dialect is the recording's own unless --dialect says otherwise)\n";
+
 std::optional<ExportArgs> exportUsage(const std::string &why)
 {
-    std::fprintf(stderr,
-                 "ronny export: %s\nusage: ronny export FILE|- --csv|--track [--dialect standard|2015]\n"
-                 "  --csv    the sensor readings: time_s, the five IR distances, driven_mm\n"
-                 "  --track  the station's estimate of the robot's pose: time_s, x_mm, y_mm, heading_deg, source\n"
-                 "           (the dialect is the recording's own unless --dialect says otherwise)\n",
-                 why.c_str());
+    std::fprintf(stderr, "ronny export: %s\n%s", why.c_str(), kExportUsage);
     return std::nullopt;
 }
 
@@ -81,7 +83,7 @@ template <typename Rows> bool exportRows(OpenedRecording &opened, ronny_dialect 
     };
     writeOut(Rows::header());
     recording::Record record;
-    while (opened.stream->next(record)) {
+    while (!outputFailed() && opened.stream->next(record)) { // nothing more can be written after a failure
         decoder.feed(record, events);
         writeRows();
     }
@@ -94,6 +96,8 @@ template <typename Rows> bool exportRows(OpenedRecording &opened, ronny_dialect 
 
 int runExport(const std::vector<std::string> &args)
 {
+    if (const auto status = answerHelp(args, "export", kExportUsage))
+        return *status;
     auto parsed = parseExportArgs(args);
     if (!parsed)
         return 2;
