@@ -22,18 +22,13 @@ option(RONNY_BUILD_BENCHMARKS "Build the benchmarks" ON)
 # GPL-3 (it links simavr): a separate program, never linked by the rest.
 option(RONNY_BUILD_EMU "Build ronny-emu, the AVR images on emulated chips (needs simavr)" OFF)
 option(RONNY_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
-option(RONNY_WERROR "Treat compiler warnings as errors (on in the debug/CI preset)" OFF)
-option(RONNY_TEST_RELEASE_BUILDS
-       "Tests build the release preset with gcc and clang, and pack the gcc build (on in the debug/CI preset)" OFF)
+option(RONNY_WERROR "Treat compiler warnings as errors (on in the dev, debug and release-check presets)" OFF)
 
+include(cmake/RonnyCompilerCache.cmake)
 include(cmake/RonnyWarnings.cmake)
 include(cmake/RonnyLibraries.cmake)
 include(cmake/RonnyLinkTimeOptimisation.cmake)
-if(RONNY_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+include(cmake/RonnySanitizers.cmake)
 
 include(cmake/RonnyLayout.cmake)
 

@@ -1,11 +1,17 @@
 # Compiles portable C sources with every C compiler the project promises:
-# clang (-std=c99 -pedantic; warnings are errors with RONNY_WERROR) and avr-gcc for the
+# clang (-std=c99 -pedantic; warnings are errors with RONNY_WERROR; skipped
+# when clang builds the rest, which compiles them so already) and avr-gcc for the
 # ATmega1284P (-Os, with the AVR build's flash tables and 16-bit stream
 # counts). Both run as part of the normal build; a ctest test prints the AVR
 # object sizes, another checks that the decoder's header table is in flash.
 # Missing compilers are an error when the matching option asks for them,
 # because CI installs them.
 find_program(RONNY_CLANG NAMES clang clang-14)
+if(CMAKE_C_COMPILER_ID STREQUAL "Clang")
+  set(ronny_clang_check OFF)
+else()
+  set(ronny_clang_check ${RONNY_CLANG})
+endif()
 find_program(RONNY_AVR_GCC NAMES avr-gcc)
 find_program(RONNY_AVR_SIZE NAMES avr-size)
 find_program(RONNY_AVR_OBJDUMP NAMES avr-objdump)
@@ -19,11 +25,11 @@ function(ronny_portability_checks sources include_dir)
   set(avr_objects)
   foreach(src IN LISTS sources)
     get_filename_component(stem ${src} NAME_WE)
-    if(RONNY_CLANG)
+    if(ronny_clang_check)
       set(obj ${CMAKE_CURRENT_BINARY_DIR}/portability/clang/${stem}.o)
       add_custom_command(OUTPUT ${obj}
         COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/portability/clang
-        COMMAND ${RONNY_CLANG} ${flags} -c ${src} -o ${obj}
+        COMMAND ${CMAKE_C_COMPILER_LAUNCHER} ${RONNY_CLANG} ${flags} -c ${src} -o ${obj}
         DEPENDS ${src} IMPLICIT_DEPENDS C ${src}
         COMMENT "clang -std=c99 -pedantic: ${stem}.c" VERBATIM)
       list(APPEND clang_objects ${obj})
@@ -32,7 +38,7 @@ function(ronny_portability_checks sources include_dir)
       set(obj ${CMAKE_CURRENT_BINARY_DIR}/portability/avr/${stem}.o)
       add_custom_command(OUTPUT ${obj}
         COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/portability/avr
-        COMMAND ${RONNY_AVR_GCC} ${flags} ${avr_flags} -c ${src} -o ${obj}
+        COMMAND ${CMAKE_C_COMPILER_LAUNCHER} ${RONNY_AVR_GCC} ${flags} ${avr_flags} -c ${src} -o ${obj}
         DEPENDS ${src} IMPLICIT_DEPENDS C ${src}
         COMMENT "avr-gcc -mmcu=atmega1284p -Os: ${stem}.c" VERBATIM)
       list(APPEND avr_objects ${obj})

@@ -20,7 +20,5 @@ endif()
 add_subdirectory(emu)
 add_subdirectory(fuzz)
 add_subdirectory(bench)
-# The release builds (tests/release) and the package made from one.
-set(RONNY_RELEASE_BUILD_DIR ${PROJECT_BINARY_DIR}/release-builds)
-add_subdirectory(release)
+# The package made from a release build.
 add_subdirectory(packaging)

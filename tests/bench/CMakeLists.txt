@@ -76,8 +76,10 @@ if(RONNY_BUILD_STATION)
   # store grows far faster at this rate (before the budgets the station grew
   # 36 bytes per byte received: 300 MB here), while the debug build's
   # allocator alone creeps by about 4-5 MiB (the Release build stays flat:
-  # docs/performance.md). ASan keeps no quarantine here, so freed memory is
-  # reused as in a normal build.
+  # docs/performance.md). The test command runs it in its release build
+  # (release-check, CMakePresets.json), where it leaves most of a core to the
+  # other tests; in a sanitizer build ASan keeps no quarantine here, so freed
+  # memory is reused as in a normal build.
   add_test(NAME bench.soak_short
            COMMAND soak_bench --seconds 120 --warmup 45 --history-seconds 20 --max-growth-mib 16)
   set_tests_properties(bench.soak_short PROPERTIES TIMEOUT 300 LABELS bench

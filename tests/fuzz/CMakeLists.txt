@@ -30,6 +30,8 @@ ExternalProject_Add(ronny_fuzz_targets
              -DRONNY_APP_DIR=${PROJECT_SOURCE_DIR}/app
              -DRONNY_PROTOCOL_SOURCES=${protocol_sources}
              -DRONNY_RECORDING_SOURCES=${recording_sources}
+             -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
+             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${fuzz_build}/decoder_fuzz ${fuzz_build}/recording_fuzz ${fuzz_build}/encode_fuzz

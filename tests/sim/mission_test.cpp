@@ -6,7 +6,7 @@
 //
 // Under the sanitizers a mission runs about ten times slower, so the
 // sanitizer build runs the first seeds of each set and skips the rest,
-// saying so; the release build's tests (release.gcc in the test command) run
+// saying so; the release build's tests (release-check in the test command) run
 // every seed.
 #include <gtest/gtest.h>
 
@@ -88,7 +88,7 @@ constexpr bool kSanitizedBuild = true;
 #else
 constexpr bool kSanitizedBuild = false;
 #endif
-constexpr const char *kReleaseOnly = "sanitizer build: these seeds run in the release build's tests (release.gcc)";
+constexpr const char *kReleaseOnly = "sanitizer build: these seeds run in the release build's tests (release-check)";
 
 } // namespace
 
