@@ -188,7 +188,6 @@ private:
     SimTime lowSince_ = 0;
     bool startConditionSent_ = false; // repeated START: SDA has fallen
     uint64_t dataGeneration_ = 0;      // SDA changes scheduled for the current byte
-    bool sclReleased_ = true;
 
     TwiCounters counters_;
 };
