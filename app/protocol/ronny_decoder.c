@@ -190,6 +190,10 @@ int ronny_decoder_in_frame(const ronny_decoder *decoder)
 void ronny_decoder_feed(ronny_decoder *decoder, const uint8_t *data, size_t length,
                         ronny_event_fn emit, void *context)
 {
+    /* Nothing to do, and `data` may be NULL (an empty buffer's): NULL + 0
+     * below would be undefined behaviour in C. */
+    if (length == 0)
+        return;
     const header_row *const rows = rows_of(decoder->dialect);
     const uint8_t *at = data;
     const uint8_t *const end = data + length;
