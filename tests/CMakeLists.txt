@@ -4,6 +4,11 @@ include(GoogleTest)
 # root ("tests/support/event_loop.hpp"); the libraries' by folder from app/
 # and firmware/, as everywhere.
 include_directories(${PROJECT_SOURCE_DIR})
+# tests/support/sanitized_build.hpp: a long test may do less of its work in
+# a sanitizer build when the release-check build runs it whole.
+if(RONNY_SANITIZE)
+  add_compile_definitions(RONNY_SANITIZED_BUILD)
+endif()
 
 # The test folders mirror the source tree, with app/ left out: app/<folder>
 # is tested in tests/<folder>, firmware/<path> in tests/firmware/<path>

@@ -38,13 +38,13 @@ struct MissionArgs {
     std::string record;
 };
 
-std::optional<MissionArgs> fail(const std::string &why)
+std::optional<MissionArgs> missionArgsError(const std::string &why)
 {
     std::fprintf(stderr, "ronny mission: %s\n%s", why.c_str(), kMissionUsage);
     return std::nullopt;
 }
 
-std::optional<MissionArgs> parse(const std::vector<std::string> &args)
+std::optional<MissionArgs> parseMissionArgs(const std::vector<std::string> &args)
 {
     MissionArgs parsed;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -54,9 +54,9 @@ std::optional<MissionArgs> parse(const std::vector<std::string> &args)
             continue;
         }
         if (arg != "--maze" && arg != "--seed" && arg != "--record")
-            return fail("unknown argument " + arg);
+            return missionArgsError("unknown argument " + arg);
         if (i + 1 >= args.size())
-            return fail(arg + " needs a value");
+            return missionArgsError(arg + " needs a value");
         const std::string &value = args[++i];
         if (arg == "--maze") {
             parsed.maze = value;
@@ -65,11 +65,11 @@ std::optional<MissionArgs> parse(const std::vector<std::string> &args)
         } else {
             const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed.seed);
             if (error != std::errc() || end != value.data() + value.size())
-                return fail("--seed must be a whole number, not \"" + value + "\"");
+                return missionArgsError("--seed must be a whole number, not \"" + value + "\"");
         }
     }
     if (parsed.maze.empty())
-        return fail("--maze FILE is missing");
+        return missionArgsError("--maze FILE is missing");
     return parsed;
 }
 
@@ -140,7 +140,7 @@ int runMission(const std::vector<std::string> &args)
         return 0;
     if (std::find(args.begin(), args.end(), "--emulated") != args.end())
         return runEmulatedMission(args);
-    const auto parsed = parse(args);
+    const auto parsed = parseMissionArgs(args);
     if (!parsed)
         return 2;
     const auto maze = sim::loadMazeArgument(parsed->maze, "ronny mission: ");

@@ -44,13 +44,13 @@ struct SimArgs {
     sim::RobotMode mode = sim::RobotMode::Autonomous;
 };
 
-std::optional<SimArgs> fail(const std::string &why)
+std::optional<SimArgs> simArgsError(const std::string &why)
 {
     std::fprintf(stderr, "ronny sim: %s\n%s", why.c_str(), kSimUsage);
     return std::nullopt;
 }
 
-std::optional<SimArgs> parse(const std::vector<std::string> &args)
+std::optional<SimArgs> parseSimArgs(const std::vector<std::string> &args)
 {
     SimArgs parsed;
     bool pty = false;
@@ -61,9 +61,9 @@ std::optional<SimArgs> parse(const std::vector<std::string> &args)
             continue;
         }
         if (arg != "--maze" && arg != "--seed" && arg != "--mode")
-            return fail("unknown argument " + arg);
+            return simArgsError("unknown argument " + arg);
         if (i + 1 >= args.size())
-            return fail(arg + " needs a value");
+            return simArgsError(arg + " needs a value");
         const std::string &value = args[++i];
         if (arg == "--maze") {
             parsed.maze = value;
@@ -73,17 +73,17 @@ std::optional<SimArgs> parse(const std::vector<std::string> &args)
             else if (value == "manual")
                 parsed.mode = sim::RobotMode::Manual;
             else
-                return fail("--mode is autonomous or manual, not \"" + value + "\"");
+                return simArgsError("--mode is autonomous or manual, not \"" + value + "\"");
         } else {
             const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed.seed);
             if (error != std::errc() || end != value.data() + value.size())
-                return fail("--seed must be a whole number, not \"" + value + "\"");
+                return simArgsError("--seed must be a whole number, not \"" + value + "\"");
         }
     }
     if (parsed.maze.empty())
-        return fail("--maze FILE is missing");
+        return simArgsError("--maze FILE is missing");
     if (!pty)
-        return fail("choose where to serve the link (--pty)");
+        return simArgsError("choose where to serve the link (--pty)");
     return parsed;
 }
 
@@ -167,7 +167,7 @@ int runSim(const std::vector<std::string> &args)
 {
     if (printedHelp(args, kSimUsage))
         return 0;
-    const auto parsed = parse(args);
+    const auto parsed = parseSimArgs(args);
     if (!parsed)
         return 2;
     const auto maze = sim::loadMazeArgument(parsed->maze, "ronny sim: ");

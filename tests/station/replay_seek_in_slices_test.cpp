@@ -16,6 +16,7 @@
 #include "tests/support/long_session.hpp"
 #include "tests/support/model_snapshot.hpp"
 #include "tests/support/scanned_replay.hpp"
+#include "tests/support/sanitized_build.hpp"
 #include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::link;
@@ -26,8 +27,10 @@ using namespace ronny::test;
 namespace {
 
 // About four minutes at the full link rate, some 450,000 messages (220
-// batches): a few seconds of work in the sanitizer build.
-constexpr qint64 kSeekRecordingBytes = 3 * 1000 * 1000;
+// batches). A third of that in the sanitizer build: the code runs several
+// times slower there, so each seek still takes many 1 ms slices, and the
+// release build seeks through the whole.
+constexpr qint64 kSeekRecordingBytes = (kSanitizedBuild ? 1 : 3) * 1000 * 1000;
 constexpr int kSeekTimeoutMs = 120000;
 
 class ReplaySeekInSlices : public ::testing::Test {

@@ -23,10 +23,6 @@ add_executable(sim_tests
     mission_stream_test.cpp)
 target_link_libraries(sim_tests PRIVATE ronny_sim ronny_protocol nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE RONNY_MAZE_DIR="${RONNY_MAZE_DIR}")
-if(RONNY_SANITIZE)
-  # The longest mission sets run their first seeds only (mission_test.cpp).
-  target_compile_definitions(sim_tests PRIVATE RONNY_SANITIZED_BUILD)
-endif()
 ronny_warnings(sim_tests)
 ronny_discover_tests(sim_tests PROPERTIES TIMEOUT 1800)
 

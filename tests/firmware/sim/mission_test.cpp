@@ -18,8 +18,10 @@
 #include "sim/maze_file.hpp"
 #include "sim/maze_generate.hpp"
 #include "sim/mission_run.hpp"
+#include "tests/support/sanitized_build.hpp"
 
 using namespace ronny::sim;
+using ronny::test::kSanitizedBuild;
 
 namespace {
 
@@ -83,11 +85,6 @@ void runGeneratedMazes(const char *what, uint64_t first, uint64_t last, MazeGene
 // The hardest generated case: corridors through the whole box.
 const MazeGenerateOptions kFullBox = {1, 15, 0, 1.0};
 
-#ifdef RONNY_SANITIZED_BUILD
-constexpr bool kSanitizedBuild = true;
-#else
-constexpr bool kSanitizedBuild = false;
-#endif
 constexpr const char *kReleaseOnly = "sanitizer build: these seeds run in the release build's tests (release-check)";
 
 } // namespace
