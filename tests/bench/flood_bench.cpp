@@ -11,11 +11,22 @@
 //    memory before, at its peak during, and after the flood; and the GUI
 //    thread's longest tasks and what it spent its time on, in its own CPU
 //    time (gui_task_timer.hpp).
+//    Three floods: the mission's traffic as fast as the pty takes it, at
+//    100 times the link rate, and 4 MB/s of garbage (random bytes); and the
+//    messages not shown at 10 times the link rate of three mixes (the
+//    mission's, position messages only, and sensor reports and walls only).
+//    Under each flood, once a second, the File > Open shortcut (Ctrl+O) is
+//    pressed as a person would, queued behind what the GUI thread has yet
+//    to do: its time from the key to the file dialog on screen (goal under
+//    100 ms).
 // 2. Recording overhead: bytes on disk per byte received, with the link full
 //    (11,520 bytes/s of mission traffic; goal under 10 % overhead), and at
 //    the rate a real mission sends.
 #include <QApplication>
+#include <QDialog>
 #include <QEventLoop>
+#include <QRandomGenerator>
+#include <QTest>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <algorithm>
@@ -27,6 +38,7 @@
 #include "tests/bench/gui_task_timer.hpp"
 #include "tests/bench/station_load.hpp"
 #include "tests/support/event_loop.hpp"
+#include "tests/support/robot_frames.hpp"
 #include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::test;
@@ -63,8 +75,142 @@ void runFor(int ms, F every100Ms)
     loop.exec();
 }
 
-void flood(const QByteArray &traffic, int seconds, GuiTaskTimer &tasks)
+// Presses Ctrl+O in the window once a second, as a person would: the key
+// waits in the GUI thread's queue behind what is already there, then goes
+// the way a real key goes (the shortcut, the menu action, the file dialog).
+// Its time from the key to the dialog on screen; the dialog is closed again.
+class ShortcutProbe : public QObject {
+public:
+    explicit ShortcutProbe(QWidget &window) : window_(window)
+    {
+        qApp->installEventFilter(this);
+        QObject::connect(&every_, &QTimer::timeout, this, [this] { press(); });
+        every_.start(1000);
+    }
+    ~ShortcutProbe() override { qApp->removeEventFilter(this); }
+    ShortcutProbe(const ShortcutProbe &) = delete;
+    ShortcutProbe &operator=(const ShortcutProbe &) = delete;
+
+    // "N presses, M dialogs: min X ms, median Y ms, max Z ms"
+    QString summary()
+    {
+        std::sort(latenciesMs_.begin(), latenciesMs_.end());
+        if (latenciesMs_.empty()) {
+            return QStringLiteral("%1 presses, no dialog appeared").arg(presses_);
+        }
+        return QStringLiteral("%1 presses, %2 dialogs (%3 presses lost, no window active): min %4 ms, median %5 ms, "
+                              "max %6 ms")
+            .arg(presses_)
+            .arg(latenciesMs_.size())
+            .arg(lost_)
+            .arg(latenciesMs_.front(), 0, 'f', 1)
+            .arg(latenciesMs_[latenciesMs_.size() / 2], 0, 'f', 1)
+            .arg(latenciesMs_.back(), 0, 'f', 1);
+    }
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        if (event->type() == QEvent::Show && qobject_cast<QDialog *>(watched)) {
+            if (pressedNs_ != 0) {
+                latenciesMs_.push_back(static_cast<double>(ronny::link::monotonicNs() - pressedNs_) / 1e6);
+            }
+            pressedNs_ = 0;
+        }
+        return false;
+    }
+
+private:
+    void press()
+    {
+        // Every dialog the last press opened closes again (this timer runs in
+        // the dialog's own event loop too).
+        for (QWidget *widget : QApplication::topLevelWidgets()) {
+            if (auto *dialog = qobject_cast<QDialog *>(widget); dialog && dialog->isVisible()) {
+                dialog->reject();
+                return;
+            }
+        }
+        if (pressedNs_ != 0 && ronny::link::monotonicNs() - pressedNs_ < kLostAfterNs) {
+            return; // the last press is still on its way
+        }
+        if (pressedNs_ != 0) {
+            ++lost_; // the key reached no window that had the keyboard
+        }
+        // The window has the keyboard, as after a person's click (a closed
+        // dialog leaves no window active offscreen); the activation is
+        // queued ahead of the key.
+        window_.activateWindow();
+        pressedNs_ = ronny::link::monotonicNs();
+        ++presses_;
+        QMetaObject::invokeMethod(
+            &window_, [this] { QTest::keyClick(&window_, Qt::Key_O, Qt::ControlModifier); }, Qt::QueuedConnection);
+    }
+
+    static constexpr int64_t kLostAfterNs = 3'000'000'000;
+
+    QWidget &window_;
+    QTimer every_;
+    int64_t pressedNs_ = 0;
+    int presses_ = 0;
+    int lost_ = 0;
+    std::vector<double> latenciesMs_;
+};
+
+// `bytes` of random bytes: a line with the wrong baud rate, or noise.
+QByteArray garbage(int bytes)
 {
+    QByteArray noise(bytes, Qt::Uninitialized);
+    QRandomGenerator generator(29);
+    for (char &byte : noise) {
+        byte = static_cast<char>(generator.generate() & 0xff);
+    }
+    return noise;
+}
+
+// Position messages only, over the whole map, and the IR sensors relayed,
+// odometry and walls only: the mixes that load one model each.
+QByteArray positionsOnly()
+{
+    QByteArray traffic;
+    for (int i = 0; i < 33 * 33; ++i) {
+        traffic += positionFrame(i % 33, (i / 33 + i) % 33);
+    }
+    return traffic;
+}
+
+QByteArray sensorsAndWalls()
+{
+    QByteArray traffic;
+    for (int i = 0; i < 1000; ++i) {
+        uint16_t mm[RONNY_IR_COUNT];
+        for (int ray = 0; ray < RONNY_IR_COUNT; ++ray) {
+            mm[ray] = static_cast<uint16_t>(100 + (i * 7 + ray * 50) % 700);
+        }
+        traffic += relayFrame(mm) + odometryFrame(i % 400, i % 90) + wallFrame(i % 33, (i * 3) % 33);
+    }
+    return traffic;
+}
+
+// Messages shown and not shown at 10 times the link rate of one mix.
+void unshownAtTenTimes(const char *mix, const QByteArray &traffic, int seconds)
+{
+    Station station;
+    {
+        PacedFeeder feeder(station.robot, traffic, 10 * kLinkBytesPerSecond);
+        runFor(seconds * 1000, [] {});
+        feeder.stop();
+    }
+    runFor(2000, [] {});
+    std::printf("10x the link rate, %s: %lld messages, %lld not shown   (goal: none)\n", mix,
+                static_cast<long long>(station.totals().messages),
+                static_cast<long long>(station.totals().droppedEvents));
+    std::fflush(stdout);
+}
+
+void flood(const char *what, const QByteArray &traffic, double bytesPerSecond, int seconds, GuiTaskTimer &tasks)
+{
+    std::printf("\n== flood: %s ==\n", what);
     Station station;
     runFor(2000, [] {});
     const double before = residentMiB();
@@ -82,9 +228,12 @@ void flood(const QByteArray &traffic, int seconds, GuiTaskTimer &tasks)
     tasks.setTiming(true);
     int64_t written = 0;
     {
-        PacedFeeder feeder(station.robot, traffic, 0);
+        PacedFeeder feeder(station.robot, traffic, bytesPerSecond);
+        ShortcutProbe shortcut(station.window);
         runFor(seconds * 1000, [&] { peak = std::max(peak, residentMiB()); });
         feeder.stop();
+        std::printf("Ctrl+O to the file dialog under the flood: %s   (goal: < 100 ms)\n",
+                    qPrintable(shortcut.summary()));
         written = feeder.bytesWritten();
     }
     heartbeat.stop();
@@ -156,7 +305,14 @@ int main(int argc, char **argv)
     const QByteArray traffic = missionTraffic(QStringLiteral(RONNY_BENCH_MAZE), missionSeconds);
     std::printf("traffic: %lld bytes of a %.0f s simulated mission (%.0f bytes/s)\n",
                 static_cast<long long>(traffic.size()), missionSeconds, traffic.size() / missionSeconds);
-    flood(traffic, seconds, app);
+    flood("the mission's traffic as fast as the pty takes it", traffic, 0, seconds, app);
+    flood("the mission's traffic at 100x the link rate", traffic, 100 * kLinkBytesPerSecond, seconds, app);
+    flood("4 MB/s of garbage", garbage(1 << 20), 4e6, seconds, app);
+    std::printf("\n");
+    unshownAtTenTimes("the mission's mix", traffic, seconds);
+    unshownAtTenTimes("position messages only", positionsOnly(), seconds);
+    unshownAtTenTimes("IR, odometry and walls only", sensorsAndWalls(), seconds);
+    std::printf("\n");
     recordingOverhead("at the link rate", traffic, kLinkBytesPerSecond, seconds, "< 10 %");
     recordingOverhead("at a mission's own rate", traffic, traffic.size() / missionSeconds, seconds, "-");
     return 0;
