@@ -11,6 +11,10 @@ int ronny_message_valid(const ronny_message *message)
     if (info->payload == RONNY_PAYLOAD_COORDINATES)
         return ronny_coordinate_valid(message->u.coordinates.x) &&
                ronny_coordinate_valid(message->u.coordinates.y);
+    if (info->payload == RONNY_PAYLOAD_MISSION_PHASE)
+        return ronny_phase_valid(message->u.mission_phase.phase) &&
+               ronny_coordinate_valid(message->u.mission_phase.x) &&
+               ronny_coordinate_valid(message->u.mission_phase.y);
     return 1;
 }
 
@@ -60,6 +64,11 @@ static void put_payload(const ronny_message *message, uint8_t payload, uint8_t *
         put_u16(message->u.bus_health.retries, out + 2);
         put_u16(message->u.bus_health.dropped_frames, out + 4);
         put_u16(message->u.bus_health.uart_overruns, out + 6);
+        break;
+    case RONNY_PAYLOAD_MISSION_PHASE:
+        out[0] = message->u.mission_phase.phase;
+        out[1] = message->u.mission_phase.x;
+        out[2] = message->u.mission_phase.y;
         break;
     default: /* RONNY_PAYLOAD_NONE */
         break;

@@ -39,6 +39,12 @@ void readFields(BusHealth &f, const ronny_message &m)
     f.dropped_frames = m.u.bus_health.dropped_frames;
     f.uart_overruns = m.u.bus_health.uart_overruns;
 }
+void readFields(MissionPhaseFields &f, const ronny_message &m)
+{
+    f.phase = m.u.mission_phase.phase;
+    f.x = m.u.mission_phase.x;
+    f.y = m.u.mission_phase.y;
+}
 
 // Writing narrows ints to the wire's widths; encode() rejects values that do
 // not fit before they get here.
@@ -84,6 +90,12 @@ void writeFields(const BusHealth &f, ronny_message &m)
     m.u.bus_health.dropped_frames = static_cast<uint16_t>(f.dropped_frames);
     m.u.bus_health.uart_overruns = static_cast<uint16_t>(f.uart_overruns);
 }
+void writeFields(const MissionPhaseFields &f, ronny_message &m)
+{
+    m.u.mission_phase.phase = static_cast<uint8_t>(f.phase);
+    m.u.mission_phase.x = static_cast<uint8_t>(f.x);
+    m.u.mission_phase.y = static_cast<uint8_t>(f.y);
+}
 
 bool inRange(int value, int low, int high) { return value >= low && value <= high; }
 
@@ -108,6 +120,10 @@ bool fitsWire(const BusHealth &f)
 {
     return inRange(f.arbitration_lost, 0, 65535) && inRange(f.retries, 0, 65535) &&
            inRange(f.dropped_frames, 0, 65535) && inRange(f.uart_overruns, 0, 65535);
+}
+bool fitsWire(const MissionPhaseFields &f)
+{
+    return inRange(f.phase, 0, RONNY_MISSION_PHASE_COUNT - 1) && inRange(f.x, 0, 255) && inRange(f.y, 0, 255);
 }
 
 void collectEvent(void *context, const ronny_event *event)

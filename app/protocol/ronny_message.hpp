@@ -53,6 +53,11 @@ struct BusHealth {
     int dropped_frames = 0;
     int uart_overruns = 0;
 };
+struct MissionPhaseFields {
+    int phase = 0; // ronny_mission_phase
+    int x = 0;     // the square the robot is in
+    int y = 0;
+};
 
 namespace detail {
 template <ronny_payload P> struct FieldsOfPayload;
@@ -66,6 +71,7 @@ template <> struct FieldsOfPayload<RONNY_PAYLOAD_SIGNED_BYTE> { using type = Sig
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_BUS_ERROR> { using type = BusError; };
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_REGULATOR> { using type = RegulatorValues; };
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_BUS_HEALTH> { using type = BusHealth; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_MISSION_PHASE> { using type = MissionPhaseFields; };
 
 template <ronny_msg_id Id> struct PayloadOf;
 #define RONNY_X_PAYLOAD_OF(ident, fn, header, name, from, to, payload, cast) \

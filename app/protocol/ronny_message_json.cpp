@@ -47,6 +47,13 @@ void putFields(ordered &j, const BusHealth &f)
     j["dropped_frames"] = f.dropped_frames;
     j["uart_overruns"] = f.uart_overruns;
 }
+// The phase by its name, like a header by its hex form: what a reader wants.
+void putFields(ordered &j, const MissionPhaseFields &f)
+{
+    j["phase"] = ronny_mission_phase_name(static_cast<unsigned>(f.phase));
+    j["x"] = f.x;
+    j["y"] = f.y;
+}
 
 // An integer field within [low, high]; accepts "0x.." strings too, since
 // headers are written that way.
@@ -125,6 +132,27 @@ void getFields(const nlohmann::json &j, BusHealth &f)
     f.retries = getInt(j, "retries", 0, 65535);
     f.dropped_frames = getInt(j, "dropped_frames", 0, 65535);
     f.uart_overruns = getInt(j, "uart_overruns", 0, 65535);
+}
+
+// A phase by its name ("search") or its number.
+int getPhase(const nlohmann::json &j)
+{
+    auto it = j.find("phase");
+    if (it != j.end() && it->is_string()) {
+        const std::string name = it->get<std::string>();
+        for (unsigned phase = 0; phase < RONNY_MISSION_PHASE_COUNT; ++phase)
+            if (name == ronny_mission_phase_name(phase))
+                return static_cast<int>(phase);
+        throw std::invalid_argument("field \"phase\" = \"" + name + "\" is not a mission phase");
+    }
+    return getInt(j, "phase", 0, RONNY_MISSION_PHASE_COUNT - 1);
+}
+
+void getFields(const nlohmann::json &j, MissionPhaseFields &f)
+{
+    f.phase = getPhase(j);
+    f.x = getInt(j, "x", 0, RONNY_MAP_MAX_COORDINATE);
+    f.y = getInt(j, "y", 0, RONNY_MAP_MAX_COORDINATE);
 }
 
 // The table entry called `name` that the dialect decodes (the "odometry" of

@@ -32,7 +32,8 @@
     X(SIGNED_BYTE, 1)   /* one signed byte */                                  \
     X(BUS_ERROR, 3)     /* 'E', 'L', unknown bus header (2015 dialect) */   \
     X(REGULATOR, 3)     /* KP byte, KD byte (units of 32), signed trim */      \
-    X(BUS_HEALTH, 8)    /* four uint16 counters, big-endian */
+    X(BUS_HEALTH, 8)    /* four uint16 counters, big-endian */                 \
+    X(MISSION_PHASE, 3) /* phase (RONNY_MISSION_PHASES), x, y: its square */
 
 /* Messages understood in every dialect. */
 #define RONNY_MESSAGES_COMMON(X)                                                                     \
@@ -61,16 +62,19 @@
 /*
  * Messages of the 2015 documentation's table only (the default dialect),
  * with the ones this system adds to that table: the control unit's regulator
- * settings and the PC's request for them, the comm unit's bus health, and
- * the PC's stop (manual mode brakes at once instead of waiting for the
- * dead-man; the 2015 robot had none).
+ * settings and the PC's request for them, the comm unit's bus health, the
+ * PC's stop (manual mode brakes at once instead of waiting for the
+ * dead-man; the 2015 robot had none), and the control unit's mission phase
+ * and the PC's request for it (the 2015 PC could only guess the phase).
  */
 #define RONNY_MESSAGES_STANDARD(X)                                                                   \
     X(ODOMETRY, odometry, 0x41, "odometry", SENSOR, CONTROL, ODOMETRY, BROADCAST)                    \
     X(REGULATOR_SETTINGS, regulator_settings, 0x36, "regulator_settings", CONTROL, PC, REGULATOR, DIRECT) \
     X(BUS_HEALTH, bus_health, 0xB1, "bus_health", COMM, PC, BUS_HEALTH, DIRECT)                      \
     X(REQUEST_REGULATOR_SETTINGS, request_regulator_settings, 0xCA, "request_regulator_settings", PC, CONTROL, NONE, DIRECT) \
-    X(STOP, stop, 0xCB, "stop", PC, CONTROL, NONE, DIRECT)
+    X(STOP, stop, 0xCB, "stop", PC, CONTROL, NONE, DIRECT)                                           \
+    X(MISSION_PHASE, mission_phase, 0x37, "mission_phase", CONTROL, PC, MISSION_PHASE, DIRECT)       \
+    X(REQUEST_MISSION_PHASE, request_mission_phase, 0xCC, "request_mission_phase", PC, CONTROL, NONE, DIRECT)
 
 /*
  * Messages as the original 2015 firmware really sent them to the PC.
@@ -89,6 +93,31 @@
  * sends it to the comm unit's buzzer, and the PC may never send it.
  */
 #define RONNY_ROUTE_EXCEPTIONS(X) X(PLAY_SOUND, CONTROL, COMM)
+
+/*
+ * The phases of the mission_phase message (0x37): X(IDENT, VALUE, NAME),
+ * VALUE the byte on the wire (0, 1, 2, ... in this order), NAME the JSON
+ * and log name. The main phases follow the 2015 mission's states in their
+ * order (2015 system section 4.1); the Navigate between them is reported
+ * as the phase it serves, except the drive from the package to the goal,
+ * which is a phase of its own. The three ABORTED_ phases say why a running
+ * mission stopped; MANUAL is the switch in manual (the mission, if one
+ * ran, was aborted first).
+ */
+#define RONNY_MISSION_PHASES(X)                                                           \
+    X(IDLE, 0, "idle")                       /* autonomous, waiting for the start button */ \
+    X(ENTER_MAZE, 1, "enter_maze")           /* start area -> start square */            \
+    X(SEARCH, 2, "search")                   /* mapping until the goal's tape */         \
+    X(RETURN, 3, "return")                   /* goal -> start square */                  \
+    X(GRAB_PACKAGE, 4, "grab_package")       /* into the start area and back */          \
+    X(NAVIGATE_TO_GOAL, 5, "navigate_to_goal") /* the shortest known path */              \
+    X(DROP_PACKAGE, 6, "drop_package")       /* reverse, open the claw, reverse */       \
+    X(END, 7, "end")                         /* -> the start area */                     \
+    X(DONE, 8, "done")                       /* stopped in the start area */             \
+    X(ABORTED_MANUAL_SWITCH, 9, "aborted_manual_switch")                                 \
+    X(ABORTED_COLLISION, 10, "aborted_collision") /* stalled against a wall ahead */      \
+    X(ABORTED_STALL, 11, "aborted_stall")    /* wheels driven but not turning */         \
+    X(MANUAL, 12, "manual")                  /* the switch says manual */
 
 /* Every entry, each once: for ids, names and pack functions. */
 #define RONNY_MESSAGES_ALL(X)  \

@@ -33,3 +33,13 @@ const char *ronny_ir_sensor_name(unsigned sensor)
                                                       "right_rear", "front"};
     return sensor < RONNY_IR_COUNT ? names[sensor] : "?";
 }
+
+const char *ronny_mission_phase_name(unsigned phase)
+{
+    static const char *const names[RONNY_MISSION_PHASE_COUNT] = {
+#define RONNY_X_PHASE_NAME(ident, value, name) name,
+        RONNY_MISSION_PHASES(RONNY_X_PHASE_NAME)
+#undef RONNY_X_PHASE_NAME
+    };
+    return phase < RONNY_MISSION_PHASE_COUNT ? names[phase] : "?";
+}

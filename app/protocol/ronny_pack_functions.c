@@ -25,6 +25,10 @@
     m.u.bus_health.retries = retries;                      \
     m.u.bus_health.dropped_frames = dropped_frames;        \
     m.u.bus_health.uart_overruns = uart_overruns;
+#define RONNY_FILL_MISSION_PHASE      \
+    m.u.mission_phase.phase = phase;  \
+    m.u.mission_phase.x = x;          \
+    m.u.mission_phase.y = y;
 
 #define RONNY_X_PACK_DEF(ident, fn, header, name, from, to, payload, cast)          \
     size_t ronny_pack_##fn(uint8_t *buf, size_t cap RONNY_PARAMS_##payload) \

@@ -29,12 +29,18 @@ static inline int ronny_coordinate_valid(uint8_t value)
     return value <= RONNY_MAP_MAX_COORDINATE;
 }
 
+static inline int ronny_phase_valid(uint8_t value)
+{
+    return value < RONNY_MISSION_PHASE_COUNT;
+}
+
 /* The length of a frame of the payload shape, header included. */
 #define RONNY_FRAME_LEN(shape) (1u + RONNY_PAYLOAD_LEN_##shape)
 
 /* Reads the payload after the header into out->u; returns the frame's length
  * (header included), or 0 when the payload is out of range (a map coordinate
- * above RONNY_MAP_MAX_COORDINATE, wrong marker bytes). out->id is the
+ * above RONNY_MAP_MAX_COORDINATE, an unknown mission phase, wrong marker
+ * bytes). out->id is the
  * caller's.
  *
  * Tests in the order of how often the robot sends each shape (sensor
@@ -94,6 +100,15 @@ static inline unsigned ronny_read_payload(uint8_t payload, const uint8_t *in, ro
         out->u.regulator.kd_byte = in[1];
         out->u.regulator.trim = ronny_to_signed(in[2]);
         return RONNY_FRAME_LEN(REGULATOR);
+    }
+    if (payload == RONNY_PAYLOAD_MISSION_PHASE) {
+        out->u.mission_phase.phase = in[0];
+        out->u.mission_phase.x = in[1];
+        out->u.mission_phase.y = in[2];
+        return ronny_phase_valid(in[0]) && ronny_coordinate_valid(in[1]) &&
+                       ronny_coordinate_valid(in[2])
+                   ? RONNY_FRAME_LEN(MISSION_PHASE)
+                   : 0;
     }
     if (payload == RONNY_PAYLOAD_BUS_ERROR) {
         out->u.bus_header = in[2];

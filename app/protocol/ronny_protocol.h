@@ -144,6 +144,25 @@ const char *ronny_ir_sensor_name(unsigned sensor);
 #define RONNY_SOUND_TUNE_FANFARE 2u
 #define RONNY_SOUND_STOP 11u
 
+/* Phases of mission_phase (0x37): RONNY_PHASE_IDLE == 0, ... in the order
+ * of RONNY_MISSION_PHASES; RONNY_MISSION_PHASE_COUNT is one past the last. */
+typedef enum {
+#define RONNY_X_PHASE_ENUM(ident, value, name) RONNY_PHASE_##ident = value,
+    RONNY_MISSION_PHASES(RONNY_X_PHASE_ENUM)
+#undef RONNY_X_PHASE_ENUM
+        RONNY_PHASE_UNUSED_ = -1
+} ronny_mission_phase;
+
+enum {
+#define RONNY_X_PHASE_SLOT(ident, value, name) RONNY_PHASE_SLOT_##ident,
+    RONNY_MISSION_PHASES(RONNY_X_PHASE_SLOT)
+#undef RONNY_X_PHASE_SLOT
+        RONNY_MISSION_PHASE_COUNT
+};
+
+/* The JSON / log name of a phase ("search"); "?" when out of range. */
+const char *ronny_mission_phase_name(unsigned phase);
+
 /* Distance values outside a sensor's range. */
 #define RONNY_IR_BELOW_RANGE 0u
 #define RONNY_IR_ABOVE_RANGE 65535u
@@ -174,10 +193,15 @@ typedef struct {
             uint16_t dropped_frames;   /* frames lost on the way, any cause */
             uint16_t uart_overruns;    /* bytes from the PC lost before use */
         } bus_health; /* BUS_HEALTH */
+        struct {
+            uint8_t phase; /* ronny_mission_phase */
+            uint8_t x, y;  /* the square the robot is in */
+        } mission_phase; /* MISSION_PHASE */
     } u;
 } ronny_message;
 
-/* 1 when the message's fields are in range (a map coordinate at most 32). */
+/* 1 when the message's fields are in range (a map coordinate at most 32,
+ * a mission phase below RONNY_MISSION_PHASE_COUNT). */
 int ronny_message_valid(const ronny_message *message);
 
 /* Writes the frame of a message into buf. Returns the frame length, or 0 when
@@ -207,6 +231,7 @@ int ronny_unpack(ronny_dialect dialect, const uint8_t *frame, size_t length, ron
 #define RONNY_PARAMS_BUS_HEALTH                                                           \
     , uint16_t arbitration_lost, uint16_t retries, uint16_t dropped_frames, \
         uint16_t uart_overruns
+#define RONNY_PARAMS_MISSION_PHASE , uint8_t phase, uint8_t x, uint8_t y
 
 #define RONNY_X_PACK_DECL(ident, fn, header, name, from, to, payload, cast) \
     size_t ronny_pack_##fn(uint8_t *buf, size_t cap RONNY_PARAMS_##payload);

@@ -14,6 +14,14 @@
 RONNY_MESSAGES_ALL(RONNY_X_CHECK_ROW)
 #undef RONNY_X_CHECK_ROW
 
+/* The phases' wire values are 0, 1, 2, ... in the order of the list, so
+ * that "below RONNY_MISSION_PHASE_COUNT" is the validity rule and the names
+ * are an array. */
+#define RONNY_X_CHECK_PHASE(ident, value, name) \
+    typedef char ronny_check_phase_##ident[(value) == RONNY_PHASE_SLOT_##ident ? 1 : -1];
+RONNY_MISSION_PHASES(RONNY_X_CHECK_PHASE)
+#undef RONNY_X_CHECK_PHASE
+
 static const ronny_message_info table[RONNY_MSG_COUNT] = {
 #define RONNY_X_INFO_ROW(ident, fn, header, name, from, to, payload, cast)                  \
     {header, RONNY_LEN_##ident, RONNY_MODULE_##from, RONNY_MODULE_##to, RONNY_PAYLOAD_##payload, \

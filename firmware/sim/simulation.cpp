@@ -359,7 +359,7 @@ const char *Simulation::missionStateName() const
 bool Simulation::missionStopped() const
 {
     const control_mission_state state = control_state(&machine_->control);
-    return state == CONTROL_MISSION_DONE;
+    return state == CONTROL_MISSION_DONE || state == CONTROL_MISSION_ABORTED;
 }
 
 const MissionObserver &Simulation::mission() const { return machine_->observer; }

@@ -102,7 +102,7 @@ public:
     // Firmware state names (control_mission_state_name), e.g. "search".
     const char *missionStateName() const;
     int missionState() const;     // control_mission_state
-    bool missionStopped() const;  // the control unit finished (done, or ended without the goal)
+    bool missionStopped() const;  // the control unit finished (done, or ended without the goal) or gave up (aborted)
     const MissionObserver &mission() const;
     MissionReport missionReport() const;
     const PcStreamMonitor &pcStream() const; // everything delivered to the PC, decoded

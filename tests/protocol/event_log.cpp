@@ -37,6 +37,9 @@ bool messagesEqual(const ronny_message &a, const ronny_message &b)
                a.u.bus_health.retries == b.u.bus_health.retries &&
                a.u.bus_health.dropped_frames == b.u.bus_health.dropped_frames &&
                a.u.bus_health.uart_overruns == b.u.bus_health.uart_overruns;
+    case RONNY_PAYLOAD_MISSION_PHASE:
+        return a.u.mission_phase.phase == b.u.mission_phase.phase &&
+               a.u.mission_phase.x == b.u.mission_phase.x && a.u.mission_phase.y == b.u.mission_phase.y;
     default:
         return true; // no fields
     }
@@ -78,6 +81,10 @@ std::string describeMessage(const ronny_message &message)
             << " retries=" << message.u.bus_health.retries
             << " dropped_frames=" << message.u.bus_health.dropped_frames
             << " uart_overruns=" << message.u.bus_health.uart_overruns;
+        break;
+    case RONNY_PAYLOAD_MISSION_PHASE:
+        out << "phase=" << int(message.u.mission_phase.phase) << " x=" << int(message.u.mission_phase.x)
+            << " y=" << int(message.u.mission_phase.y);
         break;
     default:
         break;

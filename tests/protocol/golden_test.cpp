@@ -161,6 +161,7 @@ TEST_P(Golden, PackRefusesABufferTooSmall)
 #define ARGS_BUS_HEALTH(m)                                                                   \
     , (m).u.bus_health.arbitration_lost, (m).u.bus_health.retries,                           \
         (m).u.bus_health.dropped_frames, (m).u.bus_health.uart_overruns
+#define ARGS_MISSION_PHASE(m) , (m).u.mission_phase.phase, (m).u.mission_phase.x, (m).u.mission_phase.y
 
 size_t packWithItsOwnFunction(const ronny_message &m, uint8_t *buffer, size_t cap)
 {
@@ -215,6 +216,29 @@ TEST(GoldenLimits, CoordinateAbove32IsNotEncoded)
     EXPECT_EQ(ronny_message_valid(&position), 0);
     position.u.coordinates.x = 32;
     EXPECT_EQ(ronny_message_valid(&position), 1);
+}
+
+// The mission phases are 0 to 12 (docs/protocol.md); 13 is one past the last and
+// neither encodes nor decodes, nor does a square off the map.
+TEST(GoldenLimits, MissionPhaseAbove12IsNotEncodedNorDecoded)
+{
+    EXPECT_EQ(RONNY_MISSION_PHASE_COUNT, 13);
+    EXPECT_STREQ(ronny_mission_phase_name(0), "idle");
+    EXPECT_STREQ(ronny_mission_phase_name(5), "navigate_to_goal");
+    EXPECT_STREQ(ronny_mission_phase_name(12), "manual");
+    EXPECT_STREQ(ronny_mission_phase_name(13), "?");
+    uint8_t buffer[RONNY_MAX_FRAME] = {};
+    EXPECT_EQ(ronny_pack_mission_phase(buffer, sizeof buffer, 13, 16, 16), 0u);
+    EXPECT_EQ(ronny_pack_mission_phase(buffer, sizeof buffer, 12, 33, 16), 0u);
+    EXPECT_EQ(ronny_pack_mission_phase(buffer, sizeof buffer, 12, 32, 32), size_t{RONNY_LEN_MISSION_PHASE});
+    const uint8_t phase13[] = {0x37, 0x0D, 0x10, 0x10};
+    const uint8_t square33[] = {0x37, 0x01, 0x21, 0x10};
+    ronny_message out{};
+    EXPECT_EQ(ronny_unpack(RONNY_DIALECT_STANDARD, phase13, sizeof phase13, &out), 0);
+    EXPECT_EQ(ronny_unpack(RONNY_DIALECT_STANDARD, square33, sizeof square33, &out), 0);
+    // The 2015 robot had no such message: 0x37 is an unknown header there.
+    EXPECT_EQ(ronny_frame_length(RONNY_DIALECT_2015, 0x37), 0u);
+    EXPECT_EQ(ronny_frame_length(RONNY_DIALECT_2015, 0xCC), 0u);
 }
 
 // Out-of-range IR readings: 0 below, 65535 above (the 2015 documentation's 65536

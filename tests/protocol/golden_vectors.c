@@ -42,6 +42,16 @@ const golden_vector golden_vectors[] = {
      {.id = RONNY_MSG_REGULATOR_SETTINGS, .u.regulator = {.kp_byte = 255, .kd_byte = 0, .trim = 127}},
      "{\"offset\":0,\"header\":\"0x36\",\"type\":\"regulator_settings\",\"from\":\"control\",\"to\":\"pc\","
      "\"kp\":255,\"kd\":0,\"trim\":127}"},
+    /* Added to the 2015 table: the mission phase, search (2) in square (15, 16), and
+     * aborted after a collision (10) in square (3, 29). */
+    {RONNY_MSG_MISSION_PHASE, GOLDEN_IN_STANDARD, 4, {0x37, 0x02, 0x0F, 0x10},
+     {.id = RONNY_MSG_MISSION_PHASE, .u.mission_phase = {.phase = 2, .x = 15, .y = 16}},
+     "{\"offset\":0,\"header\":\"0x37\",\"type\":\"mission_phase\",\"from\":\"control\",\"to\":\"pc\","
+     "\"phase\":\"search\",\"x\":15,\"y\":16}"},
+    {RONNY_MSG_MISSION_PHASE, GOLDEN_IN_STANDARD, 4, {0x37, 0x0A, 0x03, 0x1D},
+     {.id = RONNY_MSG_MISSION_PHASE, .u.mission_phase = {.phase = 10, .x = 3, .y = 29}},
+     "{\"offset\":0,\"header\":\"0x37\",\"type\":\"mission_phase\",\"from\":\"control\",\"to\":\"pc\","
+     "\"phase\":\"aborted_collision\",\"x\":3,\"y\":29}"},
 
     /* ---- sensor -> others ---- */
     /* left rear 140, left front 291, right front above range, right rear
@@ -112,6 +122,8 @@ const golden_vector golden_vectors[] = {
      "{\"offset\":0,\"header\":\"0xca\",\"type\":\"request_regulator_settings\",\"from\":\"pc\",\"to\":\"control\"}"},
     {RONNY_MSG_STOP, GOLDEN_IN_STANDARD, 1, {0xCB}, BARE(STOP),
      "{\"offset\":0,\"header\":\"0xcb\",\"type\":\"stop\",\"from\":\"pc\",\"to\":\"control\"}"},
+    {RONNY_MSG_REQUEST_MISSION_PHASE, GOLDEN_IN_STANDARD, 1, {0xCC}, BARE(REQUEST_MISSION_PHASE),
+     "{\"offset\":0,\"header\":\"0xcc\",\"type\":\"request_mission_phase\",\"from\":\"pc\",\"to\":\"control\"}"},
 
     /* ---- control -> comm (the bits say PC -> sensor: a 2015 header) ---- */
     /* Tune 1 (the siren) and 11 (stop). */

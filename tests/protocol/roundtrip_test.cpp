@@ -74,6 +74,11 @@ ronny_message randomMessage(ronny_msg_id id, std::mt19937 &random)
         m.u.bus_health.dropped_frames = uint16_t(distance(random));
         m.u.bus_health.uart_overruns = uint16_t(distance(random));
         break;
+    case RONNY_PAYLOAD_MISSION_PHASE:
+        m.u.mission_phase.phase = uint8_t(byte(random) % RONNY_MISSION_PHASE_COUNT);
+        m.u.mission_phase.x = uint8_t(coordinate(random));
+        m.u.mission_phase.y = uint8_t(coordinate(random));
+        break;
     default:
         break;
     }

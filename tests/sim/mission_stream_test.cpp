@@ -62,18 +62,19 @@ TEST_P(MissionStream, IsTheOnePinned)
     EXPECT_EQ(digest, pin.digest) << "the PC stream changed";
 }
 
-// Taken when the mission learned to take known corners on the move (arcs
-// instead of stop, turn, start) and to drive the start square on known
-// routes without a stop at it, after the grab and on the way home; the same
-// in the debug (sanitizer) build and the gcc release build. 10-full-15x15 is
-// the bundled 15 x 15 maze the simulator's speed is measured on.
+// Taken when the control unit began to report its mission phase (0x37: nine
+// reports from power-on to done, 36 bytes more than before; the missions
+// are otherwise as they were when known corners were taken on the move);
+// the same in the debug (sanitizer) build and the gcc release build.
+// 10-full-15x15 is the bundled 15 x 15 maze the simulator's speed is
+// measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
-    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0xf491292d10ca5f15ull, 3056},
-                      PinnedMission{"07-loop-replan.txt", 2, 0x62afb33c97799a50ull, 2745},
-                      PinnedMission{"09-goal-far.txt", 3, 0x8d7989905164c4c3ull, 4915},
-                      PinnedMission{"11-start-east.txt", 1, 0xdd0ef0d0a94c1b7aull, 2454},
-                      PinnedMission{"10-full-15x15.txt", 1, 0x6738ba00c0bd60a7ull, 9946}),
+    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x740eaaf4a2e9ff4bull, 3092},
+                      PinnedMission{"07-loop-replan.txt", 2, 0x4fb71a95b0c130c0ull, 2781},
+                      PinnedMission{"09-goal-far.txt", 3, 0x50b96d8fa11204c4ull, 4951},
+                      PinnedMission{"11-start-east.txt", 1, 0x77349c840ec4e3d9ull, 2490},
+                      PinnedMission{"10-full-15x15.txt", 1, 0x132de6a6b50a2f38ull, 9982}),
     [](const ::testing::TestParamInfo<PinnedMission> &info) {
         std::string name = info.param.maze;
         name = name.substr(0, name.find('.'));

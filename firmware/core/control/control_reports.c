@@ -58,6 +58,12 @@ void control_report_regulator(control_reporter *reporter, uint8_t kp_byte, uint8
     send(reporter, frame, ronny_pack_regulator_settings(frame, sizeof frame, kp_byte, kd_byte, trim));
 }
 
+int control_report_phase(control_reporter *reporter, uint8_t phase, control_coordinate at)
+{
+    uint8_t frame[RONNY_LEN_MISSION_PHASE];
+    return send(reporter, frame, ronny_pack_mission_phase(frame, sizeof frame, phase, at.x, at.y));
+}
+
 void control_report_sound(control_reporter *reporter, uint8_t sound)
 {
     uint8_t frame[RONNY_LEN_PLAY_SOUND];

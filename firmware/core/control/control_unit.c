@@ -11,6 +11,8 @@ static uint8_t leds_for(const control_unit *unit)
         return 0;
     case CONTROL_MISSION_DONE:
         return CONTROL_LED_GREEN | CONTROL_LED_RED;
+    case CONTROL_MISSION_ABORTED:
+        return CONTROL_LED_RED;
     default:
         return CONTROL_LED_GREEN;
     }
@@ -59,6 +61,8 @@ void control_init(control_unit *unit, const control_io *io, void *context)
     control_manual_init(&unit->manual);
     control_mission_init(&unit->mission);
     control_map_resend_init(&unit->resend);
+    control_stall_init(&unit->stall);
+    control_phase_init(&unit->phase);
     /* As in 2015 the servo gets no pulse until the claw is first opened. */
     unit->claw_pulse_us = CONTROL_CLAW_NO_PULSE;
     if (unit->io.set_claw) {
@@ -114,6 +118,9 @@ void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
     case RONNY_MSG_ODOMETRY:
         control_motion_odometry(&unit->motion, message.u.odometry.distance_mm,
                                 message.u.odometry.rotation_deg);
+        if (message.u.odometry.distance_mm != 0 || message.u.odometry.rotation_deg != 0) {
+            control_stall_moved(&unit->stall, now_ms);
+        }
         break;
     case RONNY_MSG_TAPE_FOUND:
         if (unit->mode == CONTROL_MODE_AUTONOMOUS) {
@@ -144,9 +151,25 @@ void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
     case RONNY_MSG_REQUEST_REGULATOR_SETTINGS:
         report_regulator(unit);
         break;
+    case RONNY_MSG_REQUEST_MISSION_PHASE:
+        control_phase_send(unit);
+        break;
     default: /* a valid message, but not for the control unit */
         ++unit->ignored_frames;
         break;
+    }
+    control_phase_update(unit);
+}
+
+/* A running mission whose wheels are driven but do not turn stops. */
+static void watch_stall(control_unit *unit, uint32_t now_ms)
+{
+    if (unit->mode != CONTROL_MODE_AUTONOMOUS || !control_mission_running(&unit->mission)) {
+        control_stall_init(&unit->stall);
+        return;
+    }
+    if (control_stall_tick(&unit->stall, &unit->drive, now_ms)) {
+        control_mission_abort(unit, control_stall_reason(unit->sensors_mm));
     }
 }
 
@@ -165,8 +188,10 @@ void control_tick(control_unit *unit, uint32_t now_ms)
                                 &unit->reporter, now_ms);
     }
     control_drive_tick(&unit->drive, u);
+    watch_stall(unit, now_ms);
     output_motors(unit);
     update_leds(unit);
+    control_phase_update(unit);
 }
 
 void control_start_button(control_unit *unit, uint32_t now_ms)
@@ -175,13 +200,14 @@ void control_start_button(control_unit *unit, uint32_t now_ms)
     if (unit->mode != CONTROL_MODE_AUTONOMOUS) {
         return;
     }
-    if (unit->mission.state == CONTROL_MISSION_IDLE ||
-        unit->mission.state == CONTROL_MISSION_DONE) {
+    if (!control_mission_running(&unit->mission)) {
         control_report_autonomous(&unit->reporter);
         report_regulator(unit);
         control_map_resend_init(&unit->resend);
+        control_stall_init(&unit->stall);
         control_mission_start(unit, now_ms);
         update_leds(unit);
+        control_phase_update(unit);
     }
 }
 
@@ -193,8 +219,12 @@ void control_mode_switch(control_unit *unit, control_mode mode, uint32_t now_ms)
     }
     int first_report = !unit->mode_reported;
     unit->mode_reported = 1;
+    if (control_mission_running(&unit->mission)) {
+        control_mission_abort(unit, CONTROL_ABORT_MANUAL_SWITCH);
+        control_phase_update(unit); /* why it stopped, before the new mode */
+    }
     unit->mode = (uint8_t)mode;
-    control_mission_abort(unit);
+    control_mission_stand_by(unit);
     control_map_resend_init(&unit->resend);
     control_manual_init(&unit->manual);
     if (mode == CONTROL_MODE_MANUAL) {
@@ -207,6 +237,7 @@ void control_mode_switch(control_unit *unit, control_mode mode, uint32_t now_ms)
     }
     output_motors(unit);
     update_leds(unit);
+    control_phase_update(unit);
 }
 
 control_mission_state control_state(const control_unit *unit)

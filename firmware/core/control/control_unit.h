@@ -6,7 +6,7 @@
  * control_unit, calls control_init with its outputs, and then feeds it:
  *
  *   control_bus_frame     a complete bus frame arrived (0x40 sensors,
- *                         0x41 odometry, 0x42 tape, 0xC1..0xCB from the PC)
+ *                         0x41 odometry, 0x42 tape, 0xC1..0xCC from the PC)
  *   control_tick          every 2 ms (500 Hz): ramp, regulator output,
  *                         motion, mission and the manual dead-man
  *   control_start_button  the start button was pressed
@@ -28,14 +28,17 @@
  *
  * Regulator settings (0x36: KP, KD, trim) go to the PC after the first
  * switch position, at every mission start, after every 0xC7/0xC8/0xC9 and
- * in answer to 0xCA.
+ * in answer to 0xCA. The mission phase (0x37, control_phase.h) goes on
+ * every change and in answer to 0xCC.
  *
  * Modes: the robot idles until the start button; in autonomous mode the
  * button starts the mission from the start square with a fresh map (0x31
  * is sent). The switch may be moved at any time: to manual stops the
- * motors, aborts a running mission and sends 0x32; PC drive commands are
- * then obeyed with the 150 ms dead-man. Back to autonomous sends 0x31 and
- * waits for the start button again.
+ * motors, aborts a running mission (phase aborted_manual_switch, then
+ * manual) and sends 0x32; PC drive commands are then obeyed with the 150 ms
+ * dead-man. Back to autonomous sends 0x31 and waits for the start button
+ * again. A mission whose wheels stop turning while driven (control_stall.h)
+ * stops where it is (ABORTED); the start button begins a new one.
  */
 #ifndef CONTROL_UNIT_H
 #define CONTROL_UNIT_H
@@ -53,9 +56,11 @@
 #include "control_map_resend.h"
 #include "mission/mission.h"
 #include "control_motion.h"
+#include "control_phase.h"
 #include "control_regulator.h"
 #include "control_reports.h"
 #include "control_route.h"
+#include "control_stall.h"
 #include "ronny_protocol.h"
 
 #ifdef __cplusplus
@@ -87,6 +92,8 @@ typedef struct control_unit {
     control_manual manual;
     control_mission mission;
     control_map_resend resend;
+    control_stall_watch stall;
+    control_phase_report phase;
 } control_unit;
 
 /* io is copied; a NULL io or NULL members mean "no such output". */

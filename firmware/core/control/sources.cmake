@@ -14,6 +14,8 @@ set(RONNY_FW_CONTROL_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/control_motion.c
     ${CMAKE_CURRENT_LIST_DIR}/control_manual.c
     ${CMAKE_CURRENT_LIST_DIR}/control_reports.c
+    ${CMAKE_CURRENT_LIST_DIR}/control_phase.c
+    ${CMAKE_CURRENT_LIST_DIR}/control_stall.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/mission.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/mission_steps.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/stand_still_state.c

@@ -150,6 +150,18 @@ TEST_F(CommUnitTest, TheRegulatorRequestGoesToTheControlUnitAndItsReportToThePc)
     EXPECT_EQ(hw.uart[0], report);
 }
 
+TEST_F(CommUnitTest, ThePhaseRequestGoesToTheControlUnitAndThePhaseToThePc)
+{
+    from_pc({0xCC});
+    ASSERT_EQ(hw.bus.size(), 1u);
+    EXPECT_EQ(hw.bus[0].address, BUS_ADDRESS_CONTROL);
+    EXPECT_EQ(hw.bus[0].bytes, Bytes{0xCC});
+    const Bytes phase = {0x37, 4, 16, 16}; // grab_package at the start square
+    from_bus(phase);
+    ASSERT_EQ(hw.uart.size(), 1u);
+    EXPECT_EQ(hw.uart[0], phase);
+}
+
 // play_sound from the control unit sounds the buzzer and goes nowhere else.
 TEST_F(CommUnitTest, TheSirenPlaysUntilStopped)
 {

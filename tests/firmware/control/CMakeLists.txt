@@ -6,6 +6,7 @@ add_executable(firmware_control_tests
   flood_fill_test.cpp
   manual_test.cpp
   messages_test.cpp
+  phase_test.cpp
   motion_test.cpp
   navigate_test.cpp
   regulator_test.cpp

@@ -21,13 +21,16 @@ TEST(ControlMessages, ModeChangesAreSentToThePcThroughTheCommUnit)
     control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now);
     control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now); // no change: nothing sent
     control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
-    ASSERT_EQ(f.rec.frames.size(), 3u);
+    ASSERT_EQ(f.rec.frames.size(), 5u);
     // The 2015 table (2015 system section 2.2): 0x32 manual, 0x31 autonomous, one byte each; after
     // the first switch position the regulator settings (0x36: KP byte 100,
-    // KD byte 145, trim +4), once.
+    // KD byte 145, trim +4), once; each followed by the mission phase (0x37:
+    // 12 manual, 0 idle) in the start area (17, 16).
     EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x32}));
     EXPECT_EQ(f.rec.frames[1].bytes, bytes({0x36, 100, 145, 4}));
-    EXPECT_EQ(f.rec.frames[2].bytes, bytes({0x31}));
+    EXPECT_EQ(f.rec.frames[2].bytes, bytes({0x37, 12, 17, 16}));
+    EXPECT_EQ(f.rec.frames[3].bytes, bytes({0x31}));
+    EXPECT_EQ(f.rec.frames[4].bytes, bytes({0x37, 0, 17, 16}));
     for (const SentFrame &frame : f.rec.frames) {
         EXPECT_EQ(frame.address, BUS_ADDRESS_COMM);
     }
@@ -39,13 +42,14 @@ TEST(ControlMessages, StartButtonAnnouncesAutonomousModeAndEntersTheMaze)
     control_mode_switch(&f.unit, CONTROL_MODE_AUTONOMOUS, f.now);
     f.rec.frames.clear();
     control_start_button(&f.unit, f.now);
-    ASSERT_EQ(f.rec.frames.size(), 2u);
+    ASSERT_EQ(f.rec.frames.size(), 3u);
     EXPECT_EQ(f.rec.frames[0].bytes, bytes({0x31}));
     EXPECT_EQ(f.rec.frames[1].bytes, bytes({0x36, 100, 145, 4})); // at every start
+    EXPECT_EQ(f.rec.frames[2].bytes, bytes({0x37, 1, 17, 16}));    // enter_maze, in the start area
     EXPECT_EQ(control_state(&f.unit), CONTROL_MISSION_ENTER_MAZE);
     // A second press during the mission changes nothing.
     control_start_button(&f.unit, f.now);
-    EXPECT_EQ(f.rec.frames.size(), 2u);
+    EXPECT_EQ(f.rec.frames.size(), 3u);
 }
 
 TEST(ControlMessages, MappingASquareSendsSquareAndWallsOnce)
@@ -100,7 +104,7 @@ TEST(ControlMessages, RefusedFramesAreCounted)
     Fixture f;
     f.rec.refuseFrames = true;
     control_mode_switch(&f.unit, CONTROL_MODE_MANUAL, f.now);
-    EXPECT_EQ(control_send_failures(&f.unit), 2u); // 0x32 and 0x36
+    EXPECT_EQ(control_send_failures(&f.unit), 3u); // 0x32, 0x36 and 0x37
 }
 
 TEST(ControlMessages, KpKdAndTrimFromThePc)

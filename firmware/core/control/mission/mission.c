@@ -42,6 +42,7 @@ void control_mission_init(control_mission *mission)
     mission->position = control_map_start_area();
     mission->goal = control_map_start();
     mission->goal_found = 0;
+    mission->abort_reason = CONTROL_ABORT_MANUAL_SWITCH;
     mission->tape_seen = 0;
     mission->backing_up = 0;
     mission->route_index = 0;
@@ -105,13 +106,30 @@ void control_mission_start(control_unit *unit, uint32_t now_ms)
     control_mission_enter(unit, CONTROL_MISSION_ENTER_MAZE, now_ms);
 }
 
-void control_mission_abort(control_unit *unit)
+int control_mission_running(const control_mission *mission)
 {
-    unit->mission.state = CONTROL_MISSION_IDLE;
+    return mission->state != CONTROL_MISSION_IDLE && mission->state != CONTROL_MISSION_DONE &&
+           mission->state != CONTROL_MISSION_ABORTED;
+}
+
+static void stop_in(control_unit *unit, control_mission_state state)
+{
+    unit->mission.state = (uint8_t)state;
     unit->mission.requested = CONTROL_MISSION_NO_REQUEST;
     unit->motion.kind = CONTROL_MOTION_IDLE;
     unit->motion.done = 0;
     control_drive_stop_now(&unit->drive);
+}
+
+void control_mission_abort(control_unit *unit, control_abort_reason reason)
+{
+    unit->mission.abort_reason = (uint8_t)reason;
+    stop_in(unit, CONTROL_MISSION_ABORTED);
+}
+
+void control_mission_stand_by(control_unit *unit)
+{
+    stop_in(unit, CONTROL_MISSION_IDLE);
 }
 
 void control_mission_tape(control_unit *unit, uint32_t now_ms)

@@ -4,6 +4,7 @@
  * Main states in order, never going back:
  *   ENTER_MAZE -> SEARCH -> RETURN -> GRAB_PACKAGE -> (NAVIGATE) ->
  *   DROP_PACKAGE -> END -> DONE
+ * or ABORTED from any of them (the stall watch, control_stall.h), and
  * with NAVIGATE in between as often as needed; whoever starts NAVIGATE sets
  * the follow-up state it continues with when the route is driven.
  *
@@ -37,6 +38,7 @@
 
 #include "control_compass.h"
 #include "control_route.h"
+#include "control_stall.h"
 #include "mission/mission_states.h"
 
 #ifdef __cplusplus
@@ -75,6 +77,7 @@ typedef struct {
     control_coordinate position;
     control_coordinate goal;
     uint8_t goal_found;
+    uint8_t abort_reason;    /* control_abort_reason, for ABORTED */
     uint8_t tape_seen;       /* goal/start tape crossed since the last centre */
     uint8_t backing_up;      /* return: the square being driven is a back-up step */
     uint8_t route_index;     /* navigate: steps already driven */
@@ -93,8 +96,13 @@ struct control_unit;
 void control_mission_init(control_mission *mission);
 /* A fresh map and mission, entering ENTER_MAZE. */
 void control_mission_start(struct control_unit *unit, uint32_t now_ms);
-/* Back to IDLE, motors stopped at once. */
-void control_mission_abort(struct control_unit *unit);
+/* 1 from the start until DONE or ABORTED. */
+int control_mission_running(const control_mission *mission);
+/* Stops a running mission where it is, motors stopped at once: ABORTED,
+ * for `reason`. */
+void control_mission_abort(struct control_unit *unit, control_abort_reason reason);
+/* Back to IDLE, motors stopped at once (the switch was moved). */
+void control_mission_stand_by(struct control_unit *unit);
 /* The current state's TAPE and TICK handlers, then the state changes they
  * requested. */
 void control_mission_tape(struct control_unit *unit, uint32_t now_ms);

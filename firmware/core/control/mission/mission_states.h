@@ -38,6 +38,9 @@
     X(END, "end", control_end_enter, control_end_tick, control_mission_ignore_tape)       \
     /* Stopped in the start area. */                                                      \
     X(DONE, "done", control_stand_still_enter, control_stand_still_tick,                  \
+      control_mission_ignore_tape)                                                        \
+    /* Stopped where it was: stalled, or against a wall (mission.abort_reason). */        \
+    X(ABORTED, "aborted", control_stand_still_enter, control_stand_still_tick,            \
       control_mission_ignore_tape)
 
 #endif /* CONTROL_MISSION_STATES_H */
