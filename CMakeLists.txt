@@ -52,6 +52,7 @@ target_include_directories(ronny_version INTERFACE ${PROJECT_BINARY_DIR}/generat
 # depend on each other. Code includes headers by folder: "recording/writer.hpp".
 add_subdirectory(app/protocol)
 add_subdirectory(app/recording)
+add_subdirectory(app/mission)
 add_subdirectory(firmware)
 add_subdirectory(app/cli)
 if(RONNY_BUILD_STATION)

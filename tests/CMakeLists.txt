@@ -7,6 +7,7 @@ include(GoogleTest)
 # Benchmarks are in tests/bench, fuzz targets in tests/fuzz/<target>.
 add_subdirectory(protocol)
 add_subdirectory(recording)
+add_subdirectory(mission)
 add_subdirectory(cli)
 add_subdirectory(firmware)
 add_subdirectory(sim)

@@ -10,10 +10,10 @@
 // - a position is further from the previous one than the robot can drive in
 //   the time between them (it reports every square it enters, so two
 //   positions are neighbours unless the link was silent in between).
-// Odometry is not checked: the comm unit sums it over 200 ms, in which the
-// robot at full speed covers more than a signed byte can say, and a
-// Bluetooth link may deliver several relays at once, so no value of one
-// message is impossible.
+// Odometry is not checked: the comm unit sums it and relays it every 200 ms
+// or once 100 mm are summed, a relay the UART refused comes saturated with
+// the rest later, and a Bluetooth link may deliver several relays at once,
+// so no value of one message is impossible.
 #ifndef RONNY_MODEL_PLAUSIBILITY_CHECK_HPP
 #define RONNY_MODEL_PLAUSIBILITY_CHECK_HPP
 

@@ -3,7 +3,8 @@
 #
 # ronny_sim_maze  maze model, files, checks, generation (no firmware needed;
 #                 `ronny maze` uses only this)
-# ronny_sim_world the world and the mission judge (no firmware runs in it)
+# ronny_sim_world the world and the mission judge (no firmware runs in it; the
+#                 score is the station's, ronny::mission)
 # ronny_sim       the simulated robot: the cores on an I2C bus and UART, Simulation
 add_library(ronny_sim_maze STATIC
     maze.cpp
@@ -35,7 +36,7 @@ add_library(ronny_sim_world STATIC
     mission_observer.cpp
     mission_timeline.cpp)
 target_link_libraries(ronny_sim_world
-    PUBLIC ronny_sim_maze ronny_fw_sensor ronny_ir_polynomial ronny_protocol
+    PUBLIC ronny_sim_maze ronny_fw_sensor ronny_ir_polynomial ronny_protocol ronny::mission
     PRIVATE nlohmann_json::nlohmann_json)
 ronny_warnings(ronny_sim_world)
 

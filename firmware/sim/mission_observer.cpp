@@ -104,8 +104,6 @@ MissionReport MissionObserver::report(const World &world, const PcStreamMonitor 
         r.mappingTimeS = seconds(*mappingEndedAt_ - begin);
     if (mappingEndedAt_ && rescueEndedAt_)
         r.rescueTimeS = seconds(*rescueEndedAt_ - *mappingEndedAt_);
-    r.completed = rescueEndedAt_.has_value() && r.mappingTimeS + r.rescueTimeS <= kMissionTimeLimitS;
-
     r.optimalPathSquares = shortestPathSquares(maze_, entrance_, goal_);
     r.rescuePathSquares = static_cast<int>(rescuePath_.size());
     r.shortestPathCorrect = !rescuePath_.empty() && rescuePath_.front() == entrance_ &&
@@ -129,13 +127,19 @@ MissionReport MissionObserver::report(const World &world, const PcStreamMonitor 
     r.packageInGoal = package.place() == PackagePlace::OnFloor && squareAt(packageAt) == goal_;
     r.packageOutsideGoalCm = r.packageInGoal ? 0.0 : std::ceil(distanceToSquare(packageAt, goal_) / 10.0);
 
-    if (!r.completed) {
-        r.totalTimeS = kOverTimeScoreS;
-    } else {
-        r.totalTimeS = r.mappingTimeS + 3.0 * r.rescueTimeS +
-                       (r.shortestPathCorrect ? 0.0 : kWrongPathPenaltyS) +
-                       kPackagePenaltyPerCmS * r.packageOutsideGoalCm;
-    }
+    r.packagePickedUp = package.pickedUp();
+
+    mission::ScoreInputs score;
+    if (mappingEndedAt_)
+        score.mappingTimeS = r.mappingTimeS;
+    if (rescueEndedAt_)
+        score.rescueTimeS = r.rescueTimeS;
+    score.wrongPath = !r.shortestPathCorrect;
+    score.packageOutsideGoalCm = r.packageOutsideGoalCm;
+    score.pickedUpAutonomously = r.packagePickedUp;
+    const mission::Score scored = mission::scoreOf(score);
+    r.completed = scored.completed;
+    r.totalTimeS = scored.totalS;
     return r;
 }
 

@@ -26,6 +26,7 @@ std::string missionReportJson(const MissionReport &r)
     json["squares_explored"] = r.squaresExplored;
     json["squares_drivable"] = r.squaresDrivable;
     json["package_in_goal"] = r.packageInGoal;
+    json["package_picked_up"] = r.packagePickedUp;
     return json.dump();
 }
 
@@ -37,7 +38,8 @@ std::string missionReportText(const MissionReport &r)
     text << "completed:        " << (r.completed ? "yes" : "no") << '\n'
          << "mapping time:     " << r.mappingTimeS << " s\n"
          << "rescue time:      " << r.rescueTimeS << " s\n"
-         << "total time:       " << r.totalTimeS << " s (mapping + 3 x rescue + penalties)\n"
+         << "total time:       " << r.totalTimeS << " s (mapping + 3 x rescue + penalties"
+         << (r.packagePickedUp ? " - 30 s for the pick-up" : "") << ")\n"
          << "shortest path:    " << (r.shortestPathCorrect ? "yes" : "no") << " (" << r.rescuePathSquares
          << " squares driven, " << r.optimalPathSquares << " optimal)\n"
          << "collisions:       " << r.collisions << '\n'

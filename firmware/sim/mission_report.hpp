@@ -1,23 +1,23 @@
 // The score of one autonomous mission, per the competition rules (2015
-// system section 10.2), and its JSON form for `ronny mission --json`.
+// system section 10.2, counted by app/mission/score.hpp, as the station
+// counts it), and its JSON form for `ronny mission --json`.
 #ifndef RONNY_SIM_MISSION_REPORT_HPP
 #define RONNY_SIM_MISSION_REPORT_HPP
 
 #include <string>
 
+#include "mission/score.hpp"
+
 namespace ronny::sim {
 
 // Mapping + rescue may take this long; otherwise the heat scores 15 minutes.
-constexpr double kMissionTimeLimitS = 300.0;
-constexpr double kOverTimeScoreS = 900.0;
-constexpr double kWrongPathPenaltyS = 300.0;
-constexpr double kPackagePenaltyPerCmS = 30.0;
+constexpr double kMissionTimeLimitS = mission::kTimeLimitS;
 
 struct MissionReport {
     bool completed = false;          // mapped, delivered and back across the start line in time
     double mappingTimeS = 0.0;       // start button -> start line crossed after mapping
     double rescueTimeS = 0.0;        // -> start line fully crossed after the delivery
-    double totalTimeS = 0.0;         // mapping + 3 x rescue + penalties
+    double totalTimeS = 0.0;         // mapping + 3 x rescue + penalties - the pick-up bonus
     bool shortestPathCorrect = false;// the rescue drive took a shortest path
     int rescuePathSquares = 0;       // squares driven from the entrance to the goal, both counted
     int optimalPathSquares = 0;      // squares on a shortest path, both counted
@@ -27,6 +27,7 @@ struct MissionReport {
     int squaresMisreported = 0;      // reported drivable but blocked in the maze (a lost position)
     bool packageInGoal = false;
     double packageOutsideGoalCm = 0.0;
+    bool packagePickedUp = false;    // by the claw in the start area: the rules' autonomous pick-up
 
     // Exit status rule of `ronny mission`: success only when everything went right.
     bool success() const

@@ -7,6 +7,7 @@ void Package::clawClosed(Point clawPoint, bool inStartArea)
     if (place_ == PackagePlace::StartArea && inStartArea) {
         place_ = PackagePlace::InClaw;
         position_ = clawPoint;
+        pickedUp_ = true;
     }
 }
 

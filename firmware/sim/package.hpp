@@ -21,11 +21,14 @@ public:
     // Where it lies (valid for OnFloor).
     Point position() const { return position_; }
     int drops() const { return drops_; }
+    // The claw closed on it in the start area (the rules' autonomous pick-up).
+    bool pickedUp() const { return pickedUp_; }
 
 private:
     PackagePlace place_ = PackagePlace::StartArea;
     Point position_;
     int drops_ = 0;
+    bool pickedUp_ = false;
 };
 
 } // namespace ronny::sim

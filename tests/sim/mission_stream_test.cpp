@@ -63,18 +63,20 @@ TEST_P(MissionStream, IsTheOnePinned)
 }
 
 // Taken when the control unit began to report its mission phase (0x37: nine
-// reports from power-on to done, 36 bytes more than before; the missions
-// are otherwise as they were when known corners were taken on the move);
-// the same in the debug (sanitizer) build and the gcc release build.
+// reports from power-on to done) and the comm unit to relay odometry early
+// once 100 mm are summed (about 11 relays a second at full speed instead of
+// 5 saturated ones); the missions themselves are as they were when known
+// corners were taken on the move. The same in the debug (sanitizer) build
+// and the gcc release build.
 // 10-full-15x15 is the bundled 15 x 15 maze the simulator's speed is
 // measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
-    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x740eaaf4a2e9ff4bull, 3092},
-                      PinnedMission{"07-loop-replan.txt", 2, 0x4fb71a95b0c130c0ull, 2781},
-                      PinnedMission{"09-goal-far.txt", 3, 0x50b96d8fa11204c4ull, 4951},
-                      PinnedMission{"11-start-east.txt", 1, 0x77349c840ec4e3d9ull, 2490},
-                      PinnedMission{"10-full-15x15.txt", 1, 0x132de6a6b50a2f38ull, 9982}),
+    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x865208c42975c54eull, 3383},
+                      PinnedMission{"07-loop-replan.txt", 2, 0x3c43498fbdd17604ull, 2964},
+                      PinnedMission{"09-goal-far.txt", 3, 0x9907a5653ac3ce94ull, 5602},
+                      PinnedMission{"11-start-east.txt", 1, 0x11bea6ad30be7abfull, 2673},
+                      PinnedMission{"10-full-15x15.txt", 1, 0x130daebfcf4c69c7ull, 11107}),
     [](const ::testing::TestParamInfo<PinnedMission> &info) {
         std::string name = info.param.maze;
         name = name.substr(0, name.find('.'));

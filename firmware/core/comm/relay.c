@@ -36,13 +36,25 @@ void odometry_summer_add(odometry_summer *summer, int8_t distance_mm, int8_t rot
     summer->rotation_deg = add_bounded(summer->rotation_deg, rotation_deg);
 }
 
+static int sum_is_large(int32_t sum)
+{
+    return sum >= RELAY_ODOMETRY_EARLY || sum <= -RELAY_ODOMETRY_EARLY;
+}
+
 int odometry_summer_due(const odometry_summer *summer, uint32_t now_ms)
 {
     if (summer->distance_mm == 0 && summer->rotation_deg == 0) {
         return 0;
     }
-    return !summer->relayed_once ||
-           (uint32_t)(now_ms - summer->last_relay_ms) >= RELAY_ODOMETRY_PERIOD_MS;
+    if (!summer->relayed_once) {
+        return 1;
+    }
+    uint32_t since = (uint32_t)(now_ms - summer->last_relay_ms);
+    if (since >= RELAY_ODOMETRY_PERIOD_MS) {
+        return 1;
+    }
+    return since >= RELAY_ODOMETRY_EARLY_GAP_MS &&
+           (sum_is_large(summer->distance_mm) || sum_is_large(summer->rotation_deg));
 }
 
 static int8_t take_saturated(int32_t *sum)

@@ -3,9 +3,14 @@
  *
  * - 0x40 sensor readings (25 Hz): the first and then every fifth is sent to
  *   the PC as 0xB0 with the same ten data bytes (5 Hz).
- * - 0x41 odometry (up to 1 kHz): distance and rotation are summed; at most
- *   every RELAY_ODOMETRY_PERIOD_MS the sums go to the PC as one 0x41, each
- *   saturated to a signed byte, the rest carried into the next relay.
+ * - 0x41 odometry (up to 1 kHz): distance and rotation are summed; every
+ *   RELAY_ODOMETRY_PERIOD_MS the sums go to the PC as one 0x41, or sooner
+ *   once either reaches RELAY_ODOMETRY_EARLY, so that a relay never
+ *   saturates at full speed (1.1 m/s covers 220 mm in a period, more than a
+ *   signed byte): each relay carries what was driven just before it, and
+ *   the station can time the motion to a relay. Each sum is saturated to a
+ *   signed byte, the rest carried into the next relay (only a UART that
+ *   refused relays for a while leaves a rest).
  */
 #ifndef RONNY_RELAY_H
 #define RONNY_RELAY_H
@@ -18,6 +23,10 @@ extern "C" {
 
 #define RELAY_SENSOR_EVERY 5u
 #define RELAY_ODOMETRY_PERIOD_MS 200u
+#define RELAY_ODOMETRY_EARLY 100
+/* Early relays are this far apart at least, so a UART that refuses them is
+ * not asked again at every bus frame. */
+#define RELAY_ODOMETRY_EARLY_GAP_MS 20u
 
 typedef struct {
     uint8_t sensor_count; /* 0x40 seen since the last relayed one, mod 5 */
@@ -41,7 +50,9 @@ void odometry_summer_init(odometry_summer *summer);
 void odometry_summer_add(odometry_summer *summer, int8_t distance_mm, int8_t rotation_deg);
 
 /* 1 when something is summed and the last relay is at least
- * RELAY_ODOMETRY_PERIOD_MS before now_ms (or there was none yet). */
+ * RELAY_ODOMETRY_PERIOD_MS before now_ms (or there was none yet), or a sum
+ * reached RELAY_ODOMETRY_EARLY (mm or degrees) and the last relay is at
+ * least RELAY_ODOMETRY_EARLY_GAP_MS before. */
 int odometry_summer_due(const odometry_summer *summer, uint32_t now_ms);
 
 /* Takes the sums saturated to -128..127 (the rest stays) and records

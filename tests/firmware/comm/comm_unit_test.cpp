@@ -258,21 +258,28 @@ TEST_F(CommUnitTest, EveryFifthSensorReadingGoesToThePcAsB0WithTheSameData)
     EXPECT_EQ(Bytes(hw.uart[1].begin() + 1, hw.uart[1].end()), Bytes(sixth.begin() + 1, sixth.end()));
 }
 
-TEST_F(CommUnitTest, OdometryIsSummedToAtMostFiveRelaysASecond)
+TEST_F(CommUnitTest, FastOdometryIsRelayedEvery100MmAndNeverSaturates)
 {
-    // 1 kHz of 0x41 for one second: 3 mm and 1 degree each.
-    size_t relays_in_the_second = 0;
+    // 1 kHz of 0x41 for one second: 3 mm and 1 degree each, 3 m/s.
+    std::vector<int> distances;
     for (uint32_t now = 0; now < 1000; now++) {
         size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
         from_bus(odometry_frame(3, 1), now);
         comm_unit_tick(&unit, now);
-        relays_in_the_second += to_pc_with(RONNY_HDR_ODOMETRY) - before;
+        if (to_pc_with(RONNY_HDR_ODOMETRY) != before) {
+            ronny_message message{};
+            ASSERT_TRUE(ronny_unpack(RONNY_DIALECT_STANDARD, hw.uart.back().data(), hw.uart.back().size(), &message));
+            distances.push_back(message.u.odometry.distance_mm);
+        }
     }
-    EXPECT_EQ(relays_in_the_second, 5u); // at 0, 200, 400, 600 and 800 ms
-    // Afterwards the carried rest drains, one saturated relay per period.
-    for (uint32_t now = 1000; now < 10000; now += RELAY_ODOMETRY_PERIOD_MS) {
-        comm_unit_tick(&unit, now);
-    }
+    // The first at once, then each time 100 mm are summed (34 frames, 102 mm):
+    // every relay tells what was driven in the 34 ms before it.
+    ASSERT_EQ(distances.size(), 30u);
+    EXPECT_EQ(distances[0], 3);
+    for (size_t i = 1; i < distances.size(); i++)
+        EXPECT_EQ(distances[i], 102) << i;
+    // Afterwards the rest goes within a period.
+    comm_unit_tick(&unit, 1200);
     long sent_distance = 0;
     long sent_rotation = 0;
     for (const Bytes &frame : hw.uart) {

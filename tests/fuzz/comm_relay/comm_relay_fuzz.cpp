@@ -6,7 +6,9 @@
 //    valid frame (to the bus: a PC message to its receiver's address);
 //  - odometry is conserved: what the bus brought is what the PC took plus
 //    what the unit still holds (a refused relay is given back), and no two
-//    tries to relay it are closer than RELAY_ODOMETRY_PERIOD_MS;
+//    tries to relay it are closer than RELAY_ODOMETRY_PERIOD_MS, unless the
+//    later one carries at least RELAY_ODOMETRY_EARLY and they are at least
+//    RELAY_ODOMETRY_EARLY_GAP_MS apart;
 //  - the first and every fifth 0x40 is relayed at once as 0xB0 with the same
 //    distances;
 //  - the bus health (0xB1) goes at most once per period.
@@ -54,7 +56,11 @@ int uartWrite(void *context, const uint8_t *bytes, uint8_t length)
         // A message for the PC, as it came from the bus.
         check(length == h->deliveredLength && std::memcmp(bytes, h->delivered, length) == 0);
     } else if (message.id == RONNY_MSG_ODOMETRY) {
-        check(!h->odometryTried || h->now - h->lastOdometryTry >= RELAY_ODOMETRY_PERIOD_MS);
+        const bool early = std::abs(int(message.u.odometry.distance_mm)) >= RELAY_ODOMETRY_EARLY ||
+                           std::abs(int(message.u.odometry.rotation_deg)) >= RELAY_ODOMETRY_EARLY;
+        const uint32_t since = h->now - h->lastOdometryTry;
+        check(!h->odometryTried || since >= RELAY_ODOMETRY_PERIOD_MS ||
+              (early && since >= RELAY_ODOMETRY_EARLY_GAP_MS));
         h->odometryTried = true;
         h->lastOdometryTry = h->now;
     } else if (message.id == RONNY_MSG_SENSOR_RELAY) {
