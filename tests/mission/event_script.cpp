@@ -1,4 +1,4 @@
-#include "event_script.hpp"
+#include "tests/mission/event_script.hpp"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "event_script.hpp"
+#include "tests/mission/event_script.hpp"
 #include "mission/mission_tracker.hpp"
 
 using namespace ronny::mission;

@@ -5,7 +5,7 @@
 // during the grab's excursion, the whole map sent again at the end).
 #include <gtest/gtest.h>
 
-#include "event_script.hpp"
+#include "tests/mission/event_script.hpp"
 #include "mission/phase_inference.hpp"
 
 using namespace ronny::mission;

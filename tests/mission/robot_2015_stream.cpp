@@ -1,4 +1,4 @@
-#include "robot_2015_stream.hpp"
+#include "tests/mission/robot_2015_stream.hpp"
 
 #include <cstdlib>
 

@@ -22,12 +22,12 @@
 #include <string>
 #include <vector>
 
-#include "maze_file.hpp"
-#include "maze_generate.hpp"
+#include "sim/maze_file.hpp"
+#include "sim/maze_generate.hpp"
 #include "mission/mission_tracker.hpp"
-#include "mission_run.hpp"
+#include "sim/mission_run.hpp"
 #include "recording/timed_decoder.hpp"
-#include "robot_2015_stream.hpp"
+#include "tests/mission/robot_2015_stream.hpp"
 
 using namespace ronny;
 using namespace ronny::mission;

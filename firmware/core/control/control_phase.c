@@ -1,7 +1,7 @@
 /* The mission phase reported to the PC; see control_phase.h. */
-#include "control_phase.h"
+#include "core/control/control_phase.h"
 
-#include "control_unit.h"
+#include "core/control/control_unit.h"
 
 void control_phase_init(control_phase_report *report)
 {

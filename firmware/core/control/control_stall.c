@@ -1,5 +1,5 @@
 /* The wheels driven but not turning; see control_stall.h. */
-#include "control_stall.h"
+#include "core/control/control_stall.h"
 
 void control_stall_init(control_stall_watch *watch)
 {

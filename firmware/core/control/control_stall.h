@@ -21,8 +21,8 @@
 
 #include <stdint.h>
 
-#include "control_drive.h"
-#include "ronny_protocol.h"
+#include "core/control/control_drive.h"
+#include "protocol/ronny_protocol.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -2,8 +2,8 @@
 // aborts a mission whose wheels do not turn, as exact bytes on the bus.
 #include <gtest/gtest.h>
 
-#include "bus_address.h"
-#include "control_test_io.hpp"
+#include "core/bus/bus_address.h"
+#include "tests/firmware/core/control/control_test_io.hpp"
 
 using control_test::Fixture;
 using control_test::kOpen;
