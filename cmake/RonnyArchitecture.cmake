@@ -26,14 +26,15 @@ ronny_may_link(ronny::recording        ronny::protocol_cpp ronny::version)
 ronny_may_link(ronny::os)
 ronny_may_link(ronny::mission_score)
 ronny_may_link(ronny::mission          ronny::mission_score ronny::recording ronny::protocol_cpp)
-ronny_may_link(ronny::model            ronny::recording ronny::protocol_cpp Qt6::Core)
+ronny_may_link(ronny::model            ronny::mission ronny::recording ronny::protocol_cpp Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)
 ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol ronny::version Qt6::Core)
 ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model ronny::version Qt6::Gui Qt6::Widgets)
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
                                        Qt6::Widgets)
 ronny_may_link(ronny-station           ronny::station)
-ronny_may_link(ronny                   ronny::protocol_cpp ronny::recording ronny::sim ronny::os ronny::version)
+ronny_may_link(ronny                   ronny::protocol_cpp ronny::recording ronny::mission ronny::sim ronny::os
+                                       ronny::version)
 # firmware/core: C99, nothing but the protocol library and each other
 ronny_may_link(ronny::fw_bus           ronny::protocol)
 ronny_may_link(ronny::fw_control       ronny::fw_bus ronny::protocol)
@@ -51,8 +52,8 @@ ronny_may_link(ronny::sim              ronny::sim_world ronny::fw_control ronny:
 ronny_may_link(ronny::emu_bus)
 ronny_may_link(ronny::emu              ronny::emu_bus ronny::sim_world PkgConfig::SIMAVR)
 ronny_may_link(ronny::emu_leak_suppressions)
-ronny_may_link(ronny-emu               ronny::emu ronny::emu_leak_suppressions ronny::sim ronny::os ronny::version
-                                       nlohmann_json::nlohmann_json)
+ronny_may_link(ronny-emu               ronny::emu ronny::emu_leak_suppressions ronny::sim ronny::recording ronny::os
+                                       ronny::version nlohmann_json::nlohmann_json)
 
 # The name of a target or link item in the table's terms.
 function(ronny_architecture_name item out)

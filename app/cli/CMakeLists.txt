@@ -12,6 +12,7 @@ add_executable(ronny
     recording_input.cpp
     help_argument.cpp
     cmd_export.cpp
+    cmd_report.cpp
     csv_rows.cpp
     cmd_replay.cpp
     cmd_maze.cpp
@@ -19,6 +20,7 @@ add_executable(ronny
     cmd_mission.cpp
     emulator_program.cpp
     cmd_emu.cpp)
-target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::sim ronny::os ronny::version)
+target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::mission ronny::sim ronny::os
+                                    ronny::version)
 ronny_warnings(ronny)
 ronny_program(ronny)

@@ -26,7 +26,7 @@ namespace {
 
 constexpr const char *kMissionUsage =
     "usage: ronny mission --maze FILE [--seed N] [--json] [--record FILE] [--trace]\n"
-    "       ronny mission --emulated --maze FILE [--seed N] [--json] [--images DIR]\n"
+    "       ronny mission --emulated --maze FILE [--seed N] [--json] [--record FILE] [--images DIR]\n"
     "  --trace     print the robot's state every 10 ms of simulated time to stderr\n"
     "  --emulated  run the firmware images on emulated chips (ronny-emu) instead of the simulator\n";
 
@@ -123,7 +123,7 @@ int runEmulatedMission(const std::vector<std::string> &args)
 {
     std::vector<std::string> forwarded{"mission"};
     for (const std::string &arg : args) {
-        if (arg == "--record" || arg == "--trace") {
+        if (arg == "--trace") {
             std::fprintf(stderr, "ronny mission: %s works with the simulator only, not with --emulated\n%s",
                          arg.c_str(), kMissionUsage);
             return 2;

@@ -10,6 +10,7 @@ int runMaze(const std::vector<std::string> &args);
 int runSim(const std::vector<std::string> &args);
 int runMission(const std::vector<std::string> &args);
 int runEmu(const std::vector<std::string> &args);
+int runReport(const std::vector<std::string> &args);
 
 const std::vector<Subcommand> &subcommands()
 {
@@ -21,6 +22,9 @@ const std::vector<Subcommand> &subcommands()
         {"export", "export FILE|- --csv [--dialect standard|2015]",
          "a recording's sensor readings as CSV (time, five distances, distance driven)",
          runExport},
+        {"report", "report FILE|- [--json] [--manual-corrections N] [--package-outside-cm CM]",
+         "a recording's mission report: phases, mapping/rescue/total time by the rules, the run",
+         runReport},
         {"replay", "replay FILE --pty [--speed X]",
          "play a recording's robot side into a new pseudo-terminal (path on stdout)", runReplay},
         {"maze", "maze check FILE | maze generate --seed N [--size 15] [--loops K] [--fill 0.5]",

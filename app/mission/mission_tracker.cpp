@@ -407,9 +407,22 @@ PathVerdict judgePath(const Mission &mission)
     return verdict;
 }
 
+// The score if the mission ended at the status's time: its times so far
+// (rescue 0 while mapping runs) through the competition's rules.
+std::optional<double> scoreSoFar(const Mission &mission, const MissionStatus &status, ScoreInputs inputs)
+{
+    if (!mission.startUs)
+        return std::nullopt;
+    if (mission.ended())
+        return status.score.totalS;
+    inputs.mappingTimeS = status.mappingS.value_or(0.0);
+    inputs.rescueTimeS = status.rescueS.value_or(0.0);
+    return mission::scoreOf(inputs).totalS;
+}
+
 } // namespace
 
-Score MissionTracker::scoreOf(const Mission &mission) const
+ScoreInputs MissionTracker::scoreInputsOf(const Mission &mission) const
 {
     ScoreInputs inputs;
     inputs.mappingTimeS = mappingTimeS(mission);
@@ -418,8 +431,10 @@ Score MissionTracker::scoreOf(const Mission &mission) const
     inputs.manualCorrections = judge_.manualCorrections;
     inputs.packageOutsideGoalCm = judge_.packageOutsideGoalCm.value_or(0.0);
     inputs.pickedUpAutonomously = mission.pickedUpUs.has_value() && !judge_.packageLoadedByHand;
-    return mission::scoreOf(inputs);
+    return inputs;
 }
+
+Score MissionTracker::scoreOf(const Mission &mission) const { return mission::scoreOf(scoreInputsOf(mission)); }
 
 MissionResult MissionTracker::resultOf(const Mission &mission) const
 {
@@ -468,6 +483,7 @@ MissionStatus MissionTracker::status(std::optional<uint64_t> nowUs) const
         if (status.rescueRunning)
             status.rescueS = secondsBetween(*mission->mappingEndUs, now);
     }
+    status.scoreSoFarS = scoreSoFar(*mission, status, scoreInputsOf(*mission));
     return status;
 }
 

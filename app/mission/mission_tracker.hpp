@@ -118,6 +118,11 @@ struct MissionStatus {
     std::optional<double> rescueS;
     bool rescueRunning = false;
     Score score;                       // of the times as they stand
+    // The score if the mission ended now, by the same rules: mapping so far
+    // + 3 x rescue so far + the penalties known so far - the pick-up bonus
+    // once earned (900 s once over the time limit). Empty before the start
+    // button; once the mission ended, its final score.
+    std::optional<double> scoreSoFarS;
     MissionResult result = MissionResult::Running;
     int squaresExplored = 0;
     std::optional<int> squaresDrivable; // the maze's, when the station knows it
@@ -154,6 +159,7 @@ public:
     const JudgeInputs &judgeInputs() const { return judge_; }
     // The maze's drivable squares, when the station knows the maze.
     void setSquaresDrivable(std::optional<int> squares) { squaresDrivable_ = squares; }
+    std::optional<int> squaresDrivable() const { return squaresDrivable_; }
 
     Phase phase() const { return phase_; }
     PhaseSource phaseSource() const { return reported_ ? PhaseSource::Reported : PhaseSource::Inferred; }
@@ -173,6 +179,7 @@ public:
     std::optional<double> rescueTimeS(const Mission &mission) const;
 
 private:
+    ScoreInputs scoreInputsOf(const Mission &mission) const;
     void applyReceived(uint64_t timeUs, const ronny::Message &message);
     void followSilence(uint64_t timeUs);
     void changePhase(uint64_t timeUs, Phase phase, Square square, PhaseSource source);

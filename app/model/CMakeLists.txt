@@ -6,6 +6,7 @@ ronny_app_library(model
     ir_sensors.hpp ir_sensors.cpp
     link_health.hpp link_health.cpp
     link_stats.hpp link_stats.cpp
+    mission_model.hpp mission_model.cpp
     map_window.hpp map_window.cpp
     map_model.hpp map_model.cpp
     pose_estimate.hpp pose_estimate.cpp
@@ -16,4 +17,4 @@ ronny_app_library(model
     series_extremes.hpp series_extremes.cpp
     protocol_log.hpp protocol_log.cpp
     station_models.hpp station_models.cpp)
-target_link_libraries(ronny_model PUBLIC ronny::recording ronny::protocol_cpp Qt6::Core)
+target_link_libraries(ronny_model PUBLIC ronny::mission ronny::recording ronny::protocol_cpp Qt6::Core)

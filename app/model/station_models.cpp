@@ -26,6 +26,7 @@ void StationModels::apply(std::vector<recording::TimedEvent> events)
     robot_.endBatch();
     map_.endBatch();
     tuning_.apply(events);
+    mission_.apply(events, suspects);
     const auto added = static_cast<int>(events.size());
     log_.add(std::move(events));
     // The log may have dropped old rows to make room: count from its end.
@@ -47,6 +48,7 @@ void StationModels::clearAllButTheMap()
     history_.clear();
     log_.clear();
     tuning_.clear();
+    mission_.clear();
     plausibility_.reset();
 }
 
@@ -56,6 +58,7 @@ void StationModels::startSession(bool keepMap)
         map_.clear();
     }
     clearAllButTheMap();
+    mission_.startSession();
     stats_.reset();
 }
 

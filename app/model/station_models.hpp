@@ -11,6 +11,7 @@
 #include "model/link_health.hpp"
 #include "model/link_stats.hpp"
 #include "model/map_model.hpp"
+#include "model/mission_model.hpp"
 #include "model/plausibility_check.hpp"
 #include "model/protocol_log.hpp"
 #include "model/regulator_tuning.hpp"
@@ -39,6 +40,8 @@ public:
     const RegulatorTuning &tuning() const { return tuning_; }
     ProtocolLog &log() { return log_; }
     const ProtocolLog &log() const { return log_; }
+    MissionModel &mission() { return mission_; }
+    const MissionModel &mission() const { return mission_; }
 
     // Applies decoded events in order. Every event of either direction goes
     // into the protocol log; what the robot sent changes the map, the robot
@@ -76,6 +79,7 @@ private:
     ProtocolLog log_;
     PlausibilityCheck plausibility_;
     RegulatorTuning tuning_;
+    MissionModel mission_;
     bool plausibilityChecked_ = true;
 };
 

@@ -68,6 +68,10 @@ QByteArray calibrateTapeSensorFrame() { return frameOf(ronny_pack_calibrate_tape
 
 QByteArray requestRegulatorSettingsFrame() { return frameOf(ronny_pack_request_regulator_settings); }
 
+QByteArray requestMissionPhaseFrame() { return frameOf(ronny_pack_request_mission_phase); }
+
+QByteArray robotStateRequestFrames() { return requestRegulatorSettingsFrame() + requestMissionPhaseFrame(); }
+
 std::optional<uint8_t> gainByte(int gain)
 {
     if (gain < 0 || gain > kMaxGain || gain % kGainStep != 0) {

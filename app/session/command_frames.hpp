@@ -32,6 +32,11 @@ QByteArray setMotorTrimFrame(int8_t trim);
 QByteArray calibrateTapeSensorFrame();
 // Asks the control unit for a 0x36 report of its regulator settings.
 QByteArray requestRegulatorSettingsFrame();
+// Asks the control unit for a 0x37 report of its mission phase.
+QByteArray requestMissionPhaseFrame();
+// What the station asks a standard-dialect robot when a link opens: its
+// regulator settings, then its mission phase.
+QByteArray robotStateRequestFrames();
 
 constexpr int kGainStep = RONNY_GAIN_UNIT;
 constexpr int kMaxGainByte = 255;

@@ -95,6 +95,8 @@ void Session::attach(std::unique_ptr<link::Link> link)
     linkWasOpen_ = false;
     // A replay shows the recorded session alone, map included.
     models_.startSession(linkIsLive_ && keepMapOnNewLink_);
+    if (const link::SimLink *sim = simulation())
+        models_.mission().setSquaresDrivable(sim->maze().explorableSquares());
     connect(link_.get(), &link::Link::batchDecoded, this, &Session::deliver);
     connect(link_.get(), &link::Link::bytesWritten, this, [this](qint64 bytes) { models_.stats().addBytesOut(bytes); });
     connect(link_.get(), &link::Link::stateChanged, this, [this](link::LinkState state, const QString &text) {
@@ -125,10 +127,11 @@ void Session::close()
 
 void Session::askForRobotSettings(link::LinkState state)
 {
-    // The 2015 control unit knows no 0xCA: its settings stay unknown.
+    // The 2015 control unit knows neither 0xCA nor 0xCC: its settings stay
+    // unknown and its phase is inferred (docs/mission.md).
     const bool standardRobot = simulation() || dialect_ == RONNY_DIALECT_STANDARD;
     if (state == link::LinkState::Open && linkIsLive_ && standardRobot) {
-        send(requestRegulatorSettingsFrame());
+        send(robotStateRequestFrames());
     }
 }
 
@@ -151,6 +154,7 @@ void Session::followHealth(link::LinkState state)
     case link::LinkState::Lost:
     case link::LinkState::Failed:
         health.linkLost(nowMs());
+        models_.mission().noteLinkLost(tr("link lost"));
         healthTimer_.start(kHealthIntervalMs);
         break;
     case link::LinkState::Closed:

@@ -82,8 +82,8 @@ add_executable(ronny-emu
     emu_mission_command.cpp
     emu_run.cpp
     emu_bench.cpp)
-target_link_libraries(ronny-emu PRIVATE ronny_emu ronny_emu_leak_suppressions ronny::sim ronny::os ronny::version
-                                        nlohmann_json::nlohmann_json)
+target_link_libraries(ronny-emu PRIVATE ronny_emu ronny_emu_leak_suppressions ronny::sim ronny::recording ronny::os
+                                        ronny::version nlohmann_json::nlohmann_json)
 set_target_properties(ronny-emu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RONNY_BUILD_BIN_DIR})
 add_dependencies(ronny-emu ronny_emu_images)
 ronny_warnings(ronny-emu)

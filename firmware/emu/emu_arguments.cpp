@@ -14,8 +14,9 @@ const char *const kEmuUsage =
     "  serve   --maze FILE [--seed N] [--mode autonomous|manual] --pty [--report FILE]\n"
     "          the robot on emulated chips behind a new pseudo-terminal (path on the first line);\n"
     "          the start button is pressed when a client first opens it\n"
-    "  mission --maze FILE [--seed N] [--json]\n"
-    "          a whole autonomous mission, scored as `ronny mission` scores it\n"
+    "  mission --maze FILE [--seed N] [--json] [--record FILE]\n"
+    "          a whole autonomous mission, scored as `ronny mission` scores it; --record writes\n"
+    "          what the PC received as a session file (link \"emulator\")\n"
     "  run     --maze FILE [--seconds S] [--start-after S] [--mode autonomous|manual] [--trace]\n"
     "          run for S emulated seconds and print what the chips did\n"
     "  bench   [--maze FILE]...\n"
@@ -84,7 +85,8 @@ Result readEmuArguments(const std::vector<std::string> &args)
             continue;
         }
         static const char *const kValued[] = {"--maze",   "--seed",    "--mode",    "--seconds", "--start-after",
-                                              "--report", "--images",  "--control", "--sensor",  "--comm"};
+                                              "--report", "--record",  "--images",  "--control", "--sensor",
+                                              "--comm"};
         bool known = false;
         for (const char *name : kValued)
             known = known || arg == name;
@@ -111,6 +113,8 @@ Result readEmuArguments(const std::vector<std::string> &args)
             (arg == "--seconds" ? parsed.seconds : parsed.startAfter) = number;
         } else if (arg == "--report") {
             parsed.report = value;
+        } else if (arg == "--record") {
+            parsed.record = value;
         } else if (arg == "--images") {
             directory = value;
         } else {
@@ -124,6 +128,8 @@ Result readEmuArguments(const std::vector<std::string> &args)
         return fail(parsed.mazes.empty() ? "--maze FILE is missing" : "one --maze, please");
     if (parsed.command == "serve" && !parsed.pty)
         return fail("choose where to serve the link (--pty)");
+    if (!parsed.record.empty() && parsed.command != "mission")
+        return fail("--record works with mission only");
     return parsed;
 }
 

@@ -23,6 +23,7 @@ struct EmuArguments {
     double seconds = 10.0;     // run: how long
     double startAfter = -1.0;  // run: press start after this many seconds (never when negative)
     std::string report;        // serve: a JSON summary written here on exit
+    std::string record;        // mission: what the PC received, as a session file
     EmulatorImages images;
 
     // The robot's options these arguments choose (seed, switch position).

@@ -40,6 +40,14 @@ std::vector<Square> Maze::squaresOf(Cell cell) const
     return found;
 }
 
+int Maze::explorableSquares() const
+{
+    int count = 0;
+    for (const Square &square : drivableSquares())
+        count += at(square) != Cell::Start ? 1 : 0;
+    return count;
+}
+
 std::vector<Square> Maze::drivableSquares() const
 {
     std::vector<Square> found;

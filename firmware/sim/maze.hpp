@@ -63,6 +63,9 @@ public:
     std::vector<Square> squaresOf(Cell cell) const;
     // Drivable squares, the start area included.
     std::vector<Square> drivableSquares() const;
+    // How many squares a mission can explore: the drivable ones but the
+    // start area (the judge's and the station's "of" of squares explored).
+    int explorableSquares() const;
 
     // The single start area and goal (nullopt when there is not exactly one).
     std::optional<Square> start() const;

@@ -117,8 +117,7 @@ MissionReport MissionObserver::report(const World &world, const PcStreamMonitor 
         else
             ++r.squaresMisreported;
     }
-    for (const Square &square : maze_.drivableSquares())
-        r.squaresDrivable += maze_.at(square) != Cell::Start ? 1 : 0;
+    r.squaresDrivable = maze_.explorableSquares();
 
     const Package &package = world.package();
     const Point packageAt = package.place() == PackagePlace::InClaw    ? world.clawPoint()

@@ -10,6 +10,7 @@ add_executable(cli_tests
   recording_commands_test.cpp
   hostile_input_test.cpp
   sim_commands_test.cpp
+  report_test.cpp
   sim_pty_test.cpp)
 # ronny::protocol_cpp brings the C library (to build input streams) and
 # nlohmann json; the recording test files write recordings from chunks.
@@ -20,6 +21,10 @@ target_compile_definitions(cli_tests PRIVATE
   RONNY_CLI_WORK_DIR="${RONNY_CLI_WORK_DIR}"
   RONNY_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples"
   RONNY_MAZES_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
+if(RONNY_SANITIZE)
+  # The generated mazes of report_test.cpp run their first seeds only.
+  target_compile_definitions(cli_tests PRIVATE RONNY_SANITIZED_BUILD)
+endif()
 ronny_warnings(cli_tests)
 # The tests run the binary: build it whenever the tests are built.
 add_dependencies(cli_tests ronny)

@@ -104,11 +104,12 @@ TEST(CliMission, JsonHasExactlyTheListedKeysAndTheExitStatusFollowsThem)
     EXPECT_EQ(json["optimal_path_squares"], 6);
     EXPECT_EQ(json["squares_drivable"], 6);
     // The rules' total: mapping + 3 x rescue, less 30 s for the package the claw picked up.
-    if (json["completed"].get<bool>() && json["shortest_path_correct"].get<bool>() && json["package_in_goal"].get<bool>())
+    if (json["completed"].get<bool>() && json["shortest_path_correct"].get<bool>() && json["package_in_goal"].get<bool>()) {
         EXPECT_NEAR(json["total_time_s"].get<double>(),
                     json["mapping_time_s"].get<double>() + 3 * json["rescue_time_s"].get<double>() -
                         (json["package_picked_up"].get<bool>() ? 30.0 : 0.0),
                     0.002);
+    }
     const bool success = json["completed"].get<bool>() && json["shortest_path_correct"].get<bool>() &&
                          json["collisions"].get<int>() == 0 && json["package_in_goal"].get<bool>();
     EXPECT_EQ(result.status, success ? 0 : 1);

@@ -7,7 +7,8 @@ add_executable(mission_tests
     score_test.cpp
     phase_inference_test.cpp
     mission_tracker_test.cpp
-    simulated_missions_test.cpp)
+    simulated_missions_test.cpp
+    recording_report_test.cpp)
 target_link_libraries(mission_tests PRIVATE ronny::mission ronny::sim GTest::gtest_main)
 target_compile_definitions(mission_tests PRIVATE RONNY_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
 ronny_warnings(mission_tests)

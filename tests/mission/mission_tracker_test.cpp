@@ -218,4 +218,52 @@ TEST(MissionTracker, BurstsOfDecoderErrorsAreOneEventWithACount)
     EXPECT_EQ(events[1].count, 1);
 }
 
+// The script's events up to `seconds`: the tracker as it stands live then.
+MissionTracker trackUntil(const EventScript &script, double seconds)
+{
+    MissionTracker tracker;
+    for (const ronny::recording::TimedEvent &event : script.events())
+        if (event.timeUs <= us(seconds))
+            tracker.apply(event);
+    return tracker;
+}
+
+// The score "if it ended now", counted by the rules (mapping + 3 x rescue,
+// the 30 s bonus once the package was picked up autonomously), by hand from
+// the script's times: the start at 1.0 s, the mapping line at 20.75 s, the
+// pick-up at 25.0 s.
+TEST(MissionTracker, TheScoreSoFarCountsTheTimesAsTheyStand)
+{
+    const EventScript script = reportedMission();
+    EXPECT_FALSE(trackUntil(script, 0.5).status(us(0.5)).scoreSoFarS) << "before the start button";
+
+    const MissionStatus mapping = trackUntil(script, 10.0).status(us(10.0));
+    ASSERT_TRUE(mapping.scoreSoFarS);
+    EXPECT_NEAR(*mapping.scoreSoFarS, 9.0, 1e-9); // 9 s of mapping, no rescue, no bonus yet
+    EXPECT_DOUBLE_EQ(mapping.score.totalS, 900.0) << "the heat's own score stays unfinished";
+
+    const MissionStatus beforePickUp = trackUntil(script, 24.0).status(us(24.0));
+    ASSERT_TRUE(beforePickUp.scoreSoFarS);
+    EXPECT_NEAR(*beforePickUp.scoreSoFarS, 19.75 + 3 * 3.25, 1e-9); // 29.5
+
+    const MissionStatus rescue = trackUntil(script, 26.0).status(us(26.0));
+    ASSERT_TRUE(rescue.scoreSoFarS);
+    EXPECT_NEAR(*rescue.scoreSoFarS, 19.75 + 3 * 5.25 - 30.0, 1e-9); // 5.5
+
+    const MissionTracker done = track(script);
+    ASSERT_TRUE(done.status().scoreSoFarS);
+    EXPECT_NEAR(*done.status().scoreSoFarS, 19.75 + 3 * 12.0675 - 30.0, 1e-9) << "the final score";
+}
+
+TEST(MissionTracker, TheScoreSoFarIsFifteenMinutesOverTheLimitAndAfterAnAbort)
+{
+    EventScript s;
+    s.at(1.0).phase(Phase::ENTER_MAZE, 17, 16).at(2.0).phase(Phase::SEARCH, 16, 16);
+    const MissionTracker running = track(s, false);
+    EXPECT_NEAR(*running.status(us(300.0)).scoreSoFarS, 299.0, 1e-9);
+    EXPECT_DOUBLE_EQ(*running.status(us(302.0)).scoreSoFarS, 900.0) << "over 5 minutes";
+    s.at(9.0).phase(Phase::ABORTED_COLLISION, 14, 16);
+    EXPECT_DOUBLE_EQ(*track(s).status(us(20.0)).scoreSoFarS, 900.0);
+}
+
 } // namespace

@@ -35,9 +35,9 @@ using namespace ronny::mission;
 namespace {
 
 #ifdef RONNY_SANITIZED_BUILD
-constexpr uint64_t kLastSeed = 3;
+constexpr uint64_t kLastSimulatedSeed = 3;
 #else
-constexpr uint64_t kLastSeed = 20;
+constexpr uint64_t kLastSimulatedSeed = 20;
 #endif
 
 // What the PC received, decoded as the station decodes a recording.
@@ -167,7 +167,7 @@ TEST(SimulatedMissions, EveryBundledMazeInBothDialects)
 
 TEST(SimulatedMissions, GeneratedMazesInBothDialects)
 {
-    for (uint64_t seed = 1; seed <= kLastSeed; ++seed) {
+    for (uint64_t seed = 1; seed <= kLastSimulatedSeed; ++seed) {
         sim::MazeGenerateOptions shape;
         shape.seed = seed;
         checkMission("generated maze seed " + std::to_string(seed), sim::generateMaze(shape), seed);

@@ -7,6 +7,7 @@ ronny_station_tests(model
     ir_sensors_test.cpp
     link_stats_test.cpp
     link_health_test.cpp
+    mission_model_test.cpp
     plausibility_check_test.cpp
     regulator_tuning_test.cpp
     sensor_history_test.cpp

@@ -9,6 +9,7 @@
 #include "tests/support/pty_pair.hpp"
 #include "tests/support/robot_frames.hpp"
 #include "tests/support/stable_port_name.hpp"
+#include "tests/support/timed_events.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;
@@ -81,8 +82,9 @@ TEST(SessionsOverPty, EveryOpeningStartsANewEmptySessionAndKeepsTheMapAsChosen)
     session.close();
     session.openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return linkIs(session, LinkState::Open); }));
-    // Only the new session's first words: asking the robot for its settings.
-    ASSERT_TRUE(waitUntil([&] { return session.models().log().rowCount() == 1; }));
+    // Only the new session's first words: asking the robot for its settings and phase.
+    const int opening = openingRequestRows();
+    ASSERT_TRUE(waitUntil([&] { return session.models().log().rowCount() == opening; }));
     EXPECT_EQ(session.models().log().entry(0).direction, ronny::recording::Direction::Sent);
     EXPECT_TRUE(session.models().history().isEmpty());
     EXPECT_FALSE(session.models().robot().distances().has_value());
@@ -91,8 +93,8 @@ TEST(SessionsOverPty, EveryOpeningStartsANewEmptySessionAndKeepsTheMapAsChosen)
     EXPECT_EQ(session.models().map().cell(QPoint(16, 16)), CellState::Drivable); // kept: the default
     // The new session's clock starts at zero.
     robot.write(relayFrame(kMm));
-    ASSERT_TRUE(waitUntil([&] { return session.models().log().rowCount() == 2; }));
-    EXPECT_LT(session.models().log().entry(1).timeUs, 2'000'000u);
+    ASSERT_TRUE(waitUntil([&] { return session.models().log().rowCount() == opening + 1; }));
+    EXPECT_LT(session.models().log().entry(opening).timeUs, 2'000'000u);
 
     session.setKeepMapOnNewLink(false);
     session.close();

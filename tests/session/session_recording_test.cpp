@@ -43,7 +43,7 @@ TEST(SessionRecording, RecordsEveryByteBothWaysWithTheLinkInTheHeader)
     ASSERT_TRUE(waitUntil([&] {
         const auto recording = ronny::recording::readRecordingFile(path.toStdString());
         return bytesOf(recording, Direction::Received) == received &&
-               bytesOf(recording, Direction::Sent) == requestRegulatorSettingsFrame() + sent;
+               bytesOf(recording, Direction::Sent) == robotStateRequestFrames() + sent;
     }));
     const auto recording = ronny::recording::readRecordingFile(path.toStdString());
     ASSERT_TRUE(recording.readable());

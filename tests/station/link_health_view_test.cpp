@@ -13,6 +13,7 @@
 #include "tests/support/stable_port_name.hpp"
 #include "tests/support/temporary_settings.hpp"
 #include "widgets/link_banner.hpp"
+#include "tests/support/timed_events.hpp"
 
 using namespace ronny::link;
 using namespace ronny::model;
@@ -104,13 +105,14 @@ TEST(LinkHealthView, ANewOpeningStartsAnEmptySessionAndTheMapIsKeptOrClearedAsCh
     window.session().openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     robot.write(squareFrame(16, 16) + relayFrame(kMm));
-    // With the station's request for the robot's settings.
-    ASSERT_TRUE(waitUntil([&] { return window.protocolInspector()->table()->model()->rowCount() == 3; }));
+    // With the station's requests for the robot's settings and phase.
+    const int opening = openingRequestRows();
+    ASSERT_TRUE(waitUntil([&] { return window.protocolInspector()->table()->model()->rowCount() == opening + 2; }));
 
     window.connectionBar()->closeButton()->click();
     window.session().openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
-    ASSERT_TRUE(waitUntil([&] { return window.protocolInspector()->table()->model()->rowCount() == 1; }));
+    ASSERT_TRUE(waitUntil([&] { return window.protocolInspector()->table()->model()->rowCount() == opening; }));
     EXPECT_EQ(window.session().models().log().entry(0).direction, ronny::recording::Direction::Sent);
     EXPECT_TRUE(window.sensorPlotPanel()->plot()->lines(0, {0, 100}, 500).empty());
     EXPECT_EQ(window.sensorPanel()->drawing()->distanceText(RONNY_IR_FRONT), QStringLiteral("no reading yet"));

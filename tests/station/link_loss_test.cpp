@@ -70,10 +70,10 @@ TEST(LinkLoss, StationShowsItKeepsStateAndReconnects)
     QByteArray sent;
     ASSERT_TRUE(waitUntil([&] {
         sent += newRobot->readAvailable();
-        return sent.size() > requestRegulatorSettingsFrame().size();
+        return sent.size() > robotStateRequestFrames().size();
     }));
     window.teleop().releaseAll();
-    // Back, the station first asks the robot for its settings again.
-    EXPECT_TRUE(sent.startsWith(requestRegulatorSettingsFrame()));
-    EXPECT_EQ(static_cast<uint8_t>(sent[requestRegulatorSettingsFrame().size()]), RONNY_HDR_DRIVE_FORWARD);
+    // Back, the station first asks the robot for its settings and its phase again.
+    EXPECT_TRUE(sent.startsWith(robotStateRequestFrames()));
+    EXPECT_EQ(static_cast<uint8_t>(sent[robotStateRequestFrames().size()]), RONNY_HDR_DRIVE_FORWARD);
 }

@@ -12,6 +12,7 @@
 #include "tests/support/robot_frames.hpp"
 #include "tests/support/scanned_replay.hpp"
 #include "tests/support/temporary_settings.hpp"
+#include "tests/support/timed_events.hpp"
 
 using namespace ronny::link;
 using namespace ronny::model;
@@ -26,14 +27,15 @@ TEST(ProtocolInspector, FedLiveBothWaysAndRebuiltInReplay)
     PtyPair robot;
     window.session().openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
-    // The station's request for the robot's settings, sent on opening.
-    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 1; }));
+    // The station's requests for the robot's settings and phase, sent on opening.
+    const int opening = openingRequestRows();
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == opening; }));
     robot.write(positionFrame(1, 2));
-    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 2; }));
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == opening + 1; }));
     window.tuningPanel()->calibrateButton()->click();
     // The sent frame comes back decoded from the link, as a recording has it.
-    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 3; }));
-    EXPECT_EQ(cell(window.session().models().log(), 2, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == opening + 2; }));
+    EXPECT_EQ(cell(window.session().models().log(), opening + 1, ProtocolLog::DirectionColumn), QStringLiteral("tx"));
 
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("s.ronnyrec"));

@@ -12,6 +12,7 @@
 #include "tests/support/robot_frames.hpp"
 #include "tests/support/session_files.hpp"
 #include "tests/support/temporary_settings.hpp"
+#include "tests/support/timed_events.hpp"
 
 using namespace ronny::link;
 using namespace ronny::station;
@@ -33,7 +34,8 @@ TEST(SuspectFrames, AreCountedMarkedKeptOutOfTheViewsAndRecorded)
     const QByteArray bytes = positionFrame(16, 16) + relayFrame(real) + odometryFrame(5, 0) + relayFrame(corrupt) +
                              positionFrame(1, 30) + relayFrame(real);
     robot.write(bytes);
-    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 7; })); // and the request sent
+    // The six frames and the requests sent on opening.
+    ASSERT_TRUE(waitUntil([&] { return window.session().models().log().rowCount() == 6 + openingRequestRows(); }));
     ASSERT_TRUE(waitUntil([&] { return window.linkStatusBar()->suspectText() == QStringLiteral("suspect frames: 2"); }))
         << window.linkStatusBar()->suspectText().toStdString();
 

@@ -17,8 +17,10 @@ void StationOverPty::SetUp()
         << window->connectionBar()->statusText().toStdString();
     // The map has the keyboard focus, as after opening in the real program.
     window->mapPanel()->view()->setFocus();
-    // The station's first words: asking the robot for its regulator settings.
-    ASSERT_EQ(sentWithin(150), session::requestRegulatorSettingsFrame());
+    // The station's first words: asking the robot for its regulator settings
+    // (0xCA) and its mission phase (0xCC).
+    ASSERT_EQ(sentWithin(150), QByteArray("\xCA\xCC", 2));
+    ASSERT_EQ(QByteArray("\xCA\xCC", 2), session::robotStateRequestFrames());
 }
 
 void StationOverPty::TearDown()

@@ -1,5 +1,7 @@
 #include "tests/support/timed_events.hpp"
 
+#include "session/command_frames.hpp"
+
 namespace ronny::test {
 
 std::vector<recording::TimedEvent> received(std::vector<ronny::Event> events, uint64_t timeUs)
@@ -27,5 +29,7 @@ std::vector<ronny::Event> decodedEvents(const QByteArray &bytes, ronny_dialect d
     decoder.feed(reinterpret_cast<const uint8_t *>(bytes.constData()), static_cast<std::size_t>(bytes.size()), events);
     return events;
 }
+
+int openingRequestRows() { return static_cast<int>(decodedEvents(session::robotStateRequestFrames()).size()); }
 
 } // namespace ronny::test

@@ -20,6 +20,9 @@ void appendEvents(const link::DecodedBatch &batch, recording::Direction directio
 // The events of some bytes (a whole stream: an incomplete frame at the end
 // is not reported).
 std::vector<ronny::Event> decodedEvents(const QByteArray &bytes, ronny_dialect dialect = RONNY_DIALECT_STANDARD);
+// The protocol log's rows of what the station asks a robot when a link
+// opens (session::robotStateRequestFrames: the settings, the phase).
+int openingRequestRows();
 
 } // namespace ronny::test
 

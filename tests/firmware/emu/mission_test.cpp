@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "emu/emulated_mission.hpp"
+#include "tests/firmware/emu/report_agreement.hpp"
 #include "tests/firmware/emu/emu_test_support.hpp"
 #include "tests/support/process_runner.hpp"
 
@@ -101,17 +102,12 @@ TEST(Mission, StraightCorridorOnTheEmulatedChips)
     EXPECT_GE(full, tones.highWidths.size() * 99 / 100);
 }
 
-nlohmann::json lastJsonLine(const std::string &out)
-{
-    const size_t end = out.find_last_not_of('\n');
-    const size_t begin = out.find_last_of('\n', end);
-    return nlohmann::json::parse(out.substr(begin == std::string::npos ? 0 : begin + 1, end + 1));
-}
-
 TEST(Mission, RonnyMissionEmulatedScoresAsTheSimulatorDoes)
 {
     const std::string maze = bundledMaze("08-goal-next-to-start.txt");
-    const auto emulated = ronny::test::runProcess({RONNY_CLI_PROGRAM, "mission", "--emulated", "--json", "--maze", maze});
+    const std::string record = std::string(RONNY_EMU_WORK_DIR) + "/mission-08.ronnyrec";
+    const auto emulated = ronny::test::runProcess(
+        {RONNY_CLI_PROGRAM, "mission", "--emulated", "--json", "--maze", maze, "--record", record});
     const auto simulated =
         ronny::test::runProcess({RONNY_CLI_PROGRAM, "mission", "--json", "--maze", maze});
     ASSERT_EQ(simulated.exitStatus, 0) << simulated.err;
@@ -128,6 +124,9 @@ TEST(Mission, RonnyMissionEmulatedScoresAsTheSimulatorDoes)
     EXPECT_EQ(e.at("optimal_path_squares"), s.at("optimal_path_squares"));
     EXPECT_EQ(e.at("collisions").get<int>(), 0);
     EXPECT_TRUE(e.at("package_in_goal").get<bool>());
+    // What the PC received, reported by the station's mission logic, agrees
+    // with the judge (report_agreement_test.cpp does every maze in the release build).
+    expectReportAgrees(record, e, "08-goal-next-to-start");
 }
 
 } // namespace

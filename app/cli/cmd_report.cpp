@@ -1,0 +1,145 @@
+// `ronny report FILE [--json]`: the mission report of a recording, computed
+// by the station's own mission logic (ronny::mission, docs/mission.md): the
+// phases with their times, mapping, rescue and total time by the
+// competition rules, collisions, the package, the distance driven, the
+// regulator settings in force, the versions, and the timeline. A recording
+// that ends during the mission reports "incomplete" with what is known; a
+// damaged one reports what could be read and where the damage is.
+//
+// The judge's own counts go in as options (manual corrections, the
+// package's distance from the goal, a package loaded by hand). The report as
+// a picture (PNG, PDF) is drawn from the same mission::Report.
+#include <charconv>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/help_argument.hpp"
+#include "cli/output.hpp"
+#include "cli/recording_input.hpp"
+#include "cli/stream_args.hpp"
+#include "mission/recording_follow.hpp"
+#include "mission/report.hpp"
+#include "sim/maze_file.hpp"
+#include "version/ronny_version.h"
+
+namespace ronny::cli {
+namespace {
+
+constexpr const char *kReportUsage =
+    "usage: ronny report FILE|- [--json] [--dialect standard|2015]\n"
+    "                    [--manual-corrections N] [--package-outside-cm CM] [--loaded-by-hand]\n"
+    "  --json                   one JSON object (the keys: docs/mission.md)\n"
+    "  --dialect                the robot's dialect, when the recording does not say\n"
+    "  --manual-corrections N   the judge counted N manual corrections of the direction (+1 min each)\n"
+    "  --package-outside-cm CM  the judge measured the package CM outside the goal (+30 s per cm)\n"
+    "  --loaded-by-hand         the package was put into the claw by hand (no 30 s bonus)\n";
+
+struct ReportArgs {
+    std::string file;
+    bool json = false;
+    std::optional<ronny_dialect> dialect;
+    mission::JudgeInputs judge;
+};
+
+std::optional<ReportArgs> reportUsage(const std::string &why)
+{
+    std::fprintf(stderr, "ronny report: %s\n%s", why.c_str(), kReportUsage);
+    return std::nullopt;
+}
+
+template <typename Number> std::optional<Number> numberOf(const std::string &text, Number low, Number high)
+{
+    Number value{};
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value < low || value > high)
+        return std::nullopt;
+    return value;
+}
+
+std::optional<ReportArgs> parseReportArgs(const std::vector<std::string> &args)
+{
+    ReportArgs parsed;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string &arg = args[i];
+        if (arg == "--json") {
+            parsed.json = true;
+            continue;
+        }
+        if (arg == "--loaded-by-hand") {
+            parsed.judge.packageLoadedByHand = true;
+            continue;
+        }
+        if (arg == "--dialect" || arg == "--manual-corrections" || arg == "--package-outside-cm") {
+            if (i + 1 >= args.size())
+                return reportUsage(arg + " needs a value");
+            const std::string &value = args[++i];
+            if (arg == "--dialect") {
+                parsed.dialect = parseDialect(value);
+                if (!parsed.dialect)
+                    return reportUsage("unknown dialect \"" + value + "\"");
+            } else if (arg == "--manual-corrections") {
+                const auto count = numberOf<int>(value, 0, 1000);
+                if (!count)
+                    return reportUsage("--manual-corrections must be a whole number 0..1000, not \"" + value + "\"");
+                parsed.judge.manualCorrections = *count;
+            } else {
+                const auto cm = numberOf<int>(value, 0, 100000);
+                if (!cm)
+                    return reportUsage("--package-outside-cm must be a whole number of cm, not \"" + value + "\"");
+                parsed.judge.packageOutsideGoalCm = *cm;
+            }
+            continue;
+        }
+        if (arg.size() > 1 && arg[0] == '-')
+            return reportUsage("unknown option " + arg);
+        if (!parsed.file.empty())
+            return reportUsage("only one FILE may be given");
+        parsed.file = arg;
+    }
+    if (parsed.file.empty())
+        return reportUsage("FILE is missing");
+    return parsed;
+}
+
+// The simulator's recordings name their maze: its drivable squares are the
+// "of" of the squares explored, counted as `ronny mission` counts them.
+std::optional<int> drivableSquaresOfRecordedMaze(recording::RecordStream &stream)
+{
+    const auto &header = stream.parser().header();
+    if (!header || header->link != "simulator")
+        return std::nullopt;
+    const std::optional<std::string> path = header->setting("maze");
+    if (!path)
+        return std::nullopt;
+    const sim::MazeReadResult read = sim::readMazeFile(*path);
+    if (!read.maze)
+        return std::nullopt;
+    return read.maze->explorableSquares();
+}
+
+} // namespace
+
+int runReport(const std::vector<std::string> &args)
+{
+    if (printedHelp(args, kReportUsage))
+        return 0;
+    const auto parsed = parseReportArgs(args);
+    if (!parsed)
+        return 2;
+    auto opened = openRecording("report", parsed->file);
+    if (!opened)
+        return 1;
+    mission::MissionTracker tracker;
+    tracker.setJudgeInputs(parsed->judge);
+    tracker.setSquaresDrivable(drivableSquaresOfRecordedMaze(*opened->stream));
+    const mission::FollowedRecording followed = mission::followRecording(*opened->stream, tracker, parsed->dialect);
+    const mission::Report report = mission::buildReport(tracker, followed, opened->input->name(), RONNY_VERSION);
+    writeOut(parsed->json ? mission::reportJson(report) + "\n" : mission::reportText(report));
+    if (!finishOutput("report"))
+        return 1;
+    return reportDamage("report", opened->input->name(), *opened->stream) ? 0 : 1;
+}
+
+} // namespace ronny::cli
