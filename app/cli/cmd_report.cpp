@@ -123,8 +123,8 @@ std::optional<int> drivableSquaresOfRecordedMaze(recording::RecordStream &stream
 
 int runReport(const std::vector<std::string> &args)
 {
-    if (printedHelp(args, kReportUsage))
-        return 0;
+    if (const auto status = answerHelp(args, "report", kReportUsage))
+        return *status;
     const auto parsed = parseReportArgs(args);
     if (!parsed)
         return 2;
