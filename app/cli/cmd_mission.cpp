@@ -29,9 +29,10 @@ namespace {
 
 constexpr const char *kMissionUsage =
     "usage: ronny mission --maze FILE [--seed N] [--json] [--record FILE [--force]] [--trace]\n"
-    "       ronny mission --emulated --maze FILE [--seed N] [--json] [--images DIR]\n"
-    "  --record    write what the PC received to a session file (not over an existing one)\n"
-    "  --force     replace the --record file if it exists\n"
+    "       ronny mission --emulated --maze FILE [--seed N] [--json] [--record FILE] [--images DIR]\n"
+    "  --record    write what the PC received to a session file (the simulator's: not over an\n"
+    "              existing one; --emulated replaces it)\n"
+    "  --force     replace the --record file if it exists (the simulator only)\n"
     "  --trace     print the robot's state every 10 ms of simulated time to stderr\n"
     "  --emulated  run the firmware images on emulated chips (ronny-emu) instead of the simulator\n";
 
@@ -142,7 +143,7 @@ int runEmulatedMission(const std::vector<std::string> &args)
 {
     std::vector<std::string> forwarded{"mission"};
     for (const std::string &arg : args) {
-        if (arg == "--record" || arg == "--trace") {
+        if (arg == "--trace" || arg == "--force") {
             std::fprintf(stderr, "ronny mission: %s works with the simulator only, not with --emulated\n%s",
                          arg.c_str(), kMissionUsage);
             return 2;

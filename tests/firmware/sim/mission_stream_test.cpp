@@ -62,18 +62,21 @@ TEST_P(MissionStream, IsTheOnePinned)
     EXPECT_EQ(digest, pin.digest) << "the PC stream changed";
 }
 
-// Taken when the mission learned to take known corners on the move (arcs
-// instead of stop, turn, start) and to drive the start square on known
-// routes without a stop at it, after the grab and on the way home; the same
-// in the debug (sanitizer) build and the gcc release build. 10-full-15x15 is
-// the bundled 15 x 15 maze the simulator's speed is measured on.
+// Taken when the control unit began to report its mission phase (0x37: nine
+// reports from power-on to done) and the comm unit to relay odometry early
+// once 100 mm are summed (about 11 relays a second at full speed instead of
+// 5 saturated ones); the missions themselves are as they were when known
+// corners were taken on the move. The same in the debug (sanitizer) build
+// and the gcc release build.
+// 10-full-15x15 is the bundled 15 x 15 maze the simulator's speed is
+// measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
-    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0xf491292d10ca5f15ull, 3056},
-                      PinnedMission{"07-loop-replan.txt", 2, 0x62afb33c97799a50ull, 2745},
-                      PinnedMission{"09-goal-far.txt", 3, 0x8d7989905164c4c3ull, 4915},
-                      PinnedMission{"11-start-east.txt", 1, 0xdd0ef0d0a94c1b7aull, 2454},
-                      PinnedMission{"10-full-15x15.txt", 1, 0x6738ba00c0bd60a7ull, 9946}),
+    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x865208c42975c54eull, 3383},
+                      PinnedMission{"07-loop-replan.txt", 2, 0x3c43498fbdd17604ull, 2964},
+                      PinnedMission{"09-goal-far.txt", 3, 0x9907a5653ac3ce94ull, 5602},
+                      PinnedMission{"11-start-east.txt", 1, 0x11bea6ad30be7abfull, 2673},
+                      PinnedMission{"10-full-15x15.txt", 1, 0x130daebfcf4c69c7ull, 11107}),
     [](const ::testing::TestParamInfo<PinnedMission> &info) {
         std::string name = info.param.maze;
         name = name.substr(0, name.find('.'));
