@@ -50,6 +50,7 @@ target_include_directories(ronny_version INTERFACE ${PROJECT_BINARY_DIR}/generat
 # by folder: "recording/writer.hpp".
 add_subdirectory(app/protocol)
 add_subdirectory(app/recording)
+add_subdirectory(app/mission)
 add_subdirectory(app/os)
 add_subdirectory(firmware)
 add_subdirectory(app/cli)
