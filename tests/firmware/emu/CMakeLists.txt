@@ -88,10 +88,6 @@ target_link_libraries(emu_mission_tests PRIVATE ronny_emu ronny_emu_leak_suppres
                                                 nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
 add_dependencies(emu_mission_tests ronny-emu ronny ronny_avr_images)
-if(RONNY_SANITIZE)
-  # Every bundled maze's report runs in the release build (report_agreement_test.cpp).
-  target_compile_definitions(emu_mission_tests PRIVATE RONNY_SANITIZED_BUILD)
-endif()
 ronny_warnings(emu_mission_tests)
 ronny_discover_tests(emu_mission_tests PART mission PROPERTIES TIMEOUT 900)
 

@@ -15,15 +15,12 @@
 #include "tests/firmware/emu/emu_test_support.hpp"
 #include "tests/support/process_runner.hpp"
 #include "tests/firmware/emu/report_agreement.hpp"
+#include "tests/support/sanitized_build.hpp"
 
 namespace ronny::emu::test {
 namespace {
 
-#ifdef RONNY_SANITIZED_BUILD
-constexpr bool kOnlyTheFirstMaze = true;
-#else
-constexpr bool kOnlyTheFirstMaze = false;
-#endif
+constexpr bool kOnlyTheFirstMaze = ronny::test::kSanitizedBuild;
 
 void missionAndReport(const std::string &maze, const std::string &seed, const std::string &name)
 {
