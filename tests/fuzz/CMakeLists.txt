@@ -41,6 +41,8 @@ ExternalProject_Add(ronny_fuzz_targets
              -DRONNY_APP_DIR=${PROJECT_SOURCE_DIR}/app
              -DRONNY_PROTOCOL_SOURCES=${protocol_sources}
              -DRONNY_RECORDING_SOURCES=${recording_sources}
+             -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
+             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
              -DRONNY_GENERATED_DIR=${PROJECT_BINARY_DIR}/generated
              ${fuzz_emu_args}
   BUILD_ALWAYS ON
