@@ -7,7 +7,6 @@ namespace ronny::emu {
 
 namespace {
 constexpr uint8_t bit(int position) { return static_cast<uint8_t>(1u << position); }
-constexpr double kBandgapMillivolts = 1100.0;
 } // namespace
 
 Adc::Adc(Chip &chip, Source source, double arefMillivolts, bool arefDriven)
@@ -113,7 +112,7 @@ void Adc::sample(uint64_t generation, uint8_t mux, uint8_t refs)
     if (mux < 8)
         input = source_(mux);
     else if (mux == 0x1E)
-        input = kBandgapMillivolts;
+        input = mega::kBandgapMillivolts;
     else if (mux != 0x1F)
         chip_.warn("differential ADC channels are not emulated");
     const double code = std::floor(input * 1024.0 / reference);

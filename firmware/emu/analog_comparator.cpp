@@ -4,7 +4,6 @@ namespace ronny::emu {
 
 namespace {
 constexpr uint8_t bit(int position) { return static_cast<uint8_t>(1u << position); }
-constexpr double kBandgapMillivolts = 1100.0;
 } // namespace
 
 AnalogComparator::AnalogComparator(Chip &chip, std::function<double(int)> adcInput)
@@ -40,7 +39,7 @@ void AnalogComparator::evaluate()
     uint8_t &acsr = chip_.reg(mega::kAcsr);
     if (acsr & bit(mega::kAcd))
         return; // switched off: the output stays
-    const double positive = (acsr & bit(mega::kAcbg)) ? kBandgapMillivolts : ain0_;
+    const double positive = (acsr & bit(mega::kAcbg)) ? mega::kBandgapMillivolts : ain0_;
     const bool multiplexed = (chip_.reg(mega::kAdcsrb) & bit(mega::kAcme)) && !(chip_.reg(mega::kAdcsra) & bit(mega::kAden));
     const double negative = multiplexed ? adcInput_(chip_.reg(mega::kAdmux) & 7) : ain1_;
     const bool output = positive > negative;

@@ -60,6 +60,9 @@ constexpr int kAdlar = 5, kRefs0 = 6, kRefs1 = 7;
 constexpr int kAcme = 6;
 constexpr Address kAcsr = 0x50;
 constexpr int kAcis0 = 0, kAcis1 = 1, kAcic = 2, kAcie = 3, kAci = 4, kAco = 5, kAcbg = 6, kAcd = 7;
+// The internal bandgap reference, which both the ADC (channel 30) and the
+// comparator (ACBG) can select: the datasheet's nominal 1.1 V.
+constexpr double kBandgapMillivolts = 1100.0;
 
 // ---- USART0.
 constexpr Address kUcsr0a = 0xC0, kUcsr0b = 0xC1, kUcsr0c = 0xC2, kUbrr0l = 0xC4, kUbrr0h = 0xC5, kUdr0 = 0xC6;

@@ -29,7 +29,7 @@ foreach(spec "crash_bad_jump:atmega1284p" "crash_sleep:atmega1284p" "crash_stack
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/images/${name}.c)
   set(image ${RONNY_EMU_TEST_IMAGE_DIR}/${name}_${mcu}.elf)
   add_custom_command(OUTPUT ${image}
-    COMMAND ${RONNY_AVR_GCC} -mmcu=${mcu} -DF_CPU=20000000UL -Os -Wall -Wextra -Werror -o ${image} ${source}
+    COMMAND ${RONNY_AVR_GCC} -mmcu=${mcu} -DF_CPU=20000000UL -Os -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR} -o ${image} ${source}
     DEPENDS ${source}
     COMMENT "Test image ${name} for the ${mcu}"
     VERBATIM)

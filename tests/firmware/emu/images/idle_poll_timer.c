@@ -1,3 +1,3 @@
 /* Test image: idle_poll.c with the loop polling Timer1's flag register. */
 #define POLL_THE_TIMER
-#include "idle_poll.c"
+#include "tests/firmware/emu/images/idle_poll.c"
