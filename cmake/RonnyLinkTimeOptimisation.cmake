@@ -6,8 +6,8 @@
 # these objects into programs that are not optimised so themselves (the
 # tests, the station); clang's objects would need a linker of its own. The
 # results are unchanged: the pinned mission streams hold either way.
-# RONNY_LTO turns it off: the nested release builds of the test suite
-# (tests/release) do, since it only changes the link and costs CI minutes.
+# RONNY_LTO turns it off: the test command's release build (the
+# release-check preset) does, since it only changes the link and costs CI minutes.
 include(CheckIPOSupported)
 option(RONNY_LTO "Link the simulator with link-time optimisation (gcc Release builds)" ON)
 

@@ -24,6 +24,7 @@ struct EmuArguments {
     double startAfter = -1.0;  // run: press start after this many seconds (never when negative)
     std::string report;        // serve: a JSON summary written here on exit
     std::string truth;         // serve: the true pose written here as the robot moves
+    std::string record;        // mission: what the PC received, as a session file
     EmulatorImages images;
 
     // The robot's options these arguments choose (seed, switch position).

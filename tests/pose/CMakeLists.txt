@@ -21,12 +21,6 @@ if(TARGET ronny-emu)
   target_compile_definitions(pose_tests PRIVATE RONNY_POSE_EMULATOR)
   add_dependencies(pose_tests ronny-emu ronny_avr_images)
 endif()
-if(RONNY_SANITIZE)
-  # The emulated chips run slower than real time under the sanitizers (a
-  # minute's drive took three on a busy machine): those runs are the release
-  # build's (release.gcc in the test command), as the long mission sets are.
-  target_compile_definitions(pose_tests PRIVATE RONNY_SANITIZED_BUILD)
-endif()
 ronny_warnings(pose_tests)
 # The runs over a pseudo-terminal take their time in real time (a minute's
 # drive, a whole mission), mostly waiting.

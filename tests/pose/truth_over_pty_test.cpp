@@ -17,6 +17,7 @@
 #include "tests/support/manual_route.hpp"
 #include "tests/support/pose_truth.hpp"
 #include "tests/support/process_runner.hpp"
+#include "tests/support/sanitized_build.hpp"
 #include "tests/pose/pty_robot.hpp"
 
 namespace ronny::pose::test {
@@ -120,14 +121,24 @@ TEST(PoseOverPty, ManualRouteOnTheSimulator) { driveManualOver("sim", "pty_sim_m
 TEST(PoseOverPty, MissionOnTheSimulator) { runMissionOver("sim", "04-four-way.txt", 22.0, "pty_sim_mission"); }
 
 #ifdef RONNY_POSE_EMULATOR
-#ifdef RONNY_SANITIZED_BUILD
-constexpr const char *kReleaseOnly = "sanitizer build: the emulated runs are the release build's (release.gcc)";
-TEST(PoseOverPty, ManualRouteOnTheEmulatedChips) { GTEST_SKIP() << kReleaseOnly; }
-TEST(PoseOverPty, MissionOnTheEmulatedChips) { GTEST_SKIP() << kReleaseOnly; }
-#else
-TEST(PoseOverPty, ManualRouteOnTheEmulatedChips) { driveManualOver("emu", "pty_emu_manual"); }
-TEST(PoseOverPty, MissionOnTheEmulatedChips) { runMissionOver("emu", "04-four-way.txt", 22.0, "pty_emu_mission"); }
-#endif
+// The emulated chips run slower than real time under the sanitizers (a
+// minute's drive took three on a busy machine): those runs are the release
+// build's (release-check in the test command), as the long mission sets are.
+constexpr const char *kReleaseOnly = "sanitizer build: the emulated runs are the release build's";
+
+TEST(PoseOverPty, ManualRouteOnTheEmulatedChips)
+{
+    if (ronny::test::kSanitizedBuild)
+        GTEST_SKIP() << kReleaseOnly;
+    driveManualOver("emu", "pty_emu_manual");
+}
+
+TEST(PoseOverPty, MissionOnTheEmulatedChips)
+{
+    if (ronny::test::kSanitizedBuild)
+        GTEST_SKIP() << kReleaseOnly;
+    runMissionOver("emu", "04-four-way.txt", 22.0, "pty_emu_mission");
+}
 #endif
 
 } // namespace

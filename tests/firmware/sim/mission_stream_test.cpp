@@ -62,18 +62,20 @@ TEST_P(MissionStream, IsTheOnePinned)
     EXPECT_EQ(digest, pin.digest) << "the PC stream changed";
 }
 
-// Taken when the mission learned to take known corners on the move (arcs
-// instead of stop, turn, start) and to drive the start square on known
-// routes without a stop at it, after the grab and on the way home; the same
-// in the debug (sanitizer) build and the gcc release build. 10-full-15x15 is
-// the bundled 15 x 15 maze the simulator's speed is measured on.
+// Taken when the control unit began to report its mission phase (0x37: nine
+// reports from power-on to done) and the comm unit to relay odometry every
+// 2 ms (each of the sensor unit's messages on its own); the missions
+// themselves are as they were when known corners were taken on the move. The same in the debug (sanitizer) build
+// and the gcc release build.
+// 10-full-15x15 is the bundled 15 x 15 maze the simulator's speed is
+// measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
-    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x5c07c815fa363924ull, 26567},
-                      PinnedMission{"07-loop-replan.txt", 2, 0xdd6557684db135f0ull, 20094},
-                      PinnedMission{"09-goal-far.txt", 3, 0x4df7380e625fbf15ull, 48979},
-                      PinnedMission{"11-start-east.txt", 1, 0xa6d33044d059faa2ull, 19782},
-                      PinnedMission{"10-full-15x15.txt", 1, 0x038465e9f67a77feull, 91999}),
+    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x865208c42975c54eull, 3383},
+                      PinnedMission{"07-loop-replan.txt", 2, 0x3c43498fbdd17604ull, 2964},
+                      PinnedMission{"09-goal-far.txt", 3, 0x9907a5653ac3ce94ull, 5602},
+                      PinnedMission{"11-start-east.txt", 1, 0x11bea6ad30be7abfull, 2673},
+                      PinnedMission{"10-full-15x15.txt", 1, 0x130daebfcf4c69c7ull, 11107}),
     [](const ::testing::TestParamInfo<PinnedMission> &info) {
         std::string name = info.param.maze;
         name = name.substr(0, name.find('.'));

@@ -54,7 +54,8 @@ int uartWrite(void *context, const uint8_t *bytes, uint8_t length)
         // A message for the PC, as it came from the bus.
         check(length == h->deliveredLength && std::memcmp(bytes, h->delivered, length) == 0);
     } else if (message.id == RONNY_MSG_ODOMETRY) {
-        check(!h->odometryTried || h->now - h->lastOdometryTry >= RELAY_ODOMETRY_PERIOD_MS);
+        const uint32_t since = h->now - h->lastOdometryTry;
+        check(!h->odometryTried || since >= RELAY_ODOMETRY_PERIOD_MS);
         h->odometryTried = true;
         h->lastOdometryTry = h->now;
     } else if (message.id == RONNY_MSG_SENSOR_RELAY) {

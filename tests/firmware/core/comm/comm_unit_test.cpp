@@ -150,6 +150,18 @@ TEST_F(CommUnitTest, TheRegulatorRequestGoesToTheControlUnitAndItsReportToThePc)
     EXPECT_EQ(hw.uart[0], report);
 }
 
+TEST_F(CommUnitTest, ThePhaseRequestGoesToTheControlUnitAndThePhaseToThePc)
+{
+    from_pc({0xCC});
+    ASSERT_EQ(hw.bus.size(), 1u);
+    EXPECT_EQ(hw.bus[0].address, BUS_ADDRESS_CONTROL);
+    EXPECT_EQ(hw.bus[0].bytes, Bytes{0xCC});
+    const Bytes phase = {0x37, 4, 16, 16}; // grab_package at the start square
+    from_bus(phase);
+    ASSERT_EQ(hw.uart.size(), 1u);
+    EXPECT_EQ(hw.uart[0], phase);
+}
+
 // play_sound from the control unit sounds the buzzer and goes nowhere else.
 TEST_F(CommUnitTest, TheSirenPlaysUntilStopped)
 {
@@ -256,7 +268,7 @@ TEST_F(CommUnitTest, OdometryIsSummedToAtMostOneRelayAPeriod)
         comm_unit_tick(&unit, now);
         relays_in_the_second += to_pc_with(RONNY_HDR_ODOMETRY) - before;
     }
-    EXPECT_EQ(relays_in_the_second, 1000u / RELAY_ODOMETRY_PERIOD_MS); // at 0, 5, 10, ... ms
+    EXPECT_EQ(relays_in_the_second, 1000u / RELAY_ODOMETRY_PERIOD_MS); // at 0, 2, 4, ... ms
     // Afterwards the rest still summed drains.
     for (uint32_t now = 1000; now < 10000; now += RELAY_ODOMETRY_PERIOD_MS) {
         comm_unit_tick(&unit, now);
