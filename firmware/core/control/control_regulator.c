@@ -1,9 +1,6 @@
 /* The PD wall regulator (2015 system section 3); see control_regulator.h. */
 #include "control_regulator.h"
 
-/* mm per sample -> mm/s: 1000 / Ts. */
-#define RATE_PER_SAMPLE (1000 / CONTROL_REGULATOR_SAMPLE_MS)
-
 void control_regulator_init(control_regulator *regulator)
 {
     regulator->kp = CONTROL_KP_DEFAULT;
@@ -22,20 +19,23 @@ void control_regulator_restart(control_regulator *regulator)
     regulator->error_rate_mm_s = 0;
 }
 
-/* Derivative of one sensor (2): change since the previous message over Ts. */
+/* Derivative of one sensor (2): change since the previous message over the
+ * time between them (Ts on the robot), in mm/s. With Ts = 40 ms the
+ * division is exact: the change times 25. */
 static int32_t sensor_rate(const control_regulator *regulator, const uint16_t *now_mm,
-                           uint8_t sensor)
+                           uint8_t sensor, uint16_t elapsed_ms)
 {
-    if (!regulator->has_previous) {
+    if (!regulator->has_previous || elapsed_ms == 0u) {
         return 0;
     }
-    return ((int32_t)now_mm[sensor] - (int32_t)regulator->previous_mm[sensor]) * RATE_PER_SAMPLE;
+    return ((int32_t)now_mm[sensor] - (int32_t)regulator->previous_mm[sensor]) * 1000 /
+           (int32_t)elapsed_ms;
 }
 
 static int sensor_usable(const control_regulator *regulator, const uint16_t *now_mm,
-                         uint8_t sensor)
+                         uint8_t sensor, uint16_t elapsed_ms)
 {
-    int32_t rate = sensor_rate(regulator, now_mm, sensor);
+    int32_t rate = sensor_rate(regulator, now_mm, sensor, elapsed_ms);
     if (rate < 0) {
         rate = -rate;
     }
@@ -46,20 +46,27 @@ static int sensor_usable(const control_regulator *regulator, const uint16_t *now
 void control_regulator_sample(control_regulator *regulator,
                               const uint16_t distances_mm[RONNY_IR_COUNT])
 {
+    control_regulator_sample_after(regulator, distances_mm, CONTROL_REGULATOR_SAMPLE_MS);
+}
+
+void control_regulator_sample_after(control_regulator *regulator,
+                                    const uint16_t distances_mm[RONNY_IR_COUNT],
+                                    uint16_t elapsed_ms)
+{
     const uint8_t lr = RONNY_IR_LEFT_REAR, lf = RONNY_IR_LEFT_FRONT;
     const uint8_t rf = RONNY_IR_RIGHT_FRONT, rr = RONNY_IR_RIGHT_REAR;
-    int left_ok = sensor_usable(regulator, distances_mm, lr) &&
-                  sensor_usable(regulator, distances_mm, lf);
-    int right_ok = sensor_usable(regulator, distances_mm, rf) &&
-                   sensor_usable(regulator, distances_mm, rr);
+    int left_ok = sensor_usable(regulator, distances_mm, lr, elapsed_ms) &&
+                  sensor_usable(regulator, distances_mm, lf, elapsed_ms);
+    int right_ok = sensor_usable(regulator, distances_mm, rf, elapsed_ms) &&
+                   sensor_usable(regulator, distances_mm, rr, elapsed_ms);
 
     /* (3) and the side derivatives; dxh carries the sign of -xh in e. */
     int32_t xv = ((int32_t)distances_mm[lr] + distances_mm[lf]) / 2;
     int32_t xh = ((int32_t)distances_mm[rf] + distances_mm[rr]) / 2;
-    int32_t dxv = (sensor_rate(regulator, distances_mm, lr) +
-                   sensor_rate(regulator, distances_mm, lf)) / 2;
-    int32_t dxh = -(sensor_rate(regulator, distances_mm, rf) +
-                    sensor_rate(regulator, distances_mm, rr)) / 2;
+    int32_t dxv = (sensor_rate(regulator, distances_mm, lr, elapsed_ms) +
+                   sensor_rate(regulator, distances_mm, lf, elapsed_ms)) / 2;
+    int32_t dxh = -(sensor_rate(regulator, distances_mm, rf, elapsed_ms) +
+                    sensor_rate(regulator, distances_mm, rr, elapsed_ms)) / 2;
 
     int32_t e = 0;
     int32_t de = 0;

@@ -62,6 +62,15 @@ void control_regulator_init(control_regulator *regulator);
 void control_regulator_sample(control_regulator *regulator,
                               const uint16_t distances_mm[RONNY_IR_COUNT]);
 
+/* The same for a sample taken elapsed_ms after the previous one, not Ts:
+ * the ground station, which sees only the readings the communication unit
+ * relays, computes the regulator's e with this very code (the rates are
+ * then taken over the relay's interval). elapsed_ms 0 takes no rate, as
+ * for the first sample. control_regulator_sample is this with Ts. */
+void control_regulator_sample_after(control_regulator *regulator,
+                                    const uint16_t distances_mm[RONNY_IR_COUNT],
+                                    uint16_t elapsed_ms);
+
 /* u for the current PWM speed v (equation 6). */
 int16_t control_regulator_output(const control_regulator *regulator, uint8_t speed);
 

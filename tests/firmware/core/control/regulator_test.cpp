@@ -173,3 +173,23 @@ TEST_F(Regulator, GainBytesAreUnitsOf32)
 }
 
 } // namespace
+
+// The ground station's reading of the same rules over the relay's interval
+// (every fifth sample, 200 ms apart): the rates are per second all the same.
+TEST_F(Regulator, ASampleAfterAnyIntervalTakesItsRatesPerSecond)
+{
+    const uint16_t before[RONNY_IR_COUNT] = {150, 150, 130, 130, 500};
+    const uint16_t after[RONNY_IR_COUNT] = {170, 170, 110, 110, 500};
+    control_regulator_sample_after(&r, before, 200);
+    control_regulator_sample_after(&r, after, 200);
+    EXPECT_EQ(r.usable_sides, CONTROL_SIDE_LEFT | CONTROL_SIDE_RIGHT); // 100 mm/s each
+    EXPECT_EQ(r.error_mm, 60);
+    EXPECT_EQ(r.error_rate_mm_s, 100 + 100);
+    // The same 20 mm in 40 ms is 500 mm/s: both sides unusable.
+    control_regulator_sample_after(&r, before, CONTROL_REGULATOR_SAMPLE_MS);
+    EXPECT_EQ(r.usable_sides, 0u);
+    // No interval, no rate: as for a first sample.
+    control_regulator_sample_after(&r, after, 0);
+    EXPECT_EQ(r.usable_sides, CONTROL_SIDE_LEFT | CONTROL_SIDE_RIGHT);
+    EXPECT_EQ(r.error_rate_mm_s, 0);
+}
