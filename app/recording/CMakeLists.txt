@@ -17,6 +17,7 @@ ronny_app_library(recording
     sniff.cpp
     timed_decoder.cpp
     event_file.cpp
+    side_files.cpp
     timed_event_json.cpp)
 target_link_libraries(ronny_recording PUBLIC ronny::protocol_cpp PRIVATE ronny::version)
 set_target_properties(ronny_recording PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -9,5 +9,8 @@ ronny_app_library(runscore
     wall_error.hpp wall_error.cpp
     straight_finder.hpp straight_finder.cpp
     error_statistics.hpp error_statistics.cpp
-    run_scorer.hpp run_scorer.cpp)
+    run_scorer.hpp run_scorer.cpp
+    run_start.hpp run_start.cpp
+    run_trace.hpp run_trace.cpp
+    overlay_csv.hpp overlay_csv.cpp)
 target_link_libraries(ronny_runscore PUBLIC ronny::recording ronny::protocol_cpp ronny::fw_control)

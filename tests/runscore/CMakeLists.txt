@@ -6,6 +6,7 @@ add_executable(runscore_tests
     wall_error_test.cpp
     straight_finder_test.cpp
     run_scorer_test.cpp
+    run_trace_test.cpp
     simulated_runs_test.cpp)
 target_link_libraries(runscore_tests PRIVATE ronny::runscore ronny::sim GTest::gtest_main)
 target_compile_definitions(runscore_tests PRIVATE RONNY_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")

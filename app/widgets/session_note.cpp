@@ -1,0 +1,60 @@
+#include "widgets/session_note.hpp"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QLocale>
+#include <QObject>
+#include <QSaveFile>
+
+#include "recording/side_files.hpp"
+
+namespace ronny::widgets {
+
+QString notePath(const QString &recordingPath)
+{
+    return QString::fromStdString(recording::sideFilePath(recordingPath.toStdString(), "note.txt"));
+}
+
+StoredNote readNote(const QString &recordingPath)
+{
+    StoredNote note;
+    QFile file(notePath(recordingPath));
+    if (!file.exists()) {
+        return note;
+    }
+    if (file.size() > kMaxNoteBytes) {
+        note.problem = QObject::tr("note file of %1, more than a note holds (%2): not shown")
+                           .arg(QLocale().formattedDataSize(file.size()), QLocale().formattedDataSize(kMaxNoteBytes));
+        return note;
+    }
+    if (!file.open(QIODevice::ReadOnly)) {
+        note.problem = QObject::tr("cannot read the note: %1").arg(file.errorString());
+        return note;
+    }
+    note.text = QString::fromUtf8(file.read(kMaxNoteBytes));
+    return note;
+}
+
+QString writeNote(const QString &recordingPath, const QString &text)
+{
+    const QString path = notePath(recordingPath);
+    if (text.isEmpty()) {
+        if (QFile::exists(path) && !QFile::remove(path)) {
+            return QObject::tr("cannot remove the note file %1").arg(QFileInfo(path).fileName());
+        }
+        return {};
+    }
+    const QByteArray bytes = text.toUtf8();
+    if (bytes.size() > kMaxNoteBytes) {
+        return QObject::tr("The note is %1; a note holds %2. Shorten it (or keep long text in a file of its own).")
+            .arg(QLocale().formattedDataSize(bytes.size()), QLocale().formattedDataSize(kMaxNoteBytes));
+    }
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
+        return QObject::tr("cannot store the note beside %1: %2")
+            .arg(QFileInfo(recordingPath).fileName(), file.errorString());
+    }
+    return {};
+}
+
+} // namespace ronny::widgets
