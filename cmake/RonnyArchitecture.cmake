@@ -25,10 +25,11 @@ ronny_may_link(ronny::protocol_cpp     ronny::protocol nlohmann_json::nlohmann_j
 ronny_may_link(ronny::recording        ronny::protocol_cpp ronny::version)
 ronny_may_link(ronny::os)
 ronny_may_link(ronny::runscore         ronny::recording ronny::protocol_cpp ronny::fw_control)
-ronny_may_link(ronny::model            ronny::recording ronny::protocol_cpp Qt6::Core)
+ronny_may_link(ronny::model            ronny::recording ronny::protocol_cpp ronny::runscore Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)
 ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol ronny::version Qt6::Core)
-ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model ronny::version Qt6::Gui Qt6::Widgets)
+ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model ronny::runscore ronny::version
+                                       Qt6::Gui Qt6::Widgets)
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
                                        Qt6::Widgets)
 ronny_may_link(ronny-station           ronny::station)

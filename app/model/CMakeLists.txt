@@ -15,5 +15,6 @@ ronny_app_library(model
     sensor_history.hpp sensor_history.cpp
     series_extremes.hpp series_extremes.cpp
     protocol_log.hpp protocol_log.cpp
+    test_run_score.hpp test_run_score.cpp
     station_models.hpp station_models.cpp)
-target_link_libraries(ronny_model PUBLIC ronny::recording ronny::protocol_cpp Qt6::Core)
+target_link_libraries(ronny_model PUBLIC ronny::recording ronny::protocol_cpp ronny::runscore Qt6::Core)

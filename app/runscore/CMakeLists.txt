@@ -12,5 +12,6 @@ ronny_app_library(runscore
     run_scorer.hpp run_scorer.cpp
     run_start.hpp run_start.cpp
     run_trace.hpp run_trace.cpp
-    overlay_csv.hpp overlay_csv.cpp)
+    overlay_csv.hpp overlay_csv.cpp
+    score_text.hpp score_text.cpp)
 target_link_libraries(ronny_runscore PUBLIC ronny::recording ronny::protocol_cpp ronny::fw_control)

@@ -35,6 +35,11 @@ ronny_app_library(widgets
     banner_area.hpp banner_area.cpp
     message_banner.hpp message_banner.cpp
     dock_on_screen.hpp dock_on_screen.cpp
-    reading_order.hpp reading_order.cpp)
-target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::link ronny::model Qt6::Gui Qt6::Widgets
+    reading_order.hpp reading_order.cpp
+    off_thread.hpp
+    session_note.hpp session_note.cpp
+    gain_set.hpp gain_set.cpp
+    run_overlay_plot.hpp run_overlay_plot.cpp
+    run_overlay.hpp run_overlay.cpp)
+target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::link ronny::model ronny::runscore Qt6::Gui Qt6::Widgets
                                     PRIVATE ronny::version)
