@@ -4,6 +4,8 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include "recording/side_files.hpp"
+
 namespace ronny::link {
 
 QStringList trimSessionFolder(const QString &directory, qint64 maxBytes, const QString &current)
@@ -24,6 +26,9 @@ QStringList trimSessionFolder(const QString &directory, qint64 maxBytes, const Q
         }
         total -= file.size();
         removed << file.absoluteFilePath();
+        for (const std::string &side : recording::sideFilesOf(file.absoluteFilePath().toStdString())) {
+            QFile::remove(QString::fromStdString(side)); // its note, its report: nothing to keep them for
+        }
     }
     return removed;
 }

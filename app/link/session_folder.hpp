@@ -1,6 +1,6 @@
 // The session folder's size limit: after a new session file is made, the
-// oldest session files go until the folder's sessions fit (never the one
-// being written).
+// oldest session files go, with their side files (recording/side_files.hpp),
+// until the folder's sessions fit (never the one being written).
 #ifndef RONNY_LINK_SESSION_FOLDER_HPP
 #define RONNY_LINK_SESSION_FOLDER_HPP
 

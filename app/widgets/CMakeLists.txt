@@ -38,6 +38,11 @@ ronny_app_library(widgets
     reading_order.hpp reading_order.cpp
     off_thread.hpp
     session_note.hpp session_note.cpp
+    session_info.hpp session_info.cpp
+    session_table_model.hpp session_table_model.cpp
+    session_trash.hpp session_trash.cpp
+    fitted_columns.hpp fitted_columns.cpp
+    note_delegate.hpp note_delegate.cpp
     gain_set.hpp gain_set.cpp
     run_overlay_plot.hpp run_overlay_plot.cpp
     run_overlay.hpp run_overlay.cpp)

@@ -104,7 +104,7 @@ void RunOverlay::showRuns(const QStringList &paths)
             if (generation != generation_) {
                 return; // a newer choice is being read
             }
-            show(runs);
+            showRead(runs);
             if (dropped > 0) {
                 message_->setText(message_->text() + tr(" %n more not shown: %1 runs at most side by side.", nullptr,
                                                         static_cast<int>(dropped)).arg(RunOverlayPlot::kMaxRuns));
@@ -113,7 +113,7 @@ void RunOverlay::showRuns(const QStringList &paths)
         });
 }
 
-void RunOverlay::show(const QList<Read> &runs)
+void RunOverlay::showRead(const QList<Read> &runs)
 {
     QList<OverlayRun> shown;
     QStringList problems;

@@ -47,7 +47,7 @@ signals:
 
 private:
     struct Read;
-    void show(const QList<Read> &runs);
+    void showRead(const QList<Read> &runs);
     void chooseFile(bool png);
 
     RunOverlayPlot *plot_;

@@ -1,123 +1,117 @@
 #include "widgets/session_list.hpp"
 
-#include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QKeySequence>
 #include <QLocale>
-#include <QThread>
+#include <QShortcut>
 #include <QVBoxLayout>
 #include <algorithm>
-#include <memory>
-#include <system_error>
 
-#include "recording/session_summary.hpp"
+#include "widgets/fitted_columns.hpp"
+#include "widgets/note_delegate.hpp"
+#include "widgets/off_thread.hpp"
 #include "widgets/replay_controls.hpp"
+#include "widgets/session_note.hpp"
 
 namespace ronny::widgets {
 
 namespace {
-// Reads in the background and hands the result to `use` on the GUI thread,
-// unless `owner` is gone by then.
-template <typename Result, typename Read, typename Use>
-void readOffThread(QObject *owner, Read read, Use use)
-{
-    auto result = std::make_shared<Result>();
-    QThread *reader = QThread::create([result, read] { *result = read(); });
-    QObject::connect(reader, &QThread::finished, owner, [result, use] { use(std::move(*result)); });
-    QObject::connect(reader, &QThread::finished, reader, &QObject::deleteLater);
-    reader->start(QThread::LowPriority);
-}
+// The characters each column keeps however narrow the list gets.
+const QVector<int> kMinimumChars = {10, 6, 6, 6, 8, 8, 5, 6};
 
-QString settingOf(const SessionInfo &info, const char *key)
-{
-    const auto value = info.header ? info.header->setting(key) : std::nullopt;
-    return value ? QString::fromStdString(*value) : QString();
-}
+QString fileNameOf(const QString &path) { return QFileInfo(path).fileName(); }
 } // namespace
 
-QString SessionInfo::linkKind() const { return header ? QString::fromStdString(header->link) : QString(); }
-
-QString SessionInfo::portOrMaze() const
-{
-    const QString port = settingOf(*this, "port");
-    return port.isEmpty() ? settingOf(*this, "maze") : port;
-}
-
-SessionInfo readSession(const QString &path)
-{
-    SessionInfo info;
-    info.path = QFileInfo(path).absoluteFilePath();
-    const recording::SessionSummary summary = recording::readSessionSummary(info.path.toStdString());
-    info.sizeBytes = static_cast<qint64>(summary.fileSize);
-    if (summary.header) {
-        info.started = QDateTime::fromMSecsSinceEpoch(summary.header->startUnixUs / 1000)
-                           .toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
-    }
-    info.durationSeconds = static_cast<double>(summary.durationUs) / 1e6;
-    info.problem = QString::fromStdString(summary.problem);
-    info.header = summary.header;
-    return info;
-}
-
-QList<SessionInfo> listSessions(const QString &directory)
-{
-    QList<SessionInfo> sessions;
-    const QDir dir(directory);
-    for (const QFileInfo &file : dir.entryInfoList({QStringLiteral("*.ronnyrec")}, QDir::Files)) {
-        sessions << readSession(file.absoluteFilePath());
-    }
-    // File names are dates and times: the name order is the time order.
-    std::sort(sessions.begin(), sessions.end(),
-              [](const SessionInfo &a, const SessionInfo &b) { return a.path > b.path; });
-    return sessions;
-}
-
 SessionList::SessionList(QWidget *parent)
-    : QWidget(parent), liveTimer_(this), table_(new QTableWidget(0, ColumnCount, this)),
-      replay_(new QPushButton(tr("Replay"), this)), delete_(new QPushButton(tr("Delete"), this)),
-      refresh_(new QPushButton(tr("Refresh"), this)), message_(new QLabel(this))
+    : QWidget(parent), liveTimer_(this), model_(new SessionTableModel(this)), table_(new QTableView(this)),
+      columns_(nullptr), replay_(new QPushButton(tr("Replay"), this)),
+      compare_(new QPushButton(tr("Compare runs"), this)), delete_(new QPushButton(tr("Delete"), this)),
+      undoButton_(new QPushButton(tr("Undo delete"), this)), refresh_(new QPushButton(tr("Refresh"), this)),
+      message_(new QLabel(this))
 {
-    table_->setHorizontalHeaderLabels(
-        {tr("started"), tr("length"), tr("size"), tr("link"), tr("port or maze"), tr("damage"), tr("file")});
+    table_->setModel(model_);
+    table_->setItemDelegateForColumn(SessionTableModel::Note, new NoteDelegate(table_));
     table_->setTabKeyNavigation(false); // Tab leaves the table; arrows move in it
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     table_->verticalHeader()->hide();
-    table_->horizontalHeader()->setStretchLastSection(true);
+    columns_ = new FittedColumns(table_, kMinimumChars);
+    compare_->setToolTip(tr("Select two or more sessions (Ctrl+click) to see their runs side by side"));
     message_->setWordWrap(true);
+    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    buildLayout();
+    connectControls();
+    updateButtons();
+}
+
+void SessionList::buildLayout()
+{
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(replay_);
+    buttons->addWidget(compare_);
     buttons->addWidget(delete_);
+    buttons->addWidget(undoButton_);
     buttons->addStretch(1);
     buttons->addWidget(refresh_);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(table_, 1);
     layout->addLayout(buttons);
     layout->addWidget(message_);
+}
 
+void SessionList::connectControls()
+{
     connect(refresh_, &QPushButton::clicked, this, &SessionList::refresh);
     liveTimer_.setInterval(kLiveIntervalMs);
     connect(&liveTimer_, &QTimer::timeout, this, &SessionList::readCurrent);
     connect(replay_, &QPushButton::clicked, this, [this] {
-        if (!selectedPath().isEmpty()) {
-            emit replayRequested(selectedPath());
+        const QStringList paths = selectedPaths();
+        if (paths.size() == 1) {
+            emit replayRequested(paths.front());
         }
     });
-    connect(table_, &QTableWidget::cellDoubleClicked, this, [this] { emit replayRequested(selectedPath()); });
-    connect(delete_, &QPushButton::clicked, this, [this] {
-        if (!selectedPath().isEmpty()) {
-            deleteSession(selectedPath());
+    // A double-click on the note edits it; anywhere else it replays.
+    connect(table_, &QTableView::doubleClicked, this, [this](const QModelIndex &index) {
+        if (index.column() != SessionTableModel::Note) {
+            emit replayRequested(index.data(SessionTableModel::PathRole).toString());
         }
     });
+    connect(compare_, &QPushButton::clicked, this, [this] {
+        if (selectedPaths().size() >= 2) {
+            emit compareRequested(selectedPaths());
+        }
+    });
+    connect(delete_, &QPushButton::clicked, this, &SessionList::deleteSelected);
+    connect(undoButton_, &QPushButton::clicked, this, &SessionList::undoDelete);
+    auto *deleteKey = new QShortcut(QKeySequence::Delete, table_, nullptr, nullptr, Qt::WidgetShortcut);
+    connect(deleteKey, &QShortcut::activated, this, &SessionList::deleteSelected);
+    auto *undoKey = new QShortcut(QKeySequence::Undo, this, nullptr, nullptr, Qt::WidgetWithChildrenShortcut);
+    connect(undoKey, &QShortcut::activated, this, &SessionList::undoDelete);
+    connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this, &SessionList::updateButtons);
+    connect(model_, &SessionTableModel::noteEdited, this, &SessionList::storeNote);
+}
+
+void SessionList::updateButtons()
+{
+    const qsizetype selected = selectedPaths().size();
+    replay_->setEnabled(selected == 1);
+    compare_->setEnabled(selected >= 2);
+    delete_->setEnabled(selected >= 1);
+    undoButton_->setEnabled(!undo_.empty());
+    undoButton_->setToolTip(undo_.empty() ? tr("Nothing deleted in this window yet")
+                                          : tr("Put %1 back from the trash").arg(fileNameOf(undo_.back().front().recording())));
 }
 
 void SessionList::setDirectory(const QString &directory)
 {
     directory_ = directory;
-    message_->setText(directory_.isEmpty() ? tr("Recording is off.") : tr("Sessions in %1").arg(QDir::toNativeSeparators(directory_)));
+    message_->setText(directory_.isEmpty() ? tr("Recording is off.")
+                                           : tr("Sessions in %1").arg(QDir::toNativeSeparators(directory_)));
     refresh();
 }
 
@@ -135,7 +129,7 @@ void SessionList::setCurrentRecording(const QString &path)
     } else {
         liveTimer_.start();
     }
-    fillTable();
+    model_->setCurrentRecording(path);
     refresh();
 }
 
@@ -157,7 +151,7 @@ void SessionList::refresh()
     // Dropped when a newer refresh was asked for meanwhile.
     readOffThread<QList<SessionInfo>>(this, read, [this, generation](QList<SessionInfo> found) {
         if (generation == generation_) {
-            show(std::move(found));
+            showSessions(std::move(found));
         }
     });
 }
@@ -179,82 +173,233 @@ void SessionList::showCurrent(const SessionInfo &info)
     if (QFileInfo(info.path) != QFileInfo(current_)) {
         return; // the recording changed meanwhile
     }
-    const auto listed = std::find_if(sessions_.begin(), sessions_.end(), [&info](const SessionInfo &session) {
-        return QFileInfo(session.path) == QFileInfo(info.path);
-    });
-    if (listed == sessions_.end()) {
+    if (!model_->updateSession(info)) {
         refresh(); // a new file: list the folder again
         return;
     }
-    *listed = info;
-    fillTable();
     emit currentRecordingRead();
 }
 
-void SessionList::show(QList<SessionInfo> sessions)
+void SessionList::showSessions(QList<SessionInfo> sessions)
 {
-    sessions_ = std::move(sessions);
-    fillTable();
+    model_->setSessions(sessions);
+    if (!selectWhenListed_.isEmpty()) {
+        selectPaths(selectWhenListed_);
+        selectWhenListed_.clear();
+    }
+    updateButtons();
     emit refreshed();
 }
 
-void SessionList::fillTable()
+QStringList SessionList::selectedPaths() const
 {
-    table_->setRowCount(static_cast<int>(sessions_.size()));
-    const QLocale locale;
-    for (int row = 0; row < sessions_.size(); ++row) {
-        const SessionInfo &session = sessions_[row];
-        const bool current = QFileInfo(session.path) == QFileInfo(current_);
-        QString started = session.started.isEmpty() ? tr("(unreadable)") : session.started;
-        if (current) {
-            started = tr("%1 (recording)").arg(started);
-        } else if (session.sample) {
-            started = tr("%1 (sample)").arg(started);
-        }
-        const QString damage = session.problem.isEmpty() ? (session.header ? tr("none") : QString()) : session.problem;
-        const QStringList cells = {started,
-                                   ReplayControls::clockText(static_cast<uint64_t>(session.durationSeconds * 1e6)),
-                                   locale.formattedDataSize(session.sizeBytes),
-                                   session.linkKind(),
-                                   session.portOrMaze(),
-                                   damage,
-                                   QFileInfo(session.path).fileName()};
-        for (int column = 0; column < cells.size(); ++column) {
-            auto *item = new QTableWidgetItem(cells[column]);
-            item->setToolTip(session.problem.isEmpty() ? session.path : session.problem);
-            table_->setItem(row, column, item);
+    QList<QModelIndex> rows = table_->selectionModel()->selectedRows();
+    std::sort(rows.begin(), rows.end(), [](const QModelIndex &a, const QModelIndex &b) { return a.row() < b.row(); });
+    QStringList paths;
+    for (const QModelIndex &row : rows) {
+        paths << row.data(SessionTableModel::PathRole).toString();
+    }
+    return paths;
+}
+
+void SessionList::selectPaths(const QStringList &paths)
+{
+    QItemSelection selection;
+    for (const QString &path : paths) {
+        const int row = model_->rowOf(QFileInfo(path).absoluteFilePath());
+        if (row >= 0) {
+            selection.select(model_->index(row, 0), model_->index(row, SessionTableModel::ColumnCount - 1));
         }
     }
+    QItemSelectionModel *selectionModel = table_->selectionModel();
+    selectionModel->select(selection, QItemSelectionModel::ClearAndSelect);
+    if (!selection.isEmpty()) {
+        selectionModel->setCurrentIndex(selection.indexes().front(), QItemSelectionModel::NoUpdate);
+    }
+}
+
+void SessionList::storeNote(const QString &path, const QString &note)
+{
+    const QString problem = writeNote(path, note);
+    if (!problem.isEmpty()) {
+        message_->setText(tr("Note not kept: %1").arg(problem));
+        return;
+    }
+    const int row = model_->rowOf(path);
+    if (const SessionInfo *listed = model_->sessionAt(row)) {
+        SessionInfo updated = *listed;
+        updated.note = note;
+        model_->updateSession(updated);
+    }
+    message_->setText(note.isEmpty() ? tr("Note of %1 removed.").arg(fileNameOf(path))
+                                     : tr("Note kept beside %1.").arg(fileNameOf(path)));
+}
+
+QString SessionList::deletionRefusal(const QStringList &paths) const
+{
+    for (const QString &path : paths) {
+        const SessionInfo *listed = model_->sessionAt(model_->rowOf(path));
+        if (listed && listed->sample) {
+            return tr("%1 is a sample that comes with the station; it cannot be deleted.").arg(fileNameOf(path));
+        }
+        if (model_->isCurrent(path)) {
+            return tr("%1 is being recorded now; close the link to delete it.").arg(fileNameOf(path));
+        }
+        if (!listed) {
+            return tr("%1 is not listed here.").arg(QDir::toNativeSeparators(path));
+        }
+    }
+    return {};
+}
+
+void SessionList::deleteSelected()
+{
+    const QStringList paths = selectedPaths();
+    if (paths.isEmpty() || confirmation_) {
+        return;
+    }
+    const QString refusal = deletionRefusal(paths);
+    if (!refusal.isEmpty()) {
+        message_->setText(paths.size() > 1 ? tr("%1 Nothing deleted.").arg(refusal) : refusal);
+        return;
+    }
+    trash(paths);
 }
 
 bool SessionList::deleteSession(const QString &path)
 {
-    const auto listed = std::find_if(sessions_.begin(), sessions_.end(), [&path](const SessionInfo &session) {
-        return QFileInfo(session.path) == QFileInfo(path);
-    });
-    if (listed != sessions_.end() && listed->sample) {
-        message_->setText(tr("%1 is a sample that comes with the station; it cannot be deleted.").arg(QFileInfo(path).fileName()));
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    const QString refusal = deletionRefusal({absolute});
+    if (!refusal.isEmpty()) {
+        message_->setText(refusal);
         return false;
     }
-    if (!current_.isEmpty() && QFileInfo(path) == QFileInfo(current_)) {
-        message_->setText(tr("%1 is being recorded now; close the link to delete it.").arg(QFileInfo(path).fileName()));
-        return false;
-    }
-    if (!QFile::remove(path)) {
-        message_->setText(tr("Could not delete %1.").arg(QDir::toNativeSeparators(path)));
-        return false;
-    }
-    sessions_.removeIf([&path](const SessionInfo &session) { return QFileInfo(session.path) == QFileInfo(path); });
-    fillTable();
-    refresh();
-    message_->setText(tr("Deleted %1.").arg(QFileInfo(path).fileName()));
-    return true;
+    trash({absolute});
+    return !QFileInfo::exists(absolute);
 }
 
-QString SessionList::selectedPath() const
+// To the trash, one after another; those that cannot go there (no trash
+// for the folder) wait for the user's word to go for good.
+void SessionList::trash(const QStringList &paths)
 {
-    const int row = table_->currentRow();
-    return row >= 0 && row < sessions_.size() ? sessions_[row].path : QString();
+    QList<TrashedRecording> trashed;
+    QStringList problems;
+    QStringList noTrash;
+    for (const QString &path : paths) {
+        QString problem;
+        if (auto moved = moveRecordingToTrash(path, &problem)) {
+            trashed << *moved;
+            if (!problem.isEmpty()) {
+                problems << problem; // a side file stayed
+            }
+        } else {
+            noTrash << path;
+        }
+    }
+    if (!trashed.isEmpty()) {
+        undo_.push_back(trashed);
+        QStringList names;
+        for (const TrashedRecording &each : std::as_const(trashed)) {
+            names << fileNameOf(each.recording());
+        }
+        message_->setText((tr("Moved %1 to the trash (Undo puts it back).").arg(names.join(QStringLiteral(", "))) +
+                           QLatin1Char(' ') + problems.join(QLatin1Char(' ')))
+                              .trimmed());
+        refresh();
+    }
+    updateButtons();
+    if (!noTrash.isEmpty()) {
+        askToDeleteForGood(noTrash);
+    }
+}
+
+QString SessionList::describeForConfirmation(const QString &path) const
+{
+    const SessionInfo *listed = model_->sessionAt(model_->rowOf(path));
+    if (!listed || !listed->header) {
+        return tr("%1 (not a recording, %2)").arg(fileNameOf(path), QLocale().formattedDataSize(listed ? listed->sizeBytes : 0));
+    }
+    return tr("%1, recorded %2, %3 long (%4)")
+        .arg(fileNameOf(path), listed->started,
+             ReplayControls::clockText(static_cast<uint64_t>(listed->durationSeconds * 1e6)),
+             QLocale().formattedDataSize(listed->sizeBytes));
+}
+
+void SessionList::askToDeleteForGood(const QStringList &paths)
+{
+    QStringList lines;
+    for (const QString &path : paths) {
+        lines << describeForConfirmation(path);
+    }
+    auto *box = new QMessageBox(QMessageBox::Warning, tr("Delete for good?"),
+                                tr("There is no trash for the session folder on this system, so deleting cannot be "
+                                   "undone. Delete for good:\n\n%1").arg(lines.join(QLatin1Char('\n'))),
+                                QMessageBox::NoButton, this);
+    QPushButton *confirm = box->addButton(tr("Delete for good"), QMessageBox::DestructiveRole);
+    box->addButton(QMessageBox::Cancel);
+    box->setDefaultButton(QMessageBox::Cancel);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    connect(box, &QMessageBox::finished, this, [this, box, confirm, paths] {
+        if (box->clickedButton() == confirm) {
+            deleteForGood(paths);
+        } else {
+            message_->setText(tr("Nothing deleted."));
+        }
+    });
+    confirmation_ = box;
+    box->open();
+}
+
+void SessionList::deleteForGood(const QStringList &paths)
+{
+    // The answer came later: the rules are checked again.
+    const QString refusal = deletionRefusal(paths);
+    if (!refusal.isEmpty()) {
+        message_->setText(tr("%1 Nothing deleted.").arg(refusal));
+        return;
+    }
+    QStringList problems;
+    QStringList deleted;
+    for (const QString &path : paths) {
+        const QString problem = removeRecordingForGood(path);
+        if (problem.isEmpty()) {
+            deleted << fileNameOf(path);
+        } else {
+            problems << problem;
+        }
+    }
+    message_->setText((deleted.isEmpty() ? QString() : tr("Deleted %1 for good.").arg(deleted.join(QStringLiteral(", ")))) +
+                      QLatin1Char(' ') + problems.join(QLatin1Char(' ')));
+    refresh();
+}
+
+bool SessionList::undoDelete()
+{
+    if (undo_.empty()) {
+        return false;
+    }
+    const QList<TrashedRecording> last = undo_.back();
+    undo_.pop_back();
+    QStringList problems;
+    QStringList restored;
+    for (const TrashedRecording &trashed : last) {
+        const QString problem = restoreFromTrash(trashed);
+        if (problem.isEmpty()) {
+            restored << trashed.recording();
+        } else {
+            problems << problem;
+        }
+    }
+    QStringList names;
+    for (const QString &path : std::as_const(restored)) {
+        names << fileNameOf(path);
+    }
+    message_->setText((names.isEmpty() ? QString() : tr("Put %1 back.").arg(names.join(QStringLiteral(", ")))) +
+                      QLatin1Char(' ') + problems.join(QLatin1Char(' ')));
+    updateButtons();
+    selectWhenListed_ = restored; // once the folder is read again
+    refresh();
+    return problems.isEmpty();
 }
 
 } // namespace ronny::widgets

@@ -24,7 +24,7 @@ StoredNote readNote(const QString &recordingPath)
     }
     if (file.size() > kMaxNoteBytes) {
         note.problem = QObject::tr("note file of %1, more than a note holds (%2): not shown")
-                           .arg(QLocale().formattedDataSize(file.size()), QLocale().formattedDataSize(kMaxNoteBytes));
+                           .arg(QLocale().formattedDataSize(file.size(), 0), QLocale().formattedDataSize(kMaxNoteBytes, 0));
         return note;
     }
     if (!file.open(QIODevice::ReadOnly)) {
@@ -47,7 +47,7 @@ QString writeNote(const QString &recordingPath, const QString &text)
     const QByteArray bytes = text.toUtf8();
     if (bytes.size() > kMaxNoteBytes) {
         return QObject::tr("The note is %1; a note holds %2. Shorten it (or keep long text in a file of its own).")
-            .arg(QLocale().formattedDataSize(bytes.size()), QLocale().formattedDataSize(kMaxNoteBytes));
+            .arg(QLocale().formattedDataSize(bytes.size(), 0), QLocale().formattedDataSize(kMaxNoteBytes, 0));
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {

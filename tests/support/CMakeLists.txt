@@ -43,6 +43,7 @@ add_library(ronny_station_test_support STATIC
     sensor_samples.hpp sensor_samples.cpp
     exploring_session.hpp exploring_session.cpp
     session_files.hpp session_files.cpp
+    test_home.hpp test_home.cpp
     log_cells.hpp
     long_session.hpp long_session.cpp
     scanned_replay.hpp scanned_replay.cpp)

@@ -2,6 +2,9 @@
 
 #include <QDir>
 
+#include "recording/writer.hpp"
+#include "robot_frames.hpp"
+
 namespace ronny::test {
 
 QByteArray bytesOf(const recording::Recording &recording, recording::Direction direction)
@@ -23,6 +26,24 @@ QStringList sessionFiles(const QString &directory)
         paths << dir.filePath(name);
     }
     return paths;
+}
+
+bool writeSessionFile(const QString &path, const std::string &link, const std::pair<std::string, std::string> &setting,
+                      uint64_t lastUs, int64_t startUnixUs)
+{
+    recording::SessionHeader header;
+    header.link = link;
+    header.linkSettings = {setting};
+    header.startUnixUs = startUnixUs;
+    recording::Writer writer(path.toStdString(), header, recording::Writer::Mode::Replace);
+    const QByteArray frame = positionFrame(1, 1);
+    for (uint64_t t = 0; t <= lastUs; t += 500000) {
+        if (!writer.appendAt(recording::Direction::Received, t, reinterpret_cast<const uint8_t *>(frame.constData()),
+                             static_cast<std::size_t>(frame.size()))) {
+            return false;
+        }
+    }
+    return true;
 }
 
 } // namespace ronny::test

@@ -11,6 +11,9 @@ ronny_station_tests(widgets SERIAL
     about_dialog_test.cpp
     palette_test.cpp
     session_list_test.cpp
+    session_selection_test.cpp
+    session_delete_test.cpp
+    session_note_test.cpp
     replay_seek_bar_test.cpp
   LIBRARIES ronny::widgets ronny::version)
 # The palette test writes its renders (palette-light-*.png, palette-dark-*.png)

@@ -1,8 +1,10 @@
 // The session list on real files: each column read from the file's header
-// and end (link kind, port or maze, start time, length, size, damage), the
-// samples listed after the sessions and never deleted, and the session being
-// recorded shown growing without a refresh.
+// and end (start time, length, size, link, damage), the samples listed
+// after the sessions and never deleted, the session being recorded shown
+// growing without a refresh, and damaged or foreign files listed as what
+// they are without breaking the list.
 #include <QDateTime>
+#include <QDir>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -11,6 +13,7 @@
 #include "event_loop.hpp"
 #include "recording/writer.hpp"
 #include "robot_frames.hpp"
+#include "session_files.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::recording;
@@ -19,27 +22,7 @@ using namespace ronny::widgets;
 
 namespace {
 
-// A session of `link` with its one setting, a position every 0.5 s up to `lastUs`.
-void writeSessionFile(const QString &path, const std::string &link, const std::pair<std::string, std::string> &setting,
-                      uint64_t lastUs)
-{
-    SessionHeader header;
-    header.link = link;
-    header.linkSettings = {setting};
-    header.startUnixUs = 1765000000000000; // 2025-12-06 05:46:40 UTC
-    Writer writer(path.toStdString(), header, Writer::Mode::Replace);
-    for (uint64_t t = 0; t <= lastUs; t += 500000) {
-        const QByteArray frame = positionFrame(1, 1);
-        ASSERT_TRUE(writer.appendAt(Direction::Received, t, reinterpret_cast<const uint8_t *>(frame.constData()),
-                                    static_cast<std::size_t>(frame.size())));
-    }
-}
-
-QString cell(const SessionList &list, int row, SessionList::Column column)
-{
-    const QTableWidgetItem *item = list.table()->item(row, column);
-    return item ? item->text() : QString();
-}
+QString cell(const SessionList &list, int row, SessionTableModel::Column column) { return list.cellText(row, column); }
 
 bool refreshOf(SessionList &list, const std::function<void()> &change)
 {
@@ -48,18 +31,25 @@ bool refreshOf(SessionList &list, const std::function<void()> &change)
     return waitUntil([&] { return !refreshed.isEmpty(); });
 }
 
+void writeBytes(const QString &path, const QByteArray &bytes)
+{
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(bytes);
+}
+
 } // namespace
 
-TEST(SessionListColumns, ShowLinkPortOrMazeStartLengthSizeAndDamageThenTheSamples)
+TEST(SessionListColumns, ShowStartLengthSizeLinkAndDamageThenTheSamples)
 {
     QTemporaryDir sessions;
     QTemporaryDir samples;
     const QString serial = sessions.filePath(QStringLiteral("2026-01-02_10-00-00.ronnyrec"));
     const QString simulated = sessions.filePath(QStringLiteral("2026-01-03_10-00-00.ronnyrec"));
     const QString sample = samples.filePath(QStringLiteral("sample-session.ronnyrec"));
-    writeSessionFile(serial, "serial", {"port", "/dev/rfcomm0"}, 2500000);
-    writeSessionFile(simulated, "simulator", {"maze", "09-goal-far.txt"}, 61000000);
-    writeSessionFile(sample, "simulator", {"maze", "01-straight.txt"}, 1000000);
+    ASSERT_TRUE(writeSessionFile(serial, "serial", {"port", "/dev/rfcomm0"}, 2500000));
+    ASSERT_TRUE(writeSessionFile(simulated, "simulator", {"maze", "09-goal-far.txt"}, 61000000));
+    ASSERT_TRUE(writeSessionFile(sample, "simulator", {"maze", "01-straight.txt"}, 1000000));
     QFile cut(serial);
     ASSERT_TRUE(cut.resize(cut.size() - 3)); // the last record cut short
 
@@ -68,23 +58,24 @@ TEST(SessionListColumns, ShowLinkPortOrMazeStartLengthSizeAndDamageThenTheSample
         list.setDirectory(sessions.path());
         list.setSampleDirectory(samples.path());
     }));
-    ASSERT_EQ(list.table()->rowCount(), 3);
+    ASSERT_EQ(list.model()->rowCount(), 3);
     const QString started = QDateTime::fromMSecsSinceEpoch(1765000000000).toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
     // Newest first, then the sample.
-    EXPECT_EQ(cell(list, 0, SessionList::Started), started);
-    EXPECT_EQ(cell(list, 0, SessionList::Length), QStringLiteral("1:01.0"));
-    EXPECT_EQ(cell(list, 0, SessionList::LinkKind), QStringLiteral("simulator"));
-    EXPECT_EQ(cell(list, 0, SessionList::PortOrMaze), QStringLiteral("09-goal-far.txt"));
-    EXPECT_EQ(cell(list, 0, SessionList::Damage), QStringLiteral("none"));
-    EXPECT_EQ(cell(list, 0, SessionList::File), QStringLiteral("2026-01-03_10-00-00.ronnyrec"));
-    EXPECT_EQ(cell(list, 1, SessionList::LinkKind), QStringLiteral("serial"));
-    EXPECT_EQ(cell(list, 1, SessionList::PortOrMaze), QStringLiteral("/dev/rfcomm0"));
-    EXPECT_EQ(cell(list, 1, SessionList::Length), QStringLiteral("0:02.0")); // the cut record at 2.5 s is lost
-    EXPECT_TRUE(cell(list, 1, SessionList::Damage).contains(QStringLiteral("file ends inside a record")))
-        << cell(list, 1, SessionList::Damage).toStdString();
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Started), started);
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Length), QStringLiteral("1:01.0"));
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Link), QStringLiteral("simulator: 09-goal-far.txt"));
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Damage), QStringLiteral("none"));
+    EXPECT_EQ(cell(list, 0, SessionTableModel::File), QStringLiteral("2026-01-03_10-00-00.ronnyrec"));
+    EXPECT_EQ(cell(list, 1, SessionTableModel::Link), QStringLiteral("serial: /dev/rfcomm0"));
+    EXPECT_EQ(cell(list, 1, SessionTableModel::Length), QStringLiteral("0:02.0")); // the cut record at 2.5 s is lost
+    EXPECT_TRUE(cell(list, 1, SessionTableModel::Damage).contains(QStringLiteral("file ends inside a record")))
+        << cell(list, 1, SessionTableModel::Damage).toStdString();
     EXPECT_EQ(list.sessions()[1].sizeBytes, QFileInfo(serial).size());
-    EXPECT_EQ(cell(list, 2, SessionList::Started), started + QStringLiteral(" (sample)"));
-    EXPECT_EQ(cell(list, 2, SessionList::PortOrMaze), QStringLiteral("01-straight.txt"));
+    EXPECT_EQ(cell(list, 2, SessionTableModel::Started), started + QStringLiteral(" (sample)"));
+    EXPECT_EQ(cell(list, 2, SessionTableModel::Link), QStringLiteral("simulator: 01-straight.txt"));
+    // Every cell's tooltip holds its whole text, however narrow the column.
+    const QModelIndex damage = list.model()->index(1, SessionTableModel::Damage);
+    EXPECT_EQ(damage.data(Qt::ToolTipRole).toString(), cell(list, 1, SessionTableModel::Damage));
 
     EXPECT_FALSE(list.deleteSession(sample));
     EXPECT_TRUE(QFileInfo::exists(sample));
@@ -111,14 +102,52 @@ TEST(SessionListLive, TheSessionBeingRecordedShowsItsLengthAndSizeAsTheyGrow)
         list.setDirectory(sessions.path());
         list.setCurrentRecording(path);
     }));
-    ASSERT_EQ(list.table()->rowCount(), 1);
-    EXPECT_EQ(cell(list, 0, SessionList::Length), QStringLiteral("0:00.1"));
+    ASSERT_EQ(list.model()->rowCount(), 1);
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Length), QStringLiteral("0:00.1"));
 
     ASSERT_TRUE(append(4200000));
     QSignalSpy read(&list, &SessionList::currentRecordingRead);
-    ASSERT_TRUE(waitUntil([&] { return cell(list, 0, SessionList::Length) == QStringLiteral("0:04.2"); },
+    ASSERT_TRUE(waitUntil([&] { return cell(list, 0, SessionTableModel::Length) == QStringLiteral("0:04.2"); },
                           3 * SessionList::kLiveIntervalMs));
     EXPECT_FALSE(read.isEmpty()); // by the live reading, not a refresh
     EXPECT_EQ(list.sessions()[0].sizeBytes, QFileInfo(path).size());
-    EXPECT_TRUE(cell(list, 0, SessionList::Started).contains(QStringLiteral("(recording)")));
+    EXPECT_TRUE(cell(list, 0, SessionTableModel::Started).contains(QStringLiteral("(recording)")));
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Result), QStringLiteral("(recording)"));
+}
+
+TEST(SessionListBadFiles, DamagedAndForeignFilesAreListedAsWhatTheyAreAndTheRestStillShows)
+{
+    QTemporaryDir sessions;
+    const QDir dir(sessions.path());
+    const QString good = dir.filePath(QStringLiteral("2026-01-05_10-00-00.ronnyrec"));
+    ASSERT_TRUE(writeSessionFile(good, "serial", {"port", "/dev/rfcomm0"}, 3000000));
+    writeBytes(dir.filePath(QStringLiteral("2026-01-04_10-00-00.ronnyrec")), QByteArray()); // empty
+    writeBytes(dir.filePath(QStringLiteral("2026-01-03_10-00-00.ronnyrec")), QByteArray("# a maze, renamed\n+--+\n"));
+    QFile header(good);
+    ASSERT_TRUE(header.open(QIODevice::ReadOnly));
+    writeBytes(dir.filePath(QStringLiteral("2026-01-02_10-00-00.ronnyrec")), header.read(20)); // cut in its header
+    writeBytes(dir.filePath(QStringLiteral("track-photo.jpg")), QByteArray(5000, '\xff'));
+    ASSERT_TRUE(dir.mkdir(QStringLiteral("2026-01-01_10-00-00.ronnyrec"))); // a folder: not a file
+    writeBytes(good + QStringLiteral(".note.txt"), QByteArray("its note"));
+
+    SessionList list;
+    ASSERT_TRUE(refreshOf(list, [&] { list.setDirectory(sessions.path()); }));
+    // The four recordings by name, then the photo; the note is the good
+    // one's, not a file of its own; the folder is no file.
+    ASSERT_EQ(list.model()->rowCount(), 5);
+    EXPECT_EQ(cell(list, 0, SessionTableModel::File), QStringLiteral("2026-01-05_10-00-00.ronnyrec"));
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Damage), QStringLiteral("none"));
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Note), QStringLiteral("its note"));
+    for (int row = 1; row <= 4; ++row) {
+        EXPECT_EQ(cell(list, row, SessionTableModel::Started), QStringLiteral("(not a recording)"))
+            << row << ": " << cell(list, row, SessionTableModel::Started).toStdString();
+        EXPECT_FALSE(cell(list, row, SessionTableModel::Damage).isEmpty()) << row;
+        EXPECT_TRUE(cell(list, row, SessionTableModel::Length).isEmpty()) << row;
+    }
+    EXPECT_TRUE(cell(list, 1, SessionTableModel::Damage).endsWith(QStringLiteral("file is empty")));
+    EXPECT_TRUE(cell(list, 2, SessionTableModel::Damage).contains(QStringLiteral("not a Ronny recording")));
+    EXPECT_TRUE(cell(list, 3, SessionTableModel::Damage).endsWith(QStringLiteral("file ends inside the header")));
+    EXPECT_EQ(cell(list, 4, SessionTableModel::File), QStringLiteral("track-photo.jpg"));
+    EXPECT_TRUE(cell(list, 4, SessionTableModel::Damage).contains(QStringLiteral("not a Ronny recording")));
+    EXPECT_EQ(cell(list, 4, SessionTableModel::Size), QLocale().formattedDataSize(5000));
 }
