@@ -25,6 +25,7 @@ void StationModels::apply(std::vector<recording::TimedEvent> events)
     }
     robot_.endBatch();
     map_.endBatch();
+    testRun_.endBatch();
     tuning_.apply(events);
     const auto added = static_cast<int>(events.size());
     log_.add(std::move(events));
@@ -47,6 +48,7 @@ void StationModels::clearAllButTheMap()
     history_.clear();
     log_.clear();
     tuning_.clear();
+    testRun_.clear();
     plausibility_.reset();
 }
 
@@ -77,6 +79,7 @@ QString StationModels::applyReceived(const recording::TimedEvent &timed)
         return suspect;
     }
     history_.add(seconds, event);
+    testRun_.add(timed);
     applyMessage(event.message);
     return {};
 }

@@ -16,6 +16,7 @@
 #include "model/regulator_tuning.hpp"
 #include "model/robot_state.hpp"
 #include "model/sensor_history.hpp"
+#include "model/test_run_score.hpp"
 #include "recording/timed_event.hpp"
 
 namespace ronny::model {
@@ -39,6 +40,8 @@ public:
     const RegulatorTuning &tuning() const { return tuning_; }
     ProtocolLog &log() { return log_; }
     const ProtocolLog &log() const { return log_; }
+    // The regulator's error on each straight (runscore), of what the robot sent.
+    const TestRunScore &testRun() const { return testRun_; }
 
     // Applies decoded events in order. Every event of either direction goes
     // into the protocol log; what the robot sent changes the map, the robot
@@ -76,6 +79,7 @@ private:
     ProtocolLog log_;
     PlausibilityCheck plausibility_;
     RegulatorTuning tuning_;
+    TestRunScore testRun_;
     bool plausibilityChecked_ = true;
 };
 

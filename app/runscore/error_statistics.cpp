@@ -25,12 +25,14 @@ void ErrorStatistics::add(int errorMm)
 void ErrorStatistics::endStretch(double lengthMm)
 {
     lengthMm_ += lengthMm;
+    ++stretches_;
     lastSign_ = 0;
 }
 
 void ErrorStatistics::merge(const ErrorStatistics &other)
 {
     samples_ += other.samples_;
+    stretches_ += other.stretches_;
     sumOfSquares_ += other.sumOfSquares_;
     peakMm_ = std::max(peakMm_, other.peakMm_);
     crossings_ += other.crossings_;

@@ -21,6 +21,8 @@ public:
     void merge(const ErrorStatistics &other);
 
     int samples() const { return samples_; }
+    // Stretches ended (straights), and the length driven in them.
+    int stretches() const { return stretches_; }
     double lengthMm() const { return lengthMm_; }
     // 0 without samples.
     double rmsMm() const;
@@ -31,6 +33,7 @@ public:
 
 private:
     int samples_ = 0;
+    int stretches_ = 0;
     double sumOfSquares_ = 0;
     int peakMm_ = 0;
     int crossings_ = 0;

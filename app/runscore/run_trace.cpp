@@ -80,7 +80,6 @@ RunTrace TraceBuilder::finish()
         trace_.gains = scorer_.gains();
     }
     trace_.score = scorer_.total();
-    trace_.straights = scorer_.straightCount();
     return trace_;
 }
 

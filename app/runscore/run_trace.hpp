@@ -4,8 +4,9 @@
 // settings in force at the start, and the run's score. Built from the
 // session's events in order (a recording's, read record by record).
 //
-// Memory is bounded: kMaxPoints readings (at the robot's 5 Hz relay, over
-// 27 hours); a longer run keeps its first kMaxPoints and says it was cut.
+// Memory is bounded: kMaxPoints readings (11 hours at the robot's 5 Hz
+// relay, about 8 MB); a longer run keeps its first kMaxPoints and says it
+// was cut.
 #ifndef RONNY_RUNSCORE_RUN_TRACE_HPP
 #define RONNY_RUNSCORE_RUN_TRACE_HPP
 
@@ -35,7 +36,6 @@ struct RunTrace {
     std::optional<RegulatorGains> gains;  // in force at the start (else the first reported)
     bool gainsChanged = false;            // another setting was reported after the start
     ErrorStatistics score;                // every straight's (RunScorer::total)
-    int straights = 0;
     bool cut = false;                     // more readings than kMaxPoints
 
     // Where the time axis of side-by-side runs starts: the start button, or
@@ -45,7 +45,7 @@ struct RunTrace {
 
 class TraceBuilder {
 public:
-    static constexpr std::size_t kMaxPoints = 500'000;
+    static constexpr std::size_t kMaxPoints = 200'000;
 
     void apply(const recording::TimedEvent &event);
     // The end of the session: the run as it stands.

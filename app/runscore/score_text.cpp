@@ -15,8 +15,9 @@ std::string describeError(const ErrorStatistics &error)
     return text;
 }
 
-std::string describeRun(const ErrorStatistics &error, int straights)
+std::string describeRun(const ErrorStatistics &error)
 {
+    const int straights = error.stretches();
     if (error.samples() == 0) {
         return describeError(error);
     }

@@ -14,7 +14,7 @@ namespace ronny::runscore {
 // it holds no sample.
 std::string describeError(const ErrorStatistics &error);
 // describeError with " over 17.5 m (5 straights)".
-std::string describeRun(const ErrorStatistics &error, int straights);
+std::string describeRun(const ErrorStatistics &error);
 
 } // namespace ronny::runscore
 

@@ -12,6 +12,7 @@
 #include <QMimeData>
 #include <QScreen>
 #include <QScrollArea>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTimer>
@@ -117,6 +118,10 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     });
     mapPanel_->view()->followHealth(session_.models().health());
     tuning_->followRobot(session_.models().tuning());
+    tuning_->followTestRun(session_.models().testRun());
+    // Gain sets are the user's data: beside the sessions, in the data folder.
+    tuning_->setGainSetFolder(QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                                  .filePath(QStringLiteral("gain-sets")));
     connect(&session_.models().robot(), &model::RobotState::modeChanged, simControls_,
             &widgets::SimControls::showReportedMode);
 
@@ -197,6 +202,7 @@ void MainWindow::buildDocks()
     tabifyDockWidget(inspector, sessions);
     tuning->raise();
     connect(sessionList_, &widgets::SessionList::replayRequested, &session_, &session::Session::openReplay);
+    connect(sessionList_, &widgets::SessionList::compareRequested, this, &MainWindow::compareRuns);
     defaultState_ = saveState();
 }
 
@@ -382,6 +388,7 @@ void MainWindow::showLink(link::Link *current)
 {
     teleop_->interrupt();
     simControls_->setSimulatorActive(false);
+    tuning_->setReplay(qobject_cast<link::ReplayLink *>(current) != nullptr);
     replayControls_->attach(nullptr);
     replayToolBar_->hide();
     replayToolBar_->toggleViewAction()->setEnabled(false);
@@ -460,6 +467,16 @@ void MainWindow::updateSendingPermission()
 {
     teleop_->setBlockedReason(session_.driveRefusal());
     tuning_->setSendingEnabled(session_.canSend());
+}
+
+void MainWindow::compareRuns(const QStringList &paths)
+{
+    if (!runOverlay_) {
+        runOverlay_ = new widgets::RunOverlay(this);
+    }
+    runOverlay_->showRuns(paths);
+    runOverlay_->show();
+    runOverlay_->raise();
 }
 
 void MainWindow::saveLayout() { settings_.setWindowLayout(screenSize(), saveGeometry(), saveState()); }

@@ -27,6 +27,7 @@
 #include "widgets/message_banner.hpp"
 #include "widgets/protocol_inspector.hpp"
 #include "widgets/replay_controls.hpp"
+#include "widgets/run_overlay.hpp"
 #include "widgets/sensor_panel.hpp"
 #include "widgets/sensor_plot_panel.hpp"
 #include "widgets/session_list.hpp"
@@ -59,6 +60,9 @@ public:
     widgets::SensorPlotPanel *sensorPlotPanel() const { return plotPanel_; }
     widgets::ProtocolInspector *protocolInspector() const { return inspector_; }
     widgets::SessionList *sessionList() const { return sessionList_; }
+    // The window of runs side by side, once the session list's Compare
+    // runs opened it (nothing before).
+    widgets::RunOverlay *runOverlay() const { return runOverlay_; }
     QToolBar *connectionToolBar() const { return connectionToolBar_; }
     QToolBar *replayToolBar() const { return replayToolBar_; }
     // The docks by object name: "teleop", "sensors", "tuning", "simulator",
@@ -108,6 +112,7 @@ private:
     void showOpenFailure(const QString &reason);
     void updateSendingPermission();
     void saveLayout();
+    void compareRuns(const QStringList &paths);
 
     StationSettings &settings_;
     session::Session session_;
@@ -124,6 +129,7 @@ private:
     widgets::SensorPlotPanel *plotPanel_;
     widgets::ProtocolInspector *inspector_;
     widgets::SessionList *sessionList_;
+    widgets::RunOverlay *runOverlay_ = nullptr;
     widgets::BannerArea *banner_;
     widgets::MessageBanner *openFailure_;
     QToolBar *connectionToolBar_ = nullptr;

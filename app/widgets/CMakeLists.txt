@@ -39,11 +39,14 @@ ronny_app_library(widgets
     off_thread.hpp
     session_note.hpp session_note.cpp
     session_info.hpp session_info.cpp
+    session_result.hpp session_result.cpp
     session_table_model.hpp session_table_model.cpp
     session_trash.hpp session_trash.cpp
     fitted_columns.hpp fitted_columns.cpp
     note_delegate.hpp note_delegate.cpp
     gain_set.hpp gain_set.cpp
+    gain_set_bar.hpp gain_set_bar.cpp
+    test_run_view.hpp test_run_view.cpp
     run_overlay_plot.hpp run_overlay_plot.cpp
     run_overlay.hpp run_overlay.cpp)
 target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::link ronny::model ronny::runscore Qt6::Gui Qt6::Widgets

@@ -15,37 +15,60 @@ constexpr int kMaxWantedPx = 360;
 constexpr int kCellPaddingPx = 14;
 } // namespace
 
-QVector<int> fittedWidths(const QVector<int> &wanted, const QVector<int> &minimum, int available)
+QVector<int> fittedWidths(const QVector<int> &wanted, const QVector<int> &minimum, int available, int stretch)
 {
     QVector<int> widths = wanted;
     const int total = std::accumulate(wanted.begin(), wanted.end(), 0);
-    if (widths.isEmpty()) {
-        return widths;
-    }
     if (total <= available) {
-        widths.back() += available - total;
+        if (stretch >= 0 && stretch < widths.size()) {
+            widths[stretch] += available - total;
+        }
         return widths;
     }
-    int slack = 0; // how much all columns together may give
-    for (int i = 0; i < widths.size(); ++i) {
-        slack += std::max(0, wanted[i] - minimum[i]);
+    const auto capped = [&](int cap) {
+        int sum = 0;
+        for (int i = 0; i < wanted.size(); ++i) {
+            sum += std::max(minimum[i], std::min(wanted[i], cap));
+        }
+        return sum;
+    };
+    // The largest cap that fits, by halving (the sum grows with the cap).
+    int low = 0;
+    int high = *std::max_element(wanted.begin(), wanted.end());
+    while (low < high) {
+        const int middle = (low + high + 1) / 2;
+        if (capped(middle) <= available) {
+            low = middle;
+        } else {
+            high = middle - 1;
+        }
     }
-    const int excess = total - available;
     for (int i = 0; i < widths.size(); ++i) {
-        const int give = std::max(0, wanted[i] - minimum[i]);
-        const int taken = slack > 0 ? static_cast<int>((static_cast<qint64>(give) * std::min(excess, slack) + slack - 1) / slack) : 0;
-        widths[i] = std::max(minimum[i], wanted[i] - taken);
+        widths[i] = std::max(minimum[i], std::min(wanted[i], low));
     }
     return widths;
 }
 
-FittedColumns::FittedColumns(QTableView *view, QVector<int> minimumChars)
-    : QObject(view), view_(view), viewport_(view->viewport()), minimumChars_(std::move(minimumChars))
+int twoLineWidth(const QFontMetrics &metrics, const QString &text)
+{
+    const int whole = metrics.horizontalAdvance(text);
+    int best = whole;
+    for (qsizetype at = text.indexOf(u' '); at >= 0; at = text.indexOf(u' ', at + 1)) {
+        best = std::min(best, std::max(metrics.horizontalAdvance(text.left(at)), metrics.horizontalAdvance(text.mid(at + 1))));
+    }
+    return best;
+}
+
+FittedColumns::FittedColumns(QTableView *view, QVector<int> minimumChars, int stretch)
+    : QObject(view), view_(view), viewport_(view->viewport()), minimumChars_(std::move(minimumChars)), stretch_(stretch)
 {
     view_->horizontalHeader()->setStretchLastSection(false);
     view_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+    view_->horizontalHeader()->setTextElideMode(Qt::ElideRight);
     view_->setTextElideMode(Qt::ElideRight);
-    view_->setWordWrap(false);
+    view_->setWordWrap(true); // the last line is elided
+    view_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().lineSpacing() * 2 + 8);
     viewport_->installEventFilter(this);
     pending_.setSingleShot(true);
     pending_.setInterval(0);
@@ -77,7 +100,7 @@ int FittedColumns::wantedWidth(int column) const
                      model->headerData(column, Qt::Horizontal).toString()) + kCellPaddingPx + 6;
     for (int row = 0; row < model->rowCount(); ++row) {
         const QString text = model->index(row, column).data().toString();
-        widest = std::max(widest, metrics.horizontalAdvance(text) + kCellPaddingPx);
+        widest = std::max(widest, twoLineWidth(metrics, text) + kCellPaddingPx);
         if (widest >= kMaxWantedPx) {
             return kMaxWantedPx;
         }
@@ -99,7 +122,7 @@ void FittedColumns::fit()
         wanted[column] = wantedWidth(column);
         minimum[column] = std::min(wanted[column], minimumChars_.value(column, 4) * charWidth + kCellPaddingPx);
     }
-    const QVector<int> widths = fittedWidths(wanted, minimum, view_->viewport()->width());
+    const QVector<int> widths = fittedWidths(wanted, minimum, view_->viewport()->width(), stretch_);
     for (int column = 0; column < columns; ++column) {
         view_->horizontalHeader()->resizeSection(column, widths[column]);
     }

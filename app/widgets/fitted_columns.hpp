@@ -1,9 +1,10 @@
 // Keeps a table's columns inside its width: each column asks for its widest
-// text (capped), and when they do not all fit, the wide ones give way first,
-// down to a few characters each; the view elides what no longer fits and
-// every cell's tooltip holds its whole text. Refitted when the table is
-// resized or its rows change, so no column ever hides beyond the right edge
-// on a laptop's screen.
+// text (capped, and laid out on two lines where it has spaces), and when
+// they do not all fit, the widest give way first, down to a few characters
+// each, so short columns (a length, a size) stay whole; the view elides what
+// no longer fits and every cell's tooltip holds its whole text. Refitted
+// when the table is resized or its rows change, so no column ever hides
+// beyond the right edge on a laptop's screen.
 #ifndef RONNY_WIDGETS_FITTED_COLUMNS_HPP
 #define RONNY_WIDGETS_FITTED_COLUMNS_HPP
 
@@ -14,16 +15,21 @@
 
 namespace ronny::widgets {
 
-// The widths that fit `available`: `wanted` when they all fit (the rest
-// added to the last column), else each column above its minimum shrunk in
-// proportion to how far above it it is, never below `minimum`.
-QVector<int> fittedWidths(const QVector<int> &wanted, const QVector<int> &minimum, int available);
+// The widths that fit `available`: `wanted` when they all fit (the room
+// left over given to column `stretch`), else every column capped at one
+// width, the largest that fits, never below its `minimum`.
+QVector<int> fittedWidths(const QVector<int> &wanted, const QVector<int> &minimum, int available, int stretch);
+
+// The width a text needs on two lines, broken at the space nearest its middle.
+int twoLineWidth(const QFontMetrics &metrics, const QString &text);
 
 class FittedColumns : public QObject {
     Q_OBJECT
 public:
-    // `minimumChars`: the characters each column keeps at least (one entry per column).
-    FittedColumns(QTableView *view, QVector<int> minimumChars);
+    // Rows two lines high, texts wrapped at spaces; `minimumChars`: the
+    // characters each column keeps at least; `stretch`: the column that
+    // takes the room left over.
+    FittedColumns(QTableView *view, QVector<int> minimumChars, int stretch);
 
     // Fits now (the view's resizes and model changes fit on their own).
     void fit();
@@ -37,6 +43,7 @@ private:
     QTableView *view_;
     QObject *viewport_;
     QVector<int> minimumChars_;
+    int stretch_;
     QTimer pending_;
 };
 

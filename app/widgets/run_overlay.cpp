@@ -69,9 +69,12 @@ QString RunOverlay::legendText(const QString &name, const runscore::RunTrace &tr
     if (trace.gainsChanged) {
         parts.last() += tr(" (changed during the run)");
     }
-    parts << QString::fromStdString(runscore::describeRun(trace.score, trace.straights));
+    parts << QString::fromStdString(runscore::describeRun(trace.score));
     if (!trace.startUs) {
         parts << tr("no start button seen: aligned at its first reading");
+    }
+    if (trace.cut) {
+        parts << tr("cut after %1 readings").arg(runscore::TraceBuilder::kMaxPoints);
     }
     return parts.join(QStringLiteral(" \u00b7 "));
 }

@@ -12,11 +12,11 @@
 namespace ronny::widgets {
 
 namespace {
-constexpr double kMarginLeft = 56;
-constexpr double kMarginRight = 12;
-constexpr double kMarginTop = 22;
-constexpr double kPaneGap = 30;
-constexpr double kMarginBottom = 28;
+constexpr double kOverlayMarginLeft = 56;
+constexpr double kOverlayMarginRight = 12;
+constexpr double kOverlayMarginTop = 22;
+constexpr double kOverlayPaneGap = 30;
+constexpr double kOverlayMarginBottom = 28;
 
 using runscore::TracePoint;
 
@@ -144,11 +144,11 @@ QImage RunOverlayPlot::exportImage()
 void RunOverlayPlot::paintPlot(QPainter &painter, const QRect &bounds) const
 {
     painter.setRenderHint(QPainter::Antialiasing);
-    const double width = std::max(1.0, bounds.width() - kMarginLeft - kMarginRight);
-    const double both = std::max(2.0, bounds.height() - kMarginTop - kPaneGap - kMarginBottom);
-    Pane error{QRectF(kMarginLeft, kMarginTop, width, both * 0.55), -errorLimit_, errorLimit_,
+    const double width = std::max(1.0, bounds.width() - kOverlayMarginLeft - kOverlayMarginRight);
+    const double both = std::max(2.0, bounds.height() - kOverlayMarginTop - kOverlayPaneGap - kOverlayMarginBottom);
+    Pane error{QRectF(kOverlayMarginLeft, kOverlayMarginTop, width, both * 0.55), -errorLimit_, errorLimit_,
                tr("regulator error e (mm): left of the line > 0")};
-    Pane ir{QRectF(kMarginLeft, error.area.bottom() + kPaneGap, width, both * 0.45), 0, irHigh_,
+    Pane ir{QRectF(kOverlayMarginLeft, error.area.bottom() + kOverlayPaneGap, width, both * 0.45), 0, irHigh_,
             tr("IR %1 (mm)").arg(QString::fromLatin1(ronny_ir_sensor_name(static_cast<unsigned>(sensor_))).replace(u'_', u' '))};
     drawPane(painter, error, true);
     drawPane(painter, ir, false);
@@ -169,7 +169,7 @@ void RunOverlayPlot::drawPane(QPainter &painter, const Pane &pane, bool errorPan
         painter.setPen(QPen(mixedColour(palette().base().color(), text, tick == 0 ? 0.55 : 0.15), 1));
         painter.drawLine(QPointF(pane.area.left(), y), QPointF(pane.area.right(), y));
         painter.setPen(text);
-        painter.drawText(QRectF(0, y - 9, kMarginLeft - 6, 18), Qt::AlignRight | Qt::AlignVCenter,
+        painter.drawText(QRectF(0, y - 9, kOverlayMarginLeft - 6, 18), Qt::AlignRight | Qt::AlignVCenter,
                          QString::number(tick, 'f', 0));
     }
     painter.setPen(text);

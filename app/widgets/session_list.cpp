@@ -21,13 +21,13 @@ namespace ronny::widgets {
 
 namespace {
 // The characters each column keeps however narrow the list gets.
-const QVector<int> kMinimumChars = {10, 6, 6, 6, 8, 8, 5, 6};
+const QVector<int> kMinimumChars = {10, 6, 5, 5, 6, 6, 5, 5}; // the start: its date whole
 
 QString fileNameOf(const QString &path) { return QFileInfo(path).fileName(); }
 } // namespace
 
 SessionList::SessionList(QWidget *parent)
-    : QWidget(parent), liveTimer_(this), model_(new SessionTableModel(this)), table_(new QTableView(this)),
+    : QWidget(parent), liveTimer_(this), model_(new SessionTableModel(this)), results_(this), table_(new QTableView(this)),
       columns_(nullptr), replay_(new QPushButton(tr("Replay"), this)),
       compare_(new QPushButton(tr("Compare runs"), this)), delete_(new QPushButton(tr("Delete"), this)),
       undoButton_(new QPushButton(tr("Undo delete"), this)), refresh_(new QPushButton(tr("Refresh"), this)),
@@ -40,7 +40,7 @@ SessionList::SessionList(QWidget *parent)
     table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     table_->verticalHeader()->hide();
-    columns_ = new FittedColumns(table_, kMinimumChars);
+    columns_ = new FittedColumns(table_, kMinimumChars, SessionTableModel::Note);
     compare_->setToolTip(tr("Select two or more sessions (Ctrl+click) to see their runs side by side"));
     message_->setWordWrap(true);
     message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -94,6 +94,9 @@ void SessionList::connectControls()
     connect(undoKey, &QShortcut::activated, this, &SessionList::undoDelete);
     connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this, &SessionList::updateButtons);
     connect(model_, &SessionTableModel::noteEdited, this, &SessionList::storeNote);
+    connect(&results_, &SessionResults::resultReady, this, [this](const QString &path, const SessionResult &result) {
+        model_->setResult(path, result.text(), result.explanation());
+    });
 }
 
 void SessionList::updateButtons()
@@ -183,6 +186,12 @@ void SessionList::showCurrent(const SessionInfo &info)
 void SessionList::showSessions(QList<SessionInfo> sessions)
 {
     model_->setSessions(sessions);
+    results_.clearQueue();
+    for (const SessionInfo &session : std::as_const(sessions)) {
+        if (!model_->isCurrent(session.path)) {
+            results_.request(session.path);
+        }
+    }
     if (!selectWhenListed_.isEmpty()) {
         selectPaths(selectWhenListed_);
         selectWhenListed_.clear();

@@ -15,7 +15,8 @@
 // and the samples are never deleted.
 //
 // A note is written in the list (double-click or F2 on its cell) and kept
-// beside the recording (session_note.hpp). Folders and files are read on a
+// beside the recording (session_note.hpp). The result column is read from
+// each whole file in the background, one file at a time (session_result.hpp). Folders and files are read on a
 // thread of their own, each file's header, end and note only; the session
 // being recorded shows its length and size as they grow.
 #ifndef RONNY_WIDGETS_SESSION_LIST_HPP
@@ -31,6 +32,7 @@
 #include <vector>
 
 #include "widgets/session_info.hpp"
+#include "widgets/session_result.hpp"
 #include "widgets/session_table_model.hpp"
 #include "widgets/session_trash.hpp"
 
@@ -115,6 +117,7 @@ private:
     bool currentReadPending_ = false;
     quint64 generation_ = 0; // of the newest refresh; older results are dropped
     SessionTableModel *model_;
+    SessionResults results_;
     QTableView *table_;
     FittedColumns *columns_;
     QPushButton *replay_;

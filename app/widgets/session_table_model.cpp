@@ -163,7 +163,7 @@ QString SessionTableModel::toolTip(int row, Column column) const
                                       : session.note.left(2000);
     case Result: {
         const QString explanation = results_.value(session.path).explanation;
-        return explanation.isEmpty() ? text(row, column) : explanation;
+        return explanation.isEmpty() ? text(row, column) : text(row, column) + QStringLiteral("\n\n") + explanation;
     }
     case File:
         return session.path;

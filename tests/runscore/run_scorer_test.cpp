@@ -95,6 +95,7 @@ TEST(RunScorer, TheRunAndEachSettingTotalTheirStraights)
     driveStraight(scorer, t, {8, -8, 8, -8});
     scorer.finish();
     ASSERT_EQ(scorer.straightCount(), 3);
+    EXPECT_EQ(scorer.total().stretches(), 3);
     EXPECT_EQ(scorer.total().samples(), 12);
     EXPECT_EQ(scorer.total().peakMm(), 8);
     EXPECT_EQ(scorer.total().zeroCrossings(), 6); // none across two straights
@@ -104,6 +105,7 @@ TEST(RunScorer, TheRunAndEachSettingTotalTheirStraights)
     EXPECT_EQ(scorer.byGains()[0].second.rmsMm(), 4.0);
     EXPECT_EQ(scorer.byGains()[0].second.zeroCrossings(), 0);
     EXPECT_EQ(scorer.byGains()[1].first.kp, 6400);
+    EXPECT_EQ(scorer.byGains()[1].second.stretches(), 2);
     EXPECT_EQ(scorer.byGains()[1].second.rmsMm(), 8.0);
     EXPECT_NEAR(scorer.byGains()[1].second.crossingsPerMetre(), 6 / 1.0, 1e-9);
 }

@@ -59,7 +59,7 @@ TEST(RunTrace, IsAlignedAtTheStartButtonWithTheSettingsInForceAndItsScoredReadin
             EXPECT_TRUE(point.error.regulated());
         }
     }
-    EXPECT_GT(trace.straights, 0);
+    EXPECT_GT(trace.score.stretches(), 0);
     EXPECT_EQ(marked, trace.score.samples());
 }
 

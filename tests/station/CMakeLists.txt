@@ -14,6 +14,9 @@ ronny_station_tests(station SERIAL
     tab_order_test.cpp
     open_failure_test.cpp
     tuning_test.cpp
+    tuning_fields_test.cpp
+    gain_sets_test.cpp
+    test_runs_test.cpp
     link_loss_test.cpp
     link_health_view_test.cpp
     suspect_frames_test.cpp

@@ -6,7 +6,12 @@
 // fit is elided on purpose, with all of it in the tooltip; the map's hover
 // text fits whole; the robot drawing's texts lie apart). Each size leaves a
 // screenshot in the tests' output folder of the build tree (layout-WxH.png).
+#include <QDir>
 #include <QDockWidget>
+#include <QFile>
+#include <QHeaderView>
+#include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QGuiApplication>
 #include <QLabel>
 #include <QMenuBar>
@@ -17,9 +22,12 @@
 
 #include "scanned_replay.hpp"
 #include "event_loop.hpp"
+#include "session_files.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
 #include "widgets/elided_label.hpp"
+#include "widgets/session_list.hpp"
+#include "widgets/session_note.hpp"
 #include "window_checks.hpp"
 
 using namespace ronny::station;
@@ -136,6 +144,49 @@ TEST_P(WindowAtSize, NoLabelIsCut)
     ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
     spin(50);
     expectNoLabelCut(*window);
+}
+
+// Every column of the session list is in view: a text too long for its
+// column is elided, and its cell's tooltip holds all of it.
+TEST_P(WindowAtSize, TheSessionListsColumnsFitOrElideWithTheirTextInTheTooltip)
+{
+    QTemporaryDir folder;
+    ASSERT_TRUE(writeSessionFile(QDir(folder.path()).filePath(QStringLiteral("2026-06-01_10-00-00.ronnyrec")), "serial",
+                                 {"port", "/dev/serial/by-id/usb-FTDI_FT232R_USB_UART_A50285BI-if00-port0"}, 95000000));
+    QFile damaged(QDir(folder.path()).filePath(QStringLiteral("2026-06-02_10-00-00.ronnyrec")));
+    ASSERT_TRUE(damaged.open(QIODevice::WriteOnly));
+    damaged.write("not a recording, but in the folder all the same");
+    damaged.close();
+    ASSERT_TRUE(ronny::widgets::writeNote(QDir(folder.path()).filePath(QStringLiteral("2026-06-01_10-00-00.ronnyrec")),
+                                          QStringLiteral("KP 6400 and KD 5120: held the line on the long corridor but "
+                                                         "swung twice at the dead end\nsecond line")).isEmpty());
+    ronny::widgets::SessionList *list = window->sessionList();
+    QSignalSpy refreshed(list, &ronny::widgets::SessionList::refreshed);
+    window->session().setRecordingDirectory(folder.path());
+    ASSERT_TRUE(waitUntil([&] { return !refreshed.isEmpty(); }));
+    window->dock(QStringLiteral("sessions"))->raise();
+    spin(100);
+    QTableView *table = list->table();
+    ASSERT_TRUE(fullyShown(table, window.get(), "the session list"));
+    const int visible = table->viewport()->width();
+    const QFontMetrics metrics = table->fontMetrics();
+    for (int column = 0; column < ronny::widgets::SessionTableModel::ColumnCount; ++column) {
+        const int right = table->horizontalHeader()->sectionViewportPosition(column) +
+                          table->horizontalHeader()->sectionSize(column);
+        EXPECT_LE(right, visible) << "column " << column << " ends beyond the list's edge";
+        EXPECT_GE(table->horizontalHeader()->sectionSize(column), metrics.averageCharWidth() * 4) << column;
+        for (int row = 0; row < list->model()->rowCount(); ++row) {
+            const QModelIndex cell = list->model()->index(row, column);
+            const QString text = cell.data().toString();
+            if (metrics.horizontalAdvance(text) > table->horizontalHeader()->sectionSize(column) - 8) {
+                EXPECT_TRUE(cell.data(Qt::ToolTipRole).toString().contains(text.left(text.size() - 2)))
+                    << "elided without its text in the tooltip: " << text.toStdString();
+            }
+        }
+    }
+    EXPECT_TRUE(window->grab().save(QStringLiteral(RONNY_TEST_OUTPUT_DIR "/layout-sessions-%1x%2.png")
+                                        .arg(GetParam().width())
+                                        .arg(GetParam().height())));
 }
 
 INSTANTIATE_TEST_SUITE_P(LaptopAndDesk, WindowAtSize,

@@ -67,6 +67,9 @@ TEST(RecordingLimits, ALongSessionContinuesInANewFileAndTheOldestSessionsGo)
         QFile old(QDir(sessions.path()).filePath(QString::fromLatin1(name)));
         ASSERT_TRUE(old.open(QIODevice::WriteOnly));
         old.write(QByteArray(40 * 1024, 'x'));
+        QFile note(old.fileName() + QStringLiteral(".note.txt")); // its side file goes with it
+        ASSERT_TRUE(note.open(QIODevice::WriteOnly));
+        note.write("an old note");
     }
     TemporarySettings settings;
     PtyPair robot;
@@ -95,6 +98,7 @@ TEST(RecordingLimits, ALongSessionContinuesInANewFileAndTheOldestSessionsGo)
     EXPECT_GE(paths.size(), 2) << "the session continued in a new file";
     const QStringList files = sessionFiles(sessions.path());
     EXPECT_FALSE(files.contains(QDir(sessions.path()).filePath(QStringLiteral("2000-01-01_00-00-00.ronnyrec"))));
+    EXPECT_FALSE(QFileInfo::exists(QDir(sessions.path()).filePath(QStringLiteral("2000-01-01_00-00-00.ronnyrec.note.txt"))));
     qint64 total = 0;
     for (const QString &path : files) {
         total += QFileInfo(path).size();

@@ -1,17 +1,22 @@
-// The window's list of recorded sessions follows the recording: the current
-// file is listed and cannot be deleted until its link is closed.
+// The window's list of recorded sessions on a real session folder under a
+// test home: the current file is listed and cannot be deleted; the reported
+// sequence (select a recording, Close and Open the link so a new row comes
+// at the top, press Delete) deletes the recording that was selected, to the
+// trash, and Undo brings it back.
 #include <QDir>
 #include <QFileInfo>
 #include <QSignalSpy>
-#include <QTemporaryDir>
+#include <QTest>
 #include <gtest/gtest.h>
 
 #include "event_loop.hpp"
 #include "pty_pair.hpp"
 #include "robot_frames.hpp"
+#include "session_files.hpp"
 #include "station/bundled_maze.hpp"
 #include "station/main_window.hpp"
 #include "temporary_settings.hpp"
+#include "test_home.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::link;
@@ -19,14 +24,100 @@ using namespace ronny::station;
 using namespace ronny::test;
 using namespace ronny::widgets;
 
-TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
+namespace {
+// Opens the robot's port as a user does: its path typed, Open clicked.
+void clickOpen(MainWindow &window, const PtyPair &robot)
 {
-    QTemporaryDir sessions;
-    ASSERT_TRUE(sessions.isValid());
+    window.connectionBar()->setPortText(robot.slavePath());
+    QTest::mouseClick(window.connectionBar()->openButton(), Qt::LeftButton);
+}
+
+void clickRowOf(SessionList &list, const QString &path)
+{
+    const QModelIndex index = list.model()->index(list.model()->rowOf(path), SessionTableModel::Started);
+    list.table()->scrollTo(index);
+    QTest::mouseClick(list.table()->viewport(), Qt::LeftButton, Qt::NoModifier, list.table()->visualRect(index).center());
+}
+
+QString recordingOnceItStarts(MainWindow &window, PtyPair &robot, const QString &previous)
+{
+    robot.write(positionFrame(1, 1));
+    EXPECT_TRUE(waitUntil([&] {
+        return !window.session().recordingPath().isEmpty() && window.session().recordingPath() != previous;
+    }));
+    return window.session().recordingPath();
+}
+} // namespace
+
+TEST(SessionList, TheReportedSequenceDeletesTheSelectedRecordingToTheTrashAndUndoBringsItBack)
+{
+    TestHome home;
+    const QString folder = home.folder(QStringLiteral("sessions"));
+    // Two sessions of earlier days in the folder.
+    const QString monday = QDir(folder).filePath(QStringLiteral("2026-12-21_18-00-00.ronnyrec"));
+    const QString tuesday = QDir(folder).filePath(QStringLiteral("2026-12-22_18-00-00.ronnyrec"));
+    ASSERT_TRUE(writeSessionFile(monday, "serial", {"port", "/dev/rfcomm0"}, 30000000));
+    ASSERT_TRUE(writeSessionFile(tuesday, "serial", {"port", "/dev/rfcomm0"}, 45000000));
     TemporarySettings settings;
     PtyPair robot;
     MainWindow window(settings.settings());
-    window.session().setRecordingDirectory(sessions.path());
+    window.resize(1280, 720);
+    window.show();
+    window.session().setRecordingDirectory(folder);
+    window.dock(QStringLiteral("sessions"))->raise();
+    SessionList *list = window.sessionList();
+
+    clickOpen(window, robot);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link() && window.session().link()->state() == LinkState::Open; }));
+    const QString first = recordingOnceItStarts(window, robot, {});
+    ASSERT_TRUE(waitUntil([&] { return list->model()->rowOf(first) == 0; }));
+
+    // The user picks Tuesday's session (the second row of three).
+    clickRowOf(*list, tuesday);
+    ASSERT_EQ(list->selectedPaths(), QStringList{tuesday});
+    ASSERT_EQ(list->model()->rowOf(tuesday), 1);
+
+    // Close and Open: a new recording comes at the top.
+    QTest::mouseClick(window.connectionBar()->closeButton(), Qt::LeftButton);
+    spin(1100); // a new second: the new file gets a name of its own
+    clickOpen(window, robot);
+    ASSERT_TRUE(waitUntil([&] { return window.session().link() && window.session().link()->state() == LinkState::Open; }));
+    const QString second = recordingOnceItStarts(window, robot, first);
+    ASSERT_TRUE(waitUntil([&] { return list->model()->rowOf(second) == 0; }));
+    EXPECT_EQ(list->model()->rowOf(tuesday), 2);
+
+    // The highlight stayed on Tuesday's session; Delete takes it, no other.
+    EXPECT_EQ(list->selectedPaths(), QStringList{tuesday});
+    list->table()->setFocus();
+    QTest::keyClick(list->table(), Qt::Key_Delete);
+    EXPECT_FALSE(QFileInfo::exists(tuesday));
+    EXPECT_TRUE(QFileInfo::exists(QDir(home.trash()).filePath(QStringLiteral("files/2026-12-22_18-00-00.ronnyrec"))));
+    for (const QString &kept : {monday, first, second}) {
+        EXPECT_TRUE(QFileInfo::exists(kept)) << kept.toStdString();
+    }
+    EXPECT_TRUE(list->messageLabel()->text().startsWith(QStringLiteral("Moved 2026-12-22_18-00-00.ronnyrec to the trash")))
+        << list->messageLabel()->text().toStdString();
+
+    QTest::mouseClick(list->undoButton(), Qt::LeftButton);
+    EXPECT_TRUE(QFileInfo::exists(tuesday));
+    ASSERT_TRUE(waitUntil([&] { return list->model()->rowOf(tuesday) >= 0 && list->selectedPaths() == QStringList{tuesday}; }));
+
+    // The recording being written is refused, selected alone or with others.
+    clickRowOf(*list, second);
+    QTest::keyClick(list->table(), Qt::Key_Delete);
+    EXPECT_TRUE(QFileInfo::exists(second));
+    EXPECT_TRUE(list->messageLabel()->text().contains(QStringLiteral("being recorded now")));
+    window.session().close();
+}
+
+TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
+{
+    TestHome home;
+    const QString folder = home.folder(QStringLiteral("sessions"));
+    TemporarySettings settings;
+    PtyPair robot;
+    MainWindow window(settings.settings());
+    window.session().setRecordingDirectory(folder);
     window.session().openSerial(robot.slavePath(), 115200);
     ASSERT_TRUE(waitUntil([&] { return window.session().link()->state() == LinkState::Open; }));
     robot.write(positionFrame(1, 1));
@@ -44,15 +135,15 @@ TEST(SessionList, ListsSessionsWithDurationAndSizeAndDeletesAllButTheCurrentOne)
     EXPECT_EQ(QFileInfo(list->sessions().front().path), QFileInfo(first));
     EXPECT_GT(list->sessions().front().durationSeconds, 0.2);
     EXPECT_EQ(list->sessions().front().sizeBytes, QFileInfo(first).size());
-    EXPECT_TRUE(list->table()->item(0, 0)->text().contains(QStringLiteral("(recording)")));
+    EXPECT_TRUE(list->cellText(0, SessionTableModel::Started).contains(QStringLiteral("(recording)")));
     EXPECT_FALSE(list->deleteSession(first));
     EXPECT_TRUE(QFileInfo::exists(first));
 
     window.session().close();
-    EXPECT_FALSE(list->table()->item(0, 0)->text().contains(QStringLiteral("(recording)")));
+    EXPECT_FALSE(list->cellText(0, SessionTableModel::Started).contains(QStringLiteral("(recording)")));
     EXPECT_TRUE(list->deleteSession(first));
     EXPECT_FALSE(QFileInfo::exists(first));
-    EXPECT_TRUE(list->sessions().isEmpty());
+    ASSERT_TRUE(waitUntil([&] { return list->sessions().isEmpty(); }));
     spin(200); // the folder read again: still nothing
     EXPECT_TRUE(list->sessions().isEmpty());
 }
@@ -71,6 +162,6 @@ TEST(SessionList, ListsTheSampleRecordingBundledBesideTheProgram)
     EXPECT_TRUE(sample->problem.isEmpty()) << sample->problem.toStdString();
     EXPECT_GT(sample->durationSeconds, 10.0);
     const int row = static_cast<int>(sample - list.sessions().begin());
-    EXPECT_TRUE(list.table()->item(row, SessionList::Started)->text().endsWith(QStringLiteral("(sample)")));
-    EXPECT_EQ(list.table()->item(row, SessionList::LinkKind)->text(), QString::fromStdString(sample->header->link));
+    EXPECT_TRUE(list.cellText(row, SessionTableModel::Started).endsWith(QStringLiteral("(sample)")));
+    EXPECT_TRUE(list.cellText(row, SessionTableModel::Link).startsWith(QString::fromStdString(sample->header->link)));
 }

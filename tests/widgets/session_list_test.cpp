@@ -151,3 +151,49 @@ TEST(SessionListBadFiles, DamagedAndForeignFilesAreListedAsWhatTheyAreAndTheRest
     EXPECT_TRUE(cell(list, 4, SessionTableModel::Damage).contains(QStringLiteral("not a Ronny recording")));
     EXPECT_EQ(cell(list, 4, SessionTableModel::Size), QLocale().formattedDataSize(5000));
 }
+
+namespace {
+// A session with what the robot sends: its mode, its regulator settings
+// and, for an autonomous run, a straight driven 20 mm left of the line.
+void writeRun(const QString &path, bool autonomous)
+{
+    SessionHeader header;
+    header.link = "serial";
+    Writer writer(path.toStdString(), header, Writer::Mode::Replace);
+    uint64_t t = 0;
+    const auto send = [&](const QByteArray &frame) {
+        t += 100000;
+        ASSERT_TRUE(writer.appendAt(Direction::Received, t, reinterpret_cast<const uint8_t *>(frame.constData()),
+                                    static_cast<std::size_t>(frame.size())));
+    };
+    send(autonomous ? autonomousFrame() : manualFrame());
+    send(packedFrame([](uint8_t *b, size_t c) { return ronny_pack_regulator_settings(b, c, 100, 145, 4); }));
+    for (int i = 0; i < 8; ++i) {
+        send(odometryFrame(100, 0));
+        const uint16_t mm[RONNY_IR_COUNT] = {150, 150, 130, 130, 600};
+        send(relayFrame(mm));
+    }
+    send(odometryFrame(0, 90));
+}
+} // namespace
+
+TEST(SessionListResult, SaysManualOrAutonomousTheSettingsInForceAndTheWallFollowingError)
+{
+    QTemporaryDir sessions;
+    const QDir dir(sessions.path());
+    writeRun(dir.filePath(QStringLiteral("2026-07-02_10-00-00.ronnyrec")), true);
+    writeRun(dir.filePath(QStringLiteral("2026-07-01_10-00-00.ronnyrec")), false);
+    writeBytes(dir.filePath(QStringLiteral("2026-06-30_10-00-00.ronnyrec")), QByteArray("no recording"));
+    SessionList list;
+    ASSERT_TRUE(refreshOf(list, [&] { list.setDirectory(sessions.path()); }));
+    ASSERT_TRUE(waitUntil([&] { return !cell(list, 1, SessionTableModel::Result).isEmpty(); }));
+    ASSERT_TRUE(waitUntil([&] { return !cell(list, 0, SessionTableModel::Result).isEmpty(); }));
+    // The straight: e = 150 - 130 = 20 mm at each of its readings.
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Result), QStringLiteral("autonomous, KP 3200, KD 4640, trim 4, RMS 20.0 mm"));
+    const QString why = list.model()->index(0, SessionTableModel::Result).data(Qt::ToolTipRole).toString();
+    EXPECT_TRUE(why.contains(QStringLiteral("Wall following: RMS 20.0 mm, peak 20 mm, 0.00 crossings/m over 0.8 m (1 straight)")))
+        << why.toStdString();
+    EXPECT_EQ(cell(list, 1, SessionTableModel::Result), QStringLiteral("manual, KP 3200, KD 4640, trim 4"));
+    spin(100);
+    EXPECT_TRUE(cell(list, 2, SessionTableModel::Result).isEmpty()); // no recording: its damage says why
+}

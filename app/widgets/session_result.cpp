@@ -1,0 +1,116 @@
+#include "widgets/session_result.hpp"
+
+#include <QFileInfo>
+
+#include "recording/event_file.hpp"
+#include "runscore/run_scorer.hpp"
+#include "runscore/run_start.hpp"
+#include "runscore/score_text.hpp"
+#include "widgets/off_thread.hpp"
+
+namespace ronny::widgets {
+
+QString SessionResult::text() const
+{
+    if (driving == Driving::None && !gains) {
+        return problem.isEmpty() ? QObject::tr("no robot messages") : QString();
+    }
+    QStringList parts;
+    parts << (driving == Driving::Manual ? QObject::tr("manual") : startS ? QObject::tr("autonomous") : QObject::tr("not started"));
+    if (gains) {
+        parts << QString::fromStdString(runscore::describe(*gains));
+    }
+    if (wallError.samples() > 0) {
+        parts << QObject::tr("RMS %1 mm").arg(wallError.rmsMm(), 0, 'f', 1);
+    }
+    return parts.join(QStringLiteral(", "));
+}
+
+QString SessionResult::explanation() const
+{
+    QStringList lines;
+    switch (driving) {
+    case Driving::Manual:
+        lines << QObject::tr("Driven by hand (manual mode).");
+        break;
+    case Driving::Autonomous:
+        lines << (startS ? QObject::tr("Autonomous, started %1 s into the session.").arg(*startS, 0, 'f', 1)
+                         : QObject::tr("Autonomous mode, the start button not pressed."));
+        break;
+    case Driving::None:
+        lines << QObject::tr("The robot reported no mode.");
+        break;
+    }
+    lines << (gains ? QObject::tr("Regulator: %1 (the last reported).").arg(QString::fromStdString(runscore::describe(*gains)))
+                    : QObject::tr("The regulator settings were not reported."));
+    lines << QObject::tr("Wall following: %1.").arg(QString::fromStdString(runscore::describeRun(wallError)));
+    if (!problem.isEmpty()) {
+        lines << problem;
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
+SessionResult readSessionResult(const QString &path)
+{
+    SessionResult result;
+    runscore::RunScorer scorer;
+    runscore::RunStart start;
+    const recording::EventFileResult read =
+        recording::readEventFile(path.toStdString(), [&](const recording::TimedEvent &event) {
+            scorer.apply(event);
+            start.apply(event);
+            if (!event.event.isError && event.direction == recording::Direction::Received) {
+                const ronny_msg_id id = ronny::idOf(event.event.message);
+                if (id == RONNY_MSG_MANUAL_MODE) {
+                    result.driving = SessionResult::Driving::Manual;
+                } else if (id == RONNY_MSG_AUTONOMOUS_MODE && result.driving == SessionResult::Driving::None) {
+                    result.driving = SessionResult::Driving::Autonomous;
+                }
+            }
+            return true;
+        });
+    scorer.finish();
+    if (start.startUs()) {
+        result.driving = SessionResult::Driving::Autonomous; // a run was started, whatever came before
+        result.startS = static_cast<double>(*start.startUs()) / 1e6;
+    }
+    result.gains = scorer.gains();
+    result.wallError = scorer.total();
+    result.problem = read.header ? QString() : QString::fromStdString(read.problem);
+    return result;
+}
+
+void SessionResults::request(const QString &path)
+{
+    const QFileInfo file(path);
+    const auto known = known_.constFind(path);
+    if (known != known_.constEnd() && known->size == file.size() && known->modified == file.lastModified()) {
+        emit resultReady(path, known->result);
+        return;
+    }
+    if (!queue_.contains(path)) {
+        queue_ << path;
+    }
+    readNext();
+}
+
+void SessionResults::readNext()
+{
+    if (reading_ || queue_.isEmpty()) {
+        return;
+    }
+    reading_ = true;
+    const QString path = queue_.takeFirst();
+    const QFileInfo before(path);
+    const qint64 size = before.size();
+    const QDateTime modified = before.lastModified();
+    readOffThread<SessionResult>(this, [path] { return readSessionResult(path); },
+                                 [this, path, size, modified](const SessionResult &result) {
+                                     reading_ = false;
+                                     known_.insert(path, Known{size, modified, result});
+                                     emit resultReady(path, result);
+                                     readNext();
+                                 });
+}
+
+} // namespace ronny::widgets
