@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "control_regulator.h"
+#include "core/control/control_regulator.h"
 
 namespace ronny::runscore {
 

@@ -24,9 +24,9 @@
 #include "link/sim_link.hpp"
 #include "station/bundled_maze.hpp"
 #include "widgets/about_dialog.hpp"
-#include "widgets/link_banner.hpp"
 #include "widgets/dock_on_screen.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
+#include "widgets/link_banner.hpp"
 #include "widgets/reading_order.hpp"
 #include "widgets/recording_notice.hpp"
 

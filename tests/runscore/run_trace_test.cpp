@@ -7,7 +7,7 @@
 
 #include "runscore/overlay_csv.hpp"
 #include "runscore/run_trace.hpp"
-#include "simulated_run.hpp"
+#include "tests/runscore/simulated_run.hpp"
 
 using namespace ronny::runscore;
 using namespace ronny::test;

@@ -1,12 +1,12 @@
-#include "simulated_run.hpp"
+#include "tests/runscore/simulated_run.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "maze_load.hpp"
 #include "protocol/ronny_message.hpp"
-#include "robot_geometry.hpp"
-#include "simulation.hpp"
+#include "sim/maze_load.hpp"
+#include "sim/robot_geometry.hpp"
+#include "sim/simulation.hpp"
 
 namespace ronny::test {
 

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "runscore/run_scorer.hpp"
-#include "simulated_run.hpp"
+#include "tests/runscore/simulated_run.hpp"
 
 using namespace ronny::runscore;
 using namespace ronny::test;

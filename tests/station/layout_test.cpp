@@ -20,15 +20,15 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "scanned_replay.hpp"
-#include "event_loop.hpp"
-#include "session_files.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/session_files.hpp"
+#include "tests/support/temporary_settings.hpp"
+#include "tests/support/window_checks.hpp"
 #include "widgets/elided_label.hpp"
 #include "widgets/session_list.hpp"
 #include "widgets/session_note.hpp"
-#include "window_checks.hpp"
 
 using namespace ronny::station;
 using namespace ronny::test;

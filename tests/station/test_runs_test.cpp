@@ -12,11 +12,11 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
 #include "link/sim_link.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
-#include "test_home.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/temporary_settings.hpp"
+#include "tests/support/test_home.hpp"
 
 using namespace ronny;
 using namespace ronny::station;

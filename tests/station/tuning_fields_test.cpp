@@ -8,14 +8,14 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "pty_pair.hpp"
 #include "recording/writer.hpp"
-#include "robot_frames.hpp"
-#include "scanned_replay.hpp"
 #include "session/command_frames.hpp"
 #include "station/main_window.hpp"
-#include "temporary_settings.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/pty_pair.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/scanned_replay.hpp"
+#include "tests/support/temporary_settings.hpp"
 
 using namespace ronny;
 using namespace ronny::station;

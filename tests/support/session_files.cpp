@@ -1,9 +1,9 @@
-#include "session_files.hpp"
+#include "tests/support/session_files.hpp"
 
 #include <QDir>
 
 #include "recording/writer.hpp"
-#include "robot_frames.hpp"
+#include "tests/support/robot_frames.hpp"
 
 namespace ronny::test {
 

@@ -1,4 +1,4 @@
-#include "test_home.hpp"
+#include "tests/support/test_home.hpp"
 
 #include <QDir>
 #include <QFile>

@@ -9,9 +9,9 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "session_files.hpp"
-#include "test_home.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/session_files.hpp"
+#include "tests/support/test_home.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::test;

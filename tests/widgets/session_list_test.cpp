@@ -10,10 +10,10 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
 #include "recording/writer.hpp"
-#include "robot_frames.hpp"
-#include "session_files.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/robot_frames.hpp"
+#include "tests/support/session_files.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::recording;

@@ -10,8 +10,8 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "session_files.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/session_files.hpp"
 #include "widgets/session_list.hpp"
 #include "widgets/session_note.hpp"
 

@@ -9,8 +9,8 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
-#include "event_loop.hpp"
-#include "session_files.hpp"
+#include "tests/support/event_loop.hpp"
+#include "tests/support/session_files.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::test;

@@ -1,5 +1,5 @@
 /* The PD wall regulator (2015 system section 3); see control_regulator.h. */
-#include "control_regulator.h"
+#include "core/control/control_regulator.h"
 
 void control_regulator_init(control_regulator *regulator)
 {
