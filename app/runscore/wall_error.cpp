@@ -17,7 +17,7 @@ WallErrorSample WallError::sample(uint64_t timeUs, const std::array<uint16_t, RO
     if (previousUs_ && (timeUs < *previousUs_ || timeUs - *previousUs_ > kRestartGapUs)) {
         restart();
     }
-    const uint64_t elapsedMs = previousUs_ ? (timeUs - *previousUs_) / 1000 : 0;
+    const uint64_t elapsedMs = previousUs_ ? std::max((timeUs - *previousUs_) / 1000, kRelayPeriodMs) : 0;
     control_regulator_sample_after(&regulator_, mm.data(),
                                    static_cast<uint16_t>(std::min<uint64_t>(elapsedMs, UINT16_MAX)));
     previousUs_ = timeUs;

@@ -7,8 +7,11 @@
 //
 // The robot samples every 40 ms; the communication unit relays every fifth
 // reading (200 ms apart), so the usable-side rule's rates (350 mm/s at most)
-// are taken over the time between the readings the station has. A side that
-// opens (a corner) reads above 300 mm at once, which both see alike.
+// are taken over the time between the readings the station has, and never
+// over less than the relay's period: readings that come bunched (the link
+// or a busy station held them back) were still measured 200 ms apart. A
+// side that opens (a corner) reads above 300 mm at once, which both see
+// alike.
 #ifndef RONNY_RUNSCORE_WALL_ERROR_HPP
 #define RONNY_RUNSCORE_WALL_ERROR_HPP
 
@@ -16,6 +19,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "core/comm/relay.h"
 #include "core/control/control_regulator.h"
 
 namespace ronny::runscore {
@@ -34,6 +38,8 @@ public:
     // A gap longer than this between readings (a lost link, a pause) takes
     // no rate across it: the robot's regulator restarts after standing too.
     static constexpr uint64_t kRestartGapUs = 1'000'000;
+    // The robot's time between two relayed readings.
+    static constexpr uint64_t kRelayPeriodMs = uint64_t{RELAY_SENSOR_EVERY} * CONTROL_REGULATOR_SAMPLE_MS;
 
     WallError();
 

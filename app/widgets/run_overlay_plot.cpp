@@ -24,7 +24,7 @@ using runscore::TracePoint;
 // none), in pixels; points that fall in one pixel column are squeezed to
 // that column's first, lowest, highest and last, so a long run draws as
 // fast as a short one.
-std::vector<QPolygonF> linesOf(const std::vector<TracePoint> &points, const std::function<bool(const TracePoint &)> &include,
+std::vector<QPolygonF> polylinesOf(const std::vector<TracePoint> &points, const std::function<bool(const TracePoint &)> &include,
                                const std::function<QPointF(const TracePoint &)> &at)
 {
     std::vector<QPolygonF> lines;
@@ -187,12 +187,12 @@ void RunOverlayPlot::drawPane(QPainter &painter, const Pane &pane, bool errorPan
             return errorPane ? point.error.regulated() : inRange(point.mm[static_cast<std::size_t>(sensor_)]);
         };
         painter.setPen(QPen(run.colour, 1.0));
-        for (const QPolygonF &line : linesOf(trace.points, shown, at)) {
+        for (const QPolygonF &line : polylinesOf(trace.points, shown, at)) {
             painter.drawPolyline(line);
         }
         if (errorPane) { // the scored straights, thick
             painter.setPen(QPen(run.colour, 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-            for (const QPolygonF &line : linesOf(trace.points, [](const TracePoint &p) { return p.onStraight; }, at)) {
+            for (const QPolygonF &line : polylinesOf(trace.points, [](const TracePoint &p) { return p.onStraight; }, at)) {
                 painter.drawPolyline(line);
             }
         }

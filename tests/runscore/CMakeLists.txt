@@ -3,6 +3,7 @@
 # the simulated robot with different gains.
 add_executable(runscore_tests
     simulated_run.hpp simulated_run.cpp
+    relay_period.hpp
     wall_error_test.cpp
     straight_finder_test.cpp
     run_scorer_test.cpp

@@ -7,12 +7,13 @@
 #include <cmath>
 
 #include "runscore/run_scorer.hpp"
+#include "tests/runscore/relay_period.hpp"
 
 using namespace ronny;
 using namespace ronny::runscore;
+using namespace ronny::test;
 
 namespace {
-constexpr uint64_t kRelayUs = 200'000;
 
 recording::TimedEvent received(uint64_t timeUs, Message message)
 {
@@ -33,7 +34,7 @@ recording::TimedEvent readingWithError(uint64_t timeUs, int errorMm)
     return received(timeUs, relay);
 }
 
-recording::TimedEvent odometry(uint64_t timeUs, int distanceMm, int rotationDeg)
+recording::TimedEvent odometryEvent(uint64_t timeUs, int distanceMm, int rotationDeg)
 {
     Msg<RONNY_MSG_ODOMETRY> message;
     message.distance_mm = distanceMm;
@@ -55,12 +56,12 @@ recording::TimedEvent gains(uint64_t timeUs, int kpByte, int kdByte, int trim)
 void driveStraight(RunScorer &scorer, uint64_t &t, const std::vector<int> &errors)
 {
     for (const int error : errors) {
-        scorer.apply(odometry(t += kRelayUs / 2, 100, 0));
+        scorer.apply(odometryEvent(t += kRelayUs / 2, 100, 0));
         scorer.apply(readingWithError(t += kRelayUs / 2, error));
     }
-    scorer.apply(odometry(t += kRelayUs / 2, 100, 0));
+    scorer.apply(odometryEvent(t += kRelayUs / 2, 100, 0));
     scorer.apply(readingWithError(t += kRelayUs / 2, 60)); // turning: not counted
-    scorer.apply(odometry(t += kRelayUs / 2, 0, 90));
+    scorer.apply(odometryEvent(t += kRelayUs / 2, 0, 90));
 }
 } // namespace
 
@@ -120,7 +121,7 @@ TEST(RunScorer, ManualDrivingAndReadingsWithoutAUsableSideAreNotScored)
 
     scorer.apply(received(t, Msg<RONNY_MSG_AUTONOMOUS_MODE>{}));
     for (int i = 0; i < 5; ++i) {
-        scorer.apply(odometry(t += kRelayUs / 2, 100, 0));
+        scorer.apply(odometryEvent(t += kRelayUs / 2, 100, 0));
         Msg<RONNY_MSG_SENSOR_RELAY> open;
         open.mm = {400, 400, 400, 400, 500}; // no wall either side
         scorer.apply(received(t += kRelayUs / 2, open));

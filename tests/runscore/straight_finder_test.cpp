@@ -3,12 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "runscore/straight_finder.hpp"
+#include "tests/runscore/relay_period.hpp"
 
 using namespace ronny::runscore;
-
-namespace {
-constexpr uint64_t kRelayUs = 200'000;
-} // namespace
+using namespace ronny::test;
 
 TEST(StraightFinder, ACorridorDrivenWithSmallCorrectionsIsOneStretchEndedByTheTurn)
 {

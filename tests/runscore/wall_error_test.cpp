@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "runscore/wall_error.hpp"
+#include "tests/runscore/relay_period.hpp"
 
 using namespace ronny::runscore;
+using namespace ronny::test;
 
 namespace {
 // Sensor order of 0x40: left rear, left front, right front, right rear, front.
@@ -15,7 +17,6 @@ std::array<uint16_t, 5> reading(uint16_t leftRear, uint16_t leftFront, uint16_t 
 {
     return {leftRear, leftFront, rightFront, rightRear, 400};
 }
-constexpr uint64_t kRelayUs = 200'000;
 } // namespace
 
 TEST(WallError, BothSidesGiveTheLeftMeanMinusTheRightMean)
@@ -56,6 +57,20 @@ TEST(WallError, ASideThatChangesFasterThan350MmPerSecondIsNotUsed)
     EXPECT_FALSE(tooFast.leftUsable);
     EXPECT_TRUE(tooFast.rightUsable);
     EXPECT_EQ(tooFast.errorMm, 140 - 140);
+}
+
+TEST(WallError, ReadingsThatArriveBunchedAreTakenAsTheRelaysPeriodApart)
+{
+    WallError error;
+    error.sample(0, reading(140, 140, 140, 140));
+    // 70 mm, but arriving 5 ms after the previous reading (held back on the
+    // way): the robot measured them 200 ms apart, so 350 mm/s, usable.
+    const WallErrorSample bunched = error.sample(5'000, reading(210, 140, 140, 140));
+    EXPECT_TRUE(bunched.leftUsable);
+    EXPECT_EQ(bunched.errorMm, 175 - 140);
+    // 72 mm is too fast whenever it arrives.
+    const WallErrorSample tooFast = error.sample(10'000, reading(282, 140, 140, 140));
+    EXPECT_FALSE(tooFast.leftUsable);
 }
 
 TEST(WallError, NoRateIsTakenAcrossAGapOrRestart)

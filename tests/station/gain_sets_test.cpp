@@ -24,11 +24,6 @@ using namespace ronny::test;
 using namespace ronny::widgets;
 
 namespace {
-QByteArray settingsReport(uint8_t kp, uint8_t kd, int8_t trim)
-{
-    return packedFrame([=](uint8_t *b, size_t c) { return ronny_pack_regulator_settings(b, c, kp, kd, trim); });
-}
-
 void writeFile(const QString &path, const QByteArray &bytes)
 {
     QFile file(path);
@@ -90,7 +85,7 @@ TEST_F(GainSets, BadFilesAreListedAsRefusedWithTheReason)
 TEST_F(GainSets, TheRobotsValuesAreSavedUnderANameAndLoadedIntoTheFields)
 {
     EXPECT_FALSE(bar->saveButton()->isEnabled()) << "nothing reported yet";
-    robot.write(settingsReport(100, 145, -3));
+    robot.write(regulatorSettingsFrame(100, 145, -3));
     QTest::mouseClick(bar->nameEdit(), Qt::LeftButton); // the keys go to the field, not to driving
     QTest::keyClicks(bar->nameEdit(), QStringLiteral("long corridors"));
     ASSERT_TRUE(waitUntil([&] { return bar->saveButton()->isEnabled(); }));
@@ -116,27 +111,27 @@ TEST_F(GainSets, TheRobotsValuesAreSavedUnderANameAndLoadedIntoTheFields)
 
 TEST_F(GainSets, ASetIsSentAsItsThreeValuesAndReadBackOnce)
 {
-    robot.write(settingsReport(100, 145, 0));
+    robot.write(regulatorSettingsFrame(100, 145, 0));
     ASSERT_TRUE(bar->choose(QStringLiteral("stiff")));
     QTest::mouseClick(bar->sendButton(), Qt::LeftButton);
     EXPECT_EQ(sentWithin(200), session::setKpFrame(200) + session::setKdFrame(145) + session::setMotorTrimFrame(4) +
                                    session::requestRegulatorSettingsFrame());
     EXPECT_TRUE(bar->status().contains(QStringLiteral("waiting for the robot's report")));
     // The robot reports after each change, and once more as asked.
-    robot.write(settingsReport(200, 145, 0));
-    robot.write(settingsReport(200, 145, 0));
+    robot.write(regulatorSettingsFrame(200, 145, 0));
+    robot.write(regulatorSettingsFrame(200, 145, 0));
     spin(100);
     EXPECT_TRUE(bar->status().contains(QStringLiteral("waiting"))) << "the trim is not confirmed yet";
-    robot.write(settingsReport(200, 145, 4));
+    robot.write(regulatorSettingsFrame(200, 145, 4));
     ASSERT_TRUE(waitUntil([&] { return bar->status().startsWith(QStringLiteral("The robot runs")); }))
         << bar->status().toStdString();
     EXPECT_EQ(bar->status(), QStringLiteral("The robot runs \"stiff\": KP 6400, KD 4640, trim 4 (read back)."));
 
     // A robot that keeps another KD: said so, with what it runs.
-    robot.write(settingsReport(100, 145, 0));
+    robot.write(regulatorSettingsFrame(100, 145, 0));
     QTest::mouseClick(bar->sendButton(), Qt::LeftButton);
     sentWithin(100);
-    robot.write(settingsReport(200, 140, 4));
+    robot.write(regulatorSettingsFrame(200, 140, 4));
     ASSERT_TRUE(waitUntil([&] { return bar->status().contains(QStringLiteral("not confirmed")); },
                           TuningPanel::kGainSetCheckMs + 1000));
     EXPECT_EQ(bar->status(), QStringLiteral("\"stiff\" not confirmed: the robot reports KP 6400, KD 4480, trim 4, "

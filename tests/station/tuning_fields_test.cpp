@@ -23,11 +23,6 @@ using namespace ronny::test;
 using namespace ronny::widgets;
 
 namespace {
-QByteArray settingsReport(uint8_t kp, uint8_t kd, int8_t trim)
-{
-    return packedFrame([=](uint8_t *b, size_t c) { return ronny_pack_regulator_settings(b, c, kp, kd, trim); });
-}
-
 class TuningFields : public ::testing::Test {
 protected:
     void SetUp() override
@@ -70,7 +65,7 @@ TEST_F(TuningFields, TheFieldsStartFromTheRobotsValuesAndMarkWhatDiffers)
 {
     EXPECT_EQ(panel->kpField()->edit()->text(), QStringLiteral("3232")); // before any report: what was sent last
     openRobot();
-    robot.write(settingsReport(100, 145, 4));
+    robot.write(regulatorSettingsFrame(100, 145, 4));
     ASSERT_TRUE(waitUntil([&] { return panel->trimField()->edit()->text() == QStringLiteral("4"); }));
     EXPECT_EQ(panel->kpField()->edit()->text(), QStringLiteral("3200"));
     EXPECT_EQ(panel->kdField()->edit()->text(), QStringLiteral("4640"));
@@ -89,7 +84,7 @@ TEST_F(TuningFields, TheFieldsStartFromTheRobotsValuesAndMarkWhatDiffers)
     EXPECT_TRUE(panel->kdField()->differenceMark()->text().isEmpty());
     EXPECT_TRUE(window->grab().save(QStringLiteral(RONNY_TEST_OUTPUT_DIR "/tuning-1280x720.png")));
     // A report of the old values does not overwrite what the user typed.
-    robot.write(settingsReport(100, 145, 4));
+    robot.write(regulatorSettingsFrame(100, 145, 4));
     spin(150);
     EXPECT_EQ(kp->text(), QStringLiteral("3264"));
 
@@ -103,18 +98,18 @@ TEST_F(TuningFields, TheFieldsStartFromTheRobotsValuesAndMarkWhatDiffers)
     }();
     EXPECT_EQ(sent, session::setKpFrame(102));
     EXPECT_FALSE(panel->kpField()->differenceMark()->text().isEmpty()) << "sent, not yet run";
-    robot.write(settingsReport(102, 145, 4));
+    robot.write(regulatorSettingsFrame(102, 145, 4));
     ASSERT_TRUE(waitUntil([&] { return panel->kpField()->differenceMark()->text().isEmpty(); }));
     EXPECT_EQ(kp->text(), QStringLiteral("3264"));
     // Following the robot again: a later change (another station, a reset) shows.
-    robot.write(settingsReport(100, 145, 4));
+    robot.write(regulatorSettingsFrame(100, 145, 4));
     ASSERT_TRUE(waitUntil([&] { return kp->text() == QStringLiteral("3200"); }));
 }
 
 TEST_F(TuningFields, ErrorTextsMoveNoOtherControl)
 {
     openRobot();
-    robot.write(settingsReport(100, 145, 4));
+    robot.write(regulatorSettingsFrame(100, 145, 4));
     ASSERT_TRUE(waitUntil([&] { return panel->kpField()->edit()->text() == QStringLiteral("3200"); }));
     spin(50);
     const std::vector<QRect> before = controlPlaces(panel, window.get());
@@ -154,8 +149,8 @@ TEST_F(TuningFields, AReplayShowsTheRecordingsValuesAtItsClockReadOnly)
                                         reinterpret_cast<const uint8_t *>(frame.constData()),
                                         static_cast<std::size_t>(frame.size())));
         };
-        append(1'000'000, settingsReport(100, 145, 4));
-        append(3'000'000, settingsReport(200, 150, -2));
+        append(1'000'000, regulatorSettingsFrame(100, 145, 4));
+        append(3'000'000, regulatorSettingsFrame(200, 150, -2));
         append(5'000'000, positionFrame(1, 1));
     }
     ASSERT_TRUE(openScannedReplay(window->session(), path));

@@ -35,4 +35,9 @@ QByteArray odometryFrame(int distanceMm, int rotationDeg)
     });
 }
 
+QByteArray regulatorSettingsFrame(uint8_t kpByte, uint8_t kdByte, int8_t trim)
+{
+    return packedFrame([=](uint8_t *b, size_t c) { return ronny_pack_regulator_settings(b, c, kpByte, kdByte, trim); });
+}
+
 } // namespace ronny::test

@@ -26,6 +26,8 @@ QByteArray autonomousFrame();
 QByteArray manualFrame();
 QByteArray relayFrame(const uint16_t (&mm)[RONNY_IR_COUNT]);
 QByteArray odometryFrame(int distanceMm, int rotationDeg);
+// 0x36: the regulator settings the robot runs (gain bytes in units of 32).
+QByteArray regulatorSettingsFrame(uint8_t kpByte, uint8_t kdByte, int8_t trim);
 
 } // namespace ronny::test
 

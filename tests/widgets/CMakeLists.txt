@@ -14,6 +14,7 @@ ronny_station_tests(widgets SERIAL
     session_selection_test.cpp
     session_delete_test.cpp
     session_note_test.cpp
+    session_list_steps.hpp session_list_steps.cpp
     replay_seek_bar_test.cpp
   LIBRARIES ronny::widgets ronny::version)
 # The palette test writes its renders (palette-light-*.png, palette-dark-*.png)

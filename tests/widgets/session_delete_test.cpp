@@ -12,19 +12,13 @@
 #include "tests/support/event_loop.hpp"
 #include "tests/support/session_files.hpp"
 #include "tests/support/test_home.hpp"
+#include "tests/widgets/session_list_steps.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::test;
 using namespace ronny::widgets;
 
 namespace {
-bool refreshOf(SessionList &list, const std::function<void()> &change)
-{
-    QSignalSpy refreshed(&list, &SessionList::refreshed);
-    change();
-    return waitUntil([&] { return !refreshed.isEmpty(); });
-}
-
 QString readAll(const QString &path)
 {
     QFile file(path);

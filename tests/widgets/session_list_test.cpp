@@ -14,6 +14,7 @@
 #include "tests/support/event_loop.hpp"
 #include "tests/support/robot_frames.hpp"
 #include "tests/support/session_files.hpp"
+#include "tests/widgets/session_list_steps.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::recording;
@@ -23,13 +24,6 @@ using namespace ronny::widgets;
 namespace {
 
 QString cell(const SessionList &list, int row, SessionTableModel::Column column) { return list.cellText(row, column); }
-
-bool refreshOf(SessionList &list, const std::function<void()> &change)
-{
-    QSignalSpy refreshed(&list, &SessionList::refreshed);
-    change();
-    return waitUntil([&] { return !refreshed.isEmpty(); });
-}
 
 void writeBytes(const QString &path, const QByteArray &bytes)
 {

@@ -12,6 +12,7 @@
 
 #include "tests/support/event_loop.hpp"
 #include "tests/support/session_files.hpp"
+#include "tests/widgets/session_list_steps.hpp"
 #include "widgets/session_list.hpp"
 #include "widgets/session_note.hpp"
 
@@ -19,13 +20,6 @@ using namespace ronny::test;
 using namespace ronny::widgets;
 
 namespace {
-bool refreshOf(SessionList &list, const std::function<void()> &change)
-{
-    QSignalSpy refreshed(&list, &SessionList::refreshed);
-    change();
-    return waitUntil([&] { return !refreshed.isEmpty(); });
-}
-
 QByteArray fileBytes(const QString &path)
 {
     QFile file(path);

@@ -11,27 +11,13 @@
 
 #include "tests/support/event_loop.hpp"
 #include "tests/support/session_files.hpp"
+#include "tests/widgets/session_list_steps.hpp"
 #include "widgets/session_list.hpp"
 
 using namespace ronny::test;
 using namespace ronny::widgets;
 
 namespace {
-bool refreshOf(SessionList &list, const std::function<void()> &change)
-{
-    QSignalSpy refreshed(&list, &SessionList::refreshed);
-    change();
-    return waitUntil([&] { return !refreshed.isEmpty(); });
-}
-
-// A click on the row's file name, as a user picks a session.
-void clickRow(SessionList &list, int row)
-{
-    QTableView *table = list.table();
-    const QRect cell = table->visualRect(list.model()->index(row, SessionTableModel::Started));
-    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
-}
-
 int highlightedRow(const SessionList &list)
 {
     const QList<QModelIndex> rows = list.table()->selectionModel()->selectedRows();
