@@ -24,10 +24,11 @@ using namespace ronny::test;
 using namespace ronny::widgets;
 
 namespace {
-// Simulated seconds per wall-clock second, as fast as the simulator keeps
-// up with (the sanitizer build reaches about 3.5); the link's clock, and so
-// the recording's, is the wall clock's.
-constexpr double kSimSpeed = 10;
+// Simulated seconds per wall-clock second, within what the simulator keeps
+// up with on a loaded machine (the sanitizer build reaches about 3.5 alone):
+// the link's clock, and so the recording's, is the wall clock's, and a
+// simulator behind its speed delivers readings in bursts.
+constexpr double kSimSpeed = 3;
 // A run: this far driven, about 20 s of the robot's driving and four long
 // straights in this maze.
 constexpr qint64 kRunMm = 12'000;
