@@ -4,14 +4,19 @@ include(GoogleTest)
 # root ("tests/support/event_loop.hpp"); the libraries' by folder from app/
 # and firmware/, as everywhere.
 include_directories(${PROJECT_SOURCE_DIR})
+# tests/support/sanitized_build.hpp: a long test may do less of its work in
+# a sanitizer build when the release-check build runs it whole.
+if(RONNY_SANITIZE)
+  add_compile_definitions(RONNY_SANITIZED_BUILD)
+endif()
 
 # The test folders mirror the source tree, with app/ left out: app/<folder>
 # is tested in tests/<folder>, firmware/<path> in tests/firmware/<path>
 # (tests/firmware/core/control for firmware/core/control), cmake/ and
-# packaging/ in tests/cmake and tests/packaging. Four folders are kinds of
+# packaging/ in tests/cmake and tests/packaging. Three folders are kinds of
 # tests, not sources: support (the helpers more than one folder uses, and
-# only those), fuzz (one folder per libFuzzer target), bench (benchmarks that
-# print figures) and release (the release builds).
+# only those), fuzz (one folder per libFuzzer target) and bench (benchmarks
+# that print figures).
 #
 # A folder's ctest names start with the folder's path, its slashes as dots
 # ("firmware.core.control.Drive.StopsAtTheWall"), and the folder's path so
@@ -67,6 +72,7 @@ add_subdirectory(support)
 add_subdirectory(cmake)
 add_subdirectory(protocol)
 add_subdirectory(recording)
+add_subdirectory(mission)
 add_subdirectory(cli)
 add_subdirectory(firmware)
 add_subdirectory(runscore)
@@ -79,7 +85,5 @@ if(RONNY_BUILD_STATION)
 endif()
 add_subdirectory(fuzz)
 add_subdirectory(bench)
-# The release builds (tests/release) and the package made from one.
-set(RONNY_RELEASE_BUILD_DIR ${PROJECT_BINARY_DIR}/release-builds)
-add_subdirectory(release)
+# The package made from a release build.
 add_subdirectory(packaging)

@@ -27,6 +27,7 @@ void StationModels::apply(std::vector<recording::TimedEvent> events)
     map_.endBatch();
     testRun_.endBatch();
     tuning_.apply(events);
+    mission_.apply(events, suspects);
     const auto added = static_cast<int>(events.size());
     log_.add(std::move(events));
     // The log may have dropped old rows to make room: count from its end.
@@ -49,6 +50,7 @@ void StationModels::clearAllButTheMap()
     log_.clear();
     tuning_.clear();
     testRun_.clear();
+    mission_.clear();
     plausibility_.reset();
 }
 
@@ -58,6 +60,7 @@ void StationModels::startSession(bool keepMap)
         map_.clear();
     }
     clearAllButTheMap();
+    mission_.startSession();
     stats_.reset();
 }
 

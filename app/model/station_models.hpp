@@ -11,6 +11,7 @@
 #include "model/link_health.hpp"
 #include "model/link_stats.hpp"
 #include "model/map_model.hpp"
+#include "model/mission_model.hpp"
 #include "model/plausibility_check.hpp"
 #include "model/protocol_log.hpp"
 #include "model/regulator_tuning.hpp"
@@ -42,6 +43,8 @@ public:
     const ProtocolLog &log() const { return log_; }
     // The regulator's error on each straight (runscore), of what the robot sent.
     const TestRunScore &testRun() const { return testRun_; }
+    MissionModel &mission() { return mission_; }
+    const MissionModel &mission() const { return mission_; }
 
     // Applies decoded events in order. Every event of either direction goes
     // into the protocol log; what the robot sent changes the map, the robot
@@ -80,6 +83,7 @@ private:
     PlausibilityCheck plausibility_;
     RegulatorTuning tuning_;
     TestRunScore testRun_;
+    MissionModel mission_;
     bool plausibilityChecked_ = true;
 };
 

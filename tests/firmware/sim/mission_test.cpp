@@ -6,7 +6,7 @@
 //
 // Under the sanitizers a mission runs about ten times slower, so the
 // sanitizer build runs the first seeds of each set and skips the rest,
-// saying so; the release build's tests (release.gcc in the test command) run
+// saying so; the release build's tests (release-check in the test command) run
 // every seed.
 #include <gtest/gtest.h>
 
@@ -18,8 +18,10 @@
 #include "sim/maze_file.hpp"
 #include "sim/maze_generate.hpp"
 #include "sim/mission_run.hpp"
+#include "tests/support/sanitized_build.hpp"
 
 using namespace ronny::sim;
+using ronny::test::kSanitizedBuild;
 
 namespace {
 
@@ -83,12 +85,7 @@ void runGeneratedMazes(const char *what, uint64_t first, uint64_t last, MazeGene
 // The hardest generated case: corridors through the whole box.
 const MazeGenerateOptions kFullBox = {1, 15, 0, 1.0};
 
-#ifdef RONNY_SANITIZED_BUILD
-constexpr bool kSanitizedBuild = true;
-#else
-constexpr bool kSanitizedBuild = false;
-#endif
-constexpr const char *kReleaseOnly = "sanitizer build: these seeds run in the release build's tests (release.gcc)";
+constexpr const char *kReleaseOnly = "sanitizer build: these seeds run in the release build's tests (release-check)";
 
 } // namespace
 
