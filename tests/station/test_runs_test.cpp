@@ -100,9 +100,10 @@ TEST_F(TestRuns, KpDoubledScoresASmallerErrorWithMoreCrossingsAndTheOverlayShows
     const QString standard = run(QStringLiteral("3200"));
     const QString doubled = run(QStringLiteral("6400"));
     ASSERT_NE(standard, doubled);
-    // The tuning panel scored the second run's straights as they ended.
+    // The tuning panel scored the second run's straights as they ended (the
+    // one it was on when the link closed is scored in the recording only).
     TestRunView *view = window->tuningPanel()->testRun();
-    EXPECT_GE(view->table()->rowCount(), 3);
+    EXPECT_GE(view->table()->rowCount(), 2);
     EXPECT_EQ(view->table()->item(0, TestRunView::Gains)->text(), QStringLiteral("KP 6400, KD 4640, trim 4"));
     EXPECT_TRUE(view->totalsText().startsWith(QStringLiteral("KP 6400, KD 4640, trim 4: RMS "))) << view->totalsText().toStdString();
 
