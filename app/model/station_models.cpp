@@ -23,6 +23,7 @@ void StationModels::apply(std::vector<recording::TimedEvent> events)
     }
     robot_.endBatch();
     map_.endBatch();
+    testRun_.endBatch();
     tuning_.apply(events);
     mission_.apply(events, suspects);
     const auto added = static_cast<int>(events.size());
@@ -46,6 +47,7 @@ void StationModels::clearAllButTheMap()
     history_.clear();
     log_.clear();
     tuning_.clear();
+    testRun_.clear();
     mission_.clear();
 }
 
@@ -80,6 +82,7 @@ QString StationModels::applyReceived(const recording::TimedEvent &timed)
         return suspect;
     }
     history_.add(seconds, event);
+    testRun_.add(timed);
     applyMessage(event.message);
     return {};
 }

@@ -17,6 +17,7 @@
 #include "model/regulator_tuning.hpp"
 #include "model/robot_state.hpp"
 #include "model/sensor_history.hpp"
+#include "model/test_run_score.hpp"
 #include "recording/timed_event.hpp"
 
 namespace ronny::model {
@@ -40,6 +41,8 @@ public:
     const RegulatorTuning &tuning() const { return tuning_; }
     ProtocolLog &log() { return log_; }
     const ProtocolLog &log() const { return log_; }
+    // The regulator's error on each straight (runscore), of what the robot sent.
+    const TestRunScore &testRun() const { return testRun_; }
     MissionModel &mission() { return mission_; }
     const MissionModel &mission() const { return mission_; }
 
@@ -82,6 +85,7 @@ private:
     ProtocolLog log_;
     PlausibilityCheck plausibility_;
     RegulatorTuning tuning_;
+    TestRunScore testRun_;
     MissionModel mission_;
     bool plausibilityChecked_ = true;
 };
