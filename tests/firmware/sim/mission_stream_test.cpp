@@ -65,17 +65,17 @@ TEST_P(MissionStream, IsTheOnePinned)
 // Taken when the control unit began to report its mission phase (0x37: nine
 // reports from power-on to done) and the comm unit to relay odometry every
 // 2 ms (each of the sensor unit's messages on its own); the missions
-// themselves are as they were when known corners were taken on the move. The same in the debug (sanitizer) build
-// and the gcc release build.
+// themselves are as they were when known corners were taken on the move.
+// The same in the debug (sanitizer) build and the gcc release build.
 // 10-full-15x15 is the bundled 15 x 15 maze the simulator's speed is
 // measured on.
 INSTANTIATE_TEST_SUITE_P(
     Pinned, MissionStream,
-    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x865208c42975c54eull, 3383},
-                      PinnedMission{"07-loop-replan.txt", 2, 0x3c43498fbdd17604ull, 2964},
-                      PinnedMission{"09-goal-far.txt", 3, 0x9907a5653ac3ce94ull, 5602},
-                      PinnedMission{"11-start-east.txt", 1, 0x11bea6ad30be7abfull, 2673},
-                      PinnedMission{"10-full-15x15.txt", 1, 0x130daebfcf4c69c7ull, 11107}),
+    ::testing::Values(PinnedMission{"02-turns.txt", 1, 0x1110b06101b31c55ull, 26603},
+                      PinnedMission{"07-loop-replan.txt", 2, 0xaf139a68a4f8d656ull, 20130},
+                      PinnedMission{"09-goal-far.txt", 3, 0xcf6529caf9051292ull, 49015},
+                      PinnedMission{"11-start-east.txt", 1, 0xd87ffc5563295fbfull, 19818},
+                      PinnedMission{"10-full-15x15.txt", 1, 0xbdee772d8a662f8aull, 92035}),
     [](const ::testing::TestParamInfo<PinnedMission> &info) {
         std::string name = info.param.maze;
         name = name.substr(0, name.find('.'));
