@@ -62,6 +62,11 @@ void RecordingParser::parseHeader(bool atEnd)
     const std::size_t have = buffer_.size();
     if (have == 0)
         return atEnd ? fail(0, "file is empty") : void();
+    // A file still being written decides nothing before its magic is whole:
+    // one byte of it may differ (format::kMagicBytesMayDiffer), so its first
+    // byte alone cannot tell a damaged recording from something else.
+    if (have < format::kMagicSize && !atEnd)
+        return;
     const HeaderScan first = scanHeaderBlock(buffer_.data(), have);
     if (first.status == HeaderScan::Status::NeedMore && !atEnd)
         return;

@@ -97,6 +97,46 @@ TEST(GrowingFile, AHeaderStillBeingWrittenIsNotYetAFailure)
     EXPECT_TRUE(reader.header());
 }
 
+TEST(GrowingFile, AMagicWithOneDamagedByteIsReadAsTheWholeFileIsByteByByte)
+{
+    // Found by the session_files fuzz target: written one byte at a time, a
+    // file whose first byte is damaged was "not a Ronny recording" on its
+    // first byte, while the whole file reads as a recording with that damage.
+    const std::string source = testing::scratchDirectory("growingmagic");
+    auto bytes = testing::writeRecording(source + "/whole.ronnyrec", SessionHeader{}, testing::smallSession());
+    bytes[0] = 0x00;
+    const Recording whole = parseRecording(bytes.data(), bytes.size());
+    ASSERT_TRUE(whole.header);
+    ASSERT_EQ(whole.records.size(), testing::smallSession().size());
+
+    const std::string path = source + "/live.ronnyrec";
+    testing::writeBytes(path, {});
+    FileReader reader(path);
+    std::size_t found = 0;
+    for (uint8_t byte : bytes) {
+        appendRaw(path, &byte, 1);
+        found += reader.poll().size();
+        EXPECT_FALSE(reader.failed());
+    }
+    found += reader.finish().size();
+    EXPECT_EQ(found, whole.records.size());
+    ASSERT_EQ(reader.damage().size(), whole.damage.size());
+    EXPECT_EQ(reader.damage()[0].reason, whole.damage[0].reason);
+}
+
+TEST(GrowingFile, AFileThatIsNoRecordingFailsOnceItsMagicIsWhole)
+{
+    const std::string path = testing::scratchDirectory("growingforeign") + "/notes.ronnyrec";
+    testing::writeBytes(path, {});
+    FileReader reader(path);
+    const std::string text = "plain text, not a recording";
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        appendRaw(path, reinterpret_cast<const uint8_t *>(text.data()) + i, 1);
+        reader.poll();
+        EXPECT_EQ(reader.failed(), i + 1 >= 8) << "after " << i + 1 << " bytes";
+    }
+}
+
 TEST(GrowingFile, AMissingFileThrows)
 {
     EXPECT_THROW(FileReader("no/such/recording.ronnyrec"), std::system_error);
