@@ -24,10 +24,12 @@ ronny_may_link(ronny::protocol)
 ronny_may_link(ronny::protocol_cpp     ronny::protocol nlohmann_json::nlohmann_json)
 ronny_may_link(ronny::recording        ronny::protocol_cpp ronny::version)
 ronny_may_link(ronny::os)
+ronny_may_link(ronny::pose             ronny::protocol_cpp ronny::sim_world)
 ronny_may_link(ronny::runscore         ronny::recording ronny::protocol_cpp ronny::fw_control)
 ronny_may_link(ronny::mission_score)
 ronny_may_link(ronny::mission          ronny::mission_score ronny::recording ronny::protocol_cpp)
-ronny_may_link(ronny::model            ronny::mission ronny::recording ronny::protocol_cpp ronny::runscore Qt6::Core)
+ronny_may_link(ronny::model            ronny::mission ronny::recording ronny::protocol_cpp ronny::pose ronny::runscore
+                                       Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)
 ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol ronny::version Qt6::Core)
 ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model ronny::runscore ronny::version
@@ -35,7 +37,7 @@ ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model r
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
                                        Qt6::Widgets)
 ronny_may_link(ronny-station           ronny::station)
-ronny_may_link(ronny                   ronny::protocol_cpp ronny::recording ronny::mission ronny::sim ronny::os
+ronny_may_link(ronny                   ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os
                                        ronny::version)
 # firmware/core: C99, nothing but the protocol library and each other
 ronny_may_link(ronny::fw_bus           ronny::protocol)

@@ -14,13 +14,14 @@ add_executable(ronny
     cmd_export.cpp
     cmd_report.cpp
     csv_rows.cpp
+    track_rows.cpp
     cmd_replay.cpp
     cmd_maze.cpp
     cmd_sim.cpp
     cmd_mission.cpp
     emulator_program.cpp
     cmd_emu.cpp)
-target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::mission ronny::sim ronny::os
+target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os
                                     ronny::version)
 ronny_warnings(ronny)
 ronny_program(ronny)

@@ -1,6 +1,7 @@
 // The distance the robot drove as a function of session time, from its
 // odometry messages (0x41). Each message carries what was driven since the
-// previous one (the communication unit sums 200 ms; the 2015 unit 100 mm),
+// previous one (the communication unit relays every 2 ms, so each of the
+// sensor unit's messages on its own; the 2015 unit sums 100 mm),
 // so the robot is taken to drive at a steady speed between two messages:
 // that times an event between messages to a fraction of the relay period,
 // which is how the station times the start line (line_crossing.hpp). After
@@ -19,9 +20,11 @@ namespace ronny::mission {
 
 class Odometer {
 public:
-    // The crossings look back a few seconds: 512 messages are 100 s at 5 Hz.
-    static constexpr std::size_t kKeptMessages = 512;
-    // The comm unit relays every 200 ms while the robot moves (firmware/core/comm/relay.h);
+    // The crossings look back a few seconds: 4096 messages are 8 s at the
+    // comm unit's most (a relay each 2 ms), some 14 m of driving.
+    static constexpr std::size_t kKeptMessages = 4096;
+    // The comm unit relays at most every 2 ms, a message per 5 encoder ticks
+    // of a wheel, many a second while the robot moves (firmware/core/comm/relay.h);
     // the 2015 unit once 100 mm are summed, under half a second at the
     // speeds of its mission (PWM 135 forward, docs/reference/2015-system.md 4.2).
     static constexpr uint64_t kLongestRelayUs = 300'000;

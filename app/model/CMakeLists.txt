@@ -9,7 +9,6 @@ ronny_app_library(model
     mission_model.hpp mission_model.cpp
     map_window.hpp map_window.cpp
     map_model.hpp map_model.cpp
-    pose_estimate.hpp pose_estimate.cpp
     plausibility_check.hpp plausibility_check.cpp
     regulator_tuning.hpp regulator_tuning.cpp
     robot_state.hpp robot_state.cpp
@@ -18,4 +17,5 @@ ronny_app_library(model
     protocol_log.hpp protocol_log.cpp
     test_run_score.hpp test_run_score.cpp
     station_models.hpp station_models.cpp)
-target_link_libraries(ronny_model PUBLIC ronny::mission ronny::recording ronny::protocol_cpp ronny::runscore Qt6::Core)
+target_link_libraries(ronny_model PUBLIC ronny::mission ronny::recording ronny::protocol_cpp ronny::pose ronny::runscore
+                                         Qt6::Core)

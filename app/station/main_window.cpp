@@ -116,7 +116,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
         settings_.setKeepMapOnNewLink(keep);
         session_.setKeepMapOnNewLink(keep);
     });
-    mapPanel_->view()->followHealth(session_.models().health());
+    mapPanel_->view()->followSession(session_);
     tuning_->followRobot(session_.models().tuning());
     tuning_->followTestRun(session_.models().testRun());
     // Gain sets are the user's data: beside the sessions, in the data folder.

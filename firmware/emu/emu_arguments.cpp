@@ -11,9 +11,10 @@ namespace ronny::emu {
 
 const char *const kEmuUsage =
     "usage: ronny-emu COMMAND [OPTIONS]\n"
-    "  serve   --maze FILE [--seed N] [--mode autonomous|manual] --pty [--report FILE]\n"
+    "  serve   --maze FILE [--seed N] [--mode autonomous|manual] --pty [--report FILE] [--truth FILE]\n"
     "          the robot on emulated chips behind a new pseudo-terminal (path on the first line);\n"
-    "          the start button is pressed when a client first opens it\n"
+    "          the start button is pressed when a client first opens it; --truth writes the\n"
+    "          robot's true pose every 10 ms of emulated time (CSV)\n"
     "  mission --maze FILE [--seed N] [--json] [--record FILE]\n"
     "          a whole autonomous mission, scored as `ronny mission` scores it; --record writes\n"
     "          what the PC received as a session file (link \"emulator\")\n"
@@ -86,7 +87,7 @@ Result readEmuArguments(const std::vector<std::string> &args)
         }
         static const char *const kValued[] = {"--maze",   "--seed",    "--mode",    "--seconds", "--start-after",
                                               "--report", "--record",  "--images",  "--control", "--sensor",
-                                              "--comm"};
+                                              "--comm",   "--truth"};
         bool known = false;
         for (const char *name : kValued)
             known = known || arg == name;
@@ -113,6 +114,8 @@ Result readEmuArguments(const std::vector<std::string> &args)
             (arg == "--seconds" ? parsed.seconds : parsed.startAfter) = number;
         } else if (arg == "--report") {
             parsed.report = value;
+        } else if (arg == "--truth") {
+            parsed.truth = value;
         } else if (arg == "--record") {
             parsed.record = value;
         } else if (arg == "--images") {

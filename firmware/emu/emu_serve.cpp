@@ -4,19 +4,23 @@
 // the wall clock; where the host cannot keep up, it runs as fast as it can
 // and the robot's clock falls behind (the link's byte timing stays exact in
 // emulated time). The start button is pressed when a client first opens
-// the port (the 2015 firmware reads the auto/manual switch only after the
-// button, in either position). Runs until SIGINT or SIGTERM, or a crash.
+// the port, but no earlier than a second after power-on (the 2015 firmware
+// reads the auto/manual switch only after the button, in either position). Runs until SIGINT or SIGTERM, or a crash.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
 
 #include "emu/emu_commands.hpp"
+#include "sim/mission_timeline.hpp"
+#include "sim/truth_trace.hpp"
 #include "os/pseudo_terminal.hpp"
 
 namespace ronny::emu {
@@ -68,9 +72,12 @@ int runServe(const EmuArguments &args)
     EmulatedRobot robot(*maze, args.images, args.emulatorOptions());
     const sim::Pose start = robot.world().pose();
     std::unique_ptr<os::PseudoTerminal> terminal;
+    std::unique_ptr<sim::TruthTrace> truth;
     try {
+        if (!args.truth.empty())
+            truth = std::make_unique<sim::TruthTrace>(args.truth, *maze);
         terminal = std::make_unique<os::PseudoTerminal>();
-    } catch (const std::system_error &error) {
+    } catch (const std::runtime_error &error) { // the truth file, the pseudo-terminal
         std::fprintf(stderr, "ronny-emu: %s\n", error.what());
         return 1;
     }
@@ -84,7 +91,7 @@ int runServe(const EmuArguments &args)
         return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - begin).count();
     };
     bool everConnected = false;
-    uint64_t dropped = 0, droppedFromClient = 0;
+    uint64_t dropped = 0, droppedFromClient = 0, given = 0;
     std::vector<uint8_t> fromClient, toClient;
     while (!stopRequested && !robot.crash()) {
         const bool behind = robot.now() + kPollMs * sim::kMillisecond < wallNow();
@@ -94,7 +101,10 @@ int runServe(const EmuArguments &args)
             droppedFromClient += fromClient.size() - std::max(before, kMaxPendingBytes);
             fromClient.resize(std::max(before, kMaxPendingBytes));
         }
-        if (connected && !everConnected) {
+        // The first client presses the start button, once the chips have
+        // been on for as long as the mission runs wait (sim/mission_timeline.hpp):
+        // pressed at power-on, the firmware would not see it.
+        if (connected && !everConnected && robot.now() >= sim::kMissionStartDelay) {
             everConnected = true;
             robot.pressStart();
         }
@@ -109,6 +119,9 @@ int runServe(const EmuArguments &args)
         const size_t room = kMaxPendingBytes - std::min(kMaxPendingBytes, toClient.size());
         toClient.insert(toClient.end(), bytes.begin(), bytes.begin() + static_cast<long>(std::min(room, bytes.size())));
         dropped += bytes.size() - std::min(room, bytes.size());
+        given += std::min(room, bytes.size());
+        if (truth)
+            truth->sample(robot.now(), robot.world(), given);
         terminal->writeAvailable(toClient);
     }
     if (!args.report.empty())
@@ -125,6 +138,10 @@ int runServe(const EmuArguments &args)
     if (const auto crash = robot.crash()) {
         std::fprintf(stderr, "ronny-emu: %s\n", crash->describe().c_str());
         return kExitCrash;
+    }
+    if (truth && !truth->error().empty()) {
+        std::fprintf(stderr, "ronny-emu: %s\n", truth->error().c_str());
+        return 1;
     }
     return 0;
 }

@@ -258,28 +258,21 @@ TEST_F(CommUnitTest, EveryFifthSensorReadingGoesToThePcAsB0WithTheSameData)
     EXPECT_EQ(Bytes(hw.uart[1].begin() + 1, hw.uart[1].end()), Bytes(sixth.begin() + 1, sixth.end()));
 }
 
-TEST_F(CommUnitTest, FastOdometryIsRelayedEvery100MmAndNeverSaturates)
+TEST_F(CommUnitTest, OdometryIsSummedToAtMostOneRelayAPeriod)
 {
-    // 1 kHz of 0x41 for one second: 3 mm and 1 degree each, 3 m/s.
-    std::vector<int> distances;
+    // 1 kHz of 0x41 for one second: 3 mm and 1 degree each.
+    size_t relays_in_the_second = 0;
     for (uint32_t now = 0; now < 1000; now++) {
         size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
         from_bus(odometry_frame(3, 1), now);
         comm_unit_tick(&unit, now);
-        if (to_pc_with(RONNY_HDR_ODOMETRY) != before) {
-            ronny_message message{};
-            ASSERT_TRUE(ronny_unpack(RONNY_DIALECT_STANDARD, hw.uart.back().data(), hw.uart.back().size(), &message));
-            distances.push_back(message.u.odometry.distance_mm);
-        }
+        relays_in_the_second += to_pc_with(RONNY_HDR_ODOMETRY) - before;
     }
-    // The first at once, then each time 100 mm are summed (34 frames, 102 mm):
-    // every relay tells what was driven in the 34 ms before it.
-    ASSERT_EQ(distances.size(), 30u);
-    EXPECT_EQ(distances[0], 3);
-    for (size_t i = 1; i < distances.size(); i++)
-        EXPECT_EQ(distances[i], 102) << i;
-    // Afterwards the rest goes within a period.
-    comm_unit_tick(&unit, 1200);
+    EXPECT_EQ(relays_in_the_second, 1000u / RELAY_ODOMETRY_PERIOD_MS); // at 0, 2, 4, ... ms
+    // Afterwards the rest still summed drains.
+    for (uint32_t now = 1000; now < 10000; now += RELAY_ODOMETRY_PERIOD_MS) {
+        comm_unit_tick(&unit, now);
+    }
     long sent_distance = 0;
     long sent_rotation = 0;
     for (const Bytes &frame : hw.uart) {
@@ -297,8 +290,11 @@ TEST_F(CommUnitTest, FastOdometryIsRelayedEvery100MmAndNeverSaturates)
 
 TEST_F(CommUnitTest, OdometryRelaysAreAtLeastAPeriodApart)
 {
+    // Every 0x41 goes at once when they come further apart than the period;
+    // closer ones are summed into one relay a period.
     std::vector<uint32_t> relay_times;
-    for (uint32_t now = 0; now < 2000; now += 7) {
+    size_t sent = 0;
+    for (uint32_t now = 0; now < 2000; now += RELAY_ODOMETRY_PERIOD_MS + 2, ++sent) {
         size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
         from_bus(odometry_frame(1, -1), now);
         comm_unit_tick(&unit, now);
@@ -306,8 +302,18 @@ TEST_F(CommUnitTest, OdometryRelaysAreAtLeastAPeriodApart)
             relay_times.push_back(now);
         }
     }
-    ASSERT_GE(relay_times.size(), 9u);
-    EXPECT_LE(relay_times.size(), 11u);
+    EXPECT_EQ(relay_times.size(), sent);
+    relay_times.clear();
+    for (uint32_t now = 2000; now < 4000; now += 1) {
+        size_t before = to_pc_with(RONNY_HDR_ODOMETRY);
+        from_bus(odometry_frame(1, -1), now);
+        comm_unit_tick(&unit, now);
+        if (to_pc_with(RONNY_HDR_ODOMETRY) != before) {
+            relay_times.push_back(now);
+        }
+    }
+    ASSERT_GE(relay_times.size(), 2000u / RELAY_ODOMETRY_PERIOD_MS - 1);
+    EXPECT_LE(relay_times.size(), 2000u / RELAY_ODOMETRY_PERIOD_MS + 1);
     for (size_t i = 1; i < relay_times.size(); i++) {
         EXPECT_GE(relay_times[i] - relay_times[i - 1], RELAY_ODOMETRY_PERIOD_MS);
     }
@@ -317,7 +323,7 @@ TEST_F(CommUnitTest, OdometryRelaySaturatesAndCarries)
 {
     from_bus(odometry_frame(1, 0), 0); // relayed at once
     for (int i = 0; i < 50; i++) {
-        from_bus(odometry_frame(4, -3), 10); // 200 mm, -150 degrees
+        from_bus(odometry_frame(4, -3), 1); // 200 mm, -150 degrees within the period
     }
     comm_unit_tick(&unit, 200);
     comm_unit_tick(&unit, 400);
