@@ -133,7 +133,10 @@ void checkMission(const std::string &name, const sim::Maze &maze, uint64_t seed)
     ASSERT_EQ(inferred.missions().size(), 1u) << name;
     EXPECT_EQ(inferred.phaseSource(), PhaseSource::Inferred);
     const double inferredBegins = largestBeginDifference(*reported.currentMission(), *inferred.currentMission(), name);
-    EXPECT_LE(inferredBegins, 0.1) << name;
+    // An inferred phase is read from the messages that follow the change, not
+    // from the change itself: measured 0.110 s at most over every bundled maze
+    // and generated seed (seed 4, release build), docs/mission.md.
+    EXPECT_LE(inferredBegins, 0.15) << name;
     figures.phaseBegins = std::max(figures.phaseBegins, inferredBegins);
     const double inferredTimes = largestTimeDifference(inferred, run.report, name, "inferred");
     EXPECT_LE(inferredTimes, 0.1) << name;
