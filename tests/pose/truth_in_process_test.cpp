@@ -15,12 +15,6 @@
 namespace ronny::pose::test {
 namespace {
 
-// The bounds of issue 24: 100 mm and 10 degrees in manual mode at every
-// moment; half a square in autonomous mode.
-constexpr double kManualPositionMm = 100.0;
-constexpr double kManualHeadingDeg = 10.0;
-constexpr double kMissionPositionMm = 200.0;
-
 TEST(PoseAgainstTruth, ManualRouteInProcess)
 {
     InProcessRobot robot(bundledMaze("01-straight.txt"), sim::RobotMode::Manual, testFile("manual_in_process.csv"));

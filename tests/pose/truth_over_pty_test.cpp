@@ -23,10 +23,6 @@
 namespace ronny::pose::test {
 namespace {
 
-constexpr double kManualPositionMm = 100.0;
-constexpr double kManualHeadingDeg = 10.0;
-constexpr double kMissionPositionMm = 200.0;
-
 std::string mazePath(const std::string &name) { return std::string(RONNY_MAZE_DIR) + "/" + name; }
 
 std::vector<std::string> robotCommand(const std::string &program, const std::string &maze, const char *mode)

@@ -18,6 +18,12 @@
 
 namespace ronny::pose::test {
 
+// The bounds of issue 24: 100 mm and 10 degrees in manual mode at every
+// moment; half a square in autonomous mode.
+inline constexpr double kManualPositionMm = 100.0;
+inline constexpr double kManualHeadingDeg = 10.0;
+inline constexpr double kMissionPositionMm = 200.0;
+
 struct Chunk {
     double timeS = 0.0;
     std::vector<uint8_t> bytes;
