@@ -82,8 +82,9 @@ endfunction()
 ronny_fuzz_test(decoder 4096 ${CMAKE_CURRENT_SOURCE_DIR}/decoder/corpus)
 # Each size limit reaches past the limit the target tests: a header text of
 # 64 KB (twice, as version 2 stores it), a JSON line of 4 KB, a maze of 16 KB.
-# The bundled sample recordings are the reader's seeds.
-ronny_fuzz_test(recording 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)
+# The bundled sample recordings are the reader's seeds, with its findings
+# (recording/corpus: header texts whose start_time is no time).
+ronny_fuzz_test(recording 140000 ${CMAKE_CURRENT_SOURCE_DIR}/recording/corpus ${PROJECT_SOURCE_DIR}/resources/recordings)
 # The readers of files on disk: a growing file polled piece by piece, and the
 # session list's summary of a file's head and end (same seeds).
 ronny_fuzz_test(session_files 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)

@@ -140,13 +140,22 @@ void fuzzHeaderText(const uint8_t *data, std::size_t size)
     appendHeaderBlock(file, data + 1, size - 1);
     const Recording read = parseRecording(file.data(), file.size());
     checkInsideFile(read, file.size());
-    const auto parsed = parseHeaderBody(std::string(reinterpret_cast<const char *>(data + 1), size - 1), format::kVersion);
-    // A body the parser takes: both blocks intact, nothing to report. (A body
-    // it refuses may itself hold an intact header block, which the search
-    // for the copy then uses: the "Limits" of the format.)
+    HeaderWarning warning;
+    const auto parsed =
+        parseHeaderBody(std::string(reinterpret_cast<const char *>(data + 1), size - 1), format::kVersion, &warning);
+    // A body the parser takes: both blocks intact, nothing to report but a
+    // value it left unread (a start_time that is no time), once, as damage of
+    // no bytes. (A body it refuses may itself hold an intact header block,
+    // which the search for the copy then uses: the "Limits" of the format.)
     if (parsed) {
         check(read.readable());
-        check(read.damage.empty());
+        if (warning.reason.empty()) {
+            check(read.damage.empty());
+        } else {
+            check(read.damage.size() == 1);
+            check(read.damage.front().length == 0);
+            check(read.damage.front().reason == warning.reason);
+        }
     } else {
         check(!read.damage.empty());
     }
