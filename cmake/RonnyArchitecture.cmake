@@ -32,7 +32,8 @@ ronny_may_link(ronny::model            ronny::mission ronny::recording ronny::pr
                                        Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)
 ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol ronny::version Qt6::Core)
-ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model ronny::runscore ronny::version
+ronny_may_link(ronny::teleop           ronny::session Qt6::Core)
+ronny_may_link(ronny::widgets          ronny::session ronny::teleop ronny::link ronny::model ronny::runscore ronny::version
                                        Qt6::Gui Qt6::Widgets)
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
                                        Qt6::Widgets)

@@ -51,5 +51,5 @@ ronny_app_library(widgets
     test_run_view.hpp test_run_view.cpp
     run_overlay_plot.hpp run_overlay_plot.cpp
     run_overlay.hpp run_overlay.cpp)
-target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::link ronny::model ronny::runscore Qt6::Gui Qt6::Widgets
+target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::teleop ronny::link ronny::model ronny::runscore Qt6::Gui Qt6::Widgets
                                     PRIVATE ronny::version)

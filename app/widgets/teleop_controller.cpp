@@ -8,11 +8,11 @@
 namespace ronny::widgets {
 
 TeleopController::TeleopController(QWidget *window, QObject *parent)
-    : QObject(parent), window_(window), repeat_(this)
+    : QObject(parent), window_(window), pacer_(this)
 {
-    repeat_.setTimerType(Qt::PreciseTimer);
-    repeat_.setInterval(kRepeatIntervalMs);
-    connect(&repeat_, &QTimer::timeout, this, &TeleopController::sendActive);
+    clock_.start();
+    connect(&pacer_, &teleop::CommandPacer::commandDue, this,
+            [this](session::DriveCommand command) { emit frameReady(session::driveFrame(command)); });
     qApp->installEventFilter(this);
     connect(qApp, &QGuiApplication::applicationStateChanged, this, [this](Qt::ApplicationState state) {
         if (state != Qt::ApplicationActive) {
@@ -104,37 +104,50 @@ void TeleopController::focusMoved()
 
 std::optional<session::DriveCommand> TeleopController::activeCommand() const
 {
-    if (held_.isEmpty() || isBlocked()) {
-        return std::nullopt;
-    }
-    return held_.constLast();
+    return isBlocked() ? std::nullopt : held_.active();
+}
+
+std::optional<teleop::DriveSource> TeleopController::activeSource() const
+{
+    return isBlocked() ? std::nullopt : held_.activeSource();
 }
 
 void TeleopController::press(session::DriveCommand command)
 {
-    const auto before = activeCommand();
-    held_.removeAll(command);
-    held_.append(command);
-    heldChanged(before);
+    pressInput({teleop::DriveSource::Pad, static_cast<int>(command)}, command);
 }
 
 void TeleopController::release(session::DriveCommand command)
 {
+    releaseInput({teleop::DriveSource::Pad, static_cast<int>(command)});
+}
+
+void TeleopController::pressInput(teleop::DriveInput input, session::DriveCommand command)
+{
     const auto before = activeCommand();
-    held_.removeAll(command);
+    held_.press(input, command, clock_.elapsed());
+    heldChanged(before);
+}
+
+void TeleopController::releaseInput(teleop::DriveInput input)
+{
+    const auto before = activeCommand();
+    held_.release(input, clock_.elapsed());
     heldChanged(before);
 }
 
 void TeleopController::releaseAll()
 {
     const auto before = activeCommand();
-    held_.clear();
+    held_.releaseAll();
     heldChanged(before);
 }
 
 void TeleopController::stop()
 {
-    releaseAll();
+    const auto before = activeCommand();
+    held_.ignoreHeld();
+    heldChanged(before);
     emit stopRequested();
 }
 
@@ -142,9 +155,11 @@ void TeleopController::interrupt()
 {
     if (activeCommand()) {
         stop();
-    } else {
-        releaseAll();
+        return;
     }
+    const auto before = activeCommand();
+    held_.ignoreHeld();
+    heldChanged(before);
 }
 
 void TeleopController::setBlockedReason(const QString &reason)
@@ -154,11 +169,10 @@ void TeleopController::setBlockedReason(const QString &reason)
     }
     const auto before = activeCommand();
     blockedReason_ = reason;
-    // Nothing held survives a block: a key held through autonomous mode must
-    // not start the robot the moment manual mode returns.
-    if (isBlocked()) {
-        held_.clear();
-    }
+    // Nothing held survives a block, nor its end: a key held through
+    // autonomous mode must not start the robot the moment manual mode
+    // returns.
+    held_.ignoreHeld();
     heldChanged(before);
     emit blockedReasonChanged(reason);
 }
@@ -166,25 +180,9 @@ void TeleopController::setBlockedReason(const QString &reason)
 void TeleopController::heldChanged(std::optional<session::DriveCommand> before)
 {
     const auto now = activeCommand();
-    if (now == before) {
-        return;
-    }
-    if (!now) {
-        repeat_.stop();
-    } else {
-        // A new command goes out at once and restarts the 50 ms rhythm.
-        sendActive();
-        repeat_.start();
-    }
-    emit activeCommandChanged(now);
-}
-
-void TeleopController::sendActive()
-{
-    if (const auto command = activeCommand()) {
-        emit frameReady(session::driveFrame(*command));
-    } else {
-        repeat_.stop();
+    pacer_.setCommand(now);
+    if (now != before) {
+        emit activeCommandChanged(now);
     }
 }
 
@@ -215,7 +213,7 @@ bool TeleopController::handleKey(QKeyEvent *event)
         // A release always counts (the key may have been pressed before the
         // focus moved), but only an armed window keeps it from the widget.
         if (!event->isAutoRepeat()) {
-            release(*command);
+            releaseInput({teleop::DriveSource::Keyboard, event->key()});
         }
         return isArmed();
     }
@@ -223,7 +221,7 @@ bool TeleopController::handleKey(QKeyEvent *event)
         return false;
     }
     if (!event->isAutoRepeat()) {
-        press(*command);
+        pressInput({teleop::DriveSource::Keyboard, event->key()}, *command);
     }
     return true;
 }

@@ -1,31 +1,36 @@
-// Manual driving: turns held keys and held on-screen buttons into drive
-// commands repeated at 20 Hz (the robot stops by itself when commands stop,
-// so holding is what keeps it moving), and the Stop.
+// Manual driving in the window: turns held keys, held on-screen buttons
+// (and a gamepad, through pressInput) into drive commands repeated at 20 Hz
+// (teleop::CommandPacer), and the Stop. Which held input drives is
+// teleop::HeldInputs' rule.
 //
 // Rules:
 // - keys drive only while driving is armed: the keyboard focus is on a
 //   drive surface (the map or the teleop pad). Anywhere else (tables,
 //   lists, spin boxes, sliders, text fields) every key is that widget's;
-// - the first command goes out at once, then every 50 ms while held;
+// - the first command goes out at once, then every 50 ms while held, from
+//   one timer: the platform's key auto-repeat changes nothing;
 // - releasing the key stops sending at once;
 // - with several keys held, the one pressed last drives;
 // - Stop (Esc anywhere in the window, Space while armed, the pad's button)
-//   forgets every held input, stops sending and sends the robot a stop;
+//   stops sending and sends the robot a stop; the keys and buttons still
+//   held are ignored until released and pressed again;
 // - an interruption (focus leaving the drive surfaces or the window, the
 //   window minimised or closed) does the same when something was driving;
-// - while blocked (autonomous mode, no link) nothing is sent.
+// - while blocked (autonomous mode, no link) nothing is sent, and what is
+//   held when a block begins or ends is ignored until pressed again.
 #ifndef RONNY_WIDGETS_TELEOP_CONTROLLER_HPP
 #define RONNY_WIDGETS_TELEOP_CONTROLLER_HPP
 
 #include <QByteArray>
+#include <QElapsedTimer>
 #include <QList>
 #include <QObject>
 #include <QPointer>
-#include <QTimer>
-#include <QVector>
 #include <optional>
 
 #include "session/command_frames.hpp"
+#include "teleop/command_pacer.hpp"
+#include "teleop/held_inputs.hpp"
 
 class QKeyEvent;
 class QWidget;
@@ -35,7 +40,7 @@ namespace ronny::widgets {
 class TeleopController : public QObject {
     Q_OBJECT
 public:
-    static constexpr int kRepeatIntervalMs = 50; // 20 Hz
+    static constexpr int kRepeatIntervalMs = teleop::CommandPacer::kIntervalMs;
 
     // Keys are watched for `window` (and its children) through an event
     // filter on the application.
@@ -54,14 +59,19 @@ public:
     void setDriveSurfaces(const QList<QWidget *> &surfaces);
     bool isArmed() const;
 
-    // Held inputs; a source is a key code or an on-screen button's command.
+    // The on-screen pad's buttons, held and released.
     void press(session::DriveCommand command);
     void release(session::DriveCommand command);
+    // Any input (a key, a button, a gamepad's stick), held and released.
+    void pressInput(teleop::DriveInput input, session::DriveCommand command);
+    void releaseInput(teleop::DriveInput input);
+    // Forgets every held input, as if all were released.
     void releaseAll();
-    // The user's Stop: releaseAll() and stopRequested(), always.
+    // The user's Stop: stopRequested(), always; what is held now is
+    // ignored until released and pressed again.
     void stop();
     // Something took the keyboard or the window away: as stop() when a
-    // command was being sent, else releaseAll().
+    // command was being sent; else what is held is ignored all the same.
     void interrupt();
 
     // Empty reason: driving allowed.
@@ -69,6 +79,8 @@ public:
     QString blockedReason() const { return blockedReason_; }
     bool isBlocked() const { return !blockedReason_.isEmpty(); }
     std::optional<session::DriveCommand> activeCommand() const;
+    // Which kind of input drives now, if any.
+    std::optional<teleop::DriveSource> activeSource() const;
 
 signals:
     void frameReady(const QByteArray &frame);
@@ -85,13 +97,13 @@ private:
     bool belongsToWindow(QObject *object) const;
     bool handleKey(QKeyEvent *event);
     void focusMoved();
-    void sendActive();
     void heldChanged(std::optional<session::DriveCommand> before);
 
     QWidget *window_;
     QList<QPointer<QWidget>> surfaces_;
-    QTimer repeat_;
-    QVector<session::DriveCommand> held_; // in order of pressing; last one drives
+    QElapsedTimer clock_;
+    teleop::HeldInputs held_;
+    teleop::CommandPacer pacer_;
     QString blockedReason_;
     bool armed_ = false;
 };

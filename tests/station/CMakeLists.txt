@@ -10,6 +10,7 @@ ronny_station_tests(station SERIAL
     menus_test.cpp
     teleop_test.cpp
     keyboard_safety_test.cpp
+    held_through_stop_test.cpp
     layout_test.cpp
     tab_order_test.cpp
     open_failure_test.cpp

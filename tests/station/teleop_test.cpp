@@ -112,9 +112,11 @@ TEST_F(StationOverPty, AutonomousModeBlocksDriving)
     EXPECT_TRUE(sentWithin(400).isEmpty());
     QTest::keyRelease(keyTarget(*window), Qt::Key_W);
 
-    // Manual mode again: driving works again (with a fresh key press).
+    // Manual mode again: driving works again (with a fresh key press: a
+    // person's comes later after the release than an auto-repeat's).
     robot->write(manualFrame());
     ASSERT_TRUE(waitUntil([this] { return !window->teleop().isBlocked(); }));
+    spin(ronny::teleop::HeldInputs::kRepeatPairMs + 20);
     QTest::keyPress(keyTarget(*window), Qt::Key_W);
     EXPECT_FALSE(sentWithin(120).isEmpty());
     QTest::keyRelease(keyTarget(*window), Qt::Key_W);
