@@ -27,7 +27,7 @@ ronny_may_link(ronny::os)
 ronny_may_link(ronny::pose             ronny::protocol_cpp ronny::sim_world)
 ronny_may_link(ronny::runscore         ronny::recording ronny::protocol_cpp ronny::fw_control)
 ronny_may_link(ronny::mission_score)
-ronny_may_link(ronny::mission          ronny::mission_score ronny::recording ronny::protocol_cpp)
+ronny_may_link(ronny::mission          ronny::mission_score ronny::recording ronny::runscore ronny::protocol_cpp)
 ronny_may_link(ronny::model            ronny::mission ronny::recording ronny::protocol_cpp ronny::pose ronny::runscore
                                        Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)

@@ -134,8 +134,12 @@ int runReport(const std::vector<std::string> &args)
     mission::MissionTracker tracker;
     tracker.setJudgeInputs(parsed->judge);
     tracker.setSquaresDrivable(drivableSquaresOfRecordedMaze(*opened->stream));
-    const mission::FollowedRecording followed = mission::followRecording(*opened->stream, tracker, parsed->dialect);
-    const mission::Report report = mission::buildReport(tracker, followed, opened->input->name(), RONNY_VERSION);
+    runscore::RunScorer scorer;
+    const mission::FollowedRecording followed = mission::followRecording(
+        *opened->stream, tracker, parsed->dialect, [&scorer](const recording::TimedEvent &event) { scorer.apply(event); });
+    scorer.finish();
+    const mission::Report report =
+        mission::buildReport(tracker, scorer, followed, opened->input->name(), RONNY_VERSION);
     writeOut(parsed->json ? mission::reportJson(report) + "\n" : mission::reportText(report));
     if (!finishOutput("report"))
         return 1;

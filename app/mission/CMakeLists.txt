@@ -22,5 +22,5 @@ ronny_app_library(mission
     mission_tracker.hpp mission_tracker.cpp
     recording_follow.hpp recording_follow.cpp
     report.hpp report.cpp)
-target_link_libraries(ronny_mission PUBLIC ronny::mission_score ronny::recording ronny::protocol_cpp)
+target_link_libraries(ronny_mission PUBLIC ronny::mission_score ronny::recording ronny::runscore ronny::protocol_cpp)
 set_target_properties(ronny_mission ronny_mission_score PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,14 +1,9 @@
 #include "mission/recording_follow.hpp"
 
+#include "recording/event_file.hpp"
 #include "recording/timed_decoder.hpp"
 
 namespace ronny::mission {
-
-ronny_dialect dialectOf(const recording::SessionHeader &header)
-{
-    const std::optional<std::string> dialect = header.setting("dialect");
-    return dialect && *dialect == "2015" ? RONNY_DIALECT_2015 : RONNY_DIALECT_STANDARD;
-}
 
 namespace {
 
@@ -45,7 +40,7 @@ FollowedRecording followRecording(recording::RecordStream &stream, MissionTracke
         return followed;
     }
     followed.header = stream.parser().header();
-    followed.dialect = dialect.value_or(dialectOf(*followed.header));
+    followed.dialect = dialect.value_or(recording::dialectOf(*followed.header));
     recording::TimedDecoder decoder(followed.dialect);
     std::vector<recording::TimedEvent> events;
     std::size_t noted = 0;

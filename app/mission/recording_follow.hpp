@@ -29,10 +29,6 @@ struct FollowedRecording {
     std::optional<uint64_t> lengthUs;               // the time of the last record
 };
 
-// The dialect a recording was made in (its header's link.dialect), the
-// standard one when it says none.
-ronny_dialect dialectOf(const recording::SessionHeader &header);
-
 // Called with every decoded event of the recording (both directions), in
 // order, just after the tracker took it: what else reads the same pass (the
 // report's map path) without reading the file twice.

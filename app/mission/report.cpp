@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "recording/wall_clock.hpp"
+#include "runscore/score_text.hpp"
 
 namespace ronny::mission {
 
@@ -72,6 +73,33 @@ Json damageJson(const std::vector<recording::Damage> &damage)
     return out;
 }
 
+Json errorJson(const runscore::ErrorStatistics &error)
+{
+    return Json{{"straights", error.stretches()},
+                {"length_m", roundedS(error.lengthMm() / 1000.0)},
+                {"samples", error.samples()},
+                {"rms_mm", std::round(error.rmsMm() * 10.0) / 10.0},
+                {"peak_mm", error.peakMm()},
+                {"zero_crossings_per_m", std::round(error.crossingsPerMetre() * 100.0) / 100.0}};
+}
+
+// null when no straight was scored (a manual session, a robot that never
+// drove a straight).
+Json wallFollowingJson(const Report &r)
+{
+    if (r.wallFollowing.samples() == 0)
+        return nullptr;
+    Json json = errorJson(r.wallFollowing);
+    Json byRegulator = Json::array();
+    for (const auto &[gains, error] : r.wallFollowingByGains) {
+        Json item{{"kp", gains.kp}, {"kd", gains.kd}, {"trim", gains.trim}};
+        item.update(errorJson(error));
+        byRegulator.push_back(std::move(item));
+    }
+    json["by_regulator"] = std::move(byRegulator);
+    return json;
+}
+
 int countOf(const std::vector<TimelineEvent> &events, EventKind kind)
 {
     int count = 0;
@@ -91,8 +119,8 @@ std::string Report::outcome() const
     return resultName(result);
 }
 
-Report buildReport(const MissionTracker &tracker, const FollowedRecording &followed, const std::string &file,
-                   const std::string &reportVersion)
+Report buildReport(const MissionTracker &tracker, const runscore::RunScorer &scorer, const FollowedRecording &followed,
+                   const std::string &file, const std::string &reportVersion)
 {
     Report report;
     report.file = file;
@@ -125,6 +153,8 @@ Report buildReport(const MissionTracker &tracker, const FollowedRecording &follo
     report.suspectFrames = countOf(report.events, EventKind::SuspectFrames);
     report.decoderErrors = countOf(report.events, EventKind::DecoderErrors);
     report.linkSilences = countOf(report.events, EventKind::LinkSilent);
+    report.wallFollowing = scorer.total();
+    report.wallFollowingByGains = scorer.byGains();
     return report;
 }
 
@@ -157,6 +187,7 @@ std::string reportJson(const Report &r)
     json["regulator"] = r.mission ? regulatorJson(r.mission->regulator) : Json(nullptr);
     json["regulator_at_start"] = r.mission ? regulatorJson(r.mission->regulatorAtStart) : Json(nullptr);
     json["regulator_changes"] = r.mission ? r.mission->regulatorChanges : 0;
+    json["wall_following"] = wallFollowingJson(r);
     json["missions"] = r.missionCount;
     json["station_version"] = r.stationVersion;
     json["report_version"] = r.reportVersion;
@@ -219,6 +250,9 @@ std::string reportText(const Report &r)
             text << line;
         }
     }
+    text << "wall following:   " << runscore::describeRun(r.wallFollowing) << '\n';
+    for (const auto &[gains, error] : r.wallFollowingByGains)
+        text << "  " << runscore::describe(gains) << ": " << runscore::describeRun(error) << '\n';
     for (const recording::Damage &d : r.damage)
         text << "damage:           " << recording::describe(d) << '\n';
     if (r.damageCount > r.damage.size())

@@ -19,6 +19,7 @@
 
 #include "mission/mission_tracker.hpp"
 #include "mission/recording_follow.hpp"
+#include "runscore/run_scorer.hpp"
 
 namespace ronny::mission {
 
@@ -53,14 +54,21 @@ struct Report {
     int suspectFrames = 0;
     int decoderErrors = 0;
     int linkSilences = 0;
+    // The scored test run of the whole recording (runscore): the
+    // wall-following error the regulator saw over its straights, in total
+    // and per regulator setting in force.
+    runscore::ErrorStatistics wallFollowing;
+    std::vector<std::pair<runscore::RegulatorGains, runscore::ErrorStatistics>> wallFollowingByGains;
 
     // "completed", "incomplete" (the recording ends during the mission),
     // "aborted", "over_time", "finished", "no mission".
     std::string outcome() const;
 };
 
-Report buildReport(const MissionTracker &tracker, const FollowedRecording &followed, const std::string &file,
-                   const std::string &reportVersion);
+// `scorer` followed the same events as `tracker` (followRecording's
+// observer) and was finished.
+Report buildReport(const MissionTracker &tracker, const runscore::RunScorer &scorer, const FollowedRecording &followed,
+                   const std::string &file, const std::string &reportVersion);
 
 // One JSON object (docs/mission.md, "ronny report" lists the keys).
 std::string reportJson(const Report &report);

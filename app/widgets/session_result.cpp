@@ -10,13 +10,52 @@
 
 namespace ronny::widgets {
 
+namespace {
+
+// "completed 123.4 s", "over time 900.0 s", "aborted: collision",
+// "incomplete": how the mission ended, in the list's few words.
+QString missionOutcomeText(const SessionResult &result)
+{
+    using mission::MissionResult;
+    const auto score = [&result] {
+        return result.scoreS ? QStringLiteral(" %1 s").arg(*result.scoreS, 0, 'f', 1) : QString();
+    };
+    switch (*result.mission) {
+    case MissionResult::Running:
+        return QObject::tr("incomplete");
+    case MissionResult::Completed:
+        return QObject::tr("completed") + score();
+    case MissionResult::OverTime:
+        return QObject::tr("over time") + score();
+    case MissionResult::Finished:
+        return QObject::tr("finished without delivery");
+    case MissionResult::Aborted:
+        // "aborted: collision", the phase the robot stopped in.
+        return result.abortedAs ? QString::fromLatin1(mission::phaseText(*result.abortedAs)) : QObject::tr("aborted");
+    }
+    return {};
+}
+
+QString drivingText(const SessionResult &result)
+{
+    if (result.driving == SessionResult::Driving::Manual && !result.mission) {
+        return QObject::tr("manual");
+    }
+    if (result.mission) {
+        return missionOutcomeText(result);
+    }
+    return result.startS ? QObject::tr("autonomous") : QObject::tr("not started");
+}
+
+} // namespace
+
 QString SessionResult::text() const
 {
-    if (driving == Driving::None && !gains) {
+    if (driving == Driving::None && !gains && !mission) {
         return problem.isEmpty() ? QObject::tr("no robot messages") : QString();
     }
     QStringList parts;
-    parts << (driving == Driving::Manual ? QObject::tr("manual") : startS ? QObject::tr("autonomous") : QObject::tr("not started"));
+    parts << drivingText(*this);
     if (gains) {
         parts << QString::fromStdString(runscore::describe(*gains));
     }
@@ -41,6 +80,10 @@ QString SessionResult::explanation() const
         lines << QObject::tr("The robot reported no mode.");
         break;
     }
+    if (mission) {
+        lines << QObject::tr("Mission: %1 (%2).")
+                     .arg(missionOutcomeText(*this), QString::fromLatin1(mission::resultName(*mission)));
+    }
     lines << (gains ? QObject::tr("Regulator: %1 (the last reported).").arg(QString::fromStdString(runscore::describe(*gains)))
                     : QObject::tr("The regulator settings were not reported."));
     lines << QObject::tr("Wall following: %1.").arg(QString::fromStdString(runscore::describeRun(wallError)));
@@ -50,13 +93,34 @@ QString SessionResult::explanation() const
     return lines.join(QLatin1Char('\n'));
 }
 
+namespace {
+
+// The last mission of the session, as the report counts it.
+void noteMission(const mission::MissionTracker &missions, SessionResult &result)
+{
+    const mission::Mission *last = missions.currentMission();
+    if (!last || !last->startUs) {
+        return; // phases without a start button (a station that joined late) make no scored run
+    }
+    result.mission = missions.resultOf(*last);
+    result.abortedAs = last->abortedAs;
+    const mission::Score score = missions.scoreOf(*last);
+    if (score.completed || score.overTime) {
+        result.scoreS = score.totalS;
+    }
+}
+
+} // namespace
+
 SessionResult readSessionResult(const QString &path)
 {
     SessionResult result;
     runscore::RunScorer scorer;
     runscore::RunStart start;
+    mission::MissionTracker missions;
     const recording::EventFileResult read =
         recording::readEventFile(path.toStdString(), [&](const recording::TimedEvent &event) {
+            missions.apply(event);
             scorer.apply(event);
             start.apply(event);
             if (!event.event.isError && event.direction == recording::Direction::Received) {
@@ -70,6 +134,8 @@ SessionResult readSessionResult(const QString &path)
             return true;
         });
     scorer.finish();
+    missions.finish();
+    noteMission(missions, result);
     if (start.startUs()) {
         result.driving = SessionResult::Driving::Autonomous; // a run was started, whatever came before
         result.startS = static_cast<double>(*start.startUs()) / 1e6;

@@ -16,6 +16,7 @@
 #include <QStringList>
 #include <optional>
 
+#include "mission/mission_tracker.hpp"
 #include "runscore/error_statistics.hpp"
 #include "runscore/regulator_gains.hpp"
 
@@ -25,11 +26,17 @@ struct SessionResult {
     enum class Driving { None, Manual, Autonomous };
     Driving driving = Driving::None;
     std::optional<double> startS;  // the start button, seconds into the session
+    // The session's last mission (ronny::mission, as `ronny report` reads
+    // it): its result, and its competition score once it ended in one.
+    std::optional<mission::MissionResult> mission;
+    std::optional<mission::Phase> abortedAs;
+    std::optional<double> scoreS;
     std::optional<runscore::RegulatorGains> gains; // in force at the end
     runscore::ErrorStatistics wallError;
     QString problem; // why the file could not be read (to its end)
 
-    // "autonomous, KP 3200, KD 4640, trim 4", "manual", "no robot messages".
+    // "completed 123.4 s, KP 3200, KD 4640, trim 4, RMS 11.5 mm", "aborted:
+    // collision", "manual", "no robot messages".
     QString text() const;
     // The whole story, for the tooltip.
     QString explanation() const;

@@ -18,6 +18,7 @@
 #include "sim/mission_run.hpp"
 #include "recording/timed_decoder.hpp"
 #include "recording/writer.hpp"
+#include "runscore/run_scorer.hpp"
 #include "tests/mission/robot_2015_stream.hpp"
 
 using namespace ronny;
@@ -55,9 +56,12 @@ Report reportOf(const std::string &path)
     EXPECT_GE(fd, 0) << path;
     recording::RecordStream stream(recording::RecordStream::readingDescriptor(fd));
     MissionTracker tracker;
-    const FollowedRecording followed = followRecording(stream, tracker);
+    runscore::RunScorer scorer;
+    const FollowedRecording followed = followRecording(stream, tracker, std::nullopt,
+                                                       [&scorer](const recording::TimedEvent &event) { scorer.apply(event); });
     ::close(fd);
-    return buildReport(tracker, followed, path, "test");
+    scorer.finish();
+    return buildReport(tracker, scorer, followed, path, "test");
 }
 
 class RecordingReport : public ::testing::Test {
@@ -115,6 +119,48 @@ TEST_F(RecordingReport, The2015DialectReportsInferredPhasesAndTheSameMission)
     for (const auto &phase : json["phases"])
         EXPECT_EQ(phase["source"], "inferred");
     EXPECT_TRUE(json["regulator"].is_null()) << "the 2015 robot reports no settings";
+}
+
+// The scored test run (issue 26) is part of the report: the wall-following
+// error over the mission's straights, as the run scorer finds it in the
+// events the simulated robot sent (before they were written and read back).
+TEST_F(RecordingReport, TheReportScoresTheWallFollowingOfTheRecordedRun)
+{
+    const std::string path = scratchFile("scored.ronnyrec");
+    writeEvents(path, standard, "standard");
+    const Report report = reportOf(path);
+    runscore::RunScorer direct;
+    direct.apply(standard);
+    direct.finish();
+    ASSERT_GT(direct.total().stretches(), 0) << "a completed mission drives straights";
+    EXPECT_EQ(report.wallFollowing.stretches(), direct.total().stretches());
+    EXPECT_EQ(report.wallFollowing.samples(), direct.total().samples());
+    EXPECT_DOUBLE_EQ(report.wallFollowing.rmsMm(), direct.total().rmsMm());
+    EXPECT_EQ(report.wallFollowing.peakMm(), direct.total().peakMm());
+    const nlohmann::json json = nlohmann::json::parse(reportJson(report));
+    const auto &wall = json["wall_following"];
+    ASSERT_TRUE(wall.is_object());
+    EXPECT_EQ(wall["straights"], direct.total().stretches());
+    EXPECT_NEAR(wall["rms_mm"].get<double>(), direct.total().rmsMm(), 0.05);
+    EXPECT_EQ(wall["peak_mm"], direct.total().peakMm());
+    ASSERT_EQ(wall["by_regulator"].size(), 1u) << "the simulated robot runs one setting";
+    EXPECT_EQ(wall["by_regulator"][0]["kp"], json["regulator"]["kp"]);
+    EXPECT_EQ(wall["by_regulator"][0]["straights"], direct.total().stretches());
+    EXPECT_NE(reportText(report).find("wall following:   RMS "), std::string::npos) << reportText(report);
+}
+
+// A session with no straight driven reports no wall following (null), not
+// a score of zero.
+TEST_F(RecordingReport, ARecordingWithoutStraightsHasNoWallFollowingScore)
+{
+    const std::string path = scratchFile("no-straights.ronnyrec");
+    std::vector<recording::TimedEvent> start(standard.begin(), standard.begin() + 5);
+    writeEvents(path, start, "standard");
+    const Report report = reportOf(path);
+    EXPECT_EQ(report.wallFollowing.samples(), 0);
+    const nlohmann::json json = nlohmann::json::parse(reportJson(report));
+    EXPECT_TRUE(json["wall_following"].is_null());
+    EXPECT_NE(reportText(report).find("wall following:   no straight scored"), std::string::npos) << reportText(report);
 }
 
 // The observer sees every event of the file, in order, each once the

@@ -14,9 +14,11 @@ ronny_station_tests(widgets SERIAL
     session_selection_test.cpp
     session_delete_test.cpp
     session_note_test.cpp
+    session_result_test.cpp
     session_list_steps.hpp session_list_steps.cpp
     replay_seek_bar_test.cpp
-  LIBRARIES ronny::widgets ronny::version)
+  LIBRARIES ronny::widgets ronny::version ronny::sim)
+target_compile_definitions(widgets_tests PRIVATE RONNY_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
 # The palette test writes its renders (palette-light-*.png, palette-dark-*.png)
 # into the output folder.
 ronny_test_output_folder(widgets_tests)

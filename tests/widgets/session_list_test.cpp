@@ -171,7 +171,7 @@ void writeRun(const QString &path, bool autonomous)
 }
 } // namespace
 
-TEST(SessionListResult, SaysManualOrAutonomousTheSettingsInForceAndTheWallFollowingError)
+TEST(SessionListResult, SaysManualOrTheMissionsEndTheSettingsInForceAndTheWallFollowingError)
 {
     QTemporaryDir sessions;
     const QDir dir(sessions.path());
@@ -182,8 +182,9 @@ TEST(SessionListResult, SaysManualOrAutonomousTheSettingsInForceAndTheWallFollow
     ASSERT_TRUE(refreshOf(list, [&] { list.setDirectory(sessions.path()); }));
     ASSERT_TRUE(waitUntil([&] { return !cell(list, 1, SessionTableModel::Result).isEmpty(); }));
     ASSERT_TRUE(waitUntil([&] { return !cell(list, 0, SessionTableModel::Result).isEmpty(); }));
-    // The straight: e = 150 - 130 = 20 mm at each of its readings.
-    EXPECT_EQ(cell(list, 0, SessionTableModel::Result), QStringLiteral("autonomous, KP 3200, KD 4640, trim 4, RMS 20.0 mm"));
+    // The straight: e = 150 - 130 = 20 mm at each of its readings. The run
+    // started (autonomous, then driving) and the recording ends in it.
+    EXPECT_EQ(cell(list, 0, SessionTableModel::Result), QStringLiteral("incomplete, KP 3200, KD 4640, trim 4, RMS 20.0 mm"));
     const QString why = list.model()->index(0, SessionTableModel::Result).data(Qt::ToolTipRole).toString();
     EXPECT_TRUE(why.contains(QStringLiteral("Wall following: RMS 20.0 mm, peak 20 mm, 0.00 crossings/m over 0.8 m (1 straight)")))
         << why.toStdString();
