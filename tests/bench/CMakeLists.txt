@@ -18,7 +18,7 @@ set_tests_properties(bench.protocol_smoke PROPERTIES TIMEOUT 120 LABELS bench)
 # `sim_bench resources/mazes` in a Release tree. The smoke test runs one
 # maze and one generated mission; the bench fails when a mission does.
 add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE ronny::sim)
+target_link_libraries(sim_bench PRIVATE ronny::sim ronny_test_maze_files)
 ronny_warnings(sim_bench)
 add_test(NAME bench.sim_smoke COMMAND sim_bench ${PROJECT_SOURCE_DIR}/resources/mazes --smoke)
 set_tests_properties(bench.sim_smoke PROPERTIES TIMEOUT 300 LABELS bench)

@@ -26,6 +26,7 @@
 #include "sim/maze_generate.hpp"
 #include "sim/mission_run.hpp"
 #include "sim/simulation.hpp"
+#include "tests/support/maze_files.hpp"
 
 extern "C" {
 #include "protocol/ronny_protocol.h"
@@ -150,11 +151,7 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "usage: %s MAZE_DIR [--smoke] | --robustness\n", argv[0]);
         return 2;
     }
-    std::vector<std::filesystem::path> files;
-    for (const auto &entry : std::filesystem::directory_iterator(argv[1]))
-        if (entry.path().extension() == ".txt")
-            files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
+    std::vector<std::filesystem::path> files = ronny::test::mazeFilesIn(argv[1]);
     if (smoke && files.size() > 1)
         files.resize(1);
     double simulated = 0, cpu = 0, wall = 0;

@@ -15,7 +15,7 @@ add_executable(cli_tests
   sim_pty_test.cpp)
 # ronny::protocol_cpp brings the C library (to build input streams) and
 # nlohmann json; the recording test files write recordings from chunks.
-target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp ronny::sim ronny_recording_test_files ronny_test_process
+target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp ronny::sim ronny_recording_test_files ronny_test_process ronny_test_maze_files
                                         GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   RONNY_CLI_PATH="$<TARGET_FILE:ronny>"

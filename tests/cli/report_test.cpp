@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/maze_files.hpp"
 #include "tests/support/process_runner.hpp"
 #include "tests/support/recording_files.hpp"
 #include "tests/cli/ronny_command.hpp"
@@ -84,20 +85,10 @@ void expectAgreement(const MissionAndReport &run, const std::string &name)
         EXPECT_EQ(phases[i]["end_s"], phases[i + 1]["start_s"]) << name << " phase " << i;
 }
 
-std::vector<std::filesystem::path> bundledMazes()
-{
-    std::vector<std::filesystem::path> files;
-    for (const auto &entry : std::filesystem::directory_iterator(RONNY_MAZES_DIR))
-        if (entry.path().extension() == ".txt")
-            files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 TEST(CliReport, AgreesWithRonnyMissionOnEveryBundledMaze)
 {
     const std::string dir = scratchDirectory("report_bundled");
-    const auto mazes = bundledMazes();
+    const auto mazes = ronny::test::mazeFilesIn(RONNY_MAZES_DIR);
     ASSERT_GE(mazes.size(), 12u);
     for (const auto &maze : mazes) {
         const std::string record = dir + "/" + maze.stem().string() + ".ronnyrec";

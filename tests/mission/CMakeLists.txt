@@ -9,7 +9,7 @@ add_executable(mission_tests
     mission_tracker_test.cpp
     simulated_missions_test.cpp
     recording_report_test.cpp)
-target_link_libraries(mission_tests PRIVATE ronny::mission ronny::sim GTest::gtest_main)
+target_link_libraries(mission_tests PRIVATE ronny::mission ronny::sim ronny_test_maze_files GTest::gtest_main)
 target_compile_definitions(mission_tests PRIVATE RONNY_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
 ronny_warnings(mission_tests)
 gtest_discover_tests(mission_tests TEST_PREFIX "mission." DISCOVERY_TIMEOUT 60)

@@ -28,6 +28,7 @@
 #include "sim/mission_run.hpp"
 #include "recording/timed_decoder.hpp"
 #include "tests/mission/robot_2015_stream.hpp"
+#include "tests/support/maze_files.hpp"
 
 using namespace ronny;
 using namespace ronny::mission;
@@ -129,7 +130,7 @@ void checkMission(const std::string &name, const sim::Maze &maze, uint64_t seed)
     EXPECT_LE(reportedTimes, 0.1) << name;
     figures.reportedTimes = std::max(figures.reportedTimes, reportedTimes);
 
-    const MissionTracker inferred = follow(test::withoutPhaseReports(events));
+    const MissionTracker inferred = follow(mission::test::withoutPhaseReports(events));
     ASSERT_EQ(inferred.missions().size(), 1u) << name;
     EXPECT_EQ(inferred.phaseSource(), PhaseSource::Inferred);
     const double inferredBegins = largestBeginDifference(*reported.currentMission(), *inferred.currentMission(), name);
@@ -142,7 +143,7 @@ void checkMission(const std::string &name, const sim::Maze &maze, uint64_t seed)
     EXPECT_LE(inferredTimes, 0.1) << name;
     figures.inferredTimes = std::max(figures.inferredTimes, inferredTimes);
 
-    const MissionTracker robot2015 = follow(test::as2015Robot(events));
+    const MissionTracker robot2015 = follow(mission::test::as2015Robot(events));
     ASSERT_EQ(robot2015.missions().size(), 1u) << name;
     const double begins2015 = largestBeginDifference(*reported.currentMission(), *robot2015.currentMission(), name);
     EXPECT_LE(begins2015, 0.5) << name;
@@ -154,11 +155,7 @@ void checkMission(const std::string &name, const sim::Maze &maze, uint64_t seed)
 
 TEST(SimulatedMissions, EveryBundledMazeInBothDialects)
 {
-    std::vector<std::filesystem::path> files;
-    for (const auto &entry : std::filesystem::directory_iterator(RONNY_MAZE_DIR))
-        if (entry.path().extension() == ".txt")
-            files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
+    const std::vector<std::filesystem::path> files = ronny::test::mazeFilesIn(RONNY_MAZE_DIR);
     ASSERT_GE(files.size(), 12u);
     for (const auto &file : files) {
         const auto read = sim::readMazeFile(file.string());

@@ -6,6 +6,11 @@
 add_library(ronny_test_process STATIC process_runner.hpp process_runner.cpp)
 ronny_warnings(ronny_test_process)
 
+# ronny_test_maze_files: the maze files of a folder in name order (every test
+# and benchmark that runs each bundled maze).
+add_library(ronny_test_maze_files STATIC maze_files.hpp maze_files.cpp)
+ronny_warnings(ronny_test_maze_files)
+
 # ronny_recording_sample_session: the scripted sample session, also the
 # source of the bundled sample file (tests/recording/make_sample_recording).
 add_library(ronny_recording_sample_session STATIC sample_session.hpp sample_session.cpp)

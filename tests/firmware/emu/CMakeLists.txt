@@ -85,7 +85,7 @@ add_executable(emu_mission_tests
     report_agreement_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_mission_tests PRIVATE ronny_emu ronny_emu_leak_suppressions ronny_test_process
-                                                nlohmann_json::nlohmann_json GTest::gtest_main)
+                                                ronny_test_maze_files nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
 add_dependencies(emu_mission_tests ronny-emu ronny ronny_avr_images)
 ronny_warnings(emu_mission_tests)

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/firmware/emu/emu_test_support.hpp"
+#include "tests/support/maze_files.hpp"
 #include "tests/support/process_runner.hpp"
 #include "tests/firmware/emu/report_agreement.hpp"
 #include "tests/support/sanitized_build.hpp"
@@ -35,11 +36,8 @@ TEST(ReportAgreement, EveryBundledMazeAndGeneratedMazesOnTheEmulatedChips)
 {
     if (kOnlyTheFirstMaze)
         GTEST_SKIP() << "sanitizer build: these missions run in the release build's tests";
-    std::vector<std::filesystem::path> mazes;
-    for (const auto &entry : std::filesystem::directory_iterator(RONNY_EMU_MAZE_DIR))
-        if (entry.path().extension() == ".txt")
-            mazes.push_back(entry.path());
-    std::sort(mazes.begin(), mazes.end());
+    const std::vector<std::filesystem::path> mazes = ronny::test::mazeFilesIn(RONNY_EMU_MAZE_DIR);
+    ASSERT_GE(mazes.size(), 12u);
     for (const auto &maze : mazes)
         missionAndReport(maze.string(), "1", maze.stem().string());
     for (int seed = 1; seed <= 2; ++seed) {

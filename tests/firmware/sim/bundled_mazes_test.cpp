@@ -5,20 +5,18 @@
 
 #include "sim/maze_check.hpp"
 #include "sim/maze_file.hpp"
+#include "tests/support/maze_files.hpp"
 
 using namespace ronny::sim;
 
 TEST(BundledMazes, AtLeastTwelveAndAllValid)
 {
-    int count = 0;
-    for (const auto &entry : std::filesystem::directory_iterator(RONNY_MAZE_DIR)) {
-        if (entry.path().extension() != ".txt")
-            continue;
-        ++count;
-        const auto result = readMazeFile(entry.path().string());
-        ASSERT_TRUE(result.maze) << entry.path() << ": " << describe(result.problems.front(), "");
+    const std::vector<std::filesystem::path> files = ronny::test::mazeFilesIn(RONNY_MAZE_DIR);
+    for (const auto &file : files) {
+        const auto result = readMazeFile(file.string());
+        ASSERT_TRUE(result.maze) << file << ": " << describe(result.problems.front(), "");
         const auto problems = checkMaze(*result.maze);
-        EXPECT_TRUE(problems.empty()) << describe(problems.front(), entry.path().filename().string());
+        EXPECT_TRUE(problems.empty()) << describe(problems.front(), file.filename().string());
     }
-    EXPECT_GE(count, 12);
+    EXPECT_GE(files.size(), 12u);
 }

@@ -18,6 +18,7 @@
 #include "sim/maze_file.hpp"
 #include "sim/maze_generate.hpp"
 #include "sim/mission_run.hpp"
+#include "tests/support/maze_files.hpp"
 #include "tests/support/sanitized_build.hpp"
 
 using namespace ronny::sim;
@@ -51,11 +52,7 @@ struct Tally {
 
 TEST(Mission, EveryBundledMazeSucceeds)
 {
-    std::vector<std::filesystem::path> files;
-    for (const auto &entry : std::filesystem::directory_iterator(RONNY_MAZE_DIR))
-        if (entry.path().extension() == ".txt")
-            files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
+    const std::vector<std::filesystem::path> files = ronny::test::mazeFilesIn(RONNY_MAZE_DIR);
     ASSERT_GE(files.size(), 12u);
     Tally tally;
     for (const auto &file : files) {
