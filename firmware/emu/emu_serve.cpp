@@ -4,8 +4,10 @@
 // the wall clock; where the host cannot keep up, it runs as fast as it can
 // and the robot's clock falls behind (the link's byte timing stays exact in
 // emulated time). The start button is pressed when a client first opens
-// the port, but no earlier than a second after power-on (the 2015 firmware
-// reads the auto/manual switch only after the button, in either position). Runs until SIGINT or SIGTERM, or a crash.
+// the port, but no earlier than a second after power-on: the project's
+// images take a press at any time, even one held at power-on, but the 2015
+// firmware reads the auto/manual switch only after the button, in either
+// position. Runs until SIGINT or SIGTERM, or a crash.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -103,7 +105,7 @@ int runServe(const EmuArguments &args)
         }
         // The first client presses the start button, once the chips have
         // been on for as long as the mission runs wait (sim/mission_timeline.hpp):
-        // pressed at power-on, the firmware would not see it.
+        // the 2015 images read the switch only after the button.
         if (connected && !everConnected && robot.now() >= sim::kMissionStartDelay) {
             everConnected = true;
             robot.pressStart();

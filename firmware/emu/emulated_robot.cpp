@@ -242,10 +242,10 @@ void EmulatedRobot::setMode(SwitchPosition mode)
         .gpio.drive(board::kModeSwitch, mode == SwitchPosition::Autonomous ? Drive::High : Drive::Low);
 }
 
-void EmulatedRobot::pressStart()
+void EmulatedRobot::pressStart(SimTime holdFor)
 {
     peripherals(Unit::Control).gpio.drive(board::kStartButton, Drive::Low);
-    at(now_ + board::kButtonPress,
+    at(now_ + holdFor,
        [this] { peripherals(Unit::Control).gpio.drive(board::kStartButton, Drive::High); });
     if (mode_ == SwitchPosition::Autonomous)
         observer_->startPressed(now_);

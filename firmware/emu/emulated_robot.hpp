@@ -96,7 +96,8 @@ public:
 
     // ---- The robot's own controls.
     void setMode(SwitchPosition mode);
-    void pressStart();
+    // Presses the start button and lets it go `holdFor` later.
+    void pressStart(SimTime holdFor = board::kButtonPress);
 
     // ---- Observation.
     const sim::World &world() const { return *world_; }

@@ -4,5 +4,4 @@ ronny_avr_image(control 20000000
   main.c
   ${RONNY_AVR_COMMON_DIR}/clock.c
   control_hardware.c
-  control_inputs.c
   ${RONNY_FW_CONTROL_SOURCES})

@@ -27,7 +27,7 @@ void control_hardware_set_motors(void *context, uint8_t left_pwm, uint8_t left_d
 void control_hardware_set_claw(void *context, uint16_t pulse_us);
 void control_hardware_set_leds(void *context, uint8_t leds);
 
-/* Raw input levels (debounced by control_inputs.h). */
+/* Raw input levels (debounced by core/control/control_debounce.h). */
 uint8_t control_hardware_start_pressed(void);
 uint8_t control_hardware_switch_autonomous(void);
 

@@ -41,8 +41,10 @@
  * The level of PD0 while the start button is pressed. The 2015 code waits
  * while PD0 is high and starts on low; the schematic draws a pull-down and
  * the module to +5 V, which would be the reverse. Only the robot can say:
- * docs/bring-up.md. A wrong value is safe: the idle level then reads as
- * "pressed" from power-on, there is no press edge, and nothing starts.
+ * docs/bring-up.md. With a wrong value the idle level reads as "pressed":
+ * a button held at power-on is a press (core/control/control_start_watch.h),
+ * so the robot starts at power-on in autonomous mode; bring-up.md has the
+ * first power-on made on the stand with the switch on manual.
  */
 #define CONTROL_START_PRESSED_LEVEL 0u
 

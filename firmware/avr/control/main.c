@@ -2,19 +2,19 @@
  * The control unit on the ATmega1284P (20 MHz): wires the portable core
  * (firmware/core/control) to the chip. Interrupts receive bus frames (TWI)
  * and count 500 Hz ticks; this loop hands both to the core with the time,
- * and polls the start button and the mode switch at every tick.
+ * and polls the start button and the mode switch at every tick (the core
+ * debounces the button and decides what a press is: control_start_watch.h).
  */
 #include <avr/interrupt.h>
 
 #include "avr/common/clock.h"
 #include "avr/common/twi.h"
 #include "avr/control/control_hardware.h"
-#include "avr/control/control_inputs.h"
 #include "core/bus/bus_address.h"
+#include "core/control/control_debounce.h"
 #include "core/control/control_unit.h"
 
 static control_unit unit;
-static control_debounce start_button;
 static control_debounce mode_switch;
 
 static control_mode mode_of(uint8_t autonomous)
@@ -35,10 +35,7 @@ static void poll_inputs(uint32_t now_ms)
     if (control_debounce_poll(&mode_switch, control_hardware_switch_autonomous())) {
         control_mode_switch(&unit, mode_of(mode_switch.level), now_ms);
     }
-    if (control_debounce_poll(&start_button, control_hardware_start_pressed()) &&
-        start_button.level) {
-        control_start_button(&unit, now_ms);
-    }
+    control_start_button_reading(&unit, control_hardware_start_pressed(), now_ms);
 }
 
 static void run_ticks(void)
@@ -61,7 +58,6 @@ int main(void)
     clock_init(F_CPU);
     twi_init(BUS_ADDRESS_CONTROL, F_CPU, TWI_SCL_HZ);
     control_init(&unit, &io, 0);
-    control_debounce_init(&start_button, control_hardware_start_pressed());
     control_debounce_init(&mode_switch, control_hardware_switch_autonomous());
     sei();
     control_mode_switch(&unit, mode_of(mode_switch.level), clock_now_ms());

@@ -63,6 +63,7 @@ void control_init(control_unit *unit, const control_io *io, void *context)
     control_map_resend_init(&unit->resend);
     control_stall_init(&unit->stall);
     control_phase_init(&unit->phase);
+    control_start_watch_init(&unit->start);
     /* As in 2015 the servo gets no pulse until the claw is first opened. */
     unit->claw_pulse_us = CONTROL_CLAW_NO_PULSE;
     if (unit->io.set_claw) {
@@ -208,6 +209,13 @@ void control_start_button(control_unit *unit, uint32_t now_ms)
         control_mission_start(unit, now_ms);
         update_leds(unit);
         control_phase_update(unit);
+    }
+}
+
+void control_start_button_reading(control_unit *unit, uint8_t pressed, uint32_t now_ms)
+{
+    if (control_start_watch_poll(&unit->start, pressed)) {
+        control_start_button(unit, now_ms);
     }
 }
 

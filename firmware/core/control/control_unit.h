@@ -9,7 +9,10 @@
  *                         0x41 odometry, 0x42 tape, 0xC1..0xCC from the PC)
  *   control_tick          every 2 ms (500 Hz): ramp, regulator output,
  *                         motion, mission and the manual dead-man
- *   control_start_button  the start button was pressed
+ *   control_start_button_reading  the start button's pin, every tick
+ *                         (control_start_watch.h: a press whenever it
+ *                         comes, also one held at power-on)
+ *   control_start_button  a press (the simulator's and the tests' button)
  *   control_mode_switch   the auto/manual switch position (call once after
  *                         init and on every change)
  *
@@ -60,6 +63,7 @@
 #include "core/control/control_reports.h"
 #include "core/control/control_route.h"
 #include "core/control/control_stall.h"
+#include "core/control/control_start_watch.h"
 #include "core/control/mission/mission.h"
 #include "protocol/ronny_protocol.h"
 
@@ -94,6 +98,7 @@ typedef struct control_unit {
     control_map_resend resend;
     control_stall_watch stall;
     control_phase_report phase;
+    control_start_watch start;
 } control_unit;
 
 /* io is copied; a NULL io or NULL members mean "no such output". */
@@ -105,6 +110,9 @@ void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
 
 void control_tick(control_unit *unit, uint32_t now_ms);
 void control_start_button(control_unit *unit, uint32_t now_ms);
+/* One raw reading of the start button (1 pressed), every tick after init;
+ * a completed press is control_start_button. */
+void control_start_button_reading(control_unit *unit, uint8_t pressed, uint32_t now_ms);
 void control_mode_switch(control_unit *unit, control_mode mode, uint32_t now_ms);
 
 /* ---- Read-only views for the simulator, the tests and the LEDs ---------- */

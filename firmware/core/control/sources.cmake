@@ -16,6 +16,8 @@ set(RONNY_FW_CONTROL_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/control_reports.c
     ${CMAKE_CURRENT_LIST_DIR}/control_phase.c
     ${CMAKE_CURRENT_LIST_DIR}/control_stall.c
+    ${CMAKE_CURRENT_LIST_DIR}/control_debounce.c
+    ${CMAKE_CURRENT_LIST_DIR}/control_start_watch.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/mission.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/mission_steps.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/stand_still_state.c

@@ -69,6 +69,7 @@ ronny_discover_tests(emu_chip_tests PART chip)
 # seconds each).
 add_executable(emu_board_tests
     board_measure_test.cpp
+    start_button_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_board_tests PRIVATE ronny_emu ronny_emu_leak_suppressions GTest::gtest_main)
 target_compile_definitions(emu_board_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
@@ -81,6 +82,7 @@ ronny_discover_tests(emu_board_tests PART board PROPERTIES TIMEOUT 300)
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(emu_mission_tests
     mission_test.cpp
+    pty_start_test.cpp
     report_agreement.cpp
     report_agreement_test.cpp
     emu_test_support.cpp)

@@ -1,5 +1,5 @@
-/* Debouncing of the button and the switch; see control_inputs.h. */
-#include "avr/control/control_inputs.h"
+/* Debouncing of the button and the switch; see control_debounce.h. */
+#include "core/control/control_debounce.h"
 
 void control_debounce_init(control_debounce *input, uint8_t level)
 {
