@@ -136,6 +136,9 @@ void MissionTracker::applyReceived(uint64_t timeUs, const ronny::Message &messag
     case RONNY_MSG_TAPE_FOUND:
         onTape(timeUs);
         break;
+    case RONNY_MSG_IMPLAUSIBLE_READINGS:
+        onImplausibleReadings(timeUs, ronny::as<RONNY_MSG_IMPLAUSIBLE_READINGS>(message).value);
+        break;
     case RONNY_MSG_REGULATOR_SETTINGS: {
         const auto &fields = ronny::as<RONNY_MSG_REGULATOR_SETTINGS>(message);
         onRegulator({fields.kp, fields.kd, fields.trim});
@@ -144,6 +147,18 @@ void MissionTracker::applyReceived(uint64_t timeUs, const ronny::Message &messag
     default:
         break;
     }
+}
+
+// The robot's control unit could not use these sensors' readings (0x38,
+// firmware/core/control/control_readings.h): said once a second at most.
+void MissionTracker::onImplausibleReadings(uint64_t timeUs, int sensors)
+{
+    std::string names;
+    for (unsigned i = 0; i < RONNY_IR_COUNT; ++i) {
+        if (sensors & (1 << i))
+            names += std::string(names.empty() ? "" : ", ") + ronny_ir_sensor_name(i);
+    }
+    addEvent(timeUs, EventKind::ImplausibleReadings, "implausible IR readings, not used: " + names);
 }
 
 void MissionTracker::noteSuspect(uint64_t timeUs, const std::string &reason)

@@ -191,6 +191,7 @@ private:
     void onOdometry(uint64_t timeUs, int distanceMm, uint64_t longestRelayUs);
     void onTape(uint64_t timeUs);
     void onRegulator(const RegulatorSettings &settings);
+    void onImplausibleReadings(uint64_t timeUs, int sensors);
     void decideCrossings(bool final);
     Mission *running();
     void addEvent(uint64_t timeUs, EventKind kind, std::string text, Phase phase = Phase::IDLE);

@@ -17,6 +17,7 @@ const char *eventKindName(EventKind kind)
     case EventKind::LinkSilent: return "link_silent";
     case EventKind::LinkBack: return "link_back";
     case EventKind::Collision: return "collision";
+    case EventKind::ImplausibleReadings: return "implausible_readings";
     case EventKind::SuspectFrames: return "suspect_frames";
     case EventKind::DecoderErrors: return "decoder_errors";
     case EventKind::Damage: return "damage";

@@ -30,6 +30,7 @@ enum class EventKind : uint8_t {
     LinkSilent,      // nothing received for a while (or the link was lost)
     LinkBack,
     Collision,       // the robot stopped against a wall (aborted_collision)
+    ImplausibleReadings, // 0x38: IR readings the robot could not use, by sensor
     SuspectFrames,   // frames no robot can send (the plausibility check)
     DecoderErrors,   // bytes that were no frame
     Damage           // a recording's damaged bytes

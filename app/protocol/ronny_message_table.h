@@ -64,8 +64,10 @@
  * with the ones this system adds to that table: the control unit's regulator
  * settings and the PC's request for them, the comm unit's bus health, the
  * PC's stop (manual mode brakes at once instead of waiting for the
- * dead-man; the 2015 robot had none), and the control unit's mission phase
- * and the PC's request for it (the 2015 PC could only guess the phase).
+ * dead-man; the 2015 robot had none), the control unit's mission phase
+ * and the PC's request for it (the 2015 PC could only guess the phase), and
+ * the control unit's report of IR readings it could not use (BYTE: bit i
+ * for sensor i in 0x40 order; firmware/core/control/control_readings.h).
  */
 #define RONNY_MESSAGES_STANDARD(X)                                                                   \
     X(ODOMETRY, odometry, 0x41, "odometry", SENSOR, CONTROL, ODOMETRY, BROADCAST)                    \
@@ -74,7 +76,8 @@
     X(REQUEST_REGULATOR_SETTINGS, request_regulator_settings, 0xCA, "request_regulator_settings", PC, CONTROL, NONE, DIRECT) \
     X(STOP, stop, 0xCB, "stop", PC, CONTROL, NONE, DIRECT)                                           \
     X(MISSION_PHASE, mission_phase, 0x37, "mission_phase", CONTROL, PC, MISSION_PHASE, DIRECT)       \
-    X(REQUEST_MISSION_PHASE, request_mission_phase, 0xCC, "request_mission_phase", PC, CONTROL, NONE, DIRECT)
+    X(REQUEST_MISSION_PHASE, request_mission_phase, 0xCC, "request_mission_phase", PC, CONTROL, NONE, DIRECT) \
+    X(IMPLAUSIBLE_READINGS, implausible_readings, 0x38, "implausible_readings", CONTROL, PC, BYTE, DIRECT)
 
 /*
  * Messages as the original 2015 firmware really sent them to the PC.

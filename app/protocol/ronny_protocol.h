@@ -166,6 +166,12 @@ const char *ronny_mission_phase_name(unsigned phase);
 /* Distance values outside a sensor's range. */
 #define RONNY_IR_BELOW_RANGE 0u
 #define RONNY_IR_ABOVE_RANGE 65535u
+/* The farthest distance a sensor reports: the first entry of its model's
+ * table (the sides' GP2Y0A21 at ADC 190, the front's GP2Y0A02YK at ADC
+ * 140; a test of the sensor core checks the generated tables against these).
+ * A reading above it that is not RONNY_IR_ABOVE_RANGE is no distance. */
+#define RONNY_IR_SIDE_FARTHEST_MM 304u
+#define RONNY_IR_FRONT_FARTHEST_MM 891u
 
 /* A decoded message: its id plus the fields of its payload shape. */
 typedef struct {

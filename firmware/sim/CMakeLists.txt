@@ -47,6 +47,7 @@ add_library(ronny_sim STATIC
     i2c_bus.cpp
     uart_link.cpp
     mission_run.cpp
+    readings_2015.cpp
     simulation.cpp)
 target_link_libraries(ronny_sim
     PUBLIC ronny_sim_world ronny_fw_control ronny_fw_sensor ronny_fw_comm ronny_fw_bus ronny_protocol)

@@ -5,6 +5,7 @@
 
 #include "sim/i2c_bus.hpp"
 #include "sim/maze_check.hpp"
+#include "sim/readings_2015.hpp"
 #include "sim/uart_link.hpp"
 
 extern "C" {
@@ -74,6 +75,11 @@ struct Simulation::Machine {
     // by the next main-loop pass (about 0.6 ms on the chip).
     sensor_samples adcRound{};
     bool adcRoundReady = false;
+    // With SensorReadingRule::Original2015: the 2015 rule's distances of
+    // the round taken last, which replace the sensor core's in its 0x40.
+    bool readings2015 = false;
+    Readings2015 rule2015;
+    Readings2015::Distances distances2015{};
     comm_unit comm{};
     RobotMode mode;
     SimTime now = 0;
@@ -89,7 +95,8 @@ struct Simulation::Machine {
 };
 
 Simulation::Machine::Machine(const Maze &maze, const SimulationOptions &options)
-    : world(maze, options.seed, options.world), observer(maze), mode(options.mode)
+    : world(maze, options.seed, options.world), observer(maze),
+      readings2015(options.readings == SensorReadingRule::Original2015), mode(options.mode)
 {
     for (Unit unit : kAllUnits)
         ports[static_cast<int>(unit)] = {this, unit};
@@ -127,7 +134,14 @@ Simulation::Machine::Machine(const Maze &maze, const SimulationOptions &options)
 int Simulation::Machine::busSend(void *context, uint8_t address, const uint8_t *frame, uint8_t length)
 {
     auto *port = static_cast<BusPort *>(context);
-    return bus_transmit_enqueue(&port->machine->bus.transmitter(port->unit), address, frame, length);
+    Machine &m = *port->machine;
+    uint8_t original[RONNY_LEN_SENSOR_READINGS];
+    if (m.readings2015 && port->unit == Unit::Sensor && length == RONNY_LEN_SENSOR_READINGS &&
+        frame[0] == RONNY_HDR_SENSOR_READINGS) {
+        ronny_pack_sensor_readings(original, sizeof original, m.distances2015.data());
+        frame = original;
+    }
+    return bus_transmit_enqueue(&m.bus.transmitter(port->unit), address, frame, length);
 }
 
 void Simulation::Machine::setMotors(void *context, uint8_t leftPwm, uint8_t leftDirection,
@@ -167,6 +181,8 @@ int Simulation::Machine::takeAdcRound(void *context, sensor_samples *samples)
         return 0;
     *samples = m.adcRound;
     m.adcRoundReady = false;
+    if (m.readings2015)
+        m.distances2015 = m.rule2015.add(samples->ir_adc);
     return 1;
 }
 
@@ -395,7 +411,7 @@ RobotSnapshot Simulation::snapshot() const
     const control_coordinate position = control_position(&m.control);
     snap.position = {position.x, position.y};
     snap.heading = control_heading(&m.control);
-    const uint16_t *mm = sensor_unit_last_distances(&m.sensor);
+    const uint16_t *mm = m.readings2015 ? m.distances2015.data() : sensor_unit_last_distances(&m.sensor);
     std::copy(mm, mm + RONNY_IR_COUNT, snap.distancesMm);
     snap.leftPwm = m.world.driveTrain().pwm(Wheel::Left);
     snap.rightPwm = m.world.driveTrain().pwm(Wheel::Right);

@@ -37,10 +37,17 @@ namespace ronny::sim {
 
 enum class RobotMode { Autonomous, Manual };
 
+// Whose rule makes the distances of the sensor unit's 0x40: the project's
+// sensor core, or the 2015 sensor unit's (sim/readings_2015.hpp), for
+// running our control and communication units against an original
+// sensor unit's readings.
+enum class SensorReadingRule { Project, Original2015 };
+
 struct SimulationOptions {
     uint64_t seed = 1;
     RobotMode mode = RobotMode::Autonomous; // switch position at power-on
     WorldOptions world;
+    SensorReadingRule readings = SensorReadingRule::Project;
 };
 
 // How often the world's physics is stepped (encoder edges, collisions).

@@ -64,6 +64,13 @@ EventScript &EventScript::phase(Phase phase, int x, int y)
     return add(m);
 }
 
+EventScript &EventScript::implausibleReadings(int sensors)
+{
+    ronny::Msg<RONNY_MSG_IMPLAUSIBLE_READINGS> m;
+    m.value = sensors;
+    return add(m);
+}
+
 EventScript &EventScript::regulator(int kp, int kd, int trim)
 {
     ronny::Msg<RONNY_MSG_REGULATOR_SETTINGS> m;

@@ -26,6 +26,7 @@ public:
     EventScript &odometry2015(int distanceMm); // one data byte
     EventScript &phase(Phase phase, int x, int y);
     EventScript &regulator(int kp, int kd, int trim);
+    EventScript &implausibleReadings(int sensors); // 0x38: bit i for IR sensor i
     EventScript &decoderError();
 
     const std::vector<recording::TimedEvent> &events() const { return events_; }

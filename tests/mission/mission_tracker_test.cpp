@@ -267,3 +267,17 @@ TEST(MissionTracker, TheScoreSoFarIsFifteenMinutesOverTheLimitAndAfterAnAbort)
 }
 
 } // namespace
+
+TEST(MissionTracker, ReadingsTheRobotCouldNotUseAreOnTheTimelineByName)
+{
+    EventScript s;
+    s.at(1.0).phase(Phase::ENTER_MAZE, 17, 16).at(2.0).phase(Phase::SEARCH, 16, 16);
+    s.at(3.0).implausibleReadings(0x13); // bits 0, 1, 4 (firmware/core/control/control_readings.h)
+    const MissionTracker tracker = track(s);
+    const auto &events = tracker.timeline().events();
+    const auto found = std::find_if(events.begin(), events.end(),
+                                    [](const TimelineEvent &e) { return e.kind == EventKind::ImplausibleReadings; });
+    ASSERT_NE(found, events.end());
+    EXPECT_EQ(found->text, "implausible IR readings, not used: left_rear, left_front, front");
+    EXPECT_EQ(found->timeUs, us(3.0));
+}

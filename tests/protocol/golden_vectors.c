@@ -52,6 +52,12 @@ const golden_vector golden_vectors[] = {
      {.id = RONNY_MSG_MISSION_PHASE, .u.mission_phase = {.phase = 10, .x = 3, .y = 29}},
      "{\"offset\":0,\"header\":\"0x37\",\"type\":\"mission_phase\",\"from\":\"control\",\"to\":\"pc\","
      "\"phase\":\"aborted_collision\",\"x\":3,\"y\":29}"},
+    /* Added to the 2015 table: IR readings the control unit did not use,
+     * left rear, left front and front (bits 0, 1, 4). */
+    {RONNY_MSG_IMPLAUSIBLE_READINGS, GOLDEN_IN_STANDARD, 2, {0x38, 0x13},
+     {.id = RONNY_MSG_IMPLAUSIBLE_READINGS, .u.value = 19},
+     "{\"offset\":0,\"header\":\"0x38\",\"type\":\"implausible_readings\",\"from\":\"control\",\"to\":\"pc\","
+     "\"value\":19}"},
 
     /* ---- sensor -> others ---- */
     /* left rear 140, left front 291, right front above range, right rear

@@ -64,6 +64,12 @@ int control_report_phase(control_reporter *reporter, uint8_t phase, control_coor
     return send(reporter, frame, ronny_pack_mission_phase(frame, sizeof frame, phase, at.x, at.y));
 }
 
+void control_report_implausible(control_reporter *reporter, uint8_t sensors)
+{
+    uint8_t frame[RONNY_LEN_IMPLAUSIBLE_READINGS];
+    send(reporter, frame, ronny_pack_implausible_readings(frame, sizeof frame, sensors));
+}
+
 void control_report_sound(control_reporter *reporter, uint8_t sound)
 {
     uint8_t frame[RONNY_LEN_PLAY_SOUND];

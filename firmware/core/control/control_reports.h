@@ -1,6 +1,7 @@
 /*
  * Messages from the control unit to the PC (2015 system section 2.2): position,
- * mode, explored square, wall, goal, regulator settings, mission phase; and the sound
+ * mode, explored square, wall, goal, regulator settings, mission phase, implausible
+ * readings; and the sound
  * command to the comm unit. Every frame is packed by the protocol library
  * and addressed with bus_address_for_header.
  */
@@ -34,6 +35,8 @@ void control_report_regulator(control_reporter *reporter, uint8_t kp_byte, uint8
 /* 0x37: the mission phase (ronny_mission_phase) and the square the robot
  * is in. Returns 1 when the bus took it. */
 int control_report_phase(control_reporter *reporter, uint8_t phase, control_coordinate at);
+/* 0x38: the sensors (bit i: 0x40 order) whose readings were unusable. */
+void control_report_implausible(control_reporter *reporter, uint8_t sensors);
 /* 0xD1 to the comm unit's buzzer: a tune number or RONNY_SOUND_STOP. */
 void control_report_sound(control_reporter *reporter, uint8_t sound);
 /* One map square again for the End resend: 0x33 or 0x34 by its cell.

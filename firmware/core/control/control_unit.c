@@ -52,6 +52,7 @@ void control_init(control_unit *unit, const control_io *io, void *context)
         unit->sensors_mm[i] = RONNY_IR_ABOVE_RANGE;
     }
     unit->has_sensors = 0;
+    control_readings_init(&unit->readings);
     unit->ignored_frames = 0;
     unit->leds = 0xFFu; /* forces the first update */
     control_map_init(&unit->map);
@@ -75,9 +76,8 @@ void control_init(control_unit *unit, const control_io *io, void *context)
 
 static void sensor_readings(control_unit *unit, const ronny_message *message)
 {
-    for (uint8_t i = 0; i < RONNY_IR_COUNT; ++i) {
-        unit->sensors_mm[i] = message->u.distances_mm[i];
-    }
+    uint8_t turning = unit->motion.kind == CONTROL_MOTION_ROTATE || unit->motion.kind == CONTROL_MOTION_ARC;
+    control_readings_check(&unit->readings, message->u.distances_mm, turning, unit->sensors_mm);
     unit->has_sensors = 1;
     control_regulator_sample(&unit->regulator, unit->sensors_mm);
     control_motion_front(&unit->motion, unit->sensors_mm[RONNY_IR_FRONT]);
@@ -174,9 +174,20 @@ static void watch_stall(control_unit *unit, uint32_t now_ms)
     }
 }
 
+/* Readings it could not use go to the PC, at most once a second. */
+static void report_implausible(control_unit *unit, uint32_t now_ms)
+{
+    uint8_t sensors = control_readings_due(&unit->readings, now_ms);
+    if (sensors) {
+        control_report_implausible(&unit->reporter, sensors);
+        control_readings_reported(&unit->readings, now_ms);
+    }
+}
+
 void control_tick(control_unit *unit, uint32_t now_ms)
 {
     unit->now_ms = now_ms;
+    report_implausible(unit, now_ms);
     int16_t u = 0;
     if (unit->mode == CONTROL_MODE_MANUAL) {
         control_manual_tick(&unit->manual, &unit->drive, now_ms);

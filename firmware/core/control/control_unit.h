@@ -59,6 +59,7 @@
 #include "core/control/control_map_resend.h"
 #include "core/control/control_motion.h"
 #include "core/control/control_phase.h"
+#include "core/control/control_readings.h"
 #include "core/control/control_regulator.h"
 #include "core/control/control_reports.h"
 #include "core/control/control_route.h"
@@ -83,7 +84,8 @@ typedef struct control_unit {
     uint8_t mode;           /* control_mode, from the switch */
     uint8_t mode_reported;  /* 0 until the first switch position was sent */
     uint32_t now_ms;        /* time of the latest input */
-    uint16_t sensors_mm[RONNY_IR_COUNT]; /* latest 0x40 */
+    uint16_t sensors_mm[RONNY_IR_COUNT]; /* latest 0x40, unusable readings as above range */
+    control_readings readings;
     uint8_t has_sensors;
     uint16_t ignored_frames; /* unknown, malformed or unexpected frames */
     uint16_t claw_pulse_us;

@@ -17,6 +17,7 @@ set(RONNY_FW_CONTROL_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/control_phase.c
     ${CMAKE_CURRENT_LIST_DIR}/control_stall.c
     ${CMAKE_CURRENT_LIST_DIR}/control_debounce.c
+    ${CMAKE_CURRENT_LIST_DIR}/control_readings.c
     ${CMAKE_CURRENT_LIST_DIR}/control_start_watch.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/mission.c
     ${CMAKE_CURRENT_LIST_DIR}/mission/mission_steps.c

@@ -20,7 +20,8 @@ add_executable(sim_tests
     simulation_test.cpp
     reports_test.cpp
     mission_test.cpp
-    mission_stream_test.cpp)
+    mission_stream_test.cpp
+    readings_2015_test.cpp)
 target_link_libraries(sim_tests PRIVATE ronny_sim ronny_protocol ronny_test_maze_files nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE RONNY_MAZE_DIR="${RONNY_MAZE_DIR}")
 ronny_warnings(sim_tests)

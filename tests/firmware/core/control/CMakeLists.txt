@@ -13,7 +13,8 @@ add_executable(firmware_control_tests
   return_test.cpp
   map_resend_test.cpp
   search_test.cpp
-  start_button_test.cpp)
+  start_button_test.cpp
+  readings_test.cpp)
 target_link_libraries(firmware_control_tests PRIVATE ronny_fw_control GTest::gtest_main)
 ronny_warnings(firmware_control_tests)
 ronny_discover_tests(firmware_control_tests)

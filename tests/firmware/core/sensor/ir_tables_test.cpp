@@ -38,6 +38,19 @@ TEST(IrTables, SpansAreThoseOfThe2015Tables)
     EXPECT_EQ(ir_last_adc(IR_MODEL_LONG), 550u);
 }
 
+// The farthest distances the protocol header gives the control unit (its
+// plausibility check, control_readings.h) are the tables' first entries.
+TEST(IrTables, TheFarthestDistancesOfTheProtocolAreTheTablesFirstEntries)
+{
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_SHORT, ir_first_adc(IR_MODEL_SHORT)), RONNY_IR_SIDE_FARTHEST_MM);
+    EXPECT_EQ(ir_distance_mm(IR_MODEL_LONG, ir_first_adc(IR_MODEL_LONG)), RONNY_IR_FRONT_FARTHEST_MM);
+    for (uint16_t adc = 0; adc <= IR_ADC_MAX; ++adc) {
+        const uint16_t side = ir_distance_mm(IR_MODEL_SHORT, adc), front = ir_distance_mm(IR_MODEL_LONG, adc);
+        EXPECT_TRUE(side == RONNY_IR_ABOVE_RANGE || side <= RONNY_IR_SIDE_FARTHEST_MM) << adc;
+        EXPECT_TRUE(front == RONNY_IR_ABOVE_RANGE || front <= RONNY_IR_FRONT_FARTHEST_MM) << adc;
+    }
+}
+
 // Sensors 1-4 (GP2Y0A21): the span ends and points in between.
 TEST(IrTables, ShortRangeFigures)
 {
