@@ -61,6 +61,28 @@ constexpr int kDrivingColumnMax = 320;
 // The history column never gets less than this; the map takes the rest up
 // to a square.
 constexpr int kHistoryColumnMin = 420;
+// One column (below DockColumns::Two's width) is at least this wide: the
+// plot's buttons and the tuning fields in a row.
+constexpr int kOneColumnMin = 430;
+// A dock's title bar and frame around its panel.
+constexpr int kDockChrome = 36;
+// The splitter between docks and between the docks and the map.
+constexpr int kDockSeparator = 6;
+// The saved layouts of this arrangement (the top panel, no tool bar at the
+// top): those of the earlier one are not restored.
+constexpr int kLayoutVersion = 2;
+
+// A dock that is part of the window's frame: no title bar, cannot be
+// closed, moved or floated.
+QDockWidget *makeFixedDock(QMainWindow *window, const QString &title, const QString &name, QWidget *content)
+{
+    auto *widget = new QDockWidget(title, window);
+    widget->setObjectName(name);
+    widget->setWidget(content);
+    widget->setFeatures(QDockWidget::NoDockWidgetFeatures);
+    widget->setTitleBarWidget(new QWidget(widget));
+    return widget;
+}
 } // namespace
 
 MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
@@ -88,7 +110,6 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
     statusBar()->addPermanentWidget(statusBar_, 1);
-    buildToolBars();
     buildDocks();
     buildMenus();
     setAcceptDrops(true);
@@ -119,6 +140,8 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     tuning_->followRobot(session_.models().tuning());
     connect(&session_.models().robot(), &model::RobotState::modeChanged, simControls_,
             &widgets::SimControls::showReportedMode);
+    connect(&session_.models().robot(), &model::RobotState::modeChanged, this, &MainWindow::shapeTeleopPad);
+    connect(teleopPad_, &widgets::TeleopPad::compactChanged, this, &MainWindow::fitTeleopDock);
 
     mapPanel_->view()->setFocus();
     restoreLayout();
@@ -158,17 +181,23 @@ void MainWindow::connectSession()
             [this](const QString &reason) { statusBar()->showMessage(tr("Not recording: %1").arg(reason)); });
 }
 
-void MainWindow::buildToolBars()
+// The connection bar and, while a replay is open, its controls: at the top
+// of the right column, always shown.
+QWidget *MainWindow::buildTopPanel()
 {
-    connectionToolBar_ = addToolBar(tr("Connection"));
-    connectionToolBar_->setObjectName(QStringLiteral("connection-toolbar"));
-    connectionToolBar_->addWidget(connection_);
-    replayToolBar_ = new QToolBar(tr("Replay"), this);
+    auto *panel = new QWidget(this);
+    replayToolBar_ = new QToolBar(tr("Replay"), panel);
     replayToolBar_->setObjectName(QStringLiteral("replay-toolbar"));
+    replayToolBar_->setMovable(false);
     replayToolBar_->addWidget(replayControls_);
-    addToolBar(Qt::BottomToolBarArea, replayToolBar_);
     replayToolBar_->hide();
     replayToolBar_->toggleViewAction()->setEnabled(false); // only while a replay is open
+    auto *layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(connection_);
+    layout->addWidget(replayToolBar_);
+    return panel;
 }
 
 void MainWindow::buildDocks()
@@ -182,22 +211,29 @@ void MainWindow::buildDocks()
         makeDock(this, tr("Sensor history"), QStringLiteral("sensor-history"), scrolled(plotPanel_));
     QDockWidget *inspector = makeDock(this, tr("Inspector"), QStringLiteral("inspector"), inspector_);
     QDockWidget *sessions = makeDock(this, tr("Sessions"), QStringLiteral("sessions"), sessionList_);
-    docks_ = {teleop, sensors, tuning, simulator, history, inspector, sessions};
+    QDockWidget *top = makeFixedDock(this, tr("Robot"), QStringLiteral("top"), buildTopPanel());
+    docks_ = {top, teleop, sensors, tuning, simulator, history, inspector, sessions};
 
-    // The right area reaches down to the status bar: the driving column
-    // keeps the window's whole height.
+    // The right area reaches up to the menu and down to the status bar: the
+    // map keeps the window's whole height.
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     setDockOptions(dockOptions() | QMainWindow::AllowTabbedDocks | QMainWindow::AnimatedDocks);
-    addDockWidget(Qt::RightDockWidgetArea, teleop);
-    splitDockWidget(teleop, history, Qt::Horizontal);
-    splitDockWidget(teleop, sensors, Qt::Vertical);
-    splitDockWidget(history, tuning, Qt::Vertical);
-    tabifyDockWidget(tuning, simulator);
-    tabifyDockWidget(simulator, inspector);
-    tabifyDockWidget(inspector, sessions);
-    tuning->raise();
+    arrangedColumns_ = dockColumnsFor(screenSize());
+    arrangeDocks(*this, stationDocks(), arrangedColumns_);
     connect(sessionList_, &widgets::SessionList::replayRequested, &session_, &session::Session::openReplay);
-    defaultState_ = saveState();
+}
+
+StationDocks MainWindow::stationDocks() const
+{
+    StationDocks docks;
+    docks.top = dock(QStringLiteral("top"));
+    docks.teleop = dock(QStringLiteral("teleop"));
+    docks.sensors = dock(QStringLiteral("sensors"));
+    docks.history = dock(QStringLiteral("sensor-history"));
+    docks.tabs = {dock(QStringLiteral("tuning")), dock(QStringLiteral("simulator")), dock(QStringLiteral("inspector")),
+                  dock(QStringLiteral("sessions"))};
+    return docks;
 }
 
 void MainWindow::buildMenus()
@@ -211,13 +247,22 @@ void MainWindow::buildMenus()
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget *each : std::as_const(docks_)) {
-        view->addAction(each->toggleViewAction());
+        if (each->features() & QDockWidget::DockWidgetClosable) {
+            view->addAction(each->toggleViewAction());
+        }
     }
     view->addSeparator();
-    view->addAction(connectionToolBar_->toggleViewAction());
     view->addAction(replayToolBar_->toggleViewAction());
     view->addSeparator();
     view->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+
+    // The map's own controls, also where its footer is not shown.
+    QMenu *map = menuBar()->addMenu(tr("&Map"));
+    map->addAction(tr("&Reset map"), mapPanel_->resetButton(), &QPushButton::click);
+    QAction *keep = map->addAction(tr("&Keep map on new link"));
+    keep->setCheckable(true);
+    connect(keep, &QAction::toggled, mapPanel_->keepMapBox(), &QCheckBox::setChecked);
+    connect(mapPanel_->keepMapBox(), &QCheckBox::toggled, keep, &QAction::setChecked);
 
     QMenu *drive = menuBar()->addMenu(tr("&Drive"));
     QAction *stop = drive->addAction(tr("&Stop"), teleop_, &widgets::TeleopController::stop);
@@ -237,10 +282,11 @@ void MainWindow::buildMenus()
     });
 }
 
-// Tab follows the eye: the connection bar, the map, the driving column top
-// to bottom (the sensors have no controls), the history column top to
-// bottom (the plot, then the tabs under it), then a replay's controls. Built once the
-// panels are laid out (reading order needs their geometry).
+// Tab follows the eye: the top panel (the connection bar, a replay's
+// controls), the map, the driving column top to bottom (the sensors have no
+// controls), the history column top to bottom (the plot, then the tabs under
+// it). Built once the panels are laid out (reading order needs their
+// geometry).
 void MainWindow::buildTabOrder()
 {
     // The tab bars of tabbed docks come before the docks they switch:
@@ -252,14 +298,14 @@ void MainWindow::buildTabOrder()
         }
     }
     QList<QWidget *> order;
-    for (QWidget *panel : {static_cast<QWidget *>(connection_), static_cast<QWidget *>(mapPanel_),
-                           static_cast<QWidget *>(teleopPad_), static_cast<QWidget *>(plotPanel_)}) {
+    for (QWidget *panel : {static_cast<QWidget *>(connection_), static_cast<QWidget *>(replayControls_),
+                           static_cast<QWidget *>(mapPanel_), static_cast<QWidget *>(teleopPad_),
+                           static_cast<QWidget *>(plotPanel_)}) {
         order << widgets::readingOrder(panel);
     }
     order << dockTabs;
     for (QWidget *panel : {static_cast<QWidget *>(tuning_), static_cast<QWidget *>(simControls_),
-                           static_cast<QWidget *>(inspector_), static_cast<QWidget *>(sessionList_),
-                           static_cast<QWidget *>(replayControls_)}) {
+                           static_cast<QWidget *>(inspector_), static_cast<QWidget *>(sessionList_)}) {
         order << widgets::readingOrder(panel);
     }
     for (qsizetype i = 1; i < order.size(); ++i) {
@@ -269,33 +315,91 @@ void MainWindow::buildTabOrder()
 
 void MainWindow::resetLayout()
 {
-    for (QDockWidget *each : std::as_const(docks_)) {
-        each->setFloating(false);
-    }
-    restoreState(defaultState_);
+    arrangeDocks(*this, stationDocks(), dockColumnsFor(size()));
+    arrangedColumns_ = dockColumnsFor(size());
     replayToolBar_->setVisible(replayControls_->isAttached());
     defaultSizesPending_ = true;
     applyDefaultSizes();
 }
 
-// Column widths: the driving column as wide as the pad needs, the map as
-// wide as it is high (it is square), the history column the rest. Heights:
-// the pad its own, the sensors the rest; the plot over half of its column.
+// The map as wide as it is high (it is square) and as high as the window
+// allows; the docks the rest of the width. Two columns: driving as wide as
+// the pad needs, history the rest; the pad its own height, the sensors the
+// rest; the plot over half of its column. One column: the top panel and the
+// pad their own heights, the tabs the rest.
 void MainWindow::applyDefaultSizes()
 {
+    const DockColumns columns = dockColumnsFor(size());
+    if (columns != arrangedColumns_) {
+        arrangeDocks(*this, stationDocks(), columns);
+        arrangedColumns_ = columns;
+    }
+    QDockWidget *top = dock(QStringLiteral("top"));
     QDockWidget *teleop = dock(QStringLiteral("teleop"));
     QDockWidget *sensors = dock(QStringLiteral("sensors"));
     QDockWidget *history = dock(QStringLiteral("sensor-history"));
     QDockWidget *tabs = dock(QStringLiteral("tuning"));
-    const int drivingWidth = std::clamp(sensorPanel_->minimumSizeHint().width() + 24, kDrivingColumnMin, kDrivingColumnMax);
-    const int mapSide = std::max(0, centralWidget()->height());
-    const int historyWidth = std::max(kHistoryColumnMin, width() - drivingWidth - mapSide - 16);
-    resizeDocks({teleop, history}, {drivingWidth, historyWidth}, Qt::Horizontal);
-    const int columnHeight = std::max(2, teleop->height() + sensors->height());
-    const int padHeight = std::min(teleopPad_->heightForWidth(drivingWidth - 24) + 36, columnHeight * 55 / 100);
-    resizeDocks({teleop, sensors}, {padHeight, columnHeight - padHeight}, Qt::Vertical);
-    const int historyHeight = std::max(2, history->height() + tabs->height());
-    resizeDocks({history, tabs}, {historyHeight * 55 / 100, historyHeight * 45 / 100}, Qt::Vertical);
+    const QMargins margins = centralWidget()->layout()->contentsMargins();
+    const int mapSide = std::max(0, centralWidget()->height() - margins.top() - margins.bottom());
+    const int rightWidth = width() - mapSide - margins.left() - margins.right() - kDockSeparator;
+    if (columns == DockColumns::One) {
+        resizeDocks({top}, {std::max(kOneColumnMin, rightWidth)}, Qt::Horizontal);
+    } else {
+        const int drivingWidth =
+            std::clamp(sensorPanel_->minimumSizeHint().width() + 24, kDrivingColumnMin, kDrivingColumnMax);
+        const int historyWidth = std::max(kHistoryColumnMin, rightWidth - drivingWidth - kDockSeparator);
+        resizeDocks({teleop, history}, {drivingWidth, historyWidth}, Qt::Horizontal);
+    }
+    const int areaHeight = top->height() + teleop->height() + sensors->height() + 2 * kDockSeparator;
+    const int topHeight = top->minimumSizeHint().height();
+    const int padHeight = std::min(teleopPadHeight(), (areaHeight - topHeight) * 55 / 100);
+    resizeDocks({top, teleop, sensors}, {topHeight, padHeight, std::max(2, areaHeight - topHeight - padHeight)},
+                Qt::Vertical);
+    if (columns == DockColumns::Two) {
+        const int historyHeight = std::max(2, history->height() + tabs->height());
+        resizeDocks({history, tabs}, {historyHeight * 60 / 100, historyHeight * 40 / 100}, Qt::Vertical);
+    }
+}
+
+// What the teleop dock needs for the pad at its width: all of it whole, one
+// row as a strip.
+int MainWindow::teleopPadHeight() const
+{
+    const QDockWidget *teleop = dock(QStringLiteral("teleop"));
+    return teleopPad_->heightForWidth(std::max(kDrivingColumnMin, teleop->width()) - 24) + kDockChrome;
+}
+
+// The pad is a strip where its buttons can do nothing: while the robot
+// reports autonomous mode, and in a replay (which drives nothing).
+void MainWindow::shapeTeleopPad()
+{
+    teleopPad_->setCompact(session_.models().robot().mode() == model::RobotMode::Autonomous || session_.replay());
+}
+
+// The pad changed between whole and strip: its dock follows, the sensors
+// (or the tabs) under it take or give the difference.
+void MainWindow::fitTeleopDock()
+{
+    QDockWidget *teleop = dock(QStringLiteral("teleop"));
+    QDockWidget *below = dock(QStringLiteral("sensors"));
+    if (teleop->isFloating() || below->isFloating() || !teleop->isVisible()) {
+        return;
+    }
+    const int both = teleop->height() + below->height();
+    const int pad = std::min(teleopPadHeight(), both * 55 / 100);
+    resizeDocks({teleop, below}, {pad, std::max(2, both - pad)}, Qt::Vertical);
+}
+
+// The top panel as high as its content (a replay's controls come and go);
+// the pad keeps its height, the docks under it take or give the rest.
+void MainWindow::fitTopPanel()
+{
+    QDockWidget *top = dock(QStringLiteral("top"));
+    if (!top->isVisible()) {
+        return;
+    }
+    resizeDocks({top}, {top->minimumSizeHint().height()}, Qt::Vertical);
+    fitTeleopDock();
 }
 
 QSize MainWindow::screenSize() const
@@ -309,9 +413,11 @@ QSize MainWindow::screenSize() const
 void MainWindow::restoreLayout()
 {
     const QSize size = screenSize();
-    layoutRestored_ = restoreGeometry(settings_.windowGeometry(size)) && restoreState(settings_.windowState(size));
+    layoutRestored_ =
+        restoreGeometry(settings_.windowGeometry(size)) && restoreState(settings_.windowState(size), kLayoutVersion);
     if (!layoutRestored_) {
-        restoreState(defaultState_);
+        arrangeDocks(*this, stationDocks(), dockColumnsFor(size));
+        arrangedColumns_ = dockColumnsFor(size);
         // A laptop's screen is used whole; a big one leaves room around.
         resize(size.width() > 1920 ? size * 9 / 10 : size);
         defaultSizesPending_ = true;
@@ -385,6 +491,9 @@ void MainWindow::showLink(link::Link *current)
     replayControls_->attach(nullptr);
     replayToolBar_->hide();
     replayToolBar_->toggleViewAction()->setEnabled(false);
+    connection_->setSecondRowShown(!qobject_cast<link::ReplayLink *>(current));
+    shapeTeleopPad();
+    QTimer::singleShot(0, this, &MainWindow::fitTopPanel); // once the panel's layout knows
     if (!current) {
         sessionList_->setCurrentRecording(QString()); // the file is complete: list it as such
         // The Robot field said what was replayed: that is no port to open.
@@ -462,7 +571,10 @@ void MainWindow::updateSendingPermission()
     tuning_->setSendingEnabled(session_.canSend());
 }
 
-void MainWindow::saveLayout() { settings_.setWindowLayout(screenSize(), saveGeometry(), saveState()); }
+void MainWindow::saveLayout()
+{
+    settings_.setWindowLayout(screenSize(), saveGeometry(), saveState(kLayoutVersion));
+}
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {

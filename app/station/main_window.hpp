@@ -3,13 +3,13 @@
 // reports, turns the user's intent into session calls (open, close, send)
 // and keeps the settings.
 //
-// Layout (docs/station.md): the connection bar is a toolbar at the top, the
-// map is the central widget under a banner area, and two dock columns stand
-// right of it: driving (teleop pad, sensors, tuning / simulated robot) and
-// history (sensor plot, protocol inspector / sessions). A replay's controls
-// are a toolbar at the bottom. Every dock scrolls, closes, floats and tabs;
-// the View menu shows them again and resets the layout, which is kept per
-// screen size.
+// Layout (app/station/README.md): the map is the central widget under a
+// banner area and takes the window's whole height; right of it the top
+// panel (the connection bar, and a replay's controls while replaying) and
+// the docks in one or two columns (dock_arrangement.hpp). Every dock but the
+// top panel scrolls, closes, floats and tabs; the View menu shows them again
+// and resets the layout, which is kept per screen size. The teleop pad
+// shrinks to a strip while the robot reports autonomous mode.
 #ifndef RONNY_STATION_MAIN_WINDOW_HPP
 #define RONNY_STATION_MAIN_WINDOW_HPP
 
@@ -19,6 +19,7 @@
 
 #include "link/port_watcher.hpp"
 #include "session/session.hpp"
+#include "station/dock_arrangement.hpp"
 #include "station/station_settings.hpp"
 #include "widgets/banner_area.hpp"
 #include "widgets/connection_bar.hpp"
@@ -59,10 +60,10 @@ public:
     widgets::SensorPlotPanel *sensorPlotPanel() const { return plotPanel_; }
     widgets::ProtocolInspector *protocolInspector() const { return inspector_; }
     widgets::SessionList *sessionList() const { return sessionList_; }
-    QToolBar *connectionToolBar() const { return connectionToolBar_; }
+    // A replay's controls, in the top panel while a replay is open.
     QToolBar *replayToolBar() const { return replayToolBar_; }
-    // The docks by object name: "teleop", "sensors", "tuning", "simulator",
-    // "sensor-history", "inspector", "sessions".
+    // The docks by object name: "top" (the top panel), "teleop", "sensors",
+    // "tuning", "simulator", "sensor-history", "inspector", "sessions".
     QDockWidget *dock(const QString &name) const;
 
     // Notices above the map (a lost link, stale values, a failed recording):
@@ -92,8 +93,14 @@ protected:
     void dropEvent(QDropEvent *event) override;
 
 private:
-    void buildToolBars();
+    QWidget *buildTopPanel();
     void buildDocks();
+    StationDocks stationDocks() const;
+    // The teleop dock's height follows the pad (a strip in autonomous mode).
+    void fitTeleopDock();
+    int teleopPadHeight() const;
+    void shapeTeleopPad();
+    void fitTopPanel();
     void buildMenus();
     void buildTabOrder();
     void applyDefaultSizes();
@@ -126,12 +133,11 @@ private:
     widgets::SessionList *sessionList_;
     widgets::BannerArea *banner_;
     widgets::MessageBanner *openFailure_;
-    QToolBar *connectionToolBar_ = nullptr;
     QToolBar *replayToolBar_ = nullptr;
     QString replayShown_; // what the Robot field says while a replay is open
     QList<QDockWidget *> docks_;
     QList<QWidget *> statusFields_;
-    QByteArray defaultState_;
+    DockColumns arrangedColumns_ = DockColumns::Two;
     bool defaultSizesPending_ = false; // the default layout: dock sizes follow the window
     bool layoutRestored_ = false;
     bool tabOrderBuilt_ = false;

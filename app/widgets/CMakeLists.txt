@@ -18,6 +18,7 @@ ronny_app_library(widgets
     link_status_bar.hpp link_status_bar.cpp
     link_banner.hpp link_banner.cpp
     sim_controls.hpp sim_controls.cpp
+    clock_text.hpp clock_text.cpp
     replay_seek_bar.hpp replay_seek_bar.cpp
     replay_controls.hpp replay_controls.cpp
     palette_colours.hpp palette_colours.cpp

@@ -1,9 +1,9 @@
 #include "widgets/connection_bar.hpp"
 
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QIntValidator>
 #include <QLineEdit>
-#include <QVBoxLayout>
 
 namespace ronny::widgets {
 
@@ -14,11 +14,10 @@ const QList<qint32> kCommonBauds = {9600, 19200, 38400, 57600, 115200, 230400};
 ConnectionBar::ConnectionBar(QWidget *parent)
     : QWidget(parent), port_(new QComboBox(this)), baud_(new QComboBox(this)),
       open_(new QPushButton(tr("Open"), this)), close_(new QPushButton(tr("Close"), this)),
-      status_(new QLabel(tr("Not connected."), this))
+      status_(new ElidedLabel(this)), baudLabel_(new QLabel(tr("Baud:"), this))
 {
     port_->setEditable(true);
     port_->setInsertPolicy(QComboBox::NoInsert);
-    port_->setMinimumContentsLength(22);
     port_->lineEdit()->setPlaceholderText(tr("port, e.g. /dev/rfcomm0 or /dev/pts/3"));
     port_->setToolTip(tr("Choose a listed port or type any path (pseudo-terminals are not listed)."));
     baud_->setEditable(true);
@@ -26,25 +25,35 @@ ConnectionBar::ConnectionBar(QWidget *parent)
         baud_->addItem(QString::number(baud));
     }
     baud_->setValidator(new QIntValidator(1, 4000000, baud_));
-    status_->setWordWrap(true);
+    port_->setMinimumContentsLength(16);
 
-    auto *row = new QHBoxLayout;
-    row->addWidget(new QLabel(tr("Robot:"), this));
-    row->addWidget(port_, 1);
-    row->addWidget(new QLabel(tr("Baud:"), this));
-    row->addWidget(baud_);
-    row->addWidget(open_);
-    row->addWidget(close_);
-    auto *layout = new QVBoxLayout(this);
+    auto *layout = new QGridLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    layout->addLayout(row);
-    layout->addWidget(status_);
+    layout->addWidget(new QLabel(tr("Robot:"), this), 0, 0);
+    auto *portRow = new QHBoxLayout;
+    portRow->addWidget(port_, 1);
+    portRow->addWidget(open_);
+    portRow->addWidget(close_);
+    layout->addLayout(portRow, 0, 1);
+    layout->addWidget(baudLabel_, 1, 0);
+    auto *statusRow = new QHBoxLayout;
+    statusRow->addWidget(baud_);
+    statusRow->addWidget(status_, 1);
+    layout->addLayout(statusRow, 1, 1);
+    layout->setColumnStretch(1, 1);
 
     connect(open_, &QPushButton::clicked, this, &ConnectionBar::requestOpen);
     connect(port_->lineEdit(), &QLineEdit::returnPressed, this, &ConnectionBar::requestOpen);
     connect(close_, &QPushButton::clicked, this, &ConnectionBar::closeRequested);
     setPorts({});
     showState(link::LinkState::Closed, tr("Not connected."));
+}
+
+void ConnectionBar::setSecondRowShown(bool shown)
+{
+    for (QWidget *widget : {baudLabel_, static_cast<QWidget *>(baud_), static_cast<QWidget *>(status_)}) {
+        widget->setVisible(shown);
+    }
 }
 
 QString ConnectionBar::simulatorEntry() { return tr("Simulated robot"); }

@@ -1,6 +1,9 @@
 // Choosing the robot: a port from the system's list or any typed path
 // (pseudo-terminals and /dev/rfcommN are not in Qt's list), the baud rate,
 // the built-in simulated robot, Open and Close, and a status line in words.
+// Two rows, to fit the top of the window's right column: the port with Open
+// and Close, then the baud rate with the status (elided when it does not
+// fit; its tooltip has all of it).
 #ifndef RONNY_WIDGETS_CONNECTION_BAR_HPP
 #define RONNY_WIDGETS_CONNECTION_BAR_HPP
 
@@ -10,6 +13,7 @@
 #include <QWidget>
 
 #include "link/link_state.hpp"
+#include "widgets/elided_label.hpp"
 
 namespace ronny::widgets {
 
@@ -29,6 +33,10 @@ public:
     qint32 baud() const;
 
     void showState(link::LinkState state, const QString &text);
+    // The second row (baud rate and status): hidden while a replay is open,
+    // where the Robot field says what is replayed and the baud rate means
+    // nothing.
+    void setSecondRowShown(bool shown);
     QString statusText() const { return status_->text(); }
 
     QComboBox *portBox() const { return port_; }
@@ -46,7 +54,8 @@ private:
     QComboBox *baud_;
     QPushButton *open_;
     QPushButton *close_;
-    QLabel *status_;
+    ElidedLabel *status_;
+    QWidget *baudLabel_;
 };
 
 } // namespace ronny::widgets

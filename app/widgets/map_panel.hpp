@@ -1,6 +1,9 @@
 // The map with what belongs around it: the coordinates and kind of the
 // square under the mouse, the Reset map button and whether a new link keeps
-// the map.
+// the map. The footer under the map shows only where it costs the map
+// nothing (the map keeps its square size with it); otherwise the square
+// under the mouse is the map's tooltip, and Reset and Keep are in the
+// window's Map menu.
 #ifndef RONNY_WIDGETS_MAP_PANEL_HPP
 #define RONNY_WIDGETS_MAP_PANEL_HPP
 
@@ -25,9 +28,14 @@ public:
     QPushButton *resetButton() const { return resetButton_; }
     // "Keep the map on a new link": what a new session does with the map.
     QCheckBox *keepMapBox() const { return keepMapBox_; }
+    bool showsFooter() const { return !footer_->isHidden(); }
+
+protected:
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
     void showHovered(std::optional<QPoint> cell);
+    void placeFooter();
 
     model::MapModel &model_;
     std::optional<QPoint> hovered_;
@@ -36,6 +44,7 @@ private:
     ElidedLabel *summaryLabel_;
     QPushButton *resetButton_;
     QCheckBox *keepMapBox_;
+    QWidget *footer_;
 };
 
 } // namespace ronny::widgets

@@ -4,6 +4,7 @@
 
 #include <QHBoxLayout>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "recording/record.hpp"
 
@@ -20,7 +21,7 @@ constexpr int kDefaultSpeedIndex = 2;
 ReplayControls::ReplayControls(QWidget *parent)
     : QWidget(parent), play_(new QPushButton(tr("Play"), this)), step_(new QPushButton(tr("Step"), this)),
       start_(new QPushButton(tr("|<"), this)), end_(new QPushButton(tr(">|"), this)),
-      speed_(new QComboBox(this)), slider_(new ReplaySeekBar(this)), clock_(new QLabel(this)),
+      speed_(new QComboBox(this)), slider_(new ReplaySeekBar(this)), clock_(new ElidedLabel(this)),
       damage_(new QLabel(this))
 {
     start_->setToolTip(tr("Jump to the start"));
@@ -32,22 +33,32 @@ ReplayControls::ReplayControls(QWidget *parent)
     speed_->setCurrentIndex(kDefaultSpeedIndex);
     damage_->setStyleSheet(QStringLiteral("color: %1").arg(errorTextColour(palette()).name()));
 
-    // One row, for the toolbar under the window: the buttons, the slider
-    // taking the free width, the clock, then the damage (elided; all of it
-    // in the tool tip).
+    // Two rows, for the top of the window's right column: the buttons, the
+    // speed, the clock and the damage (elided; all of it in the tool tip),
+    // then the slider over the whole width.
     slider_->setMinimumWidth(120);
     damage_->setWordWrap(false);
     damage_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    auto *row = new QHBoxLayout(this);
-    row->setContentsMargins(2, 2, 2, 2);
-    for (QWidget *widget : {static_cast<QWidget *>(start_), static_cast<QWidget *>(play_),
-                            static_cast<QWidget *>(step_), static_cast<QWidget *>(end_),
-                            static_cast<QWidget *>(speed_)}) {
-        row->addWidget(widget);
+    auto *buttons = new QHBoxLayout;
+    for (QPushButton *button : {start_, play_, step_, end_}) {
+        // As wide as the longest text the button shows, not the style's
+        // minimum: the row fits a laptop's column.
+        const int text = std::max(button->fontMetrics().horizontalAdvance(button->text()),
+                                  button->fontMetrics().horizontalAdvance(tr("Pause")));
+        button->setMinimumWidth(text + 24);
+        button->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+        buttons->addWidget(button);
     }
-    row->addWidget(slider_, 3);
-    row->addWidget(clock_);
-    row->addWidget(damage_, 1);
+    buttons->addWidget(speed_);
+    // The position always fits; a seek's or the reading's progress may be
+    // elided (its tooltip has all).
+    clock_->setMinimumWidth(clock_->fontMetrics().horizontalAdvance(QStringLiteral("00:00.0 / 00:00.0")) + 4);
+    buttons->addWidget(clock_, 1);
+    buttons->addWidget(damage_, 1);
+    auto *rows = new QVBoxLayout(this);
+    rows->setContentsMargins(2, 2, 2, 2);
+    rows->addLayout(buttons);
+    rows->addWidget(slider_);
 
     connect(play_, &QPushButton::clicked, this, [this] {
         if (replay_) {
@@ -80,15 +91,6 @@ ReplayControls::ReplayControls(QWidget *parent)
         }
     });
     attach(nullptr);
-}
-
-QString ReplayControls::clockText(uint64_t timeUs)
-{
-    const uint64_t tenths = timeUs / 100000;
-    return QStringLiteral("%1:%2.%3")
-        .arg(tenths / 600)
-        .arg((tenths / 10) % 60, 2, 10, QLatin1Char('0'))
-        .arg(tenths % 10);
 }
 
 void ReplayControls::attach(link::ReplayLink *replay)

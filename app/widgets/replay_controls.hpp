@@ -14,6 +14,8 @@
 #include <QWidget>
 
 #include "link/replay_link.hpp"
+#include "widgets/clock_text.hpp"
+#include "widgets/elided_label.hpp"
 #include "widgets/replay_seek_bar.hpp"
 
 namespace ronny::widgets {
@@ -27,8 +29,8 @@ public:
     void attach(link::ReplayLink *replay);
     bool isAttached() const { return !replay_.isNull(); }
 
-    // "12:03.4": minutes, seconds and tenths of a session time.
-    static QString clockText(uint64_t timeUs);
+    // "12:03.4": minutes, seconds and tenths of a session time (clock_text.hpp).
+    static QString clockText(uint64_t timeUs) { return widgets::clockText(timeUs); }
 
     QPushButton *playButton() const { return play_; }
     QPushButton *stepButton() const { return step_; }
@@ -56,7 +58,7 @@ private:
     QPushButton *end_;
     QComboBox *speed_;
     ReplaySeekBar *slider_;
-    QLabel *clock_;
+    ElidedLabel *clock_;
     QLabel *damage_;
 };
 

@@ -6,41 +6,73 @@
 namespace ronny::widgets {
 
 TeleopPad::TeleopPad(TeleopController &controller, QWidget *parent)
-    : QFrame(parent), controller_(controller), stop_(new QPushButton(tr("STOP\nSpace / Esc"), this)),
-      status_(new QLabel(this))
+    : QFrame(parent), controller_(controller), stop_(new QPushButton(this)), status_(new QLabel(this)),
+      grid_(new QGridLayout)
 {
     setFocusPolicy(Qt::StrongFocus);
     setFrameShape(QFrame::StyledPanel);
     setLineWidth(2);
     setToolTip(tr("Click here or on the map (or Tab here) to drive with the keys."));
     status_->setWordWrap(true);
-    auto *grid = new QGridLayout;
-    grid->addWidget(makeButton(session::DriveCommand::ForwardLeft, tr("Q\nfwd left")), 0, 0);
-    grid->addWidget(makeButton(session::DriveCommand::Forward, tr("W\nforward")), 0, 1);
-    grid->addWidget(makeButton(session::DriveCommand::ForwardRight, tr("E\nfwd right")), 0, 2);
-    grid->addWidget(makeButton(session::DriveCommand::RotateLeft, tr("A\nrotate left")), 1, 0);
-    grid->addWidget(makeButton(session::DriveCommand::Backward, tr("S\nbackward")), 1, 1);
-    grid->addWidget(makeButton(session::DriveCommand::RotateRight, tr("D\nrotate right")), 1, 2);
-    // Stop is the biggest control: the whole width, twice a button's height.
+    grid_->addWidget(makeButton(session::DriveCommand::ForwardLeft, tr("Q\nfwd left")), 0, 0);
+    grid_->addWidget(makeButton(session::DriveCommand::Forward, tr("W\nforward")), 0, 1);
+    grid_->addWidget(makeButton(session::DriveCommand::ForwardRight, tr("E\nfwd right")), 0, 2);
+    grid_->addWidget(makeButton(session::DriveCommand::RotateLeft, tr("A\nrotate left")), 1, 0);
+    grid_->addWidget(makeButton(session::DriveCommand::Backward, tr("S\nbackward")), 1, 1);
+    grid_->addWidget(makeButton(session::DriveCommand::RotateRight, tr("D\nrotate right")), 1, 2);
     stop_->setFocusPolicy(Qt::NoFocus);
-    stop_->setMinimumHeight(48);
-    stop_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     QFont bold = stop_->font();
     bold.setBold(true);
     bold.setPointSizeF(bold.pointSizeF() * 1.25);
     stop_->setFont(bold);
     stop_->setToolTip(tr("Stop sending and send the robot a stop"));
-    grid->addWidget(stop_, 2, 0, 1, 3);
     auto *layout = new QVBoxLayout(this);
-    layout->addLayout(grid);
-    layout->addWidget(status_);
+    layout->addLayout(grid_);
     layout->addStretch(1);
+    arrange();
 
     connect(stop_, &QPushButton::pressed, &controller_, &TeleopController::stop);
     connect(&controller_, &TeleopController::activeCommandChanged, this, &TeleopPad::refresh);
     connect(&controller_, &TeleopController::blockedReasonChanged, this, &TeleopPad::refresh);
     connect(&controller_, &TeleopController::armedChanged, this, &TeleopPad::refresh);
     refresh();
+}
+
+void TeleopPad::setCompact(bool compact)
+{
+    if (compact == compact_) {
+        return;
+    }
+    compact_ = compact;
+    arrange();
+    refresh();
+    emit compactChanged(compact_);
+}
+
+// Whole: the six drive buttons, Stop under them as wide as all three and
+// twice a button's height (the biggest control), the status line under it.
+// Compact: Stop on one line with the status line beside it.
+void TeleopPad::arrange()
+{
+    for (QPushButton *button : std::as_const(buttons_)) {
+        button->setVisible(!compact_);
+    }
+    grid_->removeWidget(stop_);
+    grid_->removeWidget(status_);
+    if (compact_) {
+        stop_->setText(tr("STOP (Space / Esc)"));
+        stop_->setMinimumHeight(0);
+        stop_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+        grid_->addWidget(stop_, 2, 0, 1, 1, Qt::AlignTop);
+        grid_->addWidget(status_, 2, 1, 1, 2);
+    } else {
+        stop_->setText(tr("STOP\nSpace / Esc"));
+        stop_->setMinimumHeight(48);
+        stop_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+        grid_->addWidget(stop_, 2, 0, 1, 3);
+        grid_->addWidget(status_, 3, 0, 1, 3);
+    }
+    updateGeometry();
 }
 
 QPushButton *TeleopPad::makeButton(session::DriveCommand command, const QString &text)

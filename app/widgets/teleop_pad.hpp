@@ -3,10 +3,16 @@
 // the map has the focus), what teleop is doing, or why it is disabled. The
 // pad itself takes the keyboard focus (one Tab stop): focused, it arms the
 // drive keys.
+//
+// Where the drive buttons can do nothing (the robot reports autonomous
+// mode, a replay is shown) the window collapses the pad to a compact strip
+// (Stop beside the line saying why) and gives its room to the other panels;
+// it comes back whole in manual mode.
 #ifndef RONNY_WIDGETS_TELEOP_PAD_HPP
 #define RONNY_WIDGETS_TELEOP_PAD_HPP
 
 #include <QFrame>
+#include <QGridLayout>
 #include <QLabel>
 #include <QMap>
 #include <QPushButton>
@@ -24,18 +30,27 @@ public:
     QPushButton *stopButton() const { return stop_; }
     QString statusText() const { return status_->text(); }
 
+    void setCompact(bool compact);
+    bool isCompact() const { return compact_; }
+
+signals:
+    void compactChanged(bool compact);
+
 protected:
     void focusInEvent(QFocusEvent *event) override;
     void focusOutEvent(QFocusEvent *event) override;
 
 private:
     QPushButton *makeButton(session::DriveCommand command, const QString &text);
+    void arrange();
     void refresh();
 
     TeleopController &controller_;
     QMap<session::DriveCommand, QPushButton *> buttons_;
     QPushButton *stop_;
     QLabel *status_;
+    QGridLayout *grid_;
+    bool compact_ = false;
 };
 
 } // namespace ronny::widgets

@@ -62,15 +62,51 @@ TEST_P(WindowAtSize, EveryPanelLiesInsideTheWindow)
     EXPECT_LE(minimum.height(), 600);
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
     EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("teleop")), window.get(), "the teleop dock"));
-    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("sensors")), window.get(), "the sensors dock"));
-    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("tuning")), window.get(), "the tuning dock"));
-    EXPECT_TRUE(fullyShown(window->tuningPanel()->kpField(), window.get(), "the KP field"));
-    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("sensor-history")), window.get(), "the plot dock"));
-    EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
     EXPECT_TRUE(fullyShown(window->linkStatusBar(), window.get(), "the link status"));
     EXPECT_TRUE(fullyShown(window->mapPanel()->view(), window.get(), "the map"));
     EXPECT_TRUE(fullyShown(window->connectionBar()->openButton(), window.get(), "the Open button"));
+    // Each dock, raised in its tab group where it has one (a laptop's
+    // single column tabs the sensors with the plot and the rest).
+    const std::pair<const char *, QWidget *> docks[] = {
+        {"sensors", window->sensorPanel()->drawing()},
+        {"sensor-history", window->sensorPlotPanel()->plot()},
+        {"tuning", window->tuningPanel()->kpField()}};
+    for (const auto &[name, inside] : docks) {
+        QDockWidget *dock = window->dock(QString::fromLatin1(name));
+        dock->raise();
+        spin(20);
+        EXPECT_TRUE(fullyShown(dock, window.get(), name));
+        EXPECT_TRUE(fullyShown(inside, window.get(), name));
+    }
+}
+
+namespace {
+// The share of the window's area the map's squares cover.
+double mapShare(const MainWindow &window)
+{
+    const ronny::widgets::MapView *view = window.mapPanel()->view();
+    const QPoint origin = const_cast<MainWindow &>(window).session().models().map().window().origin();
+    const int last = ronny::model::MapWindow::kWindowSize - 1;
+    const QRectF grid = view->cellRect(origin) | view->cellRect(origin + QPoint(last, last));
+    return grid.width() * grid.height() / (window.width() * static_cast<double>(window.height()));
+}
+} // namespace
+
+TEST_P(WindowAtSize, TheMapIsTheBiggestThingInTheWindow)
+{
+    const double share = mapShare(*window);
+    std::printf("map share at %dx%d: %.1f %%\n", window->width(), window->height(), 100 * share);
+    if (GetParam() == QSize(1024, 600)) {
+        EXPECT_GE(share, 0.45);
+    }
+    // No dock is bigger than the map.
+    const QSize map = window->mapPanel()->view()->size();
+    for (QDockWidget *dock : window->findChildren<QDockWidget *>()) {
+        if (dock->isVisible()) {
+            EXPECT_LT(dock->width() * dock->height(), map.width() * map.height()) << dock->objectName().toStdString();
+        }
+    }
 }
 
 TEST_P(WindowAtSize, TheRobotDrawingsTextsLieApart)
@@ -92,6 +128,8 @@ TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)
     EXPECT_TRUE(fullyShown(window->replayControls()->slider(), window.get(), "the replay slider"));
     EXPECT_TRUE(fullyShown(window->replayControls()->clockLabel(), window.get(), "the replay clock"));
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
+    window->dock(QStringLiteral("sensor-history"))->raise(); // a tab of its own in one column
+    spin(20);
     EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
 }
@@ -123,14 +161,20 @@ void expectNoLabelCut(const QWidget &window)
 TEST_P(WindowAtSize, NoLabelIsCut)
 {
     expectNoLabelCut(*window);
-    // The map's hover text fits whole, pointing at nothing and at a square.
+    // The map's hover text fits whole, pointing at nothing and at a square;
+    // where the footer would cost the map room, the map's tooltip says it.
     const ronny::widgets::ElidedLabel *hover = window->mapPanel()->hoverLabel();
-    EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
+    const bool footer = window->mapPanel()->showsFooter();
+    EXPECT_TRUE(!footer || !hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
     ronny::widgets::MapView *map = window->mapPanel()->view();
     QTest::mouseMove(map, map->cellRect(QPoint(16, 16)).center().toPoint());
     ASSERT_TRUE(waitUntil([&] { return hover->text().startsWith(QStringLiteral("x 16, y 16")); }))
         << hover->text().toStdString();
-    EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
+    if (footer) {
+        EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
+    } else {
+        EXPECT_EQ(map->toolTip(), hover->text());
+    }
     // A link's texts in the status bar: the longest it shows.
     ASSERT_TRUE(openScannedReplay(window->session(), QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
     ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
@@ -180,7 +224,8 @@ TEST(WindowLayout, TheViewMenuHidesAndShowsEveryDockAndResetLayoutRestoresThem)
         dock->toggleViewAction()->trigger();
         EXPECT_TRUE(dock->isHidden()) << name.toStdString();
     }
-    EXPECT_TRUE(view->actions().contains(window.connectionToolBar()->toggleViewAction()));
+    // The top panel (the connection bar) is part of the window, always shown.
+    EXPECT_FALSE(view->actions().contains(window.dock(QStringLiteral("top"))->toggleViewAction()));
     EXPECT_TRUE(view->actions().contains(window.replayToolBar()->toggleViewAction()));
     window.dock(QStringLiteral("sensors"))->setFloating(true);
     window.resetLayout();
