@@ -27,7 +27,8 @@ ronny_may_link(ronny::os)
 ronny_may_link(ronny::model            ronny::recording ronny::protocol_cpp Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)
 ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol ronny::version Qt6::Core)
-ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model ronny::version Qt6::Gui Qt6::Widgets)
+ronny_may_link(ronny::widgets          ronny::session ronny::link ronny::model ronny::sim_world ronny::version Qt6::Gui
+                                       Qt6::Widgets)
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
                                        Qt6::Widgets)
 ronny_may_link(ronny-station           ronny::station)

@@ -2,6 +2,7 @@
 
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QTabBar>
 
 namespace ronny::station {
 
@@ -41,7 +42,32 @@ void arrangeDocks(QMainWindow &window, const StationDocks &docks, DockColumns co
     for (QDockWidget *dock : all) {
         dock->show();
     }
-    (columns == DockColumns::Two ? firstTab : docks.history)->raise();
+    showDockTab(window, columns == DockColumns::Two ? firstTab : docks.history);
+}
+
+// The main window's tab bars carry each tab's dock as its data.
+QTabBar *dockTabBar(const QMainWindow &window, const QDockWidget *dock, int *index)
+{
+    const auto id = reinterpret_cast<quintptr>(dock);
+    for (QTabBar *bar : window.findChildren<QTabBar *>(Qt::FindDirectChildrenOnly)) {
+        for (int tab = 0; tab < bar->count(); ++tab) {
+            if (bar->tabData(tab).value<quintptr>() == id) {
+                *index = tab;
+                return bar;
+            }
+        }
+    }
+    *index = -1;
+    return nullptr;
+}
+
+void showDockTab(QMainWindow &window, QDockWidget *dock)
+{
+    dock->raise();
+    int index = -1;
+    if (QTabBar *bar = dockTabBar(window, dock, &index)) {
+        bar->setCurrentIndex(index);
+    }
 }
 
 } // namespace ronny::station

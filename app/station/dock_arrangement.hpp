@@ -17,6 +17,7 @@
 
 class QDockWidget;
 class QMainWindow;
+class QTabBar;
 
 namespace ronny::station {
 
@@ -38,6 +39,12 @@ struct StationDocks {
 
 // Puts every dock in its default place (docked, shown) for `columns`.
 void arrangeDocks(QMainWindow &window, const StationDocks &docks, DockColumns columns);
+
+// Makes `dock` the current tab of its group (QDockWidget::raise() does so
+// only when the dock is the main window's last child).
+void showDockTab(QMainWindow &window, QDockWidget *dock);
+// The tab bar of the group `dock` is in, and its tab (nullptr, -1: none).
+QTabBar *dockTabBar(const QMainWindow &window, const QDockWidget *dock, int *index);
 
 } // namespace ronny::station
 

@@ -5,6 +5,7 @@ set(CMAKE_AUTOMOC ON)
 ronny_app_library(widgets
     paint_throttle.hpp paint_throttle.cpp
     elided_label.hpp elided_label.cpp
+    ir_rays.hpp ir_rays.cpp
     map_view.hpp map_view.cpp
     map_panel.hpp map_panel.cpp
     robot_drawing.hpp robot_drawing.cpp
@@ -38,4 +39,4 @@ ronny_app_library(widgets
     dock_on_screen.hpp dock_on_screen.cpp
     reading_order.hpp reading_order.cpp)
 target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::link ronny::model Qt6::Gui Qt6::Widgets
-                                    PRIVATE ronny::version)
+                                    PRIVATE ronny::sim_world ronny::version)

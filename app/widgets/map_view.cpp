@@ -1,5 +1,6 @@
 #include "widgets/map_view.hpp"
 
+#include "widgets/ir_rays.hpp"
 #include "widgets/palette_colours.hpp"
 
 #include <QMouseEvent>
@@ -24,6 +25,8 @@ MapColors::MapColors(const QPalette &palette)
     staleRobot = mixedColour(robot, unexplored, 0.65);
     robotArrow = dark ? QColor(0x10, 0x10, 0x10) : QColor(0xff, 0xff, 0xff);
     path = mixedColour(base, robot, 0.4);
+    irRay = dark ? QColor(0xff, 0xb0, 0x40) : QColor(0xe0, 0x70, 0x00);
+    irTooNear = goal;
 }
 
 
@@ -133,6 +136,9 @@ void MapView::paintEvent(QPaintEvent *)
     paintCells(painter);
     paintPath(painter);
     paintRobot(painter);
+    // Over the marker: the side sensors' rays to the walls of a corridor
+    // lie within the robot's square.
+    paintIrRays(painter);
 }
 
 void MapView::paintCells(QPainter &painter) const
@@ -234,6 +240,95 @@ void MapView::paintRobot(QPainter &painter) const
     painter.setPen(Qt::NoPen);
     painter.setBrush(colours.robotArrow);
     painter.drawPolygon(arrow);
+    painter.restore();
+}
+
+void MapView::followSensors(const model::RobotState &robot)
+{
+    sensors_ = &robot;
+    connect(&robot, &model::RobotState::changed, this, &MapView::onSensorsChanged);
+    connect(&model_, &model::MapModel::changed, this, &MapView::onSensorsChanged);
+}
+
+// The rays move with the readings (5 a second) and with the marker: repaint
+// where they were and where they are.
+void MapView::onSensorsChanged()
+{
+    QRect rays;
+    for (const DrawnRay &ray : drawnIrRays()) {
+        rays |= QRectF(ray.line.p1(), ray.line.p2()).normalized().toAlignedRect().adjusted(-4, -4, 4, 4);
+    }
+    if (rays != requestedRays_) {
+        throttle_.request(rays | requestedRays_);
+    }
+    requestedRays_ = rays;
+}
+
+QPointF MapView::widgetPoint(QPointF cell) const
+{
+    const QPoint origin = model_.window().origin();
+    const double size = cellSize();
+    return gridTopLeft() + QPointF((cell.y() - origin.y() + 0.5) * size, (cell.x() - origin.x() + 0.5) * size);
+}
+
+std::vector<MapView::DrawnRay> MapView::drawnIrRays() const
+{
+    std::vector<DrawnRay> drawn;
+    const auto pose = model_.pose();
+    const auto distances = sensors_ ? sensors_->distances() : std::nullopt;
+    if (!pose || !distances || !markerCentre()) {
+        return drawn;
+    }
+    for (const IrRay &ray : irRays(*pose, *distances)) {
+        drawn.push_back({QLineF(widgetPoint(ray.from), widgetPoint(ray.to)), ray.reading});
+    }
+    return drawn;
+}
+
+// In range: a line to the wall seen, with a dot there. Above the range: a
+// dashed line to its end, open there (nothing within it). Below the range:
+// a line to the range's start in the warning colour, crossed there.
+void MapView::paintIrRays(QPainter &painter) const
+{
+    const std::vector<DrawnRay> rays = drawnIrRays();
+    if (rays.empty()) {
+        return;
+    }
+    const MapColors colours(palette());
+    const double width = std::max(1.5, cellSize() / 14);
+    const double mark = std::max(3.0, cellSize() / 7);
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setClipRect(QRectF(gridTopLeft(), QSizeF(cellSize() * kWindow, cellSize() * kWindow)));
+    for (const DrawnRay &ray : rays) {
+        const QColor colour = staleRobot_ ? colours.staleRobot
+                              : ray.reading == model::IrReading::BelowRange ? colours.irTooNear
+                                                                            : colours.irRay;
+        QPen pen(colour, width, ray.reading == model::IrReading::AboveRange ? Qt::DashLine : Qt::SolidLine,
+                 Qt::FlatCap);
+        painter.setPen(pen);
+        painter.setBrush(Qt::NoBrush);
+        painter.drawLine(ray.line);
+        const QPointF end = ray.line.p2();
+        switch (ray.reading) {
+        case model::IrReading::InRange:
+            painter.setPen(Qt::NoPen);
+            painter.setBrush(colour);
+            painter.drawEllipse(end, mark / 2, mark / 2);
+            break;
+        case model::IrReading::AboveRange:
+            painter.setPen(QPen(colour, width));
+            painter.drawEllipse(end, mark / 2, mark / 2);
+            break;
+        case model::IrReading::BelowRange: {
+            painter.setPen(QPen(colour, width));
+            const QPointF d(mark / 2, mark / 2);
+            painter.drawLine(end - d, end + d);
+            painter.drawLine(end + QPointF(-d.x(), d.y()), end + QPointF(d.x(), -d.y()));
+            break;
+        }
+        }
+    }
     painter.restore();
 }
 

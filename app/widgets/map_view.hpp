@@ -8,9 +8,12 @@
 #include <QColor>
 #include <QWidget>
 #include <optional>
+#include <vector>
 
 #include "model/link_health.hpp"
+#include "model/ir_sensors.hpp"
 #include "model/map_model.hpp"
+#include "model/robot_state.hpp"
 #include "widgets/paint_throttle.hpp"
 
 namespace ronny::widgets {
@@ -30,6 +33,8 @@ struct MapColors {
     QColor robotArrow;
     QColor path; // a faint robot colour
     QColor grid;
+    QColor irRay;     // the IR readings drawn from the marker (ir_rays.hpp)
+    QColor irTooNear; // a reading below its sensor's range
 };
 
 class MapView : public QWidget {
@@ -41,6 +46,14 @@ public:
     // was, not where it is.
     void followHealth(const model::LinkHealth &health);
     bool showsStaleRobot() const { return staleRobot_; }
+    // Draws the robot's five IR readings as rays from the marker.
+    void followSensors(const model::RobotState &robot);
+    // The rays as drawn now, in widget coordinates (empty: none drawn).
+    struct DrawnRay {
+        QLineF line;
+        model::IrReading reading;
+    };
+    std::vector<DrawnRay> drawnIrRays() const;
 
     // The widget rectangle of a map cell (empty when outside the window).
     QRectF cellRect(QPoint cell) const;
@@ -70,6 +83,9 @@ private:
     void paintCells(QPainter &painter) const;
     void paintPath(QPainter &painter) const;
     void paintRobot(QPainter &painter) const;
+    void paintIrRays(QPainter &painter) const;
+    void onSensorsChanged();
+    QPointF widgetPoint(QPointF cell) const;
     void setHovered(std::optional<QPoint> cell);
     void onModelChanged();
     std::optional<QPointF> markerCentre() const;
@@ -80,6 +96,8 @@ private:
     PaintThrottle throttle_{this};
     quint64 paintedRevision_ = 0;
     QRect requestedMarker_; // where the marker was when last asked to repaint
+    const model::RobotState *sensors_ = nullptr;
+    QRect requestedRays_; // where the rays were when last asked to repaint
 };
 
 } // namespace ronny::widgets

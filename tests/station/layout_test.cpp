@@ -12,9 +12,11 @@
 #include <QMenuBar>
 #include <QScreen>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "station/dock_arrangement.hpp"
 #include "station/main_window.hpp"
 #include "tests/support/event_loop.hpp"
 #include "tests/support/scanned_replay.hpp"
@@ -36,6 +38,18 @@ std::unique_ptr<MainWindow> shownWindow(TemporarySettings &settings, QSize size)
     EXPECT_TRUE(waitUntil([&window, size] { return window->size() == size; }));
     spin(100); // the default dock sizes come with the first show
     return window;
+}
+
+// Clicks the tab of the dock `name`, as a person switches tabs (a dock
+// without a tab group is shown already).
+void clickDockTab(MainWindow &window, const char *name)
+{
+    int index = -1;
+    QTabBar *bar = dockTabBar(window, window.dock(QString::fromLatin1(name)), &index);
+    if (bar) {
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(index).center());
+    }
+    spin(20);
 }
 
 class WindowAtSize : public ::testing::TestWithParam<QSize> {
@@ -74,8 +88,8 @@ TEST_P(WindowAtSize, EveryPanelLiesInsideTheWindow)
         {"tuning", window->tuningPanel()->kpField()}};
     for (const auto &[name, inside] : docks) {
         QDockWidget *dock = window->dock(QString::fromLatin1(name));
-        dock->raise();
-        spin(20);
+        clickDockTab(*window, name);
+        std::printf("DEBUG %s dock %dx%d inside %d,%d %dx%d teleop %d top %d\n", name, dock->width(), dock->height(), rectIn(inside, window.get()).x(), rectIn(inside, window.get()).y(), inside->width(), inside->height(), window->dock(QStringLiteral("teleop"))->height(), window->dock(QStringLiteral("top"))->height());
         EXPECT_TRUE(fullyShown(dock, window.get(), name));
         EXPECT_TRUE(fullyShown(inside, window.get(), name));
     }
@@ -128,8 +142,7 @@ TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)
     EXPECT_TRUE(fullyShown(window->replayControls()->slider(), window.get(), "the replay slider"));
     EXPECT_TRUE(fullyShown(window->replayControls()->clockLabel(), window.get(), "the replay clock"));
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
-    window->dock(QStringLiteral("sensor-history"))->raise(); // a tab of its own in one column
-    spin(20);
+    clickDockTab(*window, "sensor-history"); // a tab of its own in one column
     EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
 }
