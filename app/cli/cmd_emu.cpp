@@ -16,13 +16,13 @@ namespace ronny::cli {
 namespace {
 constexpr const char *kEmuUsage =
     "usage: ronny emu --maze FILE [--seed N] [--mode autonomous|manual] --pty\n"
-    "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE]\n";
+    "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE] [--truth FILE]\n";
 } // namespace
 
 int runEmu(const std::vector<std::string> &args)
 {
-    if (printedHelp(args, kEmuUsage))
-        return 0;
+    if (const auto status = answerHelp(args, "emu", kEmuUsage))
+        return *status;
     std::vector<std::string> forwarded{"serve"};
     forwarded.insert(forwarded.end(), args.begin(), args.end());
     return execEmulator(forwarded, "ronny emu");

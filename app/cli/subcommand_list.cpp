@@ -10,6 +10,7 @@ int runMaze(const std::vector<std::string> &args);
 int runSim(const std::vector<std::string> &args);
 int runMission(const std::vector<std::string> &args);
 int runEmu(const std::vector<std::string> &args);
+int runReport(const std::vector<std::string> &args);
 
 const std::vector<Subcommand> &subcommands()
 {
@@ -21,13 +22,16 @@ const std::vector<Subcommand> &subcommands()
         {"export", "export FILE|- --csv [--dialect standard|2015]",
          "a recording's sensor readings as CSV (time, five distances, distance driven)",
          runExport},
+        {"report", "report FILE|- [--json] [--manual-corrections N] [--package-outside-cm CM]",
+         "a recording's mission report: phases, mapping/rescue/total time by the rules, the run",
+         runReport},
         {"replay", "replay FILE --pty [--speed X]",
          "play a recording's robot side into a new pseudo-terminal (path on stdout)", runReplay},
         {"maze", "maze check FILE | maze generate --seed N [--size 15] [--loops K] [--fill 0.5]",
          "check a maze file against the track rules, or write a random valid maze", runMaze},
         {"sim", "sim --maze FILE [--seed N] [--mode autonomous|manual] --pty",
          "run the simulated robot in real time behind a new pseudo-terminal (path on stdout)", runSim},
-        {"mission", "mission --maze FILE [--seed N] [--json] [--record FILE] [--emulated]",
+        {"mission", "mission --maze FILE [--seed N] [--json] [--record FILE [--force]] [--emulated]",
          "run a whole autonomous mission headless and score it (exit 0 only on full success)",
          runMission},
         {"emu", "emu --maze FILE [--seed N] [--mode autonomous|manual] --pty",

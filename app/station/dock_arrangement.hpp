@@ -4,7 +4,7 @@
 //
 // - the top panel (the robot's connection, the mission strip, a replay's
 //   controls) spans the right area, always shown, without a title bar;
-// - under it, from 1200 px of window width, two columns: driving (Manual
+// - under it, from 1440 px of window width, two columns: driving (Manual
 //   driving over Sensors) and history (Sensor history over the tabs);
 // - below that width one column: Manual driving over one group of tabs
 //   (Sensors, Sensor history and the rest), so that at 1024 x 600 the map
@@ -24,7 +24,7 @@ namespace ronny::station {
 enum class DockColumns { One, Two };
 
 // Two columns from this window width on.
-constexpr int kTwoColumnsFromWidth = 1200;
+constexpr int kTwoColumnsFromWidth = 1440;
 DockColumns dockColumnsFor(QSize window);
 
 struct StationDocks {

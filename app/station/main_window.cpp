@@ -12,6 +12,7 @@
 #include <QMimeData>
 #include <QScreen>
 #include <QScrollArea>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTimer>
@@ -23,9 +24,9 @@
 #include "link/sim_link.hpp"
 #include "station/bundled_maze.hpp"
 #include "widgets/about_dialog.hpp"
-#include "widgets/link_banner.hpp"
 #include "widgets/dock_on_screen.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
+#include "widgets/link_banner.hpp"
 #include "widgets/reading_order.hpp"
 #include "widgets/recording_notice.hpp"
 
@@ -96,7 +97,8 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
       replayControls_(new widgets::ReplayControls(this)),
       plotPanel_(new widgets::SensorPlotPanel(session_.models().history(), this)),
       inspector_(new widgets::ProtocolInspector(session_.models().log(), this)),
-      sessionList_(new widgets::SessionList(this)), banner_(new widgets::BannerArea(this)),
+      sessionList_(new widgets::SessionList(this)), missionStrip_(new widgets::MissionStrip(this)),
+      eventList_(new widgets::EventTimelineView(this)), banner_(new widgets::BannerArea(this)),
       openFailure_(new widgets::MessageBanner(this))
 {
     setWindowTitle(tr("Ronny ground station"));
@@ -136,12 +138,25 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
         settings_.setKeepMapOnNewLink(keep);
         session_.setKeepMapOnNewLink(keep);
     });
-    mapPanel_->view()->followHealth(session_.models().health());
+    mapPanel_->view()->followSession(session_);
+    mapPanel_->view()->followSensors(session_.models().robot());
     tuning_->followRobot(session_.models().tuning());
+    tuning_->followTestRun(session_.models().testRun());
+    // Gain sets are the user's data: beside the sessions, in the data folder.
+    tuning_->setGainSetFolder(QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                                  .filePath(QStringLiteral("gain-sets")));
     connect(&session_.models().robot(), &model::RobotState::modeChanged, simControls_,
             &widgets::SimControls::showReportedMode);
     connect(&session_.models().robot(), &model::RobotState::modeChanged, this, &MainWindow::shapeTeleopPad);
     connect(teleopPad_, &widgets::TeleopPad::compactChanged, this, &MainWindow::fitTeleopDock);
+    connect(&session_.models().mission(), &model::MissionModel::changed, this, &MainWindow::showMissionStatus);
+    connect(&session_.models().mission(), &model::MissionModel::changed, this, &MainWindow::showEvents);
+    connect(eventList_, &widgets::EventTimelineView::seekRequested, this, [this](quint64 timeUs) {
+        if (link::ReplayLink *replay = session_.replay()) {
+            replay->seek(timeUs);
+        }
+    });
+    connect(&session_.models().health(), &model::LinkHealth::healthChanged, this, &MainWindow::showLinkHealth);
 
     mapPanel_->view()->setFocus();
     restoreLayout();
@@ -181,8 +196,8 @@ void MainWindow::connectSession()
             [this](const QString &reason) { statusBar()->showMessage(tr("Not recording: %1").arg(reason)); });
 }
 
-// The connection bar and, while a replay is open, its controls: at the top
-// of the right column, always shown.
+// The connection bar, the mission strip and, while a replay is open, its
+// controls: at the top of the right column, always shown.
 QWidget *MainWindow::buildTopPanel()
 {
     auto *panel = new QWidget(this);
@@ -196,13 +211,18 @@ QWidget *MainWindow::buildTopPanel()
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addWidget(connection_);
+    layout->addWidget(missionStrip_);
     layout->addWidget(replayToolBar_);
     return panel;
 }
 
 void MainWindow::buildDocks()
 {
-    QDockWidget *teleop = makeDock(this, tr("Manual driving"), QStringLiteral("teleop"), scrolled(teleopPad_));
+    QWidget *pad = scrolled(teleopPad_);
+    // As low as the strip (a scroll area would keep its own minimum, about
+    // three lines): the sensors under it get the rest.
+    pad->setMinimumHeight(1);
+    QDockWidget *teleop = makeDock(this, tr("Manual driving"), QStringLiteral("teleop"), pad);
     QDockWidget *sensors = makeDock(this, tr("Sensors"), QStringLiteral("sensors"), scrolled(sensorPanel_));
     QDockWidget *tuning = makeDock(this, tr("Tuning"), QStringLiteral("tuning"), scrolled(tuning_));
     QDockWidget *simulator =
@@ -211,8 +231,9 @@ void MainWindow::buildDocks()
         makeDock(this, tr("Sensor history"), QStringLiteral("sensor-history"), scrolled(plotPanel_));
     QDockWidget *inspector = makeDock(this, tr("Inspector"), QStringLiteral("inspector"), inspector_);
     QDockWidget *sessions = makeDock(this, tr("Sessions"), QStringLiteral("sessions"), sessionList_);
+    QDockWidget *events = makeDock(this, tr("Events"), QStringLiteral("events"), eventList_);
     QDockWidget *top = makeFixedDock(this, tr("Robot"), QStringLiteral("top"), buildTopPanel());
-    docks_ = {top, teleop, sensors, tuning, simulator, history, inspector, sessions};
+    docks_ = {top, teleop, sensors, events, tuning, simulator, history, inspector, sessions};
 
     // The right area reaches up to the menu and down to the status bar: the
     // map keeps the window's whole height.
@@ -222,6 +243,7 @@ void MainWindow::buildDocks()
     arrangedColumns_ = dockColumnsFor(screenSize());
     arrangeDocks(*this, stationDocks(), arrangedColumns_);
     connect(sessionList_, &widgets::SessionList::replayRequested, &session_, &session::Session::openReplay);
+    connect(sessionList_, &widgets::SessionList::compareRequested, this, &MainWindow::compareRuns);
 }
 
 StationDocks MainWindow::stationDocks() const
@@ -231,7 +253,7 @@ StationDocks MainWindow::stationDocks() const
     docks.teleop = dock(QStringLiteral("teleop"));
     docks.sensors = dock(QStringLiteral("sensors"));
     docks.history = dock(QStringLiteral("sensor-history"));
-    docks.tabs = {dock(QStringLiteral("tuning")), dock(QStringLiteral("simulator")), dock(QStringLiteral("inspector")),
+    docks.tabs = {dock(QStringLiteral("events")), dock(QStringLiteral("tuning")), dock(QStringLiteral("simulator")), dock(QStringLiteral("inspector")),
                   dock(QStringLiteral("sessions"))};
     return docks;
 }
@@ -359,6 +381,7 @@ void MainWindow::applyDefaultSizes()
         const int historyHeight = std::max(2, history->height() + tabs->height());
         resizeDocks({history, tabs}, {historyHeight * 60 / 100, historyHeight * 40 / 100}, Qt::Vertical);
     }
+    fitTopPanel(); // the panel's and the pad's own heights, now that the widths are known
 }
 
 // What the teleop dock needs for the pad at its width: all of it whole, one
@@ -366,15 +389,19 @@ void MainWindow::applyDefaultSizes()
 int MainWindow::teleopPadHeight() const
 {
     const QDockWidget *teleop = dock(QStringLiteral("teleop"));
-    return teleopPad_->heightForWidth(std::max(kDrivingColumnMin, teleop->width()) - 24) + kDockChrome;
+    // The dock's title bar and frame as laid out (before: an estimate).
+    const int chrome = teleop->widget()->height() > 0 ? teleop->height() - teleop->widget()->height() : kDockChrome;
+    // The strip wraps nothing: no height for width, its own hint.
+    const int pad = std::max(teleopPad_->heightForWidth(std::max(kDrivingColumnMin, teleop->width()) - 24),
+                             teleopPad_->minimumSizeHint().height());
+    return pad + chrome;
 }
 
 // The pad is a strip where its buttons can do nothing: while the robot
-// reports autonomous mode, and in a replay (which drives nothing).
-void MainWindow::shapeTeleopPad()
-{
-    teleopPad_->setCompact(session_.models().robot().mode() == model::RobotMode::Autonomous || session_.replay());
-}
+// reports autonomous mode, in a replay (which drives nothing), with no link
+// open; it is whole wherever driving is allowed (manual mode, or a robot
+// that has not said yet).
+void MainWindow::shapeTeleopPad() { teleopPad_->setCompact(!session_.driveRefusal().isEmpty()); }
 
 // The pad changed between whole and strip: its dock follows, the sensors
 // (or the tabs) under it take or give the difference.
@@ -398,7 +425,14 @@ void MainWindow::fitTopPanel()
     if (!top->isVisible()) {
         return;
     }
-    resizeDocks({top}, {top->minimumSizeHint().height()}, Qt::Vertical);
+    // No higher than its content at its width (the strip flows into more
+    // rows when narrow): what the dock area has beyond goes to the docks
+    // below, never into gaps between the panel's rows.
+    QWidget *panel = top->widget();
+    const int needed = panel->hasHeightForWidth() ? panel->heightForWidth(panel->width())
+                                                  : panel->minimumSizeHint().height();
+    panel->setMaximumHeight(std::max(needed, panel->minimumSizeHint().height()));
+    resizeDocks({top}, {panel->maximumHeight()}, Qt::Vertical);
     fitTeleopDock();
 }
 
@@ -434,6 +468,9 @@ void MainWindow::resizeEvent(QResizeEvent *event)
     if (defaultSizesPending_ && isVisible()) {
         applyDefaultSizes();
     }
+    if (isVisible()) {
+        QTimer::singleShot(0, this, &MainWindow::fitTopPanel); // the strip's rows follow the width
+    }
 }
 
 void MainWindow::showForScreen()
@@ -455,6 +492,9 @@ void MainWindow::showEvent(QShowEvent *event)
     if (defaultSizesPending_) {
         applyDefaultSizes();
     }
+    // The top panel and the pad's dock once they are laid out: the default
+    // sizes knew only estimates.
+    QTimer::singleShot(0, this, &MainWindow::fitTopPanel);
 }
 
 void MainWindow::chooseReplayFile()
@@ -488,11 +528,18 @@ void MainWindow::showLink(link::Link *current)
 {
     teleop_->interrupt();
     simControls_->setSimulatorActive(false);
+    tuning_->setReplay(qobject_cast<link::ReplayLink *>(current) != nullptr);
     replayControls_->attach(nullptr);
     replayToolBar_->hide();
     replayToolBar_->toggleViewAction()->setEnabled(false);
     connection_->setSecondRowShown(!qobject_cast<link::ReplayLink *>(current));
     shapeTeleopPad();
+    showLinkHealth();
+    showMissionStatus();
+    eventList_->clearEvents();
+    eventList_->setSeekable(false);
+    eventList_->setNow(std::nullopt);
+    showEvents();
     QTimer::singleShot(0, this, &MainWindow::fitTopPanel); // once the panel's layout knows
     if (!current) {
         sessionList_->setCurrentRecording(QString()); // the file is complete: list it as such
@@ -521,6 +568,7 @@ void MainWindow::showLink(link::Link *current)
         replayShown_ = replay->whatIsReplayed();
         connection_->setPortText(replayShown_);
         replayControls_->attach(replay);
+        showReplayEvents(replay);
         replayToolBar_->toggleViewAction()->setEnabled(true);
         replayToolBar_->show();
     }
@@ -569,6 +617,55 @@ void MainWindow::updateSendingPermission()
 {
     teleop_->setBlockedReason(session_.driveRefusal());
     tuning_->setSendingEnabled(session_.canSend());
+    shapeTeleopPad();
+}
+
+void MainWindow::compareRuns(const QStringList &paths)
+{
+    if (!runOverlay_) {
+        runOverlay_ = new widgets::RunOverlay(this);
+    }
+    runOverlay_->showRuns(paths);
+    runOverlay_->show();
+    runOverlay_->raise();
+}
+
+// A replay's strip follows its clock: the model's status is as of the
+// latest event played.
+void MainWindow::showMissionStatus() { missionStrip_->showStatus(session_.models().mission().status()); }
+
+// Live: the session's own timeline as it grows (a burst raises the count
+// of an event already listed). A replay lists its whole recording instead
+// (showReplayEvents).
+void MainWindow::showEvents()
+{
+    if (!session_.replay()) {
+        eventList_->showTimeline(session_.models().mission().timeline());
+    }
+}
+
+// The recording's timeline from the replay's scan, the same events as the
+// seek bar's marks; the events still to come are faint.
+void MainWindow::showReplayEvents(link::ReplayLink *replay)
+{
+    eventList_->clearEvents();
+    eventList_->setSeekable(true);
+    const auto listAll = [this, replay] {
+        eventList_->showTimeline(replay->timeline().events());
+        eventList_->setNow(replay->positionUs());
+    };
+    if (replay->isScanned()) {
+        listAll();
+    } else {
+        connect(replay, &link::ReplayLink::scanned, eventList_, listAll);
+    }
+    connect(replay, &link::ReplayLink::positionChanged, eventList_,
+            [this](quint64 timeUs) { eventList_->setNow(timeUs); });
+}
+
+void MainWindow::showLinkHealth()
+{
+    missionStrip_->showLink(session_.models().health().health(), session_.replay() != nullptr);
 }
 
 void MainWindow::saveLayout()

@@ -23,11 +23,14 @@
 #include "station/station_settings.hpp"
 #include "widgets/banner_area.hpp"
 #include "widgets/connection_bar.hpp"
+#include "widgets/event_timeline_view.hpp"
 #include "widgets/link_status_bar.hpp"
 #include "widgets/map_panel.hpp"
 #include "widgets/message_banner.hpp"
+#include "widgets/mission_strip.hpp"
 #include "widgets/protocol_inspector.hpp"
 #include "widgets/replay_controls.hpp"
+#include "widgets/run_overlay.hpp"
 #include "widgets/sensor_panel.hpp"
 #include "widgets/sensor_plot_panel.hpp"
 #include "widgets/session_list.hpp"
@@ -60,10 +63,19 @@ public:
     widgets::SensorPlotPanel *sensorPlotPanel() const { return plotPanel_; }
     widgets::ProtocolInspector *protocolInspector() const { return inspector_; }
     widgets::SessionList *sessionList() const { return sessionList_; }
+    // The mission at a glance, in the top panel (always shown).
+    widgets::MissionStrip *missionStrip() const { return missionStrip_; }
+    // What happened when: the live session's mission timeline, or a whole
+    // replayed recording's (a click seeks the replay there).
+    widgets::EventTimelineView *eventList() const { return eventList_; }
+    // The window of runs side by side, once the session list's Compare
+    // runs opened it (nothing before).
+    widgets::RunOverlay *runOverlay() const { return runOverlay_; }
     // A replay's controls, in the top panel while a replay is open.
     QToolBar *replayToolBar() const { return replayToolBar_; }
     // The docks by object name: "top" (the top panel), "teleop", "sensors",
-    // "tuning", "simulator", "sensor-history", "inspector", "sessions".
+    // "events", "tuning", "simulator", "sensor-history", "inspector",
+    // "sessions".
     QDockWidget *dock(const QString &name) const;
 
     // Notices above the map (a lost link, stale values, a failed recording):
@@ -115,6 +127,11 @@ private:
     void showOpenFailure(const QString &reason);
     void updateSendingPermission();
     void saveLayout();
+    void compareRuns(const QStringList &paths);
+    void showMissionStatus();
+    void showEvents();
+    void showReplayEvents(link::ReplayLink *replay);
+    void showLinkHealth();
 
     StationSettings &settings_;
     session::Session session_;
@@ -131,6 +148,9 @@ private:
     widgets::SensorPlotPanel *plotPanel_;
     widgets::ProtocolInspector *inspector_;
     widgets::SessionList *sessionList_;
+    widgets::RunOverlay *runOverlay_ = nullptr;
+    widgets::MissionStrip *missionStrip_;
+    widgets::EventTimelineView *eventList_;
     widgets::BannerArea *banner_;
     widgets::MessageBanner *openFailure_;
     QToolBar *replayToolBar_ = nullptr;

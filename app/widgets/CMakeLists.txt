@@ -5,8 +5,9 @@ set(CMAKE_AUTOMOC ON)
 ronny_app_library(widgets
     paint_throttle.hpp paint_throttle.cpp
     elided_label.hpp elided_label.cpp
-    ir_rays.hpp ir_rays.cpp
     map_view.hpp map_view.cpp
+    map_path_layer.hpp map_path_layer.cpp
+    heading_text.hpp heading_text.cpp
     map_panel.hpp map_panel.cpp
     robot_drawing.hpp robot_drawing.cpp
     sensor_panel.hpp sensor_panel.cpp
@@ -20,6 +21,10 @@ ronny_app_library(widgets
     link_banner.hpp link_banner.cpp
     sim_controls.hpp sim_controls.cpp
     clock_text.hpp clock_text.cpp
+    mission_texts.hpp mission_texts.cpp
+    mission_colours.hpp mission_colours.cpp
+    mission_strip.hpp mission_strip.cpp
+    event_timeline_view.hpp event_timeline_view.cpp
     replay_seek_bar.hpp replay_seek_bar.cpp
     replay_controls.hpp replay_controls.cpp
     palette_colours.hpp palette_colours.cpp
@@ -37,6 +42,19 @@ ronny_app_library(widgets
     banner_area.hpp banner_area.cpp
     message_banner.hpp message_banner.cpp
     dock_on_screen.hpp dock_on_screen.cpp
-    reading_order.hpp reading_order.cpp)
-target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::link ronny::model Qt6::Gui Qt6::Widgets
-                                    PRIVATE ronny::sim_world ronny::version)
+    reading_order.hpp reading_order.cpp
+    off_thread.hpp
+    session_note.hpp session_note.cpp
+    session_info.hpp session_info.cpp
+    session_result.hpp session_result.cpp
+    session_table_model.hpp session_table_model.cpp
+    session_trash.hpp session_trash.cpp
+    fitted_columns.hpp fitted_columns.cpp
+    note_delegate.hpp note_delegate.cpp
+    gain_set.hpp gain_set.cpp
+    gain_set_bar.hpp gain_set_bar.cpp
+    test_run_view.hpp test_run_view.cpp
+    run_overlay_plot.hpp run_overlay_plot.cpp
+    run_overlay.hpp run_overlay.cpp)
+target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::link ronny::model ronny::mission ronny::runscore Qt6::Gui Qt6::Widgets
+                                    PRIVATE ronny::version)

@@ -10,8 +10,13 @@ namespace ronny::widgets {
 namespace {
 constexpr int kMargin = 4;
 constexpr int kCaptionGap = 6;   // between a caption and its value
-constexpr int kFieldGap = 18;    // between fields of a row
+constexpr int kFieldGap = 12;    // between fields of a row
 constexpr int kRowGap = 2;
+
+QString linkWords(model::Health health, bool replay)
+{
+    return replay ? MissionStrip::tr("replay") : MissionStrip::tr(model::healthName(health));
+}
 } // namespace
 
 MissionStrip::MissionStrip(QWidget *parent) : QWidget(parent)
@@ -23,12 +28,15 @@ MissionStrip::MissionStrip(QWidget *parent) : QWidget(parent)
              tr("What the robot is doing: as it reports, or \"inferred\" from what it sends (2015 robot)"));
     addField(Field::Clock, tr("Clock"), clockText(99 * 60 + 59.9),
              tr("Mission clock: from the start button (or the first motion) to the end of the rescue"));
+    addField(Field::Score, tr("Score"), scoreText(mission::Score{}, mission::MissionResult::Finished),
+             tr("Mapping time + 3 x rescue time with the competition's penalties and bonus; while the mission "
+                "runs, the score if it ended now"));
+    addField(Field::Link, tr("Link"), linkWords(model::Health::NoLink, false),
+             tr("The link to the robot: live, quiet (nothing for half a second), lost, or a replay"));
     addField(Field::Mapping, tr("Mapping"), durationText(999.9, true),
              tr("From the start to the robot's crossing of the start line after mapping"));
     addField(Field::Rescue, tr("Rescue"), durationText(999.9, true),
              tr("From the end of mapping until the robot is fully back across the start line"));
-    addField(Field::Score, tr("Score"), tr("%1 s (not delivered)").arg(888),
-             tr("Mapping time + 3 x rescue time with the competition's penalties and bonus"));
     addField(Field::Squares, tr("Explored"), squaresText(888, 888),
              tr("Drivable squares the robot has mapped, of the maze's drivable squares when the station knows the maze"));
     addField(Field::Goal, tr("Goal found"), yesNo(false), tr("Whether the robot has found the goal"));
@@ -36,10 +44,11 @@ MissionStrip::MissionStrip(QWidget *parent) : QWidget(parent)
              tr("Whether the supplies were picked up and delivered into the goal"));
     QFont big = fields_[index(Field::Phase)].value->font();
     big.setBold(true);
-    big.setPointSizeF(big.pointSizeF() * 1.2);
+    big.setPointSizeF(big.pointSizeF() * 1.1);
     fields_[index(Field::Phase)].value->setFont(big);
     fields_[index(Field::Clock)].value->setFont(big);
     fields_[index(Field::Score)].value->setFont(big);
+    showLink(model::Health::NoLink, false);
     showStatus(mission::MissionStatus{});
     setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
 }
@@ -63,7 +72,7 @@ void MissionStrip::showStatus(const mission::MissionStatus &status)
     set(Field::Clock, clockText(status.clockS));
     set(Field::Mapping, durationText(status.mappingS, status.mappingRunning));
     set(Field::Rescue, durationText(status.rescueS, status.rescueRunning));
-    set(Field::Score, scoreText(status));
+    set(Field::Score, runningScoreText(status));
     set(Field::Squares, squaresText(status.squaresExplored, status.squaresDrivable));
     set(Field::Goal, yesNo(status.goalFound));
     set(Field::Supplies, suppliesText(status));
@@ -78,10 +87,19 @@ void MissionStrip::showStatus(const mission::MissionStatus &status)
     }
 }
 
+void MissionStrip::showLink(model::Health health, bool replay)
+{
+    fields_[index(Field::Link)].value->setText(linkWords(health, replay));
+}
+
 int MissionStrip::fieldWidth(const Slot &slot) const
 {
-    const int value = std::max(slot.value->fontMetrics().horizontalAdvance(slot.widestValue),
-                               slot.value->fontMetrics().horizontalAdvance(slot.value->text()));
+    // The label's own room around its text (QLabel::minimumSizeHint) comes
+    // on top of the text's advance.
+    const int around = std::max(0, slot.value->minimumSizeHint().width() -
+                                       slot.value->fontMetrics().horizontalAdvance(slot.value->text()));
+    const int value = around + std::max(slot.value->fontMetrics().horizontalAdvance(slot.widestValue),
+                                        slot.value->fontMetrics().horizontalAdvance(slot.value->text()));
     return slot.caption->sizeHint().width() + kCaptionGap + value;
 }
 

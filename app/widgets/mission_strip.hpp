@@ -1,8 +1,9 @@
 // The mission at a glance, always in view: the phase in words ("inferred"
-// beside a phase the station worked out itself), the mission clock, mapping
-// and rescue time, the score as the competition's rules count it, the
-// squares explored of the maze's drivable ones, whether the goal was found
-// and whether the supplies were delivered.
+// beside a phase the station worked out itself), the mission clock, the
+// score as the competition's rules count it (while the mission runs: the
+// score if it ended now), the link, mapping and rescue time, the squares
+// explored of the maze's drivable ones, whether the goal was found and
+// whether the supplies were delivered.
 //
 // The fields flow into as many columns as the width allows (one row on a
 // wide screen, three on a laptop's narrow column); every value keeps room
@@ -16,18 +17,22 @@
 #include <array>
 
 #include "mission/mission_tracker.hpp"
+#include "model/link_health.hpp"
 
 namespace ronny::widgets {
 
 class MissionStrip : public QWidget {
     Q_OBJECT
 public:
-    enum class Field { Phase, Clock, Mapping, Rescue, Score, Squares, Goal, Supplies };
-    static constexpr int kFieldCount = 8;
+    enum class Field { Phase, Clock, Score, Link, Mapping, Rescue, Squares, Goal, Supplies };
+    static constexpr int kFieldCount = 9;
 
     explicit MissionStrip(QWidget *parent = nullptr);
 
     void showStatus(const mission::MissionStatus &status);
+    // The link to the robot: "live", "quiet", "lost", "no link", or
+    // "replay" while a recording plays.
+    void showLink(model::Health health, bool replay);
 
     QString valueText(Field field) const { return fields_[index(field)].value->text(); }
     QLabel *valueLabel(Field field) const { return fields_[index(field)].value; }

@@ -66,6 +66,17 @@ QString scoreText(const mission::MissionStatus &status)
     return scoreText(status.score, status.result);
 }
 
+QString runningScoreText(const mission::MissionStatus &status)
+{
+    if (!status.scoreSoFarS) {
+        return QStringLiteral("-");
+    }
+    if (status.result == mission::MissionResult::Running) {
+        return missionTr("%1 so far").arg(missionSecondsText(*status.scoreSoFarS));
+    }
+    return scoreText(status);
+}
+
 QString scoreBreakdown(const mission::Score &score, std::optional<double> mappingS, std::optional<double> rescueS)
 {
     if (!score.completed) {

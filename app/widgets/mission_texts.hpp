@@ -25,6 +25,10 @@ QString phaseWords(mission::Phase phase, mission::PhaseSource source);
 // "-" while the mission is under way.
 QString scoreText(const mission::MissionStatus &status);
 QString scoreText(const mission::Score &score, mission::MissionResult result);
+// The strip's score: while the mission runs the score if it ended now
+// (MissionStatus::scoreSoFarS), "77.2 s so far"; once it ended, scoreText;
+// "-" before the start button.
+QString runningScoreText(const mission::MissionStatus &status);
 // What the score is made of, for a tooltip and the report: "mapping 41.2 s
 // + 3 x rescue 12.0 s + penalties 0 s - bonus 30 s".
 QString scoreBreakdown(const mission::Score &score, std::optional<double> mappingS, std::optional<double> rescueS);

@@ -22,9 +22,12 @@ ReplaySeekBar::ReplaySeekBar(QWidget *parent) : QSlider(Qt::Horizontal, parent)
 QColor ReplaySeekBar::markColour(link::ReplayMark::Kind kind)
 {
     switch (kind) {
+    case link::ReplayMark::Kind::Mission: return QColor(0x17, 0xbe, 0xcf);
     case link::ReplayMark::Kind::ModeChange: return QColor(0x1f, 0x77, 0xb4);
     case link::ReplayMark::Kind::GoalFound: return QColor(0x2c, 0xa0, 0x2c);
     case link::ReplayMark::Kind::LinkLoss: return QColor(0xff, 0x7f, 0x0e);
+    case link::ReplayMark::Kind::Collision: return QColor(0xd6, 0x27, 0x28);
+    case link::ReplayMark::Kind::SuspectFrames: return QColor(0xe3, 0x77, 0xc2);
     case link::ReplayMark::Kind::DecoderError: return QColor(0xd6, 0x27, 0x28);
     case link::ReplayMark::Kind::Damage: return QColor(0x8c, 0x2d, 0x4b);
     }

@@ -17,6 +17,8 @@
 #include <QMap>
 #include <QPushButton>
 
+#include "widgets/elided_label.hpp"
+
 #include "widgets/teleop_controller.hpp"
 
 namespace ronny::widgets {
@@ -44,11 +46,13 @@ private:
     QPushButton *makeButton(session::DriveCommand command, const QString &text);
     void arrange();
     void refresh();
+    QString statusLine() const;
 
     TeleopController &controller_;
     QMap<session::DriveCommand, QPushButton *> buttons_;
     QPushButton *stop_;
     QLabel *status_;
+    ElidedLabel *stripStatus_; // the status in the strip
     QGridLayout *grid_;
     bool compact_ = false;
 };

@@ -7,8 +7,11 @@ ronny_station_tests(model
     ir_sensors_test.cpp
     link_stats_test.cpp
     link_health_test.cpp
+    mission_model_test.cpp
     plausibility_check_test.cpp
     regulator_tuning_test.cpp
     sensor_history_test.cpp
     series_extremes_test.cpp
-  LIBRARIES ronny::model)
+    ir_mapping_test.cpp
+  LIBRARIES ronny::model ronny_pose_truth)
+ronny_test_output_folder(model_tests)

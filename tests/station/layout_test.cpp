@@ -6,7 +6,14 @@
 // fit is elided on purpose, with all of it in the tooltip; the map's hover
 // text fits whole; the robot drawing's texts lie apart). Each size leaves a
 // screenshot in the tests' output folder of the build tree (layout-WxH.png).
+#include <QDir>
 #include <QDockWidget>
+#include <QFile>
+#include <QHeaderView>
+#include <QScrollBar>
+#include <QAbstractScrollArea>
+#include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QGuiApplication>
 #include <QLabel>
 #include <QMenuBar>
@@ -20,9 +27,12 @@
 #include "station/main_window.hpp"
 #include "tests/support/event_loop.hpp"
 #include "tests/support/scanned_replay.hpp"
+#include "tests/support/session_files.hpp"
 #include "tests/support/temporary_settings.hpp"
 #include "tests/support/window_checks.hpp"
 #include "widgets/elided_label.hpp"
+#include "widgets/session_list.hpp"
+#include "widgets/session_note.hpp"
 
 using namespace ronny::station;
 using namespace ronny::test;
@@ -89,7 +99,6 @@ TEST_P(WindowAtSize, EveryPanelLiesInsideTheWindow)
     for (const auto &[name, inside] : docks) {
         QDockWidget *dock = window->dock(QString::fromLatin1(name));
         clickDockTab(*window, name);
-        std::printf("DEBUG %s dock %dx%d inside %d,%d %dx%d teleop %d top %d\n", name, dock->width(), dock->height(), rectIn(inside, window.get()).x(), rectIn(inside, window.get()).y(), inside->width(), inside->height(), window->dock(QStringLiteral("teleop"))->height(), window->dock(QStringLiteral("top"))->height());
         EXPECT_TRUE(fullyShown(dock, window.get(), name));
         EXPECT_TRUE(fullyShown(inside, window.get(), name));
     }
@@ -148,6 +157,73 @@ TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)
 }
 
 namespace {
+// The visible scroll areas of the window that scroll sideways.
+QStringList sidewaysScrolling(const MainWindow &window)
+{
+    QStringList found;
+    for (const QAbstractScrollArea *area : window.findChildren<QAbstractScrollArea *>()) {
+        if (area->isVisibleTo(&window) && !area->visibleRegion().isEmpty() &&
+            area->horizontalScrollBar()->isVisibleTo(&window)) {
+            const QDockWidget *dock = nullptr;
+            for (const QObject *up = area; up && !dock; up = up->parent()) {
+                dock = qobject_cast<const QDockWidget *>(up);
+            }
+            found << QStringLiteral("%1 in %2 (%3 px wide, its content %4 px)")
+                         .arg(QString::fromLatin1(area->metaObject()->className()),
+                              dock ? dock->objectName() : QStringLiteral("the window"))
+                         .arg(area->viewport()->width())
+                         .arg(area->horizontalScrollBar()->maximum() + area->viewport()->width());
+        }
+    }
+    return found;
+}
+} // namespace
+
+// Nothing scrolls sideways, on a laptop's screen or a desk's: each dock,
+// raised in its tab group, fits its width (the Sensors dock scrolled at
+// 1024 x 600 before).
+TEST_P(WindowAtSize, NoPanelScrollsSideways)
+{
+    for (const char *name : {"teleop", "sensors", "sensor-history", "events", "tuning", "simulator", "inspector",
+                             "sessions"}) {
+        clickDockTab(*window, name);
+        const QStringList found = sidewaysScrolling(*window);
+        EXPECT_TRUE(found.isEmpty()) << name << " raised: " << found.join(QStringLiteral("; ")).toStdString();
+    }
+}
+
+// The pad is a strip while the robot drives itself (the simulated robot's
+// switch to autonomous, which the control unit reports), and whole in
+// manual mode; the docks under it take and give the room.
+TEST_P(WindowAtSize, TheTeleopPadCollapsesInAutonomousMode)
+{
+    QDockWidget *teleop = window->dock(QStringLiteral("teleop"));
+    EXPECT_TRUE(window->teleopPad()->isCompact()) << "no robot to drive";
+    ASSERT_TRUE(window->session().openSimulation(QStringLiteral(RONNY_TEST_MAZE_DIR "/01-straight.txt")));
+    const ronny::model::RobotState &robot = window->session().models().robot();
+    window->simControls()->modeSwitch()->setCurrentIndex(1); // manual
+    ASSERT_TRUE(waitUntil([&] { return robot.mode() == ronny::model::RobotMode::Manual; }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return !window->teleopPad()->isCompact(); }));
+    spin(50);
+    const int whole = teleop->height();
+    EXPECT_TRUE(fullyShown(window->teleopPad()->button(ronny::session::DriveCommand::Forward), window.get(),
+                           "Forward"));
+    window->simControls()->modeSwitch()->setCurrentIndex(0); // autonomous
+    ASSERT_TRUE(waitUntil([&] { return robot.mode() == ronny::model::RobotMode::Autonomous; }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return window->teleopPad()->isCompact(); }));
+    ASSERT_TRUE(waitUntil([&] { return teleop->height() < whole * 2 / 3; }))
+        << "strip " << teleop->height() << " px, whole " << whole << " px";
+    EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "Stop in the strip"));
+    std::printf("teleop dock at %dx%d: %d px whole, %d px as a strip\n", GetParam().width(), GetParam().height(),
+                whole, teleop->height());
+    window->simControls()->modeSwitch()->setCurrentIndex(1);
+    ASSERT_TRUE(waitUntil([&] { return !window->teleopPad()->isCompact(); }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return teleop->height() >= whole * 9 / 10; })) << teleop->height() << " of " << whole;
+    EXPECT_TRUE(fullyShown(window->teleopPad()->button(ronny::session::DriveCommand::Forward), window.get(),
+                           "Forward"));
+}
+
+namespace {
 // Every shown one-line label is as wide as its text, or elided with the
 // whole text in its tooltip.
 void expectNoLabelCut(const QWidget &window)
@@ -193,6 +269,49 @@ TEST_P(WindowAtSize, NoLabelIsCut)
     ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
     spin(50);
     expectNoLabelCut(*window);
+}
+
+// Every column of the session list is in view: a text too long for its
+// column is elided, and its cell's tooltip holds all of it.
+TEST_P(WindowAtSize, TheSessionListsColumnsFitOrElideWithTheirTextInTheTooltip)
+{
+    QTemporaryDir folder;
+    ASSERT_TRUE(writeSessionFile(QDir(folder.path()).filePath(QStringLiteral("2026-06-01_10-00-00.ronnyrec")), "serial",
+                                 {"port", "/dev/serial/by-id/usb-FTDI_FT232R_USB_UART_A50285BI-if00-port0"}, 95000000));
+    QFile damaged(QDir(folder.path()).filePath(QStringLiteral("2026-06-02_10-00-00.ronnyrec")));
+    ASSERT_TRUE(damaged.open(QIODevice::WriteOnly));
+    damaged.write("not a recording, but in the folder all the same");
+    damaged.close();
+    ASSERT_TRUE(ronny::widgets::writeNote(QDir(folder.path()).filePath(QStringLiteral("2026-06-01_10-00-00.ronnyrec")),
+                                          QStringLiteral("KP 6400 and KD 5120: held the line on the long corridor but "
+                                                         "swung twice at the dead end\nsecond line")).isEmpty());
+    ronny::widgets::SessionList *list = window->sessionList();
+    QSignalSpy refreshed(list, &ronny::widgets::SessionList::refreshed);
+    window->session().setRecordingDirectory(folder.path());
+    ASSERT_TRUE(waitUntil([&] { return !refreshed.isEmpty(); }));
+    window->dock(QStringLiteral("sessions"))->raise();
+    spin(100);
+    QTableView *table = list->table();
+    ASSERT_TRUE(fullyShown(table, window.get(), "the session list"));
+    const int visible = table->viewport()->width();
+    const QFontMetrics metrics = table->fontMetrics();
+    for (int column = 0; column < ronny::widgets::SessionTableModel::ColumnCount; ++column) {
+        const int right = table->horizontalHeader()->sectionViewportPosition(column) +
+                          table->horizontalHeader()->sectionSize(column);
+        EXPECT_LE(right, visible) << "column " << column << " ends beyond the list's edge";
+        EXPECT_GE(table->horizontalHeader()->sectionSize(column), metrics.averageCharWidth() * 4) << column;
+        for (int row = 0; row < list->model()->rowCount(); ++row) {
+            const QModelIndex cell = list->model()->index(row, column);
+            const QString text = cell.data().toString();
+            if (metrics.horizontalAdvance(text) > table->horizontalHeader()->sectionSize(column) - 8) {
+                EXPECT_TRUE(cell.data(Qt::ToolTipRole).toString().contains(text.left(text.size() - 2)))
+                    << "elided without its text in the tooltip: " << text.toStdString();
+            }
+        }
+    }
+    EXPECT_TRUE(window->grab().save(QStringLiteral(RONNY_TEST_OUTPUT_DIR "/layout-sessions-%1x%2.png")
+                                        .arg(GetParam().width())
+                                        .arg(GetParam().height())));
 }
 
 INSTANTIATE_TEST_SUITE_P(LaptopAndDesk, WindowAtSize,

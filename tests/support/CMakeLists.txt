@@ -20,6 +20,17 @@ target_compile_definitions(ronny_recording_test_files PRIVATE
   RONNY_RECORDING_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 ronny_warnings(ronny_recording_test_files)
 
+# ronny_pose_truth: the station's pose estimate measured against the
+# simulator's true pose, the simulated robot in this process and the scripted
+# manual routes (tests/pose, tests/model).
+add_library(ronny_pose_truth STATIC
+    pose_truth.hpp pose_truth.cpp
+    manual_route.hpp manual_route.cpp
+    in_process_robot.hpp in_process_robot.cpp)
+target_link_libraries(ronny_pose_truth PUBLIC ronny::pose ronny::sim ronny_test_process)
+target_compile_definitions(ronny_pose_truth PRIVATE RONNY_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes")
+ronny_warnings(ronny_pose_truth)
+
 if(NOT RONNY_BUILD_STATION)
   return()
 endif()
@@ -41,6 +52,7 @@ add_library(ronny_station_test_support STATIC
     sensor_samples.hpp sensor_samples.cpp
     exploring_session.hpp exploring_session.cpp
     session_files.hpp session_files.cpp
+    test_home.hpp test_home.cpp
     log_cells.hpp
     long_session.hpp long_session.cpp
     scanned_replay.hpp scanned_replay.cpp)

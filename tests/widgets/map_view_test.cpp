@@ -223,3 +223,113 @@ TEST_F(MapViewTest, RepaintsAtMostThirtyTimesASecondAndOnlyTheMarkerForOdometry)
     ASSERT_TRUE(waitUntil([&] { return !spy.painted.empty(); }, 1000));
     EXPECT_EQ(spy.painted.back(), view.rect());
 }
+
+TEST_F(MapViewTest, ATurnInPlaceRepaintsTheMarker)
+{
+    // Held A turns the robot where it stands: the marker's rectangle stays,
+    // its heading does not (the marker went on pointing north until the
+    // robot next drove).
+    view.resize(17 * 40, 17 * 40);
+    map.moveRobot(QPoint(16, 16));
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    spin(100);
+    PaintSpy spy(&view);
+    map.addOdometry(0, 90);
+    ASSERT_TRUE(waitUntil([&] { return !spy.painted.empty(); }, 1000)) << "no repaint for a turn";
+    EXPECT_TRUE(spy.painted.back().contains(view.markerRect()));
+    // What the screen shows now: the arrow points west (left).
+    const QImage shown = view.grab().toImage();
+    const QRectF rect = view.cellRect(QPoint(16, 16));
+    const QColor arrow = shown.pixelColor((rect.center() + QPointF(-rect.width() * 0.12, 0)).toPoint());
+    EXPECT_EQ(arrow, MapColors(view.palette()).robotArrow);
+    EXPECT_EQ(shown.pixelColor((rect.center() + QPointF(0, -rect.height() * 0.2)).toPoint()),
+              MapColors(view.palette()).robot)
+        << "where the unturned arrow would point";
+}
+
+TEST_F(MapViewTest, AnUnknownHeadingIsADiscAndAnUnknownPositionIsGrey)
+{
+    view.resize(17 * 40, 17 * 40);
+    // The 2015 robot in manual mode: its odometry has no rotation.
+    map.apply(ronny::Msg<RONNY_MSG_MANUAL_MODE>{}, 0.0);
+    ronny::Msg<RONNY_MSG_ODOMETRY_2015> drive;
+    drive.distance_mm = 100;
+    map.apply(drive, 0.5);
+    ASSERT_TRUE(map.pose().has_value());
+    EXPECT_TRUE(view.showsStaleRobot());
+    EXPECT_TRUE(view.markerToolTip().contains(QStringLiteral("heading unknown"))) << view.markerToolTip().toStdString();
+    EXPECT_TRUE(view.staleReason().contains(QStringLiteral("2015"))) << view.staleReason().toStdString();
+    const QImage image = render(view);
+    const QRectF rect = view.cellRect(QPoint(17, 16));
+    // A grey disc: its middle is the greyed robot colour, a corner of its
+    // square is not covered.
+    EXPECT_EQ(image.pixelColor(rect.center().toPoint()), MapColors(view.palette()).staleRobot);
+    EXPECT_NE(image.pixelColor((rect.topLeft() + QPointF(2, 2)).toPoint()), MapColors(view.palette()).staleRobot);
+}
+
+TEST_F(MapViewTest, WallsTheStationSawHaveAColourOfTheirOwn)
+{
+    map.moveRobot(QPoint(16, 16)); // facing north
+    for (int i = 0; i < 3; ++i)
+        map.seeWithIr({140, 140, 140, 140, 230});
+    const QImage image = render(view);
+    const MapColors colours(view.palette());
+    EXPECT_EQ(cornerColour(image, view, QPoint(16, 15)), colours.seenWall);
+    EXPECT_EQ(cornerColour(image, view, QPoint(15, 16)), colours.seenWall);
+    EXPECT_NE(colours.seenWall, colours.wall);
+    map.markWall(QPoint(16, 15)); // now the robot's own
+    EXPECT_EQ(cornerColour(render(view), view, QPoint(16, 15)), colours.wall);
+}
+
+// The five IR readings as rays from the marker, placed by the 2015 robot's
+// sensor mounts (45 mm ahead of and 60 mm left or right of the axle's
+// middle for the front side sensors, 45 mm behind for the rear ones, the
+// long-range sensor 30 mm behind it, looking ahead) at the map's scale of
+// 400 mm a square: at 40 px a square, 10 mm a pixel.
+TEST_F(MapViewTest, TheIrReadingsAreRaysFromTheMarkerAtTheMapsScale)
+{
+    view.resize(17 * 40, 17 * 40);
+    RobotState robot;
+    view.followSensors(robot);
+    EXPECT_TRUE(view.drawnIrRays().empty()) << "no readings, no rays";
+    map.markDrivable(QPoint(16, 16));
+    map.moveRobot(QPoint(16, 16)); // facing north
+    // left rear too near, left front a wall 200 mm away, right front
+    // nothing within range, right rear 150 mm, front 400 mm.
+    robot.setDistances({RONNY_IR_BELOW_RANGE, 200, RONNY_IR_ABOVE_RANGE, 150, 400});
+    const std::vector<MapView::DrawnRay> rays = view.drawnIrRays();
+    ASSERT_EQ(rays.size(), 5u);
+    const QPointF centre = view.cellRect(QPoint(16, 16)).center();
+    const auto expectRay = [&](int sensor, QPointF from, QPointF to, IrReading reading) {
+        const MapView::DrawnRay &ray = rays[static_cast<std::size_t>(sensor)];
+        EXPECT_NEAR(ray.line.p1().x(), centre.x() + from.x(), 0.01) << sensor;
+        EXPECT_NEAR(ray.line.p1().y(), centre.y() + from.y(), 0.01) << sensor;
+        EXPECT_NEAR(ray.line.p2().x(), centre.x() + to.x(), 0.01) << sensor;
+        EXPECT_NEAR(ray.line.p2().y(), centre.y() + to.y(), 0.01) << sensor;
+        EXPECT_EQ(ray.reading, reading) << sensor;
+    };
+    // West is left, north is up; a pixel is 10 mm.
+    expectRay(0, {-6, 4.5}, {-6 - 7.1, 4.5}, IrReading::BelowRange);  // to the range's start, 71 mm
+    expectRay(1, {-6, -4.5}, {-26, -4.5}, IrReading::InRange);
+    expectRay(2, {6, -4.5}, {6 + 30.4, -4.5}, IrReading::AboveRange); // to the range's end, 304 mm
+    expectRay(3, {6, 4.5}, {21, 4.5}, IrReading::InRange);
+    expectRay(4, {0, 3}, {0, -37}, IrReading::InRange);
+
+    const QImage image = render(view);
+    const MapColors colours(view.palette());
+    const auto at = [&](double dx, double dy) { return image.pixelColor((centre + QPointF(dx, dy)).toPoint()); };
+    EXPECT_EQ(at(-24, -5), colours.irRay) << "the left front ray, over the unexplored square west";
+    EXPECT_EQ(at(0, -30), colours.irRay) << "the front ray, in the square north";
+    EXPECT_EQ(at(0, -46), colours.unexplored) << "nothing beyond the front reading";
+    EXPECT_EQ(at(-13.1, 4.5), colours.irTooNear) << "the cross where the too-near reading's range begins";
+    EXPECT_EQ(at(-30, 4.5), colours.unexplored);
+
+    // Turned to face west (90 degrees counter-clockwise): the front ray
+    // points left.
+    map.addOdometry(0, 90);
+    const std::vector<MapView::DrawnRay> turned = view.drawnIrRays();
+    ASSERT_EQ(turned.size(), 5u);
+    EXPECT_NEAR(turned[4].line.p2().x(), centre.x() - 37, 0.01);
+    EXPECT_NEAR(turned[4].line.p2().y(), centre.y(), 0.01);
+}

@@ -22,14 +22,14 @@ set(RONNY_EMU_TEST_IMAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/images)
 file(MAKE_DIRECTORY ${RONNY_EMU_TEST_IMAGE_DIR})
 set(ronny_emu_test_images)
 foreach(spec "crash_bad_jump:atmega1284p" "crash_sleep:atmega1284p" "crash_stack_overflow:atmega1284p" "crash_null_call:atmega1284p"
-             "sleep_timer:atmega1284p" "idle:atmega328p")
+             "sleep_timer:atmega1284p" "idle_poll:atmega1284p" "idle_poll_timer:atmega1284p" "idle:atmega328p")
   string(REPLACE ":" ";" parts ${spec})
   list(GET parts 0 name)
   list(GET parts 1 mcu)
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/images/${name}.c)
   set(image ${RONNY_EMU_TEST_IMAGE_DIR}/${name}_${mcu}.elf)
   add_custom_command(OUTPUT ${image}
-    COMMAND ${RONNY_AVR_GCC} -mmcu=${mcu} -DF_CPU=20000000UL -Os -Wall -Wextra -Werror -o ${image} ${source}
+    COMMAND ${RONNY_AVR_GCC} -mmcu=${mcu} -DF_CPU=20000000UL -Os -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR} -o ${image} ${source}
     DEPENDS ${source}
     COMMENT "Test image ${name} for the ${mcu}"
     VERBATIM)
@@ -55,6 +55,7 @@ add_executable(emu_chip_tests
     emu_arguments_test.cpp
     crash_test.cpp
     sleep_test.cpp
+    idle_loop_test.cpp
     register_map_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_chip_tests PRIVATE ronny_emu ronny_emu_leak_suppressions ronny_test_process GTest::gtest_main)
@@ -80,6 +81,8 @@ ronny_discover_tests(emu_board_tests PART board PROPERTIES TIMEOUT 300)
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(emu_mission_tests
     mission_test.cpp
+    report_agreement.cpp
+    report_agreement_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_mission_tests PRIVATE ronny_emu ronny_emu_leak_suppressions ronny_test_process
                                                 nlohmann_json::nlohmann_json GTest::gtest_main)
