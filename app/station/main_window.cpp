@@ -326,7 +326,8 @@ void MainWindow::buildTabOrder()
         order << widgets::readingOrder(panel);
     }
     order << dockTabs;
-    for (QWidget *panel : {static_cast<QWidget *>(tuning_), static_cast<QWidget *>(simControls_),
+    for (QWidget *panel : {static_cast<QWidget *>(eventList_), static_cast<QWidget *>(tuning_),
+                           static_cast<QWidget *>(simControls_),
                            static_cast<QWidget *>(inspector_), static_cast<QWidget *>(sessionList_)}) {
         order << widgets::readingOrder(panel);
     }

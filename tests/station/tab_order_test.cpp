@@ -107,9 +107,10 @@ TEST_F(TabOrder, VisitsEveryControlOnceAndReturns)
 
 TEST_F(TabOrder, FollowsTheVisualOrderOfThePanels)
 {
-    const QList<QWidget *> panels = {window->connectionBar(), window->mapPanel(), window->teleopPad(),
-                                     window->sensorPlotPanel(), window->protocolInspector(),
-                                     window->replayControls()};
+    // A replay's controls sit in the top panel under the connection bar.
+    const QList<QWidget *> panels = {window->connectionBar(), window->replayControls(), window->mapPanel(),
+                                     window->teleopPad(), window->sensorPlotPanel(), window->eventList(),
+                                     window->protocolInspector()};
     const auto panelOf = [&panels](QWidget *widget) {
         for (qsizetype i = 0; i < panels.size(); ++i) {
             if (panels[i] == widget || panels[i]->isAncestorOf(widget)) {
