@@ -138,5 +138,6 @@ TEST_F(TabOrder, FollowsTheVisualOrderOfThePanels)
     const auto at = [&visited](QWidget *widget) { return visited.indexOf(widget); };
     EXPECT_LT(at(window->sensorPlotPanel()->seriesToggle(0)), at(window->sensorPlotPanel()->seriesToggle(1)));
     EXPECT_LT(at(window->connectionBar()->closeButton()), at(window->mapPanel()->view()));
-    EXPECT_LT(at(window->mapPanel()->view()), at(window->replayControls()->playButton()));
+    // A replay's controls are in the top panel, under the connection bar.
+    EXPECT_LT(at(window->replayControls()->playButton()), at(window->mapPanel()->view()));
 }

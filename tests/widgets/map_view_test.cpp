@@ -325,11 +325,12 @@ TEST_F(MapViewTest, TheIrReadingsAreRaysFromTheMarkerAtTheMapsScale)
     EXPECT_EQ(at(-13.1, 4.5), colours.irTooNear) << "the cross where the too-near reading's range begins";
     EXPECT_EQ(at(-30, 4.5), colours.unexplored);
 
-    // Turned to face west (90 degrees counter-clockwise): the front ray
-    // points left.
+    // Turned to face west (90 degrees counter-clockwise, as the estimate
+    // takes it: within a few degrees): the front ray points left, 400 mm.
     map.addOdometry(0, 90);
     const std::vector<MapView::DrawnRay> turned = view.drawnIrRays();
     ASSERT_EQ(turned.size(), 5u);
-    EXPECT_NEAR(turned[4].line.p2().x(), centre.x() - 37, 0.01);
-    EXPECT_NEAR(turned[4].line.p2().y(), centre.y(), 0.01);
+    EXPECT_NEAR(turned[4].line.angle(), 180.0, 3.0);
+    EXPECT_NEAR(turned[4].line.length(), 40.0, 0.01);
+    EXPECT_LT(turned[4].line.p2().x(), centre.x() - 30);
 }

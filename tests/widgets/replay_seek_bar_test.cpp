@@ -1,8 +1,10 @@
 // The replay's seek bar on a recording built here with known moments: the
-// marks sit at the mode changes, the goal, the robot's silence, the decoder
-// error and the damaged record; a click anywhere on the bar moves the replay
+// marks are the recording's mission timeline, so they sit at the mode
+// changes, the goal, the robot's silence and its end, the decoder error and
+// the damaged record (and the phases inferred from the modes); a click anywhere on the bar moves the replay
 // there, forwards and backwards, and the models show the state of that time.
 #include <QFile>
+#include <algorithm>
 #include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -103,16 +105,32 @@ protected:
 
 TEST_F(SeekBar, MarksTheModeChangesTheGoalTheSilenceTheDecoderErrorAndTheDamage)
 {
+    // The marks are the recording's mission timeline, event for event (the
+    // window's event list shows the same).
+    const auto &events = replay->timeline().events().events();
+    ASSERT_EQ(controls.slider()->marks().size(), events.size());
     std::vector<std::pair<Kind, uint64_t>> marks;
+    int missionMarks = 0;
     for (const ReplayMark &mark : controls.slider()->marks()) {
-        marks.emplace_back(mark.kind, mark.timeUs);
+        const bool listed = std::any_of(events.begin(), events.end(), [&mark](const auto &event) {
+            return event.timeUs == mark.timeUs && QString::fromStdString(event.text) == mark.text;
+        });
+        EXPECT_TRUE(listed) << mark.text.toStdString() << " at " << mark.timeUs;
+        if (mark.kind == Kind::Mission) {
+            ++missionMarks; // the phases the station infers from the modes
+        } else {
+            marks.emplace_back(mark.kind, mark.timeUs);
+        }
     }
+    EXPECT_GT(missionMarks, 0);
     std::sort(marks.begin(), marks.end(), [](const auto &a, const auto &b) { return a.second < b.second; });
     const std::vector<std::pair<Kind, uint64_t>> expected = {
         {Kind::ModeChange, 0},
         {Kind::GoalFound, 1 * kSecond},
-        {Kind::ModeChange, 2 * kSecond},                  // the repeat at 2.2 s is no change
-        {Kind::LinkLoss, 5 * kSecond},                    // the last byte before the silence
+        {Kind::ModeChange, 2 * kSecond},
+        {Kind::ModeChange, 2 * kSecond + 200000},         // the report again: the timeline lists each
+        {Kind::LinkLoss, 5 * kSecond},                    // silent since the last byte before the silence
+        {Kind::LinkLoss, 8 * kSecond},                    // and back
         {Kind::DecoderError, 8 * kSecond + 500000},
         {Kind::Damage, kDamagedRecordUs + kSecond / 2}}; // the first record after the damage
     EXPECT_EQ(marks, expected);
