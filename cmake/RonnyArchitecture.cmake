@@ -10,11 +10,16 @@
 # outside the project as CMake knows them (Qt6::Core, m). A row lists what
 # the target links itself (PUBLIC and PRIVATE), not what comes through those.
 
-# ronny_may_link(<target> [<library>...]): the row of one target.
+# ronny_may_link(<target> [<library>...] [OPTIONAL <library>...]): the row
+# of one target. An OPTIONAL library is linked where it was found at build
+# time (the station builds without it).
 function(ronny_may_link target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "OPTIONAL")
+  set(required ${arg_UNPARSED_ARGUMENTS})
+  list(SORT required)
   set_property(GLOBAL APPEND PROPERTY RONNY_ARCHITECTURE_TARGETS ${target})
-  list(SORT ARGN)
-  set_property(GLOBAL PROPERTY RONNY_ARCHITECTURE_LINKS_${target} "${ARGN}")
+  set_property(GLOBAL PROPERTY RONNY_ARCHITECTURE_LINKS_${target} "${required}")
+  set_property(GLOBAL PROPERTY RONNY_ARCHITECTURE_OPTIONAL_${target} "${arg_OPTIONAL}")
 endfunction()
 
 # The generated version header, for everything that shows or records it.
@@ -32,11 +37,12 @@ ronny_may_link(ronny::model            ronny::mission ronny::recording ronny::pr
                                        Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)
 ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol ronny::version Qt6::Core)
-ronny_may_link(ronny::teleop           ronny::session Qt6::Core)
+ronny_may_link(ronny::gamepad          Qt6::Core OPTIONAL SDL2::SDL2)
+ronny_may_link(ronny::teleop           ronny::session ronny::gamepad Qt6::Core)
 ronny_may_link(ronny::widgets          ronny::session ronny::teleop ronny::link ronny::model ronny::runscore ronny::version
                                        Qt6::Gui Qt6::Widgets)
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
-                                       Qt6::Widgets)
+                                       ronny::gamepad ronny::teleop Qt6::Widgets)
 ronny_may_link(ronny-station           ronny::station)
 ronny_may_link(ronny                   ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os
                                        ronny::version)
@@ -141,6 +147,10 @@ function(ronny_check_architecture)
       endif()
     endforeach()
     list(REMOVE_DUPLICATES links)
+    get_property(optional GLOBAL PROPERTY RONNY_ARCHITECTURE_OPTIONAL_${name})
+    if(optional)
+      list(REMOVE_ITEM links ${optional})
+    endif()
     list(SORT links)
     get_property(allowed GLOBAL PROPERTY RONNY_ARCHITECTURE_LINKS_${name})
     if(NOT "${links}" STREQUAL "${allowed}")
@@ -158,6 +168,9 @@ function(ronny_check_architecture)
       continue()
     endif()
     get_property(allowed GLOBAL PROPERTY RONNY_ARCHITECTURE_LINKS_${name})
+    get_property(optional GLOBAL PROPERTY RONNY_ARCHITECTURE_OPTIONAL_${name})
+    list(APPEND allowed ${optional})
+    list(SORT allowed)
     if(NOT "${doc_LINKS_${name}}" STREQUAL "${allowed}")
       list(JOIN doc_LINKS_${name} " " doc_text)
       list(JOIN allowed " " allowed_text)

@@ -6,13 +6,15 @@ ronny_app_library(station
     station_settings.hpp station_settings.cpp
     main_window.hpp main_window.cpp
     command_line.hpp command_line.cpp
-    bundled_maze.hpp bundled_maze.cpp)
+    bundled_maze.hpp bundled_maze.cpp
+    gamepad_driving.hpp gamepad_driving.cpp
+    gamepad_menu.hpp gamepad_menu.cpp)
 # The maze a new user sees first (resources/mazes, bundled with the
 # programs; its folder: ronny::os).
 set_source_files_properties(bundled_maze.cpp PROPERTIES COMPILE_DEFINITIONS
   "RONNY_DEFAULT_MAZE_NAME=\"09-goal-far.txt\"")
 target_link_libraries(ronny_station PUBLIC ronny::widgets ronny::session ronny::link ronny::model ronny::version
-                                           Qt6::Widgets
+                                           ronny::gamepad ronny::teleop Qt6::Widgets
                                     PRIVATE ronny::os)
 
 add_executable(ronny-station main.cpp)

@@ -23,6 +23,7 @@
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
 #include "station/bundled_maze.hpp"
+#include "station/gamepad_menu.hpp"
 #include "widgets/about_dialog.hpp"
 #include "widgets/dock_on_screen.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
@@ -66,6 +67,7 @@ constexpr int kHistoryColumnMin = 420;
 
 MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     : QMainWindow(parent), settings_(settings), teleop_(new widgets::TeleopController(this, this)),
+      gamepad_(new GamepadDriving(*teleop_, this)), gamepadStatus_(new QLabel(this)),
       connection_(new widgets::ConnectionBar(this)),
       statusBar_(new widgets::LinkStatusBar(session_.models().stats(), session_.models().health(), this)),
       mapPanel_(new widgets::MapPanel(session_.models().map(), this)),
@@ -89,6 +91,15 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
     statusBar()->addPermanentWidget(statusBar_, 1);
+    // Which button is the gamepad's dead-man and what it does: shown while
+    // a gamepad is connected.
+    gamepadStatus_->setObjectName(QStringLiteral("gamepad-status"));
+    gamepadStatus_->hide();
+    statusBar()->addPermanentWidget(gamepadStatus_);
+    connect(gamepad_, &GamepadDriving::statusChanged, gamepadStatus_, [this](const QString &text) {
+        gamepadStatus_->setText(text);
+        gamepadStatus_->setVisible(!text.isEmpty());
+    });
     buildToolBars();
     buildDocks();
     buildMenus();
@@ -231,6 +242,7 @@ void MainWindow::buildMenus()
     // The controller acts on both keys itself (Space only where it is no
     // widget's own key); the shortcut here is shown, never triggered twice.
     stop->setShortcutContext(Qt::WidgetShortcut);
+    new GamepadMenu(drive, gamepad_->gamepads());
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard shortcuts"), this, [this] {

@@ -14,6 +14,7 @@
 #define RONNY_STATION_MAIN_WINDOW_HPP
 
 #include <QDockWidget>
+#include <QLabel>
 #include <QMainWindow>
 #include <QToolBar>
 
@@ -32,6 +33,7 @@
 #include "widgets/sensor_plot_panel.hpp"
 #include "widgets/session_list.hpp"
 #include "widgets/sim_controls.hpp"
+#include "station/gamepad_driving.hpp"
 #include "widgets/teleop_controller.hpp"
 #include "widgets/teleop_pad.hpp"
 #include "widgets/tuning_panel.hpp"
@@ -49,6 +51,8 @@ public:
     void startSimulatedMission();
 
     widgets::TeleopController &teleop() { return *teleop_; }
+    GamepadDriving &gamepad() { return *gamepad_; }
+    QLabel *gamepadStatus() const { return gamepadStatus_; }
     widgets::ConnectionBar *connectionBar() const { return connection_; }
     widgets::LinkStatusBar *linkStatusBar() const { return statusBar_; }
     widgets::MapPanel *mapPanel() const { return mapPanel_; }
@@ -118,6 +122,8 @@ private:
     session::Session session_;
     link::PortWatcher portWatcher_;
     widgets::TeleopController *teleop_;
+    GamepadDriving *gamepad_;
+    QLabel *gamepadStatus_;
     widgets::ConnectionBar *connection_;
     widgets::LinkStatusBar *statusBar_;
     widgets::MapPanel *mapPanel_;

@@ -3,6 +3,9 @@
 # itself. They run on Qt's offscreen platform, so no display is needed.
 # The window's helpers are tests/support's ronny_station_window_support.
 
+if(RONNY_HAVE_SDL2)
+  set(station_gamepad_test_libraries ronny_virtual_gamepad)
+endif()
 ronny_station_tests(station SERIAL
   SOURCES
     command_line_test.cpp
@@ -11,6 +14,7 @@ ronny_station_tests(station SERIAL
     teleop_test.cpp
     keyboard_safety_test.cpp
     held_through_stop_test.cpp
+    gamepad_test.cpp
     layout_test.cpp
     tab_order_test.cpp
     open_failure_test.cpp
@@ -32,7 +36,8 @@ ronny_station_tests(station SERIAL
     replay_round_trip_test.cpp
     recording_failure_test.cpp
     full_disk_test.cpp
-  LIBRARIES ronny_station_window_support ronny::version)
+  LIBRARIES ronny_station_window_support ronny::version ${station_gamepad_test_libraries})
+target_compile_definitions(station_tests PRIVATE RONNY_TEST_HAVE_SDL2=$<BOOL:${RONNY_HAVE_SDL2}>)
 # The crash-safety test runs the real program; the layout test writes its
 # renders (layout-WxH.png) into the output folder.
 add_dependencies(station_tests ronny-station)

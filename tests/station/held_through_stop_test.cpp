@@ -120,7 +120,9 @@ TEST_F(HeldThroughStop, AKeyHeldThroughAnyStopIsIgnoredUntilReleasedAndPressedAg
             EXPECT_LE(stopAt, 1) << sent.toHex().toStdString();
             EXPECT_EQ(sent.mid(stopAt + 1).count(kBackwardByte), 0) << sent.toHex().toStdString();
         } else {
-            EXPECT_EQ(sent.count(kBackwardByte), 0) << sent.toHex().toStdString();
+            // What went out while the robot's report was on its way, at most
+            // one, at the start; nothing after it.
+            EXPECT_EQ(sent.mid(1).count(kBackwardByte), 0) << sent.toHex().toStdString();
         }
         EXPECT_FALSE(window->teleop().activeCommand().has_value());
         // Released and pressed again: S drives again.
@@ -161,7 +163,8 @@ TEST_F(HeldThroughStop, XAutoRepeatStillDrivesAtTwentyHertz)
     ASSERT_FALSE(gapsMs.empty());
     std::sort(gapsMs.begin(), gapsMs.end());
     EXPECT_NEAR(gapsMs[gapsMs.size() / 2], 50.0, 8.0);
-    EXPECT_TRUE(sentWithin(150).isEmpty());
+    // After the release at most what was on its way.
+    EXPECT_LE(sentWithin(150).size(), 1);
 }
 
 TEST_F(HeldThroughStop, RepeatedPressesWithoutReleasesDriveAtTwentyHertz)

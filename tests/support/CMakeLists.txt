@@ -95,3 +95,13 @@ function(ronny_station_tests folder)
   endif()
   ronny_discover_tests(${folder}_tests PROPERTIES ${properties})
 endfunction()
+
+# ronny_virtual_gamepad: SDL's virtual joystick as a gamepad plugged in,
+# moved and unplugged by a test (tests/gamepad, tests/station); only where
+# the station was built with SDL2 (app/gamepad).
+if(RONNY_HAVE_SDL2)
+  find_package(SDL2 2.0.14 CONFIG REQUIRED)
+  add_library(ronny_virtual_gamepad STATIC virtual_gamepad.hpp virtual_gamepad.cpp)
+  target_link_libraries(ronny_virtual_gamepad PUBLIC SDL2::SDL2)
+  ronny_warnings(ronny_virtual_gamepad)
+endif()
