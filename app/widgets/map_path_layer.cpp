@@ -3,6 +3,7 @@
 #include <QPainter>
 #include <QPen>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "model/map_window.hpp"
@@ -47,7 +48,46 @@ void MapPathLayer::redraw(const pose::PoseTrack &track)
     reshapes_ = track.reshapes();
     valid_ = true;
     drawn_ = 0;
+    segmentsDrawn_.clear();
     drawFrom(track, 0);
+}
+
+void MapPathLayer::drawNewSegments(QPainter &painter, const std::vector<QPointF> &line, double pixelsPerPoint)
+{
+    // A segment's ends to the image's pixel, in either order: a segment
+    // already in the image is not drawn again.
+    const auto pixelOf = [pixelsPerPoint](const QPointF &point) {
+        // 16 bits a coordinate: far past any screen (points off the image
+        // are clipped anyway).
+        const auto bits = [](double pixel) {
+            return static_cast<uint64_t>(std::clamp<long>(std::lround(pixel), -32768, 32767) + 32768);
+        };
+        return bits(point.x() * pixelsPerPoint) << 16 | bits(point.y() * pixelsPerPoint);
+    };
+    std::vector<QPointF> piece;
+    const auto flush = [&] {
+        if (piece.size() >= 2) {
+            painter.drawPolyline(piece.data(), static_cast<int>(piece.size()));
+        }
+        piece.clear();
+    };
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+        const uint64_t from = pixelOf(line[i]);
+        const uint64_t to = pixelOf(line[i + 1]);
+        const uint64_t key = from < to ? from << 32 | to : to << 32 | from;
+        if (from == to || !segmentsDrawn_.insert(key).second) {
+            flush();
+            continue;
+        }
+        if (piece.empty()) {
+            piece.push_back(line[i]);
+        }
+        piece.push_back(line[i + 1]);
+        if (piece.size() == kPointsPerPiece) {
+            flush();
+        }
+    }
+    flush();
 }
 
 void MapPathLayer::drawFrom(const pose::PoseTrack &track, std::size_t first)
@@ -62,6 +102,7 @@ void MapPathLayer::drawFrom(const pose::PoseTrack &track, std::size_t first)
     painter.setPen(QPen(frame_.colour, std::max(2.0, frame_.cellSize / 6), Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     // Each run from the last point drawn (to join the new ones to it) on.
     std::vector<QPointF> line;
+    const double pixelsPerPoint = frame_.devicePixelRatio;
     auto run = std::upper_bound(starts.begin(), starts.end(), first);
     std::size_t begin = first;
     while (begin < points.size()) {
@@ -71,9 +112,7 @@ void MapPathLayer::drawFrom(const pose::PoseTrack &track, std::size_t first)
         for (std::size_t i = from; i < end; ++i) {
             line.push_back(toWidget(frame_, points[i].xMm, points[i].yMm));
         }
-        if (line.size() >= 2) {
-            painter.drawPolyline(line.data(), static_cast<int>(line.size()));
-        }
+        drawNewSegments(painter, line, pixelsPerPoint);
         begin = end;
         if (run != starts.end()) {
             ++run;

@@ -1,7 +1,8 @@
 // The map's path (pose::PoseTrack), drawn into an image of its own that is
 // kept between repaints: a repaint draws only the points added since the last
 // one and copies the image, so it costs the same however long the session
-// (the track's budget bounds even a full redraw). The image is drawn anew
+// (the track's budget bounds even a full redraw; a segment already drawn is
+// not drawn again). The image is drawn anew
 // when the window slides, the map is resized or restyled, or the track was
 // thinned.
 #ifndef RONNY_WIDGETS_MAP_PATH_LAYER_HPP
@@ -14,6 +15,8 @@
 #include <QSize>
 #include <cstddef>
 #include <cstdint>
+#include <unordered_set>
+#include <vector>
 
 #include "pose/pose_track.hpp"
 
@@ -46,6 +49,17 @@ public:
 private:
     void redraw(const pose::PoseTrack &track);
     void drawFrom(const pose::PoseTrack &track, std::size_t first);
+    // Draws the segments of `line` not yet in the image, as polylines of
+    // at most kPointsPerPiece points.
+    void drawNewSegments(QPainter &painter, const std::vector<QPointF> &line, double pixelsPerPoint);
+
+    // A robot's path crosses itself and runs down the same corridors again
+    // and again, and the raster engine fills a wide stroke as one polygon:
+    // the cost of one long polyline grows with its overlaps far faster than
+    // with its points (16,000 points of a walk in a small maze took 3 s as
+    // one polyline). So the image gets each segment once (to the pixel), in
+    // short pieces; with round caps the pieces draw the same line.
+    static constexpr std::size_t kPointsPerPiece = 4;
 
     QImage image_;
     Frame frame_;
@@ -53,6 +67,7 @@ private:
     std::size_t drawn_ = 0; // points of the track drawn into the image
     std::size_t lastDrawn_ = 0;
     bool valid_ = false;
+    std::unordered_set<uint64_t> segmentsDrawn_; // of the image, by their ends' pixels
 };
 
 } // namespace ronny::widgets

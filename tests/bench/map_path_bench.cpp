@@ -1,7 +1,7 @@
 // The map's path under sessions of any length (issue 29, item 2). Prints
 // figures; asserts nothing (they depend on the machine).
 //
-//   map_path_bench [--quick]
+//   map_path_bench [--quick | --stream]
 //
 // 1. Positions: 10 k, 1 M and 10 M positions (a walk through a 15 x 15
 //    maze, one square a message) into the map model: the cost of one,
@@ -12,7 +12,7 @@
 //    --quick: 10 k and 100 k.
 // 2. A position-heavy stream at ten times the link rate (3-byte positions
 //    at 115,200 bytes a second) into the whole window over a pty for 10 s
-//    (--quick: 3 s): the messages shown and not shown.
+//    (--quick: 3 s): the messages shown and not shown. --stream: only this.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -152,13 +152,17 @@ void positionStream(int seconds)
 int main(int argc, char **argv)
 {
     QApplication app(argc, argv);
-    const bool quick = argc == 2 && QLatin1String(argv[1]) == QLatin1String("--quick");
-    if (argc > 2 || (argc == 2 && !quick)) {
-        std::fprintf(stderr, "usage: map_path_bench [--quick]\n");
+    const QLatin1String option(argc == 2 ? argv[1] : "");
+    const bool quick = option == QLatin1String("--quick");
+    const bool streamOnly = option == QLatin1String("--stream");
+    if (argc > 2 || (argc == 2 && !quick && !streamOnly)) {
+        std::fprintf(stderr, "usage: map_path_bench [--quick | --stream]\n");
         return 2;
     }
-    for (long count : quick ? std::vector<long>{10000, 100000} : std::vector<long>{10000, 1000000, 10000000}) {
-        positions(count);
+    if (!streamOnly) {
+        for (long count : quick ? std::vector<long>{10000, 100000} : std::vector<long>{10000, 1000000, 10000000}) {
+            positions(count);
+        }
     }
     positionStream(quick ? 3 : 10);
     return 0;

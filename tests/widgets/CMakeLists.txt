@@ -2,6 +2,7 @@
 ronny_station_tests(widgets SERIAL
   SOURCES
     map_view_test.cpp
+    map_path_layer_test.cpp
     sensor_panel_test.cpp
     sensor_plot_test.cpp
     label_cache_test.cpp
