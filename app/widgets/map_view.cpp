@@ -6,6 +6,7 @@
 #include <QToolTip>
 #include <algorithm>
 
+#include "pose/ir_sightings.hpp"
 #include "session/session.hpp"
 #include "widgets/heading_text.hpp"
 #include "widgets/palette_colours.hpp"
@@ -26,6 +27,10 @@ MapColors::MapColors(const QPalette &palette)
     staleRobot = mixedColour(robot, unexplored, 0.65);
     robotArrow = dark ? QColor(0x10, 0x10, 0x10) : QColor(0xff, 0xff, 0xff);
     path = mixedColour(base, robot, 0.4);
+    // Magenta: apart from the walls, the path, the marker and the amber of
+    // the seen walls.
+    irRay = dark ? QColor(0xff, 0x70, 0xff) : QColor(0xb0, 0x00, 0xb0);
+    irTooNear = goal;
     // Amber: a wall, but not one the robot reported.
     seenWall = mixedColour(dark ? QColor(0xff, 0xb0, 0x30) : QColor(0xa0, 0x60, 0x00), text, 0.25);
 }
@@ -215,6 +220,9 @@ void MapView::paintEvent(QPaintEvent *)
     paintCells(painter);
     pathLayer_.paint(painter, model_.path(), pathFrame());
     paintRobot(painter);
+    // Over the marker: the side sensors' rays to the walls of a corridor
+    // lie within the robot's square.
+    paintIrRays(painter);
 }
 
 void MapView::paintCells(QPainter &painter) const
@@ -296,6 +304,95 @@ void MapView::paintRobot(QPainter &painter) const
     arrow << QPointF(0, -half) << QPointF(half * 0.8, half * 0.7) << QPointF(-half * 0.8, half * 0.7);
     painter.setBrush(colours.robotArrow);
     painter.drawPolygon(arrow);
+    painter.restore();
+}
+
+void MapView::followSensors(const model::RobotState &robot)
+{
+    sensors_ = &robot;
+    connect(&robot, &model::RobotState::changed, this, &MapView::onSensorsChanged);
+    connect(&model_, &model::MapModel::changed, this, &MapView::onSensorsChanged);
+}
+
+// The rays move with the readings (5 a second) and with the marker: repaint
+// where they were and where they are.
+void MapView::onSensorsChanged()
+{
+    QRect rays;
+    for (const DrawnRay &ray : drawnIrRays()) {
+        rays |= QRectF(ray.line.p1(), ray.line.p2()).normalized().toAlignedRect().adjusted(-6, -6, 6, 6);
+    }
+    if (rays != requestedRays_) {
+        throttle_.request(rays | requestedRays_);
+    }
+    requestedRays_ = rays;
+}
+
+std::vector<MapView::DrawnRay> MapView::drawnIrRays() const
+{
+    std::vector<DrawnRay> drawn;
+    const auto &pose = model_.pose();
+    const auto distances = sensors_ ? sensors_->distances() : std::nullopt;
+    if (!pose || !pose->headingDeg || pose->positionSource == pose::PoseSource::Unknown || !distances) {
+        return drawn;
+    }
+    const MapPathLayer::Frame frame = pathFrame();
+    for (int sensor = 0; sensor < RONNY_IR_COUNT; ++sensor) {
+        const uint16_t value = (*distances)[static_cast<std::size_t>(sensor)];
+        const model::IrReading reading = model::classifyIrReading(value);
+        const model::IrSensorInfo &info = model::irSensorInfo(sensor);
+        const double lengthMm = reading == model::IrReading::BelowRange   ? info.minimumMm
+                                : reading == model::IrReading::AboveRange ? info.maximumMm
+                                                                          : value;
+        const pose::IrRay ray = pose::irRay(*pose, sensor);
+        drawn.push_back({QLineF(MapPathLayer::toWidget(frame, ray.faceXMm, ray.faceYMm),
+                                MapPathLayer::toWidget(frame, ray.faceXMm + ray.dirX * lengthMm,
+                                                       ray.faceYMm + ray.dirY * lengthMm)),
+                         reading});
+    }
+    return drawn;
+}
+
+void MapView::paintIrRays(QPainter &painter) const
+{
+    const std::vector<DrawnRay> rays = drawnIrRays();
+    if (rays.empty()) {
+        return;
+    }
+    const MapColors colours(palette());
+    const bool stale = !staleReason().isEmpty();
+    const double width = std::max(1.5, cellSize() / 14);
+    const double mark = std::max(3.0, cellSize() / 7);
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setClipRect(QRectF(gridTopLeft(), QSizeF(cellSize() * kWindow, cellSize() * kWindow)));
+    for (const DrawnRay &ray : rays) {
+        const QColor colour = stale ? colours.staleRobot
+                              : ray.reading == model::IrReading::BelowRange ? colours.irTooNear
+                                                                            : colours.irRay;
+        painter.setPen(QPen(colour, width, ray.reading == model::IrReading::AboveRange ? Qt::DashLine : Qt::SolidLine,
+                            Qt::FlatCap));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawLine(ray.line);
+        const QPointF end = ray.line.p2();
+        const QPointF d(mark / 2, mark / 2);
+        switch (ray.reading) {
+        case model::IrReading::InRange:
+            painter.setPen(Qt::NoPen);
+            painter.setBrush(colour);
+            painter.drawEllipse(end, mark / 2, mark / 2);
+            break;
+        case model::IrReading::AboveRange:
+            painter.setPen(QPen(colour, width));
+            painter.drawEllipse(end, mark / 2, mark / 2);
+            break;
+        case model::IrReading::BelowRange:
+            painter.setPen(QPen(colour, width));
+            painter.drawLine(end - d, end + d);
+            painter.drawLine(end + QPointF(-d.x(), d.y()), end + QPointF(d.x(), -d.y()));
+            break;
+        }
+    }
     painter.restore();
 }
 

@@ -1,8 +1,8 @@
 // The seek bar of a replay: a slider over the session's length where a
 // click anywhere jumps there (not a page step, as a plain slider does), with
-// marks for the moments a replay is watched for (ReplayMark: mode changes,
-// the goal, link losses, decoder errors, damage), each drawn as a coloured
-// tick whose tool tip says what happened.
+// marks for the moments a replay is watched for (ReplayMark: the session's
+// mission timeline, the same events as the window's event list), each drawn
+// as a coloured tick whose tool tip says what happened.
 #ifndef RONNY_WIDGETS_REPLAY_SEEK_BAR_HPP
 #define RONNY_WIDGETS_REPLAY_SEEK_BAR_HPP
 

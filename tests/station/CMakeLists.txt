@@ -32,6 +32,7 @@ ronny_station_tests(station SERIAL
     killed_station_test.cpp
     live_and_replay_views_test.cpp
     sim_mission_test.cpp
+    mission_panel_test.cpp
     robot_marker_test.cpp
     replay_round_trip_test.cpp
     recording_failure_test.cpp

@@ -10,6 +10,8 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QHeaderView>
+#include <QScrollBar>
+#include <QAbstractScrollArea>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QGuiApplication>
@@ -17,9 +19,11 @@
 #include <QMenuBar>
 #include <QScreen>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "station/dock_arrangement.hpp"
 #include "station/main_window.hpp"
 #include "tests/support/event_loop.hpp"
 #include "tests/support/scanned_replay.hpp"
@@ -46,6 +50,18 @@ std::unique_ptr<MainWindow> shownWindow(TemporarySettings &settings, QSize size)
     return window;
 }
 
+// Clicks the tab of the dock `name`, as a person switches tabs (a dock
+// without a tab group is shown already).
+void clickDockTab(MainWindow &window, const char *name)
+{
+    int index = -1;
+    QTabBar *bar = dockTabBar(window, window.dock(QString::fromLatin1(name)), &index);
+    if (bar) {
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(index).center());
+    }
+    spin(20);
+}
+
 class WindowAtSize : public ::testing::TestWithParam<QSize> {
 protected:
     void SetUp() override { window = shownWindow(settings, GetParam()); }
@@ -70,15 +86,50 @@ TEST_P(WindowAtSize, EveryPanelLiesInsideTheWindow)
     EXPECT_LE(minimum.height(), 600);
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
     EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("teleop")), window.get(), "the teleop dock"));
-    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("sensors")), window.get(), "the sensors dock"));
-    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("tuning")), window.get(), "the tuning dock"));
-    EXPECT_TRUE(fullyShown(window->tuningPanel()->kpField(), window.get(), "the KP field"));
-    EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("sensor-history")), window.get(), "the plot dock"));
-    EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
     EXPECT_TRUE(fullyShown(window->linkStatusBar(), window.get(), "the link status"));
     EXPECT_TRUE(fullyShown(window->mapPanel()->view(), window.get(), "the map"));
     EXPECT_TRUE(fullyShown(window->connectionBar()->openButton(), window.get(), "the Open button"));
+    // Each dock, raised in its tab group where it has one (a laptop's
+    // single column tabs the sensors with the plot and the rest).
+    const std::pair<const char *, QWidget *> docks[] = {
+        {"sensors", window->sensorPanel()->drawing()},
+        {"sensor-history", window->sensorPlotPanel()->plot()},
+        {"tuning", window->tuningPanel()->kpField()}};
+    for (const auto &[name, inside] : docks) {
+        QDockWidget *dock = window->dock(QString::fromLatin1(name));
+        clickDockTab(*window, name);
+        EXPECT_TRUE(fullyShown(dock, window.get(), name));
+        EXPECT_TRUE(fullyShown(inside, window.get(), name));
+    }
+}
+
+namespace {
+// The share of the window's area the map's squares cover.
+double mapShare(const MainWindow &window)
+{
+    const ronny::widgets::MapView *view = window.mapPanel()->view();
+    const QPoint origin = const_cast<MainWindow &>(window).session().models().map().window().origin();
+    const int last = ronny::model::MapWindow::kWindowSize - 1;
+    const QRectF grid = view->cellRect(origin) | view->cellRect(origin + QPoint(last, last));
+    return grid.width() * grid.height() / (window.width() * static_cast<double>(window.height()));
+}
+} // namespace
+
+TEST_P(WindowAtSize, TheMapIsTheBiggestThingInTheWindow)
+{
+    const double share = mapShare(*window);
+    std::printf("map share at %dx%d: %.1f %%\n", window->width(), window->height(), 100 * share);
+    if (GetParam() == QSize(1024, 600)) {
+        EXPECT_GE(share, 0.45);
+    }
+    // No dock is bigger than the map.
+    const QSize map = window->mapPanel()->view()->size();
+    for (QDockWidget *dock : window->findChildren<QDockWidget *>()) {
+        if (dock->isVisible()) {
+            EXPECT_LT(dock->width() * dock->height(), map.width() * map.height()) << dock->objectName().toStdString();
+        }
+    }
 }
 
 TEST_P(WindowAtSize, TheRobotDrawingsTextsLieApart)
@@ -100,8 +151,76 @@ TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)
     EXPECT_TRUE(fullyShown(window->replayControls()->slider(), window.get(), "the replay slider"));
     EXPECT_TRUE(fullyShown(window->replayControls()->clockLabel(), window.get(), "the replay clock"));
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
+    clickDockTab(*window, "sensor-history"); // a tab of its own in one column
     EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
+}
+
+namespace {
+// The visible scroll areas of the window that scroll sideways.
+QStringList sidewaysScrolling(const MainWindow &window)
+{
+    QStringList found;
+    for (const QAbstractScrollArea *area : window.findChildren<QAbstractScrollArea *>()) {
+        if (area->isVisibleTo(&window) && !area->visibleRegion().isEmpty() &&
+            area->horizontalScrollBar()->isVisibleTo(&window)) {
+            const QDockWidget *dock = nullptr;
+            for (const QObject *up = area; up && !dock; up = up->parent()) {
+                dock = qobject_cast<const QDockWidget *>(up);
+            }
+            found << QStringLiteral("%1 in %2 (%3 px wide, its content %4 px)")
+                         .arg(QString::fromLatin1(area->metaObject()->className()),
+                              dock ? dock->objectName() : QStringLiteral("the window"))
+                         .arg(area->viewport()->width())
+                         .arg(area->horizontalScrollBar()->maximum() + area->viewport()->width());
+        }
+    }
+    return found;
+}
+} // namespace
+
+// Nothing scrolls sideways, on a laptop's screen or a desk's: each dock,
+// raised in its tab group, fits its width (the Sensors dock scrolled at
+// 1024 x 600 before).
+TEST_P(WindowAtSize, NoPanelScrollsSideways)
+{
+    for (const char *name : {"teleop", "sensors", "sensor-history", "events", "tuning", "simulator", "inspector",
+                             "sessions"}) {
+        clickDockTab(*window, name);
+        const QStringList found = sidewaysScrolling(*window);
+        EXPECT_TRUE(found.isEmpty()) << name << " raised: " << found.join(QStringLiteral("; ")).toStdString();
+    }
+}
+
+// The pad is a strip while the robot drives itself (the simulated robot's
+// switch to autonomous, which the control unit reports), and whole in
+// manual mode; the docks under it take and give the room.
+TEST_P(WindowAtSize, TheTeleopPadCollapsesInAutonomousMode)
+{
+    QDockWidget *teleop = window->dock(QStringLiteral("teleop"));
+    EXPECT_TRUE(window->teleopPad()->isCompact()) << "no robot to drive";
+    ASSERT_TRUE(window->session().openSimulation(QStringLiteral(RONNY_TEST_MAZE_DIR "/01-straight.txt")));
+    const ronny::model::RobotState &robot = window->session().models().robot();
+    window->simControls()->modeSwitch()->setCurrentIndex(1); // manual
+    ASSERT_TRUE(waitUntil([&] { return robot.mode() == ronny::model::RobotMode::Manual; }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return !window->teleopPad()->isCompact(); }));
+    spin(50);
+    const int whole = teleop->height();
+    EXPECT_TRUE(fullyShown(window->teleopPad()->button(ronny::session::DriveCommand::Forward), window.get(),
+                           "Forward"));
+    window->simControls()->modeSwitch()->setCurrentIndex(0); // autonomous
+    ASSERT_TRUE(waitUntil([&] { return robot.mode() == ronny::model::RobotMode::Autonomous; }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return window->teleopPad()->isCompact(); }));
+    ASSERT_TRUE(waitUntil([&] { return teleop->height() < whole * 2 / 3; }))
+        << "strip " << teleop->height() << " px, whole " << whole << " px";
+    EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "Stop in the strip"));
+    std::printf("teleop dock at %dx%d: %d px whole, %d px as a strip\n", GetParam().width(), GetParam().height(),
+                whole, teleop->height());
+    window->simControls()->modeSwitch()->setCurrentIndex(1);
+    ASSERT_TRUE(waitUntil([&] { return !window->teleopPad()->isCompact(); }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return teleop->height() >= whole * 9 / 10; })) << teleop->height() << " of " << whole;
+    EXPECT_TRUE(fullyShown(window->teleopPad()->button(ronny::session::DriveCommand::Forward), window.get(),
+                           "Forward"));
 }
 
 namespace {
@@ -131,14 +250,20 @@ void expectNoLabelCut(const QWidget &window)
 TEST_P(WindowAtSize, NoLabelIsCut)
 {
     expectNoLabelCut(*window);
-    // The map's hover text fits whole, pointing at nothing and at a square.
+    // The map's hover text fits whole, pointing at nothing and at a square;
+    // where the footer would cost the map room, the map's tooltip says it.
     const ronny::widgets::ElidedLabel *hover = window->mapPanel()->hoverLabel();
-    EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
+    const bool footer = window->mapPanel()->showsFooter();
+    EXPECT_TRUE(!footer || !hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
     ronny::widgets::MapView *map = window->mapPanel()->view();
     QTest::mouseMove(map, map->cellRect(QPoint(16, 16)).center().toPoint());
     ASSERT_TRUE(waitUntil([&] { return hover->text().startsWith(QStringLiteral("x 16, y 16")); }))
         << hover->text().toStdString();
-    EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
+    if (footer) {
+        EXPECT_FALSE(hover->isElided()) << hover->text().toStdString() << " in " << hover->width() << " px";
+    } else {
+        EXPECT_EQ(map->toolTip(), hover->text());
+    }
     // A link's texts in the status bar: the longest it shows.
     ASSERT_TRUE(openScannedReplay(window->session(), QStringLiteral(RONNY_TEST_SAMPLE_RECORDING)));
     ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
@@ -231,7 +356,8 @@ TEST(WindowLayout, TheViewMenuHidesAndShowsEveryDockAndResetLayoutRestoresThem)
         dock->toggleViewAction()->trigger();
         EXPECT_TRUE(dock->isHidden()) << name.toStdString();
     }
-    EXPECT_TRUE(view->actions().contains(window.connectionToolBar()->toggleViewAction()));
+    // The top panel (the connection bar) is part of the window, always shown.
+    EXPECT_FALSE(view->actions().contains(window.dock(QStringLiteral("top"))->toggleViewAction()));
     EXPECT_TRUE(view->actions().contains(window.replayToolBar()->toggleViewAction()));
     window.dock(QStringLiteral("sensors"))->setFloating(true);
     window.resetLayout();

@@ -107,9 +107,10 @@ TEST_F(TabOrder, VisitsEveryControlOnceAndReturns)
 
 TEST_F(TabOrder, FollowsTheVisualOrderOfThePanels)
 {
-    const QList<QWidget *> panels = {window->connectionBar(), window->mapPanel(), window->teleopPad(),
-                                     window->sensorPlotPanel(), window->protocolInspector(),
-                                     window->replayControls()};
+    // A replay's controls sit in the top panel under the connection bar.
+    const QList<QWidget *> panels = {window->connectionBar(), window->replayControls(), window->mapPanel(),
+                                     window->teleopPad(), window->sensorPlotPanel(), window->eventList(),
+                                     window->protocolInspector()};
     const auto panelOf = [&panels](QWidget *widget) {
         for (qsizetype i = 0; i < panels.size(); ++i) {
             if (panels[i] == widget || panels[i]->isAncestorOf(widget)) {
@@ -137,5 +138,6 @@ TEST_F(TabOrder, FollowsTheVisualOrderOfThePanels)
     const auto at = [&visited](QWidget *widget) { return visited.indexOf(widget); };
     EXPECT_LT(at(window->sensorPlotPanel()->seriesToggle(0)), at(window->sensorPlotPanel()->seriesToggle(1)));
     EXPECT_LT(at(window->connectionBar()->closeButton()), at(window->mapPanel()->view()));
-    EXPECT_LT(at(window->mapPanel()->view()), at(window->replayControls()->playButton()));
+    // A replay's controls are in the top panel, under the connection bar.
+    EXPECT_LT(at(window->replayControls()->playButton()), at(window->mapPanel()->view()));
 }
