@@ -27,5 +27,5 @@ ronny_app_library(link
     replay_link.hpp replay_link.cpp
     session_recorder.hpp session_recorder.cpp
     port_watcher.hpp port_watcher.cpp)
-target_link_libraries(ronny_link PUBLIC ronny::protocol_cpp ronny::recording ronny::sim
+target_link_libraries(ronny_link PUBLIC ronny::protocol_cpp ronny::recording ronny::mission ronny::sim
                                         Qt6::Core Qt6::SerialPort)

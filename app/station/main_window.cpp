@@ -23,6 +23,7 @@
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
 #include "station/bundled_maze.hpp"
+#include "station/gamepad_menu.hpp"
 #include "widgets/about_dialog.hpp"
 #include "widgets/dock_on_screen.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
@@ -62,10 +63,33 @@ constexpr int kDrivingColumnMax = 320;
 // The history column never gets less than this; the map takes the rest up
 // to a square.
 constexpr int kHistoryColumnMin = 420;
+// One column (below DockColumns::Two's width) is at least this wide: the
+// plot's buttons and the tuning fields in a row.
+constexpr int kOneColumnMin = 430;
+// A dock's title bar and frame around its panel.
+constexpr int kDockChrome = 36;
+// The splitter between docks and between the docks and the map.
+constexpr int kDockSeparator = 6;
+// The saved layouts of this arrangement (the top panel, no tool bar at the
+// top): those of the earlier one are not restored.
+constexpr int kLayoutVersion = 2;
+
+// A dock that is part of the window's frame: no title bar, cannot be
+// closed, moved or floated.
+QDockWidget *makeFixedDock(QMainWindow *window, const QString &title, const QString &name, QWidget *content)
+{
+    auto *widget = new QDockWidget(title, window);
+    widget->setObjectName(name);
+    widget->setWidget(content);
+    widget->setFeatures(QDockWidget::NoDockWidgetFeatures);
+    widget->setTitleBarWidget(new QWidget(widget));
+    return widget;
+}
 } // namespace
 
 MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     : QMainWindow(parent), settings_(settings), teleop_(new widgets::TeleopController(this, this)),
+      gamepad_(new GamepadDriving(*teleop_, this)), gamepadStatus_(new QLabel(this)),
       connection_(new widgets::ConnectionBar(this)),
       statusBar_(new widgets::LinkStatusBar(session_.models().stats(), session_.models().health(), this)),
       mapPanel_(new widgets::MapPanel(session_.models().map(), this)),
@@ -75,7 +99,8 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
       replayControls_(new widgets::ReplayControls(this)),
       plotPanel_(new widgets::SensorPlotPanel(session_.models().history(), this)),
       inspector_(new widgets::ProtocolInspector(session_.models().log(), this)),
-      sessionList_(new widgets::SessionList(this)), banner_(new widgets::BannerArea(this)),
+      sessionList_(new widgets::SessionList(this)), missionStrip_(new widgets::MissionStrip(this)),
+      eventList_(new widgets::EventTimelineView(this)), banner_(new widgets::BannerArea(this)),
       openFailure_(new widgets::MessageBanner(this))
 {
     setWindowTitle(tr("Ronny ground station"));
@@ -89,7 +114,15 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
     statusBar()->addPermanentWidget(statusBar_, 1);
-    buildToolBars();
+    // Which button is the gamepad's dead-man and what it does: shown while
+    // a gamepad is connected.
+    gamepadStatus_->setObjectName(QStringLiteral("gamepad-status"));
+    gamepadStatus_->hide();
+    statusBar()->addPermanentWidget(gamepadStatus_);
+    connect(gamepad_, &GamepadDriving::statusChanged, gamepadStatus_, [this](const QString &text) {
+        gamepadStatus_->setText(text);
+        gamepadStatus_->setVisible(!text.isEmpty());
+    });
     buildDocks();
     buildMenus();
     setAcceptDrops(true);
@@ -117,6 +150,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
         session_.setKeepMapOnNewLink(keep);
     });
     mapPanel_->view()->followSession(session_);
+    mapPanel_->view()->followSensors(session_.models().robot());
     tuning_->followRobot(session_.models().tuning());
     tuning_->followTestRun(session_.models().testRun());
     // Gain sets are the user's data: beside the sessions, in the data folder.
@@ -124,6 +158,16 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
                                   .filePath(QStringLiteral("gain-sets")));
     connect(&session_.models().robot(), &model::RobotState::modeChanged, simControls_,
             &widgets::SimControls::showReportedMode);
+    connect(&session_.models().robot(), &model::RobotState::modeChanged, this, &MainWindow::shapeTeleopPad);
+    connect(teleopPad_, &widgets::TeleopPad::compactChanged, this, &MainWindow::fitTeleopDock);
+    connect(&session_.models().mission(), &model::MissionModel::changed, this, &MainWindow::showMissionStatus);
+    connect(&session_.models().mission(), &model::MissionModel::changed, this, &MainWindow::showEvents);
+    connect(eventList_, &widgets::EventTimelineView::seekRequested, this, [this](quint64 timeUs) {
+        if (link::ReplayLink *replay = session_.replay()) {
+            replay->seek(timeUs);
+        }
+    });
+    connect(&session_.models().health(), &model::LinkHealth::healthChanged, this, &MainWindow::showLinkHealth);
 
     mapPanel_->view()->setFocus();
     restoreLayout();
@@ -163,22 +207,33 @@ void MainWindow::connectSession()
             [this](const QString &reason) { statusBar()->showMessage(tr("Not recording: %1").arg(reason)); });
 }
 
-void MainWindow::buildToolBars()
+// The connection bar, the mission strip and, while a replay is open, its
+// controls: at the top of the right column, always shown.
+QWidget *MainWindow::buildTopPanel()
 {
-    connectionToolBar_ = addToolBar(tr("Connection"));
-    connectionToolBar_->setObjectName(QStringLiteral("connection-toolbar"));
-    connectionToolBar_->addWidget(connection_);
-    replayToolBar_ = new QToolBar(tr("Replay"), this);
+    auto *panel = new QWidget(this);
+    replayToolBar_ = new QToolBar(tr("Replay"), panel);
     replayToolBar_->setObjectName(QStringLiteral("replay-toolbar"));
+    replayToolBar_->setMovable(false);
     replayToolBar_->addWidget(replayControls_);
-    addToolBar(Qt::BottomToolBarArea, replayToolBar_);
     replayToolBar_->hide();
     replayToolBar_->toggleViewAction()->setEnabled(false); // only while a replay is open
+    auto *layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(connection_);
+    layout->addWidget(missionStrip_);
+    layout->addWidget(replayToolBar_);
+    return panel;
 }
 
 void MainWindow::buildDocks()
 {
-    QDockWidget *teleop = makeDock(this, tr("Manual driving"), QStringLiteral("teleop"), scrolled(teleopPad_));
+    QWidget *pad = scrolled(teleopPad_);
+    // As low as the strip (a scroll area would keep its own minimum, about
+    // three lines): the sensors under it get the rest.
+    pad->setMinimumHeight(1);
+    QDockWidget *teleop = makeDock(this, tr("Manual driving"), QStringLiteral("teleop"), pad);
     QDockWidget *sensors = makeDock(this, tr("Sensors"), QStringLiteral("sensors"), scrolled(sensorPanel_));
     QDockWidget *tuning = makeDock(this, tr("Tuning"), QStringLiteral("tuning"), scrolled(tuning_));
     QDockWidget *simulator =
@@ -187,23 +242,31 @@ void MainWindow::buildDocks()
         makeDock(this, tr("Sensor history"), QStringLiteral("sensor-history"), scrolled(plotPanel_));
     QDockWidget *inspector = makeDock(this, tr("Inspector"), QStringLiteral("inspector"), inspector_);
     QDockWidget *sessions = makeDock(this, tr("Sessions"), QStringLiteral("sessions"), sessionList_);
-    docks_ = {teleop, sensors, tuning, simulator, history, inspector, sessions};
+    QDockWidget *events = makeDock(this, tr("Events"), QStringLiteral("events"), eventList_);
+    QDockWidget *top = makeFixedDock(this, tr("Robot"), QStringLiteral("top"), buildTopPanel());
+    docks_ = {top, teleop, sensors, events, tuning, simulator, history, inspector, sessions};
 
-    // The right area reaches down to the status bar: the driving column
-    // keeps the window's whole height.
+    // The right area reaches up to the menu and down to the status bar: the
+    // map keeps the window's whole height.
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     setDockOptions(dockOptions() | QMainWindow::AllowTabbedDocks | QMainWindow::AnimatedDocks);
-    addDockWidget(Qt::RightDockWidgetArea, teleop);
-    splitDockWidget(teleop, history, Qt::Horizontal);
-    splitDockWidget(teleop, sensors, Qt::Vertical);
-    splitDockWidget(history, tuning, Qt::Vertical);
-    tabifyDockWidget(tuning, simulator);
-    tabifyDockWidget(simulator, inspector);
-    tabifyDockWidget(inspector, sessions);
-    tuning->raise();
+    arrangedColumns_ = dockColumnsFor(screenSize());
+    arrangeDocks(*this, stationDocks(), arrangedColumns_);
     connect(sessionList_, &widgets::SessionList::replayRequested, &session_, &session::Session::openReplay);
     connect(sessionList_, &widgets::SessionList::compareRequested, this, &MainWindow::compareRuns);
-    defaultState_ = saveState();
+}
+
+StationDocks MainWindow::stationDocks() const
+{
+    StationDocks docks;
+    docks.top = dock(QStringLiteral("top"));
+    docks.teleop = dock(QStringLiteral("teleop"));
+    docks.sensors = dock(QStringLiteral("sensors"));
+    docks.history = dock(QStringLiteral("sensor-history"));
+    docks.tabs = {dock(QStringLiteral("events")), dock(QStringLiteral("tuning")), dock(QStringLiteral("simulator")), dock(QStringLiteral("inspector")),
+                  dock(QStringLiteral("sessions"))};
+    return docks;
 }
 
 void MainWindow::buildMenus()
@@ -217,13 +280,22 @@ void MainWindow::buildMenus()
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget *each : std::as_const(docks_)) {
-        view->addAction(each->toggleViewAction());
+        if (each->features() & QDockWidget::DockWidgetClosable) {
+            view->addAction(each->toggleViewAction());
+        }
     }
     view->addSeparator();
-    view->addAction(connectionToolBar_->toggleViewAction());
     view->addAction(replayToolBar_->toggleViewAction());
     view->addSeparator();
     view->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+
+    // The map's own controls, also where its footer is not shown.
+    QMenu *map = menuBar()->addMenu(tr("&Map"));
+    map->addAction(tr("&Reset map"), mapPanel_->resetButton(), &QPushButton::click);
+    QAction *keep = map->addAction(tr("&Keep map on new link"));
+    keep->setCheckable(true);
+    connect(keep, &QAction::toggled, mapPanel_->keepMapBox(), &QCheckBox::setChecked);
+    connect(mapPanel_->keepMapBox(), &QCheckBox::toggled, keep, &QAction::setChecked);
 
     QMenu *drive = menuBar()->addMenu(tr("&Drive"));
     QAction *stop = drive->addAction(tr("&Stop"), teleop_, &widgets::TeleopController::stop);
@@ -231,6 +303,7 @@ void MainWindow::buildMenus()
     // The controller acts on both keys itself (Space only where it is no
     // widget's own key); the shortcut here is shown, never triggered twice.
     stop->setShortcutContext(Qt::WidgetShortcut);
+    new GamepadMenu(drive, gamepad_->gamepads());
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard shortcuts"), this, [this] {
@@ -243,10 +316,11 @@ void MainWindow::buildMenus()
     });
 }
 
-// Tab follows the eye: the connection bar, the map, the driving column top
-// to bottom (the sensors have no controls), the history column top to
-// bottom (the plot, then the tabs under it), then a replay's controls. Built once the
-// panels are laid out (reading order needs their geometry).
+// Tab follows the eye: the top panel (the connection bar, a replay's
+// controls), the map, the driving column top to bottom (the sensors have no
+// controls), the history column top to bottom (the plot, then the tabs under
+// it). Built once the panels are laid out (reading order needs their
+// geometry).
 void MainWindow::buildTabOrder()
 {
     // The tab bars of tabbed docks come before the docks they switch:
@@ -258,14 +332,15 @@ void MainWindow::buildTabOrder()
         }
     }
     QList<QWidget *> order;
-    for (QWidget *panel : {static_cast<QWidget *>(connection_), static_cast<QWidget *>(mapPanel_),
-                           static_cast<QWidget *>(teleopPad_), static_cast<QWidget *>(plotPanel_)}) {
+    for (QWidget *panel : {static_cast<QWidget *>(connection_), static_cast<QWidget *>(replayControls_),
+                           static_cast<QWidget *>(mapPanel_), static_cast<QWidget *>(teleopPad_),
+                           static_cast<QWidget *>(plotPanel_)}) {
         order << widgets::readingOrder(panel);
     }
     order << dockTabs;
-    for (QWidget *panel : {static_cast<QWidget *>(tuning_), static_cast<QWidget *>(simControls_),
-                           static_cast<QWidget *>(inspector_), static_cast<QWidget *>(sessionList_),
-                           static_cast<QWidget *>(replayControls_)}) {
+    for (QWidget *panel : {static_cast<QWidget *>(eventList_), static_cast<QWidget *>(tuning_),
+                           static_cast<QWidget *>(simControls_),
+                           static_cast<QWidget *>(inspector_), static_cast<QWidget *>(sessionList_)}) {
         order << widgets::readingOrder(panel);
     }
     for (qsizetype i = 1; i < order.size(); ++i) {
@@ -275,33 +350,103 @@ void MainWindow::buildTabOrder()
 
 void MainWindow::resetLayout()
 {
-    for (QDockWidget *each : std::as_const(docks_)) {
-        each->setFloating(false);
-    }
-    restoreState(defaultState_);
+    arrangeDocks(*this, stationDocks(), dockColumnsFor(size()));
+    arrangedColumns_ = dockColumnsFor(size());
     replayToolBar_->setVisible(replayControls_->isAttached());
     defaultSizesPending_ = true;
     applyDefaultSizes();
 }
 
-// Column widths: the driving column as wide as the pad needs, the map as
-// wide as it is high (it is square), the history column the rest. Heights:
-// the pad its own, the sensors the rest; the plot over half of its column.
+// The map as wide as it is high (it is square) and as high as the window
+// allows; the docks the rest of the width. Two columns: driving as wide as
+// the pad needs, history the rest; the pad its own height, the sensors the
+// rest; the plot over half of its column. One column: the top panel and the
+// pad their own heights, the tabs the rest.
 void MainWindow::applyDefaultSizes()
 {
+    const DockColumns columns = dockColumnsFor(size());
+    if (columns != arrangedColumns_) {
+        arrangeDocks(*this, stationDocks(), columns);
+        arrangedColumns_ = columns;
+    }
+    QDockWidget *top = dock(QStringLiteral("top"));
     QDockWidget *teleop = dock(QStringLiteral("teleop"));
     QDockWidget *sensors = dock(QStringLiteral("sensors"));
     QDockWidget *history = dock(QStringLiteral("sensor-history"));
     QDockWidget *tabs = dock(QStringLiteral("tuning"));
-    const int drivingWidth = std::clamp(sensorPanel_->minimumSizeHint().width() + 24, kDrivingColumnMin, kDrivingColumnMax);
-    const int mapSide = std::max(0, centralWidget()->height());
-    const int historyWidth = std::max(kHistoryColumnMin, width() - drivingWidth - mapSide - 16);
-    resizeDocks({teleop, history}, {drivingWidth, historyWidth}, Qt::Horizontal);
-    const int columnHeight = std::max(2, teleop->height() + sensors->height());
-    const int padHeight = std::min(teleopPad_->heightForWidth(drivingWidth - 24) + 36, columnHeight * 55 / 100);
-    resizeDocks({teleop, sensors}, {padHeight, columnHeight - padHeight}, Qt::Vertical);
-    const int historyHeight = std::max(2, history->height() + tabs->height());
-    resizeDocks({history, tabs}, {historyHeight * 55 / 100, historyHeight * 45 / 100}, Qt::Vertical);
+    const QMargins margins = centralWidget()->layout()->contentsMargins();
+    const int mapSide = std::max(0, centralWidget()->height() - margins.top() - margins.bottom());
+    const int rightWidth = width() - mapSide - margins.left() - margins.right() - kDockSeparator;
+    if (columns == DockColumns::One) {
+        resizeDocks({top}, {std::max(kOneColumnMin, rightWidth)}, Qt::Horizontal);
+    } else {
+        const int drivingWidth =
+            std::clamp(sensorPanel_->minimumSizeHint().width() + 24, kDrivingColumnMin, kDrivingColumnMax);
+        const int historyWidth = std::max(kHistoryColumnMin, rightWidth - drivingWidth - kDockSeparator);
+        resizeDocks({teleop, history}, {drivingWidth, historyWidth}, Qt::Horizontal);
+    }
+    const int areaHeight = top->height() + teleop->height() + sensors->height() + 2 * kDockSeparator;
+    const int topHeight = top->minimumSizeHint().height();
+    const int padHeight = std::min(teleopPadHeight(), (areaHeight - topHeight) * 55 / 100);
+    resizeDocks({top, teleop, sensors}, {topHeight, padHeight, std::max(2, areaHeight - topHeight - padHeight)},
+                Qt::Vertical);
+    if (columns == DockColumns::Two) {
+        const int historyHeight = std::max(2, history->height() + tabs->height());
+        resizeDocks({history, tabs}, {historyHeight * 60 / 100, historyHeight * 40 / 100}, Qt::Vertical);
+    }
+    fitTopPanel(); // the panel's and the pad's own heights, now that the widths are known
+}
+
+// What the teleop dock needs for the pad at its width: all of it whole, one
+// row as a strip.
+int MainWindow::teleopPadHeight() const
+{
+    const QDockWidget *teleop = dock(QStringLiteral("teleop"));
+    // The dock's title bar and frame as laid out (before: an estimate).
+    const int chrome = teleop->widget()->height() > 0 ? teleop->height() - teleop->widget()->height() : kDockChrome;
+    // The strip wraps nothing: no height for width, its own hint.
+    const int pad = std::max(teleopPad_->heightForWidth(std::max(kDrivingColumnMin, teleop->width()) - 24),
+                             teleopPad_->minimumSizeHint().height());
+    return pad + chrome;
+}
+
+// The pad is a strip where its buttons can do nothing: while the robot
+// reports autonomous mode, in a replay (which drives nothing), with no link
+// open; it is whole wherever driving is allowed (manual mode, or a robot
+// that has not said yet).
+void MainWindow::shapeTeleopPad() { teleopPad_->setCompact(!session_.driveRefusal().isEmpty()); }
+
+// The pad changed between whole and strip: its dock follows, the sensors
+// (or the tabs) under it take or give the difference.
+void MainWindow::fitTeleopDock()
+{
+    QDockWidget *teleop = dock(QStringLiteral("teleop"));
+    QDockWidget *below = dock(QStringLiteral("sensors"));
+    if (teleop->isFloating() || below->isFloating() || !teleop->isVisible()) {
+        return;
+    }
+    const int both = teleop->height() + below->height();
+    const int pad = std::min(teleopPadHeight(), both * 55 / 100);
+    resizeDocks({teleop, below}, {pad, std::max(2, both - pad)}, Qt::Vertical);
+}
+
+// The top panel as high as its content (a replay's controls come and go);
+// the pad keeps its height, the docks under it take or give the rest.
+void MainWindow::fitTopPanel()
+{
+    QDockWidget *top = dock(QStringLiteral("top"));
+    if (!top->isVisible()) {
+        return;
+    }
+    // No higher than its content at its width (the strip flows into more
+    // rows when narrow): what the dock area has beyond goes to the docks
+    // below, never into gaps between the panel's rows.
+    QWidget *panel = top->widget();
+    const int needed = panel->hasHeightForWidth() ? panel->heightForWidth(panel->width())
+                                                  : panel->minimumSizeHint().height();
+    panel->setMaximumHeight(std::max(needed, panel->minimumSizeHint().height()));
+    resizeDocks({top}, {panel->maximumHeight()}, Qt::Vertical);
+    fitTeleopDock();
 }
 
 QSize MainWindow::screenSize() const
@@ -315,9 +460,11 @@ QSize MainWindow::screenSize() const
 void MainWindow::restoreLayout()
 {
     const QSize size = screenSize();
-    layoutRestored_ = restoreGeometry(settings_.windowGeometry(size)) && restoreState(settings_.windowState(size));
+    layoutRestored_ =
+        restoreGeometry(settings_.windowGeometry(size)) && restoreState(settings_.windowState(size), kLayoutVersion);
     if (!layoutRestored_) {
-        restoreState(defaultState_);
+        arrangeDocks(*this, stationDocks(), dockColumnsFor(size));
+        arrangedColumns_ = dockColumnsFor(size);
         // A laptop's screen is used whole; a big one leaves room around.
         resize(size.width() > 1920 ? size * 9 / 10 : size);
         defaultSizesPending_ = true;
@@ -333,6 +480,9 @@ void MainWindow::resizeEvent(QResizeEvent *event)
     QMainWindow::resizeEvent(event);
     if (defaultSizesPending_ && isVisible()) {
         applyDefaultSizes();
+    }
+    if (isVisible()) {
+        QTimer::singleShot(0, this, &MainWindow::fitTopPanel); // the strip's rows follow the width
     }
 }
 
@@ -355,6 +505,9 @@ void MainWindow::showEvent(QShowEvent *event)
     if (defaultSizesPending_) {
         applyDefaultSizes();
     }
+    // The top panel and the pad's dock once they are laid out: the default
+    // sizes knew only estimates.
+    QTimer::singleShot(0, this, &MainWindow::fitTopPanel);
 }
 
 void MainWindow::chooseReplayFile()
@@ -392,6 +545,15 @@ void MainWindow::showLink(link::Link *current)
     replayControls_->attach(nullptr);
     replayToolBar_->hide();
     replayToolBar_->toggleViewAction()->setEnabled(false);
+    connection_->setSecondRowShown(!qobject_cast<link::ReplayLink *>(current));
+    shapeTeleopPad();
+    showLinkHealth();
+    showMissionStatus();
+    eventList_->clearEvents();
+    eventList_->setSeekable(false);
+    eventList_->setNow(std::nullopt);
+    showEvents();
+    QTimer::singleShot(0, this, &MainWindow::fitTopPanel); // once the panel's layout knows
     if (!current) {
         sessionList_->setCurrentRecording(QString()); // the file is complete: list it as such
         // The Robot field said what was replayed: that is no port to open.
@@ -419,6 +581,7 @@ void MainWindow::showLink(link::Link *current)
         replayShown_ = replay->whatIsReplayed();
         connection_->setPortText(replayShown_);
         replayControls_->attach(replay);
+        showReplayEvents(replay);
         replayToolBar_->toggleViewAction()->setEnabled(true);
         replayToolBar_->show();
     }
@@ -467,6 +630,7 @@ void MainWindow::updateSendingPermission()
 {
     teleop_->setBlockedReason(session_.driveRefusal());
     tuning_->setSendingEnabled(session_.canSend());
+    shapeTeleopPad();
 }
 
 void MainWindow::compareRuns(const QStringList &paths)
@@ -479,7 +643,48 @@ void MainWindow::compareRuns(const QStringList &paths)
     runOverlay_->raise();
 }
 
-void MainWindow::saveLayout() { settings_.setWindowLayout(screenSize(), saveGeometry(), saveState()); }
+// A replay's strip follows its clock: the model's status is as of the
+// latest event played.
+void MainWindow::showMissionStatus() { missionStrip_->showStatus(session_.models().mission().status()); }
+
+// Live: the session's own timeline as it grows (a burst raises the count
+// of an event already listed). A replay lists its whole recording instead
+// (showReplayEvents).
+void MainWindow::showEvents()
+{
+    if (!session_.replay()) {
+        eventList_->showTimeline(session_.models().mission().timeline());
+    }
+}
+
+// The recording's timeline from the replay's scan, the same events as the
+// seek bar's marks; the events still to come are faint.
+void MainWindow::showReplayEvents(link::ReplayLink *replay)
+{
+    eventList_->clearEvents();
+    eventList_->setSeekable(true);
+    const auto listAll = [this, replay] {
+        eventList_->showTimeline(replay->timeline().events());
+        eventList_->setNow(replay->positionUs());
+    };
+    if (replay->isScanned()) {
+        listAll();
+    } else {
+        connect(replay, &link::ReplayLink::scanned, eventList_, listAll);
+    }
+    connect(replay, &link::ReplayLink::positionChanged, eventList_,
+            [this](quint64 timeUs) { eventList_->setNow(timeUs); });
+}
+
+void MainWindow::showLinkHealth()
+{
+    missionStrip_->showLink(session_.models().health().health(), session_.replay() != nullptr);
+}
+
+void MainWindow::saveLayout()
+{
+    settings_.setWindowLayout(screenSize(), saveGeometry(), saveState(kLayoutVersion));
+}
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {

@@ -11,10 +11,14 @@
 
 #include <QColor>
 #include <QWidget>
+#include <QLineF>
 #include <optional>
+#include <vector>
 
+#include "model/ir_sensors.hpp"
 #include "model/link_health.hpp"
 #include "model/map_model.hpp"
+#include "model/robot_state.hpp"
 #include "widgets/map_path_layer.hpp"
 #include "widgets/paint_throttle.hpp"
 
@@ -39,6 +43,8 @@ struct MapColors {
     QColor staleRobot; // the robot colour, greyed: where it was
     QColor robotArrow;
     QColor path; // a faint robot colour
+    QColor irRay;     // the IR readings drawn from the marker
+    QColor irTooNear; // a reading below the sensor's range
     QColor grid;
 };
 
@@ -56,6 +62,20 @@ public:
     // The marker's tooltip: where the robot is, where that came from, and
     // why it is grey if it is. Empty when no pose is known.
     QString markerToolTip() const;
+    // Draws the robot's five IR readings as rays from its sensors, placed by
+    // the trusted pose (pose::irRay, the mounts of the robot's body), in
+    // the map's scale (a square is 400 mm): a reading in range reaches the
+    // wall seen (a dot there), one above the range the range's end (dashed,
+    // an open ring: nothing within it), one below the range its start (the
+    // warning colour, a cross: too near to measure). None while the position
+    // or the heading is not known.
+    void followSensors(const model::RobotState &robot);
+    struct DrawnRay {
+        QLineF line; // widget coordinates, from the sensor's face
+        model::IrReading reading;
+    };
+    // The rays as drawn now (empty: none).
+    std::vector<DrawnRay> drawnIrRays() const;
 
     // The widget rectangle of a map cell (empty when outside the window).
     QRectF cellRect(QPoint cell) const;
@@ -89,6 +109,8 @@ private:
     MapPathLayer::Frame pathFrame() const;
     void paintCells(QPainter &painter) const;
     void paintRobot(QPainter &painter) const;
+    void paintIrRays(QPainter &painter) const;
+    void onSensorsChanged();
     void setHovered(std::optional<QPoint> cell);
     void onModelChanged();
     void onStalenessChanged();
@@ -103,6 +125,8 @@ private:
     QRect requestedMarker_; // where the marker was when last asked to repaint
     std::optional<double> requestedHeading_; // and which way it pointed
     QString shownStaleReason_;
+    const model::RobotState *sensors_ = nullptr;
+    QRect requestedRays_; // where the rays were when last asked to repaint
 };
 
 } // namespace ronny::widgets

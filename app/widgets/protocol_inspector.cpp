@@ -43,6 +43,10 @@ ProtocolInspector::ProtocolInspector(model::ProtocolLog &log, QWidget *parent)
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->verticalHeader()->hide();
     table_->horizontalHeader()->setStretchLastSection(true);
+    // The fields column takes what is left (its text elided; the hex view
+    // under the table has the whole frame): the table never scrolls
+    // sideways, also in the 436 px of a 1024 x 600 window's dock.
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     table_->horizontalHeader()->setSectionResizeMode(model::ProtocolLog::TypeColumn, QHeaderView::Fixed);
     hex_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     hex_->setFont(QFont(QStringLiteral("monospace")));

@@ -281,3 +281,56 @@ TEST_F(MapViewTest, WallsTheStationSawHaveAColourOfTheirOwn)
     map.markWall(QPoint(16, 15)); // now the robot's own
     EXPECT_EQ(cornerColour(render(view), view, QPoint(16, 15)), colours.wall);
 }
+
+// The five IR readings as rays from the marker, placed by the 2015 robot's
+// sensor mounts (45 mm ahead of and 60 mm left or right of the axle's
+// middle for the front side sensors, 45 mm behind for the rear ones, the
+// long-range sensor 30 mm behind it, looking ahead) at the map's scale of
+// 400 mm a square: at 40 px a square, 10 mm a pixel.
+TEST_F(MapViewTest, TheIrReadingsAreRaysFromTheMarkerAtTheMapsScale)
+{
+    view.resize(17 * 40, 17 * 40);
+    RobotState robot;
+    view.followSensors(robot);
+    EXPECT_TRUE(view.drawnIrRays().empty()) << "no readings, no rays";
+    map.markDrivable(QPoint(16, 16));
+    map.moveRobot(QPoint(16, 16)); // facing north
+    // left rear too near, left front a wall 200 mm away, right front
+    // nothing within range, right rear 150 mm, front 400 mm.
+    robot.setDistances({RONNY_IR_BELOW_RANGE, 200, RONNY_IR_ABOVE_RANGE, 150, 400});
+    const std::vector<MapView::DrawnRay> rays = view.drawnIrRays();
+    ASSERT_EQ(rays.size(), 5u);
+    const QPointF centre = view.cellRect(QPoint(16, 16)).center();
+    const auto expectRay = [&](int sensor, QPointF from, QPointF to, IrReading reading) {
+        const MapView::DrawnRay &ray = rays[static_cast<std::size_t>(sensor)];
+        EXPECT_NEAR(ray.line.p1().x(), centre.x() + from.x(), 0.01) << sensor;
+        EXPECT_NEAR(ray.line.p1().y(), centre.y() + from.y(), 0.01) << sensor;
+        EXPECT_NEAR(ray.line.p2().x(), centre.x() + to.x(), 0.01) << sensor;
+        EXPECT_NEAR(ray.line.p2().y(), centre.y() + to.y(), 0.01) << sensor;
+        EXPECT_EQ(ray.reading, reading) << sensor;
+    };
+    // West is left, north is up; a pixel is 10 mm.
+    expectRay(0, {-6, 4.5}, {-6 - 7.1, 4.5}, IrReading::BelowRange);  // to the range's start, 71 mm
+    expectRay(1, {-6, -4.5}, {-26, -4.5}, IrReading::InRange);
+    expectRay(2, {6, -4.5}, {6 + 30.4, -4.5}, IrReading::AboveRange); // to the range's end, 304 mm
+    expectRay(3, {6, 4.5}, {21, 4.5}, IrReading::InRange);
+    expectRay(4, {0, 3}, {0, -37}, IrReading::InRange);
+
+    const QImage image = render(view);
+    const MapColors colours(view.palette());
+    const auto at = [&](double dx, double dy) { return image.pixelColor((centre + QPointF(dx, dy)).toPoint()); };
+    EXPECT_EQ(at(-24, -5), colours.irRay) << "the left front ray, over the unexplored square west";
+    EXPECT_EQ(at(0, -30), colours.irRay) << "the front ray, in the square north";
+    EXPECT_EQ(at(0, -46), colours.unexplored) << "nothing beyond the front reading";
+    EXPECT_EQ(at(-13.1, 4.5), colours.irTooNear) << "the cross where the too-near reading's range begins";
+    EXPECT_EQ(at(-30, 4.5), colours.unexplored);
+
+    // Turned to face west (90 degrees counter-clockwise, as the estimate
+    // takes it: within a few degrees): the front ray points left, 400 mm.
+    map.addOdometry(0, 90);
+    const std::vector<MapView::DrawnRay> turned = view.drawnIrRays();
+    ASSERT_EQ(turned.size(), 5u);
+    EXPECT_NEAR(turned[4].line.angle(), 180.0, 3.0);
+    EXPECT_NEAR(turned[4].line.length(), 40.0, 0.01);
+    EXPECT_LT(turned[4].line.p2().x(), centre.x() - 30);
+}
