@@ -34,6 +34,7 @@ QColor eventColour(mission::EventKind kind)
     case EventKind::LinkSilent:
     case EventKind::LinkBack: return kMissionOrange;
     case EventKind::Collision:
+    case EventKind::ImplausibleReadings:
     case EventKind::DecoderErrors: return kMissionRed;
     case EventKind::SuspectFrames: return kMissionPink;
     case EventKind::Damage: return kMissionWine;
