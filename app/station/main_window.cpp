@@ -119,9 +119,12 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     gamepadStatus_->setObjectName(QStringLiteral("gamepad-status"));
     gamepadStatus_->hide();
     statusBar()->addPermanentWidget(gamepadStatus_);
-    connect(gamepad_, &GamepadDriving::statusChanged, gamepadStatus_, [this](const QString &text) {
-        gamepadStatus_->setText(text);
-        gamepadStatus_->setVisible(!text.isEmpty());
+    // The label itself, not the window, is captured: the gamepad may say
+    // something while the window's children are deleted, after the window
+    // itself is gone.
+    connect(gamepad_, &GamepadDriving::statusChanged, gamepadStatus_, [label = gamepadStatus_](const QString &text) {
+        label->setText(text);
+        label->setVisible(!text.isEmpty());
     });
     buildDocks();
     buildMenus();
