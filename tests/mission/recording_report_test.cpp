@@ -104,7 +104,7 @@ TEST_F(RecordingReport, TheStandardDialectReportsThePhasesTheRobotSent)
 TEST_F(RecordingReport, The2015DialectReportsInferredPhasesAndTheSameMission)
 {
     const std::string path = scratchFile("robot-2015.ronnyrec");
-    writeEvents(path, test::as2015Robot(standard), "2015");
+    writeEvents(path, mission::test::as2015Robot(standard), "2015");
     const Report report = reportOf(path);
     EXPECT_EQ(report.dialect, RONNY_DIALECT_2015) << "from the header";
     EXPECT_EQ(report.outcome(), "completed");

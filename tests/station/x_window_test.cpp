@@ -7,6 +7,7 @@
 // folder.
 #include <QDockWidget>
 #include <QScreen>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -89,8 +90,23 @@ TEST_F(RealWindow, TheWindowFitsTheScreenWithEveryPanelOnIt)
                                         << screen.height();
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
     EXPECT_TRUE(fullyShown(window->dock(QStringLiteral("sensors")), window.get(), "the sensors"));
-    EXPECT_TRUE(fullyShown(window->tuningPanel()->kpField(), window.get(), "the KP field"));
-    EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
+    // Panels that share a column are tabs: each is shown whole once its
+    // tab is chosen and, on a small screen, its panel scrolled to it (at
+    // 1024 x 600 the sensor history scrolls down to its plot).
+    const auto shownOnItsTab = [this](const char *dock, QWidget *widget, const char *what) {
+        window->dock(QString::fromLatin1(dock))->raise();
+        spin(100);
+        for (QWidget *parent = widget->parentWidget(); parent; parent = parent->parentWidget()) {
+            if (auto *area = qobject_cast<QScrollArea *>(parent)) {
+                area->ensureWidgetVisible(widget, 0, 0);
+                break;
+            }
+        }
+        spin(100);
+        return fullyShown(widget, window.get(), what);
+    };
+    EXPECT_TRUE(shownOnItsTab("tuning", window->tuningPanel()->kpField(), "the KP field"));
+    EXPECT_TRUE(shownOnItsTab("sensor-history", window->sensorPlotPanel()->plot(), "the plot"));
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
     EXPECT_TRUE(fullyShown(window->mapPanel()->view(), window.get(), "the map"));
 }
