@@ -22,8 +22,9 @@ function(ronny_bundled_data kind pattern)
   add_custom_target(ronny_bundled_${kind} ALL DEPENDS ${staged})
 endfunction()
 
-# Bundled data: mazes, sample recordings and sample byte streams.
+# Bundled data: mazes, robot profiles, sample recordings and sample byte streams.
 ronny_bundled_data(mazes "*.txt")
+ronny_bundled_data(robots "*.txt")
 ronny_bundled_data(recordings "*.ronnyrec")
 ronny_bundled_data(samples "*.bin")
 

@@ -19,6 +19,7 @@ add_executable(ronny
     cmd_maze.cpp
     cmd_sim.cpp
     cmd_mission.cpp
+    robot_argument.cpp
     emulator_program.cpp
     cmd_emu.cpp)
 target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os

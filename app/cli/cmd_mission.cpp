@@ -1,4 +1,4 @@
-// `ronny mission --maze FILE [--seed N] [--json] [--record FILE [--force]]`:
+// `ronny mission --maze FILE [--seed N] [--robot PROFILE] [--json] [--record FILE [--force]]`:
 // runs the whole autonomous mission in the simulator, headless, and scores it
 // per the competition rules. Exit status 0 only when the mission completed,
 // took the shortest path, had no collision and left the package in the goal;
@@ -19,6 +19,7 @@
 #include "cli/emulator_program.hpp"
 #include "cli/help_argument.hpp"
 #include "cli/output.hpp"
+#include "cli/robot_argument.hpp"
 #include "cli/subcommand.hpp"
 #include "recording/writer.hpp"
 #include "sim/maze_argument.hpp"
@@ -28,8 +29,10 @@ namespace ronny::cli {
 namespace {
 
 constexpr const char *kMissionUsage =
-    "usage: ronny mission --maze FILE [--seed N] [--json] [--record FILE [--force]] [--trace]\n"
-    "       ronny mission --emulated --maze FILE [--seed N] [--json] [--record FILE] [--images DIR]\n"
+    "usage: ronny mission --maze FILE [--seed N] [--robot PROFILE] [--json] [--record FILE [--force]] [--trace]\n"
+    "       ronny mission --emulated --maze FILE [--seed N] [--robot PROFILE] [--json] [--record FILE] [--images DIR]\n"
+    "  --robot     the robot's profile: a file or a bundled name (nominal, 2015-measured;\n"
+    "              default nominal)\n"
     "  --record    write what the PC received to a session file (the simulator's: not over an\n"
     "              existing one; --emulated replaces it)\n"
     "  --force     replace the --record file if it exists (the simulator only)\n"
@@ -43,6 +46,7 @@ struct MissionArgs {
     bool trace = false;
     bool force = false;
     std::string record;
+    std::string robot;
 };
 
 std::optional<MissionArgs> missionArgsError(const std::string &why)
@@ -60,7 +64,7 @@ std::optional<MissionArgs> parseMissionArgs(const std::vector<std::string> &args
             (arg == "--json" ? parsed.json : arg == "--trace" ? parsed.trace : parsed.force) = true;
             continue;
         }
-        if (arg != "--maze" && arg != "--seed" && arg != "--record")
+        if (arg != "--maze" && arg != "--seed" && arg != "--record" && arg != "--robot")
             return missionArgsError("unknown argument " + arg);
         if (i + 1 >= args.size())
             return missionArgsError(arg + " needs a value");
@@ -69,6 +73,8 @@ std::optional<MissionArgs> parseMissionArgs(const std::vector<std::string> &args
             parsed.maze = value;
         } else if (arg == "--record") {
             parsed.record = value;
+        } else if (arg == "--robot") {
+            parsed.robot = value;
         } else {
             const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed.seed);
             if (error != std::errc() || end != value.data() + value.size())
@@ -91,6 +97,8 @@ std::unique_ptr<recording::Writer> createRecording(const MissionArgs &args)
     recording::SessionHeader header;
     header.link = "simulator";
     header.linkSettings = {{"maze", args.maze}, {"seed", std::to_string(args.seed)}, {"mode", "autonomous"}};
+    if (!args.robot.empty())
+        header.linkSettings.emplace_back("robot", args.robot);
     const auto mode = args.force ? recording::Writer::Mode::Replace : recording::Writer::Mode::NoClobber;
     try {
         return std::make_unique<recording::Writer>(args.record, header, mode);
@@ -166,11 +174,15 @@ int runMission(const std::vector<std::string> &args)
     const auto maze = sim::loadMazeArgument(parsed->maze, "ronny mission: ");
     if (!maze)
         return 2;
+    const auto robot = loadRobotArgument(parsed->robot, "ronny mission: ");
+    if (!robot)
+        return 2;
     std::unique_ptr<recording::Writer> recorder;
     if (!parsed->record.empty() && !(recorder = createRecording(*parsed)))
         return 1;
     sim::SimulationOptions options;
     options.seed = parsed->seed;
+    options.world.robot = *robot;
     const sim::MissionRun run =
         sim::runMission(*maze, options, parsed->trace ? traceLine : std::function<void(const sim::Simulation &)>{});
     if (recorder && !writeRecording(*recorder, run))

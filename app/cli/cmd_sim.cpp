@@ -1,11 +1,12 @@
-// `ronny sim --maze FILE [--seed N] [--mode autonomous|manual] [--truth FILE] --pty`: runs
+// `ronny sim --maze FILE [--seed N] [--mode autonomous|manual] [--robot PROFILE] [--truth FILE] --pty`: runs
 // the simulated robot in real time and serves the communication unit's side
 // of the Bluetooth serial link on a new pseudo-terminal, so any serial
 // program (the ground station, a terminal) can open it like the robot. The
 // terminal's path is the first line on stdout. In autonomous mode the start
 // button is pressed when a client first opens the port. --truth writes the
 // robot's true pose as it drives (sim/truth_trace.hpp), to measure the
-// station's estimate against. Runs until interrupted (SIGINT or SIGTERM).
+// station's estimate against. --robot takes the world's robot from a profile
+// (docs/robot-profiles.md). Runs until interrupted (SIGINT or SIGTERM).
 #include <charconv>
 #include <chrono>
 #include <csignal>
@@ -19,6 +20,7 @@
 
 #include "cli/help_argument.hpp"
 #include "cli/subcommand.hpp"
+#include "cli/robot_argument.hpp"
 #include "os/pseudo_terminal.hpp"
 #include "sim/maze_argument.hpp"
 #include "sim/simulation.hpp"
@@ -30,7 +32,9 @@ namespace ronny::cli {
 namespace {
 
 constexpr const char *kSimUsage =
-    "usage: ronny sim --maze FILE [--seed N] [--mode autonomous|manual] [--truth FILE] --pty\n"
+    "usage: ronny sim --maze FILE [--seed N] [--mode autonomous|manual] [--robot PROFILE] [--truth FILE] --pty\n"
+    "  --robot PROFILE  the simulated robot's profile: a file or a bundled name (nominal,\n"
+    "                   2015-measured; default nominal)\n"
     "  --truth FILE  write the robot's true pose every 10 ms of simulated time (CSV)\n";
 // Bytes kept for a client that reads slower than the robot writes; beyond
 // this the link drops bytes, as a Bluetooth module's buffer would.
@@ -47,6 +51,7 @@ struct SimArgs {
     uint64_t seed = 1;
     sim::RobotMode mode = sim::RobotMode::Autonomous;
     std::string truth;
+    std::string robot;
 };
 
 std::optional<SimArgs> simArgsError(const std::string &why)
@@ -65,7 +70,7 @@ std::optional<SimArgs> parseSimArgs(const std::vector<std::string> &args)
             pty = true;
             continue;
         }
-        if (arg != "--maze" && arg != "--seed" && arg != "--mode" && arg != "--truth")
+        if (arg != "--maze" && arg != "--seed" && arg != "--mode" && arg != "--truth" && arg != "--robot")
             return simArgsError("unknown argument " + arg);
         if (i + 1 >= args.size())
             return simArgsError(arg + " needs a value");
@@ -74,6 +79,8 @@ std::optional<SimArgs> parseSimArgs(const std::vector<std::string> &args)
             parsed.maze = value;
         } else if (arg == "--truth") {
             parsed.truth = value;
+        } else if (arg == "--robot") {
+            parsed.robot = value;
         } else if (arg == "--mode") {
             if (value == "autonomous")
                 parsed.mode = sim::RobotMode::Autonomous;
@@ -134,11 +141,12 @@ private:
     uint64_t passed_ = 0;
 };
 
-int serve(const SimArgs &args, const sim::Maze &maze)
+int serve(const SimArgs &args, const sim::Maze &maze, const sim::RobotProfile &robot)
 {
     sim::SimulationOptions options;
     options.seed = args.seed;
     options.mode = args.mode;
+    options.world.robot = robot;
     sim::Simulation simulation(maze, options);
     std::unique_ptr<sim::TruthTrace> truth;
     if (!args.truth.empty())
@@ -193,8 +201,11 @@ int runSim(const std::vector<std::string> &args)
     const auto maze = sim::loadMazeArgument(parsed->maze, "ronny sim: ");
     if (!maze)
         return 2;
+    const auto robot = loadRobotArgument(parsed->robot, "ronny sim: ");
+    if (!robot)
+        return 2;
     try {
-        return serve(*parsed, *maze);
+        return serve(*parsed, *maze, *robot);
     } catch (const std::runtime_error &error) { // the pseudo-terminal, the truth file
         std::fprintf(stderr, "ronny sim: %s\n", error.what());
         return 1;

@@ -8,6 +8,7 @@
 # ronny_sim       the simulated robot: the cores on an I2C bus and UART, Simulation
 add_library(ronny_sim_maze STATIC
     maze.cpp
+    bounded_text_file.cpp
     maze_file.cpp
     maze_check.cpp
     maze_generate.cpp
@@ -20,12 +21,15 @@ ronny_warnings(ronny_sim_maze)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 # ronny_sim_world: the physical world (body, motors, sensors, tape, package)
-# and the judge that scores a mission; it runs no firmware, so both the
+# of one robot profile (its file and the --robot argument), and the judge that scores a mission; it runs no firmware, so both the
 # simulator below and the emulator (firmware/emu) step the very same world.
 # The IR model is the corrected 2015 curve (ronny_ir_polynomial); the
 # sensor core gives it only its tables' ranges and the odometry scales.
 add_library(ronny_sim_world STATIC
     plane.cpp
+    robot_profile.cpp
+    robot_profile_file.cpp
+    robot_profile_argument.cpp
     drive_train.cpp
     ir_adc_model.cpp
     tape_layout.cpp

@@ -3,22 +3,33 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/robot_geometry.hpp"
 
 namespace ronny::sim {
 
-EncoderEdge risingEdge(Wheel wheel, bool forward)
+EncoderEdge risingEdge(Wheel wheel, sensor_encoder connector, bool forward)
 {
-    const sensor_encoder connector =
-        sensor_wheel_encoder(wheel == Wheel::Left ? SENSOR_WHEEL_LEFT : SENSOR_WHEEL_RIGHT);
     const bool mirrored = connector == SENSOR_ENCODER_R;
     return {wheel, connector, forward, true, forward == mirrored};
 }
 
-DriveTrain::DriveTrain(double mismatch)
-    : gain_{1.0 + mismatch / 2.0, 1.0 - mismatch / 2.0}, motorLag_(kMotorTimeConstantS)
+namespace {
+RobotProfile nominalWithMismatch(double mismatch)
+{
+    RobotProfile profile;
+    profile.motorMismatch = mismatch;
+    return profile;
+}
+} // namespace
+
+DriveTrain::DriveTrain(const RobotProfile &profile)
+    : topSpeed_{profile.topSpeedMmPerS(Wheel::Left) * (1.0 + profile.motorMismatch / 2.0),
+                profile.topSpeedMmPerS(Wheel::Right) * (1.0 - profile.motorMismatch / 2.0)},
+      mmPerTick_{profile.mmPerTickOf(Wheel::Left), profile.mmPerTickOf(Wheel::Right)},
+      connector_{profile.encoderOf(Wheel::Left), profile.encoderOf(Wheel::Right)}, motorLag_(profile.motorLagS)
 {
 }
+
+DriveTrain::DriveTrain(double mismatch) : DriveTrain(nominalWithMismatch(mismatch)) {}
 
 void DriveTrain::setPwm(Wheel wheel, int pwm) { pwm_[index(wheel)] = std::clamp(pwm, -kPwmFull, kPwmFull); }
 
@@ -26,7 +37,7 @@ void DriveTrain::accelerate(double dtS)
 {
     const double blend = motorLag_.forStep(dtS);
     for (int i = 0; i < 2; ++i) {
-        const double target = kTopSpeedMmPerS * gain_[i] * pwm_[i] / kPwmFull;
+        const double target = topSpeed_[i] * pwm_[i] / kPwmFull;
         speed_[i] += (target - speed_[i]) * blend;
     }
 }
@@ -51,14 +62,14 @@ void DriveTrain::rollOne(Wheel wheel, double mm, std::vector<EncoderEdge> &edges
     // The last step's `after`: the same quotient of the same sum.
     const double before = ticks_[index(wheel)];
     travelled_[index(wheel)] += mm;
-    const double after = travelled_[index(wheel)] / kMmPerTick;
+    const double after = travelled_[index(wheel)] / mmPerTick_[index(wheel)];
     ticks_[index(wheel)] = after;
     if (after > before) {
         for (double edge = std::floor(before) + 1.0; edge <= after; edge += 1.0)
-            edges.push_back(risingEdge(wheel, true));
+            edges.push_back(risingEdge(wheel, connector_[index(wheel)], true));
     } else if (after < before) {
         for (double edge = std::ceil(before - 0.5) - 0.5; edge >= after && edge < before; edge -= 1.0)
-            edges.push_back(risingEdge(wheel, false));
+            edges.push_back(risingEdge(wheel, connector_[index(wheel)], false));
     }
 }
 

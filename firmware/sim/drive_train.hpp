@@ -6,19 +6,15 @@
 #include <vector>
 
 #include "sim/lag_blend.hpp"
-
-extern "C" {
-#include "core/sensor/encoder_wiring.h"
-}
+#include "sim/robot_profile.hpp"
 
 namespace ronny::sim {
 
-enum class Wheel { Left = 0, Right = 1 };
-
 // One rising edge of an encoder's channel A (150 per wheel revolution), the
 // interrupt the sensor unit counts, on the connector the robot's harness
-// plugs that wheel's encoder into (encoder_wiring.h: crossed on the 2015
-// robot, so the left wheel's encoder reaches WHEEL_ENC_R). Channel B's level
+// plugs that wheel's encoder into (the profile's encodersCrossed: crossed on
+// the 2015 robot, so the left wheel's encoder reaches WHEEL_ENC_R, as
+// encoder_wiring.h assumes). Channel B's level
 // right after it tells the direction: the two encoders face each other, so
 // driving forward B is low at a rising edge of A on WHEEL_ENC_L and high on
 // WHEEL_ENC_R, as the 2015 code counts them (firmware quadrature.h).
@@ -30,12 +26,13 @@ struct EncoderEdge {
     bool channelB;
 };
 
-EncoderEdge risingEdge(Wheel wheel, bool forward);
+EncoderEdge risingEdge(Wheel wheel, sensor_encoder connector, bool forward);
 
 class DriveTrain {
 public:
-    // mismatch: relative speed difference of the motors at the same PWM; the
-    // left motor runs mismatch/2 faster and the right one mismatch/2 slower.
+    // The profile's motors, wheels and encoder harness.
+    explicit DriveTrain(const RobotProfile &profile);
+    // The nominal robot with another mismatch (RobotProfile::motorMismatch).
     explicit DriveTrain(double mismatch);
 
     // pwm in -255..255 (sign = direction pin); values beyond are clamped.
@@ -57,12 +54,14 @@ private:
     static int index(Wheel wheel) { return static_cast<int>(wheel); }
     void rollOne(Wheel wheel, double mm, std::vector<EncoderEdge> &edges);
 
-    double gain_[2];
+    double topSpeed_[2]; // at full PWM, the mismatch included
+    double mmPerTick_[2];
+    sensor_encoder connector_[2];
     LagBlend motorLag_;
     int pwm_[2] = {0, 0};
     double speed_[2] = {0.0, 0.0};
     double travelled_[2] = {0.0, 0.0}; // signed, since the start
-    double ticks_[2] = {0.0, 0.0};     // travelled_ / kMmPerTick
+    double ticks_[2] = {0.0, 0.0};     // travelled_ / mmPerTick_
 };
 
 } // namespace ronny::sim

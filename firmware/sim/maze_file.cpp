@@ -7,9 +7,7 @@
 #include <optional>
 #include <sstream>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include "sim/bounded_text_file.hpp"
 
 namespace ronny::sim {
 
@@ -163,39 +161,13 @@ MazeReadResult refusal(const std::string &why)
     return result;
 }
 
-// Reads at most kMaxMazeFileBytes + 1 bytes, so an endless or huge input
-// (a device, a wrong file) is refused instead of filling the memory.
-MazeReadResult readBoundedFile(int fd)
-{
-    struct stat status {};
-    if (::fstat(fd, &status) == 0 && S_ISDIR(status.st_mode))
-        return refusal("cannot read the file: " + std::string(std::strerror(EISDIR)));
-    std::string text;
-    char chunk[4096];
-    while (text.size() <= kMaxMazeFileBytes) {
-        const ssize_t got = ::read(fd, chunk, sizeof chunk);
-        if (got < 0 && errno == EINTR)
-            continue;
-        if (got < 0)
-            return refusal("cannot read the file: " + std::string(std::strerror(errno)));
-        if (got == 0)
-            return parseMaze(text);
-        text.append(chunk, static_cast<std::size_t>(got));
-    }
-    return refusal("the file is larger than " + std::to_string(kMaxMazeFileBytes) +
-                   " bytes, the limit for a maze");
-}
-
 } // namespace
 
 MazeReadResult readMazeFile(const std::string &path)
 {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
-        return refusal("cannot open the file: " + std::string(std::strerror(errno)));
-    MazeReadResult result = readBoundedFile(fd);
-    ::close(fd);
-    return result;
+    std::string why;
+    const auto text = readBoundedTextFile(path, kMaxMazeFileBytes, "a maze", &why);
+    return text ? parseMaze(*text) : refusal(why);
 }
 
 std::vector<std::string> describeProblems(const std::vector<MazeProblem> &problems,

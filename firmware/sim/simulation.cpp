@@ -168,7 +168,10 @@ void Simulation::Machine::readLinkCounters(void *context, comm_link_counters *co
 void Simulation::Machine::startAdcRound(void *context)
 {
     Machine &m = *static_cast<Machine *>(context);
-    const auto ir = m.world.irAdc();
+    // The sensor unit's hardware layer hands the core the channels in the
+    // nominal harness's order (IR sensor n on ADC n-1): a robot wired
+    // otherwise (the profile) gives the core the swapped readings.
+    const auto ir = m.world.irAdcChannels();
     std::copy(ir.begin(), ir.end(), m.adcRound.ir_adc);
     m.adcRound.reflectance_adc = m.world.reflectanceAdc();
     m.adcRoundReady = false; // complete at the next pass

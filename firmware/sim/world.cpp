@@ -33,7 +33,8 @@ Pose startPose(const Maze &maze)
 } // namespace
 
 World::World(const Maze &maze, uint64_t seed, const WorldOptions &options)
-    : maze_(maze), options_(options), drive_(options.motorMismatch), tape_(maze),
+    : maze_(maze), options_(options), drive_(options.robot),
+      wheelTrackMm_(options.robot.wheelTrackMm()), tape_(maze),
       irNoise_(Random::derived(seed, kIrNoiseStream)),
       reflectanceNoise_(Random::derived(seed, kReflectanceNoiseStream)), pose_(startPose(maze)),
       referenceVolts_(referenceFraction())
@@ -66,8 +67,9 @@ void World::step(double dtS, std::vector<EncoderEdge> &edges)
     const double left = drive_.speedMmPerS(Wheel::Left) * dtS;
     const double right = drive_.speedMmPerS(Wheel::Right) * dtS;
     const double forward = (left + right) / 2.0;
-    // The wheels' contact points are kWheelTrackMm apart (robot_geometry.hpp).
-    const double turn = (left - right) / kWheelTrackMm; // > 0: clockwise as drawn
+    // The wheels' contact points are the profile's track apart (nominally
+    // kWheelTrackMm, robot_geometry.hpp).
+    const double turn = (left - right) / wheelTrackMm_; // > 0: clockwise as drawn
     Pose next = pose_;
     // Driving straight, the heading's cosine and sine serve again.
     const double midHeading = pose_.heading + turn / 2.0;
@@ -110,9 +112,23 @@ std::array<uint16_t, RONNY_IR_COUNT> World::irAdc()
         const auto sensor = static_cast<ronny_ir_sensor>(i);
         const ir_model model = ir_model_of_sensor(sensor);
         const double noise = irNoise_.normal(irNoiseSigmaMm(model) * options_.irNoiseScale);
-        adc[static_cast<size_t>(i)] = irModel_.adcFor(model, trueDistanceMm(sensor) + noise);
+        // Where this sensor's output sits on the nominal curve (the profile's spread).
+        const IrSpread &spread = options_.robot.irSpread[static_cast<size_t>(i)];
+        const double onCurveMm = spread.offsetMm + spread.scale * trueDistanceMm(sensor);
+        adc[static_cast<size_t>(i)] = irModel_.adcFor(model, onCurveMm + noise);
     }
     return adc;
+}
+
+std::array<uint16_t, RONNY_IR_COUNT> World::irAdcChannels()
+{
+    const std::array<uint16_t, RONNY_IR_COUNT> bySensor = irAdc();
+    std::array<uint16_t, RONNY_IR_COUNT> byChannel{};
+    for (int i = 0; i < RONNY_IR_COUNT; ++i) {
+        const int channel = options_.robot.adcChannelOf(static_cast<ronny_ir_sensor>(i));
+        byChannel[static_cast<size_t>(channel)] = bySensor[static_cast<size_t>(i)];
+    }
+    return byChannel;
 }
 
 // Fast PWM with the output set at BOTTOM and cleared after a match with

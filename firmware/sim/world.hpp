@@ -17,16 +17,22 @@
 #include "sim/package.hpp"
 #include "sim/plane.hpp"
 #include "sim/random.hpp"
+#include "sim/robot_profile.hpp"
 #include "sim/tape_layout.hpp"
 
 namespace ronny::sim {
 
 struct WorldOptions {
-    // Relative speed difference of the motors at equal PWM (positive: left
-    // faster). The default robot's right motor is 3 % stronger: the
-    // imbalance the firmware's default trim (+4: left +2 / right -2 at PWM
-    // 135, what the 2015 robot drove with) makes up for.
-    double motorMismatch = -0.03;
+    WorldOptions() = default;
+    // The nominal robot with another motor mismatch (RobotProfile::motorMismatch).
+    WorldOptions(double motorMismatch, double noiseScale) : irNoiseScale(noiseScale)
+    {
+        robot.motorMismatch = motorMismatch;
+    }
+
+    // The robot's physical facts (sim/robot_profile.hpp; the nominal one by
+    // default).
+    RobotProfile robot;
     // Multiplies the IR noise (0 = exact readings, for tests).
     double irNoiseScale = 1.0;
 };
@@ -52,7 +58,11 @@ public:
     void step(double dtS, std::vector<EncoderEdge> &edges);
 
     // ---- Sensors as the sensor unit reads them (each call draws new noise).
+    // The IR sensors' ADC values in 0x40 order (sensor by sensor).
     std::array<uint16_t, RONNY_IR_COUNT> irAdc();
+    // The same by ADC channel (ADC0..ADC4) as the profile's harness wires
+    // them: what the sensor unit's converter reads on each channel.
+    std::array<uint16_t, RONNY_IR_COUNT> irAdcChannels();
     uint16_t reflectanceAdc();
     // The comparator: sensor voltage above the (filtered) reference.
     bool comparatorAboveReference() const;
@@ -73,6 +83,7 @@ public:
     Point clawPoint() const;
     const Package &package() const { return package_; }
     const DriveTrain &driveTrain() const { return drive_; }
+    const RobotProfile &robot() const { return options_.robot; }
     const TapeLayout &tape() const { return tape_; }
     double speedMmPerS() const;
 
@@ -84,6 +95,7 @@ private:
     Maze maze_;
     WorldOptions options_;
     DriveTrain drive_;
+    double wheelTrackMm_; // the profile's
     TapeLayout tape_;
     IrAdcModel irModel_;
     Random irNoise_;

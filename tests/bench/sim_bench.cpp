@@ -129,7 +129,7 @@ int robustness()
     show(generatedMissions(1, 30, noisy), "seeds 1-30, 2 x IR noise");
     for (const double mismatch : {-0.06, 0.0, 0.06}) {
         WorldOptions world;
-        world.motorMismatch = mismatch;
+        world.robot.motorMismatch = mismatch;
         const std::string what = "seeds 1-30, motor mismatch " + std::to_string(int(mismatch * 100)) + " %";
         show(generatedMissions(1, 30, world), what.c_str());
     }

@@ -19,11 +19,12 @@ struct Result {
     std::string out;
 };
 
-// Runs `ronny ARGS` through the shell, capturing stdout (stderr dropped).
-Result runRonny(const std::string &args)
+// Runs `ronny ARGS` through the shell, capturing stdout (stderr dropped,
+// or with `withErrors` captured with it).
+Result runRonny(const std::string &args, bool withErrors = false)
 {
     Result result;
-    const std::string command = std::string("'") + RONNY_CLI_PATH + "' " + args + " 2>/dev/null";
+    const std::string command = std::string("'") + RONNY_CLI_PATH + "' " + args + (withErrors ? " 2>&1" : " 2>/dev/null");
     FILE *pipe = ::popen(command.c_str(), "r");
     if (!pipe)
         return result;
@@ -127,4 +128,31 @@ TEST(CliMission, RefusesAnInvalidMaze)
     EXPECT_EQ(runRonny("mission --maze '" + path + "'").status, 2);
     std::filesystem::remove(path);
     EXPECT_EQ(runRonny("mission").status, 2);
+}
+
+TEST(CliMission, TakesABundledRobotProfileByName)
+{
+    const std::string maze = std::string(" --maze '") + RONNY_MAZES_DIR + "/01-straight.txt' --json";
+    const Result nominal = runRonny("mission --robot nominal" + maze);
+    EXPECT_EQ(nominal.status, 0);
+    EXPECT_EQ(nominal.out, runRonny("mission" + maze).out);
+    // The 2015-measured robot turns 14 % short (docs/robot-profiles.md): the
+    // mission fails, and says so in its exit status.
+    const Result measured = runRonny("mission --robot 2015-measured" + maze);
+    EXPECT_EQ(measured.status, 1);
+    EXPECT_FALSE(nlohmann::json::parse(measured.out).at("completed").get<bool>());
+}
+
+TEST(CliMission, RefusesABadRobotProfileSayingWhereAndWhy)
+{
+    const std::string maze = std::string(" --maze '") + RONNY_MAZES_DIR + "/01-straight.txt'";
+    const std::string profile = tempFile("robot.txt", "name bad\nmotor_lag_ms fast\n");
+    const Result bad = runRonny("mission --robot '" + profile + "'" + maze, true);
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.out.find(profile + ":2: motor_lag_ms must be a number, not \"fast\""), std::string::npos) << bad.out;
+    std::filesystem::remove(profile);
+    const Result unknown = runRonny("mission --robot no-such-robot" + maze, true);
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.out.find("the bundled profiles: 2015-measured, nominal"), std::string::npos) << unknown.out;
+    EXPECT_EQ(runRonny("mission --robot" + maze).status, 2);
 }

@@ -21,9 +21,13 @@ add_executable(sim_tests
     reports_test.cpp
     mission_test.cpp
     mission_stream_test.cpp
-    readings_2015_test.cpp)
+    readings_2015_test.cpp
+    robot_profile_file_test.cpp
+    robot_profile_world_test.cpp
+    robot_profile_mission_test.cpp)
 target_link_libraries(sim_tests PRIVATE ronny_sim ronny_protocol ronny_test_maze_files nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(sim_tests PRIVATE RONNY_MAZE_DIR="${RONNY_MAZE_DIR}")
+target_compile_definitions(sim_tests PRIVATE RONNY_MAZE_DIR="${RONNY_MAZE_DIR}"
+                                            RONNY_ROBOT_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 ronny_warnings(sim_tests)
 ronny_discover_tests(sim_tests PROPERTIES TIMEOUT 1800)
 
