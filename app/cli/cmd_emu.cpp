@@ -1,4 +1,4 @@
-// `ronny emu --maze FILE [--seed N] [--mode autonomous|manual] --pty`: the
+// `ronny emu --maze FILE [--seed N] [--mode autonomous|manual] [--robot PROFILE] --pty`: the
 // robot's real firmware images on emulated chips behind a new
 // pseudo-terminal, as `ronny sim --pty` serves the simulated robot (the
 // terminal's path is the first line on stdout). The work is done by
@@ -15,7 +15,7 @@ namespace ronny::cli {
 
 namespace {
 constexpr const char *kEmuUsage =
-    "usage: ronny emu --maze FILE [--seed N] [--mode autonomous|manual] --pty\n"
+    "usage: ronny emu --maze FILE [--seed N] [--mode autonomous|manual] [--robot PROFILE] --pty\n"
     "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE] [--truth FILE]\n";
 } // namespace
 

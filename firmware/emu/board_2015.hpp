@@ -32,7 +32,7 @@ constexpr Pin kRightMotorPwm = pins::pb(4);       // OC0B
 constexpr Pin kLeftMotorDirection = pins::pb(0);  // high = forward
 constexpr Pin kRightMotorDirection = pins::pb(1); // high = forward
 constexpr Pin kClawServo = pins::pd(7);           // OC2A: the pulse width sets the claw
-constexpr Pin kStartButton = pins::pd(0);         // idle high, low while pressed
+constexpr Pin kStartButton = pins::pd(0);         // nominally idle high, low while pressed
 constexpr Pin kModeSwitch = pins::pd(3);          // high = autonomous
 constexpr Pin kGreenLed = pins::pd(1);            // high = lit
 constexpr Pin kRedLed = pins::pd(2);

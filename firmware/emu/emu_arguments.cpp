@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "os/program_folder.hpp"
+#include "sim/robot_profile_argument.hpp"
 
 namespace ronny::emu {
 
@@ -22,6 +23,8 @@ const char *const kEmuUsage =
     "          run for S emulated seconds and print what the chips did\n"
     "  bench   [--maze FILE]...\n"
     "          speed, stack use and mission results next to the simulator's\n"
+    "every command: --robot PROFILE  the robot's physical facts and wiring: a file or a bundled\n"
+    "          name (nominal, 2015-measured; default nominal)\n"
     "images (default: $RONNY_IMAGES, else firmware/ in the data folder, share/ronny beside bin/):\n"
     "  --images DIR   ronny_control.elf, ronny_sensor.elf, ronny_comm.elf in DIR\n"
     "  --control FILE, --sensor FILE, --comm FILE   one image each\n";
@@ -41,6 +44,15 @@ bool seconds(const std::string &text, double &out)
     return error == std::errc() && stop == end && std::isfinite(out) && out >= 0.0 && out <= kMaxEmulatedSeconds;
 }
 
+// A profile's problems as one message, a line each.
+std::string joinedProblems(const std::vector<std::string> &problems)
+{
+    std::string text;
+    for (const std::string &problem : problems)
+        text += (text.empty() ? "" : "\nronny-emu: ") + problem;
+    return text;
+}
+
 std::string defaultImageDirectory()
 {
     if (const char *fromEnvironment = std::getenv("RONNY_IMAGES"); fromEnvironment && *fromEnvironment)
@@ -55,6 +67,7 @@ EmulatorOptions EmuArguments::emulatorOptions() const
     EmulatorOptions options;
     options.seed = seed;
     options.mode = mode;
+    options.world.robot = robot;
     return options;
 }
 
@@ -87,7 +100,7 @@ Result readEmuArguments(const std::vector<std::string> &args)
         }
         static const char *const kValued[] = {"--maze",   "--seed",    "--mode",    "--seconds", "--start-after",
                                               "--report", "--record",  "--images",  "--control", "--sensor",
-                                              "--comm",   "--truth"};
+                                              "--comm",   "--truth",   "--robot"};
         bool known = false;
         for (const char *name : kValued)
             known = known || arg == name;
@@ -120,6 +133,11 @@ Result readEmuArguments(const std::vector<std::string> &args)
             parsed.record = value;
         } else if (arg == "--images") {
             directory = value;
+        } else if (arg == "--robot") {
+            auto profile = sim::readRobotProfileArgument(value, os::dataFolder() + "/robots");
+            if (auto *problems = std::get_if<std::vector<std::string>>(&profile))
+                return fail(joinedProblems(*problems));
+            parsed.robot = std::get<sim::RobotProfile>(profile);
         } else {
             (arg == "--control" ? control : arg == "--sensor" ? sensor : comm) = value;
         }

@@ -25,9 +25,10 @@ struct EmuArguments {
     std::string report;        // serve: a JSON summary written here on exit
     std::string truth;         // serve: the true pose written here as the robot moves
     std::string record;        // mission: what the PC received, as a session file
+    sim::RobotProfile robot;   // --robot (docs/robot-profiles.md); the nominal robot without
     EmulatorImages images;
 
-    // The robot's options these arguments choose (seed, switch position).
+    // The robot's options these arguments choose (seed, switch position, profile).
     EmulatorOptions emulatorOptions() const;
 };
 

@@ -97,6 +97,7 @@ int runBench(const EmuArguments &args)
             return 2;
         sim::SimulationOptions simulation;
         simulation.seed = args.seed;
+        simulation.world.robot = args.robot;
         const sim::MissionRun simulated = sim::runMission(*maze, simulation);
         if (!first)
             first = maze;

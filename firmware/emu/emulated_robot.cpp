@@ -76,7 +76,7 @@ void EmulatedRobot::connectWorld()
     Gpio &sensorPins = peripherals(Unit::Sensor).gpio;
     Gpio &commPins = peripherals(Unit::Comm).gpio;
 
-    controlPins.drive(board::kStartButton, Drive::High);
+    controlPins.drive(board::kStartButton, startButtonLevel(false) ? Drive::High : Drive::Low);
     controlPins.drive(board::kModeSwitch, mode_ == SwitchPosition::Autonomous ? Drive::High : Drive::Low);
     leftMotor_ = std::make_unique<DutyMeter>(control, controlPins, board::kLeftMotorPwm, board::kLeftMotorDirection, true);
     rightMotor_ =
@@ -86,15 +86,32 @@ void EmulatedRobot::connectWorld()
     });
 
     reference_ = std::make_unique<DutyMeter>(sensor, sensorPins, board::kReferencePwm);
-    int0Encoder_ = std::make_unique<EncoderSignals>(sensor, sensorPins, board::kInt0EncoderA, board::kInt0EncoderB,
-                                                    true, sim::kMmPerTick);
-    int1Encoder_ = std::make_unique<EncoderSignals>(sensor, sensorPins, board::kInt1EncoderA, board::kInt1EncoderB,
-                                                    false, sim::kMmPerTick);
+    connectEncoders();
     peripherals(Unit::Sensor)
         .comparator.setInputs(world_->reflectanceVolts() * kSupplyMillivolts, world_->referenceVolts() * kSupplyMillivolts);
 
     serial_ = std::make_unique<PcSerialLine>(comm, commPins, kRxd0, kTxd0, board::kPcBaud);
 }
+
+// The connector's pins: WHEEL_ENC_L is INT0/PB0, WHEEL_ENC_R INT1/PB1.
+// Channel B's sense belongs to the connector (the 2015 code's quadrature
+// rule, firmware quadrature.h): low at a forward rise on WHEEL_ENC_L.
+void EmulatedRobot::connectEncoders()
+{
+    Chip &sensor = chip(Unit::Sensor);
+    Gpio &sensorPins = peripherals(Unit::Sensor).gpio;
+    const sim::RobotProfile &robot = world_->robot();
+    for (sensor_encoder connector : {SENSOR_ENCODER_L, SENSOR_ENCODER_R}) {
+        const bool onInt0 = connector == SENSOR_ENCODER_L;
+        const sim::Wheel wheel = robot.encoderOf(sim::Wheel::Left) == connector ? sim::Wheel::Left : sim::Wheel::Right;
+        wheelEncoder_[static_cast<size_t>(wheel)] = std::make_unique<EncoderSignals>(
+            sensor, sensorPins, onInt0 ? board::kInt0EncoderA : board::kInt1EncoderA,
+            onInt0 ? board::kInt0EncoderB : board::kInt1EncoderB, onInt0, robot.mmPerTickOf(wheel));
+    }
+}
+
+// PD0's level: the profile says which level a press gives.
+bool EmulatedRobot::startButtonLevel(bool pressed) const { return pressed == world_->robot().startPressedHigh; }
 
 double EmulatedRobot::analogInput(Unit unit, int channel)
 {
@@ -102,7 +119,7 @@ double EmulatedRobot::analogInput(Unit unit, int channel)
         return 0.0;
     if (channel >= board::kFirstIrChannel && channel < board::kFirstIrChannel + RONNY_IR_COUNT) {
         if (!irFresh_) {
-            irAdc_ = world_->irAdc();
+            irAdc_ = world_->irAdcChannels(); // as the profile's harness wires them
             irFresh_ = true;
         }
         return millivoltsForCode(irAdc_[static_cast<size_t>(channel - board::kFirstIrChannel)]);
@@ -132,8 +149,8 @@ void EmulatedRobot::physicsStep()
     const double left0 = drive.travelledMm(sim::Wheel::Left), right0 = drive.travelledMm(sim::Wheel::Right);
     edges_.clear();
     world_->step(sim::seconds(kPhysicsStep), edges_);
-    int1Encoder_->move(left0, drive.travelledMm(sim::Wheel::Left), t, t + kPhysicsStep);
-    int0Encoder_->move(right0, drive.travelledMm(sim::Wheel::Right), t, t + kPhysicsStep);
+    wheelEncoder_[0]->move(left0, drive.travelledMm(sim::Wheel::Left), t, t + kPhysicsStep);
+    wheelEncoder_[1]->move(right0, drive.travelledMm(sim::Wheel::Right), t, t + kPhysicsStep);
     peripherals(Unit::Sensor)
         .comparator.setInputs(world_->reflectanceVolts() * kSupplyMillivolts, world_->referenceVolts() * kSupplyMillivolts);
     observer_->update(t, *world_);
@@ -244,9 +261,9 @@ void EmulatedRobot::setMode(SwitchPosition mode)
 
 void EmulatedRobot::pressStart(SimTime holdFor)
 {
-    peripherals(Unit::Control).gpio.drive(board::kStartButton, Drive::Low);
-    at(now_ + holdFor,
-       [this] { peripherals(Unit::Control).gpio.drive(board::kStartButton, Drive::High); });
+    const auto level = [this](bool pressed) { return startButtonLevel(pressed) ? Drive::High : Drive::Low; };
+    peripherals(Unit::Control).gpio.drive(board::kStartButton, level(true));
+    at(now_ + holdFor, [this, level] { peripherals(Unit::Control).gpio.drive(board::kStartButton, level(false)); });
     if (mode_ == SwitchPosition::Autonomous)
         observer_->startPressed(now_);
 }

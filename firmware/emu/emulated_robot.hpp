@@ -136,6 +136,8 @@ public:
 private:
     static size_t index(Unit unit) { return static_cast<size_t>(unit); }
     void connectWorld();
+    void connectEncoders();
+    bool startButtonLevel(bool pressed) const;
     void physicsStep();
     double analogInput(Unit unit, int channel);
     void runChips(SimTime until);
@@ -157,7 +159,9 @@ private:
     // The world's side of the pins.
     std::unique_ptr<DutyMeter> leftMotor_, rightMotor_, reference_;
     std::unique_ptr<PulseMeter> claw_;
-    std::unique_ptr<EncoderSignals> int0Encoder_, int1Encoder_; // on the right and the left wheel
+    // Each wheel's encoder, on the connector the profile's harness plugs it
+    // into (crossed, the 2015 harness: the left wheel's on INT1/PB1).
+    std::array<std::unique_ptr<EncoderSignals>, 2> wheelEncoder_; // left, right
     std::unique_ptr<PcSerialLine> serial_;
     std::array<uint16_t, 5> irAdc_{};
     bool irFresh_ = false;

@@ -39,22 +39,34 @@ std::vector<std::string> bundledRobotProfiles(const std::string &bundledFolder)
     return names;
 }
 
-std::optional<RobotProfile> loadRobotProfileArgument(const std::string &argument, const std::string &bundledFolder,
-                                                     const std::string &prefix)
+std::variant<RobotProfile, std::vector<std::string>> readRobotProfileArgument(const std::string &argument,
+                                                                              const std::string &bundledFolder)
 {
     const std::string path = robotProfilePath(argument, bundledFolder);
     const ProfileReadResult read = readRobotProfileFile(path);
     if (read.profile)
-        return read.profile;
+        return *read.profile;
+    std::vector<std::string> lines;
     for (const ProfileProblem &problem : read.problems)
-        std::fprintf(stderr, "%s%s\n", prefix.c_str(), describe(problem, path).c_str());
+        lines.push_back(describe(problem, path));
     if (path != argument) {
         std::string names;
         for (const std::string &name : bundledRobotProfiles(bundledFolder))
             names += (names.empty() ? "" : ", ") + name;
-        std::fprintf(stderr, "%s\"%s\" is no file; the bundled profiles: %s\n", prefix.c_str(), argument.c_str(),
-                     names.empty() ? "none installed" : names.c_str());
+        lines.push_back("\"" + argument + "\" is no file; the bundled profiles: " +
+                        (names.empty() ? std::string("none installed") : names));
     }
+    return lines;
+}
+
+std::optional<RobotProfile> loadRobotProfileArgument(const std::string &argument, const std::string &bundledFolder,
+                                                     const std::string &prefix)
+{
+    auto read = readRobotProfileArgument(argument, bundledFolder);
+    if (auto *profile = std::get_if<RobotProfile>(&read))
+        return *profile;
+    for (const std::string &line : std::get<std::vector<std::string>>(read))
+        std::fprintf(stderr, "%s%s\n", prefix.c_str(), line.c_str());
     return std::nullopt;
 }
 

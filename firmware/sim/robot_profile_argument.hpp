@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "sim/robot_profile.hpp"
@@ -20,8 +21,13 @@ std::string robotProfilePath(const std::string &argument, const std::string &bun
 // The bundled profiles' names (sorted), for messages and help.
 std::vector<std::string> bundledRobotProfiles(const std::string &bundledFolder);
 
+// The profile, or its problems, one line each ("FILE:LINE: problem"; for a
+// name that is no file, the bundled profiles' names too).
+std::variant<RobotProfile, std::vector<std::string>> readRobotProfileArgument(const std::string &argument,
+                                                                              const std::string &bundledFolder);
+
 // The profile, or nothing after printing its problems to stderr, one line
-// each ("FILE:LINE: problem") after `prefix` (a program's "ronny sim: ").
+// each after `prefix` (a program's "ronny sim: ").
 std::optional<RobotProfile> loadRobotProfileArgument(const std::string &argument, const std::string &bundledFolder,
                                                      const std::string &prefix = {});
 

@@ -27,6 +27,7 @@ if(RONNY_SANITIZE)
   target_compile_definitions(cli_tests PRIVATE RONNY_SANITIZED_BUILD)
 endif()
 ronny_warnings(cli_tests)
-# The tests run the binary: build it whenever the tests are built.
-add_dependencies(cli_tests ronny)
+# The tests run the binary: build it whenever the tests are built, and the
+# bundled robot profiles it finds beside itself (`--robot 2015-measured`).
+add_dependencies(cli_tests ronny ronny_bundled_robots)
 ronny_discover_tests(cli_tests)

@@ -61,7 +61,7 @@ add_executable(emu_chip_tests
 target_link_libraries(emu_chip_tests PRIVATE ronny_emu ronny_emu_leak_suppressions ronny_test_process GTest::gtest_main)
 target_compile_definitions(emu_chip_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS}
     RONNY_AVR_IO_HEADER="${RONNY_AVR_IO_HEADER}")
-add_dependencies(emu_chip_tests ronny_emu_test_images ronny-emu ronny ronny_avr_images)
+add_dependencies(emu_chip_tests ronny_emu_test_images ronny-emu ronny ronny_avr_images ronny_bundled_robots)
 ronny_warnings(emu_chip_tests)
 ronny_discover_tests(emu_chip_tests PART chip)
 
@@ -70,6 +70,7 @@ ronny_discover_tests(emu_chip_tests PART chip)
 add_executable(emu_board_tests
     board_measure_test.cpp
     start_button_test.cpp
+    robot_wiring_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_board_tests PRIVATE ronny_emu ronny_emu_leak_suppressions GTest::gtest_main)
 target_compile_definitions(emu_board_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})

@@ -4,6 +4,8 @@
 // anything runs; the limits themselves are accepted.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "tests/firmware/emu/emu_test_support.hpp"
 #include "tests/support/process_runner.hpp"
 
@@ -53,6 +55,20 @@ TEST(Arguments, SeedsThatAreNoWholeNumberAreRefused)
     }
     const auto largest = runEmu({"--seconds", "0", "--seed", "18446744073709551615"});
     EXPECT_EQ(largest.exitStatus, 0) << largest.err;
+}
+
+TEST(Arguments, ARobotProfileIsFoundByNameAndABadOneIsRefusedWithItsLine)
+{
+    const auto measured = runEmu({"--seconds", "0.01", "--robot", "2015-measured"});
+    EXPECT_EQ(measured.exitStatus, 0) << measured.err;
+    const std::string profile = workPath("bad-robot.txt");
+    std::ofstream(profile) << "; a robot\nencoders twisted\n";
+    const auto bad = runEmu({"--seconds", "0.01", "--robot", profile});
+    EXPECT_EQ(bad.exitStatus, 2);
+    EXPECT_NE(bad.err.find("ronny-emu: " + profile + ":2: encoders is straight|crossed, not \"twisted\""),
+              std::string::npos)
+        << bad.err;
+    EXPECT_TRUE(bad.out.empty()) << "nothing ran: " << bad.out;
 }
 
 } // namespace
