@@ -55,6 +55,11 @@ add_subdirectory(app/os)
 add_subdirectory(firmware)
 add_subdirectory(app/pose)
 add_subdirectory(app/runscore)
+# Qt's Gui (QPainter, QImage, QPdfWriter; no widgets, no display) for the
+# report page, which `ronny report --png/--pdf` draws too: found whether or
+# not the station is built.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui)
+add_subdirectory(app/report_page)
 add_subdirectory(app/cli)
 if(RONNY_BUILD_STATION)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets SerialPort)

@@ -33,6 +33,7 @@ ronny_may_link(ronny::pose             ronny::protocol_cpp ronny::sim_world)
 ronny_may_link(ronny::runscore         ronny::recording ronny::protocol_cpp ronny::fw_control)
 ronny_may_link(ronny::mission_score)
 ronny_may_link(ronny::mission          ronny::mission_score ronny::recording ronny::runscore ronny::protocol_cpp)
+ronny_may_link(ronny::report_page      ronny::mission ronny::pose Qt6::Gui)
 ronny_may_link(ronny::model            ronny::mission ronny::recording ronny::protocol_cpp ronny::pose ronny::runscore
                                        Qt6::Core)
 ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::mission ronny::sim Qt6::Core
@@ -41,12 +42,12 @@ ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol 
 ronny_may_link(ronny::gamepad          Qt6::Core OPTIONAL SDL2::SDL2)
 ronny_may_link(ronny::teleop           ronny::session ronny::gamepad Qt6::Core)
 ronny_may_link(ronny::widgets          ronny::session ronny::teleop ronny::link ronny::model ronny::mission ronny::runscore
-                                       ronny::version Qt6::Gui Qt6::Widgets)
+                                       ronny::report_page ronny::version Qt6::Gui Qt6::Widgets)
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
                                        ronny::gamepad ronny::teleop Qt6::Widgets)
 ronny_may_link(ronny-station           ronny::station)
 ronny_may_link(ronny                   ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os
-                                       ronny::version)
+                                       ronny::report_page ronny::version Qt6::Gui)
 # firmware/core: C99, nothing but the protocol library and each other
 ronny_may_link(ronny::fw_bus           ronny::protocol)
 ronny_may_link(ronny::fw_control       ronny::fw_bus ronny::protocol)

@@ -21,7 +21,9 @@ add_executable(ronny
     cmd_mission.cpp
     emulator_program.cpp
     cmd_emu.cpp)
+# Qt6::Gui: `ronny report --png/--pdf` draws the report page (a
+# QGuiApplication on the offscreen platform: no display needed).
 target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os
-                                    ronny::version)
+                                    ronny::report_page ronny::version Qt6::Gui)
 ronny_warnings(ronny)
 ronny_program(ronny)

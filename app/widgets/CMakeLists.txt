@@ -22,7 +22,6 @@ ronny_app_library(widgets
     sim_controls.hpp sim_controls.cpp
     clock_text.hpp clock_text.cpp
     mission_texts.hpp mission_texts.cpp
-    mission_colours.hpp mission_colours.cpp
     mission_strip.hpp mission_strip.cpp
     event_timeline_view.hpp event_timeline_view.cpp
     replay_seek_bar.hpp replay_seek_bar.cpp
@@ -56,6 +55,6 @@ ronny_app_library(widgets
     test_run_view.hpp test_run_view.cpp
     run_overlay_plot.hpp run_overlay_plot.cpp
     run_overlay.hpp run_overlay.cpp)
-target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::teleop ronny::link ronny::model ronny::mission ronny::runscore
+target_link_libraries(ronny_widgets PUBLIC ronny::session ronny::teleop ronny::link ronny::model ronny::mission ronny::runscore ronny::report_page
                                     Qt6::Gui Qt6::Widgets
                                     PRIVATE ronny::version)

@@ -6,7 +6,7 @@
 #include <QScrollBar>
 #include <algorithm>
 
-#include "widgets/mission_colours.hpp"
+#include "report_page/mission_colours.hpp"
 #include "widgets/mission_texts.hpp"
 
 namespace ronny::widgets {
@@ -22,7 +22,7 @@ constexpr int kRecentToRefresh = 16;
 QIcon kindIcon(mission::EventKind kind)
 {
     QPixmap swatch(10, 10);
-    swatch.fill(eventColour(kind));
+    swatch.fill(report_page::eventColour(kind));
     return QIcon(swatch);
 }
 } // namespace

@@ -1,6 +1,6 @@
-#include "widgets/mission_colours.hpp"
+#include "report_page/mission_colours.hpp"
 
-namespace ronny::widgets {
+namespace ronny::report_page {
 
 namespace {
 // Mid-lightness hues (after the common ten-colour set of plots): each is
@@ -63,4 +63,4 @@ QColor phaseColour(mission::Phase phase)
     return kMissionGrey;
 }
 
-} // namespace ronny::widgets
+} // namespace ronny::report_page
