@@ -19,6 +19,7 @@ add_executable(ronny
     cmd_maze.cpp
     cmd_sim.cpp
     cmd_mission.cpp
+    robot_argument.cpp
     emulator_program.cpp
     cmd_emu.cpp)
 # Qt6::Gui: `ronny report --png/--pdf` draws the report page (a
