@@ -18,6 +18,17 @@ QString markKindName(ReplayMark::Kind kind)
     return {};
 }
 
+QString describeMark(const ReplayMark &mark)
+{
+    const QString kind = markKindName(mark.kind);
+    // A text that names its kind already ("goal found", "decoder error")
+    // is said alone.
+    const bool namesItsKind = mark.text.startsWith(kind, Qt::CaseInsensitive) ||
+                              kind.startsWith(mark.text, Qt::CaseInsensitive);
+    const QString what = namesItsKind ? mark.text : QObject::tr("%1: %2").arg(kind, mark.text);
+    return mark.count > 1 ? QObject::tr("%1 (%2 times)").arg(what).arg(mark.count) : what;
+}
+
 void ReplayMarks::addRecord(const recording::Record &record)
 {
     if (record.followsDamage) {

@@ -56,6 +56,9 @@ private:
 
 // "mode change", "goal found", ...: the kind in words.
 QString markKindName(ReplayMark::Kind kind);
+// The mark in words, its kind said once: "goal found", "mode change: manual
+// mode", "decoder errors (3 times)".
+QString describeMark(const ReplayMark &mark);
 
 } // namespace ronny::link
 

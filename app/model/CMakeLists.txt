@@ -3,6 +3,7 @@
 # decoded events change it. QtCore only: no widgets, no colours.
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(model
+    dialect_check.hpp dialect_check.cpp
     ir_sensors.hpp ir_sensors.cpp
     link_health.hpp link_health.cpp
     link_stats.hpp link_stats.cpp

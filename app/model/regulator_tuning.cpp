@@ -110,11 +110,17 @@ void RegulatorTuning::noteSent(TuningValue value, int sent, double seconds)
 void RegulatorTuning::noteReport(int kp, int kd, int trim, double seconds)
 {
     const int values[kValueCount] = {kp, kd, trim};
+    // The robot repeats its settings (at power-on, to each request): the log
+    // says them again only when they changed or answer a value sent.
+    bool news = false;
     for (std::size_t i = 0; i < known_.size(); ++i) {
+        news = news || known_[i].awaiting || known_[i].reported != values[i];
         known_[i].reported = values[i];
         known_[i].awaiting = false;
     }
-    addLog(seconds, tr("robot reports KP %1, KD %2, trim %3").arg(kp).arg(kd).arg(trim));
+    if (news) {
+        addLog(seconds, tr("robot reports KP %1, KD %2, trim %3").arg(kp).arg(kd).arg(trim));
+    }
 }
 
 void RegulatorTuning::addLog(double seconds, const QString &text)

@@ -96,6 +96,15 @@ void StationModels::applyMessage(const ronny::Message &message)
     case RONNY_MSG_MANUAL_MODE:
         robot_.setMode(RobotMode::Manual);
         break;
+    case RONNY_MSG_MISSION_PHASE: {
+        // The phase tells where the switch is: a robot switched to manual
+        // before the link opened says so only in its answer to the
+        // station's request for the phase (0xCC).
+        const uint8_t phase = as<RONNY_MSG_MISSION_PHASE>(message).phase;
+        const bool manual = phase == RONNY_PHASE_MANUAL || phase == RONNY_PHASE_ABORTED_MANUAL_SWITCH;
+        robot_.setMode(manual ? RobotMode::Manual : RobotMode::Autonomous);
+        break;
+    }
     case RONNY_MSG_SENSOR_RELAY:
         applyDistances(as<RONNY_MSG_SENSOR_RELAY>(message).mm);
         break;

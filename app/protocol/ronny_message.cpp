@@ -248,4 +248,16 @@ std::string hexByte(uint8_t byte)
     return text;
 }
 
+const char *dialectName(ronny_dialect dialect) { return dialect == RONNY_DIALECT_2015 ? "2015" : "standard"; }
+
+std::optional<ronny_dialect> dialectNamed(const std::string &name)
+{
+    for (ronny_dialect dialect : {RONNY_DIALECT_STANDARD, RONNY_DIALECT_2015}) {
+        if (name == dialectName(dialect)) {
+            return dialect;
+        }
+    }
+    return std::nullopt;
+}
+
 } // namespace ronny

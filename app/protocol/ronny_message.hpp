@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -141,6 +142,12 @@ Event eventFromC(const ronny_event &event);
 
 // "0x4f"
 std::string hexByte(uint8_t byte);
+
+// A dialect's name on command lines, in recordings and settings:
+// "standard" or "2015".
+const char *dialectName(ronny_dialect dialect);
+// The dialect of such a name; nothing for any other word.
+std::optional<ronny_dialect> dialectNamed(const std::string &name);
 
 } // namespace ronny
 

@@ -24,7 +24,7 @@ qint64 nowMs()
 }
 } // namespace
 
-Session::Session(QObject *parent) : QObject(parent), statsTimer_(this), healthTimer_(this)
+Session::Session(QObject *parent) : QObject(parent), dialectCheck_(this), statsTimer_(this), healthTimer_(this)
 {
     connect(&healthTimer_, &QTimer::timeout, this, [this] { models_.health().tick(nowMs()); });
     statsTimer_.start(kStatsIntervalMs);
@@ -90,8 +90,10 @@ void Session::attach(std::unique_ptr<link::Link> link)
     const link::ReplayLink *replay = qobject_cast<link::ReplayLink *>(link_.get());
     linkIsLive_ = replay == nullptr;
     // Only bytes that crossed a wire can have been damaged on the way.
-    models_.setPlausibilityChecked(qobject_cast<link::SerialLink *>(link_.get()) ||
-                                   (replay && replay->header().crossedAWire()));
+    const bool serial = qobject_cast<link::SerialLink *>(link_.get()) != nullptr;
+    models_.setPlausibilityChecked(serial || (replay && replay->header().crossedAWire()));
+    // Only a serial port's robot can speak another dialect than chosen.
+    dialectCheck_.start(serial ? std::optional<ronny_dialect>(dialect_) : std::nullopt);
     linkWasOpen_ = false;
     // A replay shows the recorded session alone, map included.
     models_.startSession(linkIsLive_ && keepMapOnNewLink_);
@@ -173,6 +175,7 @@ void Session::deliver(const link::DecodedBatch &batch)
     }
     models_.stats().addBytesIn(batch.receivedBytes);
     models_.stats().addDroppedEvents(batch.droppedEvents);
+    dialectCheck_.add(batch.events);
     models_.apply(batch.events);
 }
 

@@ -15,6 +15,7 @@
 
 #include "link/link.hpp"
 #include "link/session_recorder.hpp"
+#include "model/dialect_check.hpp"
 #include "model/station_models.hpp"
 #include "protocol/ronny_protocol.h"
 
@@ -43,6 +44,8 @@ public:
     // it is another kind.
     link::ReplayLink *replay() const;
     link::SimLink *simulation() const;
+    // On a serial link: whether its robot speaks the other dialect.
+    const model::DialectCheck &dialectCheck() const { return dialectCheck_; }
 
     // The dialect of the serial links opened from now on.
     void setDialect(ronny_dialect dialect) { dialect_ = dialect; }
@@ -114,6 +117,7 @@ private:
     void askForRobotSettings(link::LinkState state);
 
     model::StationModels models_;
+    model::DialectCheck dialectCheck_;
     std::unique_ptr<link::Link> link_;
     QTimer statsTimer_;
     QTimer healthTimer_;

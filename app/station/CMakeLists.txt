@@ -6,6 +6,8 @@ ronny_app_library(station
     station_settings.hpp station_settings.cpp
     main_window.hpp main_window.cpp
     command_line.hpp command_line.cpp
+    open_failure_echo.hpp open_failure_echo.cpp
+    port_memory.hpp port_memory.cpp
     bundled_maze.hpp bundled_maze.cpp)
 # The maze a new user sees first (resources/mazes, bundled with the
 # programs; its folder: ronny::os).

@@ -127,6 +127,7 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
         }
         *limit = megabytes << 20;
     }
+    options.dialectGiven = parser.isSet(dialect);
     const QString dialectName = parser.value(dialect);
     if (dialectName == QLatin1String("standard")) {
         options.dialect = RONNY_DIALECT_STANDARD;

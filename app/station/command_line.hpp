@@ -18,6 +18,7 @@ struct StationOptions {
     QString screenshot;        // --screenshot FILE
     double afterSeconds = 3.0; // --after SECONDS
     ronny_dialect dialect = RONNY_DIALECT_STANDARD; // --dialect standard|2015
+    bool dialectGiven = false;                      // else the port's remembered one
     bool record = true;        // false with --no-record
     QString replay;            // --replay FILE
     QString sessionDir;        // --session-dir DIR (empty: the user's data folder)

@@ -14,6 +14,7 @@
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
 #include "station/main_window.hpp"
+#include "station/open_failure_echo.hpp"
 #include "station/station_settings.hpp"
 #include "version/ronny_version.h"
 
@@ -69,10 +70,13 @@ QString sessionDirectory(const StationOptions &options)
 // Opens what the options ask for; false when an explicitly named maze or a
 // replay cannot be used (the reason is on the window's status line and in
 // its banner).
-bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &options)
+bool openTheRobot(ronny::station::MainWindow &window, const ronny::station::StationSettings &settings,
+                  const StationOptions &options)
 {
     ronny::session::Session &session = window.session();
-    session.setDialect(options.dialect);
+    // --dialect, else the one last used on the port.
+    const std::optional<ronny_dialect> remembered = settings.dialectOf(options.port);
+    window.useDialect(options.dialectGiven || !remembered ? options.dialect : *remembered);
     session.setRecordingDirectory(sessionDirectory(options));
     session.setRecordingLimits(options.recordingLimits);
     if (!options.replay.isEmpty()) {
@@ -96,22 +100,18 @@ bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &opti
 }
 
 // A port opens on the link's thread, so its outcome comes after start-up. A
-// port that cannot be opened is said on stderr too (the window says it in
-// its banner and stays open); a run that nobody can see ends then, status 2.
-void reportAFailedPortOpen(ronny::session::Session &session, bool endTheRun)
+// run that nobody can see ends when the port cannot be opened, status 2
+// (the reason is on stderr: echoOpenFailuresOnStderr).
+void endTheRunOnAFailedPortOpen(ronny::session::Session &session)
 {
     auto watch = std::make_shared<QMetaObject::Connection>();
     *watch = QObject::connect(&session, &ronny::session::Session::stateChanged, &session,
-                              [watch, endTheRun](ronny::link::LinkState state, const QString &text) {
+                              [watch](ronny::link::LinkState state, const QString &) {
                                   if (state == ronny::link::LinkState::Opening) {
                                       return;
                                   }
                                   QObject::disconnect(*watch); // the first outcome only
-                                  if (state != ronny::link::LinkState::Failed) {
-                                      return;
-                                  }
-                                  print(stderr, QStringLiteral("ronny-station: %1\n").arg(text));
-                                  if (endTheRun) {
+                                  if (state == ronny::link::LinkState::Failed) {
                                       QCoreApplication::exit(2);
                                   }
                               });
@@ -152,13 +152,13 @@ int main(int argc, char *argv[])
     if (headless) {
         window.resize(1280, 720); // the offscreen screen is smaller than a laptop's
     }
-    if (!options.port.isEmpty()) {
-        reportAFailedPortOpen(window.session(), autoScreenshot);
+    ronny::station::echoOpenFailuresOnStderr(window.session());
+    if (!options.port.isEmpty() && autoScreenshot) {
+        endTheRunOnAFailedPortOpen(window.session());
     }
-    if (!openTheRobot(window, options)) {
-        print(stderr, QStringLiteral("ronny-station: %1\n").arg(window.connectionBar()->statusText()));
-        // The window says it too and stays open for another choice; only a
-        // run that nobody can see ends here.
+    if (!openTheRobot(window, settings, options)) {
+        // Said on stderr and in the window, which stays open for another
+        // choice; only a run that nobody can see ends here.
         if (autoScreenshot) {
             return 2;
         }

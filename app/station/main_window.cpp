@@ -23,12 +23,16 @@
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
 #include "station/bundled_maze.hpp"
+#include "station/port_memory.hpp"
 #include "widgets/about_dialog.hpp"
 #include "widgets/dock_on_screen.hpp"
+#include "widgets/focus_ring.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
 #include "widgets/link_banner.hpp"
 #include "widgets/reading_order.hpp"
 #include "widgets/recording_notice.hpp"
+#include "widgets/sentence.hpp"
+#include "widgets/summary_label.hpp"
 
 namespace ronny::station {
 
@@ -76,7 +80,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
       plotPanel_(new widgets::SensorPlotPanel(session_.models().history(), this)),
       inspector_(new widgets::ProtocolInspector(session_.models().log(), this)),
       sessionList_(new widgets::SessionList(this)), banner_(new widgets::BannerArea(this)),
-      openFailure_(new widgets::MessageBanner(this))
+      openFailure_(new widgets::MessageBanner(this)), dialectNotice_(new widgets::DialectNotice(this))
 {
     setWindowTitle(tr("Ronny ground station"));
     auto *central = new QWidget(this);
@@ -86,6 +90,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     banner_->addBanner(openFailure_);
     banner_->addBanner(new widgets::RecordingNotice(session_, central));
     banner_->addBanner(new widgets::LinkBanner(session_, banner_));
+    banner_->addBanner(dialectNotice_);
     layout->addWidget(mapPanel_, 1);
     setCentralWidget(central);
     statusBar()->addPermanentWidget(statusBar_, 1);
@@ -94,7 +99,13 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     buildMenus();
     setAcceptDrops(true);
     teleop_->setDriveSurfaces({mapPanel_->view(), teleopPad_});
+    // The map's armed border: the keys drive now (armed, and not refused).
+    const auto showArmed = [this] { mapPanel_->view()->setDrivingArmed(teleop_->isArmed() && !teleop_->isBlocked()); };
+    connect(teleop_, &widgets::TeleopController::armedChanged, this, showArmed);
+    connect(teleop_, &widgets::TeleopController::blockedReasonChanged, this, showArmed);
+    new widgets::FocusRing(this); // the keyboard focus seen on every widget
 
+    new PortMemory(settings_, session_, *connection_, *dialectNotice_, this);
     connection_->setPorts(portWatcher_.ports());
     connection_->setPortText(settings_.lastPort());
     connection_->setBaud(settings_.lastBaud());
@@ -160,7 +171,8 @@ void MainWindow::connectSession()
         statusBar()->showMessage(tr("Recording to %1").arg(QDir::toNativeSeparators(path)), 5000);
     });
     connect(&session_, &session::Session::recordingFailed, this,
-            [this](const QString &reason) { statusBar()->showMessage(tr("Not recording: %1").arg(reason)); });
+            [this](const QString &reason) { statusBar()->showMessage(tr("Not recording: %1").arg(widgets::firstLineOf(reason)));
+            });
 }
 
 void MainWindow::buildToolBars()
@@ -402,10 +414,9 @@ void MainWindow::showLink(link::Link *current)
         return;
     }
     if (auto *serial = qobject_cast<link::SerialLink *>(current)) {
-        settings_.setLastPort(serial->portPath());
-        settings_.setLastBaud(serial->baud());
         connection_->setPortText(serial->portPath());
         connection_->setBaud(serial->baud());
+        connection_->setDialect(serial->dialect()); // what this link speaks
     }
     if (auto *sim = qobject_cast<link::SimLink *>(current)) {
         connection_->setPortText(widgets::ConnectionBar::simulatorEntry());
@@ -431,6 +442,12 @@ void MainWindow::startSimulatedMission()
     simControls_->startButton()->click();
 }
 
+void MainWindow::useDialect(ronny_dialect dialect)
+{
+    connection_->setDialect(dialect);
+    session_.setDialect(dialect);
+}
+
 void MainWindow::onOpenRequested(const QString &port, qint32 baud)
 {
     if (port == widgets::ConnectionBar::simulatorEntry()) {
@@ -439,6 +456,7 @@ void MainWindow::onOpenRequested(const QString &port, qint32 baud)
         }
         return;
     }
+    session_.setDialect(connection_->dialect());
     session_.openSerial(port, baud);
 }
 
@@ -457,10 +475,17 @@ void MainWindow::onLinkState(link::LinkState state, const QString &text)
 
 void MainWindow::showOpenFailure(const QString &reason)
 {
-    openFailure_->showMessage(tr("%1 Choose another port, maze or recording (File > Open recording...).").arg(reason));
+    // What failed and what to do first, where the banner shows it; the
+    // rest (a maze's list of problems) behind its Details button.
+    const QString whole = reason.trimmed();
+    const qsizetype firstLineEnd = whole.indexOf(QLatin1Char('\n'));
+    const QString rest = firstLineEnd < 0 ? QString() : QLatin1Char('\n') + whole.mid(firstLineEnd + 1);
+    openFailure_->showMessage(tr("%1 Choose another port, maze or recording (File > Open recording...).")
+                                  .arg(widgets::asSentence(whole.left(firstLineEnd < 0 ? whole.size() : firstLineEnd))) +
+                              rest);
     connection_->showState(link::LinkState::Failed, reason);
     statusBar_->showState(link::LinkState::Failed);
-    statusBar()->showMessage(reason);
+    statusBar()->showMessage(widgets::firstLineOf(reason));
 }
 
 void MainWindow::updateSendingPermission()

@@ -22,6 +22,7 @@
 #include "station/station_settings.hpp"
 #include "widgets/banner_area.hpp"
 #include "widgets/connection_bar.hpp"
+#include "widgets/dialect_notice.hpp"
 #include "widgets/link_status_bar.hpp"
 #include "widgets/map_panel.hpp"
 #include "widgets/message_banner.hpp"
@@ -74,6 +75,11 @@ public:
     widgets::BannerArea *banner() const { return banner_; }
     // The banner that says why the last open failed (hidden: none failed).
     widgets::MessageBanner *openFailureBanner() const { return openFailure_; }
+    // The banner that offers the other dialect when the bytes read as it.
+    widgets::DialectNotice *dialectNotice() const { return dialectNotice_; }
+    // The dialect of the serial ports opened from now on, as if chosen in
+    // the connection bar.
+    void useDialect(ronny_dialect dialect);
     // Adds a permanent field to the status bar, left of the link's state and
     // traffic (which stay rightmost); `stretch` as in QStatusBar.
     void addStatusField(QWidget *field, int stretch = 0);
@@ -132,6 +138,7 @@ private:
     widgets::RunOverlay *runOverlay_ = nullptr;
     widgets::BannerArea *banner_;
     widgets::MessageBanner *openFailure_;
+    widgets::DialectNotice *dialectNotice_;
     QToolBar *connectionToolBar_ = nullptr;
     QToolBar *replayToolBar_ = nullptr;
     QString replayShown_; // what the Robot field says while a replay is open

@@ -2,12 +2,17 @@
 
 #include "session/command_frames.hpp"
 #include "link/serial_link.hpp"
+#include "protocol/ronny_message.hpp"
 
 namespace ronny::station {
 
 namespace {
 const QString kPort = QStringLiteral("link/port");
 const QString kBaud = QStringLiteral("link/baud");
+const QString kRecentPortsKey = QStringLiteral("link/recentPorts");
+// One map from port path to dialect name: a path's '/' never becomes a
+// settings group.
+const QString kDialects = QStringLiteral("link/dialects");
 // "window-1280x696/geometry": one group per screen size.
 QString layoutKey(QSize screenSize, const char *name)
 {
@@ -29,6 +34,28 @@ StationSettings::StationSettings(std::unique_ptr<QSettings> settings) : settings
 QString StationSettings::lastPort() const { return settings_->value(kPort).toString(); }
 
 void StationSettings::setLastPort(const QString &port) { settings_->setValue(kPort, port); }
+
+QStringList StationSettings::recentPorts() const { return settings_->value(kRecentPortsKey).toStringList(); }
+
+void StationSettings::addRecentPort(const QString &port)
+{
+    QStringList ports = recentPorts();
+    ports.removeAll(port);
+    ports.prepend(port);
+    settings_->setValue(kRecentPortsKey, ports.mid(0, kRecentPorts));
+}
+
+std::optional<ronny_dialect> StationSettings::dialectOf(const QString &port) const
+{
+    return ronny::dialectNamed(settings_->value(kDialects).toMap().value(port).toString().toStdString());
+}
+
+void StationSettings::setDialectOf(const QString &port, ronny_dialect dialect)
+{
+    QVariantMap dialects = settings_->value(kDialects).toMap();
+    dialects.insert(port, QString::fromLatin1(ronny::dialectName(dialect)));
+    settings_->setValue(kDialects, dialects);
+}
 
 qint32 StationSettings::lastBaud() const
 {

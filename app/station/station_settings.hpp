@@ -1,5 +1,7 @@
-// What the station remembers between runs (QSettings): the last port and
-// baud, the window layout for each screen size it ran on, and the last
+// What the station remembers between runs (QSettings): the last port that
+// opened and its baud, the ports typed that opened (pseudo-terminals,
+// /dev/rfcommN: no system list has them), the dialect of each port, the
+// window layout for each screen size it ran on, and the last
 // tuning values sent. Tests give it a
 // settings file of their own so they never touch the user's.
 #ifndef RONNY_STATION_STATION_SETTINGS_HPP
@@ -9,7 +11,11 @@
 #include <QSettings>
 #include <QSize>
 #include <QString>
+#include <QStringList>
 #include <memory>
+#include <optional>
+
+#include "protocol/ronny_protocol.h"
 
 #include "widgets/tuning_panel.hpp"
 
@@ -22,8 +28,16 @@ public:
     // Settings kept in `settings` (e.g. an INI file in a temporary folder).
     explicit StationSettings(std::unique_ptr<QSettings> settings);
 
+    // The last port that opened (one that failed is never the default).
     QString lastPort() const;
     void setLastPort(const QString &port);
+    // Ports that opened, the latest first, at most kRecentPorts.
+    static constexpr int kRecentPorts = 8;
+    QStringList recentPorts() const;
+    void addRecentPort(const QString &port);
+    // The dialect last used on `port` (nothing: never chosen there).
+    std::optional<ronny_dialect> dialectOf(const QString &port) const;
+    void setDialectOf(const QString &port, ronny_dialect dialect);
     qint32 lastBaud() const;
     void setLastBaud(qint32 baud);
 

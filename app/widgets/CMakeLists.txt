@@ -5,6 +5,10 @@ set(CMAKE_AUTOMOC ON)
 ronny_app_library(widgets
     paint_throttle.hpp paint_throttle.cpp
     elided_label.hpp elided_label.cpp
+    summary_label.hpp summary_label.cpp
+    sentence.hpp sentence.cpp
+    focus_ring.hpp focus_ring.cpp
+    dialect_notice.hpp dialect_notice.cpp
     map_view.hpp map_view.cpp
     map_path_layer.hpp map_path_layer.cpp
     heading_text.hpp heading_text.cpp

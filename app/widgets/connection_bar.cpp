@@ -3,6 +3,7 @@
 #include <QHBoxLayout>
 #include <QIntValidator>
 #include <QLineEdit>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 namespace ronny::widgets {
@@ -13,8 +14,8 @@ const QList<qint32> kCommonBauds = {9600, 19200, 38400, 57600, 115200, 230400};
 
 ConnectionBar::ConnectionBar(QWidget *parent)
     : QWidget(parent), port_(new QComboBox(this)), baud_(new QComboBox(this)),
-      open_(new QPushButton(tr("Open"), this)), close_(new QPushButton(tr("Close"), this)),
-      status_(new QLabel(tr("Not connected."), this))
+      dialect_(new QComboBox(this)), open_(new QPushButton(tr("Open"), this)), close_(new QPushButton(tr("Close"), this)),
+      status_(new SummaryLabel(1, this))
 {
     port_->setEditable(true);
     port_->setInsertPolicy(QComboBox::NoInsert);
@@ -26,13 +27,18 @@ ConnectionBar::ConnectionBar(QWidget *parent)
         baud_->addItem(QString::number(baud));
     }
     baud_->setValidator(new QIntValidator(1, 4000000, baud_));
-    status_->setWordWrap(true);
+    dialect_->addItem(tr("standard"), static_cast<int>(RONNY_DIALECT_STANDARD));
+    dialect_->addItem(tr("2015 robot"), static_cast<int>(RONNY_DIALECT_2015));
+    dialect_->setToolTip(tr("The protocol the robot speaks: standard, or that of the original 2015 robot "
+                            "(docs/protocol.md). Remembered for each port."));
 
     auto *row = new QHBoxLayout;
     row->addWidget(new QLabel(tr("Robot:"), this));
     row->addWidget(port_, 1);
     row->addWidget(new QLabel(tr("Baud:"), this));
     row->addWidget(baud_);
+    row->addWidget(new QLabel(tr("Dialect:"), this));
+    row->addWidget(dialect_);
     row->addWidget(open_);
     row->addWidget(close_);
     auto *layout = new QVBoxLayout(this);
@@ -43,6 +49,11 @@ ConnectionBar::ConnectionBar(QWidget *parent)
     connect(open_, &QPushButton::clicked, this, &ConnectionBar::requestOpen);
     connect(port_->lineEdit(), &QLineEdit::returnPressed, this, &ConnectionBar::requestOpen);
     connect(close_, &QPushButton::clicked, this, &ConnectionBar::closeRequested);
+    connect(port_, &QComboBox::currentTextChanged, this, [this](const QString &text) {
+        // The simulated robot speaks the standard dialect alone.
+        dialect_->setEnabled(text.trimmed() != simulatorEntry());
+        emit portTextChanged(text.trimmed());
+    });
     setPorts({});
     showState(link::LinkState::Closed, tr("Not connected."));
 }
@@ -51,12 +62,37 @@ QString ConnectionBar::simulatorEntry() { return tr("Simulated robot"); }
 
 void ConnectionBar::setPorts(const QStringList &ports)
 {
+    systemPorts_ = ports;
+    fillPortList();
+}
+
+void ConnectionBar::setRememberedPorts(const QStringList &ports)
+{
+    rememberedPorts_ = ports;
+    fillPortList();
+}
+
+void ConnectionBar::fillPortList()
+{
     // Keep what the user typed while the list under it changes.
     const QString current = portText();
+    const QSignalBlocker quiet(port_);
     port_->clear();
     port_->addItem(simulatorEntry());
-    port_->addItems(ports);
+    port_->addItems(systemPorts_);
+    for (const QString &port : std::as_const(rememberedPorts_)) {
+        if (!systemPorts_.contains(port)) {
+            port_->addItem(port);
+        }
+    }
     port_->setEditText(current);
+}
+
+ronny_dialect ConnectionBar::dialect() const { return static_cast<ronny_dialect>(dialect_->currentData().toInt()); }
+
+void ConnectionBar::setDialect(ronny_dialect dialect)
+{
+    dialect_->setCurrentIndex(dialect_->findData(static_cast<int>(dialect)));
 }
 
 void ConnectionBar::setPortText(const QString &text) { port_->setEditText(text); }
@@ -75,11 +111,11 @@ qint32 ConnectionBar::baud() const
 void ConnectionBar::requestOpen()
 {
     if (portText().isEmpty()) {
-        status_->setText(tr("Choose a port or type its path first."));
+        status_->setFullText(tr("Choose a port or type its path first."));
         return;
     }
     if (baud() == 0) {
-        status_->setText(tr("The baud rate must be a positive whole number (the robot uses 115200)."));
+        status_->setFullText(tr("The baud rate must be a positive whole number (the robot uses 115200)."));
         return;
     }
     emit openRequested(portText(), baud());
@@ -87,7 +123,7 @@ void ConnectionBar::requestOpen()
 
 void ConnectionBar::showState(link::LinkState state, const QString &text)
 {
-    status_->setText(text);
+    status_->setFullText(text);
     const bool active = state == link::LinkState::Open || state == link::LinkState::Opening || state == link::LinkState::Lost;
     open_->setEnabled(!active);
     close_->setEnabled(active);

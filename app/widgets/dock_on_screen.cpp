@@ -1,5 +1,6 @@
 #include "widgets/dock_on_screen.hpp"
 
+#include <QApplication>
 #include <QDockWidget>
 #include <QGuiApplication>
 #include <QScreen>
@@ -51,6 +52,11 @@ void keepDockOnScreen(QDockWidget *dock)
     QObject::connect(dock->toggleViewAction(), &QAction::toggled, dock, [dock](bool shown) {
         if (shown) {
             QTimer::singleShot(0, dock, [dock] { bringBack(dock); });
+        }
+    });
+    QObject::connect(qApp, &QApplication::focusChanged, dock, [dock](QWidget *, QWidget *now) {
+        if (now && dock->isAncestorOf(now) && !dock->isFloating() && dock->visibleRegion().isEmpty()) {
+            dock->raise(); // behind another tab: bring it to the front
         }
     });
     bringBack(dock);

@@ -1,5 +1,8 @@
 #include "widgets/link_banner.hpp"
 
+#include "widgets/palette_colours.hpp"
+#include "widgets/sentence.hpp"
+
 namespace ronny::widgets {
 
 LinkBanner::LinkBanner(session::Session &session, QWidget *parent) : QLabel(parent), hideTimer_(this)
@@ -13,7 +16,7 @@ LinkBanner::LinkBanner(session::Session &session, QWidget *parent) : QLabel(pare
     connect(&session, &session::Session::stateChanged, this, [this](link::LinkState, const QString &text) {
         linkText_ = text;
         if (wasLost_ && !isHidden()) {
-            setText(tr("Link lost: %1").arg(linkText_)); // the next attempt's time
+            setText(tr("Link lost: %1").arg(asSentence(linkText_))); // the next attempt's time
         }
     });
     connect(&session.models().health(), &model::LinkHealth::healthChanged, this, &LinkBanner::followHealth);
@@ -29,15 +32,15 @@ void LinkBanner::followHealth(model::Health health)
         }
         wasLost_ = true;
         hideTimer_.stop();
-        showBanner(tr("Link lost: %1 What you see is from before the loss.").arg(linkText_),
-                   QColor(250, 215, 210));
+        showBanner(tr("Link lost: %1 What you see is from before the loss.").arg(asSentence(linkText_)),
+                   problemNoticeColours(parentPalette()));
         break;
     case model::Health::Live:
     case model::Health::Quiet:
         wasLive_ = true;
         if (wasLost_) {
             wasLost_ = false;
-            showBanner(tr("Link back: %1").arg(linkText_), QColor(215, 240, 215));
+            showBanner(tr("Link back: %1").arg(asSentence(linkText_)), goodNewsNoticeColours(parentPalette()));
             hideTimer_.start(kBackShownMs);
         }
         break;
@@ -50,14 +53,14 @@ void LinkBanner::followHealth(model::Health health)
     }
 }
 
-void LinkBanner::showBanner(const QString &text, const QColor &colour)
+void LinkBanner::showBanner(const QString &text, const NoticeColours &colours)
 {
-    QPalette colours = palette();
-    colours.setColor(QPalette::Window, colour);
-    colours.setColor(QPalette::WindowText, Qt::black);
-    setPalette(colours);
+    applyNoticeColours(*this, colours);
     setText(text);
     show();
 }
+
+// The theme's palette: the banner's own holds its notice colours.
+QPalette LinkBanner::parentPalette() const { return parentWidget() ? parentWidget()->palette() : palette(); }
 
 } // namespace ronny::widgets

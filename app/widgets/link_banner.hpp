@@ -8,6 +8,7 @@
 #include <QTimer>
 
 #include "session/session.hpp"
+#include "widgets/palette_colours.hpp"
 
 namespace ronny::widgets {
 
@@ -21,7 +22,8 @@ public:
 
 private:
     void followHealth(model::Health health);
-    void showBanner(const QString &text, const QColor &colour);
+    void showBanner(const QString &text, const NoticeColours &colours);
+    QPalette parentPalette() const;
 
     QString linkText_;
     bool wasLost_ = false;

@@ -14,20 +14,25 @@ namespace ronny::widgets {
 
 MapColors::MapColors(const QPalette &palette)
 {
-    const QColor base = palette.color(QPalette::Base);
-    const QColor text = palette.color(QPalette::Text);
+    // The map reads like a map on paper in every theme: drivable squares
+    // light, walls dark. A light desktop gives its own base and text; on a
+    // dark one the map is a dimmed paper, so that white walls in black
+    // corridors never invert its meaning.
     const bool dark = isDarkPalette(palette);
+    const QColor base = dark ? QColor(0xd2, 0xd2, 0xd2) : palette.color(QPalette::Base);
+    const QColor text = dark ? QColor(0x1e, 0x1e, 0x1e) : palette.color(QPalette::Text);
     drivable = base;
     wall = text;
     unexplored = mixedColour(base, text, 0.42);
     grid = mixedColour(base, text, 0.6);
-    goal = dark ? QColor(0xff, 0x55, 0x55) : QColor(0xd0, 0x1e, 0x1e);
-    robot = dark ? QColor(0x4d, 0x9b, 0xff) : QColor(0x1e, 0x50, 0xe6);
+    goal = QColor(0xd0, 0x1e, 0x1e);
+    robot = QColor(0x1e, 0x50, 0xe6);
     staleRobot = mixedColour(robot, unexplored, 0.65);
-    robotArrow = dark ? QColor(0x10, 0x10, 0x10) : QColor(0xff, 0xff, 0xff);
-    path = mixedColour(base, robot, 0.4);
+    robotArrow = QColor(0xff, 0xff, 0xff);
+    // Half way to the robot's blue: seen at a glance on the drivable squares.
+    path = mixedColour(base, robot, 0.5);
     // Amber: a wall, but not one the robot reported.
-    seenWall = mixedColour(dark ? QColor(0xff, 0xb0, 0x30) : QColor(0xa0, 0x60, 0x00), text, 0.25);
+    seenWall = mixedColour(QColor(0xa0, 0x60, 0x00), text, 0.25);
 }
 
 namespace {
@@ -215,6 +220,17 @@ void MapView::paintEvent(QPaintEvent *)
     paintCells(painter);
     pathLayer_.paint(painter, model_.path(), pathFrame());
     paintRobot(painter);
+    if (drivingArmed_) {
+        paintFrame(painter, rect(), kArmedBorder, armedColour(palette()));
+    }
+}
+
+void MapView::setDrivingArmed(bool armed)
+{
+    if (armed != drivingArmed_) {
+        drivingArmed_ = armed;
+        update();
+    }
 }
 
 void MapView::paintCells(QPainter &painter) const

@@ -70,6 +70,14 @@ public:
     // Where the marker's centre is (nothing when no pose is known).
     std::optional<QPointF> markerCentre() const;
 
+    // Whether the keys drive now (armed by the focus and not refused): a
+    // border around the map in the armed colour (palette_colours:
+    // armedColour) says so.
+    void setDrivingArmed(bool armed);
+    bool showsDrivingArmed() const { return drivingArmed_; }
+    // The border's width in pixels, along the map's edges.
+    static constexpr int kArmedBorder = 4;
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -103,6 +111,7 @@ private:
     QRect requestedMarker_; // where the marker was when last asked to repaint
     std::optional<double> requestedHeading_; // and which way it pointed
     QString shownStaleReason_;
+    bool drivingArmed_ = false;
 };
 
 } // namespace ronny::widgets

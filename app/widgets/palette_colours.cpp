@@ -19,6 +19,46 @@ QColor errorTextColour(const QPalette &palette)
     return isDarkPalette(palette) ? QColor(0xff, 0x80, 0x80) : QColor(0xb0, 0x00, 0x00);
 }
 
+NoticeColours problemNoticeColours(const QPalette &palette)
+{
+    if (isDarkPalette(palette)) {
+        return {QColor(0x6a, 0x1c, 0x1c), QColor(0xf4, 0xf4, 0xf4)};
+    }
+    return {QColor(0xfa, 0xd7, 0xd2), Qt::black};
+}
+
+NoticeColours goodNewsNoticeColours(const QPalette &palette)
+{
+    if (isDarkPalette(palette)) {
+        return {QColor(0x1c, 0x4f, 0x1c), QColor(0xf4, 0xf4, 0xf4)};
+    }
+    return {QColor(0xd7, 0xf0, 0xd7), Qt::black};
+}
+
+void applyNoticeColours(QWidget &widget, const NoticeColours &colours)
+{
+    QPalette notice = widget.palette();
+    notice.setColor(QPalette::Window, colours.background);
+    notice.setColor(QPalette::WindowText, colours.text);
+    widget.setPalette(notice);
+    widget.setBackgroundRole(QPalette::Window);
+    widget.setForegroundRole(QPalette::WindowText);
+    widget.setAutoFillBackground(true);
+}
+
+QColor armedColour(const QPalette &palette)
+{
+    return isDarkPalette(palette) ? QColor(0xff, 0xa8, 0x30) : QColor(0xd9, 0x7a, 0x00);
+}
+
+void paintFrame(QPainter &painter, const QRect &rect, int width, const QColor &colour)
+{
+    painter.fillRect(QRect(rect.left(), rect.top(), rect.width(), width), colour);
+    painter.fillRect(QRect(rect.left(), rect.bottom() - width + 1, rect.width(), width), colour);
+    painter.fillRect(QRect(rect.left(), rect.top(), width, rect.height()), colour);
+    painter.fillRect(QRect(rect.right() - width + 1, rect.top(), width, rect.height()), colour);
+}
+
 namespace {
 double relativeLuminance(const QColor &colour)
 {

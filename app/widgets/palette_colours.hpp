@@ -4,7 +4,9 @@
 #define RONNY_WIDGETS_PALETTE_COLOURS_HPP
 
 #include <QColor>
+#include <QPainter>
 #include <QPalette>
+#include <QWidget>
 
 namespace ronny::widgets {
 
@@ -15,6 +17,23 @@ QColor mixedColour(const QColor &a, const QColor &b, double share);
 // Text that reports a problem (a refused value, a damaged file): red that
 // reads on the palette's window and base colours.
 QColor errorTextColour(const QPalette &palette);
+// A notice's colours (the banners above the map): its background and text.
+struct NoticeColours {
+    QColor background;
+    QColor text;
+};
+// Every notice of a problem (a port that cannot open, a lost link, a
+// recording that failed) in one colour, red, light or dark with the theme.
+NoticeColours problemNoticeColours(const QPalette &palette);
+// Good news after a problem (the link is back): green.
+NoticeColours goodNewsNoticeColours(const QPalette &palette);
+// Gives `widget` (and the labels in it) the colours; buttons keep theirs.
+void applyNoticeColours(QWidget &widget, const NoticeColours &colours);
+// Driving armed (the keys move the robot): amber, on the map's border and
+// the teleop pad's, apart from the focus ring's highlight.
+QColor armedColour(const QPalette &palette);
+// Fills a frame `width` pixels wide along the inside of `rect`.
+void paintFrame(QPainter &painter, const QRect &rect, int width, const QColor &colour);
 // The WCAG contrast ratio of two colours, 1 (same) to 21 (black on white).
 double contrastRatio(const QColor &a, const QColor &b);
 

@@ -3,6 +3,9 @@
 #include <QDir>
 #include <QHBoxLayout>
 
+#include "widgets/palette_colours.hpp"
+#include "widgets/sentence.hpp"
+
 namespace ronny::widgets {
 
 RecordingNotice::RecordingNotice(const session::Session &session, QWidget *parent)
@@ -10,9 +13,7 @@ RecordingNotice::RecordingNotice(const session::Session &session, QWidget *paren
 {
     setObjectName(QStringLiteral("recordingNotice"));
     setFrameShape(QFrame::StyledPanel);
-    setAutoFillBackground(true);
-    setBackgroundRole(QPalette::ToolTipBase);
-    text_->setForegroundRole(QPalette::ToolTipText);
+    applyNoticeColours(*this, problemNoticeColours(parent ? parent->palette() : palette()));
     text_->setWordWrap(true);
     text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto *layout = new QHBoxLayout(this);
@@ -29,10 +30,10 @@ RecordingNotice::RecordingNotice(const session::Session &session, QWidget *paren
 
 void RecordingNotice::showFailure(const QString &reason)
 {
-    text_->setText(tr("<b>Not recording:</b> %1.<br>Free space on the disk, make the session folder "
+    text_->setText(tr("<b>Not recording:</b> %1<br>Free space on the disk, make the session folder "
                       "writable, or start the station with another --session-dir. Recording starts again by "
                       "itself, into a new file, as soon as it can.")
-                       .arg(reason.toHtmlEscaped()));
+                       .arg(asSentence(reason).toHtmlEscaped()));
     show();
 }
 

@@ -6,6 +6,7 @@
 #include <QVBoxLayout>
 
 #include "recording/record.hpp"
+#include "widgets/sentence.hpp"
 
 namespace ronny::widgets {
 
@@ -167,7 +168,8 @@ void ReplayControls::showDamage()
 {
     QStringList lines;
     for (const auto &damage : replay_->timeline().damage()) {
-        lines << tr("The file is damaged: %1").arg(QString::fromStdString(recording::describe(damage)));
+        // describe() begins "damaged at byte ...".
+        lines << asSentence(tr("The file is %1").arg(QString::fromStdString(recording::describe(damage))));
     }
     damage_->setText(lines.join(QLatin1Char(' ')));
     damage_->setToolTip(lines.join(QLatin1Char('\n')));

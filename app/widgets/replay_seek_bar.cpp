@@ -108,14 +108,19 @@ const link::ReplayMark *ReplaySeekBar::markNear(int x) const
     return nearest;
 }
 
+QString ReplaySeekBar::toolTipNear(int x) const
+{
+    const link::ReplayMark *mark = markNear(x);
+    return mark ? link::describeMark(*mark) : QString();
+}
+
 bool ReplaySeekBar::event(QEvent *event)
 {
     if (event->type() == QEvent::ToolTip) {
         const auto *help = static_cast<QHelpEvent *>(event);
-        if (const link::ReplayMark *mark = markNear(help->pos().x())) {
-            const QString count = mark->count > 1 ? tr(" (%1 times)").arg(mark->count) : QString();
-            QToolTip::showText(help->globalPos(),
-                               tr("%1: %2%3").arg(link::markKindName(mark->kind), mark->text, count), this);
+        const QString tip = toolTipNear(help->pos().x());
+        if (!tip.isEmpty()) {
+            QToolTip::showText(help->globalPos(), tip, this);
         } else {
             QToolTip::hideText();
         }

@@ -27,6 +27,8 @@ public:
     int valueAtX(int x) const;
 
     static QColor markColour(link::ReplayMark::Kind kind);
+    // The tooltip at x: the mark there in words (describeMark), or nothing.
+    QString toolTipNear(int x) const;
 
 protected:
     void mousePressEvent(QMouseEvent *event) override;

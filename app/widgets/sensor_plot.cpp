@@ -22,6 +22,11 @@ constexpr double kMarginBottom = 20;
 constexpr double kWheelZoomPerNotch = 1.25;
 constexpr double kWheelNotch = 120; // angleDelta units of one notch
 constexpr double kMinSpanSeconds = 0.5;
+// The axes reach 5 % above the highest value shown.
+constexpr double kAxisHeadroom = 1.05;
+// The PNG export: wide enough to read on a page or a slide.
+constexpr int kExportWidth = 1600;
+constexpr int kExportHeight = 600;
 
 using PointIt = std::vector<QPointF>::const_iterator;
 
@@ -72,6 +77,7 @@ SensorPlot::SensorPlot(const model::SensorHistory &history, QWidget *parent) : Q
     connect(&history_, &model::SensorHistory::changed, this, [this] {
         if (!frozen_) {
             throttle_.request();
+            updateReadout(); // the view moved under the cursor
         }
     });
 }
@@ -101,6 +107,7 @@ void SensorPlot::follow()
         frozen_.reset();
         emit frozenChanged(false);
         update();
+        updateReadout();
     }
 }
 
@@ -116,6 +123,7 @@ void SensorPlot::setFrozenRange(TimeRange range)
         emit frozenChanged(true);
     }
     update();
+    updateReadout(); // zoomed or panned: another time under the cursor
 }
 
 void SensorPlot::zoom(double factor, double atSeconds)
@@ -136,17 +144,45 @@ void SensorPlot::setSeriesVisible(int series, bool visible)
 {
     visible_[static_cast<std::size_t>(series)] = visible;
     update();
+    updateReadout();
 }
 
 void SensorPlot::setCursorTime(std::optional<double> seconds)
 {
-    cursorTime_ = seconds;
+    if (seconds) {
+        const QRectF area = plotArea();
+        const TimeRange range = viewRange();
+        setCursorX(area.left() + (*seconds - range.from) / range.span() * area.width());
+    } else {
+        setCursorX(std::nullopt);
+    }
+}
+
+std::optional<double> SensorPlot::cursorTime() const
+{
+    return cursorX_ ? std::optional<double>(secondsAtX(*cursorX_)) : std::nullopt;
+}
+
+void SensorPlot::setCursorX(std::optional<double> x)
+{
+    cursorX_ = x;
     update();
+    updateReadout();
+}
+
+void SensorPlot::updateReadout()
+{
+    const QString text = cursorText();
+    if (text != readout_) {
+        readout_ = text;
+        emit readoutChanged(readout_);
+    }
 }
 
 QString SensorPlot::cursorText() const
 {
-    if (!cursorTime_) {
+    const std::optional<double> at = cursorTime();
+    if (!at) {
         return {};
     }
     QStringList parts;
@@ -154,11 +190,11 @@ QString SensorPlot::cursorText() const
         if (!isSeriesVisible(series)) {
             continue;
         }
-        const double value = history_.valueAt(series, *cursorTime_);
+        const double value = history_.valueAt(series, *at);
         const QString shown = std::isnan(value) ? tr("-") : tr("%1 mm").arg(static_cast<qint64>(value));
         parts << QStringLiteral("%1 %2").arg(model::SensorHistory::seriesName(series), shown);
     }
-    return tr("%1 s: %2").arg(*cursorTime_, 0, 'f', 3).arg(parts.join(QStringLiteral(", ")));
+    return tr("%1 s: %2").arg(*at, 0, 'f', 3).arg(parts.join(QStringLiteral(", ")));
 }
 
 std::vector<QPolygonF> SensorPlot::lines(int series, TimeRange range, int widthPx) const
@@ -257,10 +293,12 @@ bool SensorPlot::exportPng(const QString &path, QString *error)
     return true;
 }
 
-QRectF SensorPlot::plotArea() const
+QRectF SensorPlot::plotArea() const { return plotAreaFor(size()); }
+
+QRectF SensorPlot::plotAreaFor(QSize size)
 {
-    return QRectF(kMarginLeft, kMarginTop, std::max(1.0, width() - kMarginLeft - kMarginRight),
-                  std::max(1.0, height() - kMarginTop - kMarginBottom));
+    return QRectF(kMarginLeft, kMarginTop, std::max(1.0, size.width() - kMarginLeft - kMarginRight),
+                  std::max(1.0, size.height() - kMarginTop - kMarginBottom));
 }
 
 double SensorPlot::secondsAtX(double x) const
@@ -287,17 +325,28 @@ double SensorPlot::maximumIn(TimeRange range, bool driven) const
         if (extremes.low) {
             maximum = std::max({maximum, std::abs(points[*extremes.low].y()), std::abs(points[*extremes.high].y())});
         }
+        // The distance driven holds its last value while the robot stands
+        // still: the value from before the range is drawn across it.
+        if (driven && first != points.begin() && !std::isnan(std::prev(first)->y())) {
+            maximum = std::max(maximum, std::abs(std::prev(first)->y()));
+        }
     }
-    // A round top for the axis, never zero.
+    // A round top for the axis, never zero, with room above the highest
+    // value so that its line never runs on the frame.
     const double step = maximum > 1000 ? 1000 : 100;
-    return std::max(step, std::ceil(maximum / step) * step);
+    return std::max(step, std::ceil(maximum * kAxisHeadroom / step) * step);
 }
 
 void SensorPlot::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
-    painter.fillRect(rect(), palette().base());
-    const QRectF area = plotArea();
+    paintPlot(painter, size());
+}
+
+void SensorPlot::paintPlot(QPainter &painter, QSize size)
+{
+    painter.fillRect(QRect(QPoint(), size), palette().base());
+    const QRectF area = plotAreaFor(size);
     const TimeRange range = viewRange();
     const double irMax = maximumIn(range, false);
     const double drivenMax = maximumIn(range, true);
@@ -310,7 +359,7 @@ void SensorPlot::paintEvent(QPaintEvent *)
     }
     painter.setClipping(false);
     if (!exporting_) {
-        drawCursor(painter, area, range);
+        drawCursor(painter, area);
     }
 }
 
@@ -319,7 +368,11 @@ void SensorPlot::drawSeries(QPainter &painter, const QRectF &area, TimeRange ran
     const double xScale = area.width() / range.span();
     const double yScale = area.height() / yMax;
     painter.setPen(QPen(seriesColor(series, palette()), 1)); // 1 px: the fast path of the raster engine
-    for (const QPolygonF &line : lines(series, range, static_cast<int>(area.width()))) {
+    std::vector<QPolygonF> runs = lines(series, range, static_cast<int>(area.width()));
+    if (series == model::SensorHistory::kDrivenSeries) {
+        holdLastValue(runs, range);
+    }
+    for (const QPolygonF &line : runs) {
         QPolygonF onScreen;
         onScreen.reserve(line.size());
         for (const QPointF &point : line) {
@@ -330,6 +383,21 @@ void SensorPlot::drawSeries(QPainter &painter, const QRectF &area, TimeRange ran
         } else {
             painter.drawPolyline(onScreen);
         }
+    }
+}
+
+// The distance driven is a running total: between two odometry messages
+// (a robot standing still sends none) it keeps its last value, drawn on up
+// to the newest data shown.
+void SensorPlot::holdLastValue(std::vector<QPolygonF> &runs, TimeRange range) const
+{
+    if (runs.empty() || runs.back().isEmpty()) {
+        return;
+    }
+    const QPointF last = runs.back().back();
+    const double dataEnd = std::min(range.to, frozen_ ? frozenDataEnd_ : history_.lastTime());
+    if (last.x() < dataEnd && !history_.outageBetween(last.x(), dataEnd)) {
+        runs.back() << QPointF(dataEnd, last.y());
     }
 }
 
@@ -385,51 +453,71 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
     }
 }
 
-void SensorPlot::drawLegend(QPainter &painter, const QRectF &box) const
+std::vector<SensorPlot::LegendEntry> SensorPlot::legendLayout(double width) const
 {
     const QFontMetrics metrics(font());
-    double x = box.left() + kMarginLeft;
+    const double rowHeight = metrics.height() + 6;
+    std::vector<LegendEntry> entries;
+    double x = kMarginLeft;
+    double y = 4;
     for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
         if (!isSeriesVisible(series)) {
             continue;
         }
-        const QString name = model::SensorHistory::seriesName(series);
-        const double y = box.center().y();
-        painter.setPen(QPen(seriesColor(series, palette()), 2));
-        painter.drawLine(QPointF(x, y), QPointF(x + 18, y));
+        const double entryWidth = 22 + metrics.horizontalAdvance(model::SensorHistory::seriesName(series)) + 4;
+        // A new row where the entry would run past the right edge.
+        if (x > kMarginLeft && x + entryWidth > width - 4) {
+            x = kMarginLeft;
+            y += rowHeight;
+        }
+        entries.push_back({series, QRectF(x, y, entryWidth, rowHeight)});
+        x += entryWidth + 12;
+    }
+    return entries;
+}
+
+void SensorPlot::drawLegend(QPainter &painter, const QRectF &box) const
+{
+    for (const LegendEntry &entry : legendLayout(box.width())) {
+        const QRectF place = entry.place.translated(box.topLeft());
+        const double y = place.center().y();
+        painter.setPen(QPen(seriesColor(entry.series, palette()), 2));
+        painter.drawLine(QPointF(place.left(), y), QPointF(place.left() + 18, y));
         painter.setPen(palette().text().color());
-        painter.drawText(QRectF(x + 22, box.top(), metrics.horizontalAdvance(name) + 4, box.height()),
-                         Qt::AlignLeft | Qt::AlignVCenter, name);
-        x += 22 + metrics.horizontalAdvance(name) + 16;
+        painter.drawText(place.adjusted(22, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter,
+                         model::SensorHistory::seriesName(entry.series));
     }
 }
 
+QSize SensorPlot::exportPlotSize() { return QSize(kExportWidth, kExportHeight); }
+
 QImage SensorPlot::exportImage()
 {
-    const int legendHeight = QFontMetrics(font()).height() + 10;
-    QImage image(size() + QSize(0, legendHeight), QImage::Format_RGB32);
+    const QSize plotSize = exportPlotSize();
+    const std::vector<LegendEntry> legend = legendLayout(plotSize.width());
+    const int legendHeight = legend.empty() ? 0 : static_cast<int>(std::ceil(legend.back().place.bottom())) + 6;
+    QImage image(plotSize + QSize(0, legendHeight), QImage::Format_RGB32);
     image.fill(palette().base().color());
     exporting_ = true; // no "paused" and no cursor in the picture
     {
         QPainter painter(&image);
-        render(&painter);
-        drawLegend(painter, QRectF(0, height(), width(), legendHeight));
+        painter.setRenderHint(QPainter::TextAntialiasing);
+        paintPlot(painter, plotSize);
+        drawLegend(painter, QRectF(0, plotSize.height(), plotSize.width(), legendHeight));
     }
     exporting_ = false;
     return image;
 }
 
-void SensorPlot::drawCursor(QPainter &painter, const QRectF &area, TimeRange range) const
+// The cursor is a dashed line only: its values are the readout
+// (readoutChanged), shown beside the plot, never over the data.
+void SensorPlot::drawCursor(QPainter &painter, const QRectF &area) const
 {
-    if (!cursorTime_ || *cursorTime_ < range.from || *cursorTime_ > range.to) {
+    if (!cursorX_ || *cursorX_ < area.left() || *cursorX_ > area.right()) {
         return;
     }
-    const double x = area.left() + (*cursorTime_ - range.from) / range.span() * area.width();
     painter.setPen(QPen(palette().text().color(), 1, Qt::DashLine));
-    painter.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
-    painter.setPen(palette().text().color());
-    painter.drawText(QRectF(area.left() + 4, area.top() + 2, area.width() - 8, area.height()),
-                     Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, cursorText());
+    painter.drawLine(QPointF(*cursorX_, area.top()), QPointF(*cursorX_, area.bottom()));
 }
 
 void SensorPlot::wheelEvent(QWheelEvent *event)
@@ -456,11 +544,11 @@ void SensorPlot::mouseMoveEvent(QMouseEvent *event)
         dragStartX_ = x;
         pan(seconds);
     }
-    setCursorTime(secondsAtX(x));
+    setCursorX(x);
 }
 
 void SensorPlot::mouseReleaseEvent(QMouseEvent *) { dragStartX_.reset(); }
 
-void SensorPlot::leaveEvent(QEvent *) { setCursorTime(std::nullopt); }
+void SensorPlot::leaveEvent(QEvent *) { setCursorX(std::nullopt); }
 
 } // namespace ronny::widgets

@@ -4,7 +4,11 @@
 // The view follows the newest data over a span of seconds until it is
 // frozen: by pause, by zooming (mouse wheel) or by panning (drag). A frozen
 // view stays put while data keeps arriving; follow() resumes. A cursor under
-// the mouse shows every series' value at its time. Out-of-range readings are
+// the mouse is a dashed line; every series' value at its time is the
+// readout, shown beside the plot (never over the data) and new whenever the
+// time under the mouse changes (zoom, pan, the view following the data).
+// The distance driven keeps its last value while no odometry comes (a
+// robot standing still). Out-of-range readings are
 // gaps in the lines. Long views are drawn from per-pixel minima and maxima,
 // so a whole session draws as fast as a few seconds of it.
 #ifndef RONNY_WIDGETS_SENSOR_PLOT_HPP
@@ -51,9 +55,11 @@ public:
     void setSeriesVisible(int series, bool visible);
     bool isSeriesVisible(int series) const { return visible_[static_cast<std::size_t>(series)]; }
 
-    // The cursor at a session time (nothing: no cursor).
+    // The cursor at the x where a session time is now (nothing: no cursor).
+    // The cursor stays at that x, as under a mouse, when the view changes.
     void setCursorTime(std::optional<double> seconds);
-    std::optional<double> cursorTime() const { return cursorTime_; }
+    // The time at the cursor's x in the current view.
+    std::optional<double> cursorTime() const;
     // "12.300 s: left rear 140 mm, ..." for the cursor's time.
     QString cursorText() const;
 
@@ -65,18 +71,32 @@ public:
     // The shown range as CSV (see SensorHistory::csv) and as a PNG image.
     bool exportCsv(const QString &path, QString *error) const;
     bool exportPng(const QString &path, QString *error);
-    // What exportPng writes: the plot as shown (without the "paused" mark
-    // and the cursor) with a legend of the shown series under it.
+    // What exportPng writes: the plot's view drawn at exportPlotSize()
+    // (without the "paused" mark and the cursor) with a legend of the shown
+    // series under it, in as many rows as it needs.
     QImage exportImage();
+    static QSize exportPlotSize();
+    // Where the legend puts each shown series in a box `width` wide.
+    struct LegendEntry {
+        int series;
+        QRectF place;
+    };
+    std::vector<LegendEntry> legendLayout(double width) const;
 
     double secondsAtX(double x) const;
     // The top of the IR axis (millimetres) as the current view draws it.
     double irAxisMaximum() const { return maximumIn(viewRange(), false); }
+    // The top of the distance driven's axis (millimetres, on the right).
+    double drivenAxisMaximum() const { return maximumIn(viewRange(), true); }
+    // The plot's rectangle inside the axes, for a widget of `size`.
+    static QRectF plotAreaFor(QSize size);
     // Repaints asked for by new data (at most 30 a second).
     const PaintThrottle &paintThrottle() const { return throttle_; }
 
 signals:
     void frozenChanged(bool frozen);
+    // The cursor's readout (cursorText()) changed; empty: no cursor.
+    void readoutChanged(const QString &text);
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -88,9 +108,13 @@ protected:
 
 private:
     QRectF plotArea() const;
+    void paintPlot(QPainter &painter, QSize size);
+    void holdLastValue(std::vector<QPolygonF> &runs, TimeRange range) const;
+    void setCursorX(std::optional<double> x);
+    void updateReadout();
     double maximumIn(TimeRange range, bool driven) const;
     void drawSeries(QPainter &painter, const QRectF &area, TimeRange range, int series, double yMax) const;
-    void drawCursor(QPainter &painter, const QRectF &area, TimeRange range) const;
+    void drawCursor(QPainter &painter, const QRectF &area) const;
     void drawAxes(QPainter &painter, const QRectF &area, TimeRange range, double irMax, double drivenMax) const;
     void drawLegend(QPainter &painter, const QRectF &box) const;
 
@@ -101,7 +125,9 @@ private:
     // data is not drawn, so the paused picture stays exactly as it was.
     double frozenDataEnd_ = 0;
     std::array<bool, model::SensorHistory::kSeriesCount> visible_;
-    std::optional<double> cursorTime_;
+    // The cursor's x in the widget (under the mouse).
+    std::optional<double> cursorX_;
+    QString readout_;
     PaintThrottle throttle_{this};
     std::optional<double> dragStartX_;
     bool exporting_ = false;

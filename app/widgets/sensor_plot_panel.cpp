@@ -10,7 +10,8 @@ namespace ronny::widgets {
 
 SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
     : QWidget(parent), history_(history), plot_(new SensorPlot(history, this)),
-      pause_(new QPushButton(tr("Pause"), this)), buffer_(new QComboBox(this)), message_(new QLabel(this))
+      pause_(new QPushButton(tr("Pause"), this)), buffer_(new QComboBox(this)),
+      readout_(new SummaryLabel(2, this)), message_(new QLabel(this))
 {
     const std::pair<QString, double> lengths[] = {
         {tr("keep 1 min"), 60},      {tr("keep 10 min"), 600}, {tr("keep 30 min"), 1800},
@@ -53,7 +54,12 @@ SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
     layout->addLayout(controls);
     layout->addLayout(toggles);
     layout->addWidget(plot_, 1);
+    // Room for the readout always: the plot does not jump as the mouse
+    // comes and goes.
+    readout_->setMinimumHeight(2 * readout_->fontMetrics().lineSpacing() + 2);
+    layout->addWidget(readout_);
     layout->addWidget(message_);
+    connect(plot_, &SensorPlot::readoutChanged, readout_, &SummaryLabel::setFullText);
 
     connect(pause_, &QPushButton::clicked, this, [this] { plot_->isFrozen() ? plot_->follow() : plot_->freeze(); });
     connect(plot_, &SensorPlot::frozenChanged, this,

@@ -1,5 +1,7 @@
 // The sensor history plot with its controls: pause/follow, the buffer
-// length, a toggle per series and export of the shown range (CSV, PNG).
+// length, a toggle per series, export of the shown range (CSV, PNG), and
+// under the plot the cursor's readout: every series' value at the time
+// under the mouse, in two lines that are there whether or not the mouse is.
 #ifndef RONNY_WIDGETS_SENSOR_PLOT_PANEL_HPP
 #define RONNY_WIDGETS_SENSOR_PLOT_PANEL_HPP
 
@@ -12,6 +14,7 @@
 
 #include "model/sensor_history.hpp"
 #include "widgets/sensor_plot.hpp"
+#include "widgets/summary_label.hpp"
 
 namespace ronny::widgets {
 
@@ -24,6 +27,7 @@ public:
     QPushButton *pauseButton() const { return pause_; }
     QComboBox *bufferBox() const { return buffer_; }
     QCheckBox *seriesToggle(int series) const { return toggles_[static_cast<std::size_t>(series)]; }
+    SummaryLabel *readout() const { return readout_; }
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -39,6 +43,7 @@ private:
     QPushButton *pause_;
     QComboBox *buffer_;
     std::array<QCheckBox *, model::SensorHistory::kSeriesCount> toggles_{};
+    SummaryLabel *readout_;
     QLabel *message_;
 };
 

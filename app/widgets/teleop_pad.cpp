@@ -1,7 +1,11 @@
 #include "widgets/teleop_pad.hpp"
 
 #include <QGridLayout>
+#include <QPainter>
 #include <QVBoxLayout>
+
+#include "widgets/map_view.hpp"
+#include "widgets/palette_colours.hpp"
 
 namespace ronny::widgets {
 
@@ -58,6 +62,17 @@ QPushButton *TeleopPad::makeButton(session::DriveCommand command, const QString 
     return button;
 }
 
+// Armed and allowed to drive, the pad has the map's armed border
+// (MapView::kArmedBorder).
+void TeleopPad::paintEvent(QPaintEvent *event)
+{
+    QFrame::paintEvent(event);
+    if (controller_.isArmed() && !controller_.isBlocked()) {
+        QPainter painter(this);
+        paintFrame(painter, rect(), MapView::kArmedBorder, armedColour(palette()));
+    }
+}
+
 void TeleopPad::focusInEvent(QFocusEvent *event)
 {
     QFrame::focusInEvent(event);
@@ -81,6 +96,7 @@ void TeleopPad::refresh()
     setFrameShadow(controller_.isArmed() ? QFrame::Raised : QFrame::Sunken);
     setBackgroundRole(controller_.isArmed() ? QPalette::AlternateBase : QPalette::Window);
     setAutoFillBackground(controller_.isArmed());
+    update();
     if (blocked) {
         status_->setText(tr("Driving disabled: %1").arg(controller_.blockedReason()));
     } else if (const auto command = controller_.activeCommand()) {

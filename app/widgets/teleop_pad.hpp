@@ -25,6 +25,7 @@ public:
     QString statusText() const { return status_->text(); }
 
 protected:
+    void paintEvent(QPaintEvent *event) override;
     void focusInEvent(QFocusEvent *event) override;
     void focusOutEvent(QFocusEvent *event) override;
 

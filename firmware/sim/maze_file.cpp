@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <fcntl.h>
@@ -88,6 +89,30 @@ std::vector<TextLine> mazeLines(const std::vector<TextLine> &lines,
     return rows;
 }
 
+// A text that is mostly no maze squares (a letter, a program, a binary
+// file) is one problem, "not a maze", not one per character.
+std::optional<MazeProblem> notAMazeProblem(const std::vector<TextLine> &rows)
+{
+    size_t characters = 0;
+    size_t foreign = 0;
+    MazeProblem first;
+    char firstForeign = 0;
+    for (const TextLine &row : rows) {
+        for (size_t col = 0; col < row.text.size(); ++col) {
+            ++characters;
+            if (isMazeCharacter(row.text[col]) || foreign++ > 0)
+                continue;
+            first = {row.number, static_cast<int>(col) + 1, ""};
+            firstForeign = row.text[col];
+        }
+    }
+    if (foreign * 2 <= characters)
+        return std::nullopt;
+    first.message = "not a maze file: " + std::to_string(foreign) + " of its " + std::to_string(characters) +
+                    " characters are no square (a maze has only # . G S; the first here is " + shown(firstForeign) + ")";
+    return first;
+}
+
 } // namespace
 
 MazeReadResult parseMaze(const std::string &text)
@@ -96,6 +121,10 @@ MazeReadResult parseMaze(const std::string &text)
     const std::vector<TextLine> rows = mazeLines(splitLines(text), result.problems);
     if (rows.empty()) {
         result.problems.push_back({0, 0, "no maze lines (only comments or nothing)"});
+        return result;
+    }
+    if (const std::optional<MazeProblem> notAMaze = notAMazeProblem(rows)) {
+        result.problems.push_back(*notAMaze);
         return result;
     }
     const size_t width = rows.front().text.size();

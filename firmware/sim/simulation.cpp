@@ -341,7 +341,13 @@ void Simulation::pressStart()
         m.observer.startPressed(m.now);
 }
 
-void Simulation::reset() { machine_ = std::make_unique<Machine>(maze_, options_); }
+void Simulation::reset()
+{
+    // The mode switch is a switch on the robot: a reset does not move it.
+    SimulationOptions powerOn = options_;
+    powerOn.mode = machine_->mode;
+    machine_ = std::make_unique<Machine>(maze_, powerOn);
+}
 
 const World &Simulation::world() const { return machine_->world; }
 

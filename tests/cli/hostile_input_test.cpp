@@ -153,7 +153,7 @@ TEST_F(HostileInput, AnEndlessMazeIsRefusedAtTheSizeLimit)
     EXPECT_TRUE(contains(mission.err, "ronny mission: /dev/zero: the file is larger")) << mission.err;
 }
 
-TEST_F(HostileInput, ABinaryMazeListsTwentyProblemsAndCountsTheRest)
+TEST_F(HostileInput, ABinaryFileAsMazeIsOneProblemNotOnePerCharacter)
 {
     std::string binary;
     for (int i = 0; i < 4000; ++i)
@@ -161,12 +161,38 @@ TEST_F(HostileInput, ABinaryMazeListsTwentyProblemsAndCountsTheRest)
     writeFile(file("binary.txt"), binary);
     const auto check = ronny({"maze", "check", file("binary.txt")});
     EXPECT_EQ(check.exitStatus, 1);
-    EXPECT_EQ(countLines(check.out), 22u) << check.out;
-    EXPECT_TRUE(contains(check.out, "more problems not shown")) << check.out;
+    EXPECT_EQ(countLines(check.out), 2u) << check.out;
+    EXPECT_TRUE(contains(check.out, file("binary.txt") + ":1:1: not a maze file: ")) << check.out;
     const auto sim = ronny({"sim", "--maze", file("binary.txt"), "--pty"});
     EXPECT_EQ(sim.exitStatus, 2);
-    EXPECT_EQ(countLines(sim.err), 21u) << sim.err;
+    EXPECT_EQ(countLines(sim.err), 1u) << sim.err;
     EXPECT_EQ(sim.err.rfind("ronny sim: ", 0), 0u) << sim.err;
+}
+
+TEST_F(HostileInput, ATextFileAsMazeIsOneProblemNamingTheFirstCharacter)
+{
+    writeFile(file("letter.txt"), "Dear robot,\nplease find the goal.\n");
+    const auto check = ronny({"maze", "check", file("letter.txt")});
+    EXPECT_EQ(check.exitStatus, 1);
+    EXPECT_TRUE(contains(check.out, file("letter.txt") + ":1:1: not a maze file: 31 of its 32 characters are no "
+                                                         "square (a maze has only # . G S; the first here is 'D')"))
+        << check.out;
+}
+
+TEST_F(HostileInput, AMazeWithManyTyposListsTwentyProblemsAndCountsTheRest)
+{
+    std::string maze;
+    for (int row = 0; row < 50; ++row)
+        maze += "#x########\n";
+    writeFile(file("typos.txt"), maze);
+    const auto check = ronny({"maze", "check", file("typos.txt")});
+    EXPECT_EQ(check.exitStatus, 1);
+    EXPECT_EQ(countLines(check.out), 22u) << check.out;
+    EXPECT_TRUE(contains(check.out, file("typos.txt") + ":20:2: unknown character 'x' (use # . G S)")) << check.out;
+    EXPECT_TRUE(contains(check.out, "30 more problems not shown")) << check.out;
+    const auto sim = ronny({"sim", "--maze", file("typos.txt"), "--pty"});
+    EXPECT_EQ(sim.exitStatus, 2);
+    EXPECT_EQ(countLines(sim.err), 21u) << sim.err;
 }
 
 TEST_F(HostileInput, AMazeProblemWithANulNamesItsCode)

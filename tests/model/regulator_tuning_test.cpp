@@ -54,3 +54,25 @@ TEST(RegulatorTuning, AReportConfirmsWhatWasSentAndIsLogged)
     EXPECT_TRUE(tuning.log().isEmpty());
     EXPECT_EQ(tuning.describe(TuningValue::Trim), QStringLiteral("unknown"));
 }
+
+TEST(RegulatorTuning, SettingsRepeatedUnchangedAreLoggedOnceButAConfirmationAlways)
+{
+    RegulatorTuning tuning;
+    const QByteArray report =
+        packedFrame([](uint8_t *b, size_t c) { return ronny_pack_regulator_settings(b, c, 100, 145, 0); });
+    // At power-on, to the station's request, and once more.
+    for (uint64_t timeUs : {100000u, 200000u, 300000u}) {
+        tuning.apply(at(Direction::Received, timeUs, report));
+    }
+    ASSERT_EQ(tuning.log().size(), 1) << tuning.log().join(QLatin1Char('\n')).toStdString();
+    EXPECT_EQ(tuning.log()[0], QStringLiteral("0.100 s robot reports KP 3200, KD 4640, trim 0"));
+    // The same KP sent again: its confirmation is news, though nothing changed.
+    tuning.apply(at(Direction::Sent, 1000000, packedFrame([](uint8_t *b, size_t c) { return ronny_pack_set_kp(b, c, 100); })));
+    tuning.apply(at(Direction::Received, 1010000, report));
+    ASSERT_EQ(tuning.log().size(), 3);
+    EXPECT_EQ(tuning.log()[2], QStringLiteral("1.010 s robot reports KP 3200, KD 4640, trim 0"));
+    // A change reported unasked (the robot's own buttons) is news too.
+    tuning.apply(at(Direction::Received, 2000000,
+                    packedFrame([](uint8_t *b, size_t c) { return ronny_pack_regulator_settings(b, c, 101, 145, 0); })));
+    EXPECT_EQ(tuning.log().size(), 4);
+}

@@ -31,13 +31,17 @@ ronny_station_tests(station SERIAL
     replay_round_trip_test.cpp
     recording_failure_test.cpp
     full_disk_test.cpp
-  LIBRARIES ronny_station_window_support ronny::version)
-# The crash-safety test runs the real program; the layout test writes its
-# renders (layout-WxH.png) into the output folder.
-add_dependencies(station_tests ronny-station)
+    manual_mode_over_pty_test.cpp
+    port_memory_test.cpp
+  LIBRARIES ronny_station_window_support ronny_test_process ronny::version)
+# The crash-safety test runs the real program, the manual-mode test the robot
+# of `ronny sim --pty`; the layout test writes its renders (layout-WxH.png)
+# into the output folder.
+add_dependencies(station_tests ronny-station ronny)
 ronny_test_output_folder(station_tests)
 target_compile_definitions(station_tests PRIVATE
   RONNY_STATION_PROGRAM="$<TARGET_FILE:ronny-station>"
+  RONNY_CLI_PROGRAM="$<TARGET_FILE:ronny>"
   RONNY_STATION_PROGRAM_DIR="$<TARGET_FILE_DIR:ronny-station>"
   RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes"
   RONNY_TEST_SAMPLE_RECORDING="${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec")
@@ -75,6 +79,14 @@ ronny_add_test(program.bad_maze_keeps_the_window_open
   COMMAND sh -c "rm -f \"$1\" && \"$0\" --no-record --sim \"$1.missing.maze\" --screenshot \"$1\" --after 0.5 2>\"$1.err\" && test -s \"$1\" && grep -q 'ronny-station: Could not start the simulated robot' \"$1.err\""
           $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-bad-maze-test.png)
 set_tests_properties(station.program.bad_maze_keeps_the_window_open PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
+  TIMEOUT 60)
+# A text file given as the maze is one clear error on stderr, not one per
+# character (one line of the program's own on stderr).
+ronny_add_test(program.text_file_as_maze_is_one_error
+  COMMAND sh -c "rm -f \"$1\" && printf 'Dear robot,\\nplease find the goal.\\n' >\"$1.txt\" && \"$0\" --no-record --sim \"$1.txt\" --screenshot \"$1\" --after 0.5 2>\"$1.err\" && test -s \"$1\" && test \"$(grep -c '^ronny-station: ' \"$1.err\")\" -eq 1 && grep -q 'ronny-station: Could not start the simulated robot: .*:1:1: not a maze file' \"$1.err\""
+          $<TARGET_FILE:ronny-station> ${CMAKE_CURRENT_BINARY_DIR}/station-text-maze-test.png)
+set_tests_properties(station.program.text_file_as_maze_is_one_error PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/program-test-data"
   TIMEOUT 60)
 # A port that cannot be opened at start-up is said on stderr too, naming it;

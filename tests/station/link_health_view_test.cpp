@@ -4,6 +4,8 @@
 // stale, a banner says lost and back, the plot leaves a gap over the
 // outage, and a new opening starts an empty session.
 #include <QCheckBox>
+#include <QImage>
+#include <map>
 #include <gtest/gtest.h>
 
 #include "station/main_window.hpp"
@@ -13,6 +15,8 @@
 #include "tests/support/stable_port_name.hpp"
 #include "tests/support/temporary_settings.hpp"
 #include "widgets/link_banner.hpp"
+#include "widgets/palette_colours.hpp"
+#include "widgets/recording_notice.hpp"
 #include "tests/support/timed_events.hpp"
 
 using namespace ronny::link;
@@ -31,6 +35,40 @@ void streamSensors(PtyPair &robot, int ms)
         robot.write(relayFrame(kMm));
         spin(200);
     }
+}
+// The colour most of a widget's pixels have: its background.
+QColor backgroundOf(QWidget &widget)
+{
+    const QImage image = widget.grab().toImage();
+    std::map<QRgb, int> counts;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            ++counts[image.pixel(x, y)];
+        }
+    }
+    auto most = counts.begin();
+    for (auto each = counts.begin(); each != counts.end(); ++each) {
+        most = each->second > most->second ? each : most;
+    }
+    return QColor::fromRgb(most->first);
+}
+
+// Every notice of a problem is drawn in one colour, the lost link's, with
+// readable text.
+void expectProblemNoticesInOneColour(MainWindow &window, QWidget &lostBanner)
+{
+    auto *recording = window.findChild<ronny::widgets::RecordingNotice *>();
+    ASSERT_NE(recording, nullptr);
+    window.openFailureBanner()->showMessage(QStringLiteral("Could not open the port."));
+    recording->showFailure(QStringLiteral("No space left on device"));
+    spin(20);
+    const QColor lost = backgroundOf(lostBanner);
+    EXPECT_EQ(backgroundOf(*window.openFailureBanner()).name(), lost.name());
+    EXPECT_EQ(backgroundOf(*recording).name(), lost.name());
+    EXPECT_GE(ronny::widgets::contrastRatio(lost, lostBanner.palette().color(QPalette::WindowText)), 7.0);
+    EXPECT_GT(lost.red(), lost.green() + 20); // red: a problem
+    window.openFailureBanner()->hide();
+    recording->hide();
 }
 } // namespace
 
@@ -72,6 +110,7 @@ TEST(LinkHealthView, QuietAndLostAreShownStaleWithAGapAndABanner)
     EXPECT_TRUE(banner->text().contains(QStringLiteral("Link lost"))) << banner->text().toStdString();
     EXPECT_TRUE(banner->text().contains(QStringLiteral("the device disappeared"))) << banner->text().toStdString();
     EXPECT_TRUE(window.sensorPanel()->staleText().contains(QStringLiteral("lost")));
+    expectProblemNoticesInOneColour(window, *banner);
     spin(600);
 
     // Back.

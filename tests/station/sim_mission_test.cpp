@@ -128,6 +128,10 @@ TEST_F(SimulatedRobotWindow, TuningPanelShowsWhatTheSimulatedFirmwareReports)
     ASSERT_TRUE(waitUntil([&] { return panel->robotText(TuningValue::Kp) != QStringLiteral("robot: unknown"); }, 5000));
     EXPECT_EQ(panel->robotText(TuningValue::Kp), QStringLiteral("robot: 3200"));
     EXPECT_EQ(panel->robotText(TuningValue::Kd), QStringLiteral("robot: 4640"));
+    // The robot says its settings at power-on and to the station's request:
+    // the log says them once.
+    spin(1000);
+    EXPECT_EQ(panel->logText().count(QStringLiteral("robot reports KP 3200")), 1) << panel->logText().toStdString();
 
     panel->kpField()->edit()->setText(QStringLiteral("3264"));
     panel->kpField()->sendButton()->click();
@@ -165,17 +169,17 @@ TEST_F(SimulatedRobotWindow, TheOdometerNeverDecreasesWhileNetDistanceFollowsRev
     EXPECT_TRUE(window.sensorPanel()->odometerText().startsWith(QString::number(robot.odometerMm()) + QStringLiteral(" mm")));
 }
 
-TEST_F(SimulatedRobotWindow, TheModeSwitchShowsWhatTheRobotReportsAlsoAfterAReset)
+TEST_F(SimulatedRobotWindow, SimulatorResetRobotLeavesTheModeSwitchWhereItWas)
 {
     QComboBox *modeSwitch = window.simControls()->modeSwitch();
     modeSwitch->setCurrentIndex(1);
     ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Manual; }, 5000));
     EXPECT_EQ(modeSwitch->currentIndex(), 1);
     window.simControls()->resetButton()->click();
-    // The reset robot starts with its switch on autonomous, and says so.
-    ASSERT_TRUE(waitUntil([&] { return window.session().models().robot().mode() == RobotMode::Autonomous; }, 5000));
-    EXPECT_EQ(modeSwitch->currentIndex(), 0);
-    EXPECT_EQ(modeSwitch->currentText(), QStringLiteral("autonomous"));
+    // The reset robot reports its mode within a second (before, it came back
+    // on autonomous within 0.5 s); the switch is on the robot and stays.
+    EXPECT_FALSE(waitUntil([&] { return window.session().models().robot().mode() != RobotMode::Manual; }, 2000));
+    EXPECT_EQ(modeSwitch->currentText(), QStringLiteral("manual"));
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include "tests/support/event_loop.hpp"
 #include "tests/support/scanned_replay.hpp"
 #include "tests/support/temporary_settings.hpp"
+#include "widgets/focus_ring.hpp"
 
 using namespace ronny::station;
 using namespace ronny::test;
@@ -103,6 +104,55 @@ TEST_F(TabOrder, VisitsEveryControlOnceAndReturns)
                   visited.count(window->sessionList()->table()),
               static_cast<int>(seen.contains(window->protocolInspector()->table())) +
                   static_cast<int>(seen.contains(window->sessionList()->table())));
+}
+
+namespace {
+// The ring's colour at the middle of each side of `ring` that lies inside
+// the window's picture, `inset` pixels into the ring.
+int ringSidesIn(const QImage &window, const QRect &ring, const QColor &colour)
+{
+    const int inset = ronny::widgets::FocusRing::kWidth / 2;
+    const QPoint sides[] = {{ring.center().x(), ring.top() + inset},
+                            {ring.center().x(), ring.bottom() - inset},
+                            {ring.left() + inset, ring.center().y()},
+                            {ring.right() - inset, ring.center().y()}};
+    int found = 0;
+    for (const QPoint &point : sides) {
+        found += window.rect().contains(point) && window.pixelColor(point) == colour;
+    }
+    return found;
+}
+} // namespace
+
+TEST_F(TabOrder, EveryTabStopShowsItsFocus)
+{
+    auto *ring = window->findChild<ronny::widgets::FocusRing *>();
+    ASSERT_NE(ring, nullptr);
+    const QColor highlight = window->palette().color(QPalette::Highlight);
+    QWidget *start = QApplication::focusWidget();
+    int stops = 0;
+    for (QWidget *widget = start; stops == 0 || (widget && widget != start); widget = QApplication::focusWidget()) {
+        ++stops;
+        ASSERT_LT(stops, 200) << "Tab did not come back";
+        EXPECT_EQ(ring->target(), widget) << describe(widget).toStdString();
+        ASSERT_TRUE(ring->isVisible()) << describe(widget).toStdString() << " visible " << widget->isVisible()
+                                       << " region " << widget->visibleRegion().boundingRect().width() << "x"
+                                       << widget->visibleRegion().boundingRect().height() << " at "
+                                       << widget->mapTo(window.get(), QPoint()).y() << " size " << widget->height();
+        // Around the part of the widget that is seen, drawn over everything.
+        const QRect around = ring->geometry();
+        const QRect seen = widget->visibleRegion().boundingRect();
+        const QRect seenInWindow(widget->mapTo(window.get(), seen.topLeft()), seen.size());
+        EXPECT_TRUE(around.contains(seenInWindow)) << describe(widget).toStdString();
+        const QImage picture = window->grab().toImage();
+        EXPECT_GE(ringSidesIn(picture, around, highlight), 3) << describe(widget).toStdString();
+        QTest::keyClick(widget, Qt::Key_Tab);
+    }
+    EXPECT_GE(stops, 20);
+    // No focus in the window, no ring.
+    QApplication::focusWidget()->clearFocus();
+    spin(0);
+    EXPECT_FALSE(ring->isVisible());
 }
 
 TEST_F(TabOrder, FollowsTheVisualOrderOfThePanels)

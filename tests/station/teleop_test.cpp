@@ -9,6 +9,7 @@
 #include "tests/support/event_loop.hpp"
 #include "tests/support/robot_frames.hpp"
 #include "tests/support/station_over_pty.hpp"
+#include "widgets/palette_colours.hpp"
 
 using namespace ronny::link;
 using namespace ronny::session;
@@ -170,4 +171,43 @@ TEST_F(StationOverPty, OnScreenButtonsDriveWhilePressed)
     EXPECT_GE(sent.size(), 5);
     EXPECT_EQ(sent, QByteArray(sent.size(), static_cast<char>(RONNY_HDR_TURN_LEFT)));
     EXPECT_TRUE(sentWithin(200).isEmpty());
+}
+
+TEST_F(StationOverPty, DrivingArmedIsShownOnTheMapAndOnThePad)
+{
+    MapView *map = window->mapPanel()->view();
+    TeleopPad *pad = window->teleopPad();
+    const QColor armed = armedColour(window->palette());
+    // The armed border: the armed colour along each widget's edges.
+    const auto bordered = [&armed](QWidget *widget) {
+        const QImage image = widget->grab().toImage();
+        const QPoint edges[] = {{image.width() / 2, 1},
+                                {image.width() / 2, image.height() - 2},
+                                {1, image.height() / 2},
+                                {image.width() - 2, image.height() / 2}};
+        int found = 0;
+        for (const QPoint &point : edges) {
+            found += image.pixelColor(point) == armed;
+        }
+        return found;
+    };
+    map->setFocus(Qt::TabFocusReason);
+    ASSERT_TRUE(waitUntil([&] { return window->teleop().isArmed(); }));
+    EXPECT_EQ(bordered(map), 4);
+    EXPECT_EQ(bordered(pad), 4);
+    window->connectionBar()->portBox()->setFocus(Qt::TabFocusReason);
+    ASSERT_TRUE(waitUntil([&] { return !window->teleop().isArmed(); }));
+    EXPECT_EQ(bordered(map), 0);
+    EXPECT_EQ(bordered(pad), 0);
+    pad->setFocus(Qt::TabFocusReason);
+    ASSERT_TRUE(waitUntil([&] { return window->teleop().isArmed(); }));
+    EXPECT_EQ(bordered(map), 4);
+    EXPECT_EQ(bordered(pad), 4);
+    // In autonomous mode the keys drive nothing: no border, focus or not.
+    robot->write(autonomousFrame());
+    ASSERT_TRUE(waitUntil([&] { return window->teleop().isBlocked(); }));
+    map->setFocus(Qt::TabFocusReason);
+    spin(50);
+    EXPECT_EQ(bordered(map), 0);
+    EXPECT_EQ(bordered(pad), 0);
 }

@@ -142,7 +142,12 @@ TEST_P(Palettes, MapSquaresAreReadableAndDistinct)
     const QColor unexplored = at(QPoint(20, 20));
     EXPECT_EQ(drivable, colours.drivable);
     EXPECT_EQ(wall, colours.wall);
-    EXPECT_EQ(drivable, palette().color(QPalette::Base)); // the desktop's colours, not fixed ones
+    if (!GetParam()) {
+        EXPECT_EQ(drivable, palette().color(QPalette::Base)); // the desktop's colours, not fixed ones
+    }
+    // The map keeps its meaning in both themes: walls dark, drivable light.
+    EXPECT_GE(drivable.lightnessF(), 0.7) << drivable.name().toStdString();
+    EXPECT_LE(wall.lightnessF(), 0.2) << wall.name().toStdString();
     EXPECT_GE(contrastRatio(wall, drivable), 7.0);
     EXPECT_GE(contrastRatio(unexplored, drivable), 1.8);
     EXPECT_GE(contrastRatio(unexplored, wall), 1.8);
@@ -153,6 +158,36 @@ TEST_P(Palettes, MapSquaresAreReadableAndDistinct)
     }
     EXPECT_GE(distance(goal, robot), 90.0);
     EXPECT_GE(contrastRatio(colours.robotArrow, robot), 3.0);
+}
+
+TEST_P(Palettes, ThePathDrivenStandsOutOnTheDrivableSquares)
+{
+    MapModel map;
+    for (int x = 12; x <= 18; ++x) {
+        map.markDrivable(QPoint(x, 16));
+    }
+    map.moveRobot(QPoint(18, 16)); // facing north
+    for (int step = 0; step < 24; ++step) {
+        map.addOdometry(100, 0); // 2.4 m north along the corridor, to (12, 16)
+    }
+    MapView view(map);
+    view.setPalette(palette());
+    view.resize(17 * 24, 17 * 24);
+    const QImage image = view.grab().toImage();
+    EXPECT_TRUE(image.save(name("map-path")));
+    const MapColors colours(palette());
+    // Drawn: the path's colour on the squares the robot crossed.
+    int pathPixels = 0;
+    const QRectF crossed = view.cellRect(QPoint(13, 16)).united(view.cellRect(QPoint(17, 16)));
+    for (int y = static_cast<int>(crossed.top()); y < static_cast<int>(crossed.bottom()); ++y) {
+        for (int x = static_cast<int>(crossed.left()); x < static_cast<int>(crossed.right()); ++x) {
+            pathPixels += image.pixelColor(x, y) == colours.path;
+        }
+    }
+    EXPECT_GT(pathPixels, 20);
+    EXPECT_GE(contrastRatio(colours.path, colours.drivable), 2.0) << colours.path.name().toStdString();
+    EXPECT_GE(distance(colours.path, colours.unexplored), 60.0);
+    EXPECT_GE(distance(colours.path, colours.wall), 90.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(LightAndDark, Palettes, ::testing::Bool(),

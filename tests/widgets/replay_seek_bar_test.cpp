@@ -119,6 +119,21 @@ TEST_F(SeekBar, MarksTheModeChangesTheGoalTheSilenceTheDecoderErrorAndTheDamage)
     EXPECT_EQ(replay->timeline().damageCount(), 1u);
 }
 
+TEST_F(SeekBar, EachMarkSaysWhatItIsOnceAndTheDamageReadsAsOneSentence)
+{
+    ReplaySeekBar *bar = controls.slider();
+    const auto tipAt = [bar](uint64_t timeUs) { return bar->toolTipNear(bar->xOfValue(static_cast<int>(timeUs / 1000))); };
+    EXPECT_EQ(tipAt(1 * kSecond), QStringLiteral("goal found"));
+    EXPECT_EQ(tipAt(2 * kSecond), QStringLiteral("mode change: manual mode"));
+    EXPECT_EQ(tipAt(8 * kSecond + 500000), QStringLiteral("decoder error"));
+    EXPECT_TRUE(tipAt(5 * kSecond).startsWith(QStringLiteral("link loss: no bytes from the robot for 3.")))
+        << tipAt(5 * kSecond).toStdString();
+    const QString damage = controls.damageLabel()->text();
+    EXPECT_TRUE(damage.startsWith(QStringLiteral("The file is damaged at byte "))) << damage.toStdString();
+    EXPECT_FALSE(damage.contains(QStringLiteral("damaged: damaged"))) << damage.toStdString();
+    EXPECT_TRUE(damage.endsWith(QLatin1Char('.'))) << damage.toStdString();
+}
+
 TEST_F(SeekBar, AClickAnywhereOnTheBarMovesTheReplayThere)
 {
     clickAt(6 * kSecond);

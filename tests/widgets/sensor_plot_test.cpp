@@ -221,7 +221,7 @@ TEST(SensorPlot, ALongViewDrawsWhatWalkingEveryPointDraws)
             highest = std::isnan(point.y()) || point.x() < plot.viewRange().from ? highest : std::max(highest, point.y());
         }
     }
-    EXPECT_EQ(plot.irAxisMaximum(), std::ceil(highest / 1000) * 1000);
+    EXPECT_EQ(plot.irAxisMaximum(), std::ceil(highest * 1.05 / 1000) * 1000); // 5 % headroom
 }
 
 TEST(SensorPlot, ZoomPanCursorAndToggles)
@@ -282,16 +282,33 @@ TEST(SensorPlot, AxesHaveNiceTicksAndTheExportALegendButNoPausedMark)
     plot.freeze();
     const QImage paused = plot.grab().toImage();
     const QImage exported = plot.exportImage();
-    EXPECT_GT(exported.height(), paused.height()); // the legend under the plot
+    // A picture to read on a page, whatever the size of the plot on screen
+    // (the 600 px plot here; a narrow dock's was exported at 402 px).
+    const QSize plotSize = SensorPlot::exportPlotSize();
+    EXPECT_GE(plotSize.width(), 1200);
+    EXPECT_EQ(exported.width(), plotSize.width());
+    EXPECT_GT(exported.height(), plotSize.height()); // the legend under the plot
     // The plot part of the export is the view without the "paused" mark,
-    // which the window does show.
+    // which the window does show; drawn at the export's size, it is the
+    // window's picture of a plot that size.
     plot.follow();
     const QImage following = plot.grab().toImage();
     EXPECT_NE(paused, following);
-    EXPECT_EQ(exported.copy(0, 0, following.width(), following.height()).convertToFormat(QImage::Format_RGB32),
-              following.convertToFormat(QImage::Format_RGB32));
+    SensorPlot large(history);
+    large.resize(plotSize);
+    EXPECT_EQ(exported.copy(QRect(QPoint(), plotSize)).convertToFormat(QImage::Format_RGB32),
+              large.grab().toImage().convertToFormat(QImage::Format_RGB32));
+    // Every series has its entry in the legend, whole, inside the picture,
+    // also when the picture is narrow (the entries wrap to a second row).
+    for (double width : {double(plotSize.width()), 402.0}) {
+        const auto entries = plot.legendLayout(width);
+        ASSERT_EQ(entries.size(), static_cast<std::size_t>(SensorHistory::kSeriesCount));
+        for (const auto &entry : entries) {
+            EXPECT_LE(entry.place.right(), width) << "series " << entry.series << " at width " << width;
+        }
+    }
     // The legend shows each visible series in its colour.
-    const QImage legend = exported.copy(0, following.height(), exported.width(), exported.height() - following.height());
+    const QImage legend = exported.copy(0, plotSize.height(), exported.width(), exported.height() - plotSize.height());
     for (int series = 0; series < SensorHistory::kSeriesCount; ++series) {
         bool found = false;
         for (int y = 0; y < legend.height() && !found; ++y) {
@@ -301,4 +318,91 @@ TEST(SensorPlot, AxesHaveNiceTicksAndTheExportALegendButNoPausedMark)
         }
         EXPECT_TRUE(found) << "series " << series << " missing from the legend";
     }
+}
+
+namespace {
+// The rows of `image` inside `area` where a pixel has `colour`.
+std::vector<int> rowsWithColour(const QImage &image, const QRectF &area, const QColor &colour)
+{
+    std::vector<int> rows;
+    for (int y = static_cast<int>(area.top()); y <= static_cast<int>(area.bottom()); ++y) {
+        for (int x = static_cast<int>(area.left()) + 1; x < static_cast<int>(area.right()); ++x) {
+            if (image.pixelColor(x, y) == colour) {
+                rows.push_back(y);
+                break;
+            }
+        }
+    }
+    return rows;
+}
+} // namespace
+
+TEST(SensorPlot, TheDistanceDrivenStaysWhileTheRobotStandsStillAndItsTopIsOffTheFrame)
+{
+    SensorHistory history;
+    // 45.3 m driven in the first 9 s, then standing still for 51 s: only
+    // IR readings arrive (no odometry: the robot sends none while still).
+    for (int step = 1; step <= 453; ++step) {
+        addOdometry(history, step * 0.02, 100);
+    }
+    for (double t = 0.2; t <= 60; t += 0.2) {
+        addRelay(history, t, 140, 150, 210, 205, 880);
+    }
+    ASSERT_EQ(history.valueAt(SensorHistory::kDrivenSeries, 59), 45300);
+    SensorPlot plot(history);
+    plot.resize(600, 240);
+    for (int series = 0; series < SensorHistory::kIrSeries; ++series) {
+        plot.setSeriesVisible(series, false); // the driven line alone
+    }
+    // The view: the last 30 s, when the robot stood still.
+    ASSERT_GT(plot.viewRange().from, 10);
+    EXPECT_GE(plot.drivenAxisMaximum(), 45300); // not 0-100
+    const QImage image = plot.grab().toImage();
+    const QRectF area = SensorPlot::plotAreaFor(plot.size());
+    const std::vector<int> rows =
+        rowsWithColour(image, area, seriesColor(SensorHistory::kDrivenSeries, plot.palette()));
+    ASSERT_FALSE(rows.empty()) << "the distance driven is not drawn while the robot stands still";
+    // One level line, clear of the frame's top.
+    EXPECT_LE(rows.back() - rows.front(), 1);
+    EXPECT_GE(rows.front(), area.top() + 3);
+    // Across the whole view, to the newest data.
+    int drawnColumns = 0;
+    for (int x = static_cast<int>(area.left()) + 1; x < static_cast<int>(area.right()); ++x) {
+        drawnColumns += image.pixelColor(x, rows.front()) == seriesColor(SensorHistory::kDrivenSeries, plot.palette());
+    }
+    EXPECT_GE(drawnColumns, static_cast<int>(area.width()) - 4);
+}
+
+TEST(SensorPlot, TheCursorReadoutIsBesideTheDataAndFollowsZoom)
+{
+    SensorHistory history;
+    fillSeconds(history, 0, 100);
+    SensorPlot plot(history);
+    plot.resize(600, 240);
+    plot.setFrozenRange({40, 80});
+    const QImage without = plot.grab().toImage();
+    QString readout;
+    QObject::connect(&plot, &SensorPlot::readoutChanged, [&](const QString &text) { readout = text; });
+    plot.setCursorTime(60);
+    const QImage with = plot.grab().toImage();
+    // Inside the plot only the cursor's line differs: no text over the data.
+    const QRectF area = SensorPlot::plotAreaFor(plot.size());
+    const int cursorX = static_cast<int>(std::lround(area.left() + area.width() / 2));
+    int otherPixels = 0;
+    for (int y = 0; y < with.height(); ++y) {
+        for (int x = 0; x < with.width(); ++x) {
+            otherPixels += std::abs(x - cursorX) > 1 && with.pixel(x, y) != without.pixel(x, y);
+        }
+    }
+    EXPECT_EQ(otherPixels, 0);
+    EXPECT_TRUE(readout.startsWith(QStringLiteral("60.000 s: "))) << readout.toStdString();
+    // Zoomed around another time, the cursor's x shows another time, and
+    // the readout says it.
+    plot.zoom(2, 45);
+    ASSERT_TRUE(plot.cursorTime());
+    EXPECT_NEAR(*plot.cursorTime(), 45 + (60 - 45) / 2.0, 1e-6);
+    EXPECT_TRUE(readout.startsWith(QStringLiteral("52.500 s: "))) << readout.toStdString();
+    EXPECT_EQ(readout, plot.cursorText());
+    plot.setCursorTime(std::nullopt);
+    EXPECT_TRUE(readout.isEmpty());
 }

@@ -114,6 +114,21 @@ TEST(Simulation, ResetGoesBackToPowerOn)
     EXPECT_EQ(sim.pcRead(), before);
 }
 
+TEST(Simulation, ResetLeavesTheModeSwitchWhereItIs)
+{
+    Simulation sim(straightCorridor());
+    sim.setMode(RobotMode::Manual);
+    sim.runUntil(1 * kSecond);
+    sim.reset();
+    EXPECT_EQ(sim.mode(), RobotMode::Manual);
+    sim.pressStart();
+    sim.runUntil(3 * kSecond);
+    EXPECT_STREQ(sim.missionStateName(), "idle"); // a manual robot starts no mission
+    sim.setMode(RobotMode::Autonomous);
+    sim.reset();
+    EXPECT_EQ(sim.mode(), RobotMode::Autonomous);
+}
+
 TEST(Simulation, SensorReadingsReachThePcAtFiveHertzAtLineSpeed)
 {
     Simulation sim(straightCorridor());
