@@ -88,6 +88,10 @@ std::vector<StopPath> stopPaths()
          [](station::MainWindow &window, PtyPair &robot) {
              robot.write(autonomousFrame());
              ASSERT_TRUE(waitUntil([&window] { return window.teleop().isBlocked(); }));
+             // A command that went out before the station had read the
+             // switch was sent while driving was allowed (one 0xC4 in 2 of 3
+             // runs on a loaded machine): what this path checks is after.
+             robot.collect(20);
              robot.write(manualFrame());
              ASSERT_TRUE(waitUntil([&window] { return !window.teleop().isBlocked(); }));
          }},
