@@ -35,12 +35,13 @@ ronny_may_link(ronny::mission_score)
 ronny_may_link(ronny::mission          ronny::mission_score ronny::recording ronny::runscore ronny::protocol_cpp)
 ronny_may_link(ronny::model            ronny::mission ronny::recording ronny::protocol_cpp ronny::pose ronny::runscore
                                        Qt6::Core)
-ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::sim Qt6::Core Qt6::SerialPort)
+ronny_may_link(ronny::link             ronny::protocol_cpp ronny::recording ronny::mission ronny::sim Qt6::Core
+                                       Qt6::SerialPort)
 ronny_may_link(ronny::session          ronny::link ronny::model ronny::protocol ronny::version Qt6::Core)
 ronny_may_link(ronny::gamepad          Qt6::Core OPTIONAL SDL2::SDL2)
 ronny_may_link(ronny::teleop           ronny::session ronny::gamepad Qt6::Core)
-ronny_may_link(ronny::widgets          ronny::session ronny::teleop ronny::link ronny::model ronny::runscore ronny::version
-                                       Qt6::Gui Qt6::Widgets)
+ronny_may_link(ronny::widgets          ronny::session ronny::teleop ronny::link ronny::model ronny::mission ronny::runscore
+                                       ronny::version Qt6::Gui Qt6::Widgets)
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
                                        ronny::gamepad ronny::teleop Qt6::Widgets)
 ronny_may_link(ronny-station           ronny::station)

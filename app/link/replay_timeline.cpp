@@ -33,12 +33,14 @@ ReplayTimeline ReplayTimeline::scan(ReplayCursor &cursor, ScanControl *control)
     if (!parser.damage().empty() && (!anyRecord || parser.damage().back().offset > lastRecordOffset)) {
         marks.addDamageAtEnd(timeline.durationUs_);
     }
+    marks.finish();
     timeline.header_ = cursor.header();
     timeline.damage_ = parser.damage();
     timeline.damageCount_ = parser.damageCount();
     timeline.eventCount_ = cursor.eventsTaken();
     timeline.fileSize_ = parser.bytesFed();
     timeline.marks_ = marks.marks();
+    timeline.events_ = marks.events();
     return timeline;
 }
 

@@ -1,6 +1,7 @@
 // What a replay knows of its recording as a whole, learnt by reading the
 // file once when it opens (record by record, see ReplayCursor): the header,
-// the session's length, the damage, and the marks for the seek bar. None of
+// the session's length, the damage, the session's mission timeline (the
+// event list) and the seek bar's marks, which are the same events. None of
 // the records is kept: the replay reads them again as it plays.
 #ifndef RONNY_LINK_REPLAY_TIMELINE_HPP
 #define RONNY_LINK_REPLAY_TIMELINE_HPP
@@ -46,6 +47,7 @@ public:
     std::size_t eventCount() const { return eventCount_; }
     uint64_t fileSize() const { return fileSize_; }
     const std::vector<ReplayMark> &marks() const { return marks_; }
+    const mission::Timeline &events() const { return events_; }
 
 private:
     recording::SessionHeader header_;
@@ -55,6 +57,7 @@ private:
     std::size_t eventCount_ = 0;
     uint64_t fileSize_ = 0;
     std::vector<ReplayMark> marks_;
+    mission::Timeline events_;
 };
 
 } // namespace ronny::link

@@ -1,10 +1,10 @@
 #include "widgets/connection_bar.hpp"
 
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QIntValidator>
 #include <QLineEdit>
 #include <QSignalBlocker>
-#include <QVBoxLayout>
 
 namespace ronny::widgets {
 
@@ -15,11 +15,11 @@ const QList<qint32> kCommonBauds = {9600, 19200, 38400, 57600, 115200, 230400};
 ConnectionBar::ConnectionBar(QWidget *parent)
     : QWidget(parent), port_(new QComboBox(this)), baud_(new QComboBox(this)),
       dialect_(new QComboBox(this)), open_(new QPushButton(tr("Open"), this)), close_(new QPushButton(tr("Close"), this)),
-      status_(new SummaryLabel(1, this))
+      status_(new SummaryLabel(1, this)), baudLabel_(new QLabel(tr("Baud:"), this)),
+      dialectLabel_(new QLabel(tr("Dialect:"), this))
 {
     port_->setEditable(true);
     port_->setInsertPolicy(QComboBox::NoInsert);
-    port_->setMinimumContentsLength(22);
     port_->lineEdit()->setPlaceholderText(tr("port, e.g. /dev/rfcomm0 or /dev/pts/3"));
     port_->setToolTip(tr("Choose a listed port or type any path (pseudo-terminals are not listed)."));
     baud_->setEditable(true);
@@ -31,20 +31,27 @@ ConnectionBar::ConnectionBar(QWidget *parent)
     dialect_->addItem(tr("2015 robot"), static_cast<int>(RONNY_DIALECT_2015));
     dialect_->setToolTip(tr("The protocol the robot speaks: standard, or that of the original 2015 robot "
                             "(docs/protocol.md). Remembered for each port."));
+    port_->setMinimumContentsLength(16);
+    // One line, however tall the row: the rest of a long message is in the
+    // tooltip and the banner's Details.
+    status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
 
-    auto *row = new QHBoxLayout;
-    row->addWidget(new QLabel(tr("Robot:"), this));
-    row->addWidget(port_, 1);
-    row->addWidget(new QLabel(tr("Baud:"), this));
-    row->addWidget(baud_);
-    row->addWidget(new QLabel(tr("Dialect:"), this));
-    row->addWidget(dialect_);
-    row->addWidget(open_);
-    row->addWidget(close_);
-    auto *layout = new QVBoxLayout(this);
+    auto *layout = new QGridLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    layout->addLayout(row);
-    layout->addWidget(status_);
+    layout->addWidget(new QLabel(tr("Robot:"), this), 0, 0);
+    auto *portRow = new QHBoxLayout;
+    portRow->addWidget(port_, 1);
+    portRow->addWidget(open_);
+    portRow->addWidget(close_);
+    layout->addLayout(portRow, 0, 1);
+    layout->addWidget(baudLabel_, 1, 0);
+    auto *statusRow = new QHBoxLayout;
+    statusRow->addWidget(baud_);
+    statusRow->addWidget(dialectLabel_);
+    statusRow->addWidget(dialect_);
+    statusRow->addWidget(status_, 1);
+    layout->addLayout(statusRow, 1, 1);
+    layout->setColumnStretch(1, 1);
 
     connect(open_, &QPushButton::clicked, this, &ConnectionBar::requestOpen);
     connect(port_->lineEdit(), &QLineEdit::returnPressed, this, &ConnectionBar::requestOpen);
@@ -56,6 +63,14 @@ ConnectionBar::ConnectionBar(QWidget *parent)
     });
     setPorts({});
     showState(link::LinkState::Closed, tr("Not connected."));
+}
+
+void ConnectionBar::setSecondRowShown(bool shown)
+{
+    const QList<QWidget *> secondRow = {baudLabel_, baud_, dialectLabel_, dialect_, status_};
+    for (QWidget *widget : secondRow) {
+        widget->setVisible(shown);
+    }
 }
 
 QString ConnectionBar::simulatorEntry() { return tr("Simulated robot"); }

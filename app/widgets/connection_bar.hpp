@@ -2,7 +2,10 @@
 // opened, or any typed path (pseudo-terminals and /dev/rfcommN are not in
 // Qt's list), the baud rate, the dialect the robot speaks (standard, or the
 // original 2015 robot's), the built-in simulated robot, Open and Close, and a
-// status line in words.
+// status line in words. Two rows, to fit the top of the window's right
+// column: the port with Open and Close, then the baud rate and dialect with
+// the status (its first line, elided when it does not fit; its tooltip has
+// all of it).
 #ifndef RONNY_WIDGETS_CONNECTION_BAR_HPP
 #define RONNY_WIDGETS_CONNECTION_BAR_HPP
 
@@ -37,6 +40,10 @@ public:
 
     ronny_dialect dialect() const;
     void setDialect(ronny_dialect dialect);
+    // The second row (baud rate, dialect and status): hidden while a replay
+    // is open, where the Robot field says what is replayed and the baud rate
+    // and dialect mean nothing.
+    void setSecondRowShown(bool shown);
 
     void showState(link::LinkState state, const QString &text);
     // The whole status text (the bar shows its first line).
@@ -66,6 +73,8 @@ private:
     QPushButton *open_;
     QPushButton *close_;
     SummaryLabel *status_;
+    QWidget *baudLabel_;
+    QWidget *dialectLabel_;
 };
 
 } // namespace ronny::widgets

@@ -1,8 +1,10 @@
 // The replay's seek bar on a recording built here with known moments: the
-// marks sit at the mode changes, the goal, the robot's silence, the decoder
-// error and the damaged record; a click anywhere on the bar moves the replay
+// marks are the recording's mission timeline, so they sit at the mode
+// changes, the goal, the robot's silence and its end, the decoder error and
+// the damaged record (and the phases inferred from the modes); a click anywhere on the bar moves the replay
 // there, forwards and backwards, and the models show the state of that time.
 #include <QFile>
+#include <algorithm>
 #include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -103,16 +105,32 @@ protected:
 
 TEST_F(SeekBar, MarksTheModeChangesTheGoalTheSilenceTheDecoderErrorAndTheDamage)
 {
+    // The marks are the recording's mission timeline, event for event (the
+    // window's event list shows the same).
+    const auto &events = replay->timeline().events().events();
+    ASSERT_EQ(controls.slider()->marks().size(), events.size());
     std::vector<std::pair<Kind, uint64_t>> marks;
+    int missionMarks = 0;
     for (const ReplayMark &mark : controls.slider()->marks()) {
-        marks.emplace_back(mark.kind, mark.timeUs);
+        const bool listed = std::any_of(events.begin(), events.end(), [&mark](const auto &event) {
+            return event.timeUs == mark.timeUs && QString::fromStdString(event.text) == mark.text;
+        });
+        EXPECT_TRUE(listed) << mark.text.toStdString() << " at " << mark.timeUs;
+        if (mark.kind == Kind::Mission) {
+            ++missionMarks; // the phases the station infers from the modes
+        } else {
+            marks.emplace_back(mark.kind, mark.timeUs);
+        }
     }
+    EXPECT_GT(missionMarks, 0);
     std::sort(marks.begin(), marks.end(), [](const auto &a, const auto &b) { return a.second < b.second; });
     const std::vector<std::pair<Kind, uint64_t>> expected = {
         {Kind::ModeChange, 0},
         {Kind::GoalFound, 1 * kSecond},
-        {Kind::ModeChange, 2 * kSecond},                  // the repeat at 2.2 s is no change
-        {Kind::LinkLoss, 5 * kSecond},                    // the last byte before the silence
+        {Kind::ModeChange, 2 * kSecond},
+        {Kind::ModeChange, 2 * kSecond + 200000},         // the report again: the timeline lists each
+        {Kind::LinkLoss, 5 * kSecond},                    // silent since the last byte before the silence
+        {Kind::LinkLoss, 8 * kSecond},                    // and back
         {Kind::DecoderError, 8 * kSecond + 500000},
         {Kind::Damage, kDamagedRecordUs + kSecond / 2}}; // the first record after the damage
     EXPECT_EQ(marks, expected);
@@ -123,11 +141,17 @@ TEST_F(SeekBar, EachMarkSaysWhatItIsOnceAndTheDamageReadsAsOneSentence)
 {
     ReplaySeekBar *bar = controls.slider();
     const auto tipAt = [bar](uint64_t timeUs) { return bar->toolTipNear(bar->xOfValue(static_cast<int>(timeUs / 1000))); };
-    EXPECT_EQ(tipAt(1 * kSecond), QStringLiteral("goal found"));
-    EXPECT_EQ(tipAt(2 * kSecond), QStringLiteral("mode change: manual mode"));
-    EXPECT_EQ(tipAt(8 * kSecond + 500000), QStringLiteral("decoder error"));
-    EXPECT_TRUE(tipAt(5 * kSecond).startsWith(QStringLiteral("link loss: no bytes from the robot for 3.")))
-        << tipAt(5 * kSecond).toStdString();
+    // Each tip names its kind once, then what the timeline says of it.
+    const auto expectTip = [&tipAt](uint64_t timeUs, const QString &kind, const QString &what) {
+        const QString tip = tipAt(timeUs);
+        EXPECT_TRUE(tip.startsWith(kind)) << tip.toStdString();
+        EXPECT_EQ(tip.count(kind), 1) << tip.toStdString();
+        EXPECT_TRUE(tip.contains(what)) << tip.toStdString();
+    };
+    expectTip(1 * kSecond, QStringLiteral("goal found"), QStringLiteral("(3, 3)"));
+    expectTip(2 * kSecond, QStringLiteral("mode change: "), QStringLiteral("manual"));
+    expectTip(8 * kSecond + 500000, QStringLiteral("decoder error"), QStringLiteral("decoder error"));
+    expectTip(5 * kSecond, QStringLiteral("link silent or back: "), QStringLiteral("3.0 s"));
     const QString damage = controls.damageLabel()->text();
     EXPECT_TRUE(damage.startsWith(QStringLiteral("The file is damaged at byte "))) << damage.toStdString();
     EXPECT_FALSE(damage.contains(QStringLiteral("damaged: damaged"))) << damage.toStdString();

@@ -115,14 +115,21 @@ endif()
 
 # The station's parts without a window, when the main build gives its
 # generated headers' folder: a replay's reading of a file (app/link's
-# ReplayCursor, ReplayTimeline, ReplayMarks) and ronny-station's command line.
+# ReplayCursor, ReplayTimeline, ReplayMarks with app/mission's tracker) and
+# ronny-station's command line.
 # Qt itself is linked as the system has it, uninstrumented.
 set(RONNY_GENERATED_DIR "" CACHE PATH "The main build's generated headers (version/ronny_version.h)")
 if(RONNY_GENERATED_DIR)
   find_package(Qt6 REQUIRED COMPONENTS Core)
+  # The marks are the mission timeline (app/mission's tracker).
+  set(mission_dir ${RONNY_APP_DIR}/mission)
+  fuzz_library(fuzz_mission ${mission_dir}/score.cpp ${mission_dir}/phase.cpp ${mission_dir}/odometer.cpp
+               ${mission_dir}/line_crossing.cpp ${mission_dir}/phase_inference.cpp ${mission_dir}/mission_map.cpp
+               ${mission_dir}/timeline.cpp ${mission_dir}/mission_tracker.cpp)
+  target_link_libraries(fuzz_mission PUBLIC fuzz_timed_decoder)
   fuzz_library(fuzz_replay ${RONNY_APP_DIR}/link/replay_cursor.cpp ${RONNY_APP_DIR}/link/replay_timeline.cpp
                ${RONNY_APP_DIR}/link/replay_marks.cpp ${RONNY_APP_DIR}/recording/play_clock.cpp)
-  target_link_libraries(fuzz_replay PUBLIC fuzz_timed_decoder Qt6::Core)
+  target_link_libraries(fuzz_replay PUBLIC fuzz_mission Qt6::Core)
   fuzz_target(replay ${tests_dir}/replay/replay_fuzz.cpp fuzz_replay)
   fuzz_target(station_arguments ${tests_dir}/station_arguments/station_arguments_fuzz.cpp Qt6::Core)
   target_sources(station_arguments_fuzz PRIVATE ${RONNY_APP_DIR}/station/command_line.cpp)
