@@ -24,6 +24,7 @@
 #include "station/station_settings.hpp"
 #include "widgets/banner_area.hpp"
 #include "widgets/connection_bar.hpp"
+#include "widgets/dialect_notice.hpp"
 #include "widgets/event_timeline_view.hpp"
 #include "widgets/link_status_bar.hpp"
 #include "widgets/map_panel.hpp"
@@ -87,6 +88,11 @@ public:
     widgets::BannerArea *banner() const { return banner_; }
     // The banner that says why the last open failed (hidden: none failed).
     widgets::MessageBanner *openFailureBanner() const { return openFailure_; }
+    // The banner that offers the other dialect when the bytes read as it.
+    widgets::DialectNotice *dialectNotice() const { return dialectNotice_; }
+    // The dialect of the serial ports opened from now on, as if chosen in
+    // the connection bar.
+    void useDialect(ronny_dialect dialect);
     // Adds a permanent field to the status bar, left of the link's state and
     // traffic (which stay rightmost); `stretch` as in QStatusBar.
     void addStatusField(QWidget *field, int stretch = 0);
@@ -159,6 +165,7 @@ private:
     widgets::EventTimelineView *eventList_;
     widgets::BannerArea *banner_;
     widgets::MessageBanner *openFailure_;
+    widgets::DialectNotice *dialectNotice_;
     QToolBar *replayToolBar_ = nullptr;
     QString replayShown_; // what the Robot field says while a replay is open
     QList<QDockWidget *> docks_;
