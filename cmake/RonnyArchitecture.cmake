@@ -121,6 +121,11 @@ function(ronny_check_architecture)
   ronny_architecture_collect(${PROJECT_SOURCE_DIR} all)
   set(targets)
   foreach(target IN LISTS all)
+    # The object library qt_add_resources makes for a library's resources
+    # (the station's translations) is part of that library.
+    if(target MATCHES "_resources_[0-9]+$")
+      continue()
+    endif()
     get_target_property(type ${target} TYPE)
     get_target_property(source_dir ${target} SOURCE_DIR)
     file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${source_dir})

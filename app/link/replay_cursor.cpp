@@ -1,5 +1,6 @@
 #include "link/replay_cursor.hpp"
 
+#include <QCoreApplication>
 #include <QObject>
 #include <cerrno>
 #include <cstring>
@@ -15,7 +16,7 @@ std::unique_ptr<ReplayCursor> ReplayCursor::open(const QString &path, QString *e
     const int fd = ::open(path.toLocal8Bit().constData(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
         if (error) {
-            *error = QObject::tr("cannot read %1: %2").arg(path, QString::fromLocal8Bit(std::strerror(errno)));
+            *error = QCoreApplication::translate("ReplayCursor", "cannot read %1: %2").arg(path, QString::fromLocal8Bit(std::strerror(errno)));
         }
         return nullptr;
     }
@@ -24,12 +25,12 @@ std::unique_ptr<ReplayCursor> ReplayCursor::open(const QString &path, QString *e
     if (!cursor->stream_->readHeader()) {
         if (error) {
             const auto &damage = cursor->parser().damage();
-            QString why = damage.empty() ? QObject::tr("not a session recording")
+            QString why = damage.empty() ? QCoreApplication::translate("ReplayCursor", "not a session recording")
                                          : QString::fromStdString(recording::describe(damage.front()));
             if (cursor->stream_->readFailed()) {
                 why = QString::fromLocal8Bit(std::strerror(cursor->stream_->readError()));
             }
-            *error = QObject::tr("cannot replay %1: %2").arg(path, why);
+            *error = QCoreApplication::translate("ReplayCursor", "cannot replay %1: %2").arg(path, why);
         }
         return nullptr;
     }

@@ -1,5 +1,6 @@
 #include "link/replay_marks.hpp"
 
+#include <QCoreApplication>
 #include <QObject>
 #include <algorithm>
 
@@ -8,14 +9,14 @@ namespace ronny::link {
 QString markKindName(ReplayMark::Kind kind)
 {
     switch (kind) {
-    case ReplayMark::Kind::Mission: return QObject::tr("mission");
-    case ReplayMark::Kind::ModeChange: return QObject::tr("mode change");
-    case ReplayMark::Kind::GoalFound: return QObject::tr("goal found");
-    case ReplayMark::Kind::LinkLoss: return QObject::tr("link silent or back");
-    case ReplayMark::Kind::Collision: return QObject::tr("collision");
-    case ReplayMark::Kind::SuspectFrames: return QObject::tr("suspect frames");
-    case ReplayMark::Kind::DecoderError: return QObject::tr("decoder errors");
-    case ReplayMark::Kind::Damage: return QObject::tr("file damage");
+    case ReplayMark::Kind::Mission: return QCoreApplication::translate("ReplayMarks", "mission");
+    case ReplayMark::Kind::ModeChange: return QCoreApplication::translate("ReplayMarks", "mode change");
+    case ReplayMark::Kind::GoalFound: return QCoreApplication::translate("ReplayMarks", "goal found");
+    case ReplayMark::Kind::LinkLoss: return QCoreApplication::translate("ReplayMarks", "link silent or back");
+    case ReplayMark::Kind::Collision: return QCoreApplication::translate("ReplayMarks", "collision");
+    case ReplayMark::Kind::SuspectFrames: return QCoreApplication::translate("ReplayMarks", "suspect frames");
+    case ReplayMark::Kind::DecoderError: return QCoreApplication::translate("ReplayMarks", "decoder errors");
+    case ReplayMark::Kind::Damage: return QCoreApplication::translate("ReplayMarks", "file damage");
     }
     return {};
 }
@@ -27,8 +28,8 @@ QString describeMark(const ReplayMark &mark)
     // is said alone.
     const bool namesItsKind = mark.text.startsWith(kind, Qt::CaseInsensitive) ||
                               kind.startsWith(mark.text, Qt::CaseInsensitive);
-    const QString what = namesItsKind ? mark.text : QObject::tr("%1: %2").arg(kind, mark.text);
-    return mark.count > 1 ? QObject::tr("%1 (%2 times)").arg(what).arg(mark.count) : what;
+    const QString what = namesItsKind ? mark.text : QCoreApplication::translate("ReplayMarks", "%1: %2").arg(kind, mark.text);
+    return mark.count > 1 ? QCoreApplication::translate("ReplayMarks", "%1 (%2 times)").arg(what).arg(mark.count) : what;
 }
 
 ReplayMark::Kind markKindOf(mission::EventKind kind)
@@ -59,7 +60,7 @@ void ReplayMarks::addRecord(const recording::Record &record)
 {
     if (record.followsDamage) {
         tracker_.noteDamage(record.timeUs,
-                            QObject::tr("damaged bytes skipped before byte %1").arg(record.fileOffset).toStdString());
+                            QCoreApplication::translate("ReplayMarks", "damaged bytes skipped before byte %1").arg(record.fileOffset).toStdString());
     }
 }
 
@@ -67,7 +68,7 @@ void ReplayMarks::addEvent(const recording::TimedEvent &event) { tracker_.apply(
 
 void ReplayMarks::addDamageAtEnd(uint64_t timeUs)
 {
-    tracker_.noteDamage(timeUs, QObject::tr("the file ends in damaged bytes").toStdString());
+    tracker_.noteDamage(timeUs, QCoreApplication::translate("ReplayMarks", "the file ends in damaged bytes").toStdString());
 }
 
 void ReplayMarks::finish() { tracker_.finish(); }

@@ -1,5 +1,6 @@
 #include "link/sim_link.hpp"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 
 #include "sim/maze_load.hpp"
@@ -16,7 +17,7 @@ std::unique_ptr<SimLink> SimLink::create(const QString &mazePath, QString *error
             lines << QString::fromStdString(problem);
         }
         if (error) {
-            *error = lines.isEmpty() ? QObject::tr("cannot read %1").arg(mazePath) : lines.join(QLatin1Char('\n'));
+            *error = lines.isEmpty() ? QCoreApplication::translate("SimLink", "cannot read %1").arg(mazePath) : lines.join(QLatin1Char('\n'));
         }
         return nullptr;
     }

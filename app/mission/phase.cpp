@@ -1,5 +1,11 @@
 #include "mission/phase.hpp"
 
+// The station translates these texts (context "MissionPhase"); the marks let
+// Qt's lupdate find them. This library has no Qt: the mark is only a mark.
+#ifndef QT_TRANSLATE_NOOP
+#define QT_TRANSLATE_NOOP(context, text) text
+#endif
+
 namespace ronny::mission {
 
 const char *phaseName(Phase phase) { return ronny_mission_phase_name(static_cast<unsigned>(phase)); }
@@ -7,19 +13,19 @@ const char *phaseName(Phase phase) { return ronny_mission_phase_name(static_cast
 const char *phaseText(Phase phase)
 {
     switch (phase) {
-    case Phase::IDLE: return "waiting for the start";
-    case Phase::ENTER_MAZE: return "entering the maze";
-    case Phase::SEARCH: return "searching";
-    case Phase::RETURN: return "returning";
-    case Phase::GRAB_PACKAGE: return "fetching the supplies";
-    case Phase::NAVIGATE_TO_GOAL: return "delivering";
-    case Phase::DROP_PACKAGE: return "leaving the supplies";
-    case Phase::END: return "leaving the maze";
-    case Phase::DONE: return "done";
-    case Phase::ABORTED_MANUAL_SWITCH: return "aborted: manual switch";
-    case Phase::ABORTED_COLLISION: return "aborted: collision";
-    case Phase::ABORTED_STALL: return "aborted: stall";
-    case Phase::MANUAL: return "manual";
+    case Phase::IDLE: return QT_TRANSLATE_NOOP("MissionPhase", "waiting for the start");
+    case Phase::ENTER_MAZE: return QT_TRANSLATE_NOOP("MissionPhase", "entering the maze");
+    case Phase::SEARCH: return QT_TRANSLATE_NOOP("MissionPhase", "searching");
+    case Phase::RETURN: return QT_TRANSLATE_NOOP("MissionPhase", "returning");
+    case Phase::GRAB_PACKAGE: return QT_TRANSLATE_NOOP("MissionPhase", "fetching the supplies");
+    case Phase::NAVIGATE_TO_GOAL: return QT_TRANSLATE_NOOP("MissionPhase", "delivering");
+    case Phase::DROP_PACKAGE: return QT_TRANSLATE_NOOP("MissionPhase", "leaving the supplies");
+    case Phase::END: return QT_TRANSLATE_NOOP("MissionPhase", "leaving the maze");
+    case Phase::DONE: return QT_TRANSLATE_NOOP("MissionPhase", "done");
+    case Phase::ABORTED_MANUAL_SWITCH: return QT_TRANSLATE_NOOP("MissionPhase", "aborted: manual switch");
+    case Phase::ABORTED_COLLISION: return QT_TRANSLATE_NOOP("MissionPhase", "aborted: collision");
+    case Phase::ABORTED_STALL: return QT_TRANSLATE_NOOP("MissionPhase", "aborted: stall");
+    case Phase::MANUAL: return QT_TRANSLATE_NOOP("MissionPhase", "manual");
     }
     return "?";
 }

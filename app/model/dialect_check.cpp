@@ -1,5 +1,7 @@
 #include "model/dialect_check.hpp"
 
+#include <QCoreApplication>
+
 namespace ronny::model {
 
 namespace {
@@ -14,15 +16,15 @@ QString signOf(const ronny::Message &message)
 {
     switch (ronny::idOf(message)) {
     case RONNY_MSG_ODOMETRY_2015:
-        return QObject::tr("2-byte odometry frames (0x41 and one byte)");
+        return QCoreApplication::translate("DialectCheck", "2-byte odometry frames (0x41 and one byte)");
     case RONNY_MSG_COMM_ERROR_REPORT:
-        return QObject::tr("the 2015 bus error report 'F' 'E' 'L'");
+        return QCoreApplication::translate("DialectCheck", "the 2015 bus error report 'F' 'E' 'L'");
     case RONNY_MSG_ODOMETRY:
-        return QObject::tr("3-byte odometry frames (0x41, distance, rotation)");
+        return QCoreApplication::translate("DialectCheck", "3-byte odometry frames (0x41, distance, rotation)");
     case RONNY_MSG_REGULATOR_SETTINGS:
     case RONNY_MSG_MISSION_PHASE:
     case RONNY_MSG_BUS_HEALTH:
-        return QObject::tr("reports only the standard robot sends (0x36, 0x37, 0xB1)");
+        return QCoreApplication::translate("DialectCheck", "reports only the standard robot sends (0x36, 0x37, 0xB1)");
     default:
         return {};
     }

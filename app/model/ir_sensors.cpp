@@ -1,5 +1,7 @@
 #include "model/ir_sensors.hpp"
 
+#include <QCoreApplication>
+#include <QLocale>
 #include <array>
 
 namespace ronny::model {
@@ -7,14 +9,16 @@ namespace ronny::model {
 namespace {
 // Sensors 1-4 are Sharp GP2Y0A21 (71-304 mm), sensor 5 a GP2Y0A02YK (148-891 mm).
 const std::array<IrSensorInfo, RONNY_IR_COUNT> kSensors = {{
-    {"left rear", 71, 304},
-    {"left front", 71, 304},
-    {"right front", 71, 304},
-    {"right rear", 71, 304},
-    {"front", 148, 891},
+    {QT_TRANSLATE_NOOP("IrSensors", "left rear"), 71, 304},
+    {QT_TRANSLATE_NOOP("IrSensors", "left front"), 71, 304},
+    {QT_TRANSLATE_NOOP("IrSensors", "right front"), 71, 304},
+    {QT_TRANSLATE_NOOP("IrSensors", "right rear"), 71, 304},
+    {QT_TRANSLATE_NOOP("IrSensors", "front"), 148, 891},
 }};
 const IrSensorInfo kUnknownSensor = {"?", 0, 0};
 } // namespace
+
+QString irSensorName(int sensor) { return QCoreApplication::translate("IrSensors", irSensorInfo(sensor).name); }
 
 const IrSensorInfo &irSensorInfo(int sensor)
 {
@@ -40,13 +44,13 @@ QString formatIrReading(int sensor, uint16_t value)
     const IrSensorInfo &info = irSensorInfo(sensor);
     switch (classifyIrReading(value)) {
     case IrReading::BelowRange:
-        return QStringLiteral("below range (< %1 mm)").arg(info.minimumMm);
+        return QCoreApplication::translate("IrSensors", "below range (< %1 mm)").arg(info.minimumMm);
     case IrReading::AboveRange:
-        return QStringLiteral("above range (> %1 mm)").arg(info.maximumMm);
+        return QCoreApplication::translate("IrSensors", "above range (> %1 mm)").arg(info.maximumMm);
     case IrReading::InRange:
         break;
     }
-    return QStringLiteral("%1 mm").arg(value);
+    return QCoreApplication::translate("IrSensors", "%1 mm").arg(QLocale().toString(value));
 }
 
 } // namespace ronny::model

@@ -20,6 +20,8 @@ struct IrSensorInfo {
 
 // Indexed by ronny_ir_sensor (the order of the distances in 0x40 / 0xB0).
 const IrSensorInfo &irSensorInfo(int sensor);
+// Its name in the station's language ("left rear", "vänster bak").
+QString irSensorName(int sensor);
 
 enum class IrReading { BelowRange, InRange, AboveRange };
 

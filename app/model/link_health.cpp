@@ -1,14 +1,16 @@
 #include "model/link_health.hpp"
 
+#include <QLocale>
+
 namespace ronny::model {
 
 const char *healthName(Health health)
 {
     switch (health) {
-    case Health::NoLink: return "no link";
-    case Health::Live: return "live";
-    case Health::Quiet: return "quiet";
-    case Health::Lost: return "lost";
+    case Health::NoLink: return QT_TRANSLATE_NOOP("LinkHealth", "no link");
+    case Health::Live: return QT_TRANSLATE_NOOP("LinkHealth", "live");
+    case Health::Quiet: return QT_TRANSLATE_NOOP("LinkHealth", "quiet");
+    case Health::Lost: return QT_TRANSLATE_NOOP("LinkHealth", "lost");
     }
     return "?";
 }
@@ -30,7 +32,7 @@ QString LinkHealth::ageText() const
         return {};
     }
     if (*age < 10000) {
-        return tr("%1 s").arg(static_cast<double>(*age) / 1000.0, 0, 'f', 1);
+        return tr("%1 s").arg(QLocale().toString(static_cast<double>(*age) / 1000.0, 'f', 1));
     }
     if (*age < 120000) {
         return tr("%1 s").arg(*age / 1000);

@@ -6,10 +6,6 @@
 
 namespace ronny::model {
 
-namespace {
-QString tr(const char *text) { return QCoreApplication::translate("PlausibilityCheck", text); }
-} // namespace
-
 QString PlausibilityCheck::suspectReason(const ronny::Message &message) const
 {
     switch (ronny::idOf(message)) {
@@ -31,8 +27,8 @@ QString PlausibilityCheck::checkDistances(const std::array<uint16_t, RONNY_IR_CO
         }
         const IrSensorInfo &info = irSensorInfo(sensor);
         if (value < info.minimumMm || value > info.maximumMm) {
-            return tr("%1 %2 mm is outside what the sensor measures (%3-%4 mm)")
-                .arg(QString::fromLatin1(info.name))
+            return QCoreApplication::translate("PlausibilityCheck", "%1 %2 mm is outside what the sensor measures (%3-%4 mm)")
+                .arg(irSensorName(sensor))
                 .arg(value)
                 .arg(info.minimumMm)
                 .arg(info.maximumMm);

@@ -1,5 +1,7 @@
 #include "model/protocol_log.hpp"
 
+#include <QLocale>
+
 #include "protocol/ronny_message_json.hpp"
 
 namespace ronny::model {
@@ -76,7 +78,7 @@ QString ProtocolLog::text(const recording::TimedEvent &entry, int column) const
     const ronny::Event &event = entry.event;
     switch (column) {
     case TimeColumn:
-        return QString::number(static_cast<double>(entry.timeUs) / 1e6, 'f', 3);
+        return QLocale().toString(static_cast<double>(entry.timeUs) / 1e6, 'f', 3);
     case DirectionColumn:
         return QString::fromLatin1(recording::directionName(entry.direction));
     case HeaderColumn:

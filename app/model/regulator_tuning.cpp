@@ -1,5 +1,7 @@
 #include "model/regulator_tuning.hpp"
 
+#include <QLocale>
+
 namespace ronny::model {
 
 namespace {
@@ -13,7 +15,7 @@ QString nameOf(TuningValue value)
     return {};
 }
 
-QString secondsText(double seconds) { return QString::number(seconds, 'f', 3) + QStringLiteral(" s"); }
+QString secondsText(double seconds) { return QLocale().toString(seconds, 'f', 3) + QStringLiteral(" s"); }
 } // namespace
 
 RegulatorTuning::RegulatorTuning(QObject *parent) : QObject(parent) {}

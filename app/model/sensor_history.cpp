@@ -27,7 +27,7 @@ QString SensorHistory::seriesName(int series)
     if (series == kDrivenSeries) {
         return tr("distance driven");
     }
-    return QString::fromLatin1(irSensorInfo(series).name);
+    return irSensorName(series);
 }
 
 void SensorHistory::add(double seconds, const ronny::Event &event)

@@ -1,5 +1,7 @@
 #include "session/command_frames.hpp"
 
+#include <QCoreApplication>
+
 #include "protocol/ronny_protocol.h"
 
 namespace ronny::session {
@@ -18,12 +20,12 @@ template <typename Pack> QByteArray frameOf(Pack pack)
 QString driveCommandName(DriveCommand command)
 {
     switch (command) {
-    case DriveCommand::Forward: return QStringLiteral("forward");
-    case DriveCommand::Backward: return QStringLiteral("backward");
-    case DriveCommand::RotateLeft: return QStringLiteral("rotate left");
-    case DriveCommand::RotateRight: return QStringLiteral("rotate right");
-    case DriveCommand::ForwardLeft: return QStringLiteral("forward left");
-    case DriveCommand::ForwardRight: return QStringLiteral("forward right");
+    case DriveCommand::Forward: return QCoreApplication::translate("DriveCommand", "forward");
+    case DriveCommand::Backward: return QCoreApplication::translate("DriveCommand", "backward");
+    case DriveCommand::RotateLeft: return QCoreApplication::translate("DriveCommand", "rotate left");
+    case DriveCommand::RotateRight: return QCoreApplication::translate("DriveCommand", "rotate right");
+    case DriveCommand::ForwardLeft: return QCoreApplication::translate("DriveCommand", "forward left");
+    case DriveCommand::ForwardRight: return QCoreApplication::translate("DriveCommand", "forward right");
     }
     return QStringLiteral("?");
 }

@@ -15,6 +15,7 @@
 #include "station/command_line.hpp"
 #include "station/main_window.hpp"
 #include "station/open_failure_echo.hpp"
+#include "station/station_language.hpp"
 #include "station/station_settings.hpp"
 #include "version/ronny_version.h"
 
@@ -148,6 +149,11 @@ int main(int argc, char *argv[])
     }
 
     ronny::station::StationSettings settings;
+    // After the command line, which stays English (its --help is the man page).
+    const auto language = ronny::station::useLanguage(ronny::station::localeOf(settings.language()));
+    if (language.note) {
+        print(stderr, *language.note);
+    }
     ronny::station::MainWindow window(settings);
     if (headless) {
         window.resize(1280, 720); // the offscreen screen is smaller than a laptop's

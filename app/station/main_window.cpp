@@ -25,6 +25,7 @@
 #include "station/bundled_maze.hpp"
 #include "station/port_memory.hpp"
 #include "station/gamepad_menu.hpp"
+#include "station/language_menu.hpp"
 #include "widgets/about_dialog.hpp"
 #include "widgets/dock_on_screen.hpp"
 #include "widgets/focus_ring.hpp"
@@ -307,6 +308,8 @@ void MainWindow::buildMenus()
     view->addAction(replayToolBar_->toggleViewAction());
     view->addSeparator();
     view->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+    view->addSeparator();
+    new LanguageMenu(view, settings_, statusBar());
 
     // The map's own controls, also where its footer is not shown.
     QMenu *map = menuBar()->addMenu(tr("&Map"));

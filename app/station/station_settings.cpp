@@ -22,6 +22,7 @@ const QString kKp = QStringLiteral("tuning/kp");
 const QString kKd = QStringLiteral("tuning/kd");
 const QString kTrim = QStringLiteral("tuning/trim");
 const QString kKeepMap = QStringLiteral("map/keepOnNewLink");
+const QString kLanguage = QStringLiteral("view/language");
 } // namespace
 
 StationSettings::StationSettings()
@@ -99,5 +100,12 @@ void StationSettings::setTuning(const widgets::TuningValues &values)
 bool StationSettings::keepMapOnNewLink() const { return settings_->value(kKeepMap, true).toBool(); }
 
 void StationSettings::setKeepMapOnNewLink(bool keep) { settings_->setValue(kKeepMap, keep); }
+
+LanguageChoice StationSettings::language() const
+{
+    return languageChoiceFromName(settings_->value(kLanguage).toString());
+}
+
+void StationSettings::setLanguage(LanguageChoice choice) { settings_->setValue(kLanguage, languageChoiceName(choice)); }
 
 } // namespace ronny::station

@@ -1,8 +1,8 @@
 // What the station remembers between runs (QSettings): the last port that
 // opened and its baud, the ports typed that opened (pseudo-terminals,
 // /dev/rfcommN: no system list has them), the dialect of each port, the
-// window layout for each screen size it ran on, and the last
-// tuning values sent. Tests give it a
+// window layout for each screen size it ran on, the last
+// tuning values sent and the language chosen in View > Language. Tests give it a
 // settings file of their own so they never touch the user's.
 #ifndef RONNY_STATION_STATION_SETTINGS_HPP
 #define RONNY_STATION_STATION_SETTINGS_HPP
@@ -17,6 +17,7 @@
 
 #include "protocol/ronny_protocol.h"
 
+#include "station/station_language.hpp"
 #include "widgets/tuning_panel.hpp"
 
 namespace ronny::station {
@@ -55,6 +56,10 @@ public:
     // Whether a new link keeps the map of the previous session (default yes).
     bool keepMapOnNewLink() const;
     void setKeepMapOnNewLink(bool keep);
+
+    // The language chosen in View > Language (default: the desktop's).
+    LanguageChoice language() const;
+    void setLanguage(LanguageChoice choice);
 
     void sync() { settings_->sync(); }
 

@@ -1,6 +1,8 @@
 #include "widgets/about_dialog.hpp"
 
+#include <QCoreApplication>
 #include <QDialogButtonBox>
+#include <QPushButton>
 #include <QHeaderView>
 #include <QLabel>
 #include <QTableWidget>
@@ -38,8 +40,8 @@ QStringList rowOf(int index)
 QTableWidget *protocolTable(QWidget *parent)
 {
     auto *table = new QTableWidget(RONNY_MSG_COUNT, 5, parent);
-    table->setHorizontalHeaderLabels({QObject::tr("Header"), QObject::tr("Message"), QObject::tr("From → to"),
-                                      QObject::tr("Bytes"), QObject::tr("Dialects")});
+    table->setHorizontalHeaderLabels({QCoreApplication::translate("AboutDialog", "Header"), QCoreApplication::translate("AboutDialog", "Message"), QCoreApplication::translate("AboutDialog", "From → to"),
+                                      QCoreApplication::translate("AboutDialog", "Bytes"), QCoreApplication::translate("AboutDialog", "Dialects")});
     for (int row = 0; row < RONNY_MSG_COUNT; ++row) {
         const QStringList cells = rowOf(row);
         for (int column = 0; column < cells.size(); ++column)
@@ -63,6 +65,7 @@ AboutDialog::AboutDialog(QWidget *parent) : QDialog(parent)
     layout->addWidget(new QLabel(tr("Protocol table built into this program:"), this));
     layout->addWidget(protocolTable(this));
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    buttons->button(QDialogButtonBox::Close)->setText(tr("Close")); // Qt's own translations may be missing
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
     resize(560, 620);

@@ -1,5 +1,6 @@
 #include "widgets/axis_ticks.hpp"
 
+#include <QLocale>
 #include <cmath>
 
 namespace ronny::widgets {
@@ -34,7 +35,7 @@ QString timeTickLabel(double seconds, double step)
         return QStringLiteral("%1:%2").arg(minutes).arg(std::llabs(whole % 60), 2, 10, QLatin1Char('0'));
     }
     const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-    return QStringLiteral("%1 s").arg(seconds, 0, 'f', decimals);
+    return QStringLiteral("%1 s").arg(QLocale().toString(seconds, 'f', decimals));
 }
 
 } // namespace ronny::widgets

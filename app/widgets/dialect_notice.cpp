@@ -1,5 +1,6 @@
 #include "widgets/dialect_notice.hpp"
 
+#include <QCoreApplication>
 #include <QHBoxLayout>
 
 #include "widgets/palette_colours.hpp"
@@ -9,7 +10,7 @@ namespace ronny::widgets {
 namespace {
 QString dialectInWords(ronny_dialect dialect)
 {
-    return dialect == RONNY_DIALECT_2015 ? QObject::tr("the 2015 robot's dialect") : QObject::tr("the standard dialect");
+    return dialect == RONNY_DIALECT_2015 ? QCoreApplication::translate("DialectNotice", "the 2015 robot's dialect") : QCoreApplication::translate("DialectNotice", "the standard dialect");
 }
 } // namespace
 

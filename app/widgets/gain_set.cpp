@@ -1,5 +1,6 @@
 #include "widgets/gain_set.hpp"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -20,12 +21,12 @@ std::optional<int> wholeNumberOf(const QJsonObject &object, const QString &key, 
 {
     const QJsonValue value = object.value(key);
     if (value.isUndefined()) {
-        *problem = QObject::tr("\"%1\" is missing").arg(key);
+        *problem = QCoreApplication::translate("GainSet", "\"%1\" is missing").arg(key);
         return std::nullopt;
     }
     const double number = value.toDouble(std::nan(""));
     if (!value.isDouble() || number != std::floor(number) || std::abs(number) > 1e6) {
-        *problem = QObject::tr("\"%1\" must be a whole number").arg(key);
+        *problem = QCoreApplication::translate("GainSet", "\"%1\" must be a whole number").arg(key);
         return std::nullopt;
     }
     return static_cast<int>(number);
@@ -41,7 +42,7 @@ std::optional<int> checkedValue(const QJsonObject &object, const QString &key, T
     }
     const TuningInput input = parse(QString::number(*number));
     if (!input.accepted()) {
-        *problem = QObject::tr("\"%1\" %2: %3").arg(key).arg(*number).arg(input.message);
+        *problem = QCoreApplication::translate("GainSet", "\"%1\" %2: %3").arg(key).arg(*number).arg(input.message);
         return std::nullopt;
     }
     return number;
@@ -49,7 +50,7 @@ std::optional<int> checkedValue(const QJsonObject &object, const QString &key, T
 
 QString tooLargeForAGainSet(qint64 bytes)
 {
-    return QObject::tr("%1, larger than a gain set (%2 at most)")
+    return QCoreApplication::translate("GainSet", "%1, larger than a gain set (%2 at most)")
         .arg(QLocale().formattedDataSize(bytes), QLocale().formattedDataSize(kMaxGainSetBytes));
 }
 
@@ -64,18 +65,18 @@ QString fileNameFor(const QString &name)
 }
 } // namespace
 
-QString GainSet::values() const { return QObject::tr("KP %1, KD %2, trim %3").arg(kp).arg(kd).arg(trim); }
+QString GainSet::values() const { return QCoreApplication::translate("GainSet", "KP %1, KD %2, trim %3").arg(kp).arg(kd).arg(trim); }
 
 QString gainSetNameProblem(const QString &name)
 {
     if (name.trimmed().isEmpty()) {
-        return QObject::tr("Give the set a name.");
+        return QCoreApplication::translate("GainSet", "Give the set a name.");
     }
     if (name.size() > kMaxGainSetNameLength) {
-        return QObject::tr("A name has at most %1 characters.").arg(kMaxGainSetNameLength);
+        return QCoreApplication::translate("GainSet", "A name has at most %1 characters.").arg(kMaxGainSetNameLength);
     }
     if (name.contains(u'\n') || name.contains(u'\r')) {
-        return QObject::tr("A name is one line.");
+        return QCoreApplication::translate("GainSet", "A name is one line.");
     }
     return {};
 }
@@ -103,11 +104,11 @@ GainSetFile parseGainSet(const QByteArray &json)
     QJsonParseError error{};
     const QJsonDocument document = QJsonDocument::fromJson(json, &error);
     if (error.error != QJsonParseError::NoError) {
-        file.problem = QObject::tr("not JSON: %1 at byte %2").arg(error.errorString()).arg(error.offset);
+        file.problem = QCoreApplication::translate("GainSet", "not JSON: %1 at byte %2").arg(error.errorString()).arg(error.offset);
         return file;
     }
     if (!document.isObject()) {
-        file.problem = QObject::tr("not a gain set: the JSON is no object");
+        file.problem = QCoreApplication::translate("GainSet", "not a gain set: the JSON is no object");
         return file;
     }
     const QJsonObject object = document.object();
@@ -115,7 +116,7 @@ GainSetFile parseGainSet(const QByteArray &json)
     set.name = object.value(QStringLiteral("name")).toString();
     const QString nameProblem = gainSetNameProblem(set.name);
     if (!nameProblem.isEmpty()) {
-        file.problem = QObject::tr("\"name\": %1").arg(nameProblem);
+        file.problem = QCoreApplication::translate("GainSet", "\"name\": %1").arg(nameProblem);
         return file;
     }
     const auto kp = checkedValue(object, QStringLiteral("kp"), parseGain, &file.problem);
@@ -139,7 +140,7 @@ GainSetFile readGainSetFile(const QString &path)
     if (input.size() > kMaxGainSetBytes) {
         file.problem = tooLargeForAGainSet(input.size()); // not even read
     } else if (!input.open(QIODevice::ReadOnly)) {
-        file.problem = QObject::tr("cannot read it: %1").arg(input.errorString());
+        file.problem = QCoreApplication::translate("GainSet", "cannot read it: %1").arg(input.errorString());
     } else {
         file = parseGainSet(input.readAll());
     }
@@ -169,23 +170,23 @@ QString GainSetFolder::save(const GainSet &set, QString *savedPath) const
         return nameProblem;
     }
     if (directory_.isEmpty()) {
-        return QObject::tr("The station has no data folder for gain sets.");
+        return QCoreApplication::translate("GainSet", "The station has no data folder for gain sets.");
     }
     const QString path = pathFor(set.name);
     if (QFile::exists(path)) {
         const GainSetFile existing = readGainSetFile(path);
         if (existing.set && existing.set->name != set.name.trimmed()) {
-            return QObject::tr("The set \"%1\" is kept in %2 already; choose another name.")
+            return QCoreApplication::translate("GainSet", "The set \"%1\" is kept in %2 already; choose another name.")
                 .arg(existing.set->name, QFileInfo(path).fileName());
         }
     }
     if (!QDir().mkpath(directory_)) {
-        return QObject::tr("cannot make the folder %1").arg(QDir::toNativeSeparators(directory_));
+        return QCoreApplication::translate("GainSet", "cannot make the folder %1").arg(QDir::toNativeSeparators(directory_));
     }
     const QByteArray json = gainSetJson(set);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
-        return QObject::tr("cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
+        return QCoreApplication::translate("GainSet", "cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
     }
     if (savedPath) {
         *savedPath = path;

@@ -1,6 +1,7 @@
 #include "widgets/keyboard_help_dialog.hpp"
 
 #include <QDialogButtonBox>
+#include <QPushButton>
 #include <QHeaderView>
 #include <QKeySequence>
 #include <QLabel>
@@ -36,6 +37,7 @@ KeyboardHelpDialog::KeyboardHelpDialog(QWidget *parent) : QDialog(parent), table
     table_->resizeColumnToContents(0);
 
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    buttons->button(QDialogButtonBox::Close)->setText(tr("Close")); // Qt's own translations may be missing
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(intro);

@@ -1,6 +1,8 @@
 #include "widgets/link_status_bar.hpp"
 
+#include <QCoreApplication>
 #include <QHBoxLayout>
+#include <QLocale>
 
 namespace ronny::widgets {
 
@@ -8,9 +10,21 @@ namespace {
 QString rate(double perSecond, const QString &unit)
 {
     if (perSecond >= 10000) {
-        return QStringLiteral("%1 k%2/s").arg(perSecond / 1000, 0, 'f', 1).arg(unit);
+        return QStringLiteral("%1 k%2/s").arg(QLocale().toString(perSecond / 1000, 'f', 1)).arg(unit);
     }
-    return QStringLiteral("%1 %2/s").arg(perSecond, 0, 'f', 0).arg(unit);
+    return QStringLiteral("%1 %2/s").arg(QLocale().toString(perSecond, 'f', 0)).arg(unit);
+}
+
+// The decoder's error kinds in the station's language ("unknown header").
+QString decoderErrorWords(ronny_error_kind kind)
+{
+    switch (kind) {
+    case RONNY_ERROR_UNKNOWN_HEADER: return LinkStatusBar::tr("unknown header");
+    case RONNY_ERROR_INVALID_PAYLOAD: return LinkStatusBar::tr("invalid payload");
+    case RONNY_ERROR_TRUNCATED: return LinkStatusBar::tr("truncated");
+    case RONNY_ERROR_KIND_COUNT: break;
+    }
+    return QString::fromLatin1(ronny_error_name(kind));
 }
 } // namespace
 
@@ -42,7 +56,7 @@ void LinkStatusBar::refreshHealth()
         health_->setText(QString());
         return;
     }
-    const QString name = QString::fromLatin1(model::healthName(health));
+    const QString name = QCoreApplication::translate("LinkHealth", model::healthName(health));
     // While data flows the age changes with every tick: a steady text then
     // repaints and relays out nothing.
     const std::optional<qint64> ageMs = linkHealth_.ageMs();
@@ -58,7 +72,7 @@ void LinkStatusBar::refreshHealth()
 
 void LinkStatusBar::showState(link::LinkState state)
 {
-    state_->setText(tr("Link: %1").arg(QString::fromLatin1(link::linkStateName(state))));
+    state_->setText(tr("Link: %1").arg(QCoreApplication::translate("LinkState", link::linkStateName(state))));
 }
 
 void LinkStatusBar::refresh()
@@ -70,8 +84,7 @@ void LinkStatusBar::refresh()
     QStringList parts;
     for (int kind = 0; kind < RONNY_ERROR_KIND_COUNT; ++kind) {
         parts << QStringLiteral("%1 %2")
-                     .arg(QString::fromLatin1(ronny_error_name(static_cast<ronny_error_kind>(kind)))
-                              .replace(QLatin1Char('_'), QLatin1Char(' ')))
+                     .arg(decoderErrorWords(static_cast<ronny_error_kind>(kind)))
                      .arg(stats_.totals().errors[static_cast<size_t>(kind)]);
     }
     QString text = tr("errors: %1").arg(parts.join(QStringLiteral(", ")));

@@ -1,5 +1,6 @@
 #include "widgets/map_panel.hpp"
 
+#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLayout>
 #include <QVBoxLayout>
@@ -12,18 +13,18 @@ QString cellKind(const model::MapModel &model, QPoint cell)
 {
     QStringList kinds;
     if (model.robot() == cell) {
-        kinds << QObject::tr("robot");
+        kinds << QCoreApplication::translate("MapPanel", "robot");
     }
     if (model.goal() == cell) {
-        kinds << QObject::tr("goal");
+        kinds << QCoreApplication::translate("MapPanel", "goal");
     }
     switch (model.cell(cell)) {
     case model::CellState::Unexplored:
-        kinds << (model.seenWall(cell) ? QObject::tr("wall seen by the station (not reported by the robot)")
-                                       : QObject::tr("unexplored"));
+        kinds << (model.seenWall(cell) ? QCoreApplication::translate("MapPanel", "wall seen by the station (not reported by the robot)")
+                                       : QCoreApplication::translate("MapPanel", "unexplored"));
         break;
-    case model::CellState::Drivable: kinds << QObject::tr("drivable"); break;
-    case model::CellState::Wall: kinds << QObject::tr("wall"); break;
+    case model::CellState::Drivable: kinds << QCoreApplication::translate("MapPanel", "drivable"); break;
+    case model::CellState::Wall: kinds << QCoreApplication::translate("MapPanel", "wall"); break;
     }
     return kinds.join(QStringLiteral(", "));
 }

@@ -41,6 +41,7 @@ void MessageBanner::showDetails()
     if (!detailsWindow_) {
         detailsWindow_ = new QMessageBox(QMessageBox::Warning, tr("Message"), QString(), QMessageBox::Close, this);
         detailsWindow_->setAttribute(Qt::WA_DeleteOnClose);
+        detailsWindow_->button(QMessageBox::Close)->setText(tr("Close")); // Qt's own translations may be missing
     }
     // The first line says what happened; the rest (a maze's problems, a
     // system's reason) is the detail, to scroll and copy.

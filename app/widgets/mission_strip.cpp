@@ -1,5 +1,6 @@
 #include "widgets/mission_strip.hpp"
 
+#include <QCoreApplication>
 #include <QEvent>
 #include <algorithm>
 
@@ -15,7 +16,7 @@ constexpr int kRowGap = 2;
 
 QString linkWords(model::Health health, bool replay)
 {
-    return replay ? MissionStrip::tr("replay") : MissionStrip::tr(model::healthName(health));
+    return replay ? MissionStrip::tr("replay") : QCoreApplication::translate("LinkHealth", model::healthName(health));
 }
 } // namespace
 

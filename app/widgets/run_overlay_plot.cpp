@@ -1,5 +1,6 @@
 #include "widgets/run_overlay_plot.hpp"
 
+#include <QLocale>
 #include <QPainter>
 #include <algorithm>
 #include <cmath>
@@ -170,7 +171,7 @@ void RunOverlayPlot::drawPane(QPainter &painter, const Pane &pane, bool errorPan
         painter.drawLine(QPointF(pane.area.left(), y), QPointF(pane.area.right(), y));
         painter.setPen(text);
         painter.drawText(QRectF(0, y - 9, kOverlayMarginLeft - 6, 18), Qt::AlignRight | Qt::AlignVCenter,
-                         QString::number(tick, 'f', 0));
+                         QLocale().toString(tick, 'f', 0));
     }
     painter.setPen(text);
     painter.drawText(QRectF(pane.area.left(), pane.area.top() - 20, pane.area.width(), 18),

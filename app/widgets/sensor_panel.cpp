@@ -3,6 +3,7 @@
 #include "widgets/heading_text.hpp"
 
 #include <QFormLayout>
+#include <QLocale>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -103,10 +104,10 @@ void SensorPanel::showHealth(const model::LinkHealth &health)
 void SensorPanel::refresh()
 {
     const qint64 mm = state_.totalDistanceMm();
-    setSteadyText(distance_, tr("%1 mm (%2 m)").arg(mm).arg(mm / 1000.0, 0, 'f', 2));
+    setSteadyText(distance_, tr("%1 mm (%2 m)").arg(mm).arg(QLocale().toString(mm / 1000.0, 'f', 2)));
 
     const qint64 odometer = state_.odometerMm();
-    setSteadyText(odometer_, tr("%1 mm (%2 m)").arg(odometer).arg(odometer / 1000.0, 0, 'f', 2));
+    setSteadyText(odometer_, tr("%1 mm (%2 m)").arg(odometer).arg(QLocale().toString(odometer / 1000.0, 'f', 2)));
     if (const auto bus = state_.busHealth()) {
         busHealth_->setText(tr("%1 lost arbitration, %2 retries, %3 dropped, %4 UART overruns")
                                 .arg(bus->arbitrationLost)

@@ -5,6 +5,7 @@
 
 #include <QFile>
 #include <QImage>
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -194,7 +195,7 @@ QString SensorPlot::cursorText() const
         const QString shown = std::isnan(value) ? tr("-") : tr("%1 mm").arg(static_cast<qint64>(value));
         parts << QStringLiteral("%1 %2").arg(model::SensorHistory::seriesName(series), shown);
     }
-    return tr("%1 s: %2").arg(*at, 0, 'f', 3).arg(parts.join(QStringLiteral(", ")));
+    return tr("%1 s: %2").arg(QLocale().toString(*at, 'f', 3)).arg(parts.join(QStringLiteral(", ")));
 }
 
 std::vector<QPolygonF> SensorPlot::lines(int series, TimeRange range, int widthPx) const
@@ -430,7 +431,7 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
         painter.setPen(text);
         painter.drawLine(QPointF(area.left() - 3, y), QPointF(area.left(), y));
         labels_.draw(painter, QRectF(0, y - metrics.height() / 2.0, kMarginLeft - 5, metrics.height()), Qt::AlignRight,
-                         QString::number(mm, 'f', 0));
+                         QLocale().toString(mm, 'f', 0));
     }
     // The driven distance has its own scale, labelled on the right.
     const double drivenStep = niceStep(drivenMax, yTicks);
@@ -438,7 +439,7 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
         const double y = area.bottom() - mm / drivenMax * area.height();
         painter.drawLine(QPointF(area.right(), y), QPointF(area.right() + 3, y));
         labels_.draw(painter, QRectF(area.right() + 5, y - metrics.height() / 2.0, kMarginRight - 5, metrics.height()),
-                         Qt::AlignLeft, QString::number(mm, 'f', 0));
+                         Qt::AlignLeft, QLocale().toString(mm, 'f', 0));
     }
     painter.setPen(palette().mid().color());
     painter.drawRect(area);

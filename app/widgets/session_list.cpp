@@ -345,7 +345,7 @@ void SessionList::askToDeleteForGood(const QStringList &paths)
                                    "undone. Delete for good:\n\n%1").arg(lines.join(QLatin1Char('\n'))),
                                 QMessageBox::NoButton, this);
     QPushButton *confirm = box->addButton(tr("Delete for good"), QMessageBox::DestructiveRole);
-    box->addButton(QMessageBox::Cancel);
+    box->addButton(QMessageBox::Cancel)->setText(tr("Cancel")); // Qt's own translations may be missing
     box->setDefaultButton(QMessageBox::Cancel);
     box->setAttribute(Qt::WA_DeleteOnClose);
     connect(box, &QMessageBox::finished, this, [this, box, confirm, paths] {

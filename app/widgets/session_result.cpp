@@ -1,6 +1,8 @@
 #include "widgets/session_result.hpp"
 
+#include <QCoreApplication>
 #include <QFileInfo>
+#include <QLocale>
 
 #include "recording/event_file.hpp"
 #include "runscore/run_scorer.hpp"
@@ -18,20 +20,20 @@ QString missionOutcomeText(const SessionResult &result)
 {
     using mission::MissionResult;
     const auto score = [&result] {
-        return result.scoreS ? QStringLiteral(" %1 s").arg(*result.scoreS, 0, 'f', 1) : QString();
+        return result.scoreS ? QStringLiteral(" %1 s").arg(QLocale().toString(*result.scoreS, 'f', 1)) : QString();
     };
     switch (*result.mission) {
     case MissionResult::Running:
-        return QObject::tr("incomplete");
+        return QCoreApplication::translate("SessionResult", "incomplete");
     case MissionResult::Completed:
-        return QObject::tr("completed") + score();
+        return QCoreApplication::translate("SessionResult", "completed") + score();
     case MissionResult::OverTime:
-        return QObject::tr("over time") + score();
+        return QCoreApplication::translate("SessionResult", "over time") + score();
     case MissionResult::Finished:
-        return QObject::tr("finished without delivery");
+        return QCoreApplication::translate("SessionResult", "finished without delivery");
     case MissionResult::Aborted:
         // "aborted: collision", the phase the robot stopped in.
-        return result.abortedAs ? QString::fromLatin1(mission::phaseText(*result.abortedAs)) : QObject::tr("aborted");
+        return result.abortedAs ? QCoreApplication::translate("MissionPhase", mission::phaseText(*result.abortedAs)) : QCoreApplication::translate("SessionResult", "aborted");
     }
     return {};
 }
@@ -39,12 +41,12 @@ QString missionOutcomeText(const SessionResult &result)
 QString drivingText(const SessionResult &result)
 {
     if (result.driving == SessionResult::Driving::Manual && !result.mission) {
-        return QObject::tr("manual");
+        return QCoreApplication::translate("SessionResult", "manual");
     }
     if (result.mission) {
         return missionOutcomeText(result);
     }
-    return result.startS ? QObject::tr("autonomous") : QObject::tr("not started");
+    return result.startS ? QCoreApplication::translate("SessionResult", "autonomous") : QCoreApplication::translate("SessionResult", "not started");
 }
 
 } // namespace
@@ -52,7 +54,7 @@ QString drivingText(const SessionResult &result)
 QString SessionResult::text() const
 {
     if (driving == Driving::None && !gains && !mission) {
-        return problem.isEmpty() ? QObject::tr("no robot messages") : QString();
+        return problem.isEmpty() ? QCoreApplication::translate("SessionResult", "no robot messages") : QString();
     }
     QStringList parts;
     parts << drivingText(*this);
@@ -60,7 +62,7 @@ QString SessionResult::text() const
         parts << QString::fromStdString(runscore::describe(*gains));
     }
     if (wallError.samples() > 0) {
-        parts << QObject::tr("RMS %1 mm").arg(wallError.rmsMm(), 0, 'f', 1);
+        parts << QCoreApplication::translate("SessionResult", "RMS %1 mm").arg(QLocale().toString(wallError.rmsMm(), 'f', 1));
     }
     return parts.join(QStringLiteral(", "));
 }
@@ -70,23 +72,23 @@ QString SessionResult::explanation() const
     QStringList lines;
     switch (driving) {
     case Driving::Manual:
-        lines << QObject::tr("Driven by hand (manual mode).");
+        lines << QCoreApplication::translate("SessionResult", "Driven by hand (manual mode).");
         break;
     case Driving::Autonomous:
-        lines << (startS ? QObject::tr("Autonomous, started %1 s into the session.").arg(*startS, 0, 'f', 1)
-                         : QObject::tr("Autonomous mode, the start button not pressed."));
+        lines << (startS ? QCoreApplication::translate("SessionResult", "Autonomous, started %1 s into the session.").arg(QLocale().toString(*startS, 'f', 1))
+                         : QCoreApplication::translate("SessionResult", "Autonomous mode, the start button not pressed."));
         break;
     case Driving::None:
-        lines << QObject::tr("The robot reported no mode.");
+        lines << QCoreApplication::translate("SessionResult", "The robot reported no mode.");
         break;
     }
     if (mission) {
-        lines << QObject::tr("Mission: %1 (%2).")
+        lines << QCoreApplication::translate("SessionResult", "Mission: %1 (%2).")
                      .arg(missionOutcomeText(*this), QString::fromLatin1(mission::resultName(*mission)));
     }
-    lines << (gains ? QObject::tr("Regulator: %1 (the last reported).").arg(QString::fromStdString(runscore::describe(*gains)))
-                    : QObject::tr("The regulator settings were not reported."));
-    lines << QObject::tr("Wall following: %1.").arg(QString::fromStdString(runscore::describeRun(wallError)));
+    lines << (gains ? QCoreApplication::translate("SessionResult", "Regulator: %1 (the last reported).").arg(QString::fromStdString(runscore::describe(*gains)))
+                    : QCoreApplication::translate("SessionResult", "The regulator settings were not reported."));
+    lines << QCoreApplication::translate("SessionResult", "Wall following: %1.").arg(QString::fromStdString(runscore::describeRun(wallError)));
     if (!problem.isEmpty()) {
         lines << problem;
     }

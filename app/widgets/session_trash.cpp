@@ -1,5 +1,6 @@
 #include "widgets/session_trash.hpp"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -71,7 +72,7 @@ std::optional<TrashedRecording> moveRecordingToTrash(const QString &recordingPat
         if (!moveOneToTrash(path, &inTrash)) {
             if (trashed.files.isEmpty()) {
                 if (problem) {
-                    *problem = QObject::tr("There is no trash for %1 on this system.").arg(QDir::toNativeSeparators(path));
+                    *problem = QCoreApplication::translate("SessionTrash", "There is no trash for %1 on this system.").arg(QDir::toNativeSeparators(path));
                 }
                 return std::nullopt;
             }
@@ -82,7 +83,7 @@ std::optional<TrashedRecording> moveRecordingToTrash(const QString &recordingPat
     }
     if (problem) {
         *problem = stayed.isEmpty() ? QString()
-                                    : QObject::tr("%1 could not go to the trash and stayed.").arg(stayed.join(QStringLiteral(", ")));
+                                    : QCoreApplication::translate("SessionTrash", "%1 could not go to the trash and stayed.").arg(stayed.join(QStringLiteral(", ")));
     }
     return trashed;
 }
@@ -92,16 +93,16 @@ QString restoreFromTrash(const TrashedRecording &trashed)
     QStringList failed;
     for (const TrashedFile &file : trashed.files) {
         if (QFileInfo::exists(file.original)) {
-            failed << QObject::tr("%1 exists again").arg(QFileInfo(file.original).fileName());
+            failed << QCoreApplication::translate("SessionTrash", "%1 exists again").arg(QFileInfo(file.original).fileName());
             continue;
         }
         if (!QFile::rename(file.inTrash, file.original)) {
-            failed << QObject::tr("%1 is no longer in the trash").arg(QFileInfo(file.original).fileName());
+            failed << QCoreApplication::translate("SessionTrash", "%1 is no longer in the trash").arg(QFileInfo(file.original).fileName());
             continue;
         }
         QFile::remove(trashInfoOf(file.inTrash));
     }
-    return failed.isEmpty() ? QString() : QObject::tr("Could not put everything back: %1.").arg(failed.join(QStringLiteral("; ")));
+    return failed.isEmpty() ? QString() : QCoreApplication::translate("SessionTrash", "Could not put everything back: %1.").arg(failed.join(QStringLiteral("; ")));
 }
 
 QString removeRecordingForGood(const QString &recordingPath)
@@ -110,10 +111,10 @@ QString removeRecordingForGood(const QString &recordingPath)
     for (const QString &path : recordingFiles(recordingPath)) {
         QFile file(path);
         if (!file.remove()) {
-            failed << QObject::tr("%1 (%2)").arg(QFileInfo(path).fileName(), file.errorString());
+            failed << QCoreApplication::translate("SessionTrash", "%1 (%2)").arg(QFileInfo(path).fileName(), file.errorString());
         }
     }
-    return failed.isEmpty() ? QString() : QObject::tr("Could not delete %1.").arg(failed.join(QStringLiteral(", ")));
+    return failed.isEmpty() ? QString() : QCoreApplication::translate("SessionTrash", "Could not delete %1.").arg(failed.join(QStringLiteral(", ")));
 }
 
 } // namespace ronny::widgets

@@ -1,6 +1,7 @@
 #include "widgets/test_run_view.hpp"
 
 #include <QHeaderView>
+#include <QLocale>
 #include <QVBoxLayout>
 
 #include "runscore/score_text.hpp"
@@ -40,11 +41,11 @@ void TestRunView::showScore()
         const runscore::StraightScore &straight = straights[straights.size() - 1 - static_cast<std::size_t>(row)];
         const QStringList cells = {
             QString::number(straight.number),
-            QStringLiteral("%1 s").arg(static_cast<double>(straight.stretch.beginUs) / 1e6, 0, 'f', 1),
-            QStringLiteral("%1 m").arg(straight.stretch.lengthMm / 1000, 0, 'f', 2),
-            straight.error.samples() ? QStringLiteral("%1 mm").arg(straight.error.rmsMm(), 0, 'f', 1) : tr("-"),
+            QStringLiteral("%1 s").arg(QLocale().toString(static_cast<double>(straight.stretch.beginUs) / 1e6, 'f', 1)),
+            QStringLiteral("%1 m").arg(QLocale().toString(straight.stretch.lengthMm / 1000, 'f', 2)),
+            straight.error.samples() ? QStringLiteral("%1 mm").arg(QLocale().toString(straight.error.rmsMm(), 'f', 1)) : tr("-"),
             straight.error.samples() ? QStringLiteral("%1 mm").arg(straight.error.peakMm()) : tr("-"),
-            QString::number(straight.error.crossingsPerMetre(), 'f', 2),
+            QLocale().toString(straight.error.crossingsPerMetre(), 'f', 2),
             straight.gains ? QString::fromStdString(runscore::describe(*straight.gains)) : tr("not reported")};
         for (int column = 0; column < cells.size(); ++column) {
             auto *item = new QTableWidgetItem(cells[column]);

@@ -39,6 +39,8 @@ ronny_station_tests(station SERIAL
     full_disk_test.cpp
     manual_mode_over_pty_test.cpp
     port_memory_test.cpp
+    station_language_test.cpp
+    swedish_texts_test.cpp
   LIBRARIES ronny_station_window_support ronny_test_process ronny::version ${station_gamepad_test_libraries})
 target_compile_definitions(station_tests PRIVATE RONNY_TEST_HAVE_SDL2=$<BOOL:${RONNY_HAVE_SDL2}>)
 # The crash-safety test runs the real program, the manual-mode test the robot
@@ -128,6 +130,23 @@ foreach(screen 1024x600 1280x720 1920x1080)
   set_tests_properties(station.x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
     ENVIRONMENT "${x11_environment}")
 endforeach()
+# The Swedish window on the laptop screens.
+foreach(screen 1024x600 1280x720)
+  ronny_add_test(x11.sv.${screen} COMMAND station_x11_tests ${screen} sv)
+  set_tests_properties(station.x11.sv.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+    ENVIRONMENT "${x11_environment}")
+endforeach()
 ronny_add_test(x11.3840x2160_scale2 COMMAND station_x11_tests 3840x2160)
 set_tests_properties(station.x11.3840x2160_scale2 PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
   ENVIRONMENT "QT_SCALE_FACTOR=2;${x11_environment}")
+
+# The Swedish translation covers every text lupdate finds in the station's
+# sources, and the .ts in the tree is current (translations_check.cmake).
+if(RONNY_HAVE_TRANSLATIONS)
+  ronny_add_test(translations_current
+    COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
+            -DSOURCES_LIST=${PROJECT_BINARY_DIR}/station_translated_sources.lst
+            -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/translations-check
+            "-DTS_FILES=${RONNY_STATION_TS_FILES}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/translations_check.cmake)
+endif()

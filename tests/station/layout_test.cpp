@@ -6,6 +6,8 @@
 // fit is elided on purpose, with all of it in the tooltip; the map's hover
 // text fits whole; the robot drawing's texts lie apart). Each size leaves a
 // screenshot in the tests' output folder of the build tree (layout-WxH.png).
+// The Swedish window is checked the same way at 1024x600 and 1280x720
+// (layout-sv-WxH.png).
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -25,6 +27,7 @@
 
 #include "station/dock_arrangement.hpp"
 #include "station/main_window.hpp"
+#include "station/station_language.hpp"
 #include "tests/support/event_loop.hpp"
 #include "tests/support/scanned_replay.hpp"
 #include "tests/support/session_files.hpp"
@@ -62,17 +65,36 @@ void clickDockTab(MainWindow &window, const char *name)
     spin(20);
 }
 
-class WindowAtSize : public ::testing::TestWithParam<QSize> {
+// A screen size and the language of the window (Swedish words are longer).
+struct WindowCase {
+    QSize size;
+    bool swedish = false;
+    // "1280x720": the test's name (its suite says the language).
+    std::string sizeName() const { return std::to_string(size.width()) + "x" + std::to_string(size.height()); }
+    // "1280x720", "sv-1280x720": the render's name.
+    std::string name() const { return (swedish ? "sv-" : "") + sizeName(); }
+};
+
+class WindowAtSize : public ::testing::TestWithParam<WindowCase> {
 protected:
-    void SetUp() override { window = shownWindow(settings, GetParam()); }
+    void SetUp() override
+    {
+        if (GetParam().swedish) {
+            language = useLanguage(localeOf(LanguageChoice::Swedish));
+            ASSERT_FALSE(language.note.has_value()) << language.note->toStdString();
+        }
+        window = shownWindow(settings, GetParam().size);
+    }
     void TearDown() override
     {
-        const QString name = QStringLiteral(RONNY_TEST_OUTPUT_DIR "/layout-%1x%2.png")
-                                 .arg(GetParam().width())
-                                 .arg(GetParam().height());
+        const QString name =
+            QStringLiteral(RONNY_TEST_OUTPUT_DIR "/layout-%1.png").arg(QString::fromStdString(GetParam().name()));
         EXPECT_TRUE(window->grab().save(name)) << name.toStdString();
         window.reset();
+        language = {};
+        QLocale::setDefault(localeOf(LanguageChoice::English));
     }
+    StationLanguage language;
     TemporarySettings settings;
     std::unique_ptr<MainWindow> window;
 };
@@ -120,7 +142,7 @@ TEST_P(WindowAtSize, TheMapIsTheBiggestThingInTheWindow)
 {
     const double share = mapShare(*window);
     std::printf("map share at %dx%d: %.1f %%\n", window->width(), window->height(), 100 * share);
-    if (GetParam() == QSize(1024, 600)) {
+    if (GetParam().size == QSize(1024, 600)) {
         EXPECT_GE(share, 0.45);
     }
     // No dock is bigger than the map.
@@ -214,7 +236,7 @@ TEST_P(WindowAtSize, TheTeleopPadCollapsesInAutonomousMode)
     ASSERT_TRUE(waitUntil([&] { return teleop->height() < whole * 2 / 3; }))
         << "strip " << teleop->height() << " px, whole " << whole << " px";
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "Stop in the strip"));
-    std::printf("teleop dock at %dx%d: %d px whole, %d px as a strip\n", GetParam().width(), GetParam().height(),
+    std::printf("teleop dock at %dx%d: %d px whole, %d px as a strip\n", GetParam().size.width(), GetParam().size.height(),
                 whole, teleop->height());
     window->simControls()->modeSwitch()->setCurrentIndex(1);
     ASSERT_TRUE(waitUntil([&] { return !window->teleopPad()->isCompact(); }, 5000));
@@ -309,16 +331,18 @@ TEST_P(WindowAtSize, TheSessionListsColumnsFitOrElideWithTheirTextInTheTooltip)
             }
         }
     }
-    EXPECT_TRUE(window->grab().save(QStringLiteral(RONNY_TEST_OUTPUT_DIR "/layout-sessions-%1x%2.png")
-                                        .arg(GetParam().width())
-                                        .arg(GetParam().height())));
+    EXPECT_TRUE(window->grab().save(QStringLiteral(RONNY_TEST_OUTPUT_DIR "/layout-sessions-%1.png")
+                                        .arg(QString::fromStdString(GetParam().name()))));
 }
 
 INSTANTIATE_TEST_SUITE_P(LaptopAndDesk, WindowAtSize,
-                         ::testing::Values(QSize(1024, 600), QSize(1280, 720), QSize(1920, 1080)),
-                         [](const auto &info) {
-                             return std::to_string(info.param.width()) + "x" + std::to_string(info.param.height());
-                         });
+                         ::testing::Values(WindowCase{QSize(1024, 600)}, WindowCase{QSize(1280, 720)},
+                                           WindowCase{QSize(1920, 1080)}),
+                         [](const auto &info) { return info.param.sizeName(); });
+// The Swedish window on the laptop screens (station_language.hpp).
+INSTANTIATE_TEST_SUITE_P(Swedish, WindowAtSize,
+                         ::testing::Values(WindowCase{QSize(1024, 600), true}, WindowCase{QSize(1280, 720), true}),
+                         [](const auto &info) { return info.param.sizeName(); });
 
 TEST(WindowLayout, AtFullHdTheMapAndThePlotGetTheSpace)
 {

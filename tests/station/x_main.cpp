@@ -1,13 +1,16 @@
 // GoogleTest main for the tests under a real X server: starts Xvfb with the
 // screen size of the first argument ("1280x720") and openbox on it, then
-// runs the tests on Qt's xcb platform. When the X server cannot start, every
+// runs the tests on Qt's xcb platform; a second argument "sv" runs them with
+// the station in Swedish. When the X server cannot start, every
 // test is skipped with the reason (CI installs the packages, so it runs).
 #include <QApplication>
 #include <QStandardPaths>
 #include <QStringList>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <memory>
 
+#include "station/station_language.hpp"
 #include "tests/station/x_server.hpp"
 
 namespace {
@@ -37,5 +40,13 @@ int main(int argc, char **argv)
     }
     QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
+    ronny::station::StationLanguage language;
+    if (argc > 2 && QByteArray(argv[2]) == "sv") {
+        language = ronny::station::useLanguage(ronny::station::localeOf(ronny::station::LanguageChoice::Swedish));
+        if (language.note) {
+            std::fputs(language.note->toLocal8Bit().constData(), stderr);
+            return 1;
+        }
+    }
     return RUN_ALL_TESTS();
 }

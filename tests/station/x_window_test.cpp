@@ -4,8 +4,9 @@
 // dock that went off screen comes back on screen and in front, and
 // minimising the window or another window taking the focus stops driving
 // (checked on a real pty). Leaves the screen as x11-WxH.png in the build
-// folder.
+// folder (x11-sv-WxH.png for the Swedish window).
 #include <QDockWidget>
+#include <QLocale>
 #include <QScreen>
 #include <QScrollArea>
 #include <QStatusBar>
@@ -81,7 +82,9 @@ TEST_F(RealWindow, TheWindowFitsTheScreenWithEveryPanelOnIt)
     const int slack = window->devicePixelRatio() == 1.0 ? 0 : 1;
     const QRect screen = window->screen()->availableGeometry().adjusted(-slack, -slack, slack, slack);
     const QRect frame = window->frameGeometry();
-    const QString render = QStringLiteral(RONNY_TEST_OUTPUT_DIR "/x11-%1x%2.png")
+    const QString language = QLocale().language() == QLocale::Swedish ? QStringLiteral("sv-") : QString();
+    const QString render = QStringLiteral(RONNY_TEST_OUTPUT_DIR "/x11-%1%2x%3.png")
+                               .arg(language)
                                .arg(window->screen()->size().width())
                                .arg(window->screen()->size().height());
     EXPECT_TRUE(window->screen()->grabWindow(0).save(render)) << render.toStdString();
