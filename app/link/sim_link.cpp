@@ -6,7 +6,7 @@
 
 namespace ronny::link {
 
-std::unique_ptr<SimLink> SimLink::create(const QString &mazePath, QString *error)
+std::unique_ptr<SimLink> SimLink::create(const QString &mazePath, QString *error, const ronny::sim::RobotProfile &robot)
 {
     std::vector<std::string> problems;
     const auto maze = ronny::sim::loadValidMaze(mazePath.toStdString(), problems);
@@ -21,10 +21,12 @@ std::unique_ptr<SimLink> SimLink::create(const QString &mazePath, QString *error
         return nullptr;
     }
     const QString name = QFileInfo(mazePath).fileName();
-    return std::unique_ptr<SimLink>(new SimLink(new SimWorker(*maze, name), name));
+    return std::unique_ptr<SimLink>(
+        new SimLink(new SimWorker(*maze, name, robot), name, QString::fromStdString(robot.name)));
 }
 
-SimLink::SimLink(SimWorker *worker, QString mazeName) : ThreadedLink(worker), mazeName_(std::move(mazeName))
+SimLink::SimLink(SimWorker *worker, QString mazeName, QString robotName)
+    : ThreadedLink(worker), mazeName_(std::move(mazeName)), robotName_(std::move(robotName))
 {
     connect(worker, &SimWorker::missionStateChanged, this, [this](const QString &state, bool stopped) {
         missionState_ = state;
@@ -37,8 +39,14 @@ QString SimLink::name() const { return tr("simulated robot in %1").arg(mazeName_
 
 LinkDescription SimLink::description() const
 {
-    return {QStringLiteral("simulator"),
-            {{QStringLiteral("maze"), mazeName_}, {QStringLiteral("dialect"), QStringLiteral("standard")}}};
+    LinkDescription described{QStringLiteral("simulator"),
+                              {{QStringLiteral("maze"), mazeName_}, {QStringLiteral("dialect"), QStringLiteral("standard")}}};
+    // The robot profile only when it is not the nominal robot: the
+    // recordings of the default simulator stay as they were.
+    if (robotName_ != QStringLiteral("nominal")) {
+        described.settings.append({QStringLiteral("robot"), robotName_});
+    }
+    return described;
 }
 
 void SimLink::setAutonomousSwitch(bool autonomous)

@@ -15,8 +15,9 @@ class SimLink : public ThreadedLink {
     Q_OBJECT
 public:
     // Reads and checks the maze; nothing and the problems in `error` when it
-    // cannot be used.
-    static std::unique_ptr<SimLink> create(const QString &mazePath, QString *error);
+    // cannot be used. `robot`: the simulated robot (the nominal one by default).
+    static std::unique_ptr<SimLink> create(const QString &mazePath, QString *error,
+                                           const ronny::sim::RobotProfile &robot = {});
 
     QString name() const override;
     LinkDescription description() const override;
@@ -37,10 +38,11 @@ signals:
     void missionStateChanged(const QString &state, bool stopped);
 
 private:
-    SimLink(SimWorker *worker, QString mazeName);
+    SimLink(SimWorker *worker, QString mazeName, QString robotName);
     SimWorker *simWorker() const { return static_cast<SimWorker *>(worker()); }
 
     QString mazeName_;
+    QString robotName_;
     QString missionState_;
     bool missionStopped_ = false;
 };

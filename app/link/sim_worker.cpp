@@ -14,8 +14,8 @@ namespace {
 constexpr int64_t kLongestStepNs = 250 * ronny::sim::kMillisecond;
 } // namespace
 
-SimWorker::SimWorker(const ronny::sim::Maze &maze, QString mazeName)
-    : LinkWorker(RONNY_DIALECT_STANDARD), maze_(maze), mazeName_(std::move(mazeName)), timer_(this)
+SimWorker::SimWorker(const ronny::sim::Maze &maze, QString mazeName, const ronny::sim::RobotProfile &robot)
+    : LinkWorker(RONNY_DIALECT_STANDARD), maze_(maze), mazeName_(std::move(mazeName)), robot_(robot), timer_(this)
 {
     timer_.setTimerType(Qt::PreciseTimer);
     timer_.setInterval(kTickMs);
@@ -28,7 +28,9 @@ void SimWorker::start()
 {
     if (!simulation_) {
         try {
-            simulation_ = std::make_unique<ronny::sim::Simulation>(maze_);
+            ronny::sim::SimulationOptions options;
+            options.world.robot = robot_;
+            simulation_ = std::make_unique<ronny::sim::Simulation>(maze_, options);
         } catch (const std::exception &error) {
             emit stateChanged(LinkState::Failed,
                               tr("The simulated robot could not start: %1").arg(QString::fromUtf8(error.what())));

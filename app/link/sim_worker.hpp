@@ -13,6 +13,7 @@
 
 #include "link/link_worker.hpp"
 #include "sim/maze.hpp"
+#include "sim/robot_profile.hpp"
 #include "sim/plane.hpp"
 
 namespace ronny::sim {
@@ -31,7 +32,8 @@ public:
     // command written to the robot enters its link within one slice.
     static constexpr int kTickMs = 20;
 
-    SimWorker(const ronny::sim::Maze &maze, QString mazeName);
+    // `robot`: the simulated robot's profile (docs/robot-profiles.md).
+    SimWorker(const ronny::sim::Maze &maze, QString mazeName, const ronny::sim::RobotProfile &robot = {});
     ~SimWorker() override;
 
     void start() override;
@@ -65,6 +67,7 @@ private:
 
     ronny::sim::Maze maze_;
     QString mazeName_;
+    ronny::sim::RobotProfile robot_;
     std::unique_ptr<ronny::sim::Simulation> simulation_;
     QTimer timer_;
     QElapsedTimer wallClock_;

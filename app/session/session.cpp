@@ -61,7 +61,7 @@ bool Session::openSimulation(const QString &mazePath)
 {
     simulationMaze_ = mazePath;
     QString error;
-    std::unique_ptr<link::SimLink> sim = link::SimLink::create(mazePath, &error);
+    std::unique_ptr<link::SimLink> sim = link::SimLink::create(mazePath, &error, simulationRobot_);
     if (!sim) {
         emit openFailed(tr("Could not start the simulated robot: %1").arg(error));
         return false;

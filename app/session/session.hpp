@@ -17,6 +17,7 @@
 #include "link/session_recorder.hpp"
 #include "model/station_models.hpp"
 #include "protocol/ronny_protocol.h"
+#include "sim/robot_profile.hpp"
 
 namespace ronny::link {
 class ReplayLink;
@@ -54,6 +55,9 @@ public:
     void setRecordingLimits(const link::RecordingLimits &limits) { recordingLimits_ = limits; }
     // The current session's file, once its first bytes were written.
     QString recordingPath() const { return recordingPath_; }
+    // The robot profile of the simulated robots opened from now on
+    // (docs/robot-profiles.md; the nominal robot by default).
+    void setSimulationRobot(const ronny::sim::RobotProfile &robot) { simulationRobot_ = robot; }
     // The maze the simulated robot opens in when none is named.
     void setSimulationMaze(const QString &mazePath) { simulationMaze_ = mazePath; }
     QString simulationMaze() const { return simulationMaze_; }
@@ -125,6 +129,7 @@ private:
     link::RecordingLimits recordingLimits_;
     QString recordingPath_;
     QString simulationMaze_;
+    ronny::sim::RobotProfile simulationRobot_;
 };
 
 } // namespace ronny::session

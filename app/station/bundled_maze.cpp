@@ -23,6 +23,8 @@ QString bundledMazeFolder(const QString &programDir) { return bundledDataFolder(
 
 QString bundledRecordingFolder(const QString &programDir) { return bundledDataFolder(programDir, "recordings"); }
 
+QString bundledRobotFolder(const QString &programDir) { return bundledDataFolder(programDir, "robots"); }
+
 QString bundledMazePath(const QString &programDir)
 {
     const QDir dir(bundledMazeFolder(programDir));

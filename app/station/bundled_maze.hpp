@@ -15,6 +15,8 @@ QString bundledMazeFolder(const QString &programDir);
 // empty when none is found.
 QString bundledMazePath(const QString &programDir);
 QString bundledMazePath();
+// The folder of the bundled robot profiles (docs/robot-profiles.md).
+QString bundledRobotFolder(const QString &programDir);
 // The folder of the bundled sample recordings for a program in `programDir`.
 QString bundledRecordingFolder(const QString &programDir);
 

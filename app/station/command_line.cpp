@@ -43,6 +43,10 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     const QCommandLineOption sim(QStringLiteral("sim"),
                                  QObject::tr("Drive the in-process simulated robot in maze file MAZE."),
                                  QStringLiteral("MAZE"));
+    const QCommandLineOption robot(QStringLiteral("robot"),
+                                   QObject::tr("The simulated robot's profile: a file or a bundled name "
+                                               "(nominal, 2015-measured; default nominal)."),
+                                   QStringLiteral("PROFILE"));
     const QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                         QObject::tr("Save the main window as a PNG FILE and exit."),
                                         QStringLiteral("FILE"));
@@ -70,7 +74,7 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
                                     QStringLiteral("FILE"));
     const QCommandLineOption help = parser.addHelpOption();
     const QCommandLineOption version = parser.addVersionOption();
-    parser.addOptions({port, baud, sim, screenshot, after, dialect, noRecord, sessionDir, maxSession, maxFolder, replay});
+    parser.addOptions({port, baud, sim, robot, screenshot, after, dialect, noRecord, sessionDir, maxSession, maxFolder, replay});
 
     if (!parser.parse(arguments)) {
         return failure(parser.errorText());
@@ -95,6 +99,10 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     if (!options.port.isEmpty() && !options.simMaze.isEmpty()) {
         return failure(QObject::tr("--port and --sim exclude each other"));
     }
+    options.robot = parser.value(robot);
+    if (!options.robot.isEmpty() && !options.port.isEmpty()) {
+        return failure(QObject::tr("--robot is the simulated robot's, not a port's"));
+    }
     bool ok = false;
     options.baud = parser.value(baud).toInt(&ok);
     if (!ok || options.baud <= 0) {
@@ -110,8 +118,8 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
         return failure(QObject::tr("--after only goes with --screenshot"));
     }
     options.replay = parser.value(replay);
-    if (!options.replay.isEmpty() && (!options.port.isEmpty() || !options.simMaze.isEmpty())) {
-        return failure(QObject::tr("--replay excludes --port and --sim"));
+    if (!options.replay.isEmpty() && (!options.port.isEmpty() || !options.simMaze.isEmpty() || !options.robot.isEmpty())) {
+        return failure(QObject::tr("--replay excludes --port, --sim and --robot"));
     }
     options.record = !parser.isSet(noRecord);
     options.sessionDir = parser.value(sessionDir);

@@ -15,6 +15,7 @@ struct StationOptions {
     QString port;              // --port PATH
     qint32 baud = 115200;      // --baud N
     QString simMaze;           // --sim MAZE
+    QString robot;             // --robot PROFILE (a file or a bundled name)
     QString screenshot;        // --screenshot FILE
     double afterSeconds = 3.0; // --after SECONDS
     ronny_dialect dialect = RONNY_DIALECT_STANDARD; // --dialect standard|2015

@@ -10,7 +10,11 @@
 #include <QTimer>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <variant>
+#include <vector>
 
+#include "sim/robot_profile_argument.hpp"
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
 #include "station/main_window.hpp"
@@ -66,12 +70,33 @@ QString sessionDirectory(const StationOptions &options)
         .filePath(QStringLiteral("sessions"));
 }
 
+// The simulated robot's profile of --robot (the nominal robot without);
+// false after saying on stderr what is wrong with the file.
+bool loadRobotOption(const StationOptions &options, ronny::sim::RobotProfile *robot)
+{
+    if (options.robot.isEmpty()) {
+        return true;
+    }
+    const QString folder = ronny::station::bundledRobotFolder(QCoreApplication::applicationDirPath());
+    auto read = ronny::sim::readRobotProfileArgument(options.robot.toStdString(), folder.toStdString());
+    if (const auto *problems = std::get_if<std::vector<std::string>>(&read)) {
+        for (const std::string &problem : *problems) {
+            print(stderr, QStringLiteral("ronny-station: %1\n").arg(QString::fromStdString(problem)));
+        }
+        return false;
+    }
+    *robot = std::get<ronny::sim::RobotProfile>(read);
+    return true;
+}
+
 // Opens what the options ask for; false when an explicitly named maze or a
 // replay cannot be used (the reason is on the window's status line and in
 // its banner).
-bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &options)
+bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &options,
+                  const ronny::sim::RobotProfile &robot)
 {
     ronny::session::Session &session = window.session();
+    session.setSimulationRobot(robot);
     session.setDialect(options.dialect);
     session.setRecordingDirectory(sessionDirectory(options));
     session.setRecordingLimits(options.recordingLimits);
@@ -137,6 +162,10 @@ int main(int argc, char *argv[])
         return parsed.exitCode;
     }
     StationOptions options = parsed.options;
+    ronny::sim::RobotProfile robot;
+    if (!loadRobotOption(options, &robot)) {
+        return 2;
+    }
     const bool autoScreenshot = headless && options.screenshot.isEmpty();
     if (autoScreenshot) {
         options.screenshot = QStringLiteral("ronny-station-screenshot.png");
@@ -155,7 +184,7 @@ int main(int argc, char *argv[])
     if (!options.port.isEmpty()) {
         reportAFailedPortOpen(window.session(), autoScreenshot);
     }
-    if (!openTheRobot(window, options)) {
+    if (!openTheRobot(window, options, robot)) {
         print(stderr, QStringLiteral("ronny-station: %1\n").arg(window.connectionBar()->statusText()));
         // The window says it too and stays open for another choice; only a
         // run that nobody can see ends here.

@@ -38,6 +38,8 @@ expect=(
   /usr/share/doc/ronny-station/changelog.gz
   /usr/share/ronny/recordings/sample-session.ronnyrec
   /usr/share/ronny/samples/robot-to-pc.bin
+  /usr/share/ronny/robots/nominal.txt
+  /usr/share/ronny/robots/2015-measured.txt
 )
 for size in 16 24 32 48 64 128 256; do
   expect+=("/usr/share/icons/hicolor/${size}x${size}/apps/ronny-station.png")
@@ -77,6 +79,14 @@ out=$("$unpacked/usr/bin/ronny" --version)
 out=$(QT_QPA_PLATFORM=offscreen "$unpacked/usr/bin/ronny-station" --version)
 echo "$out" | grep -q "$version" || fail "ronny-station --version said: $out"
 "$here/station_opens_bundled_maze.sh" "$unpacked/usr/bin/ronny-station" "$work/first-run"
+# A bundled robot profile is found by its name beside the installed program:
+# the mission runs (and fails, exit 1: the 2015-measured robot turns short),
+# where a profile not found would be a usage error (exit 2).
+status=0
+"$unpacked/usr/bin/ronny" mission --maze "$unpacked/usr/share/ronny/mazes/01-straight.txt" --robot 2015-measured \
+  --json >"$work/measured-mission.json" 2>&1 || status=$?
+[ "$status" -eq 1 ] || { cat "$work/measured-mission.json"; fail "ronny mission --robot 2015-measured exited $status"; }
+echo "robots: the installed ronny found the bundled 2015-measured profile"
 
 desktop-file-validate "$unpacked/usr/share/applications/org.ronnyrobot.Station.desktop"
 appstreamcli validate --no-net "$unpacked/usr/share/metainfo/org.ronnyrobot.Station.metainfo.xml"

@@ -83,6 +83,22 @@ TEST(ReplayCommandLine, ReplayOptionAndItsConflicts)
     EXPECT_FALSE(noRecord.options.record);
 }
 
+TEST(CommandLine, RobotProfileGoesWithTheSimulatedRobotOnly)
+{
+    const auto measured = parse({"--sim", "m.txt", "--robot", "2015-measured"});
+    ASSERT_TRUE(measured.run) << measured.error.toStdString();
+    EXPECT_EQ(measured.options.robot, QStringLiteral("2015-measured"));
+    EXPECT_TRUE(parse({}).options.robot.isEmpty());
+    EXPECT_TRUE(parse({"--help"}).output.contains(QStringLiteral("--robot")));
+    for (const QStringList &arguments : QList<QStringList>{{"--port", "/dev/x", "--robot", "nominal"},
+                                                           {"--replay", "a.ronnyrec", "--robot", "nominal"},
+                                                           {"--robot"}}) {
+        const auto refused = parse(arguments);
+        EXPECT_FALSE(refused.run) << arguments.join(' ').toStdString();
+        EXPECT_EQ(refused.exitCode, 2);
+    }
+}
+
 TEST(CommandLine, RecordingLimitsInMegabytes)
 {
     const auto defaults = parse({});

@@ -47,6 +47,24 @@ TEST(SimMission, UnreadableMazeIsRefusedWithTheProblem)
     EXPECT_FALSE(error.isEmpty());
 }
 
+TEST(SimMission, TheBuiltInRobotIsTheSessionsRobotProfile)
+{
+    TemporarySettings settings;
+    MainWindow window(settings.settings());
+    ronny::sim::RobotProfile robot;
+    robot.name = "test-robot";
+    robot.irSpread[RONNY_IR_LEFT_FRONT] = {60.0, 1.0}; // reads 60 mm far
+    window.session().setSimulationRobot(robot);
+    ASSERT_TRUE(window.session().openSimulation(maze("01-straight.txt")));
+    const RobotState &state = window.session().models().robot();
+    ASSERT_TRUE(waitUntil([&] { return state.distances().has_value(); }));
+    // Centred in the start area: 140 mm to each side wall.
+    EXPECT_NEAR((*state.distances())[RONNY_IR_LEFT_FRONT], 200, 12);
+    EXPECT_NEAR((*state.distances())[RONNY_IR_LEFT_REAR], 140, 12);
+    const LinkDescription described = window.session().link()->description();
+    EXPECT_TRUE(described.settings.contains({QStringLiteral("robot"), QStringLiteral("test-robot")}));
+}
+
 TEST(SimMission, FullAutonomousMissionEndsWithTheMapComplete)
 {
     TemporarySettings settings;
