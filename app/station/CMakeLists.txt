@@ -7,6 +7,8 @@ ronny_app_library(station
     dock_arrangement.hpp dock_arrangement.cpp
     main_window.hpp main_window.cpp
     command_line.hpp command_line.cpp
+    open_failure_echo.hpp open_failure_echo.cpp
+    port_memory.hpp port_memory.cpp
     bundled_maze.hpp bundled_maze.cpp
     gamepad_driving.hpp gamepad_driving.cpp
     gamepad_menu.hpp gamepad_menu.cpp)

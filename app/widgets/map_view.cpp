@@ -15,24 +15,29 @@ namespace ronny::widgets {
 
 MapColors::MapColors(const QPalette &palette)
 {
-    const QColor base = palette.color(QPalette::Base);
-    const QColor text = palette.color(QPalette::Text);
+    // The map reads like a map on paper in every theme: drivable squares
+    // light, walls dark. A light desktop gives its own base and text; on a
+    // dark one the map is a dimmed paper, so that white walls in black
+    // corridors never invert its meaning.
     const bool dark = isDarkPalette(palette);
+    const QColor base = dark ? QColor(0xd2, 0xd2, 0xd2) : palette.color(QPalette::Base);
+    const QColor text = dark ? QColor(0x1e, 0x1e, 0x1e) : palette.color(QPalette::Text);
     drivable = base;
     wall = text;
     unexplored = mixedColour(base, text, 0.42);
     grid = mixedColour(base, text, 0.6);
-    goal = dark ? QColor(0xff, 0x55, 0x55) : QColor(0xd0, 0x1e, 0x1e);
-    robot = dark ? QColor(0x4d, 0x9b, 0xff) : QColor(0x1e, 0x50, 0xe6);
+    goal = QColor(0xd0, 0x1e, 0x1e);
+    robot = QColor(0x1e, 0x50, 0xe6);
     staleRobot = mixedColour(robot, unexplored, 0.65);
-    robotArrow = dark ? QColor(0x10, 0x10, 0x10) : QColor(0xff, 0xff, 0xff);
-    path = mixedColour(base, robot, 0.4);
+    robotArrow = QColor(0xff, 0xff, 0xff);
+    // Half way to the robot's blue: seen at a glance on the drivable squares.
+    path = mixedColour(base, robot, 0.5);
     // Magenta: apart from the walls, the path, the marker and the amber of
-    // the seen walls.
-    irRay = dark ? QColor(0xff, 0x70, 0xff) : QColor(0xb0, 0x00, 0xb0);
+    // the seen walls (the map is paper-light in every theme).
+    irRay = QColor(0xb0, 0x00, 0xb0);
     irTooNear = goal;
     // Amber: a wall, but not one the robot reported.
-    seenWall = mixedColour(dark ? QColor(0xff, 0xb0, 0x30) : QColor(0xa0, 0x60, 0x00), text, 0.25);
+    seenWall = mixedColour(QColor(0xa0, 0x60, 0x00), text, 0.25);
 }
 
 namespace {
@@ -223,6 +228,17 @@ void MapView::paintEvent(QPaintEvent *)
     // Over the marker: the side sensors' rays to the walls of a corridor
     // lie within the robot's square.
     paintIrRays(painter);
+    if (drivingArmed_) {
+        paintFrame(painter, rect(), kArmedBorder, armedColour(palette()));
+    }
+}
+
+void MapView::setDrivingArmed(bool armed)
+{
+    if (armed != drivingArmed_) {
+        drivingArmed_ = armed;
+        update();
+    }
 }
 
 void MapView::paintCells(QPainter &painter) const

@@ -137,6 +137,27 @@ TEST_F(SeekBar, MarksTheModeChangesTheGoalTheSilenceTheDecoderErrorAndTheDamage)
     EXPECT_EQ(replay->timeline().damageCount(), 1u);
 }
 
+TEST_F(SeekBar, EachMarkSaysWhatItIsOnceAndTheDamageReadsAsOneSentence)
+{
+    ReplaySeekBar *bar = controls.slider();
+    const auto tipAt = [bar](uint64_t timeUs) { return bar->toolTipNear(bar->xOfValue(static_cast<int>(timeUs / 1000))); };
+    // Each tip names its kind once, then what the timeline says of it.
+    const auto expectTip = [&tipAt](uint64_t timeUs, const QString &kind, const QString &what) {
+        const QString tip = tipAt(timeUs);
+        EXPECT_TRUE(tip.startsWith(kind)) << tip.toStdString();
+        EXPECT_EQ(tip.count(kind), 1) << tip.toStdString();
+        EXPECT_TRUE(tip.contains(what)) << tip.toStdString();
+    };
+    expectTip(1 * kSecond, QStringLiteral("goal found"), QStringLiteral("(3, 3)"));
+    expectTip(2 * kSecond, QStringLiteral("mode change: "), QStringLiteral("manual"));
+    expectTip(8 * kSecond + 500000, QStringLiteral("decoder error"), QStringLiteral("decoder error"));
+    expectTip(5 * kSecond, QStringLiteral("link silent or back: "), QStringLiteral("3.0 s"));
+    const QString damage = controls.damageLabel()->text();
+    EXPECT_TRUE(damage.startsWith(QStringLiteral("The file is damaged at byte "))) << damage.toStdString();
+    EXPECT_FALSE(damage.contains(QStringLiteral("damaged: damaged"))) << damage.toStdString();
+    EXPECT_TRUE(damage.endsWith(QLatin1Char('.'))) << damage.toStdString();
+}
+
 TEST_F(SeekBar, AClickAnywhereOnTheBarMovesTheReplayThere)
 {
     clickAt(6 * kSecond);
