@@ -45,7 +45,7 @@ target_link_libraries(fuzz_protocol_cpp PUBLIC fuzz_protocol)
 fuzz_library(fuzz_recording ${RONNY_RECORDING_SOURCES})
 fuzz_library(fuzz_timed_decoder ${RONNY_APP_DIR}/recording/timed_decoder.cpp)
 target_link_libraries(fuzz_timed_decoder PUBLIC fuzz_recording fuzz_protocol_cpp)
-fuzz_library(fuzz_maze ${maze_dir}/maze.cpp ${maze_dir}/maze_file.cpp ${maze_dir}/maze_check.cpp
+fuzz_library(fuzz_maze ${maze_dir}/maze.cpp ${maze_dir}/maze_file.cpp ${maze_dir}/bounded_text_file.cpp ${maze_dir}/maze_check.cpp
              ${maze_dir}/maze_paths.cpp)
 fuzz_library(fuzz_fw_bus ${RONNY_FW_BUS_SOURCES})
 target_link_libraries(fuzz_fw_bus PUBLIC fuzz_protocol)
