@@ -97,7 +97,9 @@ if(RONNY_EMU_DIR)
   target_compile_options(elf_image_seeds PRIVATE -Wall -Wextra $<$<BOOL:${RONNY_WERROR}>:-Werror>)
 
   fuzz_target(emu_arguments ${tests_dir}/emu_arguments/emu_arguments_fuzz.cpp)
-  target_sources(emu_arguments_fuzz PRIVATE ${RONNY_EMU_DIR}/emu_arguments.cpp ${RONNY_APP_DIR}/os/program_folder.cpp)
+  target_sources(emu_arguments_fuzz PRIVATE ${RONNY_EMU_DIR}/emu_arguments.cpp ${RONNY_APP_DIR}/os/program_folder.cpp
+                 ${maze_dir}/robot_profile.cpp ${maze_dir}/robot_profile_file.cpp ${maze_dir}/robot_profile_argument.cpp)
+  target_link_libraries(emu_arguments_fuzz PRIVATE fuzz_maze) # the profile file is read as the maze files are
   target_include_directories(emu_arguments_fuzz PRIVATE ${emu_includes})
   set_source_files_properties(${RONNY_APP_DIR}/os/program_folder.cpp PROPERTIES COMPILE_DEFINITIONS
     "RONNY_DATA_FROM_PROGRAM=\"${RONNY_DATA_FROM_PROGRAM}\"")
