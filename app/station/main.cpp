@@ -10,7 +10,11 @@
 #include <QTimer>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <variant>
+#include <vector>
 
+#include "sim/robot_profile_argument.hpp"
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
 #include "station/main_window.hpp"
@@ -67,13 +71,33 @@ QString sessionDirectory(const StationOptions &options)
         .filePath(QStringLiteral("sessions"));
 }
 
+// The simulated robot's profile of --robot (the nominal robot without);
+// false after saying on stderr what is wrong with the file.
+bool loadRobotOption(const StationOptions &options, ronny::sim::RobotProfile *robot)
+{
+    if (options.robot.isEmpty()) {
+        return true;
+    }
+    const QString folder = ronny::station::bundledRobotFolder(QCoreApplication::applicationDirPath());
+    auto read = ronny::sim::readRobotProfileArgument(options.robot.toStdString(), folder.toStdString());
+    if (const auto *problems = std::get_if<std::vector<std::string>>(&read)) {
+        for (const std::string &problem : *problems) {
+            print(stderr, QStringLiteral("ronny-station: %1\n").arg(QString::fromStdString(problem)));
+        }
+        return false;
+    }
+    *robot = std::get<ronny::sim::RobotProfile>(read);
+    return true;
+}
+
 // Opens what the options ask for; false when an explicitly named maze or a
 // replay cannot be used (the reason is on the window's status line and in
 // its banner).
 bool openTheRobot(ronny::station::MainWindow &window, const ronny::station::StationSettings &settings,
-                  const StationOptions &options)
+                  const StationOptions &options, const ronny::sim::RobotProfile &robot)
 {
     ronny::session::Session &session = window.session();
+    session.setSimulationRobot(robot);
     // --dialect, else the one last used on the port.
     const std::optional<ronny_dialect> remembered = settings.dialectOf(options.port);
     window.useDialect(options.dialectGiven || !remembered ? options.dialect : *remembered);
@@ -137,6 +161,10 @@ int main(int argc, char *argv[])
         return parsed.exitCode;
     }
     StationOptions options = parsed.options;
+    ronny::sim::RobotProfile robot;
+    if (!loadRobotOption(options, &robot)) {
+        return 2;
+    }
     const bool autoScreenshot = headless && options.screenshot.isEmpty();
     if (autoScreenshot) {
         options.screenshot = QStringLiteral("ronny-station-screenshot.png");
@@ -156,7 +184,7 @@ int main(int argc, char *argv[])
     if (!options.port.isEmpty() && autoScreenshot) {
         endTheRunOnAFailedPortOpen(window.session());
     }
-    if (!openTheRobot(window, settings, options)) {
+    if (!openTheRobot(window, settings, options, robot)) {
         // Said on stderr and in the window, which stays open for another
         // choice; only a run that nobody can see ends here.
         if (autoScreenshot) {
