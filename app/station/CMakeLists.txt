@@ -4,6 +4,7 @@
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(station
     station_settings.hpp station_settings.cpp
+    appearance.hpp appearance.cpp
     dock_arrangement.hpp dock_arrangement.cpp
     main_window.hpp main_window.cpp
     command_line.hpp command_line.cpp

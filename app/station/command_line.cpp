@@ -68,9 +68,19 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
     const QCommandLineOption replay(QStringLiteral("replay"),
                                     QObject::tr("Replay the session recording FILE (nothing is sent)."),
                                     QStringLiteral("FILE"));
+    const QCommandLineOption fontScale(QStringLiteral("font-scale"),
+                                       QObject::tr("Draw the window's texts at F times the desktop's font size "
+                                                   "(%1 to %2, default 1).")
+                                           .arg(kSmallestFontScale)
+                                           .arg(kLargestFontScale),
+                                       QStringLiteral("F"), QStringLiteral("1"));
+    const QCommandLineOption palette(QStringLiteral("palette"),
+                                     QObject::tr("Colours: desktop (the desktop theme's, default), light or dark."),
+                                     QStringLiteral("NAME"), QStringLiteral("desktop"));
     const QCommandLineOption help = parser.addHelpOption();
     const QCommandLineOption version = parser.addVersionOption();
-    parser.addOptions({port, baud, sim, screenshot, after, dialect, noRecord, sessionDir, maxSession, maxFolder, replay});
+    parser.addOptions({port, baud, sim, screenshot, after, dialect, noRecord, sessionDir, maxSession, maxFolder, replay,
+                       fontScale, palette});
 
     if (!parser.parse(arguments)) {
         return failure(parser.errorText());
@@ -127,6 +137,19 @@ CommandLineResult parseCommandLine(const QStringList &arguments)
         }
         *limit = megabytes << 20;
     }
+    options.appearance.fontScale = parser.value(fontScale).toDouble(&ok);
+    if (!ok || !(options.appearance.fontScale >= kSmallestFontScale &&
+                 options.appearance.fontScale <= kLargestFontScale)) {
+        return failure(QObject::tr("--font-scale needs a number from %1 to %2, not '%3'")
+                           .arg(kSmallestFontScale)
+                           .arg(kLargestFontScale)
+                           .arg(parser.value(fontScale)));
+    }
+    const std::optional<PaletteChoice> paletteChoice = paletteChoiceNamed(parser.value(palette));
+    if (!paletteChoice) {
+        return failure(QObject::tr("--palette is 'desktop', 'light' or 'dark', not '%1'").arg(parser.value(palette)));
+    }
+    options.appearance.palette = *paletteChoice;
     options.dialectGiven = parser.isSet(dialect);
     const QString dialectName = parser.value(dialect);
     if (dialectName == QLatin1String("standard")) {

@@ -7,6 +7,7 @@
 #include <QStringList>
 
 #include "link/session_recorder.hpp"
+#include "station/appearance.hpp"
 #include "protocol/ronny_protocol.h"
 
 namespace ronny::station {
@@ -23,6 +24,7 @@ struct StationOptions {
     QString replay;            // --replay FILE
     QString sessionDir;        // --session-dir DIR (empty: the user's data folder)
     link::RecordingLimits recordingLimits; // --max-session-mb, --max-folder-mb
+    Appearance appearance;     // --font-scale F, --palette desktop|light|dark
 };
 
 struct CommandLineResult {

@@ -1,10 +1,49 @@
 #include "station/dock_arrangement.hpp"
 
+#include <QChildEvent>
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QPointer>
 #include <QTabBar>
+#include <QTimer>
 
 namespace ronny::station {
+
+namespace {
+// Qt's dock tab bars elide their titles where the tabs do not fit ("Sen…"
+// for both Sensors and Sensor history); whole titles, with scroll arrows
+// at the bar's end instead, say which tab is which.
+void showWholeDockTabTitles(const QMainWindow &window)
+{
+    for (QTabBar *bar : window.findChildren<QTabBar *>(Qt::FindDirectChildrenOnly)) {
+        bar->setElideMode(Qt::ElideNone);
+        bar->setUsesScrollButtons(true);
+    }
+}
+
+// The main window makes a tab bar when docks are first tabbed together
+// (also by a drag or a restored layout) and sets it up after making it:
+// the titles are made whole once that is done.
+class WholeDockTabTitles : public QObject {
+public:
+    static constexpr const char *kName = "whole-dock-tab-titles";
+    explicit WholeDockTabTitles(QMainWindow &window) : QObject(&window), window_(&window)
+    {
+        setObjectName(QLatin1String(kName));
+        window.installEventFilter(this);
+    }
+    bool eventFilter(QObject *, QEvent *event) override
+    {
+        if (event->type() == QEvent::ChildAdded && static_cast<QChildEvent *>(event)->child()->isWidgetType()) {
+            QTimer::singleShot(0, this, [this] { showWholeDockTabTitles(*window_); });
+        }
+        return false;
+    }
+
+private:
+    QPointer<QMainWindow> window_;
+};
+} // namespace
 
 DockColumns dockColumnsFor(QSize window)
 {
@@ -43,6 +82,10 @@ void arrangeDocks(QMainWindow &window, const StationDocks &docks, DockColumns co
         dock->show();
     }
     showDockTab(window, columns == DockColumns::Two ? firstTab : docks.history);
+    if (!window.findChild<QObject *>(QLatin1String(WholeDockTabTitles::kName), Qt::FindDirectChildrenOnly)) {
+        new WholeDockTabTitles(window);
+    }
+    showWholeDockTabTitles(window);
 }
 
 // The main window's tab bars carry each tab's dock as its data.

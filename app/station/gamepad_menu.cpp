@@ -55,4 +55,14 @@ void GamepadMenu::rebuild()
                 .arg(gamepad::deadManName(), gamepad::stopButtonName()));
 }
 
+QList<widgets::TeleopController::KeyBinding> gamepadHelpRows()
+{
+    return {{GamepadMenu::tr("Gamepad: hold %1").arg(gamepad::deadManName()),
+             GamepadMenu::tr("the dead-man: the stick drives only while it is held; letting go stops")},
+            {GamepadMenu::tr("Gamepad: the left stick"),
+             GamepadMenu::tr("drive forward, backward, rotate left or right (with the dead-man held, after the "
+                             "stick has been at rest)")},
+            {GamepadMenu::tr("Gamepad: %1").arg(gamepad::stopButtonName()), GamepadMenu::tr("Stop")}};
+}
+
 } // namespace ronny::station

@@ -9,6 +9,7 @@
 #include <QObject>
 
 #include "gamepad/gamepads.hpp"
+#include "widgets/teleop_controller.hpp"
 
 class QAction;
 class QActionGroup;
@@ -33,6 +34,10 @@ private:
     QActionGroup *choices_;
     QList<QAction *> actions_;
 };
+
+// The gamepad's controls for Help > Keyboard shortcuts: the dead-man, the
+// stick and the Stop button.
+QList<widgets::TeleopController::KeyBinding> gamepadHelpRows();
 
 } // namespace ronny::station
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "station/appearance.hpp"
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
 #include "station/main_window.hpp"
@@ -137,6 +138,7 @@ int main(int argc, char *argv[])
         return parsed.exitCode;
     }
     StationOptions options = parsed.options;
+    ronny::station::applyAppearance(options.appearance);
     const bool autoScreenshot = headless && options.screenshot.isEmpty();
     if (autoScreenshot) {
         options.screenshot = QStringLiteral("ronny-station-screenshot.png");

@@ -326,7 +326,7 @@ void MainWindow::buildMenus()
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard shortcuts"), this, [this] {
-        widgets::KeyboardHelpDialog shortcuts(this);
+        widgets::KeyboardHelpDialog shortcuts(gamepadHelpRows(), this);
         shortcuts.exec();
     });
     help->addAction(tr("&About Ronny Ground Station"), this, [this] {

@@ -6,11 +6,11 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
-#include "widgets/teleop_controller.hpp"
 
 namespace ronny::widgets {
 
-KeyboardHelpDialog::KeyboardHelpDialog(QWidget *parent) : QDialog(parent), table_(new QTableWidget(this))
+KeyboardHelpDialog::KeyboardHelpDialog(const QList<TeleopController::KeyBinding> &otherControls, QWidget *parent)
+    : QDialog(parent), table_(new QTableWidget(this))
 {
     setWindowTitle(tr("Keyboard shortcuts"));
     auto *intro = new QLabel(tr("Driving is armed while the map or the Manual driving pad has the keyboard "
@@ -22,9 +22,10 @@ KeyboardHelpDialog::KeyboardHelpDialog(QWidget *parent) : QDialog(parent), table
     QList<TeleopController::KeyBinding> rows = TeleopController::keyBindings();
     rows.append({QKeySequence(QKeySequence::Open).toString(QKeySequence::NativeText), tr("open a recording")});
     rows.append({QKeySequence(QKeySequence::Quit).toString(QKeySequence::NativeText), tr("quit")});
+    rows.append(otherControls);
     table_->setColumnCount(2);
     table_->setRowCount(static_cast<int>(rows.size()));
-    table_->setHorizontalHeaderLabels({tr("Keys"), tr("Action")});
+    table_->setHorizontalHeaderLabels({tr("Keys and buttons"), tr("Action")});
     for (int row = 0; row < rows.size(); ++row) {
         table_->setItem(row, 0, new QTableWidgetItem(rows[row].keys));
         table_->setItem(row, 1, new QTableWidgetItem(rows[row].action));

@@ -59,6 +59,9 @@ void LinkStatusBar::refreshHealth()
 void LinkStatusBar::showState(link::LinkState state)
 {
     state_->setText(tr("Link: %1").arg(QString::fromLatin1(link::linkStateName(state))));
+    // The link's state is short and the first thing to read: never elided
+    // ("Link: o…"); the longer fields beside it give way.
+    state_->setMinimumWidth(state_->fontMetrics().horizontalAdvance(state_->text()) + 2 * state_->margin() + 2);
 }
 
 void LinkStatusBar::refresh()

@@ -1,9 +1,42 @@
 #include "widgets/palette_colours.hpp"
 
+#include <QStyle>
+#include <QStyleFactory>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace ronny::widgets {
+
+QPalette lightPalette()
+{
+    const std::unique_ptr<QStyle> fusion(QStyleFactory::create(QStringLiteral("Fusion")));
+    return fusion ? fusion->standardPalette() : QPalette(QColor(0xef, 0xef, 0xef));
+}
+
+QPalette darkPalette()
+{
+    const QColor text(0xe6, 0xe6, 0xe6);
+    const QColor window(0x30, 0x30, 0x30);
+    QPalette dark(QColor(0x3a, 0x3a, 0x3a), window); // button, window; Qt derives the shades
+    dark.setColor(QPalette::WindowText, text);
+    dark.setColor(QPalette::Base, QColor(0x1e, 0x1e, 0x1e));
+    dark.setColor(QPalette::AlternateBase, QColor(0x2a, 0x2a, 0x2a));
+    dark.setColor(QPalette::Text, text);
+    dark.setColor(QPalette::ButtonText, text);
+    dark.setColor(QPalette::Mid, QColor(0x60, 0x60, 0x60));
+    dark.setColor(QPalette::ToolTipBase, QColor(0x20, 0x20, 0x20));
+    dark.setColor(QPalette::ToolTipText, text);
+    dark.setColor(QPalette::PlaceholderText, QColor(0x9a, 0x9a, 0x9a));
+    dark.setColor(QPalette::Highlight, QColor(0x2a, 0x82, 0xda));
+    dark.setColor(QPalette::HighlightedText, Qt::white);
+    dark.setColor(QPalette::Link, QColor(0x6c, 0xb4, 0xff));
+    const QColor disabled(0x80, 0x80, 0x80);
+    for (const QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText}) {
+        dark.setColor(QPalette::Disabled, role, disabled);
+    }
+    return dark;
+}
 
 bool isDarkPalette(const QPalette &palette) { return palette.color(QPalette::Base).lightnessF() < 0.5; }
 

@@ -10,6 +10,11 @@
 
 namespace ronny::widgets {
 
+// The light palette of Qt's Fusion style, and a dark one as the common dark
+// desktop themes set it (grey windows, near-black fields, light text): for
+// --palette and for the tests that check both.
+QPalette lightPalette();
+QPalette darkPalette();
 // True when `palette` draws on a dark base (a dark desktop theme).
 bool isDarkPalette(const QPalette &palette);
 // `a` moved towards `b` by `share` (0: a, 1: b).

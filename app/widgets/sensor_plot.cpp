@@ -15,10 +15,9 @@
 namespace ronny::widgets {
 
 namespace {
-constexpr double kMarginLeft = 48;
-constexpr double kMarginRight = 56;
-constexpr double kMarginTop = 26;
-constexpr double kMarginBottom = 20;
+// Between a tick mark and its label, and between two labels in a row.
+constexpr double kTickLength = 3;
+constexpr double kLabelGap = 5;
 constexpr double kWheelZoomPerNotch = 1.25;
 constexpr double kWheelNotch = 120; // angleDelta units of one notch
 constexpr double kMinSpanSeconds = 0.5;
@@ -72,7 +71,7 @@ SensorPlot::SensorPlot(const model::SensorHistory &history, QWidget *parent) : Q
 {
     visible_.fill(true);
     setMouseTracking(true);
-    setMinimumSize(200, 120);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     // Paused, the picture stays as it was: new data repaints nothing.
     connect(&history_, &model::SensorHistory::changed, this, [this] {
         if (!frozen_) {
@@ -295,10 +294,123 @@ bool SensorPlot::exportPng(const QString &path, QString *error)
 
 QRectF SensorPlot::plotArea() const { return plotAreaFor(size()); }
 
-QRectF SensorPlot::plotAreaFor(QSize size)
+QRectF SensorPlot::plotAreaFor(QSize size) const
 {
-    return QRectF(kMarginLeft, kMarginTop, std::max(1.0, size.width() - kMarginLeft - kMarginRight),
-                  std::max(1.0, size.height() - kMarginTop - kMarginBottom));
+    const TimeRange range = viewRange();
+    return areaInside(size, maximumIn(range, false), maximumIn(range, true));
+}
+
+// Room for the widest value label on each side and a line of text above
+// (the units) and below (the times), in the widget's font: a larger font
+// gets wider margins instead of labels cut at the edge.
+SensorPlot::Margins SensorPlot::marginsFor(double irMax, double drivenMax) const
+{
+    const QFontMetricsF metrics(font());
+    const auto widest = [&metrics](double maximum) {
+        // Every label is a whole number no longer than the top one.
+        return std::max(metrics.horizontalAdvance(QStringLiteral("8888")),
+                        metrics.horizontalAdvance(QString::number(maximum, 'f', 0)));
+    };
+    const double side = kTickLength + kLabelGap;
+    return {std::ceil(widest(irMax) + side), std::ceil(widest(drivenMax) + side),
+            std::ceil(metrics.height() * 1.75), std::ceil(metrics.height() + kTickLength + 2)};
+}
+
+QRectF SensorPlot::areaInside(QSize size, double irMax, double drivenMax) const
+{
+    const Margins margins = marginsFor(irMax, drivenMax);
+    return QRectF(margins.left, margins.top, std::max(1.0, size.width() - margins.left - margins.right),
+                  std::max(1.0, size.height() - margins.top - margins.bottom));
+}
+
+QSize SensorPlot::minimumSizeHint() const
+{
+    // The three texts over the plot side by side, and a few value ticks.
+    const QFontMetrics metrics(font());
+    const Margins margins = marginsFor(0, 0);
+    const int titles = metrics.horizontalAdvance(tr("IR mm")) + metrics.horizontalAdvance(tr("paused")) +
+                       metrics.horizontalAdvance(tr("driven mm")) + 4 * static_cast<int>(kLabelGap);
+    return QSize(std::max(titles, static_cast<int>(margins.left + margins.right) + 8 * metrics.averageCharWidth()),
+                 static_cast<int>(margins.top + margins.bottom) + 5 * metrics.height());
+}
+
+// The time step whose labels, at their widest, stand apart across `width`.
+double SensorPlot::timeStepFor(TimeRange range, double width) const
+{
+    const QFontMetricsF metrics(font());
+    const auto widestLabel = [&](double step) {
+        double widest = 0;
+        for (double t : ticksIn(range.from, range.to, step)) {
+            widest = std::max(widest, metrics.horizontalAdvance(timeTickLabel(t, step)));
+        }
+        return widest + 2 * kLabelGap;
+    };
+    double step = niceStep(range.span(), std::max(2, static_cast<int>(width / 90)));
+    // Wider labels (a larger font, "10:30" against "5 s") take a coarser
+    // step; a few rounds settle it (a step's labels are never wider than
+    // those of a finer one by much).
+    for (int round = 0; round < 4; ++round) {
+        const int fitting = std::max(1, static_cast<int>(width / widestLabel(step)));
+        const double coarser = niceStep(range.span(), fitting);
+        if (coarser <= step) {
+            break;
+        }
+        step = coarser;
+    }
+    return step;
+}
+
+int SensorPlot::valueTicksFor(const QRectF &area) const
+{
+    return std::max(2, static_cast<int>(area.height() / (2.5 * QFontMetricsF(font()).height())));
+}
+
+std::vector<SensorPlot::AxisLabel> SensorPlot::axisLabels(QSize size) const
+{
+    const QFontMetricsF metrics(font());
+    const TimeRange range = viewRange();
+    const double irMax = maximumIn(range, false);
+    const double drivenMax = maximumIn(range, true);
+    const QRectF area = areaInside(size, irMax, drivenMax);
+    const double height = metrics.height();
+    std::vector<AxisLabel> labels;
+    // A label `text` whose box is its own size, at x (placed by
+    // `alignment`: the x is its left, centre or right) and top y; left out
+    // where it would touch one placed before (the units first, then the
+    // values, then the times: a time under the lowest value gives way).
+    const auto add = [&](double x, double top, Qt::Alignment alignment, const QString &text) {
+        const double width = metrics.horizontalAdvance(text);
+        const double left = alignment & Qt::AlignRight ? x - width : alignment & Qt::AlignHCenter ? x - width / 2 : x;
+        const QRectF box(left, top, width, height);
+        const QRectF apart = box.adjusted(-kLabelGap / 2, 0, kLabelGap / 2, 0);
+        if (std::none_of(labels.begin(), labels.end(), [&apart](const AxisLabel &placed) {
+                return placed.box.intersects(apart);
+            })) {
+            labels.push_back({box, text});
+        }
+    };
+    const double titleTop = area.top() - 1.5 * height;
+    add(2, titleTop, Qt::AlignLeft, tr("IR mm"));
+    add(size.width() - 2, titleTop, Qt::AlignRight, tr("driven mm"));
+    if (isFrozen() && !exporting_) {
+        add(size.width() / 2.0, titleTop, Qt::AlignHCenter, tr("paused"));
+    }
+    const int valueTicks = valueTicksFor(area);
+    for (double mm : ticksIn(0, irMax, niceStep(irMax, valueTicks))) {
+        const double y = area.bottom() - mm / irMax * area.height();
+        add(area.left() - kTickLength - 2, y - height / 2, Qt::AlignRight, QString::number(mm, 'f', 0));
+    }
+    // The driven distance has its own scale, labelled on the right.
+    for (double mm : ticksIn(0, drivenMax, niceStep(drivenMax, valueTicks))) {
+        const double y = area.bottom() - mm / drivenMax * area.height();
+        add(area.right() + kTickLength + 2, y - height / 2, Qt::AlignLeft, QString::number(mm, 'f', 0));
+    }
+    const double timeStep = timeStepFor(range, area.width());
+    for (double t : ticksIn(range.from, range.to, timeStep)) {
+        const double x = area.left() + (t - range.from) / range.span() * area.width();
+        add(x, area.bottom() + kTickLength, Qt::AlignHCenter, timeTickLabel(t, timeStep));
+    }
+    return labels;
 }
 
 double SensorPlot::secondsAtX(double x) const
@@ -346,11 +458,11 @@ void SensorPlot::paintEvent(QPaintEvent *)
 void SensorPlot::paintPlot(QPainter &painter, QSize size)
 {
     painter.fillRect(QRect(QPoint(), size), palette().base());
-    const QRectF area = plotAreaFor(size);
     const TimeRange range = viewRange();
     const double irMax = maximumIn(range, false);
     const double drivenMax = maximumIn(range, true);
-    drawAxes(painter, area, range, irMax, drivenMax);
+    const QRectF area = areaInside(size, irMax, drivenMax);
+    drawAxes(painter, size, area, range, irMax, drivenMax);
     painter.setClipRect(area);
     for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
         if (isSeriesVisible(series)) {
@@ -401,9 +513,9 @@ void SensorPlot::holdLastValue(std::vector<QPolygonF> &runs, TimeRange range) co
     }
 }
 
-void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range, double irMax, double drivenMax) const
+void SensorPlot::drawAxes(QPainter &painter, QSize size, const QRectF &area, TimeRange range, double irMax,
+                          double drivenMax) const
 {
-    const QFontMetrics metrics(font());
     const QColor text = palette().text().color();
     // A light grid: the frame's colour, half seen, under the lines. Mixed
     // into the background beforehand and filled as one-pixel rectangles: an
@@ -412,44 +524,27 @@ void SensorPlot::drawAxes(QPainter &painter, const QRectF &area, TimeRange range
     // line is taller than about a hundred pixels (a wake-up per grid line
     // and repaint, more than the drawing itself).
     const QColor grid = mixedColour(palette().base().color(), palette().mid().color(), 0.45);
-
-    const double timeStep = niceStep(range.span(), std::max(2, static_cast<int>(area.width() / 90)));
-    for (double t : ticksIn(range.from, range.to, timeStep)) {
+    painter.setPen(text);
+    for (double t : ticksIn(range.from, range.to, timeStepFor(range, area.width()))) {
         const double x = area.left() + (t - range.from) / range.span() * area.width();
         painter.fillRect(QRectF(std::floor(x), area.top(), 1, area.height()).toRect(), grid);
-        painter.setPen(text);
-        painter.drawLine(QPointF(x, area.bottom()), QPointF(x, area.bottom() + 3));
-        labels_.draw(painter, QRectF(x - 45, area.bottom() + 3, 90, metrics.height()), Qt::AlignHCenter,
-                         timeTickLabel(t, timeStep));
+        painter.drawLine(QPointF(x, area.bottom()), QPointF(x, area.bottom() + kTickLength));
     }
-    const int yTicks = std::max(2, static_cast<int>(area.height() / (2.5 * metrics.height())));
-    const double irStep = niceStep(irMax, yTicks);
-    for (double mm : ticksIn(0, irMax, irStep)) {
+    const int valueTicks = valueTicksFor(area);
+    for (double mm : ticksIn(0, irMax, niceStep(irMax, valueTicks))) {
         const double y = area.bottom() - mm / irMax * area.height();
         painter.fillRect(QRectF(area.left(), std::floor(y), area.width(), 1).toRect(), grid);
-        painter.setPen(text);
-        painter.drawLine(QPointF(area.left() - 3, y), QPointF(area.left(), y));
-        labels_.draw(painter, QRectF(0, y - metrics.height() / 2.0, kMarginLeft - 5, metrics.height()), Qt::AlignRight,
-                         QString::number(mm, 'f', 0));
+        painter.drawLine(QPointF(area.left() - kTickLength, y), QPointF(area.left(), y));
     }
-    // The driven distance has its own scale, labelled on the right.
-    const double drivenStep = niceStep(drivenMax, yTicks);
-    for (double mm : ticksIn(0, drivenMax, drivenStep)) {
+    for (double mm : ticksIn(0, drivenMax, niceStep(drivenMax, valueTicks))) {
         const double y = area.bottom() - mm / drivenMax * area.height();
-        painter.drawLine(QPointF(area.right(), y), QPointF(area.right() + 3, y));
-        labels_.draw(painter, QRectF(area.right() + 5, y - metrics.height() / 2.0, kMarginRight - 5, metrics.height()),
-                         Qt::AlignLeft, QString::number(mm, 'f', 0));
+        painter.drawLine(QPointF(area.right(), y), QPointF(area.right() + kTickLength, y));
     }
     painter.setPen(palette().mid().color());
     painter.drawRect(area);
     painter.setPen(text);
-    labels_.draw(painter, QRectF(0, area.top() - metrics.height() - 4, kMarginLeft + 60, metrics.height()), Qt::AlignLeft,
-                     tr("IR mm"));
-    labels_.draw(painter, QRectF(area.right() - 120, area.top() - metrics.height() - 4, 120 + kMarginRight, metrics.height()),
-                     Qt::AlignRight, tr("driven mm"));
-    if (isFrozen() && !exporting_) {
-        labels_.draw(painter, QRectF(area.left(), area.top() - metrics.height() - 4, area.width(), metrics.height()),
-                         Qt::AlignHCenter, tr("paused"));
+    for (const AxisLabel &label : axisLabels(size)) {
+        labels_.draw(painter, label.box, Qt::AlignHCenter | Qt::AlignTop, label.text);
     }
 }
 
@@ -458,7 +553,8 @@ std::vector<SensorPlot::LegendEntry> SensorPlot::legendLayout(double width) cons
     const QFontMetrics metrics(font());
     const double rowHeight = metrics.height() + 6;
     std::vector<LegendEntry> entries;
-    double x = kMarginLeft;
+    const double indent = marginsFor(0, 0).left;
+    double x = indent;
     double y = 4;
     for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
         if (!isSeriesVisible(series)) {
@@ -466,8 +562,8 @@ std::vector<SensorPlot::LegendEntry> SensorPlot::legendLayout(double width) cons
         }
         const double entryWidth = 22 + metrics.horizontalAdvance(model::SensorHistory::seriesName(series)) + 4;
         // A new row where the entry would run past the right edge.
-        if (x > kMarginLeft && x + entryWidth > width - 4) {
-            x = kMarginLeft;
+        if (x > indent && x + entryWidth > width - 4) {
+            x = indent;
             y += rowHeight;
         }
         entries.push_back({series, QRectF(x, y, entryWidth, rowHeight)});

@@ -88,8 +88,18 @@ public:
     double irAxisMaximum() const { return maximumIn(viewRange(), false); }
     // The top of the distance driven's axis (millimetres, on the right).
     double drivenAxisMaximum() const { return maximumIn(viewRange(), true); }
-    // The plot's rectangle inside the axes, for a widget of `size`.
-    static QRectF plotAreaFor(QSize size);
+    // The plot's rectangle inside the axes, for a widget of `size`: the
+    // margins hold the axes' labels in the widget's font.
+    QRectF plotAreaFor(QSize size) const;
+    // Every text of the axes (ticks, units, "paused") where it is drawn for
+    // a widget of `size`: each box is its text's own size, inside the
+    // widget and apart from the others.
+    struct AxisLabel {
+        QRectF box;
+        QString text;
+    };
+    std::vector<AxisLabel> axisLabels(QSize size) const;
+    QSize minimumSizeHint() const override;
     // Repaints asked for by new data (at most 30 a second).
     const PaintThrottle &paintThrottle() const { return throttle_; }
 
@@ -115,7 +125,15 @@ private:
     double maximumIn(TimeRange range, bool driven) const;
     void drawSeries(QPainter &painter, const QRectF &area, TimeRange range, int series, double yMax) const;
     void drawCursor(QPainter &painter, const QRectF &area) const;
-    void drawAxes(QPainter &painter, const QRectF &area, TimeRange range, double irMax, double drivenMax) const;
+    void drawAxes(QPainter &painter, QSize size, const QRectF &area, TimeRange range, double irMax,
+                  double drivenMax) const;
+    struct Margins {
+        double left, right, top, bottom;
+    };
+    Margins marginsFor(double irMax, double drivenMax) const;
+    QRectF areaInside(QSize size, double irMax, double drivenMax) const;
+    double timeStepFor(TimeRange range, double width) const;
+    int valueTicksFor(const QRectF &area) const;
     void drawLegend(QPainter &painter, const QRectF &box) const;
 
     const model::SensorHistory &history_;

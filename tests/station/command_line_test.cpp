@@ -95,3 +95,23 @@ TEST(CommandLine, RecordingLimitsInMegabytes)
     const auto bad = parse({"--max-folder-mb", "lots"});
     EXPECT_TRUE(bad.error.contains(QStringLiteral("--max-folder-mb needs a whole number of megabytes"))) << bad.error.toStdString();
 }
+
+TEST(CommandLine, FontScaleAndPalette)
+{
+    const auto defaults = parse({});
+    EXPECT_DOUBLE_EQ(defaults.options.appearance.fontScale, 1.0);
+    EXPECT_EQ(defaults.options.appearance.palette, PaletteChoice::Desktop);
+    const auto chosen = parse({"--font-scale", "1.25", "--palette", "dark"});
+    ASSERT_TRUE(chosen.run) << chosen.error.toStdString();
+    EXPECT_DOUBLE_EQ(chosen.options.appearance.fontScale, 1.25);
+    EXPECT_EQ(chosen.options.appearance.palette, PaletteChoice::Dark);
+    for (const char *bad : {"0", "nan", "4", "big"}) {
+        const auto refused = parse({"--font-scale", bad});
+        EXPECT_FALSE(refused.run) << bad;
+        EXPECT_TRUE(refused.error.contains(QStringLiteral("--font-scale needs a number from 0.5 to 3")))
+            << refused.error.toStdString();
+    }
+    const auto unknown = parse({"--palette", "blue"});
+    EXPECT_FALSE(unknown.run);
+    EXPECT_TRUE(unknown.error.contains(QStringLiteral("'blue'"))) << unknown.error.toStdString();
+}

@@ -57,7 +57,10 @@ TEST_F(MainWindowMenus, HelpKeyboardShortcutsListsTheDriveKeysAndTheStop)
     const QString all = keys.join(QLatin1Char('\n'));
     for (const char *expected : {"W or Up: drive forward", "S or Down: drive backward", "A or Left: drive rotate left",
                                  "D or Right: drive rotate right", "Q: drive forward left", "E: drive forward right",
-                                 "Esc: Stop", "Space: Stop"}) {
+                                 "Esc: Stop", "Space: Stop",
+                                 // The gamepad's dead-man and Stop button, by their places on the pad.
+                                 "Gamepad: hold the right shoulder button (RB, R1, R): the dead-man",
+                                 "Gamepad: the left stick: drive", "Gamepad: the right face button (B, circle, A): Stop"}) {
         EXPECT_TRUE(all.contains(QLatin1String(expected))) << expected << " not in:\n" << all.toStdString();
     }
 }

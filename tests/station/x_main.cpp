@@ -1,21 +1,28 @@
 // GoogleTest main for the tests under a real X server: starts Xvfb with the
 // screen size of the first argument ("1280x720") and openbox on it, then
-// runs the tests on Qt's xcb platform. When the X server cannot start, every
+// runs the tests on Qt's xcb platform, with the application font and
+// palette of the station's options that follow (--font-scale 1.25
+// --palette dark), read by the station's own command line. When the X server cannot start, every
 // test is skipped with the reason (CI installs the packages, so it runs).
 #include <QApplication>
 #include <QStandardPaths>
 #include <QStringList>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <memory>
 
+#include "station/appearance.hpp"
+#include "station/command_line.hpp"
 #include "tests/station/x_server.hpp"
 
 namespace {
 QString skipReason;
+QString lookName;
 }
 
 namespace ronny::test {
 QString xSkipReason() { return skipReason; }
+QString xLookName() { return lookName; }
 } // namespace ronny::test
 
 int main(int argc, char **argv)
@@ -37,5 +44,24 @@ int main(int argc, char **argv)
     }
     QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
+    QStringList options = {QStringLiteral("ronny-station")};
+    for (int i = 2; i < argc; ++i) {
+        options << QString::fromLocal8Bit(argv[i]);
+    }
+    const auto parsed = ronny::station::parseCommandLine(options);
+    if (!parsed.run) {
+        std::fputs(parsed.error.toLocal8Bit().constData(), stderr);
+        return 2;
+    }
+    ronny::station::applyAppearance(parsed.options.appearance);
+    // "1280x720", "1280x720-font125-dark": the render's name.
+    lookName = QStringLiteral("%1x%2").arg(screen.width()).arg(screen.height());
+    if (parsed.options.appearance.fontScale != 1.0) {
+        lookName += QStringLiteral("-font%1").arg(qRound(parsed.options.appearance.fontScale * 100));
+    }
+    if (parsed.options.appearance.palette != ronny::station::PaletteChoice::Desktop) {
+        lookName += parsed.options.appearance.palette == ronny::station::PaletteChoice::Dark ? QStringLiteral("-dark")
+                                                                                             : QStringLiteral("-light");
+    }
     return RUN_ALL_TESTS();
 }

@@ -30,6 +30,8 @@ private:
 
 // Why the X tests are skipped in this run (empty: they run).
 QString xSkipReason();
+// The screen and the look of this run, "1280x720-font125-dark", for renders.
+QString xLookName();
 
 } // namespace ronny::test
 

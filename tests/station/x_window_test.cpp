@@ -3,7 +3,10 @@
 // the program opens it fits the screen with every panel on it, a floated
 // dock that went off screen comes back on screen and in front, and
 // minimising the window or another window taking the focus stops driving
-// (checked on a real pty). Leaves the screen as x11-WxH.png in the build
+// (checked on a real pty); with the run's font and palette (a font 1.25
+// times the default, light or dark) no label is cut, no dock scrolls
+// sideways, every dock tab shows its whole title and the plot's axis texts
+// lie apart. Leaves the screen as x11-WxH[-font125-dark].png in the build
 // folder.
 #include <QDockWidget>
 #include <QScreen>
@@ -12,6 +15,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "station/dock_arrangement.hpp"
 #include "station/main_window.hpp"
 #include "tests/station/x_server.hpp"
 #include "tests/support/event_loop.hpp"
@@ -81,9 +85,7 @@ TEST_F(RealWindow, TheWindowFitsTheScreenWithEveryPanelOnIt)
     const int slack = window->devicePixelRatio() == 1.0 ? 0 : 1;
     const QRect screen = window->screen()->availableGeometry().adjusted(-slack, -slack, slack, slack);
     const QRect frame = window->frameGeometry();
-    const QString render = QStringLiteral(RONNY_TEST_OUTPUT_DIR "/x11-%1x%2.png")
-                               .arg(window->screen()->size().width())
-                               .arg(window->screen()->size().height());
+    const QString render = QStringLiteral(RONNY_TEST_OUTPUT_DIR "/x11-%1.png").arg(xLookName());
     EXPECT_TRUE(window->screen()->grabWindow(0).save(render)) << render.toStdString();
     EXPECT_TRUE(screen.contains(frame)) << "frame " << frame.x() << "," << frame.y() << " " << frame.width() << "x"
                                         << frame.height() << " on a screen of " << screen.width() << "x"
@@ -109,6 +111,26 @@ TEST_F(RealWindow, TheWindowFitsTheScreenWithEveryPanelOnIt)
     EXPECT_TRUE(shownOnItsTab("sensor-history", window->sensorPlotPanel()->plot(), "the plot"));
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
     EXPECT_TRUE(fullyShown(window->mapPanel()->view(), window.get(), "the map"));
+}
+
+// With the window's real fonts (and a larger one, a dark palette: the
+// run's options), raised in turn: no label cut, no dock scrolling sideways,
+// every dock tab titled whole, the plot's axis texts apart.
+TEST_F(RealWindow, EveryTextIsWholeAndNothingScrollsSideways)
+{
+    for (const char *name : {"teleop", "sensors", "sensor-history", "events", "tuning", "simulator", "inspector",
+                             "sessions"}) {
+        showDockTab(*window, window->dock(QString::fromLatin1(name)));
+        spin(100);
+        const QStringList sideways = sidewaysScrolling(*window);
+        EXPECT_TRUE(sideways.isEmpty()) << name << " raised: " << sideways.join(QStringLiteral("; ")).toStdString();
+        EXPECT_TRUE(noLabelCut(*window)) << name << " raised";
+    }
+    EXPECT_TRUE(dockTabsWhole(*window));
+    showDockTab(*window, window->dock(QStringLiteral("sensor-history")));
+    spin(100);
+    EXPECT_TRUE(axisLabelsApart(*window->sensorPlotPanel()->plot()));
+    EXPECT_TRUE(textsApart(*window->sensorPanel()->drawing()));
 }
 
 TEST_F(RealWindow, AFloatedDockComesBackOnScreenAndInFront)

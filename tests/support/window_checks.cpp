@@ -1,11 +1,19 @@
 #include "tests/support/window_checks.hpp"
 
 #include <QAbstractScrollArea>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMainWindow>
+#include <QScrollBar>
+#include <QStyle>
+#include <QTabBar>
 #include <QWidget>
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/elided_label.hpp"
 #include "widgets/robot_drawing.hpp"
+#include "widgets/sensor_plot.hpp"
 
 namespace ronny::test {
 
@@ -62,6 +70,101 @@ QRect rectIn(const QWidget *widget, const QWidget *window)
         }
     }
     return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult noLabelCut(const QWidget &window)
+{
+    QStringList cut;
+    for (const QLabel *label : window.findChildren<QLabel *>()) {
+        if (!label->isVisibleTo(&window) || label->text().isEmpty() || label->wordWrap() ||
+            label->visibleRegion().isEmpty()) {
+            continue;
+        }
+        if (const auto *elided = qobject_cast<const widgets::ElidedLabel *>(label)) {
+            if (elided->isElided() && !elided->toolTip().contains(elided->text())) {
+                cut << QStringLiteral("elided without the text in its tooltip: \"%1\"").arg(elided->text());
+            }
+            continue;
+        }
+        const int needed = label->minimumSizeHint().width();
+        if (label->width() < needed) {
+            cut << QStringLiteral("\"%1\" is %2 px wide, needs %3").arg(label->text()).arg(label->width()).arg(needed);
+        }
+    }
+    if (cut.isEmpty()) {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "cut: " << cut.join(QStringLiteral("; ")).toStdString();
+}
+
+QStringList sidewaysScrolling(const QWidget &window)
+{
+    QStringList found;
+    for (const QAbstractScrollArea *area : window.findChildren<QAbstractScrollArea *>()) {
+        if (area->isVisibleTo(&window) && !area->visibleRegion().isEmpty() &&
+            area->horizontalScrollBar()->isVisibleTo(&window)) {
+            const QDockWidget *dock = nullptr;
+            for (const QObject *up = area; up && !dock; up = up->parent()) {
+                dock = qobject_cast<const QDockWidget *>(up);
+            }
+            found << QStringLiteral("%1 in %2 (%3 px wide, its content %4 px)")
+                         .arg(QString::fromLatin1(area->metaObject()->className()),
+                              dock ? dock->objectName() : QStringLiteral("the window"))
+                         .arg(area->viewport()->width())
+                         .arg(area->horizontalScrollBar()->maximum() + area->viewport()->width());
+        }
+    }
+    return found;
+}
+
+::testing::AssertionResult axisLabelsApart(const widgets::SensorPlot &plot)
+{
+    const auto labels = plot.axisLabels(plot.size());
+    const auto described = [](const widgets::SensorPlot::AxisLabel &label) {
+        return "\"" + label.text.toStdString() + "\" at " + std::to_string(label.box.x()) + "," +
+               std::to_string(label.box.y()) + " " + std::to_string(label.box.width()) + "x" +
+               std::to_string(label.box.height());
+    };
+    const QFontMetricsF metrics(plot.font());
+    for (size_t i = 0; i < labels.size(); ++i) {
+        const QRectF box = labels[i].box;
+        // Checked against the font, not the box the plot chose.
+        if (box.width() + 0.5 < metrics.horizontalAdvance(labels[i].text) || box.height() + 0.5 < metrics.height()) {
+            return ::testing::AssertionFailure() << described(labels[i]) << " is smaller than its text";
+        }
+        if (!QRectF(plot.rect()).contains(box)) {
+            return ::testing::AssertionFailure() << described(labels[i]) << " is not inside the plot of "
+                                                 << plot.width() << "x" << plot.height();
+        }
+        for (size_t j = i + 1; j < labels.size(); ++j) {
+            if (box.intersects(labels[j].box)) {
+                return ::testing::AssertionFailure() << described(labels[i]) << " overlaps " << described(labels[j]);
+            }
+        }
+    }
+    return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult dockTabsWhole(const QMainWindow &window)
+{
+    QStringList cut;
+    for (const QTabBar *bar : window.findChildren<QTabBar *>(Qt::FindDirectChildrenOnly)) {
+        if (!bar->isVisible()) {
+            continue;
+        }
+        const int padding = bar->style()->pixelMetric(QStyle::PM_TabBarTabHSpace, nullptr, bar);
+        for (int tab = 0; tab < bar->count(); ++tab) {
+            const int needed = bar->fontMetrics().horizontalAdvance(bar->tabText(tab)) + padding;
+            if (bar->tabRect(tab).width() < needed) {
+                cut << QStringLiteral("\"%1\" in %2 px, needs %3").arg(bar->tabText(tab)).arg(bar->tabRect(tab).width())
+                           .arg(needed);
+            }
+        }
+    }
+    if (cut.isEmpty()) {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "dock tabs cut: " << cut.join(QStringLiteral("; ")).toStdString();
 }
 
 } // namespace ronny::test

@@ -4,12 +4,15 @@
 #define RONNY_TESTS_SUPPORT_WINDOW_CHECKS_HPP
 
 #include <QRect>
+#include <QStringList>
 #include <gtest/gtest.h>
 
+class QMainWindow;
 class QWidget;
 
 namespace ronny::widgets {
 class RobotDrawing;
+class SensorPlot;
 }
 
 namespace ronny::test {
@@ -22,6 +25,16 @@ QRect rectIn(const QWidget *widget, const QWidget *window);
 // The robot drawing's distance texts lie inside it, apart from each other
 // and off the round body.
 ::testing::AssertionResult textsApart(const widgets::RobotDrawing &drawing);
+
+// Every shown one-line label of `window` is as wide as its text, or an
+// ElidedLabel that elides with the whole text in its tooltip.
+::testing::AssertionResult noLabelCut(const QWidget &window);
+// The visible scroll areas of `window` that scroll sideways, described.
+QStringList sidewaysScrolling(const QWidget &window);
+// The plot's axis texts lie inside it and apart from each other.
+::testing::AssertionResult axisLabelsApart(const widgets::SensorPlot &plot);
+// Every dock tab of `window` shows its whole title.
+::testing::AssertionResult dockTabsWhole(const QMainWindow &window);
 
 } // namespace ronny::test
 

@@ -358,7 +358,7 @@ TEST(SensorPlot, TheDistanceDrivenStaysWhileTheRobotStandsStillAndItsTopIsOffThe
     ASSERT_GT(plot.viewRange().from, 10);
     EXPECT_GE(plot.drivenAxisMaximum(), 45300); // not 0-100
     const QImage image = plot.grab().toImage();
-    const QRectF area = SensorPlot::plotAreaFor(plot.size());
+    const QRectF area = plot.plotAreaFor(plot.size());
     const std::vector<int> rows =
         rowsWithColour(image, area, seriesColor(SensorHistory::kDrivenSeries, plot.palette()));
     ASSERT_FALSE(rows.empty()) << "the distance driven is not drawn while the robot stands still";
@@ -386,7 +386,7 @@ TEST(SensorPlot, TheCursorReadoutIsBesideTheDataAndFollowsZoom)
     plot.setCursorTime(60);
     const QImage with = plot.grab().toImage();
     // Inside the plot only the cursor's line differs: no text over the data.
-    const QRectF area = SensorPlot::plotAreaFor(plot.size());
+    const QRectF area = plot.plotAreaFor(plot.size());
     const int cursorX = static_cast<int>(std::lround(area.left() + area.width() / 2));
     int otherPixels = 0;
     for (int y = 0; y < with.height(); ++y) {
