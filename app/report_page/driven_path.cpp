@@ -2,12 +2,9 @@
 
 namespace ronny::report_page {
 
-DrivenPath::DrivenPath(const mission::MissionTracker &tracker) : tracker_(tracker)
+DrivenPath::DrivenPath(const mission::MissionTracker &tracker, bool speedChecked) : tracker_(tracker)
 {
-    // A recording's times are the session's: the speed check holds for a
-    // robot on a wire, and the in-process simulator's recording may run
-    // faster than real time.
-    estimator_.setSpeedChecked(false);
+    estimator_.setSpeedChecked(speedChecked);
 }
 
 void DrivenPath::add(const recording::TimedEvent &timed)

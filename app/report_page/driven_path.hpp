@@ -20,7 +20,10 @@ namespace ronny::report_page {
 class DrivenPath {
 public:
     // Follows `tracker`'s missions: a new mission starts the path afresh.
-    explicit DrivenPath(const mission::MissionTracker &tracker);
+    // `speedChecked`: the speeds are checked for bytes that crossed a wire
+    // (a serial link's recording), as the station and `ronny export
+    // --track` do; the in-process simulator's may run faster than real time.
+    DrivenPath(const mission::MissionTracker &tracker, bool speedChecked);
 
     // Every event of the recording, just after the tracker took it.
     void add(const recording::TimedEvent &event);

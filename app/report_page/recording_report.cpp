@@ -12,7 +12,9 @@ RecordingReport reportOfRecording(recording::RecordStream &stream, const std::st
     tracker.setJudgeInputs(inputs.judge);
     tracker.setSquaresDrivable(inputs.squaresDrivable);
     runscore::RunScorer scorer;
-    DrivenPath driven(tracker);
+    stream.readHeader();
+    const auto &header = stream.parser().header();
+    DrivenPath driven(tracker, header && header->crossedAWire());
     RecordingReport result;
     result.followed = mission::followRecording(stream, tracker, inputs.dialect,
                                                [&driven, &scorer](const recording::TimedEvent &event) {

@@ -6,6 +6,7 @@ ronny_app_library(station
     station_settings.hpp station_settings.cpp
     dock_arrangement.hpp dock_arrangement.cpp
     main_window.hpp main_window.cpp
+    mission_reports.hpp mission_reports.cpp
     command_line.hpp command_line.cpp
     bundled_maze.hpp bundled_maze.cpp
     gamepad_driving.hpp gamepad_driving.cpp

@@ -126,6 +126,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
         label->setText(text);
         label->setVisible(!text.isEmpty());
     });
+    missionReports_ = new MissionReports(session_, this, statusBar());
     buildDocks();
     buildMenus();
     setAcceptDrops(true);
@@ -299,6 +300,9 @@ void MainWindow::buildMenus()
     keep->setCheckable(true);
     connect(keep, &QAction::toggled, mapPanel_->keepMapBox(), &QCheckBox::setChecked);
     connect(mapPanel_->keepMapBox(), &QCheckBox::toggled, keep, &QAction::setChecked);
+
+    QMenu *mission = menuBar()->addMenu(tr("M&ission"));
+    mission->addAction(tr("Mission &report"), missionReports_, &MissionReports::showReport);
 
     QMenu *drive = menuBar()->addMenu(tr("&Drive"));
     QAction *stop = drive->addAction(tr("&Stop"), teleop_, &widgets::TeleopController::stop);

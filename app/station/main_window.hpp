@@ -28,6 +28,7 @@
 #include "widgets/link_status_bar.hpp"
 #include "widgets/map_panel.hpp"
 #include "widgets/message_banner.hpp"
+#include "station/mission_reports.hpp"
 #include "widgets/mission_strip.hpp"
 #include "widgets/protocol_inspector.hpp"
 #include "widgets/replay_controls.hpp"
@@ -72,6 +73,8 @@ public:
     // What happened when: the live session's mission timeline, or a whole
     // replayed recording's (a click seeks the replay there).
     widgets::EventTimelineView *eventList() const { return eventList_; }
+    // The mission reports saved beside the recordings (Mission > Mission report).
+    MissionReports *missionReports() const { return missionReports_; }
     // The window of runs side by side, once the session list's Compare
     // runs opened it (nothing before).
     widgets::RunOverlay *runOverlay() const { return runOverlay_; }
@@ -157,6 +160,7 @@ private:
     widgets::RunOverlay *runOverlay_ = nullptr;
     widgets::MissionStrip *missionStrip_;
     widgets::EventTimelineView *eventList_;
+    MissionReports *missionReports_ = nullptr;
     widgets::BannerArea *banner_;
     widgets::MessageBanner *openFailure_;
     QToolBar *replayToolBar_ = nullptr;

@@ -23,6 +23,8 @@ ronny_app_library(widgets
     clock_text.hpp clock_text.cpp
     mission_texts.hpp mission_texts.cpp
     mission_strip.hpp mission_strip.cpp
+    mission_report.hpp mission_report.cpp
+    mission_report_window.hpp mission_report_window.cpp
     event_timeline_view.hpp event_timeline_view.cpp
     replay_seek_bar.hpp replay_seek_bar.cpp
     replay_controls.hpp replay_controls.cpp

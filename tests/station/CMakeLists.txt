@@ -33,6 +33,7 @@ ronny_station_tests(station SERIAL
     live_and_replay_views_test.cpp
     sim_mission_test.cpp
     mission_panel_test.cpp
+    mission_report_test.cpp
     robot_marker_test.cpp
     replay_round_trip_test.cpp
     recording_failure_test.cpp
