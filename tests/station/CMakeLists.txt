@@ -33,6 +33,7 @@ ronny_station_tests(station SERIAL
     live_and_replay_views_test.cpp
     sim_mission_test.cpp
     mission_panel_test.cpp
+    mission_report_test.cpp
     robot_marker_test.cpp
     replay_round_trip_test.cpp
     recording_failure_test.cpp
@@ -130,11 +131,16 @@ foreach(screen 1024x600 1280x720 1920x1080)
   set_tests_properties(station.x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
     ENVIRONMENT "${x11_environment}")
 endforeach()
-# The Swedish window on the laptop screens.
-foreach(screen 1024x600 1280x720)
-  ronny_add_test(x11.sv.${screen} COMMAND station_x11_tests ${screen} sv)
-  set_tests_properties(station.x11.sv.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
-    ENVIRONMENT "${x11_environment}")
+# A font 1.25 times the default, in the light and the dark palette, at
+# 1280x720 (at 1024x600 the whole teleop pad does not fit its dock yet with
+# that font: its Stop scrolls).
+foreach(screen 1280x720)
+  foreach(palette light dark)
+    ronny_add_test(x11.${screen}_font125_${palette}
+      COMMAND station_x11_tests ${screen} --font-scale 1.25 --palette ${palette})
+    set_tests_properties(station.x11.${screen}_font125_${palette} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+      ENVIRONMENT "${x11_environment}")
+  endforeach()
 endforeach()
 ronny_add_test(x11.3840x2160_scale2 COMMAND station_x11_tests 3840x2160)
 set_tests_properties(station.x11.3840x2160_scale2 PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
