@@ -396,6 +396,30 @@ Protokolltabell: %4 meddelanden</translation>
         <source>Hold %1 and push the left stick to drive; %2 stops</source>
         <translation>Håll %1 och för vänster spak för att köra; %2 stoppar</translation>
     </message>
+    <message>
+        <source>Gamepad: hold %1</source>
+        <translation>Handkontroll: håll %1</translation>
+    </message>
+    <message>
+        <source>the dead-man: the stick drives only while it is held; letting go stops</source>
+        <translation>dödmansgreppet: spaken kör bara medan den hålls; att släppa stoppar</translation>
+    </message>
+    <message>
+        <source>Gamepad: the left stick</source>
+        <translation>Handkontroll: vänster spak</translation>
+    </message>
+    <message>
+        <source>drive forward, backward, rotate left or right (with the dead-man held, after the stick has been at rest)</source>
+        <translation>kör framåt, bakåt, rotera vänster eller höger (med dödmansgreppet hållet, efter att spaken varit i vila)</translation>
+    </message>
+    <message>
+        <source>Gamepad: %1</source>
+        <translation>Handkontroll: %1</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
 </context>
 <context>
     <name>Gamepads</name>
@@ -505,16 +529,16 @@ Protokolltabell: %4 meddelanden</translation>
         <translation>avsluta</translation>
     </message>
     <message>
-        <source>Keys</source>
-        <translation>Tangenter</translation>
-    </message>
-    <message>
         <source>Action</source>
         <translation>Åtgärd</translation>
     </message>
     <message>
         <source>Close</source>
         <translation>Stäng</translation>
+    </message>
+    <message>
+        <source>Keys and buttons</source>
+        <translation>Tangenter och knappar</translation>
     </message>
 </context>
 <context>
@@ -777,6 +801,14 @@ Protokolltabell: %4 meddelanden</translation>
         <source>%1 Choose another port, maze or recording (File &gt; Open recording...).</source>
         <translation>%1 Välj en annan port, labyrint eller inspelning (Arkiv &gt; Öppna inspelning...).</translation>
     </message>
+    <message>
+        <source>M&amp;ission</source>
+        <translation>&amp;Uppdrag</translation>
+    </message>
+    <message>
+        <source>Mission &amp;report</source>
+        <translation>Uppdrags&amp;rapport</translation>
+    </message>
 </context>
 <context>
     <name>MapPanel</name>
@@ -956,6 +988,55 @@ Protokolltabell: %4 meddelanden</translation>
     <message>
         <source>manual</source>
         <translation>manuellt</translation>
+    </message>
+</context>
+<context>
+    <name>MissionReportWindow</name>
+    <message>
+        <source>Mission report</source>
+        <translation>Uppdragsrapport</translation>
+    </message>
+    <message>
+        <source>Saved: %1</source>
+        <translation>Sparad: %1</translation>
+    </message>
+    <message>
+        <source>Problem: %1</source>
+        <translation>Problem: %1</translation>
+    </message>
+    <message>
+        <source>No report could be drawn.</source>
+        <translation>Ingen rapport kunde ritas.</translation>
+    </message>
+</context>
+<context>
+    <name>MissionReporter</name>
+    <message>
+        <source>%1 cannot be read</source>
+        <translation>%1 kan inte läsas</translation>
+    </message>
+    <message>
+        <source>%1 is not a readable recording</source>
+        <translation>%1 är ingen läsbar inspelning</translation>
+    </message>
+</context>
+<context>
+    <name>MissionReports</name>
+    <message>
+        <source>No mission report: nothing is recorded or replayed.</source>
+        <translation>Ingen uppdragsrapport: inget spelas in eller upp.</translation>
+    </message>
+    <message>
+        <source>Making the mission report of %1...</source>
+        <translation>Gör uppdragsrapporten för %1...</translation>
+    </message>
+    <message>
+        <source>Mission report: %1</source>
+        <translation>Uppdragsrapport: %1</translation>
+    </message>
+    <message>
+        <source>Mission report (%1) saved: %2</source>
+        <translation>Uppdragsrapporten (%1) sparad: %2</translation>
     </message>
 </context>
 <context>
