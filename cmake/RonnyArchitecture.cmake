@@ -49,8 +49,9 @@ ronny_may_link(ronny                   ronny::protocol_cpp ronny::recording ronn
                                        ronny::version)
 # firmware/core: C99, nothing but the protocol library and each other
 ronny_may_link(ronny::fw_bus           ronny::protocol)
-ronny_may_link(ronny::fw_control       ronny::fw_bus ronny::protocol)
-ronny_may_link(ronny::fw_sensor        ronny::fw_bus ronny::protocol)
+ronny_may_link(ronny::fw_calibration   ronny::fw_bus ronny::protocol)
+ronny_may_link(ronny::fw_control       ronny::fw_calibration ronny::fw_bus ronny::protocol)
+ronny_may_link(ronny::fw_sensor        ronny::fw_calibration ronny::fw_bus ronny::protocol)
 ronny_may_link(ronny::fw_comm          ronny::fw_bus ronny::protocol)
 ronny_may_link(ronny::ir_polynomial    ronny::protocol m)
 ronny_may_link(ronny::ir_table_generator ronny::ir_polynomial m)
@@ -59,7 +60,7 @@ ronny_may_link(ronny::sim_maze)
 ronny_may_link(ronny::sim_world        ronny::sim_maze ronny::fw_sensor ronny::ir_polynomial ronny::protocol
                                        ronny::mission_score nlohmann_json::nlohmann_json)
 ronny_may_link(ronny::sim              ronny::sim_world ronny::fw_control ronny::fw_sensor ronny::fw_comm
-                                       ronny::fw_bus ronny::protocol)
+                                       ronny::fw_calibration ronny::fw_bus ronny::protocol)
 # firmware/emu: simavr (GPL-3) only here, in a program nothing links
 ronny_may_link(ronny::emu_bus)
 ronny_may_link(ronny::emu              ronny::emu_bus ronny::sim_world PkgConfig::SIMAVR)

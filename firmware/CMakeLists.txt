@@ -15,6 +15,7 @@ set(CMAKE_UNITY_BUILD OFF)
 # "sim/maze.hpp", "emu/chip.hpp".
 set(RONNY_FIRMWARE_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(core/bus)
+add_subdirectory(core/calibration)
 add_subdirectory(core/control)
 add_subdirectory(core/sensor)
 add_subdirectory(core/comm)

@@ -30,6 +30,7 @@ ReplayMark::Kind markKindOf(mission::EventKind kind)
     case EventKind::SuppliesPickedUp:
     case EventKind::SuppliesDropped:
     case EventKind::ImplausibleReadings:
+    case EventKind::Calibration:
     case EventKind::MissionEnd: return ReplayMark::Kind::Mission;
     case EventKind::GoalFound: return ReplayMark::Kind::GoalFound;
     case EventKind::ModeAutonomous:

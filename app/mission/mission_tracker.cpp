@@ -139,6 +139,12 @@ void MissionTracker::applyReceived(uint64_t timeUs, const ronny::Message &messag
     case RONNY_MSG_IMPLAUSIBLE_READINGS:
         onImplausibleReadings(timeUs, ronny::as<RONNY_MSG_IMPLAUSIBLE_READINGS>(message).value);
         break;
+    case RONNY_MSG_CONTROL_CALIBRATION:
+        onCalibration(timeUs, RONNY_MODULE_CONTROL, ronny::as<RONNY_MSG_CONTROL_CALIBRATION>(message));
+        break;
+    case RONNY_MSG_SENSOR_CALIBRATION:
+        onCalibration(timeUs, RONNY_MODULE_SENSOR, ronny::as<RONNY_MSG_SENSOR_CALIBRATION>(message));
+        break;
     case RONNY_MSG_REGULATOR_SETTINGS: {
         const auto &fields = ronny::as<RONNY_MSG_REGULATOR_SETTINGS>(message);
         onRegulator({fields.kp, fields.kd, fields.trim});
@@ -159,6 +165,25 @@ void MissionTracker::onImplausibleReadings(uint64_t timeUs, int sensors)
             names += std::string(names.empty() ? "" : ", ") + ronny_ir_sensor_name(i);
     }
     addEvent(timeUs, EventKind::ImplausibleReadings, "implausible IR readings, not used: " + names);
+}
+
+// A unit's calibration read-back (0x39, 0x71; docs/protocol.md): the block
+// blank or damaged (the unit runs on its defaults; said at power-on with
+// field 0), or a write it refused or could not store. An ok read-back is
+// no event: a request lists every field.
+void MissionTracker::onCalibration(uint64_t timeUs, ronny_module unit, const CalibrationFields &fields)
+{
+    const std::string who = std::string(ronny_module_name(unit)) + " unit calibration";
+    const std::string field = calibrationFieldName(unit, fields.field);
+    const auto status = static_cast<ronny_calibration_status>(fields.status);
+    if (status == RONNY_CALIBRATION_REJECTED || status == RONNY_CALIBRATION_WRITE_FAILED) {
+        addEvent(timeUs, EventKind::Calibration,
+                 who + ": " + field + (status == RONNY_CALIBRATION_REJECTED ? " rejected (out of range)" : " not stored (EEPROM)") +
+                     ", in use " + std::to_string(fields.value));
+    } else if (status != RONNY_CALIBRATION_OK && fields.field == RONNY_CALIBRATION_BLOCK_FIELD) {
+        addEvent(timeUs, EventKind::Calibration,
+                 who + " " + ronny_calibration_status_name(static_cast<unsigned>(status)) + ", using the defaults");
+    }
 }
 
 void MissionTracker::noteSuspect(uint64_t timeUs, const std::string &reason)

@@ -192,6 +192,7 @@ private:
     void onTape(uint64_t timeUs);
     void onRegulator(const RegulatorSettings &settings);
     void onImplausibleReadings(uint64_t timeUs, int sensors);
+    void onCalibration(uint64_t timeUs, ronny_module unit, const CalibrationFields &fields);
     void decideCrossings(bool final);
     Mission *running();
     void addEvent(uint64_t timeUs, EventKind kind, std::string text, Phase phase = Phase::IDLE);

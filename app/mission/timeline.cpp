@@ -18,6 +18,7 @@ const char *eventKindName(EventKind kind)
     case EventKind::LinkBack: return "link_back";
     case EventKind::Collision: return "collision";
     case EventKind::ImplausibleReadings: return "implausible_readings";
+    case EventKind::Calibration: return "calibration";
     case EventKind::SuspectFrames: return "suspect_frames";
     case EventKind::DecoderErrors: return "decoder_errors";
     case EventKind::Damage: return "damage";

@@ -31,6 +31,7 @@ enum class EventKind : uint8_t {
     LinkBack,
     Collision,       // the robot stopped against a wall (aborted_collision)
     ImplausibleReadings, // 0x38: IR readings the robot could not use, by sensor
+    Calibration,     // 0x39 / 0x71: a unit's calibration blank or damaged (defaults in use), a write refused
     SuspectFrames,   // frames no robot can send (the plausibility check)
     DecoderErrors,   // bytes that were no frame
     Damage           // a recording's damaged bytes

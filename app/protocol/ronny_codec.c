@@ -15,6 +15,8 @@ int ronny_message_valid(const ronny_message *message)
         return ronny_phase_valid(message->u.mission_phase.phase) &&
                ronny_coordinate_valid(message->u.mission_phase.x) &&
                ronny_coordinate_valid(message->u.mission_phase.y);
+    if (info->payload == RONNY_PAYLOAD_CALIBRATION)
+        return ronny_calibration_status_valid(message->u.calibration.status);
     return 1;
 }
 
@@ -69,6 +71,16 @@ static void put_payload(const ronny_message *message, uint8_t payload, uint8_t *
         out[0] = message->u.mission_phase.phase;
         out[1] = message->u.mission_phase.x;
         out[2] = message->u.mission_phase.y;
+        break;
+    case RONNY_PAYLOAD_CALIBRATION_WRITE:
+        out[0] = message->u.calibration_write.field;
+        put_u16((uint16_t)message->u.calibration_write.value, out + 1);
+        break;
+    case RONNY_PAYLOAD_CALIBRATION:
+        out[0] = message->u.calibration.status;
+        out[1] = message->u.calibration.version;
+        out[2] = message->u.calibration.field;
+        put_u16((uint16_t)message->u.calibration.value, out + 3);
         break;
     default: /* RONNY_PAYLOAD_NONE */
         break;

@@ -45,6 +45,18 @@ void readFields(MissionPhaseFields &f, const ronny_message &m)
     f.x = m.u.mission_phase.x;
     f.y = m.u.mission_phase.y;
 }
+void readFields(CalibrationWriteFields &f, const ronny_message &m)
+{
+    f.field = m.u.calibration_write.field;
+    f.value = m.u.calibration_write.value;
+}
+void readFields(CalibrationFields &f, const ronny_message &m)
+{
+    f.status = m.u.calibration.status;
+    f.version = m.u.calibration.version;
+    f.field = m.u.calibration.field;
+    f.value = m.u.calibration.value;
+}
 
 // Writing narrows ints to the wire's widths; encode() rejects values that do
 // not fit before they get here.
@@ -96,6 +108,18 @@ void writeFields(const MissionPhaseFields &f, ronny_message &m)
     m.u.mission_phase.x = static_cast<uint8_t>(f.x);
     m.u.mission_phase.y = static_cast<uint8_t>(f.y);
 }
+void writeFields(const CalibrationWriteFields &f, ronny_message &m)
+{
+    m.u.calibration_write.field = static_cast<uint8_t>(f.field);
+    m.u.calibration_write.value = static_cast<int16_t>(f.value);
+}
+void writeFields(const CalibrationFields &f, ronny_message &m)
+{
+    m.u.calibration.status = static_cast<uint8_t>(f.status);
+    m.u.calibration.version = static_cast<uint8_t>(f.version);
+    m.u.calibration.field = static_cast<uint8_t>(f.field);
+    m.u.calibration.value = static_cast<int16_t>(f.value);
+}
 
 bool inRange(int value, int low, int high) { return value >= low && value <= high; }
 
@@ -124,6 +148,15 @@ bool fitsWire(const BusHealth &f)
 bool fitsWire(const MissionPhaseFields &f)
 {
     return inRange(f.phase, 0, RONNY_MISSION_PHASE_COUNT - 1) && inRange(f.x, 0, 255) && inRange(f.y, 0, 255);
+}
+bool fitsWire(const CalibrationWriteFields &f)
+{
+    return inRange(f.field, 0, 255) && inRange(f.value, -32768, 32767);
+}
+bool fitsWire(const CalibrationFields &f)
+{
+    return inRange(f.status, 0, RONNY_CALIBRATION_STATUS_COUNT - 1) && inRange(f.version, 0, 255) &&
+           inRange(f.field, 0, 255) && inRange(f.value, -32768, 32767);
 }
 
 void collectEvent(void *context, const ronny_event *event)
@@ -246,6 +279,38 @@ std::string hexByte(uint8_t byte)
     text += digits[byte >> 4];
     text += digits[byte & 15];
     return text;
+}
+
+ronny_module calibrationUnitOf(ronny_msg_id id)
+{
+    const ronny_message_info *info = ronny_info(id);
+    if (!info || (info->payload != RONNY_PAYLOAD_CALIBRATION && info->payload != RONNY_PAYLOAD_CALIBRATION_WRITE &&
+                  id != RONNY_MSG_REQUEST_CONTROL_CALIBRATION && id != RONNY_MSG_REQUEST_SENSOR_CALIBRATION))
+        return RONNY_MODULE_PC;
+    return static_cast<ronny_module>(info->from == RONNY_MODULE_PC ? info->to : info->from);
+}
+
+std::string calibrationFieldName(ronny_module unit, int field)
+{
+    if (field < 0)
+        return "?";
+    const auto index = static_cast<unsigned>(field);
+    if (unit == RONNY_MODULE_CONTROL)
+        return ronny_control_calibration_field_name(index);
+    if (unit == RONNY_MODULE_SENSOR)
+        return ronny_sensor_calibration_field_name(index);
+    return "?";
+}
+
+int calibrationFieldByName(ronny_module unit, const std::string &name)
+{
+    const unsigned count = unit == RONNY_MODULE_CONTROL ? RONNY_CONTROL_CAL_COUNT
+                           : unit == RONNY_MODULE_SENSOR ? RONNY_SENSOR_CAL_COUNT
+                                                         : 0u;
+    for (unsigned field = 0; field <= count && unit != RONNY_MODULE_PC; ++field)
+        if (calibrationFieldName(unit, static_cast<int>(field)) == name)
+            return static_cast<int>(field);
+    return -1;
 }
 
 } // namespace ronny

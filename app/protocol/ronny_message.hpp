@@ -58,6 +58,16 @@ struct MissionPhaseFields {
     int x = 0;     // the square the robot is in
     int y = 0;
 };
+struct CalibrationWriteFields {
+    int field = 0; // RONNY_CONTROL_CAL_* or RONNY_SENSOR_CAL_* (by the message), 0: the block
+    int value = 0; // int16
+};
+struct CalibrationFields {
+    int status = 0;  // ronny_calibration_status
+    int version = 0; // the block's layout version as stored
+    int field = 0;   // as in CalibrationWriteFields
+    int value = 0;   // int16: the value in use (field 0: the number of fields)
+};
 
 namespace detail {
 template <ronny_payload P> struct FieldsOfPayload;
@@ -72,6 +82,8 @@ template <> struct FieldsOfPayload<RONNY_PAYLOAD_BUS_ERROR> { using type = BusEr
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_REGULATOR> { using type = RegulatorValues; };
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_BUS_HEALTH> { using type = BusHealth; };
 template <> struct FieldsOfPayload<RONNY_PAYLOAD_MISSION_PHASE> { using type = MissionPhaseFields; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_CALIBRATION_WRITE> { using type = CalibrationWriteFields; };
+template <> struct FieldsOfPayload<RONNY_PAYLOAD_CALIBRATION> { using type = CalibrationFields; };
 
 template <ronny_msg_id Id> struct PayloadOf;
 #define RONNY_X_PAYLOAD_OF(ident, fn, header, name, from, to, payload, cast) \
@@ -141,6 +153,16 @@ Event eventFromC(const ronny_event &event);
 
 // "0x4f"
 std::string hexByte(uint8_t byte);
+
+// The unit whose calibration a calibration message (0x39, 0xCD, 0xCE, 0x71,
+// 0xD2, 0xD3) writes, asks for or reports: RONNY_MODULE_CONTROL or
+// RONNY_MODULE_SENSOR; RONNY_MODULE_PC for any other message.
+ronny_module calibrationUnitOf(ronny_msg_id id);
+// The name of a calibration field of that unit ("motor_trim", "block" for
+// 0), "?" when the unit has no such field.
+std::string calibrationFieldName(ronny_module unit, int field);
+// The field of that unit with this name; -1 when there is none.
+int calibrationFieldByName(ronny_module unit, const std::string &name);
 
 } // namespace ronny
 

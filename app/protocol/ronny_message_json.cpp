@@ -54,6 +54,31 @@ void putFields(ordered &j, const MissionPhaseFields &f)
     j["x"] = f.x;
     j["y"] = f.y;
 }
+// The calibration read-back's status by its name; the field's name comes
+// with the message (putUnitFieldName below), since it depends on the unit.
+void putFields(ordered &j, const CalibrationWriteFields &f)
+{
+    j["field"] = f.field;
+    j["value"] = f.value;
+}
+void putFields(ordered &j, const CalibrationFields &f)
+{
+    j["status"] = ronny_calibration_status_name(static_cast<unsigned>(f.status));
+    j["version"] = f.version;
+    j["field"] = f.field;
+    j["value"] = f.value;
+}
+
+// A calibration field by its name in its unit's list; a byte the unit has no
+// name for stays a number (the decoder shows what came, it does not judge).
+template <typename M> void putUnitFieldName(ordered &j, const M &m)
+{
+    if constexpr (std::is_base_of_v<CalibrationWriteFields, M> || std::is_base_of_v<CalibrationFields, M>) {
+        const std::string name = calibrationFieldName(calibrationUnitOf(M::id), m.field);
+        if (name != "?")
+            j["field"] = name;
+    }
+}
 
 // An integer field within [low, high]; accepts "0x.." strings too, since
 // headers are written that way.
@@ -155,6 +180,50 @@ void getFields(const nlohmann::json &j, MissionPhaseFields &f)
     f.y = getInt(j, "y", 0, RONNY_MAP_MAX_COORDINATE);
 }
 
+// A calibration status by its name ("ok") or its number.
+int getCalibrationStatus(const nlohmann::json &j)
+{
+    auto it = j.find("status");
+    if (it != j.end() && it->is_string()) {
+        const std::string name = it->get<std::string>();
+        for (unsigned status = 0; status < RONNY_CALIBRATION_STATUS_COUNT; ++status)
+            if (name == ronny_calibration_status_name(status))
+                return static_cast<int>(status);
+        throw std::invalid_argument("field \"status\" = \"" + name + "\" is not a calibration status");
+    }
+    return getInt(j, "status", 0, RONNY_CALIBRATION_STATUS_COUNT - 1);
+}
+
+// A calibration field by its name in the unit's list, or a number 0..255.
+int getCalibrationField(const nlohmann::json &j, ronny_module unit)
+{
+    auto it = j.find("field");
+    if (it != j.end() && it->is_string()) {
+        const std::string name = it->get<std::string>();
+        const int field = calibrationFieldByName(unit, name);
+        if (field < 0)
+            throw std::invalid_argument("field \"field\" = \"" + name + "\" is not a calibration field of the " +
+                                        ronny_module_name(unit) + " unit");
+        return field;
+    }
+    return getInt(j, "field", 0, 255);
+}
+
+template <typename M> void getFieldsOf(const nlohmann::json &j, M &m)
+{
+    if constexpr (std::is_base_of_v<CalibrationWriteFields, M>) {
+        m.field = getCalibrationField(j, calibrationUnitOf(M::id));
+        m.value = getInt(j, "value", -32768, 32767);
+    } else if constexpr (std::is_base_of_v<CalibrationFields, M>) {
+        m.status = getCalibrationStatus(j);
+        m.version = getInt(j, "version", 0, 255);
+        m.field = getCalibrationField(j, calibrationUnitOf(M::id));
+        m.value = getInt(j, "value", -32768, 32767);
+    } else {
+        getFields(j, m);
+    }
+}
+
 // The table entry called `name` that the dialect decodes (the "odometry" of
 // the standard dialect and of the 2015 dialect are different entries).
 ronny_msg_id idForName(const std::string &name, ronny_dialect dialect)
@@ -183,8 +252,10 @@ ordered fieldsToJson(const Message &message)
     j["type"] = nameOf(message);
     std::visit(
         [&j](const auto &m) {
-            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+            if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>) {
                 putFields(j, m);
+                putUnitFieldName(j, m);
+            }
         },
         message);
     return j;
@@ -237,7 +308,7 @@ Message fromJson(const nlohmann::json &object, ronny_dialect dialect)
     std::visit(
         [&object](auto &m) {
             if constexpr (!std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
-                getFields(object, m);
+                getFieldsOf(object, m);
         },
         message);
     return message;

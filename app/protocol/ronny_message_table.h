@@ -33,7 +33,9 @@
     X(BUS_ERROR, 3)     /* 'E', 'L', unknown bus header (2015 dialect) */   \
     X(REGULATOR, 3)     /* KP byte, KD byte (units of 32), signed trim */      \
     X(BUS_HEALTH, 8)    /* four uint16 counters, big-endian */                 \
-    X(MISSION_PHASE, 3) /* phase (RONNY_MISSION_PHASES), x, y: its square */
+    X(MISSION_PHASE, 3) /* phase (RONNY_MISSION_PHASES), x, y: its square */  \
+    X(CALIBRATION_WRITE, 3) /* field, int16 value (big-endian) */              \
+    X(CALIBRATION, 5)   /* status, block version, field, int16 value */
 
 /* Messages understood in every dialect. */
 #define RONNY_MESSAGES_COMMON(X)                                                                     \
@@ -65,9 +67,13 @@
  * settings and the PC's request for them, the comm unit's bus health, the
  * PC's stop (manual mode brakes at once instead of waiting for the
  * dead-man; the 2015 robot had none), the control unit's mission phase
- * and the PC's request for it (the 2015 PC could only guess the phase), and
+ * and the PC's request for it (the 2015 PC could only guess the phase),
  * the control unit's report of IR readings it could not use (BYTE: bit i
- * for sensor i in 0x40 order; firmware/core/control/control_readings.h).
+ * for sensor i in 0x40 order; firmware/core/control/control_readings.h),
+ * and the calibration stored on the control and the sensor unit: for each
+ * unit a write (one field, or field 0: the whole block back to the
+ * defaults), a request, and the unit's read-back (RONNY_CALIBRATION_* below;
+ * docs/protocol.md, docs/firmware.md#calibration-block).
  */
 #define RONNY_MESSAGES_STANDARD(X)                                                                   \
     X(ODOMETRY, odometry, 0x41, "odometry", SENSOR, CONTROL, ODOMETRY, BROADCAST)                    \
@@ -77,7 +83,13 @@
     X(STOP, stop, 0xCB, "stop", PC, CONTROL, NONE, DIRECT)                                           \
     X(MISSION_PHASE, mission_phase, 0x37, "mission_phase", CONTROL, PC, MISSION_PHASE, DIRECT)       \
     X(REQUEST_MISSION_PHASE, request_mission_phase, 0xCC, "request_mission_phase", PC, CONTROL, NONE, DIRECT) \
-    X(IMPLAUSIBLE_READINGS, implausible_readings, 0x38, "implausible_readings", CONTROL, PC, BYTE, DIRECT)
+    X(IMPLAUSIBLE_READINGS, implausible_readings, 0x38, "implausible_readings", CONTROL, PC, BYTE, DIRECT) \
+    X(WRITE_CONTROL_CALIBRATION, write_control_calibration, 0xCD, "write_control_calibration", PC, CONTROL, CALIBRATION_WRITE, DIRECT) \
+    X(REQUEST_CONTROL_CALIBRATION, request_control_calibration, 0xCE, "request_control_calibration", PC, CONTROL, NONE, DIRECT) \
+    X(CONTROL_CALIBRATION, control_calibration, 0x39, "control_calibration", CONTROL, PC, CALIBRATION, DIRECT) \
+    X(WRITE_SENSOR_CALIBRATION, write_sensor_calibration, 0xD2, "write_sensor_calibration", PC, SENSOR, CALIBRATION_WRITE, DIRECT) \
+    X(REQUEST_SENSOR_CALIBRATION, request_sensor_calibration, 0xD3, "request_sensor_calibration", PC, SENSOR, NONE, DIRECT) \
+    X(SENSOR_CALIBRATION, sensor_calibration, 0x71, "sensor_calibration", SENSOR, PC, CALIBRATION, DIRECT)
 
 /*
  * Messages as the original 2015 firmware really sent them to the PC.
@@ -121,6 +133,63 @@
     X(ABORTED_COLLISION, 10, "aborted_collision") /* stalled against a wall ahead */      \
     X(ABORTED_STALL, 11, "aborted_stall")    /* wheels driven but not turning */         \
     X(MANUAL, 12, "manual")                  /* the switch says manual */
+
+/*
+ * The calibration block's state in a read-back (control_calibration 0x39,
+ * sensor_calibration 0x71): X(IDENT, VALUE, NAME), VALUE the status byte
+ * (0, 1, 2, ... in this order). With BLANK, DAMAGED and UNKNOWN_VERSION the
+ * unit runs on its defaults (the compile-time values of the firmware) and
+ * the value is the default in use; after a write the status says what the
+ * unit read back from its EEPROM.
+ */
+#define RONNY_CALIBRATION_STATUSES(X)                                                     \
+    X(OK, 0, "ok")                       /* a valid block of this version, in use */    \
+    X(BLANK, 1, "blank")                 /* erased EEPROM (all 0xFF): defaults */       \
+    X(DAMAGED, 2, "damaged")             /* wrong CRC or field count: defaults */      \
+    X(UNKNOWN_VERSION, 3, "unknown_version") /* another layout version: defaults */     \
+    X(REJECTED, 4, "rejected")           /* unknown field or value out of range: */     \
+                                         /* nothing written, the value in use */        \
+    X(WRITE_FAILED, 5, "write_failed")   /* the EEPROM read back other bytes */
+
+/*
+ * The fields of each unit's calibration block: X(IDENT, ID, NAME, DEFAULT
+ * meaning), ID the field byte of the messages (1, 2, ... in this order; 0
+ * is the block itself: its read-back carries the number of fields, and a
+ * write of field 0 with value 0 writes the whole block with the defaults).
+ * The defaults and the accepted ranges are the firmware's
+ * (firmware/core/control/control_calibration.c,
+ * firmware/core/sensor/sensor_calibration.c; docs/firmware.md).
+ */
+#define RONNY_CALIBRATION_BLOCK_FIELD 0u
+
+/* Control unit (0xCD, 0xCE, 0x39). */
+#define RONNY_CONTROL_CALIBRATION_FIELDS(X)                                                       \
+    X(ROTATION_UNITS_PER_DEGREE, 1, "rotation_units_per_degree") /* 0x41 units per true deg, 1/256 */ \
+    X(BRAKE_MM_PER_100_PWM, 2, "brake_mm_per_100_pwm")   /* braking distance per 100 PWM, mm */ \
+    X(BRAKE_LEAD_MM, 3, "brake_lead_mm")                 /* added to it, mm */                   \
+    X(ROTATE_BRAKE_DEG_PER_100_PWM, 4, "rotate_brake_deg_per_100_pwm") /* turn coast, deg */   \
+    X(ARC_LAG_MM, 5, "arc_lag_mm")                       /* the wheels' lag on an arc, mm */     \
+    X(MOTOR_TRIM, 6, "motor_trim")                       /* power-on trim, + speeds up left */   \
+    X(START_PRESSED_LEVEL, 7, "start_pressed_level")     /* PD0 level of a press: 0 or 1 */
+
+/* Sensor unit (0xD2, 0xD3, 0x71). IR offset: ADC counts added to the
+ * reading before the curve; IR scale: the reading's factor in 1/1024,
+ * applied first. */
+#define RONNY_SENSOR_CALIBRATION_FIELDS(X)                                                      \
+    X(DISTANCE_PER_TICK, 1, "distance_per_tick")         /* centre travel per tick, 1/256 mm */ \
+    X(RIGHT_FRONT_ON_ADC3, 2, "right_front_on_adc3")     /* 0: ADC2 right front, 1: reverse */ \
+    X(ENCODERS_CROSSED, 3, "encoders_crossed")           /* 1: WHEEL_ENC_L on the right wheel */\
+    X(TAPE_THRESHOLD, 4, "tape_threshold")               /* floor->5 V share, 1/256 */           \
+    X(IR_LEFT_REAR_OFFSET, 5, "ir_left_rear_offset")                                            \
+    X(IR_LEFT_REAR_SCALE, 6, "ir_left_rear_scale")                                              \
+    X(IR_LEFT_FRONT_OFFSET, 7, "ir_left_front_offset")                                          \
+    X(IR_LEFT_FRONT_SCALE, 8, "ir_left_front_scale")                                            \
+    X(IR_RIGHT_FRONT_OFFSET, 9, "ir_right_front_offset")                                       \
+    X(IR_RIGHT_FRONT_SCALE, 10, "ir_right_front_scale")                                         \
+    X(IR_RIGHT_REAR_OFFSET, 11, "ir_right_rear_offset")                                         \
+    X(IR_RIGHT_REAR_SCALE, 12, "ir_right_rear_scale")                                           \
+    X(IR_FRONT_OFFSET, 13, "ir_front_offset")                                                   \
+    X(IR_FRONT_SCALE, 14, "ir_front_scale")
 
 /* Every entry, each once: for ids, names and pack functions. */
 #define RONNY_MESSAGES_ALL(X)  \

@@ -43,3 +43,34 @@ const char *ronny_mission_phase_name(unsigned phase)
     };
     return phase < RONNY_MISSION_PHASE_COUNT ? names[phase] : "?";
 }
+
+const char *ronny_calibration_status_name(unsigned status)
+{
+    static const char *const names[RONNY_CALIBRATION_STATUS_COUNT] = {
+#define RONNY_X_CAL_STATUS_NAME(ident, value, name) name,
+        RONNY_CALIBRATION_STATUSES(RONNY_X_CAL_STATUS_NAME)
+#undef RONNY_X_CAL_STATUS_NAME
+    };
+    return status < RONNY_CALIBRATION_STATUS_COUNT ? names[status] : "?";
+}
+
+/* Field 0 is the block; the lists' fields are 1, 2, ... (ronny_table.c checks). */
+const char *ronny_control_calibration_field_name(unsigned field)
+{
+    static const char *const names[RONNY_CONTROL_CAL_COUNT + 1u] = {
+        "block",
+#define RONNY_X_CAL_FIELD_NAME(ident, id, name) name,
+        RONNY_CONTROL_CALIBRATION_FIELDS(RONNY_X_CAL_FIELD_NAME)
+    };
+    return field <= RONNY_CONTROL_CAL_COUNT ? names[field] : "?";
+}
+
+const char *ronny_sensor_calibration_field_name(unsigned field)
+{
+    static const char *const names[RONNY_SENSOR_CAL_COUNT + 1u] = {
+        "block",
+        RONNY_SENSOR_CALIBRATION_FIELDS(RONNY_X_CAL_FIELD_NAME)
+#undef RONNY_X_CAL_FIELD_NAME
+    };
+    return field <= RONNY_SENSOR_CAL_COUNT ? names[field] : "?";
+}

@@ -29,6 +29,14 @@
     m.u.mission_phase.phase = phase;  \
     m.u.mission_phase.x = x;          \
     m.u.mission_phase.y = y;
+#define RONNY_FILL_CALIBRATION_WRITE      \
+    m.u.calibration_write.field = field;  \
+    m.u.calibration_write.value = value;
+#define RONNY_FILL_CALIBRATION            \
+    m.u.calibration.status = status;      \
+    m.u.calibration.version = version;    \
+    m.u.calibration.field = field;        \
+    m.u.calibration.value = value;
 
 #define RONNY_X_PACK_DEF(ident, fn, header, name, from, to, payload, cast)          \
     size_t ronny_pack_##fn(uint8_t *buf, size_t cap RONNY_PARAMS_##payload) \

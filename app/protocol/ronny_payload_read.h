@@ -34,13 +34,24 @@ static inline int ronny_phase_valid(uint8_t value)
     return value < RONNY_MISSION_PHASE_COUNT;
 }
 
+static inline int ronny_calibration_status_valid(uint8_t value)
+{
+    return value < RONNY_CALIBRATION_STATUS_COUNT;
+}
+
+static inline int16_t ronny_read_s16(const uint8_t *in)
+{
+    uint16_t raw = ronny_read_u16(in);
+    return raw < 0x8000u ? (int16_t)raw : (int16_t)((int32_t)raw - 65536);
+}
+
 /* The length of a frame of the payload shape, header included. */
 #define RONNY_FRAME_LEN(shape) (1u + RONNY_PAYLOAD_LEN_##shape)
 
 /* Reads the payload after the header into out->u; returns the frame's length
  * (header included), or 0 when the payload is out of range (a map coordinate
- * above RONNY_MAP_MAX_COORDINATE, an unknown mission phase, wrong marker
- * bytes). out->id is the
+ * above RONNY_MAP_MAX_COORDINATE, an unknown mission phase or calibration
+ * status, wrong marker bytes). out->id is the
  * caller's.
  *
  * Tests in the order of how often the robot sends each shape (sensor
@@ -109,6 +120,18 @@ static inline unsigned ronny_read_payload(uint8_t payload, const uint8_t *in, ro
                        ronny_coordinate_valid(in[2])
                    ? RONNY_FRAME_LEN(MISSION_PHASE)
                    : 0;
+    }
+    if (payload == RONNY_PAYLOAD_CALIBRATION_WRITE) {
+        out->u.calibration_write.field = in[0];
+        out->u.calibration_write.value = ronny_read_s16(in + 1);
+        return RONNY_FRAME_LEN(CALIBRATION_WRITE);
+    }
+    if (payload == RONNY_PAYLOAD_CALIBRATION) {
+        out->u.calibration.status = in[0];
+        out->u.calibration.version = in[1];
+        out->u.calibration.field = in[2];
+        out->u.calibration.value = ronny_read_s16(in + 3);
+        return ronny_calibration_status_valid(in[0]) ? RONNY_FRAME_LEN(CALIBRATION) : 0;
     }
     if (payload == RONNY_PAYLOAD_BUS_ERROR) {
         out->u.bus_header = in[2];

@@ -163,6 +163,40 @@ enum {
 /* The JSON / log name of a phase ("search"); "?" when out of range. */
 const char *ronny_mission_phase_name(unsigned phase);
 
+/* Statuses of the calibration read-backs (0x39, 0x71): RONNY_CALIBRATION_OK
+ * == 0, ... in the order of RONNY_CALIBRATION_STATUSES. */
+typedef enum {
+#define RONNY_X_CAL_STATUS_ENUM(ident, value, name) RONNY_CALIBRATION_##ident = value,
+    RONNY_CALIBRATION_STATUSES(RONNY_X_CAL_STATUS_ENUM)
+#undef RONNY_X_CAL_STATUS_ENUM
+        RONNY_CALIBRATION_STATUS_COUNT
+} ronny_calibration_status;
+
+/* The field bytes of each unit's calibration (RONNY_CONTROL_CAL_<IDENT>,
+ * RONNY_SENSOR_CAL_<IDENT>); *_COUNT is the number of fields, which is
+ * also the highest field byte (0 is the block). */
+typedef enum {
+#define RONNY_X_CONTROL_CAL_ENUM(ident, id, name) RONNY_CONTROL_CAL_##ident = id,
+    RONNY_CONTROL_CALIBRATION_FIELDS(RONNY_X_CONTROL_CAL_ENUM)
+#undef RONNY_X_CONTROL_CAL_ENUM
+        RONNY_CONTROL_CAL_END_
+} ronny_control_calibration_field;
+#define RONNY_CONTROL_CAL_COUNT ((unsigned)RONNY_CONTROL_CAL_END_ - 1u)
+
+typedef enum {
+#define RONNY_X_SENSOR_CAL_ENUM(ident, id, name) RONNY_SENSOR_CAL_##ident = id,
+    RONNY_SENSOR_CALIBRATION_FIELDS(RONNY_X_SENSOR_CAL_ENUM)
+#undef RONNY_X_SENSOR_CAL_ENUM
+        RONNY_SENSOR_CAL_END_
+} ronny_sensor_calibration_field;
+#define RONNY_SENSOR_CAL_COUNT ((unsigned)RONNY_SENSOR_CAL_END_ - 1u)
+
+/* Names for JSON and people: "ok", "rotation_units_per_degree", "block"
+ * for field 0; "?" when out of range. */
+const char *ronny_calibration_status_name(unsigned status);
+const char *ronny_control_calibration_field_name(unsigned field);
+const char *ronny_sensor_calibration_field_name(unsigned field);
+
 /* Distance values outside a sensor's range. */
 #define RONNY_IR_BELOW_RANGE 0u
 #define RONNY_IR_ABOVE_RANGE 65535u
@@ -203,11 +237,22 @@ typedef struct {
             uint8_t phase; /* ronny_mission_phase */
             uint8_t x, y;  /* the square the robot is in */
         } mission_phase; /* MISSION_PHASE */
+        struct {
+            uint8_t field; /* RONNY_*_CAL_*, or 0: the whole block */
+            int16_t value;
+        } calibration_write; /* CALIBRATION_WRITE */
+        struct {
+            uint8_t status;  /* ronny_calibration_status */
+            uint8_t version; /* the block's layout version as stored (0xFF: blank) */
+            uint8_t field;   /* RONNY_*_CAL_*, or 0: the block (value: field count) */
+            int16_t value;   /* the value in use */
+        } calibration; /* CALIBRATION */
     } u;
 } ronny_message;
 
 /* 1 when the message's fields are in range (a map coordinate at most 32,
- * a mission phase below RONNY_MISSION_PHASE_COUNT). */
+ * a mission phase below RONNY_MISSION_PHASE_COUNT, a calibration status
+ * below RONNY_CALIBRATION_STATUS_COUNT). */
 int ronny_message_valid(const ronny_message *message);
 
 /* Writes the frame of a message into buf. Returns the frame length, or 0 when
@@ -238,6 +283,8 @@ int ronny_unpack(ronny_dialect dialect, const uint8_t *frame, size_t length, ron
     , uint16_t arbitration_lost, uint16_t retries, uint16_t dropped_frames, \
         uint16_t uart_overruns
 #define RONNY_PARAMS_MISSION_PHASE , uint8_t phase, uint8_t x, uint8_t y
+#define RONNY_PARAMS_CALIBRATION_WRITE , uint8_t field, int16_t value
+#define RONNY_PARAMS_CALIBRATION , uint8_t status, uint8_t version, uint8_t field, int16_t value
 
 #define RONNY_X_PACK_DECL(ident, fn, header, name, from, to, payload, cast) \
     size_t ronny_pack_##fn(uint8_t *buf, size_t cap RONNY_PARAMS_##payload);

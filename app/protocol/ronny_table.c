@@ -22,6 +22,42 @@ RONNY_MESSAGES_ALL(RONNY_X_CHECK_ROW)
 RONNY_MISSION_PHASES(RONNY_X_CHECK_PHASE)
 #undef RONNY_X_CHECK_PHASE
 
+/* The same for the calibration statuses and for each unit's fields (1, 2,
+ * ...: field 0 is the block), so "below the count" is the rule and the
+ * names and the firmware's defaults are arrays. */
+enum {
+#define RONNY_X_CAL_STATUS_SLOT(ident, value, name) RONNY_CAL_STATUS_SLOT_##ident,
+    RONNY_CALIBRATION_STATUSES(RONNY_X_CAL_STATUS_SLOT)
+#undef RONNY_X_CAL_STATUS_SLOT
+        RONNY_CAL_STATUS_SLOT_END_
+};
+#define RONNY_X_CHECK_CAL_STATUS(ident, value, name) \
+    typedef char ronny_check_cal_status_##ident[(value) == RONNY_CAL_STATUS_SLOT_##ident ? 1 : -1];
+RONNY_CALIBRATION_STATUSES(RONNY_X_CHECK_CAL_STATUS)
+#undef RONNY_X_CHECK_CAL_STATUS
+
+enum {
+    RONNY_CONTROL_CAL_SLOT_BLOCK_,
+#define RONNY_X_CAL_SLOT(ident, id, name) RONNY_CONTROL_CAL_SLOT_##ident,
+    RONNY_CONTROL_CALIBRATION_FIELDS(RONNY_X_CAL_SLOT)
+#undef RONNY_X_CAL_SLOT
+};
+#define RONNY_X_CHECK_CAL_FIELD(ident, id, name) \
+    typedef char ronny_check_control_cal_##ident[(id) == RONNY_CONTROL_CAL_SLOT_##ident ? 1 : -1];
+RONNY_CONTROL_CALIBRATION_FIELDS(RONNY_X_CHECK_CAL_FIELD)
+#undef RONNY_X_CHECK_CAL_FIELD
+
+enum {
+    RONNY_SENSOR_CAL_SLOT_BLOCK_,
+#define RONNY_X_CAL_SLOT(ident, id, name) RONNY_SENSOR_CAL_SLOT_##ident,
+    RONNY_SENSOR_CALIBRATION_FIELDS(RONNY_X_CAL_SLOT)
+#undef RONNY_X_CAL_SLOT
+};
+#define RONNY_X_CHECK_CAL_FIELD(ident, id, name) \
+    typedef char ronny_check_sensor_cal_##ident[(id) == RONNY_SENSOR_CAL_SLOT_##ident ? 1 : -1];
+RONNY_SENSOR_CALIBRATION_FIELDS(RONNY_X_CHECK_CAL_FIELD)
+#undef RONNY_X_CHECK_CAL_FIELD
+
 static const ronny_message_info table[RONNY_MSG_COUNT] = {
 #define RONNY_X_INFO_ROW(ident, fn, header, name, from, to, payload, cast)                  \
     {header, RONNY_LEN_##ident, RONNY_MODULE_##from, RONNY_MODULE_##to, RONNY_PAYLOAD_##payload, \

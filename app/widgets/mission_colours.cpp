@@ -35,6 +35,7 @@ QColor eventColour(mission::EventKind kind)
     case EventKind::LinkBack: return kMissionOrange;
     case EventKind::Collision:
     case EventKind::ImplausibleReadings:
+    case EventKind::Calibration:
     case EventKind::DecoderErrors: return kMissionRed;
     case EventKind::SuspectFrames: return kMissionPink;
     case EventKind::Damage: return kMissionWine;

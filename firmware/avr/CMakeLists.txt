@@ -12,9 +12,10 @@
 # For a unit folder (firmware/avr/<unit>/CMakeLists.txt):
 # - Link nothing by hand: ronny_avr_image() links `ronny_avr_common`, the
 #   library of everything the units share: the protocol library, the bus
-#   layer (firmware/core/bus: addresses, queues, retry rule, byte ring) and
-#   the drivers in firmware/avr/common (twi.h, uart.h, avr_atomic.h,
-#   avr_flash.h). Its include directories come with it: app/ and firmware/,
+#   layer (firmware/core/bus: addresses, queues, retry rule, byte ring), the
+#   calibration block (firmware/core/calibration) and the drivers in
+#   firmware/avr/common (twi.h, uart.h, avr_atomic.h, avr_flash.h,
+#   avr_eeprom.h). Its include directories come with it: app/ and firmware/,
 #   from which every header is included by its path ("avr/common/twi.h",
 #   "avr/control/control_hardware.h", "core/bus/bus_queue.h"). The millisecond
 #   clock (clock.h) is the unit's own choice of timer: list
@@ -68,9 +69,12 @@ list(FILTER RONNY_PROTOCOL_C_SOURCES EXCLUDE REGEX "ronny_names\\.c$")
 
 # ---- ronny_avr_common: what every unit links ----------------------------------
 include(${RONNY_FIRMWARE_DIR}/core/bus/sources.cmake)
+include(${RONNY_FIRMWARE_DIR}/core/calibration/sources.cmake)
 add_library(ronny_avr_common STATIC
   ${RONNY_PROTOCOL_C_SOURCES}
   ${RONNY_FW_BUS_SOURCES}
+  ${RONNY_FW_CALIBRATION_SOURCES}
+  ${RONNY_AVR_COMMON_DIR}/avr_eeprom.c
   ${RONNY_AVR_COMMON_DIR}/twi.c
   ${RONNY_AVR_COMMON_DIR}/uart.c)
 # Headers are included by folder from app/ ("protocol/ronny_protocol.h") and

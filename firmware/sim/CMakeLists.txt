@@ -50,14 +50,15 @@ add_library(ronny_sim STATIC
     readings_2015.cpp
     simulation.cpp)
 target_link_libraries(ronny_sim
-    PUBLIC ronny_sim_world ronny_fw_control ronny_fw_sensor ronny_fw_comm ronny_fw_bus ronny_protocol)
+    PUBLIC ronny_sim_world ronny_fw_control ronny_fw_sensor ronny_fw_comm ronny_fw_calibration
+           ronny_fw_bus ronny_protocol)
 ronny_warnings(ronny_sim)
 # The ground station links the simulator into a Qt program.
 set_target_properties(ronny_sim_maze ronny_sim_world ronny_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Release builds with gcc optimise the simulator and the cores it runs across
 # files (cmake/RonnyLinkTimeOptimisation.cmake).
 ronny_link_time_optimised(ronny_sim_maze ronny_sim_world ronny_sim ronny_fw_control ronny_fw_sensor
-                          ronny_fw_comm ronny_fw_bus ronny_ir_polynomial)
+                          ronny_fw_comm ronny_fw_calibration ronny_fw_bus ronny_ir_polynomial)
 add_library(ronny::sim_maze ALIAS ronny_sim_maze)
 add_library(ronny::sim_world ALIAS ronny_sim_world)
 add_library(ronny::sim ALIAS ronny_sim)

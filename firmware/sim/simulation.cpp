@@ -9,9 +9,11 @@
 #include "sim/uart_link.hpp"
 
 extern "C" {
+#include "core/calibration/calibration_memory.h"
 #include "core/comm/comm_unit.h"
 #include "core/control/control_unit.h"
 #include "core/sensor/adc_rounds.h"
+#include "core/sensor/sensor_calibration.h"
 #include "core/sensor/sensor_unit.h"
 }
 
@@ -68,6 +70,10 @@ struct Simulation::Machine {
     PcStreamMonitor stream;
     MissionObserver observer;
     BusPort ports[kUnitCount];
+    // Each unit's EEPROM, holding the defaults: the simulated robot comes
+    // calibrated, its world being the nominal robot the defaults describe.
+    calibration_memory controlEeprom{};
+    calibration_memory sensorEeprom{};
     control_unit control{};
     sensor_unit sensor{};
     adc_rounds sensorRounds{};
@@ -107,6 +113,10 @@ Simulation::Machine::Machine(const Maze &maze, const SimulationOptions &options)
     io.set_claw = &Machine::setClaw;
     io.set_leds = &Machine::setLeds;
     control_init(&control, &io, &ports[static_cast<int>(Unit::Control)]);
+    calibration_memory_erase(&controlEeprom);
+    calibration_memory_store_defaults(&controlEeprom, &control_calibration_layout);
+    const calibration_eeprom controlPort = calibration_memory_port(&controlEeprom);
+    control_attach_eeprom(&control, &controlPort);
     control_mode_switch(&control, firmwareMode(mode), 0);
 
     sensor_unit_outputs sensorOut{};
@@ -114,6 +124,10 @@ Simulation::Machine::Machine(const Maze &maze, const SimulationOptions &options)
     sensorOut.bus_send = &Machine::busSend;
     sensorOut.set_reference_pwm = &Machine::setReferencePwm;
     sensor_unit_init(&sensor, &sensorOut, 0);
+    calibration_memory_erase(&sensorEeprom);
+    calibration_memory_store_defaults(&sensorEeprom, &sensor_calibration_layout);
+    const calibration_eeprom sensorPort = calibration_memory_port(&sensorEeprom);
+    sensor_unit_attach_eeprom(&sensor, &sensorPort);
     const adc_round_port adc{this, &Machine::startAdcRound, &Machine::takeAdcRound};
     adc_rounds_init(&sensorRounds, &adc);
     comparatorLevel = world.comparatorAboveReference();

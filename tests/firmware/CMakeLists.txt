@@ -2,6 +2,7 @@
 # on the host (core/<unit>), the AVR images themselves (avr), the simulator
 # (sim) and the emulator (emu).
 add_subdirectory(core/bus)
+add_subdirectory(core/calibration)
 add_subdirectory(core/control)
 add_subdirectory(core/sensor)
 add_subdirectory(core/comm)

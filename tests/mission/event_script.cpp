@@ -71,6 +71,23 @@ EventScript &EventScript::implausibleReadings(int sensors)
     return add(m);
 }
 
+EventScript &EventScript::calibration(bool controlUnit, ronny_calibration_status status, int field, int value)
+{
+    ronny::CalibrationFields fields;
+    fields.status = status;
+    fields.version = status == RONNY_CALIBRATION_BLANK ? 255 : 1;
+    fields.field = field;
+    fields.value = value;
+    if (controlUnit) {
+        ronny::Msg<RONNY_MSG_CONTROL_CALIBRATION> m;
+        static_cast<ronny::CalibrationFields &>(m) = fields;
+        return add(m);
+    }
+    ronny::Msg<RONNY_MSG_SENSOR_CALIBRATION> m;
+    static_cast<ronny::CalibrationFields &>(m) = fields;
+    return add(m);
+}
+
 EventScript &EventScript::regulator(int kp, int kd, int trim)
 {
     ronny::Msg<RONNY_MSG_REGULATOR_SETTINGS> m;

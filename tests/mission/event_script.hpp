@@ -27,6 +27,8 @@ public:
     EventScript &phase(Phase phase, int x, int y);
     EventScript &regulator(int kp, int kd, int trim);
     EventScript &implausibleReadings(int sensors); // 0x38: bit i for IR sensor i
+    // 0x39 (control) or 0x71 (sensor) read-back.
+    EventScript &calibration(bool controlUnit, ronny_calibration_status status, int field, int value);
     EventScript &decoderError();
 
     const std::vector<recording::TimedEvent> &events() const { return events_; }

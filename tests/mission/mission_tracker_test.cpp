@@ -281,3 +281,21 @@ TEST(MissionTracker, ReadingsTheRobotCouldNotUseAreOnTheTimelineByName)
     EXPECT_EQ(found->text, "implausible IR readings, not used: left_rear, left_front, front");
     EXPECT_EQ(found->timeUs, us(3.0));
 }
+
+TEST(MissionTracker, ABlankCalibrationAndARefusedWriteAreOnTheTimeline)
+{
+    EventScript s;
+    // Power-on of a robot with an erased sensor EEPROM; a request's ok read-backs; a write out of range.
+    s.at(0.5).calibration(false, RONNY_CALIBRATION_BLANK, RONNY_CALIBRATION_BLOCK_FIELD, RONNY_SENSOR_CAL_COUNT);
+    s.at(0.6).calibration(true, RONNY_CALIBRATION_OK, RONNY_CALIBRATION_BLOCK_FIELD, RONNY_CONTROL_CAL_COUNT);
+    s.at(0.6).calibration(true, RONNY_CALIBRATION_OK, RONNY_CONTROL_CAL_MOTOR_TRIM, 4);
+    s.at(0.7).calibration(true, RONNY_CALIBRATION_REJECTED, RONNY_CONTROL_CAL_START_PRESSED_LEVEL, 0);
+    const MissionTracker tracker = track(s, false);
+    std::vector<std::string> texts;
+    for (const TimelineEvent &e : tracker.timeline().events())
+        if (e.kind == EventKind::Calibration)
+            texts.push_back(e.text);
+    const std::vector<std::string> expected = {"sensor unit calibration blank, using the defaults",
+                                               "control unit calibration: start_pressed_level rejected (out of range), in use 0"};
+    EXPECT_EQ(texts, expected);
+}

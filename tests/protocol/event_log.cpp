@@ -40,6 +40,13 @@ bool messagesEqual(const ronny_message &a, const ronny_message &b)
     case RONNY_PAYLOAD_MISSION_PHASE:
         return a.u.mission_phase.phase == b.u.mission_phase.phase &&
                a.u.mission_phase.x == b.u.mission_phase.x && a.u.mission_phase.y == b.u.mission_phase.y;
+    case RONNY_PAYLOAD_CALIBRATION_WRITE:
+        return a.u.calibration_write.field == b.u.calibration_write.field &&
+               a.u.calibration_write.value == b.u.calibration_write.value;
+    case RONNY_PAYLOAD_CALIBRATION:
+        return a.u.calibration.status == b.u.calibration.status &&
+               a.u.calibration.version == b.u.calibration.version &&
+               a.u.calibration.field == b.u.calibration.field && a.u.calibration.value == b.u.calibration.value;
     default:
         return true; // no fields
     }
@@ -85,6 +92,14 @@ std::string describeMessage(const ronny_message &message)
     case RONNY_PAYLOAD_MISSION_PHASE:
         out << "phase=" << int(message.u.mission_phase.phase) << " x=" << int(message.u.mission_phase.x)
             << " y=" << int(message.u.mission_phase.y);
+        break;
+    case RONNY_PAYLOAD_CALIBRATION_WRITE:
+        out << "field=" << int(message.u.calibration_write.field)
+            << " value=" << message.u.calibration_write.value;
+        break;
+    case RONNY_PAYLOAD_CALIBRATION:
+        out << "status=" << int(message.u.calibration.status) << " version=" << int(message.u.calibration.version)
+            << " field=" << int(message.u.calibration.field) << " value=" << message.u.calibration.value;
         break;
     default:
         break;

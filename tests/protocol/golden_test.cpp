@@ -162,6 +162,10 @@ TEST_P(Golden, PackRefusesABufferTooSmall)
     , (m).u.bus_health.arbitration_lost, (m).u.bus_health.retries,                           \
         (m).u.bus_health.dropped_frames, (m).u.bus_health.uart_overruns
 #define ARGS_MISSION_PHASE(m) , (m).u.mission_phase.phase, (m).u.mission_phase.x, (m).u.mission_phase.y
+#define ARGS_CALIBRATION_WRITE(m) , (m).u.calibration_write.field, (m).u.calibration_write.value
+#define ARGS_CALIBRATION(m)                                                                  \
+    , (m).u.calibration.status, (m).u.calibration.version, (m).u.calibration.field,          \
+        (m).u.calibration.value
 
 size_t packWithItsOwnFunction(const ronny_message &m, uint8_t *buffer, size_t cap)
 {

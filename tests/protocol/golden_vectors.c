@@ -122,6 +122,34 @@ const golden_vector golden_vectors[] = {
      "\"value\":5}"},
 
     /* ---- PC -> sensor ---- */
+    /* Added to the 2015 table: the calibration read-backs. The control unit's
+     * motor trim (field 6) is -5, stored in a valid block of version 1; the
+     * sensor unit's EEPROM is blank (version byte 0xFF), block (field 0) of
+     * 14 fields, defaults in use. */
+    {RONNY_MSG_CONTROL_CALIBRATION, GOLDEN_IN_STANDARD, 6, {0x39, 0x00, 0x01, 0x06, 0xFF, 0xFB},
+     {.id = RONNY_MSG_CONTROL_CALIBRATION,
+      .u.calibration = {.status = 0, .version = 1, .field = 6, .value = -5}},
+     "{\"offset\":0,\"header\":\"0x39\",\"type\":\"control_calibration\",\"from\":\"control\",\"to\":\"pc\","
+     "\"status\":\"ok\",\"version\":1,\"field\":\"motor_trim\",\"value\":-5}"},
+    {RONNY_MSG_SENSOR_CALIBRATION, GOLDEN_IN_STANDARD, 6, {0x71, 0x01, 0xFF, 0x00, 0x00, 0x0E},
+     {.id = RONNY_MSG_SENSOR_CALIBRATION,
+      .u.calibration = {.status = 1, .version = 255, .field = 0, .value = 14}},
+     "{\"offset\":0,\"header\":\"0x71\",\"type\":\"sensor_calibration\",\"from\":\"sensor\",\"to\":\"pc\","
+     "\"status\":\"blank\",\"version\":255,\"field\":\"block\",\"value\":14}"},
+    /* The writes: 298/256 rotation units per degree (field 1) to the control
+     * unit, right front on ADC3 (field 2 = 1) to the sensor unit. */
+    {RONNY_MSG_WRITE_CONTROL_CALIBRATION, GOLDEN_IN_STANDARD, 4, {0xCD, 0x01, 0x01, 0x2A},
+     {.id = RONNY_MSG_WRITE_CONTROL_CALIBRATION, .u.calibration_write = {.field = 1, .value = 298}},
+     "{\"offset\":0,\"header\":\"0xcd\",\"type\":\"write_control_calibration\",\"from\":\"pc\",\"to\":\"control\","
+     "\"field\":\"rotation_units_per_degree\",\"value\":298}"},
+    {RONNY_MSG_WRITE_SENSOR_CALIBRATION, GOLDEN_IN_STANDARD, 4, {0xD2, 0x02, 0x00, 0x01},
+     {.id = RONNY_MSG_WRITE_SENSOR_CALIBRATION, .u.calibration_write = {.field = 2, .value = 1}},
+     "{\"offset\":0,\"header\":\"0xd2\",\"type\":\"write_sensor_calibration\",\"from\":\"pc\",\"to\":\"sensor\","
+     "\"field\":\"right_front_on_adc3\",\"value\":1}"},
+    {RONNY_MSG_REQUEST_CONTROL_CALIBRATION, GOLDEN_IN_STANDARD, 1, {0xCE}, BARE(REQUEST_CONTROL_CALIBRATION),
+     "{\"offset\":0,\"header\":\"0xce\",\"type\":\"request_control_calibration\",\"from\":\"pc\",\"to\":\"control\"}"},
+    {RONNY_MSG_REQUEST_SENSOR_CALIBRATION, GOLDEN_IN_STANDARD, 1, {0xD3}, BARE(REQUEST_SENSOR_CALIBRATION),
+     "{\"offset\":0,\"header\":\"0xd3\",\"type\":\"request_sensor_calibration\",\"from\":\"pc\",\"to\":\"sensor\"}"},
     {RONNY_MSG_CALIBRATE_TAPE_SENSOR, GOLDEN_IN_BOTH, 1, {0xD0}, BARE(CALIBRATE_TAPE_SENSOR),
      "{\"offset\":0,\"header\":\"0xd0\",\"type\":\"calibrate_tape_sensor\",\"from\":\"pc\",\"to\":\"sensor\"}"},
     {RONNY_MSG_REQUEST_REGULATOR_SETTINGS, GOLDEN_IN_STANDARD, 1, {0xCA}, BARE(REQUEST_REGULATOR_SETTINGS),

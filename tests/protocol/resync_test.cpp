@@ -38,8 +38,9 @@ TEST(ResyncUnknownHeader, EveryUnknownByteIsOneError)
         if (ronny_frame_length(kStandard, uint8_t(byte)) == 0)
             unknown.push_back(uint8_t(byte));
     // The 2015 table has 21 headers; this system adds the 2015
-    // sound command 0xD1 and 0x36, 0x37, 0x38, 0xB1, 0xCA, 0xCB, 0xCC.
-    ASSERT_EQ(unknown.size(), 256u - 29u);
+    // sound command 0xD1 and 0x36, 0x37, 0x38, 0xB1, 0xCA, 0xCB, 0xCC, and
+    // the calibration's 0x39, 0x71, 0xCD, 0xCE, 0xD2, 0xD3.
+    ASSERT_EQ(unknown.size(), 256u - 35u);
     const DecodeResult result = decodeWhole(kStandard, unknown);
     ASSERT_EQ(result.events.size(), unknown.size());
     for (size_t i = 0; i < unknown.size(); ++i)

@@ -79,6 +79,16 @@ ronny_message randomMessage(ronny_msg_id id, std::mt19937 &random)
         m.u.mission_phase.x = uint8_t(coordinate(random));
         m.u.mission_phase.y = uint8_t(coordinate(random));
         break;
+    case RONNY_PAYLOAD_CALIBRATION_WRITE:
+        m.u.calibration_write.field = uint8_t(byte(random));
+        m.u.calibration_write.value = int16_t(distance(random) - 32768);
+        break;
+    case RONNY_PAYLOAD_CALIBRATION:
+        m.u.calibration.status = uint8_t(byte(random) % RONNY_CALIBRATION_STATUS_COUNT);
+        m.u.calibration.version = uint8_t(byte(random));
+        m.u.calibration.field = uint8_t(byte(random));
+        m.u.calibration.value = int16_t(distance(random) - 32768);
+        break;
     default:
         break;
     }

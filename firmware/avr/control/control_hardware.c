@@ -119,10 +119,9 @@ void control_hardware_set_leds(void *context, uint8_t leds)
     CONTROL_LED_PORT = port;
 }
 
-uint8_t control_hardware_start_pressed(void)
+uint8_t control_hardware_start_level(void)
 {
-    uint8_t level = (CONTROL_INPUT_PINS & (1u << CONTROL_START_BUTTON_BIT)) ? 1u : 0u;
-    return level == CONTROL_START_PRESSED_LEVEL;
+    return (CONTROL_INPUT_PINS & (1u << CONTROL_START_BUTTON_BIT)) ? 1u : 0u;
 }
 
 uint8_t control_hardware_switch_autonomous(void)

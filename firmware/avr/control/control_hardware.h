@@ -28,7 +28,9 @@ void control_hardware_set_claw(void *context, uint16_t pulse_us);
 void control_hardware_set_leds(void *context, uint8_t leds);
 
 /* Raw input levels (debounced by core/control/control_debounce.h). */
-uint8_t control_hardware_start_pressed(void);
+/* PD0, the start button: its level (which level is a press is the
+ * calibration's start_pressed_level). */
+uint8_t control_hardware_start_level(void);
 uint8_t control_hardware_switch_autonomous(void);
 
 #endif /* RONNY_CONTROL_HARDWARE_H */

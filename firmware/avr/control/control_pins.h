@@ -10,7 +10,8 @@
  *   PD7 OC2A   SERVO_PWM     claw servo, connector P9 (Timer2 phase-correct,
  *                            clk/128: a pulse of 12.8 us per count every 3.264 ms)
  *   PD0        start button  bounce-free module, no pull-up; the 2015 code
- *                            starts on low (see CONTROL_START_PRESSED_LEVEL)
+ *                            starts on low (the calibration's
+ *                            start_pressed_level, core/control/control_calibration.h)
  *   PD3        SW4           auto/manual switch to +5 V or GND, high = autonomous
  *   PD1        green LED     through 120 ohm, high = lit
  *   PD2        red LED       high = lit
@@ -37,16 +38,6 @@
 #define CONTROL_INPUT_PINS PIND
 #define CONTROL_START_BUTTON_BIT PD0
 #define CONTROL_MODE_SWITCH_BIT PD3
-/*
- * The level of PD0 while the start button is pressed. The 2015 code waits
- * while PD0 is high and starts on low; the schematic draws a pull-down and
- * the module to +5 V, which would be the reverse. Only the robot can say:
- * docs/bring-up.md. With a wrong value the idle level reads as "pressed":
- * a button held at power-on is a press (core/control/control_start_watch.h),
- * so the robot starts at power-on in autonomous mode; bring-up.md has the
- * first power-on made on the stand with the switch on manual.
- */
-#define CONTROL_START_PRESSED_LEVEL 0u
 
 #define CONTROL_LED_DDR DDRD
 #define CONTROL_LED_PORT PORTD

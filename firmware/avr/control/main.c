@@ -7,6 +7,7 @@
  */
 #include <avr/interrupt.h>
 
+#include "avr/common/avr_eeprom.h"
 #include "avr/common/clock.h"
 #include "avr/common/twi.h"
 #include "avr/control/control_hardware.h"
@@ -35,7 +36,7 @@ static void poll_inputs(uint32_t now_ms)
     if (control_debounce_poll(&mode_switch, control_hardware_switch_autonomous())) {
         control_mode_switch(&unit, mode_of(mode_switch.level), now_ms);
     }
-    control_start_button_reading(&unit, control_hardware_start_pressed(), now_ms);
+    control_start_button_level(&unit, control_hardware_start_level(), now_ms);
 }
 
 static void run_ticks(void)
@@ -58,6 +59,7 @@ int main(void)
     clock_init(F_CPU);
     twi_init(BUS_ADDRESS_CONTROL, F_CPU, TWI_SCL_HZ);
     control_init(&unit, &io, 0);
+    control_attach_eeprom(&unit, &avr_eeprom);
     control_debounce_init(&mode_switch, control_hardware_switch_autonomous());
     sei();
     control_mode_switch(&unit, mode_of(mode_switch.level), clock_now_ms());

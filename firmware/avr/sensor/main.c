@@ -5,6 +5,7 @@
  */
 #include <avr/interrupt.h>
 
+#include "avr/common/avr_eeprom.h"
 #include "avr/common/clock.h"
 #include "avr/common/twi.h"
 #include "avr/sensor/sensor_adc.h"
@@ -60,6 +61,7 @@ int main(void)
     sensor_adc_init();
     sensor_inputs_init();
     sensor_unit_init(&unit, &outputs, clock_now_ms());
+    sensor_unit_attach_eeprom(&unit, &avr_eeprom);
     adc_rounds_init(&rounds, &adc);
     sei();
 

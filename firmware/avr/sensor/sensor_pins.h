@@ -23,23 +23,22 @@
  * (IR_SENSOR_n on ADC n-1) put right front on ADC2; the 2015 control and PC
  * code named the third value "rear right". Nothing in 2015 settled it
  * (its regulator uses only side means). docs/bring-up.md says how to check;
- * if covering the right front sensor moves the right rear value, set
- * SENSOR_RIGHT_FRONT_ON_ADC3 to 1.
+ * if covering the right front sensor moves the right rear value, write the
+ * calibration's right_front_on_adc3 1: the core then swaps the pair
+ * (core/sensor/sensor_calibration.h). The channels below are the wiring of
+ * the schematic, read in this order whatever the calibration says.
  */
 #ifndef RONNY_SENSOR_PINS_H
 #define RONNY_SENSOR_PINS_H
 
 #include <avr/io.h>
 
-/* 0: right front on ADC2, right rear on ADC3 (2015 system section 7.1);
- * 1: the reverse. */
-#define SENSOR_RIGHT_FRONT_ON_ADC3 0
-
-/* ADC channel of each IR sensor, in 0x40 order (ronny_ir_sensor). */
+/* ADC channel of each IR sensor, in 0x40 order (ronny_ir_sensor) on the
+ * schematic's wiring. */
 #define SENSOR_ADC_LEFT_REAR_CHANNEL 0u
 #define SENSOR_ADC_LEFT_FRONT_CHANNEL 1u
-#define SENSOR_ADC_RIGHT_FRONT_CHANNEL (SENSOR_RIGHT_FRONT_ON_ADC3 ? 3u : 2u)
-#define SENSOR_ADC_RIGHT_REAR_CHANNEL (SENSOR_RIGHT_FRONT_ON_ADC3 ? 2u : 3u)
+#define SENSOR_ADC_RIGHT_FRONT_CHANNEL 2u
+#define SENSOR_ADC_RIGHT_REAR_CHANNEL 3u
 #define SENSOR_ADC_FRONT_CHANNEL 4u
 #define SENSOR_ADC_REFLECTANCE_CHANNEL 5u
 #define SENSOR_ADC_DIGITAL_INPUTS_OFF 0x3Fu /* DIDR0: ADC0..ADC5 analog only */

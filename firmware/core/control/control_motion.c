@@ -1,6 +1,7 @@
 /* Motion primitives finished by odometry and the front sensor; see control_motion.h. */
 #include "core/control/control_motion.h"
 
+#include "core/control/control_calibration.h"
 #include "protocol/ronny_protocol.h"
 
 /* After a rotation's brake the wheels rest; look again after this. */
@@ -12,9 +13,22 @@
 enum { ROTATE_HALTING = 0, ROTATE_TURNING = 1, ROTATE_SETTLING = 2 };
 enum { STRAIGHT_DRIVING = 0, STRAIGHT_BRAKING = 1 };
 
-void control_motion_init(control_motion *motion)
+/* A calibrated value of the motion layer. */
+static int32_t tuned(const control_motion *motion, ronny_control_calibration_field field)
 {
+    return control_calibration_get(motion->calibration, field);
+}
+
+static int32_t arc_lag_mm(const control_motion *motion)
+{
+    return tuned(motion, RONNY_CONTROL_CAL_ARC_LAG_MM);
+}
+
+void control_motion_init(control_motion *motion, const calibration_block *calibration)
+{
+    motion->calibration = calibration;
     motion->odometry_mm = 0;
+    motion->rotation_units = 0;
     motion->rotation_deg = 0;
     motion->front_mm = RONNY_IR_ABOVE_RANGE;
     motion->front_at_mm = 0;
@@ -35,12 +49,25 @@ void control_motion_init(control_motion *motion)
     motion->until_ms = 0;
 }
 
+/* Division rounding toward minus infinity, so a heading is the same
+ * whole degree on either side of zero. divisor > 0. */
+static int32_t floor_div(int32_t value, int32_t divisor)
+{
+    int32_t quotient = value / divisor;
+    if (value % divisor != 0 && value < 0) {
+        quotient--;
+    }
+    return quotient;
+}
+
 void control_motion_odometry(control_motion *motion, int8_t distance_mm, int8_t rotation_deg)
 {
     motion->odometry_mm += distance_mm;
     /* 0x41 counts counter-clockwise (the 2015 sign); the heading here turns
      * the way the compass does, clockwise. */
-    motion->rotation_deg -= rotation_deg;
+    motion->rotation_units -= rotation_deg;
+    motion->rotation_deg =
+        floor_div(motion->rotation_units * 256, tuned(motion, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE));
 }
 
 void control_motion_front(control_motion *motion, uint16_t front_mm)
@@ -116,7 +143,7 @@ static int16_t arc_steering(const control_motion *motion, const control_drive *d
 {
     int32_t feed = (int32_t)drive->current_speed * CONTROL_ARC_STEER_256 / 256;
     int32_t behind = motion->rotation_deg -
-                     arc_heading(motion, control_motion_travelled(motion) - CONTROL_ARC_LAG_MM);
+                     arc_heading(motion, control_motion_travelled(motion) - arc_lag_mm(motion));
     int32_t u = -motion->arc_sign * feed + behind * CONTROL_HEADING_HOLD_PWM_PER_DEG;
     return limit(u, drive->current_speed);
 }
@@ -169,7 +196,7 @@ void control_motion_square(control_motion *motion, control_drive *drive, int sto
     begin(motion, CONTROL_MOTION_SQUARE);
     if (after_arc) {
         /* Driven already: the arc ended this far into the square. */
-        motion->start_mm -= CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM;
+        motion->start_mm -= CONTROL_ARC_RADIUS_MM - arc_lag_mm(motion);
     }
     motion->stop_at_end = stop_at_end ? 1u : 0u;
     motion->cruise = cruise_pwm;
@@ -257,15 +284,15 @@ static int32_t front_remaining(const control_motion *motion)
 /* A square that ends with a stop, `remaining` mm from its centre: cruise
  * speed, then the active brake where it stops the robot there. */
 /* 1 when the active brake, started now, stops the robot within `remaining` mm. */
-static int brake_due(const control_drive *drive, int32_t remaining)
+static int brake_due(const control_motion *motion, const control_drive *drive, int32_t remaining)
 {
-    return remaining <= (int32_t)drive->current_speed * CONTROL_BRAKE_DISTANCE_MM_PER_100_PWM / 100 +
-                            CONTROL_BRAKE_LEAD_MM;
+    return remaining <= (int32_t)drive->current_speed * tuned(motion, RONNY_CONTROL_CAL_BRAKE_MM_PER_100_PWM) / 100 +
+                            tuned(motion, RONNY_CONTROL_CAL_BRAKE_LEAD_MM);
 }
 
 static void square_stop_tick(control_motion *motion, control_drive *drive, int32_t remaining)
 {
-    if (brake_due(drive, remaining)) {
+    if (brake_due(motion, drive, remaining)) {
         control_drive_brake(drive);
         finish(motion);
         return;
@@ -280,12 +307,13 @@ static void arc_approach_tick(control_motion *motion, control_drive *drive, int3
                               int32_t to_wall)
 {
     int32_t expected = CONTROL_SQUARE_MM - travelled;
-    int32_t remaining = expected - CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM;
+    int32_t lag = arc_lag_mm(motion);
+    int32_t remaining = expected - CONTROL_ARC_RADIUS_MM - lag;
     /* A reading far closer than the corner's far wall is one taken before
      * a turn in place had ended: not this wall. */
     int plausible = to_wall >= 0 && to_wall > expected - CONTROL_ARC_WALL_SLACK_MM;
-    if (plausible && to_wall - CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM < remaining) {
-        remaining = to_wall - CONTROL_ARC_RADIUS_MM - CONTROL_ARC_LAG_MM;
+    if (plausible && to_wall - CONTROL_ARC_RADIUS_MM - lag < remaining) {
+        remaining = to_wall - CONTROL_ARC_RADIUS_MM - lag;
     }
     if (remaining <= 0) {
         finish(motion);
@@ -375,7 +403,7 @@ static void rotate_tick(control_motion *motion, control_drive *drive, uint32_t n
         break;
     case ROTATE_TURNING:
         if (magnitude <= CONTROL_ROTATE_TOLERANCE_DEG +
-                             wheel_speed_pwm(drive) * CONTROL_ROTATE_BRAKE_DEG_PER_100_PWM / 100) {
+                             wheel_speed_pwm(drive) * tuned(motion, RONNY_CONTROL_CAL_ROTATE_BRAKE_DEG_PER_100_PWM) / 100) {
             control_drive_brake(drive);
             motion->phase = ROTATE_SETTLING;
             motion->until_ms = now_ms + ROTATE_SETTLE_MS;
@@ -412,7 +440,7 @@ static void straight_tick(control_motion *motion, control_drive *drive)
         }
         return;
     }
-    if (brake_due(drive, remaining)) {
+    if (brake_due(motion, drive, remaining)) {
         control_drive_brake(drive);
         motion->phase = STRAIGHT_BRAKING;
         return;

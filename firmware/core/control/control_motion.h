@@ -58,6 +58,7 @@
 
 #include <stdint.h>
 
+#include "core/calibration/calibration_block.h"
 #include "core/control/control_drive.h"
 #include "core/control/control_regulator.h"
 
@@ -103,6 +104,8 @@ extern "C" {
  * per 100 PWM, taken as 6, plus the odometry's step (a 0x41 every 5 ticks,
  * 3.5 mm) as a lead. Turning in place on the 62.5 mm track that speed is
  * 7.9 deg/s per PWM: 0.098 deg per PWM. */
+/* The brake and coast leads below are the defaults of the calibration
+ * (control_calibration.h): a robot's own are stored in its EEPROM. */
 #define CONTROL_BRAKE_DISTANCE_MM_PER_100_PWM 6
 #define CONTROL_BRAKE_LEAD_MM 4
 #define CONTROL_ROTATE_BRAKE_DEG_PER_100_PWM 10
@@ -126,11 +129,18 @@ extern "C" {
 #define CONTROL_ARC_STEER_256 69
 #define CONTROL_ARC_DEG_PER_MM_1024 293
 #define CONTROL_ARC_LENGTH_MM 314        /* pi r / 2 */
-#define CONTROL_ARC_LAG_MM 30            /* about 40 ms at 0.82 m/s */
+#define CONTROL_ARC_LAG_MM 30            /* about 40 ms at 0.82 m/s (calibrated) */
 #define CONTROL_ARC_SLOW_MM 60           /* down to arc speed this far before */
 /* The corner's far wall may hand over to the arc at most this much
  * earlier than the odometry would (it corrects the odometry's error). */
 #define CONTROL_ARC_WALL_SLACK_MM 100
+
+/* 0x41 rotation units per true degree, in 1/256, unless calibrated: the
+ * simulated world's and the 2015 sensor unit's scale make one unit one
+ * degree. The motion layer turns 0x41's units into degrees as they come
+ * (rotation_deg below), so every heading and tolerance here is in true
+ * degrees. */
+#define CONTROL_ROTATION_UNITS_PER_DEGREE_256 256
 
 typedef enum {
     CONTROL_MOTION_IDLE = 0,
@@ -142,8 +152,10 @@ typedef enum {
 } control_motion_kind;
 
 typedef struct {
+    const calibration_block *calibration; /* the unit's (control_calibration.h); NULL: defaults */
     int32_t odometry_mm;     /* sum of all 0x41 distances */
-    int32_t rotation_deg;    /* minus the sum of all 0x41 rotations: clockwise positive */
+    int32_t rotation_units;  /* minus the sum of all 0x41 rotations: clockwise positive */
+    int32_t rotation_deg;    /* the same in true degrees (rounded down) */
     uint16_t front_mm;       /* latest front reading (0x40 sensor 5) */
     int32_t front_at_mm;     /* odometry when it arrived */
     int32_t front_step_mm;   /* odometry between the last two readings */
@@ -163,7 +175,9 @@ typedef struct {
     uint32_t until_ms;       /* wait */
 } control_motion;
 
-void control_motion_init(control_motion *motion);
+/* calibration: the unit's block, read on every use (a write takes effect
+ * at once); NULL runs on the defaults. */
+void control_motion_init(control_motion *motion, const calibration_block *calibration);
 
 /* Inputs. rotation_deg as 0x41 carries it: counter-clockwise positive. */
 void control_motion_odometry(control_motion *motion, int8_t distance_mm, int8_t rotation_deg);

@@ -1,6 +1,8 @@
 /* The control unit's inputs, tick and views; see control_unit.h. */
 #include "core/control/control_unit.h"
 
+#include "core/calibration/calibration_replies.h"
+
 static uint8_t leds_for(const control_unit *unit)
 {
     if (unit->mode == CONTROL_MODE_MANUAL) {
@@ -57,8 +59,10 @@ void control_init(control_unit *unit, const control_io *io, void *context)
     unit->leds = 0xFFu; /* forces the first update */
     control_map_init(&unit->map);
     control_regulator_init(&unit->regulator);
+    calibration_init(&unit->calibration, &control_calibration_layout);
     control_drive_init(&unit->drive);
-    control_motion_init(&unit->motion);
+    unit->drive.trim = (int8_t)control_calibration_get(&unit->calibration, RONNY_CONTROL_CAL_MOTOR_TRIM);
+    control_motion_init(&unit->motion, &unit->calibration);
     control_manual_init(&unit->manual);
     control_mission_init(&unit->mission);
     control_map_resend_init(&unit->resend);
@@ -72,6 +76,38 @@ void control_init(control_unit *unit, const control_io *io, void *context)
     }
     output_motors(unit);
     update_leds(unit);
+}
+
+static calibration_output calibration_out(const control_unit *unit)
+{
+    calibration_output out;
+    out.bus_send = unit->io.bus_send;
+    out.context = unit->context;
+    return out;
+}
+
+static void send_calibration_replies(control_unit *unit)
+{
+    calibration_output out = calibration_out(unit);
+    unit->reporter.send_failures =
+        (uint16_t)(unit->reporter.send_failures + calibration_send_pending(&unit->calibration, &out));
+}
+
+void control_attach_eeprom(control_unit *unit, const calibration_eeprom *eeprom)
+{
+    calibration_attach(&unit->calibration, eeprom);
+    unit->drive.trim = (int8_t)control_calibration_get(&unit->calibration, RONNY_CONTROL_CAL_MOTOR_TRIM);
+    send_calibration_replies(unit);
+}
+
+static void write_calibration(control_unit *unit, uint8_t field, int16_t value)
+{
+    calibration_output out = calibration_out(unit);
+    unit->reporter.send_failures = (uint16_t)(unit->reporter.send_failures +
+                                              calibration_handle_write(&unit->calibration, field, value, &out));
+    if (field == RONNY_CONTROL_CAL_MOTOR_TRIM || field == RONNY_CALIBRATION_BLOCK_FIELD) {
+        unit->drive.trim = (int8_t)control_calibration_get(&unit->calibration, RONNY_CONTROL_CAL_MOTOR_TRIM);
+    }
 }
 
 static void sensor_readings(control_unit *unit, const ronny_message *message)
@@ -155,6 +191,13 @@ void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
     case RONNY_MSG_REQUEST_MISSION_PHASE:
         control_phase_send(unit);
         break;
+    case RONNY_MSG_WRITE_CONTROL_CALIBRATION:
+        write_calibration(unit, message.u.calibration_write.field, message.u.calibration_write.value);
+        break;
+    case RONNY_MSG_REQUEST_CONTROL_CALIBRATION:
+        calibration_request_all(&unit->calibration);
+        send_calibration_replies(unit);
+        break;
     default: /* a valid message, but not for the control unit */
         ++unit->ignored_frames;
         break;
@@ -188,6 +231,7 @@ void control_tick(control_unit *unit, uint32_t now_ms)
 {
     unit->now_ms = now_ms;
     report_implausible(unit, now_ms);
+    send_calibration_replies(unit);
     int16_t u = 0;
     if (unit->mode == CONTROL_MODE_MANUAL) {
         control_manual_tick(&unit->manual, &unit->drive, now_ms);
@@ -228,6 +272,12 @@ void control_start_button_reading(control_unit *unit, uint8_t pressed, uint32_t 
     if (control_start_watch_poll(&unit->start, pressed)) {
         control_start_button(unit, now_ms);
     }
+}
+
+void control_start_button_level(control_unit *unit, uint8_t level, uint32_t now_ms)
+{
+    int16_t pressed_level = control_calibration_get(&unit->calibration, RONNY_CONTROL_CAL_START_PRESSED_LEVEL);
+    control_start_button_reading(unit, (uint8_t)((level ? 1 : 0) == pressed_level), now_ms);
 }
 
 void control_mode_switch(control_unit *unit, control_mode mode, uint32_t now_ms)
@@ -333,4 +383,9 @@ uint16_t control_ignored_frames(const control_unit *unit)
 uint16_t control_send_failures(const control_unit *unit)
 {
     return unit->reporter.send_failures;
+}
+
+const calibration_block *control_calibration(const control_unit *unit)
+{
+    return &unit->calibration;
 }

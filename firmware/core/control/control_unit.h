@@ -12,6 +12,8 @@
  *   control_start_button_reading  the start button's pin, every tick
  *                         (control_start_watch.h: a press whenever it
  *                         comes, also one held at power-on)
+ *   control_start_button_level    the same as PD0's level: the calibrated
+ *                         start_pressed_level says which level is pressed
  *   control_start_button  a press (the simulator's and the tests' button)
  *   control_mode_switch   the auto/manual switch position (call once after
  *                         init and on every change)
@@ -28,6 +30,14 @@
  * north, behind the start tape. Odometry (0x41) rotation is
  * counter-clockwise positive, as in 2015 (the sensor unit sends right minus
  * left wheel ticks); the motion layer keeps a clockwise heading.
+ *
+ * Calibration (control_calibration.h): the unit starts on the defaults;
+ * control_attach_eeprom loads its block from the EEPROM and, when the block
+ * is blank or damaged, tells the PC (a 0x39 read-back of the block, status
+ * blank/damaged/unknown_version). 0xCD writes a field (or field 0: all
+ * back to the defaults) and answers with the read-back of what the EEPROM
+ * now holds; 0xCE asks for every field. A written value takes effect at
+ * once (the motor trim: at once and at every power-on).
  *
  * Regulator settings (0x36: KP, KD, trim) go to the PC after the first
  * switch position, at every mission start, after every 0xC7/0xC8/0xC9 and
@@ -48,7 +58,9 @@
 
 #include <stdint.h>
 
+#include "core/calibration/calibration_block.h"
 #include "core/control/control_balance.h"
+#include "core/control/control_calibration.h"
 #include "core/control/control_claw.h"
 #include "core/control/control_compass.h"
 #include "core/control/control_drive.h"
@@ -101,10 +113,15 @@ typedef struct control_unit {
     control_stall_watch stall;
     control_phase_report phase;
     control_start_watch start;
+    calibration_block calibration;
 } control_unit;
 
 /* io is copied; a NULL io or NULL members mean "no such output". */
 void control_init(control_unit *unit, const control_io *io, void *context);
+
+/* The unit's EEPROM (copied): loads the calibration from it (after init,
+ * before the first input). Without it the unit runs on the defaults. */
+void control_attach_eeprom(control_unit *unit, const calibration_eeprom *eeprom);
 
 /* A complete frame, frame[0] the header. Bad frames are counted, ignored. */
 void control_bus_frame(control_unit *unit, const uint8_t *frame, uint8_t length,
@@ -115,6 +132,8 @@ void control_start_button(control_unit *unit, uint32_t now_ms);
 /* One raw reading of the start button (1 pressed), every tick after init;
  * a completed press is control_start_button. */
 void control_start_button_reading(control_unit *unit, uint8_t pressed, uint32_t now_ms);
+/* One raw reading as the pin's level (0 low, 1 high), every tick after init. */
+void control_start_button_level(control_unit *unit, uint8_t level, uint32_t now_ms);
 void control_mode_switch(control_unit *unit, control_mode mode, uint32_t now_ms);
 
 /* ---- Read-only views for the simulator, the tests and the LEDs ---------- */
@@ -134,6 +153,7 @@ uint16_t control_kd(const control_unit *unit);
 int8_t control_motor_trim(const control_unit *unit);
 uint16_t control_ignored_frames(const control_unit *unit);
 uint16_t control_send_failures(const control_unit *unit);
+const calibration_block *control_calibration(const control_unit *unit);
 
 #ifdef __cplusplus
 }

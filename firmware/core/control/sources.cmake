@@ -3,6 +3,7 @@
 # The mission's files are in mission/, part of this library. Headers are
 # included by their path from firmware/: "core/control/mission/mission.h".
 set(RONNY_FW_CONTROL_SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/control_calibration.c
     ${CMAKE_CURRENT_LIST_DIR}/control_compass.c
     ${CMAKE_CURRENT_LIST_DIR}/control_map.c
     ${CMAKE_CURRENT_LIST_DIR}/control_map_resend.c

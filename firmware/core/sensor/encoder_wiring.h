@@ -9,7 +9,9 @@
  * although both counts rise when driving forward; that is only possible if
  * the WHEEL_ENC_L encoder turns with the right wheel. docs/bring-up.md
  * says how to check it on a robot: turn left and read the sign of 0x41's
- * rotation; if it is negative, set SENSOR_ENCODERS_CROSSED to 0.
+ * rotation; if it is negative, write the calibration's encoders_crossed 0.
+ * SENSOR_ENCODERS_CROSSED is the nominal robot's harness: the simulated
+ * world's wiring and the calibration's default.
  */
 #ifndef RONNY_ENCODER_WIRING_H
 #define RONNY_ENCODER_WIRING_H
@@ -23,10 +25,17 @@ extern "C" {
 /* 1: WHEEL_ENC_L is on the right wheel and WHEEL_ENC_R on the left one. */
 #define SENSOR_ENCODERS_CROSSED 1
 
-static inline sensor_wheel sensor_encoder_wheel(sensor_encoder encoder)
+/* The wheel of an encoder connector on a harness crossed (1) or not (0). */
+static inline sensor_wheel sensor_encoder_wheel_wired(sensor_encoder encoder, int crossed)
 {
     int left_connector = encoder == SENSOR_ENCODER_L;
-    return (left_connector != SENSOR_ENCODERS_CROSSED) ? SENSOR_WHEEL_LEFT : SENSOR_WHEEL_RIGHT;
+    return (left_connector != (crossed != 0)) ? SENSOR_WHEEL_LEFT : SENSOR_WHEEL_RIGHT;
+}
+
+/* The same on the nominal harness. */
+static inline sensor_wheel sensor_encoder_wheel(sensor_encoder encoder)
+{
+    return sensor_encoder_wheel_wired(encoder, SENSOR_ENCODERS_CROSSED);
 }
 
 /* The connector of the encoder on a wheel (the inverse of the above). */

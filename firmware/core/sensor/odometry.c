@@ -29,6 +29,7 @@ static int8_t take_whole(int32_t *units_256)
 void odometry_init(odometry *odo)
 {
     memset(odo, 0, sizeof *odo);
+    odo->distance_per_tick_256 = ODOMETRY_DISTANCE_PER_TICK_256;
 }
 
 int odometry_tick(odometry *odo, sensor_wheel wheel, int8_t direction)
@@ -38,7 +39,7 @@ int odometry_tick(odometry *odo, sensor_wheel wheel, int8_t direction)
         return odometry_message_due(odo);
     }
     step = direction > 0 ? 1 : -1;
-    odo->distance_256 += step * ODOMETRY_DISTANCE_PER_TICK_256;
+    odo->distance_256 += step * odo->distance_per_tick_256;
     /* The right wheel forward turns the robot left: counter-clockwise. */
     odo->rotation_256 +=
         (wheel == SENSOR_WHEEL_RIGHT ? step : -step) * ODOMETRY_ROTATION_PER_TICK_256;

@@ -25,7 +25,8 @@ extern "C" {
 #endif
 
 #define ODOMETRY_TICKS_PER_REVOLUTION 150
-/* Centre travel per tick of one wheel, in 1/256 mm. */
+/* Centre travel per tick of one wheel, in 1/256 mm: the default of the
+ * calibration's distance_per_tick (sensor_calibration.h). */
 #define ODOMETRY_DISTANCE_PER_TICK_256 90
 /* Rotation per tick of one wheel, in 1/256 degree. */
 #define ODOMETRY_ROTATION_PER_TICK_256 165
@@ -35,11 +36,13 @@ extern "C" {
 #define ODOMETRY_TICKS_PER_MESSAGE 5u
 
 typedef struct {
+    int16_t distance_per_tick_256; /* ODOMETRY_DISTANCE_PER_TICK_256 or calibrated */
     int32_t distance_256; /* not yet sent, in 1/256 mm */
     int32_t rotation_256; /* not yet sent, in 1/256 degree */
     uint8_t ticks_since_message[SENSOR_WHEEL_COUNT]; /* both directions */
 } odometry;
 
+/* Nothing carried, the default distance per tick. */
 void odometry_init(odometry *odo);
 
 /* One tick of a wheel in a direction (+1 forward, -1 backward; any other

@@ -3,6 +3,7 @@
 void reflectance_init(reflectance *refl)
 {
     refl->reference_duty = REFLECTANCE_DEFAULT_DUTY;
+    refl->threshold_256 = REFLECTANCE_THRESHOLD_256;
     refl->calibrated = 0;
     refl->last_adc = 0;
     refl->on_tape = 0;
@@ -15,9 +16,9 @@ uint8_t reflectance_reading(uint16_t adc)
     return (uint8_t)((adc > REFLECTANCE_ADC_FULL ? REFLECTANCE_ADC_FULL : adc) >> 2);
 }
 
-uint8_t reflectance_reference_for(uint8_t reading)
+uint8_t reflectance_reference_for(uint8_t reading, uint8_t threshold_256)
 {
-    return (uint8_t)(reading + (REFLECTANCE_DUTY_FULL - reading) / 2u);
+    return (uint8_t)(reading + ((REFLECTANCE_DUTY_FULL - reading) * (unsigned)threshold_256) / 256u);
 }
 
 void reflectance_sample(reflectance *refl, uint16_t adc)
@@ -28,7 +29,7 @@ void reflectance_sample(reflectance *refl, uint16_t adc)
 uint8_t reflectance_calibrate(reflectance *refl)
 {
     uint8_t reading = reflectance_reading(refl->last_adc);
-    refl->reference_duty = reflectance_reference_for(reading);
+    refl->reference_duty = reflectance_reference_for(reading, refl->threshold_256);
     refl->calibrated = 1;
     return reading;
 }

@@ -3,6 +3,8 @@
 #include <string.h>
 
 #include "core/bus/bus_address.h"
+#include "core/calibration/calibration_replies.h"
+#include "core/sensor/sensor_calibration.h"
 
 /* Hands a packed frame to the bus driver (length 0: packing failed).
  * Returns 1 when the driver took it; counts the outcome either way. */
@@ -29,6 +31,27 @@ static void apply_reference(sensor_unit *unit)
     }
 }
 
+/* The calibrated values the odometry and the tape sensor keep themselves. */
+static void apply_calibration(sensor_unit *unit)
+{
+    unit->odo.distance_per_tick_256 = sensor_calibration_get(&unit->calibration, RONNY_SENSOR_CAL_DISTANCE_PER_TICK);
+    unit->refl.threshold_256 = (uint8_t)sensor_calibration_get(&unit->calibration, RONNY_SENSOR_CAL_TAPE_THRESHOLD);
+}
+
+static calibration_output calibration_out(const sensor_unit *unit)
+{
+    calibration_output out;
+    out.bus_send = unit->out.bus_send;
+    out.context = unit->out.context;
+    return out;
+}
+
+static void send_calibration_replies(sensor_unit *unit)
+{
+    calibration_output out = calibration_out(unit);
+    unit->counters.send_failures += calibration_send_pending(&unit->calibration, &out);
+}
+
 void sensor_unit_init(sensor_unit *unit, const sensor_unit_outputs *outputs, uint32_t now_ms)
 {
     memset(unit, 0, sizeof *unit);
@@ -36,8 +59,17 @@ void sensor_unit_init(sensor_unit *unit, const sensor_unit_outputs *outputs, uin
     ir_filter_init(&unit->filter);
     odometry_init(&unit->odo);
     reflectance_init(&unit->refl);
+    calibration_init(&unit->calibration, &sensor_calibration_layout);
+    apply_calibration(unit);
     unit->next_sample_ms = now_ms;
     apply_reference(unit);
+}
+
+void sensor_unit_attach_eeprom(sensor_unit *unit, const calibration_eeprom *eeprom)
+{
+    calibration_attach(&unit->calibration, eeprom);
+    apply_calibration(unit);
+    send_calibration_replies(unit);
 }
 
 int sensor_unit_samples_due(const sensor_unit *unit, uint32_t now_ms)
@@ -54,15 +86,30 @@ static void advance_sample_grid(sensor_unit *unit, uint32_t now_ms)
     } while ((int32_t)(now_ms - unit->next_sample_ms) >= 0);
 }
 
+/* The round's readings in 0x40 order: the right pair swapped when the
+ * calibration says the right front sensor is on ADC3. */
+static void sensors_in_order(const sensor_unit *unit, const sensor_samples *samples,
+                             uint16_t adc[RONNY_IR_COUNT])
+{
+    memcpy(adc, samples->ir_adc, sizeof samples->ir_adc);
+    if (sensor_calibration_get(&unit->calibration, RONNY_SENSOR_CAL_RIGHT_FRONT_ON_ADC3)) {
+        adc[RONNY_IR_RIGHT_FRONT] = samples->ir_adc[RONNY_IR_RIGHT_REAR];
+        adc[RONNY_IR_RIGHT_REAR] = samples->ir_adc[RONNY_IR_RIGHT_FRONT];
+    }
+}
+
 void sensor_unit_samples(sensor_unit *unit, const sensor_samples *samples, uint32_t now_ms)
 {
+    uint16_t adc[RONNY_IR_COUNT];
     uint16_t mean_adc[RONNY_IR_COUNT];
     uint8_t frame[RONNY_LEN_SENSOR_READINGS];
     unsigned i;
 
-    ir_filter_add(&unit->filter, samples->ir_adc, mean_adc);
+    sensors_in_order(unit, samples, adc);
+    ir_filter_add(&unit->filter, adc, mean_adc);
     for (i = 0; i < RONNY_IR_COUNT; i++) {
-        unit->last_mm[i] = ir_distance_mm(ir_model_of_sensor((ronny_ir_sensor)i), mean_adc[i]);
+        uint16_t corrected = sensor_calibration_correct_ir(&unit->calibration, (ronny_ir_sensor)i, mean_adc[i]);
+        unit->last_mm[i] = ir_distance_mm(ir_model_of_sensor((ronny_ir_sensor)i), corrected);
     }
     reflectance_sample(&unit->refl, samples->reflectance_adc);
     if (!unit->refl.calibrated) {
@@ -72,6 +119,7 @@ void sensor_unit_samples(sensor_unit *unit, const sensor_samples *samples, uint3
     }
     send_frame(unit, frame, ronny_pack_sensor_readings(frame, sizeof frame, unit->last_mm),
                &unit->counters.sensor_messages);
+    send_calibration_replies(unit); /* what a full bus queue held back */
     advance_sample_grid(unit, now_ms);
 }
 
@@ -84,7 +132,9 @@ void sensor_unit_encoder_edge(sensor_unit *unit, sensor_encoder encoder, uint8_t
     (void)now_ms; /* the message goes at once; time is part of the interface */
 
     if ((unsigned)encoder >= SENSOR_ENCODER_COUNT ||
-        !odometry_tick(&unit->odo, sensor_encoder_wheel(encoder),
+        !odometry_tick(&unit->odo,
+                       sensor_encoder_wheel_wired(encoder, sensor_calibration_get(&unit->calibration,
+                                                                                   RONNY_SENSOR_CAL_ENCODERS_CROSSED)),
                        quadrature_direction(encoder, a_level, b_level))) {
         return;
     }
@@ -118,18 +168,41 @@ void sensor_unit_bus_frame(sensor_unit *unit, const uint8_t *frame, uint8_t leng
                            uint32_t now_ms)
 {
     ronny_message message;
+    calibration_output out;
     (void)now_ms;
-    if (frame != 0 && ronny_unpack(RONNY_DIALECT_STANDARD, frame, length, &message) &&
-        message.id == RONNY_MSG_CALIBRATE_TAPE_SENSOR) {
-        calibrate(unit);
+    if (frame == 0 || !ronny_unpack(RONNY_DIALECT_STANDARD, frame, length, &message)) {
+        unit->counters.frames_ignored++;
         return;
     }
-    unit->counters.frames_ignored++;
+    switch (message.id) {
+    case RONNY_MSG_CALIBRATE_TAPE_SENSOR:
+        calibrate(unit);
+        break;
+    case RONNY_MSG_WRITE_SENSOR_CALIBRATION:
+        out = calibration_out(unit);
+        unit->counters.calibration_writes++;
+        unit->counters.send_failures += calibration_handle_write(
+            &unit->calibration, message.u.calibration_write.field, message.u.calibration_write.value, &out);
+        apply_calibration(unit);
+        break;
+    case RONNY_MSG_REQUEST_SENSOR_CALIBRATION:
+        calibration_request_all(&unit->calibration);
+        send_calibration_replies(unit);
+        break;
+    default:
+        unit->counters.frames_ignored++;
+        break;
+    }
 }
 
 const uint16_t *sensor_unit_last_distances(const sensor_unit *unit)
 {
     return unit->last_mm;
+}
+
+const calibration_block *sensor_unit_calibration(const sensor_unit *unit)
+{
+    return &unit->calibration;
 }
 
 uint8_t sensor_unit_reference_duty(const sensor_unit *unit)

@@ -11,10 +11,18 @@
  *                                                   (scheduled by adc_rounds.h)
  *   sensor_unit_encoder_edge                        each tick -> 0x41 every 5
  *   sensor_unit_comparator                          tape edge -> 0x42
- *   sensor_unit_bus_frame                           0xD0 -> calibrate, 0x70
+ *   sensor_unit_bus_frame                           0xD0 -> calibrate, 0x70;
+ *                                                   0xD2, 0xD3 -> 0x71
  *
  * The tape sensor is calibrated once at power-on, with the first ADC round,
  * and again on every 0xD0 (reflectance.h).
+ *
+ * The robot's own facts (sensor_calibration.h) come from the calibration
+ * block in EEPROM: sensor_unit_attach_eeprom loads it (defaults until then,
+ * and when it is blank or damaged, which a 0x71 read-back of the block then
+ * tells the PC). 0xD2 writes a field and answers with the read-back of what
+ * the EEPROM now holds; 0xD3 asks for every field. A write takes effect at
+ * once.
  */
 #ifndef RONNY_SENSOR_UNIT_H
 #define RONNY_SENSOR_UNIT_H
@@ -22,6 +30,7 @@
 #include <stdint.h>
 
 #include "core/bus/bus_frame.h"
+#include "core/calibration/calibration_block.h"
 #include "core/sensor/encoder_wiring.h"
 #include "core/sensor/ir_distance.h"
 #include "core/sensor/ir_filter.h"
@@ -48,7 +57,10 @@ typedef struct {
 
 /* One sampling round: every ADC value is 10-bit (0..1023). */
 typedef struct {
-    uint16_t ir_adc[RONNY_IR_COUNT]; /* in 0x40 order (ronny_ir_sensor) */
+    /* ADC0..ADC4: the 0x40 order when the right front sensor is on ADC2
+     * (the calibration's right_front_on_adc3 0; with 1 the unit swaps the
+     * right pair) */
+    uint16_t ir_adc[RONNY_IR_COUNT];
     uint16_t reflectance_adc;        /* the tape sensor's voltage */
 } sensor_samples;
 
@@ -57,6 +69,7 @@ typedef struct {
     uint32_t odometry_messages; /* 0x41 handed to the bus */
     uint32_t tape_messages;     /* 0x42 handed to the bus */
     uint32_t calibrations;      /* 0xD0 handled, 0x70 answered (not the power-on one) */
+    uint32_t calibration_writes; /* 0xD2 handled (whatever their status) */
     uint32_t send_failures;     /* frames the bus driver refused */
     uint32_t frames_ignored;    /* bus frames not meant for this unit or malformed */
 } sensor_unit_counters;
@@ -69,12 +82,17 @@ typedef struct {
     uint32_t next_sample_ms; /* when the next 25 Hz round is due */
     uint16_t last_mm[RONNY_IR_COUNT]; /* the distances of the last 0x40 */
     sensor_unit_counters counters;
+    calibration_block calibration;
 } sensor_unit;
 
 /* Starts the unit at time now_ms: sets the reference PWM to its default
  * (until the first round calibrates it) and makes the first sampling round
  * due at once. outputs is copied. */
 void sensor_unit_init(sensor_unit *unit, const sensor_unit_outputs *outputs, uint32_t now_ms);
+
+/* The unit's EEPROM (copied): loads the calibration from it (after init,
+ * before the first input). Without it the unit runs on the defaults. */
+void sensor_unit_attach_eeprom(sensor_unit *unit, const calibration_eeprom *eeprom);
 
 /* 1 when a sampling round is due at now_ms. Rounds are on a fixed 40 ms
  * grid from init, so late rounds do not make the rate drift. */
@@ -98,13 +116,17 @@ void sensor_unit_encoder_edge(sensor_unit *unit, sensor_encoder encoder, uint8_t
 void sensor_unit_comparator(sensor_unit *unit, uint8_t above_reference, uint32_t now_ms);
 
 /* A complete frame arrived on the bus (frame[0] is the header). 0xD0
- * calibrates the tape sensor and answers 0x70; anything else is ignored and
- * counted. */
+ * calibrates the tape sensor and answers 0x70; 0xD2 and 0xD3 are the
+ * calibration block's write and request (0x71 answers); anything else is
+ * ignored and counted. */
 void sensor_unit_bus_frame(sensor_unit *unit, const uint8_t *frame, uint8_t length,
                            uint32_t now_ms);
 
 /* The distances (mm) of the last 0x40, in 0x40 order. */
 const uint16_t *sensor_unit_last_distances(const sensor_unit *unit);
+
+/* The calibration in use. */
+const calibration_block *sensor_unit_calibration(const sensor_unit *unit);
 
 /* The reference duty now in use. */
 uint8_t sensor_unit_reference_duty(const sensor_unit *unit);

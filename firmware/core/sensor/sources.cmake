@@ -6,6 +6,7 @@
 # (see CMakeLists.txt here), and the AVR build gets the generated file's path.
 set(RONNY_FW_SENSOR_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/sensor_unit.c
+    ${CMAKE_CURRENT_LIST_DIR}/sensor_calibration.c
     ${CMAKE_CURRENT_LIST_DIR}/adc_rounds.c
     ${CMAKE_CURRENT_LIST_DIR}/ir_distance.c
     ${CMAKE_CURRENT_LIST_DIR}/ir_filter.c

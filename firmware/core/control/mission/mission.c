@@ -102,7 +102,7 @@ void control_mission_start(control_unit *unit, uint32_t now_ms)
 {
     control_map_init(&unit->map);
     control_mission_init(&unit->mission);
-    control_motion_init(&unit->motion);
+    control_motion_init(&unit->motion, &unit->calibration);
     control_mission_enter(unit, CONTROL_MISSION_ENTER_MAZE, now_ms);
 }
 

@@ -2,6 +2,7 @@
 add_executable(firmware_control_tests
   control_test_io.cpp
   balance_test.cpp
+  calibration_test.cpp
   drive_test.cpp
   flood_fill_test.cpp
   manual_test.cpp

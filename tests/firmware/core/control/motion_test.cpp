@@ -11,7 +11,7 @@ class Motion : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        control_motion_init(&m);
+        control_motion_init(&m, nullptr);
         control_drive_init(&d);
         control_regulator_init(&r);
     }

@@ -6,6 +6,7 @@ add_executable(firmware_sensor_tests
   odometry_test.cpp
   reflectance_test.cpp
   sensor_unit_test.cpp
+  calibration_test.cpp
   adc_rounds_test.cpp)
 target_link_libraries(firmware_sensor_tests PRIVATE ronny_fw_sensor ronny_ir_polynomial
                                                     GTest::gtest_main)

@@ -19,11 +19,11 @@ TEST(Reflectance, ReadingIsTheTopEightBits)
 // v + floor((255 - v) / 2): halfway between the floor and 5 V.
 TEST(Reflectance, ReferenceIsHalfwayToFullScale)
 {
-    EXPECT_EQ(reflectance_reference_for(0), 127);
-    EXPECT_EQ(reflectance_reference_for(25), 140);
-    EXPECT_EQ(reflectance_reference_for(100), 177);
-    EXPECT_EQ(reflectance_reference_for(254), 254);
-    EXPECT_EQ(reflectance_reference_for(255), 255);
+    EXPECT_EQ(reflectance_reference_for(0, REFLECTANCE_THRESHOLD_256), 127);
+    EXPECT_EQ(reflectance_reference_for(25, REFLECTANCE_THRESHOLD_256), 140);
+    EXPECT_EQ(reflectance_reference_for(100, REFLECTANCE_THRESHOLD_256), 177);
+    EXPECT_EQ(reflectance_reference_for(254, REFLECTANCE_THRESHOLD_256), 254);
+    EXPECT_EQ(reflectance_reference_for(255, REFLECTANCE_THRESHOLD_256), 255);
 }
 
 TEST(Reflectance, CalibrationUsesTheLatestReadingAndReturnsIt)
