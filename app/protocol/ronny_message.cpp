@@ -311,6 +311,17 @@ int calibrationFieldByName(ronny_module unit, const std::string &name)
         if (calibrationFieldName(unit, static_cast<int>(field)) == name)
             return static_cast<int>(field);
     return -1;
+
+const char *dialectName(ronny_dialect dialect) { return dialect == RONNY_DIALECT_2015 ? "2015" : "standard"; }
+
+std::optional<ronny_dialect> dialectNamed(const std::string &name)
+{
+    for (ronny_dialect dialect : {RONNY_DIALECT_STANDARD, RONNY_DIALECT_2015}) {
+        if (name == dialectName(dialect)) {
+            return dialect;
+        }
+    }
+    return std::nullopt;
 }
 
 } // namespace ronny

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -163,6 +164,12 @@ ronny_module calibrationUnitOf(ronny_msg_id id);
 std::string calibrationFieldName(ronny_module unit, int field);
 // The field of that unit with this name; -1 when there is none.
 int calibrationFieldByName(ronny_module unit, const std::string &name);
+
+// A dialect's name on command lines, in recordings and settings:
+// "standard" or "2015".
+const char *dialectName(ronny_dialect dialect);
+// The dialect of such a name; nothing for any other word.
+std::optional<ronny_dialect> dialectNamed(const std::string &name);
 
 } // namespace ronny
 

@@ -15,8 +15,10 @@
 
 #include "link/link.hpp"
 #include "link/session_recorder.hpp"
+#include "model/dialect_check.hpp"
 #include "model/station_models.hpp"
 #include "protocol/ronny_protocol.h"
+#include "sim/robot_profile.hpp"
 
 namespace ronny::link {
 class ReplayLink;
@@ -43,6 +45,8 @@ public:
     // it is another kind.
     link::ReplayLink *replay() const;
     link::SimLink *simulation() const;
+    // On a serial link: whether its robot speaks the other dialect.
+    const model::DialectCheck &dialectCheck() const { return dialectCheck_; }
 
     // The dialect of the serial links opened from now on.
     void setDialect(ronny_dialect dialect) { dialect_ = dialect; }
@@ -54,6 +58,9 @@ public:
     void setRecordingLimits(const link::RecordingLimits &limits) { recordingLimits_ = limits; }
     // The current session's file, once its first bytes were written.
     QString recordingPath() const { return recordingPath_; }
+    // The robot profile of the simulated robots opened from now on
+    // (docs/robot-profiles.md; the nominal robot by default).
+    void setSimulationRobot(const ronny::sim::RobotProfile &robot) { simulationRobot_ = robot; }
     // The maze the simulated robot opens in when none is named.
     void setSimulationMaze(const QString &mazePath) { simulationMaze_ = mazePath; }
     QString simulationMaze() const { return simulationMaze_; }
@@ -114,6 +121,7 @@ private:
     void askForRobotSettings(link::LinkState state);
 
     model::StationModels models_;
+    model::DialectCheck dialectCheck_;
     std::unique_ptr<link::Link> link_;
     QTimer statsTimer_;
     QTimer healthTimer_;
@@ -125,6 +133,7 @@ private:
     link::RecordingLimits recordingLimits_;
     QString recordingPath_;
     QString simulationMaze_;
+    ronny::sim::RobotProfile simulationRobot_;
 };
 
 } // namespace ronny::session

@@ -10,10 +10,15 @@
 #include <QTimer>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <variant>
+#include <vector>
 
+#include "sim/robot_profile_argument.hpp"
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
 #include "station/main_window.hpp"
+#include "station/open_failure_echo.hpp"
 #include "station/station_settings.hpp"
 #include "version/ronny_version.h"
 
@@ -66,13 +71,36 @@ QString sessionDirectory(const StationOptions &options)
         .filePath(QStringLiteral("sessions"));
 }
 
+// The simulated robot's profile of --robot (the nominal robot without);
+// false after saying on stderr what is wrong with the file.
+bool loadRobotOption(const StationOptions &options, ronny::sim::RobotProfile *robot)
+{
+    if (options.robot.isEmpty()) {
+        return true;
+    }
+    const QString folder = ronny::station::bundledRobotFolder(QCoreApplication::applicationDirPath());
+    auto read = ronny::sim::readRobotProfileArgument(options.robot.toStdString(), folder.toStdString());
+    if (const auto *problems = std::get_if<std::vector<std::string>>(&read)) {
+        for (const std::string &problem : *problems) {
+            print(stderr, QStringLiteral("ronny-station: %1\n").arg(QString::fromStdString(problem)));
+        }
+        return false;
+    }
+    *robot = std::get<ronny::sim::RobotProfile>(read);
+    return true;
+}
+
 // Opens what the options ask for; false when an explicitly named maze or a
 // replay cannot be used (the reason is on the window's status line and in
 // its banner).
-bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &options)
+bool openTheRobot(ronny::station::MainWindow &window, const ronny::station::StationSettings &settings,
+                  const StationOptions &options, const ronny::sim::RobotProfile &robot)
 {
     ronny::session::Session &session = window.session();
-    session.setDialect(options.dialect);
+    session.setSimulationRobot(robot);
+    // --dialect, else the one last used on the port.
+    const std::optional<ronny_dialect> remembered = settings.dialectOf(options.port);
+    window.useDialect(options.dialectGiven || !remembered ? options.dialect : *remembered);
     session.setRecordingDirectory(sessionDirectory(options));
     session.setRecordingLimits(options.recordingLimits);
     if (!options.replay.isEmpty()) {
@@ -96,22 +124,18 @@ bool openTheRobot(ronny::station::MainWindow &window, const StationOptions &opti
 }
 
 // A port opens on the link's thread, so its outcome comes after start-up. A
-// port that cannot be opened is said on stderr too (the window says it in
-// its banner and stays open); a run that nobody can see ends then, status 2.
-void reportAFailedPortOpen(ronny::session::Session &session, bool endTheRun)
+// run that nobody can see ends when the port cannot be opened, status 2
+// (the reason is on stderr: echoOpenFailuresOnStderr).
+void endTheRunOnAFailedPortOpen(ronny::session::Session &session)
 {
     auto watch = std::make_shared<QMetaObject::Connection>();
     *watch = QObject::connect(&session, &ronny::session::Session::stateChanged, &session,
-                              [watch, endTheRun](ronny::link::LinkState state, const QString &text) {
+                              [watch](ronny::link::LinkState state, const QString &) {
                                   if (state == ronny::link::LinkState::Opening) {
                                       return;
                                   }
                                   QObject::disconnect(*watch); // the first outcome only
-                                  if (state != ronny::link::LinkState::Failed) {
-                                      return;
-                                  }
-                                  print(stderr, QStringLiteral("ronny-station: %1\n").arg(text));
-                                  if (endTheRun) {
+                                  if (state == ronny::link::LinkState::Failed) {
                                       QCoreApplication::exit(2);
                                   }
                               });
@@ -137,6 +161,10 @@ int main(int argc, char *argv[])
         return parsed.exitCode;
     }
     StationOptions options = parsed.options;
+    ronny::sim::RobotProfile robot;
+    if (!loadRobotOption(options, &robot)) {
+        return 2;
+    }
     const bool autoScreenshot = headless && options.screenshot.isEmpty();
     if (autoScreenshot) {
         options.screenshot = QStringLiteral("ronny-station-screenshot.png");
@@ -152,13 +180,13 @@ int main(int argc, char *argv[])
     if (headless) {
         window.resize(1280, 720); // the offscreen screen is smaller than a laptop's
     }
-    if (!options.port.isEmpty()) {
-        reportAFailedPortOpen(window.session(), autoScreenshot);
+    ronny::station::echoOpenFailuresOnStderr(window.session());
+    if (!options.port.isEmpty() && autoScreenshot) {
+        endTheRunOnAFailedPortOpen(window.session());
     }
-    if (!openTheRobot(window, options)) {
-        print(stderr, QStringLiteral("ronny-station: %1\n").arg(window.connectionBar()->statusText()));
-        // The window says it too and stays open for another choice; only a
-        // run that nobody can see ends here.
+    if (!openTheRobot(window, settings, options, robot)) {
+        // Said on stderr and in the window, which stays open for another
+        // choice; only a run that nobody can see ends here.
         if (autoScreenshot) {
             return 2;
         }

@@ -39,6 +39,7 @@ signals:
     void compactChanged(bool compact);
 
 protected:
+    void paintEvent(QPaintEvent *event) override;
     void focusInEvent(QFocusEvent *event) override;
     void focusOutEvent(QFocusEvent *event) override;
 
