@@ -16,7 +16,9 @@ namespace ronny::cli {
 namespace {
 constexpr const char *kEmuUsage =
     "usage: ronny emu --maze FILE [--seed N] [--mode autonomous|manual] [--robot PROFILE] --pty\n"
-    "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE] [--truth FILE]\n";
+    "                 [--images DIR | --control FILE --sensor FILE --comm FILE] [--report FILE] [--truth FILE]\n"
+    "                 [--eeprom-dir DIR]\n"
+    "  --eeprom-dir DIR  each chip's EEPROM (the calibration) in a file there, kept over restarts\n";
 } // namespace
 
 int runEmu(const std::vector<std::string> &args)

@@ -31,6 +31,7 @@ namespace {
 constexpr const char *kMissionUsage =
     "usage: ronny mission --maze FILE [--seed N] [--robot PROFILE] [--json] [--record FILE [--force]] [--trace]\n"
     "       ronny mission --emulated --maze FILE [--seed N] [--robot PROFILE] [--json] [--record FILE] [--images DIR]\n"
+    "                     [--eeprom-dir DIR]\n"
     "  --robot     the robot's profile: a file or a bundled name (nominal, 2015-measured;\n"
     "              default nominal)\n"
     "  --record    write what the PC received to a session file (the simulator's: not over an\n"

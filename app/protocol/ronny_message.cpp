@@ -311,6 +311,7 @@ int calibrationFieldByName(ronny_module unit, const std::string &name)
         if (calibrationFieldName(unit, static_cast<int>(field)) == name)
             return static_cast<int>(field);
     return -1;
+}
 
 const char *dialectName(ronny_dialect dialect) { return dialect == RONNY_DIALECT_2015 ? "2015" : "standard"; }
 

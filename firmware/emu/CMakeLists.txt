@@ -38,6 +38,7 @@ add_library(ronny_emu STATIC
     analog_comparator.cpp
     usart.cpp
     twi_port.cpp
+    eeprom.cpp
     chip_peripherals.cpp
     pin_signals.cpp
     pc_serial_line.cpp

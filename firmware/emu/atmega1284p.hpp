@@ -70,6 +70,15 @@ constexpr int kMpcm = 0, kU2x = 1, kUpe = 2, kDor = 3, kFe = 4, kUdre = 5, kTxc 
 constexpr int kTxb8 = 0, kRxb8 = 1, kUcsz2 = 2, kTxen = 3, kRxen = 4, kUdrie = 5, kTxcie = 6, kRxcie = 7;
 constexpr int kUcsz0 = 1, kUsbs = 3, kUpm0 = 4, kUmsel0 = 6;
 
+// ---- EEPROM: 4 KiB; EECR bits. Programming times of the datasheet's
+// table "EEPROM Mode Bits": erase and write 3.4 ms, erase or write alone
+// 1.8 ms; EEPE must follow EEMPE within four clock cycles.
+constexpr Address kEecr = 0x3F, kEedr = 0x40, kEearl = 0x41, kEearh = 0x42;
+constexpr int kEere = 0, kEepe = 1, kEempe = 2, kEerie = 3, kEepm0 = 4, kEepm1 = 5;
+constexpr unsigned kEepromSize = 4096;
+constexpr double kEepromEraseWriteMs = 3.4, kEepromHalfMs = 1.8;
+constexpr uint64_t kEempeCycles = 4;
+
 // ---- TWI.
 constexpr Address kTwbr = 0xB8, kTwsr = 0xB9, kTwar = 0xBA, kTwdr = 0xBB, kTwcr = 0xBC, kTwamr = 0xBD;
 constexpr int kTwie = 0, kTwen = 2, kTwwc = 3, kTwsto = 4, kTwsta = 5, kTwea = 6, kTwint = 7;
@@ -83,7 +92,7 @@ constexpr uint8_t kTimer2CompA = 9, kTimer2CompB = 10, kTimer2Ovf = 11;
 constexpr uint8_t kTimer1Capt = 12, kTimer1CompA = 13, kTimer1CompB = 14, kTimer1Ovf = 15;
 constexpr uint8_t kTimer0CompA = 16, kTimer0CompB = 17, kTimer0Ovf = 18;
 constexpr uint8_t kUsart0Rx = 20, kUsart0Udre = 21, kUsart0Tx = 22;
-constexpr uint8_t kAnalogComp = 23, kAdc = 24, kTwi = 26;
+constexpr uint8_t kAnalogComp = 23, kAdc = 24, kEeReady = 25, kTwi = 26;
 constexpr uint8_t kTimer3Capt = 31, kTimer3CompA = 32, kTimer3CompB = 33, kTimer3Ovf = 34;
 } // namespace vector
 

@@ -1,6 +1,6 @@
 // Everything this emulator models around one chip's CPU core: the ports
 // with the external interrupts, the four timers, the ADC, the analog
-// comparator, USART0 and the TWI on the shared bus. Each model takes over
+// comparator, USART0, the TWI on the shared bus and the EEPROM. Each model takes over
 // its registers from simavr's own (see chip.hpp).
 #ifndef RONNY_EMU_CHIP_PERIPHERALS_HPP
 #define RONNY_EMU_CHIP_PERIPHERALS_HPP
@@ -11,6 +11,7 @@
 #include "emu/adc.hpp"
 #include "emu/analog_comparator.hpp"
 #include "emu/chip.hpp"
+#include "emu/eeprom.hpp"
 #include "emu/gpio.hpp"
 #include "emu/timer.hpp"
 #include "emu/twi_port.hpp"
@@ -27,7 +28,8 @@ struct AnalogBoard {
 
 class ChipPeripherals {
 public:
-    ChipPeripherals(Chip &chip, I2cWire &wire, BusClock &clock, const AnalogBoard &analog);
+    ChipPeripherals(Chip &chip, I2cWire &wire, BusClock &clock, const AnalogBoard &analog,
+                    EepromFile eepromContents = EepromFile());
 
     Gpio gpio;
     std::array<std::unique_ptr<Timer>, 4> timers;
@@ -35,6 +37,7 @@ public:
     AnalogComparator comparator;
     Usart usart;
     TwiPort twi;
+    Eeprom eeprom;
 };
 
 } // namespace ronny::emu

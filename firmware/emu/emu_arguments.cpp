@@ -25,6 +25,10 @@ const char *const kEmuUsage =
     "          speed, stack use and mission results next to the simulator's\n"
     "every command: --robot PROFILE  the robot's physical facts and wiring: a file or a bundled\n"
     "          name (nominal, 2015-measured; default nominal)\n"
+    "          --eeprom-dir DIR each chip's EEPROM in DIR/control.eeprom, sensor.eeprom,\n"
+    "          comm.eeprom (4096 bytes each; a missing file is a blank EEPROM, created at the\n"
+    "          first write), so a restart keeps the calibration; without it the EEPROMs start\n"
+    "          blank and are forgotten at exit\n"
     "images (default: $RONNY_IMAGES, else firmware/ in the data folder, share/ronny beside bin/):\n"
     "  --images DIR   ronny_control.elf, ronny_sensor.elf, ronny_comm.elf in DIR\n"
     "  --control FILE, --sensor FILE, --comm FILE   one image each\n";
@@ -68,6 +72,7 @@ EmulatorOptions EmuArguments::emulatorOptions() const
     options.seed = seed;
     options.mode = mode;
     options.world.robot = robot;
+    options.eepromDir = eepromDir;
     return options;
 }
 
@@ -100,7 +105,7 @@ Result readEmuArguments(const std::vector<std::string> &args)
         }
         static const char *const kValued[] = {"--maze",   "--seed",    "--mode",    "--seconds", "--start-after",
                                               "--report", "--record",  "--images",  "--control", "--sensor",
-                                              "--comm",   "--truth",   "--robot"};
+                                              "--comm",   "--truth",   "--robot",   "--eeprom-dir"};
         bool known = false;
         for (const char *name : kValued)
             known = known || arg == name;
@@ -131,6 +136,8 @@ Result readEmuArguments(const std::vector<std::string> &args)
             parsed.truth = value;
         } else if (arg == "--record") {
             parsed.record = value;
+        } else if (arg == "--eeprom-dir") {
+            parsed.eepromDir = value;
         } else if (arg == "--images") {
             directory = value;
         } else if (arg == "--robot") {

@@ -26,6 +26,7 @@ struct EmuArguments {
     std::string truth;         // serve: the true pose written here as the robot moves
     std::string record;        // mission: what the PC received, as a session file
     sim::RobotProfile robot;   // --robot (docs/robot-profiles.md); the nominal robot without
+    std::string eepromDir;     // each chip's EEPROM in a file here (EmulatorOptions::eepromDir)
     EmulatorImages images;
 
     // The robot's options these arguments choose (seed, switch position, profile).

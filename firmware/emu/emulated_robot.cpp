@@ -53,15 +53,20 @@ EmulatedRobot::EmulatedRobot(const sim::Maze &maze, const EmulatorImages &images
       observer_(std::make_unique<sim::MissionObserver>(maze)), monitor_(wire_), mode_(options.mode)
 {
     std::array<ElfImage, kUnitCount> loaded;
-    for (Unit unit : kUnits) // every image is checked before anything runs
+    std::array<EepromFile, kUnitCount> eeproms;
+    for (Unit unit : kUnits) { // every image and EEPROM file is checked before anything runs
         loaded[index(unit)] = loadElfImage(images.of(unit), mega::kDeviceName);
+        if (!options.eepromDir.empty())
+            eeproms[index(unit)] = EepromFile::open(options.eepromDir + "/" + unitName(unit) + ".eeprom");
+    }
     for (Unit unit : kUnits) {
         chips_[index(unit)] = std::make_unique<Chip>(unitName(unit), loaded[index(unit)], board::clockOf(unit));
         chips_[index(unit)]->countInstructions(options.countInstructions);
         chips_[index(unit)]->skipIdleLoops(options.skipIdleLoops);
         AnalogBoard analog;
         analog.adcInput = [this, unit](int channel) { return analogInput(unit, channel); };
-        peripherals_[index(unit)] = std::make_unique<ChipPeripherals>(*chips_[index(unit)], wire_, *this, analog);
+        peripherals_[index(unit)] = std::make_unique<ChipPeripherals>(*chips_[index(unit)], wire_, *this, analog,
+                                                                      std::move(eeproms[index(unit)]));
     }
     connectWorld();
     events_.schedule(kPhysicsStep, [this] { physicsStep(); });

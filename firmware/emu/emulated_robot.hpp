@@ -69,6 +69,10 @@ struct EmulatorOptions {
     // (Chip::skipIdleLoops; off: every instruction runs, for the tests and
     // the bench that compare the two).
     bool skipIdleLoops = true;
+    // Each chip's EEPROM in a file of this folder (<unit>.eeprom, 4 KiB;
+    // eeprom.hpp): blank when missing, written back after every byte. Empty:
+    // blank EEPROMs in memory only.
+    std::string eepromDir;
 };
 
 constexpr SimTime kPhysicsStep = 250 * sim::kMicrosecond;
@@ -76,7 +80,8 @@ constexpr SimTime kPhysicsStep = 250 * sim::kMicrosecond;
 class EmulatedRobot : public BusClock {
 public:
     // Throws ImageError for a missing or wrong image, std::invalid_argument
-    // for a maze the world cannot hold.
+    // for a maze the world cannot hold, std::runtime_error for an EEPROM
+    // file that is not one (eeprom.hpp).
     EmulatedRobot(const sim::Maze &maze, const EmulatorImages &images, const EmulatorOptions &options = {});
     ~EmulatedRobot() override;
     EmulatedRobot(const EmulatedRobot &) = delete;

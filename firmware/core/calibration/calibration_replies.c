@@ -52,6 +52,7 @@ uint8_t calibration_send_pending(calibration_block *block, const calibration_out
             return 1;
         }
         block->pending &= ~field_bit(field);
+        return 0;
     }
     return 0;
 }

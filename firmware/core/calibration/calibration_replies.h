@@ -5,9 +5,12 @@
  * of fields as its value.
  *
  * A reply the bus driver refuses (its queue full) stays pending and goes
- * with the next calibration_send_pending, which the unit calls from its
- * regular work; a request for the whole block queues every field and they
- * go out as fast as the bus takes them.
+ * with a later calibration_send_pending, which the unit calls from its
+ * regular work (the control unit every 2 ms tick, the sensor unit every
+ * 40 ms sampling round). A request for the whole block queues every field,
+ * and they go out one per call: all at once would flood the communication
+ * unit, which relays both units' frames to the UART (on the emulated chips
+ * a request to both units lost a frame in its receive ring).
  */
 #ifndef RONNY_CALIBRATION_REPLIES_H
 #define RONNY_CALIBRATION_REPLIES_H
@@ -37,8 +40,7 @@ void calibration_request_all(calibration_block *block);
 uint8_t calibration_handle_write(calibration_block *block, uint8_t field, int16_t value,
                                  const calibration_output *out);
 
-/* Sends pending read-backs (with the block's status) until none is left or
- * the bus refuses one. */
+/* Sends the first pending read-back (with the block's status), if any. */
 uint8_t calibration_send_pending(calibration_block *block, const calibration_output *out);
 
 #ifdef __cplusplus

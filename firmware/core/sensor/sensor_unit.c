@@ -119,7 +119,7 @@ void sensor_unit_samples(sensor_unit *unit, const sensor_samples *samples, uint3
     }
     send_frame(unit, frame, ronny_pack_sensor_readings(frame, sizeof frame, unit->last_mm),
                &unit->counters.sensor_messages);
-    send_calibration_replies(unit); /* what a full bus queue held back */
+    send_calibration_replies(unit); /* the next pending read-back, one a round */
     advance_sample_grid(unit, now_ms);
 }
 

@@ -71,6 +71,7 @@ add_executable(emu_board_tests
     board_measure_test.cpp
     start_button_test.cpp
     robot_wiring_test.cpp
+    eeprom_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_board_tests PRIVATE ronny_emu ronny_emu_leak_suppressions GTest::gtest_main)
 target_compile_definitions(emu_board_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})

@@ -78,6 +78,7 @@ TEST(ControlCalibration, AWriteIsAnsweredWithWhatTheEepromHoldsAndKeptOverAResta
     EXPECT_TRUE(restarted.readBacks().empty()) << "a valid block is not announced";
     EXPECT_EQ(control_motor_trim(&restarted.f.unit), -6) << "the power-on trim";
     restarted.f.command(RONNY_HDR_REQUEST_CONTROL_CALIBRATION);
+    restarted.f.ticks(RONNY_CONTROL_CAL_COUNT); // one read-back per tick after the first
     const auto all = restarted.readBacks();
     ASSERT_EQ(all.size(), RONNY_CONTROL_CAL_COUNT + 1u);
     for (unsigned field = 0; field <= RONNY_CONTROL_CAL_COUNT; ++field) {
@@ -108,9 +109,12 @@ TEST(ControlCalibration, RepliesTheBusRefusedGoLater)
     robot.f.rec.frames.clear();
     robot.f.rec.refuseFrames = true;
     robot.f.command(RONNY_HDR_REQUEST_CONTROL_CALIBRATION);
-    robot.f.ticks(1);
+    robot.f.ticks(3);
+    EXPECT_TRUE(robot.readBacks().empty());
     robot.f.rec.refuseFrames = false;
     robot.f.ticks(1);
+    EXPECT_EQ(robot.readBacks().size(), 1u) << "one per tick: the comm unit relays both units";
+    robot.f.ticks(RONNY_CONTROL_CAL_COUNT);
     EXPECT_EQ(robot.readBacks().size(), RONNY_CONTROL_CAL_COUNT + 1u);
 }
 

@@ -103,6 +103,11 @@ TEST_F(SensorCalibration, AWriteIsReadBackAndKeptOverARestart)
     EXPECT_TRUE(messages(RONNY_MSG_SENSOR_CALIBRATION).empty());
     uint8_t request = RONNY_HDR_REQUEST_SENSOR_CALIBRATION;
     sensor_unit_bus_frame(&unit, &request, 1, now);
+    const sensor_samples idle{{300, 300, 300, 300, 300}, 0};
+    for (unsigned round = 0; round < RONNY_SENSOR_CAL_COUNT; ++round) { // one read-back per round after the first
+        sensor_unit_samples(&unit, &idle, now);
+        now += 40;
+    }
     replies = messages(RONNY_MSG_SENSOR_CALIBRATION);
     ASSERT_EQ(replies.size(), RONNY_SENSOR_CAL_COUNT + 1u);
     EXPECT_EQ(replies[RONNY_SENSOR_CAL_IR_FRONT_SCALE].u.calibration.value, 1100);
