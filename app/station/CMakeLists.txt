@@ -4,8 +4,10 @@
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(station
     station_settings.hpp station_settings.cpp
+    appearance.hpp appearance.cpp
     dock_arrangement.hpp dock_arrangement.cpp
     main_window.hpp main_window.cpp
+    mission_reports.hpp mission_reports.cpp
     command_line.hpp command_line.cpp
     open_failure_echo.hpp open_failure_echo.cpp
     port_memory.hpp port_memory.cpp

@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "station/appearance.hpp"
 #include "sim/robot_profile_argument.hpp"
 #include "station/bundled_maze.hpp"
 #include "station/command_line.hpp"
@@ -161,6 +162,7 @@ int main(int argc, char *argv[])
         return parsed.exitCode;
     }
     StationOptions options = parsed.options;
+    ronny::station::applyAppearance(options.appearance);
     ronny::sim::RobotProfile robot;
     if (!loadRobotOption(options, &robot)) {
         return 2;

@@ -131,6 +131,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
         label->setText(text);
         label->setVisible(!text.isEmpty());
     });
+    missionReports_ = new MissionReports(session_, this, statusBar());
     buildDocks();
     buildMenus();
     setAcceptDrops(true);
@@ -316,6 +317,9 @@ void MainWindow::buildMenus()
     connect(keep, &QAction::toggled, mapPanel_->keepMapBox(), &QCheckBox::setChecked);
     connect(mapPanel_->keepMapBox(), &QCheckBox::toggled, keep, &QAction::setChecked);
 
+    QMenu *mission = menuBar()->addMenu(tr("M&ission"));
+    mission->addAction(tr("Mission &report"), missionReports_, &MissionReports::showReport);
+
     QMenu *drive = menuBar()->addMenu(tr("&Drive"));
     QAction *stop = drive->addAction(tr("&Stop"), teleop_, &widgets::TeleopController::stop);
     stop->setShortcuts({QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_Space)});
@@ -326,7 +330,7 @@ void MainWindow::buildMenus()
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard shortcuts"), this, [this] {
-        widgets::KeyboardHelpDialog shortcuts(this);
+        widgets::KeyboardHelpDialog shortcuts(gamepadHelpRows(), this);
         shortcuts.exec();
     });
     help->addAction(tr("&About Ronny Ground Station"), this, [this] {
