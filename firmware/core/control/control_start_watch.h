@@ -16,7 +16,7 @@
  * the switch goes to autonomous starts nothing).
  *
  * The price: with the pressed level set the wrong way round
- * (CONTROL_START_PRESSED_LEVEL, docs/bring-up.md step 1) the idle button
+ * (the calibration's start_pressed_level, docs/bring-up.md step 1) the idle button
  * reads as held and the robot starts at power-on in autonomous mode. That
  * is a fact of one robot, checked once on the stand; bring-up.md has the
  * first power-on made on the stand with the switch on manual.
