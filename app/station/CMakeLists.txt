@@ -4,7 +4,7 @@
 set(CMAKE_AUTOMOC ON)
 ronny_app_library(station
     station_settings.hpp station_settings.cpp
-    appearance.hpp appearance.cpp
+    appearance.hpp appearance.cpp appearance_choice.hpp appearance_choice.cpp
     dock_arrangement.hpp dock_arrangement.cpp
     main_window.hpp main_window.cpp
     mission_reports.hpp mission_reports.cpp

@@ -8,20 +8,6 @@
 
 namespace ronny::station {
 
-std::optional<PaletteChoice> paletteChoiceNamed(const QString &name)
-{
-    if (name == QLatin1String("desktop")) {
-        return PaletteChoice::Desktop;
-    }
-    if (name == QLatin1String("light")) {
-        return PaletteChoice::Light;
-    }
-    if (name == QLatin1String("dark")) {
-        return PaletteChoice::Dark;
-    }
-    return std::nullopt;
-}
-
 namespace {
 // The font and palette the application had before the first change: the
 // desktop's, which every later scale is measured from.

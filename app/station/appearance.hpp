@@ -5,24 +5,9 @@
 #ifndef RONNY_STATION_APPEARANCE_HPP
 #define RONNY_STATION_APPEARANCE_HPP
 
-#include <QString>
-#include <optional>
+#include "station/appearance_choice.hpp"
 
 namespace ronny::station {
-
-enum class PaletteChoice { Desktop, Light, Dark };
-
-struct Appearance {
-    double fontScale = 1.0; // times the application's default font
-    PaletteChoice palette = PaletteChoice::Desktop;
-};
-
-// Font scales a window can still be laid out with.
-constexpr double kSmallestFontScale = 0.5;
-constexpr double kLargestFontScale = 3.0;
-
-// "desktop", "light" or "dark"; nothing for another name.
-std::optional<PaletteChoice> paletteChoiceNamed(const QString &name);
 
 // Sets the application's font and palette; call it before the window is
 // made (widgets made later take both). The default font is the one the

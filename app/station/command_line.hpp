@@ -7,7 +7,7 @@
 #include <QStringList>
 
 #include "link/session_recorder.hpp"
-#include "station/appearance.hpp"
+#include "station/appearance_choice.hpp"
 #include "protocol/ronny_protocol.h"
 
 namespace ronny::station {
