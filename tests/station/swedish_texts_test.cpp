@@ -134,7 +134,7 @@ QList<ShownText> everythingShown(TemporarySettings &settings)
     QList<ShownText> texts = textsOf(&window);
     ronny::widgets::AboutDialog about(&window);
     texts += textsOf(&about);
-    ronny::widgets::KeyboardHelpDialog keys(&window);
+    ronny::widgets::KeyboardHelpDialog keys({}, &window);
     texts += textsOf(&keys);
     return texts;
 }
