@@ -245,13 +245,20 @@ TEST(Board, TwoMastersStartingAtOnceLoseNothingAndTheLoserRetries)
             after.push_back(t);
     }
     ASSERT_GE(after.size(), 2u);
-    // The general call (address 0) wins every bit against SLA+W 0x12.
-    EXPECT_EQ(after[0].address(), 0);
-    EXPECT_EQ(after[0].data.at(0), RONNY_HDR_SENSOR_READINGS);
-    EXPECT_TRUE(after[0].complete());
-    EXPECT_EQ(after[1].address(), 0x09);
-    EXPECT_EQ(after[1].data.at(0), RONNY_HDR_DRIVE_FORWARD);
-    EXPECT_TRUE(after[1].complete()) << "the loser's frame arrived, after a retry";
+    // The general call (address 0) wins every bit against SLA+W 0x12: the
+    // readings that fell due while the bus was held (one or two in 60 ms at
+    // one each 40 ms, as the readings' phase falls) go first, whole.
+    const auto command = std::find_if(after.begin(), after.end(), [](const I2cTransfer &t) { return t.address() == 0x09; });
+    ASSERT_NE(command, after.end()) << "the loser's frame arrived within 2 ms of the release";
+    ASSERT_GE(command - after.begin(), 1);
+    for (auto reading = after.begin(); reading != command; ++reading) {
+        EXPECT_EQ(reading->address(), 0);
+        EXPECT_EQ(reading->data.at(0), RONNY_HDR_SENSOR_READINGS);
+        EXPECT_TRUE(reading->complete());
+    }
+    EXPECT_LE(command - after.begin(), 2);
+    EXPECT_EQ(command->data.at(0), RONNY_HDR_DRIVE_FORWARD);
+    EXPECT_TRUE(command->complete()) << "the loser's frame arrived, after a retry";
     const TwiCounters comm = robot->peripherals(Unit::Comm).twi.controller().counters();
     const TwiCounters sensor = robot->peripherals(Unit::Sensor).twi.controller().counters();
     EXPECT_EQ(comm.arbitrationLost - commBefore.arbitrationLost, 1u);
