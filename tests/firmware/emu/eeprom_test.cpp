@@ -28,7 +28,7 @@ std::string freshFolder(const std::string &name)
 }
 
 // The robot in manual mode (it stands still) with its EEPROMs in `folder`.
-std::unique_ptr<EmulatedRobot> robotOn(const std::string &folder)
+std::unique_ptr<EmulatedRobot> robotWithEepromsIn(const std::string &folder)
 {
     EmulatorOptions options;
     options.mode = SwitchPosition::Manual;
@@ -38,7 +38,7 @@ std::unique_ptr<EmulatedRobot> robotOn(const std::string &folder)
 }
 
 // Runs `ms` and returns the calibration read-backs the PC received meanwhile.
-std::vector<ronny_message> readBacksDuring(EmulatedRobot &robot, SimTime ms)
+std::vector<ronny_message> eepromReadBacksDuring(EmulatedRobot &robot, SimTime ms)
 {
     robot.runUntil(robot.now() + ms * kMs);
     EXPECT_FALSE(robot.crash()) << robot.crash()->describe();
@@ -64,7 +64,7 @@ std::vector<uint8_t> frameOf(size_t (*pack)(uint8_t *, size_t, uint8_t, int16_t)
     return std::vector<uint8_t>(frame, frame + n);
 }
 
-const ronny_message *find(const std::vector<ronny_message> &messages, uint8_t id, uint8_t field)
+const ronny_message *findReadBack(const std::vector<ronny_message> &messages, uint8_t id, uint8_t field)
 {
     for (const ronny_message &m : messages)
         if (m.id == id && m.u.calibration.field == field)
@@ -76,11 +76,11 @@ TEST(EmulatedEeprom, AWrittenCalibrationIsReadBackAfterARestart)
 {
     const std::string folder = freshFolder("eeprom_restart");
     {
-        auto robot = robotOn(folder);
+        auto robot = robotWithEepromsIn(folder);
         // Power-on with blank EEPROMs: each unit says so.
-        const auto atPowerOn = readBacksDuring(*robot, 300);
-        const ronny_message *control = find(atPowerOn, RONNY_MSG_CONTROL_CALIBRATION, RONNY_CALIBRATION_BLOCK_FIELD);
-        const ronny_message *sensor = find(atPowerOn, RONNY_MSG_SENSOR_CALIBRATION, RONNY_CALIBRATION_BLOCK_FIELD);
+        const auto atPowerOn = eepromReadBacksDuring(*robot, 300);
+        const ronny_message *control = findReadBack(atPowerOn, RONNY_MSG_CONTROL_CALIBRATION, RONNY_CALIBRATION_BLOCK_FIELD);
+        const ronny_message *sensor = findReadBack(atPowerOn, RONNY_MSG_SENSOR_CALIBRATION, RONNY_CALIBRATION_BLOCK_FIELD);
         ASSERT_NE(control, nullptr);
         ASSERT_NE(sensor, nullptr);
         EXPECT_EQ(control->u.calibration.status, RONNY_CALIBRATION_BLANK);
@@ -88,10 +88,10 @@ TEST(EmulatedEeprom, AWrittenCalibrationIsReadBackAfterARestart)
 
         robot->pcWrite(frameOf(ronny_pack_write_control_calibration, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE, 298));
         robot->pcWrite(frameOf(ronny_pack_write_sensor_calibration, RONNY_SENSOR_CAL_IR_FRONT_OFFSET, -17));
-        const auto replies = readBacksDuring(*robot, 300);
+        const auto replies = eepromReadBacksDuring(*robot, 300);
         const ronny_message *rotation =
-            find(replies, RONNY_MSG_CONTROL_CALIBRATION, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE);
-        const ronny_message *offset = find(replies, RONNY_MSG_SENSOR_CALIBRATION, RONNY_SENSOR_CAL_IR_FRONT_OFFSET);
+            findReadBack(replies, RONNY_MSG_CONTROL_CALIBRATION, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE);
+        const ronny_message *offset = findReadBack(replies, RONNY_MSG_SENSOR_CALIBRATION, RONNY_SENSOR_CAL_IR_FRONT_OFFSET);
         ASSERT_NE(rotation, nullptr);
         ASSERT_NE(offset, nullptr);
         EXPECT_EQ(rotation->u.calibration.status, RONNY_CALIBRATION_OK);
@@ -110,14 +110,14 @@ TEST(EmulatedEeprom, AWrittenCalibrationIsReadBackAfterARestart)
     EXPECT_EQ(bytes[2], 0x01);
     EXPECT_EQ(bytes[3], 0x2A);
 
-    auto restarted = robotOn(folder);
-    const auto quiet = readBacksDuring(*restarted, 300);
+    auto restarted = robotWithEepromsIn(folder);
+    const auto quiet = eepromReadBacksDuring(*restarted, 300);
     EXPECT_TRUE(quiet.empty()) << "valid blocks are not announced";
     restarted->pcWrite(std::vector<uint8_t>{RONNY_HDR_REQUEST_CONTROL_CALIBRATION, RONNY_HDR_REQUEST_SENSOR_CALIBRATION});
-    const auto all = readBacksDuring(*restarted, 1000); // the sensor unit: one per 40 ms round
-    const ronny_message *rotation = find(all, RONNY_MSG_CONTROL_CALIBRATION, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE);
-    const ronny_message *offset = find(all, RONNY_MSG_SENSOR_CALIBRATION, RONNY_SENSOR_CAL_IR_FRONT_OFFSET);
-    const ronny_message *trim = find(all, RONNY_MSG_CONTROL_CALIBRATION, RONNY_CONTROL_CAL_MOTOR_TRIM);
+    const auto all = eepromReadBacksDuring(*restarted, 1000); // the sensor unit: one per 40 ms round
+    const ronny_message *rotation = findReadBack(all, RONNY_MSG_CONTROL_CALIBRATION, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE);
+    const ronny_message *offset = findReadBack(all, RONNY_MSG_SENSOR_CALIBRATION, RONNY_SENSOR_CAL_IR_FRONT_OFFSET);
+    const ronny_message *trim = findReadBack(all, RONNY_MSG_CONTROL_CALIBRATION, RONNY_CONTROL_CAL_MOTOR_TRIM);
     ASSERT_NE(rotation, nullptr);
     ASSERT_NE(offset, nullptr);
     ASSERT_NE(trim, nullptr);
@@ -138,7 +138,7 @@ TEST(EmulatedEeprom, AFileThatIsNoEepromImageStopsTheEmulatorAndIsKept)
         std::ofstream(folder + "/sensor.eeprom", std::ios::binary) << "not an EEPROM";
     }
     try {
-        robotOn(folder);
+        robotWithEepromsIn(folder);
         FAIL() << "a 13-byte EEPROM file was taken";
     } catch (const std::runtime_error &error) {
         EXPECT_NE(std::string(error.what()).find("sensor.eeprom"), std::string::npos) << error.what();
