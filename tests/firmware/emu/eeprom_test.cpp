@@ -17,7 +17,6 @@ extern "C" {
 namespace ronny::emu::test {
 namespace {
 
-constexpr SimTime kMs = sim::kMillisecond;
 
 std::string freshFolder(const std::string &name)
 {
@@ -40,7 +39,7 @@ std::unique_ptr<EmulatedRobot> robotWithEepromsIn(const std::string &folder)
 // Runs `ms` and returns the calibration read-backs the PC received meanwhile.
 std::vector<ronny_message> eepromReadBacksDuring(EmulatedRobot &robot, SimTime ms)
 {
-    robot.runUntil(robot.now() + ms * kMs);
+    robot.runUntil(robot.now() + ms * sim::kMillisecond);
     EXPECT_FALSE(robot.crash()) << robot.crash()->describe();
     std::vector<ronny_message> out;
     ronny_decoder decoder;
