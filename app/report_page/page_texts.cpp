@@ -1,5 +1,6 @@
 #include "report_page/page_texts.hpp"
 
+#include <QFileInfo>
 #include <algorithm>
 #include <cmath>
 
@@ -73,10 +74,12 @@ QString headlineText(const mission::Report &report)
     return QStringLiteral("%1: score %2 s").arg(outcome).arg(mission::kOverTimeScoreS, 0, 'f', 0);
 }
 
+// The recording by its file's name: the folder it was read from is this
+// computer's and would crowd the line.
 QString recordingText(const mission::Report &report)
 {
     return QStringLiteral("%1 - %2 link, %3 dialect - started %4 - %5 long")
-        .arg(pageText(report.file), report.link.empty() ? QStringLiteral("unknown") : pageText(report.link),
+        .arg(QFileInfo(pageText(report.file)).fileName(), report.link.empty() ? QStringLiteral("unknown") : pageText(report.link),
              report.dialect == RONNY_DIALECT_2015 ? QStringLiteral("2015") : QStringLiteral("standard"),
              report.startTime.empty() ? QStringLiteral("?") : pageText(report.startTime), pageSeconds(report.lengthS));
 }
