@@ -23,5 +23,8 @@ if(TARGET ronny-emu)
 endif()
 ronny_warnings(pose_tests)
 # The runs over a pseudo-terminal take their time in real time (a minute's
-# drive, a whole mission), mostly waiting.
-ronny_discover_tests(pose_tests PROPERTIES TIMEOUT 600)
+# drive, a whole mission), mostly waiting. They run alone: the manual route
+# steers by the wall clock over the pty, and beside other tests the emulated
+# robot fell behind it (its route failed in 2 of 3 runs under a parallel
+# ctest, passed alone).
+ronny_discover_tests(pose_tests PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
