@@ -127,13 +127,6 @@ TEST(PoseOverPty, ManualRouteOnTheEmulatedChips)
 {
     if (ronny::test::kSanitizedBuild)
         GTEST_SKIP() << kReleaseOnly;
-    // A known regression, open in issue 25: since the calibration and the
-    // robot profiles landed, this route fails in 3 of 4 runs, alone on a
-    // quiet machine too (the align taps overshoot; the estimate's error
-    // bounds). Its cause is not found yet; RONNY_TEST_KNOWN_REGRESSIONS=1
-    // runs it.
-    if (!std::getenv("RONNY_TEST_KNOWN_REGRESSIONS"))
-        GTEST_SKIP() << "known regression (issue 25): set RONNY_TEST_KNOWN_REGRESSIONS=1 to run it";
     driveManualOver("emu", "pty_emu_manual");
 }
 

@@ -4,4 +4,5 @@ ronny_avr_image(control 20000000
   main.c
   ${RONNY_AVR_COMMON_DIR}/clock.c
   control_hardware.c
+  motor_outputs.c
   ${RONNY_FW_CONTROL_SOURCES})

@@ -6,7 +6,7 @@
 
 #include "avr/common/avr_atomic.h"
 #include "avr/control/control_pins.h"
-#include "core/control/control_drive.h"
+#include "avr/control/motor_outputs.h"
 #include "core/control/control_io.h"
 
 /* Timer1 (CTC, clk/64) interrupts at exactly 500 Hz: F_CPU / 64 / 625.
@@ -25,19 +25,6 @@ static volatile uint16_t pending_ticks;
 ISR(TIMER1_COMPA_vect)
 {
     ++pending_ticks;
-}
-
-static void motors_init(void)
-{
-    CONTROL_MOTOR_DDR |= (uint8_t)((1u << CONTROL_LEFT_PWM_BIT) | (1u << CONTROL_RIGHT_PWM_BIT) |
-                                   (1u << CONTROL_LEFT_DIRECTION_BIT) |
-                                   (1u << CONTROL_RIGHT_DIRECTION_BIT));
-    OCR0A = 0;
-    OCR0B = 0;
-    /* Phase-correct PWM, TOP 0xFF, non-inverting on OC0A and OC0B, clk/256:
-     * 153 Hz, the 2015 setting; at OCR 0 the output stays low. */
-    TCCR0A = (uint8_t)((1u << COM0A1) | (1u << COM0B1) | (1u << WGM00));
-    TCCR0B = (uint8_t)(1u << CS02);
 }
 
 static void servo_init(void)
@@ -68,7 +55,7 @@ static void pins_init(void)
 void control_hardware_init(void)
 {
     pins_init();
-    motors_init();
+    motor_outputs_init();
     servo_init();
     tick_init();
 }
@@ -78,24 +65,11 @@ uint16_t control_hardware_take_ticks(void)
     return avr_atomic_take_count(&pending_ticks);
 }
 
-static void set_direction(uint8_t bit, uint8_t direction)
-{
-    uint8_t high = (direction == CONTROL_MOTOR_FORWARD) == (CONTROL_DIRECTION_FORWARD_LEVEL != 0u);
-    if (high) {
-        CONTROL_MOTOR_PORT |= (uint8_t)(1u << bit);
-    } else {
-        CONTROL_MOTOR_PORT &= (uint8_t) ~(1u << bit);
-    }
-}
-
 void control_hardware_set_motors(void *context, uint8_t left_pwm, uint8_t left_direction,
                                  uint8_t right_pwm, uint8_t right_direction)
 {
     (void)context;
-    set_direction(CONTROL_LEFT_DIRECTION_BIT, left_direction);
-    set_direction(CONTROL_RIGHT_DIRECTION_BIT, right_direction);
-    OCR0A = left_pwm;
-    OCR0B = right_pwm;
+    motor_outputs_set(left_pwm, left_direction, right_pwm, right_direction);
 }
 
 void control_hardware_set_claw(void *context, uint16_t pulse_us)
