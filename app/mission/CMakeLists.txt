@@ -7,20 +7,12 @@
 # ronny::mission_score: the competition's score alone (score.hpp), needing
 # nothing: the simulator's judge (firmware/sim) counts with it too, without
 # taking the rest.
-add_library(ronny_mission_score STATIC score.hpp score.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+add_library(ronny_mission_score STATIC ${RONNY_MISSION_SCORE_SOURCES})
 add_library(ronny::mission_score ALIAS ronny_mission_score)
 target_include_directories(ronny_mission_score PUBLIC ${PROJECT_SOURCE_DIR}/app)
 ronny_warnings(ronny_mission_score)
 
-ronny_app_library(mission
-    phase.hpp phase.cpp
-    odometer.hpp odometer.cpp
-    line_crossing.hpp line_crossing.cpp
-    phase_inference.hpp phase_inference.cpp
-    mission_map.hpp mission_map.cpp
-    timeline.hpp timeline.cpp
-    mission_tracker.hpp mission_tracker.cpp
-    recording_follow.hpp recording_follow.cpp
-    report.hpp report.cpp)
+ronny_app_library(mission ${RONNY_MISSION_SOURCES})
 target_link_libraries(ronny_mission PUBLIC ronny::mission_score ronny::recording ronny::runscore ronny::protocol_cpp)
 set_target_properties(ronny_mission ronny_mission_score PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,13 +1,9 @@
 # The shared protocol library: plain C99 for the firmware and the app, plus a
 # thin C++ layer (typed messages, JSON) for the ground station and the tools.
-set(RONNY_PROTOCOL_C_SOURCES
-    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_header.c
-    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_table.c
-    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_names.c
-    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_codec.c
-    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_pack_functions.c
-    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_decoder_plain.c
-    ${CMAKE_CURRENT_SOURCE_DIR}/ronny_decoder.c
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+# The C sources for the folders that compile them again (the AVR images,
+# tests/protocol's 16-bit variant).
+set(RONNY_PROTOCOL_C_SOURCES ${RONNY_PROTOCOL_C_SOURCES}
     CACHE INTERNAL "C sources of the protocol library (also compiled for the AVR)")
 
 # Everything, the firmware too, includes its headers from app/:
@@ -20,7 +16,7 @@ set_target_properties(ronny_protocol PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
 ronny_warnings(ronny_protocol)
 
 find_package(nlohmann_json 3.10 REQUIRED)
-add_library(ronny_protocol_cpp STATIC ronny_message.cpp ronny_message_json.cpp)
+add_library(ronny_protocol_cpp STATIC ${RONNY_PROTOCOL_CPP_SOURCES})
 add_library(ronny::protocol_cpp ALIAS ronny_protocol_cpp)
 target_link_libraries(ronny_protocol_cpp PUBLIC ronny_protocol nlohmann_json::nlohmann_json)
 set_target_properties(ronny_protocol_cpp PROPERTIES POSITION_INDEPENDENT_CODE ON)

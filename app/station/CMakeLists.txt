@@ -2,20 +2,8 @@
 # that joins links, models and widgets, its command line and settings;
 # tests and benchmarks link exactly the code the program runs.
 set(CMAKE_AUTOMOC ON)
-ronny_app_library(station
-    station_settings.hpp station_settings.cpp
-    appearance.hpp appearance.cpp appearance_choice.hpp appearance_choice.cpp
-    dock_arrangement.hpp dock_arrangement.cpp
-    main_window.hpp main_window.cpp
-    mission_reports.hpp mission_reports.cpp
-    command_line.hpp command_line.cpp
-    open_failure_echo.hpp open_failure_echo.cpp
-    port_memory.hpp port_memory.cpp
-    bundled_maze.hpp bundled_maze.cpp
-    gamepad_driving.hpp gamepad_driving.cpp
-    gamepad_menu.hpp gamepad_menu.cpp
-    station_language.hpp station_language.cpp
-    language_menu.hpp language_menu.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+ronny_app_library(station ${RONNY_STATION_SOURCES})
 # The maze a new user sees first (resources/mazes, bundled with the
 # programs; its folder: ronny::os).
 set_source_files_properties(bundled_maze.cpp PROPERTIES COMPILE_DEFINITIONS

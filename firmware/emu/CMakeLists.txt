@@ -6,6 +6,8 @@
 # ronny_emu      the emulated chips and board (simavr's CPU core, our peripherals)
 # ronny-emu      the program; `ronny emu` and `ronny mission --emulated` run it
 #
+# The source lists are in sources.cmake (the fuzz targets compile them too).
+#
 # simavr is GPL-3: only ronny-emu and its tests link it, nothing of the
 # MIT-licensed programs does, and the packages leave it out (packaging/README.md).
 find_package(PkgConfig)
@@ -17,10 +19,8 @@ if(NOT SIMAVR_FOUND)
   return()
 endif()
 
-add_library(ronny_emu_bus STATIC
-    i2c_wire.cpp
-    i2c_monitor.cpp
-    twi_controller.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+add_library(ronny_emu_bus STATIC ${RONNY_EMU_BUS_SOURCES})
 add_library(ronny::emu_bus ALIAS ronny_emu_bus)
 target_include_directories(ronny_emu_bus PUBLIC ${RONNY_FIRMWARE_INCLUDE_DIR})
 ronny_warnings(ronny_emu_bus)
@@ -28,22 +28,7 @@ ronny_warnings(ronny_emu_bus)
 # that path, so they are optimised in every build (sanitizers stay on).
 target_compile_options(ronny_emu_bus PRIVATE -O2)
 
-add_library(ronny_emu STATIC
-    elf_image.cpp
-    chip.cpp
-    idle_loop.cpp
-    gpio.cpp
-    timer.cpp
-    adc.cpp
-    analog_comparator.cpp
-    usart.cpp
-    twi_port.cpp
-    eeprom.cpp
-    chip_peripherals.cpp
-    pin_signals.cpp
-    pc_serial_line.cpp
-    emulated_robot.cpp
-    emulated_mission.cpp)
+add_library(ronny_emu STATIC ${RONNY_EMU_SOURCES})
 add_library(ronny::emu ALIAS ronny_emu)
 target_include_directories(ronny_emu SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIRS})
 target_link_libraries(ronny_emu PUBLIC ronny_emu_bus ronny_sim_world PRIVATE PkgConfig::SIMAVR)
@@ -53,7 +38,7 @@ target_compile_options(ronny_emu PRIVATE -O2)
 # simavr's leaks, told to the sanitizer build's leak checker: an object
 # library, since every program that links the emulator must hold the hook
 # itself (from a static library the linker would leave it out).
-add_library(ronny_emu_leak_suppressions OBJECT lsan_suppressions.cpp)
+add_library(ronny_emu_leak_suppressions OBJECT ${RONNY_EMU_LEAK_SUPPRESSION_SOURCES})
 add_library(ronny::emu_leak_suppressions ALIAS ronny_emu_leak_suppressions)
 ronny_warnings(ronny_emu_leak_suppressions)
 
@@ -77,13 +62,7 @@ add_dependencies(ronny_emu_images ronny_avr_images)
 # `ronny mission --emulated`; the pseudo-terminal (ronny::os) and the maze
 # argument (ronny::sim_maze) are those of `ronny sim`.
 find_package(nlohmann_json 3.10 REQUIRED)
-add_executable(ronny-emu
-    emu_main.cpp
-    emu_arguments.cpp
-    emu_serve.cpp
-    emu_mission_command.cpp
-    emu_run.cpp
-    emu_bench.cpp)
+add_executable(ronny-emu ${RONNY_EMU_PROGRAM_SOURCES})
 target_link_libraries(ronny-emu PRIVATE ronny_emu ronny_emu_leak_suppressions ronny::sim ronny::recording ronny::os
                                         ronny::version nlohmann_json::nlohmann_json)
 set_target_properties(ronny-emu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RONNY_BUILD_BIN_DIR})

@@ -6,16 +6,10 @@
 # ronny_sim_world the world and the mission judge (no firmware runs in it; the
 #                 score is the station's, ronny::mission_score)
 # ronny_sim       the simulated robot: the cores on an I2C bus and UART, Simulation
-add_library(ronny_sim_maze STATIC
-    maze.cpp
-    bounded_text_file.cpp
-    maze_file.cpp
-    maze_check.cpp
-    maze_generate.cpp
-    maze_paths.cpp
-    maze_load.cpp
-    maze_argument.cpp
-    random.cpp)
+#
+# Their source lists are in sources.cmake (the fuzz targets compile them too).
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+add_library(ronny_sim_maze STATIC ${RONNY_SIM_MAZE_SOURCES})
 target_include_directories(ronny_sim_maze PUBLIC ${RONNY_FIRMWARE_INCLUDE_DIR})
 ronny_warnings(ronny_sim_maze)
 
@@ -25,34 +19,14 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # simulator below and the emulator (firmware/emu) step the very same world.
 # The IR model is the corrected 2015 curve (ronny_ir_polynomial); the
 # sensor core gives it only its tables' ranges and the odometry scales.
-add_library(ronny_sim_world STATIC
-    plane.cpp
-    robot_profile.cpp
-    robot_profile_file.cpp
-    robot_profile_argument.cpp
-    drive_train.cpp
-    ir_adc_model.cpp
-    tape_layout.cpp
-    package.cpp
-    world.cpp
-    robot_frame.cpp
-    truth_trace.cpp
-    pc_stream_monitor.cpp
-    mission_report.cpp
-    mission_observer.cpp
-    mission_timeline.cpp)
+add_library(ronny_sim_world STATIC ${RONNY_SIM_WORLD_SOURCES})
 target_link_libraries(ronny_sim_world
     PUBLIC ronny_sim_maze ronny_fw_sensor ronny_ir_polynomial ronny_protocol ronny::mission_score
     PRIVATE nlohmann_json::nlohmann_json)
 ronny_warnings(ronny_sim_world)
 
 # ronny_sim: the three firmware cores on a simulated bus and UART in that world.
-add_library(ronny_sim STATIC
-    i2c_bus.cpp
-    uart_link.cpp
-    mission_run.cpp
-    readings_2015.cpp
-    simulation.cpp)
+add_library(ronny_sim STATIC ${RONNY_SIM_SOURCES})
 target_link_libraries(ronny_sim
     PUBLIC ronny_sim_world ronny_fw_control ronny_fw_sensor ronny_fw_comm ronny_fw_calibration
            ronny_fw_bus ronny_protocol)

@@ -2,8 +2,9 @@
 # decoder; recording: the session file reader). libFuzzer needs clang while
 # the main build may use gcc, so they are built by a small standalone clang
 # project (tests/fuzz/project) through ExternalProject, from the very
-# sources of the libraries. Each runs as a ctest test for a fixed time on its
-# seed corpus and fails on any finding.
+# sources of the libraries (the lists in each folder's sources.cmake). Each
+# runs as a ctest test for a fixed time on its seed corpus and fails on any
+# finding.
 if(NOT RONNY_BUILD_FUZZ)
   return()
 endif()
@@ -18,18 +19,14 @@ include(ExternalProject)
 set(fuzz_build ${CMAKE_CURRENT_BINARY_DIR}/clang-build)
 # The emulator's targets, when the emulator is built: its folder and the
 # include folders ronny-emu is compiled with.
-set(fuzz_emu_args)
+set(fuzz_emu_args -DRONNY_FUZZ_EMU=OFF)
 set(fuzz_emu_products)
 if(TARGET ronny-emu)
-  set(fuzz_emu_args -DRONNY_EMU_DIR=${PROJECT_SOURCE_DIR}/firmware/emu
-      "-DRONNY_EMU_INCLUDE_DIRS=$<JOIN:$<TARGET_PROPERTY:ronny-emu,INCLUDE_DIRECTORIES>,|>"
-      -DRONNY_DATA_FROM_PROGRAM=${RONNY_DATA_FROM_PROGRAM})
+  set(fuzz_emu_args -DRONNY_FUZZ_EMU=ON
+      "-DRONNY_EMU_INCLUDE_DIRS=$<JOIN:$<TARGET_PROPERTY:ronny-emu,INCLUDE_DIRECTORIES>,|>")
   set(fuzz_emu_products ${fuzz_build}/elf_image_fuzz ${fuzz_build}/elf_image_seeds ${fuzz_build}/emu_arguments_fuzz
       ${fuzz_build}/emu_usart_fuzz)
 endif()
-# A list inside CMAKE_ARGS needs a separator other than ';'.
-string(REPLACE ";" "|" protocol_sources "${RONNY_PROTOCOL_C_SOURCES}")
-string(REPLACE ";" "|" recording_sources "${RONNY_RECORDING_FORMAT_SOURCES}")
 ExternalProject_Add(ronny_fuzz_targets
   SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/project
   BINARY_DIR ${fuzz_build}
@@ -38,9 +35,8 @@ ExternalProject_Add(ronny_fuzz_targets
              -DCMAKE_CXX_COMPILER=${RONNY_FUZZ_CLANGXX}
              -DCMAKE_BUILD_TYPE=Debug
              -DRONNY_WERROR=${RONNY_WERROR}
-             -DRONNY_APP_DIR=${PROJECT_SOURCE_DIR}/app
-             -DRONNY_PROTOCOL_SOURCES=${protocol_sources}
-             -DRONNY_RECORDING_SOURCES=${recording_sources}
+             -DRONNY_SOURCE_ROOT=${PROJECT_SOURCE_DIR}
+             -DRONNY_DATA_FROM_PROGRAM=${RONNY_DATA_FROM_PROGRAM}
              -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
              -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
              -DRONNY_GENERATED_DIR=${PROJECT_BINARY_DIR}/generated

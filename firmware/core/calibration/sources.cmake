@@ -6,3 +6,7 @@ set(RONNY_FW_CALIBRATION_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/calibration_crc.c
     ${CMAKE_CURRENT_LIST_DIR}/calibration_block.c
     ${CMAKE_CURRENT_LIST_DIR}/calibration_replies.c)
+# The host's EEPROM in memory, for the host library (and the fuzz targets);
+# the chip has its own (firmware/avr).
+set(RONNY_FW_CALIBRATION_HOST_SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/calibration_memory.c)
