@@ -55,6 +55,7 @@ add_subdirectory(app/os)
 add_subdirectory(firmware)
 add_subdirectory(app/pose)
 add_subdirectory(app/runscore)
+add_subdirectory(app/bringup)
 # Qt's Gui (QPainter, QImage, QPdfWriter; no widgets, no display) for the
 # report page, which `ronny report --png/--pdf` draws too: found whether or
 # not the station is built.

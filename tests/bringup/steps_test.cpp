@@ -1,0 +1,179 @@
+// The bring-up steps' arithmetic against figures worked out by hand from
+// the robot's facts (docs/robot-profiles.md, firmware/core/sensor/reflectance.h).
+#include <gtest/gtest.h>
+
+#include "bringup/brake_lead.hpp"
+#include "bringup/distance_scale.hpp"
+#include "bringup/encoder_crossing.hpp"
+#include "bringup/fixed_point.hpp"
+#include "bringup/rotation_scale.hpp"
+#include "bringup/start_button_check.hpp"
+#include "bringup/stopping_distance.hpp"
+#include "bringup/tape_threshold.hpp"
+
+extern "C" {
+#include "core/sensor/reflectance.h"
+}
+#include "sim/world.hpp"
+
+using namespace ronny::bringup;
+
+namespace {
+
+int onlyValueOf(const StepOutcome &outcome)
+{
+    EXPECT_TRUE(outcome.passed) << outcome.reason;
+    EXPECT_EQ(outcome.fields.size(), 1u) << outcome.reason;
+    return outcome.fields.empty() ? -1 : outcome.fields[0].value;
+}
+
+} // namespace
+
+TEST(FixedPoint, RoundsHalfAwayFromZero)
+{
+    EXPECT_EQ(roundedRatio(3, 2), 2);
+    EXPECT_EQ(roundedRatio(-3, 2), -2);
+    EXPECT_EQ(roundedRatio(5, 4), 1);
+    EXPECT_EQ(roundedRatio(7, -4), -2);
+    EXPECT_EQ(roundedRatio(2, 3), 1);
+    EXPECT_EQ(roundedRatio(1, 3), 0);
+}
+
+// The 2015-measured robot turns 0.857 degree per unit: two full turns
+// (720 degrees) are 720 / 0.857 = 840.1 units, which the odometry reports
+// as 840; 256 x 840 / 720 = 298.67 -> 299 (the truth, 256 / 0.857, is 298.72).
+TEST(RotationScale, TwoTurnsOfThe2015RobotGive299)
+{
+    const StepOutcome outcome = rotationScaleOutcome(840, 720);
+    EXPECT_EQ(onlyValueOf(outcome), 299);
+    EXPECT_EQ(outcome.fields[0].ref, (FieldRef{CalUnit::Control, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE}));
+    EXPECT_NEAR(onlyValueOf(outcome), 256 / 0.857, 0.5);
+}
+
+TEST(RotationScale, TheNominalRobotKeepsOneUnitPerDegree)
+{
+    EXPECT_EQ(onlyValueOf(rotationScaleOutcome(1080, 1080)), 256);
+    // A right turn counts negative; the person enters the angle.
+    EXPECT_EQ(onlyValueOf(rotationScaleOutcome(-1080, 1080)), 256);
+}
+
+TEST(RotationScale, TooLittleTurningOrOutOfRangeFails)
+{
+    EXPECT_FALSE(rotationScaleOutcome(840, 90).passed);
+    EXPECT_FALSE(rotationScaleOutcome(100, 360).passed);
+    // 256 x 1000 / 360 = 711: beyond twice a unit per degree (512).
+    const StepOutcome tooMany = rotationScaleOutcome(1000, 360);
+    EXPECT_FALSE(tooMany.passed);
+    EXPECT_NE(tooMany.reason.find("outside 128 .. 512"), std::string::npos) << tooMany.reason;
+    EXPECT_TRUE(tooMany.fields.empty());
+}
+
+// Wheels 5 % larger than the drawing: 1050 mm on the tape for 1000 mm
+// reported; 90 x 1050 / 1000 = 94.5 -> 95.
+TEST(DistanceScale, LargerWheelsGiveALargerDistancePerTick)
+{
+    const StepOutcome outcome = distanceScaleOutcome(1000, 1050, 90);
+    EXPECT_EQ(onlyValueOf(outcome), 95);
+    EXPECT_EQ(outcome.fields[0].ref, (FieldRef{CalUnit::Sensor, RONNY_SENSOR_CAL_DISTANCE_PER_TICK}));
+    // Measured again with 95 in use: 1000 mm reported for 1000 on the tape.
+    EXPECT_EQ(onlyValueOf(distanceScaleOutcome(1000, 1000, 95)), 95);
+}
+
+TEST(DistanceScale, AShortDriveOrAnAbsurdRatioFails)
+{
+    EXPECT_FALSE(distanceScaleOutcome(200, 200, 90).passed);
+    EXPECT_FALSE(distanceScaleOutcome(1000, 0, 90).passed);
+    EXPECT_FALSE(distanceScaleOutcome(1000, 3000, 90).passed); // 270 > 250
+}
+
+TEST(EncoderCrossing, ALeftCurveMustCountAsALeftTurn)
+{
+    EXPECT_EQ(onlyValueOf(encoderCrossingOutcome(300, 40, 1)), 1);
+    EXPECT_EQ(onlyValueOf(encoderCrossingOutcome(300, -40, 1)), 0);
+    EXPECT_EQ(onlyValueOf(encoderCrossingOutcome(300, -40, 0)), 1);
+    const StepOutcome backward = encoderCrossingOutcome(-300, 40, 1);
+    EXPECT_FALSE(backward.passed);
+    EXPECT_NE(backward.reason.find("B channel"), std::string::npos);
+    EXPECT_FALSE(encoderCrossingOutcome(30, 40, 1).passed);
+    EXPECT_FALSE(encoderCrossingOutcome(300, 5, 1).passed);
+}
+
+// The simulator's floor and tape (sim/world.hpp, fractions of 5 V) as the
+// sensor unit's 8-bit readings: 25 and 204. 128 x 179 / 230 = 99.6 -> 100;
+// the firmware's reference from the floor is then halfway, 114 of 25..204.
+TEST(TapeThreshold, TheReferenceLandsHalfwayBetweenFloorAndTape)
+{
+    const int floor = static_cast<int>(ronny::sim::kFloorReflectanceVolts * 255);
+    const int tape = static_cast<int>(ronny::sim::kTapeReflectanceVolts * 255);
+    ASSERT_EQ(floor, 25);
+    ASSERT_EQ(tape, 204);
+    const int threshold = onlyValueOf(tapeThresholdOutcome(tape, floor));
+    EXPECT_EQ(threshold, 100);
+    const int reference = reflectance_reference_for(static_cast<uint8_t>(floor), static_cast<uint8_t>(threshold));
+    EXPECT_EQ(reference, 114);
+    EXPECT_LE(std::abs(2 * reference - (floor + tape)), 2);
+    EXPECT_FALSE(tapeThresholdOutcome(40, 25).passed);
+}
+
+// Relays 200 ms apart at 40 mm each (200 mm/s); the stop at 500 ms falls
+// in the relay of 600 ms, of whose 30 mm the 100 ms before the stop are
+// 20: the robot rolled 10 + 5 = 15 mm after it.
+TEST(StoppingDistance, TakesOffTheTravelBeforeTheStop)
+{
+    StoppingDistance stop;
+    stop.onOdometry(0, 40);
+    stop.onOdometry(200'000, 40);
+    stop.onOdometry(400'000, 40);
+    EXPECT_EQ(stop.speedMmPerS(), 200);
+    stop.onStop(500'000);
+    stop.onOdometry(600'000, 30);
+    stop.onOdometry(800'000, 5);
+    stop.onOdometry(1'000'000, 0);
+    stop.onOdometry(1'200'000, 0);
+    EXPECT_FALSE(stop.stoppingMm().has_value());
+    stop.onOdometry(1'400'000, 0);
+    ASSERT_TRUE(stop.settled());
+    EXPECT_EQ(stop.stoppingMm(), 15);
+}
+
+// From PWM 140 with the default 6 mm per 100 PWM the speed's share is
+// 140 x 6 / 100 = 8 mm (truncated, as the firmware does): 30 mm of
+// stopping leave a lead of 22; with distance_per_tick 90 -> 95 the 30 mm
+// were 30 x 95 / 90 = 31.7 -> 32 true mm, a lead of 24.
+TEST(BrakeLead, IsTheStoppingDistanceLessTheSpeedsShare)
+{
+    ASSERT_EQ(manualDrivePwm(), 140);
+    const StepOutcome outcome = brakeLeadOutcome(30, 6, 90, 90);
+    EXPECT_EQ(onlyValueOf(outcome), 22);
+    EXPECT_EQ(outcome.fields[0].ref, (FieldRef{CalUnit::Control, RONNY_CONTROL_CAL_BRAKE_LEAD_MM}));
+    EXPECT_EQ(onlyValueOf(brakeLeadOutcome(30, 6, 90, 95)), 24);
+    EXPECT_FALSE(brakeLeadOutcome(2, 6, 90, 90).passed); // a negative lead
+}
+
+TEST(StartButtonCheck, APressAfterTheQuietWindowKeepsTheLevel)
+{
+    StartButtonCheck check(0);
+    EXPECT_FALSE(check.outcome().passed);
+    check.onAutonomousMode(0); // before manual: not yet the sequence
+    EXPECT_EQ(check.stage(), StartButtonCheck::Stage::SwitchToManual);
+    check.onManualMode();
+    check.onAutonomousMode(1'000'000);
+    EXPECT_EQ(check.stage(), StartButtonCheck::Stage::HandsOff);
+    check.onMissionPhase(RONNY_PHASE_IDLE, 1'500'000);
+    check.onTime(3'000'000);
+    EXPECT_EQ(check.stage(), StartButtonCheck::Stage::PressStart);
+    EXPECT_FALSE(check.outcome().passed);
+    check.onMissionPhase(RONNY_PHASE_ENTER_MAZE, 4'000'000);
+    EXPECT_EQ(onlyValueOf(check.outcome()), 0);
+}
+
+TEST(StartButtonCheck, AStartWithoutAPressFlipsTheLevel)
+{
+    StartButtonCheck check(0);
+    check.onManualMode();
+    check.onAutonomousMode(1'000'000);
+    check.onMissionPhase(RONNY_PHASE_ENTER_MAZE, 1'100'000);
+    const StepOutcome outcome = check.outcome();
+    EXPECT_EQ(onlyValueOf(outcome), 1);
+    EXPECT_EQ(outcome.fields[0].ref, (FieldRef{CalUnit::Control, RONNY_CONTROL_CAL_START_PRESSED_LEVEL}));
+}
