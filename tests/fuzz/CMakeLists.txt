@@ -60,18 +60,28 @@ endforeach()
 file(MAKE_DIRECTORY ${fuzz_work}/elf_image/seeds)
 # How long each fuzz test runs. The test command's runs are a regression
 # check of every target on its corpus (which grows in the build tree from run
-# to run); a search for new faults wants minutes or hours per target:
-# -DRONNY_FUZZ_SECONDS=600, or the target by hand (docs/architecture.md, "Tests").
-set(RONNY_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.* test runs its target")
-# fuzz.NAME: NAME_fuzz for RONNY_FUZZ_SECONDS on its writable corpus and the
-# given seed folders; -timeout is the time budget per input (a slow input is
-# a finding).
+# to run) and a short search; a search for new faults wants minutes or hours
+# per target: -DRONNY_FUZZ_SECONDS=600, or the target by hand
+# (docs/architecture.md, "Tests"). 10 s: from a fresh clone's seeds, 12 of
+# the 15 targets reach within 1.2 % of the edges 20 s reach; the three LONG
+# ones (session_files, encode, emu_arguments) still found new edges after
+# 10 s and run twice as long.
+set(RONNY_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz.* test runs its target (LONG ones twice that)")
+# ronny_fuzz_test(NAME MAX_LEN [LONG] SEED_FOLDERS...): fuzz.NAME runs
+# NAME_fuzz for RONNY_FUZZ_SECONDS (LONG: twice) on its writable corpus and
+# the given seed folders; -timeout is the time budget per input (a slow input
+# is a finding).
 function(ronny_fuzz_test name max_len)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "LONG" "" "")
+  set(seconds ${RONNY_FUZZ_SECONDS})
+  if(arg_LONG)
+    math(EXPR seconds "2 * ${RONNY_FUZZ_SECONDS}")
+  endif()
   add_test(NAME fuzz.${name}
-    COMMAND ${fuzz_build}/${name}_fuzz -max_total_time=${RONNY_FUZZ_SECONDS} -timeout=2 -max_len=${max_len} -rss_limit_mb=2048
+    COMMAND ${fuzz_build}/${name}_fuzz -max_total_time=${seconds} -timeout=2 -max_len=${max_len} -rss_limit_mb=2048
             -print_final_stats=1 -artifact_prefix=${fuzz_work}/${name}/artifacts/
-            ${fuzz_work}/${name}/corpus ${ARGN})
-  math(EXPR timeout "${RONNY_FUZZ_SECONDS} + 90")
+            ${fuzz_work}/${name}/corpus ${arg_UNPARSED_ARGUMENTS})
+  math(EXPR timeout "${seconds} + 90")
   set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT ${timeout} LABELS fuzz)
 endfunction()
 
@@ -83,14 +93,14 @@ ronny_fuzz_test(decoder 4096 ${CMAKE_CURRENT_SOURCE_DIR}/decoder/corpus)
 ronny_fuzz_test(recording 140000 ${CMAKE_CURRENT_SOURCE_DIR}/recording/corpus ${PROJECT_SOURCE_DIR}/resources/recordings)
 # The readers of files on disk: a growing file polled piece by piece, and the
 # session list's summary of a file's head and end (same seeds).
-ronny_fuzz_test(session_files 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)
+ronny_fuzz_test(session_files 140000 LONG ${PROJECT_SOURCE_DIR}/resources/recordings)
 # The station's replay of a file: cursor, timeline scan and seek-bar marks
 # (same seeds); ronny-station's command line (seeds: argument lists, NUL
 # between arguments).
 ronny_fuzz_test(replay 140000 ${PROJECT_SOURCE_DIR}/resources/recordings)
 ronny_fuzz_test(station_arguments 4096 ${CMAKE_CURRENT_SOURCE_DIR}/station_arguments/corpus)
 # The JSON lines of `ronny encode` (seeds: lines of `ronny decode`).
-ronny_fuzz_test(encode 4500 ${CMAKE_CURRENT_SOURCE_DIR}/encode/corpus)
+ronny_fuzz_test(encode 4500 LONG ${CMAKE_CURRENT_SOURCE_DIR}/encode/corpus)
 ronny_fuzz_test(timed_decoder 4096)
 # The bundled mazes are the maze reader's seeds.
 ronny_fuzz_test(maze 17000 ${PROJECT_SOURCE_DIR}/resources/mazes)
@@ -116,7 +126,7 @@ if(TARGET ronny-emu)
   set_tests_properties(fuzz.elf_image_seeds PROPERTIES FIXTURES_SETUP fuzz_elf_image_seeds LABELS fuzz)
   ronny_fuzz_test(elf_image 8388672 ${fuzz_work}/elf_image/seeds)
   set_tests_properties(fuzz.elf_image PROPERTIES FIXTURES_REQUIRED fuzz_elf_image_seeds)
-  ronny_fuzz_test(emu_arguments 4096 ${CMAKE_CURRENT_SOURCE_DIR}/emu_arguments/corpus)
+  ronny_fuzz_test(emu_arguments 4096 LONG ${CMAKE_CURRENT_SOURCE_DIR}/emu_arguments/corpus)
   ronny_fuzz_test(emu_usart 256 ${CMAKE_CURRENT_SOURCE_DIR}/emu_usart/corpus ${CMAKE_CURRENT_SOURCE_DIR}/decoder/corpus)
   set_tests_properties(fuzz.emu_usart PROPERTIES ENVIRONMENT RONNY_FUZZ_COMM_IMAGE=${fuzz_images}/ronny_comm.elf)
 endif()
