@@ -2,6 +2,7 @@
 # watcher, reconnection and a flood of bytes, with no models and no widgets
 # (what a link does for the Session is tested in tests/session).
 ronny_station_tests(link SERIAL
+  PARALLEL_SUITES SerialErrorAdvice SerialErrorCause ReconnectBackoff PendingEvents SerialLink
   SOURCES
     serial_link_test.cpp
     serial_error_advice_test.cpp

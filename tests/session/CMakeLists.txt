@@ -3,6 +3,7 @@
 # file in bounded memory), the link's health across losses and new
 # sessions, and the recording of what crosses a live link.
 ronny_station_tests(session SERIAL
+  PARALLEL_SUITES LargeReplay ReplayTimes SessionsOverPty
   SOURCES
     replay_test.cpp
     large_replay_test.cpp

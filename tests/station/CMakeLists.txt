@@ -7,6 +7,9 @@ if(RONNY_HAVE_SDL2)
   set(station_gamepad_test_libraries ronny_virtual_gamepad)
 endif()
 ronny_station_tests(station SERIAL
+  PARALLEL_SUITES CommandLine ReplayCommandLine StationSettings StationLanguageTest SwedishTexts
+    TabOrder MainWindowMenus OpenFailure PortMemory GainSets MissionReport ProtocolInspector
+    SensorHistory Replay SessionList SuspectFrames TuningFields
   SOURCES
     command_line_test.cpp
     station_settings_test.cpp

@@ -80,20 +80,32 @@ target_link_libraries(ronny_station_window_support PUBLIC ronny::station ronny_s
 ronny_warnings(ronny_station_window_support)
 
 # ronny_station_tests(<folder> SOURCES <files...> LIBRARIES <libraries...>
-#                     [SERIAL]): the test executable <folder>_tests of one
-# station folder, its tests named "<folder>.<Suite>.<Test>", on Qt's
-# offscreen platform. SERIAL runs them one at a time: tests that time 20 Hz
-# streams or drive real pseudo-terminals must not compete for the CPU.
+#                     [SERIAL [PARALLEL_SUITES <suites...>]]): the test
+# executable <folder>_tests of one station folder, its tests named
+# "<folder>.<Suite>.<Test>", on Qt's offscreen platform. SERIAL runs them one
+# at a time: tests that time 20 Hz streams, drive the simulated robot or a
+# pseudo-terminal against the wall clock, or measure how soon the window
+# answers must not compete for the CPU. PARALLEL_SUITES names the suites that
+# wait only for events (a state, a file, a row) with no time in what they
+# assert: those run beside other tests, the rest stay serial (a new suite
+# too, until it is listed).
 function(ronny_station_tests folder)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SERIAL" "" "SOURCES;LIBRARIES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SERIAL" "" "SOURCES;LIBRARIES;PARALLEL_SUITES")
   add_executable(${folder}_tests ${arg_SOURCES})
   target_link_libraries(${folder}_tests PRIVATE ${arg_LIBRARIES} ronny_station_test_support ronny_qt_test_main)
   ronny_warnings(${folder}_tests)
   set(properties ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 240)
-  if(arg_SERIAL)
-    list(APPEND properties RUN_SERIAL TRUE)
+  if(NOT arg_SERIAL)
+    ronny_discover_tests(${folder}_tests PROPERTIES ${properties})
+  elseif(NOT arg_PARALLEL_SUITES)
+    ronny_discover_tests(${folder}_tests PROPERTIES ${properties} RUN_SERIAL TRUE)
+  else()
+    # One executable, discovered twice: the listed suites, and all but them.
+    list(TRANSFORM arg_PARALLEL_SUITES APPEND ".*" OUTPUT_VARIABLE suite_patterns)
+    list(JOIN suite_patterns ":" parallel_filter)
+    ronny_discover_tests(${folder}_tests TEST_FILTER "${parallel_filter}" PROPERTIES ${properties})
+    ronny_discover_tests(${folder}_tests TEST_FILTER "-${parallel_filter}" PROPERTIES ${properties} RUN_SERIAL TRUE)
   endif()
-  ronny_discover_tests(${folder}_tests PROPERTIES ${properties})
 endfunction()
 
 # ronny_virtual_gamepad: SDL's virtual joystick as a gamepad plugged in,

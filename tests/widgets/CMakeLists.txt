@@ -1,5 +1,9 @@
 # Tests of app/widgets: each panel on a model of its own, rendered offscreen.
 ronny_station_tests(widgets SERIAL
+  PARALLEL_SUITES AboutDialog LabelCache MapPanel MapPathLayer LightAndDark/Palettes
+    ProtocolInspector SeekBar SensorPlot SessionDelete SessionListBadFiles SessionListColumns
+    SessionListResult SessionListSelection SessionNotes SessionResultOfMission
+    SessionResultOfSwitchedMission TuningInput TuningPanel
   SOURCES
     map_view_test.cpp
     map_path_layer_test.cpp
