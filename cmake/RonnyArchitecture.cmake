@@ -45,10 +45,10 @@ ronny_may_link(ronny::teleop           ronny::session ronny::gamepad Qt6::Core)
 ronny_may_link(ronny::widgets          ronny::session ronny::teleop ronny::link ronny::model ronny::mission ronny::runscore
                                        ronny::report_page ronny::version Qt6::Gui Qt6::Widgets)
 ronny_may_link(ronny::station          ronny::widgets ronny::session ronny::link ronny::model ronny::os ronny::version
-                                       ronny::gamepad ronny::teleop Qt6::Widgets)
+                                       ronny::gamepad ronny::teleop ronny::bringup Qt6::Widgets)
 ronny_may_link(ronny-station           ronny::station)
 ronny_may_link(ronny                   ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os
-                                       ronny::report_page ronny::version Qt6::Gui)
+                                       ronny::report_page ronny::version ronny::bringup Qt6::Gui)
 # firmware/core: C99, nothing but the protocol library and each other
 ronny_may_link(ronny::fw_bus           ronny::protocol)
 ronny_may_link(ronny::fw_calibration   ronny::fw_bus ronny::protocol)

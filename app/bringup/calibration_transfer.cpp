@@ -105,8 +105,11 @@ void CalibrationWrite::onTimeout()
         retrying_ = true;
         return;
     }
-    const FieldRef ref = order_[*awaited_];
-    mismatches_.push_back({ref, wanted_.value(ref), std::nullopt, RONNY_CALIBRATION_OK});
+    // A robot that did not answer three times is not there (or not
+    // listening): the rest is not written, each counts as unanswered.
+    for (size_t index = *awaited_; index < order_.size(); ++index)
+        mismatches_.push_back({order_[index], wanted_.value(order_[index]), std::nullopt, RONNY_CALIBRATION_OK});
+    next_ = order_.size();
     awaited_.reset();
 }
 

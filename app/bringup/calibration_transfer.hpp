@@ -56,8 +56,9 @@ public:
     std::optional<std::vector<uint8_t>> nextFrame();
     // Feeds a read-back; true when it answered the awaited write.
     bool onReadBack(const ReadBack &readBack);
-    // The awaited answer is overdue: the write goes again, or the field
-    // counts as unanswered after kTransferAttempts.
+    // The awaited answer is overdue: the write goes again; after
+    // kTransferAttempts the robot is taken as gone, and this field and all
+    // that were still to come count as unanswered.
     void onTimeout();
 
     bool awaiting() const { return awaited_.has_value(); }

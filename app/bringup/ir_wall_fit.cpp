@@ -35,6 +35,23 @@ int curveAdcFor(ronny_ir_sensor sensor, int mm)
     return (runFirst + runLast) / 2;
 }
 
+FieldRef irOffsetField(ronny_ir_sensor sensor)
+{
+    return {CalUnit::Sensor, sensor_calibration_ir_offset(sensor)};
+}
+
+FieldRef irScaleField(ronny_ir_sensor sensor)
+{
+    return {CalUnit::Sensor, sensor_calibration_ir_scale(sensor)};
+}
+
+IrCorrection irCorrectionOf(const CalibrationSet &set, ronny_ir_sensor sensor)
+{
+    const FieldRef offset = irOffsetField(sensor);
+    const FieldRef scale = irScaleField(sensor);
+    return {set.valueOrDefault(offset.unit, offset.field), set.valueOrDefault(scale.unit, scale.field)};
+}
+
 // A reading the curve can take back to an ADC value: inside the span.
 static bool onTheCurve(int mm)
 {
@@ -64,8 +81,8 @@ StepOutcome irWallFitOutcome(ronny_ir_sensor sensor, int reportedNearMm, int rep
     const int64_t targetFar = curveAdcFor(sensor, at.farMm);
     const auto scale = static_cast<int>(roundedRatio((targetNear - targetFar) * 1024 * 1024, rawNear - rawFar));
     const auto offset = static_cast<int>(targetNear - roundedRatio(rawNear * scale, int64_t{1024} * 1024));
-    const FieldRef offsetField{CalUnit::Sensor, sensor_calibration_ir_offset(sensor)};
-    const FieldRef scaleField{CalUnit::Sensor, sensor_calibration_ir_scale(sensor)};
+    const FieldRef offsetField = irOffsetField(sensor);
+    const FieldRef scaleField = irScaleField(sensor);
     const std::string figures = name + " read " + std::to_string(reportedNearMm) + " and " +
                                 std::to_string(reportedFarMm) + " mm at " + std::to_string(at.nearMm) + " and " +
                                 std::to_string(at.farMm) + " mm: offset " + std::to_string(offset) + ", scale " +

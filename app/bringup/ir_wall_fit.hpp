@@ -32,6 +32,12 @@ struct IrCorrection {
     int scale = 1024; // 1/1024
 };
 
+// The sensor's two calibration fields.
+FieldRef irOffsetField(ronny_ir_sensor sensor);
+FieldRef irScaleField(ronny_ir_sensor sensor);
+// The correction `set` holds for the sensor (the defaults where it holds none).
+IrCorrection irCorrectionOf(const CalibrationSet &set, ronny_ir_sensor sensor);
+
 // `reportedNearMm`, `reportedFarMm`: the sensor's readings with the board at
 // wallDistancesFor(sensor), under the correction `inUse`.
 StepOutcome irWallFitOutcome(ronny_ir_sensor sensor, int reportedNearMm, int reportedFarMm, IrCorrection inUse);

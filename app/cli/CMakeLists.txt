@@ -21,10 +21,12 @@ add_executable(ronny
     cmd_mission.cpp
     robot_argument.cpp
     emulator_program.cpp
-    cmd_emu.cpp)
+    cmd_emu.cpp
+    robot_port.cpp
+    cmd_calibration.cpp)
 # Qt6::Gui: `ronny report --png/--pdf` draws the report page (a
 # QGuiApplication on the offscreen platform: no display needed).
 target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os
-                                    ronny::report_page ronny::version Qt6::Gui)
+                                    ronny::report_page ronny::version ronny::bringup Qt6::Gui)
 ronny_warnings(ronny)
 ronny_program(ronny)

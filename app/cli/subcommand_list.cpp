@@ -11,6 +11,7 @@ int runSim(const std::vector<std::string> &args);
 int runMission(const std::vector<std::string> &args);
 int runEmu(const std::vector<std::string> &args);
 int runReport(const std::vector<std::string> &args);
+int runCalibration(const std::vector<std::string> &args);
 
 const std::vector<Subcommand> &subcommands()
 {
@@ -36,6 +37,9 @@ const std::vector<Subcommand> &subcommands()
          runMission},
         {"emu", "emu --maze FILE [--seed N] [--mode autonomous|manual] --pty",
          "the real firmware images on emulated chips behind a new pseudo-terminal (needs ronny-emu)", runEmu},
+        {"calibration", "calibration --port PATH [--baud N] [--save FILE | --write FILE]",
+         "read a robot's calibration (print it, or save a file), or write a file to it with a read-back",
+         runCalibration},
     };
     return list;
 }

@@ -15,13 +15,22 @@ ronny_app_library(station
     gamepad_driving.hpp gamepad_driving.cpp
     gamepad_menu.hpp gamepad_menu.cpp
     station_language.hpp station_language.cpp
-    language_menu.hpp language_menu.cpp)
+    language_menu.hpp language_menu.cpp
+    calibration_exchange.hpp calibration_exchange.cpp
+    bringup_picture.hpp bringup_picture.cpp
+    bringup_drive.hpp bringup_drive.cpp
+    bringup_step.hpp bringup_step.cpp
+    bringup_sensor_steps.hpp bringup_sensor_steps.cpp
+    bringup_motion_steps.hpp bringup_motion_steps.cpp
+    bringup_switch_step.hpp bringup_switch_step.cpp
+    bringup_write_page.hpp bringup_write_page.cpp
+    bringup_dialog.hpp bringup_dialog.cpp)
 # The maze a new user sees first (resources/mazes, bundled with the
 # programs; its folder: ronny::os).
 set_source_files_properties(bundled_maze.cpp PROPERTIES COMPILE_DEFINITIONS
   "RONNY_DEFAULT_MAZE_NAME=\"09-goal-far.txt\"")
 target_link_libraries(ronny_station PUBLIC ronny::widgets ronny::session ronny::link ronny::model ronny::version
-                                           ronny::gamepad ronny::teleop Qt6::Widgets
+                                           ronny::gamepad ronny::teleop ronny::bringup Qt6::Widgets
                                     PRIVATE ronny::os)
 
 add_executable(ronny-station main.cpp)

@@ -22,6 +22,7 @@
 #include "link/replay_link.hpp"
 #include "link/serial_link.hpp"
 #include "link/sim_link.hpp"
+#include "station/bringup_dialog.hpp"
 #include "station/bundled_maze.hpp"
 #include "station/port_memory.hpp"
 #include "station/gamepad_menu.hpp"
@@ -331,6 +332,9 @@ void MainWindow::buildMenus()
     stop->setShortcutContext(Qt::WidgetShortcut);
     new GamepadMenu(drive, gamepad_->gamepads());
 
+    QMenu *robot = menuBar()->addMenu(tr("&Robot"));
+    robot->addAction(tr("&Bring-up..."), this, &MainWindow::openBringup);
+
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard shortcuts"), this, [this] {
         widgets::KeyboardHelpDialog shortcuts(gamepadHelpRows(), this);
@@ -340,6 +344,15 @@ void MainWindow::buildMenus()
         widgets::AboutDialog about(this);
         about.exec();
     });
+}
+
+void MainWindow::openBringup()
+{
+    if (!bringup_)
+        bringup_ = new BringupDialog(session_, this);
+    bringup_->show();
+    bringup_->raise();
+    bringup_->activateWindow();
 }
 
 // Tab follows the eye: the top panel (the connection bar, a replay's

@@ -45,6 +45,8 @@
 
 namespace ronny::station {
 
+class BringupDialog;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -76,6 +78,9 @@ public:
     widgets::EventTimelineView *eventList() const { return eventList_; }
     // The mission reports saved beside the recordings (Mission > Mission report).
     MissionReports *missionReports() const { return missionReports_; }
+    // Robot > Bring-up...: the guided bring-up, made at the first use.
+    void openBringup();
+    BringupDialog *bringup() const { return bringup_; }
     // The window of runs side by side, once the session list's Compare
     // runs opened it (nothing before).
     widgets::RunOverlay *runOverlay() const { return runOverlay_; }
@@ -178,6 +183,7 @@ private:
     bool defaultSizesPending_ = false; // the default layout: dock sizes follow the window
     bool layoutRestored_ = false;
     bool tabOrderBuilt_ = false;
+    BringupDialog *bringup_ = nullptr;
 };
 
 } // namespace ronny::station

@@ -99,14 +99,17 @@ TEST(CalibrationTransfer, ARobotThatNeverAnswersEndsWithTheReason)
     EXPECT_FALSE(read.complete());
     EXPECT_EQ(read.failure(), "the control unit did not answer every field (3 requests)");
 
-    CalibrationSet one;
-    one.set(CalUnit::Control, RONNY_CONTROL_CAL_MOTOR_TRIM, 4);
-    CalibrationWrite write(one);
+    CalibrationSet two;
+    two.set(CalUnit::Control, RONNY_CONTROL_CAL_MOTOR_TRIM, 4);
+    two.set(CalUnit::Sensor, RONNY_SENSOR_CAL_TAPE_THRESHOLD, 100);
+    CalibrationWrite write(two);
     for (int attempt = 0; attempt < kTransferAttempts; ++attempt) {
         ASSERT_TRUE(write.nextFrame().has_value());
         write.onTimeout();
     }
     EXPECT_TRUE(write.finished());
-    ASSERT_EQ(write.mismatches().size(), 1u);
+    EXPECT_FALSE(write.nextFrame().has_value()); // the second is not tried
+    ASSERT_EQ(write.mismatches().size(), 2u);
     EXPECT_EQ(describe(write.mismatches()[0]), "control.motor_trim: wanted 4, the robot did not answer");
+    EXPECT_EQ(describe(write.mismatches()[1]), "sensor.tape_threshold: wanted 100, the robot did not answer");
 }

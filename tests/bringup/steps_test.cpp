@@ -117,7 +117,8 @@ TEST(TapeThreshold, TheReferenceLandsHalfwayBetweenFloorAndTape)
 
 // Relays 200 ms apart at 40 mm each (200 mm/s); the stop at 500 ms falls
 // in the relay of 600 ms, of whose 30 mm the 100 ms before the stop are
-// 20: the robot rolled 10 + 5 = 15 mm after it.
+// 20: the robot rolled 10 + 5 = 15 mm after it. It stands once 600 ms
+// pass without a relay (the communication unit relays no empty sums).
 TEST(StoppingDistance, TakesOffTheTravelBeforeTheStop)
 {
     StoppingDistance stop;
@@ -128,26 +129,48 @@ TEST(StoppingDistance, TakesOffTheTravelBeforeTheStop)
     stop.onStop(500'000);
     stop.onOdometry(600'000, 30);
     stop.onOdometry(800'000, 5);
-    stop.onOdometry(1'000'000, 0);
-    stop.onOdometry(1'200'000, 0);
+    stop.onTime(1'399'999);
     EXPECT_FALSE(stop.stoppingMm().has_value());
-    stop.onOdometry(1'400'000, 0);
+    stop.onTime(1'400'000);
     ASSERT_TRUE(stop.settled());
+    stop.onOdometry(1'500'000, 7); // after the stop: another drive
+    EXPECT_EQ(stop.stoppingMm(), 15);
     EXPECT_EQ(stop.stoppingMm(), 15);
 }
 
+// The sensor unit's own reports come many to a chunk, so to one time: they
+// count as one sample. 30 mm per 100 ms is 300 mm/s; the stop 50 ms after
+// the last sample takes 15 of the next sample's 20 mm: 5 + 4 after it.
+TEST(StoppingDistance, ReportsOfOneTimeAreOneSample)
+{
+    StoppingDistance stop;
+    for (uint64_t timeUs : {0u, 100'000u, 200'000u, 300'000u})
+        for (int report = 0; report < 10; ++report)
+            stop.onOdometry(timeUs, 3);
+    EXPECT_EQ(stop.speedMmPerS(), 300);
+    stop.onStop(350'000);
+    stop.onOdometry(400'000, 20);
+    stop.onOdometry(450'000, 4);
+    stop.onTime(1'100'000);
+    EXPECT_EQ(stop.stoppingMm(), 9);
+}
+
 // From PWM 140 with the default 6 mm per 100 PWM the speed's share is
-// 140 x 6 / 100 = 8 mm (truncated, as the firmware does): 30 mm of
-// stopping leave a lead of 22; with distance_per_tick 90 -> 95 the 30 mm
-// were 30 x 95 / 90 = 31.7 -> 32 true mm, a lead of 24.
+// 140 x 6 / 100 = 8 mm (truncated, as the firmware does), and the
+// odometry's step 5 ticks of 2 x 90 / 256 mm = 3.5 -> 4 mm: 30 mm of
+// stopping give a lead of 30 - 8 + 4 = 26; with distance_per_tick 90 -> 95
+// the 30 mm were 30 x 95 / 90 = 31.7 -> 32 true mm and the step
+// 3.7 -> 4 mm, a lead of 28. A stop exactly the share gives the default, 4.
 TEST(BrakeLead, IsTheStoppingDistanceLessTheSpeedsShare)
 {
     ASSERT_EQ(manualDrivePwm(), 140);
     const StepOutcome outcome = brakeLeadOutcome(30, 6, 90, 90);
-    EXPECT_EQ(onlyValueOf(outcome), 22);
+    EXPECT_EQ(onlyValueOf(outcome), 26);
     EXPECT_EQ(outcome.fields[0].ref, (FieldRef{CalUnit::Control, RONNY_CONTROL_CAL_BRAKE_LEAD_MM}));
-    EXPECT_EQ(onlyValueOf(brakeLeadOutcome(30, 6, 90, 95)), 24);
-    EXPECT_FALSE(brakeLeadOutcome(2, 6, 90, 90).passed); // a negative lead
+    EXPECT_EQ(onlyValueOf(brakeLeadOutcome(30, 6, 90, 95)), 28);
+    EXPECT_EQ(onlyValueOf(brakeLeadOutcome(8, 6, 90, 90)), 4);
+    EXPECT_EQ(onlyValueOf(brakeLeadOutcome(2, 6, 90, 90)), 4); // shorter than the share: the step alone
+    EXPECT_FALSE(brakeLeadOutcome(300, 6, 90, 90).passed);   // more than half a square
 }
 
 TEST(StartButtonCheck, APressAfterTheQuietWindowKeepsTheLevel)

@@ -13,11 +13,12 @@ add_executable(cli_tests
   sim_commands_test.cpp
   report_test.cpp
   report_page_test.cpp
-  sim_pty_test.cpp)
+  sim_pty_test.cpp
+  calibration_command_test.cpp)
 # ronny::protocol_cpp brings the C library (to build input streams) and
 # nlohmann json; the recording test files write recordings from chunks;
 # ronny::report_page says where the report page draws each square.
-target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp ronny::sim ronny::report_page ronny_recording_test_files
+target_link_libraries(cli_tests PRIVATE ronny::protocol_cpp ronny::bringup ronny::sim ronny::report_page ronny_recording_test_files
                                         ronny_test_process ronny_test_maze_files GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   RONNY_CLI_PATH="$<TARGET_FILE:ronny>"

@@ -56,6 +56,15 @@ target_compile_definitions(station_tests PRIVATE
   RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes"
   RONNY_TEST_SAMPLE_RECORDING="${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec")
 
+# The guided bring-up, a program of its own: the person's steps on the
+# simulated 2015-measured robot (resources/robots).
+ronny_station_tests(station_bringup SERIAL
+  SOURCES bringup_wizard_test.cpp
+  LIBRARIES ronny_station_window_support)
+target_compile_definitions(station_bringup_tests PRIVATE
+  RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes"
+  RONNY_TEST_ROBOT_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+
 # The program itself: --version prints the project's version; a screenshot
 # run on the offscreen platform writes a PNG and exits 0; bad options exit 2.
 ronny_add_test(program.version COMMAND ronny-station --version)

@@ -47,6 +47,265 @@ Protokolltabell: %4 meddelanden</translation>
     </message>
 </context>
 <context>
+    <name>BringupDialog</name>
+    <message>
+        <source>&lt;b&gt;Bring-up&lt;/b&gt;&lt;p&gt;Each step shows what to do, what the robot reports and whether the step passed. Steps may be done in any order or skipped: a skipped step leaves the robot&apos;s value. The last page writes the results to the robot, reads them back and saves them as a calibration file beside the recordings.</source>
+        <translation>&lt;b&gt;Idrifttagning&lt;/b&gt;&lt;p&gt;Varje steg visar vad som ska göras, vad roboten rapporterar och om steget godkändes. Stegen kan göras i valfri ordning eller hoppas över: ett överhoppat steg lämnar robotens värde. Sista sidan skriver resultaten till roboten, läser tillbaka dem och sparar dem som en kalibreringsfil bredvid inspelningarna.</translation>
+    </message>
+    <message>
+        <source>stored</source>
+        <translation>sparat</translation>
+    </message>
+    <message>
+        <source>%1, running on the defaults</source>
+        <translation>%1, kör på standardvärdena</translation>
+    </message>
+    <message>
+        <source>Read the robot&apos;s calibration</source>
+        <translation>Läs robotens kalibrering</translation>
+    </message>
+    <message>
+        <source>Bring-up</source>
+        <translation>Idrifttagning</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s calibration</source>
+        <translation>Robotens kalibrering</translation>
+    </message>
+    <message>
+        <source>Write and save</source>
+        <translation>Skriv och spara</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Tillbaka</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Nästa</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Stäng</translation>
+    </message>
+    <message>
+        <source>%1 of %2 fields...</source>
+        <translation>%1 av %2 fält...</translation>
+    </message>
+    <message>
+        <source>Reading...</source>
+        <translation>Läser...</translation>
+    </message>
+    <message>
+        <source>Nothing to write: no step has passed and no file is loaded.</source>
+        <translation>Inget att skriva: inget steg har godkänts och ingen fil är inläst.</translation>
+    </message>
+    <message>
+        <source>Not connected to a robot.</source>
+        <translation>Inte ansluten till en robot.</translation>
+    </message>
+    <message>
+        <source>Writing...</source>
+        <translation>Skriver...</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Misslyckades:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>Read: the control unit&apos;s block is %1, the sensor unit&apos;s %2.</source>
+        <translation>Läst: styrenhetens block är %1, sensorenhetens %2.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The robot holds other values:&lt;/b&gt;&lt;br&gt;%1</source>
+        <translation>&lt;b&gt;Roboten har andra värden:&lt;/b&gt;&lt;br&gt;%1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Written and read back:&lt;/b&gt; the robot holds every value found.</source>
+        <translation>&lt;b&gt;Skrivet och tillbakaläst:&lt;/b&gt; roboten har alla funna värden.</translation>
+    </message>
+    <message>
+        <source>Enter a file name to save the calibration.</source>
+        <translation>Ange ett filnamn för att spara kalibreringen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Not saved:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Inte sparat:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>Saved as %1.</source>
+        <translation>Sparat som %1.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Not loaded:&lt;/b&gt;&lt;br&gt;%1</source>
+        <translation>&lt;b&gt;Inte inläst:&lt;/b&gt;&lt;br&gt;%1</translation>
+    </message>
+    <message>
+        <source>Loaded %1: write it to the robot with the button above.</source>
+        <translation>Läste in %1: skriv den till roboten med knappen ovan.</translation>
+    </message>
+</context>
+<context>
+    <name>BringupStep</name>
+    <message>
+        <source>Since Start: %1 mm driven, %2 rotation units turned (%3 odometry reports)</source>
+        <translation>Sedan Start: %1 mm körda, %2 rotationsenheter vridna (%3 odometrirapporter)</translation>
+    </message>
+    <message>
+        <source>left rear</source>
+        <translation>vänster bak</translation>
+    </message>
+    <message>
+        <source>left front</source>
+        <translation>vänster fram</translation>
+    </message>
+    <message>
+        <source>right front</source>
+        <translation>höger fram</translation>
+    </message>
+    <message>
+        <source>right rear</source>
+        <translation>höger bak</translation>
+    </message>
+    <message>
+        <source>front</source>
+        <translation>fram</translation>
+    </message>
+    <message>
+        <source>No IR readings from the robot yet.</source>
+        <translation>Inga IR-värden från roboten än.</translation>
+    </message>
+    <message>
+        <source>far</source>
+        <translation>långt</translation>
+    </message>
+    <message>
+        <source>near</source>
+        <translation>nära</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Passed:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Godkänt:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Failed:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Misslyckades:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Not sent:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Inte skickat:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>the link does not take commands now.</source>
+        <translation>länken tar inte emot kommandon nu.</translation>
+    </message>
+</context>
+<context>
+    <name>BringupWritePage</name>
+    <message>
+        <source>Write to the robot</source>
+        <translation>Skriv till roboten</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Spara</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>Läs in</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Fält</translation>
+    </message>
+    <message>
+        <source>On the robot</source>
+        <translation>På roboten</translation>
+    </message>
+    <message>
+        <source>Found</source>
+        <translation>Funnet</translation>
+    </message>
+    <message>
+        <source>Read back</source>
+        <translation>Tillbakaläst</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Bläddra...</translation>
+    </message>
+    <message>
+        <source>Calibration file</source>
+        <translation>Kalibreringsfil</translation>
+    </message>
+    <message>
+        <source>Load a file</source>
+        <translation>Läs in en fil</translation>
+    </message>
+    <message>
+        <source>The steps&apos; results are written to the robot field by field; each write is read back, and the whole calibration is read again and compared.</source>
+        <translation>Stegens resultat skrivs till roboten fält för fält; varje skrivning läses tillbaka, och hela kalibreringen läses igen och jämförs.</translation>
+    </message>
+    <message>
+        <source>Save the calibration</source>
+        <translation>Spara kalibreringen</translation>
+    </message>
+    <message>
+        <source>Calibration files (*.calibration)</source>
+        <translation>Kalibreringsfiler (*.calibration)</translation>
+    </message>
+    <message>
+        <source>Load a calibration</source>
+        <translation>Läs in en kalibrering</translation>
+    </message>
+    <message>
+        <source>Calibration files (*.calibration);;All files (*)</source>
+        <translation>Kalibreringsfiler (*.calibration);;Alla filer (*)</translation>
+    </message>
+</context>
+<context>
+    <name>CalibrationExchange</name>
+    <message>
+        <source>the link closed</source>
+        <translation>länken stängdes</translation>
+    </message>
+    <message>
+        <source>the robot&apos;s link does not take commands now</source>
+        <translation>robotens länk tar inte emot kommandon nu</translation>
+    </message>
+</context>
+<context>
+    <name>CoastStep</name>
+    <message>
+        <source>Coast and brake</source>
+        <translation>Frirullning och broms</translation>
+    </message>
+    <message>
+        <source>Run the coast test</source>
+        <translation>Kör frirullningsprovet</translation>
+    </message>
+    <message>
+        <source>Put the robot on the floor in manual mode with at least 1 m free ahead. Run the coast test: the station drives forward for one second and brakes; the odometry says how far the robot rolls after the stop.</source>
+        <translation>Ställ roboten på golvet i manuellt läge med minst 1 m fritt framför. Kör frirullningsprovet: stationen kör framåt en sekund och bromsar; odometrin visar hur långt roboten rullar efter stoppet.</translation>
+    </message>
+    <message>
+        <source>the robot did not drive before the stop</source>
+        <translation>roboten körde inte före stoppet</translation>
+    </message>
+    <message>
+        <source>Braking... (the link&apos;s round trip: %1 ms)</source>
+        <translation>Bromsar... (länkens tur och retur: %1 ms)</translation>
+    </message>
+    <message>
+        <source>Driving at %1 mm/s</source>
+        <translation>Kör i %1 mm/s</translation>
+    </message>
+</context>
+<context>
     <name>ConnectionBar</name>
     <message>
         <source>Open</source>
@@ -152,6 +411,37 @@ Protokolltabell: %4 meddelanden</translation>
     </message>
 </context>
 <context>
+    <name>DistanceStep</name>
+    <message>
+        <source>Distance</source>
+        <translation>Sträcka</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Drive forward 1 s</source>
+        <translation>Kör framåt 1 s</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Klar</translation>
+    </message>
+    <message>
+        <source>Mark the floor at the robot&apos;s front. Press Start, drive straight ahead in manual mode at least 30 cm, measure with a tape measure how far the robot went, enter it and press Done.</source>
+        <translation>Markera golvet vid robotens front. Tryck Start, kör rakt fram i manuellt läge minst 30 cm, mät med måttband hur långt roboten kom, skriv in det och tryck Klar.</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Tape measure</source>
+        <translation>Måttband</translation>
+    </message>
+</context>
+<context>
     <name>DriveCommand</name>
     <message>
         <source>forward</source>
@@ -176,6 +466,29 @@ Protokolltabell: %4 meddelanden</translation>
     <message>
         <source>forward right</source>
         <translation>framåt höger</translation>
+    </message>
+</context>
+<context>
+    <name>EncoderCrossingStep</name>
+    <message>
+        <source>Encoder crossing</source>
+        <translation>Pulsgivarnas korsning</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Drive forward-left 0.5 s</source>
+        <translation>Kör framåt vänster 0,5 s</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Klar</translation>
+    </message>
+    <message>
+        <source>Switch to manual mode. Press Start, then move the robot forward along a left curve, by hand or with Forward-left (Q), about 10 cm, and press Done. The odometry must count it as forward and as a left turn.</source>
+        <translation>Byt till manuellt läge. Tryck Start, flytta sedan roboten framåt i en vänsterkurva, för hand eller med Framåt vänster (Q), ungefär 10 cm, och tryck Klar. Odometrin måste räkna det som framåt och som en vänstersväng.</translation>
     </message>
 </context>
 <context>
@@ -476,6 +789,37 @@ Protokolltabell: %4 meddelanden</translation>
     </message>
 </context>
 <context>
+    <name>IrIdentityStep</name>
+    <message>
+        <source>Which IR sensor is which</source>
+        <translation>Vilken IR-sensor är vilken</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Covered</source>
+        <translation>Täckt</translation>
+    </message>
+    <message>
+        <source>Stand the robot with nothing within 30 cm of its sensors and press Start.</source>
+        <translation>Ställ roboten utan något inom 30 cm från sensorerna och tryck Start.</translation>
+    </message>
+    <message>
+        <source>no IR readings from the robot yet</source>
+        <translation>inga IR-värden från roboten än</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Not seen:&lt;/b&gt; %1. Cover the sensor again.</source>
+        <translation>&lt;b&gt;Inte sett:&lt;/b&gt; %1. Täck sensorn igen.</translation>
+    </message>
+    <message>
+        <source>Hold a hand about 10 cm in front of the &lt;b&gt;%1&lt;/b&gt; sensor (marked red), press Covered, then take the hand away.</source>
+        <translation>Håll en hand ungefär 10 cm framför sensorn &lt;b&gt;%1&lt;/b&gt; (röd markering), tryck Täckt och ta sedan bort handen.</translation>
+    </message>
+</context>
+<context>
     <name>IrSensors</name>
     <message>
         <source>left rear</source>
@@ -508,6 +852,25 @@ Protokolltabell: %4 meddelanden</translation>
     <message>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
+    </message>
+</context>
+<context>
+    <name>IrWallStep</name>
+    <message>
+        <source>IR sensors against a wall</source>
+        <translation>IR-sensorer mot en vägg</translation>
+    </message>
+    <message>
+        <source>Read</source>
+        <translation>Läs</translation>
+    </message>
+    <message>
+        <source>Hold a flat board square to the &lt;b&gt;%1&lt;/b&gt; sensor, %2 mm from it (measure from the sensor&apos;s face), and press Read.</source>
+        <translation>Håll en plan skiva vinkelrätt mot sensorn &lt;b&gt;%1&lt;/b&gt;, %2 mm från den (mät från sensorns framsida), och tryck Läs.</translation>
+    </message>
+    <message>
+        <source>no IR readings from the robot yet</source>
+        <translation>inga IR-värden från roboten än</translation>
     </message>
 </context>
 <context>
@@ -808,6 +1171,14 @@ Protokolltabell: %4 meddelanden</translation>
     <message>
         <source>Mission &amp;report</source>
         <translation>Uppdrags&amp;rapport</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>&amp;Robot</translation>
+    </message>
+    <message>
+        <source>&amp;Bring-up...</source>
+        <translation>&amp;Idrifttagning...</translation>
     </message>
 </context>
 <context>
@@ -1468,6 +1839,33 @@ Protokolltabell: %4 meddelanden</translation>
     <message>
         <source>no readings yet</source>
         <translation>inga värden än</translation>
+    </message>
+</context>
+<context>
+    <name>RotationStep</name>
+    <message>
+        <source>Rotation</source>
+        <translation>Rotation</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Klar</translation>
+    </message>
+    <message>
+        <source>Mark the robot&apos;s heading on the floor. Press Start, turn in place in manual mode (A or D) two or more full turns until the robot faces the mark again, enter the angle turned (360 for each full turn) and press Done.</source>
+        <translation>Markera robotens riktning på golvet. Tryck Start, vrid på stället i manuellt läge (A eller D) två eller fler hela varv tills roboten pekar mot markeringen igen, skriv in den vridna vinkeln (360 för varje helt varv) och tryck Klar.</translation>
+    </message>
+    <message>
+        <source> degrees</source>
+        <translation> grader</translation>
+    </message>
+    <message>
+        <source>Angle turned</source>
+        <translation>Vriden vinkel</translation>
     </message>
 </context>
 <context>
@@ -2307,6 +2705,80 @@ Protokolltabell: %4 meddelanden</translation>
     <message>
         <source>Simulated robot stopped.</source>
         <translation>Simulerad robot stoppad.</translation>
+    </message>
+</context>
+<context>
+    <name>StartButtonStep</name>
+    <message>
+        <source>Start button and mode switch</source>
+        <translation>Startknapp och lägesomkopplare</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Put the robot on a stand with its wheels free and press Start.</source>
+        <translation>Ställ roboten på ett stöd med hjulen fria och tryck Start.</translation>
+    </message>
+    <message>
+        <source>Put the mode switch on &lt;b&gt;manual&lt;/b&gt;.</source>
+        <translation>Ställ lägesomkopplaren på &lt;b&gt;manuellt&lt;/b&gt;.</translation>
+    </message>
+    <message>
+        <source>Put the mode switch on &lt;b&gt;autonomous&lt;/b&gt;. Do not touch the start button.</source>
+        <translation>Ställ lägesomkopplaren på &lt;b&gt;autonomt&lt;/b&gt;. Rör inte startknappen.</translation>
+    </message>
+    <message>
+        <source>Wait: do not touch the start button.</source>
+        <translation>Vänta: rör inte startknappen.</translation>
+    </message>
+    <message>
+        <source>Press the &lt;b&gt;start button&lt;/b&gt;.</source>
+        <translation>Tryck på &lt;b&gt;startknappen&lt;/b&gt;.</translation>
+    </message>
+    <message>
+        <source>Put the mode switch back on &lt;b&gt;manual&lt;/b&gt;.</source>
+        <translation>Ställ tillbaka lägesomkopplaren på &lt;b&gt;manuellt&lt;/b&gt;.</translation>
+    </message>
+    <message>
+        <source>The switch has not been reported yet.</source>
+        <translation>Omkopplaren har inte rapporterats än.</translation>
+    </message>
+    <message>
+        <source>The robot reports: autonomous.</source>
+        <translation>Roboten rapporterar: autonomt.</translation>
+    </message>
+    <message>
+        <source>The robot reports: manual.</source>
+        <translation>Roboten rapporterar: manuellt.</translation>
+    </message>
+</context>
+<context>
+    <name>TapeStep</name>
+    <message>
+        <source>Tape</source>
+        <translation>Tejp</translation>
+    </message>
+    <message>
+        <source>Tape under the sensor: calibrate</source>
+        <translation>Tejp under sensorn: kalibrera</translation>
+    </message>
+    <message>
+        <source>On the floor: calibrate</source>
+        <translation>På golvet: kalibrera</translation>
+    </message>
+    <message>
+        <source>Hold the black tape under the reflectance sensor and press the first button; then put the robot on the white floor and press the second. The threshold is set halfway between the two readings.</source>
+        <translation>Håll den svarta tejpen under reflexsensorn och tryck på den första knappen; ställ sedan roboten på det vita golvet och tryck på den andra. Tröskeln sätts mitt emellan de två värdena.</translation>
+    </message>
+    <message>
+        <source>Latest reading of the tape sensor: %1 of 255</source>
+        <translation>Tejpsensorns senaste värde: %1 av 255</translation>
+    </message>
+    <message>
+        <source>No reading of the tape sensor yet.</source>
+        <translation>Inget värde från tejpsensorn än.</translation>
     </message>
 </context>
 <context>
