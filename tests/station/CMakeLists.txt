@@ -60,13 +60,17 @@ target_compile_definitions(station_tests PRIVATE
   RONNY_TEST_SAMPLE_RECORDING="${PROJECT_SOURCE_DIR}/resources/recordings/sample-session.ronnyrec")
 
 # The guided bring-up, a program of its own: the person's steps on the
-# simulated 2015-measured robot (resources/robots).
+# simulated 2015-measured robot (resources/robots), then every bundled maze
+# with the calibration they found.
 ronny_station_tests(station_bringup SERIAL
   SOURCES bringup_wizard_test.cpp
-  LIBRARIES ronny_station_window_support)
+  LIBRARIES ronny_station_window_support ronny_test_maze_files)
 target_compile_definitions(station_bringup_tests PRIVATE
   RONNY_TEST_MAZE_DIR="${PROJECT_SOURCE_DIR}/resources/mazes"
   RONNY_TEST_ROBOT_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
+if(RONNY_SANITIZE)
+  target_compile_definitions(station_bringup_tests PRIVATE RONNY_SANITIZED_BUILD)
+endif()
 
 # The program itself: --version prints the project's version; a screenshot
 # run on the offscreen platform writes a PNG and exits 0; bad options exit 2.

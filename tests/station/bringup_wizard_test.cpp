@@ -4,7 +4,9 @@
 // into its fields, and what the person would read off a tape measure or
 // count on the floor is the simulator's true pose. What the robot reads back
 // after the write must be what the steps computed, and close to the
-// profile's own figures (resources/robots/2015-measured.txt).
+// profile's own figures (resources/robots/2015-measured.txt); with that
+// calibration written to fresh simulated robots of the profile, every
+// bundled maze is completed.
 #include <QAction>
 #include <QMenuBar>
 #include <QSignalSpy>
@@ -13,6 +15,7 @@
 #include <QElapsedTimer>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <vector>
 #include <gtest/gtest.h>
 
@@ -21,6 +24,7 @@
 #include "link/sim_link.hpp"
 #include "session/command_frames.hpp"
 #include "sim/maze_load.hpp"
+#include "sim/mission_timeline.hpp"
 #include "sim/robot_profile_file.hpp"
 #include "sim/simulation.hpp"
 #include "station/bringup_dialog.hpp"
@@ -29,6 +33,7 @@
 #include "station/bringup_switch_step.hpp"
 #include "station/main_window.hpp"
 #include "tests/support/event_loop.hpp"
+#include "tests/support/maze_files.hpp"
 #include "tests/support/temporary_settings.hpp"
 
 using namespace ronny::station;
@@ -121,6 +126,60 @@ double wizardTrueStoppingMm(const ronny::sim::RobotProfile &profile)
             brakeBegins = simulation.world().pose();
     }
     return brakeBegins ? wizardTrueDistanceMm(*brakeBegins, simulation.world().pose()) : -1.0;
+}
+
+// A whole autonomous mission of a fresh simulated robot of `profile` whose
+// calibration is first written over the PC link, as a station writes it (each
+// write waits for its read-back), on the timeline of `ronny mission`.
+ronny::sim::MissionReport wizardCalibratedMission(const std::filesystem::path &mazeFile,
+                                                  const ronny::sim::RobotProfile &profile,
+                                                  const ronny::bringup::CalibrationSet &calibration, int *written)
+{
+    std::vector<std::string> problems;
+    const auto maze = ronny::sim::loadValidMaze(mazeFile.string(), problems);
+    if (!maze)
+        throw std::runtime_error("the bundled maze " + mazeFile.string() + " does not load");
+    ronny::sim::SimulationOptions options;
+    options.world.robot = profile;
+    ronny::sim::Simulation simulation(*maze, options);
+    ronny::bringup::CalibrationWrite write(calibration);
+    ronny::Decoder decoder;
+    ronny::sim::MissionTimeline timeline;
+    for (;;) {
+        if (const auto frame = write.nextFrame())
+            simulation.pcWrite(*frame);
+        simulation.step(ronny::sim::kMissionSlice);
+        for (const auto &event : decoder.feed(simulation.pcRead()))
+            if (!event.isError)
+                if (const auto readBack = ronny::bringup::readBackOf(event.message))
+                    write.onReadBack(*readBack);
+        if (timeline.pressStartNow(simulation.now()))
+            simulation.pressStart();
+        const bool finished =
+            simulation.mission().phase() == ronny::sim::MissionPhase::Finished || simulation.missionStopped();
+        if (timeline.over(simulation.now(), finished))
+            break;
+    }
+    *written = write.finished() && write.mismatches().empty() ? write.fieldTotal() : -1;
+    return simulation.missionReport();
+}
+
+// How many bundled mazes the robot completes with the shortest path and no
+// collision, each named with its outcome.
+int wizardSuccessfulMazes(const ronny::sim::RobotProfile &profile, const ronny::bringup::CalibrationSet &calibration,
+                          const char *label)
+{
+    int succeeded = 0;
+    for (const auto &file : ronny::test::mazeFilesIn(RONNY_TEST_MAZE_DIR)) {
+        int written = 0;
+        const auto report = wizardCalibratedMission(file, profile, calibration, &written);
+        EXPECT_GE(written, 0) << file.filename().string() << ": the calibration was not written";
+        succeeded += report.success() ? 1 : 0;
+        std::printf("%s %-26s %s (completed %d, shortest %d, collisions %d)\n", label, file.filename().string().c_str(),
+                    report.success() ? "ok" : "FAILED", report.completed, report.shortestPathCorrect,
+                    report.collisions);
+    }
+    return succeeded;
 }
 
 class BringupWizard : public ::testing::Test {
@@ -310,6 +369,18 @@ TEST_F(BringupWizard, ThePersonsStepsCalibrateThe2015MeasuredRobot)
                 value(CalUnit::Control, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE),
                 256.0 / profile.degreesPerRotationUnit, value(CalUnit::Sensor, RONNY_SENSOR_CAL_DISTANCE_PER_TICK),
                 value(CalUnit::Control, RONNY_CONTROL_CAL_BRAKE_LEAD_MM), trueStoppingMm);
+
+    // Every bundled maze, on fresh robots of the profile: with the
+    // calibration the person's steps found, written over the link, each is
+    // completed with the shortest path and no collision; with the defaults
+    // most are not (docs/robot-profiles.md).
+    const size_t mazes = ronny::test::mazeFilesIn(RONNY_TEST_MAZE_DIR).size();
+    ASSERT_EQ(mazes, 13u);
+    EXPECT_EQ(wizardSuccessfulMazes(profile, found, "with the bring-up's calibration:"), static_cast<int>(mazes));
+#ifndef RONNY_SANITIZED_BUILD // a mission is ten times slower there: the control runs in the optimised builds
+    EXPECT_LE(wizardSuccessfulMazes(profile, ronny::bringup::CalibrationSet::defaults(), "with the defaults:"),
+              static_cast<int>(mazes) / 4);
+#endif
 
     // The saved file beside the recordings holds the whole calibration.
     const auto file = ronny::bringup::readCalibrationFile(savedPath.toStdString());
