@@ -5,6 +5,6 @@ add_executable(ronny ${RONNY_CLI_SOURCES})
 # Qt6::Gui: `ronny report --png/--pdf` draws the report page (a
 # QGuiApplication on the offscreen platform: no display needed).
 target_link_libraries(ronny PRIVATE ronny::protocol_cpp ronny::recording ronny::mission ronny::pose ronny::sim ronny::os
-                                    ronny::report_page ronny::version Qt6::Gui)
+                                    ronny::report_page ronny::version ronny::bringup Qt6::Gui)
 ronny_warnings(ronny)
 ronny_program(ronny)
