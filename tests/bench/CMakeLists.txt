@@ -75,14 +75,21 @@ if(RONNY_BUILD_STATION)
   add_library(ronny_station_load STATIC station_load.hpp station_load.cpp)
   target_link_libraries(ronny_station_load PUBLIC ronny_station_test_support ronny::sim)
   ronny_warnings(ronny_station_load)
+  # The maze of the benches' mission traffic.
+  set(bench_maze_definition RONNY_BENCH_MAZE="${PROJECT_SOURCE_DIR}/resources/mazes/09-goal-far.txt")
   foreach(bench soak_bench flood_bench)
     add_executable(${bench} ${bench}.cpp)
     target_link_libraries(${bench} PRIVATE ronny_station_load ronny_station_window_support)
-    target_compile_definitions(${bench} PRIVATE
-      RONNY_BENCH_MAZE="${PROJECT_SOURCE_DIR}/resources/mazes/09-goal-far.txt")
+    target_compile_definitions(${bench} PRIVATE ${bench_maze_definition})
     ronny_warnings(${bench})
   endforeach()
   target_sources(flood_bench PRIVATE gui_task_timer.hpp gui_task_timer.cpp)
+  # mission_tracker_bench (figures only): what the mission tracker keeps as
+  # the soak's missions go by, apart from the rest of the station.
+  add_executable(mission_tracker_bench mission_tracker_bench.cpp)
+  target_link_libraries(mission_tracker_bench PRIVATE ronny_station_load ronny::mission ronny::recording)
+  target_compile_definitions(mission_tracker_bench PRIVATE ${bench_maze_definition})
+  ronny_warnings(mission_tracker_bench)
   # The sensor history is cut to 20 s so that every budget is full within
   # the 45 s warm-up. 16 MiB in the next 75 s is the bound: an unbounded
   # store grows far faster at this rate (before the budgets the station grew

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "sim/maze_load.hpp"
-#include "sim/simulation.hpp"
+#include "sim/mission_run.hpp"
 
 namespace ronny::test {
 
@@ -21,12 +21,15 @@ QByteArray missionTraffic(const QString &mazePath, double seconds)
     if (!maze) {
         throw std::runtime_error("cannot use the maze " + mazePath.toStdString());
     }
-    sim::Simulation simulation(*maze);
+    // An autonomous mission as every mission run makes one: the start
+    // pressed a second after power-on, run to its end.
+    const sim::MissionRun run = sim::runMission(*maze, sim::SimulationOptions{});
     QByteArray traffic;
-    while (sim::seconds(simulation.now()) < seconds) {
-        simulation.step(10 * sim::kMillisecond);
-        const std::vector<uint8_t> bytes = simulation.pcRead();
-        traffic.append(reinterpret_cast<const char *>(bytes.data()), static_cast<qsizetype>(bytes.size()));
+    for (const sim::TimedChunk &chunk : run.chunks) {
+        if (sim::seconds(chunk.at) >= seconds) {
+            break;
+        }
+        traffic.append(reinterpret_cast<const char *>(chunk.bytes.data()), static_cast<qsizetype>(chunk.bytes.size()));
     }
     return traffic;
 }
