@@ -28,4 +28,6 @@ set(RONNY_CLI_SOURCES ${RONNY_CLI_TEXT_FORM_SOURCES}
     ${CMAKE_CURRENT_LIST_DIR}/cmd_mission.cpp
     ${CMAKE_CURRENT_LIST_DIR}/robot_argument.cpp
     ${CMAKE_CURRENT_LIST_DIR}/emulator_program.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/cmd_emu.cpp)
+    ${CMAKE_CURRENT_LIST_DIR}/cmd_emu.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/robot_port.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/cmd_calibration.cpp)

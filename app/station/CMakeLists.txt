@@ -9,7 +9,7 @@ ronny_app_library(station ${RONNY_STATION_SOURCES})
 set_source_files_properties(bundled_maze.cpp PROPERTIES COMPILE_DEFINITIONS
   "RONNY_DEFAULT_MAZE_NAME=\"09-goal-far.txt\"")
 target_link_libraries(ronny_station PUBLIC ronny::widgets ronny::session ronny::link ronny::model ronny::version
-                                           ronny::gamepad ronny::teleop Qt6::Widgets
+                                           ronny::gamepad ronny::teleop ronny::bringup Qt6::Widgets
                                     PRIVATE ronny::os)
 
 add_executable(ronny-station main.cpp)
