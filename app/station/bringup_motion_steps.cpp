@@ -115,6 +115,14 @@ CoastStep::CoastStep(BringupContext &context, QWidget *parent)
         runUpOver_ = false;
         roundTripSentUs_.reset();
         measuringRoundTrip_ = send(session::requestMissionPhaseFrame());
+        if (measuringRoundTrip_)
+            unanswered_.start(kAnswerMs);
+    });
+    unanswered_.setSingleShot(true);
+    connect(&unanswered_, &QTimer::timeout, this, [this] {
+        measuringRoundTrip_ = false;
+        conclude(bringup::StepOutcome::fail(
+            tr("the robot did not answer request_mission_phase: is the link to the control unit up?").toStdString()));
     });
     connect(&driver_, &BringupDrive::stopped, this, [this] { runUpOver_ = true; });
 }
@@ -135,6 +143,7 @@ void CoastStep::onMessage(const ronny::Message &message, uint64_t timeUs, bool s
         } else if (!sent && id == RONNY_MSG_MISSION_PHASE && roundTripSentUs_) {
             roundTripUs_ = timeUs - *roundTripSentUs_;
             measuringRoundTrip_ = false;
+            unanswered_.stop();
             startRunUp();
         }
         return;

@@ -5,6 +5,7 @@
 #define RONNY_STATION_BRINGUP_MOTION_STEPS_HPP
 
 #include <QSpinBox>
+#include <QTimer>
 
 #include "bringup/stopping_distance.hpp"
 #include "station/bringup_drive.hpp"
@@ -68,6 +69,8 @@ class CoastStep : public BringupStep {
     Q_OBJECT
 public:
     static constexpr int kRunUpMs = 1000;
+    // The robot answers request_mission_phase within this, or the test stops.
+    static constexpr int kAnswerMs = 2000;
 
     CoastStep(BringupContext &context, QWidget *parent = nullptr);
     void onMessage(const ronny::Message &message, uint64_t timeUs, bool sent) override;
@@ -88,6 +91,7 @@ private:
     std::optional<uint64_t> roundTripSentUs_;
     bool measuringRoundTrip_ = false;
     uint64_t roundTripUs_ = 0;
+    QTimer unanswered_;
     // The run-up is over: the next stop sent is this step's (the main
     // window sends stops of its own, e.g. when its keyboard loses focus).
     bool runUpOver_ = false;

@@ -158,13 +158,24 @@ TapeStep::TapeStep(BringupContext &context, QWidget *parent)
     floor_->setEnabled(false);
     connect(tape_, &QPushButton::clicked, this, [this] {
         clearOutcome();
-        if (send(session::calibrateTapeSensorFrame()))
-            awaiting_ = Awaiting::Tape;
+        await(Awaiting::Tape);
     });
-    connect(floor_, &QPushButton::clicked, this, [this] {
-        if (send(session::calibrateTapeSensorFrame()))
-            awaiting_ = Awaiting::Floor;
+    connect(floor_, &QPushButton::clicked, this, [this] { await(Awaiting::Floor); });
+    unanswered_.setSingleShot(true);
+    connect(&unanswered_, &QTimer::timeout, this, [this] {
+        awaiting_ = Awaiting::Nothing;
+        floor_->setEnabled(false);
+        conclude(bringup::StepOutcome::fail(
+            tr("the sensor unit did not answer calibrate_tape_sensor with its reading").toStdString()));
     });
+}
+
+void TapeStep::await(Awaiting what)
+{
+    if (!send(session::calibrateTapeSensorFrame()))
+        return;
+    awaiting_ = what;
+    unanswered_.start(kAnswerMs);
 }
 
 void TapeStep::onMessage(const ronny::Message &message, uint64_t, bool sent)
@@ -172,6 +183,7 @@ void TapeStep::onMessage(const ronny::Message &message, uint64_t, bool sent)
     if (sent || ronny::idOf(message) != RONNY_MSG_TAPE_REFERENCE || awaiting_ == Awaiting::Nothing)
         return;
     const int reading = ronny::as<RONNY_MSG_TAPE_REFERENCE>(message).value;
+    unanswered_.stop();
     if (awaiting_ == Awaiting::Tape) {
         tapeReading_ = reading;
         floor_->setEnabled(true);

@@ -4,6 +4,7 @@
 #ifndef RONNY_STATION_BRINGUP_SENSOR_STEPS_HPP
 #define RONNY_STATION_BRINGUP_SENSOR_STEPS_HPP
 
+#include <QTimer>
 #include <array>
 
 #include "bringup/ir_identification.hpp"
@@ -56,6 +57,9 @@ private:
 class TapeStep : public BringupStep {
     Q_OBJECT
 public:
+    // The sensor unit answers calibrate_tape_sensor within this.
+    static constexpr int kAnswerMs = 2000;
+
     TapeStep(BringupContext &context, QWidget *parent = nullptr);
     void onMessage(const ronny::Message &message, uint64_t timeUs, bool sent) override;
     void refresh() override;
@@ -68,8 +72,11 @@ private:
 
     QPushButton *tape_;
     QPushButton *floor_;
+    void await(Awaiting what);
+
     Awaiting awaiting_ = Awaiting::Nothing;
     std::optional<int> tapeReading_;
+    QTimer unanswered_;
 };
 
 } // namespace ronny::station

@@ -432,3 +432,23 @@ TEST_F(BringupWizard, ALoadedFileIsWrittenToTheRobotAndABadOneNamesItsLines)
     // The table shows the read-back.
     EXPECT_EQ(page->table()->item(RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE - 1, 3)->text(), tr("299"));
 }
+
+// The tape step over the link: the person forgets the tape, so both readings
+// are the floor's, and the step fails and says why.
+TEST_F(BringupWizard, TheTapeStepWithoutTheTapeFailsWithTheReason)
+{
+    auto *tape = dialog().step<TapeStep>();
+    openWizardPage(dialog(), tape->title());
+    EXPECT_FALSE(tape->floorButton()->isEnabled());
+    clickWizardButton(tape->tapeButton());
+    ASSERT_TRUE(waitUntil([&] { return tape->floorButton()->isEnabled(); }, 3000));
+    EXPECT_TRUE(tape->liveFigures()->text().startsWith(tr("Latest reading of the tape sensor: ")))
+        << tape->liveFigures()->text().toStdString();
+    clickWizardButton(tape->floorButton());
+    ASSERT_TRUE(concluded(tape, 3000));
+    EXPECT_FALSE(tape->passed());
+    EXPECT_NE(tape->outcome()->reason.find("the tape must read at least 20 above the floor"), std::string::npos)
+        << tape->outcome()->reason;
+    EXPECT_TRUE(tape->result()->text().startsWith(tr("<b>Failed:</b> "))) << tape->result()->text().toStdString();
+    EXPECT_TRUE(dialog().found().empty()) << "a failed step sets nothing";
+}

@@ -304,6 +304,10 @@ Protokolltabell: %4 meddelanden</translation>
         <source>Driving at %1 mm/s</source>
         <translation>Kör i %1 mm/s</translation>
     </message>
+    <message>
+        <source>the robot did not answer request_mission_phase: is the link to the control unit up?</source>
+        <translation>roboten svarade inte på request_mission_phase: fungerar länken till styrenheten?</translation>
+    </message>
 </context>
 <context>
     <name>ConnectionBar</name>
@@ -2779,6 +2783,10 @@ Protokolltabell: %4 meddelanden</translation>
     <message>
         <source>No reading of the tape sensor yet.</source>
         <translation>Inget värde från tejpsensorn än.</translation>
+    </message>
+    <message>
+        <source>the sensor unit did not answer calibrate_tape_sensor with its reading</source>
+        <translation>sensorenheten svarade inte på calibrate_tape_sensor med sitt värde</translation>
     </message>
 </context>
 <context>
