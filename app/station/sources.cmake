@@ -33,4 +33,22 @@ set(RONNY_STATION_SOURCES ${RONNY_STATION_COMMAND_LINE_SOURCES}
     ${CMAKE_CURRENT_LIST_DIR}/station_language.hpp
     ${CMAKE_CURRENT_LIST_DIR}/station_language.cpp
     ${CMAKE_CURRENT_LIST_DIR}/language_menu.hpp
-    ${CMAKE_CURRENT_LIST_DIR}/language_menu.cpp)
+    ${CMAKE_CURRENT_LIST_DIR}/language_menu.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/calibration_exchange.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/calibration_exchange.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_picture.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_picture.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_drive.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_drive.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_step.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_step.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_sensor_steps.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_sensor_steps.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_motion_steps.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_motion_steps.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_switch_step.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_switch_step.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_write_page.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_write_page.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_dialog.hpp
+    ${CMAKE_CURRENT_LIST_DIR}/bringup_dialog.cpp)
