@@ -189,7 +189,8 @@
     X(IR_RIGHT_REAR_OFFSET, 11, "ir_right_rear_offset")                                         \
     X(IR_RIGHT_REAR_SCALE, 12, "ir_right_rear_scale")                                           \
     X(IR_FRONT_OFFSET, 13, "ir_front_offset")                                                   \
-    X(IR_FRONT_SCALE, 14, "ir_front_scale")
+    X(IR_FRONT_SCALE, 14, "ir_front_scale")                                                     \
+    X(ROTATION_PER_TICK, 15, "rotation_per_tick")         /* body turn per tick of a wheel, 1/256 deg */
 
 /* Every entry, each once: for ids, names and pack functions. */
 #define RONNY_MESSAGES_ALL(X)  \

@@ -3,7 +3,7 @@
 namespace ronny::sim {
 
 MissionRun runMission(const Maze &maze, const SimulationOptions &options,
-                      const std::function<void(const Simulation &)> &watch)
+                      const std::function<void(Simulation &)> &watch)
 {
     SimulationOptions autonomous = options;
     autonomous.mode = RobotMode::Autonomous;

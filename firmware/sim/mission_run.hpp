@@ -33,9 +33,10 @@ struct MissionRun {
     SimulationCounters counters;
 };
 
-// watch, when given, is called after every slice of simulated time (10 ms).
+// watch, when given, is called after every slice of simulated time (10 ms);
+// it may also send the PC's bytes (Simulation::pcWrite), as a station would.
 MissionRun runMission(const Maze &maze, const SimulationOptions &options,
-                      const std::function<void(const Simulation &)> &watch = {});
+                      const std::function<void(Simulation &)> &watch = {});
 
 } // namespace ronny::sim
 

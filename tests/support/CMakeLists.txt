@@ -11,6 +11,13 @@ ronny_warnings(ronny_test_process)
 add_library(ronny_test_maze_files STATIC maze_files.hpp maze_files.cpp)
 ronny_warnings(ronny_test_maze_files)
 
+# ronny_test_robot_calibration: a robot profile's true values as the
+# calibration writes a station sends, and the robot's read-backs of them
+# (tests/firmware/sim, tests/firmware/emu).
+add_library(ronny_test_robot_calibration STATIC robot_calibration.hpp robot_calibration.cpp)
+target_link_libraries(ronny_test_robot_calibration PUBLIC ronny::sim_world ronny::fw_sensor ronny::protocol)
+ronny_warnings(ronny_test_robot_calibration)
+
 # ronny_recording_sample_session: the scripted sample session, also the
 # source of the bundled sample file (tests/recording/make_sample_recording).
 add_library(ronny_recording_sample_session STATIC sample_session.hpp sample_session.cpp)

@@ -63,6 +63,7 @@ static int block_blank(const calibration_block *block)
 static uint8_t read_stored(const calibration_block *block, int16_t *values)
 {
     const uint8_t count = block->layout->count;
+    uint8_t stored;
     uint16_t crc = CALIBRATION_CRC_INITIAL;
     uint16_t offset;
     uint16_t stored_crc;
@@ -72,10 +73,13 @@ static uint8_t read_stored(const calibration_block *block, int16_t *values)
     if (read_byte(block, 0) != CALIBRATION_BLOCK_VERSION) {
         return RONNY_CALIBRATION_UNKNOWN_VERSION;
     }
-    if (read_byte(block, 1) != count) {
+    /* Fewer fields than this firmware knows: a block an older one wrote
+     * (its fields keep their ids); the newer fields take their defaults. */
+    stored = read_byte(block, 1);
+    if (stored == 0 || stored > count) {
         return RONNY_CALIBRATION_DAMAGED;
     }
-    for (offset = 0; offset < 2u + 2u * count; ++offset) {
+    for (offset = 0; offset < 2u + 2u * stored; ++offset) {
         crc = calibration_crc_add(crc, read_byte(block, offset));
     }
     stored_crc = (uint16_t)(((uint16_t)read_byte(block, offset) << 8) | read_byte(block, (uint16_t)(offset + 1u)));
@@ -83,6 +87,9 @@ static uint8_t read_stored(const calibration_block *block, int16_t *values)
         return RONNY_CALIBRATION_DAMAGED;
     }
     for (offset = 0; offset < count; ++offset) {
+        values[offset] = block->layout->defaults[offset];
+    }
+    for (offset = 0; offset < stored; ++offset) {
         uint16_t raw = (uint16_t)(((uint16_t)read_byte(block, (uint16_t)(2u + 2u * offset)) << 8) |
                                   read_byte(block, (uint16_t)(3u + 2u * offset)));
         values[offset] = raw < 0x8000u ? (int16_t)raw : (int16_t)((int32_t)raw - 65536);

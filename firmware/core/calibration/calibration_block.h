@@ -16,7 +16,10 @@
  *            big-endian
  *
  * Loading: all bytes 0xFF is a blank (erased) EEPROM; another version is
- * unknown; a wrong field count or CRC is damaged. In those three cases the
+ * unknown; a wrong CRC, or more fields than the firmware knows (or none), is
+ * damaged. A block of fewer fields is one an older firmware wrote (fields
+ * are only ever added at the end): it is valid, the newer fields at their
+ * defaults. In those three cases the
  * unit runs on its defaults (exactly the compile-time values) and says so
  * (the status of every read-back, and one read-back of the block at power-
  * on). Writing a field writes the whole block (the values in use with the
@@ -38,7 +41,7 @@ extern "C" {
 
 #define CALIBRATION_BLOCK_VERSION 1u
 #define CALIBRATION_BLOCK_ADDRESS 0u
-/* The most fields a unit has (the sensor unit's 14, with room; the pending
+/* The most fields a unit has (the sensor unit's 15, with room; the pending
  * read-backs are bits of 32). */
 #define CALIBRATION_MAX_FIELDS 16u
 /* Bytes of a block of n fields: version, count, values, CRC. */

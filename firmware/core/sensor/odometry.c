@@ -30,6 +30,7 @@ void odometry_init(odometry *odo)
 {
     memset(odo, 0, sizeof *odo);
     odo->distance_per_tick_256 = ODOMETRY_DISTANCE_PER_TICK_256;
+    odo->rotation_per_tick_256 = ODOMETRY_ROTATION_PER_TICK_256;
 }
 
 int odometry_tick(odometry *odo, sensor_wheel wheel, int8_t direction)
@@ -42,7 +43,7 @@ int odometry_tick(odometry *odo, sensor_wheel wheel, int8_t direction)
     odo->distance_256 += step * odo->distance_per_tick_256;
     /* The right wheel forward turns the robot left: counter-clockwise. */
     odo->rotation_256 +=
-        (wheel == SENSOR_WHEEL_RIGHT ? step : -step) * ODOMETRY_ROTATION_PER_TICK_256;
+        (wheel == SENSOR_WHEEL_RIGHT ? step : -step) * odo->rotation_per_tick_256;
     if (odo->ticks_since_message[wheel] < UINT8_MAX) {
         odo->ticks_since_message[wheel]++;
     }

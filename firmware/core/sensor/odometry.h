@@ -28,7 +28,9 @@ extern "C" {
 /* Centre travel per tick of one wheel, in 1/256 mm: the default of the
  * calibration's distance_per_tick (sensor_calibration.h). */
 #define ODOMETRY_DISTANCE_PER_TICK_256 90
-/* Rotation per tick of one wheel, in 1/256 degree. */
+/* Rotation per tick of one wheel, in 1/256 degree: the default of the
+ * calibration's rotation_per_tick (sensor_calibration.h), 1.0 degree per
+ * rotation unit on the nominal 62.5 mm track. */
 #define ODOMETRY_ROTATION_PER_TICK_256 165
 
 /* A 0x41 message is due after this many ticks of either wheel (2015
@@ -37,12 +39,13 @@ extern "C" {
 
 typedef struct {
     int16_t distance_per_tick_256; /* ODOMETRY_DISTANCE_PER_TICK_256 or calibrated */
+    int16_t rotation_per_tick_256; /* ODOMETRY_ROTATION_PER_TICK_256 or calibrated */
     int32_t distance_256; /* not yet sent, in 1/256 mm */
     int32_t rotation_256; /* not yet sent, in 1/256 degree */
     uint8_t ticks_since_message[SENSOR_WHEEL_COUNT]; /* both directions */
 } odometry;
 
-/* Nothing carried, the default distance per tick. */
+/* Nothing carried, the default distance and rotation per tick. */
 void odometry_init(odometry *odo);
 
 /* One tick of a wheel in a direction (+1 forward, -1 backward; any other

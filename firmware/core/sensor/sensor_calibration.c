@@ -22,9 +22,11 @@ static const int16_t sensor_defaults[RONNY_SENSOR_CAL_COUNT] = {
     SENSOR_CAL_IR(RIGHT_FRONT, SENSOR_IR_OFFSET_NONE, SENSOR_IR_SCALE_ONE),
     SENSOR_CAL_IR(RIGHT_REAR, SENSOR_IR_OFFSET_NONE, SENSOR_IR_SCALE_ONE),
     SENSOR_CAL_IR(FRONT, SENSOR_IR_OFFSET_NONE, SENSOR_IR_SCALE_ONE),
+    SENSOR_CAL_AT(ROTATION_PER_TICK) = ODOMETRY_ROTATION_PER_TICK_256,
 };
 
-/* A wheel from a third to nearly three times the nominal one; a tape
+/* A wheel from a third to nearly three times the nominal one; half to
+ * twice the nominal turn per tick (a track from half to twice 62.5 mm); a tape
  * reference strictly between the floor and 5 V; IR corrections within a
  * fifth of the ADC's span and half to twice the nominal output (the
  * datasheets' spread is about a tenth). */
@@ -41,6 +43,7 @@ static const calibration_range sensor_ranges[RONNY_SENSOR_CAL_COUNT] = {
     SENSOR_IR_RANGES(RIGHT_FRONT),
     SENSOR_IR_RANGES(RIGHT_REAR),
     SENSOR_IR_RANGES(FRONT),
+    SENSOR_CAL_AT(ROTATION_PER_TICK) = {83, 330},
 };
 
 const calibration_layout sensor_calibration_layout = {

@@ -20,6 +20,15 @@
  *                        looked up on the model's curve (ir_distance.h).
  *                        A sensor whose output is 5 % weak reads as the
  *                        nominal one with scale 1075 (1024 / 0.95).
+ *   rotation_per_tick    ODOMETRY_ROTATION_PER_TICK_256 (165): the body's
+ *                        turn per tick of one wheel, 1/256 degree, so that
+ *                        0x41's rotation is in true degrees for the control
+ *                        unit and the station alike. A robot that turns
+ *                        0.857 degree where the nominal one counts 1 (the
+ *                        2015-measured profile) writes 141. (The control
+ *                        unit's rotation_units_per_degree does the same for
+ *                        the control unit alone, behind a sensor unit that
+ *                        cannot be calibrated, as the 2015 one.)
  */
 #ifndef RONNY_SENSOR_CALIBRATION_H
 #define RONNY_SENSOR_CALIBRATION_H

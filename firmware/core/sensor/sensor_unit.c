@@ -35,6 +35,7 @@ static void apply_reference(sensor_unit *unit)
 static void apply_calibration(sensor_unit *unit)
 {
     unit->odo.distance_per_tick_256 = sensor_calibration_get(&unit->calibration, RONNY_SENSOR_CAL_DISTANCE_PER_TICK);
+    unit->odo.rotation_per_tick_256 = sensor_calibration_get(&unit->calibration, RONNY_SENSOR_CAL_ROTATION_PER_TICK);
     unit->refl.threshold_256 = (uint8_t)sensor_calibration_get(&unit->calibration, RONNY_SENSOR_CAL_TAPE_THRESHOLD);
 }
 

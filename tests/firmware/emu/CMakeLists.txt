@@ -84,13 +84,15 @@ ronny_discover_tests(emu_board_tests PART board PROPERTIES TIMEOUT 300)
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(emu_mission_tests
     mission_test.cpp
+    calibrated_mission_test.cpp
     pty_start_test.cpp
     report_agreement.cpp
     report_agreement_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_mission_tests PRIVATE ronny_emu ronny_emu_leak_suppressions ronny_test_process
-                                                ronny_test_maze_files nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
+                                                ronny_test_maze_files ronny_test_robot_calibration nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS}
+                                                     RONNY_EMU_ROBOT_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 add_dependencies(emu_mission_tests ronny-emu ronny ronny_avr_images)
 ronny_warnings(emu_mission_tests)
 ronny_discover_tests(emu_mission_tests PART mission PROPERTIES TIMEOUT 900)

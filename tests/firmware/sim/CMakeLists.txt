@@ -24,8 +24,9 @@ add_executable(sim_tests
     readings_2015_test.cpp
     robot_profile_file_test.cpp
     robot_profile_world_test.cpp
-    robot_profile_mission_test.cpp)
-target_link_libraries(sim_tests PRIVATE ronny_sim ronny_protocol ronny_test_maze_files nlohmann_json::nlohmann_json GTest::gtest_main)
+    robot_profile_mission_test.cpp
+    calibrated_robot_mission_test.cpp)
+target_link_libraries(sim_tests PRIVATE ronny_sim ronny_protocol ronny_test_maze_files ronny_test_robot_calibration nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE RONNY_MAZE_DIR="${RONNY_MAZE_DIR}"
                                             RONNY_ROBOT_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 ronny_warnings(sim_tests)

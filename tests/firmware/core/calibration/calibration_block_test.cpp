@@ -159,3 +159,38 @@ TEST(CalibrationBlock, AWriteTheEepromDoesNotKeepIsReportedFailed)
 }
 
 } // namespace
+
+// A block an older firmware wrote, before fields were added at the end:
+// the stored fields in use, the newer ones at their defaults, status ok.
+TEST(CalibrationBlock, ABlockOfFewerFieldsIsAnOlderFirmwaresAndLoads)
+{
+    const uint8_t older = RONNY_CONTROL_CAL_COUNT - 2;
+    Eeprom eeprom;
+    uint8_t *bytes = eeprom.memory.bytes;
+    bytes[0] = CALIBRATION_BLOCK_VERSION;
+    bytes[1] = older;
+    for (uint8_t i = 0; i < older; ++i) {
+        const int16_t value = i == 0 ? 300 : control_calibration_layout.defaults[i];
+        bytes[2 + 2 * i] = static_cast<uint8_t>(static_cast<uint16_t>(value) >> 8);
+        bytes[3 + 2 * i] = static_cast<uint8_t>(value & 0xFF);
+    }
+    uint16_t crc = CALIBRATION_CRC_INITIAL;
+    for (unsigned at = 0; at < 2u + 2u * older; ++at)
+        crc = calibration_crc_add(crc, bytes[at]);
+    bytes[2 + 2 * older] = static_cast<uint8_t>(crc >> 8);
+    bytes[3 + 2 * older] = static_cast<uint8_t>(crc & 0xFF);
+
+    const calibration_block loaded = powerOn(eeprom);
+    EXPECT_EQ(loaded.status, RONNY_CALIBRATION_OK);
+    EXPECT_EQ(calibration_value(&loaded, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE), 300);
+    EXPECT_EQ(calibration_value(&loaded, RONNY_CONTROL_CAL_MOTOR_TRIM), CONTROL_TRIM_DEFAULT);
+    EXPECT_EQ(calibration_value(&loaded, RONNY_CONTROL_CAL_START_PRESSED_LEVEL), 0);
+
+    // The next write stores the whole block of today's fields.
+    calibration_block block = loaded;
+    ASSERT_EQ(calibration_write(&block, RONNY_CONTROL_CAL_MOTOR_TRIM, 2), RONNY_CALIBRATION_OK);
+    EXPECT_EQ(bytes[1], RONNY_CONTROL_CAL_COUNT);
+    const calibration_block again = powerOn(eeprom);
+    EXPECT_EQ(calibration_value(&again, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE), 300);
+    EXPECT_EQ(calibration_value(&again, RONNY_CONTROL_CAL_MOTOR_TRIM), 2);
+}

@@ -162,6 +162,22 @@ TEST_F(SensorCalibration, TheDistancePerTickScalesTheOdometry)
     EXPECT_EQ(total, (450 - 256 + 20 * 180) / 256);
 }
 
+TEST_F(SensorCalibration, TheRotationPerTickScalesTheReportedTurn)
+{
+    // WHEEL_ENC_R is the left wheel (the crossed harness): its forward
+    // ticks turn the robot clockwise, negative in 0x41. 5 ticks at 165/256
+    // degree are -3.22: -4 whole degrees sent, +0.78 carried (rounded
+    // down). Written 141 (a robot turning 0.857 of the nominal one), the
+    // next 20 ticks: 0.78 - 20 * 141/256 = -10.24, so -11 with the carry.
+    const int nominal = ticks(SENSOR_ENCODER_R).u.odometry.rotation_deg;
+    write(RONNY_SENSOR_CAL_ROTATION_PER_TICK, 141);
+    int total = 0;
+    for (int i = 0; i < 4; ++i)
+        total += ticks(SENSOR_ENCODER_R).u.odometry.rotation_deg;
+    EXPECT_EQ(nominal, -4);
+    EXPECT_EQ(total, -11);
+}
+
 TEST_F(SensorCalibration, TheTapeThresholdPlacesTheReference)
 {
     const sensor_samples floor{{300, 300, 300, 300, 300}, 200}; // reading 50
