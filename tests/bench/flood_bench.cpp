@@ -3,7 +3,8 @@
 //
 //   flood_bench [--seconds N]
 //
-// 1. Flood: the simulated robot's mission traffic written into a pty as fast
+// 1. Flood: the simulated robot's traffic while it waits at its start
+//    (waitingRobotTraffic, tests/bench/station_load.hpp) written into a pty as fast
 //    as it takes it, into the whole window with recording on, for N seconds
 //    (default 20). The GUI's longest gap (a 1 ms GUI-thread timer; goal
 //    under 100 ms), the bytes taken, the messages not shown (the queue to the
@@ -302,8 +303,8 @@ int main(int argc, char **argv)
         return 2;
     }
     const double missionSeconds = 240;
-    const QByteArray traffic = missionTraffic(QStringLiteral(RONNY_BENCH_MAZE), missionSeconds);
-    std::printf("traffic: %lld bytes of a %.0f s simulated mission (%.0f bytes/s)\n",
+    const QByteArray traffic = waitingRobotTraffic(QStringLiteral(RONNY_BENCH_MAZE), missionSeconds);
+    std::printf("traffic: %lld bytes of %.0f s of the simulated robot waiting at its start (%.0f bytes/s)\n",
                 static_cast<long long>(traffic.size()), missionSeconds, traffic.size() / missionSeconds);
     flood("the mission's traffic as fast as the pty takes it", traffic, 0, seconds, app);
     flood("the mission's traffic at 100x the link rate", traffic, 100 * kLinkBytesPerSecond, seconds, app);

@@ -1,8 +1,9 @@
 // What the station's mission tracker (app/mission's MissionTracker) keeps
-// as missions go by: the soak's traffic (the simulated robot's 240 s mission
-// in the soak's maze, repeated, timed as if it came at ten times the link's
-// byte rate: a new mission every 24 s) decoded and applied mission after
-// mission, without the window. After every tenth mission it prints the
+// as missions go by: the traffic of `soak_bench --traffic mission` (the
+// simulated robot's autonomous mission in the benches' maze, start to end,
+// repeated, timed as if it came at ten times the link's byte rate: a new
+// mission every 0.43 s) decoded and applied mission after mission, without
+// the window. After every tenth mission it prints the
 // missions kept, the timeline's events and the heap in use (glibc's
 // mallinfo2: the bytes handed out, not the pages the allocator holds), so
 // the growth per mission and the point where the budgets are full
@@ -57,7 +58,7 @@ int main(int argc, char **argv)
     // The soak's pace: 10 ms slices of ten times the link's bytes a second.
     const double bytesPerSecond = 10 * test::kLinkBytesPerSecond;
     const qsizetype slice = static_cast<qsizetype>(bytesPerSecond / 100);
-    std::printf("traffic: %lld bytes of a 240 s mission, timed at %.0f bytes/s, %d times\n",
+    std::printf("traffic: %lld bytes of a mission, timed at %.0f bytes/s, %d times\n",
                 static_cast<long long>(traffic.size()), bytesPerSecond, missions);
 
     recording::TimedDecoder decoder;

@@ -1,5 +1,5 @@
-// Endurance of the ground station: the simulated robot's mission traffic
-// through a pseudo-terminal at ten times the link's byte rate into the whole
+// Endurance of the ground station: the simulated robot's traffic
+// (tests/bench/station_load.hpp) through a pseudo-terminal at ten times the link's byte rate into the whole
 // window, recording on, for a long time. Every 10 s it prints the resident
 // memory and the station's CPU use (the feeding thread's own CPU left out).
 // Memory must stay flat once the station's budgets are full (the sensor
@@ -8,14 +8,17 @@
 // after the warm-up.
 //
 //   soak_bench [--seconds N] [--warmup N] [--history-seconds N] [--max-session-mb N]
-//              [--max-growth-mib M]
+//              [--max-growth-mib M] [--traffic waiting|mission]
 //
 // --seconds: how long (default 3600); --warmup: seconds before the memory
 // that counts is taken (default 900: the default 600 s sensor history fills
 // first); --history-seconds: a shorter sensor history, so a short run fills
 // its budgets sooner; --max-session-mb: a smaller session file, so a short
 // run changes files often (default the station's 256); --max-growth-mib: exit 1 when the memory grew more than
-// this after the warm-up (the test command's short run uses it).
+// this after the warm-up (the test command's short run uses it); --traffic:
+// the robot waiting at its start (the default, as every figure before
+// session 6) or an autonomous mission, a new one every 0.43 s at this rate
+// (the station then has missions to follow: its tracker fills in 255 s).
 #include <QApplication>
 #include <QDir>
 #include <QEventLoop>
@@ -38,6 +41,7 @@ struct Options {
     int seconds = 3600;
     int warmup = 900;
     double historySeconds = 0; // 0: the station's default
+    bool mission = false;      // --traffic mission
     double maxSessionMb = 0;   // 0: the station's default
     double maxGrowthMiB = -1;  // < 0: report only
 };
@@ -70,9 +74,12 @@ double growthPerHour(const std::vector<Sample> &samples)
 
 int soak(const Options &options)
 {
-    const QByteArray traffic = missionTraffic(QStringLiteral(RONNY_BENCH_MAZE), 240);
-    std::printf("traffic: %lld bytes of a 240 s mission, fed at %.0f bytes/s (10x the link) for %d s\n",
-                static_cast<long long>(traffic.size()), 10 * kLinkBytesPerSecond, options.seconds);
+    const QByteArray traffic = options.mission ? missionTraffic(QStringLiteral(RONNY_BENCH_MAZE), 240)
+                                               : waitingRobotTraffic(QStringLiteral(RONNY_BENCH_MAZE), 240);
+    std::printf("traffic: %lld bytes of %s, fed at %.0f bytes/s (10x the link) for %d s\n",
+                static_cast<long long>(traffic.size()),
+                options.mission ? "an autonomous mission" : "240 s of the robot waiting at its start",
+                10 * kLinkBytesPerSecond, options.seconds);
     QTemporaryDir sessions;
     PtyPair robot;
     TemporarySettings settings;
@@ -163,6 +170,11 @@ int main(int argc, char **argv)
     Options options;
     const QStringList args = QApplication::arguments();
     for (int i = 1; i < args.size(); i += 2) {
+        if (i + 1 < args.size() && args[i] == QLatin1String("--traffic") &&
+            (args[i + 1] == QLatin1String("waiting") || args[i + 1] == QLatin1String("mission"))) {
+            options.mission = args[i + 1] == QLatin1String("mission");
+            continue;
+        }
         bool ok = i + 1 < args.size();
         const double value = ok ? args[i + 1].toDouble(&ok) : 0;
         if (ok && args[i] == QLatin1String("--seconds")) {
@@ -177,7 +189,7 @@ int main(int argc, char **argv)
             options.maxGrowthMiB = value;
         } else {
             std::fprintf(stderr, "usage: soak_bench [--seconds N] [--warmup N] [--history-seconds N] "
-                                 "[--max-session-mb N] [--max-growth-mib M]\n");
+                                 "[--max-session-mb N] [--max-growth-mib M] [--traffic waiting|mission]\n");
             return 2;
         }
     }

@@ -11,19 +11,37 @@
 
 #include "sim/maze_load.hpp"
 #include "sim/mission_run.hpp"
+#include "sim/simulation.hpp"
 
 namespace ronny::test {
 
-QByteArray missionTraffic(const QString &mazePath, double seconds)
+namespace {
+sim::Maze benchMaze(const QString &mazePath)
 {
     std::vector<std::string> problems;
     const std::optional<sim::Maze> maze = sim::loadValidMaze(mazePath.toStdString(), problems);
     if (!maze) {
         throw std::runtime_error("cannot use the maze " + mazePath.toStdString());
     }
-    // An autonomous mission as every mission run makes one: the start
-    // pressed a second after power-on, run to its end.
-    const sim::MissionRun run = sim::runMission(*maze, sim::SimulationOptions{});
+    return *maze;
+}
+} // namespace
+
+QByteArray waitingRobotTraffic(const QString &mazePath, double seconds)
+{
+    sim::Simulation simulation(benchMaze(mazePath));
+    QByteArray traffic;
+    while (sim::seconds(simulation.now()) < seconds) {
+        simulation.step(10 * sim::kMillisecond);
+        const std::vector<uint8_t> bytes = simulation.pcRead();
+        traffic.append(reinterpret_cast<const char *>(bytes.data()), static_cast<qsizetype>(bytes.size()));
+    }
+    return traffic;
+}
+
+QByteArray missionTraffic(const QString &mazePath, double seconds)
+{
+    const sim::MissionRun run = sim::runMission(benchMaze(mazePath), sim::SimulationOptions{});
     QByteArray traffic;
     for (const sim::TimedChunk &chunk : run.chunks) {
         if (sim::seconds(chunk.at) >= seconds) {

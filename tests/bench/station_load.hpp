@@ -18,11 +18,15 @@ namespace ronny::test {
 // The robot's link: 115200 baud, 10 bits a byte (2015 system section 11.3).
 constexpr double kLinkBytesPerSecond = 11520.0;
 
-// What the simulated robot sends the PC in the first `seconds` of an
-// autonomous mission in the maze file `mazePath`, the start pressed as
-// every mission run presses it (sim::runMission); all of it when the
-// mission ends sooner (throws std::runtime_error when the maze cannot be
-// used).
+// What the simulated robot sends the PC in the maze file `mazePath` (both
+// throw std::runtime_error when the maze cannot be used):
+// waitingRobotTraffic: `seconds` of the robot switched on and waiting at its
+// start, never pressed (15,360 bytes in 240 s: the load every soak and
+// flood figure before session 6 was measured with);
+// missionTraffic: the first `seconds` of an autonomous mission, the start
+// pressed as every mission run presses it (sim::runMission), all of it when
+// the mission ends sooner.
+QByteArray waitingRobotTraffic(const QString &mazePath, double seconds);
 QByteArray missionTraffic(const QString &mazePath, double seconds);
 
 // Writes `traffic` over and over into the pty's robot side at
