@@ -31,6 +31,7 @@
 #include "widgets/focus_ring.hpp"
 #include "widgets/keyboard_help_dialog.hpp"
 #include "widgets/link_banner.hpp"
+#include "widgets/panel_scroll_area.hpp"
 #include "widgets/reading_order.hpp"
 #include "widgets/recording_notice.hpp"
 #include "widgets/sentence.hpp"
@@ -40,7 +41,9 @@ namespace ronny::station {
 
 namespace {
 // A panel that keeps its own size inside a dock of any size: smaller docks
-// scroll instead of pushing the window past a laptop's screen.
+// scroll instead of pushing the window past a laptop's screen. The pad
+// keeps Qt's own resizable area: its dock is sized to the pad's height for
+// its width (teleopPadHeight).
 QWidget *scrolled(QWidget *content)
 {
     auto *area = new QScrollArea;
@@ -71,6 +74,10 @@ constexpr int kHistoryColumnMin = 420;
 // One column (below DockColumns::Two's width) is at least this wide: the
 // plot's buttons and the tuning fields in a row.
 constexpr int kOneColumnMin = 430;
+// The most of the driving column's height the whole pad takes: its Stop is
+// whole at 1024 x 600 with a font 1.25 times the default (under a window
+// manager's title bar too), and the plot below still fits its tab.
+constexpr int kPadShare = 55;
 // A dock's title bar and frame around its panel.
 constexpr int kDockChrome = 36;
 // The splitter between docks and between the docks and the map.
@@ -255,14 +262,22 @@ void MainWindow::buildDocks()
     // three lines): the sensors under it get the rest.
     pad->setMinimumHeight(1);
     QDockWidget *teleop = makeDock(this, tr("Manual driving"), QStringLiteral("teleop"), pad);
-    QDockWidget *sensors = makeDock(this, tr("Sensors"), QStringLiteral("sensors"), scrolled(sensorPanel_));
-    QDockWidget *tuning = makeDock(this, tr("Tuning"), QStringLiteral("tuning"), scrolled(tuning_));
+    // The panels under the pad share what it leaves, a laptop's column
+    // with the whole pad little: each shrinks to its smallest (the drawing,
+    // the plot, a table) before it scrolls, and none holds the pad's dock
+    // smaller than the pad.
+    using widgets::PanelScrollArea;
+    QDockWidget *sensors =
+        makeDock(this, tr("Sensors"), QStringLiteral("sensors"), new PanelScrollArea(sensorPanel_));
+    QDockWidget *tuning = makeDock(this, tr("Tuning"), QStringLiteral("tuning"), new PanelScrollArea(tuning_));
     QDockWidget *simulator =
-        makeDock(this, tr("Simulator"), QStringLiteral("simulator"), scrolled(simControls_));
+        makeDock(this, tr("Simulator"), QStringLiteral("simulator"), new PanelScrollArea(simControls_));
     QDockWidget *history =
-        makeDock(this, tr("Sensor history"), QStringLiteral("sensor-history"), scrolled(plotPanel_));
-    QDockWidget *inspector = makeDock(this, tr("Inspector"), QStringLiteral("inspector"), inspector_);
-    QDockWidget *sessions = makeDock(this, tr("Sessions"), QStringLiteral("sessions"), sessionList_);
+        makeDock(this, tr("Sensor history"), QStringLiteral("sensor-history"), new PanelScrollArea(plotPanel_));
+    QDockWidget *inspector =
+        makeDock(this, tr("Inspector"), QStringLiteral("inspector"), new PanelScrollArea(inspector_));
+    QDockWidget *sessions =
+        makeDock(this, tr("Sessions"), QStringLiteral("sessions"), new PanelScrollArea(sessionList_));
     QDockWidget *events = makeDock(this, tr("Events"), QStringLiteral("events"), eventList_);
     QDockWidget *top = makeFixedDock(this, tr("Robot"), QStringLiteral("top"), buildTopPanel());
     docks_ = {top, teleop, sensors, events, tuning, simulator, history, inspector, sessions};
@@ -413,7 +428,7 @@ void MainWindow::applyDefaultSizes()
     }
     const int areaHeight = top->height() + teleop->height() + sensors->height() + 2 * kDockSeparator;
     const int topHeight = top->minimumSizeHint().height();
-    const int padHeight = std::min(teleopPadHeight(), (areaHeight - topHeight) * 55 / 100);
+    const int padHeight = std::min(teleopPadHeight(), (areaHeight - topHeight) * kPadShare / 100);
     resizeDocks({top, teleop, sensors}, {topHeight, padHeight, std::max(2, areaHeight - topHeight - padHeight)},
                 Qt::Vertical);
     if (columns == DockColumns::Two) {
@@ -452,7 +467,7 @@ void MainWindow::fitTeleopDock()
         return;
     }
     const int both = teleop->height() + below->height();
-    const int pad = std::min(teleopPadHeight(), both * 55 / 100);
+    const int pad = std::min(teleopPadHeight(), both * kPadShare / 100);
     resizeDocks({teleop, below}, {pad, std::max(2, both - pad)}, Qt::Vertical);
 }
 

@@ -15,6 +15,7 @@ ronny_app_library(widgets
     map_panel.hpp map_panel.cpp
     robot_drawing.hpp robot_drawing.cpp
     sensor_panel.hpp sensor_panel.cpp
+    panel_scroll_area.hpp panel_scroll_area.cpp
     teleop_controller.hpp teleop_controller.cpp
     teleop_pad.hpp teleop_pad.cpp
     tuning_input.hpp tuning_input.cpp

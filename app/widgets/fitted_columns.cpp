@@ -122,7 +122,17 @@ void FittedColumns::fit()
         wanted[column] = wantedWidth(column);
         minimum[column] = std::min(wanted[column], minimumChars_.value(column, 4) * charWidth + kCellPaddingPx);
     }
-    const QVector<int> widths = fittedWidths(wanted, minimum, view_->viewport()->width(), stretch_);
+    const int available = view_->viewport()->width();
+    if (std::accumulate(minimum.begin(), minimum.end(), 0) > available) {
+        // Not even the minimums fit (a narrow column, a larger font): they
+        // give way too, the largest first, down to four characters each.
+        QVector<int> floor(columns);
+        for (int column = 0; column < columns; ++column) {
+            floor[column] = std::min(minimum[column], 4 * charWidth + kCellPaddingPx / 2);
+        }
+        minimum = fittedWidths(minimum, floor, available, -1);
+    }
+    const QVector<int> widths = fittedWidths(wanted, minimum, available, stretch_);
     for (int column = 0; column < columns; ++column) {
         view_->horizontalHeader()->resizeSection(column, widths[column]);
     }

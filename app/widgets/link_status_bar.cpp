@@ -84,13 +84,22 @@ void LinkStatusBar::refresh()
                           .arg(rate(stats_.bytesInPerSecond(), QStringLiteral("B")),
                                rate(stats_.bytesOutPerSecond(), QStringLiteral("B")),
                                rate(stats_.messagesPerSecond(), tr("msg"))));
-    QStringList parts;
+    // The kinds that happened, "errors: none" while there are none: the
+    // whole line fits a laptop's status bar with a larger font. The
+    // tooltip counts every kind.
+    QStringList all;
+    QStringList happened;
     for (int kind = 0; kind < RONNY_ERROR_KIND_COUNT; ++kind) {
-        parts << QStringLiteral("%1 %2")
-                     .arg(decoderErrorWords(static_cast<ronny_error_kind>(kind)))
-                     .arg(stats_.totals().errors[static_cast<size_t>(kind)]);
+        const auto count = stats_.totals().errors[static_cast<size_t>(kind)];
+        const QString part =
+            QStringLiteral("%1 %2").arg(decoderErrorWords(static_cast<ronny_error_kind>(kind))).arg(count);
+        all << part;
+        if (count > 0) {
+            happened << part;
+        }
     }
-    QString text = tr("errors: %1").arg(parts.join(QStringLiteral(", ")));
+    errors_->setExplanation(tr("Decoder errors: %1").arg(all.join(QStringLiteral(", "))));
+    QString text = happened.isEmpty() ? tr("errors: none") : tr("errors: %1").arg(happened.join(QStringLiteral(", ")));
     if (stats_.totals().droppedEvents > 0) {
         text += tr(" · %1 messages not shown (too fast; all recorded)").arg(stats_.totals().droppedEvents);
     }

@@ -1,6 +1,6 @@
 // The status bar's link figures: state, health with the age of the last
 // message, bytes per second in and out, messages per second and decoder
-// errors by kind, suspect frames. On a narrow screen each text is elided,
+// errors (the kinds that happened), suspect frames. On a narrow screen each text is elided,
 // with the whole text in its tooltip.
 #ifndef RONNY_WIDGETS_LINK_STATUS_BAR_HPP
 #define RONNY_WIDGETS_LINK_STATUS_BAR_HPP

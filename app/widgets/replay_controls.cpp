@@ -35,8 +35,9 @@ ReplayControls::ReplayControls(QWidget *parent)
     damage_->setStyleSheet(QStringLiteral("color: %1").arg(errorTextColour(palette()).name()));
 
     // Two rows, for the top of the window's right column: the buttons, the
-    // speed, the clock and the damage (elided; all of it in the tool tip),
-    // then the slider over the whole width.
+    // speed and the damage (elided; all of it in the tool tip), then the
+    // slider and the clock (in one row with the buttons, the controls made
+    // the column wider than a laptop's with a larger font).
     slider_->setMinimumWidth(120);
     damage_->setWordWrap(false);
     damage_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
@@ -54,12 +55,14 @@ ReplayControls::ReplayControls(QWidget *parent)
     // The position always fits; a seek's or the reading's progress may be
     // elided (its tooltip has all).
     clock_->setMinimumWidth(clock_->fontMetrics().horizontalAdvance(QStringLiteral("00:00.0 / 00:00.0")) + 4);
-    buttons->addWidget(clock_, 1);
     buttons->addWidget(damage_, 1);
+    auto *seeking = new QHBoxLayout;
+    seeking->addWidget(slider_, 1);
+    seeking->addWidget(clock_);
     auto *rows = new QVBoxLayout(this);
     rows->setContentsMargins(2, 2, 2, 2);
     rows->addLayout(buttons);
-    rows->addWidget(slider_);
+    rows->addLayout(seeking);
 
     connect(play_, &QPushButton::clicked, this, [this] {
         if (replay_) {

@@ -24,7 +24,8 @@ const std::array<SensorPlace, RONNY_IR_COUNT> kPlaces = {{
     {{1.0, 0.45}, Qt::AlignLeft},     // right rear
     {{0.0, -1.0}, Qt::AlignHCenter},  // front
 }};
-constexpr double kTextGap = 10; // between a sensor's mark and its text
+constexpr double kTextGap = 10;     // between a sensor's mark and its text
+constexpr double kFrontTextGap = 6; // between the body and the front text
 
 QPointF unitOf(const SensorPlace &place)
 {
@@ -75,18 +76,61 @@ QString RobotDrawing::distanceText(int sensor) const
     return model::formatIrReading(sensor, (*distances)[static_cast<size_t>(sensor)]);
 }
 
-RobotDrawing::Geometry RobotDrawing::geometry() const
+// The room the texts need around the body, from its centre, for its
+// radius: above, the front sensor's text, over the body and over the side
+// front texts (which grow upwards from their marks); below, the body and
+// the rear sensors' texts (which grow downwards). Side texts are counted
+// at two lines, their longest.
+RobotDrawing::Room RobotDrawing::roomAround() const
 {
-    const QFontMetrics metrics(font());
+    const QFontMetricsF metrics(font());
     if (sideLineFont_ != font() || sideLine_ == 0) {
         sideLineFont_ = font();
-        sideLine_ = widestSideLine(metrics);
+        sideLine_ = widestSideLine(QFontMetrics(font()));
     }
-    const double sideRoom = kTextGap + sideLine_ + 2;
-    const QPointF centre(width() / 2.0, height() / 2.0 + metrics.height());
-    const double radius = std::max(20.0, std::min({width() / 5.0, height() / 2.0 - 2.5 * metrics.height(),
-                                                   width() / 2.0 - sideRoom}));
-    return {centre, radius};
+    const double twoLines = metrics.height() + metrics.lineSpacing();
+    Room room;
+    room.sideTextUp = metrics.height() / 2.0 + metrics.lineSpacing();
+    room.above = Room::Reach{{{1, kFrontTextGap + twoLines + 1}, {kSideMarkOffset, room.sideTextUp + 2 + twoLines + 1}}};
+    room.below = Room::Reach{{{1, 2}, {kSideMarkOffset, room.sideTextUp + 1}}};
+    room.side = kTextGap + sideLine_ + 2;
+    // The two texts on a side (front and rear) lie apart when their marks
+    // are a line apart: 2 * 0.411 r >= one line.
+    room.smallestRadius = std::ceil(1.3 * metrics.height());
+    return room;
+}
+
+double RobotDrawing::Room::Reach::at(double radius) const
+{
+    return std::max(radii[0].perRadius * radius + radii[0].plus, radii[1].perRadius * radius + radii[1].plus);
+}
+
+RobotDrawing::Geometry RobotDrawing::geometry() const
+{
+    const Room room = roomAround();
+    // The largest radius whose texts fit the height: each pair of what
+    // reaches up and what reaches down is a bound.
+    double byHeight = height();
+    for (const Room::Term &up : room.above.radii) {
+        for (const Room::Term &down : room.below.radii) {
+            byHeight = std::min(byHeight, (height() - up.plus - down.plus) / (up.perRadius + down.perRadius));
+        }
+    }
+    const double radius = std::max(8.0, std::min({width() / 5.0, width() / 2.0 - room.side, byHeight}));
+    // What is left over goes half above, half below.
+    const double spare = std::max(0.0, height() - room.above.at(radius) - room.below.at(radius));
+    return {QPointF(width() / 2.0, room.above.at(radius) + spare / 2.0), radius};
+}
+
+// Scales to what it gets: as small as the texts allow at the font, so a
+// laptop's dock (or a larger font) never has to scroll for it.
+QSize RobotDrawing::minimumSizeHint() const
+{
+    const Room room = roomAround();
+    const double radius = room.smallestRadius;
+    const double width = std::max(2 * (room.side + radius), 5 * radius);
+    return QSize(static_cast<int>(std::ceil(width)),
+                 static_cast<int>(std::ceil(room.above.at(radius) + room.below.at(radius))));
 }
 
 QRectF RobotDrawing::bodyRect() const
@@ -99,6 +143,7 @@ std::vector<RobotDrawing::Text> RobotDrawing::texts() const
 {
     const QFontMetrics metrics(font());
     const Geometry body = geometry();
+    const Room room = roomAround();
     const auto boxAt = [&](const SensorPlace &place, const QString &text) {
         const QStringList lines = linesOf(text);
         double textWidth = 0;
@@ -110,7 +155,10 @@ std::vector<RobotDrawing::Text> RobotDrawing::texts() const
         const QPointF onBody = body.centre + unit * body.radius;
         QPointF anchor = onBody;
         if (place.textSide == Qt::AlignHCenter) {
-            anchor += QPointF(-size.width() / 2.0, -6 - size.height());
+            // Over the body and over the side front texts, wide as it is.
+            const double bottom = std::min(onBody.y() - kFrontTextGap,
+                                           body.centre.y() - kSideMarkOffset * body.radius - room.sideTextUp - 2);
+            anchor = QPointF(onBody.x() - size.width() / 2.0, bottom - size.height());
         } else {
             anchor.rx() += place.textSide == Qt::AlignRight ? -kTextGap - size.width() : kTextGap;
             // A front sensor's text grows upwards from its mark, a rear one's

@@ -35,8 +35,9 @@ public:
 
     const PaintThrottle &paintThrottle() const { return throttle_; }
 
-    QSize sizeHint() const override { return QSize(360, 260); }
-    QSize minimumSizeHint() const override { return QSize(260, 180); }
+    // Its minimum: the panel gives it what is left, the drawing scales to it.
+    QSize sizeHint() const override { return minimumSizeHint(); }
+    QSize minimumSizeHint() const override;
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -47,6 +48,27 @@ private:
         double radius;
     };
     Geometry geometry() const;
+    // How far above or below the centre a side sensor's mark is, in radii:
+    // its direction (1, 0.45) made a unit vector, rounded up.
+    static constexpr double kSideMarkOffset = 0.411;
+    // What the texts need around the body, in pixels from its centre.
+    struct Room {
+        struct Term {
+            double perRadius = 0;
+            double plus = 0;
+        };
+        // The larger of two terms, each linear in the radius.
+        struct Reach {
+            Term radii[2];
+            double at(double radius) const;
+        };
+        Reach above;
+        Reach below;
+        double side = 0;       // beside the body, each side
+        double sideTextUp = 0; // a side text above (or below) its mark, at two lines
+        double smallestRadius = 0;
+    };
+    Room roomAround() const;
     // The body and its sensors, which change only with the size, the font,
     // the colours and the enabled state: drawn once into a pixmap.
     const QPixmap &body();

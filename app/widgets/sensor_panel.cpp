@@ -50,7 +50,15 @@ SensorPanel::SensorPanel(const model::RobotState &state, QWidget *parent)
     facts->addRow(tr("Bus health:"), busHealth_);
     stale_->setWordWrap(true);
     stale_->hide();
+    // The drawing takes what the facts leave: its size hint is its
+    // minimum, so the panel (in its dock's scroll area, which lays it out
+    // at its preferred height for the width) scrolls only where even that
+    // does not fit. Rows close together for a laptop's dock.
+    facts->setVerticalSpacing(1);
+    drawing_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 2, 6, 2);
+    layout->setSpacing(2);
     layout->addWidget(stale_);
     layout->addWidget(drawing_, 1);
     layout->addWidget(facts_);

@@ -325,13 +325,15 @@ QRectF SensorPlot::areaInside(QSize size, double irMax, double drivenMax) const
 
 QSize SensorPlot::minimumSizeHint() const
 {
-    // The three texts over the plot side by side, and a few value ticks.
+    // The three texts over the plot side by side, and room for two or three
+    // value ticks (a laptop's dock with a larger font, a replay's controls
+    // above).
     const QFontMetrics metrics(font());
     const Margins margins = marginsFor(0, 0);
     const int titles = metrics.horizontalAdvance(tr("IR mm")) + metrics.horizontalAdvance(tr("paused")) +
                        metrics.horizontalAdvance(tr("driven mm")) + 4 * static_cast<int>(kLabelGap);
     return QSize(std::max(titles, static_cast<int>(margins.left + margins.right) + 8 * metrics.averageCharWidth()),
-                 static_cast<int>(margins.top + margins.bottom) + 5 * metrics.height());
+                 static_cast<int>(margins.top + margins.bottom + 2.5 * metrics.height()));
 }
 
 // The time step whose labels, at their widest, stand apart across `width`.

@@ -42,6 +42,7 @@ SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
     controls->addWidget(png);
     auto *toggles = new QGridLayout;
     toggles->setContentsMargins(0, 0, 0, 0);
+    toggles->setVerticalSpacing(0);
     for (int series = 0; series < model::SensorHistory::kSeriesCount; ++series) {
         auto *toggle = new QCheckBox(model::SensorHistory::seriesName(series), this);
         toggle->setChecked(true);
@@ -51,6 +52,8 @@ SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
     }
     colourToggles();
     auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 4, 6, 4); // close together for a laptop's dock
+    layout->setSpacing(2);
     layout->addLayout(controls);
     layout->addLayout(toggles);
     layout->addWidget(plot_, 1);
@@ -59,6 +62,7 @@ SensorPlotPanel::SensorPlotPanel(model::SensorHistory &history, QWidget *parent)
     readout_->setMinimumHeight(2 * readout_->fontMetrics().lineSpacing() + 2);
     layout->addWidget(readout_);
     layout->addWidget(message_);
+    message_->hide(); // no room kept until an export has something to say
     connect(plot_, &SensorPlot::readoutChanged, readout_, &SummaryLabel::setFullText);
 
     connect(pause_, &QPushButton::clicked, this, [this] { plot_->isFrozen() ? plot_->follow() : plot_->freeze(); });
@@ -93,6 +97,7 @@ void SensorPlotPanel::chooseCsvFile()
     QString error;
     if (!path.isEmpty()) {
         message_->setText(plot_->exportCsv(path, &error) ? tr("Saved %1").arg(path) : error);
+        message_->show();
     }
 }
 
@@ -103,6 +108,7 @@ void SensorPlotPanel::choosePngFile()
     QString error;
     if (!path.isEmpty()) {
         message_->setText(plot_->exportPng(path, &error) ? tr("Saved %1").arg(path) : error);
+        message_->show();
     }
 }
 

@@ -51,16 +51,22 @@ SessionList::SessionList(QWidget *parent)
 
 void SessionList::buildLayout()
 {
-    auto *buttons = new QHBoxLayout;
-    buttons->addWidget(replay_);
-    buttons->addWidget(compare_);
-    buttons->addWidget(delete_);
-    buttons->addWidget(undoButton_);
-    buttons->addStretch(1);
-    buttons->addWidget(refresh_);
+    // Two rows, what opens a session over what deletes one: the five
+    // buttons in one row made the dock wider than a laptop's column with a
+    // larger font (1.25x: 496 px), which took the room from the map.
+    auto *opening = new QHBoxLayout;
+    opening->addWidget(replay_);
+    opening->addWidget(compare_);
+    opening->addStretch(1);
+    opening->addWidget(refresh_);
+    auto *deleting = new QHBoxLayout;
+    deleting->addWidget(delete_);
+    deleting->addWidget(undoButton_);
+    deleting->addStretch(1);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(table_, 1);
-    layout->addLayout(buttons);
+    layout->addLayout(opening);
+    layout->addLayout(deleting);
     layout->addWidget(message_);
 }
 

@@ -131,10 +131,9 @@ foreach(screen 1024x600 1280x720 1920x1080)
   set_tests_properties(station.x11.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
     ENVIRONMENT "${x11_environment}")
 endforeach()
-# A font 1.25 times the default, in the light and the dark palette, at
-# 1280x720 (at 1024x600 the whole teleop pad does not fit its dock yet with
-# that font: its Stop scrolls).
-foreach(screen 1280x720)
+# A font 1.25 times the default, in the light and the dark palette, on the
+# laptop screens.
+foreach(screen 1024x600 1280x720)
   foreach(palette light dark)
     ronny_add_test(x11.${screen}_font125_${palette}
       COMMAND station_x11_tests ${screen} --font-scale 1.25 --palette ${palette})

@@ -101,27 +101,25 @@ protected:
         applyAppearance({});
     }
     QSize screenSize() const { return GetParam().size; }
-    // Not met yet with the larger font on the smallest screen (issue 27):
-    // said in the test's output rather than left out unseen.
-    bool notYetWithTheLargerFontAt1024(const char *what) const
-    {
-        if (GetParam().appearance.fontScale != 1.0 && screenSize() == QSize(1024, 600)) {
-            std::printf("not yet at 1024x600 with the font at 1.25x: %s\n", what);
-            return true;
-        }
-        return false;
-    }
     TemporarySettings settings;
     std::unique_ptr<MainWindow> window;
 };
+
+// How far the scroll area around `inside` scrolls down (0: not at all).
+int verticalScrollRange(const QWidget *inside)
+{
+    for (const QWidget *up = inside->parentWidget(); up; up = up->parentWidget()) {
+        if (const auto *area = qobject_cast<const QAbstractScrollArea *>(up)) {
+            return area->verticalScrollBar()->maximum();
+        }
+    }
+    return 0;
+}
 
 } // namespace
 
 TEST_P(WindowAtSize, EveryPanelLiesInsideTheWindow)
 {
-    if (notYetWithTheLargerFontAt1024("the Sensors panel scrolls vertically")) {
-        GTEST_SKIP();
-    }
     const QSize minimum = window->minimumSizeHint().expandedTo(window->minimumSize());
     EXPECT_LE(minimum.width(), 1024);
     EXPECT_LE(minimum.height(), 600);
@@ -142,6 +140,12 @@ TEST_P(WindowAtSize, EveryPanelLiesInsideTheWindow)
         clickDockTab(*window, name);
         EXPECT_TRUE(fullyShown(dock, window.get(), name));
         EXPECT_TRUE(fullyShown(inside, window.get(), name));
+        // The drawing and the plot scale to what their docks get: the
+        // panels around them never scroll (the Sensors panel did at
+        // 1024 x 600 with a fixed minimum drawing).
+        if (inside != window->tuningPanel()->kpField()) {
+            EXPECT_EQ(verticalScrollRange(inside), 0) << name << " scrolls vertically";
+        }
     }
 }
 
@@ -161,7 +165,7 @@ TEST_P(WindowAtSize, TheMapIsTheBiggestThingInTheWindow)
 {
     const double share = mapShare(*window);
     std::printf("map share at %dx%d: %.1f %%\n", window->width(), window->height(), 100 * share);
-    if (screenSize() == QSize(1024, 600) && !notYetWithTheLargerFontAt1024("the map's share is 42 %, not 45 %")) {
+    if (screenSize() == QSize(1024, 600)) {
         EXPECT_GE(share, 0.45);
     }
     // No dock is bigger than the map.
@@ -249,9 +253,8 @@ TEST_P(WindowAtSize, ReplayControlsLieInsideTheWindow)
     EXPECT_TRUE(fullyShown(window->replayControls()->clockLabel(), window.get(), "the replay clock"));
     EXPECT_TRUE(fullyShown(window->teleopPad()->stopButton(), window.get(), "the Stop button"));
     clickDockTab(*window, "sensor-history"); // a tab of its own in one column
-    if (!notYetWithTheLargerFontAt1024("the plot scrolls during a replay")) {
-        EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
-    }
+    EXPECT_TRUE(fullyShown(window->sensorPlotPanel()->plot(), window.get(), "the plot"));
+    EXPECT_EQ(verticalScrollRange(window->sensorPlotPanel()->plot()), 0) << "the plot's panel scrolls";
     EXPECT_TRUE(fullyShown(window->statusBar(), window.get(), "the status bar"));
 }
 
@@ -304,6 +307,14 @@ TEST_P(WindowAtSize, TheTeleopPadCollapsesInAutonomousMode)
 TEST_P(WindowAtSize, NoLabelIsCut)
 {
     EXPECT_TRUE(noLabelCut(*window));
+    // The status bar's fields are whole, with a link open too (at 1024 x
+    // 600 with a larger font they were elided).
+    const auto statusWhole = [this](const char *when) {
+        for (const ronny::widgets::ElidedLabel *field : window->linkStatusBar()->labels()) {
+            EXPECT_FALSE(field->isElided()) << when << ": " << field->text().toStdString();
+        }
+    };
+    statusWhole("no link");
     // The map's hover text fits whole, pointing at nothing and at a square;
     // where the footer would cost the map room, the map's tooltip says it.
     const ronny::widgets::ElidedLabel *hover = window->mapPanel()->hoverLabel();
@@ -326,6 +337,7 @@ TEST_P(WindowAtSize, NoLabelIsCut)
     ASSERT_TRUE(waitUntil([this] { return window->replayToolBar()->isVisible(); }));
     spin(50);
     EXPECT_TRUE(noLabelCut(*window));
+    statusWhole("a replay open");
 }
 
 // Every column of the session list is in view: a text too long for its
@@ -348,9 +360,6 @@ TEST_P(WindowAtSize, TheSessionListsColumnsFitOrElideWithTheirTextInTheTooltip)
     ASSERT_TRUE(waitUntil([&] { return !refreshed.isEmpty(); }));
     window->dock(QStringLiteral("sessions"))->raise();
     spin(100);
-    if (notYetWithTheLargerFontAt1024("the session list's last column ends beyond its edge")) {
-        GTEST_SKIP();
-    }
     QTableView *table = list->table();
     ASSERT_TRUE(fullyShown(table, window.get(), "the session list"));
     const int visible = table->viewport()->width();

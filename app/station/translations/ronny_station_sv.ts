@@ -682,6 +682,14 @@ Protokolltabell: %4 meddelanden</translation>
         <source>truncated</source>
         <translation>avkortad</translation>
     </message>
+    <message>
+        <source>Decoder errors: %1</source>
+        <translation>Avkodningsfel: %1</translation>
+    </message>
+    <message>
+        <source>errors: none</source>
+        <translation>fel: inga</translation>
+    </message>
 </context>
 <context>
     <name>MainWindow</name>
