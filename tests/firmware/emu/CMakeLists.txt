@@ -22,7 +22,8 @@ set(RONNY_EMU_TEST_IMAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/images)
 file(MAKE_DIRECTORY ${RONNY_EMU_TEST_IMAGE_DIR})
 set(ronny_emu_test_images)
 foreach(spec "crash_bad_jump:atmega1284p" "crash_sleep:atmega1284p" "crash_stack_overflow:atmega1284p" "crash_null_call:atmega1284p"
-             "sleep_timer:atmega1284p" "idle_poll:atmega1284p" "idle_poll_timer:atmega1284p" "idle:atmega328p")
+             "sleep_timer:atmega1284p" "idle_poll:atmega1284p" "idle_poll_timer:atmega1284p" "idle:atmega328p"
+             "eeprom_window:atmega1284p")
   string(REPLACE ":" ";" parts ${spec})
   list(GET parts 0 name)
   list(GET parts 1 mcu)
@@ -57,6 +58,7 @@ add_executable(emu_chip_tests
     sleep_test.cpp
     idle_loop_test.cpp
     register_map_test.cpp
+    eeprom_window_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_chip_tests PRIVATE ronny_emu ronny_emu_leak_suppressions ronny_test_process GTest::gtest_main)
 target_compile_definitions(emu_chip_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS}
