@@ -23,7 +23,21 @@ GamepadDriving::GamepadDriving(widgets::TeleopController &teleop, QObject *paren
     connect(&teleop_, &widgets::TeleopController::blockedReasonChanged, this, &GamepadDriving::showStatus);
 }
 
-void GamepadDriving::read() { apply(driver_.read(gamepads_.reading(), teleop_.isArmed())); }
+// Not armed unless the robot reported manual mode: a gamepad driving when
+// the mode goes away (autonomous, a new robot) stops at once, and drives
+// again only after its stick was back at the centre.
+void GamepadDriving::read()
+{
+    apply(driver_.read(gamepads_.reading(), teleop_.isArmed() && mode_ == model::RobotMode::Manual));
+}
+
+void GamepadDriving::setRobotMode(model::RobotMode mode)
+{
+    if (mode != mode_) {
+        mode_ = mode;
+        read();
+    }
+}
 
 void GamepadDriving::forget() { apply(driver_.unplugged()); }
 
@@ -58,6 +72,9 @@ QString GamepadDriving::statusText() const
     using State = teleop::GamepadDriver::State;
     if (teleop_.isBlocked()) {
         return tr("Gamepad: driving disabled: %1").arg(teleop_.blockedReason());
+    }
+    if (mode_ != model::RobotMode::Manual) {
+        return tr("Gamepad: drives once the robot reports manual mode.");
     }
     if (!teleop_.isArmed()) {
         return tr("Gamepad: click the map or the pad to drive; then hold %1.").arg(gamepad::deadManName());

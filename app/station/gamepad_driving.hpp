@@ -10,6 +10,7 @@
 #include <QString>
 
 #include "gamepad/gamepads.hpp"
+#include "model/robot_state.hpp"
 #include "teleop/gamepad_driver.hpp"
 #include "widgets/teleop_controller.hpp"
 
@@ -24,6 +25,8 @@ public:
     teleop::GamepadDriver::State state() const { return driver_.state(); }
     // Empty while no gamepad is connected.
     QString statusText() const;
+    // The mode the robot reports: the gamepad drives in manual mode only.
+    void setRobotMode(model::RobotMode mode);
 
 signals:
     void statusChanged(const QString &text);
@@ -38,6 +41,7 @@ private:
     gamepad::Gamepads gamepads_;
     teleop::GamepadDriver driver_;
     QString status_;
+    model::RobotMode mode_ = model::RobotMode::Unknown;
 };
 
 } // namespace ronny::station

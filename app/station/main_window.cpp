@@ -187,6 +187,7 @@ MainWindow::MainWindow(StationSettings &settings, QWidget *parent)
     connect(&session_.models().robot(), &model::RobotState::modeChanged, simControls_,
             &widgets::SimControls::showReportedMode);
     connect(&session_.models().robot(), &model::RobotState::modeChanged, this, &MainWindow::shapeTeleopPad);
+    connect(&session_.models().robot(), &model::RobotState::modeChanged, gamepad_, &GamepadDriving::setRobotMode);
     connect(teleopPad_, &widgets::TeleopPad::compactChanged, this, &MainWindow::fitTeleopDock);
     connect(&session_.models().mission(), &model::MissionModel::changed, this, &MainWindow::showMissionStatus);
     connect(&session_.models().mission(), &model::MissionModel::changed, this, &MainWindow::showEvents);

@@ -157,6 +157,12 @@ foreach(screen 1024x600 1280x720)
       ENVIRONMENT "${x11_environment}")
   endforeach()
 endforeach()
+# The Swedish window (longer words) on the laptop screens.
+foreach(screen 1024x600 1280x720)
+  ronny_add_test(x11.sv.${screen} COMMAND station_x11_tests ${screen} sv)
+  set_tests_properties(station.x11.sv.${screen} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+    ENVIRONMENT "${x11_environment}")
+endforeach()
 ronny_add_test(x11.3840x2160_scale2 COMMAND station_x11_tests 3840x2160)
 set_tests_properties(station.x11.3840x2160_scale2 PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
   ENVIRONMENT "QT_SCALE_FACTOR=2;${x11_environment}")

@@ -182,10 +182,37 @@ TEST_F(GamepadOverPty, NothingInAutonomousMode)
 {
     robot->write(autonomousFrame());
     ASSERT_TRUE(waitUntil([this] { return window->teleop().isBlocked(); }));
-    holdDeadMan();
+    // Not even ready: the gamepad drives in manual mode only.
+    pad->setStick(0, 0);
+    pad->setDeadMan(true);
     pad->setStick(0, 1);
     EXPECT_TRUE(sentWithin(500).isEmpty());
     EXPECT_TRUE(window->gamepadStatus()->text().contains(QStringLiteral("autonomous")));
+}
+
+// A robot that has not reported its mode yet: the gamepad sends nothing
+// (the window says it waits for manual mode) until the robot says manual;
+// then it drives once its stick has been back at the centre.
+TEST_F(StationOverPty, TheGamepadWaitsForTheRobotToReportManualMode)
+{
+    ASSERT_EQ(window->session().models().robot().mode(), model::RobotMode::Unknown);
+    VirtualGamepad pad("Ronny test pad");
+    ASSERT_TRUE(waitUntil([this] { return window->gamepad().gamepads().chosen().has_value(); }, 1000));
+    pad.setStick(0, 0);
+    pad.setDeadMan(true);
+    pad.setStick(0, 1);
+    EXPECT_TRUE(sentWithin(500).isEmpty());
+    EXPECT_TRUE(window->gamepadStatus()->text().contains(QStringLiteral("manual mode")))
+        << window->gamepadStatus()->text().toStdString();
+    robot->write(manualFrame());
+    ASSERT_TRUE(waitUntil([this] { return window->session().models().robot().mode() == model::RobotMode::Manual; }));
+    EXPECT_TRUE(sentWithin(300).isEmpty()) << "the stick was pushed before the mode came";
+    pad.setStick(0, 0);
+    ASSERT_TRUE(waitUntil([this] { return window->gamepad().state() == teleop::GamepadDriver::State::Ready; }, 1000));
+    pad.setStick(0, 1);
+    EXPECT_TRUE(sentWithin(150).contains(kGamepadForward));
+    pad.setDeadMan(false);
+    EXPECT_TRUE(sentWithin(200).endsWith(kGamepadStop));
 }
 
 TEST_F(GamepadOverPty, NothingUnlessArmedAndLosingTheFocusStops)

@@ -6,6 +6,8 @@
 // fit is elided on purpose, with all of it in the tooltip; the map's hover
 // text fits whole; the robot drawing's texts lie apart). Each size leaves a
 // screenshot in the tests' output folder of the build tree (layout-WxH.png).
+// The Swedish window (longer words) is checked the same way at 1024x600 and
+// 1280x720 (layout-sv_WxH.png).
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -27,6 +29,7 @@
 #include "station/appearance.hpp"
 #include "station/dock_arrangement.hpp"
 #include "station/main_window.hpp"
+#include "station/station_language.hpp"
 #include "tests/support/event_loop.hpp"
 #include "tests/support/scanned_replay.hpp"
 #include "tests/support/sensor_samples.hpp"
@@ -66,16 +69,19 @@ void clickDockTab(MainWindow &window, const char *name)
 }
 
 // A screen size and the application's font and palette (the default, or
-// a font 1.25 times the default in the light and the dark palette).
+// a font 1.25 times the default in the light and the dark palette), in
+// English or Swedish.
 struct Look {
     QSize size;
     Appearance appearance;
+    bool swedish = false;
 };
 
-// "1280x720", "1280x720_font125_dark".
+// "1280x720", "1280x720_font125_dark", "sv_1024x600".
 std::string lookName(const Look &look)
 {
-    std::string name = std::to_string(look.size.width()) + "x" + std::to_string(look.size.height());
+    std::string name = std::string(look.swedish ? "sv_" : "") + std::to_string(look.size.width()) + "x" +
+                       std::to_string(look.size.height());
     if (look.appearance.fontScale != 1.0) {
         name += "_font" + std::to_string(static_cast<int>(look.appearance.fontScale * 100));
     }
@@ -90,6 +96,10 @@ protected:
     void SetUp() override
     {
         applyAppearance(GetParam().appearance);
+        if (GetParam().swedish) {
+            language = useLanguage(localeOf(LanguageChoice::Swedish));
+            ASSERT_FALSE(language.note.has_value()) << language.note->toStdString();
+        }
         window = shownWindow(settings, GetParam().size);
     }
     void TearDown() override
@@ -99,8 +109,11 @@ protected:
         EXPECT_TRUE(window->grab().save(name)) << name.toStdString();
         window.reset();
         applyAppearance({});
+        language = {};
+        QLocale::setDefault(localeOf(LanguageChoice::English));
     }
     QSize screenSize() const { return GetParam().size; }
+    StationLanguage language;
     TemporarySettings settings;
     std::unique_ptr<MainWindow> window;
 };
@@ -388,6 +401,10 @@ INSTANTIATE_TEST_SUITE_P(LaptopAndDesk, WindowAtSize,
                          ::testing::Values(Look{{1024, 600}, {}}, Look{{1280, 720}, {}}, Look{{1920, 1080}, {}},
                                            Look{{1024, 600}, kLargerLight}, Look{{1024, 600}, kLargerDark},
                                            Look{{1280, 720}, kLargerLight}, Look{{1280, 720}, kLargerDark}),
+                         [](const auto &info) { return lookName(info.param); });
+// The Swedish window on the laptop screens (station_language.hpp).
+INSTANTIATE_TEST_SUITE_P(Swedish, WindowAtSize,
+                         ::testing::Values(Look{{1024, 600}, {}, true}, Look{{1280, 720}, {}, true}),
                          [](const auto &info) { return lookName(info.param); });
 
 TEST(WindowLayout, AtFullHdTheMapAndThePlotGetTheSpace)

@@ -2,7 +2,9 @@
 // screen size of the first argument ("1280x720") and openbox on it, then
 // runs the tests on Qt's xcb platform, with the application font and
 // palette of the station's options that follow (--font-scale 1.25
-// --palette dark), read by the station's own command line. When the X server cannot start, every
+// --palette dark), read by the station's own command line; a second
+// argument "sv" runs them with the station in Swedish (as View > Language
+// chooses it). When the X server cannot start, every
 // test is skipped with the reason (CI installs the packages, so it runs).
 #include <QApplication>
 #include <QStandardPaths>
@@ -13,6 +15,7 @@
 
 #include "station/appearance.hpp"
 #include "station/command_line.hpp"
+#include "station/station_language.hpp"
 #include "tests/station/x_server.hpp"
 
 namespace {
@@ -44,8 +47,19 @@ int main(int argc, char **argv)
     }
     QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
+    int firstOption = 2;
+    ronny::station::StationLanguage language;
+    const bool swedish = argc > 2 && QByteArray(argv[2]) == "sv";
+    if (swedish) {
+        language = ronny::station::useLanguage(ronny::station::localeOf(ronny::station::LanguageChoice::Swedish));
+        if (language.note) {
+            std::fputs(language.note->toLocal8Bit().constData(), stderr);
+            return 1;
+        }
+        ++firstOption;
+    }
     QStringList options = {QStringLiteral("ronny-station")};
-    for (int i = 2; i < argc; ++i) {
+    for (int i = firstOption; i < argc; ++i) {
         options << QString::fromLocal8Bit(argv[i]);
     }
     const auto parsed = ronny::station::parseCommandLine(options);
@@ -54,8 +68,8 @@ int main(int argc, char **argv)
         return 2;
     }
     ronny::station::applyAppearance(parsed.options.appearance);
-    // "1280x720", "1280x720-font125-dark": the render's name.
-    lookName = QStringLiteral("%1x%2").arg(screen.width()).arg(screen.height());
+    // "1280x720", "1280x720-font125-dark", "sv-1024x600": the render's name.
+    lookName = QStringLiteral("%1%2x%3").arg(swedish ? QStringLiteral("sv-") : QString()).arg(screen.width()).arg(screen.height());
     if (parsed.options.appearance.fontScale != 1.0) {
         lookName += QStringLiteral("-font%1").arg(qRound(parsed.options.appearance.fontScale * 100));
     }

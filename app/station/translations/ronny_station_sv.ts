@@ -690,6 +690,10 @@ Protokolltabell: %4 meddelanden</translation>
         <source>Gamepad driving: %1.</source>
         <translation>Handkontrollen kör: %1.</translation>
     </message>
+    <message>
+        <source>Gamepad: drives once the robot reports manual mode.</source>
+        <translation>Handkontroll: kör när roboten rapporterar manuellt läge.</translation>
+    </message>
 </context>
 <context>
     <name>GamepadMenu</name>
