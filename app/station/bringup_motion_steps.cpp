@@ -94,7 +94,11 @@ RotationStep::RotationStep(BringupContext &context, QWidget *parent)
         clearOutcome();
     });
     connect(done_, &QPushButton::clicked, this,
-            [this] { conclude(bringup::rotationScaleOutcome(context_.tally.rotationUnits(), angle_->value())); });
+            [this] {
+                conclude(bringup::rotationScaleOutcome(
+                    context_.tally.rotationUnits(), angle_->value(),
+                    context_.inUseValue(CalUnit::Sensor, RONNY_SENSOR_CAL_ROTATION_PER_TICK)));
+            });
 }
 
 void RotationStep::refresh()

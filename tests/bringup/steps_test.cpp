@@ -1,5 +1,7 @@
 // The bring-up steps' arithmetic against figures worked out by hand from
 // the robot's facts (docs/robot-profiles.md, firmware/core/sensor/reflectance.h).
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "bringup/brake_lead.hpp"
@@ -39,32 +41,57 @@ TEST(FixedPoint, RoundsHalfAwayFromZero)
     EXPECT_EQ(roundedRatio(1, 3), 0);
 }
 
-// The 2015-measured robot turns 0.857 degree per unit: two full turns
-// (720 degrees) are 720 / 0.857 = 840.1 units, which the odometry reports
-// as 840; 256 x 840 / 720 = 298.67 -> 299 (the truth, 256 / 0.857, is 298.72).
-TEST(RotationScale, TwoTurnsOfThe2015RobotGive299)
+// The rotation step's two fields: the sensor unit's rotation_per_tick first,
+// then the control unit's rotation_units_per_degree.
+std::pair<int, int> rotationFieldsOf(const StepOutcome &outcome)
 {
-    const StepOutcome outcome = rotationScaleOutcome(840, 720);
-    EXPECT_EQ(onlyValueOf(outcome), 299);
-    EXPECT_EQ(outcome.fields[0].ref, (FieldRef{CalUnit::Control, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE}));
-    EXPECT_NEAR(onlyValueOf(outcome), 256 / 0.857, 0.5);
+    EXPECT_TRUE(outcome.passed) << outcome.reason;
+    EXPECT_EQ(outcome.fields.size(), 2u) << outcome.reason;
+    if (outcome.fields.size() != 2)
+        return {-1, -1};
+    EXPECT_EQ(outcome.fields[0].ref, (FieldRef{CalUnit::Sensor, RONNY_SENSOR_CAL_ROTATION_PER_TICK}));
+    EXPECT_EQ(outcome.fields[1].ref, (FieldRef{CalUnit::Control, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE}));
+    return {outcome.fields[0].value, outcome.fields[1].value};
+}
+
+// The 2015-measured robot turns 0.857 degree per nominal unit: two full
+// turns (720 degrees) are 720 / 0.857 = 840.1 units at the default 165,
+// which the odometry reports as 840. rotation_per_tick = 165 x 720 / 840 =
+// 141.43 -> 141 (the truth, 165 x 0.857, is 141.4); the control unit then
+// gets 141 / 141.43 units per true degree: 256 x 141 x 840 / (165 x 720) =
+// 255.22 -> 255.
+TEST(RotationScale, TwoTurnsOfThe2015RobotGive141PerTickAnd255)
+{
+    const StepOutcome outcome = rotationScaleOutcome(840, 720, 165);
+    EXPECT_EQ(rotationFieldsOf(outcome), std::make_pair(141, 255));
+    EXPECT_NE(outcome.reason.find("rotation_per_tick 141"), std::string::npos) << outcome.reason;
 }
 
 TEST(RotationScale, TheNominalRobotKeepsOneUnitPerDegree)
 {
-    EXPECT_EQ(onlyValueOf(rotationScaleOutcome(1080, 1080)), 256);
+    EXPECT_EQ(rotationFieldsOf(rotationScaleOutcome(1080, 1080, 165)), std::make_pair(165, 256));
     // A right turn counts negative; the person enters the angle.
-    EXPECT_EQ(onlyValueOf(rotationScaleOutcome(-1080, 1080)), 256);
+    EXPECT_EQ(rotationFieldsOf(rotationScaleOutcome(-1080, 1080, 165)), std::make_pair(165, 256));
+}
+
+// A robot calibrated before reports true degrees: the step keeps its
+// rotation_per_tick and puts the control unit back to one unit per degree.
+TEST(RotationScale, ARobotCalibratedBeforeKeepsItsTurnPerTick)
+{
+    EXPECT_EQ(rotationFieldsOf(rotationScaleOutcome(720, 720, 141)), std::make_pair(141, 256));
+    // 3 degrees short in 720 at 141: 141 x 720 / 717 = 141.59 -> 142, and
+    // 256 x 142 x 717 / (141 x 720) = 256.74 -> 257.
+    EXPECT_EQ(rotationFieldsOf(rotationScaleOutcome(717, 720, 141)), std::make_pair(142, 257));
 }
 
 TEST(RotationScale, TooLittleTurningOrOutOfRangeFails)
 {
-    EXPECT_FALSE(rotationScaleOutcome(840, 90).passed);
-    EXPECT_FALSE(rotationScaleOutcome(100, 360).passed);
-    // 256 x 1000 / 360 = 711: beyond twice a unit per degree (512).
-    const StepOutcome tooMany = rotationScaleOutcome(1000, 360);
+    EXPECT_FALSE(rotationScaleOutcome(840, 90, 165).passed);
+    EXPECT_FALSE(rotationScaleOutcome(100, 360, 165).passed);
+    // 165 x 360 / 1000 = 59: below half the nominal turn per tick (83).
+    const StepOutcome tooMany = rotationScaleOutcome(1000, 360, 165);
     EXPECT_FALSE(tooMany.passed);
-    EXPECT_NE(tooMany.reason.find("outside 128 .. 512"), std::string::npos) << tooMany.reason;
+    EXPECT_NE(tooMany.reason.find("outside 83 .. 330"), std::string::npos) << tooMany.reason;
     EXPECT_TRUE(tooMany.fields.empty());
 }
 

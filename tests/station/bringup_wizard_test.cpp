@@ -348,11 +348,16 @@ TEST_F(BringupWizard, ThePersonsStepsCalibrateThe2015MeasuredRobot)
             }
 
     // What the steps computed is what the person's figures give, and near the
-    // profile's truths: 0.857 degree per unit, wheels of 0.703125 mm per tick
-    // (the centre travels half of one wheel's tick: 90/256 mm), the 2015 harness.
+    // profile's truths: 0.857 degree per nominal unit (the body turns
+    // 165 x 0.857 = 141.4/256 degree per tick, so 0x41 reports true degrees
+    // and the control unit keeps one unit per degree), wheels of 0.703125 mm
+    // per tick (the centre travels half of one wheel's tick: 90/256 mm), the
+    // 2015 harness.
     const auto value = [&](CalUnit unit, int field) { return onRobot.value(unit, field).value_or(-1); };
-    EXPECT_NEAR(value(CalUnit::Control, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE),
-                256.0 / profile.degreesPerRotationUnit, 2.0);
+    const double truePerTick =
+        ronny::bringup::fieldDefault(CalUnit::Sensor, RONNY_SENSOR_CAL_ROTATION_PER_TICK) * profile.degreesPerRotationUnit;
+    EXPECT_NEAR(value(CalUnit::Sensor, RONNY_SENSOR_CAL_ROTATION_PER_TICK), truePerTick, 1.5);
+    EXPECT_NEAR(value(CalUnit::Control, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE), 256.0, 2.0);
     EXPECT_NEAR(value(CalUnit::Sensor, RONNY_SENSOR_CAL_DISTANCE_PER_TICK),
                 256.0 * (profile.mmPerTick[0] + profile.mmPerTick[1]) / 4.0, 2.0);
     EXPECT_EQ(value(CalUnit::Sensor, RONNY_SENSOR_CAL_ENCODERS_CROSSED), profile.encodersCrossed ? 1 : 0);
@@ -364,10 +369,11 @@ TEST_F(BringupWizard, ThePersonsStepsCalibrateThe2015MeasuredRobot)
     // The skipped steps left the robot's values.
     EXPECT_EQ(value(CalUnit::Sensor, RONNY_SENSOR_CAL_TAPE_THRESHOLD), 128);
     EXPECT_EQ(value(CalUnit::Sensor, RONNY_SENSOR_CAL_RIGHT_FRONT_ON_ADC3), 0);
-    std::printf("on the robot: rotation_units_per_degree %d (truth %.1f), distance_per_tick %d, brake_lead_mm %d "
-                "(the body stopped in %.1f mm)\n",
+    std::printf("on the robot: rotation_per_tick %d (truth %.1f), rotation_units_per_degree %d, distance_per_tick %d, "
+                "brake_lead_mm %d (the body stopped in %.1f mm)\n",
+                value(CalUnit::Sensor, RONNY_SENSOR_CAL_ROTATION_PER_TICK), truePerTick,
                 value(CalUnit::Control, RONNY_CONTROL_CAL_ROTATION_UNITS_PER_DEGREE),
-                256.0 / profile.degreesPerRotationUnit, value(CalUnit::Sensor, RONNY_SENSOR_CAL_DISTANCE_PER_TICK),
+                value(CalUnit::Sensor, RONNY_SENSOR_CAL_DISTANCE_PER_TICK),
                 value(CalUnit::Control, RONNY_CONTROL_CAL_BRAKE_LEAD_MM), trueStoppingMm);
 
     // Every bundled maze, on fresh robots of the profile: with the
