@@ -12,10 +12,10 @@ add_library(ronny_test_maze_files STATIC maze_files.hpp maze_files.cpp)
 ronny_warnings(ronny_test_maze_files)
 
 # ronny_test_robot_calibration: a robot profile's true values as the
-# calibration writes a station sends, and the robot's read-backs of them
-# (tests/firmware/sim, tests/firmware/emu).
+# calibration a station writes, written and read back by the station's own
+# paced write (app/bringup) (tests/firmware/sim, tests/firmware/emu).
 add_library(ronny_test_robot_calibration STATIC robot_calibration.hpp robot_calibration.cpp)
-target_link_libraries(ronny_test_robot_calibration PUBLIC ronny::sim_world ronny::fw_sensor ronny::protocol)
+target_link_libraries(ronny_test_robot_calibration PUBLIC ronny::bringup ronny::sim_world ronny::fw_sensor ronny::protocol)
 ronny_warnings(ronny_test_robot_calibration)
 
 # ronny_recording_sample_session: the scripted sample session, also the

@@ -23,17 +23,16 @@ void expectCalibratedMission(const std::string &maze)
 {
     SCOPED_TRACE(maze);
     const sim::RobotProfile measured = ronny::test::loadRobotProfile(std::string(RONNY_EMU_ROBOT_DIR) + "/2015-measured.txt");
-    const std::vector<ronny::test::CalibrationWrite> writes = ronny::test::trueCalibration(measured);
     EmulatorOptions options;
     options.world.robot = measured;
-    ronny::test::PacedCalibration calibration(writes);
+    ronny::test::PacedCalibration calibration(ronny::test::trueCalibration(measured));
     const EmulatedMissionRun run = runEmulatedMission(loadTestMaze(maze), projectImages(), options, [&](EmulatedRobot &robot) {
         const std::vector<uint8_t> frames = calibration.step(robot.pcRead());
         robot.pcWrite(frames.data(), frames.size());
     });
     ASSERT_FALSE(run.crash) << run.crash->describe();
     EXPECT_TRUE(calibration.done());
-    EXPECT_EQ(calibration.readBacks().unconfirmed(writes), "");
+    EXPECT_EQ(calibration.unconfirmed(), "");
     const sim::MissionReport &r = run.report;
     EXPECT_TRUE(r.completed);
     EXPECT_TRUE(r.shortestPathCorrect) << r.rescuePathSquares << " squares driven, " << r.optimalPathSquares << " optimal";

@@ -20,10 +20,6 @@
 #include "tests/support/maze_files.hpp"
 #include "tests/support/robot_calibration.hpp"
 
-extern "C" {
-#include "protocol/ronny_protocol.h"
-}
-
 using namespace ronny::sim;
 
 namespace {
@@ -34,35 +30,27 @@ struct CalibratedRun {
     double reportedTurnDeg = 0.0; // the sum of 0x41's rotation the PC received
 };
 
-uint32_t readBacksIn(const Simulation &sim)
-{
-    return sim.pcStream().countOf(RONNY_MSG_CONTROL_CALIBRATION) + sim.pcStream().countOf(RONNY_MSG_SENSOR_CALIBRATION);
-}
-
 // The writes go out from the first slice on, as a station writes on the
 // stand before the start button is pressed (a second later): one at a
-// time, the next once a read-back came.
-CalibratedRun calibratedMission(const Maze &maze, const RobotProfile &robot,
-                                const std::vector<ronny::test::CalibrationWrite> &writes)
+// time, the next once a read-back came. The watch takes the PC's bytes
+// itself (the run's own copy of them stays empty).
+CalibratedRun calibratedMission(const Maze &maze, const RobotProfile &robot, ronny::test::PacedCalibration &calibration)
 {
     SimulationOptions options;
     options.world.robot = robot;
-    bool written = false;
-    size_t next = 0;
-    uint32_t readBacksWhenSent = 0;
+    bool started = false;
     double unwrapped = 0.0, lastHeading = 0.0;
     size_t relaysSeen = 0;
     CalibratedRun result;
     result.run = runMission(maze, options, [&](Simulation &sim) {
         const double heading = sim.world().pose().heading;
-        if (!written) {
-            written = true;
+        if (!started) {
+            started = true;
             lastHeading = heading;
         }
-        if (next < writes.size() && (next == 0 || readBacksIn(sim) > readBacksWhenSent)) {
-            readBacksWhenSent = readBacksIn(sim);
-            sim.pcWrite(ronny::test::calibrationFrames({writes[next++]}));
-        }
+        const std::vector<uint8_t> frames = calibration.step(sim.pcRead());
+        if (!frames.empty())
+            sim.pcWrite(frames);
         unwrapped += std::remainder(heading - lastHeading, 2 * kPi);
         lastHeading = heading;
         const std::vector<OdometryRelay> &relays = sim.pcStream().odometry();
@@ -82,7 +70,7 @@ CalibratedRun calibratedMission(const Maze &maze, const RobotProfile &robot,
 TEST(CalibratedRobotMission, The2015MeasuredRobotCalibratedCompletesEveryBundledMaze)
 {
     const RobotProfile measured = ronny::test::loadRobotProfile(std::string(RONNY_ROBOT_DIR) + "/2015-measured.txt");
-    const std::vector<ronny::test::CalibrationWrite> writes = ronny::test::trueCalibration(measured);
+    const ronny::bringup::CalibrationSet calibration = ronny::test::trueCalibration(measured);
     const std::vector<std::filesystem::path> files = ronny::test::mazeFilesIn(RONNY_MAZE_DIR);
     ASSERT_GE(files.size(), 13u);
     int completed = 0;
@@ -90,11 +78,11 @@ TEST(CalibratedRobotMission, The2015MeasuredRobotCalibratedCompletesEveryBundled
         SCOPED_TRACE(file.filename().string());
         const auto read = readMazeFile(file.string());
         ASSERT_TRUE(read.maze);
-        const CalibratedRun calibrated = calibratedMission(*read.maze, measured, writes);
+        ronny::test::PacedCalibration written(calibration);
+        const CalibratedRun calibrated = calibratedMission(*read.maze, measured, written);
         const MissionReport &r = calibrated.run.report;
-        ronny::test::CalibrationReadBacks readBacks;
-        readBacks.feed(calibrated.run.pcStream);
-        EXPECT_EQ(readBacks.unconfirmed(writes), "");
+        EXPECT_TRUE(written.done());
+        EXPECT_EQ(written.unconfirmed(), "");
         EXPECT_TRUE(r.completed);
         EXPECT_TRUE(r.shortestPathCorrect) << r.rescuePathSquares << " squares driven, " << r.optimalPathSquares << " optimal";
         EXPECT_EQ(r.collisions, 0);
