@@ -8,6 +8,7 @@
 
 #include "report_page/mission_colours.hpp"
 #include "widgets/mission_texts.hpp"
+#include "widgets/paint_throttle.hpp"
 
 namespace ronny::widgets {
 
@@ -41,6 +42,19 @@ EventTimelineView::EventTimelineView(QWidget *parent) : QTreeWidget(parent)
     header()->setStretchLastSection(true);
     header()->setSectionResizeMode(TimeColumn, QHeaderView::ResizeToContents);
     header()->setSectionResizeMode(MissionTimeColumn, QHeaderView::ResizeToContents);
+    // The time columns fit the rows on screen: measuring every row's text
+    // (up to Timeline::kMaxEvents of them) after each new event cost more
+    // than all the rest under a flood of missions.
+    header()->setResizeContentsPrecision(0);
+    // However often events come, the view scrolls to the newest at most
+    // once a paint frame (scrolling lays out every row first).
+    scrollTimer_.setSingleShot(true);
+    scrollTimer_.setInterval(PaintThrottle::kIntervalMs);
+    connect(&scrollTimer_, &QTimer::timeout, this, [this] {
+        if (following_) {
+            scrollToBottom();
+        }
+    });
     connect(this, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem *item) {
         if (seekable_) {
             emit seekRequested(item->data(TimeColumn, kTimeRole).toULongLong());
@@ -65,6 +79,7 @@ QString EventTimelineView::textOf(const mission::TimelineEvent &event)
 void EventTimelineView::clearEvents()
 {
     clear();
+    scrollTimer_.stop();
     shown_ = nullptr;
     shownAdded_ = 0;
     shownDropped_ = 0;
@@ -73,28 +88,62 @@ void EventTimelineView::clearEvents()
 
 void EventTimelineView::showTimeline(const mission::Timeline &timeline)
 {
-    if (&timeline != shown_ || timeline.added() < shownAdded_ || timeline.dropped() != shownDropped_) {
+    if (&timeline != shown_ || timeline.added() < shownAdded_ || timeline.dropped() < shownDropped_) {
         clearEvents();
         shown_ = &timeline;
     }
+    forgetDropped(timeline.dropped());
     const std::deque<mission::TimelineEvent> &events = timeline.events();
     const std::size_t fresh = timeline.added() - shownAdded_;
     const std::size_t first = events.size() - std::min(fresh, events.size());
+    // Only the rows from the first one inserted (or the latest one passed,
+    // which a new event may follow) change their shade.
+    int firstChanged = nowUs_ ? currentRow() : topLevelItemCount();
     for (std::size_t i = first; i < events.size(); ++i) {
-        append(events[i], timeline.dropped() + i);
+        firstChanged = std::min(firstChanged, append(events[i], timeline.dropped() + i));
     }
     shownAdded_ = timeline.added();
-    shownDropped_ = timeline.dropped();
     refreshTexts(timeline);
     if (fresh > 0) {
-        shade(0, topLevelItemCount());
-        if (following_) {
-            scrollToBottom();
+        shade(firstChanged, topLevelItemCount());
+        if (following_ && !scrollTimer_.isActive()) {
+            scrollTimer_.start();
         }
     }
 }
 
-void EventTimelineView::append(const mission::TimelineEvent &event, std::size_t serial)
+// The timeline dropped its oldest events for its bound: their rows go, the
+// others stay as they are. The rows are in time order and the drops in the
+// order the events were added, so the dropped rows are at the top, give or
+// take an inferred phase listed before an event added earlier.
+void EventTimelineView::forgetDropped(std::size_t dropped)
+{
+    const std::size_t shownUpTo = std::min(dropped, shownAdded_);
+    std::size_t toRemove = shownUpTo > shownDropped_ ? shownUpTo - shownDropped_ : 0;
+    shownDropped_ = dropped;
+    int row = 0;
+    while (toRemove > 0 && row < topLevelItemCount()) {
+        int run = 0;
+        while (row + run < topLevelItemCount() && static_cast<std::size_t>(run) < toRemove &&
+               serialOf(row + run) < dropped) {
+            ++run;
+        }
+        if (run == 0) {
+            ++row;
+            continue;
+        }
+        model()->removeRows(row, run);
+        toRemove -= static_cast<std::size_t>(run);
+    }
+}
+
+std::size_t EventTimelineView::serialOf(int row) const
+{
+    return static_cast<std::size_t>(topLevelItem(row)->data(EventColumn, kSerialRole).toULongLong());
+}
+
+// The row the event went to.
+int EventTimelineView::append(const mission::TimelineEvent &event, std::size_t serial)
 {
     auto *item = new QTreeWidgetItem;
     item->setData(TimeColumn, kTimeRole, QVariant::fromValue<quint64>(event.timeUs));
@@ -112,6 +161,7 @@ void EventTimelineView::append(const mission::TimelineEvent &event, std::size_t 
     }
     insertTopLevelItem(row, item);
     updateMissionTimes(row);
+    return row;
 }
 
 // The mission column counts from the latest mission start at or before each

@@ -7,6 +7,7 @@
 #ifndef RONNY_WIDGETS_EVENT_TIMELINE_VIEW_HPP
 #define RONNY_WIDGETS_EVENT_TIMELINE_VIEW_HPP
 
+#include <QTimer>
 #include <QTreeWidget>
 #include <cstdint>
 #include <optional>
@@ -22,9 +23,11 @@ public:
 
     explicit EventTimelineView(QWidget *parent = nullptr);
 
-    // Shows `timeline`: appends what was added since the last call; a
-    // timeline that dropped events, was cleared or is another one is shown
-    // afresh.
+    // Shows `timeline`: appends what was added since the last call and
+    // removes the rows of the events it dropped for its bound (the other
+    // rows stay); a timeline that was cleared or is another one is shown
+    // afresh. Following the newest event, the view scrolls to it within a
+    // paint frame.
     void showTimeline(const mission::Timeline &timeline);
     // The session time shown now (a replay's position): later events are
     // still to come. Empty: every event has happened (a live session).
@@ -43,7 +46,9 @@ signals:
     void seekRequested(quint64 timeUs);
 
 private:
-    void append(const mission::TimelineEvent &event, std::size_t serial);
+    int append(const mission::TimelineEvent &event, std::size_t serial);
+    void forgetDropped(std::size_t dropped);
+    std::size_t serialOf(int row) const;
     void updateMissionTimes(int row);
     void refreshTexts(const mission::Timeline &timeline);
     void shade(int from, int to);
@@ -55,6 +60,7 @@ private:
     std::optional<uint64_t> nowUs_;
     bool seekable_ = false;
     bool following_ = true; // scrolled to the newest event
+    QTimer scrollTimer_;    // a scroll to the newest event is due
 };
 
 } // namespace ronny::widgets

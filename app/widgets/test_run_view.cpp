@@ -19,6 +19,9 @@ TestRunView::TestRunView(const model::TestRunScore &score, QWidget *parent)
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->setTabKeyNavigation(false);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // The columns fit the rows on screen: measuring all kMaxRows rows' texts
+    // on every new straight cost more than the rest of a flood of missions.
+    table_->horizontalHeader()->setResizeContentsPrecision(0);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setMinimumHeight(table_->fontMetrics().lineSpacing() * 6);
     totals_->setWordWrap(true);
@@ -36,6 +39,9 @@ void TestRunView::showScore()
     const runscore::RunScorer &scorer = score_.scorer();
     const auto &straights = scorer.straights();
     const int rows = static_cast<int>(std::min<std::size_t>(straights.size(), kMaxRows));
+    // The columns are fitted once, after the refill: fitted to contents, the
+    // header measures the rows again after each cell set.
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     table_->setRowCount(rows);
     for (int row = 0; row < rows; ++row) {
         const runscore::StraightScore &straight = straights[straights.size() - 1 - static_cast<std::size_t>(row)];
@@ -53,6 +59,7 @@ void TestRunView::showScore()
             table_->setItem(row, column, item);
         }
     }
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     QStringList totals;
     for (const auto &[gains, error] : scorer.byGains()) {
         totals << tr("%1: %2").arg(QString::fromStdString(runscore::describe(gains)),

@@ -12,17 +12,19 @@
 //    memory before, at its peak during, and after the flood; and the GUI
 //    thread's longest tasks and what it spent its time on, in its own CPU
 //    time (gui_task_timer.hpp).
-//    Three floods: the mission's traffic as fast as the pty takes it, at
-//    100 times the link rate, and 4 MB/s of garbage (random bytes); and the
-//    messages not shown at 10 times the link rate of three mixes (the
-//    mission's, position messages only, and sensor reports and walls only).
+//    Three floods: the waiting robot's traffic as fast as the pty takes it,
+//    at 100 times the link rate, and 4 MB/s of garbage (random bytes); and
+//    the messages not shown at 10 times the link rate of four mixes (the
+//    waiting robot's, an autonomous mission's from the start button to its
+//    end (missionTraffic), position messages only, and sensor reports and
+//    walls only).
 //    Under each flood, once a second, the File > Open shortcut (Ctrl+O) is
 //    pressed as a person would, queued behind what the GUI thread has yet
 //    to do: its time from the key to the file dialog on screen (goal under
 //    100 ms).
 // 2. Recording overhead: bytes on disk per byte received, with the link full
-//    (11,520 bytes/s of mission traffic; goal under 10 % overhead), and at
-//    the rate a real mission sends.
+//    (11,520 bytes/s of the waiting robot's traffic; goal under 10 %
+//    overhead), and at the rate the waiting robot sends.
 #include <QApplication>
 #include <QDialog>
 #include <QEventLoop>
@@ -306,15 +308,17 @@ int main(int argc, char **argv)
     const QByteArray traffic = waitingRobotTraffic(QStringLiteral(RONNY_BENCH_MAZE), missionSeconds);
     std::printf("traffic: %lld bytes of %.0f s of the simulated robot waiting at its start (%.0f bytes/s)\n",
                 static_cast<long long>(traffic.size()), missionSeconds, traffic.size() / missionSeconds);
-    flood("the mission's traffic as fast as the pty takes it", traffic, 0, seconds, app);
-    flood("the mission's traffic at 100x the link rate", traffic, 100 * kLinkBytesPerSecond, seconds, app);
+    flood("the waiting robot's traffic as fast as the pty takes it", traffic, 0, seconds, app);
+    flood("the waiting robot's traffic at 100x the link rate", traffic, 100 * kLinkBytesPerSecond, seconds, app);
     flood("4 MB/s of garbage", garbage(1 << 20), 4e6, seconds, app);
     std::printf("\n");
-    unshownAtTenTimes("the mission's mix", traffic, seconds);
+    unshownAtTenTimes("the waiting robot's mix", traffic, seconds);
+    unshownAtTenTimes("an autonomous mission's mix", missionTraffic(QStringLiteral(RONNY_BENCH_MAZE), missionSeconds),
+                      seconds);
     unshownAtTenTimes("position messages only", positionsOnly(), seconds);
     unshownAtTenTimes("IR, odometry and walls only", sensorsAndWalls(), seconds);
     std::printf("\n");
     recordingOverhead("at the link rate", traffic, kLinkBytesPerSecond, seconds, "< 10 %");
-    recordingOverhead("at a mission's own rate", traffic, traffic.size() / missionSeconds, seconds, "-");
+    recordingOverhead("at the waiting robot's own rate", traffic, traffic.size() / missionSeconds, seconds, "-");
     return 0;
 }

@@ -1,6 +1,6 @@
 # Tests of app/widgets: each panel on a model of its own, rendered offscreen.
 ronny_station_tests(widgets SERIAL
-  PARALLEL_SUITES AboutDialog LabelCache MapPanel MapPathLayer LightAndDark/Palettes
+  PARALLEL_SUITES AboutDialog EventTimeline LabelCache MapPanel MapPathLayer LightAndDark/Palettes
     ProtocolInspector SeekBar SensorPlot SessionDelete SessionListBadFiles SessionListColumns
     SessionListResult SessionListSelection SessionNotes SessionResultOfMission
     SessionResultOfSwitchedMission TuningInput TuningPanel
@@ -10,6 +10,7 @@ ronny_station_tests(widgets SERIAL
     sensor_panel_test.cpp
     sensor_plot_test.cpp
     label_cache_test.cpp
+    event_timeline_view_test.cpp
     protocol_inspector_test.cpp
     tuning_input_test.cpp
     tuning_panel_test.cpp
