@@ -694,6 +694,10 @@ Protokolltabell: %4 meddelanden</translation>
         <source>Gamepad driving: %1.</source>
         <translation>Handkontrollen kör: %1.</translation>
     </message>
+    <message>
+        <source>Gamepad: drives once the robot reports manual mode.</source>
+        <translation>Handkontroll: kör när roboten rapporterar manuellt läge.</translation>
+    </message>
 </context>
 <context>
     <name>GamepadMenu</name>
@@ -1048,6 +1052,14 @@ Protokolltabell: %4 meddelanden</translation>
     <message>
         <source>truncated</source>
         <translation>avkortad</translation>
+    </message>
+    <message>
+        <source>Decoder errors: %1</source>
+        <translation>Avkodningsfel: %1</translation>
+    </message>
+    <message>
+        <source>errors: none</source>
+        <translation>fel: inga</translation>
     </message>
 </context>
 <context>

@@ -22,7 +22,8 @@ set(RONNY_EMU_TEST_IMAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/images)
 file(MAKE_DIRECTORY ${RONNY_EMU_TEST_IMAGE_DIR})
 set(ronny_emu_test_images)
 foreach(spec "crash_bad_jump:atmega1284p" "crash_sleep:atmega1284p" "crash_stack_overflow:atmega1284p" "crash_null_call:atmega1284p"
-             "sleep_timer:atmega1284p" "idle_poll:atmega1284p" "idle_poll_timer:atmega1284p" "idle:atmega328p")
+             "sleep_timer:atmega1284p" "idle_poll:atmega1284p" "idle_poll_timer:atmega1284p" "idle:atmega328p"
+             "eeprom_window:atmega1284p")
   string(REPLACE ":" ";" parts ${spec})
   list(GET parts 0 name)
   list(GET parts 1 mcu)
@@ -57,6 +58,7 @@ add_executable(emu_chip_tests
     sleep_test.cpp
     idle_loop_test.cpp
     register_map_test.cpp
+    eeprom_window_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_chip_tests PRIVATE ronny_emu ronny_emu_leak_suppressions ronny_test_process GTest::gtest_main)
 target_compile_definitions(emu_chip_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS}
@@ -84,13 +86,15 @@ ronny_discover_tests(emu_board_tests PART board PROPERTIES TIMEOUT 300)
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(emu_mission_tests
     mission_test.cpp
+    calibrated_mission_test.cpp
     pty_start_test.cpp
     report_agreement.cpp
     report_agreement_test.cpp
     emu_test_support.cpp)
 target_link_libraries(emu_mission_tests PRIVATE ronny_emu ronny_emu_leak_suppressions ronny_test_process
-                                                ronny_test_maze_files nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS})
+                                                ronny_test_maze_files ronny_test_robot_calibration nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(emu_mission_tests PRIVATE ${RONNY_EMU_TEST_DEFINITIONS}
+                                                     RONNY_EMU_ROBOT_DIR="${PROJECT_SOURCE_DIR}/resources/robots")
 add_dependencies(emu_mission_tests ronny-emu ronny ronny_avr_images)
 ronny_warnings(emu_mission_tests)
 ronny_discover_tests(emu_mission_tests PART mission PROPERTIES TIMEOUT 900)
