@@ -118,8 +118,10 @@ bool IdleLoop::sameAsTheStart(const avr_t &avr) const
            now[mega::kSph] == registers_[mega::kSph] && now[mega::kSreg] == registers_[mega::kSreg] &&
            std::equal(std::begin(avr.sreg), std::end(avr.sreg), sreg_.begin()) &&
            avr.interrupt_state == interruptState_ &&
-           std::memcmp(now + mega::kRamStart, globals_.data(), globals_.size()) == 0 &&
-           std::memcmp(now + stackLow_, stack_.data(), stack_.size()) == 0;
+           // std::equal, not memcmp: an image without globals leaves globals_ empty, and
+           // memcmp must not be given its null data() even for zero bytes.
+           std::equal(globals_.begin(), globals_.end(), now + mega::kRamStart) &&
+           std::equal(stack_.begin(), stack_.end(), now + stackLow_);
 }
 
 IdleLoop::Verdict IdleLoop::stepped(const avr_t &avr)
